@@ -1,0 +1,87 @@
+//! The one error type of the library. Every variant names what was wrong and its value.
+
+use thiserror::Error;
+
+/// Everything the library can refuse or fail at.
+#[derive(Debug, Error)]
+pub enum Error {
+    /// A parameter outside its valid range.
+    #[error("invalid {name} = {value}: {reason}")]
+    InvalidParameter {
+        name: String,
+        value: String,
+        reason: String,
+    },
+    /// A CSV file that cannot be read as the expected table.
+    #[error("{file}:{line}: {message}")]
+    Csv {
+        file: String,
+        line: u64,
+        message: String,
+    },
+    /// A surface name not among those loaded.
+    #[error("unknown surface '{name}' (known: {known})")]
+    UnknownSurface { name: String, known: String },
+    /// A file that could not be read or written.
+    #[error("{path}: {message}")]
+    Io { path: String, message: String },
+    /// The ODE solver gave up; `stage` says where.
+    #[error("integration failed during {stage}: {source}")]
+    Integration {
+        stage: String,
+        #[source]
+        source: ode_solvers::dop_shared::IntegrationError,
+    },
+    /// A computation produced a non-finite number.
+    #[error("non-finite {what} at tau = {tau}")]
+    NonFinite { what: String, tau: f64 },
+    /// The run was interrupted by the user.
+    #[error("interrupted")]
+    Interrupted,
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// Shorthand for [`Error::InvalidParameter`].
+    pub fn invalid(name: &str, value: impl std::fmt::Display, reason: &str) -> Self {
+        Error::InvalidParameter {
+            name: name.to_string(),
+            value: value.to_string(),
+            reason: reason.to_string(),
+        }
+    }
+
+    /// True for errors in what the user gave (exit code 2), false for failed computations (1).
+    pub fn is_input_error(&self) -> bool {
+        matches!(
+            self,
+            Error::InvalidParameter { .. }
+                | Error::Csv { .. }
+                | Error::UnknownSurface { .. }
+                | Error::Io { .. }
+        )
+    }
+}
+
+/// Checks that `value` is finite and > 0.
+pub fn positive(name: &str, value: f64) -> Result<f64> {
+    if !value.is_finite() {
+        return Err(Error::invalid(name, value, "must be a finite number"));
+    }
+    if value <= 0.0 {
+        return Err(Error::invalid(name, value, "must be > 0"));
+    }
+    Ok(value)
+}
+
+/// Checks that `value` is finite and >= 0.
+pub fn non_negative(name: &str, value: f64) -> Result<f64> {
+    if !value.is_finite() {
+        return Err(Error::invalid(name, value, "must be a finite number"));
+    }
+    if value < 0.0 {
+        return Err(Error::invalid(name, value, "must be >= 0"));
+    }
+    Ok(value)
+}

@@ -1,0 +1,115 @@
+//! One impact in SI units: the ODE run, the three CORs, the yield check.
+//!
+//! ```text
+//! e        = V_out / V_in                       (0 unless rebound)
+//! e_energy = sqrt(max(0, W_r) / W_d),  W_d = integral_{h_min}^{h0} (f_load - p) dh,
+//!                                      W_r = integral_{h_min}^{h0} (f_unload - p) dh
+//! e_paper  = W_r* / W_d* at h_min      (the paper's energy ratio; compare with e^2)
+//! ```
+//! (MODEL.md section 5.) W_d and W_r are Gauss-Legendre quadratures of the
+//! force law as the integrator sees it (8 points on panels of width 0.5: exact
+//! for the degree-13 table pieces); for the sphere the closed antiderivative.
+
+use crate::error::Result;
+use crate::force::{Contact, ForceLaw};
+use crate::quadrature::{composite, gl8};
+use crate::quasi_static;
+use crate::scene::Scene;
+use crate::simulate::{Outcome, Simulator, Stats, TracePoint};
+use crate::validity::YieldCheck;
+
+/// Everything one impact reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Impact {
+    pub outcome: Outcome,
+    /// impact speed [m/s]
+    pub velocity: f64,
+    /// rebound speed at the start gap [m/s] (0 unless rebound)
+    pub v_out: f64,
+    pub e: f64,
+    pub e_energy: f64,
+    /// the paper's W_r*/W_d* at h_min (GW contact only)
+    pub e_paper: Option<f64>,
+    /// first maximum approach, in sigma
+    pub h_min: f64,
+    /// first maximum approach [m]
+    pub d_min: f64,
+    pub reversals: u32,
+    /// where the run ended, in sigma
+    pub h_final: f64,
+    /// time with net repulsive interface force on the first bounce [s]
+    pub contact_time: f64,
+    /// f_load at h_min times A_n K [N]
+    pub peak_force: f64,
+    /// simulated time [s]
+    pub time: f64,
+    pub yield_check: YieldCheck,
+    pub stats: Stats,
+}
+
+/// Runs one impact with an already built force law.
+pub fn simulate(scene: &Scene, law: &ForceLaw, trace: Option<&mut Vec<TracePoint>>) -> Result<Impact> {
+    let dl = scene.dimless();
+    let sim = Simulator {
+        law,
+        scene: dl,
+        solver: scene.solver,
+        max_reversals: scene.max_reversals,
+    };
+    let run = sim.run(trace)?;
+    let e = if run.outcome == Outcome::Rebound {
+        run.v_out / dl.v_in
+    } else {
+        0.0
+    };
+    let (w_d, w_r) = stored_and_returned(law, run.h_min, dl.h0, dl.preload);
+    let e_energy = if w_d > 0.0 { (w_r.max(0.0) / w_d).sqrt() } else { 0.0 };
+    let e_paper = (scene.contact == Contact::Gw).then(|| {
+        let mut g = scene.surface.groups();
+        if !scene.adhesion {
+            g.b0 = 0.0;
+        }
+        quasi_static::works(&g, run.h_min).e
+    });
+    Ok(Impact {
+        outcome: run.outcome,
+        velocity: scene.velocity,
+        v_out: run.v_out * scene.velocity_scale(),
+        e,
+        e_energy,
+        e_paper,
+        h_min: run.h_min,
+        d_min: run.h_min * scene.surface.sigma,
+        reversals: run.reversals,
+        h_final: run.h_final,
+        contact_time: run.contact_time * scene.time_scale(),
+        peak_force: (law.load(run.h_min) - dl.preload) * scene.force_scale(),
+        time: run.tau_end * scene.time_scale(),
+        yield_check: YieldCheck::at(&scene.surface, scene.contact, scene.area, run.h_min),
+        stats: run.stats,
+    })
+}
+
+/// (W_d, W_r): the work stored on loading from h0 to h_min and returned on unloading.
+pub fn stored_and_returned(law: &ForceLaw, h_min: f64, h0: f64, preload: f64) -> (f64, f64) {
+    let preload_work = preload * (h0 - h_min);
+    match law.contact {
+        Contact::Sphere => {
+            let e_load = |h| law.energy_load_direct(h);
+            let e_unload = |h| law.energy_load_direct(h) - law.pull_off_work_direct(h);
+            (
+                e_load(h_min) - e_load(h0) - preload_work,
+                e_unload(h_min) - e_unload(h0) - preload_work,
+            )
+        }
+        Contact::Gw => {
+            let w_d = composite(gl8(), h_min, h0, |_| 0.5, |h| law.load(h));
+            let w_r = if law.has_pull_off() {
+                composite(gl8(), h_min, h0, |_| 0.5, |h| law.unload(h))
+            } else {
+                w_d
+            };
+            (w_d - preload_work, w_r - preload_work)
+        }
+    }
+}

@@ -1,0 +1,80 @@
+//! The paper's quasi-static work integrals and its coefficient of restitution
+//! (its Figs. 3 to 6), kept with the paper's own bookkeeping (MODEL.md section 6).
+//!
+//! All in units of A_n K sigma; Delta = compression / sigma, weight phi(h + Delta):
+//! ```text
+//! W_d1*(h) = integral_0^inf [0.4 A0 R0^-1/2 Delta^2.5 + (8/3) pi A0 B0 Gam(Delta)] phi(h + Delta) dDelta
+//!          = 0.4 A0 R0^-1/2 I_2.5(h) + (8/3) pi A0 B0 integral_0^inf Gam(u) phi(h + u) du
+//! W_d2*(h) = -(8/3) pi A0 B0 integral_-inf^0 g(-Delta) Delta phi(h + Delta) dDelta
+//!          = (8/3) pi A0 B0 integral_0^inf u g(u) phi(h - u) du          (force times gap, as printed)
+//! W_d* = W_d1* + W_d2*,   W_l* = 2 pi A0 B0 I_1(h),   W_r* = W_d* - W_l*
+//! e_paper(h) = W_r* / W_d*                                               (an energy ratio)
+//! ```
+//! The paper adds the adhesion energy to the strain energy in W_d1; the
+//! dynamics (`force`) subtracts it. Both are kept: this module is the paper's.
+
+use crate::gw::{self, phi, Adhesion};
+use crate::quadrature::{composite, gl20};
+use crate::surface::Groups;
+use std::f64::consts::PI;
+
+/// The paper's energies at one mean separation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Works {
+    pub h: f64,
+    pub wd1: f64,
+    pub wd2: f64,
+    pub wd: f64,
+    pub wl: f64,
+    pub wr: f64,
+    pub e: f64,
+}
+
+/// integral_0^inf Gam(u) phi(h + u) du.
+pub fn gam_moment(adh: &Adhesion, h: f64) -> f64 {
+    window_integral(adh, h, |u| adh.gam(u) * phi(h + u))
+}
+
+/// integral_0^inf u g(u) phi(h - u) du.
+pub fn gap_moment(adh: &Adhesion, h: f64) -> f64 {
+    window_integral(adh, h, |u| u * adh.g(u) * phi(h - u))
+}
+
+/// Quadrature over the Gaussian window [max(0, |h| - 10), |h| + 10], graded towards the pole of g.
+fn window_integral(adh: &Adhesion, h: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let a = h.abs();
+    let eps0 = adh.eps0;
+    composite(
+        gl20(),
+        (a - 10.0).max(0.0),
+        a + 10.0,
+        |u| (0.5 * (eps0 + u)).min(0.5),
+        f,
+    )
+}
+
+/// W_d1*, W_d2*, W_d*, W_l*, W_r* and e_paper at h.
+pub fn works(g: &Groups, h: f64) -> Works {
+    let adh = Adhesion { eps0: g.eps0 };
+    let c = 8.0 / 3.0 * PI * g.a0 * g.b0;
+    let strain = 0.4 * g.a0 / g.r0.sqrt() * gw::i_n(2.5, h);
+    let (adh1, adh2) = if g.b0 > 0.0 {
+        (c * gam_moment(&adh, h), c * gap_moment(&adh, h))
+    } else {
+        (0.0, 0.0)
+    };
+    let wd1 = strain + adh1;
+    let wd2 = adh2;
+    let wd = wd1 + wd2;
+    let wl = 2.0 * PI * g.a0 * g.b0 * gw::i_n(1.0, h);
+    let wr = wd - wl;
+    Works {
+        h,
+        wd1,
+        wd2,
+        wd,
+        wl,
+        wr,
+        e: wr / wd,
+    }
+}

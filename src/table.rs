@@ -1,0 +1,183 @@
+//! Piecewise-polynomial tables: Chebyshev interpolation on equal pieces, stored
+//! as monomials in the local variable for Horner evaluation.
+//!
+//! ```text
+//! piece i covers [lo + i w, lo + (i+1) w],   t = 2 (h - h_i)/w - 1  in [-1, 1]
+//! p_i(t) = sum_k a_k T_k(t)   through f at the Chebyshev points t_j = cos(pi (j + 1/2)/(d + 1))
+//!        = sum_k c_k t^k      (monomials; conditioning is fine for d <= 16 on [-1, 1])
+//! ```
+//! For a function analytic in a Bernstein ellipse of parameter rho around the
+//! piece the interpolation error falls like rho^-d; the GW integrals are entire,
+//! so pieces of width 0.5 with d = 13 reach rounding (proven in `tests/`).
+//!
+//! References: Trefethen, *Approximation Theory and Approximation Practice*, ch. 4, 8.
+
+/// A table of one function on [lo, hi].
+#[derive(Debug, Clone)]
+pub struct Table {
+    lo: f64,
+    hi: f64,
+    inv_width: f64,
+    half_width: f64,
+    pieces: usize,
+    stride: usize,
+    coeffs: Vec<f64>,
+}
+
+/// The layout of a table: range, number of pieces and degree.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    pub lo: f64,
+    pub hi: f64,
+    pub pieces: usize,
+    pub degree: usize,
+}
+
+impl Grid {
+    /// All interpolation nodes, piece by piece (pieces * (degree + 1) of them).
+    pub fn nodes(&self) -> Vec<f64> {
+        let w = (self.hi - self.lo) / self.pieces as f64;
+        let m = self.degree + 1;
+        let mut out = Vec::with_capacity(self.pieces * m);
+        for i in 0..self.pieces {
+            let mid = self.lo + (i as f64 + 0.5) * w;
+            for j in 0..m {
+                let t = (std::f64::consts::PI * (j as f64 + 0.5) / m as f64).cos();
+                out.push(mid + 0.5 * w * t);
+            }
+        }
+        out
+    }
+}
+
+impl Table {
+    /// Builds the table from f at `grid.nodes()` (same order).
+    pub fn from_values(grid: Grid, values: &[f64]) -> Table {
+        let m = grid.degree + 1;
+        assert_eq!(values.len(), grid.pieces * m, "one value per node");
+        let basis = chebyshev_monomials(grid.degree);
+        let mut coeffs = vec![0.0; grid.pieces * m];
+        for i in 0..grid.pieces {
+            let f = &values[i * m..(i + 1) * m];
+            for k in 0..m {
+                // a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved
+                let mut a: f64 = f
+                    .iter()
+                    .enumerate()
+                    .map(|(j, fj)| {
+                        fj * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / m as f64).cos()
+                    })
+                    .sum::<f64>()
+                    * 2.0
+                    / m as f64;
+                if k == 0 {
+                    a *= 0.5;
+                }
+                for (p, b) in basis[k].iter().enumerate() {
+                    coeffs[i * m + p] += a * b;
+                }
+            }
+        }
+        let w = (grid.hi - grid.lo) / grid.pieces as f64;
+        Table {
+            lo: grid.lo,
+            hi: grid.hi,
+            inv_width: 1.0 / w,
+            half_width: 0.5 * w,
+            pieces: grid.pieces,
+            stride: m,
+            coeffs,
+        }
+    }
+
+    /// Builds the table of f.
+    pub fn from_fn(grid: Grid, f: impl Fn(f64) -> f64) -> Table {
+        let values: Vec<f64> = grid.nodes().into_iter().map(f).collect();
+        Table::from_values(grid, &values)
+    }
+
+    /// True when h is inside the tabulated range.
+    #[inline]
+    pub fn covers(&self, h: f64) -> bool {
+        h >= self.lo && h <= self.hi
+    }
+
+    /// The tabulated range.
+    pub fn range(&self) -> (f64, f64) {
+        (self.lo, self.hi)
+    }
+
+    #[inline]
+    fn locate(&self, h: f64) -> (usize, f64) {
+        let x = (h - self.lo) * self.inv_width;
+        let i = (x as usize).min(self.pieces - 1);
+        (i, 2.0 * (x - i as f64) - 1.0)
+    }
+
+    /// p(h); only meaningful when `covers(h)`.
+    #[inline]
+    pub fn eval(&self, h: f64) -> f64 {
+        let (i, t) = self.locate(h);
+        let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
+        c.iter().rev().fold(0.0, |acc, &ck| acc.mul_add(t, ck))
+    }
+
+    /// p(h) and p'(h).
+    #[inline]
+    pub fn eval_with_derivative(&self, h: f64) -> (f64, f64) {
+        let (i, t) = self.locate(h);
+        let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
+        let (mut p, mut dp) = (0.0_f64, 0.0_f64);
+        for &ck in c.iter().rev() {
+            dp = dp.mul_add(t, p);
+            p = p.mul_add(t, ck);
+        }
+        (p, dp * self.inv_width * 2.0)
+    }
+
+    /// Half the piece width (the Jacobian dh/dt).
+    pub fn half_width(&self) -> f64 {
+        self.half_width
+    }
+}
+
+/// Monomial coefficients of T_0..T_d: basis[k][p] = coefficient of t^p in T_k.
+fn chebyshev_monomials(d: usize) -> Vec<Vec<f64>> {
+    let mut basis = vec![vec![0.0; d + 1]; d + 1];
+    basis[0][0] = 1.0;
+    if d >= 1 {
+        basis[1][1] = 1.0;
+    }
+    for k in 2..=d {
+        for p in 0..=d {
+            let shifted = if p > 0 { 2.0 * basis[k - 1][p - 1] } else { 0.0 };
+            basis[k][p] = shifted - basis[k - 2][p];
+        }
+    }
+    basis
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_reproduces_a_smooth_function_and_its_derivative() {
+        let grid = Grid {
+            lo: -3.0,
+            hi: 5.0,
+            pieces: 16,
+            degree: 13,
+        };
+        let t = Table::from_fn(grid, |h| (0.7 * h).sin() * (-0.1 * h * h).exp());
+        for k in 0..=800 {
+            let h = -3.0 + 8.0 * k as f64 / 800.0;
+            let exact = (0.7 * h).sin() * (-0.1 * h * h).exp();
+            let dexact = (0.7 * (0.7 * h).cos() - 0.2 * h * (0.7 * h).sin()) * (-0.1 * h * h).exp();
+            let (p, dp) = t.eval_with_derivative(h);
+            assert!((t.eval(h) - exact).abs() < 1e-14, "h = {h}");
+            assert!((p - exact).abs() < 1e-14);
+            assert!((dp - dexact).abs() < 1e-12, "h = {h}: {dp} vs {dexact}");
+        }
+    }
+}

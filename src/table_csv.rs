@@ -1,0 +1,124 @@
+//! Reading user CSV tables with errors that carry the file, the line and the column.
+
+use crate::error::{Error, Result};
+use std::collections::HashMap;
+
+/// A parsed CSV: its header and its data rows with their line numbers.
+pub struct CsvTable {
+    pub file: String,
+    columns: HashMap<String, usize>,
+    pub rows: Vec<CsvRow>,
+}
+
+/// One data row.
+pub struct CsvRow {
+    pub line: u64,
+    cells: Vec<String>,
+}
+
+impl CsvTable {
+    /// Parses `text`; `required` columns must all be present, `optional` ones may be,
+    /// and no other column is accepted.
+    pub fn parse(file: &str, text: &str, required: &[&str], optional: &[&str]) -> Result<Self> {
+        let csv_err = |line: u64, message: String| Error::Csv {
+            file: file.to_string(),
+            line,
+            message,
+        };
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .trim(csv::Trim::All)
+            .comment(Some(b'#'))
+            .from_reader(text.as_bytes());
+        let header = reader
+            .headers()
+            .map_err(|e| csv_err(1, format!("cannot read the header: {e}")))?
+            .clone();
+        if header.iter().all(|h| h.is_empty()) {
+            return Err(csv_err(1, "empty file: no header".into()));
+        }
+        let mut columns = HashMap::new();
+        for (i, name) in header.iter().enumerate() {
+            if !required.contains(&name) && !optional.contains(&name) {
+                return Err(csv_err(
+                    1,
+                    format!(
+                        "unknown column '{name}' (expected {})",
+                        required
+                            .iter()
+                            .chain(optional)
+                            .copied()
+                            .collect::<Vec<_>>()
+                            .join(",")
+                    ),
+                ));
+            }
+            if columns.insert(name.to_string(), i).is_some() {
+                return Err(csv_err(1, format!("column '{name}' appears twice")));
+            }
+        }
+        if let Some(missing) = required.iter().find(|c| !columns.contains_key(**c)) {
+            return Err(csv_err(1, format!("missing column '{missing}'")));
+        }
+        let mut rows = Vec::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| {
+                let line = e.position().map_or(0, |p| p.line());
+                let message = match e.kind() {
+                    csv::ErrorKind::UnequalLengths {
+                        expected_len, len, ..
+                    } => format!("{len} cells, the header has {expected_len}"),
+                    csv::ErrorKind::Utf8 { .. } => "not valid UTF-8".to_string(),
+                    _ => e.to_string(),
+                };
+                csv_err(line, message)
+            })?;
+            let line = record.position().map_or(0, |p| p.line());
+            rows.push(CsvRow {
+                line,
+                cells: record.iter().map(str::to_string).collect(),
+            });
+        }
+        Ok(CsvTable {
+            file: file.to_string(),
+            columns,
+            rows,
+        })
+    }
+
+    /// The cell text of `column` in `row` ("" if the column is absent).
+    pub fn text<'a>(&self, row: &'a CsvRow, column: &str) -> &'a str {
+        self.columns
+            .get(column)
+            .and_then(|&i| row.cells.get(i))
+            .map_or("", String::as_str)
+    }
+
+    /// A number cell; empty gives `None`.
+    pub fn number(&self, row: &CsvRow, column: &str) -> Result<Option<f64>> {
+        let text = self.text(row, column);
+        if text.is_empty() {
+            return Ok(None);
+        }
+        match text.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(Some(v)),
+            Ok(v) => Err(self.cell_error(row, column, text, &format!("{v} is not a finite number"))),
+            Err(_) => Err(self.cell_error(row, column, text, "not a number")),
+        }
+    }
+
+    /// A number cell that must be present.
+    pub fn required_number(&self, row: &CsvRow, column: &str) -> Result<f64> {
+        self.number(row, column)?
+            .ok_or_else(|| self.cell_error(row, column, "", "empty cell, a number is required"))
+    }
+
+    /// An error about one cell.
+    pub fn cell_error(&self, row: &CsvRow, column: &str, text: &str, reason: &str) -> Error {
+        Error::Csv {
+            file: self.file.clone(),
+            line: row.line,
+            message: format!("column '{column}' = \"{text}\": {reason}"),
+        }
+    }
+}
