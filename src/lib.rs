@@ -8,6 +8,7 @@ pub mod impact;
 pub mod output;
 pub mod quadrature;
 pub mod quasi_static;
+pub mod report;
 pub mod scene;
 pub mod simulate;
 pub mod surface;
