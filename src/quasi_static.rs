@@ -32,22 +32,22 @@ pub struct Works {
 
 /// integral_0^inf Gam(u) phi(h + u) du.
 pub fn gam_moment(adh: &Adhesion, h: f64) -> f64 {
-    window_integral(adh, h, |u| adh.gam(u) * phi(h + u))
+    window_integral(adh, (-h).max(0.0), |u| adh.gam(u) * phi(h + u))
 }
 
 /// integral_0^inf u g(u) phi(h - u) du.
 pub fn gap_moment(adh: &Adhesion, h: f64) -> f64 {
-    window_integral(adh, h, |u| u * adh.g(u) * phi(h - u))
+    window_integral(adh, h.max(0.0), |u| u * adh.g(u) * phi(h - u))
 }
 
-/// Quadrature over the Gaussian window [max(0, |h| - 10), |h| + 10], graded towards the pole of g.
-fn window_integral(adh: &Adhesion, h: f64, f: impl Fn(f64) -> f64) -> f64 {
-    let a = h.abs();
+/// Quadrature over the Gaussian window [max(0, peak - 10), peak + 10] around the
+/// peak of the weight, graded towards the pole of g at u = -eps0.
+fn window_integral(adh: &Adhesion, peak: f64, f: impl Fn(f64) -> f64) -> f64 {
     let eps0 = adh.eps0;
     composite(
         gl20(),
-        (a - 10.0).max(0.0),
-        a + 10.0,
+        (peak - 10.0).max(0.0),
+        peak + 10.0,
         |u| (0.5 * (eps0 + u)).min(0.5),
         f,
     )
@@ -77,4 +77,25 @@ pub fn works(g: &Groups, h: f64) -> Works {
         wr,
         e: wr / wd,
     }
+}
+
+/// `points` mean separations from `h_min` to `h_max` (ascending).
+pub fn grid(h_min: f64, h_max: f64, points: usize) -> crate::error::Result<Vec<f64>> {
+    use crate::error::Error;
+    for (name, v) in [("h-min", h_min), ("h-max", h_max)] {
+        if !v.is_finite() {
+            return Err(Error::invalid(name, v, "must be a finite number"));
+        }
+    }
+    if h_max <= h_min {
+        return Err(Error::invalid("h-max", h_max, &format!("must be > h-min = {h_min} (empty or inverted range)")));
+    }
+    if points < 2 {
+        return Err(Error::invalid("points", points, "must be >= 2"));
+    }
+    if points > 1_000_000 {
+        return Err(Error::invalid("points", points, "at most 1000000"));
+    }
+    let n = (points - 1) as f64;
+    Ok((0..points).map(|i| h_min + (h_max - h_min) * i as f64 / n).collect())
 }

@@ -23,7 +23,7 @@
 //! (both reported as `captured`).
 
 use crate::error::{Error, Result};
-use crate::force::{Branch, ForceLaw};
+use crate::force::{Branch, Contact, ForceLaw};
 use crate::hermite::{Quintic, Sample};
 use crate::scene::{Dimless, Method, Solver};
 use ode_solvers::dop_shared::{IntegrationError, Stats as OdeStats};
@@ -345,7 +345,13 @@ impl Simulator<'_> {
             keep: keep.then(Vec::new),
         };
         let stroke = self.stroke(branch, &mut rec, h_stop);
-        let h_max = 4.0 / self.speed_bound();
+        // Cap the step so free flight cannot jump across the contact zone: GW
+        // forces switch on over a few sigma; the sphere's only at h = 0.
+        let travel = match self.law.contact {
+            Contact::Gw => 4.0,
+            Contact::Sphere => 4.0 + self.scene.h0,
+        };
+        let h_max = travel / self.speed_bound();
         let s = integrate(&self.solver, stroke, start, self.scene.max_time, h_max).map_err(
             |source| Error::Integration {
                 stage: format!("the {branch} stroke starting at tau = {:.6e}, h = {:.6}", start.tau, start.h),

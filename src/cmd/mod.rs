@@ -1,8 +1,12 @@
 //! Subcommands, one file each, and the flags they share.
 
 
+mod curves;
+mod progress;
 mod simulate;
 mod surfaces;
+mod sweep;
+mod threshold;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use gwimpact::error::{Error, Result};
@@ -24,8 +28,14 @@ enum Command {
     Surfaces(surfaces::SurfacesArgs),
 
 
+    /// The paper's quasi-static work curves and COR against mean separation (Figs. 3-6)
+    Curves(curves::CurvesArgs),
     /// Simulate one impact
     Simulate(simulate::SimulateArgs),
+    /// COR against impact speed (parallel sweep)
+    Sweep(sweep::SweepArgs),
+    /// The sticking threshold: the speed below which the slider does not come back
+    Threshold(threshold::ThresholdArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -33,7 +43,10 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Surfaces(a) => surfaces::run(a),
 
+        Command::Curves(a) => curves::run(a),
         Command::Simulate(a) => simulate::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Threshold(a) => threshold::run(a),
     }
 }
 

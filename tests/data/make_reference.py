@@ -42,6 +42,7 @@ The output is deterministic.  Rerun from the repository root with
     python3 tests/data/make_reference.py
 """
 
+import multiprocessing
 import os
 import random
 import sys
@@ -117,25 +118,43 @@ def points_check(h, extra=()):
     return _points(abs(h), (2, 4, 7, 12, 20), (0.5, 2, 8, 32), extra)
 
 
+SKIP_REL = mpf("1e-50")
+
+
 def quad_scaled(f, pts, method):
-    """sum over consecutive [a, b] in pts of int_a^b f.
+    """Sum over consecutive [a, b] in pts of int_a^b f  (f > 0).
 
     mpmath.quad stops once its error estimate is below ~10^-dps in ABSOLUTE
     terms, which is useless for integrands of size e^-1250.  Each piece is
-    therefore divided by the largest |f| found on a few sample points of the
-    piece (the integrands are positive and unimodal on every piece, so this
-    is the right order of magnitude), integrated, and scaled back.
+    therefore divided by the largest f found on 9 sample points of the
+    piece (on every piece the integrand is a monotone Gaussian factor times
+    a slowly varying one, so this is the right order of magnitude),
+    integrated, and scaled back.
+
+    Pieces are integrated in decreasing order of the bound
+    max(f) * width (width 1 for the [a, inf) tail, which starts >= 15
+    standard deviations past the Gaussian peak); a piece whose bound is
+    below 1e-50 of the integral accumulated so far cannot affect the result
+    at the 40-digit working precision and is skipped.
     """
-    total = mpf(0)
+    pieces = []
     for a, b in zip(pts[:-1], pts[1:]):
         if b == mpmath.inf:
             samples = [a + mpf(k) / 4 for k in range(9)]
+            width = mpf(1)
         else:
             samples = [a + (b - a) * k / 8 for k in range(9)]
-        scale = max(abs(f(p)) for p in samples)
-        if scale == 0:
-            continue
-        total += scale * mpmath.quad(lambda u: f(u) / scale, [a, b],
+            width = b - a
+        scale = max(f(p) for p in samples)
+        if scale > 0:
+            pieces.append((scale * width, scale, a, b))
+    pieces.sort(key=lambda t: t[0], reverse=True)
+    total = mpf(0)
+    for bound, scale, a, b in pieces:
+        if bound < SKIP_REL * total:
+            break  # this and all remaining pieces are negligible
+        inv = 1 / scale
+        total += scale * mpmath.quad(lambda u: f(u) * inv, [a, b],
                                      method=method)
     return total
 
@@ -148,6 +167,11 @@ def integrate(f, h, extra_main=(), extra_check=()):
     return v1, v2
 
 
+class Mismatch(Exception):
+    """Two independent evaluations of a reference value disagree."""
+
+
+# largest relative discrepancy seen so far in this process
 MAX_REL = {"value": mpf(0), "where": None}
 
 
@@ -162,9 +186,9 @@ def check_agree(a, b, what):
         return
     if abs(a) < TINY and abs(b) < TINY:
         return
-    sys.exit("ABORT: mismatch for %s: %s vs %s (rel %s)"
-             % (what, mpmath.nstr(a, 30), mpmath.nstr(b, 30),
-                mpmath.nstr(rel, 5)))
+    raise Mismatch("mismatch for %s: %s vs %s (rel %s)"
+                   % (what, mpmath.nstr(a, 30), mpmath.nstr(b, 30),
+                      mpmath.nstr(rel, 5)))
 
 
 # ---------------------------------------------------------------------------
@@ -300,40 +324,59 @@ def spot_checks():
 
 
 QUANTITIES = ("G", "Psi", "Wd2", "Wd1a")
+KERNELS = [Kernel(e) for e in EPS0_VALUES]
+EPS0_STR = [fmt_eps0(e) for e in EPS0_VALUES]
+
+
+def values_for_h(hf):
+    """All reference values at one h (a float); returns (values, max_rel)
+    where values maps (quantity, parameter string, h) -> mpf."""
+    MAX_REL["value"], MAX_REL["where"] = mpf(0), None
+    h = mpf(hf)
+    gs = Gauss(h)
+    values = {}
+    for ns in N_VALUES:
+        n = mpf(ns)
+        v = I_closed(n, h)
+        q1, q2 = I_quad(n, h, gs)
+        check_agree(v, q1, "I n=%s h=%r (closed vs tanh-sinh)" % (ns, hf))
+        check_agree(v, q2, "I n=%s h=%r (closed vs gauss-legendre)" % (ns, hf))
+        values["I", ns, hf] = v
+    for k, es in zip(KERNELS, EPS0_STR):
+        k._c.clear()  # the kernel memo is only useful within one h
+        fs = integrands(k, gs)
+        for name in QUANTITIES:
+            v1, v2 = integrate(fs[name], h, extra_main=(k.eps0,),
+                               extra_check=(k.eps0 / 2, 3 * k.eps0))
+            check_agree(v1, v2, "%s eps0=%s h=%r" % (name, es, hf))
+            values[name, es, hf] = v1
+    return values, (MAX_REL["value"], MAX_REL["where"])
 
 
 def main():
     t0 = time.time()
     spot_checks()
     hs = h_values()
-    kernels = [Kernel(e) for e in EPS0_VALUES]
-    eps_str = [fmt_eps0(e) for e in EPS0_VALUES]
-    values = {}  # (quantity, parameter string, h float) -> mpf
-
-    for ih, hf in enumerate(hs):
-        h = mpf(hf)
-        gs = Gauss(h)
-        for ns in N_VALUES:
-            n = mpf(ns)
-            v = I_closed(n, h)
-            q1, q2 = I_quad(n, h, gs)
-            check_agree(v, q1, "I n=%s h=%r (closed vs tanh-sinh)" % (ns, hf))
-            check_agree(v, q2, "I n=%s h=%r (closed vs gauss-legendre)"
-                        % (ns, hf))
-            values["I", ns, hf] = v
-        for k, es in zip(kernels, eps_str):
-            fs = integrands(k, gs)
-            for name in QUANTITIES:
-                v1, v2 = integrate(fs[name], h, extra_main=(k.eps0,),
-                                   extra_check=(k.eps0 / 2, 3 * k.eps0))
-                check_agree(v1, v2, "%s eps0=%s h=%r" % (name, es, hf))
-                values[name, es, hf] = v1
-        if (ih + 1) % 10 == 0:
-            print("%2d/%d h values done (%.1f s)"
-                  % (ih + 1, len(hs), time.time() - t0))
+    values = {}
+    max_rel = (mpf(0), None)
+    # The h values are independent, so they are farmed out to worker
+    # processes; imap keeps the order and every value is computed
+    # identically in whichever process, so the output is deterministic.
+    nproc = max(1, min(os.cpu_count() or 1, 8))
+    try:
+        with multiprocessing.Pool(nproc) as pool:
+            for i, (vals, mr) in enumerate(pool.imap(values_for_h, hs), 1):
+                values.update(vals)
+                if mr[0] > max_rel[0]:
+                    max_rel = mr
+                if i % 10 == 0:
+                    print("%2d/%d h values done (%.1f s)"
+                          % (i, len(hs), time.time() - t0))
+    except Mismatch as exc:
+        sys.exit("ABORT: %s" % exc)
 
     rows = [("I", ns, hf) for ns in N_VALUES for hf in hs]
-    rows += [(name, es, hf) for name in QUANTITIES for es in eps_str
+    rows += [(name, es, hf) for name in QUANTITIES for es in EPS0_STR
              for hf in hs]
     with open(OUT_CSV, "w", newline="\n") as fh:
         fh.write("quantity,n_or_eps0,h,value\n")
@@ -342,9 +385,9 @@ def main():
             fh.write("%s,%s,%r,%s\n" % (q, par, hf, fmt_value(values[key])))
 
     print("max relative discrepancy between evaluations: %s  (%s)"
-          % (mpmath.nstr(MAX_REL["value"], 3), MAX_REL["where"]))
-    print("wrote %d rows to %s in %.1f s" % (len(rows), OUT_CSV,
-                                              time.time() - t0))
+          % (mpmath.nstr(max_rel[0], 3), max_rel[1]))
+    print("wrote %d rows to %s using %d processes in %.1f s"
+          % (len(rows), OUT_CSV, nproc, time.time() - t0))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,192 @@
+//! Figures and summaries built from sweeps and curves: COR against speed, dynamic
+//! against quasi-static COR, and where they disagree.
+//!
+//! ```text
+//! compared:  e (ODE velocity ratio)  vs  e_energy = sqrt(W_r/W_d) (this model's energy ratio)
+//!            vs  sqrt(e_paper) = sqrt(W_r*/W_d*) (the paper's bookkeeping, adhesion work added)
+//! ```
+//! e and e_energy agree to integrator accuracy on rebounds; they part where the
+//! slider does not come back (e = 0 by definition, while an energy ratio at the
+//! first h_min can still be positive). sqrt(e_paper) differs from both
+//! everywhere adhesion matters, because the paper adds the adhesion energy to
+//! the stored work instead of subtracting it (MODEL.md section 4).
+
+use crate::error::Result;
+use crate::impact::Impact;
+use crate::plot::{render_svg, Panel, Series, Style};
+use crate::quasi_static::Works;
+use crate::scene::Scene;
+use crate::simulate::Outcome;
+
+/// One surface's sweep, reduced to what the figures need.
+#[derive(Debug, Clone)]
+pub struct SweepSeries {
+    pub name: String,
+    pub velocity: Vec<f64>,
+    pub e: Vec<f64>,
+    pub e_energy: Vec<f64>,
+    pub e_paper: Vec<Option<f64>>,
+    pub h_min: Vec<f64>,
+    pub rebound: Vec<bool>,
+}
+
+impl SweepSeries {
+    pub fn new(name: &str, results: &[(Scene, Impact)]) -> SweepSeries {
+        SweepSeries {
+            name: name.to_string(),
+            velocity: results.iter().map(|(s, _)| s.velocity).collect(),
+            e: results.iter().map(|(_, r)| r.e).collect(),
+            e_energy: results.iter().map(|(_, r)| r.e_energy).collect(),
+            e_paper: results.iter().map(|(_, r)| r.e_paper).collect(),
+            h_min: results.iter().map(|(_, r)| r.h_min).collect(),
+            rebound: results.iter().map(|(_, r)| r.outcome == Outcome::Rebound).collect(),
+        }
+    }
+
+    /// The sweep's estimate of the threshold: midpoint of the last no-rebound /
+    /// first rebound pair, when the sweep shows exactly one such change.
+    pub fn threshold_estimate(&self) -> Option<f64> {
+        let changes: Vec<usize> = (1..self.rebound.len())
+            .filter(|&i| self.rebound[i] != self.rebound[i - 1])
+            .collect();
+        match changes.as_slice() {
+            [i] if self.rebound[*i] => Some(0.5 * (self.velocity[i - 1] + self.velocity[*i])),
+            _ => None,
+        }
+    }
+
+    fn sqrt_paper(&self) -> Vec<f64> {
+        self.e_paper
+            .iter()
+            .map(|p| p.map_or(f64::NAN, |p| p.max(0.0).sqrt()))
+            .collect()
+    }
+
+    /// Speed ranges where |a - b| > tol, as (from, to) pairs.
+    pub fn disagreement(&self, a: &[f64], b: &[f64], tol: f64) -> Vec<(f64, f64)> {
+        let mut out: Vec<(f64, f64)> = Vec::new();
+        let mut open: Option<f64> = None;
+        for (i, v) in self.velocity.iter().enumerate() {
+            let bad = (a[i] - b[i]).abs() > tol;
+            match (bad, open) {
+                (true, None) => open = Some(*v),
+                (false, Some(start)) => {
+                    out.push((start, self.velocity[i - 1]));
+                    open = None;
+                }
+                _ => {}
+            }
+        }
+        if let (Some(start), Some(last)) = (open, self.velocity.last()) {
+            out.push((start, *last));
+        }
+        out
+    }
+
+    /// Ranges where the velocity-ratio COR and the paper's sqrt(e_paper) differ by more than tol.
+    pub fn paper_disagreement(&self, tol: f64) -> Vec<(f64, f64)> {
+        self.disagreement(&self.e, &self.sqrt_paper(), tol)
+    }
+
+    /// Ranges where e and e_energy differ by more than tol.
+    pub fn energy_disagreement(&self, tol: f64) -> Vec<(f64, f64)> {
+        self.disagreement(&self.e, &self.e_energy, tol)
+    }
+}
+
+fn xy(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    x.iter().copied().zip(y.iter().copied()).collect()
+}
+
+fn series(label: String, x: &[f64], y: &[f64], style: Style) -> Series {
+    Series {
+        label,
+        points: xy(x, y),
+        style,
+    }
+}
+
+/// e, e_energy and sqrt(e_paper) against speed, one panel per surface, thresholds marked.
+pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
+    let panels: Vec<Panel> = all
+        .iter()
+        .map(|s| Panel {
+            title: format!("{}: COR against impact speed", s.name),
+            x_label: "impact speed v_in [m/s]".into(),
+            y_label: "coefficient of restitution [-]".into(),
+            series: vec![
+                series("e (ODE, v_out/v_in)".into(), &s.velocity, &s.e, Style::Line),
+                series("e_energy = sqrt(W_r/W_d)".into(), &s.velocity, &s.e_energy, Style::Dashed),
+                series("sqrt(e_paper) at h_min".into(), &s.velocity, &s.sqrt_paper(), Style::Points),
+            ],
+            log_x: log,
+            log_y: false,
+            markers: s
+                .threshold_estimate()
+                .map(|v| vec![(v, format!("v_c ~ {v:.4} m/s"))])
+                .unwrap_or_default(),
+        })
+        .collect();
+    render_svg(&panels, panels.len().min(3))
+}
+
+/// Dynamic against quasi-static COR: against speed and against h_min, all surfaces.
+pub fn comparison_figure(all: &[SweepSeries], log: bool, thresholds: &[(String, f64)]) -> Result<String> {
+    let mut by_speed = Vec::new();
+    let mut by_hmin = Vec::new();
+    for s in all {
+        by_speed.push(series(format!("{} e", s.name), &s.velocity, &s.e, Style::Line));
+        by_speed.push(series(format!("{} sqrt(e_paper)", s.name), &s.velocity, &s.sqrt_paper(), Style::Dashed));
+        by_hmin.push(series(format!("{} e", s.name), &s.h_min, &s.e, Style::Points));
+        by_hmin.push(series(format!("{} sqrt(e_paper)", s.name), &s.h_min, &s.sqrt_paper(), Style::Line));
+    }
+    let panels = vec![
+        Panel {
+            title: "Dynamic (e) and quasi-static (sqrt e_paper) COR against speed".into(),
+            x_label: "impact speed v_in [m/s]".into(),
+            y_label: "COR [-]".into(),
+            series: by_speed,
+            log_x: log,
+            log_y: false,
+            markers: thresholds.iter().map(|(n, v)| (*v, format!("v_c {n}"))).collect(),
+        },
+        Panel {
+            title: "The same against the first maximum approach h_min".into(),
+            x_label: "h_min = d_min / sigma [-]".into(),
+            y_label: "COR [-]".into(),
+            series: by_hmin,
+            log_x: false,
+            log_y: false,
+            markers: vec![],
+        },
+    ];
+    render_svg(&panels, 2)
+}
+
+/// The four panels of the paper's Figs. 3-6 (W_d*, W_l*, W_r*, e_paper against h).
+pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
+    type Pick = fn(&Works) -> f64;
+    let panel = |title: &str, y_label: &str, pick: Pick| Panel {
+        title: title.into(),
+        x_label: "mean separation h = d / sigma [-]".into(),
+        y_label: y_label.into(),
+        series: curves
+            .iter()
+            .map(|(name, w)| Series {
+                label: name.clone(),
+                points: w.iter().map(|w| (w.h, pick(w))).collect(),
+                style: Style::Line,
+            })
+            .collect(),
+        log_x: false,
+        log_y: false,
+        markers: vec![],
+    };
+    let panels = [
+        panel("Fig. 3: deformation work W_d*", "W_d* = W_d / (A_n K sigma) [-]", |w| w.wd),
+        panel("Fig. 4: loss of work W_l*", "W_l* = W_l / (A_n K sigma) [-]", |w| w.wl),
+        panel("Fig. 5: restoration work W_r*", "W_r* = W_r / (A_n K sigma) [-]", |w| w.wr),
+        panel("Fig. 6: coefficient of restitution e_paper", "e_paper = W_r*/W_d* [-]", |w| w.e),
+    ];
+    render_svg(&panels, 2)
+}

@@ -1,0 +1,79 @@
+//! The force and energy tables against direct quadrature of their definitions.
+//!
+//! Issue 3 asks for <= 1e-10 relative to the peak force magnitude over the whole
+//! range. This test is stricter: at every h the error must be <= 1e-10 times the
+//! larger of |f(h)| and the adhesion force scale (8/3) pi A0 B0 (the size of the
+//! attractive part), so the deep-contact region (|f| up to 5e-2) does not
+//! loosen the check where the force is small.
+
+use gwimpact::force::{Branch, ForceLaw};
+use gwimpact::scene::{Scene, SceneSpec};
+use gwimpact::surface::builtin_surfaces;
+
+const TOL: f64 = 1e-10;
+
+fn laws() -> Vec<(String, ForceLaw)> {
+    builtin_surfaces()
+        .iter()
+        .map(|s| {
+            let scene = Scene::new(s, &SceneSpec::default()).unwrap();
+            (s.name.clone(), scene.force_law())
+        })
+        .collect()
+}
+
+/// A dense grid over [-45, 45] (covers the table [-40, 40] and both asymptotic
+/// sides), offset so it does not sit on table nodes or piece boundaries.
+fn grid() -> impl Iterator<Item = f64> {
+    (0..=9000).map(|k| -45.0 + 0.01 * k as f64 + 1.234e-4)
+}
+
+#[test]
+fn force_tables_match_quadrature_on_both_branches() {
+    for (name, law) in laws() {
+        let scale = law.coef.adhesion;
+        let mut worst: f64 = 0.0;
+        for h in grid() {
+            let load = law.load_direct(h);
+            let unload = load - law.pull_off_direct(h);
+            let e_load = (law.load(h) - load).abs() / load.abs().max(scale);
+            let e_unload = (law.unload(h) - unload).abs() / unload.abs().max(scale);
+            worst = worst.max(e_load).max(e_unload);
+            assert!(e_load <= TOL && e_unload <= TOL, "{name} h = {h}: {e_load:e} {e_unload:e}");
+        }
+        eprintln!("{name}: worst table error {worst:e} (relative to max(|f|, adhesion scale))");
+    }
+}
+
+#[test]
+fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
+    for (name, law) in laws() {
+        let energy = law.energy();
+        let scale = law.coef.adhesion;
+        for h in grid() {
+            let (e_l, de_l) = energy.eval(h, Branch::Load);
+            let (e_u, de_u) = energy.eval(h, Branch::Unload);
+            let direct_l = law.energy_load_direct(h);
+            let direct_u = direct_l - law.pull_off_work_direct(h);
+            assert!((e_l - direct_l).abs() <= TOL * direct_l.abs().max(scale), "{name} E_load({h})");
+            assert!((e_u - direct_u).abs() <= TOL * direct_u.abs().max(scale), "{name} E_unload({h})");
+            // dE/dh = -f: the energy table's derivative is an independent force.
+            let f_l = law.load_direct(h);
+            let f_u = f_l - law.pull_off_direct(h);
+            assert!((de_l + f_l).abs() <= 1e-9 * f_l.abs().max(scale), "{name} E_load'({h}) = {de_l:e} vs -{f_l:e}");
+            assert!((de_u + f_u).abs() <= 1e-9 * f_u.abs().max(scale), "{name} E_unload'({h})");
+        }
+    }
+}
+
+#[test]
+fn asymptotic_branches_join_the_tables_continuously() {
+    // Just inside and just outside |h| = 40 the two representations agree.
+    for (name, law) in laws() {
+        for edge in [-40.0, 40.0] {
+            let inside = law.load(edge * (1.0 - 1e-12));
+            let outside = law.load(edge * (1.0 + 1e-12));
+            assert!((inside - outside).abs() <= TOL * inside.abs().max(law.coef.adhesion), "{name} at {edge}");
+        }
+    }
+}
