@@ -1,10 +1,17 @@
-use gwimpact::quasi_static::works;
+use gwimpact::scene::*;
 use gwimpact::surface::*;
+use gwimpact::impact::simulate;
+use gwimpact::exact;
 fn main() {
-    for s in builtin_surfaces() {
-        let g = s.groups();
-        println!("{}", s.name);
-        for k in 0..=24 { let h = -3.0 + 0.25*k as f64; let w = works(&g, h); println!("h={h:5.2} wd1={:.4e} wd2={:.4e} wd={:.4e} wl={:.4e} wr={:.4e} e={:.5}", w.wd1,w.wd2,w.wd,w.wl,w.wr,w.e); }
-        for h in [5.0, 10.0, 20.0, 50.0] { let w = works(&g,h); println!("h={h} e={:.12} wd={:e}", w.e, w.wd);}
+    let s = &builtin_surfaces()[0];
+    for v in [0.0360368, 0.0360370, 0.0360373, 0.0360376, 0.036038] {
+        let mut spec = SceneSpec::default();
+        spec.terms.preload = Some(0.05);
+        spec.velocity = v;
+        let sc = Scene::new(s, &spec).unwrap();
+        let law = sc.force_law();
+        let r = simulate(&sc, &law, None).unwrap();
+        let x = exact::solve(&law.energy(), &sc.dimless(), sc.max_reversals);
+        println!("v={v} ode {} e={:.8} ee={:.8} hmin={:.8} rev={} hf={:.5} | exact {} e={:.8} hmin={:.8} rev={} hf={:.5}", r.outcome, r.e, r.e_energy, r.h_min, r.reversals, r.h_final, x.outcome, x.e, x.h_min, x.reversals, x.h_final);
     }
 }

@@ -59,10 +59,9 @@ impl Quintic {
         (h, dh / self.dt, d2h / (self.dt * self.dt))
     }
 
-    /// The first s in [0, 1] where `g(h, v)` crosses zero, given g(0) and g(1) of
-    /// opposite sign (or g(1) = 0): bisection refined to machine precision.
-    pub fn root(&self, g: impl Fn(f64, f64) -> f64) -> f64 {
-        let (mut lo, mut hi) = (0.0, 1.0);
+    /// The s in [lo, hi] where `g(h, v)` crosses zero, given g(lo) and g(hi) of
+    /// opposite sign (or g(hi) = 0): bisection refined to machine precision.
+    pub fn root_in(&self, mut lo: f64, mut hi: f64, g: impl Fn(f64, f64) -> f64) -> f64 {
         let g_at = |s: f64| {
             let (h, v, _) = self.eval(s);
             g(h, v)
@@ -77,6 +76,11 @@ impl Quintic {
             }
         }
         hi
+    }
+
+    /// [`Quintic::root_in`] over the whole step.
+    pub fn root(&self, g: impl Fn(f64, f64) -> f64) -> f64 {
+        self.root_in(0.0, 1.0, g)
     }
 }
 

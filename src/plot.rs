@@ -9,10 +9,10 @@
 //! is built without its `ttf` feature, so its layout uses a fixed width-per-character
 //! estimate and never opens a font file. Charts thus render on machines with no fonts.
 //!
-//! Axis ranges follow the data: points with a non-finite coordinate, or a non-positive one
-//! on a logarithmic axis, are left out (and break a line in two), linear axes get a 5 %
-//! margin, logarithmic axes are widened to whole decades, and a range of one value is
-//! given some width. A panel without any usable point is drawn as an empty frame.
+//! Axis ranges follow the data with a 5 % margin: points with a non-finite coordinate, or
+//! a non-positive one on a logarithmic axis, are left out (and break a line in two); a
+//! range of one value is given some width, and a logarithmic axis spans at least a decade.
+//! A panel without any usable point is drawn as an empty frame with its title.
 
 use std::ops::Range;
 
@@ -96,15 +96,22 @@ const LEGEND_LINE: i32 = 24;
 
 /// Renders the panels in a grid with `columns` columns into an SVG document string.
 ///
-/// The grid has as many rows as needed; with fewer panels than `columns` it is only as
-/// wide as the panels. No panels give a blank panel-sized document.
+/// Each panel is 560 x 420 px; the grid has as many rows as needed, and with fewer panels
+/// than `columns` it is only as wide as the panels. No panels give a blank panel-sized
+/// document.
+///
+/// Fails with [`Error::InvalidParameter`] for zero columns or a grid too large for `u32`
+/// pixel sizes, and with [`Error::Io`] (path `<svg>`) if plotters fails to draw.
 pub fn render_svg(panels: &[Panel], columns: usize) -> Result<String> {
     if columns == 0 {
         return Err(Error::invalid("columns", columns, "must be at least 1"));
     }
     let columns = columns.min(panels.len()).max(1);
     let rows = panels.len().div_ceil(columns).max(1);
-    let size = (PANEL_SIZE.0 * columns as u32, PANEL_SIZE.1 * rows as u32);
+    let pixels = |count: usize, each: u32| u32::try_from(count).ok()?.checked_mul(each);
+    let size = pixels(columns, PANEL_SIZE.0)
+        .zip(pixels(rows, PANEL_SIZE.1))
+        .ok_or_else(|| Error::invalid("panels", panels.len(), "too many for one SVG"))?;
 
     let mut svg = String::new();
     {
@@ -191,7 +198,11 @@ fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Ser
     let dot = colour.filled();
     let axes = chart.as_coord_spec();
     let (log_x, log_y) = (axes.x_spec().log, axes.y_spec().log);
-    let points = series.points.iter().copied().filter(|&p| usable(p, log_x, log_y));
+    let points = series
+        .points
+        .iter()
+        .copied()
+        .filter(|&p| usable(p, log_x, log_y));
     let runs = runs(&series.points, log_x, log_y);
 
     let entry = match series.style {
@@ -216,12 +227,12 @@ fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Ser
                 entry.legend(move |p| PathElement::new(vec![p, end(p)], line));
             }
             Style::Dashed => {
-                entry.legend(move |p| {
-                    DashedPathElement::new(vec![p, end(p)], DASH.0, DASH.1, line)
-                });
+                entry
+                    .legend(move |p| DashedPathElement::new(vec![p, end(p)], DASH.0, DASH.1, line));
             }
             Style::Points => {
-                entry.legend(move |p| Circle::new(end(p), POINT_RADIUS, dot));
+                entry
+                    .legend(move |(x, y)| Circle::new((x + LEGEND_LINE / 2, y), POINT_RADIUS, dot));
             }
             Style::LinePoints => {
                 entry.legend(move |p| {
@@ -310,12 +321,13 @@ impl Axis {
     /// 2 around zero), a logarithmic axis spans at least a decade so that it has ticks.
     /// Without values the axis spans `0..1` (or `1..10` when logarithmic).
     fn fit(values: impl Iterator<Item = f64>, log: bool) -> Self {
-        let bounds = values
-            .filter(|&v| usable_value(v, log))
-            .fold(None, |b: Option<(f64, f64)>, v| match b {
+        let bounds = values.filter(|&v| usable_value(v, log)).fold(
+            None,
+            |b: Option<(f64, f64)>, v| match b {
                 None => Some((v, v)),
                 Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
-            });
+            },
+        );
         if log {
             let (lo, hi) = bounds.unwrap_or((1.0, 10.0));
             let decade = |v: f64| v.log10().clamp(LOG_DECADES.0, LOG_DECADES.1);
@@ -485,7 +497,10 @@ mod tests {
     }
 
     fn curve(f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
-        (1..=40).map(|i| f64::from(i) * 0.25).map(|x| (x, f(x))).collect()
+        (1..=40)
+            .map(|i| f64::from(i) * 0.25)
+            .map(|x| (x, f(x)))
+            .collect()
     }
 
     fn panel(title: &str, series: Vec<Series>) -> Panel {
@@ -554,10 +569,8 @@ mod tests {
             ],
         );
         let svg = render_svg(&[first, second], 2).unwrap();
-        let (left, right) = svg
-            .split_once(r#">two<"#)
-            .or_else(|| svg.split_once("\ntwo\n"))
-            .unwrap();
+        // "two" occurs only as the second title, which starts the second panel
+        let (left, right) = svg.split_once("two").unwrap();
         let first_colour = r##"stroke="#1F77B4""##;
         assert!(left.contains(first_colour));
         assert!(right.contains(first_colour));
@@ -591,7 +604,13 @@ mod tests {
             "log-log",
             vec![series(
                 "power law",
-                vec![(1e-3, 1e-20), (0.0, 1.0), (1e-1, -1.0), (1.0, 1e-19), (1e2, 1e-18)],
+                vec![
+                    (1e-3, 1e-20),
+                    (0.0, 1.0),
+                    (1e-1, -1.0),
+                    (1.0, 1e-19),
+                    (1e2, 1e-18),
+                ],
                 Style::LinePoints,
             )],
         );
@@ -600,12 +619,28 @@ mod tests {
         p.markers = vec![(0.5, "threshold".into()), (-1.0, "hidden".into())];
         let svg = render_one(&p);
         let texts = texts(&svg);
-        for tick in ["0.001", "0.01", "1", "100", "1e-20", "1e-19", "1e-18", "threshold"] {
-            assert!(texts.iter().any(|t| t == tick), "'{tick}' missing in {texts:?}");
+        for tick in [
+            "0.001",
+            "0.01",
+            "1",
+            "100",
+            "1e-20",
+            "1e-19",
+            "1e-18",
+            "threshold",
+        ] {
+            assert!(
+                texts.iter().any(|t| t == tick),
+                "'{tick}' missing in {texts:?}"
+            );
         }
         assert!(!texts.iter().any(|t| t == "hidden"));
         // the line is broken at the two unusable points: two runs, plus the legend line
-        assert_eq!(svg.matches(r##"stroke="#1F77B4" stroke-width="2""##).count(), 3);
+        assert_eq!(
+            svg.matches(r##"stroke="#1F77B4" stroke-width="2""##)
+                .count(),
+            3
+        );
     }
 
     #[test]
@@ -616,7 +651,10 @@ mod tests {
         );
         let texts = texts(&render_one(&p));
         for tick in ["2e-9", "4e-9", "1e-8"] {
-            assert!(texts.iter().any(|t| t == tick), "'{tick}' missing in {texts:?}");
+            assert!(
+                texts.iter().any(|t| t == tick),
+                "'{tick}' missing in {texts:?}"
+            );
         }
         assert!(!texts.iter().any(|t| t == "0.0"), "{texts:?}");
     }
@@ -631,22 +669,47 @@ mod tests {
             panel("empty series", vec![series("none", vec![], Style::Line)]),
             panel(
                 "non-finite only",
-                vec![series("bad", vec![(nan, 1.0), (1.0, inf), (-inf, nan)], Style::Dashed)],
+                vec![series(
+                    "bad",
+                    vec![(nan, 1.0), (1.0, inf), (-inf, nan)],
+                    Style::Dashed,
+                )],
             ),
-            panel("single point", vec![series("one", vec![(2.0, 3.0)], Style::LinePoints)]),
-            panel("all equal", vec![series("flat", vec![(5.0, 7.0); 4], Style::Line)]),
-            panel("all zero", vec![series("zero", vec![(0.0, 0.0); 3], Style::Points)]),
+            panel(
+                "single point",
+                vec![series("one", vec![(2.0, 3.0)], Style::LinePoints)],
+            ),
+            panel(
+                "all equal",
+                vec![series("flat", vec![(5.0, 7.0); 4], Style::Line)],
+            ),
+            panel(
+                "all zero",
+                vec![series("zero", vec![(0.0, 0.0); 3], Style::Points)],
+            ),
             panel(
                 "huge",
-                vec![series("big", vec![(-f64::MAX, f64::MAX), (f64::MAX, -f64::MAX)], Style::Line)],
+                vec![series(
+                    "big",
+                    vec![(-f64::MAX, f64::MAX), (f64::MAX, -f64::MAX)],
+                    Style::Line,
+                )],
             ),
             panel(
                 "subnormal",
-                vec![series("tiny", vec![(5e-324, 5e-324), (1e-320, 0.0)], Style::Line)],
+                vec![series(
+                    "tiny",
+                    vec![(5e-324, 5e-324), (1e-320, 0.0)],
+                    Style::Line,
+                )],
             ),
             panel("unlabelled", vec![series("", curve(|x| x), Style::Line)]),
             Panel {
-                markers: vec![(nan, "nan".into()), (inf, "inf".into()), (1.0, String::new())],
+                markers: vec![
+                    (nan, "nan".into()),
+                    (inf, "inf".into()),
+                    (1.0, String::new()),
+                ],
                 ..panel("markers only", vec![])
             },
         ];
@@ -678,7 +741,13 @@ mod tests {
 
     #[test]
     fn lines_break_at_unusable_points() {
-        let points = [(0.0, 1.0), (1.0, f64::NAN), (2.0, 2.0), (3.0, 0.0), (4.0, 4.0)];
+        let points = [
+            (0.0, 1.0),
+            (1.0, f64::NAN),
+            (2.0, 2.0),
+            (3.0, 0.0),
+            (4.0, 4.0),
+        ];
         assert_eq!(
             runs(&points, false, false),
             vec![vec![(0.0, 1.0)], vec![(2.0, 2.0), (3.0, 0.0), (4.0, 4.0)]]
@@ -706,7 +775,11 @@ mod tests {
         assert!(single.lo < 1.0 && single.hi > 1.0 && (single.hi - single.lo - 1.0).abs() < 1e-12);
         let empty = Axis::fit(std::iter::empty(), true).range();
         assert!(empty.start < 1.0 && empty.start > 0.5 && empty.end > 10.0 && empty.end < 20.0);
-        let narrow = Axis { lo: 2.1f64.log10(), hi: 2.2f64.log10(), log: true };
+        let narrow = Axis {
+            lo: 2.1f64.log10(),
+            hi: 2.2f64.log10(),
+            log: true,
+        };
         assert!(narrow.log_ticks(3, &LOG_MAJOR).is_empty());
         let widened = Axis::fit([2.1, 2.2].into_iter(), true);
         assert!(widened.log_ticks(10, &LOG_MAJOR).len() >= 3);
@@ -717,16 +790,40 @@ mod tests {
 
     #[test]
     fn ticks_are_round_and_bounded() {
-        let axis = Axis { lo: -0.05, hi: 1.05, log: false };
-        assert_eq!(axis.linear_ticks(7, false), vec![0.0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0]);
+        let axis = Axis {
+            lo: -0.05,
+            hi: 1.05,
+            log: false,
+        };
+        let ticks = axis.linear_ticks(7, false);
+        let expected = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0];
+        assert_eq!(ticks.len(), expected.len(), "{ticks:?}");
+        assert!(
+            ticks
+                .iter()
+                .zip(expected)
+                .all(|(t, e)| (t - e).abs() < 1e-12),
+            "{ticks:?}"
+        );
         assert!(axis.linear_ticks(7, true).len() > 20);
         assert!(axis.linear_ticks(0, false).is_empty());
 
-        let log = Axis { lo: -1.0, hi: 1.0, log: true };
-        assert_eq!(log.log_ticks(7, &LOG_MAJOR), vec![0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0]);
+        let log = Axis {
+            lo: -1.0,
+            hi: 1.0,
+            log: true,
+        };
+        assert_eq!(
+            log.log_ticks(7, &LOG_MAJOR),
+            vec![0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0]
+        );
         assert_eq!(log.log_ticks(19, &LOG_MINOR).len(), 19);
         assert_eq!(log.log_ticks(2, &LOG_MAJOR), vec![0.1, 10.0]);
-        let wide = Axis { lo: -300.0, hi: 300.0, log: true };
+        let wide = Axis {
+            lo: -300.0,
+            hi: 300.0,
+            log: true,
+        };
         let ticks = wide.log_ticks(7, &LOG_MAJOR);
         assert!(!ticks.is_empty() && ticks.len() <= 7, "{ticks:?}");
     }
@@ -739,7 +836,7 @@ mod tests {
             (-0.002, "-0.002"),
             (1000.1, "1000.1"),
             (12345.0, "12345"),
-            (123456.0, "1.23456e5"),
+            (123_456.0, "1.23456e5"),
             (2.5e6, "2.5e6"),
             (1e-9, "1e-9"),
             (-4.2e-20, "-4.2e-20"),

@@ -301,15 +301,16 @@ impl Simulator<'_> {
         accel(self.law, branch, self.scene.preload, self.scene.damping, h, v)
     }
 
-    /// Locates the event in the step (p, q) and polishes it.
-    fn locate(&self, branch: Branch, watch: Watch, p: &Sample, q: &Sample, stats: &mut Stats) -> Result<Sample> {
+    /// Locates the event in the step (p, q), before step fraction `s_hi`, and polishes it.
+    fn locate(&self, branch: Branch, watch: Watch, p: &Sample, q: &Sample, s_hi: f64, stats: &mut Stats) -> Result<Sample> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
         let g = |h: f64, v: f64| match watch {
             Watch::Reversal => v,
             Watch::Start => h - h0,
         };
-        let mut tau = quintic.tau(quintic.root(g));
+        let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
+        let tau_hi = quintic.tau(s_hi);
         let mut state = *q;
         for _ in 0..6 {
             state = self.advance(branch, p, tau, stats)?;
@@ -320,8 +321,7 @@ impl Simulator<'_> {
             if rate == 0.0 {
                 break;
             }
-            let step = resid / rate;
-            let next = (tau - step).clamp(p.tau, q.tau);
+            let next = (tau - resid / rate).clamp(p.tau, tau_hi);
             if (next - tau).abs() <= 4.0 * f64::EPSILON * tau.abs().max(1.0) {
                 break;
             }
@@ -372,16 +372,18 @@ impl Simulator<'_> {
             None => StrokeEnd::TimeLimit(rec.cur),
             Some(watch) => {
                 let (p, q) = (rec.prev, rec.cur);
-                // A step holding both a reversal and the crossing: take the earlier.
-                let watch = if h_stop.is_some() && q.h >= self.scene.h0 && q.v <= 0.0 {
-                    let qu = Quintic::new(&p, &q);
-                    let s_rev = qu.root(|_, v| v);
-                    let s_start = qu.root(|h, _| h - self.scene.h0);
-                    if s_rev < s_start { Watch::Reversal } else { Watch::Start }
-                } else {
-                    watch
+                // On an outward stroke the slider may pass h0 and turn back inside
+                // one step (h(q) < h0 again): the crossing comes first if h at the
+                // turning point is past h0. The crossing is then sought before it.
+                let (watch, s_hi) = match (watch, h_stop) {
+                    (Watch::Reversal, Some(h0)) => {
+                        let qu = Quintic::new(&p, &q);
+                        let s_rev = qu.root(|_, v| v);
+                        if qu.eval(s_rev).0 >= h0 { (Watch::Start, s_rev) } else { (Watch::Reversal, 1.0) }
+                    }
+                    _ => (watch, 1.0),
                 };
-                let ev = self.locate(branch, watch, &p, &q, stats)?;
+                let ev = self.locate(branch, watch, &p, &q, s_hi, stats)?;
                 kept.pop();
                 kept.push(ev);
                 match watch {

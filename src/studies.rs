@@ -190,3 +190,82 @@ pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
     ];
     render_svg(&panels, 2)
 }
+
+/// One of the paper's qualitative claims, checked on reproduced curves.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Claim {
+    pub claim: &'static str,
+    pub holds: bool,
+    pub detail: String,
+}
+
+/// Checks the claims of MODEL.md section 6 on curves sampled on an ascending h grid.
+pub fn claims(curves: &[(String, Vec<Works>)]) -> Vec<Claim> {
+    let mut out = Vec::new();
+    let all = |f: &dyn Fn(&[Works]) -> bool| curves.iter().all(|(_, w)| f(w));
+    let argmin = |w: &[Works], pick: fn(&Works) -> f64| -> Works {
+        *w.iter().min_by(|a, b| pick(a).total_cmp(&pick(b))).expect("non-empty curve")
+    };
+    let argmax = |w: &[Works], pick: fn(&Works) -> f64| -> Works {
+        *w.iter().max_by(|a, b| pick(a).total_cmp(&pick(b))).expect("non-empty curve")
+    };
+    let below: fn(&[Works]) -> Vec<Works> = |w| w.iter().copied().filter(|x| x.h <= 0.0).collect();
+    out.push(Claim {
+        claim: "W_d grows as h falls below 0",
+        holds: all(&|w| below(w).windows(2).all(|p| p[1].wd < p[0].wd)),
+        detail: "W_d* decreases monotonically with h on h <= 0 for every surface".into(),
+    });
+    let spread = |w: &[Works]| {
+        let above: Vec<f64> = w.iter().filter(|x| x.h >= 0.5).map(|x| x.wd).collect();
+        let (lo, hi) = above.iter().fold((f64::MAX, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
+        hi / lo
+    };
+    let worst = curves.iter().map(|(_, w)| spread(w)).fold(1.0, f64::max);
+    out.push(Claim {
+        claim: "W_d levels off above h = 0",
+        holds: worst < 1.2,
+        detail: format!("over h >= 0.5, max/min of W_d* is at most {worst:.3} (a shallow dip near h = 1, a broad maximum near h = 2.3)"),
+    });
+    out.push(Claim {
+        claim: "W_l grows as h falls",
+        holds: all(&|w| w.windows(2).all(|p| p[1].wl < p[0].wl)),
+        detail: "W_l* = 2 pi A0 B0 I_1(h) is strictly decreasing in h".into(),
+    });
+    let wr_max: Vec<String> = curves
+        .iter()
+        .map(|(n, w)| format!("{n} {:.2}", argmax(&w.iter().copied().filter(|x| x.h >= 0.0).collect::<Vec<_>>(), |x| x.wr).h))
+        .collect();
+    let wr_min: Vec<String> = curves.iter().map(|(n, w)| format!("{n} {:.2}", argmin(w, |x| x.wr).h)).collect();
+    out.push(Claim {
+        claim: "W_r has its maximum at h = 0.5",
+        holds: curves.iter().all(|(_, w)| {
+            let m = argmax(&w.iter().copied().filter(|x| x.h >= 0.0).collect::<Vec<_>>(), |x| x.wr);
+            (m.h - 0.5).abs() <= 0.25
+        }),
+        detail: format!("the maximum of W_r* over h >= 0 is at h = {}", wr_max.join(", ")),
+    });
+    out.push(Claim {
+        claim: "W_r falls to almost zero near h = -1",
+        holds: curves.iter().all(|(_, w)| {
+            let m = argmin(w, |x| x.wr);
+            (m.h + 1.0).abs() <= 0.5 && m.wr < 0.1 * argmax(w, |x| x.wr).wr
+        }),
+        detail: format!("W_r* has a minimum (not a zero) at h = {}, and rises again below it", wr_min.join(", ")),
+    });
+    let e_min: Vec<String> = curves
+        .iter()
+        .map(|(n, w)| {
+            let m = argmin(w, |x| x.e);
+            format!("{n} {:.3} at h = {:.2}", m.e, m.h)
+        })
+        .collect();
+    out.push(Claim {
+        claim: "e falls from 1 toward almost 0 as h falls to about -1",
+        holds: curves.iter().all(|(_, w)| {
+            let m = argmin(w, |x| x.e);
+            (m.h + 1.0).abs() <= 0.5 && m.e < 0.05
+        }),
+        detail: format!("minimum of e_paper: {}; e rises again for lower h", e_min.join("; ")),
+    });
+    out
+}

@@ -3,6 +3,7 @@
 
 mod curves;
 mod progress;
+mod run;
 mod simulate;
 mod surfaces;
 mod sweep;
@@ -30,6 +31,8 @@ enum Command {
 
     /// The paper's quasi-static work curves and COR against mean separation (Figs. 3-6)
     Curves(curves::CurvesArgs),
+    /// The main job: sweeps, thresholds, comparison and the paper's curves for a scenes CSV
+    Run(run::RunArgs),
     /// Simulate one impact
     Simulate(simulate::SimulateArgs),
     /// COR against impact speed (parallel sweep)
@@ -44,6 +47,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Surfaces(a) => surfaces::run(a),
 
         Command::Curves(a) => curves::run(a),
+        Command::Run(a) => run::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Threshold(a) => threshold::run(a),

@@ -23,11 +23,20 @@ eps0 in {0.4/0.246, 0.4/0.272, 0.4/0.291, 0.1, 10} (ratios formed exactly in
 mpmath; written to the CSV with 17 significant digits).
 
 The G/Psi/Wd2/Wd1a integrals are evaluated with tanh-sinh quadrature on
-[0, inf) split at 0, |h|, |h|+-5, |h|+-10, |h|+-15 (those >= 0), at a few
-points c/|h| near 0 (where phi(h+-u) decays at rate |h| for large |h|), and a
-final [|h|+15, inf) piece.  Each value is verified by an independent
-Gauss-Legendre evaluation on a different split; the script aborts unless the
-two agree to 1e-25 relative (or both are < 1e-300).
+[0, inf) split at 0, |h|, |h|+-5, |h|+-10, |h|+-15 (those >= 0), at eps0,
+at the points 1/|h|, 4/|h|, 16/|h| near 0 (where phi(h+-u) decays at rate
+|h| for large |h|), and a final [|h|+15, inf) piece.  Each value is verified
+by an independent Gauss-Legendre evaluation on a different split (|h|+-2,
++-4, +-7, +-12, +-20, c/|h| for c = 0.5, 2, 8, 32, eps0/2, 3 eps0); the I_n
+quadratures are checked the same way (GL in the variable t = sqrt(u) for
+non-integer n).  The script aborts unless every pair agrees to 1e-25
+relative (or both values are < 1e-300); in practice they agree to ~1e-39.
+Every piece is rescaled to O(1) before calling mpmath.quad (whose stopping
+test is absolute), and pieces whose bound max(f) * width is below 1e-50 of
+the integral are skipped; see quad_scaled().
+
+The 70 h values are independent and are distributed over the available
+CPUs with multiprocessing (measured: ~1m50 on 2 cores, ~2m35 on 1 core).
 
 h grid: a fixed list of 40 values in [-50, 50] plus 30 pseudo-random values
 uniform in [-50, 50] from random.Random(12345), rounded to 6 decimals.  Each
@@ -362,7 +371,11 @@ def main():
     # The h values are independent, so they are farmed out to worker
     # processes; imap keeps the order and every value is computed
     # identically in whichever process, so the output is deterministic.
-    nproc = max(1, min(os.cpu_count() or 1, 8))
+    try:
+        ncpu = len(os.sched_getaffinity(0))
+    except AttributeError:  # not available on macOS / Windows
+        ncpu = os.cpu_count() or 1
+    nproc = max(1, min(ncpu, 8))
     try:
         with multiprocessing.Pool(nproc) as pool:
             for i, (vals, mr) in enumerate(pool.imap(values_for_h, hs), 1):

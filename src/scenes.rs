@@ -1,0 +1,119 @@
+//! The scenes table of the main job (`cases/scenes.csv`): one row per scene.
+//!
+//! Columns: name, surface, mass [kg], area [m^2], start_gap [m], v_min, v_max
+//! [m/s], points, log, contact (gw|sphere), adhesion (true|false), damping
+//! [N s/m], preload [N], solver, rtol, atol, max_reversals, max_time [s].
+//! Required: name, surface, v_min, v_max, points. An empty cell takes the
+//! default; an empty damping or preload cell leaves that term out.
+
+use crate::error::{Error, Result};
+use crate::force::Contact;
+use crate::scene::{Method, SceneSpec, Solver, Terms};
+use crate::table_csv::{CsvRow, CsvTable};
+
+/// The built-in copy of `cases/scenes.csv`.
+pub const BUILTIN_SCENES: &str = include_str!("../cases/scenes.csv");
+
+const REQUIRED: [&str; 5] = ["name", "surface", "v_min", "v_max", "points"];
+const OPTIONAL: [&str; 13] = [
+    "mass", "area", "start_gap", "log", "contact", "adhesion", "damping", "preload", "solver", "rtol", "atol",
+    "max_reversals", "max_time",
+];
+
+/// One scene of the main job: a velocity sweep and its threshold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneRow {
+    pub name: String,
+    pub surface: String,
+    pub spec: SceneSpec,
+    pub v_min: f64,
+    pub v_max: f64,
+    pub points: usize,
+    pub log: bool,
+    /// line in the scenes file
+    pub line: u64,
+}
+
+/// Parses a scenes CSV; `file` names it in errors.
+pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
+    let t = CsvTable::parse(file, text, &REQUIRED, &OPTIONAL)?;
+    if t.rows.is_empty() {
+        return Err(Error::Csv {
+            file: file.into(),
+            line: 1,
+            message: "no scenes: the file has a header but no rows".into(),
+        });
+    }
+    let mut out: Vec<SceneRow> = Vec::new();
+    for row in &t.rows {
+        let name = t.text(row, "name").to_string();
+        if name.is_empty() {
+            return Err(t.cell_error(row, "name", "", "empty name"));
+        }
+        if out.iter().any(|s| s.name == name) {
+            return Err(t.cell_error(row, "name", &name, "duplicate scene name"));
+        }
+        let surface = t.text(row, "surface").to_string();
+        if surface.is_empty() {
+            return Err(t.cell_error(row, "surface", "", "empty surface"));
+        }
+        let d = SceneSpec::default();
+        let num_or = |c: &str, default: f64| -> Result<f64> { Ok(t.number(row, c)?.unwrap_or(default)) };
+        let points = t.required_number(row, "points")?;
+        if points.fract() != 0.0 || points < 1.0 {
+            return Err(t.cell_error(row, "points", t.text(row, "points"), "must be a whole number >= 1"));
+        }
+        let max_rev = num_or("max_reversals", f64::from(d.max_reversals))?;
+        if max_rev.fract() != 0.0 || !(1.0..=1e9).contains(&max_rev) {
+            return Err(t.cell_error(row, "max_reversals", t.text(row, "max_reversals"), "must be a whole number in [1, 1e9]"));
+        }
+        let solver = Solver {
+            method: match t.text(row, "solver") {
+                "" => d.solver.method,
+                m => m.parse::<Method>().map_err(|e| t.cell_error(row, "solver", m, &e.to_string()))?,
+            },
+            rtol: num_or("rtol", d.solver.rtol)?,
+            atol: num_or("atol", d.solver.atol)?,
+            step: d.solver.step,
+        };
+        let spec = SceneSpec {
+            mass: num_or("mass", d.mass)?,
+            area: num_or("area", d.area)?,
+            start_gap: num_or("start_gap", d.start_gap)?,
+            velocity: t.required_number(row, "v_min")?,
+            contact: match t.text(row, "contact") {
+                "" | "gw" => Contact::Gw,
+                "sphere" => Contact::Sphere,
+                c => return Err(t.cell_error(row, "contact", c, "must be gw or sphere")),
+            },
+            adhesion: boolean(&t, row, "adhesion", true)?,
+            terms: Terms {
+                damping: t.number(row, "damping")?,
+                preload: t.number(row, "preload")?,
+            },
+            solver,
+            max_reversals: max_rev as u32,
+            max_time: num_or("max_time", d.max_time)?,
+        };
+        out.push(SceneRow {
+            name,
+            surface,
+            v_min: spec.velocity,
+            v_max: t.required_number(row, "v_max")?,
+            points: points as usize,
+            log: boolean(&t, row, "log", false)?,
+            spec,
+            line: row.line,
+        });
+    }
+    Ok(out)
+}
+
+fn boolean(t: &CsvTable, row: &CsvRow, column: &str, default: bool) -> Result<bool> {
+    match t.text(row, column) {
+        "" => Ok(default),
+        "true" | "yes" | "1" => Ok(true),
+        "false" | "no" | "0" => Ok(false),
+        other => Err(t.cell_error(row, column, other, "must be true or false")),
+    }
+}

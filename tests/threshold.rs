@@ -1,0 +1,71 @@
+//! The sticking threshold from the ODE against the exact energy solution.
+//!
+//! Both bisect on the outcome to rel_tol = 1e-6 from the same scan; their
+//! brackets must overlap, so |v_c(ODE) - v_c(exact)| <= rel_tol v_c (each
+//! midpoint is within rel_tol/2 of its own transition and the transitions
+//! agree to the integrator's accuracy, ~1e-10 in energy).
+
+use gwimpact::exact;
+use gwimpact::impact::simulate;
+use gwimpact::scene::{Scene, SceneSpec, Terms};
+use gwimpact::simulate::Outcome;
+use gwimpact::surface::{builtin_surfaces, Surface};
+use gwimpact::threshold::{find, Termination, Threshold};
+
+const REL_TOL: f64 = 1e-6;
+
+fn thresholds(surface: &Surface, spec: &SceneSpec) -> (Threshold, Threshold) {
+    let law = Scene::new(surface, spec).unwrap().force_law();
+    let energy = law.energy();
+    let scene = |v: f64| Scene::new(surface, &SceneSpec { velocity: v, ..spec.clone() });
+    let ode = find(1e-3, 1.0, REL_TOL, |v| Ok(simulate(&scene(v)?, &law, None)?.outcome == Outcome::Rebound)).unwrap();
+    let ex = find(1e-3, 1.0, REL_TOL, |v| {
+        let s = scene(v)?;
+        Ok(exact::solve(&energy, &s.dimless(), s.max_reversals).outcome == Outcome::Rebound)
+    })
+    .unwrap();
+    (ode, ex)
+}
+
+#[test]
+fn ode_threshold_matches_exact_threshold_for_all_surfaces() {
+    for s in builtin_surfaces() {
+        let (ode, ex) = thresholds(&s, &SceneSpec::default());
+        assert_eq!(ode.termination, Termination::Converged);
+        assert_eq!(ex.termination, Termination::Converged);
+        assert!((ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit, "{}: {} vs {}", s.name, ode.v_crit, ex.v_crit);
+        assert!(ode.v_hi / ode.v_lo - 1.0 <= REL_TOL * 1.0001);
+        // The defaults put v_c between 0.02 and 0.05 m/s for Table 1.
+        assert!(ex.v_crit > 0.02 && ex.v_crit < 0.05, "{}: {}", s.name, ex.v_crit);
+    }
+}
+
+#[test]
+fn thresholds_agree_with_a_preload_where_the_slider_turns_just_past_the_start_gap() {
+    // Regression: near threshold with a preload the slider passes h0 by ~1e-3 sigma
+    // and would turn back inside one step; the crossing must still be caught.
+    let s = &builtin_surfaces()[0];
+    let spec = SceneSpec { terms: Terms { preload: Some(0.05), damping: None }, ..SceneSpec::default() };
+    let (ode, ex) = thresholds(s, &spec);
+    assert!((ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit, "{} vs {}", ode.v_crit, ex.v_crit);
+}
+
+#[test]
+fn a_bracket_without_a_transition_says_so() {
+    let s = &builtin_surfaces()[0];
+    let law = Scene::new(s, &SceneSpec::default()).unwrap().force_law();
+    let rebounds = |v: f64| {
+        let scene = Scene::new(s, &SceneSpec { velocity: v, ..SceneSpec::default() })?;
+        Ok(simulate(&scene, &law, None)?.outcome == Outcome::Rebound)
+    };
+    let t = find(0.1, 1.0, REL_TOL, rebounds).unwrap();
+    assert_eq!(t.termination, Termination::NoTransition { rebound: true });
+    assert!(t.v_crit.is_nan());
+    let t = find(1e-3, 0.01, REL_TOL, rebounds).unwrap();
+    assert_eq!(t.termination, Termination::NoTransition { rebound: false });
+    // A synthetic outcome with two changes is refused, not bisected.
+    let t = find(1.0, 10.0, REL_TOL, |v| Ok(!(2.0..5.0).contains(&v))).unwrap();
+    assert!(matches!(t.termination, Termination::MultipleTransitions(ref c) if c.len() == 2));
+    let t = find(1.0, 10.0, REL_TOL, |v| Ok(v < 3.0)).unwrap();
+    assert!(matches!(t.termination, Termination::Inverted(..)));
+}
