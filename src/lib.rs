@@ -20,3 +20,4 @@ pub mod table;
 pub mod table_csv;
 pub mod threshold;
 pub mod validity;
+pub mod work_precision;

@@ -8,6 +8,7 @@ mod simulate;
 mod surfaces;
 mod sweep;
 mod threshold;
+mod work_precision;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use gwimpact::error::{Error, Result};
@@ -39,6 +40,8 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// The sticking threshold: the speed below which the slider does not come back
     Threshold(threshold::ThresholdArgs),
+    /// Error against run time for every integrator and tolerance
+    WorkPrecision(work_precision::WorkPrecisionArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -51,6 +54,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(a) => simulate::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Threshold(a) => threshold::run(a),
+        Command::WorkPrecision(a) => work_precision::run(a),
     }
 }
 
