@@ -1,17 +1,38 @@
 use gwimpact::scene::*;
 use gwimpact::surface::*;
-use gwimpact::impact::simulate;
-use gwimpact::exact;
-fn main() {
+use std::hint::black_box;
+fn main() { parts();
     let s = &builtin_surfaces()[0];
-    for v in [0.0360368, 0.0360370, 0.0360373, 0.0360376, 0.036038] {
-        let mut spec = SceneSpec::default();
-        spec.terms.preload = Some(0.05);
-        spec.velocity = v;
-        let sc = Scene::new(s, &spec).unwrap();
-        let law = sc.force_law();
-        let r = simulate(&sc, &law, None).unwrap();
-        let x = exact::solve(&law.energy(), &sc.dimless(), sc.max_reversals);
-        println!("v={v} ode {} e={:.8} ee={:.8} hmin={:.8} rev={} hf={:.5} | exact {} e={:.8} hmin={:.8} rev={} hf={:.5}", r.outcome, r.e, r.e_energy, r.h_min, r.reversals, r.h_final, x.outcome, x.e, x.h_min, x.reversals, x.h_final);
+    let sc = Scene::new(s, &SceneSpec::default()).unwrap();
+    let law = sc.force_law();
+    let n = 20_000_000;
+    let hs: Vec<f64> = (0..1024).map(|k| -8.0 + 30.0 * (k as f64) / 1024.0).collect();
+    for _ in 0..3 {
+    let t = std::time::Instant::now(); let mut acc = 0.0;
+    for k in 0..n { acc += law.load(black_box(hs[k & 1023])); }
+    println!("load {:.2} ns {acc}", t.elapsed().as_nanos() as f64 / n as f64);
+    let t = std::time::Instant::now(); let mut acc = 0.0;
+    for k in 0..n { acc += law.unload(black_box(hs[k & 1023])); }
+    println!("unload {:.2} ns {acc}", t.elapsed().as_nanos() as f64 / n as f64);
     }
+    let t = std::time::Instant::now();
+    for _ in 0..1000 { black_box(gwimpact::impact::simulate(&sc, &law, None).unwrap()); }
+    println!("simulate {:?}", t.elapsed() / 1000);
+}
+#[allow(dead_code)]
+fn parts() {
+    let s = &builtin_surfaces()[0];
+    let sc = Scene::new(s, &SceneSpec::default()).unwrap();
+    let law = sc.force_law();
+    let sim = gwimpact::simulate::Simulator { law: &law, scene: sc.dimless(), solver: sc.solver, max_reversals: 1000 };
+    let t = std::time::Instant::now();
+    for _ in 0..1000 { black_box(sim.run(None).unwrap()); }
+    println!("run {:?} {}", t.elapsed() / 1000, sim.run(None).unwrap().stats);
+    let g = s.groups();
+    let t = std::time::Instant::now();
+    for _ in 0..1000 { black_box(gwimpact::quasi_static::works(&g, black_box(-6.0))); }
+    println!("works {:?}", t.elapsed() / 1000);
+    let t = std::time::Instant::now();
+    for _ in 0..1000 { black_box(gwimpact::impact::stored_and_returned(&law, black_box(-6.0), 26.4, 0.0)); }
+    println!("W {:?}", t.elapsed() / 1000);
 }

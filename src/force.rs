@@ -19,6 +19,7 @@
 //! The energy tables are built only when the exact solution asks for them.
 
 use crate::gw::{self, Adhesion, ASYMPTOTIC_H};
+use crate::quadrature::{composite, gl8};
 use crate::table::{Grid, Table};
 use rayon::prelude::*;
 use std::sync::OnceLock;
@@ -175,6 +176,31 @@ impl ForceLaw {
             Branch::Load => self.load(h),
             Branch::Unload => self.unload(h),
         }
+    }
+
+    /// integral_a^b f(h, branch) dh (a <= b): exact on the table's polynomial
+    /// pieces, Gauss-Legendre (8 points, panels graded as |h|/8) on the
+    /// asymptotic sides; the closed antiderivative for the sphere.
+    pub fn work(&self, a: f64, b: f64, branch: Branch) -> f64 {
+        let table = match (&self.tables, branch) {
+            (None, _) => {
+                let e = |h| match branch {
+                    Branch::Load => self.energy_load_direct(h),
+                    Branch::Unload => self.energy_load_direct(h) - self.pull_off_work_direct(h),
+                };
+                return e(a) - e(b);
+            }
+            (Some((_, Some(u))), Branch::Unload) => u,
+            (Some((t, _)), _) => t,
+        };
+        let (lo, hi) = table.range();
+        let outside = |x: f64, y: f64| {
+            if y <= x {
+                return 0.0;
+            }
+            composite(gl8(), x, y, |h| (h.abs() / 8.0).max(0.5), |h| self.force(h, branch))
+        };
+        outside(a, b.min(lo)) + table.integral(a.max(lo), b.min(hi)) + outside(a.max(hi), b)
     }
 
     /// f_load from its definition (quadrature or series for GW; closed form for the sphere).

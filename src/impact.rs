@@ -6,13 +6,11 @@
 //!                                      W_r = integral_{h_min}^{h0} (f_unload - p) dh
 //! e_paper  = W_r* / W_d* at h_min      (the paper's energy ratio; compare with e^2)
 //! ```
-//! (MODEL.md section 5.) W_d and W_r are Gauss-Legendre quadratures of the
-//! force law as the integrator sees it (8 points on panels of width 0.5: exact
-//! for the degree-13 table pieces); for the sphere the closed antiderivative.
+//! (MODEL.md section 5.) W_d and W_r are quadratures of the force law as the
+//! integrator sees it ([`ForceLaw::work`]: exact on the table's pieces).
 
 use crate::error::Result;
-use crate::force::{Contact, ForceLaw};
-use crate::quadrature::{composite, gl8};
+use crate::force::{Branch, Contact, ForceLaw};
 use crate::quasi_static;
 use crate::scene::Scene;
 use crate::simulate::{Outcome, Simulator, Stats, TracePoint};
@@ -93,23 +91,7 @@ pub fn simulate(scene: &Scene, law: &ForceLaw, trace: Option<&mut Vec<TracePoint
 /// (W_d, W_r): the work stored on loading from h0 to h_min and returned on unloading.
 pub fn stored_and_returned(law: &ForceLaw, h_min: f64, h0: f64, preload: f64) -> (f64, f64) {
     let preload_work = preload * (h0 - h_min);
-    match law.contact {
-        Contact::Sphere => {
-            let e_load = |h| law.energy_load_direct(h);
-            let e_unload = |h| law.energy_load_direct(h) - law.pull_off_work_direct(h);
-            (
-                e_load(h_min) - e_load(h0) - preload_work,
-                e_unload(h_min) - e_unload(h0) - preload_work,
-            )
-        }
-        Contact::Gw => {
-            let w_d = composite(gl8(), h_min, h0, |_| 0.5, |h| law.load(h));
-            let w_r = if law.has_pull_off() {
-                composite(gl8(), h_min, h0, |_| 0.5, |h| law.unload(h))
-            } else {
-                w_d
-            };
-            (w_d - preload_work, w_r - preload_work)
-        }
-    }
+    let w_d = law.work(h_min, h0, Branch::Load);
+    let w_r = if law.has_pull_off() { law.work(h_min, h0, Branch::Unload) } else { w_d };
+    (w_d - preload_work, w_r - preload_work)
 }

@@ -208,24 +208,26 @@ fn accel(law: &ForceLaw, branch: Branch, preload: f64, damping: Option<f64>, h: 
     a
 }
 
-/// Runs one solver from `start` to `tau_end` on `stroke`.
+/// Runs one solver from `start` to `tau_end` on `stroke`; `h_first` is the
+/// first step to try (0: let the solver choose).
 fn integrate(
     solver: &Solver,
     stroke: Stroke,
     start: &Sample,
     tau_end: f64,
     h_max: f64,
+    h_first: f64,
 ) -> std::result::Result<OdeStats, IntegrationError> {
     let y0 = Vector2::new(start.h, start.v);
     let (rtol, atol) = (solver.rtol, solver.atol);
     match solver.method {
         Method::Dopri5 => Dopri5::from_param(
-            stroke, start.tau, tau_end, 0.0, y0, rtol, atol, 0.9, 0.04, 0.2, 10.0, h_max, 0.0,
+            stroke, start.tau, tau_end, 0.0, y0, rtol, atol, 0.9, 0.04, 0.2, 10.0, h_max, h_first,
             MAX_STEPS_PER_STROKE, u32::MAX, OutputType::Sparse,
         )
         .integrate(),
         Method::Dop853 => Dop853::from_param(
-            stroke, start.tau, tau_end, 0.0, y0, rtol, atol, 0.9, 0.0, 0.333, 6.0, h_max, 0.0,
+            stroke, start.tau, tau_end, 0.0, y0, rtol, atol, 0.9, 0.0, 0.333, 6.0, h_max, h_first,
             MAX_STEPS_PER_STROKE, u32::MAX, OutputType::Sparse,
         )
         .integrate(),
@@ -284,7 +286,8 @@ impl Simulator<'_> {
             step: tau - from.tau,
             ..self.solver
         };
-        let s = integrate(&solver, stroke, from, tau, f64::INFINITY).map_err(|source| {
+        // The span is shorter than an accepted step: try it as one step.
+        let s = integrate(&solver, stroke, from, tau, f64::INFINITY, tau - from.tau).map_err(|source| {
             Error::Integration {
                 stage: "event polishing".into(),
                 source,
@@ -311,6 +314,7 @@ impl Simulator<'_> {
         };
         let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
         let tau_hi = quintic.tau(s_hi);
+        let dt = q.tau - p.tau;
         let mut state = *q;
         for _ in 0..6 {
             state = self.advance(branch, p, tau, stats)?;
@@ -322,7 +326,17 @@ impl Simulator<'_> {
                 break;
             }
             let next = (tau - resid / rate).clamp(p.tau, tau_hi);
-            if (next - tau).abs() <= 4.0 * f64::EPSILON * tau.abs().max(1.0) {
+            let shift = next - tau;
+            if shift.abs() <= 1e-4 * dt {
+                // A Newton step this small is finished by Taylor expansion about the
+                // integrated state instead of another re-integration: its error is
+                // |jerk| shift^3 / 6 <= 2e-13 |jerk| dt^3 (and jerk = f' v is ~0 at a reversal).
+                state = Sample {
+                    tau: next,
+                    h: state.h + shift * (state.v + 0.5 * shift * state.a),
+                    v: state.v + shift * state.a,
+                    a: state.a,
+                };
                 break;
             }
             tau = next;
@@ -352,7 +366,7 @@ impl Simulator<'_> {
             Contact::Sphere => 4.0 + self.scene.h0,
         };
         let h_max = travel / self.speed_bound();
-        let s = integrate(&self.solver, stroke, start, self.scene.max_time, h_max).map_err(
+        let s = integrate(&self.solver, stroke, start, self.scene.max_time, h_max, 0.0).map_err(
             |source| Error::Integration {
                 stage: format!("the {branch} stroke starting at tau = {:.6e}, h = {:.6}", start.tau, start.h),
                 source,

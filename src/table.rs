@@ -18,6 +18,7 @@ pub struct Table {
     lo: f64,
     hi: f64,
     inv_width: f64,
+    /// w / 2 = dh/dt
     half_width: f64,
     pieces: usize,
     stride: usize,
@@ -119,7 +120,19 @@ impl Table {
     pub fn eval(&self, h: f64) -> f64 {
         let (i, t) = self.locate(h);
         let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
-        c.iter().rev().fold(0.0, |acc, &ck| acc.mul_add(t, ck))
+        // Even and odd parts as two independent Horner chains in t^2 (half the
+        // latency of one chain); plain mul + add, since f64::mul_add is a
+        // software call on targets without FMA.
+        let t2 = t * t;
+        let (mut even, mut odd) = (0.0, 0.0);
+        for (k, &ck) in c.iter().enumerate().rev() {
+            if k % 2 == 0 {
+                even = even * t2 + ck;
+            } else {
+                odd = odd * t2 + ck;
+            }
+        }
+        even + t * odd
     }
 
     /// p(h) and p'(h).
@@ -129,15 +142,35 @@ impl Table {
         let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
         let (mut p, mut dp) = (0.0_f64, 0.0_f64);
         for &ck in c.iter().rev() {
-            dp = dp.mul_add(t, p);
-            p = p.mul_add(t, ck);
+            dp = dp * t + p;
+            p = p * t + ck;
         }
         (p, dp * self.inv_width * 2.0)
     }
 
-    /// Half the piece width (the Jacobian dh/dt).
-    pub fn half_width(&self) -> f64 {
-        self.half_width
+    /// integral_a^b p(h) dh for lo <= a <= b <= hi, exactly (piece by piece,
+    /// from the antiderivative sum_k c_k t^(k+1)/(k+1) times dh/dt = w/2).
+    pub fn integral(&self, a: f64, b: f64) -> f64 {
+        if b <= a {
+            return 0.0;
+        }
+        let (ia, ta) = self.locate(a);
+        let (ib, tb) = self.locate(b);
+        let anti = |i: usize, t: f64| {
+            let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
+            let mut acc = 0.0;
+            for (k, &ck) in c.iter().enumerate().rev() {
+                acc = acc * t + ck / (k as f64 + 1.0);
+            }
+            acc * t
+        };
+        let mut sum = 0.0;
+        for i in ia..=ib {
+            let t0 = if i == ia { ta } else { -1.0 };
+            let t1 = if i == ib { tb } else { 1.0 };
+            sum += anti(i, t1) - anti(i, t0);
+        }
+        sum * self.half_width
     }
 }
 
