@@ -23,6 +23,9 @@ pub struct SimulateArgs {
     solver: SolverArgs,
     #[command(flatten)]
     source: SurfaceSource,
+    /// also solve the impact exactly (energy solution, no time stepping) and report it
+    #[arg(long)]
+    exact: bool,
     /// write the time history (every accepted step and event) to this CSV
     #[arg(long, value_name = "FILE.csv")]
     trace: Option<PathBuf>,
@@ -45,9 +48,36 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         gwimpact::output::write_atomic(path, &trace_csv(&scene, &law, points)?)?;
     }
     let row = ImpactRow::new(&scene, &impact);
+    let exact = if a.exact {
+        if !scene.is_conservative_between_reversals() {
+            return Err(gwimpact::error::Error::invalid("exact", "with --damping", "the exact solution needs a scene without rate-dependent terms"));
+        }
+        Some(gwimpact::exact::solve(&law.energy(), &scene.dimless(), scene.max_reversals))
+    } else {
+        None
+    };
     match a.format {
-        Format::Csv => emit(None, &gwimpact::output::csv_bytes(&[row])?),
-        Format::Table => emit(None, table(&scene, &impact).as_bytes()),
+        Format::Csv => {
+            let mut csv = String::from_utf8_lossy(&gwimpact::output::csv_bytes(&[row])?).into_owned();
+            if let Some(x) = exact {
+                // Append the exact solution's columns to the header and the row.
+                let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
+                lines[0].push_str(",outcome_exact,e_exact,h_min_exact,reversals_exact");
+                lines[1].push_str(&format!(",{},{},{},{}", x.outcome, x.e, x.h_min, x.reversals));
+                csv = lines.join("\n") + "\n";
+            }
+            emit(None, csv.as_bytes())
+        }
+        Format::Table => {
+            let mut text = table(&scene, &impact);
+            if let Some(x) = exact {
+                text.push_str(&format!(
+                    "exact          {} e = {:.10} h_min = {:.8} reversals {}   (|e - e_exact| = {:.2e})\n",
+                    x.outcome, x.e, x.h_min, x.reversals, (impact.e - x.e).abs()
+                ));
+            }
+            emit(None, text.as_bytes())
+        }
     }
 }
 
