@@ -92,7 +92,11 @@ impl Path<'_> {
             let (ke_b, d_b) = self.ke(b);
             if ke_b <= 0.0 {
                 // Left bracket with KE > 0: a itself, or the maximum inside when KE(a) = 0.
-                let left = if ke_a > 0.0 { a } else { self.bisect(a, b, true) };
+                let left = if ke_a > 0.0 {
+                    a
+                } else {
+                    self.bisect(a, b, true)
+                };
                 return End::Root(self.bisect(left, b, false));
             }
             if d_a < 0.0 && d_b > 0.0 {
@@ -137,7 +141,13 @@ pub fn solve(energy: &Energy, scene: &Dimless, max_reversals: u32) -> ExactRun {
         let stop = (branch == Branch::Unload).then_some(scene.h0);
         match path.first_end(h, stop) {
             End::Reached(ke_out) => {
-                return finish(Outcome::Rebound, (2.0 * ke_out).sqrt(), h_min, reversals, scene.h0);
+                return finish(
+                    Outcome::Rebound,
+                    (2.0 * ke_out).sqrt(),
+                    h_min,
+                    reversals,
+                    scene.h0,
+                );
             }
             End::Root(hr) => {
                 reversals += 1;

@@ -18,7 +18,7 @@
 //! outside it the asymptotic series of [`crate::gw`] are evaluated directly.
 //! The energy tables are built only when the exact solution asks for them.
 
-use crate::gw::{self, Adhesion, ASYMPTOTIC_H};
+use crate::gw::{self, ASYMPTOTIC_H, Adhesion};
 use crate::quadrature::{composite, gl8};
 use crate::table::{Grid, Table};
 use rayon::prelude::*;
@@ -198,7 +198,13 @@ impl ForceLaw {
             if y <= x {
                 return 0.0;
             }
-            composite(gl8(), x, y, |h| (h.abs() / 8.0).max(0.5), |h| self.force(h, branch))
+            composite(
+                gl8(),
+                x,
+                y,
+                |h| (h.abs() / 8.0).max(0.5),
+                |h| self.force(h, branch),
+            )
         };
         outside(a, b.min(lo)) + table.integral(a.max(lo), b.min(hi)) + outside(a.max(hi), b)
     }
@@ -206,14 +212,11 @@ impl ForceLaw {
     /// f_load from its definition (quadrature or series for GW; closed form for the sphere).
     pub fn load_direct(&self, h: f64) -> f64 {
         let c = &self.coef;
-        let adhesion = |big: fn(&Adhesion, f64) -> f64| {
-            c.kernel.map_or(0.0, |adh| c.adhesion * big(&adh, h))
-        };
+        let adhesion =
+            |big: fn(&Adhesion, f64) -> f64| c.kernel.map_or(0.0, |adh| c.adhesion * big(&adh, h));
         match self.contact {
             Contact::Gw => c.hertz * gw::i_n(1.5, h) - adhesion(Adhesion::big_g),
-            Contact::Sphere => {
-                c.hertz * (-h).max(0.0).powf(1.5) - adhesion(|a, h| a.g(h.abs()))
-            }
+            Contact::Sphere => c.hertz * (-h).max(0.0).powf(1.5) - adhesion(|a, h| a.g(h.abs())),
         }
     }
 

@@ -90,7 +90,13 @@ mod tests {
 
     #[test]
     fn quintic_hermite_is_exact_for_a_quintic() {
-        let f = |t: f64| (1.0 - 2.0 * t + 0.5 * t.powi(3) - 0.3 * t.powi(5), -2.0 + 1.5 * t * t - 1.5 * t.powi(4), 3.0 * t - 6.0 * t.powi(3));
+        let f = |t: f64| {
+            (
+                1.0 - 2.0 * t + 0.5 * t.powi(3) - 0.3 * t.powi(5),
+                -2.0 + 1.5 * t * t - 1.5 * t.powi(4),
+                3.0 * t - 6.0 * t.powi(3),
+            )
+        };
         let sample = |t: f64| {
             let (h, v, a) = f(t);
             Sample { tau: t, h, v, a }

@@ -46,7 +46,11 @@ pub struct Impact {
 }
 
 /// Runs one impact with an already built force law.
-pub fn simulate(scene: &Scene, law: &ForceLaw, trace: Option<&mut Vec<TracePoint>>) -> Result<Impact> {
+pub fn simulate(
+    scene: &Scene,
+    law: &ForceLaw,
+    trace: Option<&mut Vec<TracePoint>>,
+) -> Result<Impact> {
     let dl = scene.dimless();
     let sim = Simulator {
         law,
@@ -61,7 +65,11 @@ pub fn simulate(scene: &Scene, law: &ForceLaw, trace: Option<&mut Vec<TracePoint
         0.0
     };
     let (w_d, w_r) = stored_and_returned(law, run.h_min, dl.h0, dl.preload);
-    let e_energy = if w_d > 0.0 { (w_r.max(0.0) / w_d).sqrt() } else { 0.0 };
+    let e_energy = if w_d > 0.0 {
+        (w_r.max(0.0) / w_d).sqrt()
+    } else {
+        0.0
+    };
     let e_paper = (scene.contact == Contact::Gw).then(|| {
         let mut g = scene.surface.groups();
         if !scene.adhesion {
@@ -92,6 +100,10 @@ pub fn simulate(scene: &Scene, law: &ForceLaw, trace: Option<&mut Vec<TracePoint
 pub fn stored_and_returned(law: &ForceLaw, h_min: f64, h0: f64, preload: f64) -> (f64, f64) {
     let preload_work = preload * (h0 - h_min);
     let w_d = law.work(h_min, h0, Branch::Load);
-    let w_r = if law.has_pull_off() { law.work(h_min, h0, Branch::Unload) } else { w_d };
+    let w_r = if law.has_pull_off() {
+        law.work(h_min, h0, Branch::Unload)
+    } else {
+        w_d
+    };
     (w_d - preload_work, w_r - preload_work)
 }

@@ -1,5 +1,6 @@
 //! The `gwimpact` command line: parses flags, calls the library, writes files,
-//! and maps errors to exit codes (0 success, 2 usage or input error, 1 failed computation).
+//! and maps errors to exit codes (0 success, 2 usage or input error, 1 failed computation,
+//! 130 interrupted by Ctrl-C).
 
 mod cmd;
 
@@ -10,6 +11,10 @@ fn main() -> ExitCode {
     let cli = cmd::Cli::parse();
     match cmd::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(gwimpact::error::Error::Interrupted) => {
+            eprintln!("interrupted: no output written (earlier files are intact)");
+            ExitCode::from(130)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(if e.is_input_error() { 2 } else { 1 })

@@ -121,7 +121,11 @@ mod tests {
     fn gauss_legendre_integrates_polynomials_exactly() {
         let rule = GaussLegendre::new(8);
         for k in 0..16 {
-            let exact = if k % 2 == 0 { 2.0 / (k as f64 + 1.0) } else { 0.0 };
+            let exact = if k % 2 == 0 {
+                2.0 / (k as f64 + 1.0)
+            } else {
+                0.0
+            };
             let got = rule.panel(-1.0, 1.0, &mut |x: f64| x.powi(k));
             assert!((got - exact).abs() < 1e-15, "x^{k}: {got} vs {exact}");
         }

@@ -13,7 +13,7 @@
 //! The paper adds the adhesion energy to the strain energy in W_d1; the
 //! dynamics (`force`) subtracts it. Both are kept: this module is the paper's.
 
-use crate::gw::{self, phi, Adhesion};
+use crate::gw::{self, Adhesion, phi};
 use crate::quadrature::{composite, gl20};
 use crate::surface::Groups;
 use std::f64::consts::PI;
@@ -88,7 +88,11 @@ pub fn grid(h_min: f64, h_max: f64, points: usize) -> crate::error::Result<Vec<f
         }
     }
     if h_max <= h_min {
-        return Err(Error::invalid("h-max", h_max, &format!("must be > h-min = {h_min} (empty or inverted range)")));
+        return Err(Error::invalid(
+            "h-max",
+            h_max,
+            &format!("must be > h-min = {h_min} (empty or inverted range)"),
+        ));
     }
     if points < 2 {
         return Err(Error::invalid("points", points, "must be >= 2"));
@@ -97,5 +101,7 @@ pub fn grid(h_min: f64, h_max: f64, points: usize) -> crate::error::Result<Vec<f
         return Err(Error::invalid("points", points, "at most 1000000"));
     }
     let n = (points - 1) as f64;
-    Ok((0..points).map(|i| h_min + (h_max - h_min) * i as f64 / n).collect())
+    Ok((0..points)
+        .map(|i| h_min + (h_max - h_min) * i as f64 / n)
+        .collect())
 }

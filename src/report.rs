@@ -99,7 +99,11 @@ struct TraceRow {
 pub fn trace_csv(scene: &Scene, law: &ForceLaw, points: &[TracePoint]) -> Result<Vec<u8>> {
     let energy = law.energy();
     let dl = scene.dimless();
-    let (ts, vs, fs) = (scene.time_scale(), scene.velocity_scale(), scene.force_scale());
+    let (ts, vs, fs) = (
+        scene.time_scale(),
+        scene.velocity_scale(),
+        scene.force_scale(),
+    );
     let es = fs * scene.surface.sigma;
     let mech = |h: f64, v: f64| 0.5 * v * v + energy.eval(h, Branch::Load).0 + dl.preload * h;
     let e0 = mech(dl.h0, -dl.v_in);

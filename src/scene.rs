@@ -9,7 +9,7 @@
 //! terms; absent terms are never evaluated. Defaults (MODEL.md section 9) are
 //! assumptions, printed with every table output.
 
-use crate::error::{positive, Error, Result};
+use crate::error::{Error, Result, positive};
 use crate::force::{Coefficients, Contact, ForceLaw};
 use crate::gw::{self, Adhesion};
 use crate::surface::Surface;

@@ -16,8 +16,19 @@ pub const BUILTIN_SCENES: &str = include_str!("../cases/scenes.csv");
 
 const REQUIRED: [&str; 5] = ["name", "surface", "v_min", "v_max", "points"];
 const OPTIONAL: [&str; 13] = [
-    "mass", "area", "start_gap", "log", "contact", "adhesion", "damping", "preload", "solver", "rtol", "atol",
-    "max_reversals", "max_time",
+    "mass",
+    "area",
+    "start_gap",
+    "log",
+    "contact",
+    "adhesion",
+    "damping",
+    "preload",
+    "solver",
+    "rtol",
+    "atol",
+    "max_reversals",
+    "max_time",
 ];
 
 /// One scene of the main job: a velocity sweep and its threshold.
@@ -58,19 +69,32 @@ pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
             return Err(t.cell_error(row, "surface", "", "empty surface"));
         }
         let d = SceneSpec::default();
-        let num_or = |c: &str, default: f64| -> Result<f64> { Ok(t.number(row, c)?.unwrap_or(default)) };
+        let num_or =
+            |c: &str, default: f64| -> Result<f64> { Ok(t.number(row, c)?.unwrap_or(default)) };
         let points = t.required_number(row, "points")?;
         if points.fract() != 0.0 || points < 1.0 {
-            return Err(t.cell_error(row, "points", t.text(row, "points"), "must be a whole number >= 1"));
+            return Err(t.cell_error(
+                row,
+                "points",
+                t.text(row, "points"),
+                "must be a whole number >= 1",
+            ));
         }
         let max_rev = num_or("max_reversals", f64::from(d.max_reversals))?;
         if max_rev.fract() != 0.0 || !(1.0..=1e9).contains(&max_rev) {
-            return Err(t.cell_error(row, "max_reversals", t.text(row, "max_reversals"), "must be a whole number in [1, 1e9]"));
+            return Err(t.cell_error(
+                row,
+                "max_reversals",
+                t.text(row, "max_reversals"),
+                "must be a whole number in [1, 1e9]",
+            ));
         }
         let solver = Solver {
             method: match t.text(row, "solver") {
                 "" => d.solver.method,
-                m => m.parse::<Method>().map_err(|e| t.cell_error(row, "solver", m, &e.to_string()))?,
+                m => m
+                    .parse::<Method>()
+                    .map_err(|e| t.cell_error(row, "solver", m, &e.to_string()))?,
             },
             rtol: num_or("rtol", d.solver.rtol)?,
             atol: num_or("atol", d.solver.atol)?,

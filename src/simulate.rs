@@ -188,11 +188,12 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
         if self.dir * s.v <= 0.0 && self.dir * self.rec.prev.v > 0.0 {
             self.rec.event = Some(Watch::Reversal);
         }
-        if let Some(h0) = self.h_stop {
-            if s.h >= h0 && self.rec.prev.h < h0 {
-                // If both happen in one step, the earlier one wins (decided when locating).
-                self.rec.event.get_or_insert(Watch::Start);
-            }
+        if let Some(h0) = self.h_stop
+            && s.h >= h0
+            && self.rec.prev.h < h0
+        {
+            // If both happen in one step, the earlier one wins (decided when locating).
+            self.rec.event.get_or_insert(Watch::Start);
         }
         self.rec.event.is_some()
     }
@@ -200,7 +201,14 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
 
 /// h'' = f(h, branch) - p - c_d h'.
 #[inline]
-fn accel(law: &ForceLaw, branch: Branch, preload: f64, damping: Option<f64>, h: f64, v: f64) -> f64 {
+fn accel(
+    law: &ForceLaw,
+    branch: Branch,
+    preload: f64,
+    damping: Option<f64>,
+    h: f64,
+    v: f64,
+) -> f64 {
     let mut a = law.force(h, branch) - preload;
     if let Some(c) = damping {
         a -= c * v;
@@ -222,13 +230,41 @@ fn integrate(
     let (rtol, atol) = (solver.rtol, solver.atol);
     match solver.method {
         Method::Dopri5 => Dopri5::from_param(
-            stroke, start.tau, tau_end, 0.0, y0, rtol, atol, 0.9, 0.04, 0.2, 10.0, h_max, h_first,
-            MAX_STEPS_PER_STROKE, u32::MAX, OutputType::Sparse,
+            stroke,
+            start.tau,
+            tau_end,
+            0.0,
+            y0,
+            rtol,
+            atol,
+            0.9,
+            0.04,
+            0.2,
+            10.0,
+            h_max,
+            h_first,
+            MAX_STEPS_PER_STROKE,
+            u32::MAX,
+            OutputType::Sparse,
         )
         .integrate(),
         Method::Dop853 => Dop853::from_param(
-            stroke, start.tau, tau_end, 0.0, y0, rtol, atol, 0.9, 0.0, 0.333, 6.0, h_max, h_first,
-            MAX_STEPS_PER_STROKE, u32::MAX, OutputType::Sparse,
+            stroke,
+            start.tau,
+            tau_end,
+            0.0,
+            y0,
+            rtol,
+            atol,
+            0.9,
+            0.0,
+            0.333,
+            6.0,
+            h_max,
+            h_first,
+            MAX_STEPS_PER_STROKE,
+            u32::MAX,
+            OutputType::Sparse,
         )
         .integrate(),
         Method::Rk4 => {
@@ -247,7 +283,12 @@ pub struct Simulator<'a> {
 }
 
 impl Simulator<'_> {
-    fn stroke<'r>(&'r self, branch: Branch, rec: &'r mut Recorder, h_stop: Option<f64>) -> Stroke<'r> {
+    fn stroke<'r>(
+        &'r self,
+        branch: Branch,
+        rec: &'r mut Recorder,
+        h_stop: Option<f64>,
+    ) -> Stroke<'r> {
         Stroke {
             law: self.law,
             branch,
@@ -269,7 +310,13 @@ impl Simulator<'_> {
     }
 
     /// Integrates without events from `from` to `tau`, returning the end state.
-    fn advance(&self, branch: Branch, from: &Sample, tau: f64, stats: &mut Stats) -> Result<Sample> {
+    fn advance(
+        &self,
+        branch: Branch,
+        from: &Sample,
+        tau: f64,
+        stats: &mut Stats,
+    ) -> Result<Sample> {
         if tau <= from.tau {
             return Ok(*from);
         }
@@ -287,12 +334,12 @@ impl Simulator<'_> {
             ..self.solver
         };
         // The span is shorter than an accepted step: try it as one step.
-        let s = integrate(&solver, stroke, from, tau, f64::INFINITY, tau - from.tau).map_err(|source| {
-            Error::Integration {
+        let s = integrate(&solver, stroke, from, tau, f64::INFINITY, tau - from.tau).map_err(
+            |source| Error::Integration {
                 stage: "event polishing".into(),
                 source,
-            }
-        })?;
+            },
+        )?;
         stats.add(&s);
         let end = rec.cur;
         let a = self.stroke_accel(branch, end.h, end.v);
@@ -301,11 +348,26 @@ impl Simulator<'_> {
     }
 
     fn stroke_accel(&self, branch: Branch, h: f64, v: f64) -> f64 {
-        accel(self.law, branch, self.scene.preload, self.scene.damping, h, v)
+        accel(
+            self.law,
+            branch,
+            self.scene.preload,
+            self.scene.damping,
+            h,
+            v,
+        )
     }
 
     /// Locates the event in the step (p, q), before step fraction `s_hi`, and polishes it.
-    fn locate(&self, branch: Branch, watch: Watch, p: &Sample, q: &Sample, s_hi: f64, stats: &mut Stats) -> Result<Sample> {
+    fn locate(
+        &self,
+        branch: Branch,
+        watch: Watch,
+        p: &Sample,
+        q: &Sample,
+        s_hi: f64,
+        stats: &mut Stats,
+    ) -> Result<Sample> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
         let g = |h: f64, v: f64| match watch {
@@ -349,7 +411,13 @@ impl Simulator<'_> {
     }
 
     /// Integrates one stroke from `start` until its event or the time limit.
-    fn run_stroke(&self, branch: Branch, start: &Sample, keep: bool, stats: &mut Stats) -> Result<(StrokeEnd, Vec<Sample>)> {
+    fn run_stroke(
+        &self,
+        branch: Branch,
+        start: &Sample,
+        keep: bool,
+        stats: &mut Stats,
+    ) -> Result<(StrokeEnd, Vec<Sample>)> {
         let h_stop = (branch == Branch::Unload).then_some(self.scene.h0);
         let mut rec = Recorder {
             prev: *start,
@@ -368,7 +436,10 @@ impl Simulator<'_> {
         let h_max = travel / self.speed_bound();
         let s = integrate(&self.solver, stroke, start, self.scene.max_time, h_max, 0.0).map_err(
             |source| Error::Integration {
-                stage: format!("the {branch} stroke starting at tau = {:.6e}, h = {:.6}", start.tau, start.h),
+                stage: format!(
+                    "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
+                    start.tau, start.h
+                ),
                 source,
             },
         )?;
@@ -393,7 +464,11 @@ impl Simulator<'_> {
                     (Watch::Reversal, Some(h0)) => {
                         let qu = Quintic::new(&p, &q);
                         let s_rev = qu.root(|_, v| v);
-                        if qu.eval(s_rev).0 >= h0 { (Watch::Start, s_rev) } else { (Watch::Reversal, 1.0) }
+                        if qu.eval(s_rev).0 >= h0 {
+                            (Watch::Start, s_rev)
+                        } else {
+                            (Watch::Reversal, 1.0)
+                        }
                     }
                     _ => (watch, 1.0),
                 };
@@ -439,7 +514,10 @@ impl Simulator<'_> {
             a: self.stroke_accel(Branch::Load, self.scene.h0, -self.scene.v_in),
         };
         stats.n_eval += 1;
-        let push = |trace: &mut Option<&mut Vec<TracePoint>>, s: &Sample, branch: Branch, kind: &'static str| {
+        let push = |trace: &mut Option<&mut Vec<TracePoint>>,
+                    s: &Sample,
+                    branch: Branch,
+                    kind: &'static str| {
             if let Some(t) = trace.as_deref_mut() {
                 t.push(TracePoint {
                     sample: *s,
@@ -511,7 +589,11 @@ impl Simulator<'_> {
                     }
                     branch = next;
                     state = Sample {
-                        a: if next == Branch::Unload { f_unload } else { f_load },
+                        a: if next == Branch::Unload {
+                            f_unload
+                        } else {
+                            f_load
+                        },
                         ..s
                     };
                 }

@@ -13,7 +13,7 @@
 
 use crate::error::Result;
 use crate::impact::Impact;
-use crate::plot::{render_svg, Panel, Series, Style};
+use crate::plot::{Panel, Series, Style, render_svg};
 use crate::quasi_static::Works;
 use crate::scene::Scene;
 use crate::simulate::Outcome;
@@ -39,7 +39,10 @@ impl SweepSeries {
             e_energy: results.iter().map(|(_, r)| r.e_energy).collect(),
             e_paper: results.iter().map(|(_, r)| r.e_paper).collect(),
             h_min: results.iter().map(|(_, r)| r.h_min).collect(),
-            rebound: results.iter().map(|(_, r)| r.outcome == Outcome::Rebound).collect(),
+            rebound: results
+                .iter()
+                .map(|(_, r)| r.outcome == Outcome::Rebound)
+                .collect(),
         }
     }
 
@@ -116,8 +119,18 @@ pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
             y_label: "coefficient of restitution [-]".into(),
             series: vec![
                 series("e (ODE, v_out/v_in)".into(), &s.velocity, &s.e, Style::Line),
-                series("e_energy = sqrt(W_r/W_d)".into(), &s.velocity, &s.e_energy, Style::Dashed),
-                series("sqrt(e_paper) at h_min".into(), &s.velocity, &s.sqrt_paper(), Style::Points),
+                series(
+                    "e_energy = sqrt(W_r/W_d)".into(),
+                    &s.velocity,
+                    &s.e_energy,
+                    Style::Dashed,
+                ),
+                series(
+                    "sqrt(e_paper) at h_min".into(),
+                    &s.velocity,
+                    &s.sqrt_paper(),
+                    Style::Points,
+                ),
             ],
             log_x: log,
             log_y: false,
@@ -131,14 +144,38 @@ pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
 }
 
 /// Dynamic against quasi-static COR: against speed and against h_min, all surfaces.
-pub fn comparison_figure(all: &[SweepSeries], log: bool, thresholds: &[(String, f64)]) -> Result<String> {
+pub fn comparison_figure(
+    all: &[SweepSeries],
+    log: bool,
+    thresholds: &[(String, f64)],
+) -> Result<String> {
     let mut by_speed = Vec::new();
     let mut by_hmin = Vec::new();
     for s in all {
-        by_speed.push(series(format!("{} e", s.name), &s.velocity, &s.e, Style::Line));
-        by_speed.push(series(format!("{} sqrt(e_paper)", s.name), &s.velocity, &s.sqrt_paper(), Style::Dashed));
-        by_hmin.push(series(format!("{} e", s.name), &s.h_min, &s.e, Style::Points));
-        by_hmin.push(series(format!("{} sqrt(e_paper)", s.name), &s.h_min, &s.sqrt_paper(), Style::Line));
+        by_speed.push(series(
+            format!("{} e", s.name),
+            &s.velocity,
+            &s.e,
+            Style::Line,
+        ));
+        by_speed.push(series(
+            format!("{} sqrt(e_paper)", s.name),
+            &s.velocity,
+            &s.sqrt_paper(),
+            Style::Dashed,
+        ));
+        by_hmin.push(series(
+            format!("{} e", s.name),
+            &s.h_min,
+            &s.e,
+            Style::Points,
+        ));
+        by_hmin.push(series(
+            format!("{} sqrt(e_paper)", s.name),
+            &s.h_min,
+            &s.sqrt_paper(),
+            Style::Line,
+        ));
     }
     let panels = vec![
         Panel {
@@ -148,7 +185,10 @@ pub fn comparison_figure(all: &[SweepSeries], log: bool, thresholds: &[(String, 
             series: by_speed,
             log_x: log,
             log_y: false,
-            markers: thresholds.iter().map(|(n, v)| (*v, format!("v_c {n}"))).collect(),
+            markers: thresholds
+                .iter()
+                .map(|(n, v)| (*v, format!("v_c {n}")))
+                .collect(),
         },
         Panel {
             title: "The same against the first maximum approach h_min".into(),
@@ -183,10 +223,26 @@ pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
         markers: vec![],
     };
     let panels = [
-        panel("Fig. 3: deformation work W_d*", "W_d* = W_d / (A_n K sigma) [-]", |w| w.wd),
-        panel("Fig. 4: loss of work W_l*", "W_l* = W_l / (A_n K sigma) [-]", |w| w.wl),
-        panel("Fig. 5: restoration work W_r*", "W_r* = W_r / (A_n K sigma) [-]", |w| w.wr),
-        panel("Fig. 6: coefficient of restitution e_paper", "e_paper = W_r*/W_d* [-]", |w| w.e),
+        panel(
+            "Fig. 3: deformation work W_d*",
+            "W_d* = W_d / (A_n K sigma) [-]",
+            |w| w.wd,
+        ),
+        panel(
+            "Fig. 4: loss of work W_l*",
+            "W_l* = W_l / (A_n K sigma) [-]",
+            |w| w.wl,
+        ),
+        panel(
+            "Fig. 5: restoration work W_r*",
+            "W_r* = W_r / (A_n K sigma) [-]",
+            |w| w.wr,
+        ),
+        panel(
+            "Fig. 6: coefficient of restitution e_paper",
+            "e_paper = W_r*/W_d* [-]",
+            |w| w.e,
+        ),
     ];
     render_svg(&panels, 2)
 }
@@ -204,10 +260,14 @@ pub fn claims(curves: &[(String, Vec<Works>)]) -> Vec<Claim> {
     let mut out = Vec::new();
     let all = |f: &dyn Fn(&[Works]) -> bool| curves.iter().all(|(_, w)| f(w));
     let argmin = |w: &[Works], pick: fn(&Works) -> f64| -> Works {
-        *w.iter().min_by(|a, b| pick(a).total_cmp(&pick(b))).expect("non-empty curve")
+        *w.iter()
+            .min_by(|a, b| pick(a).total_cmp(&pick(b)))
+            .expect("non-empty curve")
     };
     let argmax = |w: &[Works], pick: fn(&Works) -> f64| -> Works {
-        *w.iter().max_by(|a, b| pick(a).total_cmp(&pick(b))).expect("non-empty curve")
+        *w.iter()
+            .max_by(|a, b| pick(a).total_cmp(&pick(b)))
+            .expect("non-empty curve")
     };
     let below: fn(&[Works]) -> Vec<Works> = |w| w.iter().copied().filter(|x| x.h <= 0.0).collect();
     out.push(Claim {
@@ -217,7 +277,9 @@ pub fn claims(curves: &[(String, Vec<Works>)]) -> Vec<Claim> {
     });
     let spread = |w: &[Works]| {
         let above: Vec<f64> = w.iter().filter(|x| x.h >= 0.5).map(|x| x.wd).collect();
-        let (lo, hi) = above.iter().fold((f64::MAX, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
+        let (lo, hi) = above
+            .iter()
+            .fold((f64::MAX, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
         hi / lo
     };
     let worst = curves.iter().map(|(_, w)| spread(w)).fold(1.0, f64::max);
@@ -233,16 +295,34 @@ pub fn claims(curves: &[(String, Vec<Works>)]) -> Vec<Claim> {
     });
     let wr_max: Vec<String> = curves
         .iter()
-        .map(|(n, w)| format!("{n} {:.2}", argmax(&w.iter().copied().filter(|x| x.h >= 0.0).collect::<Vec<_>>(), |x| x.wr).h))
+        .map(|(n, w)| {
+            format!(
+                "{n} {:.2}",
+                argmax(
+                    &w.iter().copied().filter(|x| x.h >= 0.0).collect::<Vec<_>>(),
+                    |x| x.wr
+                )
+                .h
+            )
+        })
         .collect();
-    let wr_min: Vec<String> = curves.iter().map(|(n, w)| format!("{n} {:.2}", argmin(w, |x| x.wr).h)).collect();
+    let wr_min: Vec<String> = curves
+        .iter()
+        .map(|(n, w)| format!("{n} {:.2}", argmin(w, |x| x.wr).h))
+        .collect();
     out.push(Claim {
         claim: "W_r has its maximum at h = 0.5",
         holds: curves.iter().all(|(_, w)| {
-            let m = argmax(&w.iter().copied().filter(|x| x.h >= 0.0).collect::<Vec<_>>(), |x| x.wr);
+            let m = argmax(
+                &w.iter().copied().filter(|x| x.h >= 0.0).collect::<Vec<_>>(),
+                |x| x.wr,
+            );
             (m.h - 0.5).abs() <= 0.25
         }),
-        detail: format!("the maximum of W_r* over h >= 0 is at h = {}", wr_max.join(", ")),
+        detail: format!(
+            "the maximum of W_r* over h >= 0 is at h = {}",
+            wr_max.join(", ")
+        ),
     });
     out.push(Claim {
         claim: "W_r falls to almost zero near h = -1",
@@ -250,7 +330,10 @@ pub fn claims(curves: &[(String, Vec<Works>)]) -> Vec<Claim> {
             let m = argmin(w, |x| x.wr);
             (m.h + 1.0).abs() <= 0.5 && m.wr < 0.1 * argmax(w, |x| x.wr).wr
         }),
-        detail: format!("W_r* has a minimum (not a zero) at h = {}, and rises again below it", wr_min.join(", ")),
+        detail: format!(
+            "W_r* has a minimum (not a zero) at h = {}, and rises again below it",
+            wr_min.join(", ")
+        ),
     });
     let e_min: Vec<String> = curves
         .iter()
@@ -265,7 +348,10 @@ pub fn claims(curves: &[(String, Vec<Works>)]) -> Vec<Claim> {
             let m = argmin(w, |x| x.e);
             (m.h + 1.0).abs() <= 0.5 && m.e < 0.05
         }),
-        detail: format!("minimum of e_paper: {}; e rises again for lower h", e_min.join("; ")),
+        detail: format!(
+            "minimum of e_paper: {}; e rises again for lower h",
+            e_min.join("; ")
+        ),
     });
     out
 }

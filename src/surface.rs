@@ -67,7 +67,10 @@ impl Surface {
             return Err(Error::invalid(
                 &field("sigma"),
                 self.sigma,
-                &format!("must be smaller than the summit radius R = {} (GW asperities are shallow caps)", self.r),
+                &format!(
+                    "must be smaller than the summit radius R = {} (GW asperities are shallow caps)",
+                    self.r
+                ),
             ));
         }
         if self.eps >= self.r {

@@ -6,7 +6,7 @@
 
 use crate::error::{Error, Result};
 use crate::force::ForceLaw;
-use crate::impact::{simulate, Impact};
+use crate::impact::{Impact, simulate};
 use crate::scene::{Scene, SceneSpec};
 use crate::surface::Surface;
 use rayon::prelude::*;
@@ -23,10 +23,18 @@ pub fn velocities(v_min: f64, v_max: f64, points: usize, log: bool) -> Result<Ve
         return Err(Error::invalid("points", 0, "must be >= 1"));
     }
     if points > MAX_POINTS {
-        return Err(Error::invalid("points", points, &format!("at most {MAX_POINTS} per sweep (split the range)")));
+        return Err(Error::invalid(
+            "points",
+            points,
+            &format!("at most {MAX_POINTS} per sweep (split the range)"),
+        ));
     }
     if v_max < v_min {
-        return Err(Error::invalid("v-max", v_max, &format!("must be >= v-min = {v_min}")));
+        return Err(Error::invalid(
+            "v-max",
+            v_max,
+            &format!("must be >= v-min = {v_min}"),
+        ));
     }
     if points == 1 {
         return Ok(vec![v_min]);
@@ -61,7 +69,13 @@ pub fn sweep(
             if cancel.load(Ordering::Relaxed) {
                 return Err(Error::Interrupted);
             }
-            let scene = Scene::new(surface, &SceneSpec { velocity: v, ..spec.clone() })?;
+            let scene = Scene::new(
+                surface,
+                &SceneSpec {
+                    velocity: v,
+                    ..spec.clone()
+                },
+            )?;
             let impact = simulate(&scene, law, None)?;
             progress();
             Ok((scene, impact))

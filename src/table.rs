@@ -60,7 +60,7 @@ impl Table {
         let mut coeffs = vec![0.0; grid.pieces * m];
         for i in 0..grid.pieces {
             let f = &values[i * m..(i + 1) * m];
-            for k in 0..m {
+            for (k, basis_k) in basis.iter().enumerate() {
                 // a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved
                 let mut a: f64 = f
                     .iter()
@@ -74,7 +74,7 @@ impl Table {
                 if k == 0 {
                     a *= 0.5;
                 }
-                for (p, b) in basis[k].iter().enumerate() {
+                for (p, b) in basis_k.iter().enumerate() {
                     coeffs[i * m + p] += a * b;
                 }
             }
@@ -183,7 +183,11 @@ fn chebyshev_monomials(d: usize) -> Vec<Vec<f64>> {
     }
     for k in 2..=d {
         for p in 0..=d {
-            let shifted = if p > 0 { 2.0 * basis[k - 1][p - 1] } else { 0.0 };
+            let shifted = if p > 0 {
+                2.0 * basis[k - 1][p - 1]
+            } else {
+                0.0
+            };
             basis[k][p] = shifted - basis[k - 2][p];
         }
     }

@@ -102,7 +102,9 @@ impl CsvTable {
         }
         match text.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(Some(v)),
-            Ok(v) => Err(self.cell_error(row, column, text, &format!("{v} is not a finite number"))),
+            Ok(v) => {
+                Err(self.cell_error(row, column, text, &format!("{v} is not a finite number")))
+            }
             Err(_) => Err(self.cell_error(row, column, text, "not a number")),
         }
     }

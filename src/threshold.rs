@@ -30,13 +30,28 @@ impl std::fmt::Display for Termination {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         match self {
             Termination::Converged => f.write_str("converged"),
-            Termination::NoTransition { rebound: true } => f.write_str("no transition: rebound over the whole bracket (lower v-lo)"),
-            Termination::NoTransition { rebound: false } => f.write_str("no transition: no rebound over the whole bracket (raise v-hi)"),
-            Termination::MultipleTransitions(c) => {
-                let list: Vec<String> = c.iter().map(|(a, b)| format!("[{a:.4e}, {b:.4e}]")).collect();
-                write!(f, "{} changes of outcome, in {} (narrow the bracket)", c.len(), list.join(" "))
+            Termination::NoTransition { rebound: true } => {
+                f.write_str("no transition: rebound over the whole bracket (lower v-lo)")
             }
-            Termination::Inverted(a, b) => write!(f, "the outcome changes from rebound to no rebound in [{a:.4e}, {b:.4e}]"),
+            Termination::NoTransition { rebound: false } => {
+                f.write_str("no transition: no rebound over the whole bracket (raise v-hi)")
+            }
+            Termination::MultipleTransitions(c) => {
+                let list: Vec<String> = c
+                    .iter()
+                    .map(|(a, b)| format!("[{a:.4e}, {b:.4e}]"))
+                    .collect();
+                write!(
+                    f,
+                    "{} changes of outcome, in {} (narrow the bracket)",
+                    c.len(),
+                    list.join(" ")
+                )
+            }
+            Termination::Inverted(a, b) => write!(
+                f,
+                "the outcome changes from rebound to no rebound in [{a:.4e}, {b:.4e}]"
+            ),
         }
     }
 }
@@ -55,18 +70,32 @@ pub struct Threshold {
 }
 
 /// Finds the transition of `rebounds(v)` in [lo, hi].
-pub fn find(lo: f64, hi: f64, rel_tol: f64, rebounds: impl Fn(f64) -> Result<bool> + Sync) -> Result<Threshold> {
+pub fn find(
+    lo: f64,
+    hi: f64,
+    rel_tol: f64,
+    rebounds: impl Fn(f64) -> Result<bool> + Sync,
+) -> Result<Threshold> {
     crate::error::positive("v-lo", lo)?;
     crate::error::positive("v-hi", hi)?;
     if hi <= lo {
-        return Err(Error::invalid("v-hi", hi, &format!("must be > v-lo = {lo}")));
+        return Err(Error::invalid(
+            "v-hi",
+            hi,
+            &format!("must be > v-lo = {lo}"),
+        ));
     }
     if !(rel_tol > 0.0 && rel_tol < 1.0) {
         return Err(Error::invalid("rel-tol", rel_tol, "must be in (0, 1)"));
     }
     let n = SCAN_POINTS;
-    let scan: Vec<f64> = (0..n).map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64)).collect();
-    let outcomes = scan.par_iter().map(|&v| rebounds(v)).collect::<Result<Vec<bool>>>()?;
+    let scan: Vec<f64> = (0..n)
+        .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
+        .collect();
+    let outcomes = scan
+        .par_iter()
+        .map(|&v| rebounds(v))
+        .collect::<Result<Vec<bool>>>()?;
     let changes: Vec<(f64, f64)> = (1..n)
         .filter(|&i| outcomes[i] != outcomes[i - 1])
         .map(|i| (scan[i - 1], scan[i]))
@@ -80,7 +109,9 @@ pub fn find(lo: f64, hi: f64, rel_tol: f64, rebounds: impl Fn(f64) -> Result<boo
         termination,
     };
     match changes.as_slice() {
-        [] => return Ok(fail(Termination::NoTransition { rebound: outcomes[0] })),
+        [] => Ok(fail(Termination::NoTransition {
+            rebound: outcomes[0],
+        })),
         [(a, b)] if !outcomes[0] => {
             let (mut a, mut b) = (*a, *b);
             while (b - a) / b > rel_tol {

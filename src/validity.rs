@@ -35,7 +35,11 @@ impl YieldCheck {
             Contact::Gw => {
                 let contacting = i0_closed(h_min);
                 let past = i0_closed(h_min + dc0);
-                let fraction = if contacting > 0.0 { past / contacting } else { 0.0 };
+                let fraction = if contacting > 0.0 {
+                    past / contacting
+                } else {
+                    0.0
+                };
                 (fraction, surface.eta * area * past)
             }
             Contact::Sphere => {

@@ -35,7 +35,9 @@ pub struct Point {
 
 /// Tolerances 1e-3 ... 1e-13 in half decades.
 pub fn tolerances() -> Vec<f64> {
-    (0..=20).map(|k| 10f64.powf(-3.0 - 0.5 * k as f64)).collect()
+    (0..=20)
+        .map(|k| 10f64.powf(-3.0 - 0.5 * k as f64))
+        .collect()
 }
 
 /// RK4 steps 4 ... 4e-3 (units of t_s) in half decades.
@@ -46,7 +48,11 @@ pub fn rk4_steps() -> Vec<f64> {
 /// Measures every configuration on `scene` (which must be conservative).
 pub fn measure(scene: &Scene, law: &ForceLaw, repeats: usize) -> Result<Vec<Point>> {
     if !scene.is_conservative_between_reversals() {
-        return Err(Error::invalid("damping", format!("{:?}", scene.terms.damping), "work-precision needs the exact solution, which rate-dependent terms exclude"));
+        return Err(Error::invalid(
+            "damping",
+            format!("{:?}", scene.terms.damping),
+            "work-precision needs the exact solution, which rate-dependent terms exclude",
+        ));
     }
     if repeats == 0 {
         return Err(Error::invalid("repeats", 0, "must be >= 1"));
@@ -55,16 +61,28 @@ pub fn measure(scene: &Scene, law: &ForceLaw, repeats: usize) -> Result<Vec<Poin
     let mut configs: Vec<Solver> = Vec::new();
     for method in [Method::Dopri5, Method::Dop853] {
         for tol in tolerances() {
-            configs.push(Solver { method, rtol: tol, atol: tol, step: 0.0 });
+            configs.push(Solver {
+                method,
+                rtol: tol,
+                atol: tol,
+                step: 0.0,
+            });
         }
     }
     for step in rk4_steps() {
-        configs.push(Solver { method: Method::Rk4, step, ..Solver::default() });
+        configs.push(Solver {
+            method: Method::Rk4,
+            step,
+            ..Solver::default()
+        });
     }
     configs
         .into_iter()
         .map(|solver| {
-            let s = Scene { solver, ..scene.clone() };
+            let s = Scene {
+                solver,
+                ..scene.clone()
+            };
             let first = simulate(&s, law, None)?; // warm-up, and the measured result
             let mut times: Vec<f64> = (0..repeats)
                 .map(|_| {
@@ -77,13 +95,18 @@ pub fn measure(scene: &Scene, law: &ForceLaw, repeats: usize) -> Result<Vec<Poin
             times.sort_by(f64::total_cmp);
             Ok(Point {
                 solver: solver.method.to_string(),
-                tolerance: if solver.method == Method::Rk4 { solver.step } else { solver.rtol },
+                tolerance: if solver.method == Method::Rk4 {
+                    solver.step
+                } else {
+                    solver.rtol
+                },
                 error_e: (first.e - reference.e).abs(),
                 error_h_min: (first.h_min - reference.h_min).abs(),
                 wall_time_s: times[times.len() / 2],
                 n_eval: first.stats.n_eval,
                 n_steps: first.stats.n_steps,
-                outcome_matches: first.outcome == reference.outcome && first.reversals == reference.reversals,
+                outcome_matches: first.outcome == reference.outcome
+                    && first.reversals == reference.reversals,
             })
         })
         .collect()
@@ -91,7 +114,7 @@ pub fn measure(scene: &Scene, law: &ForceLaw, repeats: usize) -> Result<Vec<Poin
 
 /// The log-log diagram: error of e against run time, one line per solver.
 pub fn figure(points: &[Point], title: &str) -> Result<String> {
-    use crate::plot::{render_svg, Panel, Series, Style};
+    use crate::plot::{Panel, Series, Style, render_svg};
     let mut names: Vec<&str> = Vec::new();
     for p in points {
         if !names.contains(&p.solver.as_str()) {
@@ -103,7 +126,11 @@ pub fn figure(points: &[Point], title: &str) -> Result<String> {
             .iter()
             .map(|n| Series {
                 label: n.to_string(),
-                points: points.iter().filter(|p| p.solver == *n).map(|p| (p.wall_time_s, pick(p))).collect(),
+                points: points
+                    .iter()
+                    .filter(|p| p.solver == *n)
+                    .map(|p| (p.wall_time_s, pick(p)))
+                    .collect(),
                 style: Style::LinePoints,
             })
             .collect()

@@ -1,9 +1,9 @@
 //! `gwimpact curves`: the paper's quasi-static energies and COR against h (Figs. 3-6).
 
-use super::{emit, parse_list, Format, SurfaceSource};
+use super::{Format, SurfaceSource, emit, parse_list};
 use clap::Args;
 use gwimpact::error::Result;
-use gwimpact::quasi_static::{grid, works, Works};
+use gwimpact::quasi_static::{Works, grid, works};
 use gwimpact::studies::curves_figure;
 use gwimpact::surface::select;
 use rayon::prelude::*;
@@ -49,10 +49,17 @@ pub fn run(a: CurvesArgs) -> Result<()> {
         .iter()
         .map(|s| {
             let g = s.groups();
-            (s.name.clone(), hs.par_iter().map(|&h| works(&g, h)).collect())
+            (
+                s.name.clone(),
+                hs.par_iter().map(|&h| works(&g, h)).collect(),
+            )
         })
         .collect();
-    let figure = a.plot.as_ref().map(|_| curves_figure(&curves)).transpose()?;
+    let figure = a
+        .plot
+        .as_ref()
+        .map(|_| curves_figure(&curves))
+        .transpose()?;
     let text = match (a.format, &a.out) {
         (Format::Csv, _) | (_, Some(_)) => csv(&curves),
         (Format::Table, None) => table(&curves),

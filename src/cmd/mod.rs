@@ -1,6 +1,5 @@
 //! Subcommands, one file each, and the flags they share.
 
-
 mod curves;
 mod progress;
 mod run;
@@ -18,7 +17,11 @@ use gwimpact::surface::{self, Surface};
 use std::path::PathBuf;
 
 #[derive(Parser)]
-#[command(name = "gwimpact", version, about = "Impact dynamics of a slider on an adhesive rough (Greenwood-Williamson) surface")]
+#[command(
+    name = "gwimpact",
+    version,
+    about = "Impact dynamics of a slider on an adhesive rough (Greenwood-Williamson) surface"
+)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -28,7 +31,6 @@ pub struct Cli {
 enum Command {
     /// List the surfaces (Table 1) with their dimensionless groups
     Surfaces(surfaces::SurfacesArgs),
-
 
     /// The paper's quasi-static work curves and COR against mean separation (Figs. 3-6)
     Curves(curves::CurvesArgs),
@@ -178,7 +180,11 @@ pub fn parse_list(flag: &str, text: &str) -> Result<Vec<f64>> {
             let t = t.trim();
             match t.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(Error::invalid(flag, format!("\"{t}\""), "each entry must be a finite number")),
+                _ => Err(Error::invalid(
+                    flag,
+                    format!("\"{t}\""),
+                    "each entry must be a finite number",
+                )),
             }
         })
         .collect::<Result<Vec<_>>>()?;
@@ -195,10 +201,12 @@ pub fn emit(path: Option<&std::path::Path>, bytes: &[u8]) -> Result<()> {
         None => {
             use std::io::Write;
             let mut out = std::io::stdout().lock();
-            out.write_all(bytes).and_then(|_| out.flush()).map_err(|e| Error::Io {
-                path: "<stdout>".into(),
-                message: e.to_string(),
-            })
+            out.write_all(bytes)
+                .and_then(|_| out.flush())
+                .map_err(|e| Error::Io {
+                    path: "<stdout>".into(),
+                    message: e.to_string(),
+                })
         }
     }
 }

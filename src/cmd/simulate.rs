@@ -1,10 +1,10 @@
 //! `gwimpact simulate`: one impact, reported as a table or one CSV row.
 
-use super::{emit, sig, Format, PhysicsArgs, SolverArgs, SurfaceSource};
+use super::{Format, PhysicsArgs, SolverArgs, SurfaceSource, emit, sig};
 use clap::Args;
-use gwimpact::error::{positive, Result};
-use gwimpact::impact::{simulate, Impact};
-use gwimpact::report::{trace_csv, ImpactRow};
+use gwimpact::error::{Result, positive};
+use gwimpact::impact::{Impact, simulate};
+use gwimpact::report::{ImpactRow, trace_csv};
 use gwimpact::scene::Scene;
 use gwimpact::surface::select;
 use std::path::PathBuf;
@@ -50,20 +50,32 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     let row = ImpactRow::new(&scene, &impact);
     let exact = if a.exact {
         if !scene.is_conservative_between_reversals() {
-            return Err(gwimpact::error::Error::invalid("exact", "with --damping", "the exact solution needs a scene without rate-dependent terms"));
+            return Err(gwimpact::error::Error::invalid(
+                "exact",
+                "with --damping",
+                "the exact solution needs a scene without rate-dependent terms",
+            ));
         }
-        Some(gwimpact::exact::solve(&law.energy(), &scene.dimless(), scene.max_reversals))
+        Some(gwimpact::exact::solve(
+            &law.energy(),
+            &scene.dimless(),
+            scene.max_reversals,
+        ))
     } else {
         None
     };
     match a.format {
         Format::Csv => {
-            let mut csv = String::from_utf8_lossy(&gwimpact::output::csv_bytes(&[row])?).into_owned();
+            let mut csv =
+                String::from_utf8_lossy(&gwimpact::output::csv_bytes(&[row])?).into_owned();
             if let Some(x) = exact {
                 // Append the exact solution's columns to the header and the row.
                 let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
                 lines[0].push_str(",outcome_exact,e_exact,h_min_exact,reversals_exact");
-                lines[1].push_str(&format!(",{},{},{},{}", x.outcome, x.e, x.h_min, x.reversals));
+                lines[1].push_str(&format!(
+                    ",{},{},{},{}",
+                    x.outcome, x.e, x.h_min, x.reversals
+                ));
                 csv = lines.join("\n") + "\n";
             }
             emit(None, csv.as_bytes())
@@ -85,26 +97,66 @@ fn table(scene: &Scene, r: &Impact) -> String {
     let d = scene.dimless();
     let mut lines = vec![
         format!("surface        {}", scene.surface.name),
-        format!("velocity       {} m/s   (V_in = {} v_s, v_s = {} m/s, t_s = {} s)", sig(scene.velocity), sig(d.v_in), sig(scene.velocity_scale()), sig(scene.time_scale())),
-        format!("mass           {} kg{}", sig(scene.mass), default_note(scene.mass, gwimpact::scene::DEFAULT_MASS)),
-        format!("area           {} m^2{}", sig(scene.area), default_note(scene.area, gwimpact::scene::DEFAULT_AREA)),
-        format!("start gap      {} m = {} sigma{}", sig(scene.start_gap), sig(d.h0), default_note(scene.start_gap, gwimpact::scene::DEFAULT_START_GAP)),
-        format!("contact        {:?}, adhesion {}", scene.contact, if scene.adhesion { "on" } else { "off" }),
-        format!("solver         {} rtol {} atol {}", scene.solver.method, sig(scene.solver.rtol), sig(scene.solver.atol)),
+        format!(
+            "velocity       {} m/s   (V_in = {} v_s, v_s = {} m/s, t_s = {} s)",
+            sig(scene.velocity),
+            sig(d.v_in),
+            sig(scene.velocity_scale()),
+            sig(scene.time_scale())
+        ),
+        format!(
+            "mass           {} kg{}",
+            sig(scene.mass),
+            default_note(scene.mass, gwimpact::scene::DEFAULT_MASS)
+        ),
+        format!(
+            "area           {} m^2{}",
+            sig(scene.area),
+            default_note(scene.area, gwimpact::scene::DEFAULT_AREA)
+        ),
+        format!(
+            "start gap      {} m = {} sigma{}",
+            sig(scene.start_gap),
+            sig(d.h0),
+            default_note(scene.start_gap, gwimpact::scene::DEFAULT_START_GAP)
+        ),
+        format!(
+            "contact        {:?}, adhesion {}",
+            scene.contact,
+            if scene.adhesion { "on" } else { "off" }
+        ),
+        format!(
+            "solver         {} rtol {} atol {}",
+            scene.solver.method,
+            sig(scene.solver.rtol),
+            sig(scene.solver.atol)
+        ),
         format!("outcome        {}", r.outcome),
         format!("e              {:.10}", r.e),
         format!("e_energy       {:.10}", r.e_energy),
     ];
     if let Some(ep) = r.e_paper {
-        lines.push(format!("e_paper        {:.10}   (energy ratio; sqrt = {})", ep, sig(ep.max(0.0).sqrt())));
+        lines.push(format!(
+            "e_paper        {:.10}   (energy ratio; sqrt = {})",
+            ep,
+            sig(ep.max(0.0).sqrt())
+        ));
     }
     lines.extend([
-        format!("h_min          {:.8} sigma   (d_min = {} m)", r.h_min, sig(r.d_min)),
+        format!(
+            "h_min          {:.8} sigma   (d_min = {} m)",
+            r.h_min,
+            sig(r.d_min)
+        ),
         format!("reversals      {}", r.reversals),
         format!("h_final        {:.8} sigma", r.h_final),
         format!("contact time   {} s", sig(r.contact_time)),
         format!("peak force     {} N", sig(r.peak_force)),
-        format!("yield          delta_c = {} m; {} of contacting summits past it at h_min", sig(r.yield_check.delta_c), sig(r.yield_check.fraction)),
+        format!(
+            "yield          delta_c = {} m; {} of contacting summits past it at h_min",
+            sig(r.yield_check.delta_c),
+            sig(r.yield_check.fraction)
+        ),
         format!("stats          {}", r.stats),
     ]);
     lines.join("\n") + "\n"

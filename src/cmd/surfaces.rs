@@ -1,6 +1,6 @@
 //! `gwimpact surfaces`: the raw inputs and derived groups of every surface.
 
-use super::{emit, sig, Format, SurfaceSource};
+use super::{Format, SurfaceSource, emit, sig};
 use clap::Args;
 use gwimpact::error::Result;
 
@@ -20,7 +20,10 @@ pub fn run(a: SurfacesArgs) -> Result<()> {
             out.push_str("name,eta,R,sigma,gamma,K,Y,eps,t,A0,B0,R0,eps0,t0\n");
             for s in &surfaces {
                 let g = s.groups();
-                let cells = [s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t, g.a0, g.b0, g.r0, g.eps0, g.t0];
+                let cells = [
+                    s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t, g.a0, g.b0, g.r0, g.eps0,
+                    g.t0,
+                ];
                 let cells: Vec<String> = cells.iter().map(|v| format!("{v:e}")).collect();
                 out.push_str(&format!("{},{}\n", s.name, cells.join(",")));
             }

@@ -1,11 +1,11 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
-use super::{emit, progress, PhysicsArgs, SolverArgs, SurfaceSource};
+use super::{PhysicsArgs, SolverArgs, SurfaceSource, emit, progress};
 use clap::Args;
 use gwimpact::error::Result;
 use gwimpact::report::ImpactRow;
 use gwimpact::scene::Scene;
-use gwimpact::studies::{sweep_figure, SweepSeries};
+use gwimpact::studies::{SweepSeries, sweep_figure};
 use gwimpact::surface::select;
 use gwimpact::sweep::{sweep, velocities};
 use std::path::PathBuf;
@@ -58,6 +58,19 @@ pub fn run(a: SweepArgs) -> Result<()> {
         let law = Scene::new(s, &spec)?.force_law();
         let results = sweep(s, &spec, &law, &vs, &|| bar.inc(1), &progress::CANCEL)?;
         rows.extend(results.iter().map(|(scene, r)| ImpactRow::new(scene, r)));
+        let past_yield = results
+            .iter()
+            .filter(|(_, r)| r.yield_check.is_significant())
+            .count();
+        if past_yield > 0 {
+            bar.suspend(|| {
+                eprintln!(
+                    "warning: {}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
+                    s.name,
+                    results.len()
+                )
+            });
+        }
         series.push(SweepSeries::new(&s.name, &results));
     }
     bar.finish_and_clear();

@@ -1,13 +1,13 @@
 //! `gwimpact threshold`: the sticking threshold v_c of one surface or all.
 
-use super::{emit, Format, PhysicsArgs, SolverArgs, SurfaceSource};
+use super::{Format, PhysicsArgs, SolverArgs, SurfaceSource, emit};
 use clap::Args;
 use gwimpact::error::Result;
 use gwimpact::impact::simulate;
 use gwimpact::scene::{Scene, SceneSpec};
 use gwimpact::simulate::Outcome;
 use gwimpact::surface::select;
-use gwimpact::threshold::{find, Termination, Threshold};
+use gwimpact::threshold::{Termination, Threshold, find};
 
 #[derive(Args)]
 pub struct ThresholdArgs {
@@ -34,10 +34,22 @@ pub struct ThresholdArgs {
 }
 
 /// The ODE threshold of one surface.
-pub fn ode_threshold(surface: &gwimpact::surface::Surface, spec: &SceneSpec, lo: f64, hi: f64, rel_tol: f64) -> Result<Threshold> {
+pub fn ode_threshold(
+    surface: &gwimpact::surface::Surface,
+    spec: &SceneSpec,
+    lo: f64,
+    hi: f64,
+    rel_tol: f64,
+) -> Result<Threshold> {
     let law = Scene::new(surface, spec)?.force_law();
     find(lo, hi, rel_tol, |v| {
-        let scene = Scene::new(surface, &SceneSpec { velocity: v, ..spec.clone() })?;
+        let scene = Scene::new(
+            surface,
+            &SceneSpec {
+                velocity: v,
+                ..spec.clone()
+            },
+        )?;
         Ok(simulate(&scene, &law, None)?.outcome == Outcome::Rebound)
     })
 }
@@ -59,13 +71,22 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
         Format::Csv => {
             out.push_str("surface,v_crit,v_lo,v_hi,iterations,termination\n");
             for (n, t) in &results {
-                out.push_str(&format!("{n},{:e},{:e},{:e},{},\"{}\"\n", t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination));
+                out.push_str(&format!(
+                    "{n},{:e},{:e},{:e},{},\"{}\"\n",
+                    t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination
+                ));
             }
         }
         Format::Table => {
-            out.push_str(&format!("{:<14} {:>14} {:>14} {:>14} {:>6}  {}\n", "surface", "v_crit[m/s]", "v_lo", "v_hi", "iter", "termination"));
+            out.push_str(&format!(
+                "{:<14} {:>14} {:>14} {:>14} {:>6}  {}\n",
+                "surface", "v_crit[m/s]", "v_lo", "v_hi", "iter", "termination"
+            ));
             for (n, t) in &results {
-                out.push_str(&format!("{n:<14} {:>14.8e} {:>14.8e} {:>14.8e} {:>6}  {}\n", t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination));
+                out.push_str(&format!(
+                    "{n:<14} {:>14.8e} {:>14.8e} {:>14.8e} {:>6}  {}\n",
+                    t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination
+                ));
             }
         }
     }

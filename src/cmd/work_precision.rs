@@ -1,8 +1,8 @@
 //! `gwimpact work-precision`: error against run time for every integrator.
 
-use super::{emit, PhysicsArgs, SolverArgs, SurfaceSource};
+use super::{PhysicsArgs, SolverArgs, SurfaceSource, emit};
 use clap::Args;
-use gwimpact::error::{positive, Result};
+use gwimpact::error::{Result, positive};
 use gwimpact::output::{csv_bytes, write_atomic};
 use gwimpact::scene::Scene;
 use gwimpact::surface::select;
@@ -36,7 +36,12 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     positive("velocity", a.velocity)?;
     let surfaces = a.source.load()?;
     let surface = select(&surfaces, &a.surface)?[0];
-    let defaults = SolverArgs { solver: "dop853".into(), rtol: 1e-10, atol: 1e-12, step: 0.05 };
+    let defaults = SolverArgs {
+        solver: "dop853".into(),
+        rtol: 1e-10,
+        atol: 1e-12,
+        step: 0.05,
+    };
     let scene = Scene::new(surface, &a.physics.spec(&defaults, a.velocity)?)?;
     let law = scene.force_law();
     let points = measure(&scene, &law, a.repeats)?;

@@ -1,0 +1,216 @@
+//! Every scene of `cases/extreme.csv` (impact speeds from 1e-5 to 10 m/s, stiff,
+//! adhesion-free, 10x adhesion, tiny and huge start gaps, sigma, R and eps at
+//! the ends of their physical ranges, sphere contact, heavy damping, limits)
+//! must end as the file expects within a bounded number of steps, with every
+//! output finite, 0 <= e <= 1, no energy created, and ODE = exact where the
+//! exact solution applies.
+//!
+//! Tolerances: e <= 1 + 1e-8 and |e - e_energy| <= 1e-6 allow the integrator's
+//! error at the default rtol = 1e-10 on the stiffest scenes (measured: < 1e-9);
+//! a tighter bound would test the integrator, not the physics.
+
+use gwimpact::exact;
+use gwimpact::force::Contact;
+use gwimpact::impact::simulate;
+use gwimpact::report::ImpactRow;
+use gwimpact::scene::{Scene, SceneSpec, Terms};
+use gwimpact::simulate::{MAX_STEPS_PER_STROKE, Outcome};
+use gwimpact::surface::{Surface, builtin_surfaces};
+
+struct Case {
+    name: String,
+    surface: Surface,
+    spec: SceneSpec,
+    expect: String,
+}
+
+fn cases() -> Vec<Case> {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/extreme.csv")).unwrap();
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_reader(text.as_bytes());
+    let header = reader.headers().unwrap().clone();
+    let surfaces = builtin_surfaces();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            let get = |c: &str| {
+                r.get(header.iter().position(|h| h == c).unwrap())
+                    .unwrap()
+                    .trim()
+                    .to_string()
+            };
+            let num = |c: &str| (!get(c).is_empty()).then(|| get(c).parse::<f64>().unwrap());
+            let base = surfaces.iter().find(|s| s.name == get("surface")).unwrap();
+            let surface = Surface {
+                sigma: num("sigma").unwrap_or(base.sigma),
+                r: num("R").unwrap_or(base.r),
+                gamma: num("gamma").unwrap_or(base.gamma),
+                eps: num("eps").unwrap_or(base.eps),
+                ..base.clone()
+            };
+            let d = SceneSpec::default();
+            let spec = SceneSpec {
+                mass: num("mass").unwrap_or(d.mass),
+                area: num("area").unwrap_or(d.area),
+                start_gap: num("start_gap").unwrap_or(d.start_gap),
+                velocity: num("velocity").unwrap(),
+                contact: if get("contact") == "sphere" {
+                    Contact::Sphere
+                } else {
+                    Contact::Gw
+                },
+                adhesion: get("adhesion") != "false",
+                terms: Terms {
+                    damping: num("damping"),
+                    preload: num("preload"),
+                },
+                max_reversals: num("max_reversals").map_or(d.max_reversals, |v| v as u32),
+                ..d
+            };
+            Case {
+                name: get("name"),
+                surface,
+                spec,
+                expect: get("expect"),
+            }
+        })
+        .collect()
+}
+
+fn finite_row(row: &ImpactRow) -> bool {
+    [
+        row.velocity,
+        row.e,
+        row.e_energy,
+        row.h_min,
+        row.d_min,
+        row.h_final,
+        row.contact_time,
+        row.peak_force,
+        row.v_out,
+        row.yield_fraction,
+        row.yield_count,
+    ]
+    .iter()
+    .chain(row.e_paper.iter())
+    .all(|v| v.is_finite())
+}
+
+#[test]
+fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
+    let cases = cases();
+    assert!(cases.len() >= 20, "{} scenes", cases.len());
+    for c in cases {
+        let scene = match Scene::new(&c.surface, &c.spec) {
+            Ok(s) => s,
+            Err(e) => {
+                assert_eq!(c.expect, "error", "{}: unexpected error {e}", c.name);
+                let msg = e.to_string();
+                assert!(
+                    e.is_input_error() && !msg.contains('\n') && msg.contains('='),
+                    "{}: unclear error {msg}",
+                    c.name
+                );
+                continue;
+            }
+        };
+        assert_ne!(c.expect, "error", "{}: expected an input error", c.name);
+        let law = scene.force_law();
+        let r = simulate(&scene, &law, None).unwrap_or_else(|e| panic!("{}: {e}", c.name));
+        let row = ImpactRow::new(&scene, &r);
+        eprintln!(
+            "{:28} {:9} e={:.6} ee={:.6} hmin={:.3} rev={} steps={} ev={}",
+            c.name,
+            r.outcome.to_string(),
+            r.e,
+            r.e_energy,
+            r.h_min,
+            r.reversals,
+            r.stats.n_steps,
+            r.stats.n_eval
+        );
+        assert_eq!(r.outcome.to_string(), c.expect, "{}: {:?}", c.name, row);
+        assert!(finite_row(&row), "{}: non-finite output {row:?}", c.name);
+        assert!(
+            r.stats.n_steps <= u64::from(MAX_STEPS_PER_STROKE) * u64::from(r.reversals + 1),
+            "{}: {} steps",
+            c.name,
+            r.stats.n_steps
+        );
+        assert!(
+            r.stats.n_steps < 200_000,
+            "{}: {} steps",
+            c.name,
+            r.stats.n_steps
+        );
+        assert!((0.0..=1.0 + 1e-8).contains(&r.e), "{}: e = {}", c.name, r.e);
+        assert!(
+            (0.0..=1.0).contains(&r.e_energy),
+            "{}: e_energy = {}",
+            c.name,
+            r.e_energy
+        );
+        assert_eq!(
+            r.e > 0.0,
+            r.outcome == Outcome::Rebound,
+            "{}: e and outcome",
+            c.name
+        );
+        // Energy never created: the rebound carries at most the stored-minus-lost work.
+        if r.outcome == Outcome::Rebound {
+            if scene.is_conservative_between_reversals() {
+                assert!(
+                    (r.e - r.e_energy).abs() <= 1e-6,
+                    "{}: e {} e_energy {}",
+                    c.name,
+                    r.e,
+                    r.e_energy
+                );
+            } else {
+                assert!(
+                    r.e <= r.e_energy + 1e-9,
+                    "{}: damping must only take energy: {} > {}",
+                    c.name,
+                    r.e,
+                    r.e_energy
+                );
+            }
+        }
+        if scene.is_conservative_between_reversals() {
+            let x = exact::solve(&law.energy(), &scene.dimless(), scene.max_reversals);
+            assert_eq!(
+                (r.outcome, r.reversals),
+                (x.outcome, x.reversals),
+                "{}: ODE vs exact",
+                c.name
+            );
+            assert!(
+                (r.e - x.e).abs() <= 1e-6,
+                "{}: e {} vs exact {}",
+                c.name,
+                r.e,
+                x.e
+            );
+            assert!(
+                (r.h_min - x.h_min).abs() <= 1e-6 * x.h_min.abs().max(1.0),
+                "{}: h_min {} vs {}",
+                c.name,
+                r.h_min,
+                x.h_min
+            );
+        }
+        if c.name.contains("past_yield") {
+            assert!(
+                r.yield_check.is_significant(),
+                "{}: must warn about yield",
+                c.name
+            );
+        }
+        if c.name.starts_with("gamma_zero") {
+            assert!((r.e - 1.0).abs() < 1e-9, "{}: e = {}", c.name, r.e);
+        }
+    }
+}
