@@ -38,6 +38,9 @@ pub enum Error {
     /// The run was interrupted by the user.
     #[error("interrupted")]
     Interrupted,
+    /// Some of several computations failed (each reported before); `what` names the job.
+    #[error("{what}: {message}")]
+    Failed { what: String, message: String },
 }
 
 pub type Result<T> = std::result::Result<T, Error>;
@@ -64,13 +67,24 @@ impl Error {
     }
 }
 
+/// A number as a message shows it: plain when short, else in exponent form
+/// (so 1e300 is not printed as 301 digits).
+pub fn show(value: f64) -> String {
+    let plain = value.to_string();
+    if plain.len() <= 10 {
+        plain
+    } else {
+        format!("{value:e}")
+    }
+}
+
 /// Checks that `value` is finite and > 0.
 pub fn positive(name: &str, value: f64) -> Result<f64> {
     if !value.is_finite() {
         return Err(Error::invalid(name, value, "must be a finite number"));
     }
     if value <= 0.0 {
-        return Err(Error::invalid(name, value, "must be > 0"));
+        return Err(Error::invalid(name, show(value), "must be > 0"));
     }
     Ok(value)
 }
@@ -81,7 +95,27 @@ pub fn non_negative(name: &str, value: f64) -> Result<f64> {
         return Err(Error::invalid(name, value, "must be a finite number"));
     }
     if value < 0.0 {
-        return Err(Error::invalid(name, value, "must be >= 0"));
+        return Err(Error::invalid(name, show(value), "must be >= 0"));
+    }
+    Ok(value)
+}
+
+/// Checks that `value` is finite and in [lo, hi]; `unit` is appended to the bounds in messages.
+pub fn in_range(name: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<f64> {
+    if !value.is_finite() {
+        return Err(Error::invalid(name, value, "must be a finite number"));
+    }
+    if !(lo..=hi).contains(&value) {
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
+        return Err(Error::invalid(
+            name,
+            show(value),
+            &format!("must be in [{}, {}]{unit}", show(lo), show(hi)),
+        ));
     }
     Ok(value)
 }

@@ -7,12 +7,10 @@ use crate::error::{Error, Result};
 use std::io::Write;
 use std::path::Path;
 
-/// Writes `bytes` to `path` atomically.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io_err = |e: std::io::Error| Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    };
+/// Checks that `path` can be an output file (its folder exists, it is not a
+/// folder), so a command can refuse a bad path before any work; returns the
+/// file name and the folder.
+pub fn check_writable(path: &Path) -> Result<(std::ffi::OsString, std::path::PathBuf)> {
     let name = path
         .file_name()
         .ok_or_else(|| Error::invalid("output path", path.display(), "names no file"))?;
@@ -26,6 +24,22 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
             message: format!("folder {} does not exist", dir.display()),
         });
     }
+    if path.is_dir() {
+        return Err(Error::Io {
+            path: path.display().to_string(),
+            message: "is a folder, not a file".into(),
+        });
+    }
+    Ok((name.to_os_string(), dir))
+}
+
+/// Writes `bytes` to `path` atomically.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let io_err = |e: std::io::Error| Error::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    };
+    let (name, dir) = check_writable(path)?;
     let tmp = dir.join(format!(
         ".{}.tmp-{}",
         name.to_string_lossy(),

@@ -44,6 +44,8 @@ pub struct Series {
     /// The `(x, y)` points, drawn in this order.
     pub points: Vec<(f64, f64)>,
     pub style: Style,
+    /// Palette index; `None` takes the series' own index in its panel.
+    pub colour: Option<usize>,
 }
 
 /// One chart of the grid.
@@ -144,6 +146,7 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
     let marker_xs = panel.markers.iter().map(|m| m.0);
     let x = Axis::fit(points.iter().map(|p| p.0).chain(marker_xs), panel.log_x);
     let y = Axis::fit(points.iter().map(|p| p.1), panel.log_y);
+    let legend_corner = emptiest_corner(&points, &x, &y);
 
     let mut builder = ChartBuilder::on(area);
     builder
@@ -177,7 +180,7 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
     if panel.series.iter().any(|s| !s.label.is_empty()) {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend_corner)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.5))
             .label_font(("sans-serif", 13))
@@ -187,13 +190,43 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
     Ok(())
 }
 
+/// The corner of the plot with the fewest data points (the upper right on a tie),
+/// where the legend hides the least: each corner region is 45 % of either axis.
+fn emptiest_corner(points: &[(f64, f64)], x: &Axis, y: &Axis) -> SeriesLabelPosition {
+    let frac = |a: &Axis, v: f64| (a.plotted(v) - a.lo) / (a.hi - a.lo);
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let count = |right: bool, upper: bool| {
+        points
+            .iter()
+            .filter(|&&(px, py)| {
+                let (fx, fy) = (frac(x, px), frac(y, py));
+                (if right { fx > 0.55 } else { fx < 0.45 })
+                    && (if upper { fy > 0.55 } else { fy < 0.45 })
+            })
+            .count()
+    };
+    let mut best = (SeriesLabelPosition::UpperRight, usize::MAX);
+    for (pos, right, upper) in corners {
+        let n = count(right, upper);
+        if n < best.1 {
+            best = (pos, n);
+        }
+    }
+    best.0
+}
+
 /// A chart of one panel, on its two axes.
 type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<Axis, Axis>>;
 
-/// Draws one series in its style and the colour of its index, and registers its legend
+/// Draws one series in its style and the colour of its index (or its own), and registers its legend
 /// entry.
 fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Series) -> Result<()> {
-    let colour = PALETTE[index % PALETTE.len()];
+    let colour = PALETTE[series.colour.unwrap_or(index) % PALETTE.len()];
     let line = colour.stroke_width(2);
     let dot = colour.filled();
     let axes = chart.as_coord_spec();
@@ -493,6 +526,7 @@ mod tests {
             label: label.into(),
             points,
             style,
+            colour: None,
         }
     }
 

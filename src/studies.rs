@@ -106,6 +106,7 @@ fn series(label: String, x: &[f64], y: &[f64], style: Style) -> Series {
         label,
         points: xy(x, y),
         style,
+        colour: None,
     }
 }
 
@@ -143,59 +144,47 @@ pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
     render_svg(&panels, panels.len().min(3))
 }
 
-/// Dynamic against quasi-static COR: against speed and against h_min, all surfaces.
-pub fn comparison_figure(
-    all: &[SweepSeries],
-    log: bool,
-    thresholds: &[(String, f64)],
-) -> Result<String> {
+/// Dynamic against quasi-static COR, against speed and against the depth of the
+/// first approach -h_min: e solid, sqrt(e_paper) dashed, one colour per series
+/// of sweeps; thresholds marked (unlabelled; their values are in the summary).
+pub fn comparison_figure(all: &[SweepSeries], log: bool, thresholds: &[f64]) -> Result<String> {
     let mut by_speed = Vec::new();
-    let mut by_hmin = Vec::new();
-    for s in all {
-        by_speed.push(series(
-            format!("{} e", s.name),
-            &s.velocity,
-            &s.e,
-            Style::Line,
-        ));
-        by_speed.push(series(
-            format!("{} sqrt(e_paper)", s.name),
-            &s.velocity,
-            &s.sqrt_paper(),
-            Style::Dashed,
-        ));
-        by_hmin.push(series(
-            format!("{} e", s.name),
-            &s.h_min,
-            &s.e,
-            Style::Points,
-        ));
-        by_hmin.push(series(
-            format!("{} sqrt(e_paper)", s.name),
-            &s.h_min,
-            &s.sqrt_paper(),
-            Style::Line,
-        ));
+    let mut by_depth = Vec::new();
+    for (k, s) in all.iter().enumerate() {
+        let paper = s.sqrt_paper();
+        let depth: Vec<f64> = s.h_min.iter().map(|h| -h).collect();
+        for (panel, x) in [(&mut by_speed, &s.velocity), (&mut by_depth, &depth)] {
+            panel.push(Series {
+                colour: Some(k),
+                ..series(format!("{} e", s.name), x, &s.e, Style::Line)
+            });
+            panel.push(Series {
+                colour: Some(k),
+                ..series(
+                    format!("{} sqrt(e_paper)", s.name),
+                    x,
+                    &paper,
+                    Style::Dashed,
+                )
+            });
+        }
     }
     let panels = vec![
         Panel {
-            title: "Dynamic (e) and quasi-static (sqrt e_paper) COR against speed".into(),
+            title: "Dynamic e (solid) and quasi-static sqrt(e_paper) (dashed)".into(),
             x_label: "impact speed v_in [m/s]".into(),
             y_label: "COR [-]".into(),
             series: by_speed,
             log_x: log,
             log_y: false,
-            markers: thresholds
-                .iter()
-                .map(|(n, v)| (*v, format!("v_c {n}")))
-                .collect(),
+            markers: thresholds.iter().map(|v| (*v, String::new())).collect(),
         },
         Panel {
-            title: "The same against the first maximum approach h_min".into(),
-            x_label: "h_min = d_min / sigma [-]".into(),
+            title: "The same against the depth of the first approach".into(),
+            x_label: "-h_min = -d_min / sigma [-]".into(),
             y_label: "COR [-]".into(),
-            series: by_hmin,
-            log_x: false,
+            series: by_depth,
+            log_x: true,
             log_y: false,
             markers: vec![],
         },
@@ -216,6 +205,7 @@ pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
                 label: name.clone(),
                 points: w.iter().map(|w| (w.h, pick(w))).collect(),
                 style: Style::Line,
+                colour: None,
             })
             .collect(),
         log_x: false,

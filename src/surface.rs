@@ -15,6 +15,20 @@ pub const BUILTIN_SURFACES: &str = include_str!("../cases/surfaces.csv");
 /// Column names of a surfaces file, in order.
 pub const SURFACE_COLUMNS: [&str; 9] = ["name", "eta", "R", "sigma", "gamma", "K", "Y", "eps", "t"];
 
+/// The physical range accepted for each raw input (column, lowest, highest, unit).
+/// Wide on purpose (real head-disk surfaces sit well inside): a value outside is
+/// a unit mistake, not a surface.
+pub const SURFACE_RANGES: [(&str, f64, f64, &str); 8] = [
+    ("eta", 1e6, 1e18, "1/m^2"),
+    ("R", 1e-8, 1e-2, "m"),
+    ("sigma", 1e-11, 1e-6, "m"),
+    ("gamma", 0.0, 10.0, "N/m"),
+    ("K", 1e5, 1e13, "Pa"),
+    ("Y", 1e5, 1e12, "Pa"),
+    ("eps", 1e-11, 1e-8, "m"),
+    ("t", 0.0, 1e-5, "m"),
+];
+
 /// One combined head-disk surface, SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Surface {
@@ -63,21 +77,38 @@ impl Surface {
         }
         crate::error::non_negative(&field("gamma"), self.gamma)?;
         crate::error::non_negative(&field("t"), self.t)?;
+        for (name, value) in [
+            ("eta", self.eta),
+            ("R", self.r),
+            ("sigma", self.sigma),
+            ("gamma", self.gamma),
+            ("K", self.k),
+            ("Y", self.y),
+            ("eps", self.eps),
+            ("t", self.t),
+        ] {
+            if let Some(&(_, lo, hi, unit)) = SURFACE_RANGES.iter().find(|r| r.0 == name) {
+                crate::error::in_range(&field(name), value, lo, hi, unit)?;
+            }
+        }
         if self.sigma >= self.r {
             return Err(Error::invalid(
                 &field("sigma"),
-                self.sigma,
+                crate::error::show(self.sigma),
                 &format!(
                     "must be smaller than the summit radius R = {} (GW asperities are shallow caps)",
-                    self.r
+                    crate::error::show(self.r)
                 ),
             ));
         }
         if self.eps >= self.r {
             return Err(Error::invalid(
                 &field("eps"),
-                self.eps,
-                &format!("must be smaller than the summit radius R = {}", self.r),
+                crate::error::show(self.eps),
+                &format!(
+                    "must be smaller than the summit radius R = {}",
+                    crate::error::show(self.r)
+                ),
             ));
         }
         Ok(())
@@ -155,10 +186,7 @@ pub fn load_surfaces(path: Option<&std::path::Path>) -> Result<Vec<Surface>> {
     match path {
         None => Ok(builtin_surfaces()),
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| Error::Io {
-                path: p.display().to_string(),
-                message: e.to_string(),
-            })?;
+            let text = crate::table_csv::read_text(p)?;
             parse_surfaces(&p.display().to_string(), &text)
         }
     }

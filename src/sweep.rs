@@ -15,10 +15,27 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// The largest sweep accepted (a bigger one is refused, not attempted).
 pub const MAX_POINTS: usize = 1_000_000;
 
+/// The fastest impact accepted [m/s]: far past the model's elastic range (a few
+/// m/s), and where the integrator still resolves the stroke.
+pub const MAX_VELOCITY: f64 = 1e3;
+
+/// Checks an impact speed: finite, > 0 and at most [`MAX_VELOCITY`].
+pub fn check_speed(name: &str, v: f64) -> Result<f64> {
+    crate::error::positive(name, v)?;
+    if v > MAX_VELOCITY {
+        return Err(Error::invalid(
+            name,
+            crate::error::show(v),
+            &format!("at most {MAX_VELOCITY} m/s (an impact speed of the head on the disk)"),
+        ));
+    }
+    Ok(v)
+}
+
 /// `points` speeds from `v_min` to `v_max`, evenly spaced or (log) geometric.
 pub fn velocities(v_min: f64, v_max: f64, points: usize, log: bool) -> Result<Vec<f64>> {
-    crate::error::positive("v-min", v_min)?;
-    crate::error::positive("v-max", v_max)?;
+    check_speed("v-min", v_min)?;
+    check_speed("v-max", v_max)?;
     if points == 0 {
         return Err(Error::invalid("points", 0, "must be >= 1"));
     }

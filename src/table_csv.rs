@@ -3,6 +3,24 @@
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 
+/// Reads `path` as UTF-8 text; a byte that is not UTF-8 is reported with its line.
+pub fn read_text(path: &std::path::Path) -> Result<String> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| Error::Io {
+        path: file.clone(),
+        message: e.to_string(),
+    })?;
+    String::from_utf8(bytes).map_err(|e| {
+        let good = e.utf8_error().valid_up_to();
+        let line = 1 + e.as_bytes()[..good].iter().filter(|&&b| b == b'\n').count() as u64;
+        Error::Csv {
+            file,
+            line,
+            message: "not valid UTF-8 text (save the file as UTF-8 CSV)".into(),
+        }
+    })
+}
+
 /// A parsed CSV: its header and its data rows with their line numbers.
 pub struct CsvTable {
     pub file: String,
@@ -35,7 +53,23 @@ impl CsvTable {
             .map_err(|e| csv_err(1, format!("cannot read the header: {e}")))?
             .clone();
         if header.iter().all(|h| h.is_empty()) {
-            return Err(csv_err(1, "empty file: no header".into()));
+            let expected = required.join(",");
+            return Err(
+                if text
+                    .lines()
+                    .all(|l| l.trim().is_empty() || l.trim_start().starts_with('#'))
+                {
+                    csv_err(
+                        1,
+                        format!("empty file: no header (expected the columns {expected})"),
+                    )
+                } else {
+                    csv_err(
+                        1,
+                        format!("the header names no column (expected {expected})"),
+                    )
+                },
+            );
         }
         let mut columns = HashMap::new();
         for (i, name) in header.iter().enumerate() {

@@ -69,6 +69,34 @@ pub struct Threshold {
     pub termination: Termination,
 }
 
+/// The tightest relative bracket width accepted: a few ulps of a speed (tighter
+/// cannot be reached by bisection in floating point).
+pub const MIN_REL_TOL: f64 = 1e-14;
+
+/// Checks a search bracket and tolerance (what [`find`] refuses), before any work.
+pub fn check(lo: f64, hi: f64, rel_tol: f64) -> Result<()> {
+    crate::sweep::check_speed("v-lo", lo)?;
+    crate::sweep::check_speed("v-hi", hi)?;
+    if hi <= lo {
+        return Err(Error::invalid(
+            "v-hi",
+            crate::error::show(hi),
+            &format!(
+                "must be > v-lo = {} (an empty or inverted bracket)",
+                crate::error::show(lo)
+            ),
+        ));
+    }
+    if !(MIN_REL_TOL..1.0).contains(&rel_tol) {
+        return Err(Error::invalid(
+            "rel-tol",
+            crate::error::show(rel_tol),
+            &format!("must be in [{MIN_REL_TOL:e}, 1)"),
+        ));
+    }
+    Ok(())
+}
+
 /// Finds the transition of `rebounds(v)` in [lo, hi].
 pub fn find(
     lo: f64,
@@ -76,18 +104,7 @@ pub fn find(
     rel_tol: f64,
     rebounds: impl Fn(f64) -> Result<bool> + Sync,
 ) -> Result<Threshold> {
-    crate::error::positive("v-lo", lo)?;
-    crate::error::positive("v-hi", hi)?;
-    if hi <= lo {
-        return Err(Error::invalid(
-            "v-hi",
-            hi,
-            &format!("must be > v-lo = {lo}"),
-        ));
-    }
-    if !(rel_tol > 0.0 && rel_tol < 1.0) {
-        return Err(Error::invalid("rel-tol", rel_tol, "must be in (0, 1)"));
-    }
+    check(lo, hi, rel_tol)?;
     let n = SCAN_POINTS;
     let scan: Vec<f64> = (0..n)
         .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
@@ -116,6 +133,9 @@ pub fn find(
             let (mut a, mut b) = (*a, *b);
             while (b - a) / b > rel_tol {
                 let m = (a * b).sqrt();
+                if m <= a || m >= b {
+                    break; // a and b are adjacent floats: no narrower bracket exists
+                }
                 iterations += 1;
                 if rebounds(m)? {
                     b = m;

@@ -132,6 +132,7 @@ pub fn figure(points: &[Point], title: &str) -> Result<String> {
                     .map(|p| (p.wall_time_s, pick(p)))
                     .collect(),
                 style: Style::LinePoints,
+                colour: None,
             })
             .collect()
     };

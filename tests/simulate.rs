@@ -5,12 +5,13 @@
 //! impact is ~1e-10 in e (measured by `work-precision`), so 1e-7 (issue 3) has
 //! three orders of margin; the exact solution is accurate to its tables, ~1e-13.
 
+use approx::assert_relative_eq;
 use gwimpact::exact;
 use gwimpact::force::{Contact, ForceLaw};
-use gwimpact::impact::{simulate, Impact};
-use gwimpact::scene::{Scene, SceneSpec, Solver, Method};
+use gwimpact::impact::{Impact, simulate};
+use gwimpact::scene::{Method, Scene, SceneSpec, Solver};
 use gwimpact::simulate::{Outcome, TracePoint};
-use gwimpact::surface::{builtin_surfaces, Surface};
+use gwimpact::surface::{Surface, builtin_surfaces};
 
 fn run(surface: &Surface, spec: &SceneSpec, law: &ForceLaw) -> (Scene, Impact) {
     let scene = Scene::new(surface, spec).unwrap();
@@ -19,7 +20,10 @@ fn run(surface: &Surface, spec: &SceneSpec, law: &ForceLaw) -> (Scene, Impact) {
 }
 
 fn spec_at(v: f64) -> SceneSpec {
-    SceneSpec { velocity: v, ..SceneSpec::default() }
+    SceneSpec {
+        velocity: v,
+        ..SceneSpec::default()
+    }
 }
 
 /// Thresholds of the three surfaces with the defaults, from the exact solution.
@@ -43,7 +47,13 @@ fn velocity_ratio_matches_energy_ratio_on_rebounds() {
             let (_, r) = run(&s, &spec_at(v), &law);
             if r.outcome == Outcome::Rebound {
                 rebounds += 1;
-                assert!((r.e - r.e_energy).abs() <= 1e-7, "{} v = {v}: e = {} e_energy = {}", s.name, r.e, r.e_energy);
+                assert!(
+                    (r.e - r.e_energy).abs() <= 1e-7,
+                    "{} v = {v}: e = {} e_energy = {}",
+                    s.name,
+                    r.e,
+                    r.e_energy
+                );
                 assert!(r.e > 0.0 && r.e < 1.0);
             }
         }
@@ -57,21 +67,51 @@ fn ode_agrees_with_the_exact_solution_on_rebounds_near_threshold_and_stuck_cases
         let vc = exact_threshold(&s);
         let law = Scene::new(&s, &spec_at(0.05)).unwrap().force_law();
         let energy = law.energy();
-        let speeds = [0.002, 0.01, 0.02, 0.03, vc * 0.99, vc * 1.001, vc * 1.01, 0.05, 0.1, 0.3, 1.0];
+        let speeds = [
+            0.002,
+            0.01,
+            0.02,
+            0.03,
+            vc * 0.99,
+            vc * 1.001,
+            vc * 1.01,
+            0.05,
+            0.1,
+            0.3,
+            1.0,
+        ];
         let mut multi_reversal_stuck = 0;
         for v in speeds {
             let (scene, r) = run(&s, &spec_at(v), &law);
             let x = exact::solve(&energy, &scene.dimless(), scene.max_reversals);
             assert_eq!(r.outcome, x.outcome, "{} v = {v}", s.name);
             assert_eq!(r.reversals, x.reversals, "{} v = {v}", s.name);
-            assert!((r.e - x.e).abs() <= 1e-7, "{} v = {v}: {} vs {}", s.name, r.e, x.e);
-            assert!((r.h_min - x.h_min).abs() <= 1e-7 * x.h_min.abs().max(1.0), "{} v = {v}: h_min", s.name);
-            assert!((r.h_final - x.h_final).abs() <= 1e-6 * x.h_final.abs().max(1.0), "{} v = {v}: h_final", s.name);
+            assert!(
+                (r.e - x.e).abs() <= 1e-7,
+                "{} v = {v}: {} vs {}",
+                s.name,
+                r.e,
+                x.e
+            );
+            assert!(
+                (r.h_min - x.h_min).abs() <= 1e-7 * x.h_min.abs().max(1.0),
+                "{} v = {v}: h_min",
+                s.name
+            );
+            assert!(
+                (r.h_final - x.h_final).abs() <= 1e-6 * x.h_final.abs().max(1.0),
+                "{} v = {v}: h_final",
+                s.name
+            );
             if r.outcome == Outcome::Stuck && r.reversals >= 3 {
                 multi_reversal_stuck += 1;
             }
         }
-        assert!(multi_reversal_stuck >= 3, "{}: stuck cases with several reversals: {multi_reversal_stuck}", s.name);
+        assert!(
+            multi_reversal_stuck >= 3,
+            "{}: stuck cases with several reversals: {multi_reversal_stuck}",
+            s.name
+        );
         // Just above the threshold the slider rebounds slowly; just below it does not.
         let (_, above) = run(&s, &spec_at(vc * 1.001), &law);
         let (_, below) = run(&s, &spec_at(vc * 0.99), &law);
@@ -95,15 +135,30 @@ fn e_rises_like_the_square_root_of_the_excess_speed_above_threshold() {
 fn smooth_sphere_reproduces_hertz_compression_and_contact_time() {
     for s in builtin_surfaces() {
         for v in [0.01, 0.1, 1.0] {
-            let spec = SceneSpec { velocity: v, contact: Contact::Sphere, adhesion: false, ..SceneSpec::default() };
+            let spec = SceneSpec {
+                velocity: v,
+                contact: Contact::Sphere,
+                adhesion: false,
+                ..SceneSpec::default()
+            };
             let scene = Scene::new(&s, &spec).unwrap();
             let law = scene.force_law();
             let r = simulate(&scene, &law, None).unwrap();
             let delta_max = (5.0 * scene.mass * v * v / (4.0 * s.k * s.r.sqrt())).powf(0.4);
             let t_contact = 2.943275 * delta_max / v;
             assert_eq!(r.outcome, Outcome::Rebound);
-            assert!((-r.d_min / delta_max - 1.0).abs() < 1e-6, "{} v = {v}: {} vs {delta_max}", s.name, -r.d_min);
-            assert!((r.contact_time / t_contact - 1.0).abs() < 1e-6, "{} v = {v}: {} vs {t_contact}", s.name, r.contact_time);
+            assert!(
+                (-r.d_min / delta_max - 1.0).abs() < 1e-6,
+                "{} v = {v}: {} vs {delta_max}",
+                s.name,
+                -r.d_min
+            );
+            assert!(
+                (r.contact_time / t_contact - 1.0).abs() < 1e-6,
+                "{} v = {v}: {} vs {t_contact}",
+                s.name,
+                r.contact_time
+            );
             // The Hertz force is only C^1 at first touch (f'' ~ delta^-1/2), which costs the
             // embedded error estimate some accuracy on the crossing step: 1e-8, not 1e-10.
             assert!((r.e - 1.0).abs() < 1e-8, "{} v = {v}: e = {}", s.name, r.e);
@@ -129,12 +184,20 @@ fn no_adhesion_gives_e_one() {
 #[test]
 fn capture_by_reversal_limit_is_reported_as_captured() {
     let s = &builtin_surfaces()[0];
-    let spec = SceneSpec { velocity: 0.03, max_reversals: 2, ..SceneSpec::default() };
+    let spec = SceneSpec {
+        velocity: 0.03,
+        max_reversals: 2,
+        ..SceneSpec::default()
+    };
     let law = Scene::new(s, &spec).unwrap().force_law();
     let (_, r) = run(s, &spec, &law);
     assert_eq!(r.outcome, Outcome::Captured);
     assert_eq!(r.reversals, 2);
-    let spec = SceneSpec { velocity: 0.03, max_time: 1e-9, ..SceneSpec::default() };
+    let spec = SceneSpec {
+        velocity: 0.03,
+        max_time: 1e-9,
+        ..SceneSpec::default()
+    };
     let (_, r) = run(s, &spec, &law);
     assert_eq!(r.outcome, Outcome::Captured);
     assert_eq!(r.reversals, 0);
@@ -149,18 +212,32 @@ fn trace_has_every_step_and_the_events_and_conserves_energy_between_contacts() {
     let r = simulate(&scene, &law, Some(&mut trace)).unwrap();
     assert_eq!(trace.first().unwrap().kind, "start");
     assert_eq!(trace.last().unwrap().kind, "rebound");
-    assert_eq!(trace.iter().filter(|p| p.kind == "reversal").count() as u32, r.reversals);
+    assert_eq!(
+        trace.iter().filter(|p| p.kind == "reversal").count() as u32,
+        r.reversals
+    );
     assert!(trace.windows(2).all(|p| p[1].sample.tau >= p[0].sample.tau));
     let bytes = gwimpact::report::trace_csv(&scene, &law, &trace).unwrap();
     let text = String::from_utf8(bytes).unwrap();
     assert!(text.starts_with("t,d,h,v,force,branch,kinetic_energy,energy_lost,kind\n"));
     // Lost energy never decreases (to the integrator's energy error, ~rtol per
     // step of KE_in: 1e-9 KE_in over the run) and ends at KE_in (1 - e^2).
-    let lost: Vec<f64> = text.lines().skip(1).map(|l| l.split(',').nth(7).unwrap().parse().unwrap()).collect();
+    let lost: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(7).unwrap().parse().unwrap())
+        .collect();
     let ke_in = 0.5 * scene.mass * scene.velocity.powi(2);
-    assert!(lost.windows(2).all(|p| p[1] >= p[0] - 1e-9 * ke_in), "energy lost is monotone");
+    assert!(
+        lost.windows(2).all(|p| p[1] >= p[0] - 1e-9 * ke_in),
+        "energy lost is monotone"
+    );
     let expected = ke_in * (1.0 - r.e * r.e);
-    assert!((lost.last().unwrap() - expected).abs() < 1e-8 * ke_in, "{} vs {expected}", lost.last().unwrap());
+    assert!(
+        (lost.last().unwrap() - expected).abs() < 1e-8 * ke_in,
+        "{} vs {expected}",
+        lost.last().unwrap()
+    );
 }
 
 #[test]
@@ -168,12 +245,35 @@ fn dopri5_agrees_with_dop853_and_rk4_converges() {
     let s = &builtin_surfaces()[1];
     let scene = Scene::new(s, &spec_at(0.1)).unwrap();
     let law = scene.force_law();
-    let e = |solver: Solver| run(s, &SceneSpec { solver, ..spec_at(0.1) }, &law).1.e;
+    let e = |solver: Solver| {
+        run(
+            s,
+            &SceneSpec {
+                solver,
+                ..spec_at(0.1)
+            },
+            &law,
+        )
+        .1
+        .e
+    };
     let reference = exact::solve(&law.energy(), &scene.dimless(), scene.max_reversals).e;
-    let dopri = e(Solver { method: Method::Dopri5, rtol: 1e-11, atol: 1e-13, ..Solver::default() });
+    let dopri = e(Solver {
+        method: Method::Dopri5,
+        rtol: 1e-11,
+        atol: 1e-13,
+        ..Solver::default()
+    });
     assert!((dopri - reference).abs() < 1e-7);
     // RK4 is 4th order: halving the step cuts the error ~16x.
-    let err = |step: f64| (e(Solver { method: Method::Rk4, step, ..Solver::default() }) - reference).abs();
+    let err = |step: f64| {
+        (e(Solver {
+            method: Method::Rk4,
+            step,
+            ..Solver::default()
+        }) - reference)
+            .abs()
+    };
     let (e1, e2) = (err(4.0), err(2.0));
     assert!(e2 < e1 / 8.0 && e2 < 1e-5, "rk4 errors {e1:e} {e2:e}");
 }
@@ -182,11 +282,19 @@ fn dopri5_agrees_with_dop853_and_rk4_converges() {
 fn yield_is_flagged_only_past_the_ceb_interference() {
     let s = &builtin_surfaces()[0];
     let dc = gwimpact::validity::critical_interference(s);
-    assert!((dc / s.sigma - 99.0).abs() < 1.0, "delta_c = {} sigma (MODEL.md: about 99)", dc / s.sigma);
+    assert!(
+        (dc / s.sigma - 99.0).abs() < 1.0,
+        "delta_c = {} sigma (MODEL.md: about 99)",
+        dc / s.sigma
+    );
     let law = Scene::new(s, &spec_at(0.05)).unwrap().force_law();
     let (_, slow) = run(s, &spec_at(0.05), &law);
     assert!(!slow.yield_check.is_significant() && slow.yield_check.fraction < 1e-100);
     let (_, fast) = run(s, &spec_at(10.0), &law);
     assert!(fast.h_min < -99.0);
-    assert!(fast.yield_check.is_significant() && fast.yield_check.fraction > 0.1, "{:?}", fast.yield_check);
+    assert!(
+        fast.yield_check.is_significant() && fast.yield_check.fraction > 0.1,
+        "{:?}",
+        fast.yield_check
+    );
 }

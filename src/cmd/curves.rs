@@ -1,8 +1,8 @@
 //! `gwimpact curves`: the paper's quasi-static energies and COR against h (Figs. 3-6).
 
-use super::{Format, SurfaceSource, emit, parse_list};
+use super::{Format, SurfaceSource, check_outputs, emit, parse_list};
 use clap::Args;
-use gwimpact::error::Result;
+use gwimpact::error::{Result, in_range};
 use gwimpact::quasi_static::{Works, grid, works};
 use gwimpact::studies::curves_figure;
 use gwimpact::surface::select;
@@ -38,11 +38,25 @@ pub struct CurvesArgs {
     source: SurfaceSource,
 }
 
+/// The largest |h| accepted: far outside the Gaussian summit heights, and a
+/// compression of 1000 sigma is already past any shallow-cap asperity.
+const MAX_H: f64 = 1000.0;
+
 pub fn run(a: CurvesArgs) -> Result<()> {
     let hs = match &a.h {
         Some(list) => parse_list("h", list)?,
         None => grid(a.h_min, a.h_max, a.points)?,
     };
+    let unit = "(mean separation in units of sigma)";
+    if a.h.is_some() {
+        for &h in &hs {
+            in_range("h", h, -MAX_H, MAX_H, unit)?;
+        }
+    } else {
+        in_range("h-min", a.h_min, -MAX_H, MAX_H, unit)?;
+        in_range("h-max", a.h_max, -MAX_H, MAX_H, unit)?;
+    }
+    check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
     let curves: Vec<(String, Vec<Works>)> = chosen

@@ -92,13 +92,13 @@ pub enum ContactArg {
 #[derive(Args, Clone)]
 pub struct PhysicsArgs {
     /// slider mass [kg]
-    #[arg(long, default_value_t = scene::DEFAULT_MASS)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_MASS)]
     pub mass: f64,
     /// nominal contact area A_n [m^2]
-    #[arg(long, default_value_t = scene::DEFAULT_AREA)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_AREA)]
     pub area: f64,
     /// start (and rebound) gap d0 [m]
-    #[arg(long, default_value_t = scene::DEFAULT_START_GAP)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_START_GAP)]
     pub start_gap: f64,
     /// contact model: GW ensemble or one smooth sphere of radius R
     #[arg(long, value_enum, default_value_t = ContactArg::Gw)]
@@ -107,16 +107,16 @@ pub struct PhysicsArgs {
     #[arg(long)]
     pub no_adhesion: bool,
     /// viscous damping c [N s/m] (optional term; rate-dependent)
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub damping: Option<f64>,
     /// constant force towards the disk [N] (optional term)
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub preload: Option<f64>,
     /// reversals before the run is called captured
-    #[arg(long, default_value_t = scene::DEFAULT_MAX_REVERSALS)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_MAX_REVERSALS)]
     pub max_reversals: u32,
     /// simulated time before the run is called captured [s]
-    #[arg(long, default_value_t = scene::DEFAULT_MAX_TIME)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_MAX_TIME)]
     pub max_time: f64,
 }
 
@@ -127,13 +127,13 @@ pub struct SolverArgs {
     #[arg(long, default_value = "dop853")]
     pub solver: String,
     /// relative tolerance
-    #[arg(long, default_value_t = Solver::default().rtol)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = Solver::default().rtol)]
     pub rtol: f64,
     /// absolute tolerance (dimensionless h and V)
-    #[arg(long, default_value_t = Solver::default().atol)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = Solver::default().atol)]
     pub atol: f64,
     /// fixed step for rk4, in units of t_s
-    #[arg(long, default_value_t = Solver::default().step)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = Solver::default().step)]
     pub step: f64,
 }
 
@@ -192,6 +192,28 @@ pub fn parse_list(flag: &str, text: &str) -> Result<Vec<f64>> {
         return Err(Error::invalid(flag, text, "empty list"));
     }
     Ok(values)
+}
+
+/// Refuses output paths that cannot be written (missing folder, a folder) before
+/// any work, so a failing command creates no file and leaves existing ones intact.
+pub fn check_outputs(paths: &[Option<&std::path::Path>]) -> Result<()> {
+    for p in paths.iter().flatten() {
+        gwimpact::output::check_writable(p)?;
+    }
+    Ok(())
+}
+
+/// The one surface named `name` (`all` is refused: `command` takes one surface).
+pub fn one_surface<'a>(surfaces: &'a [Surface], name: &str, command: &str) -> Result<&'a Surface> {
+    if name == "all" {
+        let known: Vec<&str> = surfaces.iter().map(|s| s.name.as_str()).collect();
+        return Err(Error::invalid(
+            "surface",
+            name,
+            &format!("{command} takes one surface (one of {})", known.join(", ")),
+        ));
+    }
+    Ok(surface::select(surfaces, name)?[0])
 }
 
 /// Writes `bytes` to `path` atomically, or to stdout when `path` is None.

@@ -133,10 +133,10 @@ pub fn run(a: RunArgs) -> Result<()> {
             &a.out_dir.join("cor_vs_velocity.svg"),
             sweep_figure(&all, log)?.as_bytes(),
         )?;
-        let thresholds: Vec<(String, f64)> = done
+        let thresholds: Vec<f64> = done
             .iter()
             .filter(|r| r.ode.termination == Termination::Converged)
-            .map(|r| (r.row.name.clone(), r.ode.v_crit))
+            .map(|r| r.ode.v_crit)
             .collect();
         write_atomic(
             &a.out_dir.join("comparison.svg"),

@@ -1,12 +1,13 @@
 //! `gwimpact simulate`: one impact, reported as a table or one CSV row.
 
-use super::{Format, PhysicsArgs, SolverArgs, SurfaceSource, emit, sig};
+use super::{
+    Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, emit, one_surface, sig,
+};
 use clap::Args;
-use gwimpact::error::{Result, positive};
+use gwimpact::error::Result;
 use gwimpact::impact::{Impact, simulate};
 use gwimpact::report::{ImpactRow, trace_csv};
 use gwimpact::scene::Scene;
-use gwimpact::surface::select;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -15,7 +16,7 @@ pub struct SimulateArgs {
     #[arg(long)]
     surface: String,
     /// impact speed v_in > 0 [m/s]
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     velocity: f64,
     #[command(flatten)]
     physics: PhysicsArgs,
@@ -34,10 +35,18 @@ pub struct SimulateArgs {
 }
 
 pub fn run(a: SimulateArgs) -> Result<()> {
-    positive("velocity", a.velocity)?;
+    gwimpact::sweep::check_speed("velocity", a.velocity)?;
+    check_outputs(&[a.trace.as_deref()])?;
     let surfaces = a.source.load()?;
-    let surface = select(&surfaces, &a.surface)?[0];
+    let surface = one_surface(&surfaces, &a.surface, "simulate")?;
     let scene = Scene::new(surface, &a.physics.spec(&a.solver, a.velocity)?)?;
+    if a.exact && !scene.is_conservative_between_reversals() {
+        return Err(gwimpact::error::Error::invalid(
+            "damping",
+            gwimpact::error::show(scene.terms.damping.unwrap_or(0.0)),
+            "--exact needs a scene without rate-dependent terms (leave out --damping or --exact)",
+        ));
+    }
     let law = scene.force_law();
     let mut trace = a.trace.as_ref().map(|_| Vec::new());
     let impact = simulate(&scene, &law, trace.as_mut())?;
@@ -49,13 +58,6 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     }
     let row = ImpactRow::new(&scene, &impact);
     let exact = if a.exact {
-        if !scene.is_conservative_between_reversals() {
-            return Err(gwimpact::error::Error::invalid(
-                "exact",
-                "with --damping",
-                "the exact solution needs a scene without rate-dependent terms",
-            ));
-        }
         Some(gwimpact::exact::solve(
             &law.energy(),
             &scene.dimless(),

@@ -1,6 +1,6 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
-use super::{PhysicsArgs, SolverArgs, SurfaceSource, emit, progress};
+use super::{PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, emit, progress};
 use clap::Args;
 use gwimpact::error::Result;
 use gwimpact::report::ImpactRow;
@@ -16,10 +16,10 @@ pub struct SweepArgs {
     #[arg(long)]
     surface: String,
     /// lowest impact speed [m/s]
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     v_min: f64,
     /// highest impact speed [m/s]
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     v_max: f64,
     /// number of speeds
     #[arg(long)]
@@ -43,6 +43,7 @@ pub struct SweepArgs {
 
 pub fn run(a: SweepArgs) -> Result<()> {
     let vs = velocities(a.v_min, a.v_max, a.points, a.log)?;
+    check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
     let spec = a.physics.spec(&a.solver, vs[0])?;

@@ -15,13 +15,13 @@ pub struct ThresholdArgs {
     #[arg(long)]
     surface: String,
     /// lower end of the bracket [m/s]
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1e-3)]
     v_lo: f64,
     /// upper end of the bracket [m/s]
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
     v_hi: f64,
     /// relative width of the final bracket
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1e-6)]
     rel_tol: f64,
     #[command(flatten)]
     physics: PhysicsArgs,
@@ -55,9 +55,14 @@ pub fn ode_threshold(
 }
 
 pub fn run(a: ThresholdArgs) -> Result<()> {
+    gwimpact::threshold::check(a.v_lo, a.v_hi, a.rel_tol)?;
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
     let spec = a.physics.spec(&a.solver, a.v_lo)?;
+    // Validate the scene of every surface before any work.
+    for s in &chosen {
+        Scene::new(s, &spec)?;
+    }
     let mut results = Vec::new();
     for s in chosen {
         let t = ode_threshold(s, &spec, a.v_lo, a.v_hi, a.rel_tol)?;

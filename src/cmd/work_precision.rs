@@ -1,11 +1,10 @@
 //! `gwimpact work-precision`: error against run time for every integrator.
 
-use super::{PhysicsArgs, SolverArgs, SurfaceSource, emit};
+use super::{PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, emit, one_surface};
 use clap::Args;
-use gwimpact::error::{Result, positive};
+use gwimpact::error::{Error, Result};
 use gwimpact::output::{csv_bytes, write_atomic};
 use gwimpact::scene::Scene;
-use gwimpact::surface::select;
 use gwimpact::work_precision::{figure, measure};
 use std::path::PathBuf;
 
@@ -15,7 +14,7 @@ pub struct WorkPrecisionArgs {
     #[arg(long)]
     surface: String,
     /// impact speed [m/s]
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     velocity: f64,
     #[command(flatten)]
     physics: PhysicsArgs,
@@ -32,10 +31,28 @@ pub struct WorkPrecisionArgs {
     plot: Option<PathBuf>,
 }
 
+/// The most timed runs per configuration (49 configurations are measured).
+const MAX_REPEATS: usize = 1000;
+
 pub fn run(a: WorkPrecisionArgs) -> Result<()> {
-    positive("velocity", a.velocity)?;
+    gwimpact::sweep::check_speed("velocity", a.velocity)?;
+    if !(1..=MAX_REPEATS).contains(&a.repeats) {
+        return Err(Error::invalid(
+            "repeats",
+            a.repeats,
+            &format!("must be in [1, {MAX_REPEATS}]"),
+        ));
+    }
+    if let Some(c) = a.physics.damping.filter(|&c| c != 0.0) {
+        return Err(Error::invalid(
+            "damping",
+            gwimpact::error::show(c),
+            "work-precision compares with the exact solution, which rate-dependent terms exclude (leave out --damping)",
+        ));
+    }
+    check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     let surfaces = a.source.load()?;
-    let surface = select(&surfaces, &a.surface)?[0];
+    let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
     let defaults = SolverArgs {
         solver: "dop853".into(),
         rtol: 1e-10,
