@@ -147,18 +147,8 @@ fn smooth_sphere_reproduces_hertz_compression_and_contact_time() {
             let delta_max = (5.0 * scene.mass * v * v / (4.0 * s.k * s.r.sqrt())).powf(0.4);
             let t_contact = 2.943275 * delta_max / v;
             assert_eq!(r.outcome, Outcome::Rebound);
-            assert!(
-                (-r.d_min / delta_max - 1.0).abs() < 1e-6,
-                "{} v = {v}: {} vs {delta_max}",
-                s.name,
-                -r.d_min
-            );
-            assert!(
-                (r.contact_time / t_contact - 1.0).abs() < 1e-6,
-                "{} v = {v}: {} vs {t_contact}",
-                s.name,
-                r.contact_time
-            );
+            assert_relative_eq!(-r.d_min, delta_max, max_relative = 1e-6);
+            assert_relative_eq!(r.contact_time, t_contact, max_relative = 1e-6);
             // The Hertz force is only C^1 at first touch (f'' ~ delta^-1/2), which costs the
             // embedded error estimate some accuracy on the crossing step: 1e-8, not 1e-10.
             assert!((r.e - 1.0).abs() < 1e-8, "{} v = {v}: e = {}", s.name, r.e);
