@@ -110,7 +110,33 @@ fn series(label: String, x: &[f64], y: &[f64], style: Style) -> Series {
     }
 }
 
-/// e, e_energy and sqrt(e_paper) against speed, one panel per surface, thresholds marked.
+/// The four CORs of one sweep against `x`: e, e_energy, e_paper and sqrt(e_paper).
+fn cor_series(s: &SweepSeries, x: &[f64]) -> Vec<Series> {
+    let paper: Vec<f64> = s.e_paper.iter().map(|p| p.unwrap_or(f64::NAN)).collect();
+    vec![
+        series("e (ODE, v_out/v_in)".into(), x, &s.e, Style::Line),
+        series(
+            "e_energy = sqrt(W_r/W_d)".into(),
+            x,
+            &s.e_energy,
+            Style::Dashed,
+        ),
+        series(
+            "sqrt(e_paper) at h_min".into(),
+            x,
+            &s.sqrt_paper(),
+            Style::Points,
+        ),
+        series(
+            "e_paper = W_r*/W_d* at h_min".into(),
+            x,
+            &paper,
+            Style::Dashed,
+        ),
+    ]
+}
+
+/// e, e_energy, e_paper and sqrt(e_paper) against speed, one panel per sweep, thresholds marked.
 pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
     let panels: Vec<Panel> = all
         .iter()
@@ -118,21 +144,7 @@ pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
             title: format!("{}: COR against impact speed", s.name),
             x_label: "impact speed v_in [m/s]".into(),
             y_label: "coefficient of restitution [-]".into(),
-            series: vec![
-                series("e (ODE, v_out/v_in)".into(), &s.velocity, &s.e, Style::Line),
-                series(
-                    "e_energy = sqrt(W_r/W_d)".into(),
-                    &s.velocity,
-                    &s.e_energy,
-                    Style::Dashed,
-                ),
-                series(
-                    "sqrt(e_paper) at h_min".into(),
-                    &s.velocity,
-                    &s.sqrt_paper(),
-                    Style::Points,
-                ),
-            ],
+            series: cor_series(s, &s.velocity),
             log_x: log,
             log_y: false,
             markers: s
@@ -144,52 +156,48 @@ pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
     render_svg(&panels, panels.len().min(3))
 }
 
-/// Dynamic against quasi-static COR, against speed and against the depth of the
-/// first approach -h_min: e solid, sqrt(e_paper) dashed, one colour per series
-/// of sweeps; thresholds marked (unlabelled; their values are in the summary).
+/// Dynamic against quasi-static COR: an overview against speed (e solid,
+/// sqrt(e_paper) dashed, one colour per sweep, thresholds marked), then one panel
+/// per sweep against the depth of the first approach -h_min with all four CORs.
 pub fn comparison_figure(all: &[SweepSeries], log: bool, thresholds: &[f64]) -> Result<String> {
-    let mut by_speed = Vec::new();
-    let mut by_depth = Vec::new();
+    let mut overview = Vec::new();
     for (k, s) in all.iter().enumerate() {
-        let paper = s.sqrt_paper();
-        let depth: Vec<f64> = s.h_min.iter().map(|h| -h).collect();
-        for (panel, x) in [(&mut by_speed, &s.velocity), (&mut by_depth, &depth)] {
-            panel.push(Series {
-                colour: Some(k),
-                ..series(format!("{} e", s.name), x, &s.e, Style::Line)
-            });
-            panel.push(Series {
-                colour: Some(k),
-                ..series(
-                    format!("{} sqrt(e_paper)", s.name),
-                    x,
-                    &paper,
-                    Style::Dashed,
-                )
-            });
-        }
+        overview.push(Series {
+            colour: Some(k),
+            ..series(format!("{} e", s.name), &s.velocity, &s.e, Style::Line)
+        });
+        overview.push(Series {
+            colour: Some(k),
+            ..series(
+                format!("{} sqrt(e_paper)", s.name),
+                &s.velocity,
+                &s.sqrt_paper(),
+                Style::Dashed,
+            )
+        });
     }
-    let panels = vec![
-        Panel {
-            title: "Dynamic e (solid) and quasi-static sqrt(e_paper) (dashed)".into(),
-            x_label: "impact speed v_in [m/s]".into(),
-            y_label: "COR [-]".into(),
-            series: by_speed,
-            log_x: log,
-            log_y: false,
-            markers: thresholds.iter().map(|v| (*v, String::new())).collect(),
-        },
-        Panel {
-            title: "The same against the depth of the first approach".into(),
+    let mut panels = vec![Panel {
+        title: "Dynamic e (solid) and quasi-static sqrt(e_paper) (dashed)".into(),
+        x_label: "impact speed v_in [m/s]".into(),
+        y_label: "COR [-]".into(),
+        series: overview,
+        log_x: log,
+        log_y: false,
+        markers: thresholds.iter().map(|v| (*v, String::new())).collect(),
+    }];
+    for s in all {
+        let depth: Vec<f64> = s.h_min.iter().map(|h| -h).collect();
+        panels.push(Panel {
+            title: format!("{}: against the first approach", s.name),
             x_label: "-h_min = -d_min / sigma [-]".into(),
             y_label: "COR [-]".into(),
-            series: by_depth,
+            series: cor_series(s, &depth),
             log_x: true,
             log_y: false,
             markers: vec![],
-        },
-    ];
-    render_svg(&panels, 2)
+        });
+    }
+    render_svg(&panels, 3)
 }
 
 /// The four panels of the paper's Figs. 3-6 (W_d*, W_l*, W_r*, e_paper against h).
