@@ -114,35 +114,44 @@ fn conv_nodes(f: impl Fn(f64) -> f64 + Sync) -> Vec<f64> {
     TABLE_GRID.nodes().par_iter().map(|&h| f(h)).collect()
 }
 
+/// The load and unload tables of a GW quantity
+/// `hertz * I_n / n_div - adhesion * conv + (unload only) - pull_off * I_pull`,
+/// from the universal node values of I_n and I_pull; no unload table without adhesion.
+fn gw_tables(
+    c: &Coefficients,
+    i_n: &[f64],
+    n_div: f64,
+    conv: impl Fn(&Adhesion, f64) -> f64 + Sync,
+    i_pull: &[f64],
+) -> (Table, Option<Table>) {
+    let hertz: Vec<f64> = i_n.iter().map(|i| c.hertz * i / n_div).collect();
+    let Some(adh) = c.kernel else {
+        return (Table::from_values(TABLE_GRID, &hertz), None);
+    };
+    let conv = conv_nodes(|h| conv(&adh, h));
+    let load: Vec<f64> = hertz
+        .iter()
+        .zip(&conv)
+        .map(|(hz, g)| hz - c.adhesion * g)
+        .collect();
+    let unload: Vec<f64> = load
+        .iter()
+        .zip(i_pull)
+        .map(|(f, i)| f - c.pull_off * i)
+        .collect();
+    (
+        Table::from_values(TABLE_GRID, &load),
+        Some(Table::from_values(TABLE_GRID, &unload)),
+    )
+}
+
 impl ForceLaw {
     /// Builds the force law (and, for GW, its tables).
     pub fn new(contact: Contact, coef: Coefficients) -> ForceLaw {
-        let tables = match contact {
-            Contact::Sphere => None,
-            Contact::Gw => {
-                let hertz: Vec<f64> = nodes_i15().iter().map(|i| coef.hertz * i).collect();
-                match coef.kernel {
-                    None => Some((Table::from_values(TABLE_GRID, &hertz), None)),
-                    Some(adh) => {
-                        let g = conv_nodes(|h| adh.big_g(h));
-                        let load: Vec<f64> = hertz
-                            .iter()
-                            .zip(&g)
-                            .map(|(hz, g)| hz - coef.adhesion * g)
-                            .collect();
-                        let unload: Vec<f64> = load
-                            .iter()
-                            .zip(nodes_i0())
-                            .map(|(f, i0)| f - coef.pull_off * i0)
-                            .collect();
-                        Some((
-                            Table::from_values(TABLE_GRID, &load),
-                            Some(Table::from_values(TABLE_GRID, &unload)),
-                        ))
-                    }
-                }
-            }
-        };
+        let tables = (contact == Contact::Gw).then(|| {
+            // f_load = hertz I_1.5 - adhesion G,  f_unload = f_load - pull_off I_0
+            gw_tables(&coef, nodes_i15(), 1.0, |adh, h| adh.big_g(h), nodes_i0())
+        });
         ForceLaw {
             contact,
             coef,
@@ -272,33 +281,16 @@ impl ForceLaw {
 
     /// The potential of this force law: tables for GW, closed forms for the sphere.
     pub fn energy(&self) -> Energy {
-        let tables = match self.contact {
-            Contact::Sphere => None,
-            Contact::Gw => {
-                let c = self.coef;
-                let hertz: Vec<f64> = nodes_i25().iter().map(|i| c.hertz * i / 2.5).collect();
-                match c.kernel {
-                    None => Some((Table::from_values(TABLE_GRID, &hertz), None)),
-                    Some(adh) => {
-                        let psi = conv_nodes(|h| adh.psi(h));
-                        let load: Vec<f64> = hertz
-                            .iter()
-                            .zip(&psi)
-                            .map(|(hz, p)| hz - c.adhesion * p)
-                            .collect();
-                        let unload: Vec<f64> = load
-                            .iter()
-                            .zip(nodes_i1())
-                            .map(|(e, i1)| e - c.pull_off * i1)
-                            .collect();
-                        Some((
-                            Table::from_values(TABLE_GRID, &load),
-                            Some(Table::from_values(TABLE_GRID, &unload)),
-                        ))
-                    }
-                }
-            }
-        };
+        let tables = (self.contact == Contact::Gw).then(|| {
+            // E_load = hertz I_2.5 / 2.5 - adhesion Psi,  E_unload = E_load - pull_off I_1
+            gw_tables(
+                &self.coef,
+                nodes_i25(),
+                2.5,
+                |adh, h| adh.psi(h),
+                nodes_i1(),
+            )
+        });
         Energy {
             law: self.clone(),
             tables,
