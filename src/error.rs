@@ -68,11 +68,10 @@ impl Error {
 }
 
 /// A number as a message shows it: plain when short, else in exponent form
-/// (so 1e300 is not printed as 301 digits).
+/// (so 1e300 is not printed as 301 digits, nor 1e-9 as 0.000000001).
 pub fn show(value: f64) -> String {
-    let plain = value.to_string();
-    if plain.len() <= 10 {
-        plain
+    if value == 0.0 || !value.is_finite() || (1e-3..1e6).contains(&value.abs()) {
+        value.to_string()
     } else {
         format!("{value:e}")
     }

@@ -13,7 +13,7 @@ use crate::error::Result;
 use crate::force::{Branch, Contact, ForceLaw};
 use crate::quasi_static;
 use crate::scene::Scene;
-use crate::simulate::{Outcome, Simulator, Stats, TracePoint};
+use crate::simulate::{Limit, Outcome, Simulator, Stats, TracePoint};
 use crate::validity::YieldCheck;
 
 /// Everything one impact reports.
@@ -42,6 +42,8 @@ pub struct Impact {
     /// simulated time [s]
     pub time: f64,
     pub yield_check: YieldCheck,
+    /// the limit (reversals or time) that ended a captured run
+    pub limit: Option<Limit>,
     pub stats: Stats,
 }
 
@@ -92,6 +94,7 @@ pub fn simulate(
         peak_force: (law.load(run.h_min) - dl.preload) * scene.force_scale(),
         time: run.tau_end * scene.time_scale(),
         yield_check: YieldCheck::at(&scene.surface, scene.contact, scene.area, run.h_min),
+        limit: run.limit,
         stats: run.stats,
     })
 }

@@ -29,6 +29,8 @@ pub struct ImpactRow {
     pub v_out: f64,
     pub yield_fraction: f64,
     pub yield_count: f64,
+    /// `reversals` or `time` for a captured run, empty otherwise
+    pub captured_by: String,
     pub mass: f64,
     pub area: f64,
     pub start_gap: f64,
@@ -60,6 +62,7 @@ impl ImpactRow {
             v_out: r.v_out,
             yield_fraction: r.yield_check.fraction,
             yield_count: r.yield_check.count,
+            captured_by: r.limit.map_or(String::new(), |l| l.to_string()),
             mass: scene.mass,
             area: scene.area,
             start_gap: scene.start_gap,

@@ -9,6 +9,7 @@
 use crate::error::{Error, Result};
 use crate::force::Contact;
 use crate::scene::{Method, SceneSpec, Solver, Terms};
+use crate::sweep::{MAX_POINTS, check_speed};
 use crate::table_csv::{CsvRow, CsvTable};
 
 /// The built-in copy of `cases/scenes.csv`.
@@ -64,20 +65,60 @@ pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
         if out.iter().any(|s| s.name == name) {
             return Err(t.cell_error(row, "name", &name, "duplicate scene name"));
         }
+        // The name becomes a file name (sweep_<name>.csv) and a table cell.
+        if name.starts_with('.')
+            || !name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+        {
+            return Err(t.cell_error(
+                row,
+                "name",
+                &name,
+                "may hold only letters, digits, '-', '_' and '.' (not first): it names output files",
+            ));
+        }
         let surface = t.text(row, "surface").to_string();
         if surface.is_empty() {
             return Err(t.cell_error(row, "surface", "", "empty surface"));
+        }
+        if surface == "all" {
+            return Err(t.cell_error(
+                row,
+                "surface",
+                &surface,
+                "a scene takes one surface (one row per surface)",
+            ));
         }
         let d = SceneSpec::default();
         let num_or =
             |c: &str, default: f64| -> Result<f64> { Ok(t.number(row, c)?.unwrap_or(default)) };
         let points = t.required_number(row, "points")?;
-        if points.fract() != 0.0 || points < 1.0 {
+        if points.fract() != 0.0 || !(1.0..=MAX_POINTS as f64).contains(&points) {
             return Err(t.cell_error(
                 row,
                 "points",
                 t.text(row, "points"),
-                "must be a whole number >= 1",
+                &format!("must be a whole number in [1, {MAX_POINTS}]"),
+            ));
+        }
+        let v_min = t.required_number(row, "v_min")?;
+        let v_max = t.required_number(row, "v_max")?;
+        if let Err(e) = check_speed("v_min", v_min) {
+            return Err(t.cell_error(row, "v_min", t.text(row, "v_min"), &reason(&e)));
+        }
+        if let Err(e) = check_speed("v_max", v_max) {
+            return Err(t.cell_error(row, "v_max", t.text(row, "v_max"), &reason(&e)));
+        }
+        if v_max <= v_min {
+            return Err(t.cell_error(
+                row,
+                "v_max",
+                t.text(row, "v_max"),
+                &format!(
+                    "must be > v_min = {} (the sweep and threshold range)",
+                    t.text(row, "v_min")
+                ),
             ));
         }
         let max_rev = num_or("max_reversals", f64::from(d.max_reversals))?;
@@ -94,7 +135,7 @@ pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
                 "" => d.solver.method,
                 m => m
                     .parse::<Method>()
-                    .map_err(|e| t.cell_error(row, "solver", m, &e.to_string()))?,
+                    .map_err(|e| t.cell_error(row, "solver", m, &reason(&e)))?,
             },
             rtol: num_or("rtol", d.solver.rtol)?,
             atol: num_or("atol", d.solver.atol)?,
@@ -104,7 +145,7 @@ pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
             mass: num_or("mass", d.mass)?,
             area: num_or("area", d.area)?,
             start_gap: num_or("start_gap", d.start_gap)?,
-            velocity: t.required_number(row, "v_min")?,
+            velocity: v_min,
             contact: match t.text(row, "contact") {
                 "" | "gw" => Contact::Gw,
                 "sphere" => Contact::Sphere,
@@ -123,7 +164,7 @@ pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
             name,
             surface,
             v_min: spec.velocity,
-            v_max: t.required_number(row, "v_max")?,
+            v_max,
             points: points as usize,
             log: boolean(&t, row, "log", false)?,
             spec,
@@ -131,6 +172,14 @@ pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
         });
     }
     Ok(out)
+}
+
+/// The reason part of an [`Error::InvalidParameter`] (the cell error names the rest).
+fn reason(e: &Error) -> String {
+    match e {
+        Error::InvalidParameter { reason, .. } => reason.clone(),
+        other => other.to_string(),
+    }
 }
 
 fn boolean(t: &CsvTable, row: &CsvRow, column: &str, default: bool) -> Result<bool> {

@@ -53,6 +53,22 @@ impl std::fmt::Display for Outcome {
     }
 }
 
+/// Which limit ended a captured run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Limit {
+    Reversals,
+    Time,
+}
+
+impl std::fmt::Display for Limit {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Limit::Reversals => "reversals",
+            Limit::Time => "time",
+        })
+    }
+}
+
 /// Counters of one run (no wall time: output stays reproducible).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Stats {
@@ -110,6 +126,8 @@ pub struct OdeRun {
     pub tau_end: f64,
     /// time with f(h, branch) > 0 during the first approach and the first outward stroke
     pub contact_time: f64,
+    /// the limit that ended a captured run
+    pub limit: Option<Limit>,
     pub stats: Stats,
 }
 
@@ -454,6 +472,17 @@ impl Simulator<'_> {
             });
         }
         let end = match rec.event {
+            // Rk4 stops at its step limit before the time limit without an error of
+            // its own (the adaptive solvers return MaxNumStepReached): make it one.
+            None if rec.cur.tau < self.scene.max_time * (1.0 - 1e-12) => {
+                return Err(Error::Integration {
+                    stage: format!("the {branch} stroke starting at tau = {:.6e}", start.tau),
+                    source: IntegrationError::MaxNumStepReached {
+                        x: rec.cur.tau,
+                        n_step: MAX_STEPS_PER_STROKE,
+                    },
+                });
+            }
             None => StrokeEnd::TimeLimit(rec.cur),
             Some(watch) => {
                 let (p, q) = (rec.prev, rec.cur);
@@ -549,7 +578,7 @@ impl Simulator<'_> {
                     });
                 }
             }
-            let finish = |outcome, s: Sample, v_out, reversals, h_min: f64| OdeRun {
+            let finish = |outcome, s: Sample, v_out, reversals, h_min: f64, limit| OdeRun {
                 outcome,
                 v_out,
                 h_min: if h_min.is_nan() { s.h } else { h_min },
@@ -557,16 +586,24 @@ impl Simulator<'_> {
                 h_final: s.h,
                 tau_end: s.tau,
                 contact_time,
+                limit,
                 stats,
             };
             match end {
                 StrokeEnd::TimeLimit(s) => {
                     push(&mut trace, &s, branch, "captured");
-                    return Ok(finish(Outcome::Captured, s, 0.0, reversals, h_min));
+                    return Ok(finish(
+                        Outcome::Captured,
+                        s,
+                        0.0,
+                        reversals,
+                        h_min,
+                        Some(Limit::Time),
+                    ));
                 }
                 StrokeEnd::ReachedStart(s) => {
                     push(&mut trace, &s, branch, "rebound");
-                    return Ok(finish(Outcome::Rebound, s, s.v, reversals, h_min));
+                    return Ok(finish(Outcome::Rebound, s, s.v, reversals, h_min, None));
                 }
                 StrokeEnd::Reversal(s) => {
                     reversals += 1;
@@ -581,11 +618,18 @@ impl Simulator<'_> {
                         Branch::Load
                     } else {
                         push(&mut trace, &s, branch, "stuck");
-                        return Ok(finish(Outcome::Stuck, s, 0.0, reversals, h_min));
+                        return Ok(finish(Outcome::Stuck, s, 0.0, reversals, h_min, None));
                     };
                     push(&mut trace, &s, branch, "reversal");
                     if reversals >= self.max_reversals {
-                        return Ok(finish(Outcome::Captured, s, 0.0, reversals, h_min));
+                        return Ok(finish(
+                            Outcome::Captured,
+                            s,
+                            0.0,
+                            reversals,
+                            h_min,
+                            Some(Limit::Reversals),
+                        ));
                     }
                     branch = next;
                     state = Sample {

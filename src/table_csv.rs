@@ -3,6 +3,18 @@
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 
+/// The line (from 1) of byte offset `byte` of `text`. Computed here because the
+/// csv reader's own line count is off after blank lines and with CR LF endings.
+fn line_at(text: &str, byte: u64) -> u64 {
+    // The reader strips a UTF-8 byte order mark and counts bytes after it.
+    let start = if text.starts_with('\u{feff}') { 3 } else { 0 };
+    let end = (start + byte as usize).min(text.len());
+    1 + text.as_bytes()[..end]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count() as u64
+}
+
 /// Reads `path` as UTF-8 text; a byte that is not UTF-8 is reported with its line.
 pub fn read_text(path: &std::path::Path) -> Result<String> {
     let file = path.display().to_string();
@@ -52,6 +64,7 @@ impl CsvTable {
             .headers()
             .map_err(|e| csv_err(1, format!("cannot read the header: {e}")))?
             .clone();
+        let header_line = header.position().map_or(1, |p| line_at(text, p.byte()));
         if header.iter().all(|h| h.is_empty()) {
             let expected = required.join(",");
             return Err(
@@ -65,7 +78,7 @@ impl CsvTable {
                     )
                 } else {
                     csv_err(
-                        1,
+                        header_line,
                         format!("the header names no column (expected {expected})"),
                     )
                 },
@@ -75,7 +88,7 @@ impl CsvTable {
         for (i, name) in header.iter().enumerate() {
             if !required.contains(&name) && !optional.contains(&name) {
                 return Err(csv_err(
-                    1,
+                    header_line,
                     format!(
                         "unknown column '{name}' (expected {})",
                         required
@@ -88,16 +101,19 @@ impl CsvTable {
                 ));
             }
             if columns.insert(name.to_string(), i).is_some() {
-                return Err(csv_err(1, format!("column '{name}' appears twice")));
+                return Err(csv_err(
+                    header_line,
+                    format!("column '{name}' appears twice"),
+                ));
             }
         }
         if let Some(missing) = required.iter().find(|c| !columns.contains_key(**c)) {
-            return Err(csv_err(1, format!("missing column '{missing}'")));
+            return Err(csv_err(header_line, format!("missing column '{missing}'")));
         }
         let mut rows = Vec::new();
         for record in reader.records() {
             let record = record.map_err(|e| {
-                let line = e.position().map_or(0, |p| p.line());
+                let line = e.position().map_or(0, |p| line_at(text, p.byte()));
                 let message = match e.kind() {
                     csv::ErrorKind::UnequalLengths {
                         expected_len, len, ..
@@ -107,7 +123,7 @@ impl CsvTable {
                 };
                 csv_err(line, message)
             })?;
-            let line = record.position().map_or(0, |p| p.line());
+            let line = record.position().map_or(0, |p| line_at(text, p.byte()));
             rows.push(CsvRow {
                 line,
                 cells: record.iter().map(str::to_string).collect(),

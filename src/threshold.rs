@@ -87,6 +87,11 @@ pub fn check(lo: f64, hi: f64, rel_tol: f64) -> Result<()> {
             ),
         ));
     }
+    check_rel_tol(rel_tol)
+}
+
+/// Checks the relative width of the final bracket: in [[`MIN_REL_TOL`], 1).
+pub fn check_rel_tol(rel_tol: f64) -> Result<()> {
     if !(MIN_REL_TOL..1.0).contains(&rel_tol) {
         return Err(Error::invalid(
             "rel-tol",

@@ -45,8 +45,22 @@ pub fn rk4_steps() -> Vec<f64> {
     (0..=6).map(|k| 4.0 * 10f64.powf(-0.5 * k as f64)).collect()
 }
 
-/// Measures every configuration on `scene` (which must be conservative).
-pub fn measure(scene: &Scene, law: &ForceLaw, repeats: usize) -> Result<Vec<Point>> {
+/// A configuration whose run failed (e.g. RK4 past its step limit), with the reason.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    pub solver: String,
+    pub tolerance: f64,
+    pub reason: String,
+}
+
+/// Measures every configuration on `scene` (which must be conservative). A
+/// configuration that fails to integrate is reported in the second list, not
+/// as a point.
+pub fn measure(
+    scene: &Scene,
+    law: &ForceLaw,
+    repeats: usize,
+) -> Result<(Vec<Point>, Vec<Failure>)> {
     if !scene.is_conservative_between_reversals() {
         return Err(Error::invalid(
             "damping",
@@ -76,40 +90,61 @@ pub fn measure(scene: &Scene, law: &ForceLaw, repeats: usize) -> Result<Vec<Poin
             ..Solver::default()
         });
     }
-    configs
-        .into_iter()
-        .map(|solver| {
-            let s = Scene {
-                solver,
-                ..scene.clone()
-            };
-            let first = simulate(&s, law, None)?; // warm-up, and the measured result
-            let mut times: Vec<f64> = (0..repeats)
-                .map(|_| {
-                    let t = Instant::now();
-                    let r = simulate(&s, law, None);
-                    let dt = t.elapsed().as_secs_f64();
-                    r.map(|_| dt)
-                })
-                .collect::<Result<_>>()?;
-            times.sort_by(f64::total_cmp);
-            Ok(Point {
+    let mut points = Vec::new();
+    let mut failures = Vec::new();
+    for solver in configs {
+        let tolerance = if solver.method == Method::Rk4 {
+            solver.step
+        } else {
+            solver.rtol
+        };
+        match time_one(scene, law, solver, repeats, &reference, tolerance) {
+            Ok(p) => points.push(p),
+            Err(e) if !e.is_input_error() => failures.push(Failure {
                 solver: solver.method.to_string(),
-                tolerance: if solver.method == Method::Rk4 {
-                    solver.step
-                } else {
-                    solver.rtol
-                },
-                error_e: (first.e - reference.e).abs(),
-                error_h_min: (first.h_min - reference.h_min).abs(),
-                wall_time_s: times[times.len() / 2],
-                n_eval: first.stats.n_eval,
-                n_steps: first.stats.n_steps,
-                outcome_matches: first.outcome == reference.outcome
-                    && first.reversals == reference.reversals,
-            })
+                tolerance,
+                reason: e.to_string(),
+            }),
+            Err(e) => return Err(e),
+        }
+    }
+    Ok((points, failures))
+}
+
+/// One configuration: the warm-up run is the measured result, then `repeats` timed runs.
+fn time_one(
+    scene: &Scene,
+    law: &ForceLaw,
+    solver: Solver,
+    repeats: usize,
+    reference: &exact::ExactRun,
+    tolerance: f64,
+) -> Result<Point> {
+    let s = Scene {
+        solver,
+        ..scene.clone()
+    };
+    let first = simulate(&s, law, None)?;
+    let mut times: Vec<f64> = (0..repeats)
+        .map(|_| {
+            let t = Instant::now();
+            let r = simulate(&s, law, None);
+            let dt = t.elapsed().as_secs_f64();
+            r.map(|_| dt)
         })
-        .collect()
+        .collect::<Result<_>>()?;
+    times.sort_by(f64::total_cmp);
+    Ok(Point {
+        solver: solver.method.to_string(),
+        tolerance,
+        error_e: (first.e - reference.e).abs(),
+        error_h_min: (first.h_min - reference.h_min).abs(),
+        wall_time_s: times[times.len() / 2],
+        n_eval: first.stats.n_eval,
+        n_steps: first.stats.n_steps,
+        outcome_matches: first.outcome == reference.outcome
+            && first.reversals == reference.reversals,
+    })
 }
 
 /// The log-log diagram: error of e against run time, one line per solver.

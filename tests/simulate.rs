@@ -288,3 +288,48 @@ fn yield_is_flagged_only_past_the_ceb_interference() {
         fast.yield_check
     );
 }
+
+#[test]
+fn a_step_limit_is_an_error_not_a_capture() {
+    // Regression: fixed-step RK4 used to stop silently at its step limit
+    // (MAX_STEPS_PER_STROKE) and the run was reported as captured.
+    let s = &builtin_surfaces()[0];
+    let spec = SceneSpec {
+        solver: Solver {
+            method: Method::Rk4,
+            step: 0.004,
+            ..Solver::default()
+        },
+        ..spec_at(0.0339)
+    };
+    let scene = Scene::new(s, &spec).unwrap();
+    let err = simulate(&scene, &scene.force_law(), None).unwrap_err();
+    assert!(!err.is_input_error());
+    assert!(
+        err.to_string().contains("Need more than 200000 steps"),
+        "{err}"
+    );
+}
+
+#[test]
+fn captured_runs_name_their_limit() {
+    let s = &builtin_surfaces()[0];
+    let spec = SceneSpec {
+        max_reversals: 2,
+        ..spec_at(0.03)
+    };
+    let law = Scene::new(s, &spec).unwrap().force_law();
+    assert_eq!(
+        run(s, &spec, &law).1.limit,
+        Some(gwimpact::simulate::Limit::Reversals)
+    );
+    let spec = SceneSpec {
+        max_time: 1e-9,
+        ..spec_at(0.03)
+    };
+    assert_eq!(
+        run(s, &spec, &law).1.limit,
+        Some(gwimpact::simulate::Limit::Time)
+    );
+    assert_eq!(run(s, &spec_at(0.05), &law).1.limit, None);
+}

@@ -15,10 +15,10 @@ pub struct CurvesArgs {
     #[arg(long)]
     surface: String,
     /// largest mean separation h = d/sigma
-    #[arg(long, default_value_t = 3.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 3.0, allow_hyphen_values = true)]
     h_max: f64,
     /// smallest mean separation
-    #[arg(long, default_value_t = -3.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = -3.0, allow_hyphen_values = true)]
     h_min: f64,
     /// grid points from h-min to h-max
     #[arg(long, default_value_t = 121)]

@@ -92,13 +92,13 @@ pub enum ContactArg {
 #[derive(Args, Clone)]
 pub struct PhysicsArgs {
     /// slider mass [kg]
-    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_MASS)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = scene::DEFAULT_MASS)]
     pub mass: f64,
     /// nominal contact area A_n [m^2]
-    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_AREA)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = scene::DEFAULT_AREA)]
     pub area: f64,
     /// start (and rebound) gap d0 [m]
-    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_START_GAP)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = scene::DEFAULT_START_GAP)]
     pub start_gap: f64,
     /// contact model: GW ensemble or one smooth sphere of radius R
     #[arg(long, value_enum, default_value_t = ContactArg::Gw)]
@@ -107,16 +107,16 @@ pub struct PhysicsArgs {
     #[arg(long)]
     pub no_adhesion: bool,
     /// viscous damping c [N s/m] (optional term; rate-dependent)
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub damping: Option<f64>,
     /// constant force towards the disk [N] (optional term)
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub preload: Option<f64>,
     /// reversals before the run is called captured
-    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_MAX_REVERSALS)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = scene::DEFAULT_MAX_REVERSALS)]
     pub max_reversals: u32,
     /// simulated time before the run is called captured [s]
-    #[arg(long, allow_negative_numbers = true, default_value_t = scene::DEFAULT_MAX_TIME)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = scene::DEFAULT_MAX_TIME)]
     pub max_time: f64,
 }
 
@@ -127,13 +127,13 @@ pub struct SolverArgs {
     #[arg(long, default_value = "dop853")]
     pub solver: String,
     /// relative tolerance
-    #[arg(long, allow_negative_numbers = true, default_value_t = Solver::default().rtol)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().rtol)]
     pub rtol: f64,
     /// absolute tolerance (dimensionless h and V)
-    #[arg(long, allow_negative_numbers = true, default_value_t = Solver::default().atol)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().atol)]
     pub atol: f64,
     /// fixed step for rk4, in units of t_s
-    #[arg(long, allow_negative_numbers = true, default_value_t = Solver::default().step)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().step)]
     pub step: f64,
 }
 
@@ -174,24 +174,27 @@ impl PhysicsArgs {
 
 /// Parses "3,2,0.5,-1" into numbers; `flag` names it in errors.
 pub fn parse_list(flag: &str, text: &str) -> Result<Vec<f64>> {
-    let values = text
-        .split(',')
-        .map(|t| {
+    if text.trim().is_empty() {
+        return Err(Error::invalid(
+            flag,
+            "\"\"",
+            "empty list (give comma-separated numbers, e.g. 3,0,-1.5)",
+        ));
+    }
+    text.split(',')
+        .enumerate()
+        .map(|(i, t)| {
             let t = t.trim();
             match t.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
                 _ => Err(Error::invalid(
                     flag,
-                    format!("\"{t}\""),
-                    "each entry must be a finite number",
+                    format!("\"{text}\""),
+                    &format!("entry {} (\"{t}\") is not a finite number", i + 1),
                 )),
             }
         })
-        .collect::<Result<Vec<_>>>()?;
-    if values.is_empty() {
-        return Err(Error::invalid(flag, text, "empty list"));
-    }
-    Ok(values)
+        .collect()
 }
 
 /// Refuses output paths that cannot be written (missing folder, a folder) before

@@ -35,7 +35,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE")]
     surfaces: Option<PathBuf>,
     /// relative tolerance of the thresholds
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1e-6)]
     rel_tol: f64,
 }
 
@@ -57,16 +57,18 @@ pub fn run(a: RunArgs) -> Result<()> {
             "cases/scenes.csv (built-in)".to_string(),
             BUILTIN_SCENES.to_string(),
         ),
-        Some(p) => (
-            p.display().to_string(),
-            std::fs::read_to_string(p).map_err(|e| Error::Io {
-                path: p.display().to_string(),
-                message: e.to_string(),
-            })?,
-        ),
+        Some(p) => (p.display().to_string(), gwimpact::table_csv::read_text(p)?),
     };
+    gwimpact::threshold::check_rel_tol(a.rel_tol)?;
     let rows = parse_scenes(&label, &text)?;
     let surfaces = load_surfaces(a.surfaces.as_deref())?;
+    validate(&label, &rows, &surfaces)?;
+    if a.out_dir.exists() && !a.out_dir.is_dir() {
+        return Err(Error::Io {
+            path: a.out_dir.display().to_string(),
+            message: "--out-dir is a file, not a folder".into(),
+        });
+    }
     std::fs::create_dir_all(&a.out_dir).map_err(|e| Error::Io {
         path: a.out_dir.display().to_string(),
         message: e.to_string(),
@@ -180,8 +182,9 @@ pub fn run(a: RunArgs) -> Result<()> {
     if failed.is_empty() {
         Ok(())
     } else {
-        Err(Error::Io {
-            path: label,
+        // Every input was checked up front: what failed here is a computation (exit 1).
+        Err(Error::Failed {
+            what: label,
             message: format!(
                 "{} of {} scenes failed: {}",
                 failed.len(),
@@ -194,6 +197,22 @@ pub fn run(a: RunArgs) -> Result<()> {
             ),
         })
     }
+}
+
+/// Checks every scene against the surfaces before any work or output, so a bad
+/// row is a one-line input error with its file and line and nothing is written.
+fn validate(label: &str, rows: &[SceneRow], surfaces: &[Surface]) -> Result<()> {
+    for row in rows {
+        let at = |e: Error| Error::Csv {
+            file: label.to_string(),
+            line: row.line,
+            message: format!("scene '{}': {e}", row.name),
+        };
+        let surface = select(surfaces, &row.surface).map_err(at)?[0];
+        Scene::new(surface, &row.spec).map_err(at)?;
+        velocities(row.v_min, row.v_max, row.points, row.log).map_err(at)?;
+    }
+    Ok(())
 }
 
 fn run_scene(

@@ -16,7 +16,7 @@ pub struct SimulateArgs {
     #[arg(long)]
     surface: String,
     /// impact speed v_in > 0 [m/s]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     velocity: f64,
     #[command(flatten)]
     physics: PhysicsArgs,
@@ -133,7 +133,12 @@ fn table(scene: &Scene, r: &Impact) -> String {
             sig(scene.solver.rtol),
             sig(scene.solver.atol)
         ),
-        format!("outcome        {}", r.outcome),
+        format!(
+            "outcome        {}{}",
+            r.outcome,
+            r.limit
+                .map_or(String::new(), |l| format!(" (by the {l} limit)"))
+        ),
         format!("e              {:.10}", r.e),
         format!("e_energy       {:.10}", r.e_energy),
     ];

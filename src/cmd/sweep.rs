@@ -16,10 +16,10 @@ pub struct SweepArgs {
     #[arg(long)]
     surface: String,
     /// lowest impact speed [m/s]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     v_min: f64,
     /// highest impact speed [m/s]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     v_max: f64,
     /// number of speeds
     #[arg(long)]

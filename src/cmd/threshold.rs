@@ -15,13 +15,13 @@ pub struct ThresholdArgs {
     #[arg(long)]
     surface: String,
     /// lower end of the bracket [m/s]
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1e-3)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1e-3)]
     v_lo: f64,
     /// upper end of the bracket [m/s]
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1.0)]
     v_hi: f64,
     /// relative width of the final bracket
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1e-6)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1e-6)]
     rel_tol: f64,
     #[command(flatten)]
     physics: PhysicsArgs,

@@ -14,7 +14,7 @@ pub struct WorkPrecisionArgs {
     #[arg(long)]
     surface: String,
     /// impact speed [m/s]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     velocity: f64,
     #[command(flatten)]
     physics: PhysicsArgs,
@@ -61,7 +61,13 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     };
     let scene = Scene::new(surface, &a.physics.spec(&defaults, a.velocity)?)?;
     let law = scene.force_law();
-    let points = measure(&scene, &law, a.repeats)?;
+    let (points, failures) = measure(&scene, &law, a.repeats)?;
+    for f in &failures {
+        eprintln!(
+            "warning: {} at {:e} left out: {}",
+            f.solver, f.tolerance, f.reason
+        );
+    }
     if let Some(path) = &a.plot {
         let title = format!("{} at {} m/s", surface.name, a.velocity);
         write_atomic(path, figure(&points, &title)?.as_bytes())?;
