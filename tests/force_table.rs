@@ -39,7 +39,10 @@ fn force_tables_match_quadrature_on_both_branches() {
             let e_load = (law.load(h) - load).abs() / load.abs().max(scale);
             let e_unload = (law.unload(h) - unload).abs() / unload.abs().max(scale);
             worst = worst.max(e_load).max(e_unload);
-            assert!(e_load <= TOL && e_unload <= TOL, "{name} h = {h}: {e_load:e} {e_unload:e}");
+            assert!(
+                e_load <= TOL && e_unload <= TOL,
+                "{name} h = {h}: {e_load:e} {e_unload:e}"
+            );
         }
         eprintln!("{name}: worst table error {worst:e} (relative to max(|f|, adhesion scale))");
     }
@@ -55,13 +58,25 @@ fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
             let (e_u, de_u) = energy.eval(h, Branch::Unload);
             let direct_l = law.energy_load_direct(h);
             let direct_u = direct_l - law.pull_off_work_direct(h);
-            assert!((e_l - direct_l).abs() <= TOL * direct_l.abs().max(scale), "{name} E_load({h})");
-            assert!((e_u - direct_u).abs() <= TOL * direct_u.abs().max(scale), "{name} E_unload({h})");
+            assert!(
+                (e_l - direct_l).abs() <= TOL * direct_l.abs().max(scale),
+                "{name} E_load({h})"
+            );
+            assert!(
+                (e_u - direct_u).abs() <= TOL * direct_u.abs().max(scale),
+                "{name} E_unload({h})"
+            );
             // dE/dh = -f: the energy table's derivative is an independent force.
             let f_l = law.load_direct(h);
             let f_u = f_l - law.pull_off_direct(h);
-            assert!((de_l + f_l).abs() <= 1e-9 * f_l.abs().max(scale), "{name} E_load'({h}) = {de_l:e} vs -{f_l:e}");
-            assert!((de_u + f_u).abs() <= 1e-9 * f_u.abs().max(scale), "{name} E_unload'({h})");
+            assert!(
+                (de_l + f_l).abs() <= 1e-9 * f_l.abs().max(scale),
+                "{name} E_load'({h}) = {de_l:e} vs -{f_l:e}"
+            );
+            assert!(
+                (de_u + f_u).abs() <= 1e-9 * f_u.abs().max(scale),
+                "{name} E_unload'({h})"
+            );
         }
     }
 }
@@ -73,7 +88,10 @@ fn asymptotic_branches_join_the_tables_continuously() {
         for edge in [-40.0, 40.0] {
             let inside = law.load(edge * (1.0 - 1e-12));
             let outside = law.load(edge * (1.0 + 1e-12));
-            assert!((inside - outside).abs() <= TOL * inside.abs().max(law.coef.adhesion), "{name} at {edge}");
+            assert!(
+                (inside - outside).abs() <= TOL * inside.abs().max(law.coef.adhesion),
+                "{name} at {edge}"
+            );
         }
     }
 }

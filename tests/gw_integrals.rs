@@ -2,7 +2,7 @@
 //! references (tests/data/make_reference.py), the closed forms of MODEL.md
 //! section 2, and the identity d/dh I_{n+1} = -(n+1) I_n.
 
-use gwimpact::gw::{i0_closed, i_n, phi, Adhesion, INV_SQRT_2PI};
+use gwimpact::gw::{Adhesion, INV_SQRT_2PI, i_n, i0_closed, phi};
 use gwimpact::quasi_static::{gam_moment, gap_moment};
 
 /// Relative tolerance of issue 2 for h in [-50, 50].
@@ -36,10 +36,21 @@ fn references() -> Vec<Ref> {
 
 fn check(what: &str, r: &Ref, got: f64) {
     if r.value.abs() < TINY {
-        assert!(got.abs() < TINY, "{what}({}, h = {}): {got:e}, reference vanishes", r.param, r.h);
+        assert!(
+            got.abs() < TINY,
+            "{what}({}, h = {}): {got:e}, reference vanishes",
+            r.param,
+            r.h
+        );
     } else {
         let rel = (got - r.value).abs() / r.value.abs();
-        assert!(rel <= REL, "{what}({}, h = {}): {got:e} vs {:e}, rel {rel:e}", r.param, r.h, r.value);
+        assert!(
+            rel <= REL,
+            "{what}({}, h = {}): {got:e} vs {:e}, rel {rel:e}",
+            r.param,
+            r.h,
+            r.value
+        );
     }
 }
 
@@ -70,7 +81,10 @@ fn adhesion_convolutions_match_mpmath_to_1e_12() {
         check(&r.quantity, r, got);
         n += 1;
     }
-    assert!(n >= 4 * 5 * 60, "expected the full reference set, got {n} rows");
+    assert!(
+        n >= 4 * 5 * 60,
+        "expected the full reference set, got {n} rows"
+    );
 }
 
 #[test]
@@ -105,9 +119,13 @@ fn derivative_identity_holds_by_finite_differences() {
         for k in 0..=40 {
             let h = -10.0 + 0.5 * k as f64;
             let f = |x: f64| i_n(n + 1.0, x);
-            let fd = (f(h - 2.0 * d) - 8.0 * f(h - d) + 8.0 * f(h + d) - f(h + 2.0 * d)) / (12.0 * d);
+            let fd =
+                (f(h - 2.0 * d) - 8.0 * f(h - d) + 8.0 * f(h + d) - f(h + 2.0 * d)) / (12.0 * d);
             let exact = -(n + 1.0) * i_n(n, h);
-            assert!((fd - exact).abs() <= 1e-10 * exact.abs() + 1e-14, "n = {n}, h = {h}: {fd:e} vs {exact:e}");
+            assert!(
+                (fd - exact).abs() <= 1e-10 * exact.abs() + 1e-14,
+                "n = {n}, h = {h}: {fd:e} vs {exact:e}"
+            );
         }
     }
 }
@@ -118,10 +136,14 @@ fn antiderivative_of_the_adhesion_kernel_is_exact() {
     let adh = Adhesion { eps0: 1.626 };
     let rule = gwimpact::quadrature::GaussLegendre::new(20);
     for &u in &[0.1, 1.0, 3.0, 10.0] {
-        let q = gwimpact::quadrature::composite(&rule, 0.0, u, |x| 0.25 * (1.626 + x), |x| adh.g(x));
+        let q =
+            gwimpact::quadrature::composite(&rule, 0.0, u, |x| 0.25 * (1.626 + x), |x| adh.g(x));
         assert!((q - adh.gam(u)).abs() < 1e-14, "u = {u}");
         assert!((adh.lam(u) - (adh.gam_inf() - adh.gam(u))).abs() < 1e-15);
     }
     assert!((adh.gam(1e12) - adh.gam_inf()).abs() < 1e-11);
-    assert!((adh.g(0.0) - 0.75).abs() < 1e-16, "g(0) = 3/4 gives (8/3) pi R gamma 3/4 = 2 pi R gamma");
+    assert!(
+        (adh.g(0.0) - 0.75).abs() < 1e-16,
+        "g(0) = 3/4 gives (8/3) pi R gamma 3/4 = 2 pi R gamma"
+    );
 }

@@ -4,8 +4,8 @@
 //! Where the reproduction disagrees with the paper's text the test asserts
 //! what the curves show, and the README says so.
 
-use gwimpact::quasi_static::{grid, works, Works};
-use gwimpact::surface::{builtin_surfaces, Groups};
+use gwimpact::quasi_static::{Works, grid, works};
+use gwimpact::surface::{Groups, builtin_surfaces};
 use std::f64::consts::PI;
 
 fn curves() -> Vec<(String, Groups, Vec<Works>)> {
@@ -14,24 +14,33 @@ fn curves() -> Vec<(String, Groups, Vec<Works>)> {
         .iter()
         .map(|s| {
             let g = s.groups();
-            (s.name.clone(), g, hs.iter().map(|&h| works(&g, h)).collect())
+            (
+                s.name.clone(),
+                g,
+                hs.iter().map(|&h| works(&g, h)).collect(),
+            )
         })
         .collect()
 }
 
 fn at(ws: &[Works], h: f64) -> Works {
-    *ws.iter().find(|w| (w.h - h).abs() < 1e-9).expect("grid point")
+    *ws.iter()
+        .find(|w| (w.h - h).abs() < 1e-9)
+        .expect("grid point")
 }
 
 /// Reference rows (quantity, param, h) -> value from tests/data/gw_reference.csv.
 fn reference(quantity: &str, param: f64, h: f64) -> Option<f64> {
-    include_str!("data/gw_reference.csv").lines().skip(1).find_map(|l| {
-        let c: Vec<&str> = l.split(',').collect();
-        let (p, hh): (f64, f64) = (c[1].parse().ok()?, c[2].parse().ok()?);
-        (c[0] == quantity && (p - param).abs() < 1e-12 * param.abs().max(1.0) && hh == h)
-            .then(|| c[3].parse().ok())
-            .flatten()
-    })
+    include_str!("data/gw_reference.csv")
+        .lines()
+        .skip(1)
+        .find_map(|l| {
+            let c: Vec<&str> = l.split(',').collect();
+            let (p, hh): (f64, f64) = (c[1].parse().ok()?, c[2].parse().ok()?);
+            (c[0] == quantity && (p - param).abs() < 1e-12 * param.abs().max(1.0) && hh == h)
+                .then(|| c[3].parse().ok())
+                .flatten()
+        })
 }
 
 #[test]
@@ -56,7 +65,11 @@ fn works_match_independent_reference_integrals() {
             let w = works(&g, h);
             assert!((w.wd / wd - 1.0).abs() < 1e-12, "{} W_d*({h})", s.name);
             assert!((w.wl / wl - 1.0).abs() < 1e-12, "{} W_l*({h})", s.name);
-            assert!((w.wr - (wd - wl)).abs() < 1e-12 * wd, "{} W_r*({h})", s.name);
+            assert!(
+                (w.wr - (wd - wl)).abs() < 1e-12 * wd,
+                "{} W_r*({h})",
+                s.name
+            );
             assert!((w.e - (wd - wl) / wd).abs() < 1e-11, "{} e({h})", s.name);
             checked += 1;
         }
@@ -70,8 +83,14 @@ fn e_paper_tends_to_one_far_from_contact() {
         // 1 - e = W_l/W_d ~ phi(h)/h^2 / (eps0^2/h) -> 0: below 1e-6 by h = 5, 1e-15 by h = 10.
         assert!(1.0 - works(&g, 5.0).e < 1e-6, "{name}");
         assert!(1.0 - works(&g, 10.0).e < 1e-15, "{name}");
-        let e: Vec<f64> = [3.0, 4.0, 5.0, 7.0, 10.0].iter().map(|&h| works(&g, h).e).collect();
-        assert!(e.windows(2).all(|p| p[1] >= p[0]), "{name}: e increases towards 1: {e:?}");
+        let e: Vec<f64> = [3.0, 4.0, 5.0, 7.0, 10.0]
+            .iter()
+            .map(|&h| works(&g, h).e)
+            .collect();
+        assert!(
+            e.windows(2).all(|p| p[1] >= p[0]),
+            "{name}: e increases towards 1: {e:?}"
+        );
     }
 }
 
@@ -79,10 +98,18 @@ fn e_paper_tends_to_one_far_from_contact() {
 fn claim_w_d_grows_below_zero_and_levels_off_above() {
     for (name, _, ws) in curves() {
         let below: Vec<&Works> = ws.iter().filter(|w| w.h <= 0.0).collect();
-        assert!(below.windows(2).all(|p| p[1].wd < p[0].wd), "{name}: W_d grows as h falls below 0");
+        assert!(
+            below.windows(2).all(|p| p[1].wd < p[0].wd),
+            "{name}: W_d grows as h falls below 0"
+        );
         let above: Vec<f64> = ws.iter().filter(|w| w.h >= 0.5).map(|w| w.wd).collect();
-        let (lo, hi) = above.iter().fold((f64::MAX, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
-        assert!(hi / lo < 1.15, "{name}: W_d within 15% over [0.5, 3] ({lo:e}..{hi:e})");
+        let (lo, hi) = above
+            .iter()
+            .fold((f64::MAX, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
+        assert!(
+            hi / lo < 1.15,
+            "{name}: W_d within 15% over [0.5, 3] ({lo:e}..{hi:e})"
+        );
     }
 }
 
@@ -98,10 +125,16 @@ fn claim_rougher_stores_more_holds_only_for_h_above_minus_one() {
     for k in 0..s.len() {
         let h = s[k].h;
         if h >= -1.0 {
-            assert!(s[k].wd > i[k].wd && i[k].wd > u[k].wd, "h = {h}: smooth > intermediate > supersmooth");
+            assert!(
+                s[k].wd > i[k].wd && i[k].wd > u[k].wd,
+                "h = {h}: smooth > intermediate > supersmooth"
+            );
         }
         if h <= -2.75 {
-            assert!(s[k].wd < i[k].wd && i[k].wd < u[k].wd, "h = {h}: order reversed");
+            assert!(
+                s[k].wd < i[k].wd && i[k].wd < u[k].wd,
+                "h = {h}: order reversed"
+            );
         }
     }
 }
@@ -122,12 +155,33 @@ fn claim_w_r_maximum_at_half_and_zero_at_minus_one_does_not_hold() {
     for (name, _, ws) in curves() {
         let inner: Vec<&Works> = ws.iter().filter(|w| w.h >= -2.0 && w.h <= 0.5).collect();
         let min = inner.iter().min_by(|a, b| a.wr.total_cmp(&b.wr)).unwrap();
-        assert!(min.h >= -1.25 && min.h <= -0.5, "{name}: W_r minimum at {}", min.h);
-        assert!(min.wr < 0.3 * at(&ws, 2.0).wr, "{name}: the minimum is deep");
-        assert!(at(&ws, -3.0).wr > 5.0 * min.wr, "{name}: W_r rises again below the minimum");
-        let max = ws.iter().filter(|w| w.h >= 0.0).max_by(|a, b| a.wr.total_cmp(&b.wr)).unwrap();
-        assert!(max.h > 2.0 && max.h < 2.75, "{name}: W_r maximum at {}", max.h);
-        assert!(at(&ws, 0.5).wr < at(&ws, 1.0).wr, "{name}: no maximum at h = 0.5");
+        assert!(
+            min.h >= -1.25 && min.h <= -0.5,
+            "{name}: W_r minimum at {}",
+            min.h
+        );
+        assert!(
+            min.wr < 0.3 * at(&ws, 2.0).wr,
+            "{name}: the minimum is deep"
+        );
+        assert!(
+            at(&ws, -3.0).wr > 5.0 * min.wr,
+            "{name}: W_r rises again below the minimum"
+        );
+        let max = ws
+            .iter()
+            .filter(|w| w.h >= 0.0)
+            .max_by(|a, b| a.wr.total_cmp(&b.wr))
+            .unwrap();
+        assert!(
+            max.h > 2.0 && max.h < 2.75,
+            "{name}: W_r maximum at {}",
+            max.h
+        );
+        assert!(
+            at(&ws, 0.5).wr < at(&ws, 1.0).wr,
+            "{name}: no maximum at h = 0.5"
+        );
     }
 }
 
@@ -138,11 +192,24 @@ fn claim_e_falls_toward_zero_near_minus_one_holds_with_a_floor() {
     // and then rises again below the minimum (0.26 to 0.41 at h = -3).
     for (name, _, ws) in curves() {
         let falling: Vec<&Works> = ws.iter().filter(|w| w.h >= -0.5).collect();
-        assert!(falling.windows(2).all(|p| p[1].e > p[0].e), "{name}: e increases with h above -0.5");
+        assert!(
+            falling.windows(2).all(|p| p[1].e > p[0].e),
+            "{name}: e increases with h above -0.5"
+        );
         let min = ws.iter().min_by(|a, b| a.e.total_cmp(&b.e)).unwrap();
-        assert!(min.h >= -1.25 && min.h <= -0.5, "{name}: e minimum at {}", min.h);
+        assert!(
+            min.h >= -1.25 && min.h <= -0.5,
+            "{name}: e minimum at {}",
+            min.h
+        );
         assert!(min.e < 0.13, "{name}: e_min = {}", min.e);
-        assert!(at(&ws, -3.0).e > 2.0 * min.e, "{name}: e rises again below h = -1");
+        assert!(
+            at(&ws, -3.0).e > 2.0 * min.e,
+            "{name}: e rises again below h = -1"
+        );
     }
-    assert!(curves()[0].2.iter().map(|w| w.e).fold(1.0, f64::min) < 0.04, "smooth: e_min < 0.04");
+    assert!(
+        curves()[0].2.iter().map(|w| w.e).fold(1.0, f64::min) < 0.04,
+        "smooth: e_min < 0.04"
+    );
 }

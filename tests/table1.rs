@@ -1,6 +1,6 @@
 //! The derived groups of Table 1 against the values the paper prints, to its rounding.
 
-use gwimpact::surface::{builtin_surfaces, parse_surfaces, BUILTIN_SURFACES};
+use gwimpact::surface::{BUILTIN_SURFACES, builtin_surfaces, parse_surfaces};
 
 /// (name, A0, B0, R0, eps0, t0) as printed in Table 1, with the printed decimals.
 const PRINTED: [(&str, f64, f64, f64, f64, f64); 3] = [
@@ -26,18 +26,32 @@ fn derived_groups_match_table_1_to_the_printed_rounding() {
     let surfaces = builtin_surfaces();
     assert_eq!(surfaces.len(), 3);
     for (name, a0, b0, r0, eps0, t0) in PRINTED {
-        let s = surfaces.iter().find(|s| s.name == name).expect("surface present");
+        let s = surfaces
+            .iter()
+            .find(|s| s.name == name)
+            .expect("surface present");
         let g = s.groups();
         assert!(within_rounding(g.a0, a0, 0.0005e-3), "{name} A0 = {}", g.a0);
         if name == "smooth" {
             // 0.09 / (148.79e9 * 0.246e-9) = 24.5886e-4: the paper prints 24.588e-4 (truncated).
-            assert!(within_truncation(g.b0, b0, 0.001e-4), "{name} B0 = {}", g.b0);
-            assert!(!within_rounding(g.b0, b0, 0.0005e-4), "smooth B0 is a truncation in the paper");
+            assert!(
+                within_truncation(g.b0, b0, 0.001e-4),
+                "{name} B0 = {}",
+                g.b0
+            );
+            assert!(
+                !within_rounding(g.b0, b0, 0.0005e-4),
+                "smooth B0 is a truncation in the paper"
+            );
         } else {
             assert!(within_rounding(g.b0, b0, 0.0005e-4), "{name} B0 = {}", g.b0);
         }
         assert!(within_rounding(g.r0, r0, 0.5), "{name} R0 = {}", g.r0);
-        assert!(within_rounding(g.eps0, eps0, 0.0005), "{name} eps0 = {}", g.eps0);
+        assert!(
+            within_rounding(g.eps0, eps0, 0.0005),
+            "{name} eps0 = {}",
+            g.eps0
+        );
         // t0 is printed with 2 decimals for all three (3.25, 4.41, 6.87).
         assert!(within_rounding(g.t0, t0, 0.005), "{name} t0 = {}", g.t0);
     }
@@ -45,10 +59,17 @@ fn derived_groups_match_table_1_to_the_printed_rounding() {
 
 #[test]
 fn builtin_table_is_the_cases_file() {
-    let on_disk = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/surfaces.csv")).unwrap();
+    let on_disk =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/surfaces.csv"))
+            .unwrap();
     assert_eq!(on_disk, BUILTIN_SURFACES);
     let s = &builtin_surfaces()[0];
-    assert_eq!((s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t), (17.955e12, 7.561e-6, 0.246e-9, 0.09, 148.79e9, 2.5e9, 4e-10, 8e-10));
+    assert_eq!(
+        (s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t),
+        (
+            17.955e12, 7.561e-6, 0.246e-9, 0.09, 148.79e9, 2.5e9, 4e-10, 8e-10
+        )
+    );
 }
 
 #[test]
@@ -57,19 +78,53 @@ fn surfaces_csv_errors_name_the_file_line_and_column() {
     let cases = [
         ("", "empty file"),
         (head, "no surfaces"),
-        ("name,eta,R,sigma,gamma,K,Y,eps\nx,1,1,1,1,1,1,1\n", "missing column 't'"),
-        ("name,eta,R,sigma,gamma,K,Y,eps,t,extra\n", "unknown column 'extra'"),
-        (&format!("{head}a,1e13,7e-6,abc,0.09,1e11,2e9,4e-10,1e-9\n"), "f.csv:2: column 'sigma' = \"abc\": not a number"),
-        (&format!("{head}a,1e13,7e-6,NaN,0.09,1e11,2e9,4e-10,1e-9\n"), "column 'sigma' = \"NaN\""),
-        (&format!("{head}a,1e13,7e-6,2e-10,0.09,-1e11,2e9,4e-10,1e-9\n"), "f.csv:2: invalid surface 'a' K = -100000000000: must be > 0"),
-        (&format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10\n"), "f.csv:2: 8 cells, the header has 9"),
-        (&format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10,1e-9\na,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10,1e-9\n"), "f.csv:3: column 'name' = \"a\": duplicate surface name"),
-        (&format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10,\n"), "column 't' = \"\": empty cell"),
-        (&format!("{head}a,1e13,1e-10,2e-10,0.09,1e11,2e9,4e-11,1e-9\n"), "must be smaller than the summit radius"),
+        (
+            "name,eta,R,sigma,gamma,K,Y,eps\nx,1,1,1,1,1,1,1\n",
+            "missing column 't'",
+        ),
+        (
+            "name,eta,R,sigma,gamma,K,Y,eps,t,extra\n",
+            "unknown column 'extra'",
+        ),
+        (
+            &format!("{head}a,1e13,7e-6,abc,0.09,1e11,2e9,4e-10,1e-9\n"),
+            "f.csv:2: column 'sigma' = \"abc\": not a number",
+        ),
+        (
+            &format!("{head}a,1e13,7e-6,NaN,0.09,1e11,2e9,4e-10,1e-9\n"),
+            "column 'sigma' = \"NaN\"",
+        ),
+        (
+            &format!("{head}a,1e13,7e-6,2e-10,0.09,-1e11,2e9,4e-10,1e-9\n"),
+            "f.csv:2: invalid surface 'a' K = -100000000000: must be > 0",
+        ),
+        (
+            &format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10\n"),
+            "f.csv:2: 8 cells, the header has 9",
+        ),
+        (
+            &format!(
+                "{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10,1e-9\na,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10,1e-9\n"
+            ),
+            "f.csv:3: column 'name' = \"a\": duplicate surface name",
+        ),
+        (
+            &format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10,\n"),
+            "column 't' = \"\": empty cell",
+        ),
+        (
+            &format!("{head}a,1e13,1e-10,2e-10,0.09,1e11,2e9,4e-11,1e-9\n"),
+            "must be smaller than the summit radius",
+        ),
     ];
     for (text, expected) in cases {
-        let err = parse_surfaces("f.csv", text).expect_err(expected).to_string();
-        assert!(err.contains(expected), "{err:?} does not contain {expected:?}");
+        let err = parse_surfaces("f.csv", text)
+            .expect_err(expected)
+            .to_string();
+        assert!(
+            err.contains(expected),
+            "{err:?} does not contain {expected:?}"
+        );
         assert!(!err.contains('\n'), "one line: {err:?}");
     }
 }

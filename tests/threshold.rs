@@ -9,16 +9,27 @@ use gwimpact::exact;
 use gwimpact::impact::simulate;
 use gwimpact::scene::{Scene, SceneSpec, Terms};
 use gwimpact::simulate::Outcome;
-use gwimpact::surface::{builtin_surfaces, Surface};
-use gwimpact::threshold::{find, Termination, Threshold};
+use gwimpact::surface::{Surface, builtin_surfaces};
+use gwimpact::threshold::{Termination, Threshold, find};
 
 const REL_TOL: f64 = 1e-6;
 
 fn thresholds(surface: &Surface, spec: &SceneSpec) -> (Threshold, Threshold) {
     let law = Scene::new(surface, spec).unwrap().force_law();
     let energy = law.energy();
-    let scene = |v: f64| Scene::new(surface, &SceneSpec { velocity: v, ..spec.clone() });
-    let ode = find(1e-3, 1.0, REL_TOL, |v| Ok(simulate(&scene(v)?, &law, None)?.outcome == Outcome::Rebound)).unwrap();
+    let scene = |v: f64| {
+        Scene::new(
+            surface,
+            &SceneSpec {
+                velocity: v,
+                ..spec.clone()
+            },
+        )
+    };
+    let ode = find(1e-3, 1.0, REL_TOL, |v| {
+        Ok(simulate(&scene(v)?, &law, None)?.outcome == Outcome::Rebound)
+    })
+    .unwrap();
     let ex = find(1e-3, 1.0, REL_TOL, |v| {
         let s = scene(v)?;
         Ok(exact::solve(&energy, &s.dimless(), s.max_reversals).outcome == Outcome::Rebound)
@@ -33,10 +44,21 @@ fn ode_threshold_matches_exact_threshold_for_all_surfaces() {
         let (ode, ex) = thresholds(&s, &SceneSpec::default());
         assert_eq!(ode.termination, Termination::Converged);
         assert_eq!(ex.termination, Termination::Converged);
-        assert!((ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit, "{}: {} vs {}", s.name, ode.v_crit, ex.v_crit);
+        assert!(
+            (ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit,
+            "{}: {} vs {}",
+            s.name,
+            ode.v_crit,
+            ex.v_crit
+        );
         assert!(ode.v_hi / ode.v_lo - 1.0 <= REL_TOL * 1.0001);
         // The defaults put v_c between 0.02 and 0.05 m/s for Table 1.
-        assert!(ex.v_crit > 0.02 && ex.v_crit < 0.05, "{}: {}", s.name, ex.v_crit);
+        assert!(
+            ex.v_crit > 0.02 && ex.v_crit < 0.05,
+            "{}: {}",
+            s.name,
+            ex.v_crit
+        );
     }
 }
 
@@ -45,9 +67,20 @@ fn thresholds_agree_with_a_preload_where_the_slider_turns_just_past_the_start_ga
     // Regression: near threshold with a preload the slider passes h0 by ~1e-3 sigma
     // and would turn back inside one step; the crossing must still be caught.
     let s = &builtin_surfaces()[0];
-    let spec = SceneSpec { terms: Terms { preload: Some(0.05), damping: None }, ..SceneSpec::default() };
+    let spec = SceneSpec {
+        terms: Terms {
+            preload: Some(0.05),
+            damping: None,
+        },
+        ..SceneSpec::default()
+    };
     let (ode, ex) = thresholds(s, &spec);
-    assert!((ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit, "{} vs {}", ode.v_crit, ex.v_crit);
+    assert!(
+        (ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit,
+        "{} vs {}",
+        ode.v_crit,
+        ex.v_crit
+    );
 }
 
 #[test]
@@ -55,7 +88,13 @@ fn a_bracket_without_a_transition_says_so() {
     let s = &builtin_surfaces()[0];
     let law = Scene::new(s, &SceneSpec::default()).unwrap().force_law();
     let rebounds = |v: f64| {
-        let scene = Scene::new(s, &SceneSpec { velocity: v, ..SceneSpec::default() })?;
+        let scene = Scene::new(
+            s,
+            &SceneSpec {
+                velocity: v,
+                ..SceneSpec::default()
+            },
+        )?;
         Ok(simulate(&scene, &law, None)?.outcome == Outcome::Rebound)
     };
     let t = find(0.1, 1.0, REL_TOL, rebounds).unwrap();
