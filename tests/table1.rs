@@ -96,7 +96,7 @@ fn surfaces_csv_errors_name_the_file_line_and_column() {
         ),
         (
             &format!("{head}a,1e13,7e-6,2e-10,0.09,-1e11,2e9,4e-10,1e-9\n"),
-            "f.csv:2: invalid surface 'a' K = -100000000000: must be > 0",
+            "f.csv:2: invalid surface 'a' K = -1e11: must be > 0",
         ),
         (
             &format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10\n"),
