@@ -6,24 +6,24 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum Error {
     /// A parameter outside its valid range.
-    #[error("invalid {name} = {value}: {reason}")]
+    #[error("invalid {name} = {}: {reason}", one_line(.value))]
     InvalidParameter {
         name: String,
         value: String,
         reason: String,
     },
     /// A CSV file that cannot be read as the expected table.
-    #[error("{file}:{line}: {message}")]
+    #[error("{}:{line}: {}", one_line(.file), one_line(.message))]
     Csv {
         file: String,
         line: u64,
         message: String,
     },
     /// A surface name not among those loaded.
-    #[error("unknown surface '{name}' (known: {known})")]
+    #[error("unknown surface '{}' (known: {known})", one_line(.name))]
     UnknownSurface { name: String, known: String },
     /// A file that could not be read or written.
-    #[error("{path}: {message}")]
+    #[error("{}: {}", one_line(.path), one_line(.message))]
     Io { path: String, message: String },
     /// The ODE solver gave up; `stage` says where.
     #[error("integration failed during {stage}: {source}")]
@@ -44,6 +44,23 @@ pub enum Error {
 }
 
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// `text` with control characters (newlines above all) escaped, so that an
+/// error naming what the user typed stays on one line.
+pub fn one_line(text: &str) -> String {
+    if !text.chars().any(char::is_control) {
+        return text.to_string();
+    }
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_debug().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
 
 impl Error {
     /// Shorthand for [`Error::InvalidParameter`].

@@ -77,20 +77,6 @@ impl Surface {
         }
         crate::error::non_negative(&field("gamma"), self.gamma)?;
         crate::error::non_negative(&field("t"), self.t)?;
-        for (name, value) in [
-            ("eta", self.eta),
-            ("R", self.r),
-            ("sigma", self.sigma),
-            ("gamma", self.gamma),
-            ("K", self.k),
-            ("Y", self.y),
-            ("eps", self.eps),
-            ("t", self.t),
-        ] {
-            if let Some(&(_, lo, hi, unit)) = SURFACE_RANGES.iter().find(|r| r.0 == name) {
-                crate::error::in_range(&field(name), value, lo, hi, unit)?;
-            }
-        }
         if self.sigma >= self.r {
             return Err(Error::invalid(
                 &field("sigma"),
@@ -110,6 +96,20 @@ impl Surface {
                     crate::error::show(self.r)
                 ),
             ));
+        }
+        for (name, value) in [
+            ("eta", self.eta),
+            ("R", self.r),
+            ("sigma", self.sigma),
+            ("gamma", self.gamma),
+            ("K", self.k),
+            ("Y", self.y),
+            ("eps", self.eps),
+            ("t", self.t),
+        ] {
+            if let Some(&(_, lo, hi, unit)) = SURFACE_RANGES.iter().find(|r| r.0 == name) {
+                crate::error::in_range(&field(name), value, lo, hi, unit)?;
+            }
         }
         Ok(())
     }
@@ -152,6 +152,26 @@ pub fn parse_surfaces(file: &str, text: &str) -> Result<Vec<Surface>> {
         }
         if surfaces.iter().any(|s| s.name == name) {
             return Err(table.cell_error(row, "name", &name, "duplicate surface name"));
+        }
+        // The name is typed after --surface and printed unquoted in CSV output.
+        if !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+        {
+            return Err(table.cell_error(
+                row,
+                "name",
+                &name,
+                "may hold only letters, digits, '-', '_' and '.'",
+            ));
+        }
+        if name == "all" {
+            return Err(table.cell_error(
+                row,
+                "name",
+                &name,
+                "'all' is reserved (--surface all selects every surface)",
+            ));
         }
         let num = |c: &str| table.required_number(row, c);
         let surface = Surface {

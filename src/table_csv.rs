@@ -3,16 +3,38 @@
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 
-/// The line (from 1) of byte offset `byte` of `text`. Computed here because the
-/// csv reader's own line count is off after blank lines and with CR LF endings.
+/// The line (from 1) where the record the csv reader places at `byte` starts.
+/// The reader's own position is where it began reading, before the blank and
+/// comment lines it skipped (and its line count is off with CR LF endings), so
+/// those are skipped here and the line is counted from the text.
 fn line_at(text: &str, byte: u64) -> u64 {
-    // The reader strips a UTF-8 byte order mark and counts bytes after it.
-    let start = if text.starts_with('\u{feff}') { 3 } else { 0 };
-    let end = (start + byte as usize).min(text.len());
-    1 + text.as_bytes()[..end]
-        .iter()
-        .filter(|&&b| b == b'\n')
-        .count() as u64
+    let b = text.as_bytes();
+    let mut p = (byte as usize).min(b.len());
+    if p == 0 && text.starts_with('\u{feff}') {
+        p = 3;
+    }
+    loop {
+        match b.get(p) {
+            Some(b'\n' | b'\r') => p += 1,
+            Some(b'#') => {
+                while p < b.len() && b[p] != b'\n' {
+                    p += 1;
+                }
+            }
+            _ => break,
+        }
+    }
+    1 + b[..p].iter().filter(|&&c| c == b'\n').count() as u64
+}
+
+/// `text` as an error message quotes it: control characters escaped (a message
+/// stays on one line) and cut after 60 characters.
+pub fn shown(text: &str) -> String {
+    let escaped = crate::error::one_line(text);
+    match escaped.char_indices().nth(60) {
+        Some((i, _)) => format!("{}...", &escaped[..i]),
+        None => escaped,
+    }
 }
 
 /// Reads `path` as UTF-8 text; a byte that is not UTF-8 is reported with its line.
@@ -90,7 +112,8 @@ impl CsvTable {
                 return Err(csv_err(
                     header_line,
                     format!(
-                        "unknown column '{name}' (expected {})",
+                        "unknown column '{}' (expected {})",
+                        shown(name),
                         required
                             .iter()
                             .chain(optional)
@@ -103,7 +126,7 @@ impl CsvTable {
             if columns.insert(name.to_string(), i).is_some() {
                 return Err(csv_err(
                     header_line,
-                    format!("column '{name}' appears twice"),
+                    format!("column '{}' appears twice", shown(name)),
                 ));
             }
         }
@@ -170,7 +193,7 @@ impl CsvTable {
         Error::Csv {
             file: self.file.clone(),
             line: row.line,
-            message: format!("column '{column}' = \"{text}\": {reason}"),
+            message: format!("column '{column}' = \"{}\": {reason}", shown(text)),
         }
     }
 }

@@ -21,7 +21,7 @@ pub struct CurvesArgs {
     #[arg(long, default_value_t = -3.0, allow_hyphen_values = true)]
     h_min: f64,
     /// grid points from h-min to h-max
-    #[arg(long, default_value_t = 121)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 121)]
     points: usize,
     /// evaluate at exactly these h (comma-separated) instead of the grid
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]

@@ -2,8 +2,10 @@
 //! built-in `cases/scenes.csv`): a velocity sweep, the sticking threshold (ODE,
 //! and exact where it applies), the dynamic/quasi-static comparison; plus the
 //! paper's curves for the surfaces used. Writes CSVs, SVG figures and
-//! `summary.md` into the output folder. A failing scene is reported and the
-//! others are still written.
+//! `summary.md` into the output folder. Every row is checked before any work:
+//! a bad one is an input error naming its line (exit 2) and nothing is written.
+//! A scene whose computation fails is reported and the others are still
+//! written (exit 1).
 
 use super::progress;
 use super::threshold::ode_threshold;

@@ -22,7 +22,7 @@ pub struct SweepArgs {
     #[arg(long, allow_hyphen_values = true)]
     v_max: f64,
     /// number of speeds
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     points: usize,
     /// geometric spacing (and a log velocity axis in the plot)
     #[arg(long)]

@@ -21,7 +21,7 @@ pub struct WorkPrecisionArgs {
     #[command(flatten)]
     source: SurfaceSource,
     /// timed runs per configuration (the median is reported)
-    #[arg(long, default_value_t = 15)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 15)]
     repeats: usize,
     /// write the CSV here instead of stdout
     #[arg(long, value_name = "FILE.csv")]
