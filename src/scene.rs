@@ -9,7 +9,7 @@
 //! terms; absent terms are never evaluated. Defaults (MODEL.md section 9) are
 //! assumptions, printed with every table output.
 
-use crate::error::{Error, Result, positive};
+use crate::error::{Error, Result, in_range, positive, show};
 use crate::force::{Coefficients, Contact, ForceLaw};
 use crate::gw::{self, Adhesion};
 use crate::surface::Surface;
@@ -167,28 +167,46 @@ impl Scene {
     /// Validates `spec` for `surface`.
     pub fn new(surface: &Surface, spec: &SceneSpec) -> Result<Scene> {
         surface.validate()?;
-        positive("mass", spec.mass)?;
-        positive("area", spec.area)?;
-        positive("start-gap", spec.start_gap)?;
+        // Physical ranges, wide enough for any slider and pad, narrow enough that
+        // the dimensionless scene stays representable.
+        in_range("mass", spec.mass, 1e-12, 1.0, "kg")?;
+        in_range("area", spec.area, 1e-14, 1e-2, "m^2")?;
+        in_range("start-gap", spec.start_gap, 1e-12, 1e-5, "m")?;
         positive("velocity", spec.velocity)?;
+        in_range(
+            "velocity",
+            spec.velocity,
+            0.0,
+            crate::sweep::MAX_VELOCITY,
+            "m/s",
+        )?;
         positive("max-time", spec.max_time)?;
-        if spec.max_reversals == 0 {
-            return Err(Error::invalid("max-reversals", 0, "must be >= 1"));
+        in_range("max-time", spec.max_time, 0.0, 10.0, "s")?;
+        if !(1..=1_000_000_000).contains(&spec.max_reversals) {
+            return Err(Error::invalid(
+                "max-reversals",
+                spec.max_reversals,
+                "must be in [1, 1e9]",
+            ));
         }
         let s = &spec.solver;
-        for (name, v) in [("rtol", s.rtol), ("atol", s.atol)] {
-            if !(v > 0.0 && v < 1.0) {
-                return Err(Error::invalid(name, v, "must be in (0, 1)"));
+        for (name, v, lo) in [("rtol", s.rtol, 1e-14), ("atol", s.atol, 1e-16)] {
+            if !(v >= lo && v < 1.0) {
+                return Err(Error::invalid(
+                    name,
+                    show(v),
+                    &format!("must be in [{lo:e}, 1)"),
+                ));
             }
         }
         if s.method == Method::Rk4 {
-            positive("step", s.step)?;
+            in_range("step", s.step, 1e-5, 10.0, "t_s")?;
         }
         if let Some(c) = spec.terms.damping {
-            crate::error::non_negative("damping", c)?;
+            in_range("damping", c, 0.0, 1e3, "N s/m")?;
         }
         if let Some(p) = spec.terms.preload {
-            crate::error::non_negative("preload", p)?;
+            in_range("preload", p, 0.0, 1e3, "N")?;
         }
         let h0 = spec.start_gap / surface.sigma;
         match spec.contact {
@@ -197,7 +215,7 @@ impl Scene {
                 if touching > MAX_START_CONTACT_FRACTION {
                     return Err(Error::invalid(
                         "start-gap",
-                        spec.start_gap,
+                        show(spec.start_gap),
                         &format!(
                             "inside contact: h0 = {h0:.3} sigma, {:.3}% of the summits touch (at most {}% allowed, i.e. start gap >= {:.3e} m)",
                             100.0 * touching,

@@ -282,28 +282,43 @@ fn simulate_rejects_non_positive_and_non_finite_scene_values() {
         sim_bad(&["--velocity", "nan"], &["velocity = NaN", "finite"]),
         sim_bad(&["--velocity", "inf"], &["velocity = inf", "finite"]),
         sim_bad(&["--velocity", "-inf"], &["velocity = -inf", "finite"]),
-        sim_bad(&["--mass", "0"], &["mass = 0", "must be > 0"]),
-        sim_bad(&["--mass", "-1e-6"], &["mass = -1e-6", "must be > 0"]),
+        sim_bad(&["--mass", "0"], &["mass = 0", "must be in [1e-12, 1] kg"]),
+        sim_bad(
+            &["--mass", "-1e-6"],
+            &["mass = -1e-6", "must be in [1e-12, 1] kg"],
+        ),
         sim_bad(&["--mass", "NaN"], &["mass = NaN", "finite"]),
-        sim_bad(&["--area", "0"], &["area = 0", "must be > 0"]),
-        sim_bad(&["--area", "-1e-8"], &["area = -1e-8", "must be > 0"]),
+        sim_bad(
+            &["--area", "0"],
+            &["area = 0", "must be in [1e-14, 0.01] m^2"],
+        ),
+        sim_bad(
+            &["--area", "-1e-8"],
+            &["area = -1e-8", "must be in [1e-14, 0.01] m^2"],
+        ),
         sim_bad(&["--area", "inf"], &["area = inf", "finite"]),
-        sim_bad(&["--start-gap", "0"], &["start-gap = 0", "must be > 0"]),
+        sim_bad(
+            &["--start-gap", "0"],
+            &["start-gap = 0", "must be in [1e-12, 1e-5] m"],
+        ),
         sim_bad(
             &["--start-gap", "-6.5e-9"],
-            &["start-gap = -6.5e-9", "must be > 0"],
+            &["start-gap = -6.5e-9", "must be in [1e-12, 1e-5] m"],
         ),
         sim_bad(&["--max-time", "0"], &["max-time = 0", "must be > 0"]),
         sim_bad(&["--max-time", "inf"], &["max-time = inf", "finite"]),
         sim_bad(
             &["--max-reversals", "0"],
-            &["max-reversals = 0", "must be >= 1"],
+            &["max-reversals = 0", "must be in [1, 1e9]"],
         ),
-        sim_bad(&["--damping", "-1"], &["damping = -1", "must be >= 0"]),
+        sim_bad(
+            &["--damping", "-1"],
+            &["damping = -1", "must be in [0, 1000] N s/m"],
+        ),
         sim_bad(&["--damping", "inf"], &["damping = inf", "finite"]),
         sim_bad(
             &["--preload", "-0.05"],
-            &["preload = -0.05", "must be >= 0"],
+            &["preload = -0.05", "must be in [0, 1000] N"],
         ),
     ]);
 }
@@ -335,17 +350,20 @@ fn simulate_rejects_bad_solver_settings() {
             &["solver = euler", "dopri5, dop853 or rk4"],
         ),
         sim_bad(&["--solver", ""], &["solver = ", "dopri5, dop853 or rk4"]),
-        sim_bad(&["--rtol", "0"], &["rtol = 0", "must be in (0, 1)"]),
-        sim_bad(&["--rtol", "2"], &["rtol = 2", "must be in (0, 1)"]),
-        sim_bad(&["--atol", "nan"], &["atol = NaN", "must be in (0, 1)"]),
-        sim_bad(&["--atol", "-1e-12"], &["atol = -", "must be in (0, 1)"]),
+        sim_bad(&["--rtol", "0"], &["rtol = 0", "must be in [1e-14, 1)"]),
+        sim_bad(&["--rtol", "2"], &["rtol = 2", "must be in [1e-14, 1)"]),
+        sim_bad(&["--atol", "nan"], &["atol = NaN", "must be in [1e-16, 1)"]),
+        sim_bad(
+            &["--atol", "-1e-12"],
+            &["atol = -", "must be in [1e-16, 1)"],
+        ),
         sim_bad(
             &["--solver", "rk4", "--step", "0"],
-            &["step = 0", "must be > 0"],
+            &["step = 0", "must be in [1e-5, 10] t_s"],
         ),
         sim_bad(
             &["--solver", "rk4", "--step", "-0.1"],
-            &["step = -0.1", "must be > 0"],
+            &["step = -0.1", "must be in [1e-5, 10] t_s"],
         ),
     ]);
 }
@@ -462,7 +480,7 @@ fn sweep_rejects_bad_ranges_and_absurd_sizes() {
             "1",
             "3",
             &["--mass", "0"],
-            &["mass = 0", "must be > 0"],
+            &["mass = 0", "must be in [1e-12, 1] kg"],
         ),
         sweep_bad(
             "0.01",
@@ -476,7 +494,7 @@ fn sweep_rejects_bad_ranges_and_absurd_sizes() {
             "1",
             "3",
             &["--rtol", "1"],
-            &["rtol = 1", "must be in (0, 1)"],
+            &["rtol = 1", "must be in [1e-14, 1)"],
         ),
         // a bad input with --out naming an existing file: the file stays as it was
         sweep_bad("0", "1", "3", &["--out", "existing.csv"], &["v-min = 0"]),
@@ -1202,9 +1220,18 @@ fn run_scenes_csv_rejects_bad_cells() {
         scene_cell(
             "mass",
             "0",
-            &["s.csv:2", "scene 'a'", "mass = 0", "must be > 0"],
+            &[
+                "s.csv:2",
+                "scene 'a'",
+                "mass = 0",
+                "must be in [1e-12, 1] kg",
+            ],
         ),
-        scene_cell("mass", "-1", &["s.csv:2", "mass = -1", "must be > 0"]),
+        scene_cell(
+            "mass",
+            "-1",
+            &["s.csv:2", "mass = -1", "must be in [1e-12, 1] kg"],
+        ),
         scene_cell(
             "area",
             "abc",
@@ -1239,8 +1266,16 @@ fn run_scenes_csv_rejects_bad_cells() {
                 "dopri5, dop853 or rk4",
             ],
         ),
-        scene_cell("rtol", "0", &["s.csv:2", "rtol = 0", "must be in (0, 1)"]),
-        scene_cell("atol", "2", &["s.csv:2", "atol = 2", "must be in (0, 1)"]),
+        scene_cell(
+            "rtol",
+            "0",
+            &["s.csv:2", "rtol = 0", "must be in [1e-14, 1)"],
+        ),
+        scene_cell(
+            "atol",
+            "2",
+            &["s.csv:2", "atol = 2", "must be in [1e-16, 1)"],
+        ),
         scene_cell(
             "max_reversals",
             "0",
@@ -1259,12 +1294,12 @@ fn run_scenes_csv_rejects_bad_cells() {
         scene_cell(
             "damping",
             "-1",
-            &["s.csv:2", "damping = -1", "must be >= 0"],
+            &["s.csv:2", "damping = -1", "must be in [0, 1000] N s/m"],
         ),
         scene_cell(
             "preload",
             "-1",
-            &["s.csv:2", "preload = -1", "must be >= 0"],
+            &["s.csv:2", "preload = -1", "must be in [0, 1000] N"],
         ),
         scene_cell("preload", "NaN", &["s.csv:2", "column 'preload' = \"NaN\""]),
         // a bad second scene stops the job before the first one runs: nothing is written
