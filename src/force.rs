@@ -1,4 +1,5 @@
-//! The interface force and its potential, in units of A_n K (force) and A_n K sigma (energy).
+//! The interface force and its potential, in units of F_s (force) and F_s sigma (energy):
+//! F_s = A_n K for the GW ensemble, K sqrt(R) sigma^1.5 for the sphere (see `scene`).
 //!
 //! Rough surface (GW ensemble, MODEL.md section 4), positive = repulsive:
 //! ```text
@@ -62,11 +63,11 @@ pub enum Contact {
 /// Dimensionless coefficients of the three terms.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Coefficients {
-    /// Hertz: A0 R0^-1/2 (GW) or sqrt(R) sigma^1.5 / A_n (sphere)
+    /// Hertz: A0 R0^-1/2 (GW) or 1 (sphere, whose force scale is K sqrt(R) sigma^1.5)
     pub hertz: f64,
-    /// adhesion: (8/3) pi A0 B0 (GW) or (8/3) pi R gamma / (A_n K) (sphere)
+    /// adhesion: (8/3) pi A0 B0 (GW) or (8/3) pi R gamma / F_s (sphere)
     pub adhesion: f64,
-    /// pull-off: 2 pi A0 B0 (GW) or 2 pi R gamma / (A_n K) (sphere)
+    /// pull-off: 2 pi A0 B0 (GW) or 2 pi R gamma / F_s (sphere)
     pub pull_off: f64,
     /// eps / sigma; `None` when there is no adhesion (gamma = 0)
     pub kernel: Option<Adhesion>,

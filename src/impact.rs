@@ -37,7 +37,7 @@ pub struct Impact {
     pub h_final: f64,
     /// time with net repulsive interface force on the first bounce [s]
     pub contact_time: f64,
-    /// f_load at h_min times A_n K [N]
+    /// the interface force at h_min on loading, f_load(h_min) F_s [N] (preload not included)
     pub peak_force: f64,
     /// simulated time [s]
     pub time: f64,
@@ -91,7 +91,7 @@ pub fn simulate(
         reversals: run.reversals,
         h_final: run.h_final,
         contact_time: run.contact_time * scene.time_scale(),
-        peak_force: (law.load(run.h_min) - dl.preload) * scene.force_scale(),
+        peak_force: law.load(run.h_min) * scene.force_scale(),
         time: run.tau_end * scene.time_scale(),
         yield_check: YieldCheck::at(&scene.surface, scene.contact, scene.area, run.h_min),
         limit: run.limit,

@@ -1,9 +1,10 @@
 //! A validated impact scene (SI in, dimensionless out).
 //!
 //! ```text
-//! m d'' = A_n K f(h, branch) - F_p - c d'          (MODEL.md section 5, plus optional terms)
-//! t_s = sqrt(m sigma / (A_n K)),  v_s = sigma / t_s,  tau = t / t_s,  V = v / v_s
-//! h'' = f(h, branch) - p - c_d h',   p = F_p / (A_n K),  c_d = c v_s / (A_n K)
+//! m d'' = F_s f(h, branch) - F_p - c d'          (MODEL.md section 5, plus optional terms)
+//! t_s = sqrt(m sigma / F_s),  v_s = sigma / t_s,  tau = t / t_s,  V = v / v_s
+//! h'' = f(h, branch) - p - c_d h',   p = F_p / F_s,  c_d = c v_s / F_s
+//! F_s = A_n K (GW ensemble), K sqrt(R) sigma^1.5 (smooth sphere)
 //! ```
 //! F_p (preload, towards the disk) and c (viscous damping) are optional scene
 //! terms; absent terms are never evaluated. Defaults (MODEL.md section 9) are
@@ -242,12 +243,18 @@ impl Scene {
         })
     }
 
-    /// Force scale A_n K [N].
+    /// Force scale F_s [N]: A_n K for the GW ensemble; K sqrt(R) sigma^1.5 (one
+    /// Hertz sphere pressed by sigma) for the sphere, so that its dimensionless
+    /// force is O(1) too and the tolerances mean the same for both models.
     pub fn force_scale(&self) -> f64 {
-        self.area * self.surface.k
+        let s = &self.surface;
+        match self.contact {
+            Contact::Gw => self.area * s.k,
+            Contact::Sphere => s.k * s.r.sqrt() * s.sigma.powf(1.5),
+        }
     }
 
-    /// Velocity scale v_s = sqrt(A_n K sigma / m) [m/s].
+    /// Velocity scale v_s = sqrt(F_s sigma / m) [m/s].
     pub fn velocity_scale(&self) -> f64 {
         (self.force_scale() * self.surface.sigma / self.mass).sqrt()
     }
@@ -288,7 +295,7 @@ impl Scene {
             Contact::Sphere => {
                 let fs = self.force_scale();
                 Coefficients {
-                    hertz: s.r.sqrt() * s.sigma.powf(1.5) / self.area,
+                    hertz: 1.0,
                     adhesion: 8.0 / 3.0 * PI * s.r * gamma / fs,
                     pull_off: 2.0 * PI * s.r * gamma / fs,
                     kernel,

@@ -78,8 +78,11 @@ pub struct Stats {
     pub n_steps: u64,
     /// rejected steps
     pub n_rejected: u64,
-    /// located events (reversals and the final crossing)
+    /// located events (reversals, contact edges and the final crossing)
     pub n_events: u64,
+    /// events whose Newton polish did not converge in 6 iterations (the last
+    /// re-integrated state was kept); 0 in every scene tested
+    pub n_unpolished: u64,
     /// strokes integrated
     pub n_strokes: u64,
 }
@@ -98,7 +101,11 @@ impl std::fmt::Display for Stats {
             f,
             "{} evaluations, {} steps ({} rejected), {} strokes, {} events",
             self.n_eval, self.n_steps, self.n_rejected, self.n_strokes, self.n_events
-        )
+        )?;
+        if self.n_unpolished > 0 {
+            write!(f, " ({} not polished to convergence)", self.n_unpolished)?;
+        }
+        Ok(())
     }
 }
 
@@ -136,6 +143,10 @@ enum StrokeEnd {
     Reversal(Sample),
     ReachedStart(Sample),
     TimeLimit(Sample),
+    /// the sphere's contact edge h = 0 (where its force has a kink or a jump)
+    Edge(Sample),
+    /// a damped slider creeping to rest without a sign change of v
+    Rest(Sample),
 }
 
 /// What `solout` watches for.
@@ -145,6 +156,10 @@ enum Watch {
     Reversal,
     /// h reaches the start gap moving out
     Start,
+    /// h crosses the contact edge of the sphere
+    Edge,
+    /// |v| and |h''| below the rest thresholds (damped scenes only)
+    Rest,
 }
 
 /// The right-hand side of one stroke, with the step recorder.
@@ -156,6 +171,10 @@ struct Stroke<'a> {
     /// -1 inward, +1 outward
     dir: f64,
     h_stop: Option<f64>,
+    /// the sphere's contact edge, where the step is cut
+    h_edge: Option<f64>,
+    /// (|v|, |h''|) below which a damped slider counts as at rest
+    rest: Option<(f64, f64)>,
     /// solout receives the derivative at the step's end (false for Rk4)
     dy_at_end: bool,
     rec: &'a mut Recorder,
@@ -212,6 +231,18 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
         {
             // If both happen in one step, the earlier one wins (decided when locating).
             self.rec.event.get_or_insert(Watch::Start);
+        }
+        // Strict sign change: a stroke restarted on the edge (h = edge exactly) does not re-trigger.
+        if let Some(e) = self.h_edge
+            && (s.h - e) * (self.rec.prev.h - e) < 0.0
+        {
+            self.rec.event.get_or_insert(Watch::Edge);
+        }
+        if let Some((v_rest, a_rest)) = self.rest
+            && s.v.abs() <= v_rest
+            && s.a.abs() <= a_rest
+        {
+            self.rec.event.get_or_insert(Watch::Rest);
         }
         self.rec.event.is_some()
     }
@@ -314,9 +345,22 @@ impl Simulator<'_> {
             damping: self.scene.damping,
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
             h_stop,
+            h_edge: (self.law.contact == Contact::Sphere).then_some(0.0),
+            rest: self.scene.damping.map(|_| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
             rec,
         }
+    }
+
+    /// (|v|, |h''|) below which a damped slider is at rest: 1e-9 of the largest
+    /// speed and of the adhesion / pull-off / preload force scale. An overdamped
+    /// slider creeps towards the edge of the stick region with v -> 0 and never
+    /// changes sign, so without this it would run into the time or step limit.
+    fn rest_thresholds(&self) -> (f64, f64) {
+        let c = &self.law.coef;
+        let scale = c.adhesion.max(c.pull_off).max(self.scene.preload);
+        let scale = if scale > 0.0 { scale } else { c.hertz };
+        (1e-9 * self.speed_bound(), 1e-9 * scale)
     }
 
     /// Largest speed the slider can reach (energy bound), for the step-size cap.
@@ -346,7 +390,10 @@ impl Simulator<'_> {
             keep: None,
         };
         let mut stroke = self.stroke(branch, &mut rec, None);
-        stroke.dir = 0.0; // no reversal test while polishing
+        // no event tests while polishing
+        stroke.dir = 0.0;
+        stroke.h_edge = None;
+        stroke.rest = None;
         let solver = Solver {
             step: tau - from.tau,
             ..self.solver
@@ -389,20 +436,24 @@ impl Simulator<'_> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
         let g = |h: f64, v: f64| match watch {
-            Watch::Reversal => v,
+            Watch::Reversal | Watch::Rest => v,
             Watch::Start => h - h0,
+            Watch::Edge => h,
         };
         let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
         let tau_hi = quintic.tau(s_hi);
         let dt = q.tau - p.tau;
         let mut state = *q;
+        let mut converged = false;
         for _ in 0..6 {
             state = self.advance(branch, p, tau, stats)?;
             let (resid, rate) = match watch {
-                Watch::Reversal => (state.v, state.a),
+                Watch::Reversal | Watch::Rest => (state.v, state.a),
                 Watch::Start => (state.h - h0, state.v),
+                Watch::Edge => (state.h, state.v),
             };
             if rate == 0.0 {
+                converged = resid == 0.0;
                 break;
             }
             let next = (tau - resid / rate).clamp(p.tau, tau_hi);
@@ -417,13 +468,19 @@ impl Simulator<'_> {
                     v: state.v + shift * state.a,
                     a: state.a,
                 };
+                converged = true;
                 break;
             }
             tau = next;
         }
         stats.n_events += 1;
-        if let Watch::Reversal = watch {
-            state.v = 0.0;
+        if !converged {
+            stats.n_unpolished += 1;
+        }
+        match watch {
+            Watch::Reversal => state.v = 0.0,
+            Watch::Edge => state.h = 0.0,
+            Watch::Start | Watch::Rest => {}
         }
         Ok(state)
     }
@@ -445,13 +502,13 @@ impl Simulator<'_> {
             keep: keep.then(Vec::new),
         };
         let stroke = self.stroke(branch, &mut rec, h_stop);
-        // Cap the step so free flight cannot jump across the contact zone: GW
-        // forces switch on over a few sigma; the sphere's only at h = 0.
-        let travel = match self.law.contact {
-            Contact::Gw => 4.0,
-            Contact::Sphere => 4.0 + self.scene.h0,
+        // Cap the step so free flight cannot jump across the GW contact zone,
+        // where the forces switch on over a few sigma. The sphere needs no cap:
+        // every step across its contact edge h = 0 is cut there (Watch::Edge).
+        let h_max = match self.law.contact {
+            Contact::Gw => 4.0 / self.speed_bound(),
+            Contact::Sphere => f64::INFINITY,
         };
-        let h_max = travel / self.speed_bound();
         let s = integrate(&self.solver, stroke, start, self.scene.max_time, h_max, 0.0).map_err(
             |source| Error::Integration {
                 stage: format!(
@@ -484,6 +541,7 @@ impl Simulator<'_> {
                 });
             }
             None => StrokeEnd::TimeLimit(rec.cur),
+            Some(Watch::Rest) => StrokeEnd::Rest(rec.cur),
             Some(watch) => {
                 let (p, q) = (rec.prev, rec.cur);
                 // On an outward stroke the slider may pass h0 and turn back inside
@@ -507,6 +565,8 @@ impl Simulator<'_> {
                 match watch {
                     Watch::Reversal => StrokeEnd::Reversal(ev),
                     Watch::Start => StrokeEnd::ReachedStart(ev),
+                    Watch::Edge => StrokeEnd::Edge(ev),
+                    Watch::Rest => StrokeEnd::Rest(ev),
                 }
             }
         };
@@ -562,7 +622,8 @@ impl Simulator<'_> {
         let mut h_min = f64::NAN;
         let mut contact_time = 0.0;
         loop {
-            let timing = stats.n_strokes < 2;
+            // The first bounce: the approach and the first outward stroke (cut at edges).
+            let timing = reversals == 0 || (reversals == 1 && branch == Branch::Unload);
             let keep = timing || trace.is_some();
             let (end, samples) = self.run_stroke(branch, &state, keep, &mut stats)?;
             if timing {
@@ -590,6 +651,21 @@ impl Simulator<'_> {
                 stats,
             };
             match end {
+                StrokeEnd::TimeLimit(s) if reversals == 0 => {
+                    return Err(Error::invalid(
+                        "max-time",
+                        format!("{:e} t_s", self.scene.max_time),
+                        &format!(
+                            "the slider has not reached the disk by then (h = {:.4} sigma): raise it",
+                            s.h
+                        ),
+                    ));
+                }
+                StrokeEnd::Edge(s) => {
+                    push(&mut trace, &s, branch, "edge");
+                    state = s;
+                    continue;
+                }
                 StrokeEnd::TimeLimit(s) => {
                     push(&mut trace, &s, branch, "captured");
                     return Ok(finish(
@@ -605,16 +681,24 @@ impl Simulator<'_> {
                     push(&mut trace, &s, branch, "rebound");
                     return Ok(finish(Outcome::Rebound, s, s.v, reversals, h_min, None));
                 }
-                StrokeEnd::Reversal(s) => {
+                StrokeEnd::Reversal(s) | StrokeEnd::Rest(s) => {
                     reversals += 1;
                     if reversals == 1 {
                         h_min = s.h;
                     }
+                    // At rest the residual force is held by the damper: it counts as zero.
+                    let slack = match end {
+                        StrokeEnd::Rest(_) => {
+                            self.scene.damping.unwrap_or(0.0) * s.v.abs() + self.rest_thresholds().1
+                        }
+                        _ => 0.0,
+                    };
+                    let s = Sample { v: 0.0, ..s };
                     let f_load = self.law.load(s.h) - self.scene.preload;
                     let f_unload = self.law.unload(s.h) - self.scene.preload;
-                    let next = if f_unload > 0.0 {
+                    let next = if f_unload > slack {
                         Branch::Unload
-                    } else if f_load < 0.0 {
+                    } else if f_load < -slack {
                         Branch::Load
                     } else {
                         push(&mut trace, &s, branch, "stuck");

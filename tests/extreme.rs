@@ -6,8 +6,9 @@
 //! exact solution applies.
 //!
 //! Tolerances: e <= 1 + 1e-8 and |e - e_energy| <= 1e-6 allow the integrator's
-//! error at the default rtol = 1e-10 on the stiffest scenes (measured: < 1e-9);
-//! a tighter bound would test the integrator, not the physics.
+//! error at the default rtol = 1e-10 on these scenes (measured: at most 4.1e-9,
+//! on the near-threshold scene where e ~ sqrt(v - v_c) amplifies it; printed
+//! by `--nocapture`); a tighter bound would test the integrator, not the physics.
 
 use gwimpact::exact;
 use gwimpact::force::Contact;
@@ -103,6 +104,7 @@ fn finite_row(row: &ImpactRow) -> bool {
 fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
     let cases = cases();
     assert!(cases.len() >= 20, "{} scenes", cases.len());
+    let mut worst: f64 = 0.0;
     for c in cases {
         let scene = match Scene::new(&c.surface, &c.spec) {
             Ok(s) => s,
@@ -133,6 +135,11 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
             r.stats.n_eval
         );
         assert_eq!(r.outcome.to_string(), c.expect, "{}: {:?}", c.name, row);
+        worst = worst.max(if scene.is_conservative_between_reversals() {
+            (r.e - r.e_energy).abs()
+        } else {
+            0.0
+        });
         assert!(finite_row(&row), "{}: non-finite output {row:?}", c.name);
         assert!(
             r.stats.n_steps <= u64::from(MAX_STEPS_PER_STROKE) * u64::from(r.reversals + 1),
@@ -213,4 +220,5 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
             assert!((r.e - 1.0).abs() < 1e-9, "{}: e = {}", c.name, r.e);
         }
     }
+    eprintln!("largest |e - e_energy| over the conservative scenes: {worst:e}");
 }

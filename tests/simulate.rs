@@ -149,9 +149,9 @@ fn smooth_sphere_reproduces_hertz_compression_and_contact_time() {
             assert_eq!(r.outcome, Outcome::Rebound);
             assert_relative_eq!(-r.d_min, delta_max, max_relative = 1e-6);
             assert_relative_eq!(r.contact_time, t_contact, max_relative = 1e-6);
-            // The Hertz force is only C^1 at first touch (f'' ~ delta^-1/2), which costs the
-            // embedded error estimate some accuracy on the crossing step: 1e-8, not 1e-10.
-            assert!((r.e - 1.0).abs() < 1e-8, "{} v = {v}: e = {}", s.name, r.e);
+            // Steps are cut at first touch (the Hertz force is only C^1 there), so the
+            // integrator's 1e-10-level accuracy holds: 1e-9 leaves one order of margin.
+            assert!((r.e - 1.0).abs() < 1e-9, "{} v = {v}: e = {}", s.name, r.e);
         }
     }
 }
@@ -172,7 +172,7 @@ fn no_adhesion_gives_e_one() {
 }
 
 #[test]
-fn capture_by_reversal_limit_is_reported_as_captured() {
+fn capture_by_reversal_or_time_limit_is_reported_as_captured() {
     let s = &builtin_surfaces()[0];
     let spec = SceneSpec {
         velocity: 0.03,
@@ -183,14 +183,36 @@ fn capture_by_reversal_limit_is_reported_as_captured() {
     let (_, r) = run(s, &spec, &law);
     assert_eq!(r.outcome, Outcome::Captured);
     assert_eq!(r.reversals, 2);
+    // 0.03 m/s sticks after 4 reversals; stopped at 0.4 us it is still bouncing.
+    let spec = SceneSpec {
+        velocity: 0.03,
+        max_time: 4e-7,
+        ..SceneSpec::default()
+    };
+    let (_, r) = run(s, &spec, &law);
+    assert_eq!(r.outcome, Outcome::Captured);
+    assert!(
+        r.reversals >= 1 && r.reversals < 4,
+        "{} reversals",
+        r.reversals
+    );
+}
+
+#[test]
+fn a_time_limit_before_first_contact_is_an_input_error() {
+    // The slider has not arrived: that is no capture, the time limit is too short.
+    let s = &builtin_surfaces()[0];
     let spec = SceneSpec {
         velocity: 0.03,
         max_time: 1e-9,
         ..SceneSpec::default()
     };
-    let (_, r) = run(s, &spec, &law);
-    assert_eq!(r.outcome, Outcome::Captured);
-    assert_eq!(r.reversals, 0);
+    let scene = Scene::new(s, &spec).unwrap();
+    let err = simulate(&scene, &scene.force_law(), None).unwrap_err();
+    assert!(
+        err.is_input_error() && err.to_string().contains("max-time"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -324,7 +346,7 @@ fn captured_runs_name_their_limit() {
         Some(gwimpact::simulate::Limit::Reversals)
     );
     let spec = SceneSpec {
-        max_time: 1e-9,
+        max_time: 4e-7,
         ..spec_at(0.03)
     };
     assert_eq!(
