@@ -57,7 +57,7 @@ impl Path<'_> {
         (self.total - u, -self.dir * du)
     }
 
-    /// Bisection for the sign change of `which` (0: KE, 1: slope) between a and b.
+    /// Bisection for the sign change of KE (or, with `slope`, of dKE/dpath) between a and b.
     fn bisect(&self, mut a: f64, mut b: f64, slope: bool) -> f64 {
         let val = |h: f64| {
             let (k, d) = self.ke(h);

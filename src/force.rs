@@ -17,7 +17,7 @@
 //!
 //! The GW force is read from [`Table`]s on [-40, 40] (built once per surface);
 //! outside it the asymptotic series of [`crate::gw`] are evaluated directly.
-//! The energy tables are built only when the exact solution asks for them.
+//! The energy tables are built only when asked for (the exact solution, a trace).
 
 use crate::gw::{self, ASYMPTOTIC_H, Adhesion};
 use crate::quadrature::{composite, gl8};
@@ -326,10 +326,5 @@ impl Energy {
             f -= law.pull_off_direct(h);
         }
         (e, -f)
-    }
-
-    /// The force law this potential belongs to.
-    pub fn law(&self) -> &ForceLaw {
-        &self.law
     }
 }

@@ -28,6 +28,8 @@ pub const DEFAULT_MAX_REVERSALS: u32 = 1000;
 pub const DEFAULT_MAX_TIME: f64 = 1e-3;
 /// A start gap is "inside contact" when more than this fraction of summits touch.
 pub const MAX_START_CONTACT_FRACTION: f64 = 1e-3;
+/// The h0 at which that fraction touches: I_0(h) = 1e-3 (pinned by a test below).
+pub const MIN_START_H0: f64 = 3.090232306167813;
 
 /// The time integrator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -221,7 +223,7 @@ impl Scene {
                             "inside contact: h0 = {h0:.3} sigma, {:.3}% of the summits touch (at most {}% allowed, i.e. start gap >= {:.3e} m)",
                             100.0 * touching,
                             100.0 * MAX_START_CONTACT_FRACTION,
-                            3.090232306167813 * surface.sigma
+                            MIN_START_H0 * surface.sigma
                         ),
                     ));
                 }
@@ -312,5 +314,15 @@ impl Scene {
     /// True when no rate-dependent term is present (the exact solution applies).
     pub fn is_conservative_between_reversals(&self) -> bool {
         self.terms.damping.is_none_or(|c| c == 0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_start_h0_is_where_the_contact_fraction_is_reached() {
+        assert!((gw::i0_closed(MIN_START_H0) / MAX_START_CONTACT_FRACTION - 1.0).abs() < 1e-13);
     }
 }

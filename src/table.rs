@@ -91,12 +91,6 @@ impl Table {
         }
     }
 
-    /// Builds the table of f.
-    pub fn from_fn(grid: Grid, f: impl Fn(f64) -> f64) -> Table {
-        let values: Vec<f64> = grid.nodes().into_iter().map(f).collect();
-        Table::from_values(grid, &values)
-    }
-
     /// True when h is inside the tabulated range.
     #[inline]
     pub fn covers(&self, h: f64) -> bool {
@@ -206,7 +200,12 @@ mod tests {
             pieces: 16,
             degree: 13,
         };
-        let t = Table::from_fn(grid, |h| (0.7 * h).sin() * (-0.1 * h * h).exp());
+        let values: Vec<f64> = grid
+            .nodes()
+            .into_iter()
+            .map(|h| (0.7 * h).sin() * (-0.1 * h * h).exp())
+            .collect();
+        let t = Table::from_values(grid, &values);
         for k in 0..=800 {
             let h = -3.0 + 8.0 * k as f64 / 800.0;
             let exact = (0.7 * h).sin() * (-0.1 * h * h).exp();

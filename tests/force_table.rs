@@ -22,10 +22,12 @@ fn laws() -> Vec<(String, ForceLaw)> {
         .collect()
 }
 
-/// A dense grid over [-45, 45] (covers the table [-40, 40] and both asymptotic
-/// sides), offset so it does not sit on table nodes or piece boundaries.
+/// A dense grid over the table [-40, 40], offset so it does not sit on table
+/// nodes or piece boundaries. (Past |h| = 40 the law evaluates the asymptotic
+/// series directly; those are checked against mpmath in gw_integrals.rs, and
+/// their join to the tables below.)
 fn grid() -> impl Iterator<Item = f64> {
-    (0..=9000).map(|k| -45.0 + 0.01 * k as f64 + 1.234e-4)
+    (0..8000).map(|k| -40.0 + 0.01 * k as f64 + 1.234e-4)
 }
 
 #[test]
