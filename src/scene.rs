@@ -77,12 +77,13 @@ pub struct Solver {
 }
 
 impl Default for Solver {
-    /// Dop853 at rtol = 1e-10, atol = 1e-12: see the README's work-precision section.
+    /// Dop853 at rtol = 1e-12, atol = 1e-14: the cheapest setting that keeps
+    /// |e - e_exact| below 1e-9 over a 3 x 3000-speed scan (README, work-precision).
     fn default() -> Self {
         Solver {
             method: Method::Dop853,
-            rtol: 1e-10,
-            atol: 1e-12,
+            rtol: 1e-12,
+            atol: 1e-14,
             step: 0.05,
         }
     }

@@ -6,9 +6,9 @@
 //! exact solution applies.
 //!
 //! Tolerances: e <= 1 + 1e-8 and |e - e_energy| <= 1e-6 allow the integrator's
-//! error at the default rtol = 1e-10 on these scenes (measured: at most 4.1e-9,
-//! on the near-threshold scene where e ~ sqrt(v - v_c) amplifies it; printed
-//! by `--nocapture`); a tighter bound would test the integrator, not the physics.
+//! error at the default tolerance on these scenes (the largest |e - e_energy| is
+//! printed by `--nocapture`); a tighter bound would test the integrator, not
+//! the physics.
 
 use gwimpact::exact;
 use gwimpact::force::Contact;

@@ -1,9 +1,10 @@
 //! The impact simulator against the exact energy solution, the energy-ratio COR
 //! and the closed-form limits of MODEL.md section 7.
 //!
-//! Tolerances: at the default rtol = 1e-10 the global error of Dop853 over one
-//! impact is ~1e-10 in e (measured by `work-precision`), so 1e-7 (issue 3) has
-//! three orders of margin; the exact solution is accurate to its tables, ~1e-13.
+//! Tolerances: at the default rtol = 1e-12 the global error of Dop853 over one
+//! impact is at most 7e-10 in e (a 3 x 3000-speed scan; median 1e-12), so 1e-7
+//! (issue 3) has two orders of margin; the exact solution is accurate to its
+//! tables, ~1e-14.
 
 use approx::assert_relative_eq;
 use gwimpact::exact;
@@ -150,7 +151,7 @@ fn smooth_sphere_reproduces_hertz_compression_and_contact_time() {
             assert_relative_eq!(-r.d_min, delta_max, max_relative = 1e-6);
             assert_relative_eq!(r.contact_time, t_contact, max_relative = 1e-6);
             // Steps are cut at first touch (the Hertz force is only C^1 there), so the
-            // integrator's 1e-10-level accuracy holds: 1e-9 leaves one order of margin.
+            // integrator's accuracy holds: 1e-9 leaves an order of margin over what is seen.
             assert!((r.e - 1.0).abs() < 1e-9, "{} v = {v}: e = {}", s.name, r.e);
         }
     }

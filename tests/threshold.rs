@@ -3,7 +3,7 @@
 //! Both bisect on the outcome to rel_tol = 1e-6 from the same scan; their
 //! brackets must overlap, so |v_c(ODE) - v_c(exact)| <= rel_tol v_c (each
 //! midpoint is within rel_tol/2 of its own transition and the transitions
-//! agree to the integrator's accuracy, ~1e-10 in energy).
+//! agree to the integrator's accuracy, ~1e-12 in energy).
 
 use gwimpact::exact;
 use gwimpact::impact::simulate;

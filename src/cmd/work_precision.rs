@@ -4,7 +4,7 @@ use super::{PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, emit, one_sur
 use clap::Args;
 use gwimpact::error::{Error, Result};
 use gwimpact::output::{csv_bytes, write_atomic};
-use gwimpact::scene::Scene;
+use gwimpact::scene::{Scene, Solver};
 use gwimpact::work_precision::{figure, measure};
 use std::path::PathBuf;
 
@@ -55,8 +55,8 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
     let defaults = SolverArgs {
         solver: "dop853".into(),
-        rtol: 1e-10,
-        atol: 1e-12,
+        rtol: Solver::default().rtol,
+        atol: Solver::default().atol,
         step: 0.05,
     };
     let scene = Scene::new(surface, &a.physics.spec(&defaults, a.velocity)?)?;
