@@ -152,6 +152,16 @@ impl Default for SceneSpec {
     }
 }
 
+impl SceneSpec {
+    /// The same settings at impact speed `v`.
+    pub fn with_velocity(&self, v: f64) -> SceneSpec {
+        SceneSpec {
+            velocity: v,
+            ..self.clone()
+        }
+    }
+}
+
 /// The scene in the units the integrator works in.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Dimless {

@@ -86,13 +86,7 @@ pub fn sweep(
             if cancel.load(Ordering::Relaxed) {
                 return Err(Error::Interrupted);
             }
-            let scene = Scene::new(
-                surface,
-                &SceneSpec {
-                    velocity: v,
-                    ..spec.clone()
-                },
-            )?;
+            let scene = Scene::new(surface, &spec.with_velocity(v))?;
             let impact = simulate(&scene, law, None)?;
             progress();
             Ok((scene, impact))

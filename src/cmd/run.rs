@@ -16,7 +16,7 @@ use gwimpact::impact::simulate;
 use gwimpact::output::{csv_bytes, write_atomic};
 use gwimpact::quasi_static::{Works, grid, works};
 use gwimpact::report::ImpactRow;
-use gwimpact::scene::{Scene, SceneSpec};
+use gwimpact::scene::Scene;
 use gwimpact::scenes::{BUILTIN_SCENES, SceneRow, parse_scenes};
 use gwimpact::simulate::Outcome;
 use gwimpact::studies::{SweepSeries, claims, comparison_figure, curves_figure, sweep_figure};
@@ -246,13 +246,7 @@ fn run_scene(
     let exact = if base.is_conservative_between_reversals() {
         let energy = law.energy();
         Some(find(row.v_min, row.v_max, rel_tol, |v| {
-            let s = Scene::new(
-                surface,
-                &SceneSpec {
-                    velocity: v,
-                    ..row.spec.clone()
-                },
-            )?;
+            let s = Scene::new(surface, &row.spec.with_velocity(v))?;
             Ok(exact::solve(&energy, &s.dimless(), s.max_reversals).outcome == Outcome::Rebound)
         })?)
     } else {
@@ -261,13 +255,7 @@ fn run_scene(
     let quoted = QUOTED_SPEEDS
         .iter()
         .map(|&v| {
-            let s = Scene::new(
-                surface,
-                &SceneSpec {
-                    velocity: v,
-                    ..row.spec.clone()
-                },
-            )?;
+            let s = Scene::new(surface, &row.spec.with_velocity(v))?;
             Ok(ImpactRow::new(&s, &simulate(&s, &law, None)?))
         })
         .collect::<Result<Vec<_>>>()?;

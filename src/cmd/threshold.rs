@@ -43,13 +43,7 @@ pub fn ode_threshold(
 ) -> Result<Threshold> {
     let law = Scene::new(surface, spec)?.force_law();
     find(lo, hi, rel_tol, |v| {
-        let scene = Scene::new(
-            surface,
-            &SceneSpec {
-                velocity: v,
-                ..spec.clone()
-            },
-        )?;
+        let scene = Scene::new(surface, &spec.with_velocity(v))?;
         Ok(simulate(&scene, &law, None)?.outcome == Outcome::Rebound)
     })
 }
