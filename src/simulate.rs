@@ -577,8 +577,8 @@ impl Simulator<'_> {
     fn repulsive_time(&self, branch: Branch, start: &Sample, samples: &[Sample]) -> f64 {
         let mut total = 0.0;
         let mut p = *start;
+        let mut fp = self.law.force(p.h, branch);
         for q in samples {
-            let fp = self.law.force(p.h, branch);
             let fq = self.law.force(q.h, branch);
             let dt = q.tau - p.tau;
             if fp > 0.0 && fq > 0.0 {
@@ -589,6 +589,7 @@ impl Simulator<'_> {
                 total += if fp > 0.0 { s * dt } else { (1.0 - s) * dt };
             }
             p = *q;
+            fp = fq;
         }
         total
     }
