@@ -1,0 +1,222 @@
+//! Across commands: a failed computation exits 1 and leaves outputs as they
+//! were; valid inputs succeed, print the documented headers and replace
+//! `--out` files without leaving temporaries.
+//!
+//! See `tests/common/mod.rs` for what every case checks.
+
+use std::path::Path;
+use std::time::Duration;
+
+mod common;
+use common::*;
+
+/// A computation that fails (the integrator gives up) exits 1 with one line,
+/// and leaves outputs as they were.
+#[test]
+fn computation_failure_exits_1_and_leaves_outputs_untouched() {
+    let surfaces = format!("{SURF_HEADER}\n{FAILING_SURFACE}\n");
+    check_all(vec![
+        bad(
+            &[
+                "simulate",
+                "--surfaces",
+                "f.csv",
+                "--surface",
+                "soft",
+                "--velocity",
+                "1",
+                "--trace",
+                "t.csv",
+            ],
+            &["integration failed"],
+        )
+        .file("f.csv", &surfaces)
+        .code(1),
+        bad(
+            &[
+                "sweep",
+                "--surfaces",
+                "f.csv",
+                "--surface",
+                "soft",
+                "--v-min",
+                "0.5",
+                "--v-max",
+                "1",
+                "--points",
+                "2",
+                "--out",
+                "existing.csv",
+                "--plot",
+                "p.svg",
+            ],
+            &["integration failed"],
+        )
+        .file("f.csv", &surfaces)
+        .code(1),
+    ]);
+}
+
+/// Runs a command expected to succeed in `dir`; returns stdout.
+fn ok_in(dir: &Path, args: &[&str]) -> String {
+    let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let r = run_in(dir, &args, Duration::from_secs(60));
+    assert_eq!(r.code, Some(0), "gwimpact {args:?} failed: {}", r.stderr);
+    r.stdout
+}
+
+#[test]
+fn valid_inputs_succeed_with_documented_headers() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+
+    let out = ok_in(dir, &["surfaces", "--format", "csv"]);
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("name,eta,R,sigma,gamma,K,Y,eps,t,A0,B0,R0,eps0,t0")
+    );
+    assert_eq!(lines.count(), 3);
+
+    // a surfaces file with a byte order mark, comments, blank lines and CR LF endings
+    std::fs::write(
+        dir.join("f.csv"),
+        format!(
+            "\u{feff}# my surfaces\r\n{SURF_HEADER}\r\n\r\n{SURF_ROW}\r\n{}\r\n",
+            surf_row("name", "zero-gamma").replace(",0.09,", ",0,")
+        ),
+    )
+    .unwrap();
+    let out = ok_in(dir, &["surfaces", "--surfaces", "f.csv", "--format", "csv"]);
+    assert_eq!(out.lines().count(), 3, "{out}");
+    assert!(out.lines().nth(2).unwrap().starts_with("zero-gamma,"));
+
+    let out = ok_in(
+        dir,
+        &[
+            "curves",
+            "--surface",
+            "smooth",
+            "--points",
+            "3",
+            "--format",
+            "csv",
+        ],
+    );
+    assert_eq!(out.lines().next(), Some("surface,h,wd1,wd2,wd,wl,wr,e"));
+    assert_eq!(out.lines().count(), 4);
+    let out = ok_in(
+        dir,
+        &[
+            "curves",
+            "--surface",
+            "all",
+            "--h",
+            "-1e-3, 0,2.5",
+            "--format",
+            "csv",
+        ],
+    );
+    assert_eq!(out.lines().count(), 1 + 3 * 3);
+
+    let out = ok_in(
+        dir,
+        &[
+            "simulate",
+            "--surface",
+            "smooth",
+            "--velocity",
+            "0.05",
+            "--format",
+            "csv",
+        ],
+    );
+    assert!(
+        out.lines().next().unwrap().starts_with(IMPACT_HEADER),
+        "{out}"
+    );
+    assert_eq!(out.lines().count(), 2);
+
+    // --out replaces an existing file; nothing on stdout, no temporary left
+    std::fs::write(dir.join("existing.csv"), EXISTING).unwrap();
+    let out = ok_in(
+        dir,
+        &[
+            "sweep",
+            "--surface",
+            "smooth",
+            "--v-min",
+            "0.02",
+            "--v-max",
+            "0.2",
+            "--points",
+            "3",
+            "--log",
+            "--out",
+            "existing.csv",
+        ],
+    );
+    assert!(out.is_empty());
+    let csv = std::fs::read_to_string(dir.join("existing.csv")).unwrap();
+    assert!(csv.starts_with(IMPACT_HEADER), "{csv}");
+    assert_eq!(csv.lines().count(), 4);
+
+    let out = ok_in(
+        dir,
+        &[
+            "threshold",
+            "--surface",
+            "smooth",
+            "--rel-tol",
+            "1e-3",
+            "--format",
+            "csv",
+        ],
+    );
+    assert!(out.contains("surface,v_crit,v_lo,v_hi,iterations"), "{out}");
+    assert!(out.contains("converged"), "{out}");
+
+    let out = ok_in(
+        dir,
+        &[
+            "work-precision",
+            "--surface",
+            "smooth",
+            "--velocity",
+            "0.1",
+            "--repeats",
+            "1",
+            "--out",
+            "wp.csv",
+        ],
+    );
+    assert!(out.is_empty());
+    assert!(
+        std::fs::read_to_string(dir.join("wp.csv"))
+            .unwrap()
+            .starts_with("solver,tolerance,error_e")
+    );
+
+    std::fs::write(
+        dir.join("s.csv"),
+        format!("# one small scene\n{SCENE_HEADER},log\n{SCENE_ROW},true\n"),
+    )
+    .unwrap();
+    let out = ok_in(
+        dir,
+        &["run", "s.csv", "--out-dir", "od", "--rel-tol", "1e-3"],
+    );
+    assert!(out.is_empty());
+    for f in ["summary.md", "sweep_a.csv", "thresholds.csv", "curves.csv"] {
+        assert!(dir.join("od").join(f).is_file(), "run did not write {f}");
+    }
+
+    let names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(
+        !names.iter().any(|n| n.contains(".tmp-")),
+        "temporary file left: {names:?}"
+    );
+}

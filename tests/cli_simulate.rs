@@ -1,0 +1,179 @@
+//! Bad input to `gwimpact simulate`: scene values, physical ranges, solver
+//! settings, surface names and clap usage errors.
+//!
+//! See `tests/common/mod.rs` for what every case checks.
+
+mod common;
+use common::*;
+
+/// `simulate --surface smooth --velocity 0.1`, changed by `extra`.
+fn sim(extra: &[&str]) -> Vec<String> {
+    with_defaults(
+        "simulate",
+        &[("--surface", "smooth"), ("--velocity", "0.1")],
+        extra,
+    )
+}
+
+fn sim_bad(extra: &[&str], expect: &[&str]) -> Case {
+    Case {
+        args: sim(extra),
+        ..bad(&[], expect)
+    }
+}
+
+fn sim_usage(extra: &[&str], flag: &str) -> Case {
+    Case {
+        args: sim(extra),
+        ..usage(&[], flag)
+    }
+}
+
+#[test]
+fn simulate_rejects_non_positive_and_non_finite_scene_values() {
+    check_all(vec![
+        sim_bad(&["--velocity", "0"], &["velocity = 0", "must be > 0"]),
+        sim_bad(&["--velocity", "-1"], &["velocity = -1", "must be > 0"]),
+        sim_bad(
+            &["--velocity", "-1e-3"],
+            &["velocity = -0.001", "must be > 0"],
+        ),
+        sim_bad(&["--velocity", "nan"], &["velocity = NaN", "finite"]),
+        sim_bad(&["--velocity", "inf"], &["velocity = inf", "finite"]),
+        sim_bad(&["--velocity", "-inf"], &["velocity = -inf", "finite"]),
+        sim_bad(&["--mass", "0"], &["mass = 0", "must be in [1e-12, 1] kg"]),
+        sim_bad(
+            &["--mass", "-1e-6"],
+            &["mass = -1e-6", "must be in [1e-12, 1] kg"],
+        ),
+        sim_bad(&["--mass", "NaN"], &["mass = NaN", "finite"]),
+        sim_bad(
+            &["--area", "0"],
+            &["area = 0", "must be in [1e-14, 0.01] m^2"],
+        ),
+        sim_bad(
+            &["--area", "-1e-8"],
+            &["area = -1e-8", "must be in [1e-14, 0.01] m^2"],
+        ),
+        sim_bad(&["--area", "inf"], &["area = inf", "finite"]),
+        sim_bad(
+            &["--start-gap", "0"],
+            &["start-gap = 0", "must be in [1e-12, 1e-5] m"],
+        ),
+        sim_bad(
+            &["--start-gap", "-6.5e-9"],
+            &["start-gap = -6.5e-9", "must be in [1e-12, 1e-5] m"],
+        ),
+        sim_bad(&["--max-time", "0"], &["max-time = 0", "must be > 0"]),
+        sim_bad(&["--max-time", "inf"], &["max-time = inf", "finite"]),
+        sim_bad(
+            &["--max-reversals", "0"],
+            &["max-reversals = 0", "must be in [1, 1e9]"],
+        ),
+        sim_bad(
+            &["--damping", "-1"],
+            &["damping = -1", "must be in [0, 1000] N s/m"],
+        ),
+        sim_bad(&["--damping", "inf"], &["damping = inf", "finite"]),
+        sim_bad(
+            &["--preload", "-0.05"],
+            &["preload = -0.05", "must be in [0, 1000] N"],
+        ),
+    ]);
+}
+
+#[test]
+fn simulate_rejects_values_outside_physical_range() {
+    check_all(vec![
+        sim_bad(
+            &["--velocity", "1e300"],
+            &["velocity = 1e300", "at most 1000 m/s"],
+        ),
+        sim_bad(
+            &["--velocity", "1001"],
+            &["velocity = 1001", "at most 1000 m/s"],
+        ),
+        // 0.1 nm is less than one sigma of the smooth surface: inside contact
+        sim_bad(
+            &["--start-gap", "1e-10"],
+            &["start-gap =", "inside contact"],
+        ),
+    ]);
+}
+
+#[test]
+fn simulate_rejects_bad_solver_settings() {
+    check_all(vec![
+        sim_bad(
+            &["--solver", "euler"],
+            &["solver = euler", "dopri5, dop853 or rk4"],
+        ),
+        sim_bad(&["--solver", ""], &["solver = ", "dopri5, dop853 or rk4"]),
+        sim_bad(&["--rtol", "0"], &["rtol = 0", "must be in [1e-14, 1)"]),
+        sim_bad(&["--rtol", "2"], &["rtol = 2", "must be in [1e-14, 1)"]),
+        sim_bad(&["--atol", "nan"], &["atol = NaN", "must be in [1e-16, 1)"]),
+        sim_bad(
+            &["--atol", "-1e-12"],
+            &["atol = -", "must be in [1e-16, 1)"],
+        ),
+        sim_bad(
+            &["--solver", "rk4", "--step", "0"],
+            &["step = 0", "must be in [1e-5, 10] t_s"],
+        ),
+        sim_bad(
+            &["--solver", "rk4", "--step", "-0.1"],
+            &["step = -0.1", "must be in [1e-5, 10] t_s"],
+        ),
+    ]);
+}
+
+#[test]
+fn simulate_rejects_bad_surface_names_and_combinations() {
+    check_all(vec![
+        sim_bad(
+            &["--surface", "bogus"],
+            &[
+                "unknown surface 'bogus'",
+                "known: smooth, intermediate, supersmooth",
+            ],
+        ),
+        sim_bad(
+            &["--surface", "all"],
+            &["surface = all", "takes one surface", "smooth"],
+        ),
+        // what the user typed is echoed with control characters escaped: still one line
+        sim_bad(&["--surface", "a\nb"], &["unknown surface 'a\\nb'"]),
+        sim_bad(&["--solver", "x\ny"], &["solver = x\\ny"]),
+        sim_bad(
+            &["--damping", "1e-3", "--exact"],
+            &["damping = 0.001", "--exact"],
+        ),
+        sim_bad(
+            &["--trace", "missing/t.csv"],
+            &["missing/t.csv", "folder missing does not exist"],
+        ),
+        sim_bad(&["--trace", "adir"], &["adir", "is a folder"]).dir("adir"),
+        // the trace is refused before any work, so no file appears
+        sim_bad(
+            &["--damping", "1e-3", "--exact", "--trace", "t.csv"],
+            &["damping = 0.001"],
+        ),
+    ]);
+}
+
+#[test]
+fn simulate_usage_errors_exit_2_and_name_the_flag() {
+    check_all(vec![
+        sim_usage(&["--velocity", "abc"], "--velocity"),
+        usage(&["simulate", "--surface", "smooth"], "--velocity"),
+        usage(&["simulate", "--velocity", "0.1"], "--surface"),
+        sim_usage(&["--bogus"], "--bogus"),
+        sim_usage(&["--format", "xml"], "--format"),
+        sim_usage(&["--contact", "cube"], "--contact"),
+        sim_usage(&["--max-reversals", "-1"], "--max-reversals"),
+        sim_usage(&["--max-reversals", "1.5"], "--max-reversals"),
+        sim_usage(&["--mass", "1kg"], "--mass"),
+        usage(&["simulat"], "simulat"),
+        usage(&[], "Usage"),
+    ]);
+}
