@@ -6,22 +6,23 @@
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use gwimpact::exact;
-use gwimpact::impact::simulate;
-use gwimpact::scene::{Scene, SceneSpec};
-use gwimpact::simulate::Simulator;
-use gwimpact::surface::builtin_surfaces;
-use gwimpact::sweep::{sweep, velocities};
+use gwimpact::model::Energy;
+use gwimpact::studies::Quiet;
+use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact, impact, sweep, velocities};
 use std::hint::black_box;
-use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 use std::time::Duration;
+
+/// The default impact speed [m/s].
+const V: f64 = 0.05;
 
 fn scene() -> Scene {
     Scene::new(&builtin_surfaces()[0], &SceneSpec::default()).unwrap()
 }
 
 fn force(c: &mut Criterion) {
-    let law = scene().force_law();
+    let s = scene();
+    let law = s.law();
     // 1024 separations across the range an impact visits, cycled.
     let hs: Vec<f64> = (0..1024).map(|k| -8.0 + 34.0 * k as f64 / 1024.0).collect();
     let mut k = 0;
@@ -43,62 +44,42 @@ fn force(c: &mut Criterion) {
 }
 
 fn tables(c: &mut Criterion) {
-    let s = scene();
-    let _ = s.force_law(); // universal I_n node values are computed once per process
-    let law = s.force_law();
+    let surface = &builtin_surfaces()[0];
+    let spec = SceneSpec::default();
+    // Universal I_n node values are computed once per process: by this scene.
+    let s = Scene::new(surface, &spec).unwrap();
+    let law = Arc::new(s.law().clone());
     c.bench_function("build/force tables (one surface)", |b| {
-        b.iter(|| black_box(s.force_law()))
+        b.iter(|| black_box(Scene::new(black_box(surface), &spec).unwrap()))
     });
     c.bench_function("build/energy tables (one surface)", |b| {
-        b.iter(|| black_box(law.energy()))
+        b.iter(|| black_box(Energy::new(law.clone())))
     });
 }
 
-fn impact(c: &mut Criterion) {
+fn impacts(c: &mut Criterion) {
     let s = scene();
-    let law = s.force_law();
-    let energy = law.energy();
-    let sim = Simulator {
-        law: &law,
-        scene: s.dimless(),
-        solver: s.solver,
-        max_reversals: s.max_reversals,
-    };
-    let err = (simulate(&s, &law, None).unwrap().e
-        - exact::solve(&energy, &s.dimless(), s.max_reversals).e)
-        .abs();
+    let err = (impact(&s, V, None).unwrap().e - exact(&s, V).unwrap().e).abs();
     assert!(
         err <= 1e-8,
         "default tolerance must give |e - e_exact| <= 1e-8, got {err:e}"
     );
     eprintln!("default scene: |e - e_exact| = {err:.3e}");
-    c.bench_function("impact/ODE run (default tolerance)", |b| {
-        b.iter(|| black_box(sim.run(None).unwrap()))
-    });
     c.bench_function("impact/simulate (ODE + e_energy + e_paper + yield)", |b| {
-        b.iter(|| black_box(simulate(&s, &law, None).unwrap()))
+        b.iter(|| black_box(impact(&s, black_box(V), None).unwrap()))
     });
     c.bench_function("impact/exact energy solution", |b| {
-        b.iter(|| black_box(exact::solve(&energy, &s.dimless(), s.max_reversals)))
+        b.iter(|| black_box(exact(&s, black_box(V)).unwrap()))
     });
-    let stuck = Scene::new(
-        &builtin_surfaces()[0],
-        &SceneSpec {
-            velocity: 0.03,
-            ..SceneSpec::default()
-        },
-    )
-    .unwrap();
     c.bench_function("impact/simulate stuck case (0.03 m/s, 4 reversals)", |b| {
-        b.iter(|| black_box(simulate(&stuck, &law, None).unwrap()))
+        b.iter(|| black_box(impact(&s, black_box(0.03), None).unwrap()))
     });
 }
 
 fn sweep_1000(c: &mut Criterion) {
-    let s = scene();
+    let surface = &builtin_surfaces()[0];
     let spec = SceneSpec::default();
     let vs = velocities(1e-3, 1.0, 1000, true).unwrap();
-    let cancel = AtomicBool::new(false);
     let mut group = c.benchmark_group("sweep");
     group
         .sample_size(10)
@@ -107,8 +88,8 @@ fn sweep_1000(c: &mut Criterion) {
         b.iter_batched(
             || (),
             |_| {
-                let law = s.force_law();
-                black_box(sweep(&s.surface, &spec, &law, &vs, &|| {}, &cancel).unwrap())
+                let s = Scene::new(surface, &spec).unwrap();
+                black_box(sweep(&s, &vs, &Quiet).unwrap())
             },
             BatchSize::PerIteration,
         )
@@ -119,6 +100,6 @@ fn sweep_1000(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impact, sweep_1000
+    targets = force, tables, impacts, sweep_1000
 }
 criterion_main!(benches);

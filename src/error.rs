@@ -1,49 +1,266 @@
-//! The one error type of the library. Every variant names what was wrong and its value.
+//! The one error type of the library, and the range checks that produce its
+//! commonest variant.
+//!
+//! Every variant names what was wrong and its value. Parameters are named by
+//! [`Param`]: the library's own messages (`Display`) use physical names
+//! ("start gap", "time limit"); a front end renders the same error in its own
+//! spelling with [`Error::render`] (the command line: [`Naming::Flags`],
+//! "start-gap", "max-time"). Exit codes follow [`Error::is_input_error`].
 
+use std::path::PathBuf;
 use thiserror::Error;
+
+/// A parameter the library validates, with its physical name, its command-line
+/// flag and its unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    /// slider mass \[kg\]
+    Mass,
+    /// nominal contact area A_n [m^2]
+    Area,
+    /// start (and rebound) gap d0 \[m\]
+    StartGap,
+    /// impact speed v_in [m/s]
+    Velocity,
+    /// limit on simulated time \[s\]
+    MaxTime,
+    /// limit on reversals
+    MaxReversals,
+    /// relative tolerance of the integrator
+    Rtol,
+    /// absolute tolerance of the integrator (dimensionless)
+    Atol,
+    /// fixed step of RK4 \[t_s\]
+    Step,
+    /// viscous damping c [N s/m]
+    Damping,
+    /// constant force towards the disk \[N\]
+    Preload,
+    /// the time integrator's name
+    Solver,
+    /// lowest speed of a sweep [m/s]
+    VMin,
+    /// highest speed of a sweep [m/s]
+    VMax,
+    /// number of grid points
+    Points,
+    /// lower end of a threshold bracket [m/s]
+    VLo,
+    /// upper end of a threshold bracket [m/s]
+    VHi,
+    /// relative width of a threshold's final bracket
+    RelTol,
+    /// lowest mean separation of a curve grid \[sigma\]
+    HMin,
+    /// highest mean separation of a curve grid \[sigma\]
+    HMax,
+    /// one mean separation of a curve list \[sigma\]
+    H,
+    /// timed runs per work-precision configuration
+    Repeats,
+    /// columns of a figure grid
+    Columns,
+    /// panels of a figure
+    Panels,
+    /// the name of the surface to use
+    SurfaceName,
+    /// a column of a surface (its name in the surfaces CSV, its unit)
+    Surface(&'static str, &'static str),
+}
+
+impl Param {
+    /// The physical name used in the library's messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::Mass => "mass",
+            Param::Area => "area",
+            Param::StartGap => "start gap",
+            Param::Velocity => "impact speed",
+            Param::MaxTime => "time limit",
+            Param::MaxReversals => "reversal limit",
+            Param::Rtol => "relative tolerance",
+            Param::Atol => "absolute tolerance",
+            Param::Step => "RK4 step",
+            Param::Damping => "damping",
+            Param::Preload => "preload",
+            Param::Solver => "solver",
+            Param::VMin => "lowest speed",
+            Param::VMax => "highest speed",
+            Param::Points => "points",
+            Param::VLo => "lower bracket end",
+            Param::VHi => "upper bracket end",
+            Param::RelTol => "relative bracket width",
+            Param::HMin => "lowest mean separation",
+            Param::HMax => "highest mean separation",
+            Param::H => "mean separation",
+            Param::Repeats => "repeats",
+            Param::Columns => "columns",
+            Param::Panels => "panels",
+            Param::SurfaceName => "surface",
+            Param::Surface(column, _) => column,
+        }
+    }
+
+    /// The command-line spelling (the flag without its leading `--`).
+    pub fn flag(self) -> &'static str {
+        match self {
+            Param::StartGap => "start-gap",
+            Param::Velocity => "velocity",
+            Param::MaxTime => "max-time",
+            Param::MaxReversals => "max-reversals",
+            Param::Rtol => "rtol",
+            Param::Atol => "atol",
+            Param::Step => "step",
+            Param::VMin => "v-min",
+            Param::VMax => "v-max",
+            Param::VLo => "v-lo",
+            Param::VHi => "v-hi",
+            Param::RelTol => "rel-tol",
+            Param::HMin => "h-min",
+            Param::HMax => "h-max",
+            Param::H => "h",
+            other => other.name(),
+        }
+    }
+
+    /// The SI unit of the parameter ("" when it has none).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Param::Mass => "kg",
+            Param::Area => "m^2",
+            Param::StartGap => "m",
+            Param::Velocity | Param::VMin | Param::VMax | Param::VLo | Param::VHi => "m/s",
+            Param::MaxTime => "s",
+            Param::Step => "t_s",
+            Param::Damping => "N s/m",
+            Param::Preload => "N",
+            Param::HMin | Param::HMax | Param::H => "sigma",
+            Param::Surface(_, unit) => unit,
+            _ => "",
+        }
+    }
+}
+
+/// How parameters are spelled when an error is rendered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Naming {
+    /// physical names, as the library's `Display` shows them
+    Physical,
+    /// command-line flags, as a user of the `gwimpact` binary typed them
+    Flags,
+}
 
 /// Everything the library can refuse or fail at.
 #[derive(Debug, Error)]
 pub enum Error {
     /// A parameter outside its valid range.
-    #[error("invalid {name} = {}: {reason}", one_line(.value))]
+    #[error("invalid {} = {}: {reason}{}", .param.name(), one_line(.value), hint_suffix(.hint))]
     InvalidParameter {
-        name: String,
+        /// which parameter
+        param: Param,
+        /// the value as given
         value: String,
+        /// what would be valid
         reason: String,
+        /// what the user can do about it, in the front end's terms
+        hint: Option<String>,
     },
     /// A CSV file that cannot be read as the expected table.
-    #[error("{}:{line}: {}", one_line(.file), one_line(.message))]
+    #[error("{}:{line}: {}", one_line(.file), csv_message(.message, .cause.as_deref(), Naming::Physical))]
     Csv {
+        /// the file as named by the user
         file: String,
+        /// the line (from 1)
         line: u64,
+        /// what is wrong, or the context of `cause` (may be empty)
         message: String,
+        /// the error of the value on this line, if there is one
+        #[source]
+        cause: Option<Box<Error>>,
     },
     /// A surface name not among those loaded.
     #[error("unknown surface '{}' (known: {known})", one_line(.name))]
-    UnknownSurface { name: String, known: String },
-    /// A file that could not be read or written.
-    #[error("{}: {}", one_line(.path), one_line(.message))]
-    Io { path: String, message: String },
+    UnknownSurface {
+        /// the name asked for
+        name: String,
+        /// the names loaded, comma-separated
+        known: String,
+    },
+    /// An input file that could not be read.
+    #[error("{}: {source}", one_line(&.path.display().to_string()))]
+    Read {
+        /// the file
+        path: PathBuf,
+        /// why
+        source: std::io::Error,
+    },
+    /// An output path refused before any work (its folder is missing, it is a folder).
+    #[error("{}: {reason}", one_line(&.path.display().to_string()))]
+    OutputPath {
+        /// the path
+        path: PathBuf,
+        /// why it cannot be written
+        reason: String,
+    },
+    /// An output file that could not be written.
+    #[error("{}: {source}", one_line(&.path.display().to_string()))]
+    Write {
+        /// the file (`<stdout>` for standard output)
+        path: PathBuf,
+        /// why
+        source: std::io::Error,
+    },
+    /// A figure that could not be drawn.
+    #[error("cannot draw the figure: {message}")]
+    Render {
+        /// the drawing library's message
+        message: String,
+    },
     /// The ODE solver gave up; `stage` says where.
     #[error("integration failed during {stage}: {source}")]
     Integration {
+        /// the stroke or step that failed
         stage: String,
+        /// ode_solvers' error
         #[source]
         source: ode_solvers::dop_shared::IntegrationError,
     },
     /// A computation produced a non-finite number.
     #[error("non-finite {what} at tau = {tau}")]
-    NonFinite { what: String, tau: f64 },
+    NonFinite {
+        /// the quantity
+        what: String,
+        /// dimensionless time where it happened
+        tau: f64,
+    },
     /// The run was interrupted by the user.
     #[error("interrupted")]
     Interrupted,
     /// Some of several computations failed (each reported before); `what` names the job.
     #[error("{what}: {message}")]
-    Failed { what: String, message: String },
+    Failed {
+        /// the job
+        what: String,
+        /// which parts failed
+        message: String,
+    },
 }
 
+/// The library's result type.
 pub type Result<T> = std::result::Result<T, Error>;
+
+fn hint_suffix(hint: &Option<String>) -> String {
+    hint.as_ref().map_or(String::new(), |h| format!(" ({h})"))
+}
+
+fn csv_message(message: &str, cause: Option<&Error>, naming: Naming) -> String {
+    let message = one_line(message);
+    match cause {
+        None => message,
+        Some(c) if message.is_empty() => c.render(naming),
+        Some(c) => format!("{message}: {}", c.render(naming)),
+    }
+}
 
 /// `text` with control characters (newlines above all) escaped, so that an
 /// error naming what the user typed stays on one line.
@@ -63,23 +280,87 @@ pub fn one_line(text: &str) -> String {
 }
 
 impl Error {
-    /// Shorthand for [`Error::InvalidParameter`].
-    pub fn invalid(name: &str, value: impl std::fmt::Display, reason: &str) -> Self {
+    /// Shorthand for [`Error::InvalidParameter`] without a hint.
+    pub fn invalid(param: Param, value: impl std::fmt::Display, reason: &str) -> Self {
         Error::InvalidParameter {
-            name: name.to_string(),
+            param,
             value: value.to_string(),
             reason: reason.to_string(),
+            hint: None,
         }
     }
 
-    /// True for errors in what the user gave (exit code 2), false for failed computations (1).
+    /// The same error with `hint` (what to do about it) added to an invalid parameter.
+    pub fn with_hint(self, text: &str) -> Self {
+        match self {
+            Error::InvalidParameter {
+                param,
+                value,
+                reason,
+                ..
+            } => Error::InvalidParameter {
+                param,
+                value,
+                reason,
+                hint: Some(text.to_string()),
+            },
+            other => other,
+        }
+    }
+
+    /// The reason part of an invalid parameter (what would be valid); the whole
+    /// message for other errors.
+    pub fn reason(&self) -> String {
+        match self {
+            Error::InvalidParameter { reason, .. } => reason.clone(),
+            other => other.to_string(),
+        }
+    }
+
+    /// The message with parameters spelled as `naming` says.
+    pub fn render(&self, naming: Naming) -> String {
+        match (self, naming) {
+            (
+                Error::InvalidParameter {
+                    param,
+                    value,
+                    reason,
+                    hint,
+                },
+                Naming::Flags,
+            ) => format!(
+                "invalid {} = {}: {reason}{}",
+                param.flag(),
+                one_line(value),
+                hint_suffix(hint)
+            ),
+            (
+                Error::Csv {
+                    file,
+                    line,
+                    message,
+                    cause,
+                },
+                _,
+            ) => format!(
+                "{}:{line}: {}",
+                one_line(file),
+                csv_message(message, cause.as_deref(), naming)
+            ),
+            _ => self.to_string(),
+        }
+    }
+
+    /// True for errors in what the user gave (exit code 2), false for failed
+    /// computations and failed writes (1).
     pub fn is_input_error(&self) -> bool {
         matches!(
             self,
             Error::InvalidParameter { .. }
                 | Error::Csv { .. }
                 | Error::UnknownSurface { .. }
-                | Error::Io { .. }
+                | Error::Read { .. }
+                | Error::OutputPath { .. }
         )
     }
 }
@@ -95,43 +376,72 @@ pub fn show(value: f64) -> String {
 }
 
 /// Checks that `value` is finite and > 0.
-pub fn positive(name: &str, value: f64) -> Result<f64> {
+pub fn positive(param: Param, value: f64) -> Result<f64> {
     if !value.is_finite() {
-        return Err(Error::invalid(name, value, "must be a finite number"));
+        return Err(Error::invalid(param, value, "must be a finite number"));
     }
     if value <= 0.0 {
-        return Err(Error::invalid(name, show(value), "must be > 0"));
+        return Err(Error::invalid(param, show(value), "must be > 0"));
     }
     Ok(value)
 }
 
 /// Checks that `value` is finite and >= 0.
-pub fn non_negative(name: &str, value: f64) -> Result<f64> {
+pub fn non_negative(param: Param, value: f64) -> Result<f64> {
     if !value.is_finite() {
-        return Err(Error::invalid(name, value, "must be a finite number"));
+        return Err(Error::invalid(param, value, "must be a finite number"));
     }
     if value < 0.0 {
-        return Err(Error::invalid(name, show(value), "must be >= 0"));
+        return Err(Error::invalid(param, show(value), "must be >= 0"));
     }
     Ok(value)
 }
 
-/// Checks that `value` is finite and in [lo, hi]; `unit` is appended to the bounds in messages.
-pub fn in_range(name: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<f64> {
+/// Checks that `value` is finite and in [lo, hi]; the parameter's unit follows
+/// the bounds in the message.
+pub fn in_range(param: Param, value: f64, lo: f64, hi: f64) -> Result<f64> {
     if !value.is_finite() {
-        return Err(Error::invalid(name, value, "must be a finite number"));
+        return Err(Error::invalid(param, value, "must be a finite number"));
     }
     if !(lo..=hi).contains(&value) {
-        let unit = if unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {unit}")
+        let unit = match param.unit() {
+            "" => String::new(),
+            u => format!(" {u}"),
         };
         return Err(Error::invalid(
-            name,
+            param,
             show(value),
             &format!("must be in [{}, {}]{unit}", show(lo), show(hi)),
         ));
     }
     Ok(value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_are_named_physically_by_the_library_and_by_flag_for_the_cli() {
+        let e = in_range(Param::StartGap, 0.0, 1e-12, 1e-5).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid start gap = 0: must be in [1e-12, 1e-5] m"
+        );
+        assert_eq!(
+            e.render(Naming::Flags),
+            "invalid start-gap = 0: must be in [1e-12, 1e-5] m"
+        );
+        let csv = Error::Csv {
+            file: "s.csv".into(),
+            line: 3,
+            message: "scene 'a'".into(),
+            cause: Some(Box::new(e.with_hint("raise it"))),
+        };
+        assert_eq!(
+            csv.render(Naming::Flags),
+            "s.csv:3: scene 'a': invalid start-gap = 0: must be in [1e-12, 1e-5] m (raise it)"
+        );
+        assert!(csv.is_input_error());
+    }
 }

@@ -1,23 +1,57 @@
 //! gwimpact: time-domain impact dynamics of a slider on an adhesive rough surface.
+//!
+//! A slider of mass m falls onto a Greenwood-Williamson ensemble of Gaussian
+//! asperities (Hertz contact, Lennard-Jones adhesion on every asperity, a
+//! pull-off loss on unloading); gwimpact integrates its approach and rebound
+//! and reports how it ends and its coefficients of restitution. The model is
+//! documented in `docs/MODEL.md`.
+//!
+//! # The chain, and where each link lives
+//!
+//! ```text
+//! surfaces  Surface (eta, R, sigma, gamma, K, Y, eps) -> groups A0, B0, R0, eps0     model/surface.rs, input/surfaces.rs
+//! force     f_load(h) = A0 R0^-1/2 I_1.5(h) - (8/3) pi A0 B0 G(h)                     model/force.rs, gw.rs
+//!           f_unload(h) = f_load(h) - 2 pi A0 B0 I_0(h)   (tables: model/gw_tables.rs, chebyshev.rs)
+//! scene     Scene::new(surface, SceneSpec) validates once and owns the ForceLaw      dynamics/scene.rs
+//!           h'' = f(h, branch) - p - c_d h'   in tau = t / t_s, h = d / sigma
+//! impact    impact(&scene, v_in, trace) -> Impact: outcome, e = V_out/V_in,          dynamics/impact.rs, strokes.rs
+//!           e_energy = sqrt(W_r/W_d), the paper's e_paper = W_r*/W_d*
+//!           exact(&scene, v_in) -> ExactRun: the same from the potentials            dynamics/exact.rs
+//! studies   sweep, threshold (v_c), work-precision, the main job                     studies/
+//! outputs   CSV rows, atomic files, SVG figures, summary.md                          output/
+//! ```
+//!
+//! # Modules
+//!
+//! - [`model`]: what a surface is and the force it puts on the slider (dimensionless).
+//! - [`dynamics`]: the validated scene, the integrator and one impact.
+//! - [`studies`]: many impacts (sweeps, thresholds, work-precision, the main job).
+//! - [`input`]: the surfaces and scenes CSV tables.
+//! - [`output`]: CSV rows, files, figures, tables, the summary.
+//! - [`error`]: the one error type; parameters named physically, rendered as flags by the CLI.
+//!
+//! ```no_run
+//! use gwimpact::{Scene, SceneSpec, builtin_surfaces, impact};
+//! let smooth = &builtin_surfaces()[0];
+//! let scene = Scene::new(smooth, &SceneSpec::default()).unwrap();
+//! let r = impact(&scene, 0.05, None).unwrap();
+//! println!("{} e = {}", r.outcome, r.e);
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod dynamics;
 pub mod error;
-pub mod exact;
-pub mod force;
-pub mod gw;
-pub mod hermite;
-pub mod impact;
+pub mod input;
+pub mod model;
 pub mod output;
-pub mod plot;
-pub mod quadrature;
-pub mod quasi_static;
-pub mod report;
-pub mod scene;
-pub mod scenes;
-pub mod simulate;
 pub mod studies;
-pub mod surface;
-pub mod sweep;
-pub mod table;
-pub mod table_csv;
-pub mod threshold;
-pub mod validity;
-pub mod work_precision;
+
+pub use dynamics::exact::solve as exact;
+pub use dynamics::{
+    ExactRun, Impact, Limit, Method, Outcome, Scene, SceneSpec, Solver, Terms, impact,
+};
+pub use error::{Error, Result};
+pub use input::{builtin_surfaces, load_surfaces};
+pub use model::{Contact, ForceLaw, Surface};
+pub use studies::{Engine, Threshold, sweep, threshold, velocities};

@@ -16,7 +16,7 @@ fn main() -> ExitCode {
             ExitCode::from(130)
         }
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", e.render(gwimpact::error::Naming::Flags));
             ExitCode::from(if e.is_input_error() { 2 } else { 1 })
         }
     }

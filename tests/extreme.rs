@@ -10,18 +10,24 @@
 //! printed by `--nocapture`); a tighter bound would test the integrator, not
 //! the physics.
 
-use gwimpact::exact;
-use gwimpact::force::Contact;
-use gwimpact::impact::simulate;
-use gwimpact::report::ImpactRow;
-use gwimpact::scene::{Scene, SceneSpec, Terms};
-use gwimpact::simulate::{MAX_STEPS_PER_STROKE, Outcome};
-use gwimpact::surface::{Surface, builtin_surfaces};
+use gwimpact::dynamics::scene::check_speed;
+use gwimpact::error::Param;
+use gwimpact::output::rows::ImpactRow;
+use gwimpact::{
+    Contact, Outcome, Scene, SceneSpec, Surface, Terms, builtin_surfaces, exact, impact,
+};
+
+/// The integrator's step limit per stroke. The library's constant
+/// (`dynamics::integrator::MAX_STEPS_PER_STROKE`) is private since the
+/// reorganisation; this mirrors its value (see also "Need more than 200000
+/// steps" in tests/simulate.rs).
+const MAX_STEPS_PER_STROKE: u32 = 200_000;
 
 struct Case {
     name: String,
     surface: Surface,
     spec: SceneSpec,
+    velocity: f64,
     expect: String,
 }
 
@@ -57,7 +63,6 @@ fn cases() -> Vec<Case> {
                 mass: num("mass").unwrap_or(d.mass),
                 area: num("area").unwrap_or(d.area),
                 start_gap: num("start_gap").unwrap_or(d.start_gap),
-                velocity: num("velocity").unwrap(),
                 contact: if get("contact") == "sphere" {
                     Contact::Sphere
                 } else {
@@ -75,6 +80,7 @@ fn cases() -> Vec<Case> {
                 name: get("name"),
                 surface,
                 spec,
+                velocity: num("velocity").unwrap(),
                 expect: get("expect"),
             }
         })
@@ -106,7 +112,10 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
     assert!(cases.len() >= 20, "{} scenes", cases.len());
     let mut worst: f64 = 0.0;
     for c in cases {
-        let scene = match Scene::new(&c.surface, &c.spec) {
+        // The scene and its impact speed are validated together, before any run.
+        let checked = Scene::new(&c.surface, &c.spec)
+            .and_then(|s| check_speed(Param::Velocity, c.velocity).map(|_| s));
+        let scene = match checked {
             Ok(s) => s,
             Err(e) => {
                 assert_eq!(c.expect, "error", "{}: unexpected error {e}", c.name);
@@ -120,8 +129,7 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
             }
         };
         assert_ne!(c.expect, "error", "{}: expected an input error", c.name);
-        let law = scene.force_law();
-        let r = simulate(&scene, &law, None).unwrap_or_else(|e| panic!("{}: {e}", c.name));
+        let r = impact(&scene, c.velocity, None).unwrap_or_else(|e| panic!("{}: {e}", c.name));
         let row = ImpactRow::new(&scene, &r);
         eprintln!(
             "{:28} {:9} e={:.6} ee={:.6} hmin={:.3} rev={} steps={} ev={}",
@@ -187,7 +195,7 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
             }
         }
         if scene.is_conservative_between_reversals() {
-            let x = exact::solve(&law.energy(), &scene.dimless(), scene.max_reversals);
+            let x = exact(&scene, c.velocity).unwrap_or_else(|e| panic!("{}: {e}", c.name));
             assert_eq!(
                 (r.outcome, r.reversals),
                 (x.outcome, x.reversals),

@@ -6,18 +6,19 @@
 //! attractive part), so the deep-contact region (|f| up to 5e-2) does not
 //! loosen the check where the force is small.
 
-use gwimpact::force::{Branch, ForceLaw};
-use gwimpact::scene::{Scene, SceneSpec};
-use gwimpact::surface::builtin_surfaces;
+use gwimpact::model::Branch;
+use gwimpact::{Scene, SceneSpec, builtin_surfaces};
 
 const TOL: f64 = 1e-10;
 
-fn laws() -> Vec<(String, ForceLaw)> {
+/// The default scene of each built-in surface; each owns its force law
+/// (`scene.law()`) and its potentials (`scene.energy()`).
+fn scenes() -> Vec<(String, Scene)> {
     builtin_surfaces()
         .iter()
         .map(|s| {
             let scene = Scene::new(s, &SceneSpec::default()).unwrap();
-            (s.name.clone(), scene.force_law())
+            (s.name.clone(), scene)
         })
         .collect()
 }
@@ -32,7 +33,8 @@ fn grid() -> impl Iterator<Item = f64> {
 
 #[test]
 fn force_tables_match_quadrature_on_both_branches() {
-    for (name, law) in laws() {
+    for (name, scene) in scenes() {
+        let law = scene.law();
         let scale = law.coef.adhesion;
         let mut worst: f64 = 0.0;
         for h in grid() {
@@ -52,8 +54,9 @@ fn force_tables_match_quadrature_on_both_branches() {
 
 #[test]
 fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
-    for (name, law) in laws() {
-        let energy = law.energy();
+    for (name, scene) in scenes() {
+        let law = scene.law();
+        let energy = scene.energy();
         let scale = law.coef.adhesion;
         for h in grid() {
             let (e_l, de_l) = energy.eval(h, Branch::Load);
@@ -86,7 +89,8 @@ fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
 #[test]
 fn asymptotic_branches_join_the_tables_continuously() {
     // Just inside and just outside |h| = 40 the two representations agree.
-    for (name, law) in laws() {
+    for (name, scene) in scenes() {
+        let law = scene.law();
         for edge in [-40.0, 40.0] {
             let inside = law.load(edge * (1.0 - 1e-12));
             let outside = law.load(edge * (1.0 + 1e-12));

@@ -2,8 +2,8 @@
 //! references (tests/data/make_reference.py), the closed forms of MODEL.md
 //! section 2, and the identity d/dh I_{n+1} = -(n+1) I_n.
 
-use gwimpact::gw::{Adhesion, INV_SQRT_2PI, i_n, i0_closed, phi};
-use gwimpact::quasi_static::{gam_moment, gap_moment};
+use gwimpact::model::gw::{Adhesion, INV_SQRT_2PI, i_n, i0_closed, phi};
+use gwimpact::model::quasi_static::{gam_moment, gap_moment};
 
 /// Relative tolerance of issue 2 for h in [-50, 50].
 const REL: f64 = 1e-12;
@@ -134,10 +134,15 @@ fn derivative_identity_holds_by_finite_differences() {
 fn antiderivative_of_the_adhesion_kernel_is_exact() {
     // Gam(u) = integral_0^u g, checked by Gauss-Legendre; Gam(inf) = 27 eps0 / 28.
     let adh = Adhesion { eps0: 1.626 };
-    let rule = gwimpact::quadrature::GaussLegendre::new(20);
+    let rule = gwimpact::model::quadrature::GaussLegendre::new(20);
     for &u in &[0.1, 1.0, 3.0, 10.0] {
-        let q =
-            gwimpact::quadrature::composite(&rule, 0.0, u, |x| 0.25 * (1.626 + x), |x| adh.g(x));
+        let q = gwimpact::model::quadrature::composite(
+            &rule,
+            0.0,
+            u,
+            |x| 0.25 * (1.626 + x),
+            |x| adh.g(x),
+        );
         assert!((q - adh.gam(u)).abs() < 1e-14, "u = {u}");
         assert!((adh.lam(u) - (adh.gam_inf() - adh.gam(u))).abs() < 1e-15);
     }

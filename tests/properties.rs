@@ -1,21 +1,17 @@
 //! Property tests.
 //!
 //! (a) Random physically sensible surfaces and scenes through
-//!     `gwimpact::impact::simulate`: no panic, no error, every output finite,
+//!     `gwimpact::impact`: no panic, no error, every output finite,
 //!     0 <= e <= 1 + 1e-8, 0 <= e_energy <= 1, outcome consistent with e, and
 //!     no energy created: the ODE agrees with the exact energy solution.
 //! (b) Random bytes and mutated CSV text through both CSV loaders: `Ok` or a
 //!     one-line `Err`, never a panic; what is accepted is valid.
 
-use gwimpact::exact;
-use gwimpact::force::Contact;
-use gwimpact::impact::simulate;
-use gwimpact::report::ImpactRow;
-use gwimpact::scene::{Scene, SceneSpec};
-use gwimpact::scenes::{BUILTIN_SCENES, parse_scenes};
-use gwimpact::simulate::Outcome;
-use gwimpact::surface::{BUILTIN_SURFACES, Surface, parse_surfaces};
-use gwimpact::sweep::MAX_POINTS;
+use gwimpact::input::scenes::{BUILTIN_SCENES, parse_scenes};
+use gwimpact::input::surfaces::{BUILTIN_SURFACES, parse_surfaces};
+use gwimpact::output::rows::ImpactRow;
+use gwimpact::studies::sweep::MAX_POINTS;
+use gwimpact::{Contact, Outcome, Scene, SceneSpec, Surface, exact, impact};
 use proptest::prelude::*;
 
 /// A value spread evenly in log10 between `lo` and `hi`.
@@ -46,8 +42,8 @@ fn surface() -> impl Strategy<Value = Surface> {
         })
 }
 
-/// A surface and a scene on it: h0 = start gap / sigma in [8, 60].
-fn scene() -> impl Strategy<Value = (Surface, SceneSpec)> {
+/// A surface, a scene on it and an impact speed: h0 = start gap / sigma in [8, 60].
+fn scene() -> impl Strategy<Value = (Surface, SceneSpec, f64)> {
     (
         surface(),
         log_uniform(1e-7, 1e-4), // mass [kg]
@@ -60,11 +56,10 @@ fn scene() -> impl Strategy<Value = (Surface, SceneSpec)> {
                 mass,
                 area,
                 start_gap: h0 * s.sigma,
-                velocity,
                 contact: Contact::Gw,
                 ..SceneSpec::default()
             };
-            (s, spec)
+            (s, spec, velocity)
         })
 }
 
@@ -73,11 +68,10 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
     #[test]
-    fn random_impacts_are_finite_bounded_and_match_the_exact_solution((surface, spec) in scene()) {
+    fn random_impacts_are_finite_bounded_and_match_the_exact_solution((surface, spec, velocity) in scene()) {
         let scene = Scene::new(&surface, &spec).expect("a sensible scene is valid");
-        let law = scene.force_law();
-        let r = simulate(&scene, &law, None)
-            .unwrap_or_else(|e| panic!("simulate failed on {surface:?} {spec:?}: {e}"));
+        let r = impact(&scene, velocity, None)
+            .unwrap_or_else(|e| panic!("impact failed on {surface:?} {spec:?} v = {velocity}: {e}"));
 
         // Every output field finite.
         let row = ImpactRow::new(&scene, &r);
@@ -89,7 +83,7 @@ proptest! {
             ("time", r.time), ("delta_c", r.yield_check.delta_c),
         ];
         for (name, v) in fields {
-            prop_assert!(v.is_finite(), "{} = {} on {:?} {:?}", name, v, surface, spec);
+            prop_assert!(v.is_finite(), "{} = {} on {:?} {:?} v = {}", name, v, surface, spec, velocity);
         }
 
         // e is V_out / V_in of an energy-conserving (or -losing) stroke pair: at
@@ -104,11 +98,12 @@ proptest! {
         }
 
         // No energy created: the exact energy solution of the same force law.
-        let x = exact::solve(&law.energy(), &scene.dimless(), scene.max_reversals);
+        let x = exact(&scene, velocity)
+            .unwrap_or_else(|e| panic!("exact failed on {surface:?} {spec:?} v = {velocity}: {e}"));
         prop_assert!(x.e >= 0.0 && x.e <= 1.0 + 1e-12, "e_exact = {}", x.e);
         prop_assert_eq!(
             r.outcome, x.outcome,
-            "ODE {} (e = {}), exact {} (e = {}) on {:?} {:?}", r.outcome, r.e, x.outcome, x.e, surface, spec
+            "ODE {} (e = {}), exact {} (e = {}) on {:?} {:?} v = {}", r.outcome, r.e, x.outcome, x.e, surface, spec, velocity
         );
         if x.outcome == Outcome::Rebound && x.e > 0.05 {
             prop_assert!((r.e - x.e).abs() <= 1e-6, "e = {}, e_exact = {}", r.e, x.e);

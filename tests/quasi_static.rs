@@ -4,8 +4,9 @@
 //! Where the reproduction disagrees with the paper's text the test asserts
 //! what the curves show, and the README says so.
 
-use gwimpact::quasi_static::{Works, grid, works};
-use gwimpact::surface::{Groups, builtin_surfaces};
+use gwimpact::builtin_surfaces;
+use gwimpact::model::Groups;
+use gwimpact::model::quasi_static::{Works, grid, works};
 use std::f64::consts::PI;
 
 fn curves() -> Vec<(String, Groups, Vec<Works>)> {

@@ -7,33 +7,28 @@
 //! tables, ~1e-14.
 
 use approx::assert_relative_eq;
-use gwimpact::exact;
-use gwimpact::force::{Contact, ForceLaw};
-use gwimpact::impact::{Impact, simulate};
-use gwimpact::scene::{Method, Scene, SceneSpec, Solver};
-use gwimpact::simulate::{Outcome, TracePoint};
-use gwimpact::surface::{Surface, builtin_surfaces};
+use gwimpact::dynamics::{TraceKind, TracePoint};
+use gwimpact::error::{Naming, Param};
+use gwimpact::output::csv_bytes;
+use gwimpact::output::rows::trace_rows;
+use gwimpact::{
+    Contact, Error, Impact, Limit, Method, Outcome, Scene, SceneSpec, Solver, Surface,
+    builtin_surfaces, exact, impact,
+};
 
-fn run(surface: &Surface, spec: &SceneSpec, law: &ForceLaw) -> (Scene, Impact) {
-    let scene = Scene::new(surface, spec).unwrap();
-    let r = simulate(&scene, law, None).unwrap();
-    (scene, r)
+fn run(scene: &Scene, v: f64) -> Impact {
+    impact(scene, v, None).unwrap()
 }
 
-fn spec_at(v: f64) -> SceneSpec {
-    SceneSpec {
-        velocity: v,
-        ..SceneSpec::default()
-    }
+fn default_scene(surface: &Surface) -> Scene {
+    Scene::new(surface, &SceneSpec::default()).unwrap()
 }
 
 /// Thresholds of the three surfaces with the defaults, from the exact solution.
 fn exact_threshold(surface: &Surface) -> f64 {
-    let law = Scene::new(surface, &spec_at(0.05)).unwrap().force_law();
-    let energy = law.energy();
-    let t = gwimpact::threshold::find(1e-3, 1.0, 1e-9, |v| {
-        let s = Scene::new(surface, &spec_at(v))?;
-        Ok(exact::solve(&energy, &s.dimless(), s.max_reversals).outcome == Outcome::Rebound)
+    let scene = default_scene(surface);
+    let t = gwimpact::studies::threshold::find(1e-3, 1.0, 1e-9, |v| {
+        Ok(exact(&scene, v)?.outcome == Outcome::Rebound)
     })
     .unwrap();
     t.v_crit
@@ -42,10 +37,10 @@ fn exact_threshold(surface: &Surface) -> f64 {
 #[test]
 fn velocity_ratio_matches_energy_ratio_on_rebounds() {
     for s in builtin_surfaces() {
-        let law = Scene::new(&s, &spec_at(0.05)).unwrap().force_law();
+        let scene = default_scene(&s);
         let mut rebounds = 0;
         for v in [0.035, 0.04, 0.05, 0.07, 0.1, 0.2, 0.5, 1.0, 2.0] {
-            let (_, r) = run(&s, &spec_at(v), &law);
+            let r = run(&scene, v);
             if r.outcome == Outcome::Rebound {
                 rebounds += 1;
                 assert!(
@@ -66,8 +61,7 @@ fn velocity_ratio_matches_energy_ratio_on_rebounds() {
 fn ode_agrees_with_the_exact_solution_on_rebounds_near_threshold_and_stuck_cases() {
     for s in builtin_surfaces() {
         let vc = exact_threshold(&s);
-        let law = Scene::new(&s, &spec_at(0.05)).unwrap().force_law();
-        let energy = law.energy();
+        let scene = default_scene(&s);
         let speeds = [
             0.002,
             0.01,
@@ -83,8 +77,8 @@ fn ode_agrees_with_the_exact_solution_on_rebounds_near_threshold_and_stuck_cases
         ];
         let mut multi_reversal_stuck = 0;
         for v in speeds {
-            let (scene, r) = run(&s, &spec_at(v), &law);
-            let x = exact::solve(&energy, &scene.dimless(), scene.max_reversals);
+            let r = run(&scene, v);
+            let x = exact(&scene, v).unwrap();
             assert_eq!(r.outcome, x.outcome, "{} v = {v}", s.name);
             assert_eq!(r.reversals, x.reversals, "{} v = {v}", s.name);
             assert!(
@@ -114,8 +108,8 @@ fn ode_agrees_with_the_exact_solution_on_rebounds_near_threshold_and_stuck_cases
             s.name
         );
         // Just above the threshold the slider rebounds slowly; just below it does not.
-        let (_, above) = run(&s, &spec_at(vc * 1.001), &law);
-        let (_, below) = run(&s, &spec_at(vc * 0.99), &law);
+        let above = run(&scene, vc * 1.001);
+        let below = run(&scene, vc * 0.99);
         assert_eq!(above.outcome, Outcome::Rebound, "{}", s.name);
         assert_ne!(below.outcome, Outcome::Rebound, "{}", s.name);
     }
@@ -126,8 +120,8 @@ fn e_rises_like_the_square_root_of_the_excess_speed_above_threshold() {
     // e^2 ~ C (v - v_c): doubling the excess doubles e^2 to within the curvature, O(excess).
     let s = &builtin_surfaces()[0];
     let vc = exact_threshold(s);
-    let law = Scene::new(s, &spec_at(0.05)).unwrap().force_law();
-    let e2 = |x: f64| run(s, &spec_at(vc * (1.0 + x)), &law).1.e.powi(2);
+    let scene = default_scene(s);
+    let e2 = |x: f64| run(&scene, vc * (1.0 + x)).e.powi(2);
     let ratio = e2(2e-4) / e2(1e-4);
     assert!((ratio - 2.0).abs() < 0.01, "e^2 ratio {ratio}");
 }
@@ -135,17 +129,15 @@ fn e_rises_like_the_square_root_of_the_excess_speed_above_threshold() {
 #[test]
 fn smooth_sphere_reproduces_hertz_compression_and_contact_time() {
     for s in builtin_surfaces() {
+        let spec = SceneSpec {
+            contact: Contact::Sphere,
+            adhesion: false,
+            ..SceneSpec::default()
+        };
+        let scene = Scene::new(&s, &spec).unwrap();
         for v in [0.01, 0.1, 1.0] {
-            let spec = SceneSpec {
-                velocity: v,
-                contact: Contact::Sphere,
-                adhesion: false,
-                ..SceneSpec::default()
-            };
-            let scene = Scene::new(&s, &spec).unwrap();
-            let law = scene.force_law();
-            let r = simulate(&scene, &law, None).unwrap();
-            let delta_max = (5.0 * scene.mass * v * v / (4.0 * s.k * s.r.sqrt())).powf(0.4);
+            let r = run(&scene, v);
+            let delta_max = (5.0 * scene.spec().mass * v * v / (4.0 * s.k * s.r.sqrt())).powf(0.4);
             let t_contact = 2.943275 * delta_max / v;
             assert_eq!(r.outcome, Outcome::Rebound);
             assert_relative_eq!(-r.d_min, delta_max, max_relative = 1e-6);
@@ -161,10 +153,9 @@ fn smooth_sphere_reproduces_hertz_compression_and_contact_time() {
 fn no_adhesion_gives_e_one() {
     for s in builtin_surfaces() {
         let gamma0 = s.without_adhesion();
+        let scene = default_scene(&gamma0);
         for v in [1e-3, 0.01, 0.1, 1.0] {
-            let scene = Scene::new(&gamma0, &spec_at(v)).unwrap();
-            let law = scene.force_law();
-            let r = simulate(&scene, &law, None).unwrap();
+            let r = run(&scene, v);
             assert_eq!(r.outcome, Outcome::Rebound);
             assert!((r.e - 1.0).abs() < 1e-9, "{} v = {v}: e = {}", s.name, r.e);
             assert!((r.e_energy - 1.0).abs() < 1e-12);
@@ -176,21 +167,18 @@ fn no_adhesion_gives_e_one() {
 fn capture_by_reversal_or_time_limit_is_reported_as_captured() {
     let s = &builtin_surfaces()[0];
     let spec = SceneSpec {
-        velocity: 0.03,
         max_reversals: 2,
         ..SceneSpec::default()
     };
-    let law = Scene::new(s, &spec).unwrap().force_law();
-    let (_, r) = run(s, &spec, &law);
+    let r = run(&Scene::new(s, &spec).unwrap(), 0.03);
     assert_eq!(r.outcome, Outcome::Captured);
     assert_eq!(r.reversals, 2);
     // 0.03 m/s sticks after 4 reversals; stopped at 0.4 us it is still bouncing.
     let spec = SceneSpec {
-        velocity: 0.03,
         max_time: 4e-7,
         ..SceneSpec::default()
     };
-    let (_, r) = run(s, &spec, &law);
+    let r = run(&Scene::new(s, &spec).unwrap(), 0.03);
     assert_eq!(r.outcome, Outcome::Captured);
     assert!(
         r.reversals >= 1 && r.reversals < 4,
@@ -204,14 +192,25 @@ fn a_time_limit_before_first_contact_is_an_input_error() {
     // The slider has not arrived: that is no capture, the time limit is too short.
     let s = &builtin_surfaces()[0];
     let spec = SceneSpec {
-        velocity: 0.03,
         max_time: 1e-9,
         ..SceneSpec::default()
     };
     let scene = Scene::new(s, &spec).unwrap();
-    let err = simulate(&scene, &scene.force_law(), None).unwrap_err();
+    let err = impact(&scene, 0.03, None).unwrap_err();
+    // The library names the parameter (Param::MaxTime, "time limit"); the CLI
+    // spelling "max-time" is what `render(Naming::Flags)` shows.
     assert!(
-        err.is_input_error() && err.to_string().contains("max-time"),
+        matches!(
+            err,
+            Error::InvalidParameter {
+                param: Param::MaxTime,
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+    assert!(
+        err.is_input_error() && err.render(Naming::Flags).contains("max-time"),
         "{err}"
     );
 }
@@ -219,18 +218,21 @@ fn a_time_limit_before_first_contact_is_an_input_error() {
 #[test]
 fn trace_has_every_step_and_the_events_and_conserves_energy_between_contacts() {
     let s = &builtin_surfaces()[0];
-    let scene = Scene::new(s, &spec_at(0.05)).unwrap();
-    let law = scene.force_law();
+    let scene = default_scene(s);
+    let velocity = 0.05;
     let mut trace: Vec<TracePoint> = Vec::new();
-    let r = simulate(&scene, &law, Some(&mut trace)).unwrap();
-    assert_eq!(trace.first().unwrap().kind, "start");
-    assert_eq!(trace.last().unwrap().kind, "rebound");
+    let r = impact(&scene, velocity, Some(&mut trace)).unwrap();
+    assert_eq!(trace.first().unwrap().kind, TraceKind::Start);
+    assert_eq!(trace.last().unwrap().kind, TraceKind::Rebound);
     assert_eq!(
-        trace.iter().filter(|p| p.kind == "reversal").count() as u32,
+        trace
+            .iter()
+            .filter(|p| p.kind == TraceKind::Reversal)
+            .count() as u32,
         r.reversals
     );
     assert!(trace.windows(2).all(|p| p[1].sample.tau >= p[0].sample.tau));
-    let bytes = gwimpact::report::trace_csv(&scene, &law, &trace).unwrap();
+    let bytes = csv_bytes(&trace_rows(&scene, velocity, &trace)).unwrap();
     let text = String::from_utf8(bytes).unwrap();
     assert!(text.starts_with("t,d,h,v,force,branch,kinetic_energy,energy_lost,kind\n"));
     // Lost energy never decreases (to the integrator's energy error, ~rtol per
@@ -240,7 +242,7 @@ fn trace_has_every_step_and_the_events_and_conserves_energy_between_contacts() {
         .skip(1)
         .map(|l| l.split(',').nth(7).unwrap().parse().unwrap())
         .collect();
-    let ke_in = 0.5 * scene.mass * scene.velocity.powi(2);
+    let ke_in = 0.5 * scene.spec().mass * velocity.powi(2);
     assert!(
         lost.windows(2).all(|p| p[1] >= p[0] - 1e-9 * ke_in),
         "energy lost is monotone"
@@ -256,21 +258,9 @@ fn trace_has_every_step_and_the_events_and_conserves_energy_between_contacts() {
 #[test]
 fn dopri5_agrees_with_dop853_and_rk4_converges() {
     let s = &builtin_surfaces()[1];
-    let scene = Scene::new(s, &spec_at(0.1)).unwrap();
-    let law = scene.force_law();
-    let e = |solver: Solver| {
-        run(
-            s,
-            &SceneSpec {
-                solver,
-                ..spec_at(0.1)
-            },
-            &law,
-        )
-        .1
-        .e
-    };
-    let reference = exact::solve(&law.energy(), &scene.dimless(), scene.max_reversals).e;
+    let scene = default_scene(s);
+    let e = |solver: Solver| run(&scene.with_solver(solver).unwrap(), 0.1).e;
+    let reference = exact(&scene, 0.1).unwrap().e;
     let dopri = e(Solver {
         method: Method::Dopri5,
         rtol: 1e-11,
@@ -294,16 +284,16 @@ fn dopri5_agrees_with_dop853_and_rk4_converges() {
 #[test]
 fn yield_is_flagged_only_past_the_ceb_interference() {
     let s = &builtin_surfaces()[0];
-    let dc = gwimpact::validity::critical_interference(s);
+    let dc = gwimpact::model::validity::critical_interference(s);
     assert!(
         (dc / s.sigma - 99.0).abs() < 1.0,
         "delta_c = {} sigma (MODEL.md: about 99)",
         dc / s.sigma
     );
-    let law = Scene::new(s, &spec_at(0.05)).unwrap().force_law();
-    let (_, slow) = run(s, &spec_at(0.05), &law);
+    let scene = default_scene(s);
+    let slow = run(&scene, 0.05);
     assert!(!slow.yield_check.is_significant() && slow.yield_check.fraction < 1e-100);
-    let (_, fast) = run(s, &spec_at(10.0), &law);
+    let fast = run(&scene, 10.0);
     assert!(fast.h_min < -99.0);
     assert!(
         fast.yield_check.is_significant() && fast.yield_check.fraction > 0.1,
@@ -323,10 +313,10 @@ fn a_step_limit_is_an_error_not_a_capture() {
             step: 0.004,
             ..Solver::default()
         },
-        ..spec_at(0.0339)
+        ..SceneSpec::default()
     };
     let scene = Scene::new(s, &spec).unwrap();
-    let err = simulate(&scene, &scene.force_law(), None).unwrap_err();
+    let err = impact(&scene, 0.0339, None).unwrap_err();
     assert!(!err.is_input_error());
     assert!(
         err.to_string().contains("Need more than 200000 steps"),
@@ -339,20 +329,19 @@ fn captured_runs_name_their_limit() {
     let s = &builtin_surfaces()[0];
     let spec = SceneSpec {
         max_reversals: 2,
-        ..spec_at(0.03)
+        ..SceneSpec::default()
     };
-    let law = Scene::new(s, &spec).unwrap().force_law();
     assert_eq!(
-        run(s, &spec, &law).1.limit,
-        Some(gwimpact::simulate::Limit::Reversals)
+        run(&Scene::new(s, &spec).unwrap(), 0.03).limit,
+        Some(Limit::Reversals)
     );
     let spec = SceneSpec {
         max_time: 4e-7,
-        ..spec_at(0.03)
+        ..SceneSpec::default()
     };
     assert_eq!(
-        run(s, &spec, &law).1.limit,
-        Some(gwimpact::simulate::Limit::Time)
+        run(&Scene::new(s, &spec).unwrap(), 0.03).limit,
+        Some(Limit::Time)
     );
-    assert_eq!(run(s, &spec_at(0.05), &law).1.limit, None);
+    assert_eq!(run(&default_scene(s), 0.05).limit, None);
 }

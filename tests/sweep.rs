@@ -1,10 +1,27 @@
 //! Sweeps are deterministic: the same rows in the same order whatever the thread count.
 
-use gwimpact::report::ImpactRow;
-use gwimpact::scene::{Scene, SceneSpec};
-use gwimpact::surface::builtin_surfaces;
-use gwimpact::sweep::{sweep, velocities};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use gwimpact::output::rows::ImpactRow;
+use gwimpact::studies::Monitor;
+use gwimpact::{Scene, SceneSpec, builtin_surfaces, sweep, velocities};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Counts the impacts a sweep reports.
+struct Count(AtomicUsize);
+
+impl Monitor for Count {
+    fn step(&self) {
+        self.0.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
+/// Asks every sweep to stop.
+struct Cancelled;
+
+impl Monitor for Cancelled {
+    fn cancelled(&self) -> bool {
+        true
+    }
+}
 
 fn rows_with_threads(threads: usize) -> Vec<ImpactRow> {
     let pool = rayon::ThreadPoolBuilder::new()
@@ -13,29 +30,16 @@ fn rows_with_threads(threads: usize) -> Vec<ImpactRow> {
         .unwrap();
     pool.install(|| {
         let s = &builtin_surfaces()[2];
-        let spec = SceneSpec::default();
-        let law = Scene::new(s, &spec).unwrap().force_law();
+        let scene = Scene::new(s, &SceneSpec::default()).unwrap();
         let vs = velocities(0.01, 1.0, 64, true).unwrap();
-        let done = AtomicUsize::new(0);
-        let rows = sweep(
-            s,
-            &spec,
-            &law,
-            &vs,
-            &|| {
-                done.fetch_add(1, Ordering::Relaxed);
-            },
-            &AtomicBool::new(false),
-        )
-        .unwrap();
+        let done = Count(AtomicUsize::new(0));
+        let rows = sweep(&scene, &vs, &done).unwrap();
         assert_eq!(
-            done.load(Ordering::Relaxed),
+            done.0.load(Ordering::Relaxed),
             vs.len(),
             "progress called once per impact"
         );
-        rows.iter()
-            .map(|(scene, r)| ImpactRow::new(scene, r))
-            .collect()
+        rows.iter().map(|r| ImpactRow::new(&scene, r)).collect()
     })
 }
 
@@ -51,10 +55,9 @@ fn sweep_rows_do_not_depend_on_the_thread_count() {
 #[test]
 fn a_cancelled_sweep_returns_interrupted() {
     let s = &builtin_surfaces()[0];
-    let spec = SceneSpec::default();
-    let law = Scene::new(s, &spec).unwrap().force_law();
+    let scene = Scene::new(s, &SceneSpec::default()).unwrap();
     let vs = velocities(0.01, 1.0, 16, false).unwrap();
-    let r = sweep(s, &spec, &law, &vs, &|| {}, &AtomicBool::new(true));
+    let r = sweep(&scene, &vs, &Cancelled);
     assert!(matches!(r, Err(gwimpact::error::Error::Interrupted)));
 }
 

@@ -1,6 +1,8 @@
 //! The derived groups of Table 1 against the values the paper prints, to its rounding.
 
-use gwimpact::surface::{BUILTIN_SURFACES, builtin_surfaces, parse_surfaces};
+use gwimpact::Error;
+use gwimpact::error::Param;
+use gwimpact::input::surfaces::{BUILTIN_SURFACES, builtin_surfaces, parse_surfaces};
 
 /// (name, A0, B0, R0, eps0, t0) as printed in Table 1, with the printed decimals.
 const PRINTED: [(&str, f64, f64, f64, f64, f64); 3] = [
@@ -96,7 +98,9 @@ fn surfaces_csv_errors_name_the_file_line_and_column() {
         ),
         (
             &format!("{head}a,1e13,7e-6,2e-10,0.09,-1e11,2e9,4e-10,1e-9\n"),
-            "f.csv:2: invalid surface 'a' K = -1e11: must be > 0",
+            // The row is named by its line; the parameter by its column (Param::Surface,
+            // checked below).
+            "f.csv:2: invalid K = -1e11: must be > 0",
         ),
         (
             &format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10\n"),
@@ -127,4 +131,28 @@ fn surfaces_csv_errors_name_the_file_line_and_column() {
         );
         assert!(!err.contains('\n'), "one line: {err:?}");
     }
+    // The invalid value is the error's cause: column K of line 2, as given.
+    let err = parse_surfaces(
+        "f.csv",
+        &format!("{head}a,1e13,7e-6,2e-10,0.09,-1e11,2e9,4e-10,1e-9\n"),
+    )
+    .unwrap_err();
+    let Error::Csv {
+        file, line, cause, ..
+    } = &err
+    else {
+        panic!("not a CSV error: {err:?}");
+    };
+    assert_eq!((file.as_str(), *line), ("f.csv", 2), "{err:?}");
+    assert!(
+        matches!(
+            cause.as_deref(),
+            Some(Error::InvalidParameter {
+                param: Param::Surface("K", _),
+                value,
+                ..
+            }) if value == "-1e11"
+        ),
+        "{err:?}"
+    );
 }

@@ -5,36 +5,18 @@
 //! midpoint is within rel_tol/2 of its own transition and the transitions
 //! agree to the integrator's accuracy, ~1e-12 in energy).
 
-use gwimpact::exact;
-use gwimpact::impact::simulate;
-use gwimpact::scene::{Scene, SceneSpec, Terms};
-use gwimpact::simulate::Outcome;
-use gwimpact::surface::{Surface, builtin_surfaces};
-use gwimpact::threshold::{Termination, Threshold, find};
+use gwimpact::studies::threshold::{Termination, find};
+use gwimpact::{
+    Engine, Outcome, Scene, SceneSpec, Surface, Terms, Threshold, builtin_surfaces, exact, impact,
+    threshold,
+};
 
 const REL_TOL: f64 = 1e-6;
 
 fn thresholds(surface: &Surface, spec: &SceneSpec) -> (Threshold, Threshold) {
-    let law = Scene::new(surface, spec).unwrap().force_law();
-    let energy = law.energy();
-    let scene = |v: f64| {
-        Scene::new(
-            surface,
-            &SceneSpec {
-                velocity: v,
-                ..spec.clone()
-            },
-        )
-    };
-    let ode = find(1e-3, 1.0, REL_TOL, |v| {
-        Ok(simulate(&scene(v)?, &law, None)?.outcome == Outcome::Rebound)
-    })
-    .unwrap();
-    let ex = find(1e-3, 1.0, REL_TOL, |v| {
-        let s = scene(v)?;
-        Ok(exact::solve(&energy, &s.dimless(), s.max_reversals).outcome == Outcome::Rebound)
-    })
-    .unwrap();
+    let scene = Scene::new(surface, spec).unwrap();
+    let ode = threshold(&scene, 1e-3, 1.0, REL_TOL, Engine::Ode).unwrap();
+    let ex = threshold(&scene, 1e-3, 1.0, REL_TOL, Engine::Exact).unwrap();
     (ode, ex)
 }
 
@@ -86,17 +68,8 @@ fn thresholds_agree_with_a_preload_where_the_slider_turns_just_past_the_start_ga
 #[test]
 fn a_bracket_without_a_transition_says_so() {
     let s = &builtin_surfaces()[0];
-    let law = Scene::new(s, &SceneSpec::default()).unwrap().force_law();
-    let rebounds = |v: f64| {
-        let scene = Scene::new(
-            s,
-            &SceneSpec {
-                velocity: v,
-                ..SceneSpec::default()
-            },
-        )?;
-        Ok(simulate(&scene, &law, None)?.outcome == Outcome::Rebound)
-    };
+    let scene = Scene::new(s, &SceneSpec::default()).unwrap();
+    let rebounds = |v: f64| Ok(impact(&scene, v, None)?.outcome == Outcome::Rebound);
     let t = find(0.1, 1.0, REL_TOL, rebounds).unwrap();
     assert_eq!(t.termination, Termination::NoTransition { rebound: true });
     assert!(t.v_crit.is_nan());
@@ -107,4 +80,30 @@ fn a_bracket_without_a_transition_says_so() {
     assert!(matches!(t.termination, Termination::MultipleTransitions(ref c) if c.len() == 2));
     let t = find(1.0, 10.0, REL_TOL, |v| Ok(v < 3.0)).unwrap();
     assert!(matches!(t.termination, Termination::Inverted(..)));
+}
+
+/// The potentials are built on first use; parallel tasks that all ask for them
+/// at once (a threshold scan) must neither deadlock nor disagree. (With
+/// `OnceLock::get_or_init` this hung: the build's own rayon tasks let a waiting
+/// worker be handed another request for the same cell.)
+#[test]
+fn first_use_of_the_potentials_from_parallel_tasks_neither_deadlocks_nor_differs() {
+    use rayon::prelude::*;
+    let s = &builtin_surfaces()[0];
+    let speeds: Vec<f64> = (0..32).map(|k| 0.02 + 0.001 * k as f64).collect();
+    let reference: Vec<f64> = {
+        let scene = Scene::new(s, &SceneSpec::default()).unwrap();
+        speeds
+            .iter()
+            .map(|&v| exact(&scene, v).unwrap().e)
+            .collect()
+    };
+    for _ in 0..10 {
+        let scene = Scene::new(s, &SceneSpec::default()).unwrap();
+        let e: Vec<f64> = speeds
+            .par_iter()
+            .map(|&v| exact(&scene, v).unwrap().e)
+            .collect();
+        assert_eq!(e, reference);
+    }
 }

@@ -1,11 +1,15 @@
 //! `gwimpact curves`: the paper's quasi-static energies and COR against h (Figs. 3-6).
 
-use super::{Format, SurfaceSource, check_outputs, emit, parse_list};
+use super::flags::{Format, SurfaceSource, check_outputs, parse_list};
 use clap::Args;
-use gwimpact::error::{Result, in_range};
-use gwimpact::quasi_static::{Works, grid, works};
-use gwimpact::studies::curves_figure;
-use gwimpact::surface::select;
+use gwimpact::error::{Param, Result, in_range};
+use gwimpact::model::Works;
+use gwimpact::model::quasi_static::{grid, works};
+use gwimpact::model::surface::select;
+use gwimpact::output::figures::curves_figure;
+use gwimpact::output::rows::curves_rows;
+use gwimpact::output::text::curves_table;
+use gwimpact::output::{csv_bytes, emit, write_atomic};
 use rayon::prelude::*;
 use std::path::PathBuf;
 
@@ -44,17 +48,16 @@ const MAX_H: f64 = 1000.0;
 
 pub fn run(a: CurvesArgs) -> Result<()> {
     let hs = match &a.h {
-        Some(list) => parse_list("h", list)?,
+        Some(list) => parse_list(Param::H, list)?,
         None => grid(a.h_min, a.h_max, a.points)?,
     };
-    let unit = "(mean separation in units of sigma)";
     if a.h.is_some() {
         for &h in &hs {
-            in_range("h", h, -MAX_H, MAX_H, unit)?;
+            in_range(Param::H, h, -MAX_H, MAX_H)?;
         }
     } else {
-        in_range("h-min", a.h_min, -MAX_H, MAX_H, unit)?;
-        in_range("h-max", a.h_max, -MAX_H, MAX_H, unit)?;
+        in_range(Param::HMin, a.h_min, -MAX_H, MAX_H)?;
+        in_range(Param::HMax, a.h_max, -MAX_H, MAX_H)?;
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     let surfaces = a.source.load()?;
@@ -75,40 +78,11 @@ pub fn run(a: CurvesArgs) -> Result<()> {
         .map(|_| curves_figure(&curves))
         .transpose()?;
     let text = match (a.format, &a.out) {
-        (Format::Csv, _) | (_, Some(_)) => csv(&curves),
-        (Format::Table, None) => table(&curves),
+        (Format::Csv, _) | (_, Some(_)) => csv_bytes(&curves_rows(&curves))?,
+        (Format::Table, None) => curves_table(&curves).into_bytes(),
     };
     if let (Some(path), Some(svg)) = (&a.plot, figure) {
-        gwimpact::output::write_atomic(path, svg.as_bytes())?;
+        write_atomic(path, svg.as_bytes())?;
     }
-    emit(a.out.as_deref(), text.as_bytes())
-}
-
-fn csv(curves: &[(String, Vec<Works>)]) -> String {
-    let mut out = String::from("surface,h,wd1,wd2,wd,wl,wr,e\n");
-    for (name, ws) in curves {
-        for w in ws {
-            out.push_str(&format!(
-                "{name},{:e},{:e},{:e},{:e},{:e},{:e},{:e}\n",
-                w.h, w.wd1, w.wd2, w.wd, w.wl, w.wr, w.e
-            ));
-        }
-    }
-    out
-}
-
-fn table(curves: &[(String, Vec<Works>)]) -> String {
-    let mut out = format!(
-        "{:<14} {:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}\n",
-        "surface", "h", "W_d1*", "W_d2*", "W_d*", "W_l*", "W_r*", "e_paper"
-    );
-    for (name, ws) in curves {
-        for w in ws {
-            out.push_str(&format!(
-                "{name:<14} {:>8.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>10.6}\n",
-                w.h, w.wd1, w.wd2, w.wd, w.wl, w.wr, w.e
-            ));
-        }
-    }
-    out
+    emit(a.out.as_deref(), &text)
 }

@@ -1,13 +1,15 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
-use super::{PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, emit, progress};
+use super::flags::{PhysicsArgs, SolverArgs, SurfaceSource, check_outputs};
+use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::Result;
-use gwimpact::report::ImpactRow;
-use gwimpact::scene::Scene;
-use gwimpact::studies::{SweepSeries, sweep_figure};
-use gwimpact::surface::select;
-use gwimpact::sweep::{sweep, velocities};
+use gwimpact::model::surface::select;
+use gwimpact::output::figures::sweep_figure;
+use gwimpact::output::rows::ImpactRow;
+use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::studies::{Monitor, SweepSeries};
+use gwimpact::{Scene, sweep, velocities};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -45,39 +47,36 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let vs = velocities(a.v_min, a.v_max, a.points, a.log)?;
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     let surfaces = a.source.load()?;
-    let chosen = select(&surfaces, &a.surface)?;
-    let spec = a.physics.spec(&a.solver, vs[0])?;
-    // Validate the scene once before any work (the first speed stands for all).
-    for s in &chosen {
-        Scene::new(s, &spec)?;
-    }
-    progress::install_ctrlc();
-    let bar = progress::bar((vs.len() * chosen.len()) as u64, "sweep");
+    let spec = a.physics.spec(a.solver.solver()?);
+    // Every scene is validated (and its law built) before any impact.
+    let scenes = select(&surfaces, &a.surface)?
+        .into_iter()
+        .map(|s| Scene::new(s, &spec))
+        .collect::<Result<Vec<_>>>()?;
+    let progress = Progress::new();
+    progress.begin("sweep", (vs.len() * scenes.len()) as u64);
     let mut rows = Vec::new();
     let mut series = Vec::new();
-    for s in chosen {
-        let law = Scene::new(s, &spec)?.force_law();
-        let results = sweep(s, &spec, &law, &vs, &|| bar.inc(1), &progress::CANCEL)?;
-        rows.extend(results.iter().map(|(scene, r)| ImpactRow::new(scene, r)));
-        let past_yield = results
+    for scene in &scenes {
+        let impacts = sweep(scene, &vs, &progress)?;
+        rows.extend(impacts.iter().map(|r| ImpactRow::new(scene, r)));
+        let past_yield = impacts
             .iter()
-            .filter(|(_, r)| r.yield_check.is_significant())
+            .filter(|r| r.yield_check.is_significant())
             .count();
+        let name = &scene.surface().name;
         if past_yield > 0 {
-            bar.suspend(|| {
-                eprintln!(
-                    "warning: {}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
-                    s.name,
-                    results.len()
-                )
-            });
+            progress.note(&format!(
+                "warning: {name}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
+                impacts.len()
+            ));
         }
-        series.push(SweepSeries::new(&s.name, &results));
+        series.push(SweepSeries::new(name, &impacts));
     }
-    bar.finish_and_clear();
-    let csv = gwimpact::output::csv_bytes(&rows)?;
+    progress.end();
+    let csv = csv_bytes(&rows)?;
     if let Some(path) = &a.plot {
-        gwimpact::output::write_atomic(path, sweep_figure(&series, a.log)?.as_bytes())?;
+        write_atomic(path, sweep_figure(&series, a.log)?.as_bytes())?;
     }
     emit(a.out.as_deref(), &csv)
 }

@@ -1,13 +1,14 @@
 //! `gwimpact threshold`: the sticking threshold v_c of one surface or all.
 
-use super::{Format, PhysicsArgs, SolverArgs, SurfaceSource, emit};
+use super::flags::{Format, PhysicsArgs, SolverArgs, SurfaceSource};
 use clap::Args;
 use gwimpact::error::Result;
-use gwimpact::impact::simulate;
-use gwimpact::scene::{Scene, SceneSpec};
-use gwimpact::simulate::Outcome;
-use gwimpact::surface::select;
-use gwimpact::threshold::{Termination, Threshold, find};
+use gwimpact::model::surface::select;
+use gwimpact::output::rows::ThresholdRow;
+use gwimpact::output::text::threshold_table;
+use gwimpact::output::{csv_bytes, emit};
+use gwimpact::studies::threshold::{Termination, check};
+use gwimpact::{Engine, Scene, threshold};
 
 #[derive(Args)]
 pub struct ThresholdArgs {
@@ -33,61 +34,32 @@ pub struct ThresholdArgs {
     format: Format,
 }
 
-/// The ODE threshold of one surface.
-pub fn ode_threshold(
-    surface: &gwimpact::surface::Surface,
-    spec: &SceneSpec,
-    lo: f64,
-    hi: f64,
-    rel_tol: f64,
-) -> Result<Threshold> {
-    let law = Scene::new(surface, spec)?.force_law();
-    find(lo, hi, rel_tol, |v| {
-        let scene = Scene::new(surface, &spec.with_velocity(v))?;
-        Ok(simulate(&scene, &law, None)?.outcome == Outcome::Rebound)
-    })
-}
-
 pub fn run(a: ThresholdArgs) -> Result<()> {
-    gwimpact::threshold::check(a.v_lo, a.v_hi, a.rel_tol)?;
+    check(a.v_lo, a.v_hi, a.rel_tol)?;
     let surfaces = a.source.load()?;
-    let chosen = select(&surfaces, &a.surface)?;
-    let spec = a.physics.spec(&a.solver, a.v_lo)?;
-    // Validate the scene of every surface before any work.
-    for s in &chosen {
-        Scene::new(s, &spec)?;
-    }
+    let spec = a.physics.spec(a.solver.solver()?);
+    // Every scene is validated before any work.
+    let scenes = select(&surfaces, &a.surface)?
+        .into_iter()
+        .map(|s| Scene::new(s, &spec))
+        .collect::<Result<Vec<_>>>()?;
     let mut results = Vec::new();
-    for s in chosen {
-        let t = ode_threshold(s, &spec, a.v_lo, a.v_hi, a.rel_tol)?;
+    for scene in &scenes {
+        let t = threshold(scene, a.v_lo, a.v_hi, a.rel_tol, Engine::Ode)?;
+        let name = scene.surface().name.clone();
         if t.termination != Termination::Converged {
-            eprintln!("{}: {}", s.name, t.termination);
+            eprintln!("{name}: {}", t.termination);
         }
-        results.push((s.name.clone(), t));
+        results.push((name, t));
     }
-    let mut out = String::new();
     match a.format {
         Format::Csv => {
-            out.push_str("surface,v_crit,v_lo,v_hi,iterations,termination\n");
-            for (n, t) in &results {
-                out.push_str(&format!(
-                    "{n},{:e},{:e},{:e},{},\"{}\"\n",
-                    t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination
-                ));
-            }
+            let rows: Vec<ThresholdRow> = results
+                .iter()
+                .map(|(n, t)| ThresholdRow::new(n, t))
+                .collect();
+            emit(None, &csv_bytes(&rows)?)
         }
-        Format::Table => {
-            out.push_str(&format!(
-                "{:<14} {:>14} {:>14} {:>14} {:>6}  {}\n",
-                "surface", "v_crit[m/s]", "v_lo", "v_hi", "iter", "termination"
-            ));
-            for (n, t) in &results {
-                out.push_str(&format!(
-                    "{n:<14} {:>14.8e} {:>14.8e} {:>14.8e} {:>6}  {}\n",
-                    t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination
-                ));
-            }
-        }
+        Format::Table => emit(None, threshold_table(&results).as_bytes()),
     }
-    emit(None, out.as_bytes())
 }

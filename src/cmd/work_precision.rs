@@ -1,11 +1,13 @@
 //! `gwimpact work-precision`: error against run time for every integrator.
 
-use super::{PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, emit, one_surface};
+use super::flags::{PhysicsArgs, SurfaceSource, check_outputs, one_surface};
 use clap::Args;
-use gwimpact::error::{Error, Result};
-use gwimpact::output::{csv_bytes, write_atomic};
-use gwimpact::scene::{Scene, Solver};
-use gwimpact::work_precision::{figure, measure};
+use gwimpact::error::{Error, Param, Result};
+use gwimpact::output::figures::work_precision_figure;
+use gwimpact::output::rows::WorkPrecisionRow;
+use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::studies::work_precision::measure;
+use gwimpact::{Scene, Solver};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -35,33 +37,22 @@ pub struct WorkPrecisionArgs {
 const MAX_REPEATS: usize = 1000;
 
 pub fn run(a: WorkPrecisionArgs) -> Result<()> {
-    gwimpact::sweep::check_speed("velocity", a.velocity)?;
+    gwimpact::dynamics::scene::check_speed(Param::Velocity, a.velocity)?;
     if !(1..=MAX_REPEATS).contains(&a.repeats) {
         return Err(Error::invalid(
-            "repeats",
+            Param::Repeats,
             a.repeats,
             &format!("must be in [1, {MAX_REPEATS}]"),
-        ));
-    }
-    if let Some(c) = a.physics.damping.filter(|&c| c != 0.0) {
-        return Err(Error::invalid(
-            "damping",
-            gwimpact::error::show(c),
-            "work-precision compares with the exact solution, which rate-dependent terms exclude (leave out --damping)",
         ));
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
-    let defaults = SolverArgs {
-        solver: "dop853".into(),
-        rtol: Solver::default().rtol,
-        atol: Solver::default().atol,
-        step: 0.05,
-    };
-    let scene = Scene::new(surface, &a.physics.spec(&defaults, a.velocity)?)?;
-    let law = scene.force_law();
-    let (points, failures) = measure(&scene, &law, a.repeats)?;
+    let scene = Scene::new(surface, &a.physics.spec(Solver::default()))?;
+    scene
+        .require_conservative("work-precision")
+        .map_err(|e| e.with_hint("leave out --damping"))?;
+    let (points, failures) = measure(&scene, a.velocity, a.repeats)?;
     for f in &failures {
         eprintln!(
             "warning: {} at {:e} left out: {}",
@@ -70,7 +61,8 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     }
     if let Some(path) = &a.plot {
         let title = format!("{} at {} m/s", surface.name, a.velocity);
-        write_atomic(path, figure(&points, &title)?.as_bytes())?;
+        write_atomic(path, work_precision_figure(&points, &title)?.as_bytes())?;
     }
-    emit(a.out.as_deref(), &csv_bytes(&points)?)
+    let rows: Vec<WorkPrecisionRow> = points.iter().map(WorkPrecisionRow::new).collect();
+    emit(a.out.as_deref(), &csv_bytes(&rows)?)
 }

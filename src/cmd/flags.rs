@@ -1,0 +1,172 @@
+//! The flags several subcommands share, and what they turn into.
+
+use clap::{Args, ValueEnum};
+use gwimpact::dynamics::scene::{
+    DEFAULT_AREA, DEFAULT_MASS, DEFAULT_MAX_REVERSALS, DEFAULT_MAX_TIME, DEFAULT_START_GAP,
+};
+use gwimpact::error::{Error, Param, Result};
+use gwimpact::model::surface::select;
+use gwimpact::{Contact, Method, SceneSpec, Solver, Surface, Terms, load_surfaces};
+use std::path::{Path, PathBuf};
+
+/// Output format of results on stdout.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// aligned columns for the terminal
+    Table,
+    /// CSV (the same columns as the files)
+    Csv,
+}
+
+/// Where surfaces come from.
+#[derive(Args, Clone)]
+pub struct SurfaceSource {
+    /// CSV of surfaces (columns name,eta,R,sigma,gamma,K,Y,eps,t); default: the built-in Table 1
+    #[arg(long, value_name = "FILE")]
+    pub surfaces: Option<PathBuf>,
+}
+
+impl SurfaceSource {
+    /// The surfaces of the file, or the built-in ones.
+    pub fn load(&self) -> Result<Vec<Surface>> {
+        load_surfaces(self.surfaces.as_deref())
+    }
+}
+
+/// Contact geometry flag.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ContactArg {
+    Gw,
+    Sphere,
+}
+
+/// Physics flags of a scene (SI units).
+#[derive(Args, Clone)]
+pub struct PhysicsArgs {
+    /// slider mass \[kg\]
+    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_MASS)]
+    pub mass: f64,
+    /// nominal contact area A_n [m^2]
+    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_AREA)]
+    pub area: f64,
+    /// start (and rebound) gap d0 \[m\]
+    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_START_GAP)]
+    pub start_gap: f64,
+    /// contact model: GW ensemble or one smooth sphere of radius R
+    #[arg(long, value_enum, default_value_t = ContactArg::Gw)]
+    pub contact: ContactArg,
+    /// drop adhesion and pull-off (as gamma = 0)
+    #[arg(long)]
+    pub no_adhesion: bool,
+    /// viscous damping c [N s/m] (optional term; rate-dependent)
+    #[arg(long, allow_hyphen_values = true)]
+    pub damping: Option<f64>,
+    /// constant force towards the disk \[N\] (optional term)
+    #[arg(long, allow_hyphen_values = true)]
+    pub preload: Option<f64>,
+    /// reversals before the run is called captured
+    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_MAX_REVERSALS)]
+    pub max_reversals: u32,
+    /// simulated time before the run is called captured \[s\]
+    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_MAX_TIME)]
+    pub max_time: f64,
+}
+
+/// Integrator flags.
+#[derive(Args, Clone)]
+pub struct SolverArgs {
+    /// time integrator: dopri5, dop853 or rk4 (fixed step)
+    #[arg(long, default_value = "dop853")]
+    pub solver: String,
+    /// relative tolerance
+    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().rtol)]
+    pub rtol: f64,
+    /// absolute tolerance (dimensionless h and V)
+    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().atol)]
+    pub atol: f64,
+    /// fixed step for rk4, in units of t_s
+    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().step)]
+    pub step: f64,
+}
+
+impl SolverArgs {
+    /// The integrator settings (the solver's name parsed here, where it is typed).
+    pub fn solver(&self) -> Result<Solver> {
+        Ok(Solver {
+            method: self.solver.parse::<Method>()?,
+            rtol: self.rtol,
+            atol: self.atol,
+            step: self.step,
+        })
+    }
+}
+
+impl PhysicsArgs {
+    /// The scene inputs with integrator `solver` (validated by `Scene::new`).
+    pub fn spec(&self, solver: Solver) -> SceneSpec {
+        SceneSpec {
+            mass: self.mass,
+            area: self.area,
+            start_gap: self.start_gap,
+            contact: match self.contact {
+                ContactArg::Gw => Contact::Gw,
+                ContactArg::Sphere => Contact::Sphere,
+            },
+            adhesion: !self.no_adhesion,
+            terms: Terms {
+                damping: self.damping,
+                preload: self.preload,
+            },
+            solver,
+            max_reversals: self.max_reversals,
+            max_time: self.max_time,
+        }
+    }
+}
+
+/// Parses "3,2,0.5,-1" into numbers; `param` names it in errors.
+pub fn parse_list(param: Param, text: &str) -> Result<Vec<f64>> {
+    if text.trim().is_empty() {
+        return Err(Error::invalid(
+            param,
+            "\"\"",
+            "empty list (give comma-separated numbers, e.g. 3,0,-1.5)",
+        ));
+    }
+    text.split(',')
+        .enumerate()
+        .map(|(i, t)| {
+            let t = t.trim();
+            match t.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(Error::invalid(
+                    param,
+                    format!("\"{text}\""),
+                    &format!("entry {} (\"{t}\") is not a finite number", i + 1),
+                )),
+            }
+        })
+        .collect()
+}
+
+/// Refuses output paths that cannot be written (missing folder, a folder) before
+/// any work, so a failing command creates no file and leaves existing ones intact.
+pub fn check_outputs(paths: &[Option<&Path>]) -> Result<()> {
+    for p in paths.iter().flatten() {
+        gwimpact::output::check_writable(p)?;
+    }
+    Ok(())
+}
+
+/// The one surface named `name` (`all` is refused: `command` takes one surface).
+pub fn one_surface<'a>(surfaces: &'a [Surface], name: &str, command: &str) -> Result<&'a Surface> {
+    if name == "all" {
+        let known: Vec<&str> = surfaces.iter().map(|s| s.name.as_str()).collect();
+        return Err(Error::invalid(
+            Param::SurfaceName,
+            name,
+            &format!("{command} takes one surface (one of {})", known.join(", ")),
+        ));
+    }
+    Ok(select(surfaces, name)?[0])
+}

@@ -1,0 +1,118 @@
+//! Event location: a reversal (h' = 0), the return to the start gap (h = h0),
+//! the sphere's contact edge (h = 0) or rest, inside one accepted step.
+//!
+//! The event is bracketed by a quintic Hermite through (h, h', h'') at the
+//! step's ends, then polished by Newton on the event function with short
+//! re-integrations from the step's start, so its error is the integrator's.
+
+use super::hermite::{Quintic, Sample};
+use super::integrator::{Recorder, Watch, integrate};
+use super::results::Stats;
+use super::solver::Solver;
+use super::strokes::Simulator;
+use crate::error::{Error, Result};
+use crate::model::Branch;
+
+/// Newton iterations allowed per event (each one re-integrates part of a step).
+const MAX_POLISH: usize = 6;
+
+/// A Newton shift below this fraction of the step is finished by Taylor
+/// expansion instead of a re-integration: its error is |jerk| shift^3 / 6 <=
+/// 2e-13 |jerk| dt^3 (and jerk = f' v is ~0 at a reversal).
+const TAYLOR_SHIFT: f64 = 1e-4;
+
+impl Simulator<'_> {
+    /// Integrates without events from `from` to `tau`, returning the end state.
+    pub(super) fn advance(
+        &self,
+        branch: Branch,
+        from: &Sample,
+        tau: f64,
+        stats: &mut Stats,
+    ) -> Result<Sample> {
+        if tau <= from.tau {
+            return Ok(*from);
+        }
+        let mut rec = Recorder::new(from, false);
+        let mut stroke = self.stroke(branch, &mut rec, None);
+        // no event tests while polishing
+        stroke.dir = 0.0;
+        stroke.h_edge = None;
+        stroke.rest = None;
+        let solver = Solver {
+            step: tau - from.tau,
+            ..self.solver
+        };
+        // The span is shorter than an accepted step: try it as one step.
+        let s = integrate(&solver, stroke, from, tau, f64::INFINITY, tau - from.tau).map_err(
+            |source| Error::Integration {
+                stage: "event polishing".into(),
+                source,
+            },
+        )?;
+        stats.add(&s);
+        let end = rec.cur;
+        let a = self.accel(branch, end.h, end.v);
+        stats.n_eval += 1 + rec.extra_evals;
+        Ok(Sample { a, ..end })
+    }
+
+    /// Locates the event in the step (p, q), before step fraction `s_hi`, and polishes it.
+    pub(super) fn locate(
+        &self,
+        branch: Branch,
+        watch: Watch,
+        p: &Sample,
+        q: &Sample,
+        s_hi: f64,
+        stats: &mut Stats,
+    ) -> Result<Sample> {
+        let quintic = Quintic::new(p, q);
+        let h0 = self.scene.h0;
+        let g = |h: f64, v: f64| match watch {
+            Watch::Reversal | Watch::Rest => v,
+            Watch::Start => h - h0,
+            Watch::Edge => h,
+        };
+        let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
+        let tau_hi = quintic.tau(s_hi);
+        let dt = q.tau - p.tau;
+        let mut state = *q;
+        let mut converged = false;
+        for _ in 0..MAX_POLISH {
+            state = self.advance(branch, p, tau, stats)?;
+            let (resid, rate) = match watch {
+                Watch::Reversal | Watch::Rest => (state.v, state.a),
+                Watch::Start => (state.h - h0, state.v),
+                Watch::Edge => (state.h, state.v),
+            };
+            if rate == 0.0 {
+                converged = resid == 0.0;
+                break;
+            }
+            let next = (tau - resid / rate).clamp(p.tau, tau_hi);
+            let shift = next - tau;
+            if shift.abs() <= TAYLOR_SHIFT * dt {
+                state = Sample {
+                    tau: next,
+                    h: state.h + shift * (state.v + 0.5 * shift * state.a),
+                    v: state.v + shift * state.a,
+                    a: state.a,
+                };
+                converged = true;
+                break;
+            }
+            tau = next;
+        }
+        stats.n_events += 1;
+        if !converged {
+            stats.n_unpolished += 1;
+        }
+        match watch {
+            Watch::Reversal => state.v = 0.0,
+            Watch::Edge => state.h = 0.0,
+            Watch::Start | Watch::Rest => {}
+        }
+        Ok(state)
+    }
+}

@@ -1,0 +1,122 @@
+//! What a run reports, shared by the ODE path (`strokes`) and the
+//! exact path ([`super::exact`]).
+
+use super::hermite::Sample;
+use crate::model::Branch;
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// back at the start gap, moving out
+    Rebound,
+    /// at rest where neither branch can move the slider
+    Stuck,
+    /// still bouncing at the reversal or time limit
+    Captured,
+}
+
+impl std::fmt::Display for Outcome {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Outcome::Rebound => "rebound",
+            Outcome::Stuck => "stuck",
+            Outcome::Captured => "captured",
+        })
+    }
+}
+
+/// Which limit ended a captured run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Limit {
+    /// the reversal limit
+    Reversals,
+    /// the time limit
+    Time,
+}
+
+impl std::fmt::Display for Limit {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Limit::Reversals => "reversals",
+            Limit::Time => "time",
+        })
+    }
+}
+
+/// Counters of one run (no wall time: output stays reproducible).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// right-hand-side evaluations, polishing included
+    pub n_eval: u64,
+    /// accepted steps
+    pub n_steps: u64,
+    /// rejected steps
+    pub n_rejected: u64,
+    /// located events (reversals, contact edges and the final crossing)
+    pub n_events: u64,
+    /// events whose Newton polish did not converge in 6 iterations (the last
+    /// re-integrated state was kept); 0 in every scene tested
+    pub n_unpolished: u64,
+    /// strokes integrated
+    pub n_strokes: u64,
+}
+
+impl std::fmt::Display for Stats {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(
+            f,
+            "{} evaluations, {} steps ({} rejected), {} strokes, {} events",
+            self.n_eval, self.n_steps, self.n_rejected, self.n_strokes, self.n_events
+        )?;
+        if self.n_unpolished > 0 {
+            write!(f, " ({} not polished to convergence)", self.n_unpolished)?;
+        }
+        Ok(())
+    }
+}
+
+/// What a trace row is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TraceKind {
+    /// an accepted integrator step
+    Step,
+    /// the initial state
+    Start,
+    /// a located reversal (h' = 0) after which the slider moves on
+    Reversal,
+    /// the sphere's contact edge h = 0, where a step is cut
+    Edge,
+    /// back at the start gap, moving out (the end of a rebound)
+    Rebound,
+    /// at rest in the stick region (the end of a stuck run)
+    Stuck,
+    /// the state at the limit that ended a captured run
+    Captured,
+}
+
+impl std::fmt::Display for TraceKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            TraceKind::Step => "step",
+            TraceKind::Start => "start",
+            TraceKind::Reversal => "reversal",
+            TraceKind::Edge => "edge",
+            TraceKind::Rebound => "rebound",
+            TraceKind::Stuck => "stuck",
+            TraceKind::Captured => "captured",
+        })
+    }
+}
+
+/// One row of a trace: an accepted step or a located event.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TracePoint {
+    /// the state (dimensionless)
+    pub sample: Sample,
+    /// the branch acting
+    pub branch: Branch,
+    /// interface force f(h, branch) (dimensionless)
+    pub force: f64,
+    /// what the row is
+    pub kind: TraceKind,
+}

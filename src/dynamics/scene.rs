@@ -1,0 +1,331 @@
+//! A validated impact scene (SI in, dimensionless out) that owns its force law.
+//!
+//! ```text
+//! m d'' = F_s f(h, branch) - F_p - c d'          (docs/MODEL.md section 4)
+//! t_s = sqrt(m sigma / F_s),  v_s = sigma / t_s,  tau = t / t_s,  V = v / v_s
+//! h'' = f(h, branch) - p - c_d h',   p = F_p / F_s,  c_d = c v_s / F_s
+//! F_s = A_n K (GW ensemble), K sqrt(R) sigma^1.5 (smooth sphere)
+//! ```
+//! F_p (preload, towards the disk) and c (viscous damping) are optional scene
+//! terms; absent terms are never evaluated. Defaults (docs/MODEL.md section 9) are
+//! assumptions, printed with every table output.
+//!
+//! [`SceneSpec`] holds the raw inputs (no impact speed: that is an argument of
+//! each impact); [`Scene::new`] validates them once against a surface and
+//! builds the force law, so a scene and its law cannot be mismatched and a
+//! sweep over speeds never re-validates.
+
+use super::solver::Solver;
+use crate::error::{Error, Param, Result, in_range, positive, show};
+use crate::model::gw::{self, Adhesion};
+use crate::model::{Coefficients, Contact, Energy, ForceLaw, Surface};
+use std::f64::consts::PI;
+use std::sync::{Arc, OnceLock};
+
+/// Default slider mass \[kg\] (a pico slider).
+pub const DEFAULT_MASS: f64 = 1.6e-6;
+/// Default nominal contact area [m^2] (a 100 um square pad).
+pub const DEFAULT_AREA: f64 = 1e-8;
+/// Default start gap \[m\] (flying height for 1 Tbit/in^2).
+pub const DEFAULT_START_GAP: f64 = 6.5e-9;
+/// Default limit on reversals before a run is called captured.
+pub const DEFAULT_MAX_REVERSALS: u32 = 1000;
+/// Default limit on simulated time \[s\].
+pub const DEFAULT_MAX_TIME: f64 = 1e-3;
+/// A start gap is "inside contact" when more than this fraction of summits touch.
+pub const MAX_START_CONTACT_FRACTION: f64 = 1e-3;
+/// The h0 at which that fraction touches: I_0(h) = 1e-3 (pinned by a test below).
+pub const MIN_START_H0: f64 = 3.090232306167813;
+/// The fastest impact accepted [m/s]: far past the model's elastic range (a few
+/// m/s), and where the integrator still resolves the stroke.
+pub const MAX_VELOCITY: f64 = 1e3;
+
+/// Checks an impact speed: finite, > 0 and at most [`MAX_VELOCITY`].
+pub fn check_speed(param: Param, v: f64) -> Result<f64> {
+    positive(param, v)?;
+    if v > MAX_VELOCITY {
+        return Err(Error::invalid(
+            param,
+            show(v),
+            &format!("at most {MAX_VELOCITY} m/s (an impact speed of the head on the disk)"),
+        ));
+    }
+    Ok(v)
+}
+
+/// Optional physics terms.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Terms {
+    /// viscous damping c [N s/m] (rate-dependent: no exact solution)
+    pub damping: Option<f64>,
+    /// constant force towards the disk \[N\]
+    pub preload: Option<f64>,
+}
+
+/// Scene inputs before validation, in SI units; `Default` gives the defaults of docs/MODEL.md section 9.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneSpec {
+    /// slider mass \[kg\]
+    pub mass: f64,
+    /// nominal contact area [m^2]
+    pub area: f64,
+    /// start (and rebound) gap d0 \[m\]
+    pub start_gap: f64,
+    /// contact geometry
+    pub contact: Contact,
+    /// false drops the adhesion and the pull-off (as gamma = 0)
+    pub adhesion: bool,
+    /// optional terms
+    pub terms: Terms,
+    /// integrator settings
+    pub solver: Solver,
+    /// reversals before a run is called captured
+    pub max_reversals: u32,
+    /// limit on simulated time \[s\]
+    pub max_time: f64,
+}
+
+impl Default for SceneSpec {
+    fn default() -> Self {
+        SceneSpec {
+            mass: DEFAULT_MASS,
+            area: DEFAULT_AREA,
+            start_gap: DEFAULT_START_GAP,
+            contact: Contact::Gw,
+            adhesion: true,
+            terms: Terms::default(),
+            solver: Solver::default(),
+            max_reversals: DEFAULT_MAX_REVERSALS,
+            max_time: DEFAULT_MAX_TIME,
+        }
+    }
+}
+
+impl SceneSpec {
+    /// Checks the inputs against `surface` (what [`Scene::new`] refuses), without
+    /// building anything.
+    pub fn check(&self, surface: &Surface) -> Result<()> {
+        surface.validate()?;
+        // Physical ranges, wide enough for any slider and pad, narrow enough that
+        // the dimensionless scene stays representable.
+        in_range(Param::Mass, self.mass, 1e-12, 1.0)?;
+        in_range(Param::Area, self.area, 1e-14, 1e-2)?;
+        in_range(Param::StartGap, self.start_gap, 1e-12, 1e-5)?;
+        positive(Param::MaxTime, self.max_time)?;
+        in_range(Param::MaxTime, self.max_time, 0.0, 10.0)?;
+        if !(1..=1_000_000_000).contains(&self.max_reversals) {
+            return Err(Error::invalid(
+                Param::MaxReversals,
+                self.max_reversals,
+                "must be in [1, 1e9]",
+            ));
+        }
+        self.solver.check()?;
+        if let Some(c) = self.terms.damping {
+            in_range(Param::Damping, c, 0.0, 1e3)?;
+        }
+        if let Some(p) = self.terms.preload {
+            in_range(Param::Preload, p, 0.0, 1e3)?;
+        }
+        if self.contact == Contact::Gw {
+            // (any positive gap is outside the sphere's contact)
+            self.check_start_outside_contact(surface)?;
+        }
+        Ok(())
+    }
+
+    fn check_start_outside_contact(&self, surface: &Surface) -> Result<()> {
+        let h0 = self.start_gap / surface.sigma;
+        let touching = gw::i0_closed(h0);
+        if touching > MAX_START_CONTACT_FRACTION {
+            return Err(Error::invalid(
+                Param::StartGap,
+                show(self.start_gap),
+                &format!(
+                    "inside contact: h0 = {h0:.3} sigma, {:.3}% of the summits touch (at most {}% allowed, i.e. start gap >= {:.3e} m)",
+                    100.0 * touching,
+                    100.0 * MAX_START_CONTACT_FRACTION,
+                    MIN_START_H0 * surface.sigma
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The scene in the units the integrator works in (the impact speed apart).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dimless {
+    /// start gap h0 = d0 / sigma
+    pub h0: f64,
+    /// preload p = F_p / F_s, 0 when absent
+    pub preload: f64,
+    /// damping c_d = c v_s / F_s, `None` when absent
+    pub damping: Option<f64>,
+    /// time limit in units of t_s
+    pub max_time: f64,
+}
+
+/// A validated scene: a surface, the inputs, and the force law they define.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    surface: Surface,
+    spec: SceneSpec,
+    law: Arc<ForceLaw>,
+    /// the potentials, built on first use (exact solution, trace energies)
+    energy: Arc<OnceLock<Energy>>,
+}
+
+impl Scene {
+    /// Validates `spec` for `surface` and builds the force law (tables included).
+    pub fn new(surface: &Surface, spec: &SceneSpec) -> Result<Scene> {
+        spec.check(surface)?;
+        let spec = SceneSpec {
+            adhesion: spec.adhesion && surface.gamma > 0.0,
+            ..spec.clone()
+        };
+        let law = ForceLaw::new(spec.contact, coefficients(surface, &spec));
+        Ok(Scene {
+            surface: surface.clone(),
+            spec,
+            law: Arc::new(law),
+            energy: Arc::new(OnceLock::new()),
+        })
+    }
+
+    /// The same scene run with other integrator settings (the law is shared).
+    pub fn with_solver(&self, solver: Solver) -> Result<Scene> {
+        solver.check()?;
+        Ok(Scene {
+            spec: SceneSpec {
+                solver,
+                ..self.spec.clone()
+            },
+            ..self.clone()
+        })
+    }
+
+    /// The surface.
+    pub fn surface(&self) -> &Surface {
+        &self.surface
+    }
+
+    /// The validated inputs (`adhesion` is false when the surface has gamma = 0).
+    pub fn spec(&self) -> &SceneSpec {
+        &self.spec
+    }
+
+    /// The force law of this scene.
+    pub fn law(&self) -> &ForceLaw {
+        &self.law
+    }
+
+    /// The potentials of the force law (built on the first call).
+    ///
+    /// Not `get_or_init`: the build runs rayon tasks, and a rayon worker that
+    /// waits for it inside `get_or_init` can be handed (by work stealing) a
+    /// task that asks for the same cell again, which deadlocks. Here no thread
+    /// ever waits: a thread that finds the cell empty builds the tables itself
+    /// and the first to finish keeps its copy (identical, as the build is
+    /// deterministic).
+    pub fn energy(&self) -> &Energy {
+        if let Some(e) = self.energy.get() {
+            return e;
+        }
+        let _ = self.energy.set(Energy::new(self.law.clone()));
+        self.energy.get().expect("the cell was set just above")
+    }
+
+    /// Force scale F_s \[N\]: A_n K for the GW ensemble; K sqrt(R) sigma^1.5 (one
+    /// Hertz sphere pressed by sigma) for the sphere, so that its dimensionless
+    /// force is O(1) too and the tolerances mean the same for both models.
+    pub fn force_scale(&self) -> f64 {
+        force_scale(&self.surface, &self.spec)
+    }
+
+    /// Velocity scale v_s = sqrt(F_s sigma / m) [m/s].
+    pub fn velocity_scale(&self) -> f64 {
+        (self.force_scale() * self.surface.sigma / self.spec.mass).sqrt()
+    }
+
+    /// Time scale t_s = sigma / v_s \[s\].
+    pub fn time_scale(&self) -> f64 {
+        self.surface.sigma / self.velocity_scale()
+    }
+
+    /// The dimensionless scene.
+    pub fn dimless(&self) -> Dimless {
+        let fs = self.force_scale();
+        let t = &self.spec.terms;
+        Dimless {
+            h0: self.spec.start_gap / self.surface.sigma,
+            preload: t.preload.map_or(0.0, |p| p / fs),
+            damping: t.damping.map(|c| c * self.velocity_scale() / fs),
+            max_time: self.spec.max_time / self.time_scale(),
+        }
+    }
+
+    /// True when no rate-dependent term is present (the exact solution applies).
+    pub fn is_conservative_between_reversals(&self) -> bool {
+        self.spec.terms.damping.is_none_or(|c| c == 0.0)
+    }
+
+    /// Refuses a scene with rate-dependent terms for `what` (which needs the
+    /// exact energy solution).
+    pub fn require_conservative(&self, what: &str) -> Result<()> {
+        match self.spec.terms.damping {
+            Some(c) if c != 0.0 => Err(Error::invalid(
+                Param::Damping,
+                show(c),
+                &format!(
+                    "{what} uses the exact solution, which does not apply with rate-dependent terms"
+                ),
+            )),
+            _ => Ok(()),
+        }
+    }
+}
+
+fn force_scale(s: &Surface, spec: &SceneSpec) -> f64 {
+    match spec.contact {
+        Contact::Gw => spec.area * s.k,
+        Contact::Sphere => s.k * s.r.sqrt() * s.sigma.powf(1.5),
+    }
+}
+
+/// The coefficients of the force law of a scene (docs/MODEL.md section 3).
+fn coefficients(s: &Surface, spec: &SceneSpec) -> Coefficients {
+    let g = s.groups();
+    let gamma = if spec.adhesion { s.gamma } else { 0.0 };
+    let kernel = (gamma > 0.0).then_some(Adhesion { eps0: g.eps0 });
+    match spec.contact {
+        Contact::Gw => {
+            let b0 = gamma / (s.k * s.sigma);
+            Coefficients {
+                hertz: g.a0 / g.r0.sqrt(),
+                adhesion: 8.0 / 3.0 * PI * g.a0 * b0,
+                pull_off: 2.0 * PI * g.a0 * b0,
+                kernel,
+            }
+        }
+        Contact::Sphere => {
+            let fs = force_scale(s, spec);
+            Coefficients {
+                hertz: 1.0,
+                adhesion: 8.0 / 3.0 * PI * s.r * gamma / fs,
+                pull_off: 2.0 * PI * s.r * gamma / fs,
+                kernel,
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_start_h0_is_where_the_contact_fraction_is_reached() {
+        assert!((gw::i0_closed(MIN_START_H0) / MAX_START_CONTACT_FRACTION - 1.0).abs() < 1e-13);
+    }
+}

@@ -1,0 +1,396 @@
+//! The impact as a sequence of strokes: one branch per stroke, located
+//! reversals between them, the stick rule at each reversal.
+//!
+//! ```text
+//! h'' = f(h, branch) - p - c_d h'       branch = Load while h' < 0, Unload while h' > 0
+//! start  h(0) = h0, h'(0) = -V_in
+//! at h' = 0 (a reversal, located to integrator accuracy, see events.rs):
+//!     f_unload - p > 0            -> outward stroke on Unload
+//!     f_load - p < 0              -> inward stroke on Load
+//!     f_unload - p <= 0 <= f_load - p  -> stuck
+//! end: rebound (h = h0 moving out; e = V_out / V_in), stuck, captured (reversal or time limit)
+//! ```
+//! (docs/MODEL.md section 4.) Each stroke is one ode_solvers run in dimensionless
+//! time ([`super::integrator`]), stopped by `solout` on the step where h'
+//! changes sign (or h reaches h0, or the sphere crosses its contact edge).
+
+use super::hermite::{Quintic, Sample};
+use super::integrator::{self, MAX_STEPS_PER_STROKE, Recorder, Stroke, Watch, integrate};
+use super::results::{Limit, Outcome, Stats, TraceKind, TracePoint};
+use super::scene::Dimless;
+use super::solver::{Method, Solver};
+use crate::error::{Error, Param, Result};
+use crate::model::{Branch, Contact, ForceLaw};
+use ode_solvers::dop_shared::IntegrationError;
+
+/// The dimensionless result of one ODE run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OdeRun {
+    /// how the run ended
+    pub outcome: Outcome,
+    /// V_out (0 unless rebound)
+    pub v_out: f64,
+    /// first maximum approach
+    pub h_min: f64,
+    /// reversals located
+    pub reversals: u32,
+    /// where the run ended
+    pub h_final: f64,
+    /// when it ended
+    pub tau_end: f64,
+    /// time with f(h, branch) > 0 during the first approach and the first outward stroke
+    pub contact_time: f64,
+    /// the limit that ended a captured run
+    pub limit: Option<Limit>,
+    /// counters
+    pub stats: Stats,
+}
+
+/// How a stroke ended.
+enum StrokeEnd {
+    Reversal(Sample),
+    ReachedStart(Sample),
+    TimeLimit(Sample),
+    /// the sphere's contact edge h = 0 (where its force has a kink or a jump)
+    Edge(Sample),
+    /// a damped slider creeping to rest without a sign change of v
+    Rest(Sample),
+}
+
+/// Simulates one impact in dimensionless units.
+pub struct Simulator<'a> {
+    /// the scene's force law
+    pub law: &'a ForceLaw,
+    /// the dimensionless scene
+    pub scene: Dimless,
+    /// impact speed V_in
+    pub v_in: f64,
+    /// integrator settings
+    pub solver: Solver,
+    /// reversals before the run is captured
+    pub max_reversals: u32,
+}
+
+/// The running totals of one impact, and its trace when asked for.
+struct Walk<'t> {
+    stats: Stats,
+    reversals: u32,
+    h_min: f64,
+    contact_time: f64,
+    trace: Option<&'t mut Vec<TracePoint>>,
+}
+
+impl Walk<'_> {
+    fn push(&mut self, law: &ForceLaw, s: &Sample, branch: Branch, kind: TraceKind) {
+        if let Some(t) = self.trace.as_deref_mut() {
+            t.push(TracePoint {
+                sample: *s,
+                branch,
+                force: law.force(s.h, branch),
+                kind,
+            });
+        }
+    }
+
+    fn finish(self, outcome: Outcome, s: Sample, v_out: f64, limit: Option<Limit>) -> OdeRun {
+        OdeRun {
+            outcome,
+            v_out,
+            h_min: if self.h_min.is_nan() { s.h } else { self.h_min },
+            reversals: self.reversals,
+            h_final: s.h,
+            tau_end: s.tau,
+            contact_time: self.contact_time,
+            limit,
+            stats: self.stats,
+        }
+    }
+}
+
+/// What follows a reversal.
+enum AfterReversal<'t> {
+    /// the next stroke, from this state on this branch
+    Next(Walk<'t>, Sample, Branch),
+    /// the run is over
+    Done(OdeRun),
+}
+
+impl Simulator<'_> {
+    pub(super) fn stroke<'r>(
+        &'r self,
+        branch: Branch,
+        rec: &'r mut Recorder,
+        h_stop: Option<f64>,
+    ) -> Stroke<'r> {
+        Stroke {
+            law: self.law,
+            branch,
+            preload: self.scene.preload,
+            damping: self.scene.damping,
+            dir: if branch == Branch::Load { -1.0 } else { 1.0 },
+            h_stop,
+            h_edge: (self.law.contact == Contact::Sphere).then_some(0.0),
+            rest: self.scene.damping.map(|_| self.rest_thresholds()),
+            dy_at_end: self.solver.method != Method::Rk4,
+            rec,
+        }
+    }
+
+    /// h'' on `branch`.
+    pub(super) fn accel(&self, branch: Branch, h: f64, v: f64) -> f64 {
+        integrator::accel(
+            self.law,
+            branch,
+            self.scene.preload,
+            self.scene.damping,
+            h,
+            v,
+        )
+    }
+
+    /// (|v|, |h''|) below which a damped slider is at rest: 1e-9 of the largest
+    /// speed and of the adhesion / pull-off / preload force scale. An overdamped
+    /// slider creeps towards the edge of the stick region with v -> 0 and never
+    /// changes sign, so without this it would run into the time or step limit.
+    fn rest_thresholds(&self) -> (f64, f64) {
+        let c = &self.law.coef;
+        let scale = c.adhesion.max(c.pull_off).max(self.scene.preload);
+        let scale = if scale > 0.0 { scale } else { c.hertz };
+        (1e-9 * self.speed_bound(), 1e-9 * scale)
+    }
+
+    /// Largest speed the slider can reach (energy bound), for the step-size cap.
+    fn speed_bound(&self) -> f64 {
+        let c = &self.law.coef;
+        let well = c.kernel.map_or(0.0, |k| 2.0 * k.gam_inf() * c.adhesion);
+        let drop = self.scene.preload * (self.scene.h0 + 1.0);
+        (self.v_in.powi(2) + 2.0 * (well + drop)).sqrt()
+    }
+
+    /// Integrates one stroke from `start` until its event or the time limit.
+    fn run_stroke(
+        &self,
+        branch: Branch,
+        start: &Sample,
+        keep: bool,
+        stats: &mut Stats,
+    ) -> Result<(StrokeEnd, Vec<Sample>)> {
+        let h_stop = (branch == Branch::Unload).then_some(self.scene.h0);
+        let mut rec = Recorder::new(start, keep);
+        let stroke = self.stroke(branch, &mut rec, h_stop);
+        // Cap the step so free flight cannot jump across the GW contact zone,
+        // where the forces switch on over a few sigma. The sphere needs no cap:
+        // every step across its contact edge h = 0 is cut there (Watch::Edge).
+        let h_max = match self.law.contact {
+            Contact::Gw => 4.0 / self.speed_bound(),
+            Contact::Sphere => f64::INFINITY,
+        };
+        let s = integrate(&self.solver, stroke, start, self.scene.max_time, h_max, 0.0).map_err(
+            |source| Error::Integration {
+                stage: format!(
+                    "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
+                    start.tau, start.h
+                ),
+                source,
+            },
+        )?;
+        stats.add(&s);
+        stats.n_eval += rec.extra_evals;
+        stats.n_strokes += 1;
+        let mut kept = rec.keep.take().unwrap_or_default();
+        if !(rec.cur.h.is_finite() && rec.cur.v.is_finite()) {
+            return Err(Error::NonFinite {
+                what: "state".into(),
+                tau: rec.cur.tau,
+            });
+        }
+        let end = match rec.event {
+            // Rk4 stops at its step limit before the time limit without an error of
+            // its own (the adaptive solvers return MaxNumStepReached): make it one.
+            None if rec.cur.tau < self.scene.max_time * (1.0 - 1e-12) => {
+                return Err(Error::Integration {
+                    stage: format!("the {branch} stroke starting at tau = {:.6e}", start.tau),
+                    source: IntegrationError::MaxNumStepReached {
+                        x: rec.cur.tau,
+                        n_step: MAX_STEPS_PER_STROKE,
+                    },
+                });
+            }
+            None => StrokeEnd::TimeLimit(rec.cur),
+            Some(Watch::Rest) => StrokeEnd::Rest(rec.cur),
+            Some(watch) => {
+                let ev = self.locate_end(branch, watch, &rec.prev, &rec.cur, h_stop, stats)?;
+                kept.pop();
+                kept.push(ev.1);
+                ev.0
+            }
+        };
+        Ok((end, kept))
+    }
+
+    /// Locates the event `watch` seen in the step (p, q) and says how the stroke ended.
+    fn locate_end(
+        &self,
+        branch: Branch,
+        watch: Watch,
+        p: &Sample,
+        q: &Sample,
+        h_stop: Option<f64>,
+        stats: &mut Stats,
+    ) -> Result<(StrokeEnd, Sample)> {
+        // On an outward stroke the slider may pass h0 and turn back inside
+        // one step (h(q) < h0 again): the crossing comes first if h at the
+        // turning point is past h0. The crossing is then sought before it.
+        let (watch, s_hi) = match (watch, h_stop) {
+            (Watch::Reversal, Some(h0)) => {
+                let qu = Quintic::new(p, q);
+                let s_rev = qu.root(|_, v| v);
+                if qu.eval(s_rev).0 >= h0 {
+                    (Watch::Start, s_rev)
+                } else {
+                    (Watch::Reversal, 1.0)
+                }
+            }
+            _ => (watch, 1.0),
+        };
+        let ev = self.locate(branch, watch, p, q, s_hi, stats)?;
+        let end = match watch {
+            Watch::Reversal => StrokeEnd::Reversal(ev),
+            Watch::Start => StrokeEnd::ReachedStart(ev),
+            Watch::Edge => StrokeEnd::Edge(ev),
+            Watch::Rest => StrokeEnd::Rest(ev),
+        };
+        Ok((end, ev))
+    }
+
+    /// Time with f(h, branch) > 0 over the kept samples of a stroke (start prepended).
+    fn repulsive_time(&self, branch: Branch, start: &Sample, samples: &[Sample]) -> f64 {
+        let mut total = 0.0;
+        let mut p = *start;
+        let mut fp = self.law.force(p.h, branch);
+        for q in samples {
+            let fq = self.law.force(q.h, branch);
+            let dt = q.tau - p.tau;
+            if fp > 0.0 && fq > 0.0 {
+                total += dt;
+            } else if (fp > 0.0) != (fq > 0.0) {
+                let qu = Quintic::new(&p, q);
+                let s = qu.root(|h, _| self.law.force(h, branch));
+                total += if fp > 0.0 { s * dt } else { (1.0 - s) * dt };
+            }
+            p = *q;
+            fp = fq;
+        }
+        total
+    }
+
+    /// Runs the impact; `trace` collects every accepted step and event when given.
+    pub fn run(&self, trace: Option<&mut Vec<TracePoint>>) -> Result<OdeRun> {
+        let mut walk = Walk {
+            stats: Stats::default(),
+            reversals: 0,
+            h_min: f64::NAN,
+            contact_time: 0.0,
+            trace,
+        };
+        let mut state = Sample {
+            tau: 0.0,
+            h: self.scene.h0,
+            v: -self.v_in,
+            a: self.accel(Branch::Load, self.scene.h0, -self.v_in),
+        };
+        walk.stats.n_eval += 1;
+        walk.push(self.law, &state, Branch::Load, TraceKind::Start);
+        let mut branch = Branch::Load;
+        loop {
+            // The first bounce: the approach and the first outward stroke (cut at edges).
+            let timing = walk.reversals == 0 || (walk.reversals == 1 && branch == Branch::Unload);
+            let keep = timing || walk.trace.is_some();
+            let (end, samples) = self.run_stroke(branch, &state, keep, &mut walk.stats)?;
+            if timing {
+                walk.contact_time += self.repulsive_time(branch, &state, &samples);
+            }
+            for s in samples.iter().take(samples.len().saturating_sub(1)) {
+                walk.push(self.law, s, branch, TraceKind::Step);
+            }
+            match end {
+                StrokeEnd::TimeLimit(s) if walk.reversals == 0 => {
+                    return Err(Error::invalid(
+                        Param::MaxTime,
+                        format!("{:e} t_s", self.scene.max_time),
+                        &format!(
+                            "the slider has not reached the disk by then (h = {:.4} sigma): raise it",
+                            s.h
+                        ),
+                    ));
+                }
+                StrokeEnd::Edge(s) => {
+                    walk.push(self.law, &s, branch, TraceKind::Edge);
+                    state = s;
+                }
+                StrokeEnd::TimeLimit(s) => {
+                    walk.push(self.law, &s, branch, TraceKind::Captured);
+                    return Ok(walk.finish(Outcome::Captured, s, 0.0, Some(Limit::Time)));
+                }
+                StrokeEnd::ReachedStart(s) => {
+                    walk.push(self.law, &s, branch, TraceKind::Rebound);
+                    return Ok(walk.finish(Outcome::Rebound, s, s.v, None));
+                }
+                StrokeEnd::Reversal(s) => match self.reverse(walk, s, branch, 0.0) {
+                    AfterReversal::Next(w, s, b) => (walk, state, branch) = (w, s, b),
+                    AfterReversal::Done(run) => return Ok(run),
+                },
+                StrokeEnd::Rest(s) => {
+                    // At rest the residual force is held by the damper: it counts as zero.
+                    let slack =
+                        self.scene.damping.unwrap_or(0.0) * s.v.abs() + self.rest_thresholds().1;
+                    match self.reverse(walk, s, branch, slack) {
+                        AfterReversal::Next(w, s, b) => (walk, state, branch) = (w, s, b),
+                        AfterReversal::Done(run) => return Ok(run),
+                    }
+                }
+            }
+        }
+    }
+
+    /// The stick rule at a reversal (or at rest) `s`: the branch that moves the
+    /// slider on, or the end of the run (stuck, or captured by the reversal limit).
+    fn reverse<'t>(
+        &self,
+        mut walk: Walk<'t>,
+        s: Sample,
+        branch: Branch,
+        slack: f64,
+    ) -> AfterReversal<'t> {
+        walk.reversals += 1;
+        if walk.reversals == 1 {
+            walk.h_min = s.h;
+        }
+        let s = Sample { v: 0.0, ..s };
+        let f_load = self.law.load(s.h) - self.scene.preload;
+        let f_unload = self.law.unload(s.h) - self.scene.preload;
+        let next = if f_unload > slack {
+            Branch::Unload
+        } else if f_load < -slack {
+            Branch::Load
+        } else {
+            walk.push(self.law, &s, branch, TraceKind::Stuck);
+            return AfterReversal::Done(walk.finish(Outcome::Stuck, s, 0.0, None));
+        };
+        walk.push(self.law, &s, branch, TraceKind::Reversal);
+        if walk.reversals >= self.max_reversals {
+            return AfterReversal::Done(walk.finish(
+                Outcome::Captured,
+                s,
+                0.0,
+                Some(Limit::Reversals),
+            ));
+        }
+        let a = if next == Branch::Unload {
+            f_unload
+        } else {
+            f_load
+        };
+        AfterReversal::Next(walk, Sample { a, ..s }, next)
+    }
+}

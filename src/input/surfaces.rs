@@ -1,0 +1,89 @@
+//! The surfaces CSV (`--surfaces FILE`, built in: `cases/surfaces.csv`): one row
+//! per surface, columns [`SURFACE_COLUMNS`] in SI units, every row validated.
+
+use super::csv_table::{CsvTable, is_plain_name, read_text};
+use crate::error::Result;
+use crate::model::surface::{SURFACE_COLUMNS, Surface};
+
+/// The built-in copy of `cases/surfaces.csv` (the paper's Table 1).
+pub const BUILTIN_SURFACES: &str = include_str!("../../cases/surfaces.csv");
+
+/// Parses a surfaces CSV; `file` names it in errors.
+pub fn parse_surfaces(file: &str, text: &str) -> Result<Vec<Surface>> {
+    let table = CsvTable::parse(file, text, &SURFACE_COLUMNS, &[])?;
+    if table.rows.is_empty() {
+        return Err(table.file_error("no surfaces: the file has a header but no rows"));
+    }
+    let mut surfaces: Vec<Surface> = Vec::new();
+    for row in &table.rows {
+        let name = table.text(row, "name").to_string();
+        if name.is_empty() {
+            return Err(table.cell_error(row, "name", "", "empty name"));
+        }
+        if surfaces.iter().any(|s| s.name == name) {
+            return Err(table.cell_error(row, "name", &name, "duplicate surface name"));
+        }
+        // The name is typed after --surface and printed unquoted in CSV output.
+        if !is_plain_name(&name) {
+            return Err(table.cell_error(
+                row,
+                "name",
+                &name,
+                "may hold only letters, digits, '-', '_' and '.'",
+            ));
+        }
+        if name == "all" {
+            return Err(table.cell_error(
+                row,
+                "name",
+                &name,
+                "'all' is reserved (--surface all selects every surface)",
+            ));
+        }
+        let num = |c: &str| table.required_number(row, c);
+        let surface = Surface {
+            name: name.clone(),
+            eta: num("eta")?,
+            r: num("R")?,
+            sigma: num("sigma")?,
+            gamma: num("gamma")?,
+            k: num("K")?,
+            y: num("Y")?,
+            eps: num("eps")?,
+            t: num("t")?,
+        };
+        surface
+            .validate()
+            .map_err(|e| table.line_error(row, "", e))?;
+        surfaces.push(surface);
+    }
+    Ok(surfaces)
+}
+
+/// The three surfaces of Table 1.
+pub fn builtin_surfaces() -> Vec<Surface> {
+    parse_surfaces("cases/surfaces.csv (built-in)", BUILTIN_SURFACES)
+        .expect("the built-in surfaces table is valid")
+}
+
+/// Loads surfaces from `path`, or the built-in table when `None`.
+pub fn load_surfaces(path: Option<&std::path::Path>) -> Result<Vec<Surface>> {
+    match path {
+        None => Ok(builtin_surfaces()),
+        Some(p) => parse_surfaces(&p.display().to_string(), &read_text(p)?),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::Error;
+
+    #[test]
+    fn a_bad_cell_names_the_file_line_and_value() {
+        let text = "name,eta,R,sigma,gamma,K,Y,eps,t\nx,1e13,1e-6,0,0.09,1e11,1e9,4e-10,0\n";
+        let e = parse_surfaces("f.csv", text).unwrap_err();
+        assert_eq!(e.to_string(), "f.csv:2: invalid sigma = 0: must be > 0");
+        assert!(matches!(e, Error::Csv { line: 2, .. }));
+    }
+}

@@ -1,0 +1,50 @@
+//! The potentials of a force law (docs/MODEL.md section 6, the exact solution):
+//!
+//! ```text
+//! E_load(h)   = integral_h^inf f_load  = A0 R0^-1/2 I_2.5(h)/2.5 - (8/3) pi A0 B0 Psi(h)
+//! E_unload(h) = integral_h^inf f_unload = E_load(h) - 2 pi A0 B0 I_1(h)
+//! ```
+//! Work done on the slider from a to b is E(a) - E(b). GW potentials are read
+//! from their own Chebyshev tables (built from Psi and I_2.5, I_1, not from the
+//! force tables, so the exact solution shares no table with the ODE); outside
+//! the tables and for the sphere, from the closed forms of [`ForceLaw`].
+
+use super::force::{Branch, Contact, ForceLaw};
+use super::gw_tables::{self, LoadUnload};
+use std::sync::Arc;
+
+/// The potentials E_load, E_unload of a force law.
+#[derive(Debug, Clone)]
+pub struct Energy {
+    law: Arc<ForceLaw>,
+    tables: Option<LoadUnload>,
+}
+
+impl Energy {
+    /// The potential of `law`: tables for GW (built here), closed forms for the sphere.
+    pub fn new(law: Arc<ForceLaw>) -> Energy {
+        let tables = (law.contact == Contact::Gw).then(|| gw_tables::potential(&law.coef));
+        Energy { law, tables }
+    }
+
+    /// E on `branch` and dE/dh (= -f).
+    pub fn eval(&self, h: f64, branch: Branch) -> (f64, f64) {
+        if let Some((load, unload)) = &self.tables {
+            let table = match (branch, unload) {
+                (Branch::Unload, Some(u)) => u,
+                _ => load,
+            };
+            if table.covers(h) {
+                return table.eval_with_derivative(h);
+            }
+        }
+        let law = &self.law;
+        let mut e = law.energy_load_direct(h);
+        let mut f = law.load_direct(h);
+        if branch == Branch::Unload {
+            e -= law.pull_off_work_direct(h);
+            f -= law.pull_off_direct(h);
+        }
+        (e, -f)
+    }
+}

@@ -1,0 +1,28 @@
+//! The model: what a surface is and the force it puts on the slider.
+//!
+//! ```text
+//! surface (eta, R, sigma, gamma, K, Y, eps)  ->  groups A0, B0, R0, eps0        surface.rs
+//! GW integrals I_n(h), adhesion convolutions G(h), Psi(h)                       gw.rs, quadrature.rs
+//! force law f_load(h), f_unload(h) = f_load - P, tabulated once per surface     force.rs, gw_tables.rs, chebyshev.rs
+//! potentials E_load, E_unload (the exact solution's own tables)                 energy.rs
+//! the paper's quasi-static works W_d*, W_l*, W_r*, e_paper                      quasi_static.rs
+//! onset of yield (CEB delta_c) at the deepest approach                          validity.rs
+//! ```
+//! Everything here is dimensionless (h = d / sigma, forces in units of the
+//! scene's force scale) except the surface's raw inputs.
+
+pub mod chebyshev;
+pub mod energy;
+pub mod force;
+pub mod gw;
+pub mod gw_tables;
+pub mod quadrature;
+pub mod quasi_static;
+pub mod surface;
+pub mod validity;
+
+pub use energy::Energy;
+pub use force::{Branch, Coefficients, Contact, ForceLaw};
+pub use quasi_static::Works;
+pub use surface::{Groups, Surface};
+pub use validity::YieldCheck;

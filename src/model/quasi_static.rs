@@ -1,0 +1,114 @@
+//! The paper's quasi-static work integrals and its coefficient of restitution
+//! (its Figs. 3 to 6), kept with the paper's own bookkeeping (docs/MODEL.md section 5).
+//!
+//! All in units of A_n K sigma; Delta = compression / sigma, weight phi(h + Delta):
+//! ```text
+//! W_d1*(h) = integral_0^inf [0.4 A0 R0^-1/2 Delta^2.5 + (8/3) pi A0 B0 Gam(Delta)] phi(h + Delta) dDelta
+//!          = 0.4 A0 R0^-1/2 I_2.5(h) + (8/3) pi A0 B0 integral_0^inf Gam(u) phi(h + u) du
+//! W_d2*(h) = -(8/3) pi A0 B0 integral_-inf^0 g(-Delta) Delta phi(h + Delta) dDelta
+//!          = (8/3) pi A0 B0 integral_0^inf u g(u) phi(h - u) du          (force times gap, as printed)
+//! W_d* = W_d1* + W_d2*,   W_l* = 2 pi A0 B0 I_1(h),   W_r* = W_d* - W_l*
+//! e_paper(h) = W_r* / W_d*                                               (an energy ratio)
+//! ```
+//! The paper adds the adhesion energy to the strain energy in W_d1; the
+//! dynamics (`force`) subtracts it. Both are kept: this module is the paper's.
+
+use super::gw::{self, Adhesion, phi};
+use super::quadrature::{composite, gl20};
+use super::surface::Groups;
+use crate::error::{Error, Param, Result};
+use std::f64::consts::PI;
+
+/// The paper's energies at one mean separation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Works {
+    /// mean separation h = d / sigma
+    pub h: f64,
+    /// W_d1*: strain energy plus the paper's LJ term of the contacting summits
+    pub wd1: f64,
+    /// W_d2*: the LJ term of the free summits (force times gap)
+    pub wd2: f64,
+    /// W_d* = W_d1* + W_d2*
+    pub wd: f64,
+    /// W_l* = 2 pi A0 B0 I_1(h), the pull-off loss
+    pub wl: f64,
+    /// W_r* = W_d* - W_l*
+    pub wr: f64,
+    /// e_paper = W_r* / W_d* (an energy ratio)
+    pub e: f64,
+}
+
+/// integral_0^inf Gam(u) phi(h + u) du.
+pub fn gam_moment(adh: &Adhesion, h: f64) -> f64 {
+    window_integral(adh, (-h).max(0.0), |u| adh.gam(u) * phi(h + u))
+}
+
+/// integral_0^inf u g(u) phi(h - u) du.
+pub fn gap_moment(adh: &Adhesion, h: f64) -> f64 {
+    window_integral(adh, h.max(0.0), |u| u * adh.g(u) * phi(h - u))
+}
+
+/// Quadrature over the Gaussian window [max(0, peak - 10), peak + 10] around the
+/// peak of the weight, graded towards the pole of g at u = -eps0.
+fn window_integral(adh: &Adhesion, peak: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let eps0 = adh.eps0;
+    composite(
+        gl20(),
+        (peak - 10.0).max(0.0),
+        peak + 10.0,
+        |u| (0.5 * (eps0 + u)).min(0.5),
+        f,
+    )
+}
+
+/// W_d1*, W_d2*, W_d*, W_l*, W_r* and e_paper at h.
+pub fn works(g: &Groups, h: f64) -> Works {
+    let adh = Adhesion { eps0: g.eps0 };
+    let c = 8.0 / 3.0 * PI * g.a0 * g.b0;
+    let strain = 0.4 * g.a0 / g.r0.sqrt() * gw::i_n(2.5, h);
+    let (adh1, adh2) = if g.b0 > 0.0 {
+        (c * gam_moment(&adh, h), c * gap_moment(&adh, h))
+    } else {
+        (0.0, 0.0)
+    };
+    let wd1 = strain + adh1;
+    let wd2 = adh2;
+    let wd = wd1 + wd2;
+    let wl = 2.0 * PI * g.a0 * g.b0 * gw::i_n(1.0, h);
+    let wr = wd - wl;
+    Works {
+        h,
+        wd1,
+        wd2,
+        wd,
+        wl,
+        wr,
+        e: wr / wd,
+    }
+}
+
+/// `points` mean separations from `h_min` to `h_max` (ascending).
+pub fn grid(h_min: f64, h_max: f64, points: usize) -> Result<Vec<f64>> {
+    for (param, v) in [(Param::HMin, h_min), (Param::HMax, h_max)] {
+        if !v.is_finite() {
+            return Err(Error::invalid(param, v, "must be a finite number"));
+        }
+    }
+    if h_max <= h_min {
+        return Err(Error::invalid(
+            Param::HMax,
+            h_max,
+            &format!("must be > h-min = {h_min} (empty or inverted range)"),
+        ));
+    }
+    if points < 2 {
+        return Err(Error::invalid(Param::Points, points, "must be >= 2"));
+    }
+    if points > 1_000_000 {
+        return Err(Error::invalid(Param::Points, points, "at most 1000000"));
+    }
+    let n = (points - 1) as f64;
+    Ok((0..points)
+        .map(|i| h_min + (h_max - h_min) * i as f64 / n)
+        .collect())
+}

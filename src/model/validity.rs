@@ -1,0 +1,77 @@
+//! Onset of yield (Chang, Etsion & Bogy 1987), docs/MODEL.md section 8.
+//!
+//! ```text
+//! delta_c = (pi K_H H / (2 E*))^2 R,   H = 2.8 Y,  K_H = 0.454 + 0.41 nu,  E* = 3 K / 4,  nu = 0.3
+//! GW:     fraction of contacting summits past delta_c at h_min = I_0(h_min + delta_c/sigma) / I_0(h_min)
+//!         expected number of yielded summits = eta A_n I_0(h_min + delta_c/sigma)
+//! sphere: yielded when -h_min sigma > delta_c
+//! ```
+//! References: Chang, Etsion & Bogy, J. Tribol. 109 (1987) 257.
+
+use super::force::Contact;
+use super::gw::i0_closed;
+use super::surface::Surface;
+
+/// Poisson's ratio assumed for the CEB hardness factor.
+pub const POISSON: f64 = 0.3;
+
+/// The yield check of one run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct YieldCheck {
+    /// critical interference delta_c \[m\]
+    pub delta_c: f64,
+    /// fraction of the contacting summits (or of the sphere) past delta_c at h_min
+    pub fraction: f64,
+    /// expected number of summits past delta_c (GW), 0 or 1 (sphere)
+    pub count: f64,
+}
+
+impl YieldCheck {
+    /// The check at the first maximum approach h_min.
+    pub fn at(surface: &Surface, contact: Contact, area: f64, h_min: f64) -> YieldCheck {
+        let delta_c = critical_interference(surface);
+        let dc0 = delta_c / surface.sigma;
+        let (fraction, count) = match contact {
+            Contact::Gw => {
+                let contacting = i0_closed(h_min);
+                let past = i0_closed(h_min + dc0);
+                let fraction = if contacting > 0.0 {
+                    past / contacting
+                } else {
+                    0.0
+                };
+                (fraction, surface.eta * area * past)
+            }
+            Contact::Sphere => {
+                let yielded = if -h_min > dc0 { 1.0 } else { 0.0 };
+                (yielded, yielded)
+            }
+        };
+        YieldCheck {
+            delta_c,
+            fraction,
+            count,
+        }
+    }
+
+    /// True when at least one summit (or the sphere) is expected past yield.
+    pub fn is_significant(&self) -> bool {
+        self.count >= 1.0
+    }
+
+    /// A one-line warning.
+    pub fn warning(&self) -> String {
+        format!(
+            "warning: elastic model past its validity: {:.3e} of the contacting summits ({:.3e} summits) exceed the CEB yield interference {:.3e} m at h_min",
+            self.fraction, self.count, self.delta_c
+        )
+    }
+}
+
+/// delta_c = (pi K_H H / (2 E*))^2 R.
+pub fn critical_interference(s: &Surface) -> f64 {
+    let hardness = 2.8 * s.y;
+    let k_h = 0.454 + 0.41 * POISSON;
+    let e_star = 0.75 * s.k;
+    (std::f64::consts::PI * k_h * hardness / (2.0 * e_star)).powi(2) * s.r
+}

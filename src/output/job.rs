@@ -1,0 +1,60 @@
+//! The files of the main job, written from its report: one sweep CSV per
+//! scene, `thresholds.csv`, `curves.csv` and the figures, `summary.md`.
+
+use super::csv::csv_bytes;
+use super::figures::{comparison_figure, curves_figure, sweep_figure};
+use super::files::write_atomic;
+use super::rows::{ImpactRow, JobThresholdRow, curves_rows};
+use super::summary::summary;
+use crate::error::Result;
+use crate::studies::SweepSeries;
+use crate::studies::main_job::JobReport;
+use crate::studies::threshold::Termination;
+use std::path::Path;
+
+/// Writes every file of `report` into `dir` (which must exist); `seconds` is
+/// the job's wall time, quoted in the summary.
+pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
+    for r in &report.scenes {
+        let rows: Vec<ImpactRow> = r
+            .sweep
+            .iter()
+            .map(|i| ImpactRow::new(&r.scene, i))
+            .collect();
+        write_atomic(
+            &dir.join(format!("sweep_{}.csv", r.row.name)),
+            &csv_bytes(&rows)?,
+        )?;
+    }
+    if !report.curves.is_empty() {
+        write_atomic(
+            &dir.join("curves.csv"),
+            &csv_bytes(&curves_rows(&report.curves))?,
+        )?;
+        write_atomic(
+            &dir.join("curves.svg"),
+            curves_figure(&report.curves)?.as_bytes(),
+        )?;
+    }
+    if !report.scenes.is_empty() {
+        let all: Vec<SweepSeries> = report.scenes.iter().map(|r| r.series.clone()).collect();
+        let log = report.log_axes();
+        write_atomic(
+            &dir.join("cor_vs_velocity.svg"),
+            sweep_figure(&all, log)?.as_bytes(),
+        )?;
+        let thresholds: Vec<f64> = report
+            .scenes
+            .iter()
+            .filter(|r| r.ode.termination == Termination::Converged)
+            .map(|r| r.ode.v_crit)
+            .collect();
+        write_atomic(
+            &dir.join("comparison.svg"),
+            comparison_figure(&all, log, &thresholds)?.as_bytes(),
+        )?;
+        let rows: Vec<JobThresholdRow> = report.scenes.iter().map(JobThresholdRow::new).collect();
+        write_atomic(&dir.join("thresholds.csv"), &csv_bytes(&rows)?)?;
+    }
+    write_atomic(&dir.join("summary.md"), summary(report, seconds).as_bytes())
+}

@@ -1,0 +1,23 @@
+//! Outputs: CSV rows, atomic files, figures, tables and the main job's summary.
+//!
+//! ```text
+//! rows.rs     one serde struct per CSV table (impact, trace, threshold, curves, surfaces, ...)
+//! csv.rs      the one CSV writer, and the number formats of the columns
+//! files.rs    atomic writes (temporary sibling, then rename); stdout
+//! figures.rs  SVG figures of sweeps, curves and work-precision, drawn by plot/
+//! text.rs     terminal tables
+//! summary.rs  the main job's summary.md
+//! job.rs      every file of the main job, from its report
+//! ```
+
+pub mod csv;
+pub mod figures;
+pub mod files;
+pub mod job;
+pub mod plot;
+pub mod rows;
+pub mod summary;
+pub mod text;
+
+pub use csv::csv_bytes;
+pub use files::{check_writable, emit, write_atomic};

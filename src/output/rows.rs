@@ -1,0 +1,392 @@
+//! The rows of every CSV the program writes, one serde struct per table.
+//!
+//! Column names are the field names (renamed where a CSV column is spelled
+//! differently). Units: SI unless the name says sigma (h_min, h_final, h).
+
+use super::csv::{Plain, Sci};
+use crate::dynamics::{ExactRun, Impact, Scene, TracePoint};
+use crate::model::{Branch, Surface, Works};
+use crate::studies::Threshold;
+use crate::studies::main_job::SceneReport;
+use crate::studies::work_precision::Point;
+use serde::Serialize;
+
+/// One CSV row of `simulate` and `sweep` (SI units unless the name says sigma).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ImpactRow {
+    /// surface name
+    pub surface: String,
+    /// impact speed [m/s]
+    pub velocity: f64,
+    /// rebound, stuck or captured
+    pub outcome: String,
+    /// velocity-ratio COR
+    pub e: f64,
+    /// sqrt(W_r / W_d)
+    pub e_energy: f64,
+    /// the paper's energy ratio; empty for the sphere
+    pub e_paper: Option<f64>,
+    /// first maximum approach \[sigma\]
+    pub h_min: f64,
+    /// the same \[m\]
+    pub d_min: f64,
+    /// reversals
+    pub reversals: u32,
+    /// where the run ended \[sigma\]
+    pub h_final: f64,
+    /// first-bounce contact time \[s\]
+    pub contact_time: f64,
+    /// f_load(h_min) F_s \[N\]
+    pub peak_force: f64,
+    /// right-hand-side evaluations
+    pub n_eval: u64,
+    /// accepted steps
+    pub n_steps: u64,
+    /// rejected steps
+    pub n_rejected: u64,
+    /// rebound speed [m/s]
+    pub v_out: f64,
+    /// fraction of contacting summits past yield at h_min
+    pub yield_fraction: f64,
+    /// number of summits past yield at h_min
+    pub yield_count: f64,
+    /// `reversals` or `time` for a captured run, empty otherwise
+    pub captured_by: String,
+    /// slider mass \[kg\]
+    pub mass: f64,
+    /// nominal contact area [m^2]
+    pub area: f64,
+    /// start gap \[m\]
+    pub start_gap: f64,
+    /// gw or sphere
+    pub contact: String,
+    /// adhesion on
+    pub adhesion: bool,
+    /// integrator
+    pub solver: String,
+    /// relative tolerance
+    pub rtol: f64,
+    /// absolute tolerance
+    pub atol: f64,
+    /// the exact solution's outcome (`simulate --exact` only, like the next three)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub outcome_exact: Option<String>,
+    /// the exact solution's e
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub e_exact: Option<Plain>,
+    /// the exact solution's h_min \[sigma\]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub h_min_exact: Option<Plain>,
+    /// the exact solution's reversals
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reversals_exact: Option<u32>,
+}
+
+impl ImpactRow {
+    /// The row of impact `r` of `scene`.
+    pub fn new(scene: &Scene, r: &Impact) -> ImpactRow {
+        let spec = scene.spec();
+        ImpactRow {
+            surface: scene.surface().name.clone(),
+            velocity: r.velocity,
+            outcome: r.outcome.to_string(),
+            e: r.e,
+            e_energy: r.e_energy,
+            e_paper: r.e_paper,
+            h_min: r.h_min,
+            d_min: r.d_min,
+            reversals: r.reversals,
+            h_final: r.h_final,
+            contact_time: r.contact_time,
+            peak_force: r.peak_force,
+            n_eval: r.stats.n_eval,
+            n_steps: r.stats.n_steps,
+            n_rejected: r.stats.n_rejected,
+            v_out: r.v_out,
+            yield_fraction: r.yield_check.fraction,
+            yield_count: r.yield_check.count,
+            captured_by: r.limit.map_or(String::new(), |l| l.to_string()),
+            mass: spec.mass,
+            area: spec.area,
+            start_gap: spec.start_gap,
+            contact: spec.contact.to_string(),
+            adhesion: spec.adhesion,
+            solver: spec.solver.method.to_string(),
+            rtol: spec.solver.rtol,
+            atol: spec.solver.atol,
+            outcome_exact: None,
+            e_exact: None,
+            h_min_exact: None,
+            reversals_exact: None,
+        }
+    }
+
+    /// The same row with the exact solution's columns.
+    pub fn with_exact(self, x: &ExactRun) -> ImpactRow {
+        ImpactRow {
+            outcome_exact: Some(x.outcome.to_string()),
+            e_exact: Some(Plain(x.e)),
+            h_min_exact: Some(Plain(x.h_min)),
+            reversals_exact: Some(x.reversals),
+            ..self
+        }
+    }
+}
+
+/// One row of a trace.
+#[derive(Debug, Clone, Serialize)]
+pub struct TraceRow {
+    /// time \[s\]
+    t: f64,
+    /// mean separation \[m\]
+    d: f64,
+    /// d / sigma
+    h: f64,
+    /// velocity [m/s] (positive away from the disk)
+    v: f64,
+    /// interface force on the acting branch \[N\] (positive repulsive)
+    force: f64,
+    /// load or unload
+    branch: String,
+    /// kinetic energy \[J\]
+    kinetic_energy: f64,
+    /// mechanical energy lost so far (pull-off and damping) \[J\]
+    energy_lost: f64,
+    /// step, start, reversal, edge, rebound, stuck, captured
+    kind: String,
+}
+
+/// The rows of a trace. Energy lost so far = E_mech(0) - E_mech(t) with
+/// E_mech = KE + E_load(h) + p h (the loading potential; docs/MODEL.md section 4).
+pub fn trace_rows(scene: &Scene, velocity: f64, points: &[TracePoint]) -> Vec<TraceRow> {
+    let energy = scene.energy();
+    let dl = scene.dimless();
+    let sigma = scene.surface().sigma;
+    let (ts, vs, fs) = (
+        scene.time_scale(),
+        scene.velocity_scale(),
+        scene.force_scale(),
+    );
+    let es = fs * sigma;
+    let mech = |h: f64, v: f64| 0.5 * v * v + energy.eval(h, Branch::Load).0 + dl.preload * h;
+    let e0 = mech(dl.h0, -velocity / vs);
+    points
+        .iter()
+        .map(|p| {
+            let s = &p.sample;
+            TraceRow {
+                t: s.tau * ts,
+                d: s.h * sigma,
+                h: s.h,
+                v: s.v * vs,
+                force: p.force * fs,
+                branch: p.branch.to_string(),
+                kinetic_energy: 0.5 * s.v * s.v * es,
+                energy_lost: (e0 - mech(s.h, s.v)) * es,
+                kind: p.kind.to_string(),
+            }
+        })
+        .collect()
+}
+
+/// One row of `threshold --format csv`.
+#[derive(Debug, Clone, Serialize)]
+pub struct ThresholdRow {
+    /// surface name
+    pub surface: String,
+    /// v_c [m/s] (NaN unless converged)
+    pub v_crit: Sci,
+    /// final bracket, no rebound [m/s]
+    pub v_lo: Sci,
+    /// final bracket, rebound [m/s]
+    pub v_hi: Sci,
+    /// impacts simulated
+    pub iterations: usize,
+    /// why the search stopped
+    pub termination: String,
+}
+
+impl ThresholdRow {
+    /// The row of threshold `t` of surface `surface`.
+    pub fn new(surface: &str, t: &Threshold) -> ThresholdRow {
+        ThresholdRow {
+            surface: surface.to_string(),
+            v_crit: Sci(t.v_crit),
+            v_lo: Sci(t.v_lo),
+            v_hi: Sci(t.v_hi),
+            iterations: t.iterations,
+            termination: t.termination.to_string(),
+        }
+    }
+}
+
+/// One row of the main job's `thresholds.csv`.
+#[derive(Debug, Clone, Serialize)]
+pub struct JobThresholdRow {
+    /// scene name
+    pub scene: String,
+    /// surface name
+    pub surface: String,
+    /// the ODE threshold [m/s]
+    pub v_crit: Sci,
+    /// its final bracket, no rebound [m/s]
+    pub v_lo: Sci,
+    /// its final bracket, rebound [m/s]
+    pub v_hi: Sci,
+    /// impacts simulated
+    pub iterations: usize,
+    /// why the search stopped
+    pub termination: String,
+    /// the exact solution's threshold [m/s]; empty with damping
+    pub v_crit_exact: Option<Sci>,
+}
+
+impl JobThresholdRow {
+    /// The row of one scene of the main job.
+    pub fn new(r: &SceneReport) -> JobThresholdRow {
+        JobThresholdRow {
+            scene: r.row.name.clone(),
+            surface: r.row.surface.clone(),
+            v_crit: Sci(r.ode.v_crit),
+            v_lo: Sci(r.ode.v_lo),
+            v_hi: Sci(r.ode.v_hi),
+            iterations: r.ode.iterations,
+            termination: r.ode.termination.to_string(),
+            v_crit_exact: r.exact.as_ref().map(|t| Sci(t.v_crit)),
+        }
+    }
+}
+
+/// One row of `curves.csv`: the paper's quasi-static works at one h.
+#[derive(Debug, Clone, Serialize)]
+pub struct CurvesRow {
+    /// surface name
+    pub surface: String,
+    /// mean separation \[sigma\]
+    pub h: Sci,
+    /// W_d1*
+    pub wd1: Sci,
+    /// W_d2*
+    pub wd2: Sci,
+    /// W_d* = W_d1* + W_d2*
+    pub wd: Sci,
+    /// W_l*
+    pub wl: Sci,
+    /// W_r*
+    pub wr: Sci,
+    /// e_paper = W_r* / W_d*
+    pub e: Sci,
+}
+
+/// The rows of named curves, surface after surface.
+pub fn curves_rows(curves: &[(String, Vec<Works>)]) -> Vec<CurvesRow> {
+    curves
+        .iter()
+        .flat_map(|(name, ws)| {
+            ws.iter().map(move |w| CurvesRow {
+                surface: name.clone(),
+                h: Sci(w.h),
+                wd1: Sci(w.wd1),
+                wd2: Sci(w.wd2),
+                wd: Sci(w.wd),
+                wl: Sci(w.wl),
+                wr: Sci(w.wr),
+                e: Sci(w.e),
+            })
+        })
+        .collect()
+}
+
+/// One row of `surfaces --format csv`: the inputs and the derived groups.
+#[derive(Debug, Clone, Serialize)]
+#[allow(non_snake_case)]
+pub struct SurfaceRow {
+    /// surface name
+    pub name: String,
+    /// summit density [1/m^2]
+    pub eta: Sci,
+    /// summit radius \[m\]
+    pub R: Sci,
+    /// rms summit height \[m\]
+    pub sigma: Sci,
+    /// surface energy [J/m^2]
+    pub gamma: Sci,
+    /// composite modulus \[Pa\]
+    pub K: Sci,
+    /// yield strength \[Pa\]
+    pub Y: Sci,
+    /// LJ equilibrium spacing \[m\]
+    pub eps: Sci,
+    /// lubricant thickness \[m\] (not used by the model)
+    pub t: Sci,
+    /// A0 = eta R sigma
+    pub A0: Sci,
+    /// B0 = gamma / (K sigma)
+    pub B0: Sci,
+    /// R0 = R / sigma
+    pub R0: Sci,
+    /// eps0 = eps / sigma
+    pub eps0: Sci,
+    /// t0 = t / sigma
+    pub t0: Sci,
+}
+
+impl SurfaceRow {
+    /// The row of `s`.
+    pub fn new(s: &Surface) -> SurfaceRow {
+        let g = s.groups();
+        SurfaceRow {
+            name: s.name.clone(),
+            eta: Sci(s.eta),
+            R: Sci(s.r),
+            sigma: Sci(s.sigma),
+            gamma: Sci(s.gamma),
+            K: Sci(s.k),
+            Y: Sci(s.y),
+            eps: Sci(s.eps),
+            t: Sci(s.t),
+            A0: Sci(g.a0),
+            B0: Sci(g.b0),
+            R0: Sci(g.r0),
+            eps0: Sci(g.eps0),
+            t0: Sci(g.t0),
+        }
+    }
+}
+
+/// One row of `work-precision`.
+#[derive(Debug, Clone, Serialize)]
+pub struct WorkPrecisionRow {
+    /// integrator
+    pub solver: String,
+    /// rtol = atol (adaptive) or the step \[t_s\] (rk4)
+    pub tolerance: f64,
+    /// |e - e_exact|
+    pub error_e: f64,
+    /// |h_min - h_min,exact| \[sigma\]
+    pub error_h_min: f64,
+    /// median wall time per impact \[s\]
+    pub wall_time_s: f64,
+    /// right-hand-side evaluations
+    pub n_eval: u64,
+    /// accepted steps
+    pub n_steps: u64,
+    /// outcome and reversals as the exact solution's
+    pub outcome_matches: bool,
+}
+
+impl WorkPrecisionRow {
+    /// The row of one measured point.
+    pub fn new(p: &Point) -> WorkPrecisionRow {
+        WorkPrecisionRow {
+            solver: p.solver.to_string(),
+            tolerance: p.tolerance,
+            error_e: p.error_e,
+            error_h_min: p.error_h_min,
+            wall_time_s: p.wall_time_s,
+            n_eval: p.n_eval,
+            n_steps: p.n_steps,
+            outcome_matches: p.outcome_matches,
+        }
+    }
+}

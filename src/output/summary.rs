@@ -1,0 +1,138 @@
+//! `summary.md` of the main job: thresholds, CORs at quoted speeds, dynamic
+//! against quasi-static COR, the paper's claims, failed scenes.
+
+use crate::studies::main_job::JobReport;
+use std::fmt::Write as _;
+
+/// The summary of `report`; `seconds` is the job's wall time.
+pub fn summary(report: &JobReport, seconds: f64) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# gwimpact main job\n\nScenes: `{}`, {} run, {} failed, {seconds:.2} s wall.\n",
+        report.label,
+        report.scenes.len(),
+        report.failed.len()
+    );
+    thresholds(&mut s, report);
+    quoted(&mut s, report);
+    comparison(&mut s, report);
+    claims(&mut s, report);
+    if !report.failed.is_empty() {
+        let _ = writeln!(s, "\n## Failed scenes\n");
+        for f in &report.failed {
+            let _ = writeln!(s, "- {}: {}", f.name, f.message);
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\nFiles: `curves.csv`, `curves.svg` (Figs. 3-6), `sweep_<scene>.csv`, `cor_vs_velocity.svg`, `comparison.svg`, `thresholds.csv`."
+    );
+    s
+}
+
+fn thresholds(s: &mut String, report: &JobReport) {
+    let _ = writeln!(
+        s,
+        "## Sticking thresholds\n\nThe impact speed below which the slider does not come back (stuck or captured).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| scene | surface | v_c (ODE) [m/s] | v_c (exact energy solution) [m/s] | status |\n|---|---|---|---|---|"
+    );
+    for r in &report.scenes {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.6e} | {} | {} |",
+            r.row.name,
+            r.row.surface,
+            r.ode.v_crit,
+            r.exact
+                .as_ref()
+                .map_or("n/a (damping)".into(), |t| format!("{:.6e}", t.v_crit)),
+            r.ode.termination
+        );
+    }
+}
+
+fn quoted(s: &mut String, report: &JobReport) {
+    let _ = writeln!(
+        s,
+        "\n## COR at selected speeds\n\n| scene | v_in [m/s] | outcome | e | e_energy | sqrt(e_paper) | h_min | reversals |\n|---|---|---|---|---|---|---|---|"
+    );
+    for r in &report.scenes {
+        for q in &r.quoted {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {:.6} | {:.6} | {} | {:.4} | {} |",
+                r.row.name,
+                q.velocity,
+                q.outcome,
+                q.e,
+                q.e_energy,
+                q.e_paper
+                    .map_or("n/a".into(), |p| format!("{:.6}", p.max(0.0).sqrt())),
+                q.h_min,
+                q.reversals
+            );
+        }
+    }
+}
+
+fn ranges(r: &[(f64, f64)]) -> String {
+    if r.is_empty() {
+        return "none".into();
+    }
+    r.iter()
+        .map(|(a, b)| format!("{a:.4}-{b:.4}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn comparison(s: &mut String, report: &JobReport) {
+    let _ = writeln!(s, "\n## Dynamic against quasi-static COR\n");
+    let _ = writeln!(
+        s,
+        "- `e` is the velocity ratio of the ODE, `e_energy` = sqrt(W_r/W_d) the energy ratio of the same force law at the simulated h_min, `sqrt(e_paper)` the paper's energy ratio (its bookkeeping adds the adhesion energy to the stored work)."
+    );
+    let _ = writeln!(
+        s,
+        "- Below v_c the slider does not come back: e = 0 by definition, and W_r < 0 so e_energy = 0 too; the paper's curve still gives a positive e_paper there (no quasi-static curve shows sticking or capture)."
+    );
+    let _ = writeln!(
+        s,
+        "- With damping, e < e_energy: the energy ratio at h_min does not see the damper's loss.\n"
+    );
+    let _ = writeln!(
+        s,
+        "| scene | speeds where e and e_energy differ by > 1e-6 | speeds where e and sqrt(e_paper) differ by > 0.05 |\n|---|---|---|"
+    );
+    for r in &report.scenes {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} |",
+            r.row.name,
+            ranges(&r.series.energy_disagreement(1e-6)),
+            ranges(&r.series.paper_disagreement(0.05))
+        );
+    }
+}
+
+fn claims(s: &mut String, report: &JobReport) {
+    if report.curves.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "\n## The paper's claims, checked on the reproduced curves (h in [-3, 3])\n\n| claim | holds | what the curves show |\n|---|---|---|"
+    );
+    for c in &report.claims {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} |",
+            c.claim,
+            if c.holds { "yes" } else { "no" },
+            c.detail
+        );
+    }
+}

@@ -1,0 +1,202 @@
+//! Tables for the terminal (`--format table`, the default of the commands
+//! that print results).
+
+use crate::dynamics::scene::{DEFAULT_AREA, DEFAULT_MASS, DEFAULT_START_GAP};
+use crate::dynamics::{ExactRun, Impact, Scene};
+use crate::model::{Surface, Works};
+use crate::studies::Threshold;
+use std::fmt::Write as _;
+
+/// A number for tables: 6 significant digits.
+pub fn sig(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e5).contains(&v.abs()) {
+        format!("{:.6}", v)
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string()
+    } else {
+        format!("{v:.5e}")
+    }
+}
+
+fn default_note(value: f64, default: f64) -> &'static str {
+    if value == default { "   (default)" } else { "" }
+}
+
+/// One impact as a table of name / value lines, with the exact solution when given.
+pub fn impact_table(scene: &Scene, r: &Impact, exact: Option<&ExactRun>) -> String {
+    let mut lines = scene_lines(scene, r.velocity);
+    lines.extend(result_lines(r));
+    let mut text = lines.join("\n") + "\n";
+    if let Some(x) = exact {
+        let _ = writeln!(
+            text,
+            "exact          {} e = {:.10} h_min = {:.8} reversals {}   (|e - e_exact| = {:.2e})",
+            x.outcome,
+            x.e,
+            x.h_min,
+            x.reversals,
+            (r.e - x.e).abs()
+        );
+    }
+    text
+}
+
+/// What the impact was: surface, speed and scales, the scene's inputs.
+fn scene_lines(scene: &Scene, velocity: f64) -> Vec<String> {
+    let spec = scene.spec();
+    let d = scene.dimless();
+    vec![
+        format!("surface        {}", scene.surface().name),
+        format!(
+            "velocity       {} m/s   (V_in = {} v_s, v_s = {} m/s, t_s = {} s)",
+            sig(velocity),
+            sig(velocity / scene.velocity_scale()),
+            sig(scene.velocity_scale()),
+            sig(scene.time_scale())
+        ),
+        format!(
+            "mass           {} kg{}",
+            sig(spec.mass),
+            default_note(spec.mass, DEFAULT_MASS)
+        ),
+        format!(
+            "area           {} m^2{}",
+            sig(spec.area),
+            default_note(spec.area, DEFAULT_AREA)
+        ),
+        format!(
+            "start gap      {} m = {} sigma{}",
+            sig(spec.start_gap),
+            sig(d.h0),
+            default_note(spec.start_gap, DEFAULT_START_GAP)
+        ),
+        format!(
+            "contact        {}, adhesion {}",
+            spec.contact,
+            if spec.adhesion { "on" } else { "off" }
+        ),
+        format!(
+            "solver         {} rtol {} atol {}",
+            spec.solver.method,
+            sig(spec.solver.rtol),
+            sig(spec.solver.atol)
+        ),
+    ]
+}
+
+/// What the impact gave.
+fn result_lines(r: &Impact) -> Vec<String> {
+    let mut lines = vec![
+        format!(
+            "outcome        {}{}",
+            r.outcome,
+            r.limit
+                .map_or(String::new(), |l| format!(" (by the {l} limit)"))
+        ),
+        format!("e              {:.10}", r.e),
+        format!("e_energy       {:.10}", r.e_energy),
+    ];
+    if let Some(ep) = r.e_paper {
+        lines.push(format!(
+            "e_paper        {:.10}   (energy ratio; sqrt = {})",
+            ep,
+            sig(ep.max(0.0).sqrt())
+        ));
+    }
+    lines.extend([
+        format!(
+            "h_min          {:.8} sigma   (d_min = {} m)",
+            r.h_min,
+            sig(r.d_min)
+        ),
+        format!("reversals      {}", r.reversals),
+        format!("h_final        {:.8} sigma", r.h_final),
+        format!("contact time   {} s", sig(r.contact_time)),
+        format!("peak force     {} N", sig(r.peak_force)),
+        format!(
+            "yield          delta_c = {} m; {} of contacting summits past it at h_min",
+            sig(r.yield_check.delta_c),
+            sig(r.yield_check.fraction)
+        ),
+        format!("stats          {}", r.stats),
+    ]);
+    lines
+}
+
+/// Thresholds by surface name.
+pub fn threshold_table(results: &[(String, Threshold)]) -> String {
+    let mut out = format!(
+        "{:<14} {:>14} {:>14} {:>14} {:>6}  {}\n",
+        "surface", "v_crit[m/s]", "v_lo", "v_hi", "iter", "termination"
+    );
+    for (n, t) in results {
+        let _ = writeln!(
+            out,
+            "{n:<14} {:>14.8e} {:>14.8e} {:>14.8e} {:>6}  {}",
+            t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination
+        );
+    }
+    out
+}
+
+/// Surfaces with their dimensionless groups.
+pub fn surfaces_table(surfaces: &[Surface]) -> String {
+    let mut out = format!(
+        "{:<14} {:>11} {:>11} {:>11} {:>6} {:>11} {:>9} {:>9} {:>9} | {:>10} {:>10} {:>9} {:>7} {:>6}\n",
+        "name",
+        "eta[1/m2]",
+        "R[m]",
+        "sigma[m]",
+        "gamma",
+        "K[Pa]",
+        "Y[Pa]",
+        "eps[m]",
+        "t[m]",
+        "A0",
+        "B0",
+        "R0",
+        "eps0",
+        "t0"
+    );
+    for s in surfaces {
+        let g = s.groups();
+        let _ = writeln!(
+            out,
+            "{:<14} {:>11.4e} {:>11.4e} {:>11.4e} {:>6} {:>11.4e} {:>9.2e} {:>9.2e} {:>9.2e} | {:>10.4e} {:>10.4e} {:>9.0} {:>7.4} {:>6.3}",
+            s.name,
+            s.eta,
+            s.r,
+            s.sigma,
+            sig(s.gamma),
+            s.k,
+            s.y,
+            s.eps,
+            s.t,
+            g.a0,
+            g.b0,
+            g.r0,
+            g.eps0,
+            g.t0
+        );
+    }
+    out
+}
+
+/// The paper's quasi-static works by surface.
+pub fn curves_table(curves: &[(String, Vec<Works>)]) -> String {
+    let mut out = format!(
+        "{:<14} {:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}\n",
+        "surface", "h", "W_d1*", "W_d2*", "W_d*", "W_l*", "W_r*", "e_paper"
+    );
+    for (name, ws) in curves {
+        for w in ws {
+            let _ = writeln!(
+                out,
+                "{name:<14} {:>8.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>10.6}",
+                w.h, w.wd1, w.wd2, w.wd, w.wl, w.wr, w.e
+            );
+        }
+    }
+    out
+}

@@ -1,0 +1,214 @@
+//! The main job: for every scene of a scenes table, a velocity sweep, the
+//! sticking threshold (ODE, and exact where it applies) and single impacts at
+//! quoted speeds; plus the paper's curves and claims for the surfaces used.
+//!
+//! Every row is checked before any work ([`Job::check`]): a bad one is an input
+//! error naming its line. A scene whose computation fails is reported in the
+//! [`JobReport`] and the others still run. Writing the report is the caller's
+//! business (the CLI: `output::job`).
+
+use super::threshold::{self, Engine, Threshold};
+use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
+use crate::dynamics::{Impact, Scene, SceneSpec, impact};
+use crate::error::{Error, Result};
+use crate::model::surface::select;
+use crate::model::{Surface, Works, quasi_static};
+
+/// Speeds at which the summary quotes single impacts [m/s].
+pub const QUOTED_SPEEDS: [f64; 5] = [0.03, 0.05, 0.1, 0.3, 1.0];
+
+/// The mean separations of the paper's curves: h in [-3, 3], 121 points.
+pub const CURVE_GRID: (f64, f64, usize) = (-3.0, 3.0, 121);
+
+/// One scene of the main job: a velocity sweep and its threshold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneRow {
+    /// the scene's name (it names output files)
+    pub name: String,
+    /// the surface's name
+    pub surface: String,
+    /// the scene's inputs (not yet validated against the surface)
+    pub spec: SceneSpec,
+    /// lowest speed of the sweep and of the threshold bracket [m/s]
+    pub v_min: f64,
+    /// highest speed [m/s]
+    pub v_max: f64,
+    /// speeds of the sweep
+    pub points: usize,
+    /// geometric spacing of the sweep
+    pub log: bool,
+    /// line in the scenes file
+    pub line: u64,
+}
+
+/// What the main job is asked to do.
+#[derive(Debug, Clone)]
+pub struct Job {
+    /// where the scenes came from (a file name, or the built-in table)
+    pub label: String,
+    /// the scenes, in order
+    pub scenes: Vec<SceneRow>,
+    /// the surfaces they refer to
+    pub surfaces: Vec<Surface>,
+    /// relative width of each threshold's final bracket
+    pub rel_tol: f64,
+}
+
+/// Everything one scene produced.
+#[derive(Debug, Clone)]
+pub struct SceneReport {
+    /// the row of the scenes table
+    pub row: SceneRow,
+    /// the validated scene
+    pub scene: Scene,
+    /// the sweep, one impact per speed
+    pub sweep: Vec<Impact>,
+    /// the same, reduced for figures
+    pub series: SweepSeries,
+    /// the ODE threshold
+    pub ode: Threshold,
+    /// the exact solution's threshold (scenes without rate-dependent terms)
+    pub exact: Option<Threshold>,
+    /// impacts at [`QUOTED_SPEEDS`]
+    pub quoted: Vec<Impact>,
+}
+
+/// A scene whose computation failed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneFailure {
+    /// the scene's name
+    pub name: String,
+    /// its line in the scenes table
+    pub line: u64,
+    /// the error
+    pub message: String,
+}
+
+/// The main job's results.
+#[derive(Debug, Clone)]
+pub struct JobReport {
+    /// where the scenes came from
+    pub label: String,
+    /// the scenes that ran, in order
+    pub scenes: Vec<SceneReport>,
+    /// the scenes that failed
+    pub failed: Vec<SceneFailure>,
+    /// the paper's curves of every surface used, by surface name
+    pub curves: Vec<(String, Vec<Works>)>,
+    /// the paper's claims checked on those curves
+    pub claims: Vec<Claim>,
+}
+
+impl Job {
+    /// Checks every scene against the surfaces before any work, so a bad row is
+    /// a one-line input error with its file and line.
+    pub fn check(&self) -> Result<()> {
+        threshold::check_rel_tol(self.rel_tol)?;
+        for row in &self.scenes {
+            let at = |e: Error| Error::Csv {
+                file: self.label.clone(),
+                line: row.line,
+                message: format!("scene '{}'", row.name),
+                cause: Some(Box::new(e)),
+            };
+            let surface = select(&self.surfaces, &row.surface).map_err(at)?[0];
+            row.spec.check(surface).map_err(at)?;
+            velocities(row.v_min, row.v_max, row.points, row.log).map_err(at)?;
+        }
+        Ok(())
+    }
+
+    /// Runs every scene (after [`Job::check`]); `monitor` sees each impact of
+    /// the sweeps and can stop the job (`Err(Interrupted)`).
+    pub fn run(&self, monitor: &dyn Monitor) -> Result<JobReport> {
+        self.check()?;
+        let mut scenes = Vec::new();
+        let mut failed = Vec::new();
+        for row in &self.scenes {
+            if monitor.cancelled() {
+                return Err(Error::Interrupted);
+            }
+            match self.run_scene(row, monitor) {
+                Ok(r) => scenes.push(r),
+                Err(Error::Interrupted) => return Err(Error::Interrupted),
+                Err(e) => failed.push(SceneFailure {
+                    name: row.name.clone(),
+                    line: row.line,
+                    message: e.to_string(),
+                }),
+            }
+        }
+        let curves = self.curves(&scenes)?;
+        Ok(JobReport {
+            label: self.label.clone(),
+            claims: if curves.is_empty() {
+                Vec::new()
+            } else {
+                claims(&curves)
+            },
+            scenes,
+            failed,
+            curves,
+        })
+    }
+
+    fn run_scene(&self, row: &SceneRow, monitor: &dyn Monitor) -> Result<SceneReport> {
+        let surface = select(&self.surfaces, &row.surface)?[0];
+        let vs = velocities(row.v_min, row.v_max, row.points, row.log)?;
+        let scene = Scene::new(surface, &row.spec)?;
+        monitor.begin(&row.name, vs.len() as u64);
+        let result = sweep(&scene, &vs, monitor);
+        monitor.end();
+        let impacts = result?;
+        let (lo, hi, tol) = (row.v_min, row.v_max, self.rel_tol);
+        let ode = threshold::threshold(&scene, lo, hi, tol, Engine::Ode)?;
+        let exact = if scene.is_conservative_between_reversals() {
+            Some(threshold::threshold(&scene, lo, hi, tol, Engine::Exact)?)
+        } else {
+            None
+        };
+        let quoted = QUOTED_SPEEDS
+            .iter()
+            .map(|&v| impact(&scene, v, None))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(SceneReport {
+            series: SweepSeries::new(&row.name, &impacts),
+            row: row.clone(),
+            scene,
+            sweep: impacts,
+            ode,
+            exact,
+            quoted,
+        })
+    }
+
+    /// The paper's curves (Figs. 3-6) for every surface the scenes that ran use.
+    fn curves(&self, done: &[SceneReport]) -> Result<Vec<(String, Vec<Works>)>> {
+        let mut used: Vec<&Surface> = Vec::new();
+        for r in done {
+            let s = r.scene.surface();
+            if !used.iter().any(|u| u.name == s.name) {
+                used.push(s);
+            }
+        }
+        let (lo, hi, n) = CURVE_GRID;
+        let hs = quasi_static::grid(lo, hi, n)?;
+        Ok(used
+            .iter()
+            .map(|s| {
+                let g = s.groups();
+                (
+                    s.name.clone(),
+                    hs.iter().map(|&h| quasi_static::works(&g, h)).collect(),
+                )
+            })
+            .collect())
+    }
+}
+
+impl JobReport {
+    /// True when every scene's sweep was on a geometric grid (log speed axes).
+    pub fn log_axes(&self) -> bool {
+        self.scenes.iter().all(|r| r.row.log)
+    }
+}

@@ -1,0 +1,40 @@
+//! Studies: many impacts of one scene, and the main job.
+//!
+//! ```text
+//! sweep(scene, speeds)          -> one Impact per speed, in parallel, in order      sweep.rs
+//! threshold(scene, bracket)     -> v_c, where the outcome turns to rebound          threshold.rs
+//! work_precision::measure       -> error against the exact solution vs run time     work_precision.rs
+//! SweepSeries, claims           -> what figures and the summary are made of         series.rs, claims.rs
+//! main_job::run(job)            -> every study of a scenes table, as one report     main_job.rs
+//! ```
+
+pub mod claims;
+pub mod main_job;
+pub mod series;
+pub mod sweep;
+pub mod threshold;
+pub mod work_precision;
+
+pub use claims::{Claim, claims};
+pub use series::SweepSeries;
+pub use sweep::{sweep, velocities};
+pub use threshold::{Engine, Termination, Threshold, threshold};
+
+/// What a long study reports to, and asks whether to stop.
+pub trait Monitor: Sync {
+    /// A named stage of `len` units of work begins.
+    fn begin(&self, _what: &str, _len: u64) {}
+    /// The stage begun last is over.
+    fn end(&self) {}
+    /// One unit of work (an impact) finished.
+    fn step(&self) {}
+    /// True when the user asked to stop; the study then returns `Error::Interrupted`.
+    fn cancelled(&self) -> bool {
+        false
+    }
+}
+
+/// A monitor that shows nothing and never stops.
+pub struct Quiet;
+
+impl Monitor for Quiet {}

@@ -1,0 +1,67 @@
+//! Velocity sweeps: many impacts of one scene at different speeds, in parallel.
+//!
+//! Rows come back in input order whatever the thread count (rayon's indexed
+//! `collect` keeps order and each impact is a pure function of its scene and
+//! speed), so a sweep is deterministic. The monitor can stop it (Ctrl-C).
+
+use super::Monitor;
+use crate::dynamics::scene::check_speed;
+use crate::dynamics::{Impact, Scene, impact};
+use crate::error::{Error, Param, Result};
+use rayon::prelude::*;
+
+/// The largest sweep accepted (a bigger one is refused, not attempted).
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// `points` speeds from `v_min` to `v_max`, evenly spaced or (log) geometric.
+pub fn velocities(v_min: f64, v_max: f64, points: usize, log: bool) -> Result<Vec<f64>> {
+    check_speed(Param::VMin, v_min)?;
+    check_speed(Param::VMax, v_max)?;
+    if points == 0 {
+        return Err(Error::invalid(Param::Points, 0, "must be >= 1"));
+    }
+    if points > MAX_POINTS {
+        return Err(Error::invalid(
+            Param::Points,
+            points,
+            &format!("at most {MAX_POINTS} per sweep (split the range)"),
+        ));
+    }
+    if v_max < v_min {
+        return Err(Error::invalid(
+            Param::VMax,
+            v_max,
+            &format!("must be >= v-min = {v_min}"),
+        ));
+    }
+    if points == 1 {
+        return Ok(vec![v_min]);
+    }
+    let n = (points - 1) as f64;
+    Ok((0..points)
+        .map(|i| {
+            let t = i as f64 / n;
+            if log {
+                v_min * (v_max / v_min).powf(t)
+            } else {
+                v_min + (v_max - v_min) * t
+            }
+        })
+        .collect())
+}
+
+/// Simulates `scene` at every speed in `velocities`; `monitor` sees each
+/// finished impact and can stop the sweep (the result is then `Err(Interrupted)`).
+pub fn sweep(scene: &Scene, velocities: &[f64], monitor: &dyn Monitor) -> Result<Vec<Impact>> {
+    velocities
+        .par_iter()
+        .map(|&v| {
+            if monitor.cancelled() {
+                return Err(Error::Interrupted);
+            }
+            let r = impact(scene, v, None)?;
+            monitor.step();
+            Ok(r)
+        })
+        .collect()
+}
