@@ -1,0 +1,170 @@
+//! The figure of one impact (`output::impact_figure`): a rebound, a stuck run, a sphere
+//! and a long (decimated) trace give SVG documents with the panels, the legend and the
+//! events that apply, and nothing that does not.
+//!
+//! Rendering was checked by hand (`rsvg-convert -w 900`); these tests check content.
+
+use gwimpact::dynamics::TracePoint;
+use gwimpact::output::impact_figure::{MAX_DRAWN, impact_figure};
+use gwimpact::{Contact, Impact, Method, Scene, SceneSpec, Solver, builtin_surfaces, impact};
+
+const PANELS: [&str; 4] = [
+    "force against gap",
+    "gap against time",
+    "speed against time",
+    "force against time",
+];
+
+/// The smooth surface's scene with `spec`, one impact at `v` with its trace, and its figure.
+fn figure(spec: &SceneSpec, v: f64) -> (Impact, Vec<TracePoint>, String) {
+    let smooth = &builtin_surfaces()[0];
+    let scene = Scene::new(smooth, spec).unwrap();
+    let mut trace = Vec::new();
+    let r = impact(&scene, v, Some(&mut trace)).unwrap();
+    let svg = impact_figure(&scene, &r, &trace).unwrap();
+    (r, trace, svg)
+}
+
+/// A document whose elements open and close in pairs, with every number finite.
+fn assert_well_formed(svg: &str) {
+    assert!(svg.starts_with("<svg "), "{}", &svg[..80]);
+    assert!(svg.trim_end().ends_with("</svg>"));
+    for (open, close) in [("<svg", "</svg>"), ("<g ", "</g>"), ("<text", "</text>")] {
+        assert_eq!(
+            svg.matches(open).count(),
+            svg.matches(close).count(),
+            "{open}"
+        );
+    }
+    assert!(!svg.contains("NaN"), "NaN in the SVG");
+}
+
+fn assert_contains(svg: &str, texts: &[&str]) {
+    for t in texts {
+        assert!(svg.contains(t), "missing {t:?}");
+    }
+}
+
+/// Event dots: one per event in each of the four panels, plus one per kind in the legend.
+fn dots(svg: &str) -> usize {
+    svg.matches("<circle").count()
+}
+
+#[test]
+fn a_rebound_shows_the_loop_its_events_and_the_gw_numbers() {
+    let (r, trace, svg) = figure(&SceneSpec::default(), 0.05);
+    assert_eq!(r.outcome.to_string(), "rebound");
+    assert_well_formed(&svg);
+    assert_contains(&svg, &PANELS);
+    let headline = format!("smooth: impact at 0.05 m/s, rebound, e = {:.4}", r.e);
+    assert_contains(
+        &svg,
+        &[
+            &headline,
+            "law: f_load, f_unload = f_load - P",
+            "approaching, on f_load",
+            "separating, on f_unload",
+            "start",
+            "reversal (v = 0)",
+            "rebound (back at d0)",
+            "e_paper = ",
+            "h_min = ",
+            "summit",
+            "mean separation d [nm]",
+            "time t [ns]",
+            "interface force F [N]",
+        ],
+    );
+    let events = trace
+        .iter()
+        .filter(|p| p.kind.to_string() != "step")
+        .count();
+    assert_eq!(events, 3);
+    assert_eq!(dots(&svg), 4 * events + 3);
+}
+
+#[test]
+fn a_stuck_run_ends_at_rest_after_its_reversals() {
+    let (r, trace, svg) = figure(&SceneSpec::default(), 0.02);
+    assert_eq!(r.outcome.to_string(), "stuck");
+    assert_well_formed(&svg);
+    assert_contains(&svg, &PANELS);
+    assert_contains(
+        &svg,
+        &[
+            "smooth: impact at 0.02 m/s, stuck, e = 0 (no rebound)",
+            "reversals (v = 0)",
+            "stuck (at rest)",
+            &format!("{} reversals", r.reversals),
+        ],
+    );
+    assert!(!svg.contains("back at d0"));
+    let events = trace
+        .iter()
+        .filter(|p| p.kind.to_string() != "step")
+        .count();
+    assert_eq!(dots(&svg), 4 * events + 3);
+}
+
+#[test]
+fn a_sphere_says_only_what_applies_to_a_sphere() {
+    let spec = SceneSpec {
+        contact: Contact::Sphere,
+        ..SceneSpec::default()
+    };
+    let (r, _, svg) = figure(&spec, 0.05);
+    assert_eq!(r.outcome.to_string(), "rebound");
+    assert_well_formed(&svg);
+    assert_contains(&svg, &PANELS);
+    assert_contains(
+        &svg,
+        &[
+            "sphere contact, R = 7.561 um",
+            "contact edges (d = 0)",
+            "gap d [nm]",
+            "2 pi R gamma",
+            "time t [us]",
+            "interface force F [mN]",
+        ],
+    );
+    for absent in ["e_paper", "summit", "sigma ("] {
+        assert!(!svg.contains(absent), "{absent} in the sphere's figure");
+    }
+}
+
+#[test]
+fn a_long_trace_is_decimated_but_keeps_its_events() {
+    let fine = SceneSpec {
+        solver: Solver {
+            method: Method::Rk4,
+            step: 0.02,
+            ..Solver::default()
+        },
+        ..SceneSpec::default()
+    };
+    let (_, long, long_svg) = figure(&fine, 0.05);
+    let (_, short, short_svg) = figure(&SceneSpec::default(), 0.05);
+    assert!(long.len() > 4 * MAX_DRAWN, "{} rows", long.len());
+    assert_well_formed(&long_svg);
+    assert_contains(&long_svg, &PANELS);
+    // Same events (start, reversal, rebound) in both, every one drawn.
+    assert_eq!(dots(&long_svg), dots(&short_svg));
+    // Drawn coordinate pairs: a few thousand at most, not four panels of the whole trace.
+    let pairs = |svg: &str| svg.matches(',').count();
+    assert!(pairs(&long_svg) < 5000, "{} pairs", pairs(&long_svg));
+    assert!(pairs(&long_svg) < 2 * pairs(&short_svg) + 1000);
+    assert!(long_svg.len() < 200_000, "{} bytes", long_svg.len());
+    assert!(short.len() < MAX_DRAWN);
+}
+
+#[test]
+fn an_empty_trace_draws_the_law_alone() {
+    let smooth = &builtin_surfaces()[0];
+    let scene = Scene::new(smooth, &SceneSpec::default()).unwrap();
+    let r = impact(&scene, 0.05, None).unwrap();
+    let svg = impact_figure(&scene, &r, &[]).unwrap();
+    assert_well_formed(&svg);
+    assert_contains(&svg, &PANELS);
+    assert_contains(&svg, &["law: f_load, f_unload = f_load - P"]);
+    assert_eq!(dots(&svg), 0);
+}
