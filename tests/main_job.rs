@@ -75,7 +75,7 @@ fn the_builtin_job_runs_every_scene_and_its_thresholds_agree() {
     }
     let used: Vec<&str> = report.curves.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(used, ["smooth", "intermediate", "supersmooth"]);
-    assert_eq!(report.claims.len(), 6);
+    assert_eq!(report.claims.len(), 7);
 }
 
 #[test]

@@ -175,7 +175,7 @@ fn capture_by_reversal_or_time_limit_is_reported_as_captured() {
     assert_eq!(r.reversals, 2);
     // 0.03 m/s sticks after 4 reversals; stopped at 0.4 us it is still bouncing.
     let spec = SceneSpec {
-        max_time: 4e-7,
+        max_time: Some(4e-7),
         ..SceneSpec::default()
     };
     let r = run(&Scene::new(s, &spec).unwrap(), 0.03);
@@ -192,7 +192,7 @@ fn a_time_limit_before_first_contact_is_an_input_error() {
     // The slider has not arrived: that is no capture, the time limit is too short.
     let s = &builtin_surfaces()[0];
     let spec = SceneSpec {
-        max_time: 1e-9,
+        max_time: Some(1e-9),
         ..SceneSpec::default()
     };
     let scene = Scene::new(s, &spec).unwrap();
@@ -303,25 +303,34 @@ fn yield_is_flagged_only_past_the_ceb_interference() {
 }
 
 #[test]
-fn a_step_limit_is_an_error_not_a_capture() {
-    // Regression: fixed-step RK4 used to stop silently at its step limit
-    // (MAX_STEPS_PER_STROKE) and the run was reported as captured.
+fn the_rk4_step_limit_follows_the_time_limit() {
+    // Regression: fixed-step RK4 used to stop at a constant 200000 steps per
+    // stroke, first silently (reported as captured), then as an error ("Need
+    // more than 200000 steps") near v_c, where the slow climb out of the
+    // adhesive well lasts thousands of t_s. Now its limit is the time limit.
     let s = &builtin_surfaces()[0];
-    let spec = SceneSpec {
+    let rk4 = |max_time| SceneSpec {
         solver: Solver {
             method: Method::Rk4,
-            step: 0.004,
+            step: 0.01,
             ..Solver::default()
         },
+        max_time,
         ..SceneSpec::default()
     };
-    let scene = Scene::new(s, &spec).unwrap();
-    let err = impact(&scene, 0.0339, None).unwrap_err();
-    assert!(!err.is_input_error());
-    assert!(
-        err.to_string().contains("Need more than 200000 steps"),
-        "{err}"
-    );
+    // Just above v_c the rebound takes ~4300 t_s: ~4.3e5 steps of 0.01 t_s,
+    // more than the old limit, and it completes as the adaptive default does.
+    let v = 0.0339417;
+    let adaptive = impact(&Scene::new(s, &SceneSpec::default()).unwrap(), v, None).unwrap();
+    let r = impact(&Scene::new(s, &rk4(None)).unwrap(), v, None).unwrap();
+    assert_eq!(adaptive.outcome, Outcome::Rebound);
+    assert_eq!(r.outcome, adaptive.outcome, "{r:?}");
+    assert!(r.stats.n_steps > 200_000, "{}", r.stats.n_steps);
+    // A time limit inside that climb (1.5e-6 s = 2900 t_s) ends it as a
+    // capture by the time limit, not as an error.
+    let r = impact(&Scene::new(s, &rk4(Some(1.5e-6))).unwrap(), v, None).unwrap();
+    assert_eq!(r.limit, Some(gwimpact::Limit::Time), "{r:?}");
+    assert!(r.stats.n_steps > 200_000, "{}", r.stats.n_steps);
 }
 
 #[test]
@@ -336,7 +345,7 @@ fn captured_runs_name_their_limit() {
         Some(Limit::Reversals)
     );
     let spec = SceneSpec {
-        max_time: 4e-7,
+        max_time: Some(4e-7),
         ..SceneSpec::default()
     };
     assert_eq!(

@@ -107,3 +107,62 @@ fn first_use_of_the_potentials_from_parallel_tasks_neither_deadlocks_nor_differs
         assert_eq!(e, reference);
     }
 }
+
+/// The sphere's time scale is ~3e4 times the ensemble's: with a time limit in
+/// seconds fixed for the ensemble, slow rebounds just above its v_c were
+/// called captured and the threshold came out too high (7.29277e-5 against
+/// 7.29255e-5 m/s from the exact solution for supersmooth). Limits follow t_s
+/// now; the ODE and exact thresholds agree, and the search says converged
+/// only when its lower end stuck rather than ran into a limit.
+#[test]
+fn sphere_threshold_matches_the_exact_solution_at_the_defaults() {
+    let s = builtin_surfaces()
+        .into_iter()
+        .find(|s| s.name == "supersmooth")
+        .unwrap();
+    let spec = SceneSpec {
+        contact: gwimpact::Contact::Sphere,
+        ..SceneSpec::default()
+    };
+    let scene = Scene::new(&s, &spec).unwrap();
+    let ode = threshold(&scene, 1e-6, 1e-2, REL_TOL, Engine::Ode).unwrap();
+    let ex = threshold(&scene, 1e-6, 1e-2, REL_TOL, Engine::Exact).unwrap();
+    assert_eq!(ode.termination, Termination::Converged);
+    assert_eq!(ex.termination, Termination::Converged);
+    assert!(
+        (ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit,
+        "{} vs {}",
+        ode.v_crit,
+        ex.v_crit
+    );
+    // the independent value quoted in the issue, to its 6 digits
+    assert!(
+        (ode.v_crit / 7.29255e-5 - 1.0).abs() < 1e-5,
+        "{}",
+        ode.v_crit
+    );
+    // just above v_c the sphere rebounds (it used to be called captured)
+    let r = impact(&scene, 7.2926e-5, None).unwrap();
+    assert_eq!(r.outcome, Outcome::Rebound);
+}
+
+/// A bracket end decided by a limit is not a threshold: with a time limit too
+/// short for the slow escape just above v_c, the search says so.
+#[test]
+fn a_bracket_end_captured_by_a_limit_is_not_converged() {
+    let s = &builtin_surfaces()[0];
+    let spec = SceneSpec {
+        max_time: Some(1e-6),
+        ..SceneSpec::default()
+    };
+    let scene = Scene::new(s, &spec).unwrap();
+    let t = threshold(&scene, 0.015, 1.0, REL_TOL, Engine::Ode).unwrap();
+    assert!(
+        matches!(
+            t.termination,
+            Termination::LowerEndCaptured(gwimpact::Limit::Time)
+        ),
+        "{:?}",
+        t.termination
+    );
+}

@@ -1,6 +1,6 @@
 //! `gwimpact curves`: the paper's quasi-static energies and COR against h (Figs. 3-6).
 
-use super::flags::{Format, SurfaceSource, check_outputs, parse_list};
+use super::flags::{Format, SurfaceSource, check_outputs, check_svg, parse_list};
 use clap::Args;
 use gwimpact::error::{Param, Result, in_range};
 use gwimpact::model::Works;
@@ -60,6 +60,7 @@ pub fn run(a: CurvesArgs) -> Result<()> {
         in_range(Param::HMax, a.h_max, -MAX_H, MAX_H)?;
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
+    check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
     let curves: Vec<(String, Vec<Works>)> = chosen

@@ -1,9 +1,7 @@
 //! The flags several subcommands share, and what they turn into.
 
 use clap::{Args, ValueEnum};
-use gwimpact::dynamics::scene::{
-    DEFAULT_AREA, DEFAULT_MASS, DEFAULT_MAX_REVERSALS, DEFAULT_MAX_TIME, DEFAULT_START_GAP,
-};
+use gwimpact::dynamics::scene::DEFAULT_MAX_REVERSALS;
 use gwimpact::error::{Error, Param, Result};
 use gwimpact::model::surface::select;
 use gwimpact::{Contact, Method, SceneSpec, Solver, Surface, Terms, load_surfaces};
@@ -21,7 +19,11 @@ pub enum Format {
 /// Where surfaces come from.
 #[derive(Args, Clone)]
 pub struct SurfaceSource {
-    /// CSV of surfaces (columns name,eta,R,sigma,gamma,K,Y,eps,t); default: the built-in Table 1
+    /// CSV of surfaces, one row each, columns name, eta [1/m^2] summit density,
+    /// R [m] summit radius, sigma [m] rms summit height, gamma [J/m^2] surface
+    /// energy, K [Pa] Hertz constant (4/3) E*, Y [Pa] yield strength, eps [m]
+    /// LJ equilibrium spacing, t [m] lubricant thickness (listed, not used by
+    /// the model) [default: the built-in Table 1, cases/surfaces.csv]
     #[arg(long, value_name = "FILE")]
     pub surfaces: Option<PathBuf>,
 }
@@ -43,14 +45,14 @@ pub enum ContactArg {
 /// Physics flags of a scene (SI units).
 #[derive(Args, Clone)]
 pub struct PhysicsArgs {
-    /// slider mass \[kg\]
-    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_MASS)]
+    /// slider mass [kg]
+    #[arg(long, allow_hyphen_values = true, default_value = "1.6e-6")]
     pub mass: f64,
     /// nominal contact area A_n [m^2]
-    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_AREA)]
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-8")]
     pub area: f64,
-    /// start (and rebound) gap d0 \[m\]
-    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_START_GAP)]
+    /// start (and rebound) gap d0 [m]
+    #[arg(long, allow_hyphen_values = true, default_value = "6.5e-9")]
     pub start_gap: f64,
     /// contact model: GW ensemble or one smooth sphere of radius R
     #[arg(long, value_enum, default_value_t = ContactArg::Gw)]
@@ -61,15 +63,16 @@ pub struct PhysicsArgs {
     /// viscous damping c [N s/m] (optional term; rate-dependent)
     #[arg(long, allow_hyphen_values = true)]
     pub damping: Option<f64>,
-    /// constant force towards the disk \[N\] (optional term)
+    /// constant force towards the disk [N] (optional term)
     #[arg(long, allow_hyphen_values = true)]
     pub preload: Option<f64>,
     /// reversals before the run is called captured
     #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_MAX_REVERSALS)]
     pub max_reversals: u32,
-    /// simulated time before the run is called captured \[s\]
-    #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_MAX_TIME)]
-    pub max_time: f64,
+    /// simulated time before the run is called captured [s] [default: 1e-3 s or
+    /// 1e6 time scales t_s, whichever is longer]
+    #[arg(long, allow_hyphen_values = true)]
+    pub max_time: Option<f64>,
 }
 
 /// Integrator flags.
@@ -79,13 +82,13 @@ pub struct SolverArgs {
     #[arg(long, default_value = "dop853")]
     pub solver: String,
     /// relative tolerance
-    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().rtol)]
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-12")]
     pub rtol: f64,
     /// absolute tolerance (dimensionless h and V)
-    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().atol)]
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-14")]
     pub atol: f64,
-    /// fixed step for rk4, in units of t_s
-    #[arg(long, allow_hyphen_values = true, default_value_t = Solver::default().step)]
+    /// fixed step for rk4, in units of the time scale t_s
+    #[arg(long, allow_hyphen_values = true, default_value = "0.05")]
     pub step: f64,
 }
 
@@ -158,6 +161,34 @@ pub fn check_outputs(paths: &[Option<&Path>]) -> Result<()> {
     Ok(())
 }
 
+/// Refuses a figure path that does not end in `.svg` (figures are SVG only),
+/// before any work.
+pub fn check_svg(path: Option<&Path>) -> Result<()> {
+    match path {
+        Some(p) if p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("svg")) => {
+            Err(Error::OutputPath {
+                path: p.to_path_buf(),
+                reason: "figures are written as SVG: name the file *.svg (rsvg-convert makes a PNG of it)".into(),
+            })
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Speeds above this [m/s] draw a warning: head-disk contacts happen at mm/s
+/// to m/s, so 40 is more likely meant as mm/s than as m/s.
+const FAST: f64 = 10.0;
+
+/// Warns on stderr when the speed given with `--flag` is far above head-disk practice.
+pub fn warn_if_fast(flag: &str, v: f64) {
+    if v > FAST {
+        eprintln!(
+            "warning: --{flag} {v} is in m/s, far above head-disk impact speeds (about 1e-3 to 1 m/s); {v} mm/s would be --{flag} {}",
+            v / 1000.0
+        );
+    }
+}
+
 /// The one surface named `name` (`all` is refused: `command` takes one surface).
 pub fn one_surface<'a>(surfaces: &'a [Surface], name: &str, command: &str) -> Result<&'a Surface> {
     if name == "all" {
@@ -169,4 +200,32 @@ pub fn one_surface<'a>(surfaces: &'a [Surface], name: &str, command: &str) -> Re
         ));
     }
     Ok(select(surfaces, name)?[0])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+    use gwimpact::dynamics::scene::{DEFAULT_AREA, DEFAULT_MASS, DEFAULT_START_GAP};
+
+    #[derive(Parser)]
+    struct Flags {
+        #[command(flatten)]
+        physics: PhysicsArgs,
+        #[command(flatten)]
+        solver: SolverArgs,
+    }
+
+    /// The defaults are written short for --help ("1.6e-6", not
+    /// "0.0000016"): they must be the library's own.
+    #[test]
+    fn flag_defaults_are_the_library_defaults() {
+        let f = Flags::parse_from(["x"]);
+        assert_eq!(f.physics.mass, DEFAULT_MASS);
+        assert_eq!(f.physics.area, DEFAULT_AREA);
+        assert_eq!(f.physics.start_gap, DEFAULT_START_GAP);
+        assert_eq!(f.physics.max_time, None);
+        assert_eq!(f.solver.solver().unwrap(), Solver::default());
+        assert_eq!(f.physics.spec(Solver::default()), SceneSpec::default());
+    }
 }

@@ -1,10 +1,14 @@
 //! `gwimpact simulate`: one impact, reported as a table or one CSV row.
 
-use super::flags::{Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, one_surface};
+use super::flags::{
+    Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, one_surface,
+    warn_if_fast,
+};
 use clap::Args;
 use gwimpact::error::Param;
 use gwimpact::error::Result;
-use gwimpact::output::rows::{ImpactRow, trace_rows};
+use gwimpact::output::impact_figure::impact_figure;
+use gwimpact::output::rows::{ImpactRow, trace_rows, with_scene};
 use gwimpact::output::text::impact_table;
 use gwimpact::output::{csv_bytes, emit, write_atomic};
 use gwimpact::{Scene, exact, impact};
@@ -27,16 +31,26 @@ pub struct SimulateArgs {
     /// also solve the impact exactly (energy solution, no time stepping) and report it
     #[arg(long)]
     exact: bool,
-    /// write the time history (every accepted step and event) to this CSV
+    /// write the time history to this CSV, one row per accepted step and per
+    /// located event: t [s], d [m] gap, h = d/sigma, v [m/s] (positive away
+    /// from the disk), force [N] on the acting branch (positive repulsive),
+    /// branch (load/unload), kinetic_energy [J], energy_lost [J] so far, kind
+    /// (step, start, reversal, edge, rebound, stuck, captured)
     #[arg(long, value_name = "FILE.csv")]
     trace: Option<PathBuf>,
+    /// draw the impact: force against gap on both branches with the path taken
+    /// (the hysteresis loop, events marked), and gap and speed against time
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
 }
 
 pub fn run(a: SimulateArgs) -> Result<()> {
     gwimpact::dynamics::scene::check_speed(Param::Velocity, a.velocity)?;
-    check_outputs(&[a.trace.as_deref()])?;
+    warn_if_fast("velocity", a.velocity);
+    check_outputs(&[a.trace.as_deref(), a.plot.as_deref()])?;
+    check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "simulate")?;
     let scene = Scene::new(surface, &a.physics.spec(a.solver.solver()?))?;
@@ -45,13 +59,16 @@ pub fn run(a: SimulateArgs) -> Result<()> {
             .require_conservative("--exact")
             .map_err(|e| e.with_hint("leave out --damping or --exact"))?;
     }
-    let mut trace = a.trace.as_ref().map(|_| Vec::new());
+    let mut trace = (a.trace.is_some() || a.plot.is_some()).then(Vec::new);
     let r = impact(&scene, a.velocity, trace.as_mut())?;
     if r.yield_check.is_significant() {
         eprintln!("{}", r.yield_check.warning());
     }
     if let (Some(path), Some(points)) = (&a.trace, &trace) {
         write_atomic(path, &csv_bytes(&trace_rows(&scene, a.velocity, points))?)?;
+    }
+    if let (Some(path), Some(points)) = (&a.plot, &trace) {
+        write_atomic(path, impact_figure(&scene, &r, points)?.as_bytes())?;
     }
     let x = if a.exact {
         Some(exact(&scene, a.velocity)?)
@@ -65,7 +82,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
                 Some(x) => row.with_exact(x),
                 None => row,
             };
-            emit(None, &csv_bytes(&[row])?)
+            emit(None, &csv_bytes(&with_scene("", &scene, [row]))?)
         }
         Format::Table => emit(None, impact_table(&scene, &r, x.as_ref()).as_bytes()),
     }

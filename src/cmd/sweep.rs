@@ -1,16 +1,22 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
-use super::flags::{PhysicsArgs, SolverArgs, SurfaceSource, check_outputs};
+use super::flags::{
+    PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, warn_if_fast,
+};
 use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::Result;
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::sweep_figure;
-use gwimpact::output::rows::ImpactRow;
-use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::output::files::CsvSink;
+use gwimpact::output::rows::{ImpactRow, SceneColumns, SolverColumns};
+use gwimpact::output::write_atomic;
+use gwimpact::studies::sweep::sweep_each;
+use gwimpact::studies::threshold::{DEFAULT_REL_TOL, Termination};
 use gwimpact::studies::{Monitor, SweepSeries};
-use gwimpact::{Scene, sweep, velocities};
+use gwimpact::{Engine, Scene, threshold, velocities};
 use std::path::PathBuf;
+use std::time::Instant;
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -45,7 +51,9 @@ pub struct SweepArgs {
 
 pub fn run(a: SweepArgs) -> Result<()> {
     let vs = velocities(a.v_min, a.v_max, a.points, a.log)?;
+    warn_if_fast("v-max", a.v_max);
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
+    check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let spec = a.physics.spec(a.solver.solver()?);
     // Every scene is validated (and its law built) before any impact.
@@ -53,30 +61,68 @@ pub fn run(a: SweepArgs) -> Result<()> {
         .into_iter()
         .map(|s| Scene::new(s, &spec))
         .collect::<Result<Vec<_>>>()?;
+    let started = Instant::now();
     let progress = Progress::new();
     progress.begin("sweep", (vs.len() * scenes.len()) as u64);
-    let mut rows = Vec::new();
-    let mut series = Vec::new();
+    let mut sink = CsvSink::create(a.out.as_deref())?;
+    let mut figure = Vec::new();
     for scene in &scenes {
-        let impacts = sweep(scene, &vs, &progress)?;
-        rows.extend(impacts.iter().map(|r| ImpactRow::new(scene, r)));
-        let past_yield = impacts
-            .iter()
-            .filter(|r| r.yield_check.is_significant())
-            .count();
         let name = &scene.surface().name;
+        let mut series = a.plot.as_ref().map(|_| SweepSeries::empty(name));
+        let (sc, so) = (SceneColumns::new("", scene), SolverColumns::new(scene));
+        let mut past_yield = 0;
+        sweep_each(scene, &vs, &progress, |r| {
+            past_yield += usize::from(r.yield_check.is_significant());
+            if let Some(s) = &mut series {
+                s.push(r);
+            }
+            sink.write(&(ImpactRow::new(scene, r), &sc, &so))
+        })?;
         if past_yield > 0 {
             progress.note(&format!(
                 "warning: {name}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
-                impacts.len()
+                vs.len()
             ));
         }
-        series.push(SweepSeries::new(name, &impacts));
+        if let Some(mut s) = series {
+            s.about = spec.differences().join(", ");
+            s.v_crit = v_crit_for_plot(scene, &s, &a, &progress)?;
+            figure.push(s);
+        }
     }
     progress.end();
-    let csv = csv_bytes(&rows)?;
     if let Some(path) = &a.plot {
-        write_atomic(path, sweep_figure(&series, a.log)?.as_bytes())?;
+        write_atomic(path, sweep_figure(&figure, a.log)?.as_bytes())?;
     }
-    emit(a.out.as_deref(), &csv)
+    let target = sink.target();
+    let rows = sink.finish()?;
+    eprintln!(
+        "wrote {rows} rows to {target} in {:.2} s",
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// The converged threshold in the sweep's range, for the figure's v_c mark,
+/// when the sweep shows a transition (a search of ~50 impacts); its value is
+/// also printed, with the digits of the threshold CSVs.
+fn v_crit_for_plot(
+    scene: &Scene,
+    s: &SweepSeries,
+    a: &SweepArgs,
+    progress: &Progress,
+) -> Result<Option<f64>> {
+    if !s.has_transition() || a.v_min >= a.v_max {
+        return Ok(None);
+    }
+    let t = threshold(scene, a.v_min, a.v_max, DEFAULT_REL_TOL, Engine::Ode)?;
+    if t.termination != Termination::Converged {
+        progress.note(&format!("{}: no v_c marked: {}", s.name, t.termination));
+        return Ok(None);
+    }
+    progress.note(&format!(
+        "{}: v_c = {:e} m/s (threshold search in [{}, {}] m/s, rel-tol {DEFAULT_REL_TOL:e})",
+        s.name, t.v_crit, a.v_min, a.v_max
+    ));
+    Ok(Some(t.v_crit))
 }

@@ -1,14 +1,15 @@
 //! `gwimpact threshold`: the sticking threshold v_c of one surface or all.
 
-use super::flags::{Format, PhysicsArgs, SolverArgs, SurfaceSource};
+use super::flags::{Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs};
 use clap::Args;
-use gwimpact::error::Result;
+use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
-use gwimpact::output::rows::ThresholdRow;
+use gwimpact::output::rows::{ThresholdRow, with_scene};
 use gwimpact::output::text::threshold_table;
 use gwimpact::output::{csv_bytes, emit};
 use gwimpact::studies::threshold::{Termination, check};
 use gwimpact::{Engine, Scene, threshold};
+use std::path::PathBuf;
 
 #[derive(Args)]
 pub struct ThresholdArgs {
@@ -30,12 +31,18 @@ pub struct ThresholdArgs {
     solver: SolverArgs,
     #[command(flatten)]
     source: SurfaceSource,
+    /// print a table or CSV; the iter column counts the impacts simulated
+    /// (32 for the scan of the bracket, then one per bisection)
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
+    /// write the rows as CSV to this file (with the scene's columns)
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
 }
 
 pub fn run(a: ThresholdArgs) -> Result<()> {
     check(a.v_lo, a.v_hi, a.rel_tol)?;
+    check_outputs(&[a.out.as_deref()])?;
     let surfaces = a.source.load()?;
     let spec = a.physics.spec(a.solver.solver()?);
     // Every scene is validated before any work.
@@ -44,22 +51,35 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
         .map(|s| Scene::new(s, &spec))
         .collect::<Result<Vec<_>>>()?;
     let mut results = Vec::new();
+    let mut failed = Vec::new();
     for scene in &scenes {
         let t = threshold(scene, a.v_lo, a.v_hi, a.rel_tol, Engine::Ode)?;
         let name = scene.surface().name.clone();
         if t.termination != Termination::Converged {
             eprintln!("{name}: {}", t.termination);
+            failed.push(name.clone());
         }
         results.push((name, t));
     }
-    match a.format {
-        Format::Csv => {
-            let rows: Vec<ThresholdRow> = results
-                .iter()
-                .map(|(n, t)| ThresholdRow::new(n, t))
-                .collect();
-            emit(None, &csv_bytes(&rows)?)
-        }
-        Format::Table => emit(None, threshold_table(&results).as_bytes()),
+    let rows: Vec<_> = scenes
+        .iter()
+        .zip(&results)
+        .flat_map(|(scene, (n, t))| with_scene("", scene, [ThresholdRow::new(n, t)]))
+        .collect();
+    match (a.format, &a.out) {
+        (Format::Csv, _) | (_, Some(_)) => emit(a.out.as_deref(), &csv_bytes(&rows)?)?,
+        (Format::Table, None) => emit(None, threshold_table(&results).as_bytes())?,
     }
+    if failed.is_empty() {
+        return Ok(());
+    }
+    Err(Error::Failed {
+        what: "threshold".into(),
+        message: format!(
+            "no converged threshold in [{}, {}] m/s for {} (see above)",
+            show(a.v_lo),
+            show(a.v_hi),
+            failed.join(", ")
+        ),
+    })
 }

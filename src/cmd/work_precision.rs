@@ -1,10 +1,12 @@
 //! `gwimpact work-precision`: error against run time for every integrator.
 
-use super::flags::{PhysicsArgs, SurfaceSource, check_outputs, one_surface};
+use super::flags::{
+    PhysicsArgs, SurfaceSource, check_outputs, check_svg, one_surface, warn_if_fast,
+};
 use clap::Args;
 use gwimpact::error::{Error, Param, Result};
 use gwimpact::output::figures::work_precision_figure;
-use gwimpact::output::rows::WorkPrecisionRow;
+use gwimpact::output::rows::{SceneColumns, WorkPrecisionRow};
 use gwimpact::output::{csv_bytes, emit, write_atomic};
 use gwimpact::studies::work_precision::measure;
 use gwimpact::{Scene, Solver};
@@ -38,6 +40,7 @@ const MAX_REPEATS: usize = 1000;
 
 pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     gwimpact::dynamics::scene::check_speed(Param::Velocity, a.velocity)?;
+    warn_if_fast("velocity", a.velocity);
     if !(1..=MAX_REPEATS).contains(&a.repeats) {
         return Err(Error::invalid(
             Param::Repeats,
@@ -46,6 +49,7 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
         ));
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
+    check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
     let scene = Scene::new(surface, &a.physics.spec(Solver::default()))?;
@@ -63,6 +67,10 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
         let title = format!("{} at {} m/s", surface.name, a.velocity);
         write_atomic(path, work_precision_figure(&points, &title)?.as_bytes())?;
     }
-    let rows: Vec<WorkPrecisionRow> = points.iter().map(WorkPrecisionRow::new).collect();
+    let sc = SceneColumns::new("", &scene);
+    let rows: Vec<_> = points
+        .iter()
+        .map(|p| (WorkPrecisionRow::new(p), &sc))
+        .collect();
     emit(a.out.as_deref(), &csv_bytes(&rows)?)
 }

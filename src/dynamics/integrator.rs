@@ -17,8 +17,23 @@ use crate::model::{Branch, ForceLaw};
 use ode_solvers::dop_shared::{IntegrationError, Stats as OdeStats};
 use ode_solvers::{Dop853, Dopri5, OutputType, Rk4, System, Vector2};
 
-/// Most accepted steps one stroke may take before the run is an error.
-pub const MAX_STEPS_PER_STROKE: u32 = 200_000;
+/// Most accepted steps one stroke of an adaptive method may take before the
+/// run is an error (its steps are set by accuracy, so the count needed to
+/// reach the time limit is not known in advance; this bounds runaway work).
+pub const MIN_STEPS_PER_STROKE: u32 = 200_000;
+
+/// Most accepted steps one stroke from `tau0` may take. A fixed-step RK4 run
+/// needs (tau_end - tau0) / step steps to reach the time limit `tau_end`, so
+/// its limit follows the time limit (it is never the step count that ends an
+/// RK4 run, only the time limit, reported as a capture); adaptive methods
+/// keep [`MIN_STEPS_PER_STROKE`], past which the run is an error.
+pub fn max_steps(solver: &Solver, tau0: f64, tau_end: f64) -> u32 {
+    let steps = match solver.method {
+        Method::Rk4 => ((tau_end - tau0).max(0.0) / solver.step + 1.0).ceil(),
+        _ => 0.0,
+    };
+    steps.clamp(f64::from(MIN_STEPS_PER_STROKE), f64::from(u32::MAX)) as u32
+}
 
 /// The step-size controller of an adaptive method (order q of the error estimate):
 /// `h_new / h = clamp(safety err^(-1/q) err_old^beta, fac_min, fac_max)`.
@@ -200,6 +215,7 @@ pub fn integrate(
 ) -> std::result::Result<OdeStats, IntegrationError> {
     let y0 = Vector2::new(start.h, start.v);
     let (rtol, atol) = (solver.rtol, solver.atol);
+    let n_max = max_steps(solver, start.tau, tau_end);
     match solver.method {
         Method::Dopri5 => {
             let c = DOPRI5;
@@ -217,7 +233,7 @@ pub fn integrate(
                 c.fac_max,
                 h_max,
                 h_first,
-                MAX_STEPS_PER_STROKE,
+                n_max,
                 u32::MAX,
                 OutputType::Sparse,
             )
@@ -239,14 +255,14 @@ pub fn integrate(
                 c.fac_max,
                 h_max,
                 h_first,
-                MAX_STEPS_PER_STROKE,
+                n_max,
                 u32::MAX,
                 OutputType::Sparse,
             )
             .integrate()
         }
         Method::Rk4 => {
-            let end = tau_end.min(start.tau + solver.step * f64::from(MAX_STEPS_PER_STROKE));
+            let end = tau_end.min(start.tau + solver.step * f64::from(n_max));
             Rk4::new(stroke, start.tau, y0, end, solver.step.min(end - start.tau)).integrate()
         }
     }

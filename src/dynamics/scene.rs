@@ -30,8 +30,16 @@ pub const DEFAULT_AREA: f64 = 1e-8;
 pub const DEFAULT_START_GAP: f64 = 6.5e-9;
 /// Default limit on reversals before a run is called captured.
 pub const DEFAULT_MAX_REVERSALS: u32 = 1000;
-/// Default limit on simulated time \[s\].
+/// Default limit on simulated time \[s\], unless [`DEFAULT_MAX_TIME_TS`] time
+/// scales are longer.
 pub const DEFAULT_MAX_TIME: f64 = 1e-3;
+/// The default limit on simulated time in units of the scene's t_s: a slow
+/// rebound just above v_c lasts thousands of t_s, so the limit follows the
+/// scene's own time scale (docs/MODEL.md section 9). 1e-3 s is 1.9e6 t_s for
+/// the default GW scene, but only ~60 t_s for the sphere (t_s ~ 1.6e-5 s).
+pub const DEFAULT_MAX_TIME_TS: f64 = 1e6;
+/// The longest time limit accepted \[s\].
+pub const MAX_MAX_TIME: f64 = 1e4;
 /// A start gap is "inside contact" when more than this fraction of summits touch.
 pub const MAX_START_CONTACT_FRACTION: f64 = 1e-3;
 /// The h0 at which that fraction touches: I_0(h) = 1e-3 (pinned by a test below).
@@ -81,8 +89,9 @@ pub struct SceneSpec {
     pub solver: Solver,
     /// reversals before a run is called captured
     pub max_reversals: u32,
-    /// limit on simulated time \[s\]
-    pub max_time: f64,
+    /// limit on simulated time \[s\]; `None`: [`DEFAULT_MAX_TIME`] or
+    /// [`DEFAULT_MAX_TIME_TS`] t_s, whichever is longer
+    pub max_time: Option<f64>,
 }
 
 impl Default for SceneSpec {
@@ -96,7 +105,7 @@ impl Default for SceneSpec {
             terms: Terms::default(),
             solver: Solver::default(),
             max_reversals: DEFAULT_MAX_REVERSALS,
-            max_time: DEFAULT_MAX_TIME,
+            max_time: None,
         }
     }
 }
@@ -111,8 +120,10 @@ impl SceneSpec {
         in_range(Param::Mass, self.mass, 1e-12, 1.0)?;
         in_range(Param::Area, self.area, 1e-14, 1e-2)?;
         in_range(Param::StartGap, self.start_gap, 1e-12, 1e-5)?;
-        positive(Param::MaxTime, self.max_time)?;
-        in_range(Param::MaxTime, self.max_time, 0.0, 10.0)?;
+        if let Some(t) = self.max_time {
+            positive(Param::MaxTime, t)?;
+            in_range(Param::MaxTime, t, 0.0, MAX_MAX_TIME)?;
+        }
         if !(1..=1_000_000_000).contains(&self.max_reversals) {
             return Err(Error::invalid(
                 Param::MaxReversals,
@@ -132,6 +143,51 @@ impl SceneSpec {
             self.check_start_outside_contact(surface)?;
         }
         Ok(())
+    }
+
+    /// What differs from [`SceneSpec::default`], in words and SI units
+    /// (e.g. "damping 1 N s/m"), for titles and summaries; empty for the defaults.
+    pub fn differences(&self) -> Vec<String> {
+        let d = SceneSpec::default();
+        let mut out = Vec::new();
+        let mut number = |name: &str, v: f64, default: f64, unit: &str| {
+            if v != default {
+                out.push(format!("{name} {} {unit}", show(v)));
+            }
+        };
+        number("mass", self.mass, d.mass, "kg");
+        if self.contact == Contact::Gw {
+            number("area", self.area, d.area, "m^2");
+        }
+        number("start gap", self.start_gap, d.start_gap, "m");
+        if let Some(t) = self.max_time {
+            out.push(format!("time limit {} s", show(t)));
+        }
+        if self.contact != d.contact {
+            out.push(format!("{} contact", self.contact));
+        }
+        if !self.adhesion {
+            out.push("no adhesion".into());
+        }
+        if let Some(c) = self.terms.damping {
+            out.push(format!("damping {} N s/m", show(c)));
+        }
+        if let Some(p) = self.terms.preload {
+            out.push(format!("preload {} N", show(p)));
+        }
+        if self.max_reversals != d.max_reversals {
+            out.push(format!("reversal limit {}", self.max_reversals));
+        }
+        let (s, ds) = (&self.solver, &d.solver);
+        if s.method != ds.method || s.rtol != ds.rtol || s.atol != ds.atol {
+            out.push(format!(
+                "{} rtol {} atol {}",
+                s.method,
+                show(s.rtol),
+                show(s.atol)
+            ));
+        }
+        out
     }
 
     fn check_start_outside_contact(&self, surface: &Surface) -> Result<()> {
@@ -164,6 +220,8 @@ pub struct Dimless {
     pub damping: Option<f64>,
     /// time limit in units of t_s
     pub max_time: f64,
+    /// t_s \[s\] (to state limits in seconds)
+    pub time_scale: f64,
 }
 
 /// A validated scene: a surface, the inputs, and the force law they define.
@@ -261,8 +319,17 @@ impl Scene {
             h0: self.spec.start_gap / self.surface.sigma,
             preload: t.preload.map_or(0.0, |p| p / fs),
             damping: t.damping.map(|c| c * self.velocity_scale() / fs),
-            max_time: self.spec.max_time / self.time_scale(),
+            max_time: self.max_time() / self.time_scale(),
+            time_scale: self.time_scale(),
         }
+    }
+
+    /// The limit on simulated time \[s\]: as given, or the longer of
+    /// [`DEFAULT_MAX_TIME`] and [`DEFAULT_MAX_TIME_TS`] t_s.
+    pub fn max_time(&self) -> f64 {
+        self.spec
+            .max_time
+            .unwrap_or_else(|| DEFAULT_MAX_TIME.max(DEFAULT_MAX_TIME_TS * self.time_scale()))
     }
 
     /// True when no rate-dependent term is present (the exact solution applies).

@@ -15,7 +15,7 @@
 //! changes sign (or h reaches h0, or the sphere crosses its contact edge).
 
 use super::hermite::{Quintic, Sample};
-use super::integrator::{self, MAX_STEPS_PER_STROKE, Recorder, Stroke, Watch, integrate};
+use super::integrator::{self, Recorder, Stroke, Watch, integrate, max_steps};
 use super::results::{Limit, Outcome, Stats, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::solver::{Method, Solver};
@@ -212,7 +212,7 @@ impl Simulator<'_> {
                     stage: format!("the {branch} stroke starting at tau = {:.6e}", start.tau),
                     source: IntegrationError::MaxNumStepReached {
                         x: rec.cur.tau,
-                        n_step: MAX_STEPS_PER_STROKE,
+                        n_step: max_steps(&self.solver, start.tau, self.scene.max_time),
                     },
                 });
             }
@@ -317,7 +317,11 @@ impl Simulator<'_> {
                 StrokeEnd::TimeLimit(s) if walk.reversals == 0 => {
                     return Err(Error::invalid(
                         Param::MaxTime,
-                        format!("{:e} t_s", self.scene.max_time),
+                        format!(
+                            "{} s ({:.4e} t_s)",
+                            crate::error::show(self.scene.max_time * self.scene.time_scale),
+                            self.scene.max_time
+                        ),
                         &format!(
                             "the slider has not reached the disk by then (h = {:.4} sigma): raise it",
                             s.h

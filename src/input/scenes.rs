@@ -174,7 +174,7 @@ fn spec(t: &CsvTable, row: &CsvRow) -> Result<SceneSpec> {
         },
         solver,
         max_reversals: max_rev as u32,
-        max_time: num_or("max_time", d.max_time)?,
+        max_time: t.number(row, "max_time")?,
     })
 }
 

@@ -26,14 +26,23 @@ pub const TABLE_GRID: Grid = Grid {
 pub type LoadUnload = (ChebyshevTable, Option<ChebyshevTable>);
 
 /// Values of a universal GW integral at the table nodes, computed once per process.
+///
+/// Not `get_or_init`: the values are computed with rayon, and a rayon worker
+/// blocked in `get_or_init` (or one that, while waiting for its own parallel
+/// build, is handed a task asking for the same cell) deadlocks. A thread that
+/// finds the cell empty computes the values itself; the first to finish keeps
+/// them (all copies are identical: the computation is deterministic).
 fn node_values(cell: &'static OnceLock<Vec<f64>>, n: f64) -> &'static [f64] {
-    cell.get_or_init(|| {
-        TABLE_GRID
-            .nodes()
-            .par_iter()
-            .map(|&h| gw::i_n(n, h))
-            .collect()
-    })
+    if let Some(v) = cell.get() {
+        return v;
+    }
+    let values = TABLE_GRID
+        .nodes()
+        .par_iter()
+        .map(|&h| gw::i_n(n, h))
+        .collect();
+    let _ = cell.set(values);
+    cell.get().expect("the cell was set just above")
 }
 
 fn nodes_i0() -> &'static [f64] {

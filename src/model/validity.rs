@@ -24,6 +24,8 @@ pub struct YieldCheck {
     pub fraction: f64,
     /// expected number of summits past delta_c (GW), 0 or 1 (sphere)
     pub count: f64,
+    /// the geometry checked
+    pub contact: Contact,
 }
 
 impl YieldCheck {
@@ -51,6 +53,7 @@ impl YieldCheck {
             delta_c,
             fraction,
             count,
+            contact,
         }
     }
 
@@ -61,10 +64,16 @@ impl YieldCheck {
 
     /// A one-line warning.
     pub fn warning(&self) -> String {
-        format!(
-            "warning: elastic model past its validity: {:.3e} of the contacting summits ({:.3e} summits) exceed the CEB yield interference {:.3e} m at h_min",
-            self.fraction, self.count, self.delta_c
-        )
+        match self.contact {
+            Contact::Gw => format!(
+                "warning: elastic model past its validity: {:.3e} of the contacting summits ({:.3e} summits) exceed the CEB yield interference {:.3e} m at h_min",
+                self.fraction, self.count, self.delta_c
+            ),
+            Contact::Sphere => format!(
+                "warning: elastic model past its validity: the sphere's largest interference exceeds the CEB yield interference {:.3e} m",
+                self.delta_c
+            ),
+        }
     }
 }
 

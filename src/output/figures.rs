@@ -31,94 +31,210 @@ fn series(label: String, x: &[f64], y: &[f64], style: Style) -> Series {
     }
 }
 
-/// The four CORs of one sweep against `x`: e, e_energy, e_paper and sqrt(e_paper).
-fn cor_series(s: &SweepSeries, x: &[f64]) -> Vec<Series> {
-    let paper: Vec<f64> = s.e_paper.iter().map(|p| p.unwrap_or(f64::NAN)).collect();
-    vec![
-        series("e (ODE, v_out/v_in)".into(), x, &s.e, Style::Line),
-        series(
-            "e_energy = sqrt(W_r/W_d)".into(),
-            x,
-            &s.e_energy,
-            Style::Dashed,
-        ),
-        series(
-            "sqrt(e_paper) at h_min".into(),
-            x,
+/// Points drawn per sweep at most (about four per bucket, see [`SweepSeries::decimated`]).
+const DRAWN_BUCKETS: usize = 1000;
+
+/// The v_c label: the value as the threshold CSVs print it.
+pub fn v_crit_label(v: f64) -> String {
+    format!("v_c = {v:e} m/s")
+}
+
+/// A sweep's title: its name and what differs from the default scene.
+fn title(s: &SweepSeries, what: &str) -> String {
+    match s.about.as_str() {
+        "" => format!("{}: {what}", s.name),
+        about => format!("{} ({about}): {what}", s.name),
+    }
+}
+
+/// The velocity-ratio CORs of one sweep against speed: e_energy, sqrt(e_paper)
+/// (GW only) and e, drawn last so that it lies on top.
+fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
+    let mut series = vec![series(
+        "e_energy = sqrt(W_r/W_d) at h_min".into(),
+        &s.velocity,
+        &s.e_energy,
+        Style::Dashed,
+    )];
+    if s.e_paper.iter().any(Option::is_some) {
+        series.push(series_of(
+            "sqrt(e_paper), the paper's ratio as a velocity ratio",
+            &s.velocity,
             &s.sqrt_paper(),
             Style::Points,
-        ),
-        series(
-            "e_paper = W_r*/W_d* at h_min".into(),
-            x,
-            &paper,
-            Style::Dashed,
-        ),
-    ]
-}
-
-/// e, e_energy, e_paper and sqrt(e_paper) against speed, one panel per sweep, thresholds marked.
-pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
-    let panels: Vec<Panel> = all
-        .iter()
-        .map(|s| Panel {
-            title: format!("{}: COR against impact speed", s.name),
-            x_label: "impact speed v_in [m/s]".into(),
-            y_label: "coefficient of restitution [-]".into(),
-            series: cor_series(s, &s.velocity),
-            log_x: log,
-            log_y: false,
-            markers: s
-                .threshold_estimate()
-                .map(|v| vec![(v, format!("v_c ~ {v:.4} m/s"))])
-                .unwrap_or_default(),
-        })
-        .collect();
-    render_svg(&panels, panels.len().min(3))
-}
-
-/// Dynamic against quasi-static COR: an overview against speed (e solid,
-/// sqrt(e_paper) dashed, one colour per sweep, thresholds marked), then one panel
-/// per sweep against the depth of the first approach -h_min with all four CORs.
-pub fn comparison_figure(all: &[SweepSeries], log: bool, thresholds: &[f64]) -> Result<String> {
-    let mut overview = Vec::new();
-    for (k, s) in all.iter().enumerate() {
-        overview.push(Series {
-            colour: Some(k),
-            ..series(format!("{} e", s.name), &s.velocity, &s.e, Style::Line)
-        });
-        overview.push(Series {
-            colour: Some(k),
-            ..series(
-                format!("{} sqrt(e_paper)", s.name),
-                &s.velocity,
-                &s.sqrt_paper(),
-                Style::Dashed,
-            )
-        });
+        ));
     }
-    let mut panels = vec![Panel {
-        title: "Dynamic e (solid) and quasi-static sqrt(e_paper) (dashed)".into(),
+    series.push(series_of(
+        "e = v_out / v_in (dynamics)",
+        &s.velocity,
+        &s.e,
+        Style::Line,
+    ));
+    Panel {
+        title: title(s, "COR against impact speed"),
         x_label: "impact speed v_in [m/s]".into(),
-        y_label: "COR [-]".into(),
-        series: overview,
+        y_label: "velocity ratio [-]".into(),
+        series,
         log_x: log,
         log_y: false,
-        markers: thresholds.iter().map(|v| (*v, String::new())).collect(),
-    }];
-    for s in all {
-        let depth: Vec<f64> = s.h_min.iter().map(|h| -h).collect();
-        panels.push(Panel {
-            title: format!("{}: against the first approach", s.name),
-            x_label: "-h_min = -d_min / sigma [-]".into(),
-            y_label: "COR [-]".into(),
-            series: cor_series(s, &depth),
-            log_x: true,
-            log_y: false,
-            markers: vec![],
-        });
+        notes: Vec::new(),
+        markers: s
+            .v_crit
+            .map(|v| vec![(v, v_crit_label(v))])
+            .unwrap_or_default(),
     }
-    render_svg(&panels, 3)
+}
+
+/// The energy ratios of one GW sweep: the paper's e_paper = W_r*/W_d* against e^2.
+fn energy_panel(s: &SweepSeries, log: bool) -> Panel {
+    let paper: Vec<f64> = s.e_paper.iter().map(|p| p.unwrap_or(f64::NAN)).collect();
+    let e2: Vec<f64> = s.e.iter().map(|e| e * e).collect();
+    Panel {
+        title: format!("{}: energy ratios", s.name),
+        x_label: "impact speed v_in [m/s]".into(),
+        y_label: "energy ratio KE_out / KE_in [-]".into(),
+        series: vec![
+            series_of(
+                "e_paper = W_r*/W_d* at h_min (quasi-static)",
+                &s.velocity,
+                &paper,
+                Style::Points,
+            ),
+            series_of("e^2 (dynamics)", &s.velocity, &e2, Style::Line),
+        ],
+        log_x: log,
+        log_y: false,
+        notes: Vec::new(),
+        markers: s
+            .v_crit
+            .map(|v| vec![(v, String::new())])
+            .unwrap_or_default(),
+    }
+}
+
+fn series_of(label: &str, x: &[f64], y: &[f64], style: Style) -> Series {
+    series(label.to_string(), x, y, style)
+}
+
+/// Per sweep: the velocity-ratio CORs against speed (e on top, the converged
+/// v_c marked and labelled as in the threshold CSVs) and, for the GW
+/// ensemble, the energy ratios e_paper and e^2 in a panel of their own.
+pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
+    let mut panels = Vec::new();
+    for s in all {
+        let s = s.decimated(DRAWN_BUCKETS);
+        panels.push(cor_panel(&s, log));
+        if s.e_paper.iter().any(Option::is_some) {
+            panels.push(energy_panel(&s, log));
+        }
+    }
+    let columns = if panels.len() > all.len() {
+        2
+    } else {
+        panels.len().min(2)
+    };
+    render_svg(&panels, columns)
+}
+
+/// One series per sweep, in the sweep's colour.
+fn per_sweep(
+    all: &[SweepSeries],
+    pick: impl Fn(&SweepSeries) -> (Vec<f64>, Vec<f64>),
+    style: Style,
+    label: impl Fn(&SweepSeries) -> String,
+) -> Vec<Series> {
+    all.iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let (x, y) = pick(s);
+            Series {
+                colour: Some(k),
+                ..series(label(s), &x, &y, style)
+            }
+        })
+        .collect()
+}
+
+/// Dynamic against quasi-static COR, four panels for a reader at 900 px: e
+/// against speed (v_c of each scene in its legend, to 5 decimals), the paper's sqrt(e_paper)
+/// at the same first approach against speed, e against sqrt(e_paper) with the
+/// line where they would agree, and e against the depth of the first
+/// approach. One colour per scene throughout; solid lines only.
+pub fn comparison_figure(all: &[SweepSeries], log: bool) -> Result<String> {
+    let all: Vec<SweepSeries> = all.iter().map(|s| s.decimated(DRAWN_BUCKETS)).collect();
+    let named = |s: &SweepSeries| {
+        let about = match s.about.as_str() {
+            "" => String::new(),
+            a => format!(", {a}"),
+        };
+        match s.v_crit {
+            Some(v) => format!("{} (v_c {v:.5} m/s{about})", s.name),
+            None => format!("{}{about}", s.name),
+        }
+    };
+    let plain = |s: &SweepSeries| s.name.clone();
+    let by_speed =
+        |y: fn(&SweepSeries) -> Vec<f64>| move |s: &SweepSeries| (s.velocity.clone(), y(s));
+    let mut against = per_sweep(
+        &all,
+        |s| (s.sqrt_paper(), s.e.clone()),
+        Style::Points,
+        plain,
+    );
+    against.push(Series {
+        colour: Some(7),
+        ..series_of("e = sqrt(e_paper)", &[0.0, 1.0], &[0.0, 1.0], Style::Dashed)
+    });
+    let speed = "impact speed v_in [m/s]";
+    let panels = [
+        panel(
+            "Dynamic COR e against impact speed",
+            speed,
+            "e = v_out / v_in [-]",
+            per_sweep(&all, by_speed(|s| s.e.clone()), Style::Line, named),
+            log,
+        ),
+        panel(
+            "Quasi-static sqrt(e_paper) at the same first approach",
+            speed,
+            "sqrt(W_r*/W_d*) [-]",
+            per_sweep(&all, by_speed(|s| s.sqrt_paper()), Style::Line, plain),
+            log,
+        ),
+        panel(
+            "Dynamic e against quasi-static sqrt(e_paper)",
+            "sqrt(e_paper) [-]",
+            "e [-]",
+            against,
+            false,
+        ),
+        panel(
+            "e against the depth of the first approach",
+            "-h_min = -d_min / sigma [-]",
+            "e [-]",
+            per_sweep(
+                &all,
+                |s| (s.h_min.iter().map(|h| -h).collect(), s.e.clone()),
+                Style::Line,
+                plain,
+            ),
+            true,
+        ),
+    ];
+    render_svg(&panels, 2)
+}
+
+fn panel(title: &str, x_label: &str, y_label: &str, series: Vec<Series>, log_x: bool) -> Panel {
+    Panel {
+        title: title.into(),
+        x_label: x_label.into(),
+        y_label: y_label.into(),
+        series,
+        log_x,
+        log_y: false,
+        notes: Vec::new(),
+        markers: vec![],
+    }
 }
 
 /// The four panels of the paper's Figs. 3-6 (W_d*, W_l*, W_r*, e_paper against h).
@@ -139,6 +255,7 @@ pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
             .collect(),
         log_x: false,
         log_y: false,
+        notes: Vec::new(),
         markers: vec![],
     };
     let panels = [
@@ -190,14 +307,26 @@ pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
             })
             .collect()
     };
+    // The points labelled with their tolerance (rtol = atol) at whole
+    // decades, and every RK4 step (in t_s), so that labels do not pile up.
+    let decade = |t: f64| (t.log10() - t.log10().round()).abs() < 1e-9;
+    let notes = |pick: fn(&Point) -> f64| -> Vec<(f64, f64, String)> {
+        points
+            .iter()
+            .filter(|p| p.solver == Method::Rk4 || decade(p.tolerance))
+            .map(|p| (p.wall_time_s, pick(p), format!("{:.1e}", p.tolerance)))
+            .map(|(x, y, t)| (x, y, t.replace(".0e", "e")))
+            .collect()
+    };
     let panels = [
         Panel {
             title: format!("{title}: error of e"),
             x_label: "wall time per impact [s] (median)".into(),
-            y_label: "|e - e_exact| [-]".into(),
+            y_label: "|e - e_exact| [-] (labels: tolerance, or rk4 step in t_s)".into(),
             series: series(|p| p.error_e),
             log_x: true,
             log_y: true,
+            notes: notes(|p| p.error_e),
             markers: vec![],
         },
         Panel {
@@ -207,6 +336,7 @@ pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
             series: series(|p| p.error_h_min),
             log_x: true,
             log_y: true,
+            notes: notes(|p| p.error_h_min),
             markers: vec![],
         },
     ];

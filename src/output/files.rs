@@ -69,3 +69,112 @@ pub fn emit(path: Option<&Path>, bytes: &[u8]) -> Result<()> {
         }
     }
 }
+
+/// A CSV written row by row, so memory stays bounded however long the table,
+/// and still atomically: rows go to a temporary file that becomes `path` (or
+/// is copied to stdout) only in [`CsvSink::finish`]. Dropped unfinished (an
+/// error, Ctrl-C), it removes the temporary file and leaves `path` as it was.
+pub struct CsvSink {
+    writer: Option<csv::Writer<std::io::BufWriter<std::fs::File>>>,
+    tmp: PathBuf,
+    /// the target file; `None` for stdout
+    path: Option<PathBuf>,
+    rows: u64,
+}
+
+impl CsvSink {
+    /// A sink for `path`, or for stdout when `path` is None (its temporary
+    /// file is then in the system's temporary folder).
+    pub fn create(path: Option<&Path>) -> Result<CsvSink> {
+        let tmp = match path {
+            Some(p) => {
+                let (name, dir) = check_writable(p)?;
+                dir.join(format!(
+                    ".{}.tmp-{}",
+                    name.to_string_lossy(),
+                    std::process::id()
+                ))
+            }
+            None => {
+                std::env::temp_dir().join(format!("gwimpact-stdout-{}.csv", std::process::id()))
+            }
+        };
+        let file = std::fs::File::create(&tmp).map_err(|source| Error::Write {
+            path: tmp.clone(),
+            source,
+        })?;
+        Ok(CsvSink {
+            writer: Some(csv::Writer::from_writer(std::io::BufWriter::new(file))),
+            tmp,
+            path: path.map(Path::to_path_buf),
+            rows: 0,
+        })
+    }
+
+    /// Appends one row (the header is written before the first).
+    pub fn write<T: serde::Serialize>(&mut self, row: &T) -> Result<()> {
+        let w = self
+            .writer
+            .as_mut()
+            .expect("a sink is written only before finish");
+        w.serialize(row).map_err(|e| Error::Write {
+            path: self.tmp.clone(),
+            source: std::io::Error::other(e),
+        })?;
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Rows written so far.
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// Completes the file: renames it over the target, or copies it to stdout.
+    pub fn finish(mut self) -> Result<u64> {
+        let w = self.writer.take().expect("finish is called once");
+        let tmp_err = |source| Error::Write {
+            path: self.tmp.clone(),
+            source,
+        };
+        let file = w
+            .into_inner()
+            .map_err(|e| tmp_err(e.into_error()))?
+            .into_inner()
+            .map_err(|e| tmp_err(e.into_error()))?;
+        file.sync_all().map_err(tmp_err)?;
+        match &self.path {
+            Some(p) => std::fs::rename(&self.tmp, p).map_err(|source| Error::Write {
+                path: p.clone(),
+                source,
+            })?,
+            None => {
+                let mut f = std::fs::File::open(&self.tmp).map_err(tmp_err)?;
+                let mut out = std::io::stdout().lock();
+                std::io::copy(&mut f, &mut out)
+                    .and_then(|_| out.flush())
+                    .map_err(|source| Error::Write {
+                        path: "<stdout>".into(),
+                        source,
+                    })?;
+                let _ = std::fs::remove_file(&self.tmp);
+            }
+        }
+        Ok(self.rows)
+    }
+
+    /// Where the rows end up, for messages.
+    pub fn target(&self) -> String {
+        self.path
+            .as_ref()
+            .map_or("<stdout>".into(), |p| p.display().to_string())
+    }
+}
+
+impl Drop for CsvSink {
+    fn drop(&mut self) {
+        if self.writer.is_some() {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}

@@ -4,23 +4,22 @@
 use super::csv::csv_bytes;
 use super::figures::{comparison_figure, curves_figure, sweep_figure};
 use super::files::write_atomic;
-use super::rows::{ImpactRow, JobThresholdRow, curves_rows};
+use super::rows::{ImpactRow, JobThresholdRow, curves_rows, with_scene};
 use super::summary::summary;
 use crate::error::Result;
 use crate::studies::SweepSeries;
 use crate::studies::main_job::JobReport;
-use crate::studies::threshold::Termination;
 use std::path::Path;
 
 /// Writes every file of `report` into `dir` (which must exist); `seconds` is
 /// the job's wall time, quoted in the summary.
 pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
     for r in &report.scenes {
-        let rows: Vec<ImpactRow> = r
-            .sweep
-            .iter()
-            .map(|i| ImpactRow::new(&r.scene, i))
-            .collect();
+        let rows = with_scene(
+            &r.row.name,
+            &r.scene,
+            r.sweep.iter().map(|i| ImpactRow::new(&r.scene, i)),
+        );
         write_atomic(
             &dir.join(format!("sweep_{}.csv", r.row.name)),
             &csv_bytes(&rows)?,
@@ -43,17 +42,15 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
             &dir.join("cor_vs_velocity.svg"),
             sweep_figure(&all, log)?.as_bytes(),
         )?;
-        let thresholds: Vec<f64> = report
-            .scenes
-            .iter()
-            .filter(|r| r.ode.termination == Termination::Converged)
-            .map(|r| r.ode.v_crit)
-            .collect();
         write_atomic(
             &dir.join("comparison.svg"),
-            comparison_figure(&all, log, &thresholds)?.as_bytes(),
+            comparison_figure(&all, log)?.as_bytes(),
         )?;
-        let rows: Vec<JobThresholdRow> = report.scenes.iter().map(JobThresholdRow::new).collect();
+        let rows: Vec<_> = report
+            .scenes
+            .iter()
+            .flat_map(|r| with_scene(&r.row.name, &r.scene, [JobThresholdRow::new(r)]))
+            .collect();
         write_atomic(&dir.join("thresholds.csv"), &csv_bytes(&rows)?)?;
     }
     write_atomic(&dir.join("summary.md"), summary(report, seconds).as_bytes())

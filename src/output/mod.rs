@@ -5,6 +5,7 @@
 //! csv.rs      the one CSV writer, and the number formats of the columns
 //! files.rs    atomic writes (temporary sibling, then rename); stdout
 //! figures.rs  SVG figures of sweeps, curves and work-precision, drawn by plot/
+//! impact_figure.rs  the SVG figure of one impact: force against gap (the loop), gap, speed, force against time
 //! text.rs     terminal tables
 //! summary.rs  the main job's summary.md
 //! job.rs      every file of the main job, from its report
@@ -13,6 +14,7 @@
 pub mod csv;
 pub mod figures;
 pub mod files;
+pub mod impact_figure;
 pub mod job;
 pub mod plot;
 pub mod rows;

@@ -2,10 +2,14 @@
 //!
 //! Column names are the field names (renamed where a CSV column is spelled
 //! differently). Units: SI unless the name says sigma (h_min, h_final, h).
+//! A row of a scene's results is written with the scene beside it, as the
+//! tuple `(row, SceneColumns, SolverColumns)` (the csv crate writes a tuple of
+//! structs as one record, headers included), so that every file says what it
+//! is once it has left its folder.
 
 use super::csv::{Plain, Sci};
-use crate::dynamics::{ExactRun, Impact, Scene, TracePoint};
-use crate::model::{Branch, Surface, Works};
+use crate::dynamics::{ExactRun, Impact, Method, Scene, TracePoint};
+use crate::model::{Branch, Contact, Surface, Works};
 use crate::studies::Threshold;
 use crate::studies::main_job::SceneReport;
 use crate::studies::work_precision::Point;
@@ -52,22 +56,6 @@ pub struct ImpactRow {
     pub yield_count: f64,
     /// `reversals` or `time` for a captured run, empty otherwise
     pub captured_by: String,
-    /// slider mass \[kg\]
-    pub mass: f64,
-    /// nominal contact area [m^2]
-    pub area: f64,
-    /// start gap \[m\]
-    pub start_gap: f64,
-    /// gw or sphere
-    pub contact: String,
-    /// adhesion on
-    pub adhesion: bool,
-    /// integrator
-    pub solver: String,
-    /// relative tolerance
-    pub rtol: f64,
-    /// absolute tolerance
-    pub atol: f64,
     /// the exact solution's outcome (`simulate --exact` only, like the next three)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub outcome_exact: Option<String>,
@@ -82,10 +70,94 @@ pub struct ImpactRow {
     pub reversals_exact: Option<u32>,
 }
 
+/// What a scene is, beside every row of its results.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SceneColumns {
+    /// the scene's name in the scenes table (empty for a scene given by flags)
+    pub scene: String,
+    /// gw or sphere
+    pub contact: String,
+    /// adhesion and pull-off on
+    pub adhesion: bool,
+    /// slider mass \[kg\]
+    pub mass: f64,
+    /// nominal contact area [m^2] (GW only; empty for the sphere)
+    pub area: Option<f64>,
+    /// start gap d0 \[m\]
+    pub start_gap: f64,
+    /// viscous damping c [N s/m]; empty when the term is absent
+    pub damping: Option<f64>,
+    /// constant force towards the disk \[N\]; empty when absent
+    pub preload: Option<f64>,
+    /// simulated-time limit \[s\]
+    pub max_time: f64,
+    /// reversal limit
+    pub max_reversals: u32,
+}
+
+impl SceneColumns {
+    /// The columns of `scene`, named `name` (empty for a scene given by flags).
+    pub fn new(name: &str, scene: &Scene) -> SceneColumns {
+        let spec = scene.spec();
+        SceneColumns {
+            scene: name.to_string(),
+            contact: spec.contact.to_string(),
+            adhesion: spec.adhesion,
+            mass: spec.mass,
+            area: (spec.contact == Contact::Gw).then_some(spec.area),
+            start_gap: spec.start_gap,
+            damping: spec.terms.damping,
+            preload: spec.terms.preload,
+            max_time: scene.max_time(),
+            max_reversals: spec.max_reversals,
+        }
+    }
+}
+
+/// The integrator a row was computed with.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SolverColumns {
+    /// dopri5, dop853 or rk4
+    pub solver: String,
+    /// relative tolerance (adaptive methods)
+    pub rtol: f64,
+    /// absolute tolerance, dimensionless (adaptive methods)
+    pub atol: f64,
+    /// fixed step \[t_s\] (rk4; empty otherwise)
+    pub step: Option<f64>,
+}
+
+impl SolverColumns {
+    /// The integrator settings of `scene`.
+    pub fn new(scene: &Scene) -> SolverColumns {
+        let s = &scene.spec().solver;
+        SolverColumns {
+            solver: s.method.to_string(),
+            rtol: s.rtol,
+            atol: s.atol,
+            step: (s.method == Method::Rk4).then_some(s.step),
+        }
+    }
+}
+
+/// A row of a scene's results with the scene's columns beside it.
+pub type WithScene<T> = (T, SceneColumns, SolverColumns);
+
+/// `rows` of scene `scene` (named `name`), each with the scene's columns.
+pub fn with_scene<T>(
+    name: &str,
+    scene: &Scene,
+    rows: impl IntoIterator<Item = T>,
+) -> Vec<WithScene<T>> {
+    let (sc, so) = (SceneColumns::new(name, scene), SolverColumns::new(scene));
+    rows.into_iter()
+        .map(|r| (r, sc.clone(), so.clone()))
+        .collect()
+}
+
 impl ImpactRow {
     /// The row of impact `r` of `scene`.
     pub fn new(scene: &Scene, r: &Impact) -> ImpactRow {
-        let spec = scene.spec();
         ImpactRow {
             surface: scene.surface().name.clone(),
             velocity: r.velocity,
@@ -106,14 +178,6 @@ impl ImpactRow {
             yield_fraction: r.yield_check.fraction,
             yield_count: r.yield_check.count,
             captured_by: r.limit.map_or(String::new(), |l| l.to_string()),
-            mass: spec.mass,
-            area: spec.area,
-            start_gap: spec.start_gap,
-            contact: spec.contact.to_string(),
-            adhesion: spec.adhesion,
-            solver: spec.solver.method.to_string(),
-            rtol: spec.solver.rtol,
-            atol: spec.solver.atol,
             outcome_exact: None,
             e_exact: None,
             h_min_exact: None,
@@ -223,8 +287,6 @@ impl ThresholdRow {
 /// One row of the main job's `thresholds.csv`.
 #[derive(Debug, Clone, Serialize)]
 pub struct JobThresholdRow {
-    /// scene name
-    pub scene: String,
     /// surface name
     pub surface: String,
     /// the ODE threshold [m/s]
@@ -245,7 +307,6 @@ impl JobThresholdRow {
     /// The row of one scene of the main job.
     pub fn new(r: &SceneReport) -> JobThresholdRow {
         JobThresholdRow {
-            scene: r.row.name.clone(),
             surface: r.row.surface.clone(),
             v_crit: Sci(r.ode.v_crit),
             v_lo: Sci(r.ode.v_lo),

@@ -1,6 +1,10 @@
 //! `summary.md` of the main job: thresholds, CORs at quoted speeds, dynamic
 //! against quasi-static COR, the paper's claims, failed scenes.
 
+use crate::dynamics::SceneSpec;
+use crate::dynamics::scene::{DEFAULT_MAX_TIME, DEFAULT_MAX_TIME_TS};
+use crate::error::show;
+use crate::studies::Claim;
 use crate::studies::main_job::JobReport;
 use std::fmt::Write as _;
 
@@ -14,6 +18,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
         report.scenes.len(),
         report.failed.len()
     );
+    scenes(&mut s, report);
     thresholds(&mut s, report);
     quoted(&mut s, report);
     comparison(&mut s, report);
@@ -29,6 +34,46 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
         "\nFiles: `curves.csv`, `curves.svg` (Figs. 3-6), `sweep_<scene>.csv`, `cor_vs_velocity.svg`, `comparison.svg`, `thresholds.csv`."
     );
     s
+}
+
+fn scenes(s: &mut String, report: &JobReport) {
+    let d = SceneSpec::default();
+    let _ = writeln!(
+        s,
+        "## Scenes\n\nDefaults (assumptions, not from the paper): mass {} kg, area {} m^2, start gap {} m, GW contact with adhesion, no damping or preload, {} at rtol {} and atol {}, time limit {} s or {} time scales t_s (the longer), {} reversals.\n",
+        show(d.mass),
+        show(d.area),
+        show(d.start_gap),
+        d.solver.method,
+        show(d.solver.rtol),
+        show(d.solver.atol),
+        show(DEFAULT_MAX_TIME),
+        show(DEFAULT_MAX_TIME_TS),
+        d.max_reversals
+    );
+    let _ = writeln!(
+        s,
+        "| scene | surface | sweep [m/s] | differs from the defaults |\n|---|---|---|---|"
+    );
+    for r in &report.scenes {
+        let diff = r.row.spec.differences();
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} to {}, {} points{} | {} |",
+            r.row.name,
+            r.row.surface,
+            show(r.row.v_min),
+            show(r.row.v_max),
+            r.row.points,
+            if r.row.log { ", geometric" } else { "" },
+            if diff.is_empty() {
+                "nothing".into()
+            } else {
+                diff.join(", ")
+            }
+        );
+    }
+    let _ = writeln!(s);
 }
 
 fn thresholds(s: &mut String, report: &JobReport) {
@@ -124,15 +169,17 @@ fn claims(s: &mut String, report: &JobReport) {
     }
     let _ = writeln!(
         s,
-        "\n## The paper's claims, checked on the reproduced curves (h in [-3, 3])\n\n| claim | holds | what the curves show |\n|---|---|---|"
+        "\n## The paper's claims, checked on the reproduced curves (h in [-3, 3])\n\n{}",
+        claims_table(&report.claims)
     );
-    for c in &report.claims {
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} |",
-            c.claim,
-            if c.holds { "yes" } else { "no" },
-            c.detail
-        );
+}
+
+/// The claims as a markdown table; the README's table is this text (a test
+/// checks it against the built-in surfaces' curves).
+pub fn claims_table(claims: &[Claim]) -> String {
+    let mut s = String::from("| claim | holds | what the curves show |\n|---|---|---|\n");
+    for c in claims {
+        let _ = writeln!(s, "| {} | {} | {} |", c.claim, c.verdict, c.detail);
     }
+    s
 }

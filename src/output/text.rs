@@ -3,7 +3,7 @@
 
 use crate::dynamics::scene::{DEFAULT_AREA, DEFAULT_MASS, DEFAULT_START_GAP};
 use crate::dynamics::{ExactRun, Impact, Scene};
-use crate::model::{Surface, Works};
+use crate::model::{Contact, Surface, Works, YieldCheck};
 use crate::studies::Threshold;
 use std::fmt::Write as _;
 
@@ -60,11 +60,17 @@ fn scene_lines(scene: &Scene, velocity: f64) -> Vec<String> {
             sig(spec.mass),
             default_note(spec.mass, DEFAULT_MASS)
         ),
-        format!(
-            "area           {} m^2{}",
-            sig(spec.area),
-            default_note(spec.area, DEFAULT_AREA)
-        ),
+        match spec.contact {
+            Contact::Gw => format!(
+                "area           {} m^2{}",
+                sig(spec.area),
+                default_note(spec.area, DEFAULT_AREA)
+            ),
+            Contact::Sphere => format!(
+                "sphere         radius R = {} m (the surface's summit radius)",
+                sig(scene.surface().r)
+            ),
+        },
         format!(
             "start gap      {} m = {} sigma{}",
             sig(spec.start_gap),
@@ -114,14 +120,25 @@ fn result_lines(r: &Impact) -> Vec<String> {
         format!("h_final        {:.8} sigma", r.h_final),
         format!("contact time   {} s", sig(r.contact_time)),
         format!("peak force     {} N", sig(r.peak_force)),
-        format!(
-            "yield          delta_c = {} m; {} of contacting summits past it at h_min",
-            sig(r.yield_check.delta_c),
-            sig(r.yield_check.fraction)
-        ),
+        yield_line(&r.yield_check),
         format!("stats          {}", r.stats),
     ]);
     lines
+}
+
+fn yield_line(y: &YieldCheck) -> String {
+    match y.contact {
+        Contact::Gw => format!(
+            "yield          delta_c = {} m; {} of contacting summits past it at h_min",
+            sig(y.delta_c),
+            sig(y.fraction)
+        ),
+        Contact::Sphere => format!(
+            "yield          delta_c = {} m; the sphere's largest interference is {} it",
+            sig(y.delta_c),
+            if y.count > 0.0 { "past" } else { "within" }
+        ),
+    }
 }
 
 /// Thresholds by surface name.

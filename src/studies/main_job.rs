@@ -7,7 +7,7 @@
 //! [`JobReport`] and the others still run. Writing the report is the caller's
 //! business (the CLI: `output::job`).
 
-use super::threshold::{self, Engine, Threshold};
+use super::threshold::{self, Engine, Termination, Threshold};
 use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
 use crate::dynamics::{Impact, Scene, SceneSpec, impact};
 use crate::error::{Error, Result};
@@ -171,8 +171,11 @@ impl Job {
             .iter()
             .map(|&v| impact(&scene, v, None))
             .collect::<Result<Vec<_>>>()?;
+        let mut series = SweepSeries::new(&row.name, &impacts);
+        series.about = row.spec.differences().join(", ");
+        series.v_crit = (ode.termination == Termination::Converged).then_some(ode.v_crit);
         Ok(SceneReport {
-            series: SweepSeries::new(&row.name, &impacts),
+            series,
             row: row.clone(),
             scene,
             sweep: impacts,

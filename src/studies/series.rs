@@ -18,6 +18,10 @@ use crate::dynamics::{Impact, Outcome};
 pub struct SweepSeries {
     /// the sweep's name (scene or surface)
     pub name: String,
+    /// what differs from the default scene (for titles; empty when nothing)
+    pub about: String,
+    /// the converged sticking threshold of the same scene, when searched \[m/s\]
+    pub v_crit: Option<f64>,
     /// impact speeds [m/s]
     pub velocity: Vec<f64>,
     /// velocity-ratio COR
@@ -35,29 +39,85 @@ pub struct SweepSeries {
 impl SweepSeries {
     /// The series of the impacts of one sweep.
     pub fn new(name: &str, impacts: &[Impact]) -> SweepSeries {
+        let mut s = SweepSeries::empty(name);
+        impacts.iter().for_each(|r| s.push(r));
+        s
+    }
+
+    /// A series with no point yet.
+    pub fn empty(name: &str) -> SweepSeries {
         SweepSeries {
             name: name.to_string(),
-            velocity: impacts.iter().map(|r| r.velocity).collect(),
-            e: impacts.iter().map(|r| r.e).collect(),
-            e_energy: impacts.iter().map(|r| r.e_energy).collect(),
-            e_paper: impacts.iter().map(|r| r.e_paper).collect(),
-            h_min: impacts.iter().map(|r| r.h_min).collect(),
-            rebound: impacts
-                .iter()
-                .map(|r| r.outcome == Outcome::Rebound)
-                .collect(),
+            about: String::new(),
+            v_crit: None,
+            velocity: Vec::new(),
+            e: Vec::new(),
+            e_energy: Vec::new(),
+            e_paper: Vec::new(),
+            h_min: Vec::new(),
+            rebound: Vec::new(),
         }
     }
 
-    /// The sweep's estimate of the threshold: midpoint of the last no-rebound /
-    /// first rebound pair, when the sweep shows exactly one such change.
-    pub fn threshold_estimate(&self) -> Option<f64> {
-        let changes: Vec<usize> = (1..self.rebound.len())
-            .filter(|&i| self.rebound[i] != self.rebound[i - 1])
-            .collect();
-        match changes.as_slice() {
-            [i] if self.rebound[*i] => Some(0.5 * (self.velocity[i - 1] + self.velocity[*i])),
-            _ => None,
+    /// Appends one impact.
+    pub fn push(&mut self, r: &Impact) {
+        self.velocity.push(r.velocity);
+        self.e.push(r.e);
+        self.e_energy.push(r.e_energy);
+        self.e_paper.push(r.e_paper);
+        self.h_min.push(r.h_min);
+        self.rebound.push(r.outcome == Outcome::Rebound);
+    }
+
+    /// True when the sweep shows a change from no rebound to rebound (a
+    /// threshold search over its range has something to find).
+    pub fn has_transition(&self) -> bool {
+        self.rebound.windows(2).any(|w| !w[0] && w[1])
+    }
+
+    /// At most about `4 * buckets` points for drawing, keeping the features:
+    /// the points are cut into `buckets` runs of consecutive speeds, and each
+    /// run keeps its first and last point, the points where e is least and
+    /// greatest, and both sides of every change of outcome.
+    pub fn decimated(&self, buckets: usize) -> SweepSeries {
+        let n = self.velocity.len();
+        if n <= 4 * buckets.max(1) {
+            return self.clone();
+        }
+        let size = n.div_ceil(buckets);
+        let mut keep = vec![false; n];
+        for start in (0..n).step_by(size) {
+            let end = (start + size).min(n);
+            let run = start..end;
+            let by_e = |a: &usize, b: &usize| self.e[*a].total_cmp(&self.e[*b]);
+            for i in [start, end - 1] {
+                keep[i] = true;
+            }
+            keep[run.clone().min_by(by_e).unwrap_or(start)] = true;
+            keep[run.max_by(by_e).unwrap_or(start)] = true;
+        }
+        for i in 1..n {
+            if self.rebound[i] != self.rebound[i - 1] {
+                (keep[i - 1], keep[i]) = (true, true);
+            }
+        }
+        let pick = |v: &[f64]| -> Vec<f64> { (0..n).filter(|&i| keep[i]).map(|i| v[i]).collect() };
+        SweepSeries {
+            name: self.name.clone(),
+            about: self.about.clone(),
+            v_crit: self.v_crit,
+            velocity: pick(&self.velocity),
+            e: pick(&self.e),
+            e_energy: pick(&self.e_energy),
+            e_paper: (0..n)
+                .filter(|&i| keep[i])
+                .map(|i| self.e_paper[i])
+                .collect(),
+            h_min: pick(&self.h_min),
+            rebound: (0..n)
+                .filter(|&i| keep[i])
+                .map(|i| self.rebound[i])
+                .collect(),
         }
     }
 

@@ -50,18 +50,44 @@ pub fn velocities(v_min: f64, v_max: f64, points: usize, log: bool) -> Result<Ve
         .collect())
 }
 
+/// Speeds computed in parallel at a time by [`sweep_each`]: enough to keep
+/// every core busy, few enough that memory stays bounded.
+pub const CHUNK: usize = 4096;
+
 /// Simulates `scene` at every speed in `velocities`; `monitor` sees each
 /// finished impact and can stop the sweep (the result is then `Err(Interrupted)`).
 pub fn sweep(scene: &Scene, velocities: &[f64], monitor: &dyn Monitor) -> Result<Vec<Impact>> {
-    velocities
-        .par_iter()
-        .map(|&v| {
-            if monitor.cancelled() {
-                return Err(Error::Interrupted);
-            }
-            let r = impact(scene, v, None)?;
-            monitor.step();
-            Ok(r)
-        })
-        .collect()
+    let mut out = Vec::with_capacity(velocities.len());
+    sweep_each(scene, velocities, monitor, |r| {
+        out.push(r.clone());
+        Ok(())
+    })?;
+    Ok(out)
+}
+
+/// As [`sweep`], but hands each impact to `each` in input order instead of
+/// keeping them: [`CHUNK`] speeds run in parallel, then are passed on.
+pub fn sweep_each(
+    scene: &Scene,
+    velocities: &[f64],
+    monitor: &dyn Monitor,
+    mut each: impl FnMut(&Impact) -> Result<()>,
+) -> Result<()> {
+    for chunk in velocities.chunks(CHUNK) {
+        let impacts: Vec<Impact> = chunk
+            .par_iter()
+            .map(|&v| {
+                if monitor.cancelled() {
+                    return Err(Error::Interrupted);
+                }
+                let r = impact(scene, v, None)?;
+                monitor.step();
+                Ok(r)
+            })
+            .collect::<Result<_>>()?;
+        for r in &impacts {
+            each(r)?;
+        }
+    }
+    Ok(())
 }

@@ -8,7 +8,7 @@
 //! the natural root finder: no smoother bracketing method applies to a step.
 
 use crate::dynamics::scene::check_speed;
-use crate::dynamics::{Outcome, Scene, exact, impact};
+use crate::dynamics::{Limit, Outcome, Scene, exact, impact};
 use crate::error::{Error, Param, Result, show};
 use rayon::prelude::*;
 
@@ -38,19 +38,39 @@ pub fn threshold(
     rel_tol: f64,
     engine: Engine,
 ) -> Result<Threshold> {
-    match engine {
-        Engine::Ode => find(lo, hi, rel_tol, |v| {
-            Ok(impact(scene, v, None)?.outcome == Outcome::Rebound)
+    let t = match engine {
+        Engine::Ode => find_sides(lo, hi, rel_tol, |v| {
+            let r = impact(scene, v, None)?;
+            Ok(Side::of(r.outcome, r.limit))
         }),
         Engine::Exact => {
             scene.require_conservative("an exact threshold")?;
             scene.energy(); // built once here, not by every task of the parallel scan
-            find(lo, hi, rel_tol, |v| {
-                Ok(exact::solve(scene, v)?.outcome == Outcome::Rebound)
+            find_sides(lo, hi, rel_tol, |v| {
+                let x = exact::solve(scene, v)?;
+                // the exact solution has no time: only the reversal limit captures it
+                let limit = (x.outcome == Outcome::Captured).then_some(Limit::Reversals);
+                Ok(Side::of(x.outcome, limit))
             })
         }
-    }
+    }?;
+    Ok(match t.termination {
+        // Nothing holds the slider back without adhesion or preload: say so
+        // instead of asking for a lower bracket.
+        Termination::NoTransition { rebound: true }
+            if !scene.spec().adhesion && scene.spec().terms.preload.is_none() =>
+        {
+            Threshold {
+                termination: Termination::NothingSticks,
+                ..t
+            }
+        }
+        _ => t,
+    })
 }
+
+/// The relative width of the final bracket unless the user says otherwise.
+pub const DEFAULT_REL_TOL: f64 = 1e-6;
 
 /// Speeds tried by the initial scan.
 pub const SCAN_POINTS: usize = 32;
@@ -69,18 +89,31 @@ pub enum Termination {
     MultipleTransitions(Vec<(f64, f64)>),
     /// one change, but from rebound (below) to no rebound (above)
     Inverted(f64, f64),
+    /// the final bracket's lower end did not rebound because a limit ended
+    /// its run (captured), not because it stuck: the transition found may be
+    /// the limit's, not the threshold
+    LowerEndCaptured(Limit),
+    /// rebound everywhere, and without adhesion or preload nothing can stick
+    NothingSticks,
 }
 
 impl std::fmt::Display for Termination {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         match self {
             Termination::Converged => f.write_str("converged"),
-            Termination::NoTransition { rebound: true } => {
-                f.write_str("no transition: rebound over the whole bracket (lower v-lo)")
-            }
-            Termination::NoTransition { rebound: false } => {
-                f.write_str("no transition: no rebound over the whole bracket (raise v-hi)")
-            }
+            Termination::NoTransition { rebound: true } => f.write_str(
+                "no transition: rebound over the whole bracket (move it down: lower v_lo)",
+            ),
+            Termination::NoTransition { rebound: false } => f.write_str(
+                "no transition: no rebound over the whole bracket (move it up: raise v_hi)",
+            ),
+            Termination::LowerEndCaptured(limit) => write!(
+                f,
+                "the bracket's lower end was captured by the {limit} limit, not stuck (raise that limit)"
+            ),
+            Termination::NothingSticks => f.write_str(
+                "no transition: without adhesion or preload nothing sticks, so there is no threshold to find",
+            ),
             Termination::MultipleTransitions(c) => {
                 let list: Vec<String> = c
                     .iter()
@@ -149,6 +182,25 @@ pub fn check_rel_tol(rel_tol: f64) -> Result<()> {
     Ok(())
 }
 
+/// How one impact decided its side of the bracket.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Side {
+    /// the slider came back
+    pub rebound: bool,
+    /// the limit that ended a captured run (its "no rebound" is not sticking)
+    pub limit: Option<Limit>,
+}
+
+impl Side {
+    /// The side of an impact that ended as `outcome` (by `limit` when captured).
+    pub fn of(outcome: Outcome, limit: Option<Limit>) -> Side {
+        Side {
+            rebound: outcome == Outcome::Rebound,
+            limit,
+        }
+    }
+}
+
 /// Finds the transition of `rebounds(v)` in [lo, hi].
 pub fn find(
     lo: f64,
@@ -156,20 +208,34 @@ pub fn find(
     rel_tol: f64,
     rebounds: impl Fn(f64) -> Result<bool> + Sync,
 ) -> Result<Threshold> {
+    find_sides(lo, hi, rel_tol, |v| {
+        Ok(Side {
+            rebound: rebounds(v)?,
+            limit: None,
+        })
+    })
+}
+
+/// Finds the transition of `side(v).rebound` in [lo, hi]; a final bracket
+/// whose lower end was captured by a limit is reported as such, not as converged.
+pub fn find_sides(
+    lo: f64,
+    hi: f64,
+    rel_tol: f64,
+    side: impl Fn(f64) -> Result<Side> + Sync,
+) -> Result<Threshold> {
     check(lo, hi, rel_tol)?;
     let n = SCAN_POINTS;
     let scan: Vec<f64> = (0..n)
         .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
         .collect();
-    let outcomes = scan
+    let sides = scan
         .par_iter()
-        .map(|&v| rebounds(v))
-        .collect::<Result<Vec<bool>>>()?;
-    let changes: Vec<(f64, f64)> = (1..n)
-        .filter(|&i| outcomes[i] != outcomes[i - 1])
-        .map(|i| (scan[i - 1], scan[i]))
+        .map(|&v| side(v))
+        .collect::<Result<Vec<Side>>>()?;
+    let changes: Vec<usize> = (1..n)
+        .filter(|&i| sides[i].rebound != sides[i - 1].rebound)
         .collect();
-    let mut iterations = n;
     let fail = |termination| Threshold {
         v_crit: f64::NAN,
         v_lo: lo,
@@ -179,31 +245,47 @@ pub fn find(
     };
     match changes.as_slice() {
         [] => Ok(fail(Termination::NoTransition {
-            rebound: outcomes[0],
+            rebound: sides[0].rebound,
         })),
-        [(a, b)] if !outcomes[0] => {
-            let (mut a, mut b) = (*a, *b);
-            while (b - a) / b > rel_tol {
-                let m = (a * b).sqrt();
-                if m <= a || m >= b {
-                    break; // a and b are adjacent floats: no narrower bracket exists
-                }
-                iterations += 1;
-                if rebounds(m)? {
-                    b = m;
-                } else {
-                    a = m;
-                }
-            }
-            Ok(Threshold {
-                v_crit: (a * b).sqrt(),
-                v_lo: a,
-                v_hi: b,
-                iterations,
-                termination: Termination::Converged,
-            })
-        }
-        [(a, b)] => Ok(fail(Termination::Inverted(*a, *b))),
-        _ => Ok(fail(Termination::MultipleTransitions(changes))),
+        [i] if !sides[0].rebound => bisect(scan[i - 1], scan[*i], sides[i - 1], rel_tol, n, &side),
+        [i] => Ok(fail(Termination::Inverted(scan[i - 1], scan[*i]))),
+        _ => Ok(fail(Termination::MultipleTransitions(
+            changes.iter().map(|&i| (scan[i - 1], scan[i])).collect(),
+        ))),
     }
+}
+
+/// Bisection in log v of the bracket [a, b] (no rebound at a, whose side is
+/// `side_a`; rebound at b) until (b - a) / b <= rel_tol; `iterations` so far.
+fn bisect(
+    mut a: f64,
+    mut b: f64,
+    mut side_a: Side,
+    rel_tol: f64,
+    mut iterations: usize,
+    side: impl Fn(f64) -> Result<Side>,
+) -> Result<Threshold> {
+    while (b - a) / b > rel_tol {
+        let m = (a * b).sqrt();
+        if m <= a || m >= b {
+            break; // a and b are adjacent floats: no narrower bracket exists
+        }
+        iterations += 1;
+        let s = side(m)?;
+        if s.rebound {
+            b = m;
+        } else {
+            (a, side_a) = (m, s);
+        }
+    }
+    Ok(Threshold {
+        v_crit: (a * b).sqrt(),
+        v_lo: a,
+        v_hi: b,
+        iterations,
+        termination: match side_a.limit {
+            None => Termination::Converged,
+            Some(limit) => Termination::LowerEndCaptured(limit),
+        },
+    })
 }

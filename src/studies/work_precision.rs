@@ -10,8 +10,8 @@
 //! and the exact solution's own tables); RK4 at fixed steps from 4 t_s down to
 //! 4e-3 t_s (also in half decades).
 
-use crate::dynamics::{ExactRun, Method, Scene, Solver, exact, impact};
-use crate::error::{Error, Param, Result};
+use crate::dynamics::{ExactRun, Method, Outcome, Scene, Solver, exact, impact};
+use crate::error::{Error, Param, Result, show};
 use std::time::Instant;
 
 /// One point of the diagram.
@@ -67,6 +67,16 @@ pub fn measure(scene: &Scene, velocity: f64, repeats: usize) -> Result<(Vec<Poin
         return Err(Error::invalid(Param::Repeats, 0, "must be >= 1"));
     }
     let reference = exact::solve(scene, velocity)?;
+    if reference.outcome != Outcome::Rebound {
+        return Err(Error::invalid(
+            Param::Velocity,
+            show(velocity),
+            &format!(
+                "the slider does not come back at this speed (exact solution: {} after {} reversals), so e = 0 for every solver and its error measures nothing: choose a speed above the sticking threshold",
+                reference.outcome, reference.reversals
+            ),
+        ));
+    }
     let mut points = Vec::new();
     let mut failures = Vec::new();
     for solver in configurations() {

@@ -152,6 +152,19 @@ impl ValueFormatter<f64> for Axis {
     fn format(v: &f64) -> String {
         tick_label(*v)
     }
+
+    /// One format per axis: every label in exponent form when any tick would
+    /// need it, so an axis never mixes 0.002 with 5e-4.
+    fn format_ext(&self, v: &f64) -> String {
+        let (a, b) = (self.value(self.lo).abs(), self.value(self.hi).abs());
+        let largest = a.max(b);
+        let smallest_tick = if self.log { a.min(b) } else { largest / 10.0 };
+        if largest >= 1e5 || smallest_tick < 1e-3 {
+            exponent_label(*v)
+        } else {
+            decimal_label(*v)
+        }
+    }
 }
 
 /// Formats a tick value with up to 6 significant digits, in scientific notation outside
@@ -162,14 +175,31 @@ pub(super) fn tick_label(v: f64) -> String {
     }
     let exp = v.abs().log10().floor() as i32;
     if (-3..5).contains(&exp) {
-        let decimals = (5 - exp).max(0) as usize;
-        trim_fraction(&format!("{v:.decimals$}")).into()
+        decimal_label(v)
     } else {
-        let s = format!("{v:.5e}");
-        match s.split_once('e') {
-            Some((mantissa, exp)) => format!("{}e{exp}", trim_fraction(mantissa)),
-            None => s,
-        }
+        exponent_label(v)
+    }
+}
+
+/// `v` in decimals, 6 significant digits.
+fn decimal_label(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let exp = v.abs().log10().floor() as i32;
+    let decimals = (5 - exp).max(0) as usize;
+    trim_fraction(&format!("{v:.decimals$}")).into()
+}
+
+/// `v` in exponent form, 6 significant digits ("5e-4", "1.25e6").
+fn exponent_label(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let s = format!("{v:.5e}");
+    match s.split_once('e') {
+        Some((mantissa, exp)) => format!("{}e{exp}", trim_fraction(mantissa)),
+        None => s,
     }
 }
 

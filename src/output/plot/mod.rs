@@ -68,6 +68,8 @@ pub struct Panel {
     pub log_y: bool,
     /// vertical marker lines at x with a short label (e.g. a sticking threshold)
     pub markers: Vec<(f64, String)>,
+    /// short text labels at data points (x, y), e.g. the tolerance of each point
+    pub notes: Vec<(f64, f64, String)>,
 }
 
 /// Size of one panel in pixels.
@@ -182,6 +184,7 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
         draw_series(&mut chart, index, series)?;
     }
     draw_markers(&mut chart, panel)?;
+    draw_notes(&mut chart, panel)?;
 
     if panel.series.iter().any(|s| !s.label.is_empty()) {
         chart
@@ -318,6 +321,16 @@ fn draw_markers<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, panel: &Panel) -> Result<
                 .map_err(svg_error)?;
         }
     }
+    Ok(())
+}
+
+fn draw_notes<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, panel: &Panel) -> Result<()> {
+    let usable = |p: &&(f64, f64, String)| usable((p.0, p.1), panel.log_x, panel.log_y);
+    chart
+        .draw_series(panel.notes.iter().filter(usable).map(|(x, y, text)| {
+            EmptyElement::at((*x, *y)) + Text::new(text.clone(), (5, -12), ("sans-serif", 11))
+        }))
+        .map_err(svg_error)?;
     Ok(())
 }
 

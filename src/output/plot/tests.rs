@@ -145,11 +145,13 @@ fn log_axes_get_decade_ticks_and_skip_non_positive_values() {
     p.markers = vec![(0.5, "threshold".into()), (-1.0, "hidden".into())];
     let svg = render_one(&p);
     let texts = texts(&svg);
+    // One format per axis: the x axis spans 1e-3 to 100, so every label is in
+    // exponent form (it used to mix 0.001 with 1e-20-style labels elsewhere).
     for tick in [
-        "0.001",
-        "0.01",
-        "1",
-        "100",
+        "1e-3",
+        "1e-2",
+        "1e0",
+        "1e2",
         "1e-20",
         "1e-19",
         "1e-18",
@@ -161,6 +163,10 @@ fn log_axes_get_decade_ticks_and_skip_non_positive_values() {
         );
     }
     assert!(!texts.iter().any(|t| t == "hidden"));
+    assert!(
+        !texts.iter().any(|t| t == "0.001" || t == "100"),
+        "{texts:?}"
+    );
     // the line is broken at the two unusable points: two runs, plus the legend line
     assert_eq!(
         svg.matches(r##"stroke="#1F77B4" stroke-width="2""##)
@@ -231,6 +237,7 @@ fn degenerate_inputs_render_a_frame() {
         ),
         panel("unlabelled", vec![series("", curve(|x| x), Style::Line)]),
         Panel {
+            notes: Vec::new(),
             markers: vec![
                 (nan, "nan".into()),
                 (inf, "inf".into()),
