@@ -64,8 +64,20 @@ pub enum Param {
     Panels,
     /// the name of the surface to use
     SurfaceName,
+    /// target accuracy |e - e_exact| of an impact
+    Accuracy,
     /// a column of a surface (its name in the surfaces CSV, its unit)
     Surface(&'static str, &'static str),
+    /// the x axis of a map (`PARAM=MIN:MAX:N[:log]`)
+    XAxis,
+    /// the y axis of a map
+    YAxis,
+    /// which points of a map this run computes (`K/N`)
+    Shard,
+    /// what a map shows at each point (v_crit or e)
+    Quantity,
+    /// the map files a merge reads
+    MapFiles,
 }
 
 impl Param {
@@ -97,7 +109,13 @@ impl Param {
             Param::Columns => "columns",
             Param::Panels => "panels",
             Param::SurfaceName => "surface",
+            Param::Accuracy => "accuracy",
             Param::Surface(column, _) => column,
+            Param::XAxis => "x axis",
+            Param::YAxis => "y axis",
+            Param::Shard => "shard",
+            Param::Quantity => "quantity",
+            Param::MapFiles => "map files",
         }
     }
 
@@ -119,6 +137,9 @@ impl Param {
             Param::HMin => "h-min",
             Param::HMax => "h-max",
             Param::H => "h",
+            Param::XAxis => "x",
+            Param::YAxis => "y",
+            Param::MapFiles => "FILE",
             other => other.name(),
         }
     }

@@ -49,9 +49,10 @@ pub mod studies;
 
 pub use dynamics::exact::solve as exact;
 pub use dynamics::{
-    ExactRun, Impact, Limit, Method, Outcome, Scene, SceneSpec, Solver, Terms, impact,
+    Engine, ExactRun, Impact, Limit, Method, Outcome, Scene, SceneSpec, Solver, Terms, impact,
+    impact_by,
 };
 pub use error::{Error, Result};
 pub use input::{builtin_surfaces, load_surfaces};
 pub use model::{Contact, ForceLaw, Surface};
-pub use studies::{Engine, Threshold, sweep, threshold, velocities};
+pub use studies::{Threshold, sweep, threshold, velocities};

@@ -78,27 +78,37 @@ pub struct PhysicsArgs {
 /// Integrator flags.
 #[derive(Args, Clone)]
 pub struct SolverArgs {
-    /// time integrator: dopri5, dop853 or rk4 (fixed step)
-    #[arg(long, default_value = "dop853")]
-    pub solver: String,
-    /// relative tolerance
-    #[arg(long, allow_hyphen_values = true, default_value = "1e-12")]
-    pub rtol: f64,
-    /// absolute tolerance (dimensionless h and V)
-    #[arg(long, allow_hyphen_values = true, default_value = "1e-14")]
-    pub atol: f64,
+    /// target accuracy of the COR, |e - e_exact|: picks Dop853's rtol and atol
+    /// from the calibration in the README (1e-9: rtol 1e-12, atol 1e-14)
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-9")]
+    pub accuracy: f64,
+    /// time integrator: dopri5, dop853 or rk4 (fixed step) [default: dop853]
+    #[arg(long)]
+    pub solver: Option<String>,
+    /// relative tolerance, for experts (overrides --accuracy) [default: from --accuracy]
+    #[arg(long, allow_hyphen_values = true)]
+    pub rtol: Option<f64>,
+    /// absolute tolerance, dimensionless h and V, for experts (overrides
+    /// --accuracy) [default: from --accuracy]
+    #[arg(long, allow_hyphen_values = true)]
+    pub atol: Option<f64>,
     /// fixed step for rk4, in units of the time scale t_s
     #[arg(long, allow_hyphen_values = true, default_value = "0.05")]
     pub step: f64,
 }
 
 impl SolverArgs {
-    /// The integrator settings (the solver's name parsed here, where it is typed).
+    /// The integrator settings: from --accuracy, with --solver, --rtol and
+    /// --atol overriding it where given (the solver's name parsed here).
     pub fn solver(&self) -> Result<Solver> {
+        let base = Solver::for_accuracy(self.accuracy)?;
         Ok(Solver {
-            method: self.solver.parse::<Method>()?,
-            rtol: self.rtol,
-            atol: self.atol,
+            method: match &self.solver {
+                Some(name) => name.parse::<Method>()?,
+                None => base.method,
+            },
+            rtol: self.rtol.unwrap_or(base.rtol),
+            atol: self.atol.unwrap_or(base.atol),
             step: self.step,
         })
     }
@@ -123,6 +133,25 @@ impl PhysicsArgs {
             solver,
             max_reversals: self.max_reversals,
             max_time: self.max_time,
+        }
+    }
+}
+
+/// Which solution computes each impact.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EngineArg {
+    /// the ODE integration (any scene)
+    Ode,
+    /// the exact energy solution: no time stepping (no damping)
+    Exact,
+}
+
+impl EngineArg {
+    /// The library's engine.
+    pub fn engine(self) -> gwimpact::Engine {
+        match self {
+            EngineArg::Ode => gwimpact::Engine::Ode,
+            EngineArg::Exact => gwimpact::Engine::Exact,
         }
     }
 }

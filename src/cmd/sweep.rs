@@ -1,7 +1,7 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
 use super::flags::{
-    PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, warn_if_fast,
+    EngineArg, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, warn_if_fast,
 };
 use super::progress::Progress;
 use clap::Args;
@@ -14,7 +14,7 @@ use gwimpact::output::write_atomic;
 use gwimpact::studies::sweep::sweep_each;
 use gwimpact::studies::threshold::{DEFAULT_REL_TOL, Termination};
 use gwimpact::studies::{Monitor, SweepSeries};
-use gwimpact::{Engine, Scene, threshold, velocities};
+use gwimpact::{Scene, threshold, velocities};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -39,6 +39,9 @@ pub struct SweepArgs {
     physics: PhysicsArgs,
     #[command(flatten)]
     solver: SolverArgs,
+    /// which solution computes each impact (exact: no time stepping, no damping)
+    #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
+    engine: EngineArg,
     #[command(flatten)]
     source: SurfaceSource,
     /// write the rows here instead of stdout
@@ -71,7 +74,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
         let mut series = a.plot.as_ref().map(|_| SweepSeries::empty(name));
         let (sc, so) = (SceneColumns::new("", scene), SolverColumns::new(scene));
         let mut past_yield = 0;
-        sweep_each(scene, &vs, &progress, |r| {
+        sweep_each(scene, &vs, a.engine.engine(), &progress, |r| {
             past_yield += usize::from(r.yield_check.is_significant());
             if let Some(s) = &mut series {
                 s.push(r);
@@ -115,7 +118,7 @@ fn v_crit_for_plot(
     if !s.has_transition() || a.v_min >= a.v_max {
         return Ok(None);
     }
-    let t = threshold(scene, a.v_min, a.v_max, DEFAULT_REL_TOL, Engine::Ode)?;
+    let t = threshold(scene, a.v_min, a.v_max, DEFAULT_REL_TOL, a.engine.engine())?;
     if t.termination != Termination::Converged {
         progress.note(&format!("{}: no v_c marked: {}", s.name, t.termination));
         return Ok(None);

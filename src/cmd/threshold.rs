@@ -1,6 +1,6 @@
 //! `gwimpact threshold`: the sticking threshold v_c of one surface or all.
 
-use super::flags::{Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs};
+use super::flags::{EngineArg, Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs};
 use clap::Args;
 use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
@@ -8,7 +8,7 @@ use gwimpact::output::rows::{ThresholdRow, with_scene};
 use gwimpact::output::text::threshold_table;
 use gwimpact::output::{csv_bytes, emit};
 use gwimpact::studies::threshold::{Termination, check};
-use gwimpact::{Engine, Scene, threshold};
+use gwimpact::{Scene, threshold};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -29,6 +29,9 @@ pub struct ThresholdArgs {
     physics: PhysicsArgs,
     #[command(flatten)]
     solver: SolverArgs,
+    /// which solution computes each impact (exact: no time stepping, no damping)
+    #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
+    engine: EngineArg,
     #[command(flatten)]
     source: SurfaceSource,
     /// print a table or CSV; the iter column counts the impacts simulated
@@ -53,7 +56,7 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
     let mut results = Vec::new();
     let mut failed = Vec::new();
     for scene in &scenes {
-        let t = threshold(scene, a.v_lo, a.v_hi, a.rel_tol, Engine::Ode)?;
+        let t = threshold(scene, a.v_lo, a.v_hi, a.rel_tol, a.engine.engine())?;
         let name = scene.surface().name.clone();
         if t.termination != Termination::Converged {
             eprintln!("{name}: {}", t.termination);

@@ -6,9 +6,9 @@ use super::flags::{
 use clap::Args;
 use gwimpact::error::{Error, Param, Result};
 use gwimpact::output::figures::work_precision_figure;
-use gwimpact::output::rows::{SceneColumns, WorkPrecisionRow};
+use gwimpact::output::rows::{CalibrationRow, SceneColumns, WorkPrecisionRow};
 use gwimpact::output::{csv_bytes, emit, write_atomic};
-use gwimpact::studies::work_precision::measure;
+use gwimpact::studies::work_precision::{calibrate, measure};
 use gwimpact::{Scene, Solver};
 use std::path::PathBuf;
 
@@ -33,6 +33,11 @@ pub struct WorkPrecisionArgs {
     /// draw the log-log error against time diagram
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// instead: check the --accuracy calibration (rtol = accuracy / 1000) at
+    /// accuracies 1e-6 ... 1e-11 (below 1e-9 not promised) over 200 speeds from 0.3 to 30 v_c (a cluster
+    /// just above v_c) against the exact solution (--velocity is not used)
+    #[arg(long)]
+    calibrate: bool,
 }
 
 /// The most timed runs per configuration (49 configurations are measured).
@@ -56,6 +61,15 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     scene
         .require_conservative("work-precision")
         .map_err(|e| e.with_hint("leave out --damping"))?;
+    if a.calibrate {
+        let accuracies = [1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11];
+        let sc = SceneColumns::new("", &scene);
+        let rows: Vec<_> = calibrate(&scene, &accuracies)?
+            .iter()
+            .map(|c| (CalibrationRow::new(c), &sc))
+            .collect();
+        return emit(a.out.as_deref(), &csv_bytes(&rows)?);
+    }
     let (points, failures) = measure(&scene, a.velocity, a.repeats)?;
     for f in &failures {
         eprintln!(

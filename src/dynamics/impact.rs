@@ -52,28 +52,114 @@ pub struct Impact {
     pub stats: Stats,
 }
 
+/// Which solution computes an impact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Engine {
+    /// the ODE integration ([`impact`]), any scene
+    Ode,
+    /// the exact energy solution ([`super::exact::solve`]): no time stepping,
+    /// no time history; scenes without rate-dependent terms only
+    Exact,
+}
+
+impl std::fmt::Display for Engine {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Engine::Ode => "ode",
+            Engine::Exact => "exact",
+        })
+    }
+}
+
+/// One impact of `scene` at `velocity` [m/s] by `engine`. With
+/// [`Engine::Exact`] the columns that need a time history are NaN
+/// (contact_time, time) or zero (stats), and a captured run is captured by the
+/// reversal limit (the exact solution has no time).
+pub fn impact_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Impact> {
+    match engine {
+        Engine::Ode => impact(scene, velocity, None),
+        Engine::Exact => {
+            let x = super::exact::solve(scene, velocity)?;
+            let time_history = Ends {
+                v_out: x.v_out,
+                contact_time: f64::NAN,
+                tau_end: f64::NAN,
+                limit: (x.outcome == Outcome::Captured).then_some(Limit::Reversals),
+                stats: Stats::default(),
+            };
+            Ok(assemble(
+                scene,
+                velocity,
+                x.outcome,
+                x.h_min,
+                x.reversals,
+                x.h_final,
+                time_history,
+            ))
+        }
+    }
+}
+
 /// Runs one impact of `scene` at speed `velocity` [m/s]; `trace` collects
 /// every accepted step and event when given.
 pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>) -> Result<Impact> {
     check_speed(Param::Velocity, velocity)?;
-    let dl = scene.dimless();
     let spec = scene.spec();
-    let law = scene.law();
-    let v_in = velocity / scene.velocity_scale();
     let sim = Simulator {
-        law,
-        scene: dl,
-        v_in,
+        law: scene.law(),
+        scene: scene.dimless(),
+        v_in: velocity / scene.velocity_scale(),
         solver: spec.solver,
         max_reversals: spec.max_reversals,
     };
     let run = sim.run(trace)?;
-    let e = if run.outcome == Outcome::Rebound {
-        run.v_out / v_in
+    let ends = Ends {
+        v_out: run.v_out,
+        contact_time: run.contact_time,
+        tau_end: run.tau_end,
+        limit: run.limit,
+        stats: run.stats,
+    };
+    Ok(assemble(
+        scene,
+        velocity,
+        run.outcome,
+        run.h_min,
+        run.reversals,
+        run.h_final,
+        ends,
+    ))
+}
+
+/// What only a run in time (or its end) knows, dimensionless.
+struct Ends {
+    v_out: f64,
+    contact_time: f64,
+    tau_end: f64,
+    limit: Option<Limit>,
+    stats: Stats,
+}
+
+/// The SI impact of a dimensionless run: the three CORs and the yield check.
+fn assemble(
+    scene: &Scene,
+    velocity: f64,
+    outcome: Outcome,
+    h_min: f64,
+    reversals: u32,
+    h_final: f64,
+    ends: Ends,
+) -> Impact {
+    let dl = scene.dimless();
+    let spec = scene.spec();
+    let law = scene.law();
+    let v_in = velocity / scene.velocity_scale();
+    let e = if outcome == Outcome::Rebound {
+        ends.v_out / v_in
     } else {
         0.0
     };
-    let (w_d, w_r) = stored_and_returned(law, run.h_min, dl.h0, dl.preload);
+    let (w_d, w_r) = stored_and_returned(law, h_min, dl.h0, dl.preload);
     let e_energy = if w_d > 0.0 {
         (w_r.max(0.0) / w_d).sqrt()
     } else {
@@ -85,26 +171,26 @@ pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>)
         if !spec.adhesion {
             g.b0 = 0.0;
         }
-        quasi_static::works(&g, run.h_min).e
+        quasi_static::works(&g, h_min).e
     });
-    Ok(Impact {
-        outcome: run.outcome,
+    Impact {
+        outcome,
         velocity,
-        v_out: run.v_out * scene.velocity_scale(),
+        v_out: ends.v_out * scene.velocity_scale(),
         e,
         e_energy,
         e_paper,
-        h_min: run.h_min,
-        d_min: run.h_min * surface.sigma,
-        reversals: run.reversals,
-        h_final: run.h_final,
-        contact_time: run.contact_time * scene.time_scale(),
-        peak_force: law.load(run.h_min) * scene.force_scale(),
-        time: run.tau_end * scene.time_scale(),
-        yield_check: YieldCheck::at(surface, spec.contact, spec.area, run.h_min),
-        limit: run.limit,
-        stats: run.stats,
-    })
+        h_min,
+        d_min: h_min * surface.sigma,
+        reversals,
+        h_final,
+        contact_time: ends.contact_time * scene.time_scale(),
+        peak_force: law.load(h_min) * scene.force_scale(),
+        time: ends.tau_end * scene.time_scale(),
+        yield_check: YieldCheck::at(surface, spec.contact, spec.area, h_min),
+        limit: ends.limit,
+        stats: ends.stats,
+    }
 }
 
 /// (W_d, W_r): the work stored on loading from h0 to h_min and returned on unloading.

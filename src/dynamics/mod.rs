@@ -19,7 +19,7 @@ pub mod solver;
 mod strokes;
 
 pub use exact::ExactRun;
-pub use impact::{Impact, impact};
+pub use impact::{Engine, Impact, impact, impact_by};
 pub use results::{Limit, Outcome, Stats, TraceKind, TracePoint};
 pub use scene::{Dimless, Scene, SceneSpec, Terms};
 pub use solver::{Method, Solver};

@@ -65,7 +65,46 @@ impl Default for Solver {
     }
 }
 
+/// The default target accuracy |e - e_exact| of [`Solver::for_accuracy`].
+pub const DEFAULT_ACCURACY: f64 = 1e-9;
+
+/// rtol = accuracy / ACCURACY_PER_RTOL for Dop853. Calibration (README,
+/// `work-precision --calibrate`): over 3 surfaces x 3000 speeds from 1e-3 to
+/// 1 m/s the largest |e - e_energy| was 6.8e-10 at rtol 1e-12, 3.5e-9 at
+/// 3e-12 and 3.3e-8 at 1e-10, i.e. at most ~1200 rtol; 1000 keeps the default
+/// (1e-9 -> rtol 1e-12, atol 1e-14) and is checked over 3 surfaces x 200
+/// speeds from 0.3 to 30 v_c against the exact solution (tests/accuracy.rs).
+pub const ACCURACY_PER_RTOL: f64 = 1e3;
+
+/// The most accurate target [`Solver::for_accuracy`] promises. Below it the
+/// calibration fails (at 1e-10 the worst error over the calibration speeds is
+/// 2.3e-10 on `intermediate`, at 1e-11 1.5e-11): event location and the
+/// tables set a floor near 1e-10, which rtol alone does not move. Tighter runs
+/// remain possible with `--rtol`/`--atol`, without the promise.
+pub const BEST_ACCURACY: f64 = 1e-9;
+
 impl Solver {
+    /// Dop853 with the tolerances that keep |e - e_exact| below `accuracy`
+    /// (rtol = accuracy / [`ACCURACY_PER_RTOL`], atol = rtol / 100: h and V are
+    /// O(0.01) to O(100)).
+    pub fn for_accuracy(accuracy: f64) -> Result<Solver> {
+        if accuracy.is_finite() && accuracy < BEST_ACCURACY {
+            return Err(Error::invalid(
+                Param::Accuracy,
+                crate::error::show(accuracy),
+                "must be >= 1e-9, the best accuracy the calibration guarantees (set --rtol and --atol for tighter runs, without a guarantee)",
+            ));
+        }
+        crate::error::in_range(Param::Accuracy, accuracy, BEST_ACCURACY, 0.1)?;
+        let rtol = accuracy / ACCURACY_PER_RTOL;
+        Ok(Solver {
+            method: Method::Dop853,
+            rtol,
+            atol: rtol / 100.0,
+            ..Solver::default()
+        })
+    }
+
     /// Checks the tolerances (and the RK4 step) are usable.
     pub fn check(&self) -> Result<()> {
         for (param, v, lo) in [

@@ -451,3 +451,34 @@ impl WorkPrecisionRow {
         }
     }
 }
+
+/// One row of `work-precision --calibrate`.
+#[derive(Debug, Clone, Serialize)]
+pub struct CalibrationRow {
+    /// the target |e - e_exact| (`--accuracy`)
+    pub accuracy: f64,
+    /// the Dop853 rtol it picks (atol = rtol / 100)
+    pub rtol: f64,
+    /// the largest |e - e_exact| over the rebounds
+    pub worst_error_e: f64,
+    /// the median |e - e_exact|
+    pub median_error_e: f64,
+    /// rebounds compared
+    pub rebounds: usize,
+    /// runs whose outcome or reversals differ from the exact solution's
+    pub mismatches: usize,
+}
+
+impl CalibrationRow {
+    /// The row of one calibration point.
+    pub fn new(c: &crate::studies::work_precision::Calibration) -> CalibrationRow {
+        CalibrationRow {
+            accuracy: c.accuracy,
+            rtol: c.rtol,
+            worst_error_e: c.worst,
+            median_error_e: c.median,
+            rebounds: c.rebounds,
+            mismatches: c.mismatches,
+        }
+    }
+}

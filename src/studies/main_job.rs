@@ -7,9 +7,9 @@
 //! [`JobReport`] and the others still run. Writing the report is the caller's
 //! business (the CLI: `output::job`).
 
-use super::threshold::{self, Engine, Termination, Threshold};
+use super::threshold::{self, Termination, Threshold};
 use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
-use crate::dynamics::{Impact, Scene, SceneSpec, impact};
+use crate::dynamics::{Engine, Impact, Scene, SceneSpec, impact};
 use crate::error::{Error, Result};
 use crate::model::surface::select;
 use crate::model::{Surface, Works, quasi_static};

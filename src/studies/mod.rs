@@ -18,7 +18,7 @@ pub mod work_precision;
 pub use claims::{Claim, claims};
 pub use series::SweepSeries;
 pub use sweep::{sweep, velocities};
-pub use threshold::{Engine, Termination, Threshold, threshold};
+pub use threshold::{Termination, Threshold, threshold};
 
 /// What a long study reports to, and asks whether to stop.
 pub trait Monitor: Sync {

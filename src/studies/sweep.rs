@@ -6,7 +6,7 @@
 
 use super::Monitor;
 use crate::dynamics::scene::check_speed;
-use crate::dynamics::{Impact, Scene, impact};
+use crate::dynamics::{Engine, Impact, Scene, impact_by};
 use crate::error::{Error, Param, Result};
 use rayon::prelude::*;
 
@@ -58,21 +58,26 @@ pub const CHUNK: usize = 4096;
 /// finished impact and can stop the sweep (the result is then `Err(Interrupted)`).
 pub fn sweep(scene: &Scene, velocities: &[f64], monitor: &dyn Monitor) -> Result<Vec<Impact>> {
     let mut out = Vec::with_capacity(velocities.len());
-    sweep_each(scene, velocities, monitor, |r| {
+    sweep_each(scene, velocities, Engine::Ode, monitor, |r| {
         out.push(r.clone());
         Ok(())
     })?;
     Ok(out)
 }
 
-/// As [`sweep`], but hands each impact to `each` in input order instead of
-/// keeping them: [`CHUNK`] speeds run in parallel, then are passed on.
+/// As [`sweep`], by `engine`, handing each impact to `each` in input order
+/// instead of keeping them: [`CHUNK`] speeds run in parallel, then are passed on.
 pub fn sweep_each(
     scene: &Scene,
     velocities: &[f64],
+    engine: Engine,
     monitor: &dyn Monitor,
     mut each: impl FnMut(&Impact) -> Result<()>,
 ) -> Result<()> {
+    if engine == Engine::Exact {
+        scene.require_conservative("an exact sweep")?;
+        scene.energy(); // built once here, not by every task
+    }
     for chunk in velocities.chunks(CHUNK) {
         let impacts: Vec<Impact> = chunk
             .par_iter()
@@ -80,7 +85,7 @@ pub fn sweep_each(
                 if monitor.cancelled() {
                     return Err(Error::Interrupted);
                 }
-                let r = impact(scene, v, None)?;
+                let r = impact_by(scene, v, engine)?;
                 monitor.step();
                 Ok(r)
             })

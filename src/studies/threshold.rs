@@ -8,27 +8,9 @@
 //! the natural root finder: no smoother bracketing method applies to a step.
 
 use crate::dynamics::scene::check_speed;
-use crate::dynamics::{Limit, Outcome, Scene, exact, impact};
+use crate::dynamics::{Engine, Limit, Outcome, Scene, exact, impact};
 use crate::error::{Error, Param, Result, show};
 use rayon::prelude::*;
-
-/// Which solution decides each outcome.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Engine {
-    /// the ODE integration ([`impact()`])
-    Ode,
-    /// the exact energy solution ([`exact::solve`]; no rate-dependent terms)
-    Exact,
-}
-
-impl std::fmt::Display for Engine {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(match self {
-            Engine::Ode => "ode",
-            Engine::Exact => "exact",
-        })
-    }
-}
 
 /// The sticking threshold of `scene` in [lo, hi], each outcome decided by `engine`.
 pub fn threshold(

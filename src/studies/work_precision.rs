@@ -152,3 +152,81 @@ fn time_one(
             && first.reversals == reference.reversals,
     })
 }
+
+/// One row of the accuracy calibration: at target `accuracy` (rtol =
+/// accuracy / 1000), the worst and median |e - e_exact| over the speeds given.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Calibration {
+    /// the target |e - e_exact|
+    pub accuracy: f64,
+    /// the rtol it picks
+    pub rtol: f64,
+    /// the largest |e - e_exact| over the rebounds
+    pub worst: f64,
+    /// the median
+    pub median: f64,
+    /// rebounds compared
+    pub rebounds: usize,
+    /// runs whose outcome or reversal count differed from the exact solution's
+    pub mismatches: usize,
+}
+
+/// The speeds of the calibration: 150 geometric ones over [0.3, 30] v_c and
+/// 50 in (v_c, 1.01 v_c], where e ~ sqrt(v - v_c) is most sensitive.
+pub fn calibration_speeds(v_c: f64) -> Vec<f64> {
+    let wide = (0..150).map(|i| 0.3 * v_c * 100f64.powf(i as f64 / 149.0));
+    let near = (1..=50).map(|i| v_c * (1.0 + 1e-2 * (i as f64 / 50.0).powi(2)));
+    wide.chain(near).collect()
+}
+
+/// Checks [`Solver::for_accuracy`] on `scene` (conservative) at every target
+/// in `accuracies`, over [`calibration_speeds`] around the exact v_c.
+pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> {
+    use rayon::prelude::*;
+    scene.require_conservative("the calibration")?;
+    let v_c =
+        crate::studies::threshold(scene, 1e-4, 10.0, 1e-9, crate::dynamics::Engine::Exact)?.v_crit;
+    let speeds = calibration_speeds(v_c);
+    let reference = speeds
+        .iter()
+        .map(|&v| exact::solve(scene, v))
+        .collect::<Result<Vec<_>>>()?;
+    accuracies
+        .iter()
+        .map(|&accuracy| {
+            // rtol straight from the calibration, below the accuracy that
+            // for_accuracy promises too, to show where the promise would fail
+            let rtol = accuracy / crate::dynamics::solver::ACCURACY_PER_RTOL;
+            let solver = Solver {
+                rtol,
+                atol: rtol / 100.0,
+                ..Solver::default()
+            };
+            let s = scene.with_solver(solver)?;
+            let runs = speeds
+                .par_iter()
+                .map(|&v| impact(&s, v, None))
+                .collect::<Result<Vec<_>>>()?;
+            let mismatches = runs
+                .iter()
+                .zip(&reference)
+                .filter(|(r, x)| r.outcome != x.outcome || r.reversals != x.reversals)
+                .count();
+            let mut errors: Vec<f64> = runs
+                .iter()
+                .zip(&reference)
+                .filter(|(r, _)| r.outcome == Outcome::Rebound)
+                .map(|(r, x)| (r.e - x.e).abs())
+                .collect();
+            errors.sort_by(f64::total_cmp);
+            Ok(Calibration {
+                accuracy,
+                rtol: s.spec().solver.rtol,
+                worst: errors.last().copied().unwrap_or(0.0),
+                median: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
+                rebounds: errors.len(),
+                mismatches,
+            })
+        })
+        .collect()
+}
