@@ -1,0 +1,419 @@
+//! `gwimpact` for Python: the library's studies as functions that take the
+//! CLI's flags as keywords (SI units, same names with `_` for `-`, same
+//! defaults) and return the CLI's CSV columns as dicts.
+//!
+//! ```text
+//! surfaces(path=None)                       -> {name: Surface}             gwimpact surfaces
+//! velocities(v_min, v_max, points, log)     -> float64 array               (the sweep grid)
+//! simulate(surface, velocity, **scene)      -> {column: scalar}            gwimpact simulate --format csv
+//! sweep(surface, velocities, **scene)       -> {column: array}             gwimpact sweep
+//! threshold(surface, **scene)               -> {column: scalar}            gwimpact threshold --format csv
+//! curves(surface, h=None)                   -> {column: array}             gwimpact curves --format csv
+//! work_precision(surface, velocity, ...)    -> {column: array}             gwimpact work-precision
+//! ```
+//! The columns come from the library's serde row structs (`columns.rs`), so
+//! they follow the CSV when it changes. Errors carry the CLI's message
+//! (`errors.rs`); studies run with the GIL released and stop on Ctrl-C
+//! (`detach.rs`); scene keywords are parsed in `scene.rs`.
+
+mod columns;
+mod detach;
+mod errors;
+mod scene;
+mod surface;
+
+use columns::Columns;
+use detach::{detached, released};
+use errors::to_py;
+use gwimpact::dynamics::scene::check_speed;
+use gwimpact::error::{Error, Param, in_range};
+use gwimpact::model::Works;
+use gwimpact::model::quasi_static::{grid, works};
+use gwimpact::output::rows::{
+    ImpactRow, SceneColumns, ThresholdRow, WorkPrecisionRow, curves_rows, trace_rows, with_scene,
+};
+use gwimpact::studies::sweep::MAX_POINTS;
+use gwimpact::studies::threshold::{Termination, check};
+use gwimpact::studies::work_precision::measure;
+use gwimpact::{Engine, Solver, impact, load_surfaces};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyUserWarning, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use scene::{one_surface, surfaces_of};
+use std::ffi::CString;
+use std::path::PathBuf;
+use surface::PySurface;
+
+pyo3::create_exception!(
+    gwimpact,
+    YieldWarning,
+    PyUserWarning,
+    "Summits driven past the CEB yield interference: the elastic model is past its validity (see the yield_fraction column)."
+);
+
+/// The largest |h| of `curves`, as the CLI's.
+const MAX_H: f64 = 1000.0;
+
+/// The most timed runs per work-precision configuration, as the CLI's.
+const MAX_REPEATS: i64 = 1000;
+
+/// Issues `message` as a Python warning of `category`, pointing at the caller.
+fn warn<'py>(py: Python<'py>, category: &Bound<'py, PyAny>, message: &str) -> PyResult<()> {
+    let text = CString::new(message.replace('\0', " ")).expect("no NUL left");
+    PyErr::warn(py, category, &text, 1)
+}
+
+/// {name: Surface}: the surfaces of the CSV at `path` (columns name,eta,R,sigma,gamma,K,Y,eps,t
+/// in SI units, as `cases/surfaces.csv`), or the built-in Table 1 (smooth,
+/// intermediate, supersmooth), by name, in file order.
+#[pyfunction]
+#[pyo3(signature = (path = None))]
+fn surfaces(py: Python<'_>, path: Option<PathBuf>) -> PyResult<Bound<'_, PyDict>> {
+    let list = load_surfaces(path.as_deref()).map_err(to_py)?;
+    let d = PyDict::new(py);
+    for s in list {
+        d.set_item(s.name.clone(), PySurface { inner: s })?;
+    }
+    Ok(d)
+}
+
+/// A float64 array, the sweep grid of the CLI's `--v-min --v-max --points [--log]`: `points`
+/// speeds [m/s] from v_min to v_max, evenly spaced or geometric (log).
+#[pyfunction]
+#[pyo3(signature = (v_min, v_max, points, log = false))]
+fn velocities(
+    py: Python<'_>,
+    v_min: f64,
+    v_max: f64,
+    points: i64,
+    log: bool,
+) -> PyResult<Bound<'_, PyArray1<f64>>> {
+    let points = usize::try_from(points)
+        .map_err(|_| to_py(Error::invalid(Param::Points, points, "must be >= 1")))?;
+    let vs = gwimpact::velocities(v_min, v_max, points, log).map_err(to_py)?;
+    Ok(PyArray1::from_vec(py, vs))
+}
+
+/// One impact at speed `velocity` [m/s] towards the disk: the row of
+/// `gwimpact simulate --format csv` as {column: value} (floats, ints, bools,
+/// str; an empty optional number is NaN).
+///
+/// surface   a name (looked up in `surfaces`, a CSV path, or the built-in
+///           Table 1) or a Surface
+/// exact     also solve the impact exactly (energy solution, no time
+///           stepping): adds outcome_exact, e_exact, h_min_exact, reversals_exact
+/// trace     adds "trace": {t [s], d [m], h [sigma], v [m/s], force [N],
+///           branch, kinetic_energy [J], energy_lost [J], kind: array}, one
+///           entry per accepted step and located event
+/// **scene   mass [kg] = 1.6e-6, area [m^2] = 1e-8, start_gap [m] = 6.5e-9,
+///           contact = "gw" | "sphere", adhesion = True, damping [N s/m] = None,
+///           preload [N] = None, max_reversals = 1000, max_time [s] = None
+///           (1e-3 s or 1e6 time scales t_s, whichever is longer),
+///           solver = "dop853" | "dopri5" | "rk4", rtol = 1e-12, atol = 1e-14,
+///           step [t_s] = 0.05 (rk4), accuracy = 1e-9 (the target |e - e_exact|; picks
+///           rtol and atol as --accuracy does; rtol/atol override it)
+///
+/// e = v_out / v_in (0 unless rebound); e_energy = sqrt(W_r / W_d) at the
+/// simulated h_min; e_paper = W_r*/W_d* (the paper's energy ratio, compare
+/// with e^2). h in units of sigma, the rest SI. A YieldWarning tells when
+/// summits pass yield.
+#[pyfunction]
+#[pyo3(signature = (surface, velocity, *, surfaces = None, exact = false, trace = false, **scene))]
+fn simulate<'py>(
+    py: Python<'py>,
+    surface: &Bound<'py, PyAny>,
+    velocity: f64,
+    surfaces: Option<PathBuf>,
+    exact: bool,
+    trace: bool,
+    scene: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = scene::spec("simulate", scene, true)?;
+    check_speed(Param::Velocity, velocity).map_err(to_py)?;
+    let surface = one_surface("simulate", surface, surfaces)?;
+    let (row, trace_rows, warning) = released(py, || {
+        let scene = scene::scene(&surface, &spec)?;
+        if exact {
+            scene
+                .require_conservative("--exact")
+                .map_err(|e| e.with_hint("leave out --damping or --exact"))?;
+        }
+        let mut points = trace.then(Vec::new);
+        let r = impact(&scene, velocity, points.as_mut())?;
+        let mut row = ImpactRow::new(&scene, &r);
+        if exact {
+            row = row.with_exact(&gwimpact::exact(&scene, velocity)?);
+        }
+        let trace = points.map(|p| trace_rows(&scene, velocity, &p));
+        let warning = r.yield_check.is_significant().then(|| {
+            let w = r.yield_check.warning();
+            w.strip_prefix("warning: ").unwrap_or(&w).to_string()
+        });
+        Ok((with_scene("", &scene, [row]), trace, warning))
+    })?;
+    let d = Columns::of(&row)?.to_row(py, 0)?;
+    if let Some(t) = trace_rows {
+        d.set_item("trace", Columns::of(&t)?.to_arrays(py)?)?;
+    }
+    if let Some(w) = warning {
+        warn(py, &py.get_type::<YieldWarning>(), &w)?;
+    }
+    Ok(d)
+}
+
+/// One impact per speed of `velocities` (any 1-D array-like, m/s), in
+/// parallel with the GIL released, in input order: the rows of `gwimpact
+/// sweep` as {column: array} (float64, int64, bool, or object arrays of str;
+/// an empty optional number is NaN), ready for pandas.DataFrame. `surface`
+/// may be "all" (the surfaces' rows one after the other). Keywords as
+/// simulate's. Ctrl-C stops it (KeyboardInterrupt).
+#[pyfunction]
+#[pyo3(signature = (surface, velocities, *, surfaces = None, **scene))]
+fn sweep<'py>(
+    py: Python<'py>,
+    surface: &Bound<'py, PyAny>,
+    velocities: &Bound<'py, PyAny>,
+    surfaces: Option<PathBuf>,
+    scene: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = scene::spec("sweep", scene, true)?;
+    let vs = speeds(velocities)?;
+    let chosen = surfaces_of(surface, surfaces)?;
+    let (rows, warnings) = detached(py, |stop| {
+        // every scene is validated (and its law built) before any impact
+        let scenes = chosen
+            .iter()
+            .map(|s| scene::scene(s, &spec))
+            .collect::<gwimpact::Result<Vec<_>>>()?;
+        let mut rows = Vec::with_capacity(vs.len() * scenes.len());
+        let mut warnings = Vec::new();
+        for scene in &scenes {
+            let impacts = gwimpact::sweep(scene, &vs, stop)?;
+            let past_yield = impacts
+                .iter()
+                .filter(|r| r.yield_check.is_significant())
+                .count();
+            if past_yield > 0 {
+                warnings.push(format!(
+                    "{}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
+                    scene.surface().name,
+                    impacts.len()
+                ));
+            }
+            rows.extend(with_scene(
+                "",
+                scene,
+                impacts.iter().map(|r| ImpactRow::new(scene, r)),
+            ));
+        }
+        Ok((rows, warnings))
+    })?;
+    let d = Columns::of(&rows)?.to_arrays(py)?;
+    for w in warnings {
+        warn(py, &py.get_type::<YieldWarning>(), &w)?;
+    }
+    Ok(d)
+}
+
+/// The speeds of a sweep: a 1-D array of float64, each checked as an impact
+/// speed, with the CLI's limits on their number.
+fn speeds(velocities: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let np = velocities.py().import("numpy")?;
+    let a = np.call_method1("asarray", (velocities, "float64"))?;
+    let a = a.cast::<PyArray1<f64>>().map_err(|_| {
+        let shape = a
+            .getattr("shape")
+            .map(|s| s.to_string())
+            .unwrap_or_default();
+        PyValueError::new_err(format!(
+            "argument 'velocities': must be 1-D (a list or array of speeds in m/s), got shape {shape}"
+        ))
+    })?;
+    let ro: PyReadonlyArray1<'_, f64> = a.readonly();
+    let vs = ro.as_array().to_vec();
+    if vs.is_empty() {
+        return Err(to_py(Error::invalid(Param::Points, 0, "must be >= 1")));
+    }
+    if ro.len() > MAX_POINTS {
+        return Err(to_py(Error::invalid(
+            Param::Points,
+            vs.len(),
+            &format!("at most {MAX_POINTS} per sweep (split the range)"),
+        )));
+    }
+    for &v in &vs {
+        check_speed(Param::Velocity, v).map_err(to_py)?;
+    }
+    Ok(vs)
+}
+
+/// The sticking threshold v_c [m/s] of one surface: the speed where the
+/// outcome changes from stuck or captured (below) to rebound (above). A
+/// 32-speed geometric scan of [v_lo, v_hi] then bisection in log v until
+/// (v_hi - v_lo) / v_hi <= rel_tol. Returns the row of `gwimpact threshold
+/// --format csv` (v_crit is NaN unless the search converged; a
+/// RuntimeWarning says why). Keywords as simulate's.
+#[pyfunction]
+#[pyo3(signature = (surface, *, v_lo = 1e-3, v_hi = 1.0, rel_tol = 1e-6, surfaces = None, **scene))]
+fn threshold<'py>(
+    py: Python<'py>,
+    surface: &Bound<'py, PyAny>,
+    v_lo: f64,
+    v_hi: f64,
+    rel_tol: f64,
+    surfaces: Option<PathBuf>,
+    scene: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = scene::spec("threshold", scene, true)?;
+    check(v_lo, v_hi, rel_tol).map_err(to_py)?;
+    let surface = one_surface("threshold", surface, surfaces)?;
+    let (t, row) = detached(py, |_| {
+        let scene = scene::scene(&surface, &spec)?;
+        let t = gwimpact::threshold(&scene, v_lo, v_hi, rel_tol, Engine::Ode)?;
+        let row = with_scene("", &scene, [ThresholdRow::new(&surface.name, &t)]);
+        Ok((t, row))
+    })?;
+    if t.termination != Termination::Converged {
+        let category = py.get_type::<pyo3::exceptions::PyRuntimeWarning>();
+        warn(
+            py,
+            &category,
+            &format!("{}: {}", surface.name, t.termination),
+        )?;
+    }
+    Columns::of(&row)?.to_row(py, 0)
+}
+
+/// The paper's quasi-static works against mean separation h = d / sigma
+/// (its Figs. 3-6), in units of A_n K sigma: W_d1*, W_d2*, W_d* = W_d1* +
+/// W_d2*, W_l* = 2 pi A0 B0 I_1(h), W_r* = W_d* - W_l* and e_paper = W_r* /
+/// W_d* (columns wd1, wd2, wd, wl, wr, e), at the h of the 1-D array-like `h`
+/// or on the grid of `points` from h_min to h_max. |h| <= 1000. `surface`
+/// may be "all".
+#[pyfunction]
+#[pyo3(signature = (surface, h = None, *, h_min = -3.0, h_max = 3.0, points = 121, surfaces = None))]
+fn curves<'py>(
+    py: Python<'py>,
+    surface: &Bound<'py, PyAny>,
+    h: Option<&Bound<'py, PyAny>>,
+    h_min: f64,
+    h_max: f64,
+    points: i64,
+    surfaces: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let hs = match h {
+        Some(h) => {
+            let np = py.import("numpy")?;
+            let a =
+                np.call_method1("atleast_1d", (np.call_method1("asarray", (h, "float64"))?,))?;
+            let a = a.cast::<PyArray1<f64>>().map_err(|_| {
+                PyValueError::new_err("argument 'h': must be a number or a 1-D list or array")
+            })?;
+            let hs = a.readonly().as_array().to_vec();
+            if hs.is_empty() {
+                return Err(to_py(Error::invalid(
+                    Param::H,
+                    "[]",
+                    "empty list (give at least one h)",
+                )));
+            }
+            for &x in &hs {
+                in_range(Param::H, x, -MAX_H, MAX_H).map_err(to_py)?;
+            }
+            hs
+        }
+        None => {
+            let points = usize::try_from(points)
+                .map_err(|_| to_py(Error::invalid(Param::Points, points, "must be >= 2")))?;
+            let hs = grid(h_min, h_max, points).map_err(to_py)?;
+            in_range(Param::HMin, h_min, -MAX_H, MAX_H).map_err(to_py)?;
+            in_range(Param::HMax, h_max, -MAX_H, MAX_H).map_err(to_py)?;
+            hs
+        }
+    };
+    let chosen = surfaces_of(surface, surfaces)?;
+    // sequential (the CLI's is parallel): 121 points of 3 surfaces take ~10 ms
+    let rows = detached(py, |_| {
+        let curves: Vec<(String, Vec<Works>)> = chosen
+            .iter()
+            .map(|s| {
+                let g = s.groups();
+                (s.name.clone(), hs.iter().map(|&h| works(&g, h)).collect())
+            })
+            .collect();
+        Ok(curves_rows(&curves))
+    })?;
+    Columns::of(&rows)?.to_arrays(py)
+}
+
+/// Error of e and h_min against the exact energy solution, against the
+/// median wall time of one impact [s] over `repeats` timed runs, for every
+/// integrator: dopri5 and dop853 at rtol = atol = 1e-3 ... 1e-13 in half
+/// decades, rk4 at steps 4 ... 4e-3 t_s. The rows of `gwimpact
+/// work-precision`. Physics keywords as simulate's (no solver keywords; no
+/// damping: the exact solution needs a conservative scene). A configuration
+/// that fails is left out with a RuntimeWarning.
+#[pyfunction]
+#[pyo3(signature = (surface, velocity, *, repeats = 15, surfaces = None, **physics))]
+fn work_precision<'py>(
+    py: Python<'py>,
+    surface: &Bound<'py, PyAny>,
+    velocity: f64,
+    repeats: i64,
+    surfaces: Option<PathBuf>,
+    physics: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = scene::spec("work_precision", physics, false)?;
+    check_speed(Param::Velocity, velocity).map_err(to_py)?;
+    if !(1..=MAX_REPEATS).contains(&repeats) {
+        return Err(to_py(Error::invalid(
+            Param::Repeats,
+            repeats,
+            &format!("must be in [1, {MAX_REPEATS}]"),
+        )));
+    }
+    let surface = one_surface("work_precision", surface, surfaces)?;
+    let spec = gwimpact::SceneSpec {
+        solver: Solver::default(),
+        ..spec
+    };
+    let (points, failures, sc) = detached(py, |_| {
+        let scene = scene::scene(&surface, &spec)?;
+        scene
+            .require_conservative("work-precision")
+            .map_err(|e| e.with_hint("leave out --damping"))?;
+        let (points, failures) = measure(&scene, velocity, repeats as usize)?;
+        Ok((points, failures, SceneColumns::new("", &scene)))
+    })?;
+    let category = py.get_type::<pyo3::exceptions::PyRuntimeWarning>();
+    for f in &failures {
+        let text = format!("{} at {:e} left out: {}", f.solver, f.tolerance, f.reason);
+        warn(py, &category, &text)?;
+    }
+    let rows: Vec<_> = points
+        .iter()
+        .map(|p| (WorkPrecisionRow::new(p), &sc))
+        .collect();
+    Columns::of(&rows)?.to_arrays(py)
+}
+
+/// Impact dynamics of a slider on an adhesive rough (Greenwood-Williamson)
+/// surface: the gwimpact library's studies, with the CLI's flags as keywords
+/// (SI units) and its CSV columns as dicts of numpy arrays.
+#[pymodule(name = "gwimpact")]
+fn gwimpact_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("DEFAULTS", scene::defaults(py)?)?;
+    m.add("YieldWarning", py.get_type::<YieldWarning>())?;
+    m.add_class::<PySurface>()?;
+    m.add_function(wrap_pyfunction!(surfaces, m)?)?;
+    m.add_function(wrap_pyfunction!(velocities, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(threshold, m)?)?;
+    m.add_function(wrap_pyfunction!(curves, m)?)?;
+    m.add_function(wrap_pyfunction!(work_precision, m)?)?;
+    Ok(())
+}

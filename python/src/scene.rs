@@ -1,0 +1,218 @@
+//! The scene keywords (the CLI's physics and solver flags, in SI units) and
+//! the surface argument, turned into library values.
+//!
+//! ```text
+//! keyword        CLI flag            default    unit / meaning
+//! mass           --mass              1.6e-6     kg
+//! area           --area              1e-8       m^2 (nominal contact area A_n)
+//! start_gap      --start-gap         6.5e-9     m (start and rebound gap d0)
+//! contact        --contact           "gw"       "gw" (GW ensemble) or "sphere" (one sphere of radius R)
+//! adhesion       --no-adhesion       True       False drops adhesion and pull-off (as gamma = 0)
+//! damping        --damping           None       N s/m (viscous, optional term)
+//! preload        --preload           None       N (constant force towards the disk, optional term)
+//! max_reversals  --max-reversals     1000       reversals before a run is called captured
+//! max_time       --max-time          None       s of simulated time before a run is called captured
+//!                                               (None: 1e-3 s or 1e6 time scales t_s, whichever is longer)
+//! solver         --solver            "dop853"   "dop853", "dopri5" or "rk4"
+//! rtol, atol     --rtol, --atol      1e-12, 1e-14  tolerances (dimensionless h and V)
+//! step           --step              0.05       RK4 step in units of t_s
+//! accuracy       --accuracy          1e-9       target |e - e_exact|: picks rtol, atol (rtol/atol override)
+//! ```
+//! Values are checked by the library (`Scene::new`), so messages match the CLI.
+//! Scenes are cached by (surface, inputs): a scene owns its force tables
+//! (~13 ms to build), so repeated calls on one scene cost only the impacts.
+
+use crate::errors::invalid;
+use crate::surface::PySurface;
+use gwimpact::dynamics::scene::{
+    DEFAULT_AREA, DEFAULT_MASS, DEFAULT_MAX_REVERSALS, DEFAULT_START_GAP,
+};
+use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
+use gwimpact::error::{Error, Param};
+use gwimpact::model::surface::select;
+use gwimpact::{Contact, Method, Scene, SceneSpec, Solver, Surface, load_surfaces};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyString};
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+/// The defaults, as `gwimpact.DEFAULTS`.
+pub fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    let s = Solver::default();
+    d.set_item("mass", DEFAULT_MASS)?;
+    d.set_item("area", DEFAULT_AREA)?;
+    d.set_item("start_gap", DEFAULT_START_GAP)?;
+    d.set_item("contact", "gw")?;
+    d.set_item("adhesion", true)?;
+    d.set_item("damping", py.None())?;
+    d.set_item("preload", py.None())?;
+    d.set_item("max_reversals", DEFAULT_MAX_REVERSALS)?;
+    d.set_item("max_time", py.None())?;
+    d.set_item("solver", s.method.to_string())?;
+    d.set_item("rtol", s.rtol)?;
+    d.set_item("atol", s.atol)?;
+    d.set_item("step", s.step)?;
+    d.set_item("accuracy", DEFAULT_ACCURACY)?;
+    Ok(d)
+}
+
+/// `value` as T, or a TypeError naming the keyword.
+fn get<'a, 'py, T: FromPyObject<'a, 'py>>(key: &str, value: &'a Bound<'py, PyAny>) -> PyResult<T> {
+    value.extract::<T>().map_err(|e| {
+        let e: PyErr = e.into();
+        PyTypeError::new_err(format!("argument '{key}': {}", e.value(value.py())))
+    })
+}
+
+/// An optional number: None or a float.
+fn optional(key: &str, value: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
+    if value.is_none() {
+        Ok(None)
+    } else {
+        get::<f64>(key, value).map(Some)
+    }
+}
+
+/// The scene inputs of `kwargs` (keywords of `PHYSICS`, and of `SOLVER` when
+/// `with_solver`); `function` names the caller in a TypeError for an unknown keyword.
+pub fn spec(
+    function: &str,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    with_solver: bool,
+) -> PyResult<SceneSpec> {
+    let mut spec = SceneSpec::default();
+    let (mut method, mut rtol, mut atol, mut accuracy) = (None::<String>, None, None, None);
+    let mut step = spec.solver.step;
+    for (k, v) in kwargs.into_iter().flat_map(|d| d.iter()) {
+        let key: String = k.extract()?;
+        match key.as_str() {
+            "mass" => spec.mass = get(&key, &v)?,
+            "area" => spec.area = get(&key, &v)?,
+            "start_gap" => spec.start_gap = get(&key, &v)?,
+            "contact" => spec.contact = contact(&get::<String>(&key, &v)?)?,
+            "adhesion" => spec.adhesion = get(&key, &v)?,
+            "damping" => spec.terms.damping = optional(&key, &v)?,
+            "preload" => spec.terms.preload = optional(&key, &v)?,
+            "max_reversals" => spec.max_reversals = max_reversals(get(&key, &v)?)?,
+            "max_time" => spec.max_time = optional(&key, &v)?,
+            "solver" if with_solver => method = Some(get(&key, &v)?),
+            "rtol" if with_solver => rtol = Some(get::<f64>(&key, &v)?),
+            "atol" if with_solver => atol = Some(get::<f64>(&key, &v)?),
+            "step" if with_solver => step = get(&key, &v)?,
+            "accuracy" if with_solver => accuracy = optional(&key, &v)?,
+            _ => {
+                return Err(PyTypeError::new_err(format!(
+                    "{function}() got an unexpected keyword argument '{key}'"
+                )));
+            }
+        }
+    }
+    // As the CLI: --accuracy picks Dop853's tolerances (default 1e-9), and an
+    // explicit solver, rtol or atol overrides it.
+    let base =
+        Solver::for_accuracy(accuracy.unwrap_or(DEFAULT_ACCURACY)).map_err(crate::errors::to_py)?;
+    spec.solver = Solver {
+        method: match method {
+            Some(m) => m.parse::<Method>().map_err(crate::errors::to_py)?,
+            None => base.method,
+        },
+        rtol: rtol.unwrap_or(base.rtol),
+        atol: atol.unwrap_or(base.atol),
+        step,
+    };
+    Ok(spec)
+}
+
+fn contact(name: &str) -> PyResult<Contact> {
+    match name {
+        "gw" => Ok(Contact::Gw),
+        "sphere" => Ok(Contact::Sphere),
+        _ => Err(invalid(
+            "contact",
+            gwimpact::error::one_line(name),
+            "must be gw or sphere",
+        )),
+    }
+}
+
+/// A reversal limit: values past u32 get the library's message for its range.
+fn max_reversals(n: i64) -> PyResult<u32> {
+    u32::try_from(n).map_err(|_| {
+        crate::errors::to_py(Error::invalid(
+            Param::MaxReversals,
+            n,
+            "must be in [1, 1e9]",
+        ))
+    })
+}
+
+/// The `surface` argument: a name (with `surfaces`, the CSV to look it up in,
+/// or the built-in Table 1), "all" where allowed, or a `Surface`.
+pub fn surfaces_of(
+    surface: &Bound<'_, PyAny>,
+    surfaces: Option<PathBuf>,
+) -> PyResult<Vec<Surface>> {
+    if let Ok(s) = surface.cast::<PySurface>() {
+        return Ok(vec![s.get().inner.clone()]);
+    }
+    let Ok(name) = surface.cast::<PyString>() else {
+        return Err(PyTypeError::new_err(format!(
+            "argument 'surface': a surface name (str) or a gwimpact.Surface, not {}",
+            surface.get_type().name()?
+        )));
+    };
+    let name: String = name.extract()?;
+    let name = name.as_str();
+    let all = load_surfaces(surfaces.as_deref()).map_err(crate::errors::to_py)?;
+    let chosen = select(&all, name).map_err(crate::errors::to_py)?;
+    Ok(chosen.into_iter().cloned().collect())
+}
+
+/// The one surface of `surface` ("all" is refused: `function` takes one), as
+/// the CLI's `simulate` and `work-precision` refuse it.
+pub fn one_surface(
+    function: &str,
+    surface: &Bound<'_, PyAny>,
+    surfaces: Option<PathBuf>,
+) -> PyResult<Surface> {
+    let list = surfaces_of(surface, surfaces.clone())?;
+    if list.len() == 1 {
+        return Ok(list.into_iter().next().expect("one surface"));
+    }
+    let all = load_surfaces(surfaces.as_deref()).map_err(crate::errors::to_py)?;
+    let known: Vec<&str> = all.iter().map(|s| s.name.as_str()).collect();
+    Err(crate::errors::to_py(Error::invalid(
+        Param::SurfaceName,
+        "all",
+        &format!("{function} takes one surface (one of {})", known.join(", ")),
+    )))
+}
+
+/// Scenes built lately, most recent last.
+static SCENES: Mutex<Vec<(SceneSpec, Scene)>> = Mutex::new(Vec::new());
+
+/// Scenes kept (each holds its force tables, about 1 MB).
+const CACHED: usize = 16;
+
+/// The scene of `surface` and `spec`: validated by the library, its force law
+/// built once and kept for the next call with the same inputs.
+pub fn scene(surface: &Surface, spec: &SceneSpec) -> gwimpact::Result<Scene> {
+    let lock = || SCENES.lock().unwrap_or_else(|e| e.into_inner());
+    let hit = lock()
+        .iter()
+        .find(|(s, scene)| s == spec && scene.surface() == surface)
+        .map(|(_, scene)| scene.clone());
+    if let Some(scene) = hit {
+        return Ok(scene);
+    }
+    // built outside the lock: other threads' scenes need not wait for this one
+    let scene = Scene::new(surface, spec)?;
+    let mut cache = lock();
+    if cache.len() >= CACHED {
+        cache.remove(0);
+    }
+    cache.push((spec.clone(), scene.clone()));
+    Ok(scene)
+}
