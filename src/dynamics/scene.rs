@@ -172,7 +172,7 @@ pub struct Scene {
     surface: Surface,
     spec: SceneSpec,
     law: Arc<ForceLaw>,
-    /// the potentials, built on first use (exact solution, trace energies)
+    /// the potentials, created on first use (exact solution, trace energies)
     energy: Arc<OnceLock<Energy>>,
 }
 
@@ -220,20 +220,11 @@ impl Scene {
         &self.law
     }
 
-    /// The potentials of the force law (built on the first call).
-    ///
-    /// Not `get_or_init`: the build runs rayon tasks, and a rayon worker that
-    /// waits for it inside `get_or_init` can be handed (by work stealing) a
-    /// task that asks for the same cell again, which deadlocks. Here no thread
-    /// ever waits: a thread that finds the cell empty builds the tables itself
-    /// and the first to finish keeps its copy (identical, as the build is
-    /// deterministic).
+    /// The potentials of the force law (created on the first call; their
+    /// table pieces are built as they are used, by sequential code, so
+    /// waiting here never blocks on rayon work).
     pub fn energy(&self) -> &Energy {
-        if let Some(e) = self.energy.get() {
-            return e;
-        }
-        let _ = self.energy.set(Energy::new(self.law.clone()));
-        self.energy.get().expect("the cell was set just above")
+        self.energy.get_or_init(|| Energy::new(self.law.clone()))
     }
 
     /// Force scale F_s \[N\]: A_n K for the GW ensemble; K sqrt(R) sigma^1.5 (one

@@ -12,17 +12,45 @@
 //!
 //! References: Trefethen, *Approximation Theory and Approximation Practice*, ch. 4, 8.
 
-/// A piecewise Chebyshev interpolant of one function on [lo, hi].
-#[derive(Debug, Clone)]
+use std::sync::{Arc, OnceLock};
+
+/// The most coefficients a piece holds (degree <= 15).
+pub const MAX_TERMS: usize = 16;
+
+/// The values of the tabulated function at the nodes of piece i
+/// ([`Grid::piece_nodes`], same order).
+pub type PieceValues = dyn Fn(usize) -> Vec<f64> + Send + Sync;
+
+/// A piecewise Chebyshev interpolant of one function on [lo, hi], each piece
+/// built on first use.
+///
+/// A piece is computed from the function's values at its own nodes only, so
+/// building one piece, or all of them in any order, gives the same coefficients.
+/// Each piece sits in its own `OnceLock`, initialised by plain sequential code
+/// (the `values` callback must not wait on rayon work): a thread that finds a
+/// piece being built waits for it, and no initialiser waits on anything but
+/// other pieces' initialisers, so there is no deadlock.
+#[derive(Clone)]
 pub struct ChebyshevTable {
-    lo: f64,
-    hi: f64,
+    grid: Grid,
     inv_width: f64,
     /// w / 2 = dh/dt
     half_width: f64,
-    pieces: usize,
+    /// degree + 1
     stride: usize,
-    coeffs: Vec<f64>,
+    /// monomial coefficients c_0..c_d of each piece (the rest of the array unused)
+    pieces: Box<[OnceLock<[f64; MAX_TERMS]>]>,
+    values: Arc<PieceValues>,
+}
+
+impl std::fmt::Debug for ChebyshevTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let built = self.pieces.iter().filter(|p| p.get().is_some()).count();
+        f.debug_struct("ChebyshevTable")
+            .field("grid", &self.grid)
+            .field("built", &built)
+            .finish()
+    }
 }
 
 /// The layout of a table: range, number of pieces and degree.
@@ -39,85 +67,111 @@ pub struct Grid {
 }
 
 impl Grid {
-    /// All interpolation nodes, piece by piece (pieces * (degree + 1) of them).
-    pub fn nodes(&self) -> Vec<f64> {
+    /// The interpolation nodes of piece i: mid_i + (w/2) t_j at the Chebyshev
+    /// points t_j (degree + 1 of them).
+    pub fn piece_nodes(&self, i: usize) -> Vec<f64> {
         let w = (self.hi - self.lo) / self.pieces as f64;
         let m = self.degree + 1;
-        let mut out = Vec::with_capacity(self.pieces * m);
-        for i in 0..self.pieces {
-            let mid = self.lo + (i as f64 + 0.5) * w;
-            for j in 0..m {
+        let mid = self.lo + (i as f64 + 0.5) * w;
+        (0..m)
+            .map(|j| {
                 let t = (std::f64::consts::PI * (j as f64 + 0.5) / m as f64).cos();
-                out.push(mid + 0.5 * w * t);
-            }
-        }
-        out
+                mid + 0.5 * w * t
+            })
+            .collect()
     }
 }
 
 impl ChebyshevTable {
-    /// Builds the table from f at `grid.nodes()` (same order).
-    pub fn from_values(grid: Grid, values: &[f64]) -> ChebyshevTable {
-        let m = grid.degree + 1;
-        assert_eq!(values.len(), grid.pieces * m, "one value per node");
-        let basis = chebyshev_monomials(grid.degree);
-        let mut coeffs = vec![0.0; grid.pieces * m];
-        for i in 0..grid.pieces {
-            let f = &values[i * m..(i + 1) * m];
-            for (k, basis_k) in basis.iter().enumerate() {
-                // a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved
-                let mut a: f64 = f
-                    .iter()
-                    .enumerate()
-                    .map(|(j, fj)| {
-                        fj * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / m as f64).cos()
-                    })
-                    .sum::<f64>()
-                    * 2.0
-                    / m as f64;
-                if k == 0 {
-                    a *= 0.5;
-                }
-                for (p, b) in basis_k.iter().enumerate() {
-                    coeffs[i * m + p] += a * b;
-                }
-            }
-        }
+    /// A table of the function whose values at the nodes of piece i are
+    /// `values(i)`; no piece is built yet.
+    pub fn new(grid: Grid, values: impl Fn(usize) -> Vec<f64> + Send + Sync + 'static) -> Self {
+        assert!(grid.degree < MAX_TERMS, "degree at most {}", MAX_TERMS - 1);
         let w = (grid.hi - grid.lo) / grid.pieces as f64;
         ChebyshevTable {
-            lo: grid.lo,
-            hi: grid.hi,
+            grid,
             inv_width: 1.0 / w,
             half_width: 0.5 * w,
-            pieces: grid.pieces,
-            stride: m,
-            coeffs,
+            stride: grid.degree + 1,
+            pieces: (0..grid.pieces).map(|_| OnceLock::new()).collect(),
+            values: Arc::new(values),
         }
     }
 
     /// True when h is inside the tabulated range.
     #[inline]
     pub fn covers(&self, h: f64) -> bool {
-        h >= self.lo && h <= self.hi
+        h >= self.grid.lo && h <= self.grid.hi
     }
 
     /// The tabulated range.
     pub fn range(&self) -> (f64, f64) {
-        (self.lo, self.hi)
+        (self.grid.lo, self.grid.hi)
     }
 
+    /// The number of pieces.
+    pub fn piece_count(&self) -> usize {
+        self.grid.pieces
+    }
+
+    /// The range [lo + i w, lo + (i+1) w] of piece i.
+    pub fn piece_range(&self, i: usize) -> (f64, f64) {
+        let w = 2.0 * self.half_width;
+        (
+            self.grid.lo + i as f64 * w,
+            self.grid.lo + (i + 1) as f64 * w,
+        )
+    }
+
+    /// The piece that evaluates h, and h's local variable t in it.
     #[inline]
-    fn locate(&self, h: f64) -> (usize, f64) {
-        let x = (h - self.lo) * self.inv_width;
-        let i = (x as usize).min(self.pieces - 1);
+    pub fn locate(&self, h: f64) -> (usize, f64) {
+        let x = (h - self.grid.lo) * self.inv_width;
+        let i = (x as usize).min(self.grid.pieces - 1);
         (i, 2.0 * (x - i as f64) - 1.0)
+    }
+
+    /// The monomial coefficients c_0..c_d of piece i, p_i(t) = sum_k c_k t^k
+    /// (the piece is built on the first call).
+    #[inline]
+    pub fn piece(&self, i: usize) -> &[f64] {
+        &self.pieces[i].get_or_init(|| self.build(i))[..self.stride]
+    }
+
+    /// The coefficients of piece i from the function at its nodes t_j (m = d + 1):
+    /// a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved, then c = sum_k a_k T_k.
+    #[cold]
+    #[inline(never)]
+    fn build(&self, i: usize) -> [f64; MAX_TERMS] {
+        let m = self.stride;
+        let f = (self.values)(i);
+        assert_eq!(f.len(), m, "one value per node");
+        let mut coeffs = [0.0; MAX_TERMS];
+        for (k, basis_k) in chebyshev_monomials(self.grid.degree).iter().enumerate() {
+            let mut a: f64 = f
+                .iter()
+                .enumerate()
+                .map(|(j, fj)| {
+                    fj * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / m as f64).cos()
+                })
+                .sum::<f64>()
+                * 2.0
+                / m as f64;
+            if k == 0 {
+                a *= 0.5;
+            }
+            for (p, b) in basis_k.iter().enumerate() {
+                coeffs[p] += a * b;
+            }
+        }
+        coeffs
     }
 
     /// p(h); only meaningful when `covers(h)`.
     #[inline]
     pub fn eval(&self, h: f64) -> f64 {
         let (i, t) = self.locate(h);
-        let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
+        let c = self.piece(i);
         // Even and odd parts as two independent Horner chains in t^2 (half the
         // latency of one chain); plain mul + add, since f64::mul_add is a
         // software call on targets without FMA.
@@ -137,7 +191,7 @@ impl ChebyshevTable {
     #[inline]
     pub fn eval_with_derivative(&self, h: f64) -> (f64, f64) {
         let (i, t) = self.locate(h);
-        let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
+        let c = self.piece(i);
         let (mut p, mut dp) = (0.0_f64, 0.0_f64);
         for &ck in c.iter().rev() {
             dp = dp * t + p;
@@ -155,9 +209,8 @@ impl ChebyshevTable {
         let (ia, ta) = self.locate(a);
         let (ib, tb) = self.locate(b);
         let anti = |i: usize, t: f64| {
-            let c = &self.coeffs[i * self.stride..(i + 1) * self.stride];
             let mut acc = 0.0;
-            for (k, &ck) in c.iter().enumerate().rev() {
+            for (k, &ck) in self.piece(i).iter().enumerate().rev() {
                 acc = acc * t + ck / (k as f64 + 1.0);
             }
             acc * t
@@ -204,12 +257,10 @@ mod tests {
             pieces: 16,
             degree: 13,
         };
-        let values: Vec<f64> = grid
-            .nodes()
-            .into_iter()
-            .map(|h| (0.7 * h).sin() * (-0.1 * h * h).exp())
-            .collect();
-        let t = ChebyshevTable::from_values(grid, &values);
+        let t = ChebyshevTable::new(grid, move |i| {
+            let f = |h: f64| (0.7 * h).sin() * (-0.1 * h * h).exp();
+            grid.piece_nodes(i).into_iter().map(f).collect()
+        });
         for k in 0..=800 {
             let h = -3.0 + 8.0 * k as f64 / 800.0;
             let exact = (0.7 * h).sin() * (-0.1 * h * h).exp();

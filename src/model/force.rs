@@ -15,9 +15,9 @@
 //! ```
 //! Work done on the slider from a to b is E(a) - E(b).
 //!
-//! The GW force is read from Chebyshev tables on [-40, 40] (built once per
-//! surface, [`super::gw_tables`]); outside it the asymptotic series of
-//! [`super::gw`] are evaluated directly. The potential is [`super::energy`].
+//! The GW force is read from Chebyshev tables on [-40, 40] (per surface, each
+//! piece built on first use, [`super::gw_tables`]); outside it the asymptotic
+//! series of [`super::gw`] are evaluated directly. The potential is [`super::energy`].
 
 use super::chebyshev::ChebyshevTable;
 use super::gw::{self, Adhesion};
@@ -85,7 +85,7 @@ pub struct ForceLaw {
 }
 
 impl ForceLaw {
-    /// Builds the force law (and, for GW, its tables).
+    /// The force law (for GW with its tables, whose pieces are built as they are used).
     pub fn new(contact: Contact, coef: Coefficients) -> ForceLaw {
         let tables = (contact == Contact::Gw).then(|| gw_tables::force(&coef));
         ForceLaw {

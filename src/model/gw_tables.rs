@@ -1,99 +1,176 @@
-//! The Chebyshev tables of the GW force and potential, built once per surface.
+//! The Chebyshev tables of the GW force and potential, each piece built on first use.
 //!
 //! ```text
 //! force:     f_load = hertz I_1.5       - adhesion G,    f_unload = f_load - pull_off I_0
 //! potential: E_load = hertz I_2.5 / 2.5 - adhesion Psi,  E_unload = E_load - pull_off I_1
 //! ```
-//! on [`TABLE_GRID`] (h in [-40, 40], pieces of width 0.5, degree 13). The
-//! universal integrals I_n are computed at the nodes once per process; the
-//! eps0-dependent convolutions G and Psi once per table, in parallel.
+//! on [`TABLE_GRID`] (h in [-40, 40], pieces of width 0.5, degree 13). A piece
+//! is built from the values at its own 14 nodes, so a scene pays only for the
+//! pieces its impacts visit (~0.2 ms of quadrature each) and the coefficients
+//! are the same whatever the order of first use. Values at the nodes are cached
+//! piece by piece: the universal integrals I_n once per process, the
+//! eps0-dependent convolutions G and Psi once per table pair (shared by its
+//! load and unload tables). All of it is plain sequential code, run inside
+//! `OnceLock`s that never wait on rayon work (see [`ChebyshevTable`]).
 
 use super::chebyshev::{ChebyshevTable, Grid};
 use super::force::Coefficients;
 use super::gw::{self, ASYMPTOTIC_H, Adhesion};
-use rayon::prelude::*;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
+
+/// The number of pieces of every GW table.
+const PIECES: usize = 160;
 
 /// The grid of every GW table: pieces of width 0.5, degree 13.
 pub const TABLE_GRID: Grid = Grid {
     lo: -ASYMPTOTIC_H,
     hi: ASYMPTOTIC_H,
-    pieces: 160,
+    pieces: PIECES,
     degree: 13,
 };
 
 /// A loading-branch table and, with adhesion, an unloading one.
 pub type LoadUnload = (ChebyshevTable, Option<ChebyshevTable>);
 
-/// Values of a universal GW integral at the table nodes, computed once per process.
-fn node_values(cell: &'static OnceLock<Vec<f64>>, n: f64) -> &'static [f64] {
-    cell.get_or_init(|| {
-        TABLE_GRID
-            .nodes()
-            .par_iter()
-            .map(|&h| gw::i_n(n, h))
-            .collect()
-    })
+/// Values of one function at the nodes of [`TABLE_GRID`], piece by piece, each
+/// piece computed on first use.
+struct NodeCache([OnceLock<Vec<f64>>; PIECES]);
+
+impl NodeCache {
+    const fn new() -> NodeCache {
+        NodeCache([const { OnceLock::new() }; PIECES])
+    }
+
+    /// f at the nodes of piece i.
+    fn piece(&self, i: usize, f: impl Fn(f64) -> f64) -> &[f64] {
+        self.0[i].get_or_init(|| TABLE_GRID.piece_nodes(i).into_iter().map(f).collect())
+    }
 }
 
-fn nodes_i0() -> &'static [f64] {
-    static C: OnceLock<Vec<f64>> = OnceLock::new();
-    node_values(&C, 0.0)
+/// A universal GW integral I_n at the nodes, computed once per process.
+struct Universal {
+    n: f64,
+    cache: NodeCache,
 }
-fn nodes_i1() -> &'static [f64] {
-    static C: OnceLock<Vec<f64>> = OnceLock::new();
-    node_values(&C, 1.0)
+
+impl Universal {
+    /// I_n at the nodes of piece i.
+    fn piece(&'static self, i: usize) -> &'static [f64] {
+        self.cache.piece(i, |h| gw::i_n(self.n, h))
+    }
 }
-fn nodes_i15() -> &'static [f64] {
-    static C: OnceLock<Vec<f64>> = OnceLock::new();
-    node_values(&C, 1.5)
-}
-fn nodes_i25() -> &'static [f64] {
-    static C: OnceLock<Vec<f64>> = OnceLock::new();
-    node_values(&C, 2.5)
-}
+
+static I0: Universal = Universal {
+    n: 0.0,
+    cache: NodeCache::new(),
+};
+static I1: Universal = Universal {
+    n: 1.0,
+    cache: NodeCache::new(),
+};
+static I15: Universal = Universal {
+    n: 1.5,
+    cache: NodeCache::new(),
+};
+static I25: Universal = Universal {
+    n: 2.5,
+    cache: NodeCache::new(),
+};
 
 /// The tables of f_load and f_unload.
 pub fn force(c: &Coefficients) -> LoadUnload {
-    tables(c, nodes_i15(), 1.0, |adh, h| adh.big_g(h), nodes_i0())
+    tables(
+        c,
+        Quantity {
+            i_n: &I15,
+            n_div: 1.0,
+            conv: Adhesion::big_g,
+            i_pull: &I0,
+        },
+    )
 }
 
 /// The tables of E_load and E_unload.
 pub fn potential(c: &Coefficients) -> LoadUnload {
-    tables(c, nodes_i25(), 2.5, |adh, h| adh.psi(h), nodes_i1())
+    tables(
+        c,
+        Quantity {
+            i_n: &I25,
+            n_div: 2.5,
+            conv: Adhesion::psi,
+            i_pull: &I1,
+        },
+    )
 }
 
-/// The load and unload tables of a GW quantity
-/// `hertz * I_n / n_div - adhesion * conv + (unload only) - pull_off * I_pull`,
-/// from the universal node values of I_n and I_pull; no unload table without adhesion.
-fn tables(
-    c: &Coefficients,
-    i_n: &[f64],
+/// A GW quantity `hertz * I_n / n_div - adhesion * conv + (unload only) - pull_off * I_pull`.
+#[derive(Clone, Copy)]
+struct Quantity {
+    i_n: &'static Universal,
     n_div: f64,
-    conv: impl Fn(&Adhesion, f64) -> f64 + Sync,
-    i_pull: &[f64],
-) -> LoadUnload {
-    let hertz: Vec<f64> = i_n.iter().map(|i| c.hertz * i / n_div).collect();
+    conv: fn(&Adhesion, f64) -> f64,
+    i_pull: &'static Universal,
+}
+
+/// The per-piece node values of a quantity for one set of coefficients.
+struct Values {
+    c: Coefficients,
+    q: Quantity,
+    /// the convolution at the nodes (unused without adhesion)
+    conv: NodeCache,
+}
+
+impl Values {
+    /// hertz * I_n / n_div at the nodes of piece i.
+    fn hertz(&self, i: usize) -> Vec<f64> {
+        let (c, q) = (&self.c, &self.q);
+        q.i_n
+            .piece(i)
+            .iter()
+            .map(|v| c.hertz * v / q.n_div)
+            .collect()
+    }
+
+    /// The loading branch at the nodes of piece i: hertz - adhesion * conv.
+    fn load(&self, i: usize, adh: Adhesion) -> Vec<f64> {
+        let conv = self.conv.piece(i, |h| (self.q.conv)(&adh, h));
+        let adhesion = self.c.adhesion;
+        self.hertz(i)
+            .iter()
+            .zip(conv)
+            .map(|(hz, g)| hz - adhesion * g)
+            .collect()
+    }
+
+    /// The unloading branch at the nodes of piece i: load - pull_off * I_pull.
+    fn unload(&self, i: usize, adh: Adhesion) -> Vec<f64> {
+        let pull_off = self.c.pull_off;
+        self.load(i, adh)
+            .iter()
+            .zip(self.q.i_pull.piece(i))
+            .map(|(f, v)| f - pull_off * v)
+            .collect()
+    }
+}
+
+/// The load and unload tables of a GW quantity; no unload table without adhesion.
+fn tables(c: &Coefficients, q: Quantity) -> LoadUnload {
+    let values = Arc::new(Values {
+        c: *c,
+        q,
+        conv: NodeCache::new(),
+    });
     let Some(adh) = c.kernel else {
-        return (ChebyshevTable::from_values(TABLE_GRID, &hertz), None);
+        return (
+            ChebyshevTable::new(TABLE_GRID, move |i| values.hertz(i)),
+            None,
+        );
     };
-    let conv: Vec<f64> = TABLE_GRID
-        .nodes()
-        .par_iter()
-        .map(|&h| conv(&adh, h))
-        .collect();
-    let load: Vec<f64> = hertz
-        .iter()
-        .zip(&conv)
-        .map(|(hz, g)| hz - c.adhesion * g)
-        .collect();
-    let unload: Vec<f64> = load
-        .iter()
-        .zip(i_pull)
-        .map(|(f, i)| f - c.pull_off * i)
-        .collect();
+    let for_unload = values.clone();
     (
-        ChebyshevTable::from_values(TABLE_GRID, &load),
-        Some(ChebyshevTable::from_values(TABLE_GRID, &unload)),
+        ChebyshevTable::new(TABLE_GRID, move |i| values.load(i, adh)),
+        Some(ChebyshevTable::new(TABLE_GRID, move |i| {
+            for_unload.unload(i, adh)
+        })),
     )
 }

@@ -3,7 +3,7 @@
 //! ```text
 //! surface (eta, R, sigma, gamma, K, Y, eps)  ->  groups A0, B0, R0, eps0        surface.rs
 //! GW integrals I_n(h), adhesion convolutions G(h), Psi(h)                       gw.rs, quadrature.rs
-//! force law f_load(h), f_unload(h) = f_load - P, tabulated once per surface     force.rs, gw_tables.rs, chebyshev.rs
+//! force law f_load(h), f_unload(h) = f_load - P, tabulated per surface (lazily) force.rs, gw_tables.rs, chebyshev.rs
 //! potentials E_load, E_unload (the exact solution's own tables)                 energy.rs
 //! the paper's quasi-static works W_d*, W_l*, W_r*, e_paper                      quasi_static.rs
 //! onset of yield (CEB delta_c) at the deepest approach                          validity.rs
