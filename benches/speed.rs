@@ -1,12 +1,13 @@
 //! Speed targets of issue 5, on the default scene (smooth HDI, 0.05 m/s, defaults):
 //! one force evaluation (<= 30 ns), one impact at the default tolerance with
 //! |e - e_exact| <= 1e-8 (<= 100 us, table build excluded), one exact-solution
-//! impact, the table builds, and a 1000-velocity sweep including the table build.
+//! impact, the table builds (every piece, and the pieces one impact visits), and a 1000-velocity sweep including the table build.
 //!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use gwimpact::model::Energy;
+use gwimpact::model::gw_tables::TABLE_GRID;
+use gwimpact::model::{Branch, Energy};
 use gwimpact::studies::Quiet;
 use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact, impact, sweep, velocities};
 use std::hint::black_box;
@@ -43,18 +44,51 @@ fn force(c: &mut Criterion) {
     });
 }
 
+/// Evaluates `f` once in each piece of the GW tables, so that every piece is built.
+fn touch_every_piece(mut f: impl FnMut(f64)) {
+    let (lo, hi) = (TABLE_GRID.lo, TABLE_GRID.hi);
+    let w = (hi - lo) / TABLE_GRID.pieces as f64;
+    for i in 0..TABLE_GRID.pieces {
+        f(lo + (i as f64 + 0.5) * w);
+    }
+}
+
 fn tables(c: &mut Criterion) {
     let surface = &builtin_surfaces()[0];
     let spec = SceneSpec::default();
     // Universal I_n node values are computed once per process: by this scene.
     let s = Scene::new(surface, &spec).unwrap();
+    touch_every_piece(|h| {
+        black_box((s.law().unload(h), s.energy().eval(h, Branch::Unload)));
+    });
     let law = Arc::new(s.law().clone());
-    c.bench_function("build/force tables (one surface)", |b| {
-        b.iter(|| black_box(Scene::new(black_box(surface), &spec).unwrap()))
+    // Pieces are built on first use: these build all 2 x 160 of one surface.
+    c.bench_function("build/force tables (one surface, every piece)", |b| {
+        b.iter(|| {
+            let s = Scene::new(black_box(surface), &spec).unwrap();
+            touch_every_piece(|h| {
+                black_box((s.law().load(h), s.law().unload(h)));
+            });
+        })
     });
-    c.bench_function("build/energy tables (one surface)", |b| {
-        b.iter(|| black_box(Energy::new(law.clone())))
+    c.bench_function("build/energy tables (one surface, every piece)", |b| {
+        b.iter(|| {
+            let e = Energy::new(law.clone());
+            touch_every_piece(|h| {
+                black_box((e.eval(h, Branch::Load), e.eval(h, Branch::Unload)));
+            });
+        })
     });
+    // What one simulate call pays: the pieces between h0 and h_min.
+    c.bench_function(
+        "build/the force pieces one impact visits, and the impact (smooth, 0.05 m/s)",
+        |b| {
+            b.iter(|| {
+                let s = Scene::new(black_box(surface), &spec).unwrap();
+                black_box(impact(&s, V, None).unwrap())
+            })
+        },
+    );
 }
 
 fn impacts(c: &mut Criterion) {
