@@ -4,21 +4,49 @@
 //! branch is a function of h alone (docs/MODEL.md section 6):
 //! ```text
 //! U(h, branch) = E(h, branch) + p h                 (potential; work a -> b is U(a) - U(b))
-//! KE(h)        = KE_start + U(h_start) - U(h)
+//! KE(h)        = T - U(h),   T = KE_start + U(h_start)
 //! ```
 //! A stroke ends at the first root of KE past its start, or (outward) at h0.
-//! The path is marched in small steps (0.05 sigma, wider past |h| = 40 where
-//! everything varies slowly); in each step a root is caught either by the sign
-//! of KE at its end or, for a KE that dips below zero and recovers inside the
-//! step, by the sign change of dKE/dpath (= the force along the motion) that a
-//! minimum needs. Roots and extrema are refined by bisection to a few ulps.
+//!
+//! **Inside the GW tables** (|h| <= 40) U is a polynomial on each piece,
+//! U = sum_k c_k s^k with s in [-1, 1] (E's coefficients, p h added to c_0 and
+//! c_1), and since |s^k| <= 1 its coefficients bound it:
+//! ```text
+//! KE > 0 on the piece          if  T - c_0 - |c_1| - sum_{k>=2} |c_k| > 0
+//! U monotone, dU/ds ~ sign c_1  if  |c_1| > sum_{k>=2} k |c_k|
+//! ```
+//! (each with a margin of 1e-12 of the size of the terms, for rounding). A
+//! piece where KE > 0 is certain is passed with no evaluation; on a monotone
+//! piece KE rises along the path (no root, no evaluation) or falls (one
+//! evaluation at the far end decides); any other piece is re-expanded on its
+//! halves, q(sigma) = U(m + r sigma), and each half judged the same way, down
+//! to `MAX_DEPTH` (16) halvings, past which it is one step of the march below. A
+//! root is refined by Newton's method on KE, whose derivative -(dE/dh + p) the
+//! table gives with E, kept inside the bracket (else bisection) and finished
+//! float by float. At 0.05 m/s on the smooth HDI a rebound takes 11
+//! evaluations.
+//!
+//! **Outside the tables and for the sphere** (closed forms, no coefficients)
+//! the path is marched in steps of 0.05 sigma (widened by |h|/40 past
+//! |h| = 40); in each step a root is caught either by the sign of KE at its
+//! end or, for a KE that dips below zero and recovers inside the step, by the
+//! sign change of dKE/dpath (= the force along the motion) that a minimum
+//! needs. Roots and extrema there are refined by bisection to adjacent floats.
+//!
 //! The stick rule is applied at each root with f = -dE/dh from the same
 //! potential, so this path shares no code with the ODE's force tables.
 
 use super::results::Outcome;
 use super::scene::{Dimless, Scene, check_speed};
 use crate::error::{Param, Result};
+use crate::model::chebyshev::{ChebyshevTable, MAX_TERMS, Tail};
 use crate::model::{Branch, Energy};
+
+/// Halvings of a table piece before its judgement falls back to a step of the march.
+const MAX_DEPTH: u32 = 16;
+
+/// Rounding margin of the coefficient bounds, relative to the scale of the piece.
+const MARGIN: f64 = 1e-12;
 
 /// The result of the exact solution.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,8 +71,124 @@ enum End {
     Reached(f64),
 }
 
+/// What the coefficients say about U on a stretch, s in [-1, 1]:
+/// U = c0 + c1 s + rest with |rest| <= tail.value and |d rest/ds| <= tail.slope.
+#[derive(Clone, Copy)]
+struct Bounds {
+    c0: f64,
+    c1: f64,
+    tail: Tail,
+    /// rounding margin of the value bound
+    margin: f64,
+    /// rounding margin of the slope bound (per unit of s)
+    slope_margin: f64,
+}
+
+impl Bounds {
+    /// U = E + p h on piece i of `table`, with p h = p (mid + (w/2) s) in c0 and c1,
+    /// and margins of [`MARGIN`] times the size of its terms.
+    fn piece(table: &ChebyshevTable, i: usize, preload: f64, total: f64) -> Bounds {
+        let c = table.piece(i);
+        let (lo, hi) = table.piece_range(i);
+        let tail = table.tail(i);
+        let c0 = c[0] + preload * 0.5 * (lo + hi);
+        let c1 = c[1] + preload * 0.5 * (hi - lo);
+        let slope = c1.abs() + tail.slope;
+        Bounds {
+            c0,
+            c1,
+            tail,
+            margin: MARGIN * (total.abs() + c0.abs() + tail.value + slope),
+            slope_margin: MARGIN * slope,
+        }
+    }
+}
+
+/// What the bounds decide about KE on a stretch whose start has KE >= 0.
+enum Verdict {
+    /// no root: KE > 0 throughout, or KE rises along the path
+    Clear,
+    /// KE falls along the path: a root iff KE <= 0 at the far end
+    Falls,
+    /// neither is certain
+    Unknown,
+}
+
+/// U on [lo, hi] as sum_k c[k] s^k, s = (2h - lo - hi) / (hi - lo) in [-1, 1].
+#[derive(Clone, Copy)]
+struct Local {
+    lo: f64,
+    hi: f64,
+    n: usize,
+    c: [f64; MAX_TERMS],
+    /// the piece's value margin (U keeps its size on a part of the piece)
+    margin: f64,
+    /// the slope margin, per unit of this s
+    slope_margin: f64,
+}
+
+impl Local {
+    /// U on piece i of `table` (c0 and c1 as in `bounds`).
+    fn piece(table: &ChebyshevTable, i: usize, bounds: &Bounds) -> Local {
+        let e = table.piece(i);
+        let (lo, hi) = table.piece_range(i);
+        let mut c = [0.0; MAX_TERMS];
+        c[..e.len()].copy_from_slice(e);
+        (c[0], c[1]) = (bounds.c0, bounds.c1);
+        Local {
+            lo,
+            hi,
+            n: e.len(),
+            c,
+            margin: bounds.margin,
+            slope_margin: bounds.slope_margin,
+        }
+    }
+
+    /// The bounds of this polynomial.
+    fn bounds(&self) -> Bounds {
+        Bounds {
+            c0: self.c[0],
+            c1: self.c[1],
+            tail: Tail::of(&self.c[..self.n]),
+            margin: self.margin,
+            slope_margin: self.slope_margin,
+        }
+    }
+
+    /// The same U on [a, b] (inside [lo, hi]): q(sigma) = p(m + r sigma) with
+    /// [m - r, m + r] the image of [a, b] in s, by Taylor shift (synthetic
+    /// division, p(m + x) = sum_j d_j x^j) and the scaling d_j r^j.
+    fn on(&self, a: f64, b: f64) -> Local {
+        let to_s = |h: f64| (2.0 * h - self.lo - self.hi) / (self.hi - self.lo);
+        let (sa, sb) = (to_s(a), to_s(b));
+        let (m, r) = (0.5 * (sa + sb), 0.5 * (sb - sa));
+        let n = self.n;
+        let mut c = self.c;
+        for i in 0..n {
+            for j in (i..n - 1).rev() {
+                c[j] += m * c[j + 1];
+            }
+        }
+        let mut rk = 1.0;
+        for ck in &mut c[..n] {
+            *ck *= rk;
+            rk *= r;
+        }
+        Local {
+            lo: a,
+            hi: b,
+            c,
+            slope_margin: self.slope_margin * r,
+            ..*self
+        }
+    }
+}
+
 struct Path<'a> {
     energy: &'a Energy,
+    /// the GW table of this branch (None for the sphere)
+    table: Option<&'a ChebyshevTable>,
     branch: Branch,
     preload: f64,
     /// KE_start + U(h_start)
@@ -54,18 +198,114 @@ struct Path<'a> {
 }
 
 impl Path<'_> {
-    /// (KE, dKE/dpath) at h.
+    /// (KE, dKE/dh) at h: KE = T - (E + p h), dKE/dh = -(dE/dh + p).
     fn ke(&self, h: f64) -> (f64, f64) {
         let (e, de) = self.energy.eval(h, self.branch);
-        let u = e + self.preload * h;
-        let du = de + self.preload;
-        (self.total - u, -self.dir * du)
+        (self.total - (e + self.preload * h), -(de + self.preload))
+    }
+
+    /// (KE, dKE/dpath) at h.
+    fn ke_path(&self, h: f64) -> (f64, f64) {
+        let (k, dk) = self.ke(h);
+        (k, self.dir * dk)
+    }
+
+    /// The first root of KE past `start`, or the arrival at `stop`.
+    fn first_end(&self, start: f64, stop: Option<f64>) -> End {
+        let limit = stop.unwrap_or(self.dir * f64::INFINITY);
+        let mut a = start;
+        loop {
+            let (b, root) = match self.table_span(a, limit) {
+                Some((table, b)) => (b, self.scan_table(table, a, b)),
+                None => {
+                    let b = self.outside_end(a, limit);
+                    (b, self.march(a, b))
+                }
+            };
+            if let Some(r) = root {
+                return End::Root(r);
+            }
+            if b == limit {
+                return End::Reached(self.ke(b).0);
+            }
+            a = b;
+        }
+    }
+
+    /// Where the path from a towards `limit` leaves the table, when it runs inside it.
+    fn table_span(&self, a: f64, limit: f64) -> Option<(&ChebyshevTable, f64)> {
+        let table = self.table?;
+        let (lo, hi) = table.range();
+        let inside = table.covers(a) && !(self.dir > 0.0 && a == hi || self.dir < 0.0 && a == lo);
+        let b = if self.dir > 0.0 {
+            limit.min(hi)
+        } else {
+            limit.max(lo)
+        };
+        inside.then_some((table, b))
+    }
+
+    /// The end of the stretch outside the table that starts at a: the table's
+    /// edge ahead, or `limit`.
+    fn outside_end(&self, a: f64, limit: f64) -> f64 {
+        match self.table.map(|t| t.range()) {
+            Some((_, hi)) if self.dir < 0.0 && a > hi => limit.max(hi),
+            Some((lo, _)) if self.dir > 0.0 && a < lo => limit.min(lo),
+            _ => limit,
+        }
+    }
+
+    /// The march from a to b (b may be infinite): the first root, if any.
+    fn march(&self, mut a: f64, b: f64) -> Option<f64> {
+        let mut at_a = self.ke_path(a);
+        loop {
+            let step = 0.05 * (a.abs() / 40.0).max(1.0);
+            let mut x = a + self.dir * step;
+            let last = self.dir * (x - b) >= 0.0;
+            if last {
+                x = b;
+            }
+            let at_x = self.ke_path(x);
+            if let Some(r) = self.step_root(a, at_a, x, at_x) {
+                return Some(r);
+            }
+            if last {
+                return None;
+            }
+            (a, at_a) = (x, at_x);
+        }
+    }
+
+    /// The root of one step [a, b] of the march, given (KE, dKE/dpath) at both ends.
+    fn step_root(
+        &self,
+        a: f64,
+        (ke_a, d_a): (f64, f64),
+        b: f64,
+        (ke_b, d_b): (f64, f64),
+    ) -> Option<f64> {
+        if ke_b <= 0.0 {
+            // Left bracket with KE > 0: a itself, or the maximum inside when KE(a) = 0.
+            let left = if ke_a > 0.0 {
+                a
+            } else {
+                self.bisect(a, b, true)
+            };
+            return Some(self.bisect(left, b, false));
+        }
+        if d_a < 0.0 && d_b > 0.0 {
+            let m = self.bisect(a, b, true);
+            if self.ke(m).0 <= 0.0 {
+                return Some(self.bisect(a, m, false));
+            }
+        }
+        None
     }
 
     /// Bisection for the sign change of KE (or, with `slope`, of dKE/dpath) between a and b.
     fn bisect(&self, mut a: f64, mut b: f64, slope: bool) -> f64 {
         let val = |h: f64| {
-            let (k, d) = self.ke(h);
+            let (k, d) = self.ke_path(h);
             if slope { d } else { k }
         };
         let positive_a = val(a) > 0.0;
@@ -83,39 +323,164 @@ impl Path<'_> {
         b
     }
 
-    /// The first root of KE past `start`, or the arrival at `stop`.
-    fn first_end(&self, start: f64, stop: Option<f64>) -> End {
-        let mut a = start;
-        let (mut ke_a, mut d_a) = self.ke(a);
+    /// The first root of KE on the table between a and b, piece by piece.
+    fn scan_table(&self, table: &ChebyshevTable, a: f64, b: f64) -> Option<f64> {
+        let last = table.piece_count() - 1;
+        // The piece the path enters from a (at a boundary, the one ahead).
+        let (mut i, _) = table.locate(a);
+        let (lo, hi) = table.piece_range(i);
+        if self.dir < 0.0 && a <= lo && i > 0 {
+            i -= 1;
+        } else if self.dir > 0.0 && a >= hi && i < last {
+            i += 1;
+        }
+        let mut x = a;
         loop {
-            let step = 0.05 * (a.abs() / 40.0).max(1.0);
-            let mut b = a + self.dir * step;
-            let last = stop.is_some_and(|s| self.dir * (b - s) >= 0.0);
-            if let (true, Some(s)) = (last, stop) {
-                b = s;
-            }
-            let (ke_b, d_b) = self.ke(b);
-            if ke_b <= 0.0 {
-                // Left bracket with KE > 0: a itself, or the maximum inside when KE(a) = 0.
-                let left = if ke_a > 0.0 {
-                    a
-                } else {
-                    self.bisect(a, b, true)
-                };
-                return End::Root(self.bisect(left, b, false));
-            }
-            if d_a < 0.0 && d_b > 0.0 {
-                let m = self.bisect(a, b, true);
-                if self.ke(m).0 <= 0.0 {
-                    return End::Root(self.bisect(a, m, false));
+            let (lo, hi) = table.piece_range(i);
+            let far = if self.dir > 0.0 { hi.min(b) } else { lo.max(b) };
+            if self.dir * (far - x) > 0.0 {
+                let bounds = Bounds::piece(table, i, self.preload, self.total);
+                let root = self.decide(&bounds, x, far, || {
+                    self.split(&Local::piece(table, i, &bounds), x, far, 0)
+                });
+                if root.is_some() {
+                    return root;
                 }
+                x = far;
             }
-            if last {
-                return End::Reached(ke_b);
+            if x == b || (self.dir > 0.0 && i == last) || (self.dir < 0.0 && i == 0) {
+                return None;
             }
-            (a, ke_a, d_a) = (b, ke_b, d_b);
+            i = if self.dir > 0.0 { i + 1 } else { i - 1 };
         }
     }
+
+    /// What `b` decides about KE on a stretch; with KE(from) >= 0:
+    /// KE > 0 is certain if T - c0 - |c1| - tail > 0; U is monotone if
+    /// |c1| > tail slope, and then dKE/dpath = -dir dU/dh has the sign of -dir c1.
+    fn verdict(&self, b: &Bounds) -> Verdict {
+        if self.total - b.c0 - b.c1.abs() - b.tail.value > b.margin {
+            return Verdict::Clear;
+        }
+        if b.c1.abs() <= b.tail.slope + b.slope_margin {
+            return Verdict::Unknown;
+        }
+        if -self.dir * b.c1 > 0.0 {
+            Verdict::Clear
+        } else {
+            Verdict::Falls
+        }
+    }
+
+    /// The first root of KE from `from` to `to` by the verdict of `b`
+    /// (one evaluation at most), or by `unknown` when the bounds do not decide.
+    fn decide(
+        &self,
+        b: &Bounds,
+        from: f64,
+        to: f64,
+        unknown: impl FnOnce() -> Option<f64>,
+    ) -> Option<f64> {
+        match self.verdict(b) {
+            Verdict::Clear => None,
+            Verdict::Falls => {
+                let at_to = self.ke(to);
+                (at_to.0 <= 0.0).then(|| self.newton(from, to, at_to))
+            }
+            Verdict::Unknown => unknown(),
+        }
+    }
+
+    /// The first root of KE from `from` to `to` (inside [q.lo, q.hi]), where
+    /// KE(from) >= 0 is known: by the bounds of q, else on q's halves, else
+    /// (past [`MAX_DEPTH`] halvings) as one step of the march.
+    fn judge(&self, q: &Local, from: f64, to: f64, depth: u32) -> Option<f64> {
+        self.decide(&q.bounds(), from, to, || {
+            if depth >= MAX_DEPTH {
+                self.step_root(from, self.ke_path(from), to, self.ke_path(to))
+            } else {
+                self.split(q, from, to, depth)
+            }
+        })
+    }
+
+    /// `judge` on q re-expanded on the stretch itself, or, if it is all of q, on its halves.
+    fn split(&self, q: &Local, from: f64, to: f64, depth: u32) -> Option<f64> {
+        let (lo, hi) = (from.min(to), from.max(to));
+        if lo > q.lo || hi < q.hi {
+            return self.judge(&q.on(lo, hi), from, to, depth + 1);
+        }
+        let mid = 0.5 * (from + to);
+        let first = q.on(from.min(mid), from.max(mid));
+        let second = q.on(mid.min(to), mid.max(to));
+        self.judge(&first, from, mid, depth + 1)
+            .or_else(|| self.judge(&second, mid, to, depth + 1))
+    }
+
+    /// The root between `good` (KE > 0, or the stroke's start) and `bad`
+    /// (KE <= 0, with (KE, KE') there): of two adjacent floats around a sign
+    /// change of KE, the one with KE <= 0 (as bisection to adjacent floats
+    /// gives). Newton's method from `bad`, x <- x - KE / KE', each step kept
+    /// inside the bracket (else bisection), then float by float.
+    fn newton(&self, mut good: f64, mut bad: f64, (mut k, mut dk): (f64, f64)) -> f64 {
+        let mut x = bad;
+        for _ in 0..100 {
+            let y = x - k / dk;
+            let inside = (y - good) * (bad - y) > 0.0;
+            if inside && (y - x).abs() <= 4.0 * ulp(x) {
+                return self.by_floats(y, good, bad);
+            }
+            let y = if inside { y } else { 0.5 * (good + bad) };
+            if y == good || y == bad {
+                return bad;
+            }
+            (k, dk) = self.ke(y);
+            x = y;
+            if k > 0.0 {
+                good = y;
+            } else {
+                bad = y;
+            }
+        }
+        self.bisect(good, bad, false)
+    }
+
+    /// From x strictly inside (good, bad), the adjacent pair around the sign
+    /// change of KE, one float at a time (bisection if that takes long).
+    fn by_floats(&self, mut x: f64, mut good: f64, mut bad: f64) -> f64 {
+        let towards = |from: f64, to: f64| {
+            if to > from {
+                from.next_up()
+            } else {
+                from.next_down()
+            }
+        };
+        let mut positive = self.ke(x).0 > 0.0;
+        for _ in 0..16 {
+            // Walk towards the other sign; the pair is found at the first change.
+            let (next, end) = if positive {
+                good = x;
+                (towards(x, bad), bad)
+            } else {
+                bad = x;
+                (towards(x, good), good)
+            };
+            if next == end {
+                return bad;
+            }
+            let next_positive = self.ke(next).0 > 0.0;
+            if next_positive != positive {
+                return if positive { next } else { x };
+            }
+            (x, positive) = (next, next_positive);
+        }
+        self.bisect(good, bad, false)
+    }
+}
+
+/// The spacing of floats at x.
+fn ulp(x: f64) -> f64 {
+    x.abs().next_up() - x.abs()
 }
 
 /// Solves the impact of `scene` at `velocity` [m/s] exactly; refuses scenes
@@ -152,6 +517,7 @@ fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32
         let (e_start, _) = energy.eval(h, branch);
         let path = Path {
             energy,
+            table: energy.table(branch),
             branch,
             preload: p,
             total: ke + e_start + p * h,

@@ -38,8 +38,7 @@ pub struct ChebyshevTable {
     half_width: f64,
     /// degree + 1
     stride: usize,
-    /// monomial coefficients c_0..c_d of each piece (the rest of the array unused)
-    pieces: Box<[OnceLock<[f64; MAX_TERMS]>]>,
+    pieces: Box<[OnceLock<Piece>]>,
     values: Arc<PieceValues>,
 }
 
@@ -51,6 +50,37 @@ impl std::fmt::Debug for ChebyshevTable {
             .field("built", &built)
             .finish()
     }
+}
+
+/// How far a piece departs from its linear part c_0 + c_1 t on t in [-1, 1]:
+/// |p(t) - c_0 - c_1 t| <= `value` and |p'(t) - c_1| <= `slope` (per unit of t),
+/// from |t^k| <= 1: value = sum_{k>=2} |c_k|, slope = sum_{k>=2} k |c_k|.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tail {
+    /// bound on the non-linear part of p
+    pub value: f64,
+    /// bound on the non-constant part of dp/dt
+    pub slope: f64,
+}
+
+impl Tail {
+    /// The tail of the monomial coefficients c (c_0, c_1 first).
+    pub fn of(c: &[f64]) -> Tail {
+        let (mut value, mut slope) = (0.0, 0.0);
+        for (k, ck) in c.iter().enumerate().skip(2) {
+            value += ck.abs();
+            slope += k as f64 * ck.abs();
+        }
+        Tail { value, slope }
+    }
+}
+
+/// One built piece: its monomial coefficients c_0..c_d (the rest of the array
+/// unused) and their tail.
+#[derive(Debug, Clone)]
+struct Piece {
+    c: [f64; MAX_TERMS],
+    tail: Tail,
 }
 
 /// The layout of a table: range, number of pieces and degree.
@@ -135,14 +165,25 @@ impl ChebyshevTable {
     /// (the piece is built on the first call).
     #[inline]
     pub fn piece(&self, i: usize) -> &[f64] {
-        &self.pieces[i].get_or_init(|| self.build(i))[..self.stride]
+        &self.built(i).c[..self.stride]
+    }
+
+    /// The tail bound of piece i (built on the first call).
+    #[inline]
+    pub fn tail(&self, i: usize) -> Tail {
+        self.built(i).tail
+    }
+
+    #[inline]
+    fn built(&self, i: usize) -> &Piece {
+        self.pieces[i].get_or_init(|| self.build(i))
     }
 
     /// The coefficients of piece i from the function at its nodes t_j (m = d + 1):
     /// a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved, then c = sum_k a_k T_k.
     #[cold]
     #[inline(never)]
-    fn build(&self, i: usize) -> [f64; MAX_TERMS] {
+    fn build(&self, i: usize) -> Piece {
         let m = self.stride;
         let f = (self.values)(i);
         assert_eq!(f.len(), m, "one value per node");
@@ -164,7 +205,10 @@ impl ChebyshevTable {
                 coeffs[p] += a * b;
             }
         }
-        coeffs
+        Piece {
+            c: coeffs,
+            tail: Tail::of(&coeffs[..m]),
+        }
     }
 
     /// p(h); only meaningful when `covers(h)`.

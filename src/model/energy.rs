@@ -9,6 +9,7 @@
 //! force tables, so the exact solution shares no table with the ODE); outside
 //! the tables and for the sphere, from the closed forms of [`ForceLaw`].
 
+use super::chebyshev::ChebyshevTable;
 use super::force::{Branch, Contact, ForceLaw};
 use super::gw_tables::{self, LoadUnload};
 use std::sync::Arc;
@@ -27,16 +28,22 @@ impl Energy {
         Energy { law, tables }
     }
 
+    /// The table of E on `branch` (GW only; the load table serves both
+    /// branches without adhesion). [`Energy::eval`] reads it where it covers h.
+    pub fn table(&self, branch: Branch) -> Option<&ChebyshevTable> {
+        let (load, unload) = self.tables.as_ref()?;
+        Some(match (branch, unload) {
+            (Branch::Unload, Some(u)) => u,
+            _ => load,
+        })
+    }
+
     /// E on `branch` and dE/dh (= -f).
     pub fn eval(&self, h: f64, branch: Branch) -> (f64, f64) {
-        if let Some((load, unload)) = &self.tables {
-            let table = match (branch, unload) {
-                (Branch::Unload, Some(u)) => u,
-                _ => load,
-            };
-            if table.covers(h) {
-                return table.eval_with_derivative(h);
-            }
+        if let Some(table) = self.table(branch)
+            && table.covers(h)
+        {
+            return table.eval_with_derivative(h);
         }
         let law = &self.law;
         let mut e = law.energy_load_direct(h);
