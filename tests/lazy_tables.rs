@@ -178,19 +178,24 @@ fn lazy_pieces_are_bit_identical_to_the_eager_build() {
 
 #[test]
 fn pieces_built_concurrently_are_the_same() {
-    // Many threads touch the same pieces of one table at once; each piece is
-    // built once and every thread sees the eager coefficients.
+    // Four threads touch the pieces of one table pair at once, two by two in
+    // the same order (so that they share the nodes of each piece, as the
+    // workers of a sweep do); every thread sees the eager coefficients.
     let (name, c) = coefficients().swap_remove(0);
-    let (load, _) = gw_tables::force(&c);
-    let (e_load, _) = eager(&c, 1.5, 1.0, Adhesion::big_g, 0.0);
+    let (load, unload) = gw_tables::force(&c);
+    let unload = unload.expect("adhesion");
+    let (e_load, e_unload) = eager(&c, 1.5, 1.0, Adhesion::big_g, 0.0);
+    let e_unload = e_unload.expect("adhesion");
+    let orders = [(0..TABLE_GRID.pieces).rev().collect(), scrambled()];
     std::thread::scope(|s| {
         for t in 0..4 {
-            let (load, e_load, name) = (&load, &e_load, &name);
+            let order: &Vec<usize> = &orders[t % 2];
+            let (load, unload, e_load, e_unload, name) =
+                (&load, &unload, &e_load, &e_unload, &name);
             s.spawn(move || {
-                let order: Vec<usize> = (0..TABLE_GRID.pieces)
-                    .map(|k| (k * 7 + 40 * t) % TABLE_GRID.pieces)
-                    .collect();
-                assert_same_bits(&format!("{name} thread {t}"), load, e_load, &order);
+                let what = format!("{name} thread {t}");
+                assert_same_bits(&what, load, e_load, order);
+                assert_same_bits(&what, unload, e_unload, order);
             });
         }
     });

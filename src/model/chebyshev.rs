@@ -26,10 +26,11 @@ pub type PieceValues = dyn Fn(usize) -> Vec<f64> + Send + Sync;
 ///
 /// A piece is computed from the function's values at its own nodes only, so
 /// building one piece, or all of them in any order, gives the same coefficients.
-/// Each piece sits in its own `OnceLock`, initialised by plain sequential code
-/// (the `values` callback must not wait on rayon work): a thread that finds a
-/// piece being built waits for it, and no initialiser waits on anything but
-/// other pieces' initialisers, so there is no deadlock.
+/// Every thread that finds a piece unbuilt asks `values` for its node values
+/// (a caching source lets such threads share the work, as `gw_tables` does),
+/// then the coefficients are set once in the piece's `OnceLock`, whose
+/// initialiser is a short sequential transform that waits on nothing: so no
+/// thread ever waits on rayon work, and there is no deadlock.
 #[derive(Clone)]
 pub struct ChebyshevTable {
     grid: Grid,
@@ -176,16 +177,25 @@ impl ChebyshevTable {
 
     #[inline]
     fn built(&self, i: usize) -> &Piece {
-        self.pieces[i].get_or_init(|| self.build(i))
+        match self.pieces[i].get() {
+            Some(p) => p,
+            None => self.build(i),
+        }
     }
 
-    /// The coefficients of piece i from the function at its nodes t_j (m = d + 1):
-    /// a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved, then c = sum_k a_k T_k.
+    /// Builds piece i: its node values (outside the cell, see the type's
+    /// comment), then its coefficients, set once.
     #[cold]
     #[inline(never)]
-    fn build(&self, i: usize) -> Piece {
-        let m = self.stride;
+    fn build(&self, i: usize) -> &Piece {
         let f = (self.values)(i);
+        self.pieces[i].get_or_init(|| self.coefficients(&f))
+    }
+
+    /// The coefficients of a piece from the function at its nodes t_j (m = d + 1):
+    /// a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved, then c = sum_k a_k T_k.
+    fn coefficients(&self, f: &[f64]) -> Piece {
+        let m = self.stride;
         assert_eq!(f.len(), m, "one value per node");
         let mut coeffs = [0.0; MAX_TERMS];
         for (k, basis_k) in chebyshev_monomials(self.grid.degree).iter().enumerate() {

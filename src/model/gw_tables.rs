@@ -6,44 +6,74 @@
 //! ```
 //! on [`TABLE_GRID`] (h in [-40, 40], pieces of width 0.5, degree 13). A piece
 //! is built from the values at its own 14 nodes, so a scene pays only for the
-//! pieces its impacts visit (~0.2 ms of quadrature each) and the coefficients
-//! are the same whatever the order of first use. Values at the nodes are cached
-//! piece by piece: the universal integrals I_n once per process, the
-//! eps0-dependent convolutions G and Psi once per table pair (shared by its
-//! load and unload tables). All of it is plain sequential code, run inside
-//! `OnceLock`s that never wait on rayon work (see [`ChebyshevTable`]).
+//! pieces its impacts visit (about 0.2 ms of quadrature each, twice that while
+//! the universal integrals are not yet known) and the coefficients are the same
+//! whatever the order of first use. Values at the nodes are cached node by
+//! node: the universal integrals I_n once per process, the eps0-dependent
+//! convolutions G and Psi once per table pair (shared by its load and unload
+//! tables). Threads that need the same piece at once (a parallel sweep) share
+//! its nodes; each computes its nodes by plain sequential code and never waits
+//! on rayon work.
 
 use super::chebyshev::{ChebyshevTable, Grid};
 use super::force::Coefficients;
 use super::gw::{self, ASYMPTOTIC_H, Adhesion};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
 /// The number of pieces of every GW table.
 const PIECES: usize = 160;
+
+/// The nodes of each piece (degree + 1).
+const NODES: usize = 14;
 
 /// The grid of every GW table: pieces of width 0.5, degree 13.
 pub const TABLE_GRID: Grid = Grid {
     lo: -ASYMPTOTIC_H,
     hi: ASYMPTOTIC_H,
     pieces: PIECES,
-    degree: 13,
+    degree: NODES - 1,
 };
 
 /// A loading-branch table and, with adhesion, an unloading one.
 pub type LoadUnload = (ChebyshevTable, Option<ChebyshevTable>);
 
-/// Values of one function at the nodes of [`TABLE_GRID`], piece by piece, each
-/// piece computed on first use.
-struct NodeCache([OnceLock<Vec<f64>>; PIECES]);
+/// Values of one function at the nodes of [`TABLE_GRID`], each computed on first use.
+struct NodeCache([PieceNodes; PIECES]);
+
+/// The values at the nodes of one piece, and the next node no thread has started.
+struct PieceNodes {
+    next: AtomicUsize,
+    values: [OnceLock<f64>; NODES],
+}
 
 impl NodeCache {
     const fn new() -> NodeCache {
-        NodeCache([const { OnceLock::new() }; PIECES])
+        NodeCache(
+            [const {
+                PieceNodes {
+                    next: AtomicUsize::new(0),
+                    values: [const { OnceLock::new() }; NODES],
+                }
+            }; PIECES],
+        )
     }
 
-    /// f at the nodes of piece i.
-    fn piece(&self, i: usize, f: impl Fn(f64) -> f64) -> &[f64] {
-        self.0[i].get_or_init(|| TABLE_GRID.piece_nodes(i).into_iter().map(f).collect())
+    /// f at the nodes of piece i. Threads that need the same piece share it:
+    /// each computes the next node no one has started, sequentially, until none
+    /// is left, and then waits only for nodes that others are computing.
+    fn piece(&self, i: usize, f: impl Fn(f64) -> f64) -> Vec<f64> {
+        let p = &self.0[i];
+        let nodes = TABLE_GRID.piece_nodes(i);
+        let value = |j: usize| *p.values[j].get_or_init(|| f(nodes[j]));
+        loop {
+            let j = p.next.fetch_add(1, Ordering::Relaxed);
+            if j >= NODES {
+                break;
+            }
+            value(j);
+        }
+        (0..NODES).map(value).collect()
     }
 }
 
@@ -55,7 +85,7 @@ struct Universal {
 
 impl Universal {
     /// I_n at the nodes of piece i.
-    fn piece(&'static self, i: usize) -> &'static [f64] {
+    fn piece(&self, i: usize) -> Vec<f64> {
         self.cache.piece(i, |h| gw::i_n(self.n, h))
     }
 }
