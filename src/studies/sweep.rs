@@ -76,7 +76,6 @@ pub fn sweep_each(
 ) -> Result<()> {
     if engine == Engine::Exact {
         scene.require_conservative("an exact sweep")?;
-        scene.energy(); // built once here, not by every task
     }
     for chunk in velocities.chunks(CHUNK) {
         let impacts: Vec<Impact> = chunk

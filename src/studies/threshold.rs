@@ -27,7 +27,6 @@ pub fn threshold(
         }),
         Engine::Exact => {
             scene.require_conservative("an exact threshold")?;
-            scene.energy(); // built once here, not by every task of the parallel scan
             find_sides(lo, hi, rel_tol, |v| {
                 let x = exact::solve(scene, v)?;
                 // the exact solution has no time: only the reversal limit captures it
