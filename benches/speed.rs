@@ -2,13 +2,16 @@
 //! one force evaluation (<= 30 ns), one impact at the default tolerance with
 //! |e - e_exact| <= 1e-8 (<= 100 us, table build excluded), one exact-solution
 //! impact, the table builds, and a 1000-velocity sweep including the table build.
+//! Issue 11's targets, at `Solver::for_accuracy(1e-8)` (checked against the exact
+//! solution before timing): one impact at 0.05 m/s (<= 30 us), the 5-reversal
+//! sticking case near v_c at 0.03 m/s (<= 120 us), one impact at 5 m/s (<= 60 us).
 //!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use gwimpact::model::Energy;
 use gwimpact::studies::Quiet;
-use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact, impact, sweep, velocities};
+use gwimpact::{Scene, SceneSpec, Solver, builtin_surfaces, exact, impact, sweep, velocities};
 use std::hint::black_box;
 use std::sync::Arc;
 use std::time::Duration;
@@ -76,6 +79,32 @@ fn impacts(c: &mut Criterion) {
     });
 }
 
+/// Issue 11: one impact at `Solver::for_accuracy(1e-8)`, its error checked first.
+fn accuracy_1e8(c: &mut Criterion) {
+    let spec = SceneSpec {
+        solver: Solver::for_accuracy(1e-8).unwrap(),
+        ..SceneSpec::default()
+    };
+    let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();
+    for (name, v) in [
+        ("impact/accuracy 1e-8 (smooth, 0.05 m/s)", V),
+        ("impact/stuck near v_c (0.03 m/s)", 0.03),
+        ("impact/5 m/s accuracy 1e-8", 5.0),
+    ] {
+        let (r, x) = (impact(&s, v, None).unwrap(), exact(&s, v).unwrap());
+        assert_eq!((r.outcome, r.reversals), (x.outcome, x.reversals), "{name}");
+        let err = (r.e - x.e).abs();
+        assert!(err <= 1e-8, "{name}: |e - e_exact| = {err:e}");
+        eprintln!(
+            "{name}: {} reversals, |e - e_exact| = {err:.3e}, {} evaluations",
+            r.reversals, r.stats.n_eval
+        );
+        c.bench_function(name, |b| {
+            b.iter(|| black_box(impact(&s, black_box(v), None).unwrap()))
+        });
+    }
+}
+
 fn sweep_1000(c: &mut Criterion) {
     let surface = &builtin_surfaces()[0];
     let spec = SceneSpec::default();
@@ -100,6 +129,6 @@ fn sweep_1000(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, sweep_1000
+    targets = force, tables, impacts, accuracy_1e8, sweep_1000
 }
 criterion_main!(benches);
