@@ -4,7 +4,7 @@
 //! e        = V_out / V_in                       (0 unless rebound)
 //! e_energy = sqrt(max(0, W_r) / W_d),  W_d = integral_{h_min}^{h0} (f_load - p) dh,
 //!                                      W_r = integral_{h_min}^{h0} (f_unload - p) dh
-//! e_paper  = W_r* / W_d* at h_min      (the paper's energy ratio; compare with e^2)
+//! e_paper  = W_r* / W_d* at h_min      (the paper's energy ratio; compare with e^2; Scene::e_paper)
 //! ```
 //! (docs/MODEL.md section 5.) W_d and W_r are quadratures of the force law as the
 //! integrator sees it ([`ForceLaw::work`](crate::model::ForceLaw::work): exact on the table's pieces).
@@ -13,7 +13,7 @@ use super::results::{Limit, Outcome, Stats, TracePoint};
 use super::scene::{Scene, check_speed};
 use super::strokes::Simulator;
 use crate::error::{Param, Result};
-use crate::model::{Branch, Contact, ForceLaw, YieldCheck, quasi_static};
+use crate::model::{Branch, ForceLaw, YieldCheck};
 
 /// Everything one impact reports.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,13 +166,7 @@ fn assemble(
         0.0
     };
     let surface = scene.surface();
-    let e_paper = (spec.contact == Contact::Gw).then(|| {
-        let mut g = surface.groups();
-        if !spec.adhesion {
-            g.b0 = 0.0;
-        }
-        quasi_static::works(&g, h_min).e
-    });
+    let e_paper = scene.e_paper(h_min);
     Impact {
         outcome,
         velocity,

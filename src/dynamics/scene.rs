@@ -18,6 +18,7 @@
 use super::solver::Solver;
 use crate::error::{Error, Param, Result, in_range, positive, show};
 use crate::model::gw::{self, Adhesion};
+use crate::model::quasi_static::{self, PaperTable};
 use crate::model::{Coefficients, Contact, Energy, ForceLaw, Surface};
 use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
@@ -232,6 +233,8 @@ pub struct Scene {
     law: Arc<ForceLaw>,
     /// the potentials, built on first use (exact solution, trace energies)
     energy: Arc<OnceLock<Energy>>,
+    /// e_paper(h), its pieces built on first use (GW contact with adhesion only)
+    paper: Option<Arc<PaperTable>>,
 }
 
 impl Scene {
@@ -243,11 +246,14 @@ impl Scene {
             ..spec.clone()
         };
         let law = ForceLaw::new(spec.contact, coefficients(surface, &spec));
+        let paper = (spec.contact == Contact::Gw && spec.adhesion)
+            .then(|| Arc::new(PaperTable::new(surface.groups())));
         Ok(Scene {
             surface: surface.clone(),
             spec,
             law: Arc::new(law),
             energy: Arc::new(OnceLock::new()),
+            paper,
         })
     }
 
@@ -292,6 +298,24 @@ impl Scene {
         }
         let _ = self.energy.set(Energy::new(self.law.clone()));
         self.energy.get().expect("the cell was set just above")
+    }
+
+    /// The paper's e_paper = W_r*/W_d* at h (GW contact only; `None` for the
+    /// sphere): from the scene's [`PaperTable`], or 1 without adhesion (W_l* = 0).
+    pub fn e_paper(&self, h: f64) -> Option<f64> {
+        if self.spec.contact != Contact::Gw {
+            return None;
+        }
+        Some(match &self.paper {
+            Some(table) => table.e(h),
+            None => {
+                let groups = crate::model::Groups {
+                    b0: 0.0,
+                    ..self.surface.groups()
+                };
+                quasi_static::works(&groups, h).e
+            }
+        })
     }
 
     /// Force scale F_s \[N\]: A_n K for the GW ensemble; K sqrt(R) sigma^1.5 (one

@@ -12,12 +12,23 @@
 //! ```
 //! The paper adds the adhesion energy to the strain energy in W_d1; the
 //! dynamics (`force`) subtracts it. Both are kept: this module is the paper's.
+//!
+//! An impact needs e_paper at one h (its h_min). [`PaperTable`] interpolates
+//! e_paper(h) by Chebyshev pieces on [`PAPER_GRID`] (the force tables' pieces,
+//! width 0.5 and degree 13, continued down to h = -440), each piece built from
+//! the quadrature of [`works`] at its 14 nodes the first time an impact lands
+//! in it. e_paper is analytic in h (I_n and both moments are Gaussian
+//! convolutions) and of order 1 (0.03 to 1), so the pieces reach rounding:
+//! within 1e-12 of the quadrature relative (tests/quasi_static.rs).
 
+use super::chebyshev::{ChebyshevTable, Grid};
 use super::gw::{self, Adhesion, phi};
+use super::gw_tables::TABLE_GRID;
 use super::quadrature::{composite, gl20};
 use super::surface::Groups;
 use crate::error::{Error, Param, Result};
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 /// The paper's energies at one mean separation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,6 +95,68 @@ pub fn works(g: &Groups, h: f64) -> Works {
         wl,
         wr,
         e: wr / wd,
+    }
+}
+
+/// The pieces of [`PaperTable`]: those of [`TABLE_GRID`] on [-40, 40], and as many
+/// again of the same width below it down to h = -440 (h_min of a 10 m/s impact
+/// is about -380 on the smooth HDI).
+pub const PAPER_GRID: Grid = Grid {
+    lo: TABLE_GRID.lo - 800.0 * (TABLE_GRID.hi - TABLE_GRID.lo) / TABLE_GRID.pieces as f64,
+    pieces: TABLE_GRID.pieces + 800,
+    ..TABLE_GRID
+};
+
+/// e_paper(h) of one surface, from Chebyshev pieces built on first use (see the
+/// module text); outside [`PAPER_GRID`] from [`works`] directly.
+#[derive(Debug)]
+pub struct PaperTable {
+    groups: Groups,
+    width: f64,
+    pieces: Vec<OnceLock<ChebyshevTable>>,
+}
+
+impl PaperTable {
+    /// An empty table for the surface groups `groups` (nothing is computed yet).
+    pub fn new(groups: Groups) -> PaperTable {
+        PaperTable {
+            groups,
+            width: (PAPER_GRID.hi - PAPER_GRID.lo) / PAPER_GRID.pieces as f64,
+            pieces: (0..PAPER_GRID.pieces).map(|_| OnceLock::new()).collect(),
+        }
+    }
+
+    /// e_paper at h (as `works(groups, h).e`, to rounding inside the grid).
+    pub fn e(&self, h: f64) -> f64 {
+        if !(h >= PAPER_GRID.lo && h < PAPER_GRID.hi) {
+            return works(&self.groups, h).e;
+        }
+        let i = (((h - PAPER_GRID.lo) / self.width) as usize).min(PAPER_GRID.pieces - 1);
+        self.piece(i).eval(h)
+    }
+
+    /// Piece i, built from quadrature at its nodes on the first call. Two threads
+    /// that both find it empty both build it (plain sequential code, identical
+    /// results); the first to finish keeps its copy.
+    fn piece(&self, i: usize) -> &ChebyshevTable {
+        let cell = &self.pieces[i];
+        if let Some(t) = cell.get() {
+            return t;
+        }
+        let lo = PAPER_GRID.lo + i as f64 * self.width;
+        let grid = Grid {
+            lo,
+            hi: lo + self.width,
+            pieces: 1,
+            ..PAPER_GRID
+        };
+        let values: Vec<f64> = grid
+            .nodes()
+            .iter()
+            .map(|&h| works(&self.groups, h).e)
+            .collect();
+        let _ = cell.set(ChebyshevTable::from_values(grid, &values));
+        cell.get().expect("the cell was set just above")
     }
 }
 
