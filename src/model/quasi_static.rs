@@ -128,7 +128,7 @@ impl PaperTable {
 
     /// e_paper at h (as `works(groups, h).e`, to rounding inside the grid).
     pub fn e(&self, h: f64) -> f64 {
-        if !(h >= PAPER_GRID.lo && h < PAPER_GRID.hi) {
+        if !(PAPER_GRID.lo..PAPER_GRID.hi).contains(&h) {
             return works(&self.groups, h).e;
         }
         let i = (((h - PAPER_GRID.lo) / self.width) as usize).min(PAPER_GRID.pieces - 1);
