@@ -7,6 +7,14 @@
 //! The interpolant is exact for quintics, so its error is O(dt^6); the located
 //! event is then polished by re-integration (see `events`).
 
+/// Width of the final bracket of [`Quintic::root_in`] in step fractions (a few
+/// units in the last place of s ~ 1).
+pub const ROOT_WIDTH: f64 = 4.0 * f64::EPSILON;
+
+/// Most iterations of [`Quintic::root_in`] (as many as plain bisection needs to
+/// reach [`ROOT_WIDTH`] from [0, 1], which the bisection fallback guarantees).
+const MAX_ROOT_STEPS: usize = 60;
+
 /// The state at one instant (dimensionless).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
@@ -63,19 +71,41 @@ impl Quintic {
     }
 
     /// The s in [lo, hi] where `g(h, v)` crosses zero, given g(lo) and g(hi) of
-    /// opposite sign (or g(hi) = 0): bisection refined to machine precision.
+    /// opposite sign (or g(hi) = 0): the end of the final bracket on g(hi)'s side.
+    ///
+    /// Illinois (regula falsi that halves the retained end's value when the same
+    /// end is kept twice, so both ends move; superlinear, order ~1.44), with a
+    /// bisection whenever the secant point is not strictly inside, until the
+    /// bracket is [`ROOT_WIDTH`] wide: ~10 evaluations instead of 60 bisections.
     pub fn root_in(&self, mut lo: f64, mut hi: f64, g: impl Fn(f64, f64) -> f64) -> f64 {
         let g_at = |s: f64| {
             let (h, v, _) = self.eval(s);
             g(h, v)
         };
-        let glo = g_at(lo);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if (g_at(mid) > 0.0) == (glo > 0.0) {
-                lo = mid;
+        let (mut glo, mut ghi) = (g_at(lo), g_at(hi));
+        let lo_positive = glo > 0.0;
+        let mut kept = 0_i8; // +1: lo moved last (hi kept), -1: hi moved last
+        for _ in 0..MAX_ROOT_STEPS {
+            if hi - lo <= ROOT_WIDTH {
+                break;
+            }
+            let mut s = hi - ghi * (hi - lo) / (ghi - glo);
+            if !(s > lo && s < hi) {
+                s = 0.5 * (lo + hi);
+            }
+            let gs = g_at(s);
+            if (gs > 0.0) == lo_positive {
+                (lo, glo) = (s, gs);
+                if kept == 1 {
+                    ghi *= 0.5;
+                }
+                kept = 1;
             } else {
-                hi = mid;
+                (hi, ghi) = (s, gs);
+                if kept == -1 {
+                    glo *= 0.5;
+                }
+                kept = -1;
             }
         }
         hi
@@ -90,6 +120,41 @@ impl Quintic {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn root_matches_bisection_and_is_cheap() {
+        // h(s) of a quintic with one crossing of h = 0.3 in [0, 1]
+        let p = Sample {
+            tau: 0.0,
+            h: 1.0,
+            v: -2.0,
+            a: 0.5,
+        };
+        let q = Sample {
+            tau: 1.0,
+            h: -0.4,
+            v: -0.3,
+            a: 2.0,
+        };
+        let qu = Quintic::new(&p, &q);
+        let calls = std::cell::Cell::new(0);
+        let s = qu.root(|h, _| {
+            calls.set(calls.get() + 1);
+            h - 0.3
+        });
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if qu.eval(mid).0 - 0.3 > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        assert!((s - hi).abs() <= 2.0 * ROOT_WIDTH, "{s} vs {hi}");
+        assert!(qu.eval(s).0 <= 0.3, "s is on g(hi)'s side");
+        assert!(calls.get() <= 20, "{} evaluations", calls.get());
+    }
 
     #[test]
     fn quintic_hermite_is_exact_for_a_quintic() {
