@@ -304,7 +304,9 @@ fn run_with_a_failing_scene_exits_1_and_writes_the_others() {
     .unwrap();
     std::fs::write(
         dir.join("s.csv"),
-        format!("{SCENE_HEADER}\ngood,smooth,0.01,1,3\nbad,soft,0.5,1,2\n"),
+        format!(
+            "{SCENE_HEADER},start_gap\ngood,smooth,0.01,1,3,\nbad,soft,0.5,1,2,{FAILING_START_GAP}\n"
+        ),
     )
     .unwrap();
     let args: Vec<String> = [

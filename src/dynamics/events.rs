@@ -38,6 +38,7 @@ impl Simulator<'_> {
         // no event tests while polishing
         stroke.dir = 0.0;
         stroke.h_edge = None;
+        stroke.h_zone = None;
         stroke.rest = None;
         let solver = Solver {
             step: tau - from.tau,
@@ -51,10 +52,9 @@ impl Simulator<'_> {
             },
         )?;
         stats.add(&s);
-        let end = rec.cur;
-        let a = self.accel(branch, end.h, end.v);
-        stats.n_eval += 1 + rec.extra_evals;
-        Ok(Sample { a, ..end })
+        // rec.cur.a is h'' at the end: the solver's last evaluation (Rk4: solout's)
+        stats.n_eval += rec.extra_evals;
+        Ok(rec.cur)
     }
 
     /// Locates the event in the step (p, q), before step fraction `s_hi`, and polishes it.
@@ -110,7 +110,13 @@ impl Simulator<'_> {
         }
         match watch {
             Watch::Reversal => state.v = 0.0,
-            Watch::Edge => state.h = 0.0,
+            Watch::Edge => {
+                // h'' on the edge itself, so that the sample is consistent (its
+                // force is read back from h'' for the contact time)
+                state.h = 0.0;
+                state.a = self.accel(branch, 0.0, state.v);
+                stats.n_eval += 1;
+            }
             Watch::Start | Watch::Rest => {}
         }
         Ok(state)

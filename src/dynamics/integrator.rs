@@ -93,6 +93,9 @@ pub struct Stroke<'a> {
     pub h_stop: Option<f64>,
     /// the sphere's contact edge, where the step is cut
     pub h_edge: Option<f64>,
+    /// the edge of the GW contact zone: the run stops at the first accepted
+    /// step that crosses it, so the caller can switch the step cap
+    pub h_zone: Option<f64>,
     /// (|v|, |h''|) below which a damped slider counts as at rest
     pub rest: Option<(f64, f64)>,
     /// solout receives the derivative at the step's end (false for Rk4)
@@ -109,6 +112,8 @@ pub struct Recorder {
     pub cur: Sample,
     /// the first event seen
     pub event: Option<Watch>,
+    /// the last run stopped because it crossed the contact zone's edge
+    pub zone_crossed: bool,
     /// right-hand-side evaluations made by solout itself (Rk4)
     pub extra_evals: u64,
     /// accepted steps of this stroke, when tracing or timing contact
@@ -122,6 +127,7 @@ impl Recorder {
             prev: *start,
             cur: *start,
             event: None,
+            zone_crossed: false,
             extra_evals: 0,
             keep: keep.then(Vec::new),
         }
@@ -182,7 +188,14 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
         {
             self.rec.event.get_or_insert(Watch::Rest);
         }
-        self.rec.event.is_some()
+        // No location needed: the leg ends on the accepted step, the next goes on from it.
+        if let Some(z) = self.h_zone
+            && self.rec.event.is_none()
+            && (s.h - z) * (self.rec.prev.h - z) < 0.0
+        {
+            self.rec.zone_crossed = true;
+        }
+        self.rec.event.is_some() || self.rec.zone_crossed
     }
 }
 

@@ -18,10 +18,16 @@ use super::hermite::{Quintic, Sample};
 use super::integrator::{self, Recorder, Stroke, Watch, integrate, max_steps};
 use super::results::{Limit, Outcome, Stats, TraceKind, TracePoint};
 use super::scene::Dimless;
+use super::scene::MIN_START_H0;
 use super::solver::{Method, Solver};
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Contact, ForceLaw};
 use ode_solvers::dop_shared::IntegrationError;
+
+/// The edge of the GW contact zone in h: where 1e-3 of the summits touch (no
+/// start gap may be inside it). Above it the slider is in free flight and its
+/// steps are capped ([`Simulator::step_cap`]).
+pub const CONTACT_ZONE_H: f64 = MIN_START_H0;
 
 /// The dimensionless result of one ODE run.
 #[derive(Debug, Clone, PartialEq)]
@@ -130,6 +136,7 @@ impl Simulator<'_> {
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
             h_stop,
             h_edge: (self.law.contact == Contact::Sphere).then_some(0.0),
+            h_zone: self.step_cap().is_finite().then_some(CONTACT_ZONE_H),
             rest: self.scene.damping.map(|_| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
             rec,
@@ -167,36 +174,80 @@ impl Simulator<'_> {
         (self.v_in.powi(2) + 2.0 * (well + drop)).sqrt()
     }
 
-    /// Integrates one stroke from `start` until its event or the time limit.
+    /// The step cap in free flight: at most 4 sigma per step, so that a step
+    /// cannot jump across the GW contact zone, where the forces switch on over a
+    /// few sigma. Inside the zone (h < [`CONTACT_ZONE_H`]) the forces themselves
+    /// set the step, so it is not capped there (fast impacts are not slowed in
+    /// contact). The sphere needs no cap: every step across its contact edge
+    /// h = 0 is cut there (Watch::Edge); nor does fixed-step Rk4.
+    fn step_cap(&self) -> f64 {
+        match (self.law.contact, self.solver.method) {
+            (Contact::Gw, Method::Dopri5 | Method::Dop853) => 4.0 / self.speed_bound(),
+            _ => f64::INFINITY,
+        }
+    }
+
+    /// Integrates one stroke from `start` until its event or the time limit,
+    /// trying `h_first` as its first step (0: the solver's own initial step). It
+    /// runs in legs split where h crosses [`CONTACT_ZONE_H`], each with its step
+    /// cap; a leg goes on from the last accepted step with that step's size.
+    fn integrate_stroke(
+        &self,
+        branch: Branch,
+        rec: &mut Recorder,
+        h_stop: Option<f64>,
+        h_first: f64,
+        stats: &mut Stats,
+    ) -> Result<()> {
+        let mut h_first = h_first;
+        loop {
+            let from = rec.cur;
+            let cap = if from.h > CONTACT_ZONE_H {
+                self.step_cap()
+            } else {
+                f64::INFINITY
+            };
+            rec.zone_crossed = false;
+            let stroke = self.stroke(branch, rec, h_stop);
+            let s = integrate(
+                &self.solver,
+                stroke,
+                &from,
+                self.scene.max_time,
+                cap,
+                h_first.min(cap),
+            )
+            .map_err(|source| Error::Integration {
+                stage: format!(
+                    "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
+                    from.tau, from.h
+                ),
+                source,
+            })?;
+            stats.add(&s);
+            if !rec.zone_crossed {
+                return Ok(());
+            }
+            h_first = rec.cur.tau - rec.prev.tau;
+        }
+    }
+
+    /// Integrates one stroke from `start` until its event or the time limit:
+    /// how it ended, its kept samples and its last accepted step size.
     fn run_stroke(
         &self,
         branch: Branch,
         start: &Sample,
         keep: bool,
+        h_first: f64,
         stats: &mut Stats,
-    ) -> Result<(StrokeEnd, Vec<Sample>)> {
+    ) -> Result<(StrokeEnd, Vec<Sample>, f64)> {
         let h_stop = (branch == Branch::Unload).then_some(self.scene.h0);
         let mut rec = Recorder::new(start, keep);
-        let stroke = self.stroke(branch, &mut rec, h_stop);
-        // Cap the step so free flight cannot jump across the GW contact zone,
-        // where the forces switch on over a few sigma. The sphere needs no cap:
-        // every step across its contact edge h = 0 is cut there (Watch::Edge).
-        let h_max = match self.law.contact {
-            Contact::Gw => 4.0 / self.speed_bound(),
-            Contact::Sphere => f64::INFINITY,
-        };
-        let s = integrate(&self.solver, stroke, start, self.scene.max_time, h_max, 0.0).map_err(
-            |source| Error::Integration {
-                stage: format!(
-                    "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
-                    start.tau, start.h
-                ),
-                source,
-            },
-        )?;
-        stats.add(&s);
+        self.integrate_stroke(branch, &mut rec, h_stop, h_first, stats)?;
         stats.n_eval += rec.extra_evals;
         stats.n_strokes += 1;
+        let last_step = rec.cur.tau - rec.prev.tau;
         let mut kept = rec.keep.take().unwrap_or_default();
         if !(rec.cur.h.is_finite() && rec.cur.v.is_finite()) {
             return Err(Error::NonFinite {
@@ -225,7 +276,7 @@ impl Simulator<'_> {
                 ev.0
             }
         };
-        Ok((end, kept))
+        Ok((end, kept, last_step))
     }
 
     /// Locates the event `watch` seen in the step (p, q) and says how the stroke ended.
@@ -263,13 +314,17 @@ impl Simulator<'_> {
         Ok((end, ev))
     }
 
-    /// Time with f(h, branch) > 0 over the kept samples of a stroke (start prepended).
+    /// Time with f(h, branch) > 0 over the kept samples of a stroke (start
+    /// prepended). f at a sample is its h'' + p + c_d h' (no new evaluation);
+    /// a crossing is located on the step's quintic with f itself.
     fn repulsive_time(&self, branch: Branch, start: &Sample, samples: &[Sample]) -> f64 {
+        let force =
+            |s: &Sample| s.a + self.scene.preload + self.scene.damping.map_or(0.0, |c| c * s.v);
         let mut total = 0.0;
         let mut p = *start;
-        let mut fp = self.law.force(p.h, branch);
+        let mut fp = force(&p);
         for q in samples {
-            let fq = self.law.force(q.h, branch);
+            let fq = force(q);
             let dt = q.tau - p.tau;
             if fp > 0.0 && fq > 0.0 {
                 total += dt;
@@ -302,11 +357,16 @@ impl Simulator<'_> {
         walk.stats.n_eval += 1;
         walk.push(self.law, &state, Branch::Load, TraceKind::Start);
         let mut branch = Branch::Load;
+        // each stroke starts with the last accepted step of the one before (the
+        // first with the solver's own initial step)
+        let mut step = 0.0;
         loop {
             // The first bounce: the approach and the first outward stroke (cut at edges).
             let timing = walk.reversals == 0 || (walk.reversals == 1 && branch == Branch::Unload);
             let keep = timing || walk.trace.is_some();
-            let (end, samples) = self.run_stroke(branch, &state, keep, &mut walk.stats)?;
+            let (end, samples, last_step) =
+                self.run_stroke(branch, &state, keep, step, &mut walk.stats)?;
+            step = last_step;
             if timing {
                 walk.contact_time += self.repulsive_time(branch, &state, &samples);
             }

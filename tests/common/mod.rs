@@ -36,10 +36,16 @@ pub const SCENE_ROW: &str = "a,smooth,0.01,1,3";
 /// Header of `simulate --format csv` (and `sweep`), as documented.
 pub const IMPACT_HEADER: &str = "surface,velocity,outcome,e,e_energy,e_paper,h_min,d_min,reversals,h_final,contact_time,peak_force,n_eval,n_steps";
 
-/// A surface that is inside every accepted range but so soft and so rough at
-/// the scale of its summits that the integrator gives up at 1 m/s: a failed
-/// computation (exit 1), not an input error.
+/// A surface that is inside every accepted range but so rough at the scale of
+/// its summits (sigma = 1e-11 m) that, from the largest start gap
+/// [`FAILING_START_GAP`] (1e6 sigma), the free flight needs more than the
+/// 200000 steps a stroke may take at the free-flight step cap (4 sigma per
+/// step): the integrator gives up, a failed computation (exit 1), not an
+/// input error. (At the default gap it computes: 1.3e9 sigma deep at 1 m/s.)
 pub const FAILING_SURFACE: &str = "soft,1e6,1e-8,1e-11,0,1e5,1e9,1e-11,0";
+
+/// The start gap [m] at which [`FAILING_SURFACE`] fails.
+pub const FAILING_START_GAP: &str = "1e-5";
 
 pub struct Case {
     pub args: Vec<String>,
