@@ -97,11 +97,11 @@ struct Frame<'a> {
 }
 
 /// The figure of one impact of `scene` (its [`Impact`] and the trace that
-/// [`impact`](crate::dynamics::impact) collected) as an SVG document:
+/// [`impact`](crate::dynamics::impact()) collected) as an SVG document:
 ///
 /// 1. force against gap: f_load and f_unload (dashed, over the visited gaps plus a margin)
 ///    and the path taken (solid), so the hysteresis loop shows;
-/// 2. gap d [nm] against time; 3. speed v [m/s] against time; 4. interface force against time.
+/// 2. gap d \[nm\] against time; 3. speed v \[m/s\] against time; 4. interface force against time.
 ///
 /// Every panel marks the located events (start, reversals, sphere contact edges, and the end:
 /// rebound, stuck or captured) as coloured dots, explained in the first panel's legend. The
