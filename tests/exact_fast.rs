@@ -8,8 +8,9 @@
 //! the built-in surfaces over 1e-3..10 m/s, the sphere, without adhesion, with
 //! preloads, next to the sticking threshold, and on random scenes.
 
+use gwimpact::Engine;
 use gwimpact::model::{Branch, Energy};
-use gwimpact::studies::{Engine, Termination};
+use gwimpact::studies::Termination;
 use gwimpact::{
     Contact, ExactRun, Outcome, Scene, SceneSpec, Surface, Terms, builtin_surfaces, exact,
     threshold, velocities,

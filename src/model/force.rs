@@ -73,50 +73,6 @@ pub struct Coefficients {
     pub kernel: Option<Adhesion>,
 }
 
-/// The integrals of one table over its whole pieces, from its lower end:
-/// `sums[i] = integral_lo^(lo + i w) p`, so a work over many pieces costs two
-/// partial pieces and a difference, `integral_a^b p = [a, e_a] + sums[i_b] -
-/// sums[i_a + 1] + [e_b, b]` (e_a, e_b the piece edges above a and below b).
-#[derive(Debug, Clone)]
-struct PieceSums(Vec<f64>);
-
-impl PieceSums {
-    /// The running sums of `table` (on [`gw_tables::TABLE_GRID`]).
-    fn new(table: &ChebyshevTable) -> PieceSums {
-        let mut sums = Vec::with_capacity(gw_tables::TABLE_GRID.pieces + 1);
-        let mut total = 0.0;
-        sums.push(total);
-        for i in 0..gw_tables::TABLE_GRID.pieces {
-            total += table.integral(edge(i), edge(i + 1));
-            sums.push(total);
-        }
-        PieceSums(sums)
-    }
-
-    /// integral_a^b of `table` for lo <= a <= b <= hi (exact on the pieces, as
-    /// [`ChebyshevTable::integral`], summed in another order).
-    fn integral(&self, table: &ChebyshevTable, a: f64, b: f64) -> f64 {
-        let (ia, ib) = (piece(a), piece(b));
-        if b <= a || ia == ib {
-            return table.integral(a, b);
-        }
-        let (ea, eb) = (edge(ia + 1), edge(ib));
-        table.integral(a, ea) + (self.0[ib] - self.0[ia + 1]) + table.integral(eb, b)
-    }
-}
-
-/// The lower edge of table piece i.
-fn edge(i: usize) -> f64 {
-    let g = gw_tables::TABLE_GRID;
-    g.lo + i as f64 * (g.hi - g.lo) / g.pieces as f64
-}
-
-/// The table piece holding h (lo <= h <= hi).
-fn piece(h: f64) -> usize {
-    let g = gw_tables::TABLE_GRID;
-    (((h - g.lo) * g.pieces as f64 / (g.hi - g.lo)) as usize).min(g.pieces - 1)
-}
-
 /// The force law of one scene.
 #[derive(Debug, Clone)]
 pub struct ForceLaw {
@@ -126,22 +82,16 @@ pub struct ForceLaw {
     pub coef: Coefficients,
     /// GW only: f_load and f_unload tables (f_unload absent without adhesion).
     tables: Option<LoadUnload>,
-    /// GW only: their running integrals, for [`ForceLaw::work`]
-    sums: Option<(PieceSums, Option<PieceSums>)>,
 }
 
 impl ForceLaw {
     /// The force law (for GW with its tables, whose pieces are built as they are used).
     pub fn new(contact: Contact, coef: Coefficients) -> ForceLaw {
         let tables = (contact == Contact::Gw).then(|| gw_tables::force(&coef));
-        let sums = tables
-            .as_ref()
-            .map(|(l, u)| (PieceSums::new(l), u.as_ref().map(PieceSums::new)));
         ForceLaw {
             contact,
             coef,
             tables,
-            sums,
         }
     }
 
@@ -177,17 +127,16 @@ impl ForceLaw {
     /// pieces, Gauss-Legendre (8 points, panels graded as |h|/8) on the
     /// asymptotic sides; the closed antiderivative for the sphere.
     pub fn work(&self, a: f64, b: f64, branch: Branch) -> f64 {
-        let (table, sums): (&ChebyshevTable, &PieceSums) = match (&self.tables, &self.sums, branch)
-        {
-            (Some((_, Some(u))), Some((_, Some(su))), Branch::Unload) => (u, su),
-            (Some((t, _)), Some((st, _)), _) => (t, st),
-            _ => {
+        let table: &ChebyshevTable = match (&self.tables, branch) {
+            (None, _) => {
                 let e = |h| match branch {
                     Branch::Load => self.energy_load_direct(h),
                     Branch::Unload => self.energy_load_direct(h) - self.pull_off_work_direct(h),
                 };
                 return e(a) - e(b);
             }
+            (Some((_, Some(u))), Branch::Unload) => u,
+            (Some((t, _)), _) => t,
         };
         let (lo, hi) = table.range();
         let outside = |x: f64, y: f64| {
@@ -202,7 +151,7 @@ impl ForceLaw {
                 |h| self.force(h, branch),
             )
         };
-        outside(a, b.min(lo)) + sums.integral(table, a.max(lo), b.min(hi)) + outside(a.max(hi), b)
+        outside(a, b.min(lo)) + table.integral(a.max(lo), b.min(hi)) + outside(a.max(hi), b)
     }
 
     /// f_load from its definition (quadrature or series for GW; closed form for the sphere).
@@ -264,47 +213,5 @@ impl ForceLaw {
     /// True when the unloading branch differs from the loading one.
     pub fn has_pull_off(&self) -> bool {
         self.coef.kernel.is_some() && self.coef.pull_off > 0.0
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The running sums give the table's own integral (to rounding) over spans
-    /// within one piece, across a few, and across the whole table.
-    #[test]
-    fn piece_sums_agree_with_the_table_integral() {
-        let law = ForceLaw::new(
-            Contact::Gw,
-            Coefficients {
-                hertz: 0.0048,
-                adhesion: 2.6e-5,
-                pull_off: 1.9e-5,
-                kernel: Some(Adhesion { eps0: 1.626 }),
-            },
-        );
-        let (tables, sums) = (law.tables.as_ref().unwrap(), law.sums.as_ref().unwrap());
-        let pairs = [
-            (&tables.0, &sums.0),
-            (tables.1.as_ref().unwrap(), sums.1.as_ref().unwrap()),
-        ];
-        for (table, sums) in pairs {
-            let scale = table.integral(-40.0, 40.0).abs() + table.integral(-40.0, 0.0).abs();
-            for (a, b) in [
-                (-6.1, -5.8),
-                (-6.1, 26.4),
-                (-40.0, 40.0),
-                (-39.99, 3.0),
-                (0.5, 1.0),
-                (2.0, 2.0),
-            ] {
-                let (direct, summed) = (table.integral(a, b), sums.integral(table, a, b));
-                assert!(
-                    (direct - summed).abs() <= 1e-14 * scale,
-                    "[{a}, {b}]: {direct} vs {summed}"
-                );
-            }
-        }
     }
 }

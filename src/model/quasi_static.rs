@@ -28,7 +28,6 @@ use super::quadrature::{composite, gl20};
 use super::surface::Groups;
 use crate::error::{Error, Param, Result};
 use std::f64::consts::PI;
-use std::sync::OnceLock;
 
 /// The paper's energies at one mean separation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,21 +108,31 @@ pub const PAPER_GRID: Grid = Grid {
 
 /// e_paper(h) of one surface, from Chebyshev pieces built on first use (see the
 /// module text); outside [`PAPER_GRID`] from [`works`] directly.
-#[derive(Debug)]
 pub struct PaperTable {
     groups: Groups,
-    width: f64,
-    pieces: Vec<OnceLock<ChebyshevTable>>,
+    table: ChebyshevTable,
+}
+
+impl std::fmt::Debug for PaperTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.debug_struct("PaperTable")
+            .field("groups", &self.groups)
+            .finish()
+    }
 }
 
 impl PaperTable {
-    /// An empty table for the surface groups `groups` (nothing is computed yet).
+    /// An empty table for the surface groups `groups` (nothing is computed yet:
+    /// each piece is built from [`works`] at its nodes on first use).
     pub fn new(groups: Groups) -> PaperTable {
-        PaperTable {
-            groups,
-            width: (PAPER_GRID.hi - PAPER_GRID.lo) / PAPER_GRID.pieces as f64,
-            pieces: (0..PAPER_GRID.pieces).map(|_| OnceLock::new()).collect(),
-        }
+        let table = ChebyshevTable::new(PAPER_GRID, move |i| {
+            PAPER_GRID
+                .piece_nodes(i)
+                .iter()
+                .map(|&h| works(&groups, h).e)
+                .collect()
+        });
+        PaperTable { groups, table }
     }
 
     /// e_paper at h (as `works(groups, h).e`, to rounding inside the grid).
@@ -131,32 +140,7 @@ impl PaperTable {
         if !(PAPER_GRID.lo..PAPER_GRID.hi).contains(&h) {
             return works(&self.groups, h).e;
         }
-        let i = (((h - PAPER_GRID.lo) / self.width) as usize).min(PAPER_GRID.pieces - 1);
-        self.piece(i).eval(h)
-    }
-
-    /// Piece i, built from quadrature at its nodes on the first call. Two threads
-    /// that both find it empty both build it (plain sequential code, identical
-    /// results); the first to finish keeps its copy.
-    fn piece(&self, i: usize) -> &ChebyshevTable {
-        let cell = &self.pieces[i];
-        if let Some(t) = cell.get() {
-            return t;
-        }
-        let lo = PAPER_GRID.lo + i as f64 * self.width;
-        let grid = Grid {
-            lo,
-            hi: lo + self.width,
-            pieces: 1,
-            ..PAPER_GRID
-        };
-        let values: Vec<f64> = grid
-            .nodes()
-            .iter()
-            .map(|&h| works(&self.groups, h).e)
-            .collect();
-        let _ = cell.set(ChebyshevTable::from_values(grid, &values));
-        cell.get().expect("the cell was set just above")
+        self.table.eval(h)
     }
 }
 
