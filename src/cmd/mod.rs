@@ -3,6 +3,7 @@
 
 mod curves;
 mod flags;
+mod map;
 mod progress;
 mod run;
 mod simulate;
@@ -41,6 +42,10 @@ enum Command {
     Threshold(threshold::ThresholdArgs),
     /// Error against run time for every integrator and tolerance
     WorkPrecision(work_precision::WorkPrecisionArgs),
+    /// The sticking threshold (or one impact's COR) over a grid of two parameters, in shards if asked
+    Map(map::MapArgs),
+    /// Join the shards of a map (`map --shard K/N`) into the map, in canonical order
+    Merge(map::MergeArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -53,5 +58,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Sweep(a) => sweep::run(a),
         Command::Threshold(a) => threshold::run(a),
         Command::WorkPrecision(a) => work_precision::run(a),
+        Command::Map(a) => map::run(a),
+        Command::Merge(a) => map::run_merge(a),
     }
 }

@@ -146,8 +146,8 @@ struct Quantity {
 struct Values {
     c: Coefficients,
     q: Quantity,
-    /// the convolution at the nodes (unused without adhesion)
-    conv: NodeCache,
+    /// the convolution at the nodes (unused without adhesion), shared by every law of the same eps0
+    conv: Arc<NodeCache>,
 }
 
 impl Values {
@@ -188,7 +188,7 @@ fn tables(c: &Coefficients, q: Quantity) -> LoadUnload {
     let values = Arc::new(Values {
         c: *c,
         q,
-        conv: NodeCache::new(),
+        conv: shared_conv(q.n_div == 1.0, c.kernel.map_or(0.0, |a| a.eps0)),
     });
     let Some(adh) = c.kernel else {
         return (
@@ -203,4 +203,24 @@ fn tables(c: &Coefficients, q: Quantity) -> LoadUnload {
             for_unload.unload(i, adh)
         })),
     )
+}
+
+/// The convolution caches of the laws made so far, by (force or potential, eps0):
+/// G and Psi depend on the surface only through eps0 = eps / sigma, so the laws
+/// of a map that varies gamma, K, mass, ... share their node values (up to 1024
+/// caches are kept, then they start afresh). The lock is held only to look up.
+fn shared_conv(force: bool, eps0: f64) -> Arc<NodeCache> {
+    use std::collections::HashMap;
+    use std::sync::Mutex;
+    /// (force or potential, eps0 bits) -> the convolution's node values
+    type Caches = HashMap<(bool, u64), Arc<NodeCache>>;
+    static CACHE: Mutex<Option<Caches>> = Mutex::new(None);
+    let mut guard = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+    let map = guard.get_or_insert_with(HashMap::new);
+    if map.len() > 1024 {
+        map.clear();
+    }
+    map.entry((force, eps0.to_bits()))
+        .or_insert_with(|| Arc::new(NodeCache::new()))
+        .clone()
 }

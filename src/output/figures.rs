@@ -342,3 +342,62 @@ pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
     ];
     render_svg(&panels, 2)
 }
+
+/// The heat map of a map (`gwimpact map --plot`, `merge --plot`): the values
+/// as colours (v_c in m/s, or e), labelled contour lines, a colour bar, the axes
+/// in the parameters' units (log where the axis is), the base surface's point
+/// marked; grey cells are points without a value (failed, or no converged v_c).
+pub fn map_figure(map: &crate::studies::map::MapGrid) -> Result<String> {
+    use super::plot::{HeatMap, render_heatmap};
+    use crate::error::show;
+    use crate::studies::map::{MapAxis, Quantity};
+    let label = |a: &MapAxis| match a.param.unit() {
+        "" => a.param.name().to_string(),
+        unit => format!("{} [{unit}]", a.param.name()),
+    };
+    let (what, z_label, grey) = match map.quantity {
+        Quantity::VCrit => (
+            "sticking threshold v_c".to_string(),
+            "v_c [m/s]",
+            "without a converged v_c (see the termination column)",
+        ),
+        Quantity::E => (
+            match map.velocity {
+                Some(v) => format!("COR e at v_in = {} m/s", show(v)),
+                None => "COR e".to_string(),
+            },
+            "e = v_out / v_in [-]",
+            "failed (see the error column)",
+        ),
+    };
+    let title = match map.about.as_str() {
+        "" => format!("{}: {what}", map.surface),
+        about => format!("{} ({about}): {what}", map.surface),
+    };
+    let missing = map.values.iter().filter(|v| !v.is_finite()).count();
+    let mut notes = Vec::new();
+    if missing > 0 {
+        notes.push(format!(
+            "grey: {missing} of {} points {grey}",
+            map.values.len()
+        ));
+    }
+    let inside = |a: &MapAxis, v: Option<f64>| v.is_none_or(|v| (a.min..=a.max).contains(&v));
+    if !inside(&map.x, map.base.0) || !inside(&map.y, map.base.1) {
+        notes.push(format!("the base {} lies outside the map", map.surface));
+    }
+    render_heatmap(&HeatMap {
+        title,
+        x_label: label(&map.x),
+        y_label: label(&map.y),
+        z_label: z_label.into(),
+        xs: map.x.values(),
+        ys: map.y.values(),
+        log_x: map.x.log,
+        log_y: map.y.log,
+        z: map.values.clone(),
+        contours: true,
+        marker: (map.base.0, map.base.1, format!("{} (base)", map.surface)),
+        note: notes.join("; "),
+    })
+}

@@ -3,6 +3,7 @@
 //! ```text
 //! sweep(scene, speeds)          -> one Impact per speed, in parallel, in order      sweep.rs
 //! threshold(scene, bracket)     -> v_c, where the outcome turns to rebound          threshold.rs
+//! map::map_each(spec, points)   -> v_c or e over a grid of two parameters, sharded  map.rs
 //! work_precision::measure       -> error against the exact solution vs run time     work_precision.rs
 //! SweepSeries, claims           -> what figures and the summary are made of         series.rs, claims.rs
 //! main_job::run(job)            -> every study of a scenes table, as one report     main_job.rs
@@ -10,6 +11,7 @@
 
 pub mod claims;
 pub mod main_job;
+pub mod map;
 pub mod series;
 pub mod sweep;
 pub mod threshold;

@@ -24,6 +24,8 @@ use crate::error::{Error, Param, Result};
 
 mod axis;
 use axis::Axis;
+pub mod heatmap;
+pub use heatmap::{HeatMap, render_heatmap};
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,0 +1,342 @@
+//! `gwimpact map`: v_c (or one impact's COR) over a grid of two parameters,
+//! streamed to its file, in shards if asked; `gwimpact merge`: shards back
+//! into one map.
+//!
+//! Unlike the other commands, `map` writes straight to `--out`, not to a
+//! temporary file renamed at the end: the rows already written are what an
+//! interrupted map keeps, and what `--resume` continues. Every input is checked
+//! before the file is touched.
+
+use super::flags::{
+    EngineArg, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, one_surface,
+    warn_if_fast,
+};
+use super::progress::Progress;
+use clap::{Args, ValueEnum};
+use gwimpact::error::{Error, Param, Result, show};
+use gwimpact::input::csv_table::read_text;
+use gwimpact::output::figures::map_figure;
+use gwimpact::output::rows::{map_header, map_row};
+use gwimpact::output::write_atomic;
+use gwimpact::studies::Monitor;
+use gwimpact::studies::map::{
+    MapAxis, MapFile, MapGrid, MapPoint, MapSpec, Quantity, Shard, complete_lines, map_each, merge,
+};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// What a map computes at each point.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum QuantityArg {
+    /// the sticking threshold v_c [m/s], as `threshold` finds it
+    #[value(name = "v_crit")]
+    VCrit,
+    /// the outcome and COR of one impact at --velocity
+    E,
+}
+
+#[derive(Args)]
+pub struct MapArgs {
+    /// the base surface: what no axis varies comes from it (and from the flags)
+    #[arg(long)]
+    surface: String,
+    /// the x axis (fastest in the file): N values of PARAM from MIN to MAX,
+    /// geometrically spaced with :log. PARAM is a surface column (eta, R,
+    /// sigma, gamma, K, Y, eps) or a scene parameter (mass, area, start_gap,
+    /// damping, preload; velocity for --quantity e), in SI units
+    #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", allow_hyphen_values = true)]
+    x: String,
+    /// the y axis, in the same form
+    #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", allow_hyphen_values = true)]
+    y: String,
+    /// what each point computes
+    #[arg(long, value_enum, default_value_t = QuantityArg::VCrit)]
+    quantity: QuantityArg,
+    /// impact speed of --quantity e [m/s] (unless velocity is an axis)
+    #[arg(long, allow_hyphen_values = true)]
+    velocity: Option<f64>,
+    /// lower end of the threshold bracket [m/s]
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-3")]
+    v_lo: f64,
+    /// upper end of the threshold bracket [m/s]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1.0)]
+    v_hi: f64,
+    /// relative width of the threshold's final bracket
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-6")]
+    rel_tol: f64,
+    #[command(flatten)]
+    physics: PhysicsArgs,
+    #[command(flatten)]
+    solver: SolverArgs,
+    /// which solution computes each impact (exact: no time stepping, no damping)
+    #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
+    engine: EngineArg,
+    #[command(flatten)]
+    source: SurfaceSource,
+    /// compute only the points whose index (x fastest) is K mod N, K in
+    /// 0..N-1: one job of a cluster's array; `gwimpact merge` joins the shards
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// continue --out: compute only the points it lacks (it must have been
+    /// written with the same settings and shard; a missing file starts afresh)
+    #[arg(long)]
+    resume: bool,
+    /// write the map here, row by row as points finish (an interrupted map
+    /// keeps its rows) [default: stdout]
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// draw the heat map: colours, labelled contours, colour bar, base surface marked
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct MergeArgs {
+    /// the shards: map files written by `map --shard K/N` with the same settings
+    #[arg(required = true, value_name = "FILE.csv")]
+    files: Vec<PathBuf>,
+    /// the merged map (byte for byte the map computed without shards)
+    #[arg(long, value_name = "FILE.csv")]
+    out: PathBuf,
+    /// draw the heat map of the merged map
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+}
+
+/// The map's inputs from the flags, checked as a whole.
+fn spec(a: &MapArgs) -> Result<MapSpec> {
+    let x = MapAxis::parse(Param::XAxis, &a.x)?;
+    let y = MapAxis::parse(Param::YAxis, &a.y)?;
+    let surfaces = a.source.load()?;
+    let spec = MapSpec {
+        surface: one_surface(&surfaces, &a.surface, "map")?.clone(),
+        scene: a.physics.spec(a.solver.solver()?),
+        x,
+        y,
+        quantity: match a.quantity {
+            QuantityArg::VCrit => Quantity::VCrit,
+            QuantityArg::E => Quantity::E,
+        },
+        velocity: a.velocity,
+        v_lo: a.v_lo,
+        v_hi: a.v_hi,
+        rel_tol: a.rel_tol,
+        engine: a.engine.engine(),
+    };
+    spec.check()?;
+    Ok(spec)
+}
+
+/// Where a run starts: the points to compute, the values and failures the
+/// output already holds, and whether its rows will need sorting at the end.
+struct Start {
+    todo: Vec<usize>,
+    grid: MapGrid,
+    failed: usize,
+    sort: bool,
+    /// the length of the output's complete lines (what is kept)
+    keep: Option<u64>,
+}
+
+/// What `--resume` finds in `out` (or a fresh start).
+fn start(
+    spec: &MapSpec,
+    shard: Shard,
+    head: &str,
+    header: &str,
+    out: Option<&Path>,
+    resume: bool,
+) -> Result<Start> {
+    let n = spec.grid().len();
+    let fresh = Start {
+        todo: (0..n).filter(|&i| shard.contains(i)).collect(),
+        grid: MapGrid::new(spec),
+        failed: 0,
+        sort: false,
+        keep: None,
+    };
+    let path = match out {
+        Some(p) if resume && p.exists() => p,
+        None if resume => {
+            return Err(Error::OutputPath {
+                path: "<stdout>".into(),
+                reason: "--resume continues a map file: name it with --out".into(),
+            });
+        }
+        _ => return Ok(fresh),
+    };
+    let text = read_text(path)?;
+    if text.is_empty() {
+        return Ok(fresh); // created, but killed before its first line
+    }
+    let (text, cut) = complete_lines(&text);
+    if cut {
+        eprintln!(
+            "{}: the last line was incomplete (cut off while written): it is computed again",
+            path.display()
+        );
+    }
+    let file = MapFile::parse(&path.display().to_string(), text)?;
+    let todo = file.missing(head, shard, header)?;
+    let last = file.rows.iter().map(|r| r.index).max();
+    Ok(Start {
+        sort: !file.in_order() || todo.first().zip(last).is_some_and(|(t, l)| *t < l),
+        failed: file.rows.iter().filter(|r| r.failed).count(),
+        grid: file.values(),
+        todo,
+        keep: Some(text.len() as u64),
+    })
+}
+
+/// The output: the file (created, or kept up to `keep` and appended to) or stdout.
+fn open(out: Option<&Path>, keep: Option<u64>, head: &str, header: &str) -> Result<Box<dyn Write>> {
+    let werr = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| Error::Write { path, source }
+    };
+    let mut w: Box<dyn Write> = match (out, keep) {
+        (None, _) => Box::new(std::io::stdout()),
+        (Some(p), Some(len)) => {
+            let f = std::fs::OpenOptions::new()
+                .write(true)
+                .open(p)
+                .map_err(werr(p))?;
+            f.set_len(len).map_err(werr(p))?;
+            let mut f = std::io::BufWriter::new(f);
+            std::io::Seek::seek(&mut f, std::io::SeekFrom::End(0)).map_err(werr(p))?;
+            return Ok(Box::new(f));
+        }
+        (Some(p), None) => Box::new(std::io::BufWriter::new(
+            std::fs::File::create(p).map_err(werr(p))?,
+        )),
+    };
+    let path = out.map_or(PathBuf::from("<stdout>"), Path::to_path_buf);
+    w.write_all(format!("{head}{header}\n").as_bytes())
+        .and_then(|_| w.flush())
+        .map_err(werr(&path))?;
+    Ok(w)
+}
+
+pub fn run(a: MapArgs) -> Result<()> {
+    let spec = spec(&a)?;
+    let shard = a
+        .shard
+        .as_deref()
+        .map(Shard::parse)
+        .transpose()?
+        .unwrap_or(Shard::ALL);
+    check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
+    check_svg(a.plot.as_deref())?;
+    if let Some(v) = a.velocity {
+        warn_if_fast("velocity", v);
+    }
+    let (head, header) = (spec.head(shard), map_header(&spec)?);
+    let mut s = start(&spec, shard, &head, &header, a.out.as_deref(), a.resume)?;
+    let target = a
+        .out
+        .as_ref()
+        .map_or("<stdout>".into(), |p| p.display().to_string());
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(open(a.out.as_deref(), s.keep, &head, &header)?);
+    let progress = Progress::new();
+    let started = Instant::now();
+    let (mut written, mut failed_now) = (0usize, 0usize);
+    progress.begin("map", s.todo.len() as u64);
+    let result = map_each(&spec, &s.todo, &progress, |p| {
+        w.serialize(map_row(&spec, p))
+            .and_then(|_| Ok(w.flush()?))
+            .map_err(|e| Error::Write {
+                path: target.clone().into(),
+                source: std::io::Error::other(e),
+            })?;
+        written += 1;
+        s.grid.values[p.index] = p.value();
+        if let Some(why) = p.failure() {
+            failed_now += 1;
+            note_failure(&progress, &spec, p, &why, failed_now);
+        }
+        Ok(())
+    });
+    progress.end();
+    drop(w);
+    let seconds = started.elapsed().as_secs_f64();
+    if let Err(Error::Interrupted) = result {
+        eprintln!(
+            "interrupted: {written} of the {} points of this run written to {target} (its rows are kept; `--resume` continues it)",
+            s.todo.len()
+        );
+        std::process::exit(130);
+    }
+    result?;
+    if let (true, Some(p)) = (s.sort, &a.out) {
+        let file = MapFile::parse(&p.display().to_string(), &read_text(p)?)?;
+        write_atomic(p, &file.sorted_bytes())?;
+    }
+    if let Some(p) = &a.plot {
+        write_atomic(p, map_figure(&s.grid)?.as_bytes())?;
+    }
+    eprintln!(
+        "map: {written} points to {target} in {seconds:.2} s ({:.1} points/s)",
+        written as f64 / seconds.max(1e-9)
+    );
+    failures("map", s.failed + failed_now, s.grid.values.len(), shard)
+}
+
+/// Reports a failed point on stderr (the first few only; all are in the file).
+fn note_failure(progress: &Progress, spec: &MapSpec, p: &MapPoint, why: &str, count: usize) {
+    const SHOWN: usize = 5;
+    if count <= SHOWN {
+        progress.note(&format!(
+            "point {} ({} = {}, {} = {}): {why}",
+            p.index,
+            spec.x.param.name(),
+            show(p.x),
+            spec.y.param.name(),
+            show(p.y)
+        ));
+    } else if count == SHOWN + 1 {
+        progress.note("(further failed points are not listed here: see the file)");
+    }
+}
+
+/// Exit code 1 when any point of the map failed.
+fn failures(what: &str, failed: usize, points: usize, shard: Shard) -> Result<()> {
+    if failed == 0 {
+        return Ok(());
+    }
+    let of = if shard.n > 1 {
+        format!("of the points of shard {shard}")
+    } else {
+        format!("of {points} points")
+    };
+    Err(Error::Failed {
+        what: what.into(),
+        message: format!(
+            "{failed} {of} failed (their rows say why, in the termination or error column)"
+        ),
+    })
+}
+
+pub fn run_merge(a: MergeArgs) -> Result<()> {
+    check_outputs(&[Some(a.out.as_path()), a.plot.as_deref()])?;
+    check_svg(a.plot.as_deref())?;
+    let files = a
+        .files
+        .iter()
+        .map(|p| MapFile::parse(&p.display().to_string(), &read_text(p)?))
+        .collect::<Result<Vec<_>>>()?;
+    let merged = merge(&files)?;
+    write_atomic(&a.out, &merged.bytes())?;
+    if let Some(p) = &a.plot {
+        write_atomic(p, map_figure(&merged.values())?.as_bytes())?;
+    }
+    eprintln!(
+        "merge: {} points from {} files to {}",
+        merged.len(),
+        files.len(),
+        a.out.display()
+    );
+    failures("merge", merged.failed().len(), merged.len(), Shard::ALL)
+}

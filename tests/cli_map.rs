@@ -1,0 +1,586 @@
+//! `gwimpact map` and `gwimpact merge`: bad input refused (exit 2, one line,
+//! no file touched; see `tests/common/mod.rs`), and the outputs: three shards
+//! run as separate processes merge into the unsharded map byte for byte, a
+//! cut-off or interrupted map resumes to the same bytes, failed points keep
+//! their rows (exit 1), the figure is drawn.
+
+mod common;
+use common::*;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// A small map (6 points), quick with the exact engine.
+const X: &str = "sigma=1e-10:1e-9:3:log";
+const Y: &str = "gamma=0.05:0.1:2";
+
+fn map_args(extra: &[&str]) -> Vec<String> {
+    with_defaults(
+        "map",
+        &[
+            ("--surface", "smooth"),
+            ("--x", X),
+            ("--y", Y),
+            ("--engine", "exact"),
+            ("--out", "out.csv"),
+        ],
+        extra,
+    )
+}
+
+fn map_bad(extra: &[&str], expect: &[&str]) -> Case {
+    Case {
+        args: map_args(extra),
+        ..bad(&[], expect)
+    }
+}
+
+fn s(args: &[&str]) -> Vec<String> {
+    args.iter().map(|a| a.to_string()).collect()
+}
+
+/// Runs the binary in `dir`; panics unless it exits with `code`.
+fn run_ok(dir: &Path, args: &[String], code: i32) -> Run {
+    let r = run_in(dir, args, Duration::from_secs(120));
+    assert_eq!(r.code, Some(code), "gwimpact {args:?}: {}", r.stderr);
+    r
+}
+
+/// The bytes of the small map with `extra` flags (computed in its own folder).
+fn map_bytes(extra: &[&str]) -> Vec<u8> {
+    let dir = tempfile::tempdir().unwrap();
+    run_ok(dir.path(), &map_args(extra), 0);
+    std::fs::read(dir.path().join("out.csv")).unwrap()
+}
+
+#[test]
+fn map_rejects_bad_axes_quantities_and_shards() {
+    check_all(vec![
+        map_bad(
+            &["--x", "sigmaa=1e-10:1e-9:3"],
+            &[
+                "invalid x = sigmaa=1e-10:1e-9:3",
+                "unknown parameter 'sigmaa'",
+                "start_gap",
+            ],
+        ),
+        map_bad(
+            &["--x", "sigma"],
+            &["invalid x = sigma", "PARAM=MIN:MAX:N[:log]"],
+        ),
+        map_bad(
+            &["--x", "sigma=0:1e-9:3"],
+            &[
+                "invalid sigma = 0",
+                "must be in [1e-11, 1e-6] m",
+                "in --x sigma=0:1e-9:3",
+            ],
+        ),
+        map_bad(
+            &["--y", "gamma=-0.1:0.1:3"],
+            &["invalid gamma = -0.1", "in --y gamma=-0.1:0.1:3"],
+        ),
+        map_bad(
+            &["--x", "sigma=1e-9:1e-10:3"],
+            &["invalid x", "MAX must be > MIN"],
+        ),
+        map_bad(
+            &["--x", "sigma=1e-10:1e-9:0"],
+            &["invalid x", "N must be >= 1"],
+        ),
+        map_bad(
+            &["--x", "sigma=1e-10:1e-9:2.5"],
+            &["invalid x", "N '2.5' is not a whole number"],
+        ),
+        map_bad(
+            &["--x", "sigma=1e-10:1e-9:3:lin"],
+            &["invalid x", "only 'log'"],
+        ),
+        map_bad(
+            &["--y", "gamma=0:0.1:3:log"],
+            &["invalid y", "a log axis needs MIN > 0"],
+        ),
+        map_bad(
+            &["--y", "sigma=1e-10:1e-9:2"],
+            &["invalid y", "same parameter as the x axis"],
+        ),
+        map_bad(
+            &["--x", "sigma=1e-10:1e-9:1001", "--y", "gamma=0.05:0.1:1000"],
+            &["invalid y", "1001000 points: at most 1000000"],
+        ),
+        map_bad(
+            &["--y", "velocity=0.01:0.1:3"],
+            &["invalid y", "velocity is an axis only for the quantity e"],
+        ),
+        map_bad(
+            &["--velocity", "0.05"],
+            &["invalid velocity = 0.05", "only with the quantity e"],
+        ),
+        map_bad(
+            &["--quantity", "e"],
+            &["invalid quantity = e", "--velocity V"],
+        ),
+        map_bad(
+            &[
+                "--quantity",
+                "e",
+                "--velocity",
+                "0.05",
+                "--y",
+                "velocity=0.01:0.1:3",
+            ],
+            &["invalid velocity = 0.05", "already an axis"],
+        ),
+        map_bad(
+            &["--quantity", "e", "--velocity", "0"],
+            &["invalid velocity = 0", "must be > 0"],
+        ),
+        map_bad(
+            &["--shard", "3/3"],
+            &["invalid shard = 3/3", "K must be in 0..2"],
+        ),
+        map_bad(&["--shard", "1"], &["invalid shard = 1", "expected K/N"]),
+        map_bad(
+            &["--shard", "a/3"],
+            &["invalid shard = a/3", "whole numbers"],
+        ),
+        map_bad(
+            &["--shard", "0/0"],
+            &["invalid shard = 0/0", "N must be >= 1"],
+        ),
+        map_bad(
+            &["--damping", "1"],
+            &["invalid damping = 1", "exact engine"],
+        ),
+        map_bad(
+            &["--y", "damping=0:1:3"],
+            &["invalid y = damping=0:1:3", "exact engine"],
+        ),
+        map_bad(&["--rel-tol", "0"], &["invalid rel-tol = 0"]),
+        map_bad(
+            &["--v-lo", "0.5", "--v-hi", "0.1"],
+            &["invalid v-hi = 0.1", "must be > v-lo"],
+        ),
+        map_bad(&["--mass", "2"], &["invalid mass = 2", "[1e-12, 1] kg"]),
+        map_bad(&["--max-reversals", "0"], &["invalid max-reversals = 0"]),
+        map_bad(
+            &["--surface", "all"],
+            &["invalid surface = all", "map takes one surface"],
+        ),
+        map_bad(&["--surface", "rough"], &["unknown surface 'rough'"]),
+        map_bad(&["--plot", "m.png"], &["m.png", "SVG"]),
+        map_bad(
+            &["--out", "missing/out.csv"],
+            &["missing/out.csv", "does not exist"],
+        ),
+        Case {
+            args: s(&["map", "--surface", "smooth", "--x", X, "--y", Y, "--resume"]),
+            ..bad(&[], &["--resume continues a map file", "--out"])
+        },
+        usage(&["map", "--surface", "smooth", "--x", X], "--y"),
+        usage(
+            &[
+                "map",
+                "--surface",
+                "smooth",
+                "--x",
+                X,
+                "--y",
+                Y,
+                "--quantity",
+                "cor",
+            ],
+            "--quantity",
+        ),
+    ]);
+}
+
+#[test]
+fn resume_refuses_other_settings_other_shards_and_other_files() {
+    let old = map_bytes(&[]);
+    let shard = map_bytes(&["--shard", "1/2"]);
+    let resume = |extra: &[&str], file: &[u8], expect: &[&str]| Case {
+        args: map_args(&[&["--out", "old.csv", "--resume"], extra].concat()),
+        ..bad(&[], expect).file("old.csv", file)
+    };
+    check_all(vec![
+        resume(
+            &["--rel-tol", "1e-7"],
+            &old,
+            &[
+                "old.csv:1: written with other settings",
+                "'--rel-tol 1e-6' where this run has '--rel-tol 1e-7'",
+            ],
+        ),
+        resume(
+            &["--mass", "2e-6"],
+            &old,
+            &["old.csv:1: written with other settings", "'--mass 1.6e-6'"],
+        ),
+        resume(
+            &["--y", "gamma=0.05:0.1:3"],
+            &old,
+            &["old.csv:1:", "'--y gamma=0.05:0.1:2'"],
+        ),
+        resume(
+            &["--shard", "1/2"],
+            &old,
+            &["holds the whole map, not shard 1/2"],
+        ),
+        resume(
+            &[],
+            &shard,
+            &["holds shard 1/2, not the whole map", "--shard 1/2"],
+        ),
+        resume(&["--shard", "0/2"], &shard, &["holds shard 1/2, not 0/2"]),
+        resume(&[], EXISTING.as_bytes(), &["old.csv:1: not a map file"]),
+        resume(
+            &[],
+            &[old.clone(), old[old.len() - 120..].to_vec()].concat(),
+            &["old.csv:"],
+        ),
+    ]);
+}
+
+#[test]
+fn merge_refuses_missing_doubled_and_mismatched_shards() {
+    let shards: Vec<Vec<u8>> = (0..3)
+        .map(|k| map_bytes(&["--shard", &format!("{k}/3")]))
+        .collect();
+    let other = map_bytes(&["--shard", "2/3", "--rel-tol", "1e-7"]);
+    let four = map_bytes(&["--shard", "2/4"]);
+    let merge = |files: &[(&str, &[u8])], args: &[&str], expect: &[&str]| {
+        let mut c = Case {
+            args: [&["merge"], args, &["--out", "merged.csv"]]
+                .concat()
+                .iter()
+                .map(|a| a.to_string())
+                .collect(),
+            ..bad(&[], expect)
+        };
+        for (name, bytes) in files {
+            c = c.file(name, bytes);
+        }
+        c
+    };
+    let (s0, s1, s2) = (&shards[0][..], &shards[1][..], &shards[2][..]);
+    check_all(vec![
+        merge(
+            &[("s0.csv", s0), ("s1.csv", s1)],
+            &["s0.csv", "s1.csv"],
+            &[
+                "invalid FILE = s0.csv s1.csv",
+                "2 of 6 points are in none of the files",
+                "missing points of shard 2/3",
+            ],
+        ),
+        merge(
+            &[
+                ("s0.csv", s0),
+                ("s1.csv", s1),
+                ("s2.csv", s2),
+                ("t.csv", s1),
+            ],
+            &["s0.csv", "s1.csv", "s2.csv", "t.csv"],
+            &["t.csv:7: point 1 appears twice (first at s1.csv:7)"],
+        ),
+        merge(
+            &[("s0.csv", s0), ("s1.csv", s1), ("o.csv", &other)],
+            &["s0.csv", "s1.csv", "o.csv"],
+            &[
+                "o.csv:1: its settings differ from those of s0.csv",
+                "'--rel-tol 1e-7' where s0.csv has '--rel-tol 1e-6'",
+            ],
+        ),
+        merge(
+            &[("s0.csv", s0), ("f.csv", &four)],
+            &["s0.csv", "f.csv"],
+            &["f.csv:1: is a shard of 4 where s0.csv is a shard of 3"],
+        ),
+        merge(
+            &[("s0.csv", s0)],
+            &["s0.csv", "existing.csv"],
+            &["existing.csv:1: not a map file"],
+        ),
+        merge(&[("s0.csv", s0)], &["s0.csv", "nope.csv"], &["nope.csv"]),
+        merge(
+            &[("s0.csv", &s0[..s0.len() - 5])],
+            &["s0.csv"],
+            &["s0.csv:", "the last line is incomplete"],
+        ),
+        usage(&["merge", "s0.csv"], "--out"),
+        usage(&["merge", "--out", "m.csv"], "FILE"),
+    ]);
+}
+
+#[test]
+fn three_shards_in_separate_processes_merge_into_the_unsharded_map_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // the ODE engine, as a cluster would run it
+    let args = |extra: &[&str]| {
+        let mut a = s(&[
+            "map",
+            "--surface",
+            "smooth",
+            "--x",
+            "sigma=1.5e-10:6e-10:4:log",
+            "--y",
+            "gamma=0.03:0.12:3",
+        ]);
+        a.extend(s(extra));
+        a
+    };
+    let children: Vec<_> = (0..3)
+        .map(|k| {
+            Command::new(BIN)
+                .args(args(&[
+                    "--shard",
+                    &format!("{k}/3"),
+                    "--out",
+                    &format!("s{k}.csv"),
+                ]))
+                .current_dir(d)
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+                .unwrap()
+        })
+        .collect();
+    run_ok(d, &args(&["--out", "whole.csv"]), 0);
+    for mut c in children {
+        assert!(c.wait().unwrap().success());
+    }
+    let r = run_ok(
+        d,
+        &s(&[
+            "merge",
+            "s1.csv",
+            "s2.csv",
+            "s0.csv",
+            "--out",
+            "merged.csv",
+            "--plot",
+            "m.svg",
+        ]),
+        0,
+    );
+    assert!(r.stderr.contains("12 points from 3 files"), "{}", r.stderr);
+    let whole = std::fs::read_to_string(d.join("whole.csv")).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(d.join("merged.csv")).unwrap(),
+        whole
+    );
+    let lines: Vec<&str> = whole.lines().collect();
+    assert!(lines[0].starts_with("# gwimpact map --surface smooth --x sigma=1.5e-10:6e-10:4:log"));
+    assert_eq!(lines[3], "# base: sigma=2.46e-10 gamma=0.09");
+    assert!(lines[4].starts_with("sigma,gamma,v_crit,v_lo,v_hi,iterations,termination,scene,contact,adhesion,mass,area,start_gap"));
+    assert_eq!(lines.len(), 5 + 12);
+    let cells = |l: &str| l.split(',').take(2).map(str::to_string).collect::<Vec<_>>();
+    assert_eq!(cells(lines[5]), ["1.5e-10", "3e-2"]);
+    assert_eq!(cells(lines[6])[1], "3e-2", "x fastest");
+    assert_eq!(cells(lines[9]), ["1.5e-10", "7.5e-2"]);
+    assert!(lines[5..].iter().all(|l| l.contains(",converged,")));
+    let svg = std::fs::read_to_string(d.join("m.svg")).unwrap();
+    for text in [
+        "smooth: sticking threshold v_c",
+        "sigma [m]",
+        "gamma [N/m]",
+        "v_c [m/s]",
+        "smooth (base)",
+    ] {
+        assert!(svg.contains(text), "{text}");
+    }
+}
+
+#[test]
+fn a_cut_off_map_resumes_to_the_same_bytes_and_a_complete_one_computes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let args = map_args(&["--resume"]);
+    run_ok(d, &args, 0); // --resume on a missing file starts afresh
+    let whole = std::fs::read(d.join("out.csv")).unwrap();
+    assert_eq!(whole, map_bytes(&[]));
+    let r = run_ok(d, &args, 0);
+    assert!(r.stderr.contains("map: 0 points"), "{}", r.stderr);
+    // cut in the middle of the third row
+    let text = String::from_utf8(whole.clone()).unwrap();
+    let third = text.match_indices('\n').nth(6).unwrap().0;
+    std::fs::write(d.join("out.csv"), &whole[..third + 20]).unwrap();
+    let r = run_ok(d, &args, 0);
+    assert!(
+        r.stderr.contains("incomplete") && r.stderr.contains("map: 4 points"),
+        "{}",
+        r.stderr
+    );
+    assert_eq!(std::fs::read(d.join("out.csv")).unwrap(), whole);
+    // rows out of order (a hand-made file) are put in order at the end
+    let mut lines: Vec<&str> = text.lines().collect();
+    lines.swap(5, 6);
+    lines.truncate(8);
+    std::fs::write(d.join("out.csv"), lines.join("\n") + "\n").unwrap();
+    run_ok(d, &args, 0);
+    assert_eq!(std::fs::read(d.join("out.csv")).unwrap(), whole);
+}
+
+#[test]
+fn failed_points_keep_their_rows_and_the_exit_code_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // at sigma = 1 um the default start gap (6.5 nm) is inside contact
+    let r = run_ok(
+        d,
+        &map_args(&["--x", "sigma=2.46e-10:1e-6:2", "--plot", "f.svg"]),
+        1,
+    );
+    assert!(
+        r.stderr
+            .contains("point 1 (sigma = 1e-6, gamma = 0.05): invalid start gap"),
+        "{}",
+        r.stderr
+    );
+    assert!(
+        r.stderr.contains("error: map: 2 of 4 points failed"),
+        "{}",
+        r.stderr
+    );
+    let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
+    let rows: Vec<&str> = text.lines().skip(5).collect();
+    assert_eq!(rows.len(), 4);
+    assert!(rows[0].contains(",converged,") && rows[2].contains(",converged,"));
+    assert!(
+        rows[1].starts_with("1e-6,5e-2,NaN,NaN,NaN,0,\"failed: invalid start gap"),
+        "{}",
+        rows[1]
+    );
+    assert!(
+        std::fs::read_to_string(d.join("f.svg"))
+            .unwrap()
+            .contains("grey: 2 of 4 points")
+    );
+    // merge says the same
+    let r = run_ok(d, &s(&["merge", "out.csv", "--out", "m.csv"]), 1);
+    assert!(
+        r.stderr.contains("error: merge: 2 of 4 points failed"),
+        "{}",
+        r.stderr
+    );
+    assert_eq!(std::fs::read_to_string(d.join("m.csv")).unwrap(), text);
+}
+
+#[test]
+fn an_e_map_has_the_impact_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    run_ok(d, &map_args(&["--quantity", "e", "--velocity", "0.05"]), 0);
+    let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
+    let header = text.lines().nth(4).unwrap();
+    assert!(
+        header.starts_with("sigma,gamma,velocity,outcome,e,e_energy,h_min,reversals,error,scene,"),
+        "{header}"
+    );
+    assert!(
+        text.lines()
+            .nth(5)
+            .unwrap()
+            .starts_with("1e-10,5e-2,0.05,rebound,")
+    );
+    // velocity as an axis: its column is the axis's
+    let velocity_axis = [
+        "--quantity",
+        "e",
+        "--x",
+        "velocity=0.02:0.2:3:log",
+        "--y",
+        "gamma=0.09:0.1:2",
+    ];
+    run_ok(
+        d,
+        &map_args(&[&velocity_axis[..], &["--plot", "e.svg"]].concat()),
+        0,
+    );
+    let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
+    let header = text.lines().nth(4).unwrap();
+    assert!(
+        header.starts_with("velocity,gamma,outcome,e,e_energy,h_min,reversals,error,scene,"),
+        "{header}"
+    );
+    assert!(
+        text.lines()
+            .nth(5)
+            .unwrap()
+            .starts_with("2e-2,9e-2,stuck,0.0,"),
+        "{text}"
+    );
+    assert!(
+        std::fs::read_to_string(d.join("e.svg"))
+            .unwrap()
+            .contains("COR e")
+    );
+}
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_keeps_the_rows_written_and_resume_completes_the_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // 12 x 10 points with the ODE engine: several seconds on 2 cores
+    let args = s(&[
+        "map",
+        "--surface",
+        "smooth",
+        "--x",
+        "sigma=1e-10:1e-9:12:log",
+        "--y",
+        "gamma=0.02:0.2:10",
+        "--out",
+        "m.csv",
+    ]);
+    let mut child = Command::new(BIN)
+        .args(&args)
+        .current_dir(d)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    // interrupt once some rows are in the file
+    while std::fs::read_to_string(d.join("m.csv")).map_or(0, |t| t.lines().count()) < 10 {
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "no rows written"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let status = child.wait().unwrap();
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut stderr).unwrap();
+    let kept = std::fs::read_to_string(d.join("m.csv")).unwrap();
+    if status.code() == Some(130) {
+        assert!(
+            stderr.contains("interrupted:") && stderr.contains("--resume"),
+            "{stderr}"
+        );
+        assert!(kept.ends_with('\n'));
+        assert!(kept.lines().count() < 5 + 120, "stopped early");
+    } // (a fast machine may have finished first: then there is nothing to resume)
+    let mut resume = args.clone();
+    resume.push("--resume".into());
+    run_ok(d, &resume, 0);
+    let resumed = std::fs::read_to_string(d.join("m.csv")).unwrap();
+    assert!(resumed.starts_with(&kept));
+    run_ok(
+        d,
+        &[&args[..args.len() - 1], &["whole.csv".to_string()]].concat(),
+        0,
+    );
+    assert_eq!(
+        std::fs::read_to_string(d.join("whole.csv")).unwrap(),
+        resumed
+    );
+}
