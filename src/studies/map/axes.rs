@@ -1,0 +1,404 @@
+//! Map parameters, axes, the quantity, shards and the grid of points.
+
+use super::*;
+
+/// The surface columns a map can vary (`t`, listed but not used by the model, is not one).
+pub const SURFACE_PARAMS: [&str; 7] = ["eta", "R", "sigma", "gamma", "K", "Y", "eps"];
+
+/// A parameter a map varies along one axis, in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapParam {
+    /// a column of the surface (one of [`SURFACE_PARAMS`])
+    Surface(&'static str),
+    /// slider mass \[kg\]
+    Mass,
+    /// nominal contact area [m^2]
+    Area,
+    /// start gap \[m\]
+    StartGap,
+    /// viscous damping [N s/m]
+    Damping,
+    /// constant force towards the disk \[N\]
+    Preload,
+    /// impact speed [m/s] (`--quantity e` only)
+    Velocity,
+}
+
+/// The ranges [`SceneSpec::check`] accepts for the scene parameters a map varies
+/// (pinned by a test); the speed is checked by `check_speed`.
+pub(super) const SCENE_RANGES: [(MapParam, f64, f64); 5] = [
+    (MapParam::Mass, 1e-12, 1.0),
+    (MapParam::Area, 1e-14, 1e-2),
+    (MapParam::StartGap, 1e-12, 1e-5),
+    (MapParam::Damping, 0.0, 1e3),
+    (MapParam::Preload, 0.0, 1e3),
+];
+
+impl MapParam {
+    /// Every name [`MapParam::parse`] accepts, for messages.
+    pub const NAMES: &'static str =
+        "eta, R, sigma, gamma, K, Y, eps, mass, area, start_gap, damping, preload, velocity";
+
+    /// The parameter called `name` (a surfaces CSV column or a scene column;
+    /// `start-gap` is accepted for `start_gap`).
+    pub fn parse(name: &str) -> Option<MapParam> {
+        if let Some(c) = SURFACE_PARAMS.iter().find(|c| **c == name) {
+            return Some(MapParam::Surface(c));
+        }
+        Some(match name {
+            "mass" => MapParam::Mass,
+            "area" => MapParam::Area,
+            "start_gap" | "start-gap" => MapParam::StartGap,
+            "damping" => MapParam::Damping,
+            "preload" => MapParam::Preload,
+            "velocity" => MapParam::Velocity,
+            _ => return None,
+        })
+    }
+
+    /// The name of its CSV column.
+    pub fn name(self) -> &'static str {
+        match self {
+            MapParam::Surface(c) => c,
+            MapParam::Mass => "mass",
+            MapParam::Area => "area",
+            MapParam::StartGap => "start_gap",
+            MapParam::Damping => "damping",
+            MapParam::Preload => "preload",
+            MapParam::Velocity => "velocity",
+        }
+    }
+
+    /// The library's name of the parameter (for messages and units).
+    pub fn param(self) -> Param {
+        match self {
+            MapParam::Surface(c) => column_param(c),
+            MapParam::Mass => Param::Mass,
+            MapParam::Area => Param::Area,
+            MapParam::StartGap => Param::StartGap,
+            MapParam::Damping => Param::Damping,
+            MapParam::Preload => Param::Preload,
+            MapParam::Velocity => Param::Velocity,
+        }
+    }
+
+    /// Its SI unit.
+    pub fn unit(self) -> &'static str {
+        self.param().unit()
+    }
+
+    /// Checks `v` against the parameter's own range (the surfaces table's
+    /// [`SURFACE_RANGES`], the scene's ranges, (0, 1000] m/s for a speed).
+    pub fn check(self, v: f64) -> Result<f64> {
+        let range = match self {
+            MapParam::Velocity => return check_speed(Param::Velocity, v),
+            MapParam::Surface(c) => SURFACE_RANGES.iter().find(|r| r.0 == c).map(|r| (r.1, r.2)),
+            other => SCENE_RANGES
+                .iter()
+                .find(|r| r.0 == other)
+                .map(|r| (r.1, r.2)),
+        };
+        let (lo, hi) = range.expect("every map parameter has a range");
+        in_range(self.param(), v, lo, hi)
+    }
+
+    /// Its value in the base surface and scene (`None`: an absent optional term,
+    /// or no base speed).
+    pub fn base(self, surface: &Surface, spec: &SceneSpec, velocity: Option<f64>) -> Option<f64> {
+        match self {
+            MapParam::Surface(c) => Some(*surface_field(&mut surface.clone(), c)),
+            MapParam::Mass => Some(spec.mass),
+            MapParam::Area => Some(spec.area),
+            MapParam::StartGap => Some(spec.start_gap),
+            MapParam::Damping => spec.terms.damping,
+            MapParam::Preload => spec.terms.preload,
+            MapParam::Velocity => velocity,
+        }
+    }
+
+    /// Sets the parameter to `v` in a point's inputs.
+    pub(super) fn set(
+        self,
+        v: f64,
+        surface: &mut Surface,
+        spec: &mut SceneSpec,
+        velocity: &mut Option<f64>,
+    ) {
+        match self {
+            MapParam::Surface(c) => *surface_field(surface, c) = v,
+            MapParam::Mass => spec.mass = v,
+            MapParam::Area => spec.area = v,
+            MapParam::StartGap => spec.start_gap = v,
+            MapParam::Damping => spec.terms.damping = Some(v),
+            MapParam::Preload => spec.terms.preload = Some(v),
+            MapParam::Velocity => *velocity = Some(v),
+        }
+    }
+}
+
+/// The field of `surface` holding column `c` of [`SURFACE_PARAMS`].
+pub(super) fn surface_field<'a>(surface: &'a mut Surface, c: &str) -> &'a mut f64 {
+    match c {
+        "eta" => &mut surface.eta,
+        "R" => &mut surface.r,
+        "sigma" => &mut surface.sigma,
+        "gamma" => &mut surface.gamma,
+        "K" => &mut surface.k,
+        "Y" => &mut surface.y,
+        "eps" => &mut surface.eps,
+        _ => unreachable!("not a map parameter: {c}"),
+    }
+}
+
+/// One axis of a map: `n` values of `param` from `min` to `max`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapAxis {
+    /// what varies
+    pub param: MapParam,
+    /// first value (exact)
+    pub min: f64,
+    /// last value (exact)
+    pub max: f64,
+    /// number of values
+    pub n: usize,
+    /// geometric spacing (and a log axis in figures)
+    pub log: bool,
+}
+
+/// What an axis spec looks like, for messages.
+pub(super) const AXIS_FORM: &str = "expected PARAM=MIN:MAX:N[:log], e.g. sigma=1e-10:1e-9:50:log";
+
+impl MapAxis {
+    /// Parses `PARAM=MIN:MAX:N[:log]`; `which` (x or y axis) names it in errors.
+    /// The whole axis is checked: N >= 1, MAX > MIN (MIN = MAX for N = 1), MIN > 0
+    /// on a log axis, both ends inside the parameter's range, N distinct values.
+    pub fn parse(which: Param, text: &str) -> Result<MapAxis> {
+        let bad = |reason: &str| Error::invalid(which, text, reason);
+        let (name, range) = text.split_once('=').ok_or_else(|| bad(AXIS_FORM))?;
+        let param = MapParam::parse(name.trim()).ok_or_else(|| {
+            bad(&format!(
+                "unknown parameter '{}' (one of {})",
+                one_line(name),
+                MapParam::NAMES
+            ))
+        })?;
+        let parts: Vec<&str> = range.split(':').map(str::trim).collect();
+        let log = match parts.as_slice() {
+            [_, _, _] => false,
+            [_, _, _, "log"] => true,
+            [_, _, _, other] => {
+                return Err(bad(&format!(
+                    "'{}' after N: only 'log' (geometric spacing) may follow",
+                    one_line(other)
+                )));
+            }
+            _ => return Err(bad(AXIS_FORM)),
+        };
+        let number = |i: usize, what: &str| {
+            parts[i]
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    bad(&format!(
+                        "{what} '{}' is not a finite number",
+                        one_line(parts[i])
+                    ))
+                })
+        };
+        let (min, max) = (number(0, "MIN")?, number(1, "MAX")?);
+        let n = parts[2].parse::<usize>().map_err(|_| {
+            bad(&format!(
+                "N '{}' is not a whole number >= 1",
+                one_line(parts[2])
+            ))
+        })?;
+        let axis = MapAxis {
+            param,
+            min,
+            max,
+            n,
+            log,
+        };
+        axis.check(which, text)?;
+        Ok(axis)
+    }
+
+    /// Checks the axis as a whole (see [`MapAxis::parse`]).
+    fn check(&self, which: Param, text: &str) -> Result<()> {
+        let bad = |reason: &str| Err(Error::invalid(which, text, reason));
+        if self.n == 0 {
+            return bad("N must be >= 1");
+        }
+        if self.n > MAX_POINTS {
+            return bad(&format!("N must be at most {MAX_POINTS}"));
+        }
+        if self.n == 1 && self.min != self.max {
+            return bad("N = 1 is one value: give MIN = MAX");
+        }
+        if self.n > 1 && self.max <= self.min {
+            return bad("MAX must be > MIN");
+        }
+        if self.log && self.min <= 0.0 {
+            return bad("a log axis needs MIN > 0");
+        }
+        for v in [self.min, self.max] {
+            self.param
+                .check(v)
+                .map_err(|e| e.with_hint(&format!("in --{} {}", which.flag(), one_line(text))))?;
+        }
+        if self.values().windows(2).any(|w| w[1] <= w[0]) {
+            return bad("MIN and MAX are too close for N distinct values");
+        }
+        Ok(())
+    }
+
+    /// The `n` values: (min (n-1-k) + max k)/(n-1), or min (max/min)^(k/(n-1))
+    /// when log; the ends are min and max exactly.
+    pub fn values(&self) -> Vec<f64> {
+        if self.n == 1 {
+            return vec![self.min];
+        }
+        let last = (self.n - 1) as f64;
+        (0..self.n)
+            .map(|k| match k {
+                0 => self.min,
+                k if k == self.n - 1 => self.max,
+                k if self.log => self.min * (self.max / self.min).powf(k as f64 / last),
+                k => (self.min * (last - k as f64) + self.max * k as f64) / last,
+            })
+            .collect()
+    }
+}
+
+impl std::fmt::Display for MapAxis {
+    /// The canonical spec, e.g. `sigma=1e-10:1e-9:50:log` (numbers round-trip).
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let log = if self.log { ":log" } else { "" };
+        write!(
+            f,
+            "{}={}:{}:{}{log}",
+            self.param.name(),
+            show(self.min),
+            show(self.max),
+            self.n
+        )
+    }
+}
+
+/// What a map shows at each point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// the sticking threshold v_c [m/s], as `threshold` finds it
+    VCrit,
+    /// the outcome and COR of one impact at a given speed
+    E,
+}
+
+impl Quantity {
+    /// The quantity called `name` (`v_crit` or `e`).
+    pub fn parse(name: &str) -> Result<Quantity> {
+        match name {
+            "v_crit" => Ok(Quantity::VCrit),
+            "e" => Ok(Quantity::E),
+            _ => Err(Error::invalid(Param::Quantity, name, "must be v_crit or e")),
+        }
+    }
+}
+
+impl std::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Quantity::VCrit => "v_crit",
+            Quantity::E => "e",
+        })
+    }
+}
+
+/// The points one run computes: those with index mod `n` = `k`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// this shard, in 0..n
+    pub k: usize,
+    /// the number of shards
+    pub n: usize,
+}
+
+impl Shard {
+    /// Every point (shard 0 of 1).
+    pub const ALL: Shard = Shard { k: 0, n: 1 };
+
+    /// Parses `K/N` (0 <= K < N).
+    pub fn parse(text: &str) -> Result<Shard> {
+        let bad = |reason: &str| Error::invalid(Param::Shard, text, reason);
+        let (k, n) = text
+            .split_once('/')
+            .ok_or_else(|| bad("expected K/N, e.g. 3/100 (shard K of N, K in 0..N-1)"))?;
+        let whole = |t: &str| t.trim().parse::<usize>().ok();
+        let (Some(k), Some(n)) = (whole(k), whole(n)) else {
+            return Err(bad("K and N must be whole numbers (K/N, e.g. 3/100)"));
+        };
+        if n == 0 {
+            return Err(bad("N must be >= 1"));
+        }
+        if k >= n {
+            return Err(bad(&format!(
+                "K must be in 0..{} (shards count from 0)",
+                n - 1
+            )));
+        }
+        Ok(Shard { k, n })
+    }
+
+    /// True when point `index` belongs to this shard.
+    pub fn contains(&self, index: usize) -> bool {
+        index % self.n == self.k
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{}/{}", self.k, self.n)
+    }
+}
+
+/// The grid of a map: the values of both axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// x values, increasing
+    pub xs: Vec<f64>,
+    /// y values, increasing
+    pub ys: Vec<f64>,
+}
+
+impl Grid {
+    /// The grid of two axes.
+    pub fn new(x: &MapAxis, y: &MapAxis) -> Grid {
+        Grid {
+            xs: x.values(),
+            ys: y.values(),
+        }
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.xs.len() * self.ys.len()
+    }
+
+    /// True for a grid without points (never made by [`MapAxis`]).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// (x, y) of point `index` (x fastest).
+    pub fn at(&self, index: usize) -> (f64, f64) {
+        let nx = self.xs.len();
+        (self.xs[index % nx], self.ys[index / nx])
+    }
+
+    /// The index of the point at exactly (x, y), if it is one.
+    pub fn index_of(&self, x: f64, y: f64) -> Option<usize> {
+        let find = |vs: &[f64], v: f64| vs.binary_search_by(|a| a.total_cmp(&v)).ok();
+        Some(find(&self.ys, y)? * self.xs.len() + find(&self.xs, x)?)
+    }
+}

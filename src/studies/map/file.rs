@@ -1,0 +1,639 @@
+//! Map files: the grid of results, reading a file back, resume and merge.
+
+use super::*;
+
+/// A map's values on its grid, for a figure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapGrid {
+    /// the base surface's name
+    pub surface: String,
+    /// what differs in the base scene from the default one ("" for none)
+    pub about: String,
+    /// the x axis
+    pub x: MapAxis,
+    /// the y axis
+    pub y: MapAxis,
+    /// what the values are
+    pub quantity: Quantity,
+    /// the impact speed of quantity e (`None`: velocity is an axis)
+    pub velocity: Option<f64>,
+    /// one value per point (x fastest); NaN where the point failed or is missing
+    pub values: Vec<f64>,
+    /// the base point (`None` where the base has no value)
+    pub base: (Option<f64>, Option<f64>),
+}
+
+impl MapGrid {
+    /// The grid of `spec` with every value missing (NaN).
+    pub fn new(spec: &MapSpec) -> MapGrid {
+        MapGrid {
+            surface: spec.surface.name.clone(),
+            about: spec.about(),
+            x: spec.x.clone(),
+            y: spec.y.clone(),
+            quantity: spec.quantity,
+            velocity: spec.velocity,
+            values: vec![f64::NAN; spec.grid().len()],
+            base: spec.base_point(),
+        }
+    }
+
+    /// The local power law of the values along one axis: for each value w of
+    /// the other axis, (w, p) with p the least-squares slope of ln v against
+    /// ln(parameter) over that line's positive values (v ~ parameter^p), for
+    /// sentences like "v_c rises with gamma like gamma^0.8". `along_x` picks
+    /// the axis; lines with fewer than two positive values are left out.
+    pub fn power_law(&self, along_x: bool) -> Vec<(f64, f64)> {
+        let (xs, ys) = (self.x.values(), self.y.values());
+        let (along, other) = if along_x { (&xs, &ys) } else { (&ys, &xs) };
+        let at = |a: usize, o: usize| {
+            let (i, j) = if along_x { (a, o) } else { (o, a) };
+            self.values[j * xs.len() + i]
+        };
+        (0..other.len())
+            .filter_map(|o| {
+                let pts: Vec<(f64, f64)> = (0..along.len())
+                    .map(|a| (along[a], at(a, o)))
+                    .filter(|&(p, v)| p > 0.0 && v > 0.0 && v.is_finite())
+                    .map(|(p, v)| (p.ln(), v.ln()))
+                    .collect();
+                slope(&pts).map(|p| (other[o], p))
+            })
+            .collect()
+    }
+}
+
+/// The least-squares slope through `pts` (None for fewer than two distinct x).
+pub(super) fn slope(pts: &[(f64, f64)]) -> Option<f64> {
+    let n = pts.len() as f64;
+    let (mx, my) = pts
+        .iter()
+        .fold((0.0, 0.0), |(a, b), p| (a + p.0 / n, b + p.1 / n));
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    (pts.len() >= 2 && sxx > 0.0).then(|| sxy / sxx)
+}
+
+/// One row of a map file, as written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileRow {
+    /// the line it starts on (from 1)
+    pub line: u64,
+    /// its point's index in the grid
+    pub index: usize,
+    /// the figure's value (v_crit or e; NaN when failed)
+    pub value: f64,
+    /// the point failed (termination not converged, or an error)
+    pub failed: bool,
+    /// the record's text, with its newline
+    pub text: String,
+}
+
+/// A map file read back.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapFile {
+    /// the file's name, for messages
+    pub file: String,
+    /// the settings: the comment lines (with their "# "), the shard line left out
+    pub head: Vec<String>,
+    /// the shard the file holds (`None`: the file is no shard, it may hold any point)
+    pub shard: Option<Shard>,
+    /// the CSV header line
+    pub header: String,
+    /// the line of the header (from 1)
+    pub header_line: u64,
+    /// what the settings say the map is (values NaN)
+    pub grid: MapGrid,
+    /// the rows, in file order
+    pub rows: Vec<FileRow>,
+}
+
+/// `text` up to the end of its last complete line (what a map cut off while
+/// writing a row keeps), and whether anything was cut.
+pub fn complete_lines(text: &str) -> (&str, bool) {
+    match text.rfind('\n') {
+        Some(i) if i + 1 < text.len() => (&text[..=i], true),
+        Some(_) => (text, false),
+        None => ("", !text.is_empty()),
+    }
+}
+
+/// An error at `line` of `file`.
+pub(super) fn file_error(file: &str, line: u64, message: String) -> Error {
+    Error::Csv {
+        file: file.to_string(),
+        line,
+        message,
+        cause: None,
+    }
+}
+
+/// The value after `flag` in a command line.
+pub(super) fn flag_value<'a>(command: &'a str, flag: &str) -> Option<&'a str> {
+    let mut tokens = command.split_whitespace();
+    tokens.by_ref().find(|t| *t == flag)?;
+    tokens.next()
+}
+
+impl MapFile {
+    /// Reads a map file written by `map` (or `merge`); `file` names it in errors.
+    pub fn parse(file: &str, text: &str) -> Result<MapFile> {
+        let (head, shard, body_start) = Self::parse_head(file, text)?;
+        let grid = Self::settings(file, &head)?;
+        if complete_lines(text).1 {
+            let line = 1 + text.matches('\n').count() as u64;
+            return Err(file_error(
+                file,
+                line,
+                "the last line is incomplete (the file was cut off while a row was written; `map --resume` continues it)".into(),
+            ));
+        }
+        let header_line = 1 + text[..body_start].matches('\n').count() as u64;
+        let body = &text[body_start..];
+        let header = body.lines().next().unwrap_or("").to_string();
+        let rows = Self::parse_rows(file, body, header_line, &grid)?;
+        Ok(MapFile {
+            file: file.to_string(),
+            head,
+            shard,
+            header,
+            header_line,
+            grid,
+            rows,
+        })
+    }
+
+    /// The comment lines (the shard line apart) and where the CSV starts.
+    fn parse_head(file: &str, text: &str) -> Result<(Vec<String>, Option<Shard>, usize)> {
+        let (mut head, mut shard, mut at) = (Vec::new(), None, 0);
+        for (n, line) in text.split_inclusive('\n').enumerate() {
+            if !line.starts_with('#') {
+                break;
+            }
+            let content = line.trim_end_matches(['\n', '\r']);
+            match content.strip_prefix("# shard ") {
+                Some(s) => {
+                    shard = Some(Shard::parse(s).map_err(|e| Error::Csv {
+                        file: file.to_string(),
+                        line: n as u64 + 1,
+                        message: String::new(),
+                        cause: Some(Box::new(e)),
+                    })?)
+                }
+                None => head.push(content.to_string()),
+            }
+            at += line.len();
+        }
+        if !head
+            .first()
+            .is_some_and(|l| l.starts_with("# gwimpact map "))
+        {
+            return Err(file_error(
+                file,
+                1,
+                "not a map file: it does not start with the settings line '# gwimpact map ...' that `map` writes".into(),
+            ));
+        }
+        Ok((head, shard, at))
+    }
+
+    /// The map the settings lines describe (axes, quantity, base point).
+    fn settings(file: &str, head: &[String]) -> Result<MapGrid> {
+        let command = &head[0];
+        let at_line_1 = |e: Error| Error::Csv {
+            file: file.to_string(),
+            line: 1,
+            message: "settings".into(),
+            cause: Some(Box::new(e)),
+        };
+        let missing = |flag: &str| file_error(file, 1, format!("the settings line has no {flag}"));
+        let value = |flag: &str| flag_value(command, flag).ok_or_else(|| missing(flag));
+        let x = MapAxis::parse(Param::XAxis, value("--x")?).map_err(at_line_1)?;
+        let y = MapAxis::parse(Param::YAxis, value("--y")?).map_err(at_line_1)?;
+        let quantity = Quantity::parse(value("--quantity")?).map_err(at_line_1)?;
+        let velocity = flag_value(command, "--velocity").and_then(|v| v.parse().ok());
+        let line = |prefix: &str| head.iter().find_map(|l| l.strip_prefix(prefix));
+        let base_of = |a: &MapAxis| {
+            line("# base:")?
+                .split_whitespace()
+                .filter_map(|kv| kv.split_once('='))
+                .find(|(k, _)| *k == a.param.name())
+                .and_then(|(_, v)| v.parse::<f64>().ok())
+        };
+        let about = line("# scene: ").unwrap_or("");
+        Ok(MapGrid {
+            surface: value("--surface")?.to_string(),
+            about: if about == "defaults" { "" } else { about }.to_string(),
+            values: vec![f64::NAN; x.n * y.n],
+            base: (base_of(&x), base_of(&y)),
+            x,
+            y,
+            quantity,
+            velocity,
+        })
+    }
+
+    /// The rows of the CSV `body` (header first), each placed on the grid.
+    fn parse_rows(file: &str, body: &str, header_line: u64, map: &MapGrid) -> Result<Vec<FileRow>> {
+        let err = |line: u64, m: String| file_error(file, line, m);
+        let mut reader = csv::ReaderBuilder::new().from_reader(body.as_bytes());
+        let header = reader
+            .headers()
+            .map_err(|e| err(header_line, format!("cannot read the header: {e}")))?
+            .clone();
+        let column = |name: &str| {
+            header
+                .iter()
+                .position(|h| h == name)
+                .ok_or_else(|| err(header_line, format!("the header has no column '{name}'")))
+        };
+        let (x_name, y_name) = (map.x.param.name(), map.y.param.name());
+        if header.get(0) != Some(x_name) || header.get(1) != Some(y_name) {
+            return Err(err(
+                header_line,
+                format!(
+                    "the header does not start with {x_name},{y_name} (the axes of the settings line)"
+                ),
+            ));
+        }
+        let (value_col, fail_col) = match map.quantity {
+            Quantity::VCrit => (column("v_crit")?, column("termination")?),
+            Quantity::E => (column("e")?, column("error")?),
+        };
+        let grid = Grid::new(&map.x, &map.y);
+        let mut rows: Vec<FileRow> = Vec::new();
+        let mut starts = Vec::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| {
+                let line = e.position().map_or(0, |p| header_line + p.line() - 1);
+                err(line, format!("not a row of this map: {e}"))
+            })?;
+            let pos = record.position().expect("a read record has a position");
+            let line = header_line + pos.line() - 1;
+            let number = |i: usize| record.get(i).and_then(|t| t.parse::<f64>().ok());
+            let index = match (number(0), number(1)) {
+                (Some(x), Some(y)) => grid.index_of(x, y),
+                _ => None,
+            }
+            .ok_or_else(|| {
+                err(line, format!(
+                    "{x_name} = {}, {y_name} = {} is not a point of the grid of the settings line",
+                    one_line(record.get(0).unwrap_or("")),
+                    one_line(record.get(1).unwrap_or(""))
+                ))
+            })?;
+            let failed = match map.quantity {
+                Quantity::VCrit => &record[fail_col] != "converged",
+                Quantity::E => !record[fail_col].is_empty(),
+            };
+            let value = if failed {
+                f64::NAN
+            } else {
+                number(value_col).unwrap_or(f64::NAN)
+            };
+            starts.push(pos.byte() as usize);
+            rows.push(FileRow {
+                line,
+                index,
+                value,
+                failed,
+                text: String::new(),
+            });
+        }
+        starts.push(body.len());
+        for (k, row) in rows.iter_mut().enumerate() {
+            let text = body[starts[k]..starts[k + 1]].trim_end_matches(['\n', '\r']);
+            row.text = format!("{text}\n");
+        }
+        Ok(rows)
+    }
+
+    /// The file's values on its grid (NaN where failed or missing).
+    pub fn values(&self) -> MapGrid {
+        let mut grid = self.grid.clone();
+        for r in &self.rows {
+            grid.values[r.index] = r.value;
+        }
+        grid
+    }
+
+    /// True when the rows are in canonical order (ascending point index).
+    pub fn in_order(&self) -> bool {
+        self.rows.windows(2).all(|w| w[0].index < w[1].index)
+    }
+
+    /// The file with its rows in canonical order (head, shard line and header kept).
+    pub fn sorted_bytes(&self) -> Vec<u8> {
+        let mut rows: Vec<&FileRow> = self.rows.iter().collect();
+        rows.sort_by_key(|r| r.index);
+        let shard = self.shard.map(|s| format!("# shard {s}"));
+        assemble(self.head.iter().chain(shard.iter()), &self.header, &rows)
+    }
+
+    /// The points of `shard` missing from this file, after checking that it is
+    /// a file of `spec`'s map (`head`, the shard and `header` as this run writes
+    /// them) whose rows all belong to the shard, none twice: what `--resume` computes.
+    pub fn missing(&self, head: &str, shard: Shard, header: &str) -> Result<Vec<usize>> {
+        let own: Vec<&str> = head
+            .lines()
+            .filter(|l| !l.starts_with("# shard "))
+            .collect();
+        for (k, (mine, theirs)) in own.iter().zip(&self.head).enumerate() {
+            if mine != theirs {
+                return Err(file_error(
+                    &self.file,
+                    k as u64 + 1,
+                    format!(
+                        "written with other settings ({}); resume it with the settings it was made with, or write to another --out",
+                        first_difference(theirs, mine)
+                    ),
+                ));
+            }
+        }
+        if own.len() != self.head.len() {
+            return Err(file_error(
+                &self.file,
+                1,
+                "written with other settings (its comment lines differ)".into(),
+            ));
+        }
+        let theirs = self.shard.unwrap_or(Shard::ALL);
+        if theirs != shard {
+            return Err(file_error(
+                &self.file,
+                1,
+                match (theirs.n, shard.n) {
+                    (1, _) => format!(
+                        "holds the whole map, not shard {shard} (resume it without --shard)"
+                    ),
+                    (_, 1) => format!(
+                        "holds shard {theirs}, not the whole map (resume it with --shard {theirs})"
+                    ),
+                    _ => format!(
+                        "holds shard {theirs}, not {shard} (resume it with --shard {theirs})"
+                    ),
+                },
+            ));
+        }
+        if self.header != header {
+            return Err(file_error(
+                &self.file,
+                self.header_line,
+                format!(
+                    "its header differs from this run's ({})",
+                    first_difference(&self.header, header)
+                ),
+            ));
+        }
+        let mut seen = vec![false; self.grid.values.len()];
+        check_rows(
+            &self.file,
+            &self.rows,
+            shard,
+            &mut seen,
+            &mut HashMap::new(),
+        )?;
+        Ok((0..seen.len())
+            .filter(|&i| shard.contains(i) && !seen[i])
+            .collect())
+    }
+}
+
+/// Checks that every row belongs to `shard` and appears once (over all files
+/// seen so far: `seen`, `first` holds where each point was first seen).
+pub(super) fn check_rows(
+    file: &str,
+    rows: &[FileRow],
+    shard: Shard,
+    seen: &mut [bool],
+    first: &mut HashMap<usize, (String, u64)>,
+) -> Result<()> {
+    for r in rows {
+        if !shard.contains(r.index) {
+            return Err(file_error(
+                file,
+                r.line,
+                format!(
+                    "point {} belongs to shard {}/{}, not to this file's shard {shard}",
+                    r.index,
+                    r.index % shard.n,
+                    shard.n
+                ),
+            ));
+        }
+        if seen[r.index] {
+            let at = first
+                .get(&r.index)
+                .map_or(String::new(), |(f, l)| format!(" (first at {f}:{l})"));
+            return Err(file_error(
+                file,
+                r.line,
+                format!("point {} appears twice{at}", r.index),
+            ));
+        }
+        seen[r.index] = true;
+        first.insert(r.index, (file.to_string(), r.line));
+    }
+    Ok(())
+}
+
+/// "file has X where this run has Y": the first token where `a` and `b` differ,
+/// with the flag before it.
+pub fn first_difference(a: &str, b: &str) -> String {
+    let (ta, tb): (Vec<&str>, Vec<&str>) = (
+        a.split_whitespace().collect(),
+        b.split_whitespace().collect(),
+    );
+    let k = ta.iter().zip(&tb).take_while(|(x, y)| x == y).count();
+    let around = |t: &[&str]| -> String {
+        let from = if k > 0 && t.get(k - 1).is_some_and(|p| p.starts_with("--")) {
+            k - 1
+        } else {
+            k
+        };
+        let shown = t
+            .get(from..(k + 1).min(t.len()))
+            .map_or(String::new(), |s| s.join(" "));
+        if shown.is_empty() {
+            "nothing".into()
+        } else {
+            format!("'{}'", one_line(&shown))
+        }
+    };
+    format!(
+        "the file has {} where this run has {}",
+        around(&ta),
+        around(&tb)
+    )
+}
+
+/// Comment lines, header and rows as one file.
+pub(super) fn assemble<'a>(
+    head: impl Iterator<Item = &'a String>,
+    header: &str,
+    rows: &[&FileRow],
+) -> Vec<u8> {
+    let mut out = String::new();
+    for l in head {
+        out.push_str(l);
+        out.push('\n');
+    }
+    out.push_str(header);
+    out.push('\n');
+    for r in rows {
+        out.push_str(&r.text);
+    }
+    out.into_bytes()
+}
+
+/// Shards merged into one map: every point once, in canonical order.
+#[derive(Debug)]
+pub struct Merged<'a> {
+    files: &'a [MapFile],
+    rows: Vec<&'a FileRow>,
+}
+
+impl Merged<'_> {
+    /// The merged map file: the shards' settings (no shard line), header and
+    /// rows, byte for byte as the unsharded map writes them.
+    pub fn bytes(&self) -> Vec<u8> {
+        let f = &self.files[0];
+        assemble(f.head.iter(), &f.header, &self.rows)
+    }
+
+    /// The merged values, for a figure.
+    pub fn values(&self) -> MapGrid {
+        let mut grid = self.files[0].grid.clone();
+        for r in &self.rows {
+            grid.values[r.index] = r.value;
+        }
+        grid
+    }
+
+    /// The rows of failed points.
+    pub fn failed(&self) -> Vec<&FileRow> {
+        self.rows.iter().copied().filter(|r| r.failed).collect()
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// True for a map without points (never: every map has one).
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+}
+
+/// Checks that `files` are shards of one map (same settings and header, shard
+/// counts alike, every row in its file's shard) that hold every point exactly
+/// once, and puts the rows in canonical order.
+pub fn merge(files: &[MapFile]) -> Result<Merged<'_>> {
+    let Some(first) = files.first() else {
+        return Err(Error::invalid(
+            Param::MapFiles,
+            "(none)",
+            "give the map files to merge",
+        ));
+    };
+    for f in &files[1..] {
+        check_same(first, f)?;
+    }
+    let n = first.grid.values.len();
+    let mut seen = vec![false; n];
+    let mut at = HashMap::new();
+    for f in files {
+        check_rows(
+            &f.file,
+            &f.rows,
+            f.shard.unwrap_or(Shard::ALL),
+            &mut seen,
+            &mut at,
+        )?;
+    }
+    let missing: Vec<usize> = (0..n).filter(|&i| !seen[i]).collect();
+    if let Some(&i) = missing.first() {
+        return Err(missing_error(files, &missing, i));
+    }
+    let mut rows: Vec<&FileRow> = files.iter().flat_map(|f| &f.rows).collect();
+    rows.sort_by_key(|r| r.index);
+    Ok(Merged { files, rows })
+}
+
+/// Refuses a file whose settings, header or shard count differ from `first`'s.
+pub(super) fn check_same(first: &MapFile, f: &MapFile) -> Result<()> {
+    let len = first.head.len().max(f.head.len());
+    for k in 0..len {
+        let (a, b) = (first.head.get(k), f.head.get(k));
+        if a != b {
+            return Err(file_error(
+                &f.file,
+                k as u64 + 1,
+                format!(
+                    "its settings differ from those of {} ({}): not a shard of the same map",
+                    first.file,
+                    first_difference(b.map_or("", |s| s), a.map_or("", |s| s))
+                        .replace("this run", &first.file)
+                ),
+            ));
+        }
+    }
+    if f.header != first.header {
+        return Err(file_error(
+            &f.file,
+            f.header_line,
+            format!("its header differs from that of {}", first.file),
+        ));
+    }
+    let count = |m: &MapFile| m.shard.map_or(1, |s| s.n);
+    let what = |n: usize| match n {
+        1 => "a whole map".to_string(),
+        n => format!("a shard of {n}"),
+    };
+    if count(f) != count(first) {
+        return Err(file_error(
+            &f.file,
+            1,
+            format!(
+                "is {} where {} is {}",
+                what(count(f)),
+                first.file,
+                what(count(first))
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The error for points that no file holds, naming the first and the shards they belong to.
+pub(super) fn missing_error(files: &[MapFile], missing: &[usize], first: usize) -> Error {
+    let g = &files[0].grid;
+    let grid = Grid::new(&g.x, &g.y);
+    let (x, y) = grid.at(first);
+    let n = files[0].shard.map_or(1, |s| s.n);
+    let mut shards: Vec<usize> = missing.iter().map(|i| i % n).collect();
+    shards.sort_unstable();
+    shards.dedup();
+    let hint = if n > 1 {
+        let list: Vec<String> = shards.iter().take(10).map(|k| format!("{k}/{n}")).collect();
+        let more = if shards.len() > 10 { ", ..." } else { "" };
+        format!("; missing points of shard {}{more}", list.join(", "))
+    } else {
+        String::new()
+    };
+    let names: Vec<&str> = files.iter().map(|f| f.file.as_str()).collect();
+    Error::invalid(
+        Param::MapFiles,
+        names.join(" "),
+        &format!(
+            "{} of {} points are in none of the files, the first point {first} ({} = {}, {} = {}){hint}",
+            missing.len(),
+            grid.len(),
+            g.x.param.name(),
+            show(x),
+            g.y.param.name(),
+            show(y)
+        ),
+    )
+}

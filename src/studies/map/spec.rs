@@ -1,0 +1,417 @@
+//! What a map computes (MapSpec), its points, and the parallel loop over them.
+
+use super::*;
+
+/// Everything a map is made of: the base scene and what varies.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapSpec {
+    /// the base surface (its name is kept at every point)
+    pub surface: Surface,
+    /// the base scene inputs (the flags)
+    pub scene: SceneSpec,
+    /// the parameter along x (fastest in the file)
+    pub x: MapAxis,
+    /// the parameter along y
+    pub y: MapAxis,
+    /// what is computed at each point
+    pub quantity: Quantity,
+    /// the impact speed of `--quantity e` [m/s] (`None` when velocity is an axis)
+    pub velocity: Option<f64>,
+    /// lower end of the threshold bracket [m/s]
+    pub v_lo: f64,
+    /// upper end of the threshold bracket [m/s]
+    pub v_hi: f64,
+    /// relative width of the threshold's final bracket
+    pub rel_tol: f64,
+    /// which solution decides each impact
+    pub engine: Engine,
+}
+
+impl MapSpec {
+    /// Refuses, before any work, whatever is invalid as such (see the module
+    /// documentation); the axes were checked when parsed.
+    pub fn check(&self) -> Result<()> {
+        if self.x.param == self.y.param {
+            return Err(Error::invalid(
+                Param::YAxis,
+                &self.y,
+                "varies the same parameter as the x axis",
+            ));
+        }
+        let points = self.x.n.saturating_mul(self.y.n);
+        if points > MAX_POINTS {
+            return Err(Error::invalid(
+                Param::YAxis,
+                &self.y,
+                &format!(
+                    "{} x {} = {points} points: at most {MAX_POINTS} per map (split it into several)",
+                    self.x.n, self.y.n
+                ),
+            ));
+        }
+        self.check_quantity()?;
+        self.check_fixed()?;
+        if self.engine == Engine::Exact {
+            self.check_exact()?;
+        }
+        Ok(())
+    }
+
+    /// The axes (x first) with their error names.
+    fn axes(&self) -> [(&MapAxis, Param); 2] {
+        [(&self.x, Param::XAxis), (&self.y, Param::YAxis)]
+    }
+
+    /// True when an axis varies `p`.
+    pub fn varies(&self, p: MapParam) -> bool {
+        self.x.param == p || self.y.param == p
+    }
+
+    fn check_quantity(&self) -> Result<()> {
+        match (self.quantity, self.velocity) {
+            (Quantity::VCrit, v) => {
+                for (axis, which) in self.axes() {
+                    if axis.param == MapParam::Velocity {
+                        return Err(Error::invalid(
+                            which,
+                            axis,
+                            "velocity is an axis only for the quantity e (v_crit is searched over speed)",
+                        ));
+                    }
+                }
+                if let Some(v) = v {
+                    return Err(Error::invalid(
+                        Param::Velocity,
+                        show(v),
+                        "an impact speed is given only with the quantity e (v_crit is searched over speed)",
+                    ));
+                }
+                threshold::check(self.v_lo, self.v_hi, self.rel_tol)
+            }
+            (Quantity::E, Some(v)) if self.varies(MapParam::Velocity) => Err(Error::invalid(
+                Param::Velocity,
+                show(v),
+                "velocity is already an axis",
+            )),
+            (Quantity::E, Some(v)) => check_speed(Param::Velocity, v).map(|_| ()),
+            (Quantity::E, None) if self.varies(MapParam::Velocity) => Ok(()),
+            (Quantity::E, None) => Err(Error::invalid(
+                Param::Quantity,
+                "e",
+                "needs an impact speed: give --velocity V, or make velocity an axis",
+            )),
+        }
+    }
+
+    /// Checks the scene inputs no axis varies, each in its own range (whether
+    /// they fit the surface is each point's business).
+    fn check_fixed(&self) -> Result<()> {
+        let s = &self.scene;
+        for (p, v) in [
+            (MapParam::Mass, Some(s.mass)),
+            (MapParam::Area, Some(s.area)),
+            (MapParam::StartGap, Some(s.start_gap)),
+            (MapParam::Damping, s.terms.damping),
+            (MapParam::Preload, s.terms.preload),
+        ] {
+            if let (Some(v), false) = (v, self.varies(p)) {
+                p.check(v)?;
+            }
+        }
+        if let Some(t) = s.max_time {
+            positive(Param::MaxTime, t)?;
+            in_range(Param::MaxTime, t, 0.0, MAX_MAX_TIME)?;
+        }
+        if !(1..=1_000_000_000).contains(&s.max_reversals) {
+            return Err(Error::invalid(
+                Param::MaxReversals,
+                s.max_reversals,
+                "must be in [1, 1e9]",
+            ));
+        }
+        s.solver.check()
+    }
+
+    /// The exact solution has no rate-dependent terms: refuse damping up front.
+    fn check_exact(&self) -> Result<()> {
+        for (axis, which) in self.axes() {
+            if axis.param == MapParam::Damping {
+                return Err(Error::invalid(
+                    which,
+                    axis,
+                    "the exact engine does not apply with damping (a rate-dependent term): use the ODE engine",
+                ));
+            }
+        }
+        match self.scene.terms.damping {
+            Some(c) if c != 0.0 => Err(Error::invalid(
+                Param::Damping,
+                show(c),
+                "the exact engine does not apply with rate-dependent terms: use the ODE engine",
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// The grid of the two axes.
+    pub fn grid(&self) -> Grid {
+        Grid::new(&self.x, &self.y)
+    }
+
+    /// The inputs of the point at (x, y): the base surface, scene and speed
+    /// with the two parameters set.
+    pub fn inputs(&self, x: f64, y: f64) -> (Surface, SceneSpec, Option<f64>) {
+        let (mut surface, mut spec, mut velocity) =
+            (self.surface.clone(), self.scene.clone(), self.velocity);
+        self.x.param.set(x, &mut surface, &mut spec, &mut velocity);
+        self.y.param.set(y, &mut surface, &mut spec, &mut velocity);
+        (surface, spec, velocity)
+    }
+
+    /// Computes point `index` of `grid` (this spec's grid). Never fails: a
+    /// failure is the point's result.
+    pub fn point(&self, grid: &Grid, index: usize) -> MapPoint {
+        let (x, y) = grid.at(index);
+        let (surface, spec, velocity) = self.inputs(x, y);
+        let mut point = MapPoint {
+            index,
+            x,
+            y,
+            spec,
+            max_time: None,
+            velocity,
+            result: Err(String::new()),
+        };
+        let scene = match Scene::new(&surface, &point.spec) {
+            Ok(s) => s,
+            Err(e) => {
+                point.result = Err(e.to_string());
+                return point;
+            }
+        };
+        point.result = match (self.quantity, velocity) {
+            (Quantity::E, Some(v)) => impact_by(&scene, v, self.engine).map(PointResult::E),
+            _ => threshold::threshold(&scene, self.v_lo, self.v_hi, self.rel_tol, self.engine)
+                .map(PointResult::VCrit),
+        }
+        .map_err(|e| e.to_string());
+        point.spec = scene.spec().clone();
+        point.max_time = Some(scene.max_time());
+        point
+    }
+
+    /// The base point: each axis parameter's value in the base surface and
+    /// scene (`None` where the base has none).
+    pub fn base_point(&self) -> (Option<f64>, Option<f64>) {
+        let at = |a: &MapAxis| a.param.base(&self.surface, &self.scene, self.velocity);
+        (at(&self.x), at(&self.y))
+    }
+
+    /// What differs in the base scene from the default one (the axes'
+    /// parameters left out), e.g. "damping 1 N s/m"; empty for the defaults.
+    pub fn about(&self) -> String {
+        let d = SceneSpec::default();
+        let mut spec = self.scene.clone();
+        for p in [self.x.param, self.y.param] {
+            match p {
+                MapParam::Mass => spec.mass = d.mass,
+                MapParam::Area => spec.area = d.area,
+                MapParam::StartGap => spec.start_gap = d.start_gap,
+                MapParam::Damping => spec.terms.damping = None,
+                MapParam::Preload => spec.terms.preload = None,
+                _ => {}
+            }
+        }
+        spec.differences().join(", ")
+    }
+
+    /// The settings as the command that makes this map (the parameters an
+    /// axis varies left out; numbers round-trip).
+    pub fn command(&self) -> String {
+        let mut c = format!(
+            "gwimpact map --surface {} --x {} --y {} --quantity {}",
+            self.surface.name, self.x, self.y, self.quantity
+        );
+        let mut flag = |name: &str, value: String| c.push_str(&format!(" --{name} {value}"));
+        match self.quantity {
+            Quantity::VCrit => {
+                flag("v-lo", show(self.v_lo));
+                flag("v-hi", show(self.v_hi));
+                flag("rel-tol", show(self.rel_tol));
+            }
+            Quantity::E => {
+                if let Some(v) = self.velocity {
+                    flag("velocity", show(v));
+                }
+            }
+        }
+        flag("engine", self.engine.to_string());
+        let s = &self.scene;
+        for (p, v) in [
+            (MapParam::Mass, Some(s.mass)),
+            (MapParam::Area, Some(s.area)),
+            (MapParam::StartGap, Some(s.start_gap)),
+            (MapParam::Damping, s.terms.damping),
+            (MapParam::Preload, s.terms.preload),
+        ] {
+            if let (Some(v), false) = (v, self.varies(p)) {
+                flag(p.param().flag(), show(v));
+            }
+        }
+        flag("contact", s.contact.to_string());
+        flag("max-reversals", s.max_reversals.to_string());
+        if let Some(t) = s.max_time {
+            flag("max-time", show(t));
+        }
+        flag("solver", s.solver.method.to_string());
+        flag("rtol", show(s.solver.rtol));
+        flag("atol", show(s.solver.atol));
+        if s.solver.method == Method::Rk4 {
+            flag("step", show(s.solver.step));
+        }
+        if !s.adhesion {
+            c.push_str(" --no-adhesion");
+        }
+        c
+    }
+
+    /// The comment lines that open the map's file (each "# ...\n"): the
+    /// command, the base surface's values, what differs from the default scene,
+    /// the base point, and for a shard of several `# shard K/N`.
+    pub fn head(&self, shard: Shard) -> String {
+        let s = &self.surface;
+        let surface = format!(
+            "surface {}: eta={} R={} sigma={} gamma={} K={} Y={} eps={} t={}",
+            s.name,
+            show(s.eta),
+            show(s.r),
+            show(s.sigma),
+            show(s.gamma),
+            show(s.k),
+            show(s.y),
+            show(s.eps),
+            show(s.t)
+        );
+        let about = match self.about().as_str() {
+            "" => "scene: defaults".to_string(),
+            a => format!("scene: {a}"),
+        };
+        let (bx, by) = self.base_point();
+        let base: Vec<String> = [(&self.x, bx), (&self.y, by)]
+            .iter()
+            .filter_map(|(a, v)| v.map(|v| format!(" {}={}", a.param.name(), show(v))))
+            .collect();
+        let mut lines = vec![
+            self.command(),
+            surface,
+            about,
+            format!("base:{}", base.concat()),
+        ];
+        if shard.n > 1 {
+            lines.push(format!("shard {shard}"));
+        }
+        lines.iter().map(|l| format!("# {l}\n")).collect()
+    }
+}
+
+/// What one point computed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PointResult {
+    /// the threshold search (converged or not: see its termination)
+    VCrit(Threshold),
+    /// the impact
+    E(Impact),
+}
+
+/// One point of a map, computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapPoint {
+    /// its index in the grid (x fastest)
+    pub index: usize,
+    /// the x parameter's value
+    pub x: f64,
+    /// the y parameter's value
+    pub y: f64,
+    /// the point's scene inputs (as validated when the scene could be built:
+    /// adhesion off for gamma = 0)
+    pub spec: SceneSpec,
+    /// the scene's time limit \[s\]; `None` when the scene is invalid
+    pub max_time: Option<f64>,
+    /// the impact speed (quantity e) [m/s]
+    pub velocity: Option<f64>,
+    /// the result, or why the point failed (its scene is invalid, the computation failed)
+    pub result: std::result::Result<PointResult, String>,
+}
+
+impl MapPoint {
+    /// Why the point failed: an error, or a threshold search that did not
+    /// converge (its termination); `None` for a good point.
+    pub fn failure(&self) -> Option<String> {
+        match &self.result {
+            Err(e) => Some(e.clone()),
+            Ok(PointResult::VCrit(t)) if t.termination != Termination::Converged => {
+                Some(t.termination.to_string())
+            }
+            Ok(_) => None,
+        }
+    }
+
+    /// The value a figure shows: v_c (NaN unless converged) or e; NaN when failed.
+    pub fn value(&self) -> f64 {
+        match &self.result {
+            Ok(PointResult::VCrit(t)) => t.v_crit,
+            Ok(PointResult::E(r)) => r.e,
+            Err(_) => f64::NAN,
+        }
+    }
+}
+
+/// Points computed in parallel at a time by [`map_each`]: enough for every
+/// core (each point also runs its own parallel threshold scan), few enough
+/// that rows reach the file every second or so and Ctrl-C loses little.
+pub const MAP_CHUNK: usize = 64;
+
+/// Computes the points `indices` (ascending, of `spec`'s grid) and hands each
+/// to `each` in that order: [`MAP_CHUNK`] points in parallel at a time. When
+/// the monitor asks to stop, the points finished before the first one not
+/// started are still handed on, then the result is `Err(Interrupted)`.
+pub fn map_each(
+    spec: &MapSpec,
+    indices: &[usize],
+    monitor: &dyn Monitor,
+    mut each: impl FnMut(&MapPoint) -> Result<()>,
+) -> Result<()> {
+    let grid = spec.grid();
+    for chunk in indices.chunks(MAP_CHUNK) {
+        let points: Vec<Option<MapPoint>> = chunk
+            .par_iter()
+            .map(|&i| {
+                if monitor.cancelled() {
+                    return None;
+                }
+                let p = spec.point(&grid, i);
+                monitor.step();
+                Some(p)
+            })
+            .collect();
+        for p in &points {
+            match p {
+                Some(p) => each(p)?,
+                None => return Err(Error::Interrupted),
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Every point of `spec`'s map, in order (after [`MapSpec::check`]).
+pub fn map(spec: &MapSpec, monitor: &dyn Monitor) -> Result<Vec<MapPoint>> {
+    spec.check()?;
+    let indices: Vec<usize> = (0..spec.grid().len()).collect();
+    let mut out = Vec::with_capacity(indices.len());
+    map_each(spec, &indices, monitor, |p| {
+        out.push(p.clone());
+        Ok(())
+    })?;
+    Ok(out)
+}
