@@ -40,10 +40,12 @@ use std::collections::HashMap;
 
 mod axes;
 mod file;
+mod merge;
 mod spec;
 #[cfg(test)]
 mod tests;
 
 pub use axes::*;
 pub use file::*;
+pub use merge::*;
 pub use spec::*;

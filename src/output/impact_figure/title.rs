@@ -1,0 +1,151 @@
+//! The figure's headline and detail lines.
+
+use super::*;
+
+/// The title: a headline (surface, speed, outcome, e), then the details that apply.
+pub(super) fn title(scene: &Scene, impact: &Impact) -> Vec<String> {
+    let spec = scene.spec();
+    let outcome = match (impact.outcome, impact.limit) {
+        (Outcome::Captured, Some(Limit::Reversals)) => {
+            format!("captured at the limit of {} reversals", spec.max_reversals)
+        }
+        (Outcome::Captured, Some(Limit::Time)) => {
+            format!("captured at the time limit {}", quantity(impact.time, "s"))
+        }
+        (outcome, _) => outcome.to_string(),
+    };
+    let e = match impact.outcome {
+        Outcome::Rebound => format!("{:.4}", impact.e),
+        _ => "0 (no rebound)".into(),
+    };
+    let headline = format!(
+        "{}: impact at {} m/s, {outcome}, e = {e}",
+        scene.surface().name,
+        significant(impact.velocity),
+    );
+    let mut lines = vec![headline];
+    lines.extend(wrap(&details(scene, impact), DETAIL_WIDTH));
+    lines
+}
+
+/// The numbers of one impact that apply to its scene, in reading order.
+pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
+    let (spec, surface) = (scene.spec(), scene.surface());
+    let nm = |d: f64| significant(d * 1e9);
+    let mut parts = vec![match spec.contact {
+        Contact::Gw => "GW contact".to_string(),
+        Contact::Sphere => format!("sphere contact, R = {} um", significant(surface.r * 1e6)),
+    }];
+    if !spec.adhesion {
+        parts.push("no adhesion".into());
+    }
+    if let Some(c) = spec.terms.damping {
+        parts.push(format!("damping {} N s/m", significant(c)));
+    }
+    if let Some(p) = spec.terms.preload {
+        parts.push(format!("preload {} (not in F)", quantity(p, "N")));
+    }
+    parts.push(format!("e_energy = {:.4}", impact.e_energy));
+    if let Some(p) = impact.e_paper {
+        parts.push(format!("e_paper = {p:.4} (sqrt {:.4})", p.sqrt()));
+    }
+    parts.push(match spec.contact {
+        Contact::Gw => format!(
+            "h_min = {} sigma (d_min = {} nm)",
+            significant(impact.h_min),
+            nm(impact.d_min)
+        ),
+        Contact::Sphere => format!("d_min = {} nm", nm(impact.d_min)),
+    });
+    let n = impact.reversals;
+    parts.push(format!("{n} reversal{}", if n == 1 { "" } else { "s" }));
+    parts.push(format!("peak force {}", quantity(impact.peak_force, "N")));
+    let law = scene.law();
+    if law.has_pull_off() {
+        let p = (law.load(impact.h_min) - law.unload(impact.h_min)) * scene.force_scale();
+        let name = match spec.contact {
+            Contact::Gw => "P(h_min)",
+            Contact::Sphere => "2 pi R gamma",
+        };
+        parts.push(format!("loop height {name} = {}", quantity(p, "N")));
+    }
+    parts.push(format!(
+        "contact time {}",
+        quantity(impact.contact_time, "s")
+    ));
+    let y = &impact.yield_check;
+    parts.push(match spec.contact {
+        Contact::Gw if y.is_significant() => format!(
+            "{} summits past yield (delta_c = {} nm)",
+            significant(y.count),
+            nm(y.delta_c)
+        ),
+        Contact::Gw => "no summit past yield".into(),
+        Contact::Sphere if y.is_significant() => {
+            format!("sphere past yield (delta_c = {} nm)", nm(y.delta_c))
+        }
+        Contact::Sphere => format!("sphere within yield (delta_c = {} nm)", nm(y.delta_c)),
+    });
+    parts
+}
+
+/// Joins `parts` with ", " into lines of at most `width` characters (a longer part stands alone).
+pub(super) fn wrap(parts: &[String], width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for part in parts {
+        match lines.last_mut() {
+            Some(last) if last.len() + 2 + part.len() <= width => {
+                last.push_str(", ");
+                last.push_str(part);
+            }
+            _ => lines.push(part.clone()),
+        }
+    }
+    lines
+}
+
+/// Height of the headline and of each further title line, in pixels.
+pub(super) const TITLE_LINES: (u32, u32) = (30, 20);
+
+/// `svg` (a document of [`render_svg`]) nested below the title `lines`, the first as a headline.
+pub(super) fn with_title(svg: &str, lines: &[String]) -> Result<String> {
+    let size = |name: &str| -> Option<u32> {
+        let open = &svg[svg.find("<svg")?..];
+        let open = &open[..open.find('>')?];
+        let start = open.find(&format!(" {name}=\""))? + name.len() + 3;
+        open[start..].split('"').next()?.parse().ok()
+    };
+    let (Some(width), Some(height)) = (size("width"), size("height")) else {
+        return Err(Error::Render {
+            message: "the panel grid has no SVG width and height".into(),
+        });
+    };
+    let top = TITLE_LINES.0 + TITLE_LINES.1 * lines.len().saturating_sub(1) as u32 + 6;
+    let total = height + top;
+    let mut out = format!(
+        "<svg width=\"{width}\" height=\"{total}\" viewBox=\"0 0 {width} {total}\" xmlns=\"http://www.w3.org/2000/svg\">\n\
+         <rect x=\"0\" y=\"0\" width=\"{width}\" height=\"{total}\" fill=\"#FFFFFF\" stroke=\"none\"/>\n"
+    );
+    for (k, text) in lines.iter().enumerate() {
+        let (y, size, weight) = match k {
+            0 => (22, 19, "bold"),
+            _ => (TITLE_LINES.0 + TITLE_LINES.1 * k as u32 - 4, 14, "normal"),
+        };
+        out.push_str(&format!(
+            "<text x=\"{}\" y=\"{y}\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"{size}\" font-weight=\"{weight}\" fill=\"#000000\">{}</text>\n",
+            width / 2,
+            escape(text)
+        ));
+    }
+    out.push_str(&format!("<g transform=\"translate(0,{top})\">\n"));
+    out.push_str(svg.trim_end());
+    out.push_str("\n</g>\n</svg>\n");
+    Ok(out)
+}
+
+/// Text escaped for an SVG element's content.
+pub(super) fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}

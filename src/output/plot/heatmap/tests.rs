@@ -1,0 +1,73 @@
+//! Tests of the heat map.
+use super::*;
+
+#[test]
+fn cell_edges_are_midpoints_and_symmetric_at_the_ends() {
+    assert_eq!(edges(&[1.0, 2.0, 4.0], false), vec![0.5, 1.5, 3.0, 5.0]);
+    let e = edges(&[1.0, 100.0], true);
+    assert_eq!(e, vec![-1.0, 1.0, 3.0]);
+    assert_eq!(edges(&[0.0], false), vec![-1.0, 1.0]);
+}
+
+#[test]
+fn a_ramp_has_straight_contours_joined_into_one_line() {
+    // z = x on a 4 x 3 grid: the level 1.5 crosses every row between x = 1 and 2
+    let f: Vec<f64> = (0..12).map(|k| (k % 4) as f64).collect();
+    let segs = segments(&f, 4, 3, 1.5);
+    assert_eq!(segs.len(), 2);
+    let lines = polylines(&segs);
+    assert_eq!(lines.len(), 1);
+    assert_eq!(lines[0].len(), 3);
+    assert!(lines[0].iter().all(|e| e.0 && e.1 == 1));
+}
+
+#[test]
+fn a_heat_map_renders_with_its_labels_bar_and_marker() {
+    let xs: Vec<f64> = (0..20).map(|i| 1e-10 * 1.1f64.powi(i)).collect();
+    let ys: Vec<f64> = (0..15).map(|j| 0.01 * f64::from(j + 1)).collect();
+    let mut z = Vec::new();
+    for y in &ys {
+        for x in &xs {
+            z.push(y / (x * 1e9));
+        }
+    }
+    z[7] = f64::NAN;
+    let map = HeatMap {
+        title: "v_c of smooth".into(),
+        x_label: "sigma [m]".into(),
+        y_label: "gamma [N/m]".into(),
+        z_label: "v_c [m/s]".into(),
+        xs,
+        ys,
+        log_x: true,
+        z,
+        contours: true,
+        marker: (Some(2e-10), Some(0.09), "smooth".into()),
+        note: "grey: no value".into(),
+        ..HeatMap::default()
+    };
+    let svg = render_heatmap(&map).unwrap();
+    for text in [
+        "v_c of smooth",
+        "sigma [m]",
+        "gamma [N/m]",
+        "v_c [m/s]",
+        "smooth",
+        "grey: no value",
+    ] {
+        assert!(
+            svg.contains(&format!(">{text}<")) || svg.contains(text),
+            "{text}"
+        );
+    }
+    assert!(svg.contains("<polyline"), "contours drawn");
+    assert!(
+        svg.contains(r##"fill="#C8C8C8""##),
+        "the missing value is grey"
+    );
+    let bad = HeatMap {
+        z: vec![1.0],
+        ..map
+    };
+    assert!(render_heatmap(&bad).is_err());
+}

@@ -1,0 +1,167 @@
+//! The rows of map files (`gwimpact map`, `merge`).
+
+use super::*;
+
+/// The two parameter columns that open a map row, named after the
+/// parameters (e.g. `sigma,gamma`), in exponent form.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapAxes {
+    /// the x parameter's column name
+    pub x_name: &'static str,
+    /// its value
+    pub x: f64,
+    /// the y parameter's column name
+    pub y_name: &'static str,
+    /// its value
+    pub y: f64,
+}
+
+impl Serialize for MapAxes {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("MapAxes", 2)?;
+        st.serialize_field(self.x_name, &Sci(self.x))?;
+        st.serialize_field(self.y_name, &Sci(self.y))?;
+        st.end()
+    }
+}
+
+/// The columns of a `map --quantity v_crit` point: as a `threshold` row.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct MapVCritRow {
+    /// v_c [m/s] (NaN unless converged)
+    pub v_crit: Sci,
+    /// final bracket, no rebound [m/s] (NaN for a failed point)
+    pub v_lo: Sci,
+    /// final bracket, rebound [m/s] (NaN for a failed point)
+    pub v_hi: Sci,
+    /// impacts simulated (0 for a failed point)
+    pub iterations: usize,
+    /// why the search stopped (`converged`), or `failed: ` and why the point failed
+    pub termination: String,
+}
+
+/// The columns of a `map --quantity e` point: one impact.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct MapERow {
+    /// impact speed [m/s] (no column when velocity is an axis: the axis column holds it)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<f64>,
+    /// rebound, stuck, captured, or `failed`
+    pub outcome: String,
+    /// velocity-ratio COR (NaN for a failed point)
+    pub e: f64,
+    /// sqrt(W_r / W_d) (NaN for a failed point)
+    pub e_energy: f64,
+    /// first maximum approach \[sigma\] (NaN for a failed point)
+    pub h_min: f64,
+    /// reversals (empty for a failed point)
+    pub reversals: Option<u32>,
+    /// why the point failed; empty otherwise
+    pub error: String,
+}
+
+/// The quantity's columns of a map row.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MapQuantityRow {
+    /// `--quantity v_crit`
+    VCrit(MapVCritRow),
+    /// `--quantity e`
+    E(MapERow),
+}
+
+impl Serialize for MapQuantityRow {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        match self {
+            MapQuantityRow::VCrit(r) => r.serialize(s),
+            MapQuantityRow::E(r) => r.serialize(s),
+        }
+    }
+}
+
+/// One row of a map: the two parameters, the quantity, the point's scene.
+pub type MapRow = (MapAxes, MapQuantityRow, SceneColumns, SolverColumns);
+
+/// The row of point `p` of map `spec`. The scene columns are the point's
+/// (with the axes' values); `max_time` is NaN where the point's scene is invalid.
+pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::MapPoint) -> MapRow {
+    use crate::studies::map::PointResult;
+    let axes = MapAxes {
+        x_name: spec.x.param.name(),
+        x: p.x,
+        y_name: spec.y.param.name(),
+        y: p.y,
+    };
+    let quantity = match (&p.result, spec.quantity) {
+        (Ok(PointResult::VCrit(t)), _) => MapQuantityRow::VCrit(MapVCritRow {
+            v_crit: Sci(t.v_crit),
+            v_lo: Sci(t.v_lo),
+            v_hi: Sci(t.v_hi),
+            iterations: t.iterations,
+            termination: t.termination.to_string(),
+        }),
+        (Ok(PointResult::E(r)), _) => MapQuantityRow::E(MapERow {
+            velocity: spec.velocity.map(|_| r.velocity),
+            outcome: r.outcome.to_string(),
+            e: r.e,
+            e_energy: r.e_energy,
+            h_min: r.h_min,
+            reversals: Some(r.reversals),
+            error: String::new(),
+        }),
+        (Err(why), crate::studies::map::Quantity::VCrit) => MapQuantityRow::VCrit(MapVCritRow {
+            v_crit: Sci(f64::NAN),
+            v_lo: Sci(f64::NAN),
+            v_hi: Sci(f64::NAN),
+            iterations: 0,
+            termination: format!("failed: {why}"),
+        }),
+        (Err(why), crate::studies::map::Quantity::E) => MapQuantityRow::E(MapERow {
+            velocity: spec.velocity,
+            outcome: "failed".into(),
+            e: f64::NAN,
+            e_energy: f64::NAN,
+            h_min: f64::NAN,
+            reversals: None,
+            error: why.clone(),
+        }),
+    };
+    let s = &p.spec;
+    let scene = SceneColumns {
+        scene: String::new(),
+        contact: s.contact.to_string(),
+        adhesion: s.adhesion,
+        mass: s.mass,
+        area: (s.contact == Contact::Gw).then_some(s.area),
+        start_gap: s.start_gap,
+        damping: s.terms.damping,
+        preload: s.terms.preload,
+        max_time: p.max_time.unwrap_or(f64::NAN),
+        max_reversals: s.max_reversals,
+    };
+    let solver = SolverColumns {
+        solver: s.solver.method.to_string(),
+        rtol: s.solver.rtol,
+        atol: s.solver.atol,
+        step: (s.solver.method == Method::Rk4).then_some(s.solver.step),
+    };
+    (axes, quantity, scene, solver)
+}
+
+/// The CSV header line of map `spec` (no newline): the two parameters, the
+/// quantity's columns, the scene columns.
+pub fn map_header(spec: &crate::studies::map::MapSpec) -> crate::error::Result<String> {
+    let (x, y) = spec.grid().at(0);
+    let sample = crate::studies::map::MapPoint {
+        index: 0,
+        x,
+        y,
+        spec: spec.scene.clone(),
+        max_time: None,
+        velocity: spec.velocity,
+        result: Err(String::new()),
+    };
+    let bytes = crate::output::csv_bytes(&[map_row(spec, &sample)])?;
+    let text = String::from_utf8_lossy(&bytes);
+    Ok(text.lines().next().unwrap_or("").to_string())
+}

@@ -1,0 +1,242 @@
+//! Checks across map files: shards, first differences, merging.
+
+use super::*;
+
+/// Checks that every row belongs to `shard` and appears once (over all files
+/// seen so far: `seen`, `first` holds where each point was first seen).
+pub(super) fn check_rows(
+    file: &str,
+    rows: &[FileRow],
+    shard: Shard,
+    seen: &mut [bool],
+    first: &mut HashMap<usize, (String, u64)>,
+) -> Result<()> {
+    for r in rows {
+        if !shard.contains(r.index) {
+            return Err(file_error(
+                file,
+                r.line,
+                format!(
+                    "point {} belongs to shard {}/{}, not to this file's shard {shard}",
+                    r.index,
+                    r.index % shard.n,
+                    shard.n
+                ),
+            ));
+        }
+        if seen[r.index] {
+            let at = first
+                .get(&r.index)
+                .map_or(String::new(), |(f, l)| format!(" (first at {f}:{l})"));
+            return Err(file_error(
+                file,
+                r.line,
+                format!("point {} appears twice{at}", r.index),
+            ));
+        }
+        seen[r.index] = true;
+        first.insert(r.index, (file.to_string(), r.line));
+    }
+    Ok(())
+}
+
+/// "file has X where this run has Y": the first token where `a` and `b` differ,
+/// with the flag before it.
+pub fn first_difference(a: &str, b: &str) -> String {
+    let (ta, tb): (Vec<&str>, Vec<&str>) = (
+        a.split_whitespace().collect(),
+        b.split_whitespace().collect(),
+    );
+    let k = ta.iter().zip(&tb).take_while(|(x, y)| x == y).count();
+    let around = |t: &[&str]| -> String {
+        let from = if k > 0 && t.get(k - 1).is_some_and(|p| p.starts_with("--")) {
+            k - 1
+        } else {
+            k
+        };
+        let shown = t
+            .get(from..(k + 1).min(t.len()))
+            .map_or(String::new(), |s| s.join(" "));
+        if shown.is_empty() {
+            "nothing".into()
+        } else {
+            format!("'{}'", one_line(&shown))
+        }
+    };
+    format!(
+        "the file has {} where this run has {}",
+        around(&ta),
+        around(&tb)
+    )
+}
+
+/// Comment lines, header and rows as one file.
+pub(super) fn assemble<'a>(
+    head: impl Iterator<Item = &'a String>,
+    header: &str,
+    rows: &[&FileRow],
+) -> Vec<u8> {
+    let mut out = String::new();
+    for l in head {
+        out.push_str(l);
+        out.push('\n');
+    }
+    out.push_str(header);
+    out.push('\n');
+    for r in rows {
+        out.push_str(&r.text);
+    }
+    out.into_bytes()
+}
+
+/// Shards merged into one map: every point once, in canonical order.
+#[derive(Debug)]
+pub struct Merged<'a> {
+    files: &'a [MapFile],
+    rows: Vec<&'a FileRow>,
+}
+
+impl Merged<'_> {
+    /// The merged map file: the shards' settings (no shard line), header and
+    /// rows, byte for byte as the unsharded map writes them.
+    pub fn bytes(&self) -> Vec<u8> {
+        let f = &self.files[0];
+        assemble(f.head.iter(), &f.header, &self.rows)
+    }
+
+    /// The merged values, for a figure.
+    pub fn values(&self) -> MapGrid {
+        let mut grid = self.files[0].grid.clone();
+        for r in &self.rows {
+            grid.values[r.index] = r.value;
+        }
+        grid
+    }
+
+    /// The rows of failed points.
+    pub fn failed(&self) -> Vec<&FileRow> {
+        self.rows.iter().copied().filter(|r| r.failed).collect()
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// True for a map without points (never: every map has one).
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+}
+
+/// Checks that `files` are shards of one map (same settings and header, shard
+/// counts alike, every row in its file's shard) that hold every point exactly
+/// once, and puts the rows in canonical order.
+pub fn merge(files: &[MapFile]) -> Result<Merged<'_>> {
+    let Some(first) = files.first() else {
+        return Err(Error::invalid(
+            Param::MapFiles,
+            "(none)",
+            "give the map files to merge",
+        ));
+    };
+    for f in &files[1..] {
+        check_same(first, f)?;
+    }
+    let n = first.grid.values.len();
+    let mut seen = vec![false; n];
+    let mut at = HashMap::new();
+    for f in files {
+        check_rows(
+            &f.file,
+            &f.rows,
+            f.shard.unwrap_or(Shard::ALL),
+            &mut seen,
+            &mut at,
+        )?;
+    }
+    let missing: Vec<usize> = (0..n).filter(|&i| !seen[i]).collect();
+    if let Some(&i) = missing.first() {
+        return Err(missing_error(files, &missing, i));
+    }
+    let mut rows: Vec<&FileRow> = files.iter().flat_map(|f| &f.rows).collect();
+    rows.sort_by_key(|r| r.index);
+    Ok(Merged { files, rows })
+}
+
+/// Refuses a file whose settings, header or shard count differ from `first`'s.
+pub(super) fn check_same(first: &MapFile, f: &MapFile) -> Result<()> {
+    let len = first.head.len().max(f.head.len());
+    for k in 0..len {
+        let (a, b) = (first.head.get(k), f.head.get(k));
+        if a != b {
+            return Err(file_error(
+                &f.file,
+                k as u64 + 1,
+                format!(
+                    "its settings differ from those of {} ({}): not a shard of the same map",
+                    first.file,
+                    first_difference(b.map_or("", |s| s), a.map_or("", |s| s))
+                        .replace("this run", &first.file)
+                ),
+            ));
+        }
+    }
+    if f.header != first.header {
+        return Err(file_error(
+            &f.file,
+            f.header_line,
+            format!("its header differs from that of {}", first.file),
+        ));
+    }
+    let count = |m: &MapFile| m.shard.map_or(1, |s| s.n);
+    let what = |n: usize| match n {
+        1 => "a whole map".to_string(),
+        n => format!("a shard of {n}"),
+    };
+    if count(f) != count(first) {
+        return Err(file_error(
+            &f.file,
+            1,
+            format!(
+                "is {} where {} is {}",
+                what(count(f)),
+                first.file,
+                what(count(first))
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The error for points that no file holds, naming the first and the shards they belong to.
+pub(super) fn missing_error(files: &[MapFile], missing: &[usize], first: usize) -> Error {
+    let g = &files[0].grid;
+    let grid = Grid::new(&g.x, &g.y);
+    let (x, y) = grid.at(first);
+    let n = files[0].shard.map_or(1, |s| s.n);
+    let mut shards: Vec<usize> = missing.iter().map(|i| i % n).collect();
+    shards.sort_unstable();
+    shards.dedup();
+    let hint = if n > 1 {
+        let list: Vec<String> = shards.iter().take(10).map(|k| format!("{k}/{n}")).collect();
+        let more = if shards.len() > 10 { ", ..." } else { "" };
+        format!("; missing points of shard {}{more}", list.join(", "))
+    } else {
+        String::new()
+    };
+    let names: Vec<&str> = files.iter().map(|f| f.file.as_str()).collect();
+    Error::invalid(
+        Param::MapFiles,
+        names.join(" "),
+        &format!(
+            "{} of {} points are in none of the files, the first point {first} ({} = {}, {} = {}){hint}",
+            missing.len(),
+            grid.len(),
+            g.x.param.name(),
+            show(x),
+            g.y.param.name(),
+            show(y)
+        ),
+    )
+}
