@@ -75,6 +75,20 @@ pub struct PhysicsArgs {
     pub max_time: Option<f64>,
 }
 
+/// The bracket of a threshold search (`threshold`, `map --quantity v_crit`).
+#[derive(Args, Clone)]
+pub struct BracketArgs {
+    /// lower end of the bracket [m/s]
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-3")]
+    pub v_lo: f64,
+    /// upper end of the bracket [m/s]
+    #[arg(long, allow_hyphen_values = true, default_value = "1")]
+    pub v_hi: f64,
+    /// relative width of the final bracket
+    #[arg(long, allow_hyphen_values = true, default_value = "1e-6")]
+    pub rel_tol: f64,
+}
+
 /// Integrator flags.
 #[derive(Args, Clone)]
 pub struct SolverArgs {

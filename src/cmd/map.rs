@@ -8,8 +8,8 @@
 //! before the file is touched.
 
 use super::flags::{
-    EngineArg, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, one_surface,
-    warn_if_fast,
+    BracketArgs, EngineArg, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg,
+    one_surface, warn_if_fast,
 };
 use super::progress::Progress;
 use clap::{Args, ValueEnum};
@@ -56,15 +56,9 @@ pub struct MapArgs {
     /// impact speed of --quantity e [m/s] (unless velocity is an axis)
     #[arg(long, allow_hyphen_values = true)]
     velocity: Option<f64>,
-    /// lower end of the threshold bracket [m/s]
-    #[arg(long, allow_hyphen_values = true, default_value = "1e-3")]
-    v_lo: f64,
-    /// upper end of the threshold bracket [m/s]
-    #[arg(long, allow_hyphen_values = true, default_value_t = 1.0)]
-    v_hi: f64,
-    /// relative width of the threshold's final bracket
-    #[arg(long, allow_hyphen_values = true, default_value = "1e-6")]
-    rel_tol: f64,
+    /// the bracket of each point's threshold search (--quantity v_crit)
+    #[command(flatten)]
+    bracket: BracketArgs,
     #[command(flatten)]
     physics: PhysicsArgs,
     #[command(flatten)]
@@ -119,9 +113,9 @@ fn spec(a: &MapArgs) -> Result<MapSpec> {
             QuantityArg::E => Quantity::E,
         },
         velocity: a.velocity,
-        v_lo: a.v_lo,
-        v_hi: a.v_hi,
-        rel_tol: a.rel_tol,
+        v_lo: a.bracket.v_lo,
+        v_hi: a.bracket.v_hi,
+        rel_tol: a.bracket.rel_tol,
         engine: a.engine.engine(),
     };
     spec.check()?;

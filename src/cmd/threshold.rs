@@ -1,6 +1,8 @@
 //! `gwimpact threshold`: the sticking threshold v_c of one surface or all.
 
-use super::flags::{EngineArg, Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs};
+use super::flags::{
+    BracketArgs, EngineArg, Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs,
+};
 use clap::Args;
 use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
@@ -16,15 +18,8 @@ pub struct ThresholdArgs {
     /// surface name, or `all`
     #[arg(long)]
     surface: String,
-    /// lower end of the bracket [m/s]
-    #[arg(long, allow_hyphen_values = true, default_value_t = 1e-3)]
-    v_lo: f64,
-    /// upper end of the bracket [m/s]
-    #[arg(long, allow_hyphen_values = true, default_value_t = 1.0)]
-    v_hi: f64,
-    /// relative width of the final bracket
-    #[arg(long, allow_hyphen_values = true, default_value_t = 1e-6)]
-    rel_tol: f64,
+    #[command(flatten)]
+    bracket: BracketArgs,
     #[command(flatten)]
     physics: PhysicsArgs,
     #[command(flatten)]
@@ -44,7 +39,7 @@ pub struct ThresholdArgs {
 }
 
 pub fn run(a: ThresholdArgs) -> Result<()> {
-    check(a.v_lo, a.v_hi, a.rel_tol)?;
+    check(a.bracket.v_lo, a.bracket.v_hi, a.bracket.rel_tol)?;
     check_outputs(&[a.out.as_deref()])?;
     let surfaces = a.source.load()?;
     let spec = a.physics.spec(a.solver.solver()?);
@@ -56,7 +51,13 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
     let mut results = Vec::new();
     let mut failed = Vec::new();
     for scene in &scenes {
-        let t = threshold(scene, a.v_lo, a.v_hi, a.rel_tol, a.engine.engine())?;
+        let t = threshold(
+            scene,
+            a.bracket.v_lo,
+            a.bracket.v_hi,
+            a.bracket.rel_tol,
+            a.engine.engine(),
+        )?;
         let name = scene.surface().name.clone();
         if t.termination != Termination::Converged {
             eprintln!("{name}: {}", t.termination);
@@ -80,8 +81,8 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
         what: "threshold".into(),
         message: format!(
             "no converged threshold in [{}, {}] m/s for {} (see above)",
-            show(a.v_lo),
-            show(a.v_hi),
+            show(a.bracket.v_lo),
+            show(a.bracket.v_hi),
             failed.join(", ")
         ),
     })
