@@ -72,6 +72,10 @@ pub enum Param {
     XAxis,
     /// the y axis of a map
     YAxis,
+    /// the x axis of the main job's map
+    MapX,
+    /// the y axis of the main job's map
+    MapY,
     /// which points of a map this run computes (`K/N`)
     Shard,
     /// what a map shows at each point (v_crit or e)
@@ -113,6 +117,8 @@ impl Param {
             Param::Surface(column, _) => column,
             Param::XAxis => "x axis",
             Param::YAxis => "y axis",
+            Param::MapX => "x axis of the main job's map",
+            Param::MapY => "y axis of the main job's map",
             Param::Shard => "shard",
             Param::Quantity => "quantity",
             Param::MapFiles => "map files",
@@ -139,6 +145,8 @@ impl Param {
             Param::H => "h",
             Param::XAxis => "x",
             Param::YAxis => "y",
+            Param::MapX => "map-x",
+            Param::MapY => "map-y",
             Param::MapFiles => "FILE",
             other => other.name(),
         }
@@ -308,6 +316,29 @@ impl Error {
             value: value.to_string(),
             reason: reason.to_string(),
             hint: None,
+        }
+    }
+
+    /// The same error with the axes of a map named as the main job's
+    /// (`XAxis` -> `MapX`, `YAxis` -> `MapY`).
+    pub fn as_job_map(self) -> Self {
+        match self {
+            Error::InvalidParameter {
+                param,
+                value,
+                reason,
+                hint,
+            } => Error::InvalidParameter {
+                param: match param {
+                    Param::XAxis => Param::MapX,
+                    Param::YAxis => Param::MapY,
+                    p => p,
+                },
+                value,
+                reason,
+                hint,
+            },
+            other => other,
         }
     }
 

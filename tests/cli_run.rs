@@ -108,6 +108,23 @@ fn run_scenes_csv_rejects_bad_files_and_headers() {
         )
         .file("s.csv", format!("{SCENE_HEADER}\n{SCENE_ROW}\n"))
         .file("f.csv", format!("{SURF_HEADER}\n")),
+        // the main job's map axes: parsed and checked before any work
+        bad(
+            &["run", "--out-dir", "od", "--map-x", "foo=1:2:3"],
+            &["map-x = foo=1:2:3", "unknown parameter 'foo'"],
+        ),
+        bad(
+            &["run", "--out-dir", "od", "--map-y", "sigma=1e-10:1e-9:0"],
+            &["map-y = sigma=1e-10:1e-9:0"],
+        ),
+        bad(
+            &["run", "--out-dir", "od", "--map-y", "sigma=1e-10:1e-9:3"],
+            &["map-y", "varies the same parameter as the x axis"],
+        ),
+        bad(
+            &["run", "--out-dir", "od", "--map-x", "velocity=0.01:1:3"],
+            &["map-x = velocity", "only for the quantity e"],
+        ),
         // the built-in scenes against surfaces without theirs: the built-in file's line
         bad(
             &["run", "--out-dir", "od", "--surfaces", "f.csv"],
@@ -341,5 +358,58 @@ fn run_with_a_failing_scene_exits_1_and_writes_the_others() {
         std::fs::read_to_string(dir.join("od/summary.md"))
             .unwrap()
             .contains("Failed scenes")
+    );
+}
+
+/// The main job's map is the map `gwimpact map` makes with the command on the
+/// first line of `map.csv`, byte for byte.
+#[test]
+fn the_main_jobs_map_is_the_map_its_first_line_makes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    std::fs::write(
+        dir.join("s.csv"),
+        format!("{SCENE_HEADER},damping\nd,smooth,0.01,1,3,0.5\n"),
+    )
+    .unwrap();
+    let args: Vec<String> = [
+        "run",
+        "s.csv",
+        "--out-dir",
+        "od",
+        "--rel-tol",
+        "1e-4",
+        "--map-x",
+        "gamma=0.02:0.1:3",
+        "--map-y",
+        "mass=1e-6:4e-6:2:log",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let r = run_in(dir, &args, Duration::from_secs(120));
+    assert_eq!(r.code, Some(0), "stderr: {}", r.stderr);
+    let job_map = std::fs::read_to_string(dir.join("od/map.csv")).unwrap();
+    assert!(dir.join("od/map.svg").is_file());
+    let summary = std::fs::read_to_string(dir.join("od/summary.md")).unwrap();
+    assert!(summary.contains("3 x 2 map around scene 'd'"), "{summary}");
+    let command = job_map.lines().next().unwrap();
+    assert!(command.contains("--damping 0.5"), "{command}");
+    let mut again: Vec<String> = command
+        .strip_prefix("# gwimpact ")
+        .unwrap()
+        .split(' ')
+        .map(String::from)
+        .collect();
+    again.extend(["--out".into(), "again.csv".into()]);
+    let r = run_in(dir, &again, Duration::from_secs(120));
+    assert_eq!(r.code, Some(0), "stderr: {}", r.stderr);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("again.csv")).unwrap(),
+        job_map
+    );
+    assert_eq!(
+        job_map.lines().filter(|l| !l.starts_with('#')).count(),
+        1 + 6
     );
 }

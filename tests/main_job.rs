@@ -13,6 +13,7 @@ fn builtin_job() -> Job {
         scenes: parse_scenes("built-in", BUILTIN_SCENES).unwrap(),
         surfaces: builtin_surfaces(),
         rel_tol: 1e-6,
+        map: None,
     }
 }
 

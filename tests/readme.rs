@@ -1,11 +1,24 @@
-//! The README states what the program computes: its claims table is the one
-//! the main job writes into summary.md, for the built-in surfaces.
+//! The README states what the program computes: its claims table and the
+//! trends of the main job's map are the text the main job writes into
+//! summary.md, for the built-in surfaces and scenes.
 
-use gwimpact::input::builtin_surfaces;
+use gwimpact::input::{BUILTIN_SCENES, builtin_surfaces, parse_scenes};
 use gwimpact::model::quasi_static::{grid, works};
-use gwimpact::output::summary::claims_table;
+use gwimpact::output::summary::{claims_table, map_trends};
 use gwimpact::studies::claims;
-use gwimpact::studies::main_job::CURVE_GRID;
+use gwimpact::studies::main_job::{CURVE_GRID, Job, JobMap, MAP_X, MAP_Y, map_axes};
+use gwimpact::studies::{Quiet, map::map};
+
+/// The README's text between `<!-- NAME: begin ... -->` and `<!-- NAME: end -->`.
+fn generated(name: &str) -> String {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let begin = format!("<!-- {name}: begin (generated; tests/readme.rs checks it) -->\n");
+    let end = format!("<!-- {name}: end -->");
+    let start = readme.find(&begin).expect("README has the markers") + begin.len();
+    let stop = readme[start..].find(&end).unwrap() + start;
+    readme[start..stop].to_string()
+}
 
 #[test]
 fn the_readme_claims_table_is_the_generated_one() {
@@ -21,15 +34,28 @@ fn the_readme_claims_table_is_the_generated_one() {
         })
         .collect();
     let table = claims_table(&claims(&curves));
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let begin = "<!-- claims: begin (generated; tests/readme.rs checks it) -->\n";
-    let end = "<!-- claims: end -->";
-    let start = readme.find(begin).expect("README has the claims markers") + begin.len();
-    let stop = readme[start..].find(end).unwrap() + start;
     assert_eq!(
-        &readme[start..stop],
+        generated("claims"),
         table,
         "regenerate the README table from summary.md"
+    );
+}
+
+#[test]
+fn the_readme_map_trends_are_the_main_jobs() {
+    let job = Job {
+        label: "built-in".into(),
+        scenes: parse_scenes("built-in", BUILTIN_SCENES).unwrap(),
+        surfaces: builtin_surfaces(),
+        rel_tol: 1e-6,
+        map: Some(map_axes(MAP_X, MAP_Y).unwrap()),
+    };
+    let spec = job.map_spec().unwrap().unwrap();
+    let points = map(&spec, &Quiet).unwrap();
+    let trends = map_trends(&JobMap { spec, points }.grid());
+    assert_eq!(
+        generated("map"),
+        format!("{trends}\n"),
+        "regenerate the README sentence from summary.md"
     );
 }

@@ -250,6 +250,7 @@ mod tests {
     use super::*;
     use clap::Parser;
     use gwimpact::dynamics::scene::{DEFAULT_AREA, DEFAULT_MASS, DEFAULT_START_GAP};
+    use gwimpact::studies::threshold::{DEFAULT_REL_TOL, DEFAULT_V_HI, DEFAULT_V_LO};
 
     #[derive(Parser)]
     struct Flags {
@@ -257,6 +258,8 @@ mod tests {
         physics: PhysicsArgs,
         #[command(flatten)]
         solver: SolverArgs,
+        #[command(flatten)]
+        bracket: BracketArgs,
     }
 
     /// The defaults are written short for --help ("1.6e-6", not
@@ -270,5 +273,8 @@ mod tests {
         assert_eq!(f.physics.max_time, None);
         assert_eq!(f.solver.solver().unwrap(), Solver::default());
         assert_eq!(f.physics.spec(Solver::default()), SceneSpec::default());
+        assert_eq!(f.bracket.v_lo, DEFAULT_V_LO);
+        assert_eq!(f.bracket.v_hi, DEFAULT_V_HI);
+        assert_eq!(f.bracket.rel_tol, DEFAULT_REL_TOL);
     }
 }

@@ -11,7 +11,7 @@ use gwimpact::input::csv_table::read_text;
 use gwimpact::input::{BUILTIN_SCENES, parse_scenes};
 use gwimpact::load_surfaces;
 use gwimpact::output::job::write_job;
-use gwimpact::studies::main_job::Job;
+use gwimpact::studies::main_job::{Job, MAP_X, MAP_Y, map_axes};
 use gwimpact::studies::threshold::check_rel_tol;
 use std::path::PathBuf;
 
@@ -28,6 +28,15 @@ pub struct RunArgs {
     /// relative tolerance of the thresholds
     #[arg(long, allow_hyphen_values = true, default_value_t = 1e-6)]
     rel_tol: f64,
+    /// x axis of the v_c map around the first scene
+    #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", default_value = MAP_X, allow_hyphen_values = true)]
+    map_x: String,
+    /// y axis of the v_c map
+    #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", default_value = MAP_Y, allow_hyphen_values = true)]
+    map_y: String,
+    /// leave the map out
+    #[arg(long)]
+    no_map: bool,
 }
 
 pub fn run(a: RunArgs) -> Result<()> {
@@ -44,6 +53,11 @@ pub fn run(a: RunArgs) -> Result<()> {
         surfaces: load_surfaces(a.surfaces.as_deref())?,
         label,
         rel_tol: a.rel_tol,
+        map: if a.no_map {
+            None
+        } else {
+            Some(map_axes(&a.map_x, &a.map_y)?)
+        },
     };
     job.check()?;
     let refuse = |reason: String| Error::OutputPath {

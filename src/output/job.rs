@@ -1,10 +1,10 @@
 //! The files of the main job, written from its report: one sweep CSV per
-//! scene, `thresholds.csv`, `curves.csv` and the figures, `summary.md`.
+//! scene, `thresholds.csv`, `curves.csv`, `map.csv` and the figures, `summary.md`.
 
 use super::csv::csv_bytes;
-use super::figures::{comparison_figure, curves_figure, sweep_figure};
+use super::figures::{comparison_figure, curves_figure, map_figure, sweep_figure};
 use super::files::write_atomic;
-use super::rows::{ImpactRow, JobThresholdRow, curves_rows, with_scene};
+use super::rows::{ImpactRow, JobThresholdRow, curves_rows, map_file_bytes, with_scene};
 use super::summary::summary;
 use crate::error::Result;
 use crate::studies::SweepSeries;
@@ -52,6 +52,10 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
             .flat_map(|r| with_scene(&r.row.name, &r.scene, [JobThresholdRow::new(r)]))
             .collect();
         write_atomic(&dir.join("thresholds.csv"), &csv_bytes(&rows)?)?;
+    }
+    if let Some(m) = &report.map {
+        write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;
+        write_atomic(&dir.join("map.svg"), map_figure(&m.grid())?.as_bytes())?;
     }
     write_atomic(&dir.join("summary.md"), summary(report, seconds).as_bytes())
 }

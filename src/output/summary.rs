@@ -6,6 +6,7 @@ use crate::dynamics::scene::{DEFAULT_MAX_TIME, DEFAULT_MAX_TIME_TS};
 use crate::error::show;
 use crate::studies::Claim;
 use crate::studies::main_job::JobReport;
+use crate::studies::map::{MapAxis, MapGrid, Quantity};
 use std::fmt::Write as _;
 
 /// The summary of `report`; `seconds` is the job's wall time.
@@ -23,6 +24,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     quoted(&mut s, report);
     comparison(&mut s, report);
     claims(&mut s, report);
+    map(&mut s, report);
     if !report.failed.is_empty() {
         let _ = writeln!(s, "\n## Failed scenes\n");
         for f in &report.failed {
@@ -31,7 +33,12 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     }
     let _ = writeln!(
         s,
-        "\nFiles: `curves.csv`, `curves.svg` (Figs. 3-6), `sweep_<scene>.csv`, `cor_vs_velocity.svg`, `comparison.svg`, `thresholds.csv`."
+        "\nFiles: `curves.csv`, `curves.svg` (Figs. 3-6), `sweep_<scene>.csv`, `cor_vs_velocity.svg`, `comparison.svg`, `thresholds.csv`{}.",
+        if report.map.is_some() {
+            ", `map.csv`, `map.svg`"
+        } else {
+            ""
+        }
     );
     s
 }
@@ -182,4 +189,86 @@ pub fn claims_table(claims: &[Claim]) -> String {
         let _ = writeln!(s, "| {} | {} | {} |", c.claim, c.verdict, c.detail);
     }
     s
+}
+
+fn map(s: &mut String, report: &JobReport) {
+    let Some(m) = &report.map else {
+        return;
+    };
+    let grid = m.grid();
+    let _ = writeln!(
+        s,
+        "\n## Sticking map\n\n{} x {} map around scene '{}' (`map.csv`, `map.svg`; its first line is the `gwimpact map` command that makes it). {}",
+        grid.x.n,
+        grid.y.n,
+        report.scenes.first().map_or("", |r| r.row.name.as_str()),
+        map_trends(&grid)
+    );
+}
+
+fn axis_value(a: &MapAxis, v: f64) -> String {
+    match a.param.unit() {
+        "" => format!("{} = {}", a.param.name(), show(v)),
+        unit => format!("{} = {} {unit}", a.param.name(), show(v)),
+    }
+}
+
+/// How the map's quantity follows one axis, e.g. "rises with gamma like
+/// gamma^0.77 at sigma = 1e-10 m, to gamma^1.23 at sigma = 1e-9 m": the
+/// least-squares power laws of the first and last lines across the other axis.
+fn trend(grid: &MapGrid, along_x: bool) -> String {
+    let (along, other) = if along_x {
+        (&grid.x, &grid.y)
+    } else {
+        (&grid.y, &grid.x)
+    };
+    let name = along.param.name();
+    let laws = grid.power_law(along_x);
+    let (Some(first), Some(last)) = (laws.first(), laws.last()) else {
+        return format!("has too few values along {name} for a trend");
+    };
+    let verb = if laws.iter().all(|l| l.1 > 0.0) {
+        "rises"
+    } else if laws.iter().all(|l| l.1 < 0.0) {
+        "falls"
+    } else {
+        "varies"
+    };
+    let law = |(w, p): (f64, f64)| format!("{name}^{p:.2} at {}", axis_value(other, w));
+    let mut t = format!("{verb} with {name} like {}", law(*first));
+    if laws.len() > 1 {
+        t.push_str(&format!(", to {}", law(*last)));
+    }
+    t
+}
+
+/// The trends of a map, from its computed values: "v_c rises with gamma like
+/// gamma^p at ..., and falls with sigma like ...", with the range of the
+/// values and how many points have one. The README quotes it for the main
+/// job's map (tests/readme.rs checks it).
+pub fn map_trends(grid: &MapGrid) -> String {
+    let what = match grid.quantity {
+        Quantity::VCrit => "v_c",
+        Quantity::E => "e",
+    };
+    let values: Vec<f64> = grid
+        .values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .collect();
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let span = match (values.is_empty(), grid.quantity) {
+        (true, _) => "no point has a value".to_string(),
+        (false, Quantity::VCrit) => format!("it spans {lo:.3e} to {hi:.3e} m/s"),
+        (false, Quantity::E) => format!("it spans {lo:.4} to {hi:.4}"),
+    };
+    format!(
+        "From the computed map (least-squares slopes in log-log), {what} {}, and {}; {span} ({} of {} points with a value).",
+        trend(grid, false),
+        trend(grid, true),
+        values.len(),
+        grid.values.len()
+    )
 }

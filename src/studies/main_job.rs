@@ -1,16 +1,19 @@
 //! The main job: for every scene of a scenes table, a velocity sweep, the
 //! sticking threshold (ODE, and exact where it applies) and single impacts at
-//! quoted speeds; plus the paper's curves and claims for the surfaces used.
+//! quoted speeds; plus the paper's curves and claims for the surfaces used, and
+//! a sticking map (v_c over two parameters, [`MAP_X`] x [`MAP_Y`] by default)
+//! around the first scene.
 //!
 //! Every row is checked before any work ([`Job::check`]): a bad one is an input
 //! error naming its line. A scene whose computation fails is reported in the
 //! [`JobReport`] and the others still run. Writing the report is the caller's
 //! business (the CLI: `output::job`).
 
-use super::threshold::{self, Termination, Threshold};
+use super::map::{MapAxis, MapGrid, MapPoint, MapSpec, Quantity, map};
+use super::threshold::{self, DEFAULT_V_HI, DEFAULT_V_LO, Termination, Threshold};
 use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
 use crate::dynamics::{Engine, Impact, Scene, SceneSpec, impact};
-use crate::error::{Error, Result};
+use crate::error::{Error, Param, Result};
 use crate::model::surface::select;
 use crate::model::{Surface, Works, quasi_static};
 
@@ -19,6 +22,21 @@ pub const QUOTED_SPEEDS: [f64; 5] = [0.03, 0.05, 0.1, 0.3, 1.0];
 
 /// The mean separations of the paper's curves: h in [-3, 3], 121 points.
 pub const CURVE_GRID: (f64, f64, usize) = (-3.0, 3.0, 121);
+
+/// The x axis of the main job's map: rms summit height, 0.1 to 1 nm (the
+/// Table 1 surfaces have 0.25-0.29 nm).
+pub const MAP_X: &str = "sigma=1e-10:1e-9:10:log";
+
+/// The y axis of the main job's map: surface energy, 0.01 to 0.2 J/m^2 (Table 1: 0.09).
+pub const MAP_Y: &str = "gamma=0.01:0.2:10";
+
+/// The main job's map axes from their `PARAM=MIN:MAX:N[:log]` specs.
+pub fn map_axes(x: &str, y: &str) -> Result<(MapAxis, MapAxis)> {
+    Ok((
+        MapAxis::parse(Param::MapX, x)?,
+        MapAxis::parse(Param::MapY, y)?,
+    ))
+}
 
 /// One scene of the main job: a velocity sweep and its threshold.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,6 +70,30 @@ pub struct Job {
     pub surfaces: Vec<Surface>,
     /// relative width of each threshold's final bracket
     pub rel_tol: f64,
+    /// the axes of the v_c map around the first scene (`None`: no map)
+    pub map: Option<(MapAxis, MapAxis)>,
+}
+
+/// The main job's map: v_c over two parameters around its first scene, with
+/// the ODE engine and the default bracket (as `gwimpact map` computes it; the
+/// spec's command says how).
+#[derive(Debug, Clone)]
+pub struct JobMap {
+    /// what was computed
+    pub spec: MapSpec,
+    /// every point, in order
+    pub points: Vec<MapPoint>,
+}
+
+impl JobMap {
+    /// The values on the grid, for the figure and the summary.
+    pub fn grid(&self) -> MapGrid {
+        let mut g = MapGrid::new(&self.spec);
+        for p in &self.points {
+            g.values[p.index] = p.value();
+        }
+        g
+    }
 }
 
 /// Everything one scene produced.
@@ -97,6 +139,8 @@ pub struct JobReport {
     pub curves: Vec<(String, Vec<Works>)>,
     /// the paper's claims checked on those curves
     pub claims: Vec<Claim>,
+    /// the v_c map (when the job has one and the table a scene)
+    pub map: Option<JobMap>,
 }
 
 impl Job {
@@ -115,7 +159,30 @@ impl Job {
             row.spec.check(surface).map_err(at)?;
             velocities(row.v_min, row.v_max, row.points, row.log).map_err(at)?;
         }
+        if let Some(spec) = self.map_spec()? {
+            spec.check().map_err(Error::as_job_map)?;
+        }
         Ok(())
+    }
+
+    /// The map around the first scene (its surface and inputs), if the job has
+    /// one: v_c with the ODE engine, the default bracket, the job's rel_tol.
+    pub fn map_spec(&self) -> Result<Option<MapSpec>> {
+        let (Some((x, y)), Some(row)) = (&self.map, self.scenes.first()) else {
+            return Ok(None);
+        };
+        Ok(Some(MapSpec {
+            surface: select(&self.surfaces, &row.surface)?[0].clone(),
+            scene: row.spec.clone(),
+            x: x.clone(),
+            y: y.clone(),
+            quantity: Quantity::VCrit,
+            velocity: None,
+            v_lo: DEFAULT_V_LO,
+            v_hi: DEFAULT_V_HI,
+            rel_tol: self.rel_tol,
+            engine: Engine::Ode,
+        }))
     }
 
     /// Runs every scene (after [`Job::check`]); `monitor` sees each impact of
@@ -139,7 +206,20 @@ impl Job {
             }
         }
         let curves = self.curves(&scenes)?;
+        let map = match self.map_spec()? {
+            Some(spec) => {
+                monitor.begin("map", spec.grid().len() as u64);
+                let points = map(&spec, monitor);
+                monitor.end();
+                Some(JobMap {
+                    points: points?,
+                    spec,
+                })
+            }
+            None => None,
+        };
         Ok(JobReport {
+            map,
             label: self.label.clone(),
             claims: if curves.is_empty() {
                 Vec::new()

@@ -53,6 +53,12 @@ pub fn threshold(
 /// The relative width of the final bracket unless the user says otherwise.
 pub const DEFAULT_REL_TOL: f64 = 1e-6;
 
+/// The lower end of the bracket unless the user says otherwise [m/s].
+pub const DEFAULT_V_LO: f64 = 1e-3;
+
+/// The upper end of the bracket unless the user says otherwise [m/s].
+pub const DEFAULT_V_HI: f64 = 1.0;
+
 /// Speeds tried by the initial scan.
 pub const SCAN_POINTS: usize = 32;
 

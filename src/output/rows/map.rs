@@ -165,3 +165,15 @@ pub fn map_header(spec: &crate::studies::map::MapSpec) -> crate::error::Result<S
     let text = String::from_utf8_lossy(&bytes);
     Ok(text.lines().next().unwrap_or("").to_string())
 }
+
+/// A whole map file: the head of `spec` (unsharded), the header, the rows of
+/// `points` (in the order given), as `gwimpact map --out` writes it.
+pub fn map_file_bytes(
+    spec: &crate::studies::map::MapSpec,
+    points: &[crate::studies::map::MapPoint],
+) -> crate::error::Result<Vec<u8>> {
+    let rows: Vec<MapRow> = points.iter().map(|p| map_row(spec, p)).collect();
+    let mut bytes = spec.head(crate::studies::map::Shard::ALL).into_bytes();
+    bytes.extend(crate::output::csv_bytes(&rows)?);
+    Ok(bytes)
+}
