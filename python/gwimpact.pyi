@@ -10,7 +10,7 @@ computation RuntimeError; Ctrl-C during a sweep KeyboardInterrupt.
 """
 
 import os
-from typing import Literal, Optional, TypedDict, Union
+from typing import Literal, Optional, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -19,6 +19,11 @@ __version__: str
 
 Contact = Literal["gw", "sphere"]
 SolverName = Literal["dop853", "dopri5", "rk4"]
+EngineName = Literal["ode", "exact"]
+MapParamName = Literal[
+    "eta", "R", "sigma", "gamma", "K", "Y", "eps",
+    "mass", "area", "start_gap", "damping", "preload", "velocity",
+]
 PathLike = Union[str, "os.PathLike[str]"]
 ArrayLike = npt.ArrayLike
 Columns = dict[str, np.ndarray]
@@ -175,6 +180,7 @@ def sweep(
     surface: SurfaceArg,
     velocities: ArrayLike,
     *,
+    engine: EngineName = "ode",
     surfaces: Optional[PathLike] = None,
     mass: float = 1.6e-6,
     area: float = 1e-8,
@@ -193,7 +199,8 @@ def sweep(
 ) -> Columns:
     """One impact per speed of the 1-D `velocities` [m/s], in parallel with the
     GIL released, in input order: the rows of `gwimpact sweep` as {column: array}.
-    `surface` may be "all". Ctrl-C raises KeyboardInterrupt."""
+    `surface` may be "all". engine: "ode" or "exact" (the energy solution, no
+    damping; time columns NaN). Ctrl-C raises KeyboardInterrupt."""
 
 def threshold(
     surface: SurfaceArg,
@@ -201,6 +208,7 @@ def threshold(
     v_lo: float = 1e-3,
     v_hi: float = 1.0,
     rel_tol: float = 1e-6,
+    engine: EngineName = "ode",
     surfaces: Optional[PathLike] = None,
     mass: float = 1.6e-6,
     area: float = 1e-8,
@@ -220,6 +228,43 @@ def threshold(
     """The sticking threshold v_c [m/s] in [v_lo, v_hi] (scan, then bisection in
     log v to (v_hi - v_lo) / v_hi <= rel_tol): the row of `gwimpact threshold
     --format csv`. v_crit is NaN unless converged (a RuntimeWarning says why)."""
+
+def map(
+    surface: SurfaceArg,
+    x: Tuple[MapParamName, ArrayLike],
+    y: Tuple[MapParamName, ArrayLike],
+    *,
+    quantity: Literal["v_crit", "e"] = "v_crit",
+    velocity: Optional[float] = None,
+    v_lo: float = 1e-3,
+    v_hi: float = 1.0,
+    rel_tol: float = 1e-6,
+    engine: EngineName = "ode",
+    surfaces: Optional[PathLike] = None,
+    mass: float = 1.6e-6,
+    area: float = 1e-8,
+    start_gap: float = 6.5e-9,
+    contact: Contact = "gw",
+    adhesion: bool = True,
+    damping: Optional[float] = None,
+    preload: Optional[float] = None,
+    max_reversals: int = 1000,
+    max_time: Optional[float] = None,
+    solver: SolverName = "dop853",
+    rtol: float = 1e-12,
+    atol: float = 1e-14,
+    step: float = 0.05,
+    accuracy: float = 1e-9,
+) -> Columns:
+    """v_c [m/s] (quantity "v_crit", searched as threshold() does) or one impact
+    at `velocity` [m/s] (quantity "e") at every point of the grid x by y, each a
+    pair (parameter, increasing values in SI units): a surface column (eta, R,
+    sigma, gamma, K, Y, eps) or scene keyword (mass, area, start_gap, damping,
+    preload; velocity for quantity "e"). The columns of `gwimpact map`, each a
+    2-D array shaped (len(y values), len(x values)): result[c][j, k] is the point
+    (x[k], y[j]). Failed points keep their row (termination / error column) and a
+    RuntimeWarning counts them. Parallel, GIL released; Ctrl-C raises
+    KeyboardInterrupt."""
 
 def curves(
     surface: SurfaceArg,

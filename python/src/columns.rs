@@ -53,7 +53,8 @@ impl Columns {
         Ok(c)
     }
 
-    /// Appends one row (a struct); a column it lacks gets `None`.
+    /// Appends one row (a struct); a column it lacks gets `None`; a column it
+    /// names twice (with one value) is one column.
     pub fn push<T: Serialize>(&mut self, row: &T) -> PyResult<()> {
         let fields = row
             .serialize(RowSerializer)
@@ -67,7 +68,17 @@ impl Columns {
                     self.names.len() - 1
                 }
             };
-            self.cells[i].push(cell);
+            // A column named twice in one row (a map's axis that is also a
+            // scene column, e.g. mass) holds one value: kept once.
+            match self.cells[i].get(self.rows) {
+                None => self.cells[i].push(cell),
+                Some(first) if *first == cell => {}
+                Some(_) => {
+                    return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
+                        "column '{name}' appears twice in a row with different values"
+                    )));
+                }
+            }
         }
         self.rows += 1;
         for col in &mut self.cells {

@@ -9,6 +9,7 @@
 //! sweep(surface, velocities, **scene)       -> {column: array}             gwimpact sweep
 //! threshold(surface, **scene)               -> {column: scalar}            gwimpact threshold --format csv
 //! curves(surface, h=None)                   -> {column: array}             gwimpact curves --format csv
+//! map(surface, x=(name, values), y=...)     -> {column: 2-D array}         gwimpact map
 //! work_precision(surface, velocity, ...)    -> {column: array}             gwimpact work-precision
 //! ```
 //! The columns come from the library's serde row structs (`columns.rs`), so
@@ -16,27 +17,30 @@
 //! (`errors.rs`); studies run with the GIL released and stop on Ctrl-C
 //! (`detach.rs`); scene keywords are parsed in `scene.rs`.
 
+mod arrays;
 mod columns;
 mod detach;
 mod errors;
+mod map;
 mod scene;
 mod surface;
 
+use arrays::floats_1d;
 use columns::Columns;
 use detach::{detached, released};
 use errors::to_py;
 use gwimpact::dynamics::scene::check_speed;
-use gwimpact::error::{Error, Param, in_range};
+use gwimpact::error::{Error, Param};
 use gwimpact::model::Works;
-use gwimpact::model::quasi_static::{grid, works};
+use gwimpact::model::quasi_static::{check_h, grid, works};
 use gwimpact::output::rows::{
     ImpactRow, SceneColumns, ThresholdRow, WorkPrecisionRow, curves_rows, trace_rows, with_scene,
 };
-use gwimpact::studies::sweep::MAX_POINTS;
+use gwimpact::studies::sweep::{MAX_POINTS, sweep_each};
 use gwimpact::studies::threshold::{Termination, check};
-use gwimpact::studies::work_precision::measure;
-use gwimpact::{Engine, Solver, impact, load_surfaces};
-use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
+use gwimpact::studies::work_precision::{check_repeats, measure};
+use gwimpact::{Solver, impact, load_surfaces};
+use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -52,14 +56,12 @@ pyo3::create_exception!(
     "Summits driven past the CEB yield interference: the elastic model is past its validity (see the yield_fraction column)."
 );
 
-/// The largest |h| of `curves`, as the CLI's.
-const MAX_H: f64 = 1000.0;
-
-/// The most timed runs per work-precision configuration, as the CLI's.
-const MAX_REPEATS: i64 = 1000;
-
 /// Issues `message` as a Python warning of `category`, pointing at the caller.
-fn warn<'py>(py: Python<'py>, category: &Bound<'py, PyAny>, message: &str) -> PyResult<()> {
+pub(crate) fn warn<'py>(
+    py: Python<'py>,
+    category: &Bound<'py, PyAny>,
+    message: &str,
+) -> PyResult<()> {
     let text = CString::new(message.replace('\0', " ")).expect("no NUL left");
     PyErr::warn(py, category, &text, 1)
 }
@@ -166,18 +168,21 @@ fn simulate<'py>(
 /// parallel with the GIL released, in input order: the rows of `gwimpact
 /// sweep` as {column: array} (float64, int64, bool, or object arrays of str;
 /// an empty optional number is NaN), ready for pandas.DataFrame. `surface`
-/// may be "all" (the surfaces' rows one after the other). Keywords as
-/// simulate's. Ctrl-C stops it (KeyboardInterrupt).
+/// may be "all" (the surfaces' rows one after the other). `engine`: "ode"
+/// (the integration) or "exact" (the energy solution, no damping; its time
+/// columns are NaN). Keywords as simulate's. Ctrl-C stops it (KeyboardInterrupt).
 #[pyfunction]
-#[pyo3(signature = (surface, velocities, *, surfaces = None, **scene))]
+#[pyo3(signature = (surface, velocities, *, engine = "ode", surfaces = None, **scene))]
 fn sweep<'py>(
     py: Python<'py>,
     surface: &Bound<'py, PyAny>,
     velocities: &Bound<'py, PyAny>,
+    engine: &str,
     surfaces: Option<PathBuf>,
     scene: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = scene::spec("sweep", scene, true)?;
+    let engine = scene::engine(engine)?;
     let vs = speeds(velocities)?;
     let chosen = surfaces_of(surface, surfaces)?;
     let (rows, warnings) = detached(py, |stop| {
@@ -189,7 +194,11 @@ fn sweep<'py>(
         let mut rows = Vec::with_capacity(vs.len() * scenes.len());
         let mut warnings = Vec::new();
         for scene in &scenes {
-            let impacts = gwimpact::sweep(scene, &vs, stop)?;
+            let mut impacts = Vec::with_capacity(vs.len());
+            sweep_each(scene, &vs, engine, stop, |r| {
+                impacts.push(r.clone());
+                Ok(())
+            })?;
             let past_yield = impacts
                 .iter()
                 .filter(|r| r.yield_check.is_significant())
@@ -219,23 +228,11 @@ fn sweep<'py>(
 /// The speeds of a sweep: a 1-D array of float64, each checked as an impact
 /// speed, with the CLI's limits on their number.
 fn speeds(velocities: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
-    let np = velocities.py().import("numpy")?;
-    let a = np.call_method1("asarray", (velocities, "float64"))?;
-    let a = a.cast::<PyArray1<f64>>().map_err(|_| {
-        let shape = a
-            .getattr("shape")
-            .map(|s| s.to_string())
-            .unwrap_or_default();
-        PyValueError::new_err(format!(
-            "argument 'velocities': must be 1-D (a list or array of speeds in m/s), got shape {shape}"
-        ))
-    })?;
-    let ro: PyReadonlyArray1<'_, f64> = a.readonly();
-    let vs = ro.as_array().to_vec();
+    let vs = floats_1d("velocities", "a list or array of speeds in m/s", velocities)?;
     if vs.is_empty() {
         return Err(to_py(Error::invalid(Param::Points, 0, "must be >= 1")));
     }
-    if ro.len() > MAX_POINTS {
+    if vs.len() > MAX_POINTS {
         return Err(to_py(Error::invalid(
             Param::Points,
             vs.len(),
@@ -253,24 +250,28 @@ fn speeds(velocities: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
 /// 32-speed geometric scan of [v_lo, v_hi] then bisection in log v until
 /// (v_hi - v_lo) / v_hi <= rel_tol. Returns the row of `gwimpact threshold
 /// --format csv` (v_crit is NaN unless the search converged; a
-/// RuntimeWarning says why). Keywords as simulate's.
+/// RuntimeWarning says why). `engine` decides each impact: "ode" or "exact"
+/// (no damping). Keywords as simulate's.
 #[pyfunction]
-#[pyo3(signature = (surface, *, v_lo = 1e-3, v_hi = 1.0, rel_tol = 1e-6, surfaces = None, **scene))]
+#[pyo3(signature = (surface, *, v_lo = 1e-3, v_hi = 1.0, rel_tol = 1e-6, engine = "ode", surfaces = None, **scene))]
+#[allow(clippy::too_many_arguments)]
 fn threshold<'py>(
     py: Python<'py>,
     surface: &Bound<'py, PyAny>,
     v_lo: f64,
     v_hi: f64,
     rel_tol: f64,
+    engine: &str,
     surfaces: Option<PathBuf>,
     scene: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = scene::spec("threshold", scene, true)?;
+    let engine = scene::engine(engine)?;
     check(v_lo, v_hi, rel_tol).map_err(to_py)?;
     let surface = one_surface("threshold", surface, surfaces)?;
     let (t, row) = detached(py, |_| {
         let scene = scene::scene(&surface, &spec)?;
-        let t = gwimpact::threshold(&scene, v_lo, v_hi, rel_tol, Engine::Ode)?;
+        let t = gwimpact::threshold(&scene, v_lo, v_hi, rel_tol, engine)?;
         let row = with_scene("", &scene, [ThresholdRow::new(&surface.name, &t)]);
         Ok((t, row))
     })?;
@@ -319,7 +320,7 @@ fn curves<'py>(
                 )));
             }
             for &x in &hs {
-                in_range(Param::H, x, -MAX_H, MAX_H).map_err(to_py)?;
+                check_h(Param::H, x).map_err(to_py)?;
             }
             hs
         }
@@ -327,8 +328,8 @@ fn curves<'py>(
             let points = usize::try_from(points)
                 .map_err(|_| to_py(Error::invalid(Param::Points, points, "must be >= 2")))?;
             let hs = grid(h_min, h_max, points).map_err(to_py)?;
-            in_range(Param::HMin, h_min, -MAX_H, MAX_H).map_err(to_py)?;
-            in_range(Param::HMax, h_max, -MAX_H, MAX_H).map_err(to_py)?;
+            check_h(Param::HMin, h_min).map_err(to_py)?;
+            check_h(Param::HMax, h_max).map_err(to_py)?;
             hs
         }
     };
@@ -366,13 +367,7 @@ fn work_precision<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = scene::spec("work_precision", physics, false)?;
     check_speed(Param::Velocity, velocity).map_err(to_py)?;
-    if !(1..=MAX_REPEATS).contains(&repeats) {
-        return Err(to_py(Error::invalid(
-            Param::Repeats,
-            repeats,
-            &format!("must be in [1, {MAX_REPEATS}]"),
-        )));
-    }
+    let repeats = check_repeats(repeats).map_err(to_py)?;
     let surface = one_surface("work_precision", surface, surfaces)?;
     let spec = gwimpact::SceneSpec {
         solver: Solver::default(),
@@ -383,7 +378,7 @@ fn work_precision<'py>(
         scene
             .require_conservative("work-precision")
             .map_err(|e| e.with_hint("leave out --damping"))?;
-        let (points, failures) = measure(&scene, velocity, repeats as usize)?;
+        let (points, failures) = measure(&scene, velocity, repeats)?;
         Ok((points, failures, SceneColumns::new("", &scene)))
     })?;
     let category = py.get_type::<pyo3::exceptions::PyRuntimeWarning>();
@@ -414,6 +409,7 @@ fn gwimpact_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(threshold, m)?)?;
     m.add_function(wrap_pyfunction!(curves, m)?)?;
+    m.add_function(wrap_pyfunction!(map::map, m)?)?;
     m.add_function(wrap_pyfunction!(work_precision, m)?)?;
     Ok(())
 }

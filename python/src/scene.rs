@@ -30,7 +30,7 @@ use gwimpact::dynamics::scene::{
 use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::error::{Error, Param};
 use gwimpact::model::surface::select;
-use gwimpact::{Contact, Method, Scene, SceneSpec, Solver, Surface, load_surfaces};
+use gwimpact::{Contact, Engine, Method, Scene, SceneSpec, Solver, Surface, load_surfaces};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
@@ -123,6 +123,20 @@ pub fn spec(
         step,
     };
     Ok(spec)
+}
+
+/// The `engine` keyword: "ode" (any scene) or "exact" (the energy solution;
+/// scenes without damping).
+pub fn engine(name: &str) -> PyResult<Engine> {
+    match name {
+        "ode" => Ok(Engine::Ode),
+        "exact" => Ok(Engine::Exact),
+        _ => Err(invalid(
+            "engine",
+            gwimpact::error::one_line(name),
+            "must be ode or exact",
+        )),
+    }
 }
 
 fn contact(name: &str) -> PyResult<Contact> {

@@ -2,9 +2,9 @@
 
 use super::flags::{Format, SurfaceSource, check_outputs, check_svg, parse_list};
 use clap::Args;
-use gwimpact::error::{Param, Result, in_range};
+use gwimpact::error::{Param, Result};
 use gwimpact::model::Works;
-use gwimpact::model::quasi_static::{grid, works};
+use gwimpact::model::quasi_static::{check_h, grid, works};
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::curves_figure;
 use gwimpact::output::rows::curves_rows;
@@ -42,10 +42,6 @@ pub struct CurvesArgs {
     source: SurfaceSource,
 }
 
-/// The largest |h| accepted: far outside the Gaussian summit heights, and a
-/// compression of 1000 sigma is already past any shallow-cap asperity.
-const MAX_H: f64 = 1000.0;
-
 pub fn run(a: CurvesArgs) -> Result<()> {
     let hs = match &a.h {
         Some(list) => parse_list(Param::H, list)?,
@@ -53,11 +49,11 @@ pub fn run(a: CurvesArgs) -> Result<()> {
     };
     if a.h.is_some() {
         for &h in &hs {
-            in_range(Param::H, h, -MAX_H, MAX_H)?;
+            check_h(Param::H, h)?;
         }
     } else {
-        in_range(Param::HMin, a.h_min, -MAX_H, MAX_H)?;
-        in_range(Param::HMax, a.h_max, -MAX_H, MAX_H)?;
+        check_h(Param::HMin, a.h_min)?;
+        check_h(Param::HMax, a.h_max)?;
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_svg(a.plot.as_deref())?;

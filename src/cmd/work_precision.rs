@@ -4,11 +4,11 @@ use super::flags::{
     PhysicsArgs, SurfaceSource, check_outputs, check_svg, one_surface, warn_if_fast,
 };
 use clap::Args;
-use gwimpact::error::{Error, Param, Result};
+use gwimpact::error::{Param, Result};
 use gwimpact::output::figures::work_precision_figure;
 use gwimpact::output::rows::{CalibrationRow, SceneColumns, WorkPrecisionRow};
 use gwimpact::output::{csv_bytes, emit, write_atomic};
-use gwimpact::studies::work_precision::{calibrate, measure};
+use gwimpact::studies::work_precision::{calibrate, check_repeats, measure};
 use gwimpact::{Scene, Solver};
 use std::path::PathBuf;
 
@@ -40,19 +40,10 @@ pub struct WorkPrecisionArgs {
     calibrate: bool,
 }
 
-/// The most timed runs per configuration (49 configurations are measured).
-const MAX_REPEATS: usize = 1000;
-
 pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     gwimpact::dynamics::scene::check_speed(Param::Velocity, a.velocity)?;
     warn_if_fast("velocity", a.velocity);
-    if !(1..=MAX_REPEATS).contains(&a.repeats) {
-        return Err(Error::invalid(
-            Param::Repeats,
-            a.repeats,
-            &format!("must be in [1, {MAX_REPEATS}]"),
-        ));
-    }
+    check_repeats(i64::try_from(a.repeats).unwrap_or(i64::MAX))?;
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;

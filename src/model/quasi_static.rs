@@ -144,6 +144,16 @@ impl PaperTable {
     }
 }
 
+/// The largest |h| a curve is computed at: far outside the Gaussian summit
+/// heights, and a compression of 1000 sigma is already past any shallow-cap
+/// asperity.
+pub const MAX_H: f64 = 1000.0;
+
+/// Checks that the mean separation `h` (named `param`) is within +-[`MAX_H`].
+pub fn check_h(param: Param, h: f64) -> Result<f64> {
+    crate::error::in_range(param, h, -MAX_H, MAX_H)
+}
+
 /// `points` mean separations from `h_min` to `h_max` (ascending).
 pub fn grid(h_min: f64, h_max: f64, points: usize) -> Result<Vec<f64>> {
     for (param, v) in [(Param::HMin, h_min), (Param::HMax, h_max)] {

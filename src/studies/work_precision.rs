@@ -58,6 +58,21 @@ pub struct Failure {
     pub reason: String,
 }
 
+/// The most timed runs per configuration (49 configurations are measured).
+pub const MAX_REPEATS: i64 = 1000;
+
+/// Checks the number of timed runs per configuration: 1 to [`MAX_REPEATS`].
+pub fn check_repeats(repeats: i64) -> Result<usize> {
+    if !(1..=MAX_REPEATS).contains(&repeats) {
+        return Err(crate::error::Error::invalid(
+            crate::error::Param::Repeats,
+            repeats,
+            &format!("must be in [1, {MAX_REPEATS}]"),
+        ));
+    }
+    Ok(repeats as usize)
+}
+
 /// Measures every configuration on `scene` at `velocity` (the scene must be
 /// conservative). A configuration that fails to integrate is reported in the
 /// second list, not as a point.

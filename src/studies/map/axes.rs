@@ -163,6 +163,9 @@ pub struct MapAxis {
     pub n: usize,
     /// geometric spacing (and a log axis in figures)
     pub log: bool,
+    /// values given one by one ([`MapAxis::listed`]) instead of spaced from
+    /// `min` to `max`
+    pub listed: Option<Vec<f64>>,
 }
 
 /// What an axis spec looks like, for messages.
@@ -219,9 +222,63 @@ impl MapAxis {
             max,
             n,
             log,
+            listed: None,
         };
         axis.check(which, text)?;
         Ok(axis)
+    }
+
+    /// An axis of `name` through the given `values` (the Python package's
+    /// `map(x=("sigma", values))`): at least one, at most [`MAX_POINTS`], each
+    /// inside the parameter's range, strictly increasing. `which` names it in
+    /// errors. Its text form lists the values; it is not an axis spec
+    /// `PARAM=MIN:MAX:N` (files of such maps are not written).
+    pub fn listed(which: Param, name: &str, values: &[f64]) -> Result<MapAxis> {
+        let param = MapParam::parse(name.trim()).ok_or_else(|| {
+            Error::invalid(
+                which,
+                one_line(name),
+                &format!(
+                    "unknown parameter '{}' (one of {})",
+                    one_line(name),
+                    MapParam::NAMES
+                ),
+            )
+        })?;
+        let (Some(&min), Some(&max)) = (values.first(), values.last()) else {
+            return Err(Error::invalid(which, name, "no values (give at least one)"));
+        };
+        if values.len() > MAX_POINTS {
+            return Err(Error::invalid(
+                which,
+                name,
+                &format!("{} values: at most {MAX_POINTS}", values.len()),
+            ));
+        }
+        for &v in values {
+            param
+                .check(v)
+                .map_err(|e| e.with_hint(&format!("in the {}", which.name())))?;
+        }
+        if let Some(w) = values.windows(2).find(|w| w[1] <= w[0]) {
+            return Err(Error::invalid(
+                which,
+                name,
+                &format!(
+                    "values must increase ({} is followed by {})",
+                    show(w[0]),
+                    show(w[1])
+                ),
+            ));
+        }
+        Ok(MapAxis {
+            param,
+            min,
+            max,
+            n: values.len(),
+            log: false,
+            listed: Some(values.to_vec()),
+        })
     }
 
     /// Checks the axis as a whole (see [`MapAxis::parse`]).
@@ -254,8 +311,11 @@ impl MapAxis {
     }
 
     /// The `n` values: (min (n-1-k) + max k)/(n-1), or min (max/min)^(k/(n-1))
-    /// when log; the ends are min and max exactly.
+    /// when log; the ends are min and max exactly. A listed axis: its values.
     pub fn values(&self) -> Vec<f64> {
+        if let Some(v) = &self.listed {
+            return v.clone();
+        }
         if self.n == 1 {
             return vec![self.min];
         }
@@ -272,8 +332,13 @@ impl MapAxis {
 }
 
 impl std::fmt::Display for MapAxis {
-    /// The canonical spec, e.g. `sigma=1e-10:1e-9:50:log` (numbers round-trip).
+    /// The canonical spec, e.g. `sigma=1e-10:1e-9:50:log` (numbers round-trip);
+    /// a listed axis as `sigma=[1e-10,2e-10]`.
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        if let Some(vs) = &self.listed {
+            let vs: Vec<String> = vs.iter().map(|&v| show(v)).collect();
+            return write!(f, "{}=[{}]", self.param.name(), vs.join(","));
+        }
         let log = if self.log { ":log" } else { "" };
         write!(
             f,

@@ -370,3 +370,55 @@ fn resume_finds_the_missing_points_and_refuses_other_settings() {
         .unwrap_err();
     assert!(e.to_string().contains("o.csv:5: its header differs"), "{e}");
 }
+
+#[test]
+fn listed_axes_hold_their_values_and_refuse_bad_ones() {
+    let a = MapAxis::listed(Param::XAxis, "sigma", &[1e-10, 3e-10, 1e-9]).unwrap();
+    assert_eq!(a.values(), vec![1e-10, 3e-10, 1e-9]);
+    assert_eq!(
+        (a.param, a.min, a.max, a.n),
+        (MapParam::Surface("sigma"), 1e-10, 1e-9, 3)
+    );
+    assert_eq!(a.to_string(), "sigma=[1e-10,3e-10,1e-9]");
+    let listed = |name: &str, vs: &[f64]| {
+        MapAxis::listed(Param::XAxis, name, vs)
+            .unwrap_err()
+            .to_string()
+    };
+    for (msg, says) in [
+        (
+            listed("sigmaa", &[1e-10]),
+            "unknown parameter 'sigmaa' (one of eta",
+        ),
+        (listed("sigma", &[]), "no values"),
+        (
+            listed("sigma", &[2e-10, 1e-10]),
+            "values must increase (2e-10 is followed by 1e-10)",
+        ),
+        (listed("sigma", &[1e-10, 1e-10]), "values must increase"),
+        (listed("sigma", &[1e-10, 1.0]), "must be in [1e-11, 1e-6] m"),
+        (listed("gamma", &[0.1, f64::NAN]), "gamma"),
+    ] {
+        assert!(msg.contains(says), "{msg:?} lacks {says:?}");
+    }
+}
+
+/// A map over listed values is the map over the spaced axis with those values.
+#[test]
+fn a_listed_axis_maps_as_the_spaced_one() {
+    let spaced = spec("sigma=1e-10:1e-9:3:log", "gamma=0.02:0.1:2");
+    let mut listed = spaced.clone();
+    listed.x = MapAxis::listed(Param::XAxis, "sigma", &spaced.x.values()).unwrap();
+    listed.y = MapAxis::listed(Param::YAxis, "gamma", &spaced.y.values()).unwrap();
+    listed.rel_tol = 1e-3;
+    let spaced = MapSpec {
+        rel_tol: 1e-3,
+        ..spaced
+    };
+    let (a, b) = (
+        map(&spaced, &crate::studies::Quiet).unwrap(),
+        map(&listed, &crate::studies::Quiet).unwrap(),
+    );
+    assert_eq!(a, b);
+    assert_eq!(a.len(), 6);
+}

@@ -1,0 +1,93 @@
+//! `map(surface, x=("sigma", values), y=("gamma", values), ...)`: v_c (or one
+//! impact's outcome and COR) at every point of a grid over two parameters, as
+//! `gwimpact map` computes it, over axes given by their values.
+//!
+//! ```text
+//! point (j, k) = (x = xs[k], y = ys[j])   ->  the row of `gwimpact map` for that point
+//! result[column]                          ->  2-D array shaped (len(ys), len(xs)): [j, k]
+//! ```
+
+use crate::arrays::floats_1d;
+use crate::columns::Columns;
+use crate::detach::detached;
+use crate::errors::to_py;
+use crate::scene::{self, one_surface};
+use gwimpact::error::Param;
+use gwimpact::output::rows::map_row;
+use gwimpact::studies::map::{MapAxis, MapSpec, Quantity, map as compute};
+use pyo3::exceptions::{PyRuntimeWarning, PyTypeError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+
+/// An axis argument: a pair (parameter name, 1-D array-like of values).
+fn axis(which: Param, arg: &str, value: &Bound<'_, PyAny>) -> PyResult<MapAxis> {
+    let pair: (String, Bound<'_, PyAny>) = value.extract().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "argument '{arg}': must be a pair (parameter name, values), e.g. (\"sigma\", numpy.geomspace(1e-10, 1e-9, 20))"
+        ))
+    })?;
+    let values = floats_1d(arg, "the parameter's values, increasing", &pair.1)?;
+    MapAxis::listed(which, &pair.0, &values).map_err(to_py)
+}
+
+/// v_c [m/s] (quantity "v_crit", searched as `threshold` does) or one impact
+/// at `velocity` (quantity "e") at every point of the grid `x` x `y`, each
+/// a pair (name, increasing values): a surface column (eta, R, sigma,
+/// gamma, K, Y, eps) or scene keyword (mass, area, start_gap, damping,
+/// preload; velocity for quantity "e"), in SI units; the other parameters
+/// come from `surface` and the keywords (as simulate's). Runs in parallel
+/// with the GIL released; Ctrl-C stops it. Returns the columns of `gwimpact
+/// map` as 2-D arrays shaped (len(y values), len(x values)). A point that
+/// fails keeps its row with the reason (termination or error column) and a
+/// RuntimeWarning counts them.
+#[pyfunction]
+#[pyo3(signature = (surface, x, y, *, quantity = "v_crit", velocity = None, v_lo = 1e-3, v_hi = 1.0,
+                    rel_tol = 1e-6, engine = "ode", surfaces = None, **scene))]
+#[allow(clippy::too_many_arguments)]
+pub fn map<'py>(
+    py: Python<'py>,
+    surface: &Bound<'py, PyAny>,
+    x: &Bound<'py, PyAny>,
+    y: &Bound<'py, PyAny>,
+    quantity: &str,
+    velocity: Option<f64>,
+    v_lo: f64,
+    v_hi: f64,
+    rel_tol: f64,
+    engine: &str,
+    surfaces: Option<PathBuf>,
+    scene: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = MapSpec {
+        scene: scene::spec("map", scene, true)?,
+        x: axis(Param::XAxis, "x", x)?,
+        y: axis(Param::YAxis, "y", y)?,
+        quantity: Quantity::parse(quantity).map_err(to_py)?,
+        velocity,
+        v_lo,
+        v_hi,
+        rel_tol,
+        engine: scene::engine(engine)?,
+        surface: one_surface("map", surface, surfaces)?,
+    };
+    spec.check().map_err(to_py)?;
+    let points = detached(py, |stop| compute(&spec, stop))?;
+    let failed: Vec<String> = points.iter().filter_map(|p| p.failure()).collect();
+    let rows: Vec<_> = points.iter().map(|p| map_row(&spec, p)).collect();
+    let flat = Columns::of(&rows)?.to_arrays(py)?;
+    let shape = (spec.y.n, spec.x.n);
+    let d = PyDict::new(py);
+    for (name, column) in flat.iter() {
+        d.set_item(name, column.call_method1("reshape", (shape,))?)?;
+    }
+    if let Some(first) = failed.first() {
+        let text = format!(
+            "{} of {} points failed (see the termination or error column); the first: {first}",
+            failed.len(),
+            points.len()
+        );
+        crate::warn(py, &py.get_type::<PyRuntimeWarning>(), &text)?;
+    }
+    Ok(d)
+}
