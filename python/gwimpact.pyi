@@ -21,7 +21,7 @@ Contact = Literal["gw", "sphere"]
 SolverName = Literal["dop853", "dopri5", "rk4"]
 EngineName = Literal["ode", "exact"]
 MapParamName = Literal[
-    "eta", "R", "sigma", "gamma", "K", "Y", "eps",
+    "eta", "R", "sigma", "gamma", "K", "Y", "eps", "nu",
     "mass", "area", "start_gap", "damping", "preload", "velocity",
 ]
 PathLike = Union[str, "os.PathLike[str]"]

@@ -78,7 +78,7 @@ fn valid_inputs_succeed_with_documented_headers() {
     let mut lines = out.lines();
     assert_eq!(
         lines.next(),
-        Some("name,eta,R,sigma,gamma,K,Y,eps,t,A0,B0,R0,eps0,t0")
+        Some("name,eta,R,sigma,gamma,K,Y,eps,t,nu,A0,B0,R0,eps0,t0")
     );
     assert_eq!(lines.count(), 3);
 

@@ -380,6 +380,7 @@ fn random_scene() -> impl Strategy<Value = (Surface, SceneSpec)> {
             y: 2.5e9,
             eps,
             t: 1e-9,
+            nu: 0.3,
         });
     (
         surface,

@@ -39,6 +39,7 @@ fn surface() -> impl Strategy<Value = Surface> {
             y: 2.5e9,
             eps,
             t: 1e-9,
+            nu: 0.3,
         })
 }
 

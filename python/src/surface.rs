@@ -26,6 +26,7 @@ use pyo3::types::PyDict;
 /// Y      yield strength [Pa] (validity check only)
 /// eps    Lennard-Jones equilibrium spacing [m]
 /// t      lubricant thickness [m] (reported only)
+/// nu     Poisson's ratio (default 0.3)
 ///
 /// Derived (read-only): A0 = eta R sigma, B0 = gamma / (K sigma), R0 = R / sigma,
 /// eps0 = eps / sigma, t0 = t / sigma. Values are checked as the surfaces CSV
@@ -40,7 +41,7 @@ pub struct PySurface {
 #[pymethods]
 impl PySurface {
     #[new]
-    #[pyo3(signature = (name, *, eta, R, sigma, gamma, K, Y, eps, t = 0.0))]
+    #[pyo3(signature = (name, *, eta, R, sigma, gamma, K, Y, eps, t = 0.0, nu = 0.3))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         name: String,
@@ -52,6 +53,7 @@ impl PySurface {
         Y: f64,
         eps: f64,
         t: f64,
+        nu: f64,
     ) -> PyResult<Self> {
         let inner = Surface {
             name,
@@ -63,6 +65,7 @@ impl PySurface {
             y: Y,
             eps,
             t,
+            nu,
         };
         inner.validate().map_err(to_py)?;
         Ok(PySurface { inner })
@@ -112,6 +115,11 @@ impl PySurface {
     #[getter]
     fn t(&self) -> f64 {
         self.inner.t
+    }
+    /// Poisson's ratio nu (the CEB hardness factor, the elastic-plastic laws).
+    #[getter]
+    fn nu(&self) -> f64 {
+        self.inner.nu
     }
     /// A0 = eta R sigma (dimensionless).
     #[getter]
@@ -165,6 +173,7 @@ impl PySurface {
                 "Y" => &mut s.y,
                 "eps" => &mut s.eps,
                 "t" => &mut s.t,
+                "nu" => &mut s.nu,
                 _ => {
                     return Err(PyTypeError::new_err(format!(
                         "replace() got an unexpected keyword argument '{key}'"
@@ -180,8 +189,8 @@ impl PySurface {
     fn __repr__(&self) -> String {
         let s = &self.inner;
         format!(
-            "Surface({:?}, eta={:?}, R={:?}, sigma={:?}, gamma={:?}, K={:?}, Y={:?}, eps={:?}, t={:?})",
-            s.name, s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t
+            "Surface({:?}, eta={:?}, R={:?}, sigma={:?}, gamma={:?}, K={:?}, Y={:?}, eps={:?}, t={:?}, nu={:?})",
+            s.name, s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t, s.nu
         )
     }
 }

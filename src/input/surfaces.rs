@@ -1,16 +1,17 @@
 //! The surfaces CSV (`--surfaces FILE`, built in: `cases/surfaces.csv`): one row
-//! per surface, columns [`SURFACE_COLUMNS`] in SI units, every row validated.
+//! per surface, columns [`SURFACE_COLUMNS`] in SI units and optionally `nu`
+//! (Poisson's ratio, [`DEFAULT_NU`] when absent), every row validated.
 
 use super::csv_table::{CsvTable, is_plain_name, read_text};
 use crate::error::Result;
-use crate::model::surface::{SURFACE_COLUMNS, Surface};
+use crate::model::surface::{DEFAULT_NU, SURFACE_COLUMNS, Surface};
 
 /// The built-in copy of `cases/surfaces.csv` (the paper's Table 1).
 pub const BUILTIN_SURFACES: &str = include_str!("../../cases/surfaces.csv");
 
 /// Parses a surfaces CSV; `file` names it in errors.
 pub fn parse_surfaces(file: &str, text: &str) -> Result<Vec<Surface>> {
-    let table = CsvTable::parse(file, text, &SURFACE_COLUMNS, &[])?;
+    let table = CsvTable::parse(file, text, &SURFACE_COLUMNS, &["nu"])?;
     if table.rows.is_empty() {
         return Err(table.file_error("no surfaces: the file has a header but no rows"));
     }
@@ -51,6 +52,7 @@ pub fn parse_surfaces(file: &str, text: &str) -> Result<Vec<Surface>> {
             y: num("Y")?,
             eps: num("eps")?,
             t: num("t")?,
+            nu: table.number(row, "nu")?.unwrap_or(DEFAULT_NU),
         };
         surface
             .validate()
@@ -85,5 +87,26 @@ mod tests {
         let e = parse_surfaces("f.csv", text).unwrap_err();
         assert_eq!(e.to_string(), "f.csv:2: invalid sigma = 0: must be > 0");
         assert!(matches!(e, Error::Csv { line: 2, .. }));
+    }
+
+    #[test]
+    fn poissons_ratio_is_an_optional_column() {
+        let head = "name,eta,R,sigma,gamma,K,Y,eps,t";
+        let row = "x,1e13,1e-6,1e-9,0.09,1e11,1e9,4e-10,0";
+        let old = parse_surfaces("f.csv", &format!("{head}\n{row}\n")).unwrap();
+        assert_eq!(old[0].nu, DEFAULT_NU);
+        let new = parse_surfaces("f.csv", &format!("{head},nu\n{row},0.22\n")).unwrap();
+        assert_eq!(new[0].nu, 0.22);
+        let empty = parse_surfaces("f.csv", &format!("{head},nu\n{row},\n")).unwrap();
+        assert_eq!(empty[0].nu, DEFAULT_NU);
+        for (cell, says) in [
+            ("0.6", "must be in [0, 0.5]"),
+            ("-0.1", "must be >= 0"),
+            ("x", "nu"),
+        ] {
+            let e = parse_surfaces("f.csv", &format!("{head},nu\n{row},{cell}\n")).unwrap_err();
+            let msg = e.to_string();
+            assert!(msg.starts_with("f.csv:2:") && msg.contains(says), "{msg}");
+        }
     }
 }

@@ -14,7 +14,7 @@ pub const SURFACE_COLUMNS: [&str; 9] = ["name", "eta", "R", "sigma", "gamma", "K
 /// The physical range accepted for each raw input (column, lowest, highest, unit).
 /// Wide on purpose (real head-disk surfaces sit well inside): a value outside is
 /// a unit mistake, not a surface.
-pub const SURFACE_RANGES: [(&str, f64, f64, &str); 8] = [
+pub const SURFACE_RANGES: [(&str, f64, f64, &str); 9] = [
     ("eta", 1e6, 1e18, "1/m^2"),
     ("R", 1e-8, 1e-2, "m"),
     ("sigma", 1e-11, 1e-6, "m"),
@@ -23,7 +23,11 @@ pub const SURFACE_RANGES: [(&str, f64, f64, &str); 8] = [
     ("Y", 1e5, 1e12, "Pa"),
     ("eps", 1e-11, 1e-8, "m"),
     ("t", 0.0, 1e-5, "m"),
+    ("nu", 0.0, 0.5, ""),
 ];
+
+/// Poisson's ratio of a surface whose CSV has no `nu` column.
+pub const DEFAULT_NU: f64 = 0.3;
 
 /// The [`Param`] of a surface column (its name and unit from [`SURFACE_RANGES`]).
 pub fn column_param(column: &'static str) -> Param {
@@ -55,6 +59,9 @@ pub struct Surface {
     pub eps: f64,
     /// lubricant thickness \[m\] (reported only)
     pub t: f64,
+    /// Poisson's ratio (the CEB hardness factor and the elastic-plastic laws;
+    /// [`DEFAULT_NU`] when the CSV has no `nu` column)
+    pub nu: f64,
 }
 
 /// The dimensionless groups of a surface.
@@ -88,6 +95,7 @@ impl Surface {
         }
         non_negative(column_param("gamma"), self.gamma)?;
         non_negative(column_param("t"), self.t)?;
+        non_negative(column_param("nu"), self.nu)?;
         for (name, value) in [("sigma", self.sigma), ("eps", self.eps)] {
             if value >= self.r {
                 let why = if name == "sigma" {
@@ -114,6 +122,7 @@ impl Surface {
             ("Y", self.y),
             ("eps", self.eps),
             ("t", self.t),
+            ("nu", self.nu),
         ] {
             if let Some(&(_, lo, hi, _)) = SURFACE_RANGES.iter().find(|r| r.0 == name) {
                 in_range(column_param(name), value, lo, hi)?;

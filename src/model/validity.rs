@@ -1,7 +1,7 @@
 //! Onset of yield (Chang, Etsion & Bogy 1987), docs/MODEL.md section 8.
 //!
 //! ```text
-//! delta_c = (pi K_H H / (2 E*))^2 R,   H = 2.8 Y,  K_H = 0.454 + 0.41 nu,  E* = 3 K / 4,  nu = 0.3
+//! delta_c = (pi K_H H / (2 E*))^2 R,   H = 2.8 Y,  K_H = 0.454 + 0.41 nu,  E* = 3 K / 4  (nu: the surface's, 0.3 by default)
 //! GW:     fraction of contacting summits past delta_c at h_min = I_0(h_min + delta_c/sigma) / I_0(h_min)
 //!         expected number of yielded summits = eta A_n I_0(h_min + delta_c/sigma)
 //! sphere: yielded when -h_min sigma > delta_c
@@ -11,9 +11,6 @@
 use super::force::Contact;
 use super::gw::i0_closed;
 use super::surface::Surface;
-
-/// Poisson's ratio assumed for the CEB hardness factor.
-pub const POISSON: f64 = 0.3;
 
 /// The yield check of one run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,7 +77,7 @@ impl YieldCheck {
 /// delta_c = (pi K_H H / (2 E*))^2 R.
 pub fn critical_interference(s: &Surface) -> f64 {
     let hardness = 2.8 * s.y;
-    let k_h = 0.454 + 0.41 * POISSON;
+    let k_h = 0.454 + 0.41 * s.nu;
     let e_star = 0.75 * s.k;
     (std::f64::consts::PI * k_h * hardness / (2.0 * e_star)).powi(2) * s.r
 }

@@ -160,7 +160,7 @@ pub fn threshold_table(results: &[(String, Threshold)]) -> String {
 /// Surfaces with their dimensionless groups.
 pub fn surfaces_table(surfaces: &[Surface]) -> String {
     let mut out = format!(
-        "{:<14} {:>11} {:>11} {:>11} {:>6} {:>11} {:>9} {:>9} {:>9} | {:>10} {:>10} {:>9} {:>7} {:>6}\n",
+        "{:<14} {:>11} {:>11} {:>11} {:>6} {:>11} {:>9} {:>9} {:>9} {:>5} | {:>10} {:>10} {:>9} {:>7} {:>6}\n",
         "name",
         "eta[1/m2]",
         "R[m]",
@@ -170,6 +170,7 @@ pub fn surfaces_table(surfaces: &[Surface]) -> String {
         "Y[Pa]",
         "eps[m]",
         "t[m]",
+        "nu",
         "A0",
         "B0",
         "R0",
@@ -180,7 +181,7 @@ pub fn surfaces_table(surfaces: &[Surface]) -> String {
         let g = s.groups();
         let _ = writeln!(
             out,
-            "{:<14} {:>11.4e} {:>11.4e} {:>11.4e} {:>6} {:>11.4e} {:>9.2e} {:>9.2e} {:>9.2e} | {:>10.4e} {:>10.4e} {:>9.0} {:>7.4} {:>6.3}",
+            "{:<14} {:>11.4e} {:>11.4e} {:>11.4e} {:>6} {:>11.4e} {:>9.2e} {:>9.2e} {:>9.2e} {:>5} | {:>10.4e} {:>10.4e} {:>9.0} {:>7.4} {:>6.3}",
             s.name,
             s.eta,
             s.r,
@@ -190,6 +191,7 @@ pub fn surfaces_table(surfaces: &[Surface]) -> String {
             s.y,
             s.eps,
             s.t,
+            sig(s.nu),
             g.a0,
             g.b0,
             g.r0,

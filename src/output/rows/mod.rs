@@ -380,6 +380,8 @@ pub struct SurfaceRow {
     pub eps: Sci,
     /// lubricant thickness \[m\] (not used by the model)
     pub t: Sci,
+    /// Poisson's ratio
+    pub nu: Sci,
     /// A0 = eta R sigma
     pub A0: Sci,
     /// B0 = gamma / (K sigma)
@@ -406,6 +408,7 @@ impl SurfaceRow {
             Y: Sci(s.y),
             eps: Sci(s.eps),
             t: Sci(s.t),
+            nu: Sci(s.nu),
             A0: Sci(g.a0),
             B0: Sci(g.b0),
             R0: Sci(g.r0),

@@ -3,7 +3,7 @@
 use super::*;
 
 /// The surface columns a map can vary (`t`, listed but not used by the model, is not one).
-pub const SURFACE_PARAMS: [&str; 7] = ["eta", "R", "sigma", "gamma", "K", "Y", "eps"];
+pub const SURFACE_PARAMS: [&str; 8] = ["eta", "R", "sigma", "gamma", "K", "Y", "eps", "nu"];
 
 /// A parameter a map varies along one axis, in SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -37,7 +37,7 @@ pub(super) const SCENE_RANGES: [(MapParam, f64, f64); 5] = [
 impl MapParam {
     /// Every name [`MapParam::parse`] accepts, for messages.
     pub const NAMES: &'static str =
-        "eta, R, sigma, gamma, K, Y, eps, mass, area, start_gap, damping, preload, velocity";
+        "eta, R, sigma, gamma, K, Y, eps, nu, mass, area, start_gap, damping, preload, velocity";
 
     /// The parameter called `name` (a surfaces CSV column or a scene column;
     /// `start-gap` is accepted for `start_gap`).
@@ -146,6 +146,7 @@ pub(super) fn surface_field<'a>(surface: &'a mut Surface, c: &str) -> &'a mut f6
         "K" => &mut surface.k,
         "Y" => &mut surface.y,
         "eps" => &mut surface.eps,
+        "nu" => &mut surface.nu,
         _ => unreachable!("not a map parameter: {c}"),
     }
 }

@@ -34,7 +34,7 @@ use crate::dynamics::scene::{MAX_MAX_TIME, check_speed};
 use crate::dynamics::{Engine, Impact, Method, Scene, SceneSpec, impact_by};
 use crate::error::{Error, Param, Result, in_range, one_line, positive, show};
 use crate::model::Surface;
-use crate::model::surface::{SURFACE_RANGES, column_param};
+use crate::model::surface::{DEFAULT_NU, SURFACE_RANGES, column_param};
 use rayon::prelude::*;
 use std::collections::HashMap;
 

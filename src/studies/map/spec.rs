@@ -292,6 +292,12 @@ impl MapSpec {
             show(s.eps),
             show(s.t)
         );
+        // nu is a column only some files have: named where it is not the default
+        let surface = if s.nu == DEFAULT_NU {
+            surface
+        } else {
+            format!("{surface} nu={}", show(s.nu))
+        };
         let about = match self.about().as_str() {
             "" => "scene: defaults".to_string(),
             a => format!("scene: {a}"),
