@@ -18,6 +18,7 @@ import numpy.typing as npt
 __version__: str
 
 Contact = Literal["gw", "sphere"]
+AsperityName = Literal["elastic", "kogut-etsion", "thornton"]
 SolverName = Literal["dop853", "dopri5", "rk4"]
 EngineName = Literal["ode", "exact"]
 MapParamName = Literal[
@@ -34,6 +35,7 @@ class Defaults(TypedDict):
     area: float
     start_gap: float
     contact: str
+    asperity: str
     adhesion: bool
     damping: None
     preload: None
@@ -71,6 +73,7 @@ class Surface:
         Y: float,
         eps: float,
         t: float = 0.0,
+        nu: float = 0.3,
     ) -> None: ...
     @property
     def name(self) -> str: ...
@@ -98,6 +101,9 @@ class Surface:
     @property
     def t(self) -> float:
         """Lubricant thickness [m] (reported only)."""
+    @property
+    def nu(self) -> float:
+        """Poisson's ratio (the CEB hardness factor, the elastic-plastic laws)."""
     @property
     def A0(self) -> float:
         """A0 = eta R sigma."""
@@ -127,6 +133,7 @@ class Surface:
         Y: float = ...,
         eps: float = ...,
         t: float = ...,
+        nu: float = ...,
     ) -> Surface:
         """A copy with some raw inputs changed, checked again."""
     def __eq__(self, other: object) -> bool: ...
@@ -134,7 +141,7 @@ class Surface:
 SurfaceArg = Union[str, Surface]
 
 def surfaces(path: Optional[PathLike] = None) -> dict[str, Surface]:
-    """The surfaces of the CSV at `path` (columns name,eta,R,sigma,gamma,K,Y,eps,t),
+    """The surfaces of the CSV at `path` (columns name,eta,R,sigma,gamma,K,Y,eps,t and optionally nu),
     or the built-in Table 1 (smooth, intermediate, supersmooth), by name."""
 
 def velocities(v_min: float, v_max: float, points: int, log: bool = False) -> npt.NDArray[np.float64]:
@@ -152,6 +159,7 @@ def simulate(
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
     contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
@@ -186,6 +194,7 @@ def sweep(
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
     contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
@@ -214,6 +223,7 @@ def threshold(
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
     contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
@@ -245,6 +255,7 @@ def map(
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
     contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
@@ -290,6 +301,7 @@ def work_precision(
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
     contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,

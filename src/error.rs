@@ -72,6 +72,8 @@ pub enum Param {
     XAxis,
     /// the y axis of a map
     YAxis,
+    /// the asperity law (elastic, kogut-etsion, thornton)
+    Asperity,
     /// the x axis of the main job's map
     MapX,
     /// the y axis of the main job's map
@@ -117,6 +119,7 @@ impl Param {
             Param::Surface(column, _) => column,
             Param::XAxis => "x axis",
             Param::YAxis => "y axis",
+            Param::Asperity => "asperity",
             Param::MapX => "x axis of the main job's map",
             Param::MapY => "y axis of the main job's map",
             Param::Shard => "shard",

@@ -374,7 +374,7 @@ fn three_shards_in_separate_processes_merge_into_the_unsharded_map_byte_for_byte
     let lines: Vec<&str> = whole.lines().collect();
     assert!(lines[0].starts_with("# gwimpact map --surface smooth --x sigma=1.5e-10:6e-10:4:log"));
     assert_eq!(lines[3], "# base: sigma=2.46e-10 gamma=0.09");
-    assert!(lines[4].starts_with("sigma,gamma,v_crit,v_lo,v_hi,iterations,termination,scene,contact,adhesion,mass,area,start_gap"));
+    assert!(lines[4].starts_with("sigma,gamma,v_crit,v_lo,v_hi,iterations,termination,scene,contact,asperity,adhesion,mass,area,start_gap"));
     assert_eq!(lines.len(), 5 + 12);
     let cells = |l: &str| l.split(',').take(2).map(str::to_string).collect::<Vec<_>>();
     assert_eq!(cells(lines[5]), ["1.5e-10", "3e-2"]);

@@ -148,7 +148,8 @@ fn simulate<'py>(
             row = row.with_exact(&gwimpact::exact(&scene, velocity)?);
         }
         let trace = points.map(|p| trace_rows(&scene, velocity, &p));
-        let warning = r.yield_check.is_significant().then(|| {
+        // only the elastic law's warning; the plastic work is a column
+        let warning = (r.losses.is_none() && r.yield_check.is_significant()).then(|| {
             let w = r.yield_check.warning();
             w.strip_prefix("warning: ").unwrap_or(&w).to_string()
         });
@@ -201,7 +202,7 @@ fn sweep<'py>(
             })?;
             let past_yield = impacts
                 .iter()
-                .filter(|r| r.yield_check.is_significant())
+                .filter(|r| r.losses.is_none() && r.yield_check.is_significant())
                 .count();
             if past_yield > 0 {
                 warnings.push(format!(

@@ -7,6 +7,7 @@
 //! area           --area              1e-8       m^2 (nominal contact area A_n)
 //! start_gap      --start-gap         6.5e-9     m (start and rebound gap d0)
 //! contact        --contact           "gw"       "gw" (GW ensemble) or "sphere" (one sphere of radius R)
+//! asperity       --asperity          "elastic"  "elastic", "kogut-etsion" or "thornton" (sphere only)
 //! adhesion       --no-adhesion       True       False drops adhesion and pull-off (as gamma = 0)
 //! damping        --damping           None       N s/m (viscous, optional term)
 //! preload        --preload           None       N (constant force towards the disk, optional term)
@@ -29,6 +30,7 @@ use gwimpact::dynamics::scene::{
 };
 use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::error::{Error, Param};
+use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
 use gwimpact::{Contact, Engine, Method, Scene, SceneSpec, Solver, Surface, load_surfaces};
 use pyo3::exceptions::PyTypeError;
@@ -45,6 +47,7 @@ pub fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("area", DEFAULT_AREA)?;
     d.set_item("start_gap", DEFAULT_START_GAP)?;
     d.set_item("contact", "gw")?;
+    d.set_item("asperity", "elastic")?;
     d.set_item("adhesion", true)?;
     d.set_item("damping", py.None())?;
     d.set_item("preload", py.None())?;
@@ -92,6 +95,7 @@ pub fn spec(
             "area" => spec.area = get(&key, &v)?,
             "start_gap" => spec.start_gap = get(&key, &v)?,
             "contact" => spec.contact = contact(&get::<String>(&key, &v)?)?,
+            "asperity" => spec.asperity = asperity(&get::<String>(&key, &v)?)?,
             "adhesion" => spec.adhesion = get(&key, &v)?,
             "damping" => spec.terms.damping = optional(&key, &v)?,
             "preload" => spec.terms.preload = optional(&key, &v)?,
@@ -137,6 +141,16 @@ pub fn engine(name: &str) -> PyResult<Engine> {
             "must be ode or exact",
         )),
     }
+}
+
+fn asperity(name: &str) -> PyResult<Asperity> {
+    Asperity::parse(name).ok_or_else(|| {
+        invalid(
+            "asperity",
+            gwimpact::error::one_line(name),
+            &format!("must be one of {}", Asperity::NAMES),
+        )
+    })
 }
 
 fn contact(name: &str) -> PyResult<Contact> {

@@ -3,6 +3,7 @@
 use clap::{Args, ValueEnum};
 use gwimpact::dynamics::scene::DEFAULT_MAX_REVERSALS;
 use gwimpact::error::{Error, Param, Result};
+use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
 use gwimpact::{Contact, Method, SceneSpec, Solver, Surface, Terms, load_surfaces};
 use std::path::{Path, PathBuf};
@@ -23,7 +24,8 @@ pub struct SurfaceSource {
     /// R [m] summit radius, sigma [m] rms summit height, gamma [J/m^2] surface
     /// energy, K [Pa] Hertz constant (4/3) E*, Y [Pa] yield strength, eps [m]
     /// LJ equilibrium spacing, t [m] lubricant thickness (listed, not used by
-    /// the model) [default: the built-in Table 1, cases/surfaces.csv]
+    /// the model), optionally nu Poisson's ratio (0.3 when absent) [default:
+    /// the built-in Table 1, cases/surfaces.csv]
     #[arg(long, value_name = "FILE")]
     pub surfaces: Option<PathBuf>,
 }
@@ -42,6 +44,17 @@ pub enum ContactArg {
     Sphere,
 }
 
+/// Asperity law flag.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AsperityArg {
+    /// Hertz (the paper's model)
+    Elastic,
+    /// Kogut-Etsion loading, Hertzian unloading about a residual (GW or sphere)
+    KogutEtsion,
+    /// Thornton's elastic-perfectly plastic sphere (--contact sphere)
+    Thornton,
+}
+
 /// Physics flags of a scene (SI units).
 #[derive(Args, Clone)]
 pub struct PhysicsArgs {
@@ -57,6 +70,9 @@ pub struct PhysicsArgs {
     /// contact model: GW ensemble or one smooth sphere of radius R
     #[arg(long, value_enum, default_value_t = ContactArg::Gw)]
     pub contact: ContactArg,
+    /// asperity (or sphere) law: elastic, or yielding past the surface's Y
+    #[arg(long, value_enum, default_value_t = AsperityArg::Elastic)]
+    pub asperity: AsperityArg,
     /// drop adhesion and pull-off (as gamma = 0)
     #[arg(long)]
     pub no_adhesion: bool,
@@ -138,6 +154,11 @@ impl PhysicsArgs {
             contact: match self.contact {
                 ContactArg::Gw => Contact::Gw,
                 ContactArg::Sphere => Contact::Sphere,
+            },
+            asperity: match self.asperity {
+                AsperityArg::Elastic => Asperity::Elastic,
+                AsperityArg::KogutEtsion => Asperity::KogutEtsion,
+                AsperityArg::Thornton => Asperity::Thornton,
             },
             adhesion: !self.no_adhesion,
             terms: Terms {

@@ -61,8 +61,8 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     }
     let mut trace = (a.trace.is_some() || a.plot.is_some()).then(Vec::new);
     let r = impact(&scene, a.velocity, trace.as_mut())?;
-    if r.yield_check.is_significant() {
-        eprintln!("{}", r.yield_check.warning());
+    if let Some(note) = r.yield_note(scene.spec().mass) {
+        eprintln!("{note}");
     }
     if let (Some(path), Some(points)) = (&a.trace, &trace) {
         write_atomic(path, &csv_bytes(&trace_rows(&scene, a.velocity, points))?)?;

@@ -74,14 +74,24 @@ pub fn run(a: SweepArgs) -> Result<()> {
         let mut series = a.plot.as_ref().map(|_| SweepSeries::empty(name));
         let (sc, so) = (SceneColumns::new("", scene), SolverColumns::new(scene));
         let mut past_yield = 0;
+        let mut most_plastic: Option<f64> = None;
+        let mass = scene.spec().mass;
         sweep_each(scene, &vs, a.engine.engine(), &progress, |r| {
             past_yield += usize::from(r.yield_check.is_significant());
+            if let Some(share) = r.plastic_share(mass) {
+                most_plastic = Some(most_plastic.map_or(share, |m| m.max(share)));
+            }
             if let Some(s) = &mut series {
                 s.push(r);
             }
             sink.write(&(ImpactRow::new(scene, r), &sc, &so))
         })?;
-        if past_yield > 0 {
+        if let Some(share) = most_plastic {
+            progress.note(&format!(
+                "note: {name}: up to {:.4}% of the impact energy goes into plastic work at the first bounce (see the plastic_work column)",
+                100.0 * share
+            ));
+        } else if past_yield > 0 {
             progress.note(&format!(
                 "warning: {name}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
                 vs.len()

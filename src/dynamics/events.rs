@@ -69,10 +69,11 @@ impl Simulator<'_> {
     ) -> Result<Sample> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
+        let edge = self.law.contact_edge(self.history.get());
         let g = |h: f64, v: f64| match watch {
             Watch::Reversal | Watch::Rest => v,
             Watch::Start => h - h0,
-            Watch::Edge => h,
+            Watch::Edge => h - edge,
         };
         let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
         let tau_hi = quintic.tau(s_hi);
@@ -84,7 +85,7 @@ impl Simulator<'_> {
             let (resid, rate) = match watch {
                 Watch::Reversal | Watch::Rest => (state.v, state.a),
                 Watch::Start => (state.h - h0, state.v),
-                Watch::Edge => (state.h, state.v),
+                Watch::Edge => (state.h - edge, state.v),
             };
             if rate == 0.0 {
                 converged = resid == 0.0;
@@ -113,8 +114,8 @@ impl Simulator<'_> {
             Watch::Edge => {
                 // h'' on the edge itself, so that the sample is consistent (its
                 // force is read back from h'' for the contact time)
-                state.h = 0.0;
-                state.a = self.accel(branch, 0.0, state.v);
+                state.h = edge;
+                state.a = self.accel(branch, state.h, state.v);
                 stats.n_eval += 1;
             }
             Watch::Start | Watch::Rest => {}

@@ -46,10 +46,39 @@ pub struct Impact {
     pub time: f64,
     /// summits past the yield interference at h_min
     pub yield_check: YieldCheck,
+    /// the first bounce's losses \[J\] with elastic-plastic asperities:
+    /// (pull-off work, plastic work), see [`first_bounce_losses`]; `None` for
+    /// the elastic law (no plastic work)
+    pub losses: Option<(f64, f64)>,
     /// the limit (reversals or time) that ended a captured run
     pub limit: Option<Limit>,
     /// counters
     pub stats: Stats,
+}
+
+impl Impact {
+    /// The share of the impact energy 1/2 m v_in^2 that went into plastic work
+    /// at the first bounce (`None` for the elastic law).
+    pub fn plastic_share(&self, mass: f64) -> Option<f64> {
+        self.losses
+            .map(|(_, plastic)| plastic / (0.5 * mass * self.velocity * self.velocity))
+    }
+
+    /// What the run says about yield, one line: for the elastic law the
+    /// warning that summits passed the yield interference (`None` if none
+    /// did); for an elastic-plastic law how much work went into plasticity.
+    pub fn yield_note(&self, mass: f64) -> Option<String> {
+        match (self.losses, self.plastic_share(mass)) {
+            (Some((pull_off, plastic)), Some(share)) => Some(format!(
+                "note: plastic work at the first bounce {plastic:.4e} J ({:.4}% of the impact energy; pull-off work {pull_off:.4e} J)",
+                100.0 * share
+            )),
+            _ => self
+                .yield_check
+                .is_significant()
+                .then(|| self.yield_check.warning()),
+        }
+    }
 }
 
 /// Which solution computes an impact.
@@ -107,6 +136,7 @@ pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>)
     let spec = scene.spec();
     let sim = Simulator {
         law: scene.law(),
+        history: std::cell::Cell::new(f64::INFINITY),
         scene: scene.dimless(),
         v_in: velocity / scene.velocity_scale(),
         solver: spec.solver,
@@ -160,6 +190,7 @@ fn assemble(
         0.0
     };
     let (w_d, w_r) = stored_and_returned(law, h_min, dl.h0, dl.preload);
+
     let e_energy = if w_d > 0.0 {
         (w_r.max(0.0) / w_d).sqrt()
     } else {
@@ -179,22 +210,44 @@ fn assemble(
         reversals,
         h_final,
         contact_time: ends.contact_time * scene.time_scale(),
-        peak_force: law.load(h_min) * scene.force_scale(),
+        peak_force: law.force_at(h_min, Branch::Load, h_min) * scene.force_scale(),
         time: ends.tau_end * scene.time_scale(),
         yield_check: YieldCheck::at(surface, spec.contact, spec.area, h_min),
+        losses: first_bounce_losses(law, h_min, dl.h0).map(|(l, p)| {
+            let joules = scene.force_scale() * surface.sigma;
+            (l * joules, p * joules)
+        }),
         limit: ends.limit,
         stats: ends.stats,
     }
 }
 
-/// (W_d, W_r): the work stored on loading from h0 to h_min and returned on unloading.
+/// (W_d, W_r): the work stored on loading from h0 to h_min (the virgin curve)
+/// and returned on unloading (after the deepest approach h_min).
 pub fn stored_and_returned(law: &ForceLaw, h_min: f64, h0: f64, preload: f64) -> (f64, f64) {
     let preload_work = preload * (h0 - h_min);
-    let w_d = law.work(h_min, h0, Branch::Load);
-    let w_r = if law.has_pull_off() {
-        law.work(h_min, h0, Branch::Unload)
+    let w_d = law.work_at(h_min, h0, Branch::Load, None);
+    let w_r = if law.has_pull_off() || law.plastic().is_some() {
+        law.work_at(h_min, h0, Branch::Unload, Some(h_min))
     } else {
         w_d
     };
     (w_d - preload_work, w_r - preload_work)
+}
+
+/// The first bounce's losses from h0 down to h_min and back (dimensionless):
+/// the pull-off work (what the hold on unloading takes) and the plastic work
+/// (the rest of the hysteresis: virgin loading against unloading without the
+/// hold; with adhesion it includes the LJ shift of the flattened tips). With
+/// no rate-dependent terms KE_in - KE_out = their sum. `None` for the elastic law.
+pub fn first_bounce_losses(law: &ForceLaw, h_min: f64, h0: f64) -> Option<(f64, f64)> {
+    law.plastic()?;
+    let virgin = law.work_at(h_min, h0, Branch::Load, None);
+    let unload_no_hold = law.work_at(h_min, h0, Branch::Load, Some(h_min));
+    let unload = if law.has_pull_off() {
+        law.work_at(h_min, h0, Branch::Unload, Some(h_min))
+    } else {
+        unload_no_hold
+    };
+    Some((unload_no_hold - unload, virgin - unload_no_hold))
 }

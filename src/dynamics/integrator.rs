@@ -83,6 +83,8 @@ pub struct Stroke<'a> {
     pub law: &'a ForceLaw,
     /// the branch acting during the stroke
     pub branch: Branch,
+    /// the deepest approach before the stroke (elastic-plastic laws)
+    pub h_m: f64,
     /// p
     pub preload: f64,
     /// c_d
@@ -137,7 +139,15 @@ impl Recorder {
 impl Stroke<'_> {
     #[inline]
     fn accel(&self, h: f64, v: f64) -> f64 {
-        accel(self.law, self.branch, self.preload, self.damping, h, v)
+        accel(
+            self.law,
+            self.branch,
+            self.h_m,
+            self.preload,
+            self.damping,
+            h,
+            v,
+        )
     }
 }
 
@@ -199,17 +209,18 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
     }
 }
 
-/// h'' = f(h, branch) - p - c_d h'.
+/// h'' = f(h, branch; h_m) - p - c_d h'.
 #[inline]
 pub fn accel(
     law: &ForceLaw,
     branch: Branch,
+    h_m: f64,
     preload: f64,
     damping: Option<f64>,
     h: f64,
     v: f64,
 ) -> f64 {
-    let mut a = law.force(h, branch) - preload;
+    let mut a = law.force_at(h, branch, h_m) - preload;
     if let Some(c) = damping {
         a -= c * v;
     }

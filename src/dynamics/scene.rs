@@ -19,7 +19,7 @@ use super::solver::Solver;
 use crate::error::{Error, Param, Result, in_range, positive, show};
 use crate::model::gw::{self, Adhesion};
 use crate::model::quasi_static::{self, PaperTable};
-use crate::model::{Coefficients, Contact, Energy, ForceLaw, Surface};
+use crate::model::{Asperity, Coefficients, Contact, Energy, ForceLaw, Plastic, Surface};
 use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
 
@@ -82,6 +82,8 @@ pub struct SceneSpec {
     pub start_gap: f64,
     /// contact geometry
     pub contact: Contact,
+    /// the asperities' (or the sphere's) law: elastic (the paper's), or yielding
+    pub asperity: Asperity,
     /// false drops the adhesion and the pull-off (as gamma = 0)
     pub adhesion: bool,
     /// optional terms
@@ -102,6 +104,7 @@ impl Default for SceneSpec {
             area: DEFAULT_AREA,
             start_gap: DEFAULT_START_GAP,
             contact: Contact::Gw,
+            asperity: Asperity::Elastic,
             adhesion: true,
             terms: Terms::default(),
             solver: Solver::default(),
@@ -142,6 +145,13 @@ impl SceneSpec {
         if self.contact == Contact::Gw {
             // (any positive gap is outside the sphere's contact)
             self.check_start_outside_contact(surface)?;
+            if self.asperity == Asperity::Thornton {
+                return Err(Error::invalid(
+                    Param::Asperity,
+                    self.asperity,
+                    "is the single sphere's law: use --contact sphere, or kogut-etsion for the GW ensemble",
+                ));
+            }
         }
         Ok(())
     }
@@ -166,6 +176,9 @@ impl SceneSpec {
         }
         if self.contact != d.contact {
             out.push(format!("{} contact", self.contact));
+        }
+        if self.asperity != d.asperity {
+            out.push(format!("{} asperities", self.asperity));
         }
         if !self.adhesion {
             out.push("no adhesion".into());
@@ -245,7 +258,8 @@ impl Scene {
             adhesion: spec.adhesion && surface.gamma > 0.0,
             ..spec.clone()
         };
-        let law = ForceLaw::new(spec.contact, coefficients(surface, &spec));
+        let law = ForceLaw::new(spec.contact, coefficients(surface, &spec))
+            .with_plastic(Plastic::new(spec.asperity, surface));
         let paper = (spec.contact == Contact::Gw && spec.adhesion)
             .then(|| Arc::new(PaperTable::new(surface.groups())));
         Ok(Scene {
@@ -347,14 +361,24 @@ impl Scene {
             .unwrap_or_else(|| DEFAULT_MAX_TIME.max(DEFAULT_MAX_TIME_TS * self.time_scale()))
     }
 
-    /// True when no rate-dependent term is present (the exact solution applies).
+    /// True when no rate-dependent term is present and the exact solution
+    /// covers the law (not yet the elastic-plastic ones).
     pub fn is_conservative_between_reversals(&self) -> bool {
-        self.spec.terms.damping.is_none_or(|c| c == 0.0)
+        self.spec.terms.damping.is_none_or(|c| c == 0.0) && self.spec.asperity == Asperity::Elastic
     }
 
-    /// Refuses a scene with rate-dependent terms for `what` (which needs the
-    /// exact energy solution).
+    /// Refuses, for `what` (which needs the exact energy solution), a scene
+    /// with rate-dependent terms or elastic-plastic asperities.
     pub fn require_conservative(&self, what: &str) -> Result<()> {
+        if self.spec.asperity != Asperity::Elastic {
+            return Err(Error::invalid(
+                Param::Asperity,
+                self.spec.asperity,
+                &format!(
+                    "{what} uses the exact solution, which is not yet extended to elastic-plastic asperities: use the ODE engine"
+                ),
+            ));
+        }
         match self.spec.terms.damping {
             Some(c) if c != 0.0 => Err(Error::invalid(
                 Param::Damping,

@@ -67,6 +67,8 @@ enum StrokeEnd {
 pub struct Simulator<'a> {
     /// the scene's force law
     pub law: &'a ForceLaw,
+    /// the deepest approach so far (elastic-plastic laws; infinite before contact)
+    pub history: std::cell::Cell<f64>,
     /// the dimensionless scene
     pub scene: Dimless,
     /// impact speed V_in
@@ -87,12 +89,12 @@ struct Walk<'t> {
 }
 
 impl Walk<'_> {
-    fn push(&mut self, law: &ForceLaw, s: &Sample, branch: Branch, kind: TraceKind) {
+    fn push(&mut self, law: &ForceLaw, h_m: f64, s: &Sample, branch: Branch, kind: TraceKind) {
         if let Some(t) = self.trace.as_deref_mut() {
             t.push(TracePoint {
                 sample: *s,
                 branch,
-                force: law.force(s.h, branch),
+                force: law.force_at(s.h, branch, h_m),
                 kind,
             });
         }
@@ -128,14 +130,16 @@ impl Simulator<'_> {
         rec: &'r mut Recorder,
         h_stop: Option<f64>,
     ) -> Stroke<'r> {
+        let h_m = self.history.get();
         Stroke {
             law: self.law,
             branch,
+            h_m,
             preload: self.scene.preload,
             damping: self.scene.damping,
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
             h_stop,
-            h_edge: (self.law.contact == Contact::Sphere).then_some(0.0),
+            h_edge: (self.law.contact == Contact::Sphere).then(|| self.law.contact_edge(h_m)),
             h_zone: self.step_cap().is_finite().then_some(CONTACT_ZONE_H),
             rest: self.scene.damping.map(|_| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
@@ -148,6 +152,7 @@ impl Simulator<'_> {
         integrator::accel(
             self.law,
             branch,
+            self.history.get(),
             self.scene.preload,
             self.scene.damping,
             h,
@@ -330,7 +335,7 @@ impl Simulator<'_> {
                 total += dt;
             } else if (fp > 0.0) != (fq > 0.0) {
                 let qu = Quintic::new(&p, q);
-                let s = qu.root(|h, _| self.law.force(h, branch));
+                let s = qu.root(|h, _| self.law.force_at(h, branch, self.history.get()));
                 total += if fp > 0.0 { s * dt } else { (1.0 - s) * dt };
             }
             p = *q;
@@ -355,7 +360,13 @@ impl Simulator<'_> {
             a: self.accel(Branch::Load, self.scene.h0, -self.v_in),
         };
         walk.stats.n_eval += 1;
-        walk.push(self.law, &state, Branch::Load, TraceKind::Start);
+        walk.push(
+            self.law,
+            self.history.get(),
+            &state,
+            Branch::Load,
+            TraceKind::Start,
+        );
         let mut branch = Branch::Load;
         // each stroke starts with the last accepted step of the one before (the
         // first with the solver's own initial step)
@@ -371,7 +382,7 @@ impl Simulator<'_> {
                 walk.contact_time += self.repulsive_time(branch, &state, &samples);
             }
             for s in samples.iter().take(samples.len().saturating_sub(1)) {
-                walk.push(self.law, s, branch, TraceKind::Step);
+                walk.push(self.law, self.history.get(), s, branch, TraceKind::Step);
             }
             match end {
                 StrokeEnd::TimeLimit(s) if walk.reversals == 0 => {
@@ -389,15 +400,21 @@ impl Simulator<'_> {
                     ));
                 }
                 StrokeEnd::Edge(s) => {
-                    walk.push(self.law, &s, branch, TraceKind::Edge);
+                    walk.push(self.law, self.history.get(), &s, branch, TraceKind::Edge);
                     state = s;
                 }
                 StrokeEnd::TimeLimit(s) => {
-                    walk.push(self.law, &s, branch, TraceKind::Captured);
+                    walk.push(
+                        self.law,
+                        self.history.get(),
+                        &s,
+                        branch,
+                        TraceKind::Captured,
+                    );
                     return Ok(walk.finish(Outcome::Captured, s, 0.0, Some(Limit::Time)));
                 }
                 StrokeEnd::ReachedStart(s) => {
-                    walk.push(self.law, &s, branch, TraceKind::Rebound);
+                    walk.push(self.law, self.history.get(), &s, branch, TraceKind::Rebound);
                     return Ok(walk.finish(Outcome::Rebound, s, s.v, None));
                 }
                 StrokeEnd::Reversal(s) => match self.reverse(walk, s, branch, 0.0) {
@@ -430,18 +447,26 @@ impl Simulator<'_> {
         if walk.reversals == 1 {
             walk.h_min = s.h;
         }
+        let h_m = self.history.get().min(s.h);
+        self.history.set(h_m);
         let s = Sample { v: 0.0, ..s };
-        let f_load = self.law.load(s.h) - self.scene.preload;
-        let f_unload = self.law.unload(s.h) - self.scene.preload;
+        let f_load = self.law.force_at(s.h, Branch::Load, h_m) - self.scene.preload;
+        let f_unload = self.law.force_at(s.h, Branch::Unload, h_m) - self.scene.preload;
         let next = if f_unload > slack {
             Branch::Unload
         } else if f_load < -slack {
             Branch::Load
         } else {
-            walk.push(self.law, &s, branch, TraceKind::Stuck);
+            walk.push(self.law, self.history.get(), &s, branch, TraceKind::Stuck);
             return AfterReversal::Done(walk.finish(Outcome::Stuck, s, 0.0, None));
         };
-        walk.push(self.law, &s, branch, TraceKind::Reversal);
+        walk.push(
+            self.law,
+            self.history.get(),
+            &s,
+            branch,
+            TraceKind::Reversal,
+        );
         if walk.reversals >= self.max_reversals {
             return AfterReversal::Done(walk.finish(
                 Outcome::Captured,

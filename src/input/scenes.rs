@@ -1,7 +1,8 @@
 //! The scenes table of the main job (`cases/scenes.csv`): one row per scene.
 //!
 //! Columns: name, surface, mass \[kg\], area [m^2], start_gap \[m\], v_min, v_max
-//! [m/s], points, log, contact (gw|sphere), adhesion (true|false), damping
+//! [m/s], points, log, contact (gw|sphere), asperity (elastic|kogut-etsion|
+//! thornton), adhesion (true|false), damping
 //! [N s/m], preload \[N\], solver, rtol, atol, max_reversals, max_time \[s\].
 //! Required: name, surface, v_min, v_max, points. An empty cell takes the
 //! default; an empty damping or preload cell leaves that term out.
@@ -10,7 +11,7 @@ use super::csv_table::{CsvRow, CsvTable};
 use crate::dynamics::scene::check_speed;
 use crate::dynamics::{Method, SceneSpec, Solver, Terms};
 use crate::error::{Param, Result};
-use crate::model::Contact;
+use crate::model::{Asperity, Contact};
 use crate::studies::main_job::SceneRow;
 use crate::studies::sweep::MAX_POINTS;
 
@@ -18,12 +19,13 @@ use crate::studies::sweep::MAX_POINTS;
 pub const BUILTIN_SCENES: &str = include_str!("../../cases/scenes.csv");
 
 const REQUIRED: [&str; 5] = ["name", "surface", "v_min", "v_max", "points"];
-const OPTIONAL: [&str; 13] = [
+const OPTIONAL: [&str; 14] = [
     "mass",
     "area",
     "start_gap",
     "log",
     "contact",
+    "asperity",
     "adhesion",
     "damping",
     "preload",
@@ -166,6 +168,17 @@ fn spec(t: &CsvTable, row: &CsvRow) -> Result<SceneSpec> {
             "" | "gw" => Contact::Gw,
             "sphere" => Contact::Sphere,
             c => return Err(t.cell_error(row, "contact", c, "must be gw or sphere")),
+        },
+        asperity: match t.text(row, "asperity") {
+            "" => Asperity::Elastic,
+            a => Asperity::parse(a).ok_or_else(|| {
+                t.cell_error(
+                    row,
+                    "asperity",
+                    a,
+                    &format!("must be one of {}", Asperity::NAMES),
+                )
+            })?,
         },
         adhesion: boolean(t, row, "adhesion", true)?,
         terms: Terms {

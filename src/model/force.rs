@@ -18,10 +18,13 @@
 //! The GW force is read from Chebyshev tables on [-40, 40] (per surface, each
 //! piece built on first use, [`super::gw_tables`]); outside it the asymptotic
 //! series of [`super::gw`] are evaluated directly. The potential is [`super::energy`].
+//! With elastic-plastic asperities the force also depends on the deepest
+//! approach so far ([`ForceLaw::force_at`], `plastic_force.rs`).
 
 use super::chebyshev::ChebyshevTable;
 use super::gw::{self, Adhesion};
 use super::gw_tables::{self, LoadUnload};
+use super::plastic::Plastic;
 use super::quadrature::{composite, gl8};
 
 /// Which branch of the force law acts.
@@ -82,6 +85,8 @@ pub struct ForceLaw {
     pub coef: Coefficients,
     /// GW only: f_load and f_unload tables (f_unload absent without adhesion).
     tables: Option<LoadUnload>,
+    /// the yielding asperity law (`None`: elastic; see `plastic_force`)
+    plastic: Option<Plastic>,
 }
 
 impl ForceLaw {
@@ -92,7 +97,18 @@ impl ForceLaw {
             contact,
             coef,
             tables,
+            plastic: None,
         }
+    }
+
+    /// The same law with yielding asperities (`None`: elastic).
+    pub fn with_plastic(self, plastic: Option<Plastic>) -> ForceLaw {
+        ForceLaw { plastic, ..self }
+    }
+
+    /// The yielding asperity law, if any.
+    pub fn plastic(&self) -> Option<&Plastic> {
+        self.plastic.as_ref()
     }
 
     /// f_load(h).

@@ -7,6 +7,7 @@
 //! potentials E_load, E_unload (the exact solution's own tables)                 energy.rs
 //! the paper's quasi-static works W_d*, W_l*, W_r*, e_paper                      quasi_static.rs
 //! onset of yield (CEB delta_c) at the deepest approach                          validity.rs
+//! elastic-plastic asperities (Kogut-Etsion, Thornton) with their history       plastic.rs
 //! ```
 //! Everything here is dimensionless (h = d / sigma, forces in units of the
 //! scene's force scale) except the surface's raw inputs.
@@ -16,6 +17,8 @@ pub mod energy;
 pub mod force;
 pub mod gw;
 pub mod gw_tables;
+pub mod plastic;
+mod plastic_force;
 pub mod quadrature;
 pub mod quasi_static;
 pub mod surface;
@@ -23,6 +26,8 @@ pub mod validity;
 
 pub use energy::Energy;
 pub use force::{Branch, Coefficients, Contact, ForceLaw};
+pub use plastic::{Asperity, Plastic};
+pub use plastic_force::YIELD_TAIL;
 pub use quasi_static::Works;
 pub use surface::{Groups, Surface};
 pub use validity::YieldCheck;

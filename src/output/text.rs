@@ -121,8 +121,15 @@ fn result_lines(r: &Impact) -> Vec<String> {
         format!("contact time   {} s", sig(r.contact_time)),
         format!("peak force     {} N", sig(r.peak_force)),
         yield_line(&r.yield_check),
-        format!("stats          {}", r.stats),
     ]);
+    if let Some((pull_off, plastic)) = r.losses {
+        lines.push(format!(
+            "plastic work   {} J   (first bounce; pull-off work {} J)",
+            sig(plastic),
+            sig(pull_off)
+        ));
+    }
+    lines.push(format!("stats          {}", r.stats));
     lines
 }
 

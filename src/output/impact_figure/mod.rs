@@ -24,7 +24,7 @@ use super::plot::{Panel, Series, Style, render_svg};
 use crate::dynamics::hermite::{Quintic, Sample};
 use crate::dynamics::{Impact, Limit, Outcome, Scene, TraceKind, TracePoint};
 use crate::error::{Error, Result};
-use crate::model::{Branch, Contact};
+use crate::model::{Asperity, Branch, Contact};
 
 /// Traces longer than this many rows are decimated before drawing.
 pub const MAX_DRAWN: usize = 5000;

@@ -36,6 +36,9 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
         Contact::Gw => "GW contact".to_string(),
         Contact::Sphere => format!("sphere contact, R = {} um", significant(surface.r * 1e6)),
     }];
+    if spec.asperity != Asperity::Elastic {
+        parts.push(format!("{} asperities", spec.asperity));
+    }
     if !spec.adhesion {
         parts.push("no adhesion".into());
     }
@@ -62,7 +65,9 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
     parts.push(format!("peak force {}", quantity(impact.peak_force, "N")));
     let law = scene.law();
     if law.has_pull_off() {
-        let p = (law.load(impact.h_min) - law.unload(impact.h_min)) * scene.force_scale();
+        let h = impact.h_min;
+        let p = (law.force_at(h, Branch::Load, h) - law.force_at(h, Branch::Unload, h))
+            * scene.force_scale();
         let name = match spec.contact {
             Contact::Gw => "P(h_min)",
             Contact::Sphere => "2 pi R gamma",
@@ -74,6 +79,14 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
         quantity(impact.contact_time, "s")
     ));
     let y = &impact.yield_check;
+    if let Some((_, plastic)) = impact.losses {
+        parts.push(format!(
+            "plastic work {} ({:.3}% of the impact energy)",
+            quantity(plastic, "J"),
+            100.0 * impact.plastic_share(spec.mass).unwrap_or(0.0)
+        ));
+        return parts;
+    }
     parts.push(match spec.contact {
         Contact::Gw if y.is_significant() => format!(
             "{} summits past yield (delta_c = {} nm)",

@@ -78,20 +78,28 @@ pub(super) fn rows(scene: &Scene, trace: &[TracePoint], kept: &[usize]) -> Vec<R
     let dense = kept.len() == trace.len();
     let spans = spans(trace);
     let law = scene.law();
+    // the deepest approach up to each point (the history of elastic-plastic laws)
+    let deepest: Vec<f64> = trace
+        .iter()
+        .scan(f64::INFINITY, |m, p| {
+            *m = m.min(p.sample.h);
+            Some(*m)
+        })
+        .collect();
     let mut out = Vec::with_capacity(kept.len() + 8);
     for (k, &i) in kept.iter().enumerate() {
         let p = &trace[i];
         if let Some(&j) = k.checked_sub(1).map(|k| &kept[k]) {
             let q = &trace[j];
-            let q_force = law.force(q.sample.h, p.branch);
+            let q_force = law.force_at(q.sample.h, p.branch, deepest[j]);
             if q.branch != p.branch {
                 out.push(si.row(&q.sample, q_force, p.branch, TraceKind::Step));
             }
             if dense {
                 let (a, b) = ((q.sample, q_force), (p.sample, p.force));
                 let n = pieces(a, b, spans);
-                for s in between(scene, &q.sample, &p.sample, p.branch, n) {
-                    let force = law.force(s.h, p.branch);
+                for s in between(scene, &q.sample, &p.sample, p.branch, deepest[j], n) {
+                    let force = law.force_at(s.h, p.branch, deepest[j]);
                     out.push(si.row(&s, force, p.branch, TraceKind::Step));
                 }
             }
@@ -130,12 +138,14 @@ pub(super) fn pieces(a: (Sample, f64), b: (Sample, f64), spans: [f64; 4]) -> usi
 }
 
 /// The `n - 1` states inside the step from `p` to `q` on `branch`, evenly spaced in time,
-/// on the quintic Hermite through both ends with h'' = f(h, branch) - p - c_d h'.
+/// on the quintic Hermite through both ends with h'' = f(h, branch; h_m) - p - c_d h'
+/// (`h_m`: the deepest approach before the step).
 pub(super) fn between(
     scene: &Scene,
     p: &Sample,
     q: &Sample,
     branch: Branch,
+    h_m: f64,
     n: usize,
 ) -> Vec<Sample> {
     if n < 2 || q.tau.partial_cmp(&p.tau) != Some(std::cmp::Ordering::Greater) {
@@ -143,7 +153,9 @@ pub(super) fn between(
     }
     let dl = scene.dimless();
     let accel = |s: &Sample| Sample {
-        a: scene.law().force(s.h, branch) - dl.preload - dl.damping.map_or(0.0, |c| c * s.v),
+        a: scene.law().force_at(s.h, branch, h_m)
+            - dl.preload
+            - dl.damping.map_or(0.0, |c| c * s.v),
         ..*s
     };
     let quintic = Quintic::new(&accel(p), &accel(q));
@@ -172,15 +184,23 @@ pub(super) fn visited(scene: &Scene, impact: &Impact, trace: &[TracePoint]) -> (
     }
 }
 
-/// (d \[m\], f_load \[N\], f_unload \[N\]) over the visited range of h plus a margin.
+/// (d \[m\], f_load \[N\], f_unload \[N\]) over the visited range of h plus a margin;
+/// with elastic-plastic asperities the virgin curve and unloading after the
+/// deepest visited h (`lo`).
 pub(super) fn law_curves(scene: &Scene, lo: f64, hi: f64) -> Vec<(f64, f64, f64)> {
     let margin = LAW_MARGIN * (hi - lo).max(1.0);
     let (lo, hi) = (lo - margin, hi + margin);
+    let deepest = lo + margin;
     let (law, fs, sigma) = (scene.law(), scene.force_scale(), scene.surface().sigma);
     (0..LAW_SAMPLES)
         .map(|k| {
             let h = lo + (hi - lo) * k as f64 / (LAW_SAMPLES - 1) as f64;
-            (h * sigma, law.load(h) * fs, law.unload(h) * fs)
+            let virgin = law.force_at(h, Branch::Load, h);
+            (
+                h * sigma,
+                virgin * fs,
+                law.force_at(h, Branch::Unload, deepest) * fs,
+            )
         })
         .collect()
 }

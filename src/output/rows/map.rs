@@ -130,6 +130,7 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
     let scene = SceneColumns {
         scene: String::new(),
         contact: s.contact.to_string(),
+        asperity: s.asperity.to_string(),
         adhesion: s.adhesion,
         mass: s.mass,
         area: (s.contact == Contact::Gw).then_some(s.area),

@@ -54,6 +54,8 @@ pub struct ImpactRow {
     pub yield_fraction: f64,
     /// number of summits past yield at h_min
     pub yield_count: f64,
+    /// first-bounce plastic work \[J\] (0 for the elastic law)
+    pub plastic_work: f64,
     /// `reversals` or `time` for a captured run, empty otherwise
     pub captured_by: String,
     /// the exact solution's outcome (`simulate --exact` only, like the next three)
@@ -77,6 +79,8 @@ pub struct SceneColumns {
     pub scene: String,
     /// gw or sphere
     pub contact: String,
+    /// elastic, kogut-etsion or thornton
+    pub asperity: String,
     /// adhesion and pull-off on
     pub adhesion: bool,
     /// slider mass \[kg\]
@@ -102,6 +106,7 @@ impl SceneColumns {
         SceneColumns {
             scene: name.to_string(),
             contact: spec.contact.to_string(),
+            asperity: spec.asperity.to_string(),
             adhesion: spec.adhesion,
             mass: spec.mass,
             area: (spec.contact == Contact::Gw).then_some(spec.area),
@@ -177,6 +182,7 @@ impl ImpactRow {
             v_out: r.v_out,
             yield_fraction: r.yield_check.fraction,
             yield_count: r.yield_check.count,
+            plastic_work: r.losses.map_or(0.0, |l| l.1),
             captured_by: r.limit.map_or(String::new(), |l| l.to_string()),
             outcome_exact: None,
             e_exact: None,
@@ -214,16 +220,19 @@ pub struct TraceRow {
     branch: String,
     /// kinetic energy \[J\]
     kinetic_energy: f64,
-    /// mechanical energy lost so far (pull-off and damping) \[J\]
+    /// mechanical energy lost so far (pull-off and damping) \[J\]; NaN with
+    /// elastic-plastic asperities (their force has no potential over a run)
     energy_lost: f64,
     /// step, start, reversal, edge, rebound, stuck, captured
     kind: String,
 }
 
 /// The rows of a trace. Energy lost so far = E_mech(0) - E_mech(t) with
-/// E_mech = KE + E_load(h) + p h (the loading potential; docs/MODEL.md section 4).
+/// E_mech = KE + E_load(h) + p h (the loading potential; docs/MODEL.md section 4);
+/// NaN with elastic-plastic asperities, whose potential depends on the history.
 pub fn trace_rows(scene: &Scene, velocity: f64, points: &[TracePoint]) -> Vec<TraceRow> {
-    let energy = scene.energy();
+    let elastic = scene.law().plastic().is_none();
+    let energy = elastic.then(|| scene.energy());
     let dl = scene.dimless();
     let sigma = scene.surface().sigma;
     let (ts, vs, fs) = (
@@ -232,7 +241,11 @@ pub fn trace_rows(scene: &Scene, velocity: f64, points: &[TracePoint]) -> Vec<Tr
         scene.force_scale(),
     );
     let es = fs * sigma;
-    let mech = |h: f64, v: f64| 0.5 * v * v + energy.eval(h, Branch::Load).0 + dl.preload * h;
+    let mech = |h: f64, v: f64| {
+        energy.map_or(f64::NAN, |e| {
+            0.5 * v * v + e.eval(h, Branch::Load).0 + dl.preload * h
+        })
+    };
     let e0 = mech(dl.h0, -velocity / vs);
     points
         .iter()

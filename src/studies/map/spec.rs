@@ -259,6 +259,9 @@ impl MapSpec {
             }
         }
         flag("contact", s.contact.to_string());
+        if s.asperity != crate::model::Asperity::Elastic {
+            flag("asperity", s.asperity.to_string());
+        }
         flag("max-reversals", s.max_reversals.to_string());
         if let Some(t) = s.max_time {
             flag("max-time", show(t));

@@ -1,0 +1,183 @@
+//! Elastic-plastic asperities (docs/MODEL.md section 10) through the dynamics:
+//! Thornton's closed-form COR, the energy balance of the first bounce, the
+//! elastic limit (Y very large) and the monotone trends.
+//!
+//! Tolerances: the default accuracy targets |e - e_exact| <= 1e-9 (Dop853 at
+//! rtol 1e-12); the closed form and the energy balance are checked to 1e-8 of
+//! e (an order above the integrator's error) and the energy balance to 1e-9 of
+//! the impact energy (the figure; the work integrals are accurate to
+//! ~1e-12, the ODE's KE_out to ~1e-9 of e).
+
+use gwimpact::input::parse_surfaces;
+use gwimpact::model::Asperity;
+use gwimpact::{Contact, Impact, Outcome, Scene, SceneSpec, Surface, builtin_surfaces, impact};
+
+fn smooth() -> Surface {
+    builtin_surfaces().remove(0)
+}
+
+/// sigma = 5 nm, the rest as the smooth HDI: summits yield at everyday speeds.
+fn rough() -> Surface {
+    let text = "name,eta,R,sigma,gamma,K,Y,eps,t\nrough,17.955e12,7.561e-6,5e-9,0.09,148.79e9,2.5e9,4e-10,8e-10\n";
+    parse_surfaces("rough", text).unwrap().remove(0)
+}
+
+fn scene(surface: &Surface, spec: SceneSpec) -> Scene {
+    Scene::new(surface, &spec).unwrap()
+}
+
+fn sphere(asperity: Asperity, adhesion: bool) -> SceneSpec {
+    SceneSpec {
+        contact: Contact::Sphere,
+        asperity,
+        adhesion,
+        ..SceneSpec::default()
+    }
+}
+
+fn gw(asperity: Asperity, adhesion: bool) -> SceneSpec {
+    SceneSpec {
+        asperity,
+        adhesion,
+        start_gap: 4e-8,
+        ..SceneSpec::default()
+    }
+}
+
+/// Thornton (1997): e(v / v_y) for the elastic-perfectly plastic sphere
+/// without adhesion (MODEL.md section 10).
+fn thornton_e(surface: &Surface, mass: f64, v: f64) -> f64 {
+    let e_star = 0.75 * surface.k;
+    let p_y = 1.6 * surface.y;
+    let d_y = (std::f64::consts::PI * p_y / (2.0 * e_star)).powi(2) * surface.r;
+    let w_y = 8.0 / 15.0 * e_star * surface.r.sqrt() * d_y.powf(2.5);
+    let x = (2.0 * w_y / mass).sqrt() / v;
+    if x >= 1.0 {
+        return 1.0;
+    }
+    (6.0 * 3f64.sqrt() / 5.0).sqrt()
+        * (1.0 - x * x / 6.0).sqrt()
+        * (x / (x + 2.0 * (6.0 / 5.0 - x * x / 5.0).sqrt())).powf(0.25)
+}
+
+#[test]
+fn thorntons_sphere_gives_the_closed_form_cor() {
+    let s = smooth();
+    let sc = scene(&s, sphere(Asperity::Thornton, false));
+    let mass = sc.spec().mass;
+    let v_y = {
+        let probe = thornton_e(&s, mass, 1.0);
+        assert!(probe < 1.0);
+        // v_y from the closed form's own definition: the largest v with e = 1
+        let e_star = 0.75 * s.k;
+        let d_y = (std::f64::consts::PI * 1.6 * s.y / (2.0 * e_star)).powi(2) * s.r;
+        (2.0 * 8.0 / 15.0 * e_star * s.r.sqrt() * d_y.powf(2.5) / mass).sqrt()
+    };
+    let mut worst: f64 = 0.0;
+    for r in [
+        0.3, 0.9, 0.999, 1.5, 2.0, 3.0, 7.0, 20.0, 60.0, 200.0, 600.0, 1000.0,
+    ] {
+        let v = r * v_y;
+        let i = impact(&sc, v, None).unwrap();
+        assert_eq!(i.outcome, Outcome::Rebound);
+        let want = thornton_e(&s, mass, v);
+        worst = worst.max((i.e - want).abs());
+        assert!(
+            (i.e - want).abs() <= 1e-8,
+            "v/v_y = {r}: e {} closed form {want}",
+            i.e
+        );
+        let (_, plastic) = i.losses.unwrap();
+        if r < 1.0 {
+            assert!(
+                plastic.abs() <= 1e-12 * 0.5 * mass * v * v,
+                "v/v_y {r}: {plastic}"
+            );
+        } else {
+            assert!(plastic > 0.0);
+        }
+    }
+    eprintln!("Thornton: worst |e - closed form| = {worst:.2e}");
+}
+
+/// KE_in - KE_out = pull-off work + plastic work for scenes without
+/// rate-dependent terms, with and without adhesion.
+fn assert_balance(sc: &Scene, v: f64) -> Impact {
+    let i = impact(sc, v, None).unwrap();
+    assert_eq!(i.outcome, Outcome::Rebound, "{v}");
+    let m = sc.spec().mass;
+    let (ke_in, ke_out) = (0.5 * m * v * v, 0.5 * m * i.v_out * i.v_out);
+    let (pull_off, plastic) = i.losses.unwrap();
+    let gap = (ke_in - ke_out) - (pull_off + plastic);
+    assert!(
+        gap.abs() <= 1e-9 * ke_in,
+        "v {v}: KE_in - KE_out = {:e}, pull-off {pull_off:e} + plastic {plastic:e}: off by {:.2e} of KE_in",
+        ke_in - ke_out,
+        gap / ke_in
+    );
+    if !sc.spec().adhesion {
+        assert_eq!(pull_off, 0.0);
+    }
+    eprintln!(
+        "{} {} adhesion {}: v {v}: pull-off {pull_off:.4e} J, plastic {plastic:.4e} J, balance off by {:.1e} of KE_in",
+        sc.spec().contact,
+        sc.spec().asperity,
+        sc.spec().adhesion,
+        gap / ke_in
+    );
+    i
+}
+
+#[test]
+fn the_first_bounce_balances_pull_off_and_plastic_work() {
+    let (s, r) = (smooth(), rough());
+    for adhesion in [false, true] {
+        for law in [Asperity::Thornton, Asperity::KogutEtsion] {
+            let sc = scene(&s, sphere(law, adhesion));
+            for v in [0.05, 0.3, 1.0, 3.0] {
+                assert_balance(&sc, v);
+            }
+        }
+        let sc = scene(&r, gw(Asperity::KogutEtsion, adhesion));
+        for v in [0.3, 1.0, 3.0] {
+            assert_balance(&sc, v);
+        }
+    }
+}
+
+#[test]
+fn kogut_etsion_with_a_very_large_yield_strength_is_elastic() {
+    let hard = Surface { y: 1e12, ..rough() };
+    for (elastic, plastic) in [
+        (gw(Asperity::Elastic, true), gw(Asperity::KogutEtsion, true)),
+        (
+            sphere(Asperity::Elastic, true),
+            sphere(Asperity::KogutEtsion, true),
+        ),
+    ] {
+        let (a, b) = (scene(&hard, elastic), scene(&hard, plastic));
+        for v in [0.05, 0.5, 3.0] {
+            let (x, y) = (impact(&a, v, None).unwrap(), impact(&b, v, None).unwrap());
+            assert!((x.e - y.e).abs() <= 1e-12, "{v}: {} vs {}", x.e, y.e);
+            assert!((x.h_min - y.h_min).abs() <= 1e-12 * x.h_min.abs());
+            assert_eq!(y.losses.unwrap().1, 0.0);
+        }
+    }
+}
+
+#[test]
+fn e_falls_as_the_yield_strength_falls() {
+    let base = smooth();
+    for law in [Asperity::Thornton, Asperity::KogutEtsion] {
+        for v in [0.05, 0.5] {
+            let es: Vec<f64> = [1e10, 5e9, 2.5e9, 1e9, 5e8]
+                .iter()
+                .map(|&y| {
+                    let s = Surface { y, ..base.clone() };
+                    impact(&scene(&s, sphere(law, false)), v, None).unwrap().e
+                })
+                .collect();
+            assert!(es.windows(2).all(|w| w[1] < w[0]), "{law} at {v}: {es:?}");
+        }
+    }
+}
