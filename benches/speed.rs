@@ -6,13 +6,17 @@
 //! solution before timing): one impact at 0.05 m/s (<= 30 us), the 5-reversal
 //! sticking case near v_c at 0.03 m/s (<= 120 us), one impact at 5 m/s (<= 60 us).
 //!
+//! Issue 14: a yielding impact against the elastic one of the same scene.
+//!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use gwimpact::model::gw_tables::TABLE_GRID;
-use gwimpact::model::{Branch, Energy};
+use gwimpact::model::{Asperity, Branch, Energy};
 use gwimpact::studies::Quiet;
-use gwimpact::{Scene, SceneSpec, Solver, builtin_surfaces, exact, impact, sweep, velocities};
+use gwimpact::{
+    Contact, Scene, SceneSpec, Solver, Surface, builtin_surfaces, exact, impact, sweep, velocities,
+};
 use std::hint::black_box;
 use std::sync::Arc;
 use std::time::Duration;
@@ -139,6 +143,45 @@ fn accuracy_1e8(c: &mut Criterion) {
     }
 }
 
+/// Issue 14: a yielding impact against the elastic one of the same scene
+/// (the issue's rough surface: sigma = 5 nm, the rest smooth; start gap 40 nm),
+/// and Thornton's sphere against the elastic sphere.
+fn plastic(c: &mut Criterion) {
+    let rough = Surface {
+        name: "rough".into(),
+        sigma: 5e-9,
+        ..builtin_surfaces()[0].clone()
+    };
+    for (law, v) in [
+        (Asperity::Elastic, 1.0),
+        (Asperity::KogutEtsion, 1.0),
+        (Asperity::Elastic, 3.0),
+        (Asperity::KogutEtsion, 3.0),
+    ] {
+        let spec = SceneSpec {
+            asperity: law,
+            start_gap: 4e-8,
+            ..SceneSpec::default()
+        };
+        let s = Scene::new(&rough, &spec).unwrap();
+        let _ = impact(&s, v, None).unwrap(); // tables built before timing
+        c.bench_function(&format!("plastic/gw rough {law} {v} m/s"), |b| {
+            b.iter(|| black_box(impact(&s, black_box(v), None).unwrap()))
+        });
+    }
+    for law in [Asperity::Elastic, Asperity::Thornton] {
+        let spec = SceneSpec {
+            asperity: law,
+            contact: Contact::Sphere,
+            ..SceneSpec::default()
+        };
+        let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();
+        c.bench_function(&format!("plastic/sphere {law} 0.3 m/s"), |b| {
+            b.iter(|| black_box(impact(&s, black_box(0.3), None).unwrap()))
+        });
+    }
+}
+
 fn sweep_1000(c: &mut Criterion) {
     let surface = &builtin_surfaces()[0];
     let spec = SceneSpec::default();
@@ -163,6 +206,6 @@ fn sweep_1000(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, sweep_1000
+    targets = force, tables, impacts, accuracy_1e8, plastic, sweep_1000
 }
 criterion_main!(benches);
