@@ -181,3 +181,59 @@ fn e_falls_as_the_yield_strength_falls() {
         }
     }
 }
+
+/// The exact energy solution (each stroke's work integral, no time stepping)
+/// against the ODE: same outcome and reversals, e within the ODE's accuracy
+/// (1e-9 targeted; checked to 1e-8).
+#[test]
+fn the_exact_solution_agrees_with_the_ode() {
+    let (s, r) = (smooth(), rough());
+    let mut cases: Vec<(Scene, Vec<f64>)> = Vec::new();
+    for adhesion in [false, true] {
+        for law in [Asperity::Thornton, Asperity::KogutEtsion] {
+            let speeds = vec![5e-5, 8e-5, 8.5e-5, 1e-4, 1e-3, 0.01, 0.1, 1.0, 3.0];
+            cases.push((scene(&s, sphere(law, adhesion)), speeds));
+        }
+    }
+    cases.push((
+        scene(&r, gw(Asperity::KogutEtsion, true)),
+        vec![1e-3, 1.6e-3, 0.3, 1.0, 3.0],
+    ));
+    let mut worst: f64 = 0.0;
+    for (sc, speeds) in &cases {
+        for &v in speeds {
+            let (o, x) = (
+                impact(sc, v, None).unwrap(),
+                gwimpact::exact(sc, v).unwrap(),
+            );
+            let what = format!(
+                "{} {} adhesion {} at {v}",
+                sc.spec().contact,
+                sc.spec().asperity,
+                sc.spec().adhesion
+            );
+            assert_eq!((o.outcome, o.reversals), (x.outcome, x.reversals), "{what}");
+            assert!((o.e - x.e).abs() <= 1e-8, "{what}: e {} exact {}", o.e, x.e);
+            assert!(
+                (o.h_min - x.h_min).abs() <= 1e-7 * (1.0 + x.h_min.abs()),
+                "{what}: h_min"
+            );
+            worst = worst.max((o.e - x.e).abs());
+        }
+    }
+    eprintln!("plastic laws: worst |e - e_exact| = {worst:.2e}");
+}
+
+#[test]
+fn thresholds_by_both_engines_agree() {
+    use gwimpact::Engine;
+    let sc = scene(&smooth(), sphere(Asperity::Thornton, true));
+    let (lo, hi, tol) = (1e-6, 1e-2, 1e-8);
+    let ode = gwimpact::threshold(&sc, lo, hi, tol, Engine::Ode).unwrap();
+    let exact = gwimpact::threshold(&sc, lo, hi, tol, Engine::Exact).unwrap();
+    let width = ode.v_hi - ode.v_lo;
+    assert!(
+        (ode.v_crit - exact.v_crit).abs() <= 2.0 * width,
+        "{ode:?} {exact:?}"
+    );
+}

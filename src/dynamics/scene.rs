@@ -361,24 +361,15 @@ impl Scene {
             .unwrap_or_else(|| DEFAULT_MAX_TIME.max(DEFAULT_MAX_TIME_TS * self.time_scale()))
     }
 
-    /// True when no rate-dependent term is present and the exact solution
-    /// covers the law (not yet the elastic-plastic ones).
+    /// True when no rate-dependent term is present (the exact solution applies;
+    /// with elastic-plastic asperities each stroke has its own potential).
     pub fn is_conservative_between_reversals(&self) -> bool {
-        self.spec.terms.damping.is_none_or(|c| c == 0.0) && self.spec.asperity == Asperity::Elastic
+        self.spec.terms.damping.is_none_or(|c| c == 0.0)
     }
 
-    /// Refuses, for `what` (which needs the exact energy solution), a scene
-    /// with rate-dependent terms or elastic-plastic asperities.
+    /// Refuses a scene with rate-dependent terms for `what` (which needs the
+    /// exact energy solution).
     pub fn require_conservative(&self, what: &str) -> Result<()> {
-        if self.spec.asperity != Asperity::Elastic {
-            return Err(Error::invalid(
-                Param::Asperity,
-                self.spec.asperity,
-                &format!(
-                    "{what} uses the exact solution, which is not yet extended to elastic-plastic asperities: use the ODE engine"
-                ),
-            ));
-        }
         match self.spec.terms.damping {
             Some(c) if c != 0.0 => Err(Error::invalid(
                 Param::Damping,

@@ -35,6 +35,9 @@
 //!
 //! The stick rule is applied at each root with f = -dE/dh from the same
 //! potential, so this path shares no code with the ODE's force tables.
+//!
+//! Elastic-plastic asperities have a potential per stroke only (the history
+//! changes at each reversal): `plastic.rs` marches each stroke's work integral.
 
 use super::results::Outcome;
 use super::scene::{Dimless, Scene, check_speed};
@@ -375,6 +378,14 @@ pub fn solve(scene: &Scene, velocity: f64) -> Result<ExactRun> {
     check_speed(Param::Velocity, velocity)?;
     scene.require_conservative("an exact impact")?;
     let v_in = velocity / scene.velocity_scale();
+    if scene.law().plastic().is_some() {
+        return Ok(plastic::solve_plastic(
+            scene.law(),
+            &scene.dimless(),
+            v_in,
+            scene.spec().max_reversals,
+        ));
+    }
     Ok(solve_dimless(
         scene.energy(),
         &scene.dimless(),
@@ -445,4 +456,5 @@ fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32
 }
 
 mod pieces;
+mod plastic;
 use pieces::*;

@@ -1,0 +1,212 @@
+//! The exact energy solution with elastic-plastic asperities.
+//!
+//! Between two reversals the history is fixed (h_m, the deepest approach so
+//! far; on a stroke that goes deeper the force follows the virgin curve, which
+//! `ForceLaw::force_at` takes as min(h_m, h)), so each stroke has a potential
+//! and the kinetic energy is a function of the path alone:
+//! ```text
+//! KE(h) = KE_start + integral_start^h (f(h'; h_m, branch) - p) dh'    (h along the stroke)
+//! ```
+//! The path is marched in steps of 0.05 sigma (widened by 1/40 of the distance
+//! to the nearest of the points below), cut at every
+//! point where the force is not smooth (h_m, the sphere's contact edge -d_r,
+//! its yield kinks, h = 0), each step integrated with 8-point Gauss-Legendre.
+//! A root of KE is caught by the sign of KE at a step's end, or, for a KE that
+//! dips below zero and recovers inside a step, by the sign change of the force
+//! along the motion that such a minimum needs; it is refined by bracketed
+//! Newton steps on KE (whose derivative is the force) down to adjacent floats.
+//! The stick rule at each root uses the same force with the updated history.
+//! Nothing here shares the ODE's time stepping; the force law is shared
+//! (its correction is checked against adaptive quadrature on its own).
+
+use super::ExactRun;
+use crate::dynamics::results::Outcome;
+use crate::dynamics::scene::Dimless;
+use crate::model::quadrature::gl8;
+use crate::model::{Branch, Contact, ForceLaw};
+
+/// The march's step near contact [sigma].
+const STEP: f64 = 0.05;
+
+/// One stroke: the law on one branch with a fixed history, moving `dir`.
+struct Stroke<'a> {
+    law: &'a ForceLaw,
+    branch: Branch,
+    h_m: f64,
+    preload: f64,
+    dir: f64,
+}
+
+/// How a stroke ends.
+enum End {
+    /// KE = 0 at this h
+    Root(f64),
+    /// reached h0 with this KE
+    Reached(f64),
+}
+
+impl Stroke<'_> {
+    /// dKE/dh = f - p.
+    fn slope(&self, h: f64) -> f64 {
+        self.law.force_at(h, self.branch, self.h_m) - self.preload
+    }
+
+    /// KE gained moving from a to b (either order): integral_a^b (f - p) dh
+    /// (dKE = h'' dh whichever way the slider moves).
+    fn gain(&self, a: f64, b: f64) -> f64 {
+        gl8().panel(a, b, &mut |h| self.slope(h))
+    }
+
+    /// Where the march must cut: the points where the force is not smooth.
+    fn kinks(&self) -> Vec<f64> {
+        let mut k = vec![0.0];
+        if self.h_m.is_finite() {
+            k.push(self.h_m);
+        }
+        if let (Contact::Sphere, Some(p)) = (self.law.contact, self.law.plastic()) {
+            if self.h_m.is_finite() {
+                k.push(self.law.contact_edge(self.h_m));
+            }
+            k.extend(p.kinks().iter().map(|w| -w * p.d_y));
+        }
+        k
+    }
+
+    /// Marches from `start` with kinetic energy `ke` until KE = 0 or, moving
+    /// out, h reaches `stop`.
+    fn walk(&self, start: f64, mut ke: f64, stop: Option<f64>) -> End {
+        let kinks = self.kinks();
+        let mut a = start;
+        loop {
+            // widened with the distance to the nearest kink (where the LJ
+            // term and the contact edge vary on the scale of a few sigma)
+            let near = kinks
+                .iter()
+                .fold(f64::INFINITY, |m, k| m.min((a - k).abs()));
+            let mut b = a + self.dir * (STEP + near / 40.0);
+            for &k in &kinks {
+                if (k - a) * self.dir > 1e-15 * (1.0 + a.abs()) && (k - b) * self.dir < 0.0 {
+                    b = k;
+                }
+            }
+            let last = stop.is_some_and(|h0| (b - h0) * self.dir >= 0.0);
+            if let (true, Some(h0)) = (last, stop) {
+                b = h0;
+            }
+            let end = ke + self.gain(a, b);
+            if end <= 0.0 {
+                return End::Root(self.root(a, ke, b));
+            }
+            // a minimum inside the step: the force along the motion turns from
+            // against it to with it
+            let along = |h: f64| self.dir * self.slope(h);
+            if along(a) < 0.0 && along(b) > 0.0 {
+                let m = bisect(a, b, |h| along(h) < 0.0);
+                if ke + self.gain(a, m) <= 0.0 {
+                    return End::Root(self.root(a, ke, m));
+                }
+            }
+            if last {
+                return End::Reached(end);
+            }
+            (a, ke) = (b, end);
+        }
+    }
+
+    /// The root of KE in (a, b] (KE(a) = `ke` > 0 >= KE(b)): Newton steps on
+    /// KE(x) = ke + integral_a^x (f - p), kept inside the bracket.
+    fn root(&self, a: f64, ke: f64, b: f64) -> f64 {
+        let k = |x: f64| ke + self.gain(a, x);
+        let (mut good, mut bad) = (a, b);
+        let mut x = b;
+        for _ in 0..200 {
+            let kx = k(x);
+            if kx > 0.0 {
+                good = x;
+            } else {
+                bad = x;
+            }
+            if (bad - good).abs() <= 2.0 * f64::EPSILON * (1.0 + good.abs()) {
+                break;
+            }
+            let d = self.slope(x);
+            let next = x - kx / d;
+            let inside = (next - good) * (next - bad) < 0.0;
+            x = if inside && d != 0.0 {
+                next
+            } else {
+                0.5 * (good + bad)
+            };
+        }
+        bad
+    }
+}
+
+/// The boundary between `pred` true (at a) and false (at b), to adjacent floats.
+fn bisect(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool) -> f64 {
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if m == a || m == b {
+            break;
+        }
+        if pred(m) { a = m } else { b = m }
+    }
+    b
+}
+
+/// The exact solution of `law` (elastic-plastic) in dimensionless units.
+pub(super) fn solve_plastic(
+    law: &ForceLaw,
+    scene: &Dimless,
+    v_in: f64,
+    max_reversals: u32,
+) -> ExactRun {
+    let p = scene.preload;
+    let (mut branch, mut h, mut ke) = (Branch::Load, scene.h0, 0.5 * v_in * v_in);
+    let mut h_m = f64::INFINITY;
+    let (mut reversals, mut h_min) = (0, f64::NAN);
+    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| ExactRun {
+        outcome,
+        v_out,
+        e: v_out / v_in,
+        h_min,
+        reversals,
+        h_final,
+    };
+    loop {
+        let stroke = Stroke {
+            law,
+            branch,
+            h_m,
+            preload: p,
+            dir: if branch == Branch::Load { -1.0 } else { 1.0 },
+        };
+        let stop = (branch == Branch::Unload).then_some(scene.h0);
+        match stroke.walk(h, ke, stop) {
+            End::Reached(ke_out) => {
+                let v_out = (2.0 * ke_out).sqrt();
+                return finish(Outcome::Rebound, v_out, h_min, reversals, scene.h0);
+            }
+            End::Root(hr) => {
+                reversals += 1;
+                if reversals == 1 {
+                    h_min = hr;
+                }
+                h_m = h_m.min(hr);
+                let f_load = law.force_at(hr, Branch::Load, h_m) - p;
+                let f_unload = law.force_at(hr, Branch::Unload, h_m) - p;
+                branch = if f_unload > 0.0 {
+                    Branch::Unload
+                } else if f_load < 0.0 {
+                    Branch::Load
+                } else {
+                    return finish(Outcome::Stuck, 0.0, h_min, reversals, hr);
+                };
+                if reversals >= max_reversals {
+                    return finish(Outcome::Captured, 0.0, h_min, reversals, hr);
+                }
+                (h, ke) = (hr, 0.0);
+            }
+        }
+    }
+}
