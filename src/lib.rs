@@ -12,6 +12,7 @@
 //! surfaces  Surface (eta, R, sigma, gamma, K, Y, eps) -> groups A0, B0, R0, eps0     model/surface.rs, input/surfaces.rs
 //! force     f_load(h) = A0 R0^-1/2 I_1.5(h) - (8/3) pi A0 B0 G(h)                     model/force.rs, gw.rs
 //!           f_unload(h) = f_load(h) - 2 pi A0 B0 I_0(h)   (tables: model/gw_tables.rs, chebyshev.rs)
+//!           elastic-plastic asperities: f(h, branch; h_m), h_m the deepest approach  model/plastic.rs, plastic_force.rs
 //! scene     Scene::new(surface, SceneSpec) validates once and owns the ForceLaw      dynamics/scene.rs
 //!           h'' = f(h, branch) - p - c_d h'   in tau = t / t_s, h = d / sigma
 //! impact    impact(&scene, v_in, trace) -> Impact: outcome, e = V_out/V_in,          dynamics/impact.rs, strokes.rs

@@ -14,6 +14,7 @@ fn builtin_job() -> Job {
         surfaces: builtin_surfaces(),
         rel_tol: 1e-6,
         map: None,
+        plastic: false,
     }
 }
 

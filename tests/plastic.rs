@@ -1,4 +1,4 @@
-//! Elastic-plastic asperities (docs/MODEL.md section 10) through the dynamics:
+//! Elastic-plastic asperities (docs/MODEL.md section 11) through the dynamics:
 //! Thornton's closed-form COR, the energy balance of the first bounce, the
 //! elastic limit (Y very large) and the monotone trends.
 //!
@@ -45,7 +45,7 @@ fn gw(asperity: Asperity, adhesion: bool) -> SceneSpec {
 }
 
 /// Thornton (1997): e(v / v_y) for the elastic-perfectly plastic sphere
-/// without adhesion (MODEL.md section 10).
+/// without adhesion (docs/MODEL.md section 11).
 fn thornton_e(surface: &Surface, mass: f64, v: f64) -> f64 {
     let e_star = 0.75 * surface.k;
     let p_y = 1.6 * surface.y;

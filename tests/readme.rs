@@ -49,6 +49,7 @@ fn the_readme_map_trends_are_the_main_jobs() {
         surfaces: builtin_surfaces(),
         rel_tol: 1e-6,
         map: Some(map_axes(MAP_X, MAP_Y).unwrap()),
+        plastic: false,
     };
     let spec = job.map_spec().unwrap().unwrap();
     let points = map(&spec, &Quiet).unwrap();
@@ -57,5 +58,21 @@ fn the_readme_map_trends_are_the_main_jobs() {
         generated("map"),
         format!("{trends}\n"),
         "regenerate the README sentence from summary.md"
+    );
+}
+
+#[test]
+fn the_readme_plastic_table_is_the_main_jobs() {
+    use gwimpact::output::summary::quoted_table;
+    use gwimpact::studies::plastic_comparison::compare;
+    let row = &parse_scenes("built-in", BUILTIN_SCENES).unwrap()[0];
+    let surfaces = builtin_surfaces();
+    let base = surfaces.iter().find(|s| s.name == row.surface).unwrap();
+    // the quoted impacts do not depend on the sweep: a short one
+    let c = compare(base, &row.spec, (0.3, 3.0, 2), &Quiet).unwrap();
+    assert_eq!(
+        generated("plastic"),
+        quoted_table(&c),
+        "regenerate the README table from summary.md"
     );
 }

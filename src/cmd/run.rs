@@ -37,6 +37,9 @@ pub struct RunArgs {
     /// leave the map out
     #[arg(long)]
     no_map: bool,
+    /// leave out the comparison of elastic and elastic-plastic asperities
+    #[arg(long)]
+    no_plastic: bool,
 }
 
 pub fn run(a: RunArgs) -> Result<()> {
@@ -58,6 +61,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         } else {
             Some(map_axes(&a.map_x, &a.map_y)?)
         },
+        plastic: !a.no_plastic,
     };
     job.check()?;
     let refuse = |reason: String| Error::OutputPath {

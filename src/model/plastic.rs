@@ -1,4 +1,4 @@
-//! Elastic-plastic asperities (docs/MODEL.md section 10): the force of one
+//! Elastic-plastic asperities (docs/MODEL.md section 11): the force of one
 //! asperity against its interference, with the history of the deepest
 //! interference reached, for the Kogut-Etsion law (2002) and Thornton's
 //! elastic-perfectly plastic sphere (1997).
@@ -71,7 +71,7 @@ impl std::fmt::Display for Asperity {
 pub struct Plastic {
     /// which law (never `Elastic`)
     pub law: Asperity,
-    /// interference at the onset of yield, d_c (KE) or d_y (Thornton) [sigma]
+    /// interference at the onset of yield, d_c (KE) or d_y (Thornton) \[sigma\]
     pub d_y: f64,
     /// KE's hardness factor k = 0.454 + 0.41 nu
     pub k: f64,

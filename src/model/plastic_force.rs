@@ -1,5 +1,5 @@
 //! The force law with elastic-plastic asperities ([`super::plastic`]): the force
-//! also depends on the deepest approach so far, h_m (docs/MODEL.md section 10).
+//! also depends on the deepest approach so far, h_m (docs/MODEL.md section 11).
 //!
 //! One asperity of height s (GW) or the sphere (s = 0) at mean separation h,
 //! after the deepest separation h_m' = min(h_m, h) (h_m' = h: the virgin curve):

@@ -401,3 +401,46 @@ pub fn map_figure(map: &crate::studies::map::MapGrid) -> Result<String> {
         note: notes.join("; "),
     })
 }
+
+/// Elastic against elastic-plastic asperities (the main job's comparison):
+/// e against speed for every case, and the share of the impact energy that
+/// the first bounce puts into plastic work for the yielding cases.
+pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Result<String> {
+    let line = |case: &crate::studies::plastic_comparison::Case,
+                pick: &dyn Fn(&crate::Impact) -> f64| Series {
+        label: case.label(),
+        points: case.sweep.iter().map(|i| (i.velocity, pick(i))).collect(),
+        style: Style::Line,
+        colour: None,
+    };
+    let mass = c.cases.first().map_or(1.0, |k| k.scene.spec().mass);
+    let s = &c.surface;
+    let panels = [
+        Panel {
+            title: format!("{}: COR against speed", s.name),
+            x_label: "impact speed v_in [m/s]".into(),
+            y_label: "e = v_out / v_in [-]".into(),
+            series: c.cases.iter().map(|k| line(k, &|i| i.e)).collect(),
+            log_x: true,
+            log_y: false,
+            notes: Vec::new(),
+            markers: vec![],
+        },
+        Panel {
+            title: "plastic work at the first bounce".into(),
+            x_label: "impact speed v_in [m/s]".into(),
+            y_label: "W_p / (m v_in^2 / 2) [%]".into(),
+            series: c
+                .cases
+                .iter()
+                .filter(|k| k.scene.spec().asperity != crate::model::Asperity::Elastic)
+                .map(|k| line(k, &|i| 100.0 * i.plastic_share(mass).unwrap_or(0.0)))
+                .collect(),
+            log_x: true,
+            log_y: false,
+            notes: Vec::new(),
+            markers: vec![],
+        },
+    ];
+    render_svg(&panels, 2)
+}

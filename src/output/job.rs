@@ -1,8 +1,9 @@
 //! The files of the main job, written from its report: one sweep CSV per
-//! scene, `thresholds.csv`, `curves.csv`, `map.csv` and the figures, `summary.md`.
+//! scene, `thresholds.csv`, `curves.csv`, `map.csv`, `plastic.csv` and the
+//! figures, `summary.md`.
 
 use super::csv::csv_bytes;
-use super::figures::{comparison_figure, curves_figure, map_figure, sweep_figure};
+use super::figures::{comparison_figure, curves_figure, map_figure, plastic_figure, sweep_figure};
 use super::files::write_atomic;
 use super::rows::{ImpactRow, JobThresholdRow, curves_rows, map_file_bytes, with_scene};
 use super::summary::summary;
@@ -52,6 +53,21 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
             .flat_map(|r| with_scene(&r.row.name, &r.scene, [JobThresholdRow::new(r)]))
             .collect();
         write_atomic(&dir.join("thresholds.csv"), &csv_bytes(&rows)?)?;
+    }
+    if let Some(c) = &report.plastic {
+        let rows: Vec<_> = c
+            .cases
+            .iter()
+            .flat_map(|k| {
+                with_scene(
+                    "",
+                    &k.scene,
+                    k.sweep.iter().map(|i| ImpactRow::new(&k.scene, i)),
+                )
+            })
+            .collect();
+        write_atomic(&dir.join("plastic.csv"), &csv_bytes(&rows)?)?;
+        write_atomic(&dir.join("plastic.svg"), plastic_figure(c)?.as_bytes())?;
     }
     if let Some(m) = &report.map {
         write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;

@@ -25,6 +25,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     comparison(&mut s, report);
     claims(&mut s, report);
     map(&mut s, report);
+    plastic(&mut s, report);
     if !report.failed.is_empty() {
         let _ = writeln!(s, "\n## Failed scenes\n");
         for f in &report.failed {
@@ -34,11 +35,14 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     let _ = writeln!(
         s,
         "\nFiles: `curves.csv`, `curves.svg` (Figs. 3-6), `sweep_<scene>.csv`, `cor_vs_velocity.svg`, `comparison.svg`, `thresholds.csv`{}.",
-        if report.map.is_some() {
-            ", `map.csv`, `map.svg`"
-        } else {
-            ""
-        }
+        [
+            (report.map.is_some(), ", `map.csv`, `map.svg`"),
+            (report.plastic.is_some(), ", `plastic.csv`, `plastic.svg`"),
+        ]
+        .iter()
+        .filter(|x| x.0)
+        .map(|x| x.1)
+        .collect::<String>()
     );
     s
 }
@@ -271,4 +275,49 @@ pub fn map_trends(grid: &MapGrid) -> String {
         values.len(),
         grid.values.len()
     )
+}
+
+fn plastic(s: &mut String, report: &JobReport) {
+    let Some(c) = &report.plastic else {
+        return;
+    };
+    let _ = writeln!(
+        s,
+        "\n## Elastic against elastic-plastic asperities\n\n{} ({} with sigma = {} m), start gap {} m: the paper's elastic law against Kogut-Etsion loading with Hertzian unloading about the residual interference (`plastic.csv`, `plastic.svg`). Plastic work: the first bounce's loss that is not pull-off work.\n",
+        c.surface.name,
+        report.scenes.first().map_or("", |r| r.row.surface.as_str()),
+        show(c.surface.sigma),
+        show(crate::studies::plastic_comparison::ROUGH_START_GAP)
+    );
+    let _ = write!(s, "{}", quoted_table(c));
+}
+
+/// The quoted impacts of the comparison as a markdown table (the README's is
+/// this text; tests/readme.rs checks it).
+pub fn quoted_table(c: &crate::studies::plastic_comparison::Comparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        &mut s,
+        "| law | adhesion | v_in [m/s] | outcome | e | plastic work [J] | share of the impact energy | pull-off work [J] |\n|---|---|---|---|---|---|---|---|"
+    );
+    for k in &c.cases {
+        let spec = k.scene.spec();
+        for i in &k.quoted {
+            let (pull, plastic) = i
+                .losses
+                .map_or(("-".to_string(), 0.0), |(l, p)| (format!("{l:.4e}"), p));
+            let share = i.plastic_share(spec.mass).unwrap_or(0.0);
+            let _ = writeln!(
+                &mut s,
+                "| {} | {} | {} | {} | {:.6} | {plastic:.4e} | {:.4}% | {pull} |",
+                spec.asperity,
+                if spec.adhesion { "yes" } else { "no" },
+                i.velocity,
+                i.outcome,
+                i.e,
+                100.0 * share
+            );
+        }
+    }
+    s
 }

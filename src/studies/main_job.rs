@@ -10,6 +10,7 @@
 //! business (the CLI: `output::job`).
 
 use super::map::{MapAxis, MapGrid, MapPoint, MapSpec, Quantity, map};
+use super::plastic_comparison::{Comparison, SPEEDS, compare};
 use super::threshold::{self, DEFAULT_V_HI, DEFAULT_V_LO, Termination, Threshold};
 use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
 use crate::dynamics::{Engine, Impact, Scene, SceneSpec, impact};
@@ -72,6 +73,9 @@ pub struct Job {
     pub rel_tol: f64,
     /// the axes of the v_c map around the first scene (`None`: no map)
     pub map: Option<(MapAxis, MapAxis)>,
+    /// compare elastic and elastic-plastic asperities on a rough variant of
+    /// the first scene's surface ([`crate::studies::plastic_comparison`])
+    pub plastic: bool,
 }
 
 /// The main job's map: v_c over two parameters around its first scene, with
@@ -141,6 +145,8 @@ pub struct JobReport {
     pub claims: Vec<Claim>,
     /// the v_c map (when the job has one and the table a scene)
     pub map: Option<JobMap>,
+    /// elastic against elastic-plastic asperities (when asked and the table has a scene)
+    pub plastic: Option<Comparison>,
 }
 
 impl Job {
@@ -218,8 +224,16 @@ impl Job {
             }
             None => None,
         };
+        let plastic = match (self.plastic, self.scenes.first()) {
+            (true, Some(row)) => {
+                let surface = select(&self.surfaces, &row.surface)?[0];
+                Some(compare(surface, &row.spec, SPEEDS, monitor)?)
+            }
+            _ => None,
+        };
         Ok(JobReport {
             map,
+            plastic,
             label: self.label.clone(),
             claims: if curves.is_empty() {
                 Vec::new()

@@ -12,6 +12,7 @@
 pub mod claims;
 pub mod main_job;
 pub mod map;
+pub mod plastic_comparison;
 pub mod series;
 pub mod sweep;
 pub mod threshold;
