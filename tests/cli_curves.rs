@@ -16,6 +16,10 @@ fn curves(extra: &[&str], expect: &[&str]) -> Case {
 fn curves_rejects_bad_grids_and_lists() {
     check_all(vec![
         curves(&["--points", "0"], &["points = 0", "must be >= 2"]),
+        curves(
+            &["--asperity", "thornton"],
+            &["asperity = thornton", "use kogut-etsion"],
+        ),
         curves(&["--points", "1"], &["points = 1", "must be >= 2"]),
         curves(
             &["--points", "1000000000"],

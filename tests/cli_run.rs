@@ -216,6 +216,25 @@ fn run_scenes_csv_rejects_bad_cells() {
             &["s.csv:2", "column 'v_max' = \"1e300\"", "at most 1000 m/s"],
         ),
         scene_cell(
+            "asperity",
+            "plastic",
+            &[
+                "s.csv:2",
+                "asperity",
+                "must be one of elastic, kogut-etsion, thornton",
+            ],
+        ),
+        scene_cell(
+            "asperity",
+            "thornton",
+            &[
+                "s.csv:2",
+                "scene 'a'",
+                "asperity = thornton",
+                "--contact sphere",
+            ],
+        ),
+        scene_cell(
             "mass",
             "0",
             &[

@@ -170,6 +170,15 @@ fn simulate_usage_errors_exit_2_and_name_the_flag() {
         sim_usage(&["--bogus"], "--bogus"),
         sim_usage(&["--format", "xml"], "--format"),
         sim_usage(&["--contact", "cube"], "--contact"),
+        sim_usage(&["--asperity", "plastic"], "--asperity"),
+        sim_bad(
+            &["--asperity", "thornton"],
+            &[
+                "asperity = thornton",
+                "single sphere's law",
+                "--contact sphere",
+            ],
+        ),
         sim_usage(&["--max-reversals", "-1"], "--max-reversals"),
         sim_usage(&["--max-reversals", "1.5"], "--max-reversals"),
         sim_usage(&["--mass", "1kg"], "--mass"),

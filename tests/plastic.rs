@@ -237,3 +237,28 @@ fn thresholds_by_both_engines_agree() {
         "{ode:?} {exact:?}"
     );
 }
+
+/// The quasi-static W_p*(h) of `curves --asperity` is the first bounce's
+/// plastic work of an impact that reaches h_min = h (without adhesion nothing
+/// acts above the contact, so the two integrals cover the same range).
+#[test]
+fn the_quasi_static_plastic_work_is_the_impacts() {
+    use gwimpact::model::quasi_static::{plastic_law, plastic_work};
+    let r = Surface {
+        gamma: 0.0,
+        ..rough()
+    };
+    let sc = scene(&r, gw(Asperity::KogutEtsion, false));
+    let law = plastic_law(&r, Asperity::KogutEtsion);
+    let joules = sc.spec().area * r.k * r.sigma;
+    for v in [1.0, 3.0] {
+        let i = impact(&sc, v, None).unwrap();
+        let dynamic = i.losses.unwrap().1;
+        let quasi = plastic_work(&law, i.h_min) * joules;
+        assert!(
+            (dynamic - quasi).abs() <= 1e-9 * 0.5 * sc.spec().mass * v * v,
+            "{v}: impact {dynamic:e} J, W_p*(h_min) {quasi:e} J"
+        );
+    }
+    assert_eq!(plastic_work(&plastic_law(&r, Asperity::Elastic), -3.0), 0.0);
+}

@@ -20,6 +20,8 @@ SCENES = [
      {"solver": "dopri5", "rtol": 1e-9, "atol": 1e-11}),
     (["--solver", "rk4", "--step", "0.02"], {"solver": "rk4", "step": 0.02}),
     (["--max-reversals", "2", "--max-time", "1e-4"], {"max_reversals": 2, "max_time": 1e-4}),
+    (["--contact", "sphere", "--asperity", "thornton"], {"contact": "sphere", "asperity": "thornton"}),
+    (["--asperity", "kogut-etsion"], {"asperity": "kogut-etsion"}),
 ]
 
 

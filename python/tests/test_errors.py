@@ -45,6 +45,7 @@ BAD_SCENES = [
     (["--surface", "rough"], {"surface": "rough"}),
     (["--surface", "all"], {"surface": "all"}),
     (["--damping", "1", "--exact"], {"damping": 1.0, "exact": True}),
+    (["--asperity", "thornton"], {"asperity": "thornton"}),
 ]
 
 

@@ -1,10 +1,11 @@
 //! `gwimpact curves`: the paper's quasi-static energies and COR against h (Figs. 3-6).
 
-use super::flags::{Format, SurfaceSource, check_outputs, check_svg, parse_list};
+use super::flags::{AsperityArg, Format, SurfaceSource, check_outputs, check_svg, parse_list};
 use clap::Args;
-use gwimpact::error::{Param, Result};
+use gwimpact::error::{Error, Param, Result};
+use gwimpact::model::Asperity;
 use gwimpact::model::Works;
-use gwimpact::model::quasi_static::{check_h, grid, works};
+use gwimpact::model::quasi_static::{check_h, grid, plastic_law, plastic_work, works};
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::curves_figure;
 use gwimpact::output::rows::curves_rows;
@@ -35,9 +36,12 @@ pub struct CurvesArgs {
     /// write the CSV here (instead of stdout)
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
-    /// draw the four panels of Figs. 3-6
+    /// draw the four panels of Figs. 3-6 (and W_p* with --asperity)
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// add the plastic work W_p* of this asperity law (kogut-etsion; GW ensemble)
+    #[arg(long, value_enum, default_value_t = AsperityArg::Elastic)]
+    asperity: AsperityArg,
     #[command(flatten)]
     source: SurfaceSource,
 }
@@ -57,16 +61,26 @@ pub fn run(a: CurvesArgs) -> Result<()> {
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_svg(a.plot.as_deref())?;
+    let asperity = a.asperity.law();
+    if asperity == Asperity::Thornton {
+        return Err(Error::invalid(
+            Param::Asperity,
+            asperity,
+            "is the single sphere's law; the curves are the GW ensemble's: use kogut-etsion",
+        ));
+    }
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
     let curves: Vec<(String, Vec<Works>)> = chosen
         .iter()
         .map(|s| {
             let g = s.groups();
-            (
-                s.name.clone(),
-                hs.par_iter().map(|&h| works(&g, h)).collect(),
-            )
+            let law = (asperity != Asperity::Elastic).then(|| plastic_law(s, asperity));
+            let at = |h: f64| Works {
+                wp: law.as_ref().map(|l| plastic_work(l, h)),
+                ..works(&g, h)
+            };
+            (s.name.clone(), hs.par_iter().map(|&h| at(h)).collect())
         })
         .collect();
     let figure = a

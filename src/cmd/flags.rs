@@ -144,6 +144,17 @@ impl SolverArgs {
     }
 }
 
+impl AsperityArg {
+    /// The library's law.
+    pub fn law(self) -> Asperity {
+        match self {
+            AsperityArg::Elastic => Asperity::Elastic,
+            AsperityArg::KogutEtsion => Asperity::KogutEtsion,
+            AsperityArg::Thornton => Asperity::Thornton,
+        }
+    }
+}
+
 impl PhysicsArgs {
     /// The scene inputs with integrator `solver` (validated by `Scene::new`).
     pub fn spec(&self, solver: Solver) -> SceneSpec {
@@ -155,11 +166,7 @@ impl PhysicsArgs {
                 ContactArg::Gw => Contact::Gw,
                 ContactArg::Sphere => Contact::Sphere,
             },
-            asperity: match self.asperity {
-                AsperityArg::Elastic => Asperity::Elastic,
-                AsperityArg::KogutEtsion => Asperity::KogutEtsion,
-                AsperityArg::Thornton => Asperity::Thornton,
-            },
+            asperity: self.asperity.law(),
             adhesion: !self.no_adhesion,
             terms: Terms {
                 damping: self.damping,

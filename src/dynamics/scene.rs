@@ -396,15 +396,7 @@ fn coefficients(s: &Surface, spec: &SceneSpec) -> Coefficients {
     let gamma = if spec.adhesion { s.gamma } else { 0.0 };
     let kernel = (gamma > 0.0).then_some(Adhesion { eps0: g.eps0 });
     match spec.contact {
-        Contact::Gw => {
-            let b0 = gamma / (s.k * s.sigma);
-            Coefficients {
-                hertz: g.a0 / g.r0.sqrt(),
-                adhesion: 8.0 / 3.0 * PI * g.a0 * b0,
-                pull_off: 2.0 * PI * g.a0 * b0,
-                kernel,
-            }
-        }
+        Contact::Gw => Coefficients::gw(g.a0, g.r0, gamma / (s.k * s.sigma), g.eps0),
         Contact::Sphere => {
             let fs = force_scale(s, spec);
             Coefficients {

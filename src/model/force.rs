@@ -76,6 +76,19 @@ pub struct Coefficients {
     pub kernel: Option<Adhesion>,
 }
 
+impl Coefficients {
+    /// The GW ensemble's coefficients from the groups A0, R0, eps0 and B0 =
+    /// gamma / (K sigma) (0: no adhesion).
+    pub fn gw(a0: f64, r0: f64, b0: f64, eps0: f64) -> Coefficients {
+        Coefficients {
+            hertz: a0 / r0.sqrt(),
+            adhesion: 8.0 / 3.0 * std::f64::consts::PI * a0 * b0,
+            pull_off: 2.0 * std::f64::consts::PI * a0 * b0,
+            kernel: (b0 > 0.0).then_some(Adhesion { eps0 }),
+        }
+    }
+}
+
 /// The force law of one scene.
 #[derive(Debug, Clone)]
 pub struct ForceLaw {

@@ -22,10 +22,12 @@
 //! within 1e-12 of the quadrature relative (tests/quasi_static.rs).
 
 use super::chebyshev::{ChebyshevTable, Grid};
+use super::force::{Branch, Coefficients, Contact, ForceLaw};
 use super::gw::{self, Adhesion, phi};
 use super::gw_tables::TABLE_GRID;
+use super::plastic::{Asperity, Plastic};
 use super::quadrature::{composite, gl20};
-use super::surface::Groups;
+use super::surface::{Groups, Surface};
 use crate::error::{Error, Param, Result};
 use std::f64::consts::PI;
 
@@ -46,6 +48,9 @@ pub struct Works {
     pub wr: f64,
     /// e_paper = W_r* / W_d* (an energy ratio)
     pub e: f64,
+    /// W_p*: the plastic work of loading to h and unloading with
+    /// elastic-plastic asperities ([`plastic_work`]); `None` for the paper's elastic law
+    pub wp: Option<f64>,
 }
 
 /// integral_0^inf Gam(u) phi(h + u) du.
@@ -94,7 +99,32 @@ pub fn works(g: &Groups, h: f64) -> Works {
         wl,
         wr,
         e: wr / wd,
+        wp: None,
     }
+}
+
+/// The upper end of the quasi-static plastic work integral \[sigma\]: past it the
+/// flattened tips' shifted LJ attraction is all that differs (see [`plastic_work`]).
+pub const PLASTIC_TOP: f64 = 40.0;
+
+/// The GW force law of `surface` with `asperity` (its adhesion on when gamma > 0),
+/// for [`plastic_work`].
+pub fn plastic_law(surface: &Surface, asperity: Asperity) -> ForceLaw {
+    let g = surface.groups();
+    ForceLaw::new(Contact::Gw, Coefficients::gw(g.a0, g.r0, g.b0, g.eps0))
+        .with_plastic(Plastic::new(asperity, surface))
+}
+
+/// W_p*(h) in units of A_n K sigma: the plastic work of a quasi-static load to
+/// mean separation h and back (the first bounce's plastic work of docs/MODEL.md
+/// section 11 with h_min = h, from h to [`PLASTIC_TOP`]):
+/// integral_h^top [f(h', load; h') - f(h', load; h)] dh'. 0 for the elastic law.
+pub fn plastic_work(law: &ForceLaw, h: f64) -> f64 {
+    if h >= PLASTIC_TOP {
+        return 0.0;
+    }
+    law.work_at(h, PLASTIC_TOP, Branch::Load, None)
+        - law.work_at(h, PLASTIC_TOP, Branch::Load, Some(h))
 }
 
 /// The pieces of [`PaperTable`]: those of [`TABLE_GRID`] on [-40, 40], and as many

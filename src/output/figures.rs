@@ -280,6 +280,17 @@ pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
             |w| w.e,
         ),
     ];
+    let mut panels = panels.to_vec();
+    if curves
+        .iter()
+        .any(|(_, ws)| ws.iter().any(|w| w.wp.is_some()))
+    {
+        panels.push(panel(
+            "plastic work W_p* (load to h and back)",
+            "W_p* = W_p / (A_n K sigma) [-]",
+            |w| w.wp.unwrap_or(f64::NAN),
+        ));
+    }
     render_svg(&panels, 2)
 }
 

@@ -211,17 +211,36 @@ pub fn surfaces_table(surfaces: &[Surface]) -> String {
 
 /// The paper's quasi-static works by surface.
 pub fn curves_table(curves: &[(String, Vec<Works>)]) -> String {
+    let plastic = curves
+        .iter()
+        .any(|(_, ws)| ws.iter().any(|w| w.wp.is_some()));
     let mut out = format!(
-        "{:<14} {:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}\n",
-        "surface", "h", "W_d1*", "W_d2*", "W_d*", "W_l*", "W_r*", "e_paper"
+        "{:<14} {:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}{}\n",
+        "surface",
+        "h",
+        "W_d1*",
+        "W_d2*",
+        "W_d*",
+        "W_l*",
+        "W_r*",
+        "e_paper",
+        if plastic {
+            format!(" {:>12}", "W_p*")
+        } else {
+            String::new()
+        }
     );
     for (name, ws) in curves {
         for w in ws {
-            let _ = writeln!(
+            let _ = write!(
                 out,
                 "{name:<14} {:>8.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>10.6}",
                 w.h, w.wd1, w.wd2, w.wd, w.wl, w.wr, w.e
             );
+            if let Some(wp) = w.wp {
+                let _ = write!(out, " {wp:>12.5e}");
+            }
+            out.push('\n');
         }
     }
     out

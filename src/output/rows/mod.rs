@@ -350,6 +350,9 @@ pub struct CurvesRow {
     pub wr: Sci,
     /// e_paper = W_r* / W_d*
     pub e: Sci,
+    /// W_p*, the plastic work (`curves --asperity` with a yielding law only)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wp: Option<Sci>,
 }
 
 /// The rows of named curves, surface after surface.
@@ -366,6 +369,7 @@ pub fn curves_rows(curves: &[(String, Vec<Works>)]) -> Vec<CurvesRow> {
                 wl: Sci(w.wl),
                 wr: Sci(w.wr),
                 e: Sci(w.e),
+                wp: w.wp.map(Sci),
             })
         })
         .collect()
