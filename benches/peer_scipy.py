@@ -591,8 +591,11 @@ def measure(ctx, name, vel, tolerances, repeats, gw_repeats, v_c=None) -> list[d
           + f": exact e gwimpact {e_exact!r} ({out_exact}, {rev_exact} rev.), Python table {py.e!r} "
           f"({py.outcome}, {py.reversals} rev.): |diff| {abs(py.e - e_exact):.1e}, h_min |diff| "
           f"{abs(py.h_min - h_min_exact):.1e}" + (f"; table error can move e by <= {e_bound:.1e}" if e_exact > 0 else ""))
+    # work-precision measures the error of e, which a run that does not come
+    # back does not have (it refuses such speeds): those rows compare outcomes only
     wp = [r for r in gw(binary, "work-precision", "--surface", name, "--velocity", repr(vel),
-                        "--repeats", str(gw_repeats)) if r["solver"] == "dop853"]
+                        "--repeats", str(gw_repeats)) if r["solver"] == "dop853"] \
+        if out_exact == "rebound" else []
     max_step = math.inf if ctx["no_max_step"] else 4.0 / speed_bound(gr, v_in)
     rows = []
     for tol in tolerances:
