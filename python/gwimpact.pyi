@@ -94,7 +94,7 @@ class Surface:
         """Hertz constant K = (4/3) E* [Pa]."""
     @property
     def Y(self) -> float:
-        """Yield strength [Pa] (validity check only)."""
+        """Yield strength [Pa] (the yield check and the elastic-plastic laws)."""
     @property
     def eps(self) -> float:
         """Lennard-Jones equilibrium spacing [m]."""
@@ -270,7 +270,7 @@ def map(
     """v_c [m/s] (quantity "v_crit", searched as threshold() does) or one impact
     at `velocity` [m/s] (quantity "e") at every point of the grid x by y, each a
     pair (parameter, increasing values in SI units): a surface column (eta, R,
-    sigma, gamma, K, Y, eps) or scene keyword (mass, area, start_gap, damping,
+    sigma, gamma, K, Y, eps, nu) or scene keyword (mass, area, start_gap, damping,
     preload; velocity for quantity "e"). The columns of `gwimpact map`, each a
     2-D array shaped (len(y values), len(x values)): result[c][j, k] is the point
     (x[k], y[j]). Failed points keep their row (termination / error column) and a

@@ -3,7 +3,7 @@
 //! elastic limit (Y very large) and the monotone trends.
 //!
 //! Tolerances: the default accuracy targets |e - e_exact| <= 1e-9 (Dop853 at
-//! rtol 1e-12); the closed form and the energy balance are checked to 1e-8 of
+//! rtol 1e-12); the closed form (measured 2.1e-11) is checked to the 1e-8 of
 //! e (an order above the integrator's error) and the energy balance to 1e-9 of
 //! the impact energy (the figure; the work integrals are accurate to
 //! ~1e-12, the ODE's KE_out to ~1e-9 of e).
@@ -145,20 +145,51 @@ fn the_first_bounce_balances_pull_off_and_plastic_work() {
     }
 }
 
+/// Y -> large: the KE law tends to the elastic one. At Y = 4.2e9 Pa the onset
+/// (14 sigma) lies in the far tail at a 3 m/s impact (a 1e-11 fraction of the
+/// touching summits yields), so the plastic correction is computed and must
+/// change e by at most 1e-12; from Y = 5e9 Pa no summit's weight counts and
+/// the elastic tables alone are used (bit for bit) up to 3 m/s; Y = 1e12 Pa
+/// for both contacts.
 #[test]
 fn kogut_etsion_with_a_very_large_yield_strength_is_elastic() {
-    let hard = Surface { y: 1e12, ..rough() };
-    for (elastic, plastic) in [
-        (gw(Asperity::Elastic, true), gw(Asperity::KogutEtsion, true)),
+    let tail = Surface {
+        y: 4.2e9,
+        ..rough()
+    };
+    let (el, ke) = (
+        scene(&tail, gw(Asperity::Elastic, true)),
+        scene(&tail, gw(Asperity::KogutEtsion, true)),
+    );
+    let (x, y) = (
+        impact(&el, 3.0, None).unwrap(),
+        impact(&ke, 3.0, None).unwrap(),
+    );
+    assert!(y.losses.unwrap().1 != 0.0, "the correction was computed");
+    assert!((x.e - y.e).abs() <= 1e-12, "{} vs {}", x.e, y.e);
+    let cases = [
         (
+            5e9,
+            gw(Asperity::Elastic, true),
+            gw(Asperity::KogutEtsion, true),
+        ),
+        (
+            1e12,
+            gw(Asperity::Elastic, true),
+            gw(Asperity::KogutEtsion, true),
+        ),
+        (
+            1e12,
             sphere(Asperity::Elastic, true),
             sphere(Asperity::KogutEtsion, true),
         ),
-    ] {
+    ];
+    for (big, elastic, plastic) in cases {
+        let hard = Surface { y: big, ..rough() };
         let (a, b) = (scene(&hard, elastic), scene(&hard, plastic));
         for v in [0.05, 0.5, 3.0] {
             let (x, y) = (impact(&a, v, None).unwrap(), impact(&b, v, None).unwrap());
-            assert!((x.e - y.e).abs() <= 1e-12, "{v}: {} vs {}", x.e, y.e);
+            assert!((x.e - y.e).abs() <= 1e-12, "{big} {v}: {} vs {}", x.e, y.e);
             assert!((x.h_min - y.h_min).abs() <= 1e-12 * x.h_min.abs());
             assert_eq!(y.losses.unwrap().1, 0.0);
         }

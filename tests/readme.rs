@@ -53,7 +53,15 @@ fn the_readme_map_trends_are_the_main_jobs() {
     };
     let spec = job.map_spec().unwrap().unwrap();
     let points = map(&spec, &Quiet).unwrap();
-    let trends = map_trends(&JobMap { spec, points }.grid());
+    let scene = job.scenes[0].name.clone();
+    let trends = map_trends(
+        &JobMap {
+            scene,
+            spec,
+            points,
+        }
+        .grid(),
+    );
     assert_eq!(
         generated("map"),
         format!("{trends}\n"),

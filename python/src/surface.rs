@@ -23,7 +23,7 @@ use pyo3::types::PyDict;
 /// sigma  standard deviation of summit heights [m]
 /// gamma  surface energy [N/m] (J/m^2); 0 turns adhesion off
 /// K      Hertz constant K = (4/3) E* [Pa]
-/// Y      yield strength [Pa] (validity check only)
+/// Y      yield strength [Pa] (the yield check and the elastic-plastic laws)
 /// eps    Lennard-Jones equilibrium spacing [m]
 /// t      lubricant thickness [m] (reported only)
 /// nu     Poisson's ratio (default 0.3)

@@ -57,7 +57,7 @@ enum StrokeEnd {
     Reversal(Sample),
     ReachedStart(Sample),
     TimeLimit(Sample),
-    /// the sphere's contact edge h = 0 (where its force has a kink or a jump)
+    /// the sphere's contact edge h = 0, or -d_r after yield (where its force has a kink or a jump)
     Edge(Sample),
     /// a damped slider creeping to rest without a sign change of v
     Rest(Sample),

@@ -22,10 +22,10 @@
 //! ```
 //! The residual is Hertz about the flattened tip: KE's d_m - 3 P_m / (4 E* a_m)
 //! and Thornton's delta* - (3 F* / (4 E* sqrt(R_p)))^(2/3) with R_p = 4 E* a*^3 /
-//! (3 F*) both reduce to d_m - P_m / a_m in these units. Both laws are
-//! continuous at the onset of yield (d_r = 0 there); Thornton's is also
-//! tangent-continuous; KE's fits jump by 3 % at w = 1 and by ~8 % at w = 110,
-//! as published.
+//! (3 F*) both reduce to d_m - P_m / a_m in these units. Thornton's law is
+//! continuous and tangent-continuous at the onset (d_r = 0 there); KE's fits
+//! jump by 3 % at w = 1 and by ~8 % at w = 110, as published, and its residual
+//! drops where P / a jumps (w = 6 and 110).
 
 use super::surface::Surface;
 
@@ -214,15 +214,71 @@ mod tests {
         }
     }
 
+    /// The residual grows with the load within each regime of the fits; KE's
+    /// drops where P / a jumps up (w = 6 by 0.025 d_c, w = 110 by 1.56 d_c).
     #[test]
-    fn the_residual_grows_with_the_load() {
-        for p in laws() {
-            let rs: Vec<f64> = [1.5, 3.0, 8.0, 50.0, 100.0, 120.0, 1000.0]
-                .iter()
-                .map(|w| p.residual(w * p.d_y))
-                .collect();
-            assert!(rs.windows(2).all(|w| w[1] > w[0]), "{p:?}: {rs:?}");
+    fn the_residual_grows_with_the_load_within_each_fit() {
+        let [ke, thornton] = laws();
+        let rs = |p: &Plastic, ws: &[f64]| -> Vec<f64> {
+            ws.iter().map(|w| p.residual(w * p.d_y)).collect()
+        };
+        for ws in [
+            &[1.6, 2.0, 4.0, 5.99][..],
+            &[6.01, 20.0, 60.0, 109.9],
+            &[110.1, 300.0, 1000.0],
+        ] {
+            let r = rs(&ke, ws);
+            assert!(r.windows(2).all(|w| w[1] > w[0]), "{ws:?}: {r:?}");
         }
+        let drop = ke.residual(109.999 * ke.d_y) - ke.residual(110.001 * ke.d_y);
+        assert!((drop / ke.d_y - 1.56).abs() < 0.01, "{}", drop / ke.d_y);
+        let r = rs(&thornton, &[1.01, 1.5, 3.0, 50.0, 1000.0]);
+        assert!(r.windows(2).all(|w| w[1] > w[0]), "{r:?}");
+    }
+
+    /// The laws' numbers against values worked by hand from docs/MODEL.md
+    /// section 11 (d_c = d_y = 2, k = 0.577), so that a wrong coefficient shows.
+    #[test]
+    fn the_fits_give_the_published_values() {
+        let ke = Plastic {
+            law: Asperity::KogutEtsion,
+            d_y: 2.0,
+            k: 0.577,
+        };
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
+        for (w, p, a2, r) in [
+            (
+                2.0,
+                7.822579076632279,
+                4.0877376893859925,
+                0.13091338279731746,
+            ),
+            (
+                50.0,
+                553.9520126979982,
+                166.40925420651052,
+                57.05788728564293,
+            ),
+            (200.0, 2941.1720534622436, 800.0, 296.0138648180242),
+        ] {
+            let (got_p, got_a2) = ke.virgin(w * 2.0);
+            assert!(
+                close(got_p, p) && close(got_a2, a2),
+                "w {w}: {got_p} {got_a2}"
+            );
+            assert!(
+                close(ke.residual(w * 2.0), r),
+                "w {w}: {}",
+                ke.residual(w * 2.0)
+            );
+        }
+        let th = Plastic {
+            law: Asperity::Thornton,
+            ..ke
+        };
+        let (p, a2) = th.virgin(6.0);
+        assert!(close(p, 11.313708498984761) && close(a2, 6.0), "{p} {a2}");
+        assert!(close(th.residual(6.0), 1.3811978464829933));
     }
 
     #[test]

@@ -79,6 +79,7 @@ impl ForceLaw {
             return 0.0;
         }
         let c = self.coef;
+        let fine = c.kernel.map_or(PANEL, |k| 8.0 * k.eps0);
         let unload = branch == Branch::Unload && c.kernel.is_some();
         let integrand = |s: f64| {
             let d = s - h;
@@ -102,7 +103,7 @@ impl ForceLaw {
         cuts.sort_by(f64::total_cmp);
         cuts.dedup();
         cuts.windows(2)
-            .map(|w| branch_free(w[0], w[1], &integrand))
+            .map(|w| branch_free(w[0], w[1], fine, &integrand))
             .sum()
     }
 
@@ -176,25 +177,35 @@ fn contact_end(p: &Plastic, h: f64, hm: f64, s_y: f64) -> Option<f64> {
 /// most e^-(s+1/2) across one, which 20 Gauss-Legendre points resolve.
 const PANEL: f64 = 0.5;
 
-/// integral_x0^x1 f on panels no wider than [`PANEL`], 20-point Gauss-Legendre
-/// each; the two end panels are mapped by s = end +- L t^2 towards their
-/// outer end (removes a (s - end)^k branch point there).
-fn branch_free(x0: f64, x1: f64, f: &impl Fn(f64) -> f64) -> f64 {
+/// integral_x0^x1 f, 20-point Gauss-Legendre on panels graded towards both
+/// ends: the end panels `fine` wide (8 eps0: the LJ kernel changes on the
+/// scale eps0 next to a cut; no grading while that exceeds [`PANEL`]) and
+/// mapped by s = end +- L t^2 (removes a (s - end)^k branch point), then
+/// doubling up to [`PANEL`]. Against adaptive quadrature: 1.8e-13 of the force
+/// scale with the grading, 7.8e-12 without it (sigma = 50 nm, eps0 = 0.008).
+fn branch_free(x0: f64, x1: f64, fine: f64, f: &impl Fn(f64) -> f64) -> f64 {
     if x1 <= x0 {
         return 0.0;
     }
-    let n = ((x1 - x0) / PANEL).ceil().max(2.0) as usize;
-    let w = (x1 - x0) / n as f64;
+    let half = 0.5 * (x1 - x0);
+    let end = fine.clamp(1e-3, PANEL).min(half);
     let rule = gl20();
     let mut sum = 0.0;
     for (x, wt) in rule.nodes.iter().zip(&rule.weights) {
-        // end panels: t on [0, 1] (weight wt / 2), s = end +- w t^2, ds = 2 w t dt
+        // t on [0, 1] (weight wt / 2), s = end +- w t^2, ds = 2 w t dt
         let t = 0.5 * (x + 1.0);
-        sum += w * t * wt * (f(x0 + w * t * t) + f(x1 - w * t * t));
+        sum += end * t * wt * (f(x0 + end * t * t) + f(x1 - end * t * t));
     }
-    for i in 1..n - 1 {
-        let a = x0 + i as f64 * w;
-        sum += rule.panel(a, a + w, &mut |s| f(s));
+    // graded panels from each end inwards, meeting in the middle
+    let (mut lo, mut hi, mut w) = (x0 + end, x1 - end, end);
+    while hi - lo > 1e-15 * (1.0 + x1.abs()) {
+        w = (2.0 * w).min(PANEL);
+        if hi - lo <= 2.0 * w {
+            sum += rule.panel(lo, hi, &mut |s| f(s));
+            break;
+        }
+        sum += rule.panel(lo, lo + w, &mut |s| f(s)) + rule.panel(hi - w, hi, &mut |s| f(s));
+        (lo, hi) = (lo + w, hi - w);
     }
     sum
 }
@@ -214,13 +225,17 @@ mod tests {
         parse_surfaces("rough", text).unwrap().remove(0)
     }
 
-    fn law(asperity: Asperity) -> ForceLaw {
+    fn law_of(surface: &crate::Surface, asperity: Asperity) -> ForceLaw {
         let spec = SceneSpec {
             asperity,
-            start_gap: 4e-8,
+            start_gap: 8.0 * surface.sigma,
             ..SceneSpec::default()
         };
-        Scene::new(&rough(), &spec).unwrap().law().clone()
+        Scene::new(surface, &spec).unwrap().law().clone()
+    }
+
+    fn law(asperity: Asperity) -> ForceLaw {
+        law_of(&rough(), asperity)
     }
 
     /// integral_a^b f by adaptive bisection: 10- against 20-point Gauss-Legendre
@@ -260,17 +275,47 @@ mod tests {
             }
             phi(s) * v
         };
-        // from the yielded asperities up (below them the integrand is 0 by
-        // definition; an adaptive rule could step over that jump)
-        adaptive(&f, (hm + p.d_y).max(-10.0), 10.0, tol, 60)
+        // An adaptive rule can step over a jump: split at the integrand's jumps,
+        // which the definition puts at the yielded summits' lowest height s_y,
+        // at the KE fits' w = 6 and 110, and (pull-off) where unloading contact
+        // ends, d = d_r, found here by bisection; its kinks it finds itself.
+        let s_y = (hm + p.d_y).max(-10.0);
+        let mut cuts = vec![s_y, 10.0, hm + 6.0 * p.d_y, hm + 110.0 * p.d_y];
+        let q = |s: f64| (s - h) - p.residual(s - hm);
+        if q(s_y) < 0.0 && q(10.0) > 0.0 {
+            let (mut a, mut b) = (s_y, 10.0);
+            for _ in 0..200 {
+                let m = 0.5 * (a + b);
+                if q(m) < 0.0 { a = m } else { b = m }
+            }
+            cuts.push(b);
+        }
+        cuts.retain(|&x| (s_y..=10.0).contains(&x));
+        cuts.sort_by(f64::total_cmp);
+        cuts.windows(2)
+            .map(|w| adaptive(&f, w[0], w[1], tol, 60))
+            .sum()
     }
 
+    /// The correction against adaptive quadrature, on the 5 nm surface
+    /// (eps0 = 0.08) and on ones rougher still (eps0 down to 0.008, where the LJ
+    /// kernel is narrow against the panels) and with a softer yield.
     #[test]
     fn the_gw_correction_matches_brute_force_quadrature() {
-        let l = law(Asperity::KogutEtsion);
-        let scale = l.coef.hertz.max(l.coef.adhesion);
-        let mut worst: f64 = 0.0;
-        for (h, h_m) in [
+        let base = rough();
+        let surfaces = [
+            base.clone(),
+            crate::Surface {
+                sigma: 5e-8,
+                ..base.clone()
+            },
+            crate::Surface {
+                sigma: 2e-8,
+                y: 1e9,
+                ..base.clone()
+            },
+        ];
+        let points = [
             (-2.7, -2.7),
             (-1.0, -2.7),
             (-2.0, -2.7),
@@ -279,17 +324,44 @@ mod tests {
             (-7.0, -7.0),
             (-5.5, -7.0),
             (-0.5, -0.5),
-        ] {
-            for branch in [Branch::Load, Branch::Unload] {
-                let got = l.force_at(h, branch, h_m) - l.force(h, branch);
-                let want = brute(&l, h, branch, h_m, 1e-13 * scale);
-                worst = worst.max((got - want).abs() / scale);
-                assert!(
-                    (got - want).abs() <= 1e-10 * scale,
-                    "h {h} h_m {h_m} {branch}: {got} vs {want}"
-                );
+        ];
+        let mut worst: f64 = 0.0;
+        for s in &surfaces {
+            let l = law_of(s, Asperity::KogutEtsion);
+            let scale = l.coef.hertz.max(l.coef.adhesion);
+            for (h, h_m) in points {
+                for branch in [Branch::Load, Branch::Unload] {
+                    let got = l.force_at(h, branch, h_m) - l.force(h, branch);
+                    let want = brute(&l, h, branch, h_m, 1e-13 * scale);
+                    worst = worst.max((got - want).abs() / scale);
+                    assert!(
+                        (got - want).abs() <= 1e-10 * scale,
+                        "sigma {} h {h} h_m {h_m} {branch}: {got} vs {want}",
+                        s.sigma
+                    );
+                }
             }
         }
         eprintln!("worst |C - C_brute| / force scale = {worst:.2e}");
+    }
+
+    /// The history: deeper than h_m the force is the virgin curve's, and it is
+    /// continuous where a reload meets it (h = h_m). (That unloading lies below
+    /// the virgin curve does not hold for KE just past yield: docs/MODEL.md
+    /// section 11.)
+    #[test]
+    fn the_history_picks_the_curve() {
+        let l = law(Asperity::KogutEtsion);
+        let h_m = -4.0;
+        for h in [-4.5, -6.0] {
+            assert_eq!(
+                l.force_at(h, Branch::Load, h_m),
+                l.force_at(h, Branch::Load, h)
+            );
+        }
+        let at = l.force_at(h_m, Branch::Load, h_m);
+        let below = l.force_at(h_m - 1e-9, Branch::Load, h_m);
+        let above = l.force_at(h_m + 1e-9, Branch::Load, h_m);
+        assert!((below - at).abs() < 1e-6 * at && (above - at).abs() < 1e-6 * at);
     }
 }

@@ -53,7 +53,7 @@ pub struct Surface {
     pub gamma: f64,
     /// Hertz constant K = (4/3) E* \[Pa\]
     pub k: f64,
-    /// yield strength \[Pa\] (validity check only)
+    /// yield strength \[Pa\] (the yield check and the elastic-plastic laws)
     pub y: f64,
     /// equilibrium intermolecular distance \[m\]
     pub eps: f64,

@@ -202,10 +202,10 @@ fn map(s: &mut String, report: &JobReport) {
     let grid = m.grid();
     let _ = writeln!(
         s,
-        "\n## Sticking map\n\n{} x {} map around scene '{}' (`map.csv`, `map.svg`; its first line is the `gwimpact map` command that makes it). {}",
+        "\n## Sticking map\n\n{} x {} map around scene '{}' (`map.csv`, `map.svg`; its first line is the `gwimpact map` command that makes it from the built-in surfaces, its second the base surface's values). {}",
         grid.x.n,
         grid.y.n,
-        report.scenes.first().map_or("", |r| r.row.name.as_str()),
+        m.scene,
         map_trends(&grid)
     );
 }
@@ -285,7 +285,7 @@ fn plastic(s: &mut String, report: &JobReport) {
         s,
         "\n## Elastic against elastic-plastic asperities\n\n{} ({} with sigma = {} m), start gap {} m: the paper's elastic law against Kogut-Etsion loading with Hertzian unloading about the residual interference (`plastic.csv`, `plastic.svg`). Plastic work: the first bounce's loss that is not pull-off work.\n",
         c.surface.name,
-        report.scenes.first().map_or("", |r| r.row.surface.as_str()),
+        c.base,
         show(c.surface.sigma),
         show(crate::studies::plastic_comparison::ROUGH_START_GAP)
     );

@@ -83,6 +83,8 @@ pub struct Job {
 /// spec's command says how).
 #[derive(Debug, Clone)]
 pub struct JobMap {
+    /// the scene (row of the scenes table) it is around
+    pub scene: String,
     /// what was computed
     pub spec: MapSpec,
     /// every point, in order
@@ -218,16 +220,32 @@ impl Job {
                 let points = map(&spec, monitor);
                 monitor.end();
                 Some(JobMap {
+                    scene: self
+                        .scenes
+                        .first()
+                        .map_or(String::new(), |r| r.name.clone()),
                     points: points?,
                     spec,
                 })
             }
             None => None,
         };
+        // a failed comparison is reported like a failed scene; the rest is kept
         let plastic = match (self.plastic, self.scenes.first()) {
             (true, Some(row)) => {
                 let surface = select(&self.surfaces, &row.surface)?[0];
-                Some(compare(surface, &row.spec, SPEEDS, monitor)?)
+                match compare(surface, &row.spec, SPEEDS, monitor) {
+                    Ok(c) => Some(c),
+                    Err(Error::Interrupted) => return Err(Error::Interrupted),
+                    Err(e) => {
+                        failed.push(SceneFailure {
+                            name: "plastic comparison".into(),
+                            line: row.line,
+                            message: e.to_string(),
+                        });
+                        None
+                    }
+                }
             }
             _ => None,
         };

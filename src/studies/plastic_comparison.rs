@@ -40,6 +40,8 @@ pub struct Case {
 /// The comparison: four cases (elastic and Kogut-Etsion, with and without adhesion).
 #[derive(Debug, Clone)]
 pub struct Comparison {
+    /// the surface it is a variant of
+    pub base: String,
     /// the rough surface
     pub surface: Surface,
     /// in the order elastic, KE with adhesion, then elastic, KE without
@@ -56,7 +58,7 @@ pub fn rough(base: &Surface) -> Surface {
 }
 
 /// Runs the comparison on the rough variant of `base` with the inputs of
-/// `spec` (GW contact, its start gap replaced), sweeping `speeds` (lowest,
+/// `spec` (GW contact, its start gap replaced, no damping or preload), sweeping `speeds` (lowest,
 /// highest, points; [`SPEEDS`] in the main job); `monitor` sees the sweeps.
 pub fn compare(
     base: &Surface,
@@ -77,6 +79,9 @@ pub fn compare(
                     asperity,
                     adhesion,
                     start_gap: ROUGH_START_GAP,
+                    // no rate-dependent or constant terms: the losses are then
+                    // pull-off and plastic work alone
+                    terms: Default::default(),
                     ..spec.clone()
                 },
             )?;
@@ -94,7 +99,11 @@ pub fn compare(
             });
         }
     }
-    Ok(Comparison { surface, cases })
+    Ok(Comparison {
+        base: base.name.clone(),
+        surface,
+        cases,
+    })
 }
 
 impl Case {
