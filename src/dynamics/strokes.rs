@@ -344,6 +344,28 @@ impl Simulator<'_> {
         total
     }
 
+    /// Records `s` in the trace (when there is one), with the force of `branch`
+    /// after the history so far.
+    fn mark(&self, walk: &mut Walk, s: &Sample, branch: Branch, kind: TraceKind) {
+        walk.push(self.law, self.history.get(), s, branch, kind);
+    }
+
+    /// The time limit ran out before the first reversal, at `s`: an input error.
+    fn too_short(&self, s: &Sample) -> Error {
+        Error::invalid(
+            Param::MaxTime,
+            format!(
+                "{} s ({:.4e} t_s)",
+                crate::error::show(self.scene.max_time * self.scene.time_scale),
+                self.scene.max_time
+            ),
+            &format!(
+                "the slider has not reached the disk by then (h = {:.4} sigma): raise it",
+                s.h
+            ),
+        )
+    }
+
     /// Runs the impact; `trace` collects every accepted step and event when given.
     pub fn run(&self, trace: Option<&mut Vec<TracePoint>>) -> Result<OdeRun> {
         let mut walk = Walk {
@@ -360,13 +382,7 @@ impl Simulator<'_> {
             a: self.accel(Branch::Load, self.scene.h0, -self.v_in),
         };
         walk.stats.n_eval += 1;
-        walk.push(
-            self.law,
-            self.history.get(),
-            &state,
-            Branch::Load,
-            TraceKind::Start,
-        );
+        self.mark(&mut walk, &state, Branch::Load, TraceKind::Start);
         let mut branch = Branch::Load;
         // each stroke starts with the last accepted step of the one before (the
         // first with the solver's own initial step)
@@ -382,39 +398,20 @@ impl Simulator<'_> {
                 walk.contact_time += self.repulsive_time(branch, &state, &samples);
             }
             for s in samples.iter().take(samples.len().saturating_sub(1)) {
-                walk.push(self.law, self.history.get(), s, branch, TraceKind::Step);
+                self.mark(&mut walk, s, branch, TraceKind::Step);
             }
             match end {
-                StrokeEnd::TimeLimit(s) if walk.reversals == 0 => {
-                    return Err(Error::invalid(
-                        Param::MaxTime,
-                        format!(
-                            "{} s ({:.4e} t_s)",
-                            crate::error::show(self.scene.max_time * self.scene.time_scale),
-                            self.scene.max_time
-                        ),
-                        &format!(
-                            "the slider has not reached the disk by then (h = {:.4} sigma): raise it",
-                            s.h
-                        ),
-                    ));
-                }
+                StrokeEnd::TimeLimit(s) if walk.reversals == 0 => return Err(self.too_short(&s)),
                 StrokeEnd::Edge(s) => {
-                    walk.push(self.law, self.history.get(), &s, branch, TraceKind::Edge);
+                    self.mark(&mut walk, &s, branch, TraceKind::Edge);
                     state = s;
                 }
                 StrokeEnd::TimeLimit(s) => {
-                    walk.push(
-                        self.law,
-                        self.history.get(),
-                        &s,
-                        branch,
-                        TraceKind::Captured,
-                    );
+                    self.mark(&mut walk, &s, branch, TraceKind::Captured);
                     return Ok(walk.finish(Outcome::Captured, s, 0.0, Some(Limit::Time)));
                 }
                 StrokeEnd::ReachedStart(s) => {
-                    walk.push(self.law, self.history.get(), &s, branch, TraceKind::Rebound);
+                    self.mark(&mut walk, &s, branch, TraceKind::Rebound);
                     return Ok(walk.finish(Outcome::Rebound, s, s.v, None));
                 }
                 StrokeEnd::Reversal(s) => match self.reverse(walk, s, branch, 0.0) {
@@ -457,16 +454,10 @@ impl Simulator<'_> {
         } else if f_load < -slack {
             Branch::Load
         } else {
-            walk.push(self.law, self.history.get(), &s, branch, TraceKind::Stuck);
+            self.mark(&mut walk, &s, branch, TraceKind::Stuck);
             return AfterReversal::Done(walk.finish(Outcome::Stuck, s, 0.0, None));
         };
-        walk.push(
-            self.law,
-            self.history.get(),
-            &s,
-            branch,
-            TraceKind::Reversal,
-        );
+        self.mark(&mut walk, &s, branch, TraceKind::Reversal);
         if walk.reversals >= self.max_reversals {
             return AfterReversal::Done(walk.finish(
                 Outcome::Captured,

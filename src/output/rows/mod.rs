@@ -203,69 +203,6 @@ impl ImpactRow {
     }
 }
 
-/// One row of a trace.
-#[derive(Debug, Clone, Serialize)]
-pub struct TraceRow {
-    /// time \[s\]
-    t: f64,
-    /// mean separation \[m\]
-    d: f64,
-    /// d / sigma
-    h: f64,
-    /// velocity [m/s] (positive away from the disk)
-    v: f64,
-    /// interface force on the acting branch \[N\] (positive repulsive)
-    force: f64,
-    /// load or unload
-    branch: String,
-    /// kinetic energy \[J\]
-    kinetic_energy: f64,
-    /// mechanical energy lost so far (pull-off and damping) \[J\]; NaN with
-    /// elastic-plastic asperities (their force has no potential over a run)
-    energy_lost: f64,
-    /// step, start, reversal, edge, rebound, stuck, captured
-    kind: String,
-}
-
-/// The rows of a trace. Energy lost so far = E_mech(0) - E_mech(t) with
-/// E_mech = KE + E_load(h) + p h (the loading potential; docs/MODEL.md section 4);
-/// NaN with elastic-plastic asperities, whose potential depends on the history.
-pub fn trace_rows(scene: &Scene, velocity: f64, points: &[TracePoint]) -> Vec<TraceRow> {
-    let elastic = scene.law().plastic().is_none();
-    let energy = elastic.then(|| scene.energy());
-    let dl = scene.dimless();
-    let sigma = scene.surface().sigma;
-    let (ts, vs, fs) = (
-        scene.time_scale(),
-        scene.velocity_scale(),
-        scene.force_scale(),
-    );
-    let es = fs * sigma;
-    let mech = |h: f64, v: f64| {
-        energy.map_or(f64::NAN, |e| {
-            0.5 * v * v + e.eval(h, Branch::Load).0 + dl.preload * h
-        })
-    };
-    let e0 = mech(dl.h0, -velocity / vs);
-    points
-        .iter()
-        .map(|p| {
-            let s = &p.sample;
-            TraceRow {
-                t: s.tau * ts,
-                d: s.h * sigma,
-                h: s.h,
-                v: s.v * vs,
-                force: p.force * fs,
-                branch: p.branch.to_string(),
-                kinetic_energy: 0.5 * s.v * s.v * es,
-                energy_lost: (e0 - mech(s.h, s.v)) * es,
-                kind: p.kind.to_string(),
-            }
-        })
-        .collect()
-}
-
 /// One row of `threshold --format csv`.
 #[derive(Debug, Clone, Serialize)]
 pub struct ThresholdRow {
@@ -504,4 +441,6 @@ impl CalibrationRow {
 }
 
 mod map;
+mod trace;
 pub use map::*;
+pub use trace::*;
