@@ -199,3 +199,23 @@ fn boolean(t: &CsvTable, row: &CsvRow, column: &str, default: bool) -> Result<bo
         other => Err(t.cell_error(row, column, other, "must be true or false")),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_asperity_column_is_optional_and_read() {
+        let text = "name,surface,v_min,v_max,points,contact,asperity\n\
+                    a,smooth,0.01,1,3,,\n\
+                    b,smooth,0.01,1,3,sphere,thornton\n\
+                    c,smooth,0.01,1,3,,kogut-etsion\n";
+        let rows = parse_scenes("s.csv", text).unwrap();
+        let laws: Vec<Asperity> = rows.iter().map(|r| r.spec.asperity).collect();
+        assert_eq!(
+            laws,
+            [Asperity::Elastic, Asperity::Thornton, Asperity::KogutEtsion]
+        );
+        assert_eq!(rows[1].spec.contact, Contact::Sphere);
+    }
+}
