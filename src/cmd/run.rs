@@ -28,7 +28,7 @@ pub struct RunArgs {
     /// relative tolerance of the thresholds
     #[arg(long, allow_hyphen_values = true, default_value_t = 1e-6)]
     rel_tol: f64,
-    /// x axis of the v_c map around the first scene
+    /// x axis of the v_c map around the first scene (v_c searched in 1e-3..1 m/s)
     #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", default_value = MAP_X, allow_hyphen_values = true)]
     map_x: String,
     /// y axis of the v_c map
