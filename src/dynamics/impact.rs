@@ -189,7 +189,9 @@ fn assemble(
     } else {
         0.0
     };
-    let (w_d, w_r) = stored_and_returned(law, h_min, dl.h0, dl.preload);
+    let works = bounce_works(law, h_min, dl.h0);
+    let preload_work = dl.preload * (dl.h0 - h_min);
+    let (w_d, w_r) = (works.0 - preload_work, works.1 - preload_work);
 
     let e_energy = if w_d > 0.0 {
         (w_r.max(0.0) / w_d).sqrt()
@@ -213,7 +215,7 @@ fn assemble(
         peak_force: law.force_at(h_min, Branch::Load, h_min) * scene.force_scale(),
         time: ends.tau_end * scene.time_scale(),
         yield_check: YieldCheck::at(surface, spec.contact, spec.area, h_min),
-        losses: first_bounce_losses(law, h_min, dl.h0).map(|(l, p)| {
+        losses: first_bounce_losses(law, h_min, dl.h0, works).map(|(l, p)| {
             let joules = scene.force_scale() * surface.sigma;
             (l * joules, p * joules)
         }),
@@ -223,31 +225,35 @@ fn assemble(
 }
 
 /// (W_d, W_r): the work stored on loading from h0 to h_min (the virgin curve)
-/// and returned on unloading (after the deepest approach h_min).
-pub fn stored_and_returned(law: &ForceLaw, h_min: f64, h0: f64, preload: f64) -> (f64, f64) {
-    let preload_work = preload * (h0 - h_min);
+/// and returned on unloading (after the deepest approach h_min), without the
+/// preload's work.
+fn bounce_works(law: &ForceLaw, h_min: f64, h0: f64) -> (f64, f64) {
     let w_d = law.work_at(h_min, h0, Branch::Load, None);
     let w_r = if law.has_pull_off() || law.plastic().is_some() {
         law.work_at(h_min, h0, Branch::Unload, Some(h_min))
     } else {
         w_d
     };
-    (w_d - preload_work, w_r - preload_work)
+    (w_d, w_r)
 }
 
-/// The first bounce's losses from h0 down to h_min and back (dimensionless):
-/// the pull-off work (what the hold on unloading takes) and the plastic work
-/// (the rest of the hysteresis: virgin loading against unloading without the
-/// hold; with adhesion it includes the LJ shift of the flattened tips). With
-/// no rate-dependent terms KE_in - KE_out = their sum. `None` for the elastic law.
-pub fn first_bounce_losses(law: &ForceLaw, h_min: f64, h0: f64) -> Option<(f64, f64)> {
+/// The first bounce's losses from h0 down to h_min and back (dimensionless),
+/// given its `virgin` and `unload` works ([`bounce_works`]): the pull-off work
+/// (what the hold on unloading takes) and the plastic work (the rest of the
+/// hysteresis: virgin loading against unloading without the hold; with
+/// adhesion it includes the LJ shift of the flattened tips). With no
+/// rate-dependent terms KE_in - KE_out = their sum. `None` for the elastic law.
+fn first_bounce_losses(
+    law: &ForceLaw,
+    h_min: f64,
+    h0: f64,
+    (virgin, unload): (f64, f64),
+) -> Option<(f64, f64)> {
     law.plastic()?;
-    let virgin = law.work_at(h_min, h0, Branch::Load, None);
-    let unload_no_hold = law.work_at(h_min, h0, Branch::Load, Some(h_min));
-    let unload = if law.has_pull_off() {
-        law.work_at(h_min, h0, Branch::Unload, Some(h_min))
+    let unload_no_hold = if law.has_pull_off() {
+        law.work_at(h_min, h0, Branch::Load, Some(h_min))
     } else {
-        unload_no_hold
+        unload
     };
     Some((unload_no_hold - unload, virgin - unload_no_hold))
 }
