@@ -354,6 +354,7 @@ fn run_with_a_failing_scene_exits_1_and_writes_the_others() {
         "f.csv",
         "--rel-tol",
         "1e-3",
+        "--no-plastic",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -372,6 +373,7 @@ fn run_with_a_failing_scene_exits_1_and_writes_the_others() {
         "{last}"
     );
     assert!(dir.join("od/sweep_good.csv").is_file());
+    assert!(!dir.join("od/plastic.csv").exists(), "--no-plastic");
     assert!(!dir.join("od/sweep_bad.csv").exists());
     assert!(
         std::fs::read_to_string(dir.join("od/summary.md"))
@@ -412,6 +414,17 @@ fn the_main_jobs_map_is_the_map_its_first_line_makes() {
     assert!(dir.join("od/map.svg").is_file());
     let summary = std::fs::read_to_string(dir.join("od/summary.md")).unwrap();
     assert!(summary.contains("3 x 2 map around scene 'd'"), "{summary}");
+    // the comparison of asperity laws, on a 5 nm variant of the scene's surface
+    assert!(summary.contains("## Elastic against elastic-plastic asperities"));
+    assert!(summary.contains("smooth-5nm (smooth with sigma = 5e-9 m)"));
+    let plastic = std::fs::read_to_string(dir.join("od/plastic.csv")).unwrap();
+    assert_eq!(
+        plastic.lines().count(),
+        1 + 4 * 40,
+        "four sweeps of 40 speeds"
+    );
+    assert!(plastic.lines().nth(1).unwrap().contains(",elastic,"));
+    assert!(dir.join("od/plastic.svg").is_file());
     let command = job_map.lines().next().unwrap();
     assert!(command.contains("--damping 0.5"), "{command}");
     let mut again: Vec<String> = command
