@@ -74,22 +74,25 @@ pub fn run(a: SweepArgs) -> Result<()> {
         let mut series = a.plot.as_ref().map(|_| SweepSeries::empty(name));
         let (sc, so) = (SceneColumns::new("", scene), SolverColumns::new(scene));
         let mut past_yield = 0;
-        let mut most_plastic: Option<f64> = None;
+        let mut plastic_range: Option<(f64, f64)> = None;
         let mass = scene.spec().mass;
         sweep_each(scene, &vs, a.engine.engine(), &progress, |r| {
             past_yield += usize::from(r.yield_check.is_significant());
             if let Some(share) = r.plastic_share(mass) {
-                most_plastic = Some(most_plastic.map_or(share, |m| m.max(share)));
+                plastic_range = Some(
+                    plastic_range.map_or((share, share), |(lo, hi)| (lo.min(share), hi.max(share))),
+                );
             }
             if let Some(s) = &mut series {
                 s.push(r);
             }
             sink.write(&(ImpactRow::new(scene, r), &sc, &so))
         })?;
-        if let Some(share) = most_plastic {
+        if let Some((lo, hi)) = plastic_range {
             progress.note(&format!(
-                "note: {name}: up to {:.4}% of the impact energy goes into plastic work at the first bounce (see the plastic_work column)",
-                100.0 * share
+                "note: {name}: the first bounce's plastic work is {:.4}% to {:.4}% of the impact energy (see the plastic_work column)",
+                100.0 * lo,
+                100.0 * hi
             ));
         } else if past_yield > 0 {
             progress.note(&format!(
