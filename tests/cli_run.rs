@@ -374,6 +374,13 @@ fn run_with_a_failing_scene_exits_1_and_writes_the_others() {
     );
     assert!(dir.join("od/sweep_good.csv").is_file());
     assert!(!dir.join("od/plastic.csv").exists(), "--no-plastic");
+    // the map's command names the surfaces file its surface came from
+    let map = std::fs::read_to_string(dir.join("od/map.csv")).unwrap();
+    let command = map.lines().next().unwrap();
+    assert!(
+        command.starts_with("# gwimpact map --surface smooth --surfaces f.csv --x "),
+        "{command}"
+    );
     assert!(!dir.join("od/sweep_bad.csv").exists());
     assert!(
         std::fs::read_to_string(dir.join("od/summary.md"))

@@ -15,6 +15,7 @@ fn builtin_job() -> Job {
         rel_tol: 1e-6,
         map: None,
         plastic: false,
+        surfaces_file: None,
     }
 }
 

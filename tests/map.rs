@@ -21,6 +21,7 @@ fn spec(x: &str, y: &str, engine: Engine) -> MapSpec {
         v_hi: 1.0,
         rel_tol: REL_TOL,
         engine,
+        surfaces_file: None,
     }
 }
 

@@ -50,6 +50,7 @@ fn the_readme_map_trends_are_the_main_jobs() {
         rel_tol: 1e-6,
         map: Some(map_axes(MAP_X, MAP_Y).unwrap()),
         plastic: false,
+        surfaces_file: None,
     };
     let spec = job.map_spec().unwrap().unwrap();
     let points = map(&spec, &Quiet).unwrap();

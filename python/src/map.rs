@@ -69,7 +69,8 @@ pub fn map<'py>(
         v_hi,
         rel_tol,
         engine: scene::engine(engine)?,
-        surface: one_surface("map", surface, surfaces)?,
+        surface: one_surface("map", surface, surfaces.clone())?,
+        surfaces_file: surfaces.map(|p| p.display().to_string()),
     };
     spec.check().map_err(to_py)?;
     let points = detached(py, |stop| compute(&spec, stop))?;

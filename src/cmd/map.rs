@@ -117,6 +117,7 @@ fn spec(a: &MapArgs) -> Result<MapSpec> {
         v_hi: a.bracket.v_hi,
         rel_tol: a.bracket.rel_tol,
         engine: a.engine.engine(),
+        surfaces_file: a.source.surfaces.as_ref().map(|p| p.display().to_string()),
     };
     spec.check()?;
     Ok(spec)

@@ -62,6 +62,7 @@ pub fn run(a: RunArgs) -> Result<()> {
             Some(map_axes(&a.map_x, &a.map_y)?)
         },
         plastic: !a.no_plastic,
+        surfaces_file: a.surfaces.as_ref().map(|p| p.display().to_string()),
     };
     job.check()?;
     let refuse = |reason: String| Error::OutputPath {

@@ -202,7 +202,7 @@ fn map(s: &mut String, report: &JobReport) {
     let grid = m.grid();
     let _ = writeln!(
         s,
-        "\n## Sticking map\n\n{} x {} map around scene '{}' (`map.csv`, `map.svg`; its first line is the `gwimpact map` command that makes it from the built-in surfaces, its second the base surface's values). {}",
+        "\n## Sticking map\n\n{} x {} map around scene '{}' (`map.csv`, `map.svg`; its first line is the `gwimpact map` command that makes it, its second the base surface's values). {}",
         grid.x.n,
         grid.y.n,
         m.scene,

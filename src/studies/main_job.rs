@@ -73,6 +73,9 @@ pub struct Job {
     pub rel_tol: f64,
     /// the axes of the v_c map around the first scene (`None`: no map)
     pub map: Option<(MapAxis, MapAxis)>,
+    /// the surfaces CSV as the user named it (`None`: the built-in Table 1),
+    /// written into the map's command line
+    pub surfaces_file: Option<String>,
     /// compare elastic and elastic-plastic asperities on a rough variant of
     /// the first scene's surface ([`crate::studies::plastic_comparison`])
     pub plastic: bool,
@@ -190,6 +193,7 @@ impl Job {
             v_hi: DEFAULT_V_HI,
             rel_tol: self.rel_tol,
             engine: Engine::Ode,
+            surfaces_file: self.surfaces_file.clone(),
         }))
     }
 

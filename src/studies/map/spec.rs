@@ -25,6 +25,9 @@ pub struct MapSpec {
     pub rel_tol: f64,
     /// which solution decides each impact
     pub engine: Engine,
+    /// the surfaces CSV the base surface was read from, as the user named it
+    /// (`None`: the built-in Table 1); the command line says it
+    pub surfaces_file: Option<String>,
 }
 
 impl MapSpec {
@@ -228,10 +231,14 @@ impl MapSpec {
     /// The settings as the command that makes this map (the parameters an
     /// axis varies left out; numbers round-trip).
     pub fn command(&self) -> String {
-        let mut c = format!(
-            "gwimpact map --surface {} --x {} --y {} --quantity {}",
-            self.surface.name, self.x, self.y, self.quantity
-        );
+        let mut c = format!("gwimpact map --surface {}", self.surface.name);
+        if let Some(f) = &self.surfaces_file {
+            c.push_str(&format!(" --surfaces {f}"));
+        }
+        c.push_str(&format!(
+            " --x {} --y {} --quantity {}",
+            self.x, self.y, self.quantity
+        ));
         let mut flag = |name: &str, value: String| c.push_str(&format!(" --{name} {value}"));
         match self.quantity {
             Quantity::VCrit => {

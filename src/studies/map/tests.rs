@@ -18,6 +18,7 @@ fn spec(x: &str, y: &str) -> MapSpec {
         v_hi: 1.0,
         rel_tol: 1e-6,
         engine: Engine::Ode,
+        surfaces_file: None,
     }
 }
 
