@@ -69,8 +69,11 @@ pub struct ExactRun {
 }
 
 /// How a stroke ends.
+/// How a stroke ends.
 enum End {
+    /// KE = 0 at this h (a reversal or the stick point)
     Root(f64),
+    /// reached h0 moving out, with this KE
     Reached(f64),
 }
 
@@ -397,20 +400,7 @@ pub fn solve(scene: &Scene, velocity: f64) -> Result<ExactRun> {
 /// The exact solution in dimensionless units (the scene's own potentials).
 fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32) -> ExactRun {
     let p = scene.preload;
-    let mut branch = Branch::Load;
-    let mut h = scene.h0;
-    let mut ke = 0.5 * v_in * v_in;
-    let mut reversals = 0;
-    let mut h_min = f64::NAN;
-    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| ExactRun {
-        outcome,
-        v_out,
-        e: v_out / v_in,
-        h_min,
-        reversals,
-        h_final,
-    };
-    loop {
+    let stroke = |branch, h, ke, _h_m, stop| {
         let (e_start, _) = energy.eval(h, branch);
         let path = Path {
             energy,
@@ -420,8 +410,43 @@ fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32
             total: ke + e_start + p * h,
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
         };
+        path.first_end(h, stop)
+    };
+    let forces = |hr, _h_m| {
+        (
+            -energy.eval(hr, Branch::Load).1 - p,
+            -energy.eval(hr, Branch::Unload).1 - p,
+        )
+    };
+    walk_strokes(scene, v_in, max_reversals, stroke, forces)
+}
+
+/// The walk both exact solutions share: from h0 with KE_in on the loading
+/// branch, stroke after stroke. `stroke(branch, h, ke, h_m, stop)` says where
+/// the stroke from h with kinetic energy ke ends (`stop`: h0 on an outward
+/// stroke); at each root the stick rule takes `forces(h, h_m)` = (f_load - p,
+/// f_unload - p); h_m is the deepest root so far (the elastic-plastic laws'
+/// history, infinite before the first).
+fn walk_strokes(
+    scene: &Dimless,
+    v_in: f64,
+    max_reversals: u32,
+    mut stroke: impl FnMut(Branch, f64, f64, f64, Option<f64>) -> End,
+    forces: impl Fn(f64, f64) -> (f64, f64),
+) -> ExactRun {
+    let (mut branch, mut h, mut ke) = (Branch::Load, scene.h0, 0.5 * v_in * v_in);
+    let (mut reversals, mut h_min, mut h_m) = (0, f64::NAN, f64::INFINITY);
+    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| ExactRun {
+        outcome,
+        v_out,
+        e: v_out / v_in,
+        h_min,
+        reversals,
+        h_final,
+    };
+    loop {
         let stop = (branch == Branch::Unload).then_some(scene.h0);
-        match path.first_end(h, stop) {
+        match stroke(branch, h, ke, h_m, stop) {
             End::Reached(ke_out) => {
                 return finish(
                     Outcome::Rebound,
@@ -436,8 +461,8 @@ fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32
                 if reversals == 1 {
                     h_min = hr;
                 }
-                let f_load = -energy.eval(hr, Branch::Load).1 - p;
-                let f_unload = -energy.eval(hr, Branch::Unload).1 - p;
+                h_m = h_m.min(hr);
+                let (f_load, f_unload) = forces(hr, h_m);
                 branch = if f_unload > 0.0 {
                     Branch::Unload
                 } else if f_load < 0.0 {

@@ -19,8 +19,7 @@
 //! Nothing here shares the ODE's time stepping; the force law is shared
 //! (its correction is checked against adaptive quadrature on its own).
 
-use super::ExactRun;
-use crate::dynamics::results::Outcome;
+use super::{End, ExactRun, walk_strokes};
 use crate::dynamics::scene::Dimless;
 use crate::model::quadrature::gl8;
 use crate::model::{Branch, Contact, ForceLaw};
@@ -35,14 +34,6 @@ struct Stroke<'a> {
     h_m: f64,
     preload: f64,
     dir: f64,
-}
-
-/// How a stroke ends.
-enum End {
-    /// KE = 0 at this h
-    Root(f64),
-    /// reached h0 with this KE
-    Reached(f64),
 }
 
 impl Stroke<'_> {
@@ -162,18 +153,7 @@ pub(super) fn solve_plastic(
     max_reversals: u32,
 ) -> ExactRun {
     let p = scene.preload;
-    let (mut branch, mut h, mut ke) = (Branch::Load, scene.h0, 0.5 * v_in * v_in);
-    let mut h_m = f64::INFINITY;
-    let (mut reversals, mut h_min) = (0, f64::NAN);
-    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| ExactRun {
-        outcome,
-        v_out,
-        e: v_out / v_in,
-        h_min,
-        reversals,
-        h_final,
-    };
-    loop {
+    let stroke = |branch, h, ke, h_m, stop| {
         let stroke = Stroke {
             law,
             branch,
@@ -181,32 +161,13 @@ pub(super) fn solve_plastic(
             preload: p,
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
         };
-        let stop = (branch == Branch::Unload).then_some(scene.h0);
-        match stroke.walk(h, ke, stop) {
-            End::Reached(ke_out) => {
-                let v_out = (2.0 * ke_out).sqrt();
-                return finish(Outcome::Rebound, v_out, h_min, reversals, scene.h0);
-            }
-            End::Root(hr) => {
-                reversals += 1;
-                if reversals == 1 {
-                    h_min = hr;
-                }
-                h_m = h_m.min(hr);
-                let f_load = law.force_at(hr, Branch::Load, h_m) - p;
-                let f_unload = law.force_at(hr, Branch::Unload, h_m) - p;
-                branch = if f_unload > 0.0 {
-                    Branch::Unload
-                } else if f_load < 0.0 {
-                    Branch::Load
-                } else {
-                    return finish(Outcome::Stuck, 0.0, h_min, reversals, hr);
-                };
-                if reversals >= max_reversals {
-                    return finish(Outcome::Captured, 0.0, h_min, reversals, hr);
-                }
-                (h, ke) = (hr, 0.0);
-            }
-        }
-    }
+        stroke.walk(h, ke, stop)
+    };
+    let forces = |hr, h_m| {
+        (
+            law.force_at(hr, Branch::Load, h_m) - p,
+            law.force_at(hr, Branch::Unload, h_m) - p,
+        )
+    };
+    walk_strokes(scene, v_in, max_reversals, stroke, forces)
 }
