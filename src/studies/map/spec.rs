@@ -106,20 +106,28 @@ impl MapSpec {
         }
     }
 
-    /// Checks the scene inputs no axis varies, each in its own range (whether
-    /// they fit the surface is each point's business).
-    fn check_fixed(&self) -> Result<()> {
+    /// The scene's numeric inputs that no axis varies and that are present
+    /// (mass, area, start gap, and damping and preload when given).
+    fn fixed_scene_values(&self) -> Vec<(MapParam, f64)> {
         let s = &self.scene;
-        for (p, v) in [
+        [
             (MapParam::Mass, Some(s.mass)),
             (MapParam::Area, Some(s.area)),
             (MapParam::StartGap, Some(s.start_gap)),
             (MapParam::Damping, s.terms.damping),
             (MapParam::Preload, s.terms.preload),
-        ] {
-            if let (Some(v), false) = (v, self.varies(p)) {
-                p.check(v)?;
-            }
+        ]
+        .into_iter()
+        .filter_map(|(p, v)| v.filter(|_| !self.varies(p)).map(|v| (p, v)))
+        .collect()
+    }
+
+    /// Checks the scene inputs no axis varies, each in its own range (whether
+    /// they fit the surface is each point's business).
+    fn check_fixed(&self) -> Result<()> {
+        let s = &self.scene;
+        for (p, v) in self.fixed_scene_values() {
+            p.check(v)?;
         }
         if let Some(t) = s.max_time {
             positive(Param::MaxTime, t)?;
@@ -254,16 +262,8 @@ impl MapSpec {
         }
         flag("engine", self.engine.to_string());
         let s = &self.scene;
-        for (p, v) in [
-            (MapParam::Mass, Some(s.mass)),
-            (MapParam::Area, Some(s.area)),
-            (MapParam::StartGap, Some(s.start_gap)),
-            (MapParam::Damping, s.terms.damping),
-            (MapParam::Preload, s.terms.preload),
-        ] {
-            if let (Some(v), false) = (v, self.varies(p)) {
-                flag(p.param().flag(), show(v));
-            }
+        for (p, v) in self.fixed_scene_values() {
+            flag(p.param().flag(), show(v));
         }
         flag("contact", s.contact.to_string());
         if s.asperity != crate::model::Asperity::Elastic {
