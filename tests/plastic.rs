@@ -280,7 +280,7 @@ fn the_quasi_static_plastic_work_is_the_impacts() {
         ..rough()
     };
     let sc = scene(&r, gw(Asperity::KogutEtsion, false));
-    let law = plastic_law(&r, Asperity::KogutEtsion);
+    let law = plastic_law(&r, Asperity::KogutEtsion).unwrap();
     let joules = sc.spec().area * r.k * r.sigma;
     for v in [1.0, 3.0] {
         let i = impact(&sc, v, None).unwrap();
@@ -291,5 +291,9 @@ fn the_quasi_static_plastic_work_is_the_impacts() {
             "{v}: impact {dynamic:e} J, W_p*(h_min) {quasi:e} J"
         );
     }
-    assert_eq!(plastic_work(&plastic_law(&r, Asperity::Elastic), -3.0), 0.0);
+    assert_eq!(
+        plastic_work(&plastic_law(&r, Asperity::Elastic).unwrap(), -3.0),
+        0.0
+    );
+    assert!(plastic_law(&r, Asperity::Thornton).is_err());
 }

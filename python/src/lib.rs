@@ -36,7 +36,7 @@ use gwimpact::model::quasi_static::{check_h, grid, works};
 use gwimpact::output::rows::{
     ImpactRow, SceneColumns, ThresholdRow, WorkPrecisionRow, curves_rows, trace_rows, with_scene,
 };
-use gwimpact::studies::sweep::{MAX_POINTS, sweep_each};
+use gwimpact::studies::sweep::{MAX_POINTS, sweep_by};
 use gwimpact::studies::threshold::{Termination, check};
 use gwimpact::studies::work_precision::{check_repeats, measure};
 use gwimpact::{Solver, impact, load_surfaces};
@@ -195,11 +195,7 @@ fn sweep<'py>(
         let mut rows = Vec::with_capacity(vs.len() * scenes.len());
         let mut warnings = Vec::new();
         for scene in &scenes {
-            let mut impacts = Vec::with_capacity(vs.len());
-            sweep_each(scene, &vs, engine, stop, |r| {
-                impacts.push(r.clone());
-                Ok(())
-            })?;
+            let impacts = sweep_by(scene, &vs, engine, stop)?;
             let past_yield = impacts
                 .iter()
                 .filter(|r| r.losses.is_none() && r.yield_check.is_significant())

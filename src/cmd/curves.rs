@@ -2,7 +2,7 @@
 
 use super::flags::{AsperityArg, Format, SurfaceSource, check_outputs, check_svg, parse_list};
 use clap::Args;
-use gwimpact::error::{Error, Param, Result};
+use gwimpact::error::{Param, Result};
 use gwimpact::model::Asperity;
 use gwimpact::model::Works;
 use gwimpact::model::quasi_static::{check_h, grid, plastic_law, plastic_work, works};
@@ -62,27 +62,22 @@ pub fn run(a: CurvesArgs) -> Result<()> {
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_svg(a.plot.as_deref())?;
     let asperity = a.asperity.law();
-    if asperity == Asperity::Thornton {
-        return Err(Error::invalid(
-            Param::Asperity,
-            asperity,
-            "is the single sphere's law; the curves are the GW ensemble's: use kogut-etsion",
-        ));
-    }
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
     let curves: Vec<(String, Vec<Works>)> = chosen
         .iter()
         .map(|s| {
             let g = s.groups();
-            let law = (asperity != Asperity::Elastic).then(|| plastic_law(s, asperity));
+            let law = (asperity != Asperity::Elastic)
+                .then(|| plastic_law(s, asperity))
+                .transpose()?;
             let at = |h: f64| Works {
                 wp: law.as_ref().map(|l| plastic_work(l, h)),
                 ..works(&g, h)
             };
-            (s.name.clone(), hs.par_iter().map(|&h| at(h)).collect())
+            Ok((s.name.clone(), hs.par_iter().map(|&h| at(h)).collect()))
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let figure = a
         .plot
         .as_ref()

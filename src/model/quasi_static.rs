@@ -108,11 +108,20 @@ pub fn works(g: &Groups, h: f64) -> Works {
 pub const PLASTIC_TOP: f64 = 40.0;
 
 /// The GW force law of `surface` with `asperity` (its adhesion on when gamma > 0),
-/// for [`plastic_work`].
-pub fn plastic_law(surface: &Surface, asperity: Asperity) -> ForceLaw {
+/// for [`plastic_work`]; Thornton's law is the single sphere's and is refused.
+pub fn plastic_law(surface: &Surface, asperity: Asperity) -> Result<ForceLaw> {
+    if asperity == Asperity::Thornton {
+        return Err(Error::invalid(
+            Param::Asperity,
+            asperity,
+            "is the single sphere's law; the curves are the GW ensemble's: use kogut-etsion",
+        ));
+    }
     let g = surface.groups();
-    ForceLaw::new(Contact::Gw, Coefficients::gw(g.a0, g.r0, g.b0, g.eps0))
-        .with_plastic(Plastic::new(asperity, surface))
+    Ok(
+        ForceLaw::new(Contact::Gw, Coefficients::gw(g.a0, g.r0, g.b0, g.eps0))
+            .with_plastic(Plastic::new(asperity, surface)),
+    )
 }
 
 /// W_p*(h) in units of A_n K sigma: the plastic work of a quasi-static load to

@@ -57,8 +57,18 @@ pub const CHUNK: usize = 4096;
 /// Simulates `scene` at every speed in `velocities`; `monitor` sees each
 /// finished impact and can stop the sweep (the result is then `Err(Interrupted)`).
 pub fn sweep(scene: &Scene, velocities: &[f64], monitor: &dyn Monitor) -> Result<Vec<Impact>> {
+    sweep_by(scene, velocities, Engine::Ode, monitor)
+}
+
+/// As [`sweep`], each impact by `engine`.
+pub fn sweep_by(
+    scene: &Scene,
+    velocities: &[f64],
+    engine: Engine,
+    monitor: &dyn Monitor,
+) -> Result<Vec<Impact>> {
     let mut out = Vec::with_capacity(velocities.len());
-    sweep_each(scene, velocities, Engine::Ode, monitor, |r| {
+    sweep_each(scene, velocities, engine, monitor, |r| {
         out.push(r.clone());
         Ok(())
     })?;
