@@ -168,6 +168,19 @@ fn plastic(c: &mut Criterion) {
         c.bench_function(&format!("plastic/gw rough {law} {v} m/s"), |b| {
             b.iter(|| black_box(impact(&s, black_box(v), None).unwrap()))
         });
+        if v == 1.0 {
+            // the first impact of a scene: every table piece it visits is built
+            let mut group = c.benchmark_group("plastic");
+            group.sample_size(10);
+            group.bench_function(format!("gw rough {law} {v} m/s incl. table build"), |b| {
+                b.iter_batched(
+                    || Scene::new(&rough, &spec).unwrap(),
+                    |s| black_box(impact(&s, black_box(v), None).unwrap()),
+                    BatchSize::PerIteration,
+                )
+            });
+            group.finish();
+        }
     }
     for law in [Asperity::Elastic, Asperity::Thornton] {
         let spec = SceneSpec {

@@ -104,12 +104,7 @@ impl Grid {
         let w = (self.hi - self.lo) / self.pieces as f64;
         let m = self.degree + 1;
         let mid = self.lo + (i as f64 + 0.5) * w;
-        (0..m)
-            .map(|j| {
-                let t = (std::f64::consts::PI * (j as f64 + 0.5) / m as f64).cos();
-                mid + 0.5 * w * t
-            })
-            .collect()
+        (0..m).map(|j| mid + 0.5 * w * point(j, m)).collect()
     }
 }
 
@@ -192,32 +187,13 @@ impl ChebyshevTable {
         self.pieces[i].get_or_init(|| self.coefficients(&f))
     }
 
-    /// The coefficients of a piece from the function at its nodes t_j (m = d + 1):
-    /// a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0 halved, then c = sum_k a_k T_k.
+    /// The piece interpolating `f`, its values at the piece's nodes.
     fn coefficients(&self, f: &[f64]) -> Piece {
-        let m = self.stride;
-        assert_eq!(f.len(), m, "one value per node");
-        let mut coeffs = [0.0; MAX_TERMS];
-        for (k, basis_k) in chebyshev_monomials(self.grid.degree).iter().enumerate() {
-            let mut a: f64 = f
-                .iter()
-                .enumerate()
-                .map(|(j, fj)| {
-                    fj * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / m as f64).cos()
-                })
-                .sum::<f64>()
-                * 2.0
-                / m as f64;
-            if k == 0 {
-                a *= 0.5;
-            }
-            for (p, b) in basis_k.iter().enumerate() {
-                coeffs[p] += a * b;
-            }
-        }
+        assert_eq!(f.len(), self.stride, "one value per node");
+        let c = monomials(f);
         Piece {
-            c: coeffs,
-            tail: Tail::of(&coeffs[..m]),
+            c,
+            tail: Tail::of(&c[..self.stride]),
         }
     }
 
@@ -276,6 +252,56 @@ impl ChebyshevTable {
             sum += anti(i, t1) - anti(i, t0);
         }
         sum * self.half_width
+    }
+}
+
+/// The Chebyshev point t_j = cos(pi (j + 1/2)/m) of m (j < m).
+pub fn point(j: usize, m: usize) -> f64 {
+    (std::f64::consts::PI * (j as f64 + 0.5) / m as f64).cos()
+}
+
+/// The monomial coefficients c_0..c_d (d + 1 = m = `f.len()` <= [`MAX_TERMS`]) of
+/// the polynomial through the values f_j at the Chebyshev points
+/// t_j = cos(pi (j + 1/2)/m): a_k = (2/m) sum_j f_j cos(pi k (j + 1/2)/m), a_0
+/// halved, then c = sum_k a_k T_k. The cosines and the T_k's monomials are
+/// computed once per process for each m.
+pub fn monomials(f: &[f64]) -> [f64; MAX_TERMS] {
+    let m = f.len();
+    assert!((1..=MAX_TERMS).contains(&m), "1 to {MAX_TERMS} values");
+    static TRANSFORMS: [OnceLock<Transform>; MAX_TERMS] = [const { OnceLock::new() }; MAX_TERMS];
+    let tr = TRANSFORMS[m - 1].get_or_init(|| Transform::new(m));
+    let mut coeffs = [0.0; MAX_TERMS];
+    for (k, (basis_k, cos_k)) in tr.basis.iter().zip(&tr.cos).enumerate() {
+        let mut a: f64 = f.iter().zip(cos_k).map(|(fj, c)| fj * c).sum::<f64>() * 2.0 / m as f64;
+        if k == 0 {
+            a *= 0.5;
+        }
+        for (p, b) in basis_k.iter().enumerate() {
+            coeffs[p] += a * b;
+        }
+    }
+    coeffs
+}
+
+/// The cosines cos(pi k (j + 1/2)/m) and the monomials of T_0..T_(m-1).
+struct Transform {
+    cos: Vec<Vec<f64>>,
+    basis: Vec<Vec<f64>>,
+}
+
+impl Transform {
+    fn new(m: usize) -> Transform {
+        let cos = (0..m)
+            .map(|k| {
+                (0..m)
+                    .map(|j| (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / m as f64).cos())
+                    .collect()
+            })
+            .collect();
+        Transform {
+            cos,
+            basis: chebyshev_monomials(m - 1),
+        }
     }
 }
 

@@ -25,7 +25,9 @@ use super::chebyshev::ChebyshevTable;
 use super::gw::{self, Adhesion};
 use super::gw_tables::{self, LoadUnload};
 use super::plastic::Plastic;
+use super::plastic_table::CorrectionTable;
 use super::quadrature::{composite, gl8};
+use std::sync::Arc;
 
 /// Which branch of the force law acts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -100,6 +102,8 @@ pub struct ForceLaw {
     tables: Option<LoadUnload>,
     /// the yielding asperity law (`None`: elastic; see `plastic_force`)
     plastic: Option<Plastic>,
+    /// GW with a yielding law: the table of its correction, shared by clones
+    correction: Option<Arc<CorrectionTable>>,
 }
 
 impl ForceLaw {
@@ -111,17 +115,30 @@ impl ForceLaw {
             coef,
             tables,
             plastic: None,
+            correction: None,
         }
     }
 
     /// The same law with yielding asperities (`None`: elastic).
     pub fn with_plastic(self, plastic: Option<Plastic>) -> ForceLaw {
-        ForceLaw { plastic, ..self }
+        let correction = plastic
+            .filter(|_| self.contact == Contact::Gw)
+            .map(|p| Arc::new(CorrectionTable::new(p, self.coef)));
+        ForceLaw {
+            plastic,
+            correction,
+            ..self
+        }
     }
 
     /// The yielding asperity law, if any.
     pub fn plastic(&self) -> Option<&Plastic> {
         self.plastic.as_ref()
+    }
+
+    /// The table of the GW elastic-plastic correction, if the law has one.
+    pub(super) fn correction_table(&self) -> Option<&CorrectionTable> {
+        self.correction.as_deref()
     }
 
     /// f_load(h).

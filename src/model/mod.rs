@@ -7,7 +7,8 @@
 //! potentials E_load, E_unload (the exact solution's own tables)                 energy.rs
 //! the paper's quasi-static works W_d*, W_l*, W_r*, e_paper                      quasi_static.rs
 //! onset of yield (CEB delta_c) at the deepest approach                          validity.rs
-//! elastic-plastic asperities (Kogut-Etsion, Thornton) with their history       plastic.rs
+//! elastic-plastic asperities (Kogut-Etsion, Thornton) with their history       plastic.rs, plastic_force.rs
+//!   the GW ensemble's plastic correction, by quadrature and tabulated          plastic_correction.rs, plastic_table.rs
 //! ```
 //! Everything here is dimensionless (h = d / sigma, forces in units of the
 //! scene's force scale) except the surface's raw inputs.
@@ -18,7 +19,9 @@ pub mod force;
 pub mod gw;
 pub mod gw_tables;
 pub mod plastic;
+mod plastic_correction;
 mod plastic_force;
+mod plastic_table;
 pub mod quadrature;
 pub mod quasi_static;
 pub mod surface;

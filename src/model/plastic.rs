@@ -100,9 +100,9 @@ impl Plastic {
     pub fn virgin(&self, d: f64) -> (f64, f64) {
         let dy = self.d_y;
         if d <= dy {
-            return (d.powf(1.5), d);
+            return (pow15(d), d);
         }
-        let p_y = dy.powf(1.5);
+        let p_y = pow15(dy);
         match self.law {
             Asperity::Thornton => {
                 let p = p_y + 1.5 * dy.sqrt() * (d - dy);
@@ -149,7 +149,7 @@ impl Plastic {
     pub fn force(&self, d: f64, d_m: f64) -> (f64, f64) {
         let d_m = d_m.max(d);
         if d_m <= self.d_y {
-            return (d.max(0.0).powf(1.5), 0.0);
+            return (pow15(d.max(0.0)), 0.0);
         }
         if d >= d_m {
             return (self.virgin(d).0, self.residual(d));
@@ -158,8 +158,14 @@ impl Plastic {
         if d <= r {
             return (0.0, r);
         }
-        (self.virgin(d_m).0 * ((d - r) / (d_m - r)).powf(1.5), r)
+        (self.virgin(d_m).0 * pow15((d - r) / (d_m - r)), r)
     }
+}
+
+/// x^1.5 for x >= 0, as x sqrt(x) (a third of the cost of `powf`).
+#[inline]
+pub fn pow15(x: f64) -> f64 {
+    x * x.sqrt()
 }
 
 #[cfg(test)]

@@ -16,22 +16,17 @@
 //! ```
 //! runs only over the asperities that have yielded (d_m > d_y). Where their
 //! weight I_0(s_y) is below [`YIELD_TAIL`] the elastic tables alone are used
-//! and nothing plastic is evaluated. The integral is split where the
-//! integrand is not smooth (s_y, the law's kinks [`Plastic::kinks`], s = h, and
-//! the end of contact on unloading, d = d_r), and each half piece is mapped
-//! by s = end + L t^2 towards its end, which takes the (d - d_r)^1.5 and
-//! (d)^1.5 branch points out, then integrated with 20-point Gauss-Legendre.
+//! and nothing plastic is evaluated. Elsewhere C is read from the scene's
+//! table ([`super::plastic_table`]), or computed by quadrature
+//! ([`super::plastic_correction`]) where the table does not reach.
 
 use super::force::{Branch, Contact, ForceLaw};
-use super::gw::{i0_closed, phi};
 use super::plastic::Plastic;
-use super::quadrature::{composite, gl8, gl20};
+use super::plastic_correction::{self, tail_height};
+use super::quadrature::{composite, gl8};
 
 /// The weight of yielded asperities below which none is counted.
 pub const YIELD_TAIL: f64 = 1e-17;
-
-/// The highest summit height counted [sigma]: phi(10) = 8e-23.
-const S_MAX: f64 = 10.0;
 
 impl ForceLaw {
     /// The force on `branch` at `h` after the deepest approach `h_m`
@@ -71,143 +66,85 @@ impl ForceLaw {
         c.hertz * hertz - c.adhesion * k.g(gap.abs()) - pull
     }
 
-    /// The GW correction C(h; h_m) (module documentation).
+    /// The GW correction C(h; h_m): from its table, or by direct quadrature
+    /// where the table does not reach ([`super::plastic_table`]).
     fn gw_correction(&self, p: &Plastic, h: f64, branch: Branch, h_m: f64) -> f64 {
         let hm = h_m.min(h);
-        let s_y = (hm + p.d_y).max(-S_MAX);
-        if s_y >= S_MAX || i0_closed(s_y) < YIELD_TAIL {
+        if hm + p.d_y >= tail_height() {
             return 0.0;
         }
-        let c = self.coef;
-        let fine = c.kernel.map_or(PANEL, |k| 8.0 * k.eps0);
-        let unload = branch == Branch::Unload && c.kernel.is_some();
-        let integrand = |s: f64| {
-            let d = s - h;
-            let (hertz, d_r) = p.force(d, s - hm);
-            let mut v = c.hertz * (hertz - d.max(0.0).powf(1.5));
-            if let Some(k) = c.kernel {
-                v -= c.adhesion * (k.g((d - d_r).abs()) - k.g(d.abs()));
-            }
-            if unload {
-                let held = |on: bool| if on { 1.0 } else { 0.0 };
-                v -= c.pull_off * (held(d > d_r) - held(d > 0.0));
-            }
-            phi(s) * v
-        };
-        let mut cuts = vec![s_y, S_MAX, h];
-        cuts.extend(p.kinks().iter().map(|w| hm + w * p.d_y));
-        if let Some(s) = contact_end(p, h, hm, s_y) {
-            cuts.push(s);
-        }
-        cuts.retain(|&x| (s_y..=S_MAX).contains(&x));
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        cuts.windows(2)
-            .map(|w| branch_free(w[0], w[1], fine, &integrand))
-            .sum()
+        let unload = branch == Branch::Unload;
+        self.correction_table()
+            .and_then(|t| t.eval(hm, h - hm, unload))
+            .unwrap_or_else(|| plastic_correction::direct(p, &self.coef, h, hm, unload))
     }
 
     /// integral_a^b f(h, branch; h_m) dh (a <= b); `h_m` = `None` is the virgin
-    /// curve (h_m = h at every h). The elastic law: [`ForceLaw::work`].
+    /// curve (h_m = h at every h). The elastic law: [`ForceLaw::work`]. GW:
+    /// the elastic work plus that of the correction, exact on its table.
     pub fn work_at(&self, a: f64, b: f64, branch: Branch, h_m: Option<f64>) -> f64 {
         let Some(p) = self.plastic() else {
             return self.work(a, b, branch);
         };
-        let f = |h: f64| self.force_at(h, branch, h_m.unwrap_or(h));
-        let mut cuts = vec![a, b, 0.0];
-        let deepest = h_m.unwrap_or(a);
-        cuts.extend([deepest, deepest + p.d_y]);
         match self.contact {
+            Contact::Gw => self.work(a, b, branch) + self.correction_work(p, a, b, branch, h_m),
             Contact::Sphere => {
+                let deepest = h_m.unwrap_or(a);
+                let mut cuts = vec![a, b, 0.0, deepest, deepest + p.d_y];
                 cuts.push(self.contact_edge(deepest));
                 cuts.extend(p.kinks().iter().map(|w| -w * p.d_y));
+                graded(cuts, a, b, |h| self.force_at(h, branch, h_m.unwrap_or(h)))
             }
-            Contact::Gw => {}
         }
-        cuts.retain(|&x| (a..=b).contains(&x));
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        cuts.windows(2)
-            .map(|w| {
-                let (x0, x1) = (w[0], w[1]);
-                let mid = 0.5 * (x0 + x1);
-                // panels graded towards both ends of the piece
-                composite(gl8(), x0, mid, |u| 0.5 * (u - x0) + 1e-9, f)
-                    + composite(gl8(), mid, x1, |u| 0.5 * (x1 - u).max(1e-9), f)
-            })
-            .sum()
+    }
+
+    /// integral_a^b C(h; h_m) dh: along the virgin curve below h_m, one
+    /// stroke at h_m above it; by quadrature where the table does not reach.
+    fn correction_work(
+        &self,
+        p: &Plastic,
+        a: f64,
+        b: f64,
+        branch: Branch,
+        h_m: Option<f64>,
+    ) -> f64 {
+        let table = self.correction_table();
+        let unload = branch == Branch::Unload;
+        let split = h_m.map_or(b, |m| m.clamp(a, b));
+        let c = |h: f64| self.gw_correction(p, h, branch, h_m.unwrap_or(h));
+        let virgin = table
+            .and_then(|t| t.virgin_integral(a, split, unload))
+            .unwrap_or_else(|| graded(vec![a, split], a, split, c));
+        let stroke = match h_m {
+            Some(m) if split < b => table
+                .and_then(|t| t.stroke_integral(m, split - m, b - m, unload))
+                .unwrap_or_else(|| {
+                    let breaks = table.map(|t| t.breaks()).unwrap_or_default();
+                    let cuts = [split, b].into_iter().chain(breaks.iter().map(|u| m + u));
+                    graded(cuts.collect(), split, b, c)
+                }),
+            _ => 0.0,
+        };
+        virgin + stroke
     }
 }
 
-/// The summit height where unloading contact ends at h after h_m: the root
-/// of q(s) = (s - h) - d_r(s - h_m) above `s_y` (q rises with s), if any.
-fn contact_end(p: &Plastic, h: f64, hm: f64, s_y: f64) -> Option<f64> {
-    let q = |s: f64| (s - h) - p.residual(s - hm);
-    let (mut a, mut b) = (s_y, S_MAX);
-    let (mut qa, mut qb) = (q(a), q(b));
-    if qa >= 0.0 || qb <= 0.0 {
-        return None;
-    }
-    // Illinois regula falsi: superlinear, keeps the bracket
-    let mut side = 0;
-    for _ in 0..100 {
-        let s = (a * qb - b * qa) / (qb - qa);
-        let qs = q(s);
-        if qs == 0.0 || (b - a) <= 1e-15 * (1.0 + s.abs()) {
-            return Some(s);
-        }
-        if qs < 0.0 {
-            (a, qa) = (s, qs);
-            if side == -1 {
-                qb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, qb) = (s, qs);
-            if side == 1 {
-                qa *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    Some(0.5 * (a + b))
-}
-
-/// Widest panel of the summit-height integrals [sigma]: phi changes by at
-/// most e^-(s+1/2) across one, which 20 Gauss-Legendre points resolve.
-const PANEL: f64 = 0.5;
-
-/// integral_x0^x1 f, 20-point Gauss-Legendre on panels graded towards both
-/// ends: the end panels `fine` wide (8 eps0: the LJ kernel changes on the
-/// scale eps0 next to a cut; no grading while that exceeds [`PANEL`]) and
-/// mapped by s = end +- L t^2 (removes a (s - end)^k branch point), then
-/// doubling up to [`PANEL`]. Against adaptive quadrature: 1.8e-13 of the force
-/// scale with the grading, 7.8e-12 without it (sigma = 50 nm, eps0 = 0.008).
-fn branch_free(x0: f64, x1: f64, fine: f64, f: &impl Fn(f64) -> f64) -> f64 {
-    if x1 <= x0 {
-        return 0.0;
-    }
-    let half = 0.5 * (x1 - x0);
-    let end = fine.clamp(1e-3, PANEL).min(half);
-    let rule = gl20();
-    let mut sum = 0.0;
-    for (x, wt) in rule.nodes.iter().zip(&rule.weights) {
-        // t on [0, 1] (weight wt / 2), s = end +- w t^2, ds = 2 w t dt
-        let t = 0.5 * (x + 1.0);
-        sum += end * t * wt * (f(x0 + end * t * t) + f(x1 - end * t * t));
-    }
-    // graded panels from each end inwards, meeting in the middle
-    let (mut lo, mut hi, mut w) = (x0 + end, x1 - end, end);
-    while hi - lo > 1e-15 * (1.0 + x1.abs()) {
-        w = (2.0 * w).min(PANEL);
-        if hi - lo <= 2.0 * w {
-            sum += rule.panel(lo, hi, &mut |s| f(s));
-            break;
-        }
-        sum += rule.panel(lo, lo + w, &mut |s| f(s)) + rule.panel(hi - w, hi, &mut |s| f(s));
-        (lo, hi) = (lo + w, hi - w);
-    }
-    sum
+/// integral_a^b f, split at the `cuts` inside [a, b] (where f is not
+/// smooth), each piece on 8-point Gauss-Legendre panels graded
+/// geometrically towards both of its ends.
+fn graded(mut cuts: Vec<f64>, a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
+    cuts.extend([a, b]);
+    cuts.retain(|&x| (a..=b).contains(&x));
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    cuts.windows(2)
+        .map(|w| {
+            let (x0, x1) = (w[0], w[1]);
+            let mid = 0.5 * (x0 + x1);
+            composite(gl8(), x0, mid, |u| 0.5 * (u - x0) + 1e-9, &f)
+                + composite(gl8(), mid, x1, |u| 0.5 * (x1 - u).max(1e-9), &f)
+        })
+        .sum()
 }
 
 #[cfg(test)]
@@ -215,6 +152,7 @@ mod tests {
     use super::*;
     use crate::input::parse_surfaces;
     use crate::model::Asperity;
+    use crate::model::gw::{i0_closed, phi};
     use crate::model::quadrature::GaussLegendre;
     use crate::{Scene, SceneSpec};
 
@@ -343,6 +281,100 @@ mod tests {
             }
         }
         eprintln!("worst |C - C_brute| / force scale = {worst:.2e}");
+    }
+
+    /// The table against direct quadrature of the correction's definition,
+    /// over the range impacts visit: h_m from -6 to where nothing yields,
+    /// u from 0 to 60, on a grid offset from the table's pieces and at points
+    /// beside each break in u, on the three surfaces of the test above.
+    #[test]
+    fn the_correction_table_matches_direct_quadrature() {
+        let base = rough();
+        let surfaces = [
+            base.clone(),
+            crate::Surface {
+                sigma: 5e-8,
+                ..base.clone()
+            },
+            crate::Surface {
+                sigma: 2e-8,
+                y: 1e9,
+                ..base.clone()
+            },
+        ];
+        let mut worst: f64 = 0.0;
+        for s in &surfaces {
+            let l = law_of(s, Asperity::KogutEtsion);
+            let p = *l.plastic().unwrap();
+            let table = l.correction_table().unwrap();
+            let scale = l.coef.hertz.max(l.coef.adhesion);
+            let mut us: Vec<f64> = (0..200).map(|k| 0.3 * k as f64 + 0.0137).collect();
+            for w in p.kinks() {
+                let z = w * p.d_y;
+                for q in [
+                    z,
+                    z - p.residual(z * (1.0 + 1e-12)),
+                    z - p.residual(z * (1.0 - 1e-12)),
+                ] {
+                    us.extend(
+                        [q - 1e-3, q - 1e-7, q + 1e-7, q + 1e-3]
+                            .iter()
+                            .filter(|&&u| u >= 0.0),
+                    );
+                }
+            }
+            for k in 0..=60 {
+                let h_m = -6.0 + 0.2137 * k as f64;
+                if i0_closed(h_m + p.d_y) < YIELD_TAIL {
+                    break;
+                }
+                for &u in &us {
+                    for unload in [false, true] {
+                        let Some(got) = table.eval(h_m, u, unload) else {
+                            continue;
+                        };
+                        let want = plastic_correction::direct(&p, &l.coef, h_m + u, h_m, unload);
+                        let err = (got - want).abs() / scale;
+                        worst = worst.max(err);
+                        assert!(
+                            err <= 1e-11,
+                            "sigma {} h_m {h_m} u {u} unload {unload}: {got} vs {want}",
+                            s.sigma
+                        );
+                    }
+                }
+            }
+        }
+        eprintln!("worst |C_table - C_direct| / force scale = {worst:.2e}");
+    }
+
+    /// The works read exactly from the table (virgin curve, one stroke)
+    /// against Gauss-Legendre quadrature of the force itself, cut at the
+    /// correction's breaks.
+    #[test]
+    fn the_works_on_the_table_match_quadrature_of_the_force() {
+        let l = law(Asperity::KogutEtsion);
+        let breaks = l.correction_table().unwrap().breaks();
+        let scale = l.coef.hertz.max(l.coef.adhesion);
+        let (h_m, top) = (-2.7, 8.0);
+        let mut worst: f64 = 0.0;
+        for (a, b, branch, deepest) in [
+            (h_m, top, Branch::Load, None),
+            (h_m, top, Branch::Unload, Some(h_m)),
+            (h_m, top, Branch::Load, Some(h_m)),
+            (-4.0, 1.0, Branch::Unload, Some(h_m)),
+        ] {
+            let f = |h: f64| l.force_at(h, branch, deepest.unwrap_or(h));
+            let cuts = breaks.iter().map(|u| h_m + u).chain([0.0, h_m]).collect();
+            let want = graded(cuts, a, b, f);
+            let got = l.work_at(a, b, branch, deepest);
+            worst = worst.max((got - want).abs() / (scale * (b - a)));
+            assert!(
+                (got - want).abs() <= 1e-11 * scale * (b - a),
+                "{a} {b} {branch}: {got} vs {want}"
+            );
+        }
+        eprintln!("worst |W_table - W_quadrature| / (force scale x range) = {worst:.2e}");
     }
 
     /// The history: deeper than h_m the force is the virgin curve's, and it is
