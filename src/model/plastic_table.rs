@@ -211,7 +211,7 @@ impl CorrectionTable {
     #[inline]
     fn locate_h(&self, h_m: f64) -> Option<(usize, f64)> {
         let x = (h_m - self.h_lo) / H_WIDTH;
-        if !(x >= 0.0 && x <= self.h_pieces as f64) {
+        if self.h_pieces == 0 || !(x >= 0.0 && x <= self.h_pieces as f64) {
             return None;
         }
         let i = (x as usize).min(self.h_pieces - 1);
