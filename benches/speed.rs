@@ -46,7 +46,7 @@ fn force(c: &mut Criterion) {
             black_box(law.unload(black_box(hs[k])))
         })
     });
-    c.bench_function("force/f_load past the table (h = -120, series)", |b| {
+    c.bench_function("force/f_load deep in contact (h = -120)", |b| {
         b.iter(|| black_box(law.load(black_box(-120.0))))
     });
 }

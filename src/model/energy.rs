@@ -10,7 +10,7 @@
 //! the tables and for the sphere, from the closed forms of [`ForceLaw`].
 
 use super::chebyshev::ChebyshevTable;
-use super::force::{Branch, Contact, ForceLaw};
+use super::force::{Branch, Contact, ForceLaw, branch_table};
 use super::gw_tables::{self, LoadUnload};
 use std::sync::Arc;
 
@@ -19,31 +19,35 @@ use std::sync::Arc;
 pub struct Energy {
     law: Arc<ForceLaw>,
     tables: Option<LoadUnload>,
+    /// the same deep in contact ([`gw_tables::FAR_GRID`])
+    far: Option<LoadUnload>,
 }
 
 impl Energy {
     /// The potential of `law`: tables for GW (built here), closed forms for the sphere.
     pub fn new(law: Arc<ForceLaw>) -> Energy {
-        let tables = (law.contact == Contact::Gw).then(|| gw_tables::potential(&law.coef));
-        Energy { law, tables }
+        let gw = law.contact == Contact::Gw;
+        let tables = gw.then(|| gw_tables::potential(&law.coef));
+        let far = gw.then(|| gw_tables::potential_far(&law.coef));
+        Energy { law, tables, far }
     }
 
     /// The table of E on `branch` (GW only; the load table serves both
     /// branches without adhesion). [`Energy::eval`] reads it where it covers h.
     pub fn table(&self, branch: Branch) -> Option<&ChebyshevTable> {
-        let (load, unload) = self.tables.as_ref()?;
-        Some(match (branch, unload) {
-            (Branch::Unload, Some(u)) => u,
-            _ => load,
-        })
+        branch_table(&self.tables, branch)
     }
 
-    /// E on `branch` and dE/dh (= -f).
+    /// E on `branch` and dE/dh (= -f): from the tables (main, then far), else
+    /// the closed forms.
     pub fn eval(&self, h: f64, branch: Branch) -> (f64, f64) {
-        if let Some(table) = self.table(branch)
-            && table.covers(h)
+        for table in [self.table(branch), branch_table(&self.far, branch)]
+            .into_iter()
+            .flatten()
         {
-            return table.eval_with_derivative(h);
+            if table.covers(h) {
+                return table.eval_with_derivative(h);
+            }
         }
         let law = &self.law;
         let mut e = law.energy_load_direct(h);

@@ -15,9 +15,10 @@
 //! ```
 //! Work done on the slider from a to b is E(a) - E(b).
 //!
-//! The GW force is read from Chebyshev tables on [-40, 40] (per surface, each
-//! piece built on first use, [`super::gw_tables`]); outside it the asymptotic
-//! series of [`super::gw`] are evaluated directly. The potential is [`super::energy`].
+//! The GW force is read from Chebyshev tables on [-40, 40] and, deep in
+//! contact, on [-1000, -40] (per surface, each piece built on first use,
+//! [`super::gw_tables`]); beyond them the asymptotic series of [`super::gw`]
+//! are evaluated directly. The potential is [`super::energy`].
 //! With elastic-plastic asperities the force also depends on the deepest
 //! approach so far ([`ForceLaw::force_at`], `plastic_force.rs`).
 
@@ -100,6 +101,8 @@ pub struct ForceLaw {
     pub coef: Coefficients,
     /// GW only: f_load and f_unload tables (f_unload absent without adhesion).
     tables: Option<LoadUnload>,
+    /// GW only: the same deep in contact ([`gw_tables::FAR_GRID`]).
+    far: Option<LoadUnload>,
     /// the yielding asperity law (`None`: elastic; see `plastic_force`)
     plastic: Option<Plastic>,
     /// GW with a yielding law: the table of its correction, shared by clones
@@ -110,10 +113,12 @@ impl ForceLaw {
     /// The force law (for GW with its tables, whose pieces are built as they are used).
     pub fn new(contact: Contact, coef: Coefficients) -> ForceLaw {
         let tables = (contact == Contact::Gw).then(|| gw_tables::force(&coef));
+        let far = (contact == Contact::Gw).then(|| gw_tables::force_far(&coef));
         ForceLaw {
             contact,
             coef,
             tables,
+            far,
             plastic: None,
             correction: None,
         }
@@ -146,7 +151,7 @@ impl ForceLaw {
     pub fn load(&self, h: f64) -> f64 {
         match &self.tables {
             Some((t, _)) if t.covers(h) => t.eval(h),
-            _ => self.load_direct(h),
+            _ => self.outside_tables(h, Branch::Load),
         }
     }
 
@@ -156,7 +161,19 @@ impl ForceLaw {
         match &self.tables {
             Some((t, None)) if t.covers(h) => t.eval(h),
             Some((_, Some(t))) if t.covers(h) => t.eval(h),
-            _ => self.load_direct(h) - self.pull_off_direct(h),
+            _ => self.outside_tables(h, Branch::Unload),
+        }
+    }
+
+    /// The force beyond the main tables: from the far tables deep in
+    /// contact, else from the closed forms.
+    fn outside_tables(&self, h: f64, branch: Branch) -> f64 {
+        match branch_table(&self.far, branch) {
+            Some(t) if t.covers(h) => t.eval(h),
+            _ => match branch {
+                Branch::Load => self.load_direct(h),
+                Branch::Unload => self.load_direct(h) - self.pull_off_direct(h),
+            },
         }
     }
 
@@ -169,22 +186,25 @@ impl ForceLaw {
         }
     }
 
-    /// integral_a^b f(h, branch) dh (a <= b): exact on the table's polynomial
-    /// pieces, Gauss-Legendre (8 points, panels graded as |h|/8) on the
-    /// asymptotic sides; the closed antiderivative for the sphere.
+    /// integral_a^b f(h, branch) dh (a <= b): exact on the tables' polynomial
+    /// pieces (main and far), Gauss-Legendre (8 points, panels graded as
+    /// |h|/8) beyond them; the closed antiderivative for the sphere.
     pub fn work(&self, a: f64, b: f64, branch: Branch) -> f64 {
-        let table: &ChebyshevTable = match (&self.tables, branch) {
-            (None, _) => {
-                let e = |h| match branch {
-                    Branch::Load => self.energy_load_direct(h),
-                    Branch::Unload => self.energy_load_direct(h) - self.pull_off_work_direct(h),
-                };
-                return e(a) - e(b);
-            }
-            (Some((_, Some(u))), Branch::Unload) => u,
-            (Some((t, _)), _) => t,
+        let (Some(table), Some(far)) = (
+            branch_table(&self.tables, branch),
+            branch_table(&self.far, branch),
+        ) else {
+            let e = |h| match branch {
+                Branch::Load => self.energy_load_direct(h),
+                Branch::Unload => self.energy_load_direct(h) - self.pull_off_work_direct(h),
+            };
+            return e(a) - e(b);
         };
-        let (lo, hi) = table.range();
+        let exact = |t: &ChebyshevTable| {
+            let (lo, hi) = t.range();
+            t.integral(a.max(lo), b.min(hi))
+        };
+        let (lo, hi) = (far.range().0, table.range().1);
         let outside = |x: f64, y: f64| {
             if y <= x {
                 return 0.0;
@@ -197,7 +217,7 @@ impl ForceLaw {
                 |h| self.force(h, branch),
             )
         };
-        outside(a, b.min(lo)) + table.integral(a.max(lo), b.min(hi)) + outside(a.max(hi), b)
+        outside(a, b.min(lo)) + exact(far) + exact(table) + outside(a.max(hi), b)
     }
 
     /// f_load from its definition (quadrature or series for GW; closed form for the sphere).
@@ -260,4 +280,14 @@ impl ForceLaw {
     pub fn has_pull_off(&self) -> bool {
         self.coef.kernel.is_some() && self.coef.pull_off > 0.0
     }
+}
+
+/// The table of `branch` in a load/unload pair (the load table serves both
+/// without adhesion).
+pub(super) fn branch_table(tables: &Option<LoadUnload>, branch: Branch) -> Option<&ChebyshevTable> {
+    let (load, unload) = tables.as_ref()?;
+    Some(match (branch, unload) {
+        (Branch::Unload, Some(u)) => u,
+        _ => load,
+    })
 }

@@ -13,7 +13,9 @@
 //! convolutions G and Psi once per table pair (shared by its load and unload
 //! tables). Threads that need the same piece at once (a parallel sweep) share
 //! its nodes; each computes its nodes by plain sequential code and never waits
-//! on rayon work.
+//! on rayon work. Deep in contact, on [`FAR_GRID`] (h in [-1000, -40], pieces
+//! of width 8), far tables interpolate the closed-form series, whose node
+//! values cost no quadrature, so fast impacts read tables too.
 
 use super::chebyshev::{ChebyshevTable, Grid};
 use super::force::Coefficients;
@@ -32,6 +34,17 @@ pub const TABLE_GRID: Grid = Grid {
     lo: -ASYMPTOTIC_H,
     hi: ASYMPTOTIC_H,
     pieces: PIECES,
+    degree: NODES - 1,
+};
+
+/// The grid of the far tables, deep in contact where the closed forms are
+/// asymptotic series: h in [-1000, -40], pieces of width 8, degree 13 (the
+/// quantities are analytic there on the scale |h|: the nearest singularity,
+/// near h = 0, is at least 40 away from a piece of half-width 4).
+pub const FAR_GRID: Grid = Grid {
+    lo: -1000.0,
+    hi: -ASYMPTOTIC_H,
+    pieces: 120,
     degree: NODES - 1,
 };
 
@@ -109,28 +122,61 @@ static I25: Universal = Universal {
 
 /// The tables of f_load and f_unload.
 pub fn force(c: &Coefficients) -> LoadUnload {
-    tables(
-        c,
-        Quantity {
-            i_n: &I15,
-            n_div: 1.0,
-            conv: Adhesion::big_g,
-            i_pull: &I0,
-        },
-    )
+    tables(c, FORCE)
 }
 
 /// The tables of E_load and E_unload.
 pub fn potential(c: &Coefficients) -> LoadUnload {
-    tables(
-        c,
-        Quantity {
-            i_n: &I25,
-            n_div: 2.5,
-            conv: Adhesion::psi,
-            i_pull: &I1,
-        },
-    )
+    tables(c, POTENTIAL)
+}
+
+/// The far tables ([`FAR_GRID`]) of f_load and f_unload.
+pub fn force_far(c: &Coefficients) -> LoadUnload {
+    far_tables(c, FORCE)
+}
+
+/// The far tables ([`FAR_GRID`]) of E_load and E_unload.
+pub fn potential_far(c: &Coefficients) -> LoadUnload {
+    far_tables(c, POTENTIAL)
+}
+
+/// The quantity of the force tables.
+const FORCE: Quantity = Quantity {
+    i_n: &I15,
+    n_div: 1.0,
+    conv: Adhesion::big_g,
+    i_pull: &I0,
+};
+
+/// The quantity of the potential tables.
+const POTENTIAL: Quantity = Quantity {
+    i_n: &I25,
+    n_div: 2.5,
+    conv: Adhesion::psi,
+    i_pull: &I1,
+};
+
+/// The far tables of a quantity: node values from its closed forms (the
+/// series of [`gw`]), each piece built on first use.
+fn far_tables(c: &Coefficients, q: Quantity) -> LoadUnload {
+    let c = *c;
+    let value = move |h: f64, unload: bool| {
+        let mut v = c.hertz * gw::i_n(q.i_n.n, h) / q.n_div;
+        if let Some(a) = c.kernel {
+            v -= c.adhesion * (q.conv)(&a, h);
+            if unload {
+                v -= c.pull_off * gw::i_n(q.i_pull.n, h);
+            }
+        }
+        v
+    };
+    let table = move |unload: bool| {
+        ChebyshevTable::new(FAR_GRID, move |i| {
+            let nodes = FAR_GRID.piece_nodes(i);
+            nodes.into_iter().map(|h| value(h, unload)).collect()
+        })
+    };
+    (table(false), c.kernel.map(|_| table(true)))
 }
 
 /// A GW quantity `hertz * I_n / n_div - adhesion * conv + (unload only) - pull_off * I_pull`.
