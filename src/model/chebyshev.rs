@@ -82,6 +82,22 @@ impl Tail {
 struct Piece {
     c: [f64; MAX_TERMS],
     tail: Tail,
+    /// the antiderivative's coefficients c_k / (k + 1) (times t once more)
+    anti: [f64; MAX_TERMS],
+    /// the antiderivative from t = -1 to 1
+    full: f64,
+}
+
+impl Piece {
+    /// sum_k c_k t^(k+1) / (k + 1) over the first `terms` coefficients.
+    #[inline]
+    fn antiderivative(&self, terms: usize, t: f64) -> f64 {
+        let mut acc = 0.0;
+        for &a in self.anti[..terms].iter().rev() {
+            acc = acc * t + a;
+        }
+        acc * t
+    }
 }
 
 /// The layout of a table: range, number of pieces and degree.
@@ -191,10 +207,19 @@ impl ChebyshevTable {
     fn coefficients(&self, f: &[f64]) -> Piece {
         assert_eq!(f.len(), self.stride, "one value per node");
         let c = monomials(f);
-        Piece {
+        let mut anti = [0.0; MAX_TERMS];
+        for (k, (a, ck)) in anti.iter_mut().zip(&c).enumerate().take(self.stride) {
+            *a = ck / (k as f64 + 1.0);
+        }
+        let mut piece = Piece {
             c,
             tail: Tail::of(&c[..self.stride]),
-        }
+            anti,
+            full: 0.0,
+        };
+        piece.full =
+            piece.antiderivative(self.stride, 1.0) - piece.antiderivative(self.stride, -1.0);
+        piece
     }
 
     /// p(h); only meaningful when `covers(h)`.
@@ -238,18 +263,16 @@ impl ChebyshevTable {
         }
         let (ia, ta) = self.locate(a);
         let (ib, tb) = self.locate(b);
-        let anti = |i: usize, t: f64| {
-            let mut acc = 0.0;
-            for (k, &ck) in self.piece(i).iter().enumerate().rev() {
-                acc = acc * t + ck / (k as f64 + 1.0);
-            }
-            acc * t
-        };
+        let anti = |i: usize, t: f64| self.built(i).antiderivative(self.stride, t);
         let mut sum = 0.0;
         for i in ia..=ib {
-            let t0 = if i == ia { ta } else { -1.0 };
-            let t1 = if i == ib { tb } else { 1.0 };
-            sum += anti(i, t1) - anti(i, t0);
+            sum += if i != ia && i != ib {
+                self.built(i).full
+            } else {
+                let t0 = if i == ia { ta } else { -1.0 };
+                let t1 = if i == ib { tb } else { 1.0 };
+                anti(i, t1) - anti(i, t0)
+            };
         }
         sum * self.half_width
     }
