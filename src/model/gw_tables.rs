@@ -20,6 +20,7 @@
 use super::chebyshev::{ChebyshevTable, Grid};
 use super::force::Coefficients;
 use super::gw::{self, ASYMPTOTIC_H, Adhesion};
+use super::gw_universal;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
@@ -90,34 +91,38 @@ impl NodeCache {
     }
 }
 
-/// A universal GW integral I_n at the nodes, computed once per process.
+/// A universal GW integral I_n at the nodes, stored ([`gw_universal`]: the
+/// values `gw::i_n` gives, generated once and checked bit for bit by a
+/// unit test below), so no process pays their quadrature.
 struct Universal {
     n: f64,
-    cache: NodeCache,
+    values: &'static [f64; gw_universal::LEN],
 }
 
 impl Universal {
     /// I_n at the nodes of piece i.
     fn piece(&self, i: usize) -> Vec<f64> {
-        self.cache.piece(i, |h| gw::i_n(self.n, h))
+        self.values[i * NODES..(i + 1) * NODES].to_vec()
     }
 }
 
+const _: () = assert!(gw_universal::LEN == PIECES * NODES, "one value per node");
+
 static I0: Universal = Universal {
     n: 0.0,
-    cache: NodeCache::new(),
+    values: &gw_universal::I0,
 };
 static I1: Universal = Universal {
     n: 1.0,
-    cache: NodeCache::new(),
+    values: &gw_universal::I1,
 };
 static I15: Universal = Universal {
     n: 1.5,
-    cache: NodeCache::new(),
+    values: &gw_universal::I15,
 };
 static I25: Universal = Universal {
     n: 2.5,
-    cache: NodeCache::new(),
+    values: &gw_universal::I25,
 };
 
 /// The tables of f_load and f_unload.
@@ -269,4 +274,29 @@ fn shared_conv(force: bool, eps0: f64) -> Arc<NodeCache> {
     map.entry((force, eps0.to_bits()))
         .or_insert_with(|| Arc::new(NodeCache::new()))
         .clone()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The stored universal values are exactly what `gw::i_n` computes at the
+    /// nodes (if it changes, regenerate them: `examples/universal_nodes.rs`).
+    #[test]
+    fn the_stored_universal_values_are_what_i_n_computes() {
+        for u in [&I0, &I1, &I15, &I25] {
+            for i in 0..PIECES {
+                for (j, h) in TABLE_GRID.piece_nodes(i).into_iter().enumerate() {
+                    let want = gw::i_n(u.n, h);
+                    let got = u.values[i * NODES + j];
+                    assert_eq!(
+                        got.to_bits(),
+                        want.to_bits(),
+                        "I_{} at h = {h}: {got} vs {want}",
+                        u.n
+                    );
+                }
+            }
+        }
+    }
 }

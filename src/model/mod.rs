@@ -18,6 +18,7 @@ pub mod energy;
 pub mod force;
 pub mod gw;
 pub mod gw_tables;
+mod gw_universal;
 pub mod plastic;
 mod plastic_correction;
 mod plastic_force;
