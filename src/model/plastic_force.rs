@@ -163,6 +163,25 @@ mod tests {
         parse_surfaces("rough", text).unwrap().remove(0)
     }
 
+    /// The 5 nm surface (eps0 = 0.08), one rougher still (sigma = 50 nm, eps0
+    /// = 0.008: the LJ kernel is narrow against the panels) and one at 20 nm
+    /// with a softer yield (Y = 1 GPa).
+    fn rougher_surfaces() -> [crate::Surface; 3] {
+        let base = rough();
+        [
+            base.clone(),
+            crate::Surface {
+                sigma: 5e-8,
+                ..base.clone()
+            },
+            crate::Surface {
+                sigma: 2e-8,
+                y: 1e9,
+                ..base
+            },
+        ]
+    }
+
     fn law_of(surface: &crate::Surface, asperity: Asperity) -> ForceLaw {
         let spec = SceneSpec {
             asperity,
@@ -240,19 +259,7 @@ mod tests {
     /// kernel is narrow against the panels) and with a softer yield.
     #[test]
     fn the_gw_correction_matches_brute_force_quadrature() {
-        let base = rough();
-        let surfaces = [
-            base.clone(),
-            crate::Surface {
-                sigma: 5e-8,
-                ..base.clone()
-            },
-            crate::Surface {
-                sigma: 2e-8,
-                y: 1e9,
-                ..base.clone()
-            },
-        ];
+        let surfaces = rougher_surfaces();
         let points = [
             (-2.7, -2.7),
             (-1.0, -2.7),
@@ -289,19 +296,7 @@ mod tests {
     /// beside each break in u, on the three surfaces of the test above.
     #[test]
     fn the_correction_table_matches_direct_quadrature() {
-        let base = rough();
-        let surfaces = [
-            base.clone(),
-            crate::Surface {
-                sigma: 5e-8,
-                ..base.clone()
-            },
-            crate::Surface {
-                sigma: 2e-8,
-                y: 1e9,
-                ..base.clone()
-            },
-        ];
+        let surfaces = rougher_surfaces();
         let mut worst: f64 = 0.0;
         for s in &surfaces {
             let l = law_of(s, Asperity::KogutEtsion);
