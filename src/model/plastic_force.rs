@@ -119,7 +119,7 @@ impl ForceLaw {
             Some(m) if split < b => table
                 .and_then(|t| t.stroke_integral(m, split - m, b - m, unload))
                 .unwrap_or_else(|| {
-                    let breaks = table.map(|t| t.breaks()).unwrap_or_default();
+                    let breaks = table.map(|t| t.breaks(m)).unwrap_or_default();
                     let cuts = [split, b].into_iter().chain(breaks.iter().map(|u| m + u));
                     graded(cuts.collect(), split, b, c)
                 }),
@@ -291,51 +291,74 @@ mod tests {
     }
 
     /// The table against direct quadrature of the correction's definition,
-    /// over the range impacts visit: h_m from -6 to where nothing yields,
-    /// u from 0 to 60, on a grid offset from the table's pieces and at points
-    /// beside each break in u, on the three surfaces of the test above.
+    /// over the range impacts visit: h_m from -6 to where nothing yields and
+    /// two deep rows (-15.3, -40.7), u from 0 to 30 on a grid offset from the
+    /// pieces and beside each of the row's breaks; on the three surfaces of
+    /// the test above and on softer (Y = 1e8 and 3e7 Pa) and rougher (sigma =
+    /// 1 um) ones, each with and without adhesion. The table promises 1e-10 of
+    /// the force scale; its interpolants converge like 5.8^-15 (every piece at
+    /// least its width from a singularity, module `plastic_table`): checked to
+    /// 1e-11.
     #[test]
     fn the_correction_table_matches_direct_quadrature() {
-        let surfaces = rougher_surfaces();
+        let base = rough();
+        let mut surfaces = rougher_surfaces().to_vec();
+        surfaces.extend([
+            crate::Surface {
+                y: 1e8,
+                ..base.clone()
+            },
+            crate::Surface {
+                y: 3e7,
+                ..base.clone()
+            },
+            crate::Surface {
+                sigma: 1e-6,
+                ..base
+            },
+        ]);
         let mut worst: f64 = 0.0;
         for s in &surfaces {
-            let l = law_of(s, Asperity::KogutEtsion);
-            let p = *l.plastic().unwrap();
-            let table = l.correction_table().unwrap();
-            let scale = l.coef.hertz.max(l.coef.adhesion);
-            let mut us: Vec<f64> = (0..200).map(|k| 0.3 * k as f64 + 0.0137).collect();
-            for w in p.kinks() {
-                let z = w * p.d_y;
-                for q in [
-                    z,
-                    z - p.residual(z * (1.0 + 1e-12)),
-                    z - p.residual(z * (1.0 - 1e-12)),
-                ] {
-                    us.extend(
-                        [q - 1e-3, q - 1e-7, q + 1e-7, q + 1e-3]
-                            .iter()
-                            .filter(|&&u| u >= 0.0),
-                    );
-                }
-            }
-            for k in 0..=60 {
-                let h_m = -6.0 + 0.2137 * k as f64;
-                if i0_closed(h_m + p.d_y) < YIELD_TAIL {
-                    break;
-                }
-                for &u in &us {
-                    for unload in [false, true] {
-                        let Some(got) = table.eval(h_m, u, unload) else {
-                            continue;
-                        };
-                        let want = plastic_correction::direct(&p, &l.coef, h_m + u, h_m, unload);
-                        let err = (got - want).abs() / scale;
-                        worst = worst.max(err);
-                        assert!(
-                            err <= 1e-11,
-                            "sigma {} h_m {h_m} u {u} unload {unload}: {got} vs {want}",
-                            s.sigma
+            for adhesion in [true, false] {
+                let spec = SceneSpec {
+                    asperity: Asperity::KogutEtsion,
+                    start_gap: 8.0 * s.sigma,
+                    adhesion,
+                    ..SceneSpec::default()
+                };
+                let l = Scene::new(s, &spec).unwrap().law().clone();
+                let p = *l.plastic().unwrap();
+                let table = l.correction_table().unwrap();
+                let scale = l.coef.hertz.max(l.coef.adhesion);
+                let h_ms = (0..=35)
+                    .map(|k| -6.0 + 0.4137 * k as f64)
+                    .chain([-15.3, -40.7]);
+                for h_m in h_ms {
+                    if i0_closed(h_m + p.d_y) < YIELD_TAIL {
+                        continue;
+                    }
+                    let mut us: Vec<f64> = (0..100).map(|k| 0.3 * k as f64 + 0.0137).collect();
+                    for q in table.breaks(h_m) {
+                        us.extend(
+                            [q - 1e-3, q - 1e-7, q + 1e-7, q + 1e-3]
+                                .iter()
+                                .filter(|&&u| u >= 0.0),
                         );
+                    }
+                    for &u in &us {
+                        for unload in [false, true] {
+                            let got = table.eval(h_m, u, unload).expect("inside the table");
+                            let want =
+                                plastic_correction::direct(&p, &l.coef, h_m + u, h_m, unload);
+                            let err = (got - want).abs() / scale;
+                            worst = worst.max(err);
+                            assert!(
+                                err <= 1e-11,
+                                "sigma {} Y {} adhesion {adhesion} h_m {h_m} u {u} unload {unload}: {got} vs {want}",
+                                s.sigma,
+                                s.y
+                            );
+                        }
                     }
                 }
             }
@@ -349,7 +372,7 @@ mod tests {
     #[test]
     fn the_works_on_the_table_match_quadrature_of_the_force() {
         let l = law(Asperity::KogutEtsion);
-        let breaks = l.correction_table().unwrap().breaks();
+        let breaks = l.correction_table().unwrap().breaks(-2.7);
         let scale = l.coef.hertz.max(l.coef.adhesion);
         let (h_m, top) = (-2.7, 8.0);
         let mut worst: f64 = 0.0;

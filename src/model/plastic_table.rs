@@ -1,27 +1,32 @@
 //! A table of the GW elastic-plastic correction C(h_m, u), u = h - h_m
-//! ([`super::plastic_correction`]), per scene, each cell built on first use.
+//! ([`super::plastic_correction`]), per scene, each row and cell built on
+//! first use.
 //!
 //! C is entire in h_m (h_m enters only through phi(h_m + z)), so the h_m
-//! direction is cut into equal pieces of width 1 on [-S_MAX, H_top], where
+//! direction is cut into rows of width 1 on [-1000, H_top], where
 //! H_top = s_tail - d_y and I_0(s_tail) = YIELD_TAIL (above it nothing has
-//! yielded and C is not evaluated). In u, C is smooth except where a point
-//! where F(z, u) is not smooth in z crosses one that is fixed: the edge of
-//! the elastic tip (z = u) or of the flattened one (z - d_r(z) = u) meets a
-//! kink z = w d_y of the law. So u is cut at
+//! yielded and C is not evaluated). A row's yielded summits lie in
+//! z in [z_lo, z_hi] = [max(d_y, -S_MAX - b), S_MAX - a] (h_m in [a, b]).
+//! In u, C is smooth except where a point where F(z, u) is not smooth in z
+//! crosses one that is fixed: the edge of the elastic tip (z = u) or of the
+//! flattened one (q(z) = u, q(z) = z - d_r(z)) meets a kink z_k = w d_y of the
+//! law inside [z_lo, z_hi]. So each row cuts u at
 //! ```text
-//! u_b in {0} U {w d_y, q(w d_y -), q(w d_y +)},   q(z) = z - d_r(z),  w in kinks
+//! u_b in {0} U {z_k, q(z_k -), q(z_k +)},   z_k in [z_lo, z_hi]
 //! ```
-//! (those below 2 S_MAX = 20, the widest z range of a cell), and on each
-//! side of a break C is a smooth function plus terms (u - u_b)^(k/2). The
-//! pieces next to a break are mapped by u = u_b + L t^2, which makes those
-//! terms polynomials in t, and are `fine` wide (the LJ kernel's width eps0
-//! sets the scale of C next to a break where d_r jumps); widths then double
-//! up to [`PANEL`] away from the breaks, and beyond u = 20 (no summit in
-//! contact, only the adhesion tail) up to u = [`U_TOP`] each piece is as
-//! wide as its distance from 0. Every piece is at least its own width away
-//! from the next break, so the degree-15 interpolants converge alike.
+//! and on each side of a break C is a smooth function plus terms
+//! (u - u_b)^(k/2). The pieces next to a break are mapped by u = u_b + L t^2,
+//! which makes those terms polynomials in t. Widths: `fine` next to a break
+//! (2 eps0 with adhesion: the LJ kernel sets the scale where d_r jumps),
+//! doubling away from it up to [`PANEL`], and never wider than
+//! [`KAPPA`] q'(z_e) where the flattened tip's edge z_e = q^-1(u) lies in the
+//! row: C follows phi(h_m + z_e), which changes on the scale 1 in z and so on
+//! the scale q' in u (q' falls like sqrt(d_y / z) past full plasticity). Past
+//! u = z_hi no yielded summit is in contact and only the adhesion tail is
+//! left: there each piece is as wide as its distance from 0, on to
+//! [`U_TOP`] + |a|.
 //!
-//! A cell (one h_m piece x one u piece) holds the tensor-product interpolant
+//! A cell (one row x one u piece) holds the tensor-product interpolant
 //! through C at 16 x 16 Chebyshev nodes, as monomials in both local
 //! variables, for loading and (with adhesion) unloading. Its node values
 //! come from one set of summit-height nodes per u node, summed with
@@ -36,13 +41,21 @@ use std::sync::OnceLock;
 /// Nodes per direction of a cell (degree 15).
 const N: usize = MAX_TERMS;
 
-/// Width of the h_m pieces [sigma].
+/// Width of the h_m rows [sigma].
 const H_WIDTH: f64 = 1.0;
 
-/// Widest u piece below u = 20 [sigma].
-const PANEL: f64 = 1.0;
+/// The deepest h_m tabulated (that of the far force tables).
+const H_LO: f64 = -1000.0;
 
-/// Where the u pieces end; beyond it C is evaluated directly.
+/// Widest u piece where a yielded summit is in contact [sigma].
+const PANEL: f64 = 0.5;
+
+/// The widest u piece where the flattened tip's edge is in the row, in units
+/// of q'(z_e) (module documentation).
+const KAPPA: f64 = 0.5;
+
+/// A row's u pieces end at U_TOP + |a| or beyond; past that C is evaluated
+/// directly.
 pub const U_TOP: f64 = 1280.0;
 
 /// How the local variable t in [-1, 1] of a u piece [lo, hi] maps to u.
@@ -92,63 +105,67 @@ struct Cell {
     unload: Option<Box<[f64; N * N]>>,
 }
 
+/// One h_m row: its u pieces and their cells.
+struct Row {
+    u_pieces: Vec<UPiece>,
+    cells: Box<[OnceLock<Cell>]>,
+}
+
 /// The correction table of one scene (module documentation).
 pub struct CorrectionTable {
     law: Plastic,
     coef: Coefficients,
-    /// lower end of the h_m range and its number of pieces
-    h_lo: f64,
+    /// number of h_m rows from [`H_LO`]
     h_pieces: usize,
     /// above this h_m nothing has yielded: s_tail - d_y
     h_top: f64,
-    u_pieces: Vec<UPiece>,
-    /// cells[i * u_pieces.len() + j]: h_m piece i, u piece j
-    cells: Box<[OnceLock<Cell>]>,
+    /// the width of a u piece next to a break, at most
+    fine: f64,
+    rows: Box<[OnceLock<Row>]>,
 }
 
 impl std::fmt::Debug for CorrectionTable {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        let built = self.cells.iter().filter(|c| c.get().is_some()).count();
+        let rows = self.rows.iter().filter_map(|r| r.get());
+        let built: usize = rows
+            .map(|r| r.cells.iter().filter(|c| c.get().is_some()).count())
+            .sum();
         f.debug_struct("CorrectionTable")
             .field("h_pieces", &self.h_pieces)
-            .field("u_pieces", &self.u_pieces.len())
-            .field("built", &built)
+            .field("built cells", &built)
             .finish()
     }
 }
 
 impl CorrectionTable {
-    /// The table of `law` with coefficients `coef`; no cell is built yet.
+    /// The table of `law` with coefficients `coef`; nothing is built yet.
     pub fn new(law: Plastic, coef: Coefficients) -> CorrectionTable {
-        let h_lo = -S_MAX;
         let h_top = tail_height() - law.d_y;
-        let h_pieces = ((h_top - h_lo) / H_WIDTH).ceil().max(0.0) as usize;
-        let fine = coef.kernel.map_or(PANEL, |k| (FINE * k.eps0).min(PANEL));
-        let u_pieces = u_pieces(&breaks(&law), fine);
-        let cells = (0..h_pieces * u_pieces.len())
-            .map(|_| OnceLock::new())
-            .collect();
+        let h_pieces = ((h_top - H_LO) / H_WIDTH).ceil().max(0.0) as usize;
+        let fine = coef
+            .kernel
+            .map_or(FINE_MAX, |k| (FINE * k.eps0).min(FINE_MAX));
         CorrectionTable {
             law,
             coef,
-            h_lo,
             h_pieces,
             h_top,
-            u_pieces,
-            cells,
+            fine,
+            rows: (0..h_pieces).map(|_| OnceLock::new()).collect(),
         }
     }
 
     /// C(h_m, u) on `unload`ing or loading, or `None` outside the table
-    /// (h_m below -S_MAX or above the top piece, u beyond [`U_TOP`]).
+    /// (h_m below -1000 or above the top row, u past the row's last piece).
     #[inline]
     pub fn eval(&self, h_m: f64, u: f64, unload: bool) -> Option<f64> {
         let (i, t_h) = self.locate_h(h_m)?;
-        if !(0.0..U_TOP).contains(&u) {
+        let row = self.row(i);
+        if !(u >= 0.0 && u < row.u_pieces.last()?.hi) {
             return None;
         }
-        let j = self.u_pieces.partition_point(|p| p.hi <= u);
-        let t_u = self.u_pieces[j].local(u);
+        let j = row.u_pieces.partition_point(|p| p.hi <= u);
+        let t_u = row.u_pieces[j].local(u);
         Some(eval2(self.coefficients(i, j, unload), t_h, t_u))
     }
 
@@ -161,9 +178,9 @@ impl CorrectionTable {
         }
         let (i0, t0) = self.locate_h(a)?;
         let (i1, t1) = self.locate_h(b)?;
-        let t_u = self.u_pieces[0].local(0.0);
         let mut sum = 0.0;
         for i in i0..=i1 {
+            let t_u = self.row(i).u_pieces[0].local(0.0);
             let p = collapse_u(self.coefficients(i, 0, unload), t_u);
             let lo = if i == i0 { t0 } else { -1.0 };
             let hi = if i == i1 { t1 } else { 1.0 };
@@ -181,12 +198,13 @@ impl CorrectionTable {
             return Some(0.0);
         }
         let (i, t_h) = self.locate_h(h_m)?;
-        if u1 >= U_TOP {
+        let row = self.row(i);
+        if u1 >= row.u_pieces.last()?.hi {
             return None;
         }
-        let first = self.u_pieces.partition_point(|p| p.hi <= u0);
+        let first = row.u_pieces.partition_point(|p| p.hi <= u0);
         let mut sum = 0.0;
-        for (j, piece) in self.u_pieces.iter().enumerate().skip(first) {
+        for (j, piece) in row.u_pieces.iter().enumerate().skip(first) {
             if piece.lo >= u1 {
                 break;
             }
@@ -202,15 +220,22 @@ impl CorrectionTable {
         Some(sum)
     }
 
-    /// The u breaks (ascending, 0 first): where C is not smooth in u.
-    pub fn breaks(&self) -> Vec<f64> {
-        breaks(&self.law)
+    /// The u breaks (ascending, 0 first) after the deepest approach h_m:
+    /// where C(h_m, .) is not smooth.
+    pub fn breaks(&self, h_m: f64) -> Vec<f64> {
+        let (z_lo, z_hi) = self.z_range(h_m, h_m);
+        breaks(&self.law, z_lo, z_hi)
     }
 
-    /// The h_m piece of `h_m` and its local variable, if inside the table.
+    /// The yielded summits' z range for deepest approaches in [a, b].
+    fn z_range(&self, a: f64, b: f64) -> (f64, f64) {
+        (self.law.d_y.max(-S_MAX - b), S_MAX - a)
+    }
+
+    /// The h_m row of `h_m` and its local variable, if inside the table.
     #[inline]
     fn locate_h(&self, h_m: f64) -> Option<(usize, f64)> {
-        let x = (h_m - self.h_lo) / H_WIDTH;
+        let x = (h_m - H_LO) / H_WIDTH;
         if self.h_pieces == 0 || !(x >= 0.0 && x <= self.h_pieces as f64) {
             return None;
         }
@@ -218,33 +243,68 @@ impl CorrectionTable {
         Some((i, 2.0 * (x - i as f64) - 1.0))
     }
 
+    /// Row i (built on first use): its u pieces, no cell yet.
+    #[inline]
+    fn row(&self, i: usize) -> &Row {
+        self.rows[i].get_or_init(|| {
+            let a = H_LO + i as f64 * H_WIDTH;
+            let (z_lo, z_hi) = self.z_range(a, a + H_WIDTH);
+            let cap = |u0: f64, u1: f64| self.width_cap(u0, u1, z_lo, z_hi);
+            let u_pieces = u_pieces(
+                &breaks(&self.law, z_lo, z_hi),
+                z_hi,
+                a.abs(),
+                self.fine,
+                &cap,
+            );
+            let cells = (0..u_pieces.len()).map(|_| OnceLock::new()).collect();
+            Row { u_pieces, cells }
+        })
+    }
+
+    /// The widest u piece over [u0, u1]: [`KAPPA`] q'(z_e) where the
+    /// flattened tip's edge z_e (q(z_e) = u) lies in [z_lo, z_hi] for some u
+    /// of the piece, else [`PANEL`]. Within a piece the edge stays in one fit
+    /// (the breaks are at the fits' ends), where q' falls with z, so the
+    /// smallest q' is at the piece's upper end clipped to the edge's range
+    /// [q(z_lo), q(z_hi)]; q' is the smaller one-sided difference there.
+    fn width_cap(&self, u0: f64, u1: f64, z_lo: f64, z_hi: f64) -> f64 {
+        let q = |z: f64| z - self.law.residual(z);
+        let (q_lo, q_hi) = (q(z_lo), q(z_hi));
+        if u1.max(u0) < q_lo || u0.min(u1) > q_hi {
+            return PANEL;
+        }
+        let u = u0.max(u1).clamp(q_lo, q_hi);
+        let z = inverse(&q, u, z_lo, z_hi).unwrap_or(z_hi);
+        let dz = 1e-6 * (1.0 + z.abs());
+        let slope = ((q(z + dz) - q(z)) / dz).min((q(z) - q(z - dz)) / dz);
+        (KAPPA * slope).clamp(1e-6, PANEL)
+    }
+
     /// The interpolant of cell (i, j) on the branch asked (built on first use).
     #[inline]
     fn coefficients(&self, i: usize, j: usize, unload: bool) -> &[f64; N * N] {
-        let cell = self.cells[i * self.u_pieces.len() + j].get_or_init(|| self.build(i, j));
+        let row = self.row(i);
+        let cell = row.cells[j].get_or_init(|| self.build(i, &row.u_pieces[j]));
         match (&cell.unload, unload) {
             (Some(c), true) => c,
             _ => &cell.load,
         }
     }
 
-    /// The cell of h_m piece i and u piece j, from C at its nodes.
+    /// The cell of h_m row i and u piece `piece`, from C at its nodes.
     #[cold]
     #[inline(never)]
-    fn build(&self, i: usize, j: usize) -> Cell {
-        let (a, b) = (
-            self.h_lo + i as f64 * H_WIDTH,
-            self.h_lo + (i + 1) as f64 * H_WIDTH,
-        );
+    fn build(&self, i: usize, piece: &UPiece) -> Cell {
+        let a = H_LO + i as f64 * H_WIDTH;
         let hs: Vec<f64> = (0..N)
             .map(|k| a + 0.5 * H_WIDTH * (point(k, N) + 1.0))
             .collect();
-        // z range: every summit that has yielded for some h_m of the piece
-        let (z_lo, z_hi) = (self.law.d_y.max(-S_MAX - b), S_MAX - a);
+        let (z_lo, z_hi) = self.z_range(a, a + H_WIDTH);
         let with_unload = self.coef.kernel.is_some();
         let (mut load, mut unload) = ([[0.0; N]; N], [[0.0; N]; N]);
         for l in 0..N {
-            let u = self.u_pieces[j].at(point(l, N));
+            let u = piece.at(point(l, N));
             let q = nodes(&self.law, &self.coef, u, z_lo, z_hi);
             for (k, &h_m) in hs.iter().enumerate() {
                 (load[k][l], unload[k][l]) = q.at(h_m);
@@ -257,77 +317,138 @@ impl CorrectionTable {
     }
 }
 
-/// The first u piece's width in units of eps0 (module documentation).
+/// The u piece next to a break is at most this many eps0 wide...
 const FINE: f64 = 2.0;
 
-/// The u breaks of the law below 2 S_MAX, ascending, 0 first.
-fn breaks(law: &Plastic) -> Vec<f64> {
+/// ... and at most this wide [sigma] (where d_r jumps, at w = 6 and 110, C
+/// changes fast on both sides of the two breaks q(z_k -+)).
+const FINE_MAX: f64 = 0.125;
+
+/// The u breaks of a row whose yielded summits lie in [z_lo, z_hi],
+/// ascending, 0 first: for each kink z_k of the law in that range, z_k and
+/// q(z_k -+), q(z) = z - d_r(z) (module documentation).
+fn breaks(law: &Plastic, z_lo: f64, z_hi: f64) -> Vec<f64> {
     let q = |z: f64| z - law.residual(z);
     let mut b = vec![0.0];
     for w in law.kinks() {
         let z = w * law.d_y;
-        b.extend([z, q(z * (1.0 - 1e-12)), q(z * (1.0 + 1e-12))]);
+        if (z_lo..=z_hi).contains(&z) {
+            b.extend([z, q(z * (1.0 - 1e-12)), q(z * (1.0 + 1e-12))]);
+        }
     }
-    b.retain(|&x| (0.0..2.0 * S_MAX).contains(&x));
+    b.retain(|&x| x >= 0.0);
     b.sort_by(f64::total_cmp);
     // merge breaks closer than rounding (q = z wherever d_r = 0)
     b.dedup_by(|x, y| (*x - *y).abs() <= 1e-9 * (1.0 + y.abs()));
     b
 }
 
-/// The u pieces between consecutive `breaks` and on to [`U_TOP`]: graded from
-/// each break, `fine` wide next to it (mapped towards it), doubling up to
-/// [`PANEL`]; from the last break on to 20 graded from that break only;
-/// beyond 20, each piece as wide as its distance from 0.
-fn u_pieces(breaks: &[f64], fine: f64) -> Vec<UPiece> {
-    let smooth = 2.0 * S_MAX;
-    let piece = |lo: f64, hi: f64, map: Map| UPiece { lo, hi, map };
+/// The root z in [lo, hi] of q(z) = u for a rising q (regula falsi,
+/// Illinois), if q crosses u there; at a jump of q over u, the jump.
+fn inverse(q: &impl Fn(f64) -> f64, u: f64, lo: f64, hi: f64) -> Option<f64> {
+    let (mut a, mut b) = (lo, hi);
+    let (mut qa, mut qb) = (q(a) - u, q(b) - u);
+    if qa > 0.0 || qb < 0.0 || hi <= lo {
+        return None;
+    }
+    let mut side = 0;
+    for _ in 0..100 {
+        // a width cap needs no more than six digits
+        if qa == 0.0 || (b - a) <= 1e-8 * (1.0 + b.abs()) {
+            break;
+        }
+        let z = (a * qb - b * qa) / (qb - qa);
+        let qz = q(z) - u;
+        if qz <= 0.0 {
+            (a, qa) = (z, qz);
+            if side == -1 {
+                qb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, qb) = (z, qz);
+            if side == 1 {
+                qa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Some(a)
+}
+
+/// The u pieces of a row: between consecutive `breaks` graded from both ends,
+/// from the last break on to `smooth` (= z_hi) from that break only, each
+/// next to a break at most `fine` wide (and mapped towards it), widths
+/// doubling away from it, never over `cap(lo, hi)` of the piece; past `smooth`
+/// each piece as wide as its distance from 0, on to [`U_TOP`] + `depth`.
+fn u_pieces(
+    breaks: &[f64],
+    smooth: f64,
+    depth: f64,
+    fine: f64,
+    cap: &impl Fn(f64, f64) -> f64,
+) -> Vec<UPiece> {
     let mut out = Vec::new();
     let mut ends = breaks.to_vec();
-    ends.push(smooth);
-    let last = ends.len() - 2;
+    if smooth > *ends.last().unwrap_or(&0.0) {
+        ends.push(smooth);
+    }
+    let last = ends.len().saturating_sub(2);
     for (n, w) in ends.windows(2).enumerate() {
-        let (mut lo, mut hi) = (w[0], w[1]);
-        let mut width = fine.min(0.5 * (hi - lo));
-        let mut right = Vec::new();
-        let mut map = Map::FromLo;
+        let (x0, x1) = (w[0], w[1]);
         if n == last {
-            // one-sided: the far end is no break
-            while hi - lo > 1.5 * width {
-                out.push(piece(lo, lo + width, map));
-                (lo, map, width) = (lo + width, Map::Linear, (2.0 * width).min(PANEL));
-            }
-            out.push(piece(lo, hi, map));
+            out.extend(graded_side(x0, x1, fine, cap));
             continue;
         }
-        while hi - lo > 2.0 * width {
-            out.push(piece(lo, lo + width, map));
-            right.push(piece(
-                hi - width,
-                hi,
-                if map == Map::FromLo { Map::FromHi } else { map },
-            ));
-            (lo, hi, map, width) = (
-                lo + width,
-                hi - width,
-                Map::Linear,
-                (2.0 * width).min(PANEL),
-            );
-        }
-        // the middle, in two halves (each touches a break if nothing else does)
-        let mid = 0.5 * (lo + hi);
-        let (l, r) = if map == Map::FromLo {
-            (Map::FromLo, Map::FromHi)
-        } else {
-            (map, map)
-        };
-        out.extend([piece(lo, mid, l), piece(mid, hi, r)]);
-        out.extend(right.into_iter().rev());
+        let mid = 0.5 * (x0 + x1);
+        out.extend(graded_side(x0, mid, fine, cap));
+        let mut right = graded_side(x1, mid, fine, cap);
+        right.reverse();
+        out.extend(right);
     }
-    let mut lo = smooth;
-    while lo < U_TOP {
-        out.push(piece(lo, 2.0 * lo, Map::Linear));
+    // smooth = z_hi > d_y > 0, so the doubling starts above 0
+    let mut lo = *ends.last().expect("0 is a break");
+    while lo < U_TOP + depth {
+        out.push(UPiece {
+            lo,
+            hi: 2.0 * lo,
+            map: Map::Linear,
+        });
         lo *= 2.0;
+    }
+    out
+}
+
+/// Pieces from the break `from` towards `to` (either side): the first mapped
+/// towards `from`, at most `fine` wide, then doubling, each no wider than
+/// its `cap`; what is left at the end, up to 1.5 widths, is one
+/// piece or, if wider than one width, two halves.
+fn graded_side(from: f64, to: f64, fine: f64, cap: &impl Fn(f64, f64) -> f64) -> Vec<UPiece> {
+    let dir = if to >= from { 1.0 } else { -1.0 };
+    let piece = |a: f64, b: f64, map: Map| {
+        let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+        UPiece { lo, hi, map }
+    };
+    let near = if dir > 0.0 { Map::FromLo } else { Map::FromHi };
+    let mut out = Vec::new();
+    let (mut pos, mut map) = (from, near);
+    let mut width = fine.min(cap(from, from));
+    while (to - pos).abs() > 1e-12 * (1.0 + to.abs()) {
+        width = width.min(cap(pos, pos + dir * width));
+        let left = (to - pos).abs();
+        if left <= width {
+            out.push(piece(pos, to, map));
+            break;
+        }
+        if left <= 1.5 * width {
+            let half = pos + 0.5 * (to - pos);
+            out.extend([piece(pos, half, map), piece(half, to, Map::Linear)]);
+            break;
+        }
+        out.push(piece(pos, pos + dir * width, map));
+        pos += dir * width;
+        map = Map::Linear;
+        width = (2.0 * width).min(PANEL);
     }
     out
 }
