@@ -173,8 +173,14 @@ impl Adhesion {
             gl20(),
             lo,
             hi,
-            |u| (0.5 * (eps0 + u)).min(0.5),
-            |u| fa(u) * phi(h + u) + fb(u) * phi(h - u),
+            |u| (0.5 * (eps0 + u)).min(1.0),
+            // past |h| = WINDOW the far side's term (phi of |h| + u >= 10) is
+            // below 8e-23 of the near side's and is left out
+            |u| match (a > WINDOW, h > 0.0) {
+                (true, true) => fb(u) * phi(h - u),
+                (true, false) => fa(u) * phi(h + u),
+                _ => fa(u) * phi(h + u) + fb(u) * phi(h - u),
+            },
         )
     }
 
