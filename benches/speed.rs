@@ -63,7 +63,9 @@ fn touch_every_piece(mut f: impl FnMut(f64)) {
 fn tables(c: &mut Criterion) {
     let surface = &builtin_surfaces()[0];
     let spec = SceneSpec::default();
-    // Universal I_n node values are computed once per process: by this scene.
+    // The universal I_n node values are stored, and the eps0-dependent
+    // convolutions are cached per process (computed here, by this scene), so
+    // the builds below time the coefficients from cached node values.
     let s = Scene::new(surface, &spec).unwrap();
     touch_every_piece(|h| {
         black_box((s.law().unload(h), s.energy().eval(h, Branch::Unload)));
