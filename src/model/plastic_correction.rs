@@ -128,18 +128,23 @@ pub fn direct(p: &Plastic, c: &Coefficients, h: f64, h_m: f64, unload: bool) -> 
 /// u: the root of q(z) = (z - u) - d_r(z) in [z_lo, z_hi] (q rises with z),
 /// if any.
 fn contact_end(p: &Plastic, u: f64, z_lo: f64, z_hi: f64) -> Option<f64> {
-    let q = |z: f64| (z - u) - p.residual(z);
-    let (mut a, mut b) = (z_lo, z_hi);
+    rising_root(|z| (z - u) - p.residual(z), z_lo, z_hi, 1e-15)
+}
+
+/// The root of a rising q in (lo, hi), if q changes sign there (at a jump
+/// over 0, the jump), to `tol` relative: Illinois regula falsi (superlinear,
+/// keeps the bracket).
+pub fn rising_root(q: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<f64> {
+    let (mut a, mut b) = (lo, hi);
     let (mut qa, mut qb) = (q(a), q(b));
     if qa >= 0.0 || qb <= 0.0 {
         return None;
     }
-    // Illinois regula falsi: superlinear, keeps the bracket
     let mut side = 0;
     for _ in 0..100 {
         let z = (a * qb - b * qa) / (qb - qa);
         let qz = q(z);
-        if qz == 0.0 || (b - a) <= 1e-15 * (1.0 + z.abs()) {
+        if qz == 0.0 || (b - a) <= tol * (1.0 + z.abs()) {
             return Some(z);
         }
         if qz < 0.0 {

@@ -35,7 +35,7 @@
 use super::chebyshev::{MAX_TERMS, monomials, point};
 use super::force::Coefficients;
 use super::plastic::Plastic;
-use super::plastic_correction::{S_MAX, nodes, tail_height};
+use super::plastic_correction::{S_MAX, nodes, rising_root, tail_height};
 use std::sync::OnceLock;
 
 /// Nodes per direction of a cell (degree 15).
@@ -275,7 +275,9 @@ impl CorrectionTable {
             return PANEL;
         }
         let u = u0.max(u1).clamp(q_lo, q_hi);
-        let z = inverse(&q, u, z_lo, z_hi).unwrap_or(z_hi);
+        // a width cap needs no more than six digits of the edge
+        let edge = rising_root(|z| q(z) - u, z_lo, z_hi, 1e-8);
+        let z = edge.unwrap_or(if u <= q_lo { z_lo } else { z_hi });
         let dz = 1e-6 * (1.0 + z.abs());
         let slope = ((q(z + dz) - q(z)) / dz).min((q(z) - q(z - dz)) / dz);
         (KAPPA * slope).clamp(1e-6, PANEL)
@@ -341,39 +343,6 @@ fn breaks(law: &Plastic, z_lo: f64, z_hi: f64) -> Vec<f64> {
     // merge breaks closer than rounding (q = z wherever d_r = 0)
     b.dedup_by(|x, y| (*x - *y).abs() <= 1e-9 * (1.0 + y.abs()));
     b
-}
-
-/// The root z in [lo, hi] of q(z) = u for a rising q (regula falsi,
-/// Illinois), if q crosses u there; at a jump of q over u, the jump.
-fn inverse(q: &impl Fn(f64) -> f64, u: f64, lo: f64, hi: f64) -> Option<f64> {
-    let (mut a, mut b) = (lo, hi);
-    let (mut qa, mut qb) = (q(a) - u, q(b) - u);
-    if qa > 0.0 || qb < 0.0 || hi <= lo {
-        return None;
-    }
-    let mut side = 0;
-    for _ in 0..100 {
-        // a width cap needs no more than six digits
-        if qa == 0.0 || (b - a) <= 1e-8 * (1.0 + b.abs()) {
-            break;
-        }
-        let z = (a * qb - b * qa) / (qb - qa);
-        let qz = q(z) - u;
-        if qz <= 0.0 {
-            (a, qa) = (z, qz);
-            if side == -1 {
-                qb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, qb) = (z, qz);
-            if side == 1 {
-                qa *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    Some(a)
 }
 
 /// The u pieces of a row: between consecutive `breaks` graded from both ends,
