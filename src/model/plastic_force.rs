@@ -90,8 +90,7 @@ impl ForceLaw {
             Contact::Gw => self.work(a, b, branch) + self.correction_work(p, a, b, branch, h_m),
             Contact::Sphere => {
                 let deepest = h_m.unwrap_or(a);
-                let mut cuts = vec![a, b, 0.0, deepest, deepest + p.d_y];
-                cuts.push(self.contact_edge(deepest));
+                let mut cuts = vec![0.0, deepest, deepest + p.d_y, self.contact_edge(deepest)];
                 cuts.extend(p.kinks().iter().map(|w| -w * p.d_y));
                 graded(cuts, a, b, |h| self.force_at(h, branch, h_m.unwrap_or(h)))
             }
@@ -114,14 +113,13 @@ impl ForceLaw {
         let c = |h: f64| self.gw_correction(p, h, branch, h_m.unwrap_or(h));
         let virgin = table
             .and_then(|t| t.virgin_integral(a, split, unload))
-            .unwrap_or_else(|| graded(vec![a, split], a, split, c));
+            .unwrap_or_else(|| graded(Vec::new(), a, split, c));
         let stroke = match h_m {
             Some(m) if split < b => table
                 .and_then(|t| t.stroke_integral(m, split - m, b - m, unload))
                 .unwrap_or_else(|| {
                     let breaks = table.map(|t| t.breaks(m)).unwrap_or_default();
-                    let cuts = [split, b].into_iter().chain(breaks.iter().map(|u| m + u));
-                    graded(cuts.collect(), split, b, c)
+                    graded(breaks.iter().map(|u| m + u).collect(), split, b, c)
                 }),
             _ => 0.0,
         };
@@ -129,8 +127,8 @@ impl ForceLaw {
     }
 }
 
-/// integral_a^b f, split at the `cuts` inside [a, b] (where f is not
-/// smooth), each piece on 8-point Gauss-Legendre panels graded
+/// integral_a^b f, split at a, b and the `cuts` inside [a, b] (where f is
+/// not smooth), each piece on 8-point Gauss-Legendre panels graded
 /// geometrically towards both of its ends.
 fn graded(mut cuts: Vec<f64>, a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
     cuts.extend([a, b]);
@@ -182,17 +180,18 @@ mod tests {
         ]
     }
 
-    fn law_of(surface: &crate::Surface, asperity: Asperity) -> ForceLaw {
+    fn law_of(surface: &crate::Surface, asperity: Asperity, adhesion: bool) -> ForceLaw {
         let spec = SceneSpec {
             asperity,
             start_gap: 8.0 * surface.sigma,
+            adhesion,
             ..SceneSpec::default()
         };
         Scene::new(surface, &spec).unwrap().law().clone()
     }
 
     fn law(asperity: Asperity) -> ForceLaw {
-        law_of(&rough(), asperity)
+        law_of(&rough(), asperity, true)
     }
 
     /// integral_a^b f by adaptive bisection: 10- against 20-point Gauss-Legendre
@@ -272,7 +271,7 @@ mod tests {
         ];
         let mut worst: f64 = 0.0;
         for s in &surfaces {
-            let l = law_of(s, Asperity::KogutEtsion);
+            let l = law_of(s, Asperity::KogutEtsion, true);
             let scale = l.coef.hertz.max(l.coef.adhesion);
             for (h, h_m) in points {
                 for branch in [Branch::Load, Branch::Unload] {
@@ -320,13 +319,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         for s in &surfaces {
             for adhesion in [true, false] {
-                let spec = SceneSpec {
-                    asperity: Asperity::KogutEtsion,
-                    start_gap: 8.0 * s.sigma,
-                    adhesion,
-                    ..SceneSpec::default()
-                };
-                let l = Scene::new(s, &spec).unwrap().law().clone();
+                let l = law_of(s, Asperity::KogutEtsion, adhesion);
                 let p = *l.plastic().unwrap();
                 let table = l.correction_table().unwrap();
                 let scale = l.coef.hertz.max(l.coef.adhesion);
