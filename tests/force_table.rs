@@ -26,7 +26,7 @@ fn scenes() -> Vec<(String, Scene)> {
 /// A dense grid over the table [-40, 40], offset so it does not sit on table
 /// nodes or piece boundaries. (Past |h| = 40 the closed forms are asymptotic
 /// series, checked against mpmath in gw_integrals.rs; deep in contact, on
-/// [-1000, -40], the far tables interpolate them: checked below, with the
+/// [-1000, -40], the far force tables interpolate them: checked below, with the
 /// joins.)
 fn grid() -> impl Iterator<Item = f64> {
     (0..8000).map(|k| -40.0 + 0.01 * k as f64 + 1.234e-4)
@@ -87,48 +87,27 @@ fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
     }
 }
 
-/// The far tables against the series they interpolate, force and potential,
-/// both branches, on [-1000, -40]. Degree 13 on pieces of width 8 at least 40
-/// from the nearest singularity (near h = 0) converges like 20^-14, so only
-/// rounding remains: values to 1e-13 of |f| or |E| (|f| >= c_h 40^1.5 there).
-/// The potential's derivative, an independent force, to 1e-10: differentiating
-/// the interpolant multiplies E's rounding by up to d^2 / (w/2) = 42 per unit
-/// h, and |E| / |f| = |h| / 2.5 reaches 400.
+/// The far force tables against the series they interpolate, both branches,
+/// on [-1000, -40]. Degree 13 on pieces of width 8 at least 40 from the
+/// nearest singularity (near h = 0) converges like 20^-14, so only rounding
+/// remains: checked to 1e-13 of |f| (|f| >= c_h 40^1.5 there). (The potential
+/// keeps the series there: the exact solution is the reference.)
 #[test]
 fn far_tables_match_the_series_deep_in_contact() {
     for (name, scene) in scenes() {
-        let (law, energy) = (scene.law(), scene.energy());
-        let (mut worst, mut worst_slope): (f64, f64) = (0.0, 0.0);
+        let law = scene.law();
+        let mut worst: f64 = 0.0;
         for k in 0..9600 {
             let h = -1000.0 + 0.1 * k as f64 + 3.21e-3;
             let load = law.load_direct(h);
             let unload = load - law.pull_off_direct(h);
-            let e_load = law.energy_load_direct(h);
-            let e_unload = e_load - law.pull_off_work_direct(h);
-            let (el, del) = energy.eval(h, Branch::Load);
-            let (eu, deu) = energy.eval(h, Branch::Unload);
-            let rel = |got: f64, want: f64| (got - want).abs() / want.abs();
-            for (got, want) in [
-                (law.load(h), load),
-                (law.unload(h), unload),
-                (el, e_load),
-                (eu, e_unload),
-            ] {
-                worst = worst.max(rel(got, want));
-                assert!(
-                    rel(got, want) <= 1e-13,
-                    "{name} h = {h}: {got:e} vs {want:e}"
-                );
-            }
-            for (slope, force) in [(-del, load), (-deu, unload)] {
-                worst_slope = worst_slope.max(rel(slope, force));
-                assert!(
-                    rel(slope, force) <= 1e-10,
-                    "{name} E'({h}): {slope:e} vs {force:e}"
-                );
+            for (got, want) in [(law.load(h), load), (law.unload(h), unload)] {
+                let rel = (got - want).abs() / want.abs();
+                worst = worst.max(rel);
+                assert!(rel <= 1e-13, "{name} h = {h}: {got:e} vs {want:e}");
             }
         }
-        eprintln!("{name}: worst far-table error {worst:e}, of E' {worst_slope:e} (relative)");
+        eprintln!("{name}: worst far-table error {worst:e} (relative)");
     }
 }
 

@@ -19,17 +19,13 @@ use std::sync::Arc;
 pub struct Energy {
     law: Arc<ForceLaw>,
     tables: Option<LoadUnload>,
-    /// the same deep in contact ([`gw_tables::FAR_GRID`])
-    far: Option<LoadUnload>,
 }
 
 impl Energy {
     /// The potential of `law`: tables for GW (built here), closed forms for the sphere.
     pub fn new(law: Arc<ForceLaw>) -> Energy {
-        let gw = law.contact == Contact::Gw;
-        let tables = gw.then(|| gw_tables::potential(&law.coef));
-        let far = gw.then(|| gw_tables::potential_far(&law.coef));
-        Energy { law, tables, far }
+        let tables = (law.contact == Contact::Gw).then(|| gw_tables::potential(&law.coef));
+        Energy { law, tables }
     }
 
     /// The table of E on `branch` (GW only; the load table serves both
@@ -38,16 +34,15 @@ impl Energy {
         branch_table(&self.tables, branch)
     }
 
-    /// E on `branch` and dE/dh (= -f): from the tables (main, then far), else
-    /// the closed forms.
+    /// E on `branch` and dE/dh (= -f): from the table, else from the closed
+    /// forms (deep in contact the series, not a far table: the exact solution
+    /// is the reference, and where the stored energy is large against the
+    /// kinetic one it needs the series' last bits, tests/exact_fast.rs).
     pub fn eval(&self, h: f64, branch: Branch) -> (f64, f64) {
-        for table in [self.table(branch), branch_table(&self.far, branch)]
-            .into_iter()
-            .flatten()
+        if let Some(table) = self.table(branch)
+            && table.covers(h)
         {
-            if table.covers(h) {
-                return table.eval_with_derivative(h);
-            }
+            return table.eval_with_derivative(h);
         }
         let law = &self.law;
         let mut e = law.energy_load_direct(h);

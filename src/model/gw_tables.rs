@@ -14,8 +14,8 @@
 //! tables). Threads that need the same piece at once (a parallel sweep) share
 //! its nodes; each computes its nodes by plain sequential code and never waits
 //! on rayon work. Deep in contact, on [`FAR_GRID`] (h in [-1000, -40], pieces
-//! of width 8), far tables interpolate the closed-form series, whose node
-//! values cost no quadrature, so fast impacts read tables too.
+//! of width 8), far force tables interpolate the closed-form series, whose
+//! node values cost no quadrature, so fast impacts read tables too.
 
 use super::chebyshev::{ChebyshevTable, Grid};
 use super::force::Coefficients;
@@ -138,11 +138,6 @@ pub fn potential(c: &Coefficients) -> LoadUnload {
 /// The far tables ([`FAR_GRID`]) of f_load and f_unload.
 pub fn force_far(c: &Coefficients) -> LoadUnload {
     far_tables(c, FORCE)
-}
-
-/// The far tables ([`FAR_GRID`]) of E_load and E_unload.
-pub fn potential_far(c: &Coefficients) -> LoadUnload {
-    far_tables(c, POTENTIAL)
 }
 
 /// The quantity of the force tables.
