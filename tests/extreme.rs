@@ -5,12 +5,15 @@
 //! output finite, 0 <= e <= 1, no energy created, and ODE = exact where the
 //! exact solution applies.
 //!
-//! Tolerances: e <= 1 + 1e-8 and |e - e_energy| <= 1e-6 allow the integrator's
-//! error at the default tolerance on these scenes (the largest |e - e_energy| is
-//! printed by `--nocapture`); a tighter bound would test the integrator, not
-//! the physics.
+//! Tolerances: the README promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9) at
+//! the default settings, for any scene the program accepts; these scenes hold
+//! e to it against the exact solution and against e_energy, and h_min to it
+//! relative to max(|h_min|, 1) (the largest |e - e_energy| is printed by
+//! `--nocapture`). e <= 1 + DEFAULT_ACCURACY: a loss-free rebound ends at
+//! e = 1 to within the same error.
 
 use gwimpact::dynamics::scene::check_speed;
+use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::error::Param;
 use gwimpact::output::rows::ImpactRow;
 use gwimpact::{
@@ -161,7 +164,12 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
             c.name,
             r.stats.n_steps
         );
-        assert!((0.0..=1.0 + 1e-8).contains(&r.e), "{}: e = {}", c.name, r.e);
+        assert!(
+            (0.0..=1.0 + DEFAULT_ACCURACY).contains(&r.e),
+            "{}: e = {}",
+            c.name,
+            r.e
+        );
         assert!(
             (0.0..=1.0).contains(&r.e_energy),
             "{}: e_energy = {}",
@@ -178,7 +186,7 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
         if r.outcome == Outcome::Rebound {
             if scene.is_conservative_between_reversals() {
                 assert!(
-                    (r.e - r.e_energy).abs() <= 1e-6,
+                    (r.e - r.e_energy).abs() <= DEFAULT_ACCURACY,
                     "{}: e {} e_energy {}",
                     c.name,
                     r.e,
@@ -203,14 +211,14 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
                 c.name
             );
             assert!(
-                (r.e - x.e).abs() <= 1e-6,
+                (r.e - x.e).abs() <= DEFAULT_ACCURACY,
                 "{}: e {} vs exact {}",
                 c.name,
                 r.e,
                 x.e
             );
             assert!(
-                (r.h_min - x.h_min).abs() <= 1e-6 * x.h_min.abs().max(1.0),
+                (r.h_min - x.h_min).abs() <= DEFAULT_ACCURACY * x.h_min.abs().max(1.0),
                 "{}: h_min {} vs {}",
                 c.name,
                 r.h_min,
@@ -225,7 +233,12 @@ fn every_extreme_scene_ends_as_expected_with_sound_outputs() {
             );
         }
         if c.name.starts_with("gamma_zero") {
-            assert!((r.e - 1.0).abs() < 1e-9, "{}: e = {}", c.name, r.e);
+            assert!(
+                (r.e - 1.0).abs() <= DEFAULT_ACCURACY,
+                "{}: e = {}",
+                c.name,
+                r.e
+            );
         }
     }
     eprintln!("largest |e - e_energy| over the conservative scenes: {worst:e}");

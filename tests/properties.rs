@@ -2,11 +2,15 @@
 //!
 //! (a) Random physically sensible surfaces and scenes through
 //!     `gwimpact::impact`: no panic, no error, every output finite,
-//!     0 <= e <= 1 + 1e-8, 0 <= e_energy <= 1, outcome consistent with e, and
-//!     no energy created: the ODE agrees with the exact energy solution.
+//!     0 <= e <= 1 + 1e-9, 0 <= e_energy <= 1, outcome consistent with e, and
+//!     no energy created: the ODE agrees with the exact energy solution in
+//!     outcome and reversal count, and in e to the default accuracy the README
+//!     promises (DEFAULT_ACCURACY, 1e-9; measured over 2000 such scenes: at
+//!     most 2.6e-10, median 2.4e-13).
 //! (b) Random bytes and mutated CSV text through both CSV loaders: `Ok` or a
 //!     one-line `Err`, never a panic; what is accepted is valid.
 
+use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::input::scenes::{BUILTIN_SCENES, parse_scenes};
 use gwimpact::input::surfaces::{BUILTIN_SURFACES, parse_surfaces};
 use gwimpact::output::rows::ImpactRow;
@@ -88,9 +92,9 @@ proptest! {
         }
 
         // e is V_out / V_in of an energy-conserving (or -losing) stroke pair: at
-        // most 1, up to the integrator's error at rtol = 1e-10 (a rebound with no
-        // loss, gamma = 0, ends at e = 1 - O(1e-9) to 1 + O(1e-9)).
-        prop_assert!(r.e >= 0.0 && r.e <= 1.0 + 1e-8, "e = {}", r.e);
+        // most 1, up to the accuracy the README promises (a rebound with no
+        // loss, gamma = 0, ends at e = 1 to within it).
+        prop_assert!(r.e >= 0.0 && r.e <= 1.0 + DEFAULT_ACCURACY, "e = {}", r.e);
         prop_assert!(r.e_energy >= 0.0 && r.e_energy <= 1.0, "e_energy = {}", r.e_energy);
         if r.outcome == Outcome::Rebound {
             prop_assert!(r.e > 0.0, "rebound with e = {}", r.e);
@@ -106,9 +110,8 @@ proptest! {
             r.outcome, x.outcome,
             "ODE {} (e = {}), exact {} (e = {}) on {:?} {:?} v = {}", r.outcome, r.e, x.outcome, x.e, surface, spec, velocity
         );
-        if x.outcome == Outcome::Rebound && x.e > 0.05 {
-            prop_assert!((r.e - x.e).abs() <= 1e-6, "e = {}, e_exact = {}", r.e, x.e);
-        }
+        prop_assert_eq!(r.reversals, x.reversals, "reversals on {:?} {:?} v = {}", surface, spec, velocity);
+        prop_assert!((r.e - x.e).abs() <= DEFAULT_ACCURACY, "e = {}, e_exact = {}", r.e, x.e);
     }
 }
 

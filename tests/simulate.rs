@@ -1,12 +1,16 @@
 //! The impact simulator against the exact energy solution, the energy-ratio COR
 //! and the closed-form limits of MODEL.md section 7.
 //!
-//! Tolerances: at the default rtol = 1e-12 the global error of Dop853 over one
-//! impact is at most 7e-10 in e (a 3 x 3000-speed scan; median 1e-12), so 1e-7
-//! (issue 3) has two orders of margin; the exact solution is accurate to its
-//! tables, ~1e-14.
+//! Tolerances: the README promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9) at
+//! the default settings, and the tests hold e to it, against the exact solution
+//! and against e_energy (which differs from e_exact only by the effect of the
+//! ODE's own h_min, measured below 1e-10); h_min and h_final are held to the
+//! same number relative to max(|h|, 1) (measured: at most 3.5e-11 over 3
+//! surfaces x 400 speeds from 1e-3 to 10 m/s). The exact solution is accurate
+//! to its tables, ~1e-14.
 
 use approx::assert_relative_eq;
+use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::dynamics::{TraceKind, TracePoint};
 use gwimpact::error::{Naming, Param};
 use gwimpact::output::csv_bytes;
@@ -44,7 +48,7 @@ fn velocity_ratio_matches_energy_ratio_on_rebounds() {
             if r.outcome == Outcome::Rebound {
                 rebounds += 1;
                 assert!(
-                    (r.e - r.e_energy).abs() <= 1e-7,
+                    (r.e - r.e_energy).abs() <= DEFAULT_ACCURACY,
                     "{} v = {v}: e = {} e_energy = {}",
                     s.name,
                     r.e,
@@ -82,19 +86,19 @@ fn ode_agrees_with_the_exact_solution_on_rebounds_near_threshold_and_stuck_cases
             assert_eq!(r.outcome, x.outcome, "{} v = {v}", s.name);
             assert_eq!(r.reversals, x.reversals, "{} v = {v}", s.name);
             assert!(
-                (r.e - x.e).abs() <= 1e-7,
+                (r.e - x.e).abs() <= DEFAULT_ACCURACY,
                 "{} v = {v}: {} vs {}",
                 s.name,
                 r.e,
                 x.e
             );
             assert!(
-                (r.h_min - x.h_min).abs() <= 1e-7 * x.h_min.abs().max(1.0),
+                (r.h_min - x.h_min).abs() <= DEFAULT_ACCURACY * x.h_min.abs().max(1.0),
                 "{} v = {v}: h_min",
                 s.name
             );
             assert!(
-                (r.h_final - x.h_final).abs() <= 1e-6 * x.h_final.abs().max(1.0),
+                (r.h_final - x.h_final).abs() <= DEFAULT_ACCURACY * x.h_final.abs().max(1.0),
                 "{} v = {v}: h_final",
                 s.name
             );
