@@ -85,3 +85,88 @@ fn the_readme_plastic_table_is_the_main_jobs() {
         "regenerate the README table from summary.md"
     );
 }
+
+/// The cell `column` of the row of `surface` (the first row when `None`) in
+/// the golden file `tests/golden/<file>.csv`.
+fn golden(file: &str, surface: Option<&str>, column: &str) -> f64 {
+    let path = format!("{}/tests/golden/{file}.csv", env!("CARGO_MANIFEST_DIR"));
+    let mut reader = csv::Reader::from_path(&path).unwrap();
+    let header = reader.headers().unwrap().clone();
+    let at = |c: &str| header.iter().position(|h| h == c).unwrap();
+    reader
+        .records()
+        .map(|r| r.unwrap())
+        .find(|r| surface.is_none_or(|s| &r[at("surface")] == s))
+        .map(|r| r[at(column)].parse().unwrap())
+        .unwrap_or_else(|| panic!("{file}.csv has no row of {surface:?}"))
+}
+
+/// `x` with `n` significant digits in fixed notation (0.0339417, 0.038140).
+fn sig(x: f64, n: i32) -> String {
+    let decimals = (n - 1 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
+/// Every number the README quotes from a computation is the golden output's,
+/// to the digits it prints (a change that moves them regenerates the golden
+/// files and so fails here until the README says the same).
+#[test]
+fn the_readme_quotes_the_golden_numbers() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let surfaces = ["smooth", "intermediate", "supersmooth"];
+    let vc = |file: &str, s: &str| golden(file, Some(s), "v_crit");
+    let mut quotes: Vec<String> = surfaces
+        .iter()
+        .map(|s| format!("| {s} | {} |", sig(vc("threshold", s), 6)))
+        .collect();
+    let gap = |d: &str| sig(vc(&format!("threshold_gap_{d}"), "smooth"), 5);
+    quotes.push(format!(
+        "v_c = {} m/s at d0 = 3 nm,\n{} at 6.5 nm, {} at 20 nm and {} at 1 um",
+        gap("3nm"),
+        gap("6.5nm"),
+        gap("20nm"),
+        gap("1um")
+    ));
+    quotes.push(format!(
+        "raises v_c from {} to {} m/s",
+        sig(vc("threshold", "smooth"), 4),
+        sig(vc("threshold_damped", "smooth"), 4)
+    ));
+    quotes.push(format!(
+        "(v_c {} m/s)",
+        sig(vc("threshold_preload", "smooth"), 4)
+    ));
+    // curves.csv holds h = 0 then h = -1 for each surface
+    let e_paper: Vec<f64> = {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/curves.csv");
+        let mut reader = csv::Reader::from_path(path).unwrap();
+        reader
+            .records()
+            .map(|r| r.unwrap()[7].parse().unwrap())
+            .collect()
+    };
+    quotes.push(format!(
+        "smooth {} and {}, intermediate {}\nand {}, supersmooth {} and {}.",
+        sig(e_paper[0], 5),
+        sig(e_paper[1], 5),
+        sig(e_paper[2], 5),
+        sig(e_paper[3], 5),
+        sig(e_paper[4], 5),
+        sig(e_paper[5], 5)
+    ));
+    let e = golden("simulate", None, "e");
+    quotes.push(format!(
+        "gwimpact.simulate(\"smooth\", 0.05)[\"e\"]            # {e:?}, as `gwimpact simulate`"
+    ));
+    quotes.push(format!(
+        "gwimpact.threshold(\"smooth\")[\"v_crit\"]                  # {} m/s",
+        sig(vc("threshold", "smooth"), 6)
+    ));
+    for q in &quotes {
+        assert!(
+            readme.contains(q.as_str()),
+            "the README does not say (from tests/golden): {q}"
+        );
+    }
+}
