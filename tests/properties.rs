@@ -8,13 +8,13 @@
 //!     promises (DEFAULT_ACCURACY, 1e-9; measured over 2000 such scenes: at
 //!     most 2.6e-10, median 2.4e-13).
 //! (b) Random bytes and mutated CSV text through both CSV loaders: `Ok` or a
-//!     one-line `Err`, never a panic; what is accepted is valid.
+//!     one-line `Err`, never a panic; what is accepted is what the text says
+//!     (read again by a plain reader of the test's own) and physically sensible.
 
 use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::input::scenes::{BUILTIN_SCENES, parse_scenes};
 use gwimpact::input::surfaces::{BUILTIN_SURFACES, parse_surfaces};
 use gwimpact::output::rows::ImpactRow;
-use gwimpact::studies::sweep::MAX_POINTS;
 use gwimpact::{Contact, Outcome, Scene, SceneSpec, Surface, exact, impact};
 use proptest::prelude::*;
 
@@ -230,65 +230,136 @@ fn apply(text: &mut String, m: &Mutation) {
     }
 }
 
-/// Both loaders on `text`: no panic (a panic fails the test), errors on one line,
-/// and what is accepted is valid.
+/// The data rows of a CSV text as a plain reader of its own sees them, when
+/// the text is simple enough for one (no quotes, CR, BOM or NUL): the header's
+/// cells and each data row's line (from 1) and cells, split on ',' and
+/// trimmed; lines that are empty or start with '#' are skipped. `None` for a
+/// text it does not read.
+fn plain_rows(text: &str) -> Option<(Vec<String>, Vec<(u64, Vec<String>)>)> {
+    if text.contains(['"', '\r', '\u{feff}', '\0']) {
+        return None;
+    }
+    let cells = |l: &str| -> Vec<String> {
+        l.split(',')
+            .map(|c| {
+                c.trim_matches(|x: char| x.is_ascii_whitespace())
+                    .to_string()
+            })
+            .collect()
+    };
+    let mut lines = text
+        .split('\n')
+        .enumerate()
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let header = cells(lines.next()?.1);
+    let rows = lines.map(|(i, l)| (i as u64 + 1, cells(l))).collect();
+    Some((header, rows))
+}
+
+/// The cell of `column` in a plain row (`None` when the header lacks it).
+fn plain_cell<'a>(header: &[String], row: &'a [String], column: &str) -> Option<&'a str> {
+    let i = header.iter().position(|h| h == column)?;
+    row.get(i).map(String::as_str)
+}
+
+/// An error: one line, naming the file.
+fn check_error(e: &gwimpact::Error, file: &str) -> Result<(), TestCaseError> {
+    let msg = e.to_string();
+    prop_assert!(
+        !msg.contains('\n') && !msg.contains('\r'),
+        "multi-line error {:?}",
+        msg
+    );
+    prop_assert!(
+        msg.starts_with(file),
+        "error does not name the file: {:?}",
+        msg
+    );
+    Ok(())
+}
+
+/// Both loaders on `text`: no panic (a panic fails the test), errors on one
+/// line naming the file, and what is accepted is what the text says: every
+/// accepted row is a data row of the plain reader ([`plain_rows`]), at its
+/// line, with every value read from its own cell, and physically sensible
+/// (MODEL.md section 1: positive inputs, gamma and t >= 0, sigma and eps below
+/// R; a scene's speeds 0 < v_min < v_max, at least one point).
 fn check_loaders(text: &str) -> Result<(), TestCaseError> {
+    let plain = plain_rows(text);
     match parse_surfaces("f.csv", text) {
         Ok(surfaces) => {
             prop_assert!(!surfaces.is_empty());
             for s in &surfaces {
-                prop_assert!(s.validate().is_ok(), "accepted an invalid surface {:?}", s);
+                let raw = [s.eta, s.r, s.sigma, s.k, s.y, s.eps];
+                prop_assert!(raw.iter().all(|v| v.is_finite() && *v > 0.0), "{:?}", s);
+                prop_assert!(
+                    s.gamma >= 0.0 && s.t >= 0.0 && (0.0..=0.5).contains(&s.nu),
+                    "{:?}",
+                    s
+                );
+                prop_assert!(s.sigma < s.r && s.eps < s.r, "{:?}", s);
+            }
+            if let Some((header, rows)) = &plain {
+                prop_assert_eq!(rows.len(), surfaces.len(), "rows of {:?}", text);
+                for (s, (_, row)) in surfaces.iter().zip(rows) {
+                    let cell = |c: &str| plain_cell(header, row, c);
+                    prop_assert_eq!(Some(s.name.as_str()), cell("name"));
+                    for (column, v) in [
+                        ("eta", s.eta),
+                        ("R", s.r),
+                        ("sigma", s.sigma),
+                        ("gamma", s.gamma),
+                        ("K", s.k),
+                        ("Y", s.y),
+                        ("eps", s.eps),
+                        ("t", s.t),
+                    ] {
+                        let read: Option<f64> = cell(column).and_then(|c| c.parse().ok());
+                        prop_assert_eq!(read, Some(v), "{} of {:?}", column, text);
+                    }
+                    let nu = cell("nu")
+                        .filter(|c| !c.is_empty())
+                        .map_or(Some(0.3), |c| c.parse().ok());
+                    prop_assert_eq!(nu, Some(s.nu));
+                }
             }
         }
-        Err(e) => {
-            let msg = e.to_string();
-            prop_assert!(
-                !msg.contains('\n') && !msg.contains('\r'),
-                "multi-line error {:?}",
-                msg
-            );
-            prop_assert!(
-                msg.starts_with("f.csv"),
-                "error does not name the file: {:?}",
-                msg
-            );
-        }
+        Err(e) => check_error(&e, "f.csv")?,
     }
     match parse_scenes("s.csv", text) {
-        Ok(rows) => {
-            prop_assert!(!rows.is_empty());
-            for r in &rows {
-                prop_assert!(
-                    (1..=MAX_POINTS).contains(&r.points),
-                    "points = {}",
-                    r.points
-                );
+        Ok(scenes) => {
+            prop_assert!(!scenes.is_empty());
+            for r in &scenes {
+                prop_assert!(r.points >= 1, "points = {}", r.points);
                 prop_assert!(
                     r.v_min > 0.0 && r.v_min < r.v_max && r.v_max.is_finite(),
                     "{:?}",
                     r
                 );
-                prop_assert!(r.line >= 2, "line = {}", r.line);
                 prop_assert!(
                     !r.name.is_empty() && !r.name.contains(['/', '\\', '\n']),
                     "name {:?}",
                     r.name
                 );
             }
+            if let Some((header, rows)) = &plain {
+                prop_assert_eq!(rows.len(), scenes.len(), "rows of {:?}", text);
+                for (r, (line, row)) in scenes.iter().zip(rows) {
+                    let cell = |c: &str| plain_cell(header, row, c);
+                    prop_assert_eq!(r.line, *line, "line of {:?}", r);
+                    prop_assert_eq!(Some(r.name.as_str()), cell("name"));
+                    prop_assert_eq!(Some(r.surface.as_str()), cell("surface"));
+                    let number = |c: &str| cell(c).and_then(|t| t.parse::<f64>().ok());
+                    prop_assert_eq!(number("v_min"), Some(r.v_min));
+                    prop_assert_eq!(number("v_max"), Some(r.v_max));
+                    prop_assert_eq!(number("points"), Some(r.points as f64));
+                    if let Some(m) = cell("mass").filter(|c| !c.is_empty()) {
+                        prop_assert_eq!(m.parse::<f64>().ok(), Some(r.spec.mass));
+                    }
+                }
+            }
         }
-        Err(e) => {
-            let msg = e.to_string();
-            prop_assert!(
-                !msg.contains('\n') && !msg.contains('\r'),
-                "multi-line error {:?}",
-                msg
-            );
-            prop_assert!(
-                msg.starts_with("s.csv"),
-                "error does not name the file: {:?}",
-                msg
-            );
-        }
+        Err(e) => check_error(&e, "s.csv")?,
     }
     Ok(())
 }

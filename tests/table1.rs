@@ -2,7 +2,7 @@
 
 use gwimpact::Error;
 use gwimpact::error::Param;
-use gwimpact::input::surfaces::{BUILTIN_SURFACES, builtin_surfaces, parse_surfaces};
+use gwimpact::input::surfaces::{builtin_surfaces, parse_surfaces};
 
 /// (name, A0, B0, R0, eps0, t0) as printed in Table 1, with the printed decimals.
 const PRINTED: [(&str, f64, f64, f64, f64, f64); 3] = [
@@ -59,19 +59,46 @@ fn derived_groups_match_table_1_to_the_printed_rounding() {
     }
 }
 
+/// The raw inputs of Table 1 as MODEL.md section 1 prints them (eta [1/m^2],
+/// R [m], sigma [m], gamma [N/m], K [Pa], Y [Pa], eps [m], t [m]), typed here,
+/// not read from cases/surfaces.csv.
+const RAW: [(&str, [f64; 8]); 3] = [
+    (
+        "smooth",
+        [
+            17.955e12, 7.561e-6, 0.246e-9, 0.09, 148.79e9, 2.5e9, 4e-10, 8e-10,
+        ],
+    ),
+    (
+        "intermediate",
+        [
+            17.983e12, 6.712e-6, 0.272e-9, 0.09, 148.79e9, 2.5e9, 4e-10, 12e-10,
+        ],
+    ),
+    (
+        "supersmooth",
+        [
+            18.183e12, 6.311e-6, 0.291e-9, 0.09, 148.79e9, 2.5e9, 4e-10, 20e-10,
+        ],
+    ),
+];
+
+/// The built-in surfaces (cases/surfaces.csv, compiled in) are Table 1, every
+/// field of every surface, in the paper's order, with Poisson's ratio at its
+/// default 0.3.
 #[test]
-fn builtin_table_is_the_cases_file() {
-    let on_disk =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/surfaces.csv"))
-            .unwrap();
-    assert_eq!(on_disk, BUILTIN_SURFACES);
-    let s = &builtin_surfaces()[0];
-    assert_eq!(
-        (s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t),
-        (
-            17.955e12, 7.561e-6, 0.246e-9, 0.09, 148.79e9, 2.5e9, 4e-10, 8e-10
-        )
-    );
+fn the_builtin_surfaces_are_table_1() {
+    let surfaces = builtin_surfaces();
+    let names: Vec<&str> = surfaces.iter().map(|s| s.name.as_str()).collect();
+    assert_eq!(names, ["smooth", "intermediate", "supersmooth"]);
+    for (s, (name, raw)) in surfaces.iter().zip(RAW) {
+        assert_eq!(
+            [s.eta, s.r, s.sigma, s.gamma, s.k, s.y, s.eps, s.t],
+            raw,
+            "{name}"
+        );
+        assert_eq!(s.nu, 0.3, "{name}");
+    }
 }
 
 #[test]
