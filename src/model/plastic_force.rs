@@ -388,19 +388,24 @@ mod tests {
         eprintln!("worst |W_table - W_quadrature| / (force scale x range) = {worst:.2e}");
     }
 
-    /// The history: deeper than h_m the force is the virgin curve's, and it is
-    /// continuous where a reload meets it (h = h_m). (That unloading lies below
-    /// the virgin curve does not hold for KE just past yield: docs/MODEL.md
-    /// section 11.)
+    /// The history: deeper than h_m the force is the virgin curve's, that is
+    /// the correction of summits whose deepest interference is the present
+    /// one, from its definition by adaptive quadrature ([`brute`] with h_m =
+    /// h); and it is continuous where a reload meets it (h = h_m).
     #[test]
     fn the_history_picks_the_curve() {
         let l = law(Asperity::KogutEtsion);
+        let scale = l.coef.hertz.max(l.coef.adhesion);
         let h_m = -4.0;
         for h in [-4.5, -6.0] {
-            assert_eq!(
-                l.force_at(h, Branch::Load, h_m),
-                l.force_at(h, Branch::Load, h)
-            );
+            for branch in [Branch::Load, Branch::Unload] {
+                let got = l.force_at(h, branch, h_m) - l.force(h, branch);
+                let want = brute(&l, h, branch, h, 1e-13 * scale);
+                assert!(
+                    (got - want).abs() <= 1e-11 * scale,
+                    "h {h} {branch}: {got} vs the virgin curve's {want}"
+                );
+            }
         }
         let at = l.force_at(h_m, Branch::Load, h_m);
         let below = l.force_at(h_m - 1e-9, Branch::Load, h_m);

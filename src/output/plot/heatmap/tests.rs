@@ -47,6 +47,7 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         ..HeatMap::default()
     };
     let svg = render_heatmap(&map).unwrap();
+    let shown = texts(&svg);
     for text in [
         "v_c of smooth",
         "sigma [m]",
@@ -56,18 +57,39 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         "grey: no value",
     ] {
         assert!(
-            svg.contains(&format!(">{text}<")) || svg.contains(text),
-            "{text}"
+            shown.iter().any(|t| t == text),
+            "no text '{text}' in {shown:?}"
         );
     }
+    // the ringed dot of the marker (radius 7), once filled and once outlined
+    assert_eq!(svg.matches(r#"r="7""#).count(), 2, "the marker is drawn");
     assert!(svg.contains("<polyline"), "contours drawn");
     assert!(
         svg.contains(r##"fill="#C8C8C8""##),
         "the missing value is grey"
     );
+    // a marked point outside the map: no dot, no label
+    let outside = render_heatmap(&HeatMap {
+        marker: (Some(1e-6), Some(5.0), "smooth".into()),
+        ..map.clone()
+    })
+    .unwrap();
+    assert_eq!(outside.matches(r#"r="7""#).count(), 0);
+    assert!(!texts(&outside).iter().any(|t| t == "smooth"));
     let bad = HeatMap {
         z: vec![1.0],
         ..map
     };
     assert!(render_heatmap(&bad).is_err());
+}
+
+/// The trimmed content of every `<text>` element of an SVG.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().to_string())
+        })
+        .collect()
 }
