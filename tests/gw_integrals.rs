@@ -89,6 +89,7 @@ fn adhesion_convolutions_match_mpmath_to_1e_12() {
 
 #[test]
 fn closed_forms_and_published_values_hold() {
+    // the values MODEL.md section 2 gives, to their printed digits
     assert!((i_n(1.5, 0.0) - 0.43001999366).abs() < 5e-12);
     assert!((i_n(1.5, 1.0) - 0.07566818).abs() < 5e-9);
     assert!((i_n(2.5, 0.0) - 0.61663422).abs() < 5e-9);

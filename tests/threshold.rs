@@ -110,12 +110,18 @@ fn first_use_of_the_potentials_from_parallel_tasks_neither_deadlocks_nor_differs
 
 /// The sphere's time scale is ~3e4 times the ensemble's: with a time limit in
 /// seconds fixed for the ensemble, slow rebounds just above its v_c were
-/// called captured and the threshold came out too high (7.29277e-5 against
-/// 7.29255e-5 m/s from the exact solution for supersmooth). Limits follow t_s
-/// now; the ODE and exact thresholds agree, and the search says converged
-/// only when its lower end stuck rather than ran into a limit.
+/// called captured and the threshold came out too high (7.29277e-5 m/s for
+/// supersmooth). Limits follow t_s now; the ODE and exact thresholds agree,
+/// and the search says converged only when its lower end stuck rather than
+/// ran into a limit.
+///
+/// Reference: v_c = 7.29254662266979e-5 m/s from the sphere's closed-form
+/// potentials in mpmath (tests/data/sphere_threshold.py: the root of
+/// E_unload(h_min) = E_unload(h0), no time stepping and no code of
+/// gwimpact's); it must lie in both final brackets.
 #[test]
-fn sphere_threshold_matches_the_exact_solution_at_the_defaults() {
+fn sphere_threshold_matches_the_closed_form_reference_at_the_defaults() {
+    const V_C: f64 = 7.29254662266979e-5;
     let s = builtin_surfaces()
         .into_iter()
         .find(|s| s.name == "supersmooth")
@@ -127,22 +133,12 @@ fn sphere_threshold_matches_the_exact_solution_at_the_defaults() {
     let scene = Scene::new(&s, &spec).unwrap();
     let ode = threshold(&scene, 1e-6, 1e-2, REL_TOL, Engine::Ode).unwrap();
     let ex = threshold(&scene, 1e-6, 1e-2, REL_TOL, Engine::Exact).unwrap();
-    assert_eq!(ode.termination, Termination::Converged);
-    assert_eq!(ex.termination, Termination::Converged);
-    assert!(
-        (ode.v_crit - ex.v_crit).abs() <= REL_TOL * ex.v_crit,
-        "{} vs {}",
-        ode.v_crit,
-        ex.v_crit
-    );
-    // the independent value quoted in the issue, to its 6 digits
-    assert!(
-        (ode.v_crit / 7.29255e-5 - 1.0).abs() < 1e-5,
-        "{}",
-        ode.v_crit
-    );
+    for t in [&ode, &ex] {
+        assert_eq!(t.termination, Termination::Converged);
+        assert!(t.v_lo < V_C && V_C < t.v_hi, "{t:?}");
+    }
     // just above v_c the sphere rebounds (it used to be called captured)
-    let r = impact(&scene, 7.2926e-5, None).unwrap();
+    let r = impact(&scene, V_C * (1.0 + 1e-5), None).unwrap();
     assert_eq!(r.outcome, Outcome::Rebound);
 }
 

@@ -242,30 +242,33 @@ mod tests {
         assert!(r.windows(2).all(|w| w[1] > w[0]), "{r:?}");
     }
 
-    /// The laws' numbers against values worked by hand from docs/MODEL.md
-    /// section 11 (d_c = d_y = 2, k = 0.577), so that a wrong coefficient shows.
+    /// The laws' numbers against reference values from the formulas of
+    /// docs/MODEL.md section 10 evaluated in mpmath at 30 digits
+    /// (tests/data/plastic_values.py, d_c = d_y = 2, k = 0.577), so that a
+    /// wrong coefficient shows; held to 1e-13 relative (the f64 evaluation of
+    /// the powers differs from them by at most 4e-15).
     #[test]
-    fn the_fits_give_the_published_values() {
+    fn the_fits_give_the_reference_values() {
         let ke = Plastic {
             law: Asperity::KogutEtsion,
             d_y: 2.0,
             k: 0.577,
         };
-        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-13;
         for (w, p, a2, r) in [
             (
                 2.0,
-                7.822579076632279,
-                4.0877376893859925,
-                0.13091338279731746,
+                7.8225790766322783,
+                4.0877376893859922,
+                0.13091338279731797,
             ),
             (
                 50.0,
-                553.9520126979982,
-                166.40925420651052,
-                57.05788728564293,
+                553.9520126979983,
+                166.4092542065106,
+                57.057887285642924,
             ),
-            (200.0, 2941.1720534622436, 800.0, 296.0138648180242),
+            (200.0, 2941.1720534622427, 800.0, 296.01386481802426),
         ] {
             let (got_p, got_a2) = ke.virgin(w * 2.0);
             assert!(
@@ -283,8 +286,8 @@ mod tests {
             ..ke
         };
         let (p, a2) = th.virgin(6.0);
-        assert!(close(p, 11.313708498984761) && close(a2, 6.0), "{p} {a2}");
-        assert!(close(th.residual(6.0), 1.3811978464829933));
+        assert!(close(p, 11.31370849898476) && close(a2, 6.0), "{p} {a2}");
+        assert!(close(th.residual(6.0), 1.3811978464829939));
     }
 
     #[test]

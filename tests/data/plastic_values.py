@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""Reference values of the elastic-plastic asperity laws (MODEL.md section 10)
+at d_c = d_y = 2 sigma and k = 0.577 (nu = 0.3), in mpmath at 30 digits: the
+values src/model/plastic.rs tests against. Run: python3 tests/data/plastic_values.py
+
+Dimensionless as in src/model/plastic.rs: interference d in sigma, force in
+K sqrt(R) sigma^1.5 (Hertz is d^1.5), squared contact radius a^2 in R sigma.
+Residual interference after loading to d_m: d_r = d_m - P_m / a_m.
+"""
+import mpmath as mp
+
+mp.mp.dps = 30
+D_C, K_H = mp.mpf(2), mp.mpf("0.577")
+
+# Kogut and Etsion (2002), the published fits: (upper end of w, force
+# prefactor and exponent, area prefactor and exponent); w > 110 fully plastic.
+KE_FITS = [(6, "1.03", "1.425", "0.93", "1.136"), (110, "1.40", "1.263", "0.94", "1.146")]
+
+
+def kogut_etsion(d):
+    w = d / D_C
+    if w <= 1:
+        return d ** mp.mpf(1.5), d
+    for top, cp, ep, ca, ea in KE_FITS:
+        if w <= top:
+            return D_C ** mp.mpf(1.5) * mp.mpf(cp) * w ** mp.mpf(ep), D_C * mp.mpf(ca) * w ** mp.mpf(ea)
+    return D_C ** mp.mpf(1.5) * 3 * w / K_H, 2 * d
+
+
+def thornton(d):
+    if d <= D_C:
+        return d ** mp.mpf(1.5), d
+    p = D_C ** mp.mpf(1.5) + mp.mpf(1.5) * mp.sqrt(D_C) * (d - D_C)
+    return p, (2 * p + D_C ** mp.mpf(1.5)) / (3 * mp.sqrt(D_C))
+
+
+def residual(law, d):
+    p, a2 = law(d)
+    return max(mp.mpf(0), d - p / mp.sqrt(a2))
+
+
+if __name__ == "__main__":
+    for w in [2, 50, 200]:
+        p, a2 = kogut_etsion(w * D_C)
+        print(f"KE w = {w}: P = {mp.nstr(p, 17)}, a^2 = {mp.nstr(a2, 17)}, d_r = {mp.nstr(residual(kogut_etsion, w * D_C), 17)}")
+    p, a2 = thornton(mp.mpf(6))
+    print(f"Thornton d = 6: P = {mp.nstr(p, 17)}, a^2 = {mp.nstr(a2, 17)}, d_r = {mp.nstr(residual(thornton, mp.mpf(6)), 17)}")
