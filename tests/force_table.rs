@@ -1,15 +1,22 @@
 //! The force and energy tables against direct quadrature of their definitions.
 //!
-//! Issue 3 asks for <= 1e-10 relative to the peak force magnitude over the whole
-//! range. This test is stricter: at every h the error must be <= 1e-10 times the
-//! larger of |f(h)| and the adhesion force scale (8/3) pi A0 B0 (the size of the
-//! attractive part), so the deep-contact region (|f| up to 5e-2) does not
-//! loosen the check where the force is small.
+//! The README promises <= 1e-10 relative to the peak force magnitude over the
+//! whole range. This test is stricter: at every h the error must be <= [`TOL`]
+//! times the larger of |f(h)| and the adhesion force scale (8/3) pi A0 B0 (the
+//! size of the attractive part), so the deep-contact region (|f| up to 5e-2)
+//! does not loosen the check where the force is small.
 
 use gwimpact::model::Branch;
 use gwimpact::{Scene, SceneSpec, builtin_surfaces};
 
-const TOL: f64 = 1e-10;
+/// The tables' own error, held to a small multiple of what they reach (measured
+/// 3.9e-15 for the force and 6.8e-15 for the potential, relative to
+/// max(|f|, adhesion scale); the promise of 1e-10 leaves them far inside it).
+const TOL: f64 = 2e-14;
+
+/// The potential table's derivative against the force (measured 1.7e-11: the
+/// derivative of a degree-13 interpolant loses about three digits).
+const SLOPE_TOL: f64 = 5e-11;
 
 /// The default scene of each built-in surface; each owns its force law
 /// (`scene.law()`) and its potentials (`scene.energy()`).
@@ -59,6 +66,7 @@ fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
         let law = scene.law();
         let energy = scene.energy();
         let scale = law.coef.adhesion;
+        let (mut worst_e, mut worst_f) = (0.0f64, 0.0f64);
         for h in grid() {
             let (e_l, de_l) = energy.eval(h, Branch::Load);
             let (e_u, de_u) = energy.eval(h, Branch::Unload);
@@ -75,15 +83,24 @@ fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
             // dE/dh = -f: the energy table's derivative is an independent force.
             let f_l = law.load_direct(h);
             let f_u = f_l - law.pull_off_direct(h);
+            worst_e = worst_e
+                .max((e_l - direct_l).abs() / direct_l.abs().max(scale))
+                .max((e_u - direct_u).abs() / direct_u.abs().max(scale));
+            worst_f = worst_f
+                .max((de_l + f_l).abs() / f_l.abs().max(scale))
+                .max((de_u + f_u).abs() / f_u.abs().max(scale));
             assert!(
-                (de_l + f_l).abs() <= 1e-9 * f_l.abs().max(scale),
+                (de_l + f_l).abs() <= SLOPE_TOL * f_l.abs().max(scale),
                 "{name} E_load'({h}) = {de_l:e} vs -{f_l:e}"
             );
             assert!(
-                (de_u + f_u).abs() <= 1e-9 * f_u.abs().max(scale),
+                (de_u + f_u).abs() <= SLOPE_TOL * f_u.abs().max(scale),
                 "{name} E_unload'({h})"
             );
         }
+        eprintln!(
+            "{name}: worst potential error {worst_e:e}, its derivative against -f {worst_f:e}"
+        );
     }
 }
 
@@ -113,13 +130,19 @@ fn far_tables_match_the_series_deep_in_contact() {
 
 #[test]
 fn asymptotic_branches_join_the_tables_continuously() {
-    // Just inside and just outside each table's end (h = -1000, -40, 40) the
+    // At the adjacent floats on either side of each table's end (h = -1000, -40, 40) the
     // representations agree.
     for (name, scene) in scenes() {
         let law = scene.law();
-        for edge in [-1000.0, -40.0, 40.0] {
-            let inside = law.load(edge * (1.0 - 1e-12));
-            let outside = law.load(edge * (1.0 + 1e-12));
+        for edge in [-1000.0f64, -40.0, 40.0] {
+            // the adjacent floats on either side (f moves by < 1e-14 of itself between them)
+            let (towards_zero, away) = if edge < 0.0 {
+                (edge.next_up(), edge.next_down())
+            } else {
+                (edge.next_down(), edge.next_up())
+            };
+            let inside = law.load(towards_zero);
+            let outside = law.load(away);
             assert!(
                 (inside - outside).abs() <= TOL * inside.abs().max(law.coef.adhesion),
                 "{name} at {edge}"

@@ -5,8 +5,9 @@
 use gwimpact::model::gw::{Adhesion, INV_SQRT_2PI, i_n, i0_closed, phi};
 use gwimpact::model::quasi_static::{gam_moment, gap_moment};
 
-/// Relative tolerance of issue 2 for h in [-50, 50].
-const REL: f64 = 1e-12;
+/// Relative tolerance for h in [-50, 50]: the README promises 1e-12; the
+/// quadrature reaches 5.4e-14 (worst over the references), held to 4x that.
+const REL: f64 = 2e-13;
 /// Below this a reference is taken as vanishing (f64 loses relative precision
 /// among subnormals): then the computed value must be below it too.
 const TINY: f64 = 1e-280;
@@ -34,7 +35,7 @@ fn references() -> Vec<Ref> {
         .collect()
 }
 
-fn check(what: &str, r: &Ref, got: f64) {
+fn check(what: &str, r: &Ref, got: f64) -> f64 {
     if r.value.abs() < TINY {
         assert!(
             got.abs() < TINY,
@@ -42,6 +43,7 @@ fn check(what: &str, r: &Ref, got: f64) {
             r.param,
             r.h
         );
+        0.0
     } else {
         let rel = (got - r.value).abs() / r.value.abs();
         assert!(
@@ -51,24 +53,26 @@ fn check(what: &str, r: &Ref, got: f64) {
             r.h,
             r.value
         );
+        rel
     }
 }
 
 #[test]
 fn gw_integrals_match_mpmath_to_1e_12_over_h_in_minus_50_to_50() {
     let refs = references();
-    let mut n = 0;
+    let (mut n, mut worst) = (0, 0.0f64);
     for r in refs.iter().filter(|r| r.quantity == "I") {
-        check("I_n", r, i_n(r.param, r.h));
+        worst = worst.max(check("I_n", r, i_n(r.param, r.h)));
         n += 1;
     }
+    eprintln!("I_n: worst relative error {worst:e} over {n} references");
     assert!(n >= 6 * 60, "expected the full reference set, got {n} rows");
 }
 
 #[test]
 fn adhesion_convolutions_match_mpmath_to_1e_12() {
     let refs = references();
-    let mut n = 0;
+    let (mut n, mut worst) = (0, 0.0f64);
     for r in refs.iter().filter(|r| r.quantity != "I") {
         let adh = Adhesion { eps0: r.param };
         let got = match r.quantity.as_str() {
@@ -78,9 +82,10 @@ fn adhesion_convolutions_match_mpmath_to_1e_12() {
             "Wd1a" => gam_moment(&adh, r.h),
             q => panic!("unknown quantity {q}"),
         };
-        check(&r.quantity, r, got);
+        worst = worst.max(check(&r.quantity, r, got));
         n += 1;
     }
+    eprintln!("G, Psi, moments: worst relative error {worst:e} over {n} references");
     assert!(
         n >= 4 * 5 * 60,
         "expected the full reference set, got {n} rows"

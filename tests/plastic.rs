@@ -2,12 +2,14 @@
 //! Thornton's closed-form COR, the energy balance of the first bounce, the
 //! elastic limit (Y very large) and the monotone trends.
 //!
-//! Tolerances: the default accuracy targets |e - e_exact| <= 1e-9 (Dop853 at
-//! rtol 1e-12); the closed form (measured 2.1e-11) is checked to the 1e-8 of
-//! e (an order above the integrator's error) and the energy balance to 1e-9 of
-//! the impact energy (the figure; the work integrals are accurate to
-//! ~1e-12, the ODE's KE_out to ~1e-9 of e).
+//! Tolerances: the README promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9)
+//! at the default settings, and e is held to it against Thornton's closed form
+//! (measured 1.9e-11) and the exact solution (measured 2.1e-10), h_min to it
+//! relative to 1 + |h_min|; the energy balance to 1e-9 of the impact energy
+//! (the work integrals are accurate to ~1e-12, the ODE's KE_out to the same
+//! promise).
 
+use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::input::parse_surfaces;
 use gwimpact::model::Asperity;
 use gwimpact::{Contact, Impact, Outcome, Scene, SceneSpec, Surface, builtin_surfaces, impact};
@@ -83,7 +85,7 @@ fn thorntons_sphere_gives_the_closed_form_cor() {
         let want = thornton_e(&s, mass, v);
         worst = worst.max((i.e - want).abs());
         assert!(
-            (i.e - want).abs() <= 1e-8,
+            (i.e - want).abs() <= DEFAULT_ACCURACY,
             "v/v_y = {r}: e {} closed form {want}",
             i.e
         );
@@ -214,8 +216,8 @@ fn e_falls_as_the_yield_strength_falls() {
 }
 
 /// The exact energy solution (each stroke's work integral, no time stepping)
-/// against the ODE: same outcome and reversals, e within the ODE's accuracy
-/// (1e-9 targeted; checked to 1e-8).
+/// against the ODE: same outcome and reversals, e within the ODE's promised
+/// accuracy.
 #[test]
 fn the_exact_solution_agrees_with_the_ode() {
     let (s, r) = (smooth(), rough());
@@ -244,9 +246,14 @@ fn the_exact_solution_agrees_with_the_ode() {
                 sc.spec().adhesion
             );
             assert_eq!((o.outcome, o.reversals), (x.outcome, x.reversals), "{what}");
-            assert!((o.e - x.e).abs() <= 1e-8, "{what}: e {} exact {}", o.e, x.e);
             assert!(
-                (o.h_min - x.h_min).abs() <= 1e-7 * (1.0 + x.h_min.abs()),
+                (o.e - x.e).abs() <= DEFAULT_ACCURACY,
+                "{what}: e {} exact {}",
+                o.e,
+                x.e
+            );
+            assert!(
+                (o.h_min - x.h_min).abs() <= DEFAULT_ACCURACY * (1.0 + x.h_min.abs()),
                 "{what}: h_min"
             );
             worst = worst.max((o.e - x.e).abs());

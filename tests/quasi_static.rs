@@ -232,7 +232,8 @@ fn e_paper_table_matches_the_quadrature() {
                 let h = lo + f * w;
                 let (t, q) = (table.e(h), works(&g, h).e);
                 let rel = ((t - q) / q).abs();
-                assert!(rel <= 1e-12, "{} at h = {h}: {t} vs {q} ({rel:e})", s.name);
+                // measured 2.3e-14 (the pieces reach rounding): held to 4x that
+                assert!(rel <= 1e-13, "{} at h = {h}: {t} vs {q} ({rel:e})", s.name);
                 worst = worst.max(rel);
             }
         }
