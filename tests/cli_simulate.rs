@@ -186,3 +186,83 @@ fn simulate_usage_errors_exit_2_and_name_the_flag() {
         usage(&[], "Usage"),
     ]);
 }
+
+/// `--accuracy A` picks Dop853 with rtol = A / 1000 and atol = rtol / 100 (the
+/// row says so) and keeps |e - e_exact| <= A; an explicit --rtol overrides it;
+/// a target below the calibrated floor is refused.
+#[test]
+fn accuracy_picks_the_tolerances_and_holds() {
+    for (accuracy, surface, velocity) in [
+        ("1e-6", "smooth", "0.05"),
+        ("1e-7", "intermediate", "0.3"),
+        ("1e-8", "supersmooth", "1"),
+    ] {
+        let out = std::process::Command::new(BIN)
+            .args([
+                "simulate",
+                "--surface",
+                surface,
+                "--velocity",
+                velocity,
+                "--accuracy",
+                accuracy,
+                "--exact",
+                "--format",
+                "csv",
+            ])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
+        let header = reader.headers().unwrap().clone();
+        let row = reader.records().next().unwrap().unwrap();
+        let get = |c: &str| {
+            row[header.iter().position(|h| h == c).unwrap()]
+                .parse::<f64>()
+                .unwrap()
+        };
+        let a: f64 = accuracy.parse().unwrap();
+        assert_eq!(get("rtol"), a / 1e3);
+        assert_eq!(get("atol"), a / 1e3 / 100.0);
+        assert!(
+            (get("e") - get("e_exact")).abs() <= a,
+            "{accuracy}: {row:?}"
+        );
+    }
+    let out = std::process::Command::new(BIN)
+        .args([
+            "simulate",
+            "--surface",
+            "smooth",
+            "--velocity",
+            "0.05",
+            "--accuracy",
+            "1e-6",
+            "--rtol",
+            "1e-10",
+            "--format",
+            "csv",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    let atol = 1e-6 / 1e3 / 100.0;
+    assert!(
+        text.lines()
+            .nth(1)
+            .unwrap()
+            .contains(&format!(",dop853,1e-10,{atol:?},")),
+        "--rtol overrides, the atol of --accuracy stays: {text}"
+    );
+    check_all(vec![
+        sim_bad(
+            &["--accuracy", "1e-10"],
+            &["accuracy = 1e-10", "must be >= 1e-9"],
+        ),
+        sim_bad(
+            &["--accuracy", "0.5"],
+            &["accuracy = 0.5", "must be in [1e-9, 0.1]"],
+        ),
+        sim_bad(&["--accuracy", "nan"], &["accuracy = NaN"]),
+    ]);
+}

@@ -85,3 +85,127 @@ fn work_precision_rejects_bad_repeats_and_scenes() {
         },
     ]);
 }
+
+/// The CSV a command prints: its header and rows of cells.
+fn csv_of(args: &[&str]) -> (Vec<String>, Vec<Vec<String>>) {
+    let out = std::process::Command::new(BIN).args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
+    let header = reader.headers().unwrap().iter().map(String::from).collect();
+    let rows = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(String::from).collect())
+        .collect();
+    (header, rows)
+}
+
+/// Every row of the diagram is the impact of its solver setting against the
+/// exact solution, as the library computes them one by one: the error columns
+/// to the bit, the counters exactly, the outcome check, and a positive time.
+#[test]
+fn work_precision_rows_are_the_impacts_they_name() {
+    use gwimpact::{Method, Scene, SceneSpec, Solver, builtin_surfaces, exact, impact};
+    let (header, rows) = csv_of(&[
+        "work-precision",
+        "--surface",
+        "smooth",
+        "--velocity",
+        "0.05",
+        "--repeats",
+        "1",
+    ]);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert_eq!(
+        rows.len(),
+        2 * 21 + 7,
+        "21 tolerances each for dopri5 and dop853, 7 RK4 steps"
+    );
+    let scene = Scene::new(&builtin_surfaces()[0], &SceneSpec::default()).unwrap();
+    let x = exact(&scene, 0.05).unwrap();
+    for row in &rows {
+        let number = |name: &str| row[col(name)].parse::<f64>().unwrap();
+        let method: Method = row[col("solver")].parse().unwrap();
+        let tol = number("tolerance");
+        let solver = match method {
+            Method::Rk4 => Solver {
+                method,
+                step: tol,
+                ..Solver::default()
+            },
+            _ => Solver {
+                method,
+                rtol: tol,
+                atol: tol,
+                ..Solver::default()
+            },
+        };
+        let r = impact(&scene.with_solver(solver).unwrap(), 0.05, None).unwrap();
+        let what = format!("{method} {tol:e}");
+        assert_eq!(number("error_e"), (r.e - x.e).abs(), "{what}");
+        assert_eq!(number("error_h_min"), (r.h_min - x.h_min).abs(), "{what}");
+        assert_eq!(row[col("n_eval")], r.stats.n_eval.to_string(), "{what}");
+        assert_eq!(row[col("n_steps")], r.stats.n_steps.to_string(), "{what}");
+        let matches = r.outcome == x.outcome && r.reversals == x.reversals;
+        assert_eq!(row[col("outcome_matches")], matches.to_string(), "{what}");
+        let t = number("wall_time_s");
+        assert!(t > 0.0 && t < 1.0, "{what}: {t}");
+    }
+}
+
+/// `--calibrate`: at each target accuracy, the worst and median |e - e_exact|
+/// over the calibration speeds around the exact v_c, recomputed here impact by
+/// impact; every promised accuracy (>= 1e-9) holds, with no outcome mismatch.
+#[test]
+fn the_calibration_rows_are_recomputed_and_hold_their_promise() {
+    use gwimpact::dynamics::solver::BEST_ACCURACY;
+    use gwimpact::studies::work_precision::calibration_speeds;
+    use gwimpact::{Engine, Outcome, Scene, SceneSpec, Solver, builtin_surfaces, exact, impact};
+    let (header, rows) = csv_of(&[
+        "work-precision",
+        "--surface",
+        "smooth",
+        "--velocity",
+        "0.05",
+        "--calibrate",
+    ]);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert_eq!(rows.len(), 6);
+    let scene = Scene::new(&builtin_surfaces()[0], &SceneSpec::default()).unwrap();
+    let v_c = gwimpact::threshold(&scene, 1e-4, 10.0, 1e-9, Engine::Exact)
+        .unwrap()
+        .v_crit;
+    let speeds = calibration_speeds(v_c);
+    for row in &rows {
+        let number = |name: &str| row[col(name)].parse::<f64>().unwrap();
+        let accuracy = number("accuracy");
+        let rtol = accuracy / 1e3;
+        assert_eq!(number("rtol"), rtol);
+        let s = scene
+            .with_solver(Solver {
+                rtol,
+                atol: rtol / 100.0,
+                ..Solver::default()
+            })
+            .unwrap();
+        let mut errors: Vec<f64> = Vec::new();
+        for &v in &speeds {
+            let (r, x) = (impact(&s, v, None).unwrap(), exact(&s, v).unwrap());
+            assert_eq!((r.outcome, r.reversals), (x.outcome, x.reversals));
+            if r.outcome == Outcome::Rebound {
+                errors.push((r.e - x.e).abs());
+            }
+        }
+        errors.sort_by(f64::total_cmp);
+        assert_eq!(row[col("rebounds")], errors.len().to_string());
+        assert_eq!(row[col("mismatches")], "0");
+        assert_eq!(number("worst_error_e"), *errors.last().unwrap());
+        assert_eq!(number("median_error_e"), errors[errors.len() / 2]);
+        if accuracy >= BEST_ACCURACY {
+            assert!(number("worst_error_e") <= accuracy, "{row:?}");
+        }
+    }
+}

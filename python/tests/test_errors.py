@@ -193,3 +193,31 @@ def test_yield_is_a_warning():
         gwimpact.simulate("smooth", 5.0)
     with pytest.warns(gwimpact.YieldWarning, match="smooth: 1 of 2 impacts"):
         gwimpact.sweep("smooth", [0.1, 5.0])
+
+
+# A surface inside every accepted range but so rough at the scale of its summits
+# (sigma = 1e-11 m) that from a start gap of 1e-5 m (1e6 sigma) the free flight
+# needs more steps than a stroke may take: a failed computation, not bad input
+# (the CLI exits 1 for it, tests/cli_outputs.rs).
+SOFT = dict(eta=1e6, R=1e-8, sigma=1e-11, gamma=0.0, K=1e5, Y=1e9, eps=1e-11, t=0.0)
+
+
+def test_a_failed_computation_is_a_runtime_error_with_the_clis_message(cli, tmp_path):
+    soft = gwimpact.Surface("soft", **SOFT)
+    with pytest.raises(RuntimeError, match=r"^integration failed during the load stroke .* Need more than 200000 steps\.$") as e:
+        gwimpact.simulate(soft, 1.0, start_gap=1e-5)
+    # the same message as the CLI's (after 'error: '), which exits 1 for it
+    columns = ["eta", "R", "sigma", "gamma", "K", "Y", "eps", "t"]
+    path = tmp_path / "soft.csv"
+    path.write_text("name," + ",".join(columns) + "\nsoft," + ",".join(str(SOFT[c]) for c in columns) + "\n")
+    p = cli("simulate", "--surfaces", path, "--surface", "soft", "--velocity", "1", "--start-gap", "1e-5")
+    assert p.returncode == 1, p.stderr
+    assert p.stderr.strip().splitlines()[-1] == f"error: {e.value}"
+
+
+def test_an_unconverged_threshold_warns_and_has_no_value():
+    # rebound over the whole bracket: nothing to bisect
+    with pytest.warns(RuntimeWarning, match="no transition: rebound over the whole bracket"):
+        t = gwimpact.threshold("smooth", v_lo=0.1, v_hi=1.0)
+    assert math.isnan(t["v_crit"]) and t["termination"].startswith("no transition")
+    assert (t["v_lo"], t["v_hi"]) == (0.1, 1.0)
