@@ -31,12 +31,18 @@
 //! - [`output`]: CSV rows, files, figures, tables, the summary.
 //! - [`error`]: the one error type; parameters named physically, rendered as flags by the CLI.
 //!
-//! ```no_run
-//! use gwimpact::{Scene, SceneSpec, builtin_surfaces, impact};
+//! One impact of the default scene on the smooth HDI, checked against the exact
+//! energy solution, and its sticking threshold:
+//!
+//! ```
+//! use gwimpact::{Engine, Outcome, Scene, SceneSpec, builtin_surfaces, exact, impact, threshold};
 //! let smooth = &builtin_surfaces()[0];
 //! let scene = Scene::new(smooth, &SceneSpec::default()).unwrap();
 //! let r = impact(&scene, 0.05, None).unwrap();
-//! println!("{} e = {}", r.outcome, r.e);
+//! assert_eq!(r.outcome, Outcome::Rebound);
+//! assert!((r.e - exact(&scene, 0.05).unwrap().e).abs() <= 1e-9);
+//! let t = threshold(&scene, 1e-3, 1.0, 1e-6, Engine::Exact).unwrap();
+//! assert!((t.v_crit - 0.0339417).abs() < 1e-7);
 //! ```
 
 #![warn(missing_docs)]

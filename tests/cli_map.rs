@@ -524,13 +524,14 @@ fn an_e_map_has_the_impact_columns() {
 fn ctrl_c_keeps_the_rows_written_and_resume_completes_the_map() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    // 12 x 10 points with the ODE engine: several seconds on 2 cores
+    // 16 x 10 points with the ODE engine: several seconds on 2 cores, rows
+    // written 64 points at a time
     let args = s(&[
         "map",
         "--surface",
         "smooth",
         "--x",
-        "sigma=1e-10:1e-9:12:log",
+        "sigma=1e-10:1e-9:16:log",
         "--y",
         "gamma=0.02:0.2:10",
         "--out",
@@ -544,12 +545,12 @@ fn ctrl_c_keeps_the_rows_written_and_resume_completes_the_map() {
         .spawn()
         .unwrap();
     let started = Instant::now();
-    // interrupt once some rows are in the file
+    // ready: the first rows are in the file
     while std::fs::read_to_string(d.join("m.csv")).map_or(0, |t| t.lines().count()) < 10 {
-        assert!(
-            started.elapsed() < Duration::from_secs(60),
-            "no rows written"
-        );
+        if started.elapsed() > Duration::from_secs(60) {
+            let _ = child.kill();
+            panic!("no rows written within 60 s");
+        }
         std::thread::sleep(Duration::from_millis(20));
     }
     let sent = Command::new("kill")
@@ -557,18 +558,35 @@ fn ctrl_c_keeps_the_rows_written_and_resume_completes_the_map() {
         .status()
         .unwrap();
     assert!(sent.success());
-    let status = child.wait().unwrap();
+    let stopping = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if stopping.elapsed() > Duration::from_secs(30) {
+            let _ = child.kill();
+            panic!("the map did not stop within 30 s of Ctrl-C");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
     let mut stderr = String::new();
     std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut stderr).unwrap();
     let kept = std::fs::read_to_string(d.join("m.csv")).unwrap();
-    if status.code() == Some(130) {
-        assert!(
-            stderr.contains("interrupted:") && stderr.contains("--resume"),
-            "{stderr}"
-        );
-        assert!(kept.ends_with('\n'));
-        assert!(kept.lines().count() < 5 + 120, "stopped early");
-    } // (a fast machine may have finished first: then there is nothing to resume)
+    let rows = |text: &str| text.lines().filter(|l| !l.starts_with('#')).count() - 1;
+    assert!(kept.ends_with('\n'), "whole rows only");
+    match status.code() {
+        // stopped: the rows so far are kept, and the message says how to go on
+        Some(130) => {
+            assert!(
+                stderr.contains("interrupted:") && stderr.contains("--resume"),
+                "{stderr}"
+            );
+            assert!(rows(&kept) < 160, "stopped early");
+        }
+        // finished before the signal was seen: the map is complete
+        Some(0) => assert_eq!(rows(&kept), 160),
+        other => panic!("exit {other:?} after Ctrl-C (0 or 130 expected): {stderr}"),
+    }
     let mut resume = args.clone();
     resume.push("--resume".into());
     run_ok(d, &resume, 0);

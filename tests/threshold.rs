@@ -5,11 +5,13 @@
 //! midpoint is within rel_tol/2 of its own transition and the transitions
 //! agree to the integrator's accuracy, ~1e-12 in energy).
 
+mod common;
 use gwimpact::studies::threshold::{Termination, find};
 use gwimpact::{
     Engine, Outcome, Scene, SceneSpec, Surface, Terms, Threshold, builtin_surfaces, exact, impact,
     threshold,
 };
+use std::time::Duration;
 
 const REL_TOL: f64 = 1e-6;
 
@@ -85,27 +87,34 @@ fn a_bracket_without_a_transition_says_so() {
 /// The potentials are built on first use; parallel tasks that all ask for them
 /// at once (a threshold scan) must neither deadlock nor disagree. (With
 /// `OnceLock::get_or_init` this hung: the build's own rayon tasks let a waiting
-/// worker be handed another request for the same cell.)
+/// worker be handed another request for the same cell.) A watchdog bounds it
+/// (~0.1 s): a deadlock fails the test.
 #[test]
 fn first_use_of_the_potentials_from_parallel_tasks_neither_deadlocks_nor_differs() {
     use rayon::prelude::*;
-    let s = &builtin_surfaces()[0];
-    let speeds: Vec<f64> = (0..32).map(|k| 0.02 + 0.001 * k as f64).collect();
-    let reference: Vec<f64> = {
-        let scene = Scene::new(s, &SceneSpec::default()).unwrap();
-        speeds
-            .iter()
-            .map(|&v| exact(&scene, v).unwrap().e)
-            .collect()
-    };
-    for _ in 0..10 {
-        let scene = Scene::new(s, &SceneSpec::default()).unwrap();
-        let e: Vec<f64> = speeds
-            .par_iter()
-            .map(|&v| exact(&scene, v).unwrap().e)
-            .collect();
-        assert_eq!(e, reference);
-    }
+    common::within(
+        Duration::from_secs(60),
+        "potentials from rayon tasks",
+        || {
+            let s = &builtin_surfaces()[0];
+            let speeds: Vec<f64> = (0..32).map(|k| 0.02 + 0.001 * k as f64).collect();
+            let reference: Vec<f64> = {
+                let scene = Scene::new(s, &SceneSpec::default()).unwrap();
+                speeds
+                    .iter()
+                    .map(|&v| exact(&scene, v).unwrap().e)
+                    .collect()
+            };
+            for _ in 0..10 {
+                let scene = Scene::new(s, &SceneSpec::default()).unwrap();
+                let e: Vec<f64> = speeds
+                    .par_iter()
+                    .map(|&v| exact(&scene, v).unwrap().e)
+                    .collect();
+                assert_eq!(e, reference);
+            }
+        },
+    );
 }
 
 /// The sphere's time scale is ~3e4 times the ensemble's: with a time limit in

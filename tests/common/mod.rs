@@ -265,3 +265,27 @@ pub fn surf_row(column: &str, value: &str) -> String {
     cells[i] = value;
     cells.join(",")
 }
+
+/// Runs `body` on its own thread and waits at most `limit` for it: a body that
+/// deadlocks fails the test (with `what` in the message) instead of hanging
+/// the run. A panic in the body is the test's panic.
+pub fn within<T: Send + 'static>(
+    limit: Duration,
+    what: &str,
+    body: impl FnOnce() -> T + Send + 'static,
+) -> T {
+    let (tx, rx) = std::sync::mpsc::channel();
+    let worker = std::thread::spawn(move || {
+        let _ = tx.send(body());
+    });
+    match rx.recv_timeout(limit) {
+        Ok(value) => value,
+        Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => match worker.join() {
+            Err(panic) => std::panic::resume_unwind(panic),
+            Ok(()) => unreachable!("the body sent no value and did not panic"),
+        },
+        Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+            panic!("{what}: not done within {limit:?} (a deadlock?)")
+        }
+    }
+}
