@@ -20,7 +20,7 @@ fn sweep_stderr(progress: Option<&str>, points: &str) -> String {
         "--v-max",
         "1",
         "--points",
-        "30000",
+        points,
         "--out",
     ])
     .arg(dir.path().join("s.csv"))

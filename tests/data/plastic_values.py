@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Reference values of the elastic-plastic asperity laws (MODEL.md section 10)
 at d_c = d_y = 2 sigma and k = 0.577 (nu = 0.3), in mpmath at 30 digits: the
-values src/model/plastic.rs tests against. Run: python3 tests/data/plastic_values.py
+values src/model/plastic.rs tests against, printed as the
+nearest f64 (shortest round trip). Run: python3 tests/data/plastic_values.py
 
 Dimensionless as in src/model/plastic.rs: interference d in sigma, force in
 K sqrt(R) sigma^1.5 (Hertz is d^1.5), squared contact radius a^2 in R sigma.
@@ -42,6 +43,6 @@ def residual(law, d):
 if __name__ == "__main__":
     for w in [2, 50, 200]:
         p, a2 = kogut_etsion(w * D_C)
-        print(f"KE w = {w}: P = {mp.nstr(p, 17)}, a^2 = {mp.nstr(a2, 17)}, d_r = {mp.nstr(residual(kogut_etsion, w * D_C), 17)}")
+        print(f"KE w = {w}: P = {float(p)!r}, a^2 = {float(a2)!r}, d_r = {float(residual(kogut_etsion, w * D_C))!r}")
     p, a2 = thornton(mp.mpf(6))
-    print(f"Thornton d = 6: P = {mp.nstr(p, 17)}, a^2 = {mp.nstr(a2, 17)}, d_r = {mp.nstr(residual(thornton, mp.mpf(6)), 17)}")
+    print(f"Thornton d = 6: P = {float(p)!r}, a^2 = {float(a2)!r}, d_r = {float(residual(thornton, mp.mpf(6)))!r}")
