@@ -230,12 +230,15 @@ fn apply(text: &mut String, m: &Mutation) {
     }
 }
 
+/// A data row as the plain reader sees it: its line (from 1) and its cells.
+type PlainRow = (u64, Vec<String>);
+
 /// The data rows of a CSV text as a plain reader of its own sees them, when
 /// the text is simple enough for one (no quotes, CR, BOM or NUL): the header's
 /// cells and each data row's line (from 1) and cells, split on ',' and
 /// trimmed; lines that are empty or start with '#' are skipped. `None` for a
 /// text it does not read.
-fn plain_rows(text: &str) -> Option<(Vec<String>, Vec<(u64, Vec<String>)>)> {
+fn plain_rows(text: &str) -> Option<(Vec<String>, Vec<PlainRow>)> {
     if text.contains(['"', '\r', '\u{feff}', '\0']) {
         return None;
     }
