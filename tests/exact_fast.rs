@@ -8,6 +8,7 @@
 //! the built-in surfaces over 1e-3..10 m/s, the sphere, without adhesion, with
 //! preloads, next to the sticking threshold, and on random scenes.
 
+mod common;
 use gwimpact::Engine;
 use gwimpact::model::{Branch, Energy};
 use gwimpact::studies::Termination;
@@ -200,8 +201,28 @@ fn e_noise(scene: &Scene, v: f64, e: f64) -> f64 {
     64.0 * f64::EPSILON * t / (e * v_in * v_in)
 }
 
+/// The rounding noise of h_final after `reversals` roots: each root carries a
+/// few ulps of the energy scale T (as in [`e_noise`]) into the next stroke, so
+/// the last one is off by up to `reversals` such errors in energy, which move
+/// the root by dE / |f - p| (f on either branch at h_final: tiny where the
+/// slider comes to rest at the edge of the stick region, where h_final is ill
+/// conditioned). Measured: where this exceeds TOL_FINAL (a stuck scene of 183
+/// reversals with f - p ~ 1e-11 at its end) the two solutions differ by 1.2e-9
+/// against 1.4e-6; elsewhere by at most 3.6e-12.
+fn final_noise(scene: &Scene, v: f64, x: &ExactRun) -> f64 {
+    let d = scene.dimless();
+    let v_in = v / scene.velocity_scale();
+    let e = scene.energy();
+    let u0 = e.eval(d.h0, Branch::Load).0 + d.preload * d.h0;
+    let t = 0.5 * v_in * v_in + u0.abs();
+    let net = |b: Branch| (-e.eval(x.h_final, b).1 - d.preload).abs();
+    let force = net(Branch::Load).min(net(Branch::Unload));
+    4.0 * f64::EPSILON * t * f64::from(x.reversals) / force
+}
+
 /// Both solutions at `v`: same outcome and reversals, h_min within TOL, e
-/// within TOL plus its rounding noise, h_final within TOL_FINAL.
+/// within TOL plus its rounding noise, h_final within TOL_FINAL or its
+/// rounding noise, the larger.
 fn compare(scene: &Scene, v: f64, what: &str) -> Worst {
     let new = exact(scene, v).unwrap();
     let old = marched(scene, v);
@@ -210,6 +231,7 @@ fn compare(scene: &Scene, v: f64, what: &str) -> Worst {
     assert_eq!(new.reversals, old.reversals, "reversals, {at}");
     let diff = |a: f64, b: f64| if a == b { 0.0 } else { (a - b).abs() };
     let noise = e_noise(scene, v, old.e);
+    let final_tol = TOL_FINAL.max(final_noise(scene, v, &old));
     let de = diff(new.e, old.e);
     let w = Worst {
         impacts: 1,
@@ -219,8 +241,8 @@ fn compare(scene: &Scene, v: f64, what: &str) -> Worst {
         h_final: diff(new.h_final, old.h_final),
     };
     assert!(
-        w.e_ratio <= 1.0 && w.h_min <= TOL && w.h_final <= TOL_FINAL,
-        "{w:?} (e noise {noise:e}), {at}"
+        w.e_ratio <= 1.0 && w.h_min <= TOL && w.h_final <= final_tol,
+        "{w:?} (e noise {noise:e}, h_final tolerance {final_tol:e}), {at}"
     );
     w
 }
@@ -407,7 +429,7 @@ fn random_scene() -> impl Strategy<Value = (Surface, SceneSpec)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(common::proptest_config(64))]
 
     #[test]
     fn random_scenes_agree((surface, spec) in random_scene()) {

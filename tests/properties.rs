@@ -11,6 +11,7 @@
 //!     one-line `Err`, never a panic; what is accepted is what the text says
 //!     (read again by a plain reader of the test's own) and physically sensible.
 
+mod common;
 use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::input::scenes::{BUILTIN_SCENES, parse_scenes};
 use gwimpact::input::surfaces::{BUILTIN_SURFACES, parse_surfaces};
@@ -70,7 +71,7 @@ fn scene() -> impl Strategy<Value = (Surface, SceneSpec, f64)> {
 
 proptest! {
     // Each case builds the force tables (~30 ms): a modest number of cases.
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(common::proptest_config(48))]
 
     #[test]
     fn random_impacts_are_finite_bounded_and_match_the_exact_solution((surface, spec, velocity) in scene()) {
@@ -368,7 +369,7 @@ fn check_loaders(text: &str) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(common::proptest_config(2000))]
 
     #[test]
     fn loaders_never_panic_on_random_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {

@@ -289,3 +289,21 @@ pub fn within<T: Send + 'static>(
         }
     }
 }
+
+/// The seed of the property tests' random cases unless `PROPTEST_RNG_SEED`
+/// names another: the same cases in every run (CI is reproducible; a failure
+/// shrinks into the test's `.proptest-regressions` file and is re-run first).
+/// `PROPTEST_RNG_SEED=<n> cargo test --release` explores other cases.
+pub const PROPTEST_SEED: u64 = 20_261_220;
+
+/// proptest's configuration with `cases` cases and [`PROPTEST_SEED`].
+pub fn proptest_config(cases: u32) -> proptest::test_runner::Config {
+    let config = proptest::test_runner::Config::with_cases(cases);
+    if std::env::var_os("PROPTEST_RNG_SEED").is_some() {
+        return config;
+    }
+    proptest::test_runner::Config {
+        rng_seed: proptest::test_runner::RngSeed::Fixed(PROPTEST_SEED),
+        ..config
+    }
+}
