@@ -11,7 +11,7 @@
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use gwimpact::model::gw_tables::TABLE_GRID;
+use gwimpact::model::gw::tables::TABLE_LAYOUT;
 use gwimpact::model::{Asperity, Branch, Energy};
 use gwimpact::studies::Quiet;
 use gwimpact::{
@@ -30,7 +30,7 @@ fn scene() -> Scene {
 
 fn force(c: &mut Criterion) {
     let s = scene();
-    let law = s.law();
+    let law = s.elastic();
     // 1024 separations across the range an impact visits, cycled.
     let hs: Vec<f64> = (0..1024).map(|k| -8.0 + 34.0 * k as f64 / 1024.0).collect();
     let mut k = 0;
@@ -53,9 +53,9 @@ fn force(c: &mut Criterion) {
 
 /// Evaluates `f` once in each piece of the GW tables, so that every piece is built.
 fn touch_every_piece(mut f: impl FnMut(f64)) {
-    let (lo, hi) = (TABLE_GRID.lo, TABLE_GRID.hi);
-    let w = (hi - lo) / TABLE_GRID.pieces as f64;
-    for i in 0..TABLE_GRID.pieces {
+    let (lo, hi) = (TABLE_LAYOUT.lo, TABLE_LAYOUT.hi);
+    let w = (hi - lo) / TABLE_LAYOUT.pieces as f64;
+    for i in 0..TABLE_LAYOUT.pieces {
         f(lo + (i as f64 + 0.5) * w);
     }
 }
@@ -68,15 +68,15 @@ fn tables(c: &mut Criterion) {
     // the builds below time the coefficients from cached node values.
     let s = Scene::new(surface, &spec).unwrap();
     touch_every_piece(|h| {
-        black_box((s.law().unload(h), s.energy().eval(h, Branch::Unload)));
+        black_box((s.elastic().unload(h), s.energy().eval(h, Branch::Unload)));
     });
-    let law = Arc::new(s.law().clone());
+    let law = Arc::new(s.elastic().clone());
     // Pieces are built on first use: these build all 2 x 160 of one surface.
     c.bench_function("build/force tables (one surface, every piece)", |b| {
         b.iter(|| {
             let s = Scene::new(black_box(surface), &spec).unwrap();
             touch_every_piece(|h| {
-                black_box((s.law().load(h), s.law().unload(h)));
+                black_box((s.elastic().load(h), s.elastic().unload(h)));
             });
         })
     });

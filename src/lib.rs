@@ -51,6 +51,7 @@ pub mod dynamics;
 pub mod error;
 pub mod input;
 pub mod model;
+pub mod numerics;
 pub mod output;
 pub mod studies;
 
@@ -61,5 +62,5 @@ pub use dynamics::{
 };
 pub use error::{Error, Result};
 pub use input::{builtin_surfaces, load_surfaces};
-pub use model::{Contact, ForceLaw, Surface};
+pub use model::{Contact, Law, Surface};
 pub use studies::{Threshold, sweep, threshold, velocities};

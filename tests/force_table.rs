@@ -19,7 +19,7 @@ const TOL: f64 = 2e-14;
 const SLOPE_TOL: f64 = 5e-11;
 
 /// The default scene of each built-in surface; each owns its force law
-/// (`scene.law()`) and its potentials (`scene.energy()`).
+/// (`scene.elastic()`) and its potentials (`scene.energy()`).
 fn scenes() -> Vec<(String, Scene)> {
     builtin_surfaces()
         .iter()
@@ -42,7 +42,7 @@ fn grid() -> impl Iterator<Item = f64> {
 #[test]
 fn force_tables_match_quadrature_on_both_branches() {
     for (name, scene) in scenes() {
-        let law = scene.law();
+        let law = scene.elastic();
         let scale = law.coef.adhesion;
         let mut worst: f64 = 0.0;
         for h in grid() {
@@ -63,7 +63,7 @@ fn force_tables_match_quadrature_on_both_branches() {
 #[test]
 fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
     for (name, scene) in scenes() {
-        let law = scene.law();
+        let law = scene.elastic();
         let energy = scene.energy();
         let scale = law.coef.adhesion;
         let (mut worst_e, mut worst_f) = (0.0f64, 0.0f64);
@@ -112,7 +112,7 @@ fn energy_tables_match_quadrature_and_differentiate_to_the_force() {
 #[test]
 fn far_tables_match_the_series_deep_in_contact() {
     for (name, scene) in scenes() {
-        let law = scene.law();
+        let law = scene.elastic();
         let mut worst: f64 = 0.0;
         for k in 0..9600 {
             let h = -1000.0 + 0.1 * k as f64 + 3.21e-3;
@@ -133,7 +133,7 @@ fn asymptotic_branches_join_the_tables_continuously() {
     // At the adjacent floats on either side of each table's end (h = -1000, -40, 40) the
     // representations agree.
     for (name, scene) in scenes() {
-        let law = scene.law();
+        let law = scene.elastic();
         for edge in [-1000.0f64, -40.0, 40.0] {
             // the adjacent floats on either side (f moves by < 1e-14 of itself between them)
             let (towards_zero, away) = if edge < 0.0 {

@@ -2,8 +2,9 @@
 //! references (tests/data/make_reference.py), the closed forms of MODEL.md
 //! section 2, and the identity d/dh I_{n+1} = -(n+1) I_n.
 
-use gwimpact::model::gw::{Adhesion, INV_SQRT_2PI, i_n, i0_closed, phi};
+use gwimpact::model::gw::{INV_SQRT_2PI, big_g, i_n, i0_closed, phi, psi};
 use gwimpact::model::quasi_static::{gam_moment, gap_moment};
+use gwimpact::model::summit::Adhesion;
 
 /// Relative tolerance for h in [-50, 50]: the README promises 1e-12; the
 /// quadrature reaches 5.4e-14 (worst over the references), held to 4x that.
@@ -76,8 +77,8 @@ fn adhesion_convolutions_match_mpmath_to_1e_12() {
     for r in refs.iter().filter(|r| r.quantity != "I") {
         let adh = Adhesion { eps0: r.param };
         let got = match r.quantity.as_str() {
-            "G" => adh.big_g(r.h),
-            "Psi" => adh.psi(r.h),
+            "G" => big_g(&adh, r.h),
+            "Psi" => psi(&adh, r.h),
             "Wd2" => gap_moment(&adh, r.h),
             "Wd1a" => gam_moment(&adh, r.h),
             q => panic!("unknown quantity {q}"),
@@ -140,9 +141,9 @@ fn derivative_identity_holds_by_finite_differences() {
 fn antiderivative_of_the_adhesion_kernel_is_exact() {
     // Gam(u) = integral_0^u g, checked by Gauss-Legendre; Gam(inf) = 27 eps0 / 28.
     let adh = Adhesion { eps0: 1.626 };
-    let rule = gwimpact::model::quadrature::GaussLegendre::new(20);
+    let rule = gwimpact::numerics::quadrature::GaussLegendre::new(20);
     for &u in &[0.1, 1.0, 3.0, 10.0] {
-        let q = gwimpact::model::quadrature::composite(
+        let q = gwimpact::numerics::quadrature::composite(
             &rule,
             0.0,
             u,

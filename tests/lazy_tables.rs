@@ -7,17 +7,18 @@
 //! built-in surfaces, with adhesion and without, and whatever the order in
 //! which the pieces are first touched.
 
-use gwimpact::model::chebyshev::ChebyshevTable;
-use gwimpact::model::gw::{self, Adhesion};
-use gwimpact::model::gw_tables::{self, TABLE_GRID};
+use gwimpact::model::gw::tables::{self as gw_tables, TABLE_LAYOUT};
+use gwimpact::model::gw::{self, big_g, psi};
+use gwimpact::model::summit::Adhesion;
 use gwimpact::model::{Coefficients, Contact};
+use gwimpact::numerics::chebyshev::ChebyshevTable;
 use gwimpact::{Scene, SceneSpec, builtin_surfaces};
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
 /// All nodes of the table grid, piece by piece (the former `Grid::nodes`).
 fn nodes() -> Vec<f64> {
-    let g = TABLE_GRID;
+    let g = TABLE_LAYOUT;
     let w = (g.hi - g.lo) / g.pieces as f64;
     let m = g.degree + 1;
     let mut out = Vec::with_capacity(g.pieces * m);
@@ -52,7 +53,7 @@ fn chebyshev_monomials(d: usize) -> Vec<Vec<f64>> {
 /// The coefficients of every piece from the values at every node (the former
 /// `ChebyshevTable::from_values`).
 fn from_values(values: &[f64]) -> Vec<f64> {
-    let g = TABLE_GRID;
+    let g = TABLE_LAYOUT;
     let m = g.degree + 1;
     let basis = chebyshev_monomials(g.degree);
     let mut coeffs = vec![0.0; g.pieces * m];
@@ -108,7 +109,7 @@ fn eager(
 
 /// Every piece of `lazy`, touched in `order`, equals `eager` bit for bit.
 fn assert_same_bits(what: &str, lazy: &ChebyshevTable, eager: &[f64], order: &[usize]) {
-    let m = TABLE_GRID.degree + 1;
+    let m = TABLE_LAYOUT.degree + 1;
     for &i in order {
         let got = lazy.piece(i);
         let want = &eager[i * m..(i + 1) * m];
@@ -132,8 +133,11 @@ fn coefficients() -> Vec<(String, Coefficients)> {
                 ..SceneSpec::default()
             };
             let scene = Scene::new(&s, &spec).unwrap();
-            assert_eq!(scene.law().contact, Contact::Gw);
-            out.push((format!("{} adhesion {adhesion}", s.name), scene.law().coef));
+            assert_eq!(scene.elastic().contact, Contact::Gw);
+            out.push((
+                format!("{} adhesion {adhesion}", s.name),
+                scene.elastic().coef,
+            ));
         }
     }
     out
@@ -142,25 +146,25 @@ fn coefficients() -> Vec<(String, Coefficients)> {
 /// Pieces in an order that is neither ascending nor descending (a stride
 /// coprime to the number of pieces).
 fn scrambled() -> Vec<usize> {
-    let n = TABLE_GRID.pieces;
+    let n = TABLE_LAYOUT.pieces;
     (0..n).map(|k| (k * 37 + 11) % n).collect()
 }
 
 #[test]
 fn lazy_pieces_are_bit_identical_to_the_eager_build() {
-    let ascending: Vec<usize> = (0..TABLE_GRID.pieces).collect();
+    let ascending: Vec<usize> = (0..TABLE_LAYOUT.pieces).collect();
     for (name, c) in coefficients() {
         let adhesion = c.kernel.is_some();
         let kinds: [(&str, gw_tables::LoadUnload, _); 2] = [
             (
                 "force",
                 gw_tables::force(&c),
-                eager(&c, 1.5, 1.0, Adhesion::big_g, 0.0),
+                eager(&c, 1.5, 1.0, big_g, 0.0),
             ),
             (
                 "potential",
                 gw_tables::potential(&c),
-                eager(&c, 2.5, 2.5, Adhesion::psi, 1.0),
+                eager(&c, 2.5, 2.5, psi, 1.0),
             ),
         ];
         for (kind, (load, unload), (e_load, e_unload)) in kinds {
@@ -184,9 +188,9 @@ fn pieces_built_concurrently_are_the_same() {
     let (name, c) = coefficients().swap_remove(0);
     let (load, unload) = gw_tables::force(&c);
     let unload = unload.expect("adhesion");
-    let (e_load, e_unload) = eager(&c, 1.5, 1.0, Adhesion::big_g, 0.0);
+    let (e_load, e_unload) = eager(&c, 1.5, 1.0, big_g, 0.0);
     let e_unload = e_unload.expect("adhesion");
-    let orders = [(0..TABLE_GRID.pieces).rev().collect(), scrambled()];
+    let orders = [(0..TABLE_LAYOUT.pieces).rev().collect(), scrambled()];
     std::thread::scope(|s| {
         for t in 0..4 {
             let order: &Vec<usize> = &orders[t % 2];

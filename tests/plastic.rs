@@ -292,14 +292,14 @@ fn the_quasi_static_plastic_work_is_the_impacts() {
     for v in [1.0, 3.0] {
         let i = impact(&sc, v, None).unwrap();
         let dynamic = i.losses.unwrap().1;
-        let quasi = plastic_work(&law, i.h_min) * joules;
+        let quasi = plastic_work(law.as_ref(), i.h_min) * joules;
         assert!(
             (dynamic - quasi).abs() <= 1e-9 * 0.5 * sc.spec().mass * v * v,
             "{v}: impact {dynamic:e} J, W_p*(h_min) {quasi:e} J"
         );
     }
     assert_eq!(
-        plastic_work(&plastic_law(&r, Asperity::Elastic).unwrap(), -3.0),
+        plastic_work(plastic_law(&r, Asperity::Elastic).unwrap().as_ref(), -3.0),
         0.0
     );
     assert!(plastic_law(&r, Asperity::Thornton).is_err());

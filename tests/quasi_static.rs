@@ -220,14 +220,14 @@ fn claim_e_falls_toward_zero_near_minus_one_holds_with_a_floor() {
 /// piece, ends included) and on every fifth piece of the extension down to -440.
 #[test]
 fn e_paper_table_matches_the_quadrature() {
-    use gwimpact::model::quasi_static::{PAPER_GRID, PaperTable};
-    let w = (PAPER_GRID.hi - PAPER_GRID.lo) / PAPER_GRID.pieces as f64;
+    use gwimpact::model::quasi_static::{PAPER_LAYOUT, PaperTable};
+    let w = (PAPER_LAYOUT.hi - PAPER_LAYOUT.lo) / PAPER_LAYOUT.pieces as f64;
     let mut worst: f64 = 0.0;
     for s in builtin_surfaces() {
         let g = s.groups();
         let table = PaperTable::new(g);
-        for i in (0..PAPER_GRID.pieces).filter(|i| *i >= 800 || i % 5 == 0) {
-            let lo = PAPER_GRID.lo + i as f64 * w;
+        for i in (0..PAPER_LAYOUT.pieces).filter(|i| *i >= 800 || i % 5 == 0) {
+            let lo = PAPER_LAYOUT.lo + i as f64 * w;
             for f in [0.0, 0.37, 0.999_999] {
                 let h = lo + f * w;
                 let (t, q) = (table.e(h), works(&g, h).e);

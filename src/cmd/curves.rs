@@ -72,7 +72,7 @@ pub fn run(a: CurvesArgs) -> Result<()> {
                 .then(|| plastic_law(s, asperity))
                 .transpose()?;
             let at = |h: f64| Works {
-                wp: law.as_ref().map(|l| plastic_work(l, h)),
+                wp: law.as_ref().map(|l| plastic_work(l.as_ref(), h)),
                 ..works(&g, h)
             };
             Ok((s.name.clone(), hs.par_iter().map(|&h| at(h)).collect()))

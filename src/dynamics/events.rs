@@ -5,13 +5,13 @@
 //! step's ends, then polished by Newton on the event function with short
 //! re-integrations from the step's start, so its error is the integrator's.
 
-use super::hermite::{Quintic, Sample};
 use super::integrator::{Recorder, Watch, integrate};
 use super::results::Stats;
 use super::solver::Solver;
 use super::strokes::Simulator;
 use crate::error::{Error, Result};
 use crate::model::Branch;
+use crate::numerics::hermite::{Quintic, Sample};
 
 /// Newton iterations allowed per event (each one re-integrates part of a step).
 const MAX_POLISH: usize = 6;
@@ -69,7 +69,7 @@ impl Simulator<'_> {
     ) -> Result<Sample> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
-        let edge = self.law.contact_edge(self.history.get());
+        let edge = self.law.edge(self.history.get()).unwrap_or(0.0);
         let g = |h: f64, v: f64| match watch {
             Watch::Reversal | Watch::Rest => v,
             Watch::Start => h - h0,

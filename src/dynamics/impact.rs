@@ -7,13 +7,13 @@
 //! e_paper  = W_r* / W_d* at h_min      (the paper's energy ratio; compare with e^2; Scene::e_paper)
 //! ```
 //! (docs/MODEL.md section 5.) W_d and W_r are quadratures of the force law as the
-//! integrator sees it ([`ForceLaw::work`](crate::model::ForceLaw::work): exact on the table's pieces).
+//! integrator sees it ([`Law::work`](crate::model::Law::work): exact on the table's pieces).
 
 use super::results::{Limit, Outcome, Stats, TracePoint};
 use super::scene::{Scene, check_speed};
 use super::strokes::Simulator;
 use crate::error::{Param, Result};
-use crate::model::{Branch, ForceLaw, YieldCheck};
+use crate::model::{Branch, Law, YieldCheck};
 
 /// Everything one impact reports.
 #[derive(Debug, Clone, PartialEq)]
@@ -212,7 +212,7 @@ fn assemble(
         reversals,
         h_final,
         contact_time: ends.contact_time * scene.time_scale(),
-        peak_force: law.force_at(h_min, Branch::Load, h_min) * scene.force_scale(),
+        peak_force: law.force(h_min, 0.0, Branch::Load, h_min) * scene.force_scale(),
         time: ends.tau_end * scene.time_scale(),
         yield_check: YieldCheck::at(surface, spec.contact, spec.area, h_min),
         losses: first_bounce_losses(law, h_min, dl.h0, works).map(|(l, p)| {
@@ -227,10 +227,10 @@ fn assemble(
 /// (W_d, W_r): the work stored on loading from h0 to h_min (the virgin curve)
 /// and returned on unloading (after the deepest approach h_min), without the
 /// preload's work.
-fn bounce_works(law: &ForceLaw, h_min: f64, h0: f64) -> (f64, f64) {
-    let w_d = law.work_at(h_min, h0, Branch::Load, None);
-    let w_r = if law.has_pull_off() || law.plastic().is_some() {
-        law.work_at(h_min, h0, Branch::Unload, Some(h_min))
+fn bounce_works(law: &dyn Law, h_min: f64, h0: f64) -> (f64, f64) {
+    let w_d = law.work(h_min, h0, Branch::Load, None);
+    let w_r = if law.coefficients().has_pull_off() || law.yields() {
+        law.work(h_min, h0, Branch::Unload, Some(h_min))
     } else {
         w_d
     };
@@ -244,14 +244,16 @@ fn bounce_works(law: &ForceLaw, h_min: f64, h0: f64) -> (f64, f64) {
 /// adhesion it includes the LJ shift of the flattened tips). With no
 /// rate-dependent terms KE_in - KE_out = their sum. `None` for the elastic law.
 fn first_bounce_losses(
-    law: &ForceLaw,
+    law: &dyn Law,
     h_min: f64,
     h0: f64,
     (virgin, unload): (f64, f64),
 ) -> Option<(f64, f64)> {
-    law.plastic()?;
-    let unload_no_hold = if law.has_pull_off() {
-        law.work_at(h_min, h0, Branch::Load, Some(h_min))
+    if !law.yields() {
+        return None;
+    }
+    let unload_no_hold = if law.coefficients().has_pull_off() {
+        law.work(h_min, h0, Branch::Load, Some(h_min))
     } else {
         unload
     };

@@ -11,9 +11,9 @@
 //! a step limit per stroke (an error), the reversal limit and the time limit
 //! (both reported as `captured`).
 
-use super::hermite::Sample;
 use super::solver::{Method, Solver};
-use crate::model::{Branch, ForceLaw};
+use crate::model::{Branch, Law};
+use crate::numerics::hermite::Sample;
 use ode_solvers::dop_shared::{IntegrationError, Stats as OdeStats};
 use ode_solvers::{Dop853, Dopri5, OutputType, Rk4, System, Vector2};
 
@@ -80,7 +80,7 @@ pub enum Watch {
 /// The right-hand side of one stroke, with the step recorder.
 pub struct Stroke<'a> {
     /// the force law
-    pub law: &'a ForceLaw,
+    pub law: &'a dyn Law,
     /// the branch acting during the stroke
     pub branch: Branch,
     /// the deepest approach before the stroke (elastic-plastic laws)
@@ -209,10 +209,10 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
     }
 }
 
-/// h'' = f(h, branch; h_m) - p - c_d h'.
+/// h'' = f(h, h'; branch, h_m) - p - c_d h'.
 #[inline]
 pub fn accel(
-    law: &ForceLaw,
+    law: &dyn Law,
     branch: Branch,
     h_m: f64,
     preload: f64,
@@ -220,7 +220,7 @@ pub fn accel(
     h: f64,
     v: f64,
 ) -> f64 {
-    let mut a = law.force_at(h, branch, h_m) - preload;
+    let mut a = law.force(h, v, branch, h_m) - preload;
     if let Some(c) = damping {
         a -= c * v;
     }

@@ -10,7 +10,6 @@
 
 mod events;
 pub mod exact;
-pub mod hermite;
 pub mod impact;
 mod integrator;
 pub mod results;

@@ -1,8 +1,8 @@
 //! What a run reports, shared by the ODE path (`strokes`) and the
 //! exact path ([`super::exact`]).
 
-use super::hermite::Sample;
 use crate::model::Branch;
+use crate::numerics::hermite::Sample;
 
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -17,9 +17,11 @@
 
 use super::solver::Solver;
 use crate::error::{Error, Param, Result, in_range, positive, show};
-use crate::model::gw::{self, Adhesion};
+use crate::model::force::law_of;
+use crate::model::gw;
 use crate::model::quasi_static::{self, PaperTable};
-use crate::model::{Asperity, Coefficients, Contact, Energy, ForceLaw, Plastic, Surface};
+use crate::model::summit::Adhesion;
+use crate::model::{Asperity, Coefficients, Contact, Elastic, Energy, Law, Surface};
 use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
 
@@ -243,7 +245,10 @@ pub struct Dimless {
 pub struct Scene {
     surface: Surface,
     spec: SceneSpec,
-    law: Arc<ForceLaw>,
+    /// the paper's law of the scene (the tables every law builds on)
+    elastic: Arc<Elastic>,
+    /// the law the asperities obey (the elastic one itself, or one built on it)
+    law: Arc<dyn Law>,
     /// the potentials, created on first use (exact solution, trace energies)
     energy: Arc<OnceLock<Energy>>,
     /// e_paper(h), its pieces built on first use (GW contact with adhesion only)
@@ -258,14 +263,15 @@ impl Scene {
             adhesion: spec.adhesion && surface.gamma > 0.0,
             ..spec.clone()
         };
-        let law = ForceLaw::new(spec.contact, coefficients(surface, &spec))
-            .with_plastic(Plastic::new(spec.asperity, surface));
+        let elastic = Arc::new(Elastic::new(spec.contact, coefficients(surface, &spec)));
+        let law = law_of(spec.asperity, surface, elastic.clone());
         let paper = (spec.contact == Contact::Gw && spec.adhesion)
             .then(|| Arc::new(PaperTable::new(surface.groups())));
         Ok(Scene {
             surface: surface.clone(),
             spec,
-            law: Arc::new(law),
+            elastic,
+            law,
             energy: Arc::new(OnceLock::new()),
             paper,
         })
@@ -294,15 +300,23 @@ impl Scene {
     }
 
     /// The force law of this scene.
-    pub fn law(&self) -> &ForceLaw {
-        &self.law
+    pub fn law(&self) -> &dyn Law {
+        self.law.as_ref()
+    }
+
+    /// The paper's law of this scene's surface and coefficients (the force
+    /// tables every law builds on; the scene's own law when its asperities
+    /// are elastic).
+    pub fn elastic(&self) -> &Elastic {
+        &self.elastic
     }
 
     /// The potentials of the force law (created on the first call; their
     /// table pieces are built as they are used, by sequential code, so
     /// waiting here never blocks on rayon work).
     pub fn energy(&self) -> &Energy {
-        self.energy.get_or_init(|| Energy::new(self.law.clone()))
+        self.energy
+            .get_or_init(|| Energy::new(self.elastic.clone()))
     }
 
     /// The paper's e_paper = W_r*/W_d* at h (GW contact only; `None` for the

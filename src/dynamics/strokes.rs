@@ -14,14 +14,14 @@
 //! time ([`super::integrator`]), stopped by `solout` on the step where h'
 //! changes sign (or h reaches h0, or the sphere crosses its contact edge).
 
-use super::hermite::{Quintic, Sample};
 use super::integrator::{self, Recorder, Stroke, Watch, integrate, max_steps};
 use super::results::{Limit, Outcome, Stats, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::scene::MIN_START_H0;
 use super::solver::{Method, Solver};
 use crate::error::{Error, Param, Result};
-use crate::model::{Branch, Contact, ForceLaw};
+use crate::model::{Branch, Contact, Law};
+use crate::numerics::hermite::{Quintic, Sample};
 use ode_solvers::dop_shared::IntegrationError;
 
 /// The edge of the GW contact zone in h: where 1e-3 of the summits touch (no
@@ -66,7 +66,7 @@ enum StrokeEnd {
 /// Simulates one impact in dimensionless units.
 pub struct Simulator<'a> {
     /// the scene's force law
-    pub law: &'a ForceLaw,
+    pub law: &'a dyn Law,
     /// the deepest approach so far (elastic-plastic laws; infinite before contact)
     pub history: std::cell::Cell<f64>,
     /// the dimensionless scene
@@ -89,12 +89,12 @@ struct Walk<'t> {
 }
 
 impl Walk<'_> {
-    fn push(&mut self, law: &ForceLaw, h_m: f64, s: &Sample, branch: Branch, kind: TraceKind) {
+    fn push(&mut self, law: &dyn Law, h_m: f64, s: &Sample, branch: Branch, kind: TraceKind) {
         if let Some(t) = self.trace.as_deref_mut() {
             t.push(TracePoint {
                 sample: *s,
                 branch,
-                force: law.force_at(s.h, branch, h_m),
+                force: law.force(s.h, s.v, branch, h_m),
                 kind,
             });
         }
@@ -139,7 +139,7 @@ impl Simulator<'_> {
             damping: self.scene.damping,
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
             h_stop,
-            h_edge: (self.law.contact == Contact::Sphere).then(|| self.law.contact_edge(h_m)),
+            h_edge: self.law.edge(h_m),
             h_zone: self.step_cap().is_finite().then_some(CONTACT_ZONE_H),
             rest: self.scene.damping.map(|_| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
@@ -165,7 +165,7 @@ impl Simulator<'_> {
     /// slider creeps towards the edge of the stick region with v -> 0 and never
     /// changes sign, so without this it would run into the time or step limit.
     fn rest_thresholds(&self) -> (f64, f64) {
-        let c = &self.law.coef;
+        let c = self.law.coefficients();
         let scale = c.adhesion.max(c.pull_off).max(self.scene.preload);
         let scale = if scale > 0.0 { scale } else { c.hertz };
         (1e-9 * self.speed_bound(), 1e-9 * scale)
@@ -173,7 +173,7 @@ impl Simulator<'_> {
 
     /// Largest speed the slider can reach (energy bound), for the step-size cap.
     fn speed_bound(&self) -> f64 {
-        let c = &self.law.coef;
+        let c = self.law.coefficients();
         let well = c.kernel.map_or(0.0, |k| 2.0 * k.gam_inf() * c.adhesion);
         let drop = self.scene.preload * (self.scene.h0 + 1.0);
         (self.v_in.powi(2) + 2.0 * (well + drop)).sqrt()
@@ -186,7 +186,7 @@ impl Simulator<'_> {
     /// contact). The sphere needs no cap: every step across its contact edge
     /// h = 0 is cut there (Watch::Edge); nor does fixed-step Rk4.
     fn step_cap(&self) -> f64 {
-        match (self.law.contact, self.solver.method) {
+        match (self.law.contact(), self.solver.method) {
             (Contact::Gw, Method::Dopri5 | Method::Dop853) => 4.0 / self.speed_bound(),
             _ => f64::INFINITY,
         }
@@ -335,7 +335,7 @@ impl Simulator<'_> {
                 total += dt;
             } else if (fp > 0.0) != (fq > 0.0) {
                 let qu = Quintic::new(&p, q);
-                let s = qu.root(|h, _| self.law.force_at(h, branch, self.history.get()));
+                let s = qu.root(|h, v| self.law.force(h, v, branch, self.history.get()));
                 total += if fp > 0.0 { s * dt } else { (1.0 - s) * dt };
             }
             p = *q;
@@ -447,8 +447,8 @@ impl Simulator<'_> {
         let h_m = self.history.get().min(s.h);
         self.history.set(h_m);
         let s = Sample { v: 0.0, ..s };
-        let f_load = self.law.force_at(s.h, Branch::Load, h_m) - self.scene.preload;
-        let f_unload = self.law.force_at(s.h, Branch::Unload, h_m) - self.scene.preload;
+        let f_load = self.law.force(s.h, 0.0, Branch::Load, h_m) - self.scene.preload;
+        let f_unload = self.law.force(s.h, 0.0, Branch::Unload, h_m) - self.scene.preload;
         let next = if f_unload > slack {
             Branch::Unload
         } else if f_load < -slack {

@@ -1,37 +1,30 @@
-//! The model: what a surface is and the force it puts on the slider.
+//! The model: what a surface is, what one summit does, and the force the
+//! surface puts on the slider (dimensionless: h = d / sigma, forces in units
+//! of the scene's force scale, except the surface's raw inputs).
 //!
 //! ```text
-//! surface (eta, R, sigma, gamma, K, Y, eps)  ->  groups A0, B0, R0, eps0        surface.rs
-//! GW integrals I_n(h), adhesion convolutions G(h), Psi(h)                       gw.rs, quadrature.rs
-//! force law f_load(h), f_unload(h) = f_load - P, tabulated per surface (lazily) force.rs, gw_tables.rs, chebyshev.rs
-//! potentials E_load, E_unload (the exact solution's own tables)                 energy.rs
-//! the paper's quasi-static works W_d*, W_l*, W_r*, e_paper                      quasi_static.rs
-//! onset of yield (CEB delta_c) at the deepest approach                          validity.rs
-//! elastic-plastic asperities (Kogut-Etsion, Thornton) with their history       plastic.rs, plastic_force.rs
-//!   the GW ensemble's plastic correction, by quadrature and tabulated          plastic_correction.rs, plastic_table.rs
+//! surface.rs        Surface (eta, R, sigma, gamma, K, Y, eps, t, nu) -> groups A0, B0, R0, eps0, t0
+//! summit/           one summit: its adhesion law g, Gam, Lam; the elastic-plastic summit laws
+//! coefficients.rs   the force's three terms: Hertz, adhesion, pull-off coefficients
+//! gw/               the GW integrals I_n, G, Psi and their tables (the generated node values)
+//! force/            the force on the slider: the Law interface and one module per law (elastic,
+//!                   plastic), each for the GW ensemble and the sphere; the elastic potentials
+//! quasi_static.rs   the paper's quasi-static works W_d*, W_l*, W_r*, e_paper (and W_p*)
+//! validity.rs       the CEB yield check at the deepest approach
 //! ```
-//! Everything here is dimensionless (h = d / sigma, forces in units of the
-//! scene's force scale) except the surface's raw inputs.
+//! Each file imports only those above it in this list (and `numerics`).
 
-pub mod chebyshev;
-pub mod energy;
+pub mod coefficients;
 pub mod force;
 pub mod gw;
-pub mod gw_tables;
-mod gw_universal;
-pub mod plastic;
-mod plastic_correction;
-mod plastic_force;
-mod plastic_table;
-pub mod quadrature;
 pub mod quasi_static;
+pub mod summit;
 pub mod surface;
 pub mod validity;
 
-pub use energy::Energy;
-pub use force::{Branch, Coefficients, Contact, ForceLaw};
-pub use plastic::{Asperity, Plastic};
-pub use plastic_force::YIELD_TAIL;
+pub use coefficients::Coefficients;
+pub use force::{Branch, Contact, Elastic, Energy, ExactMethod, Law, PlasticLaw, YIELD_TAIL};
 pub use quasi_static::Works;
+pub use summit::{Asperity, Plastic};
 pub use surface::{Groups, Surface};
 pub use validity::YieldCheck;

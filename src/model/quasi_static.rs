@@ -1,5 +1,5 @@
 //! The paper's quasi-static work integrals and its coefficient of restitution
-//! (its Figs. 3 to 6), kept with the paper's own bookkeeping (docs/MODEL.md section 5).
+//! (its Figs. 3 to 6), kept with the paper's own bookkeeping (docs/MODEL.md section 6).
 //!
 //! All in units of A_n K sigma; Delta = compression / sigma, weight phi(h + Delta):
 //! ```text
@@ -14,22 +14,24 @@
 //! dynamics (`force`) subtracts it. Both are kept: this module is the paper's.
 //!
 //! An impact needs e_paper at one h (its h_min). [`PaperTable`] interpolates
-//! e_paper(h) by Chebyshev pieces on [`PAPER_GRID`] (the force tables' pieces,
+//! e_paper(h) by Chebyshev pieces on [`PAPER_LAYOUT`] (the force tables' pieces,
 //! width 0.5 and degree 13, continued down to h = -440), each piece built from
 //! the quadrature of [`works`] at its 14 nodes the first time an impact lands
 //! in it. e_paper is analytic in h (I_n and both moments are Gaussian
 //! convolutions) and of order 1 (0.03 to 1), so the pieces reach rounding:
 //! within 1e-12 of the quadrature relative (tests/quasi_static.rs).
 
-use super::chebyshev::{ChebyshevTable, Grid};
-use super::force::{Branch, Coefficients, Contact, ForceLaw};
-use super::gw::{self, Adhesion, phi};
-use super::gw_tables::TABLE_GRID;
-use super::plastic::{Asperity, Plastic};
-use super::quadrature::{composite, gl20};
+use super::coefficients::Coefficients;
+use super::force::{Branch, Contact, Elastic, Law, law_of};
+use super::gw::tables::TABLE_LAYOUT;
+use super::gw::{self, phi};
+use super::summit::{Adhesion, Asperity};
 use super::surface::{Groups, Surface};
 use crate::error::{Error, Param, Result};
+use crate::numerics::chebyshev::{ChebyshevTable, Layout};
+use crate::numerics::quadrature::{composite, gl20};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// The paper's energies at one mean separation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,7 +111,7 @@ pub const PLASTIC_TOP: f64 = 40.0;
 
 /// The GW force law of `surface` with `asperity` (its adhesion on when gamma > 0),
 /// for [`plastic_work`]; Thornton's law is the single sphere's and is refused.
-pub fn plastic_law(surface: &Surface, asperity: Asperity) -> Result<ForceLaw> {
+pub fn plastic_law(surface: &Surface, asperity: Asperity) -> Result<Arc<dyn Law>> {
     if asperity == Asperity::Thornton {
         return Err(Error::invalid(
             Param::Asperity,
@@ -118,35 +120,32 @@ pub fn plastic_law(surface: &Surface, asperity: Asperity) -> Result<ForceLaw> {
         ));
     }
     let g = surface.groups();
-    Ok(
-        ForceLaw::new(Contact::Gw, Coefficients::gw(g.a0, g.r0, g.b0, g.eps0))
-            .with_plastic(Plastic::new(asperity, surface)),
-    )
+    let elastic = Elastic::new(Contact::Gw, Coefficients::gw(g.a0, g.r0, g.b0, g.eps0));
+    Ok(law_of(asperity, surface, Arc::new(elastic)))
 }
 
 /// W_p*(h) in units of A_n K sigma: the plastic work of a quasi-static load to
 /// mean separation h and back (the first bounce's plastic work of docs/MODEL.md
 /// section 11 with h_min = h, from h to [`PLASTIC_TOP`]):
 /// integral_h^top [f(h', load; h') - f(h', load; h)] dh'. 0 for the elastic law.
-pub fn plastic_work(law: &ForceLaw, h: f64) -> f64 {
+pub fn plastic_work(law: &dyn Law, h: f64) -> f64 {
     if h >= PLASTIC_TOP {
         return 0.0;
     }
-    law.work_at(h, PLASTIC_TOP, Branch::Load, None)
-        - law.work_at(h, PLASTIC_TOP, Branch::Load, Some(h))
+    law.work(h, PLASTIC_TOP, Branch::Load, None) - law.work(h, PLASTIC_TOP, Branch::Load, Some(h))
 }
 
-/// The pieces of [`PaperTable`]: those of [`TABLE_GRID`] on [-40, 40], and as many
+/// The pieces of [`PaperTable`]: those of [`TABLE_LAYOUT`] on [-40, 40], and as many
 /// again of the same width below it down to h = -440 (h_min of a 10 m/s impact
 /// is about -380 on the smooth HDI).
-pub const PAPER_GRID: Grid = Grid {
-    lo: TABLE_GRID.lo - 800.0 * (TABLE_GRID.hi - TABLE_GRID.lo) / TABLE_GRID.pieces as f64,
-    pieces: TABLE_GRID.pieces + 800,
-    ..TABLE_GRID
+pub const PAPER_LAYOUT: Layout = Layout {
+    lo: TABLE_LAYOUT.lo - 800.0 * (TABLE_LAYOUT.hi - TABLE_LAYOUT.lo) / TABLE_LAYOUT.pieces as f64,
+    pieces: TABLE_LAYOUT.pieces + 800,
+    ..TABLE_LAYOUT
 };
 
 /// e_paper(h) of one surface, from Chebyshev pieces built on first use (see the
-/// module text); outside [`PAPER_GRID`] from [`works`] directly.
+/// module text); outside [`PAPER_LAYOUT`] from [`works`] directly.
 pub struct PaperTable {
     groups: Groups,
     table: ChebyshevTable,
@@ -164,8 +163,8 @@ impl PaperTable {
     /// An empty table for the surface groups `groups` (nothing is computed yet:
     /// each piece is built from [`works`] at its nodes on first use).
     pub fn new(groups: Groups) -> PaperTable {
-        let table = ChebyshevTable::new(PAPER_GRID, move |i| {
-            PAPER_GRID
+        let table = ChebyshevTable::new(PAPER_LAYOUT, move |i| {
+            PAPER_LAYOUT
                 .piece_nodes(i)
                 .iter()
                 .map(|&h| works(&groups, h).e)
@@ -176,7 +175,7 @@ impl PaperTable {
 
     /// e_paper at h (as `works(groups, h).e`, to rounding inside the grid).
     pub fn e(&self, h: f64) -> f64 {
-        if !(PAPER_GRID.lo..PAPER_GRID.hi).contains(&h) {
+        if !(PAPER_LAYOUT.lo..PAPER_LAYOUT.hi).contains(&h) {
             return works(&self.groups, h).e;
         }
         self.table.eval(h)

@@ -42,8 +42,8 @@
 use super::results::Outcome;
 use super::scene::{Dimless, Scene, check_speed};
 use crate::error::{Param, Result};
-use crate::model::chebyshev::{ChebyshevTable, MAX_TERMS, Tail};
-use crate::model::{Branch, Energy};
+use crate::model::{Branch, Energy, ExactMethod};
+use crate::numerics::chebyshev::{ChebyshevTable, MAX_TERMS, Tail};
 
 /// Halvings of a table piece before its judgement falls back to a step of the march.
 const MAX_DEPTH: u32 = 16;
@@ -381,7 +381,7 @@ pub fn solve(scene: &Scene, velocity: f64) -> Result<ExactRun> {
     check_speed(Param::Velocity, velocity)?;
     scene.require_conservative("an exact impact")?;
     let v_in = velocity / scene.velocity_scale();
-    if scene.law().plastic().is_some() {
+    if scene.law().exact() == ExactMethod::Strokes {
         return Ok(plastic::solve_plastic(
             scene.law(),
             &scene.dimless(),

@@ -2,7 +2,7 @@
 //!
 //! Between two reversals the history is fixed (h_m, the deepest approach so
 //! far; on a stroke that goes deeper the force follows the virgin curve, which
-//! `ForceLaw::force_at` takes as min(h_m, h)), so each stroke has a potential
+//! the law takes as min(h_m, h)), so each stroke has a potential
 //! and the kinetic energy is a function of the path alone:
 //! ```text
 //! KE(h) = KE_start + integral_start^h (f(h'; h_m, branch) - p) dh'    (h along the stroke)
@@ -21,15 +21,15 @@
 
 use super::{End, ExactRun, walk_strokes};
 use crate::dynamics::scene::Dimless;
-use crate::model::quadrature::gl8;
-use crate::model::{Branch, Contact, ForceLaw};
+use crate::model::{Branch, Law};
+use crate::numerics::quadrature::gl8;
 
 /// The march's step near contact [sigma].
 const STEP: f64 = 0.05;
 
 /// One stroke: the law on one branch with a fixed history, moving `dir`.
 struct Stroke<'a> {
-    law: &'a ForceLaw,
+    law: &'a dyn Law,
     branch: Branch,
     h_m: f64,
     preload: f64,
@@ -39,7 +39,7 @@ struct Stroke<'a> {
 impl Stroke<'_> {
     /// dKE/dh = f - p.
     fn slope(&self, h: f64) -> f64 {
-        self.law.force_at(h, self.branch, self.h_m) - self.preload
+        self.law.force(h, 0.0, self.branch, self.h_m) - self.preload
     }
 
     /// KE gained moving from a to b (either order): integral_a^b (f - p) dh
@@ -50,17 +50,7 @@ impl Stroke<'_> {
 
     /// Where the march must cut: the points where the force is not smooth.
     fn kinks(&self) -> Vec<f64> {
-        let mut k = vec![0.0];
-        if self.h_m.is_finite() {
-            k.push(self.h_m);
-        }
-        if let (Contact::Sphere, Some(p)) = (self.law.contact, self.law.plastic()) {
-            if self.h_m.is_finite() {
-                k.push(self.law.contact_edge(self.h_m));
-            }
-            k.extend(p.kinks().iter().map(|w| -w * p.d_y));
-        }
-        k
+        self.law.kinks(self.h_m)
     }
 
     /// Marches from `start` with kinetic energy `ke` until KE = 0 or, moving
@@ -147,7 +137,7 @@ fn bisect(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool) -> f64 {
 
 /// The exact solution of `law` (elastic-plastic) in dimensionless units.
 pub(super) fn solve_plastic(
-    law: &ForceLaw,
+    law: &dyn Law,
     scene: &Dimless,
     v_in: f64,
     max_reversals: u32,
@@ -165,8 +155,8 @@ pub(super) fn solve_plastic(
     };
     let forces = |hr, h_m| {
         (
-            law.force_at(hr, Branch::Load, h_m) - p,
-            law.force_at(hr, Branch::Unload, h_m) - p,
+            law.force(hr, 0.0, Branch::Load, h_m) - p,
+            law.force(hr, 0.0, Branch::Unload, h_m) - p,
         )
     };
     walk_strokes(scene, v_in, max_reversals, stroke, forces)

@@ -21,10 +21,10 @@
 //! unchanged in the document.
 
 use super::plot::{Panel, Series, Style, render_svg};
-use crate::dynamics::hermite::{Quintic, Sample};
 use crate::dynamics::{Impact, Limit, Outcome, Scene, TraceKind, TracePoint};
 use crate::error::{Error, Result};
 use crate::model::{Asperity, Branch, Contact};
+use crate::numerics::hermite::{Quintic, Sample};
 
 /// Traces longer than this many rows are decimated before drawing.
 pub const MAX_DRAWN: usize = 5000;
@@ -162,7 +162,7 @@ impl Frame<'_> {
     fn force_gap(&self, law: &[(f64, f64, f64)], rows: &[Row]) -> Panel {
         let fu = self.force.size;
         let mut curves: Vec<(f64, f64)> = law.iter().map(|l| (l.0 * 1e9, l.1 / fu)).collect();
-        let label = if self.scene.law().has_pull_off() {
+        let label = if self.scene.law().coefficients().has_pull_off() {
             curves.push((f64::NAN, f64::NAN));
             curves.extend(law.iter().map(|l| (l.0 * 1e9, l.2 / fu)));
             "law: f_load, f_unload = f_load - P"

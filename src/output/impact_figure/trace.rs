@@ -91,7 +91,7 @@ pub(super) fn rows(scene: &Scene, trace: &[TracePoint], kept: &[usize]) -> Vec<R
         let p = &trace[i];
         if let Some(&j) = k.checked_sub(1).map(|k| &kept[k]) {
             let q = &trace[j];
-            let q_force = law.force_at(q.sample.h, p.branch, deepest[j]);
+            let q_force = law.force(q.sample.h, q.sample.v, p.branch, deepest[j]);
             if q.branch != p.branch {
                 out.push(si.row(&q.sample, q_force, p.branch, TraceKind::Step));
             }
@@ -99,7 +99,7 @@ pub(super) fn rows(scene: &Scene, trace: &[TracePoint], kept: &[usize]) -> Vec<R
                 let (a, b) = ((q.sample, q_force), (p.sample, p.force));
                 let n = pieces(a, b, spans);
                 for s in between(scene, &q.sample, &p.sample, p.branch, deepest[j], n) {
-                    let force = law.force_at(s.h, p.branch, deepest[j]);
+                    let force = law.force(s.h, s.v, p.branch, deepest[j]);
                     out.push(si.row(&s, force, p.branch, TraceKind::Step));
                 }
             }
@@ -153,7 +153,7 @@ pub(super) fn between(
     }
     let dl = scene.dimless();
     let accel = |s: &Sample| Sample {
-        a: scene.law().force_at(s.h, branch, h_m)
+        a: scene.law().force(s.h, s.v, branch, h_m)
             - dl.preload
             - dl.damping.map_or(0.0, |c| c * s.v),
         ..*s
@@ -195,11 +195,11 @@ pub(super) fn law_curves(scene: &Scene, lo: f64, hi: f64) -> Vec<(f64, f64, f64)
     (0..LAW_SAMPLES)
         .map(|k| {
             let h = lo + (hi - lo) * k as f64 / (LAW_SAMPLES - 1) as f64;
-            let virgin = law.force_at(h, Branch::Load, h);
+            let virgin = law.force(h, 0.0, Branch::Load, h);
             (
                 h * sigma,
                 virgin * fs,
-                law.force_at(h, Branch::Unload, deepest) * fs,
+                law.force(h, 0.0, Branch::Unload, deepest) * fs,
             )
         })
         .collect()

@@ -1,6 +1,7 @@
 //! The rows of `simulate --trace`: one per accepted step and located event.
 
 use super::*;
+use crate::model::ExactMethod;
 
 /// One row of a trace.
 #[derive(Debug, Clone, Serialize)]
@@ -30,8 +31,8 @@ pub struct TraceRow {
 /// E_mech = KE + E_load(h) + p h (the loading potential; docs/MODEL.md section 4);
 /// NaN with elastic-plastic asperities, whose potential depends on the history.
 pub fn trace_rows(scene: &Scene, velocity: f64, points: &[TracePoint]) -> Vec<TraceRow> {
-    let elastic = scene.law().plastic().is_none();
-    let energy = elastic.then(|| scene.energy());
+    let potentials = scene.law().exact() == ExactMethod::Potentials;
+    let energy = potentials.then(|| scene.energy());
     let dl = scene.dimless();
     let sigma = scene.surface().sigma;
     let (ts, vs, fs) = (

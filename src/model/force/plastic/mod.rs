@@ -1,5 +1,6 @@
-//! The force law with elastic-plastic asperities ([`super::plastic`]): the force
-//! also depends on the deepest approach so far, h_m (docs/MODEL.md section 11).
+//! The force law with elastic-plastic asperities ([`crate::model::summit::plastic`]):
+//! the force also depends on the deepest approach so far, h_m (docs/MODEL.md
+//! section 10).
 //!
 //! One asperity of height s (GW) or the sphere (s = 0) at mean separation h,
 //! after the deepest separation h_m' = min(h_m, h) (h_m' = h: the virgin curve):
@@ -17,44 +18,80 @@
 //! runs only over the asperities that have yielded (d_m > d_y). Where their
 //! weight I_0(s_y) is below [`YIELD_TAIL`] the elastic tables alone are used
 //! and nothing plastic is evaluated. Elsewhere C is read from the scene's
-//! table ([`super::plastic_table`]), or computed by quadrature
-//! ([`super::plastic_correction`]) where the table does not reach.
+//! table ([`table`]), or computed by quadrature ([`correction`]) where the
+//! table does not reach. Each stroke has a potential (the history changes only
+//! at reversals): the exact engine marches it.
 
-use super::force::{Branch, Contact, ForceLaw};
-use super::plastic::Plastic;
-use super::plastic_correction::{self, tail_height};
-use super::quadrature::{composite, gl8};
+pub mod correction;
+pub mod table;
 
-/// The weight of yielded asperities below which none is counted.
-pub const YIELD_TAIL: f64 = 1e-17;
+pub use correction::YIELD_TAIL;
 
-impl ForceLaw {
+use super::{Branch, Contact, Elastic, ExactMethod, Law};
+use crate::model::coefficients::Coefficients;
+use crate::model::summit::Plastic;
+use crate::numerics::quadrature::graded;
+use correction::tail_height;
+use std::sync::Arc;
+use table::CorrectionTable;
+
+/// The elastic-plastic law of one scene: the elastic law, the yielding summit
+/// and (GW) the table of the correction.
+#[derive(Debug, Clone)]
+pub struct PlasticLaw {
+    elastic: Arc<Elastic>,
+    summit: Plastic,
+    /// GW only: the table of the correction C(h_m, u)
+    correction: Option<Arc<CorrectionTable>>,
+}
+
+impl PlasticLaw {
+    /// The law of `summit`s on top of the `elastic` law of the same scene.
+    pub fn new(elastic: Arc<Elastic>, summit: Plastic) -> PlasticLaw {
+        let correction = (elastic.contact == Contact::Gw)
+            .then(|| Arc::new(CorrectionTable::new(summit, elastic.coef)));
+        PlasticLaw {
+            elastic,
+            summit,
+            correction,
+        }
+    }
+
+    /// The yielding summit.
+    pub fn summit(&self) -> &Plastic {
+        &self.summit
+    }
+
+    /// The table of the GW correction, if the law has one.
+    pub(crate) fn correction_table(&self) -> Option<&CorrectionTable> {
+        self.correction.as_deref()
+    }
+
     /// The force on `branch` at `h` after the deepest approach `h_m`
-    /// (`f64::INFINITY` before any contact). The elastic law ignores `h_m`.
+    /// (`f64::INFINITY` before any contact).
     #[inline]
     pub fn force_at(&self, h: f64, branch: Branch, h_m: f64) -> f64 {
-        match self.plastic() {
-            None => self.force(h, branch),
-            Some(p) => match self.contact {
-                Contact::Sphere => self.sphere_force(p, h, branch, h_m),
-                Contact::Gw => self.force(h, branch) + self.gw_correction(p, h, branch, h_m),
-            },
+        let p = &self.summit;
+        match self.elastic.contact {
+            Contact::Sphere => self.sphere_force(p, h, branch, h_m),
+            Contact::Gw => self.elastic.force(h, branch) + self.gw_correction(p, h, branch, h_m),
         }
     }
 
     /// Where the sphere's contact ends on unloading after the deepest approach
-    /// `h_m`: h = -d_r (0 for the elastic law).
+    /// `h_m`: h = -d_r (0 before any yield).
     pub fn contact_edge(&self, h_m: f64) -> f64 {
-        match self.plastic() {
-            Some(p) if h_m < 0.0 => -p.residual(-h_m),
-            _ => 0.0,
+        if h_m < 0.0 {
+            -self.summit.residual(-h_m)
+        } else {
+            0.0
         }
     }
 
     fn sphere_force(&self, p: &Plastic, h: f64, branch: Branch, h_m: f64) -> f64 {
         let (hertz, d_r) = p.force(-h, -h_m.min(h));
         let gap = h + d_r;
-        let c = &self.coef;
+        let c = &self.elastic.coef;
         let Some(k) = c.kernel else {
             return c.hertz * hertz;
         };
@@ -67,7 +104,7 @@ impl ForceLaw {
     }
 
     /// The GW correction C(h; h_m): from its table, or by direct quadrature
-    /// where the table does not reach ([`super::plastic_table`]).
+    /// where the table does not reach ([`table`]).
     fn gw_correction(&self, p: &Plastic, h: f64, branch: Branch, h_m: f64) -> f64 {
         let hm = h_m.min(h);
         if hm + p.d_y >= tail_height() {
@@ -76,18 +113,18 @@ impl ForceLaw {
         let unload = branch == Branch::Unload;
         self.correction_table()
             .and_then(|t| t.eval(hm, h - hm, unload))
-            .unwrap_or_else(|| plastic_correction::direct(p, &self.coef, h, hm, unload))
+            .unwrap_or_else(|| correction::direct(p, &self.elastic.coef, h, hm, unload))
     }
 
     /// integral_a^b f(h, branch; h_m) dh (a <= b); `h_m` = `None` is the virgin
-    /// curve (h_m = h at every h). The elastic law: [`ForceLaw::work`]. GW:
-    /// the elastic work plus that of the correction, exact on its table.
+    /// curve (h_m = h at every h). GW: the elastic work plus that of the
+    /// correction, exact on its table.
     pub fn work_at(&self, a: f64, b: f64, branch: Branch, h_m: Option<f64>) -> f64 {
-        let Some(p) = self.plastic() else {
-            return self.work(a, b, branch);
-        };
-        match self.contact {
-            Contact::Gw => self.work(a, b, branch) + self.correction_work(p, a, b, branch, h_m),
+        let p = &self.summit;
+        match self.elastic.contact {
+            Contact::Gw => {
+                self.elastic.work(a, b, branch) + self.correction_work(p, a, b, branch, h_m)
+            }
             Contact::Sphere => {
                 let deepest = h_m.unwrap_or(a);
                 let mut cuts = vec![0.0, deepest, deepest + p.d_y, self.contact_edge(deepest)];
@@ -127,52 +164,93 @@ impl ForceLaw {
     }
 }
 
-/// integral_a^b f, split at a, b and the `cuts` inside [a, b] (where f is
-/// not smooth), each piece on 8-point Gauss-Legendre panels graded
-/// geometrically towards both of its ends.
-fn graded(mut cuts: Vec<f64>, a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
-    cuts.extend([a, b]);
-    cuts.retain(|&x| (a..=b).contains(&x));
-    cuts.sort_by(f64::total_cmp);
-    cuts.dedup();
-    cuts.windows(2)
-        .map(|w| {
-            let (x0, x1) = (w[0], w[1]);
-            let mid = 0.5 * (x0 + x1);
-            composite(gl8(), x0, mid, |u| 0.5 * (u - x0) + 1e-9, &f)
-                + composite(gl8(), mid, x1, |u| 0.5 * (x1 - u).max(1e-9), &f)
-        })
-        .sum()
+impl Law for PlasticLaw {
+    fn contact(&self) -> Contact {
+        self.elastic.contact
+    }
+
+    fn coefficients(&self) -> &Coefficients {
+        &self.elastic.coef
+    }
+
+    #[inline]
+    fn force(&self, h: f64, _v: f64, branch: Branch, deepest: f64) -> f64 {
+        self.force_at(h, branch, deepest)
+    }
+
+    fn work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> f64 {
+        self.work_at(a, b, branch, deepest)
+    }
+
+    /// The sphere's contact edge, h = -d_r after yield (the kink of Hertz,
+    /// the jump of the pull-off hold).
+    fn edge(&self, deepest: f64) -> Option<f64> {
+        (self.elastic.contact == Contact::Sphere).then(|| self.contact_edge(deepest))
+    }
+
+    /// h = 0, the deepest approach itself and, for the sphere, its contact
+    /// edge and the yield kinks w d_y of its summit law.
+    fn kinks(&self, deepest: f64) -> Vec<f64> {
+        let mut k = vec![0.0];
+        if deepest.is_finite() {
+            k.push(deepest);
+        }
+        if self.elastic.contact == Contact::Sphere {
+            if deepest.is_finite() {
+                k.push(self.contact_edge(deepest));
+            }
+            let p = &self.summit;
+            k.extend(p.kinks().iter().map(|w| -w * p.d_y));
+        }
+        k
+    }
+
+    fn exact(&self) -> ExactMethod {
+        ExactMethod::Strokes
+    }
+
+    fn yields(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::input::parse_surfaces;
-    use crate::model::Asperity;
+    use crate::model::Surface;
     use crate::model::gw::{i0_closed, phi};
-    use crate::model::quadrature::GaussLegendre;
-    use crate::{Scene, SceneSpec};
+    use crate::model::summit::Asperity;
+    use crate::numerics::quadrature::GaussLegendre;
 
-    /// A rough surface (sigma = 5 nm, the rest as the smooth HDI) whose
-    /// summits yield at everyday speeds.
-    fn rough() -> crate::Surface {
-        let text = "name,eta,R,sigma,gamma,K,Y,eps,t\nrough,17.955e12,7.561e-6,5e-9,0.09,148.79e9,2.5e9,4e-10,8e-10\n";
-        parse_surfaces("rough", text).unwrap().remove(0)
+    /// A rough surface (sigma = 5 nm, the rest as the smooth HDI of Table 1)
+    /// whose summits yield at everyday speeds.
+    fn rough() -> Surface {
+        Surface {
+            name: "rough".into(),
+            eta: 17.955e12,
+            r: 7.561e-6,
+            sigma: 5e-9,
+            gamma: 0.09,
+            k: 148.79e9,
+            y: 2.5e9,
+            eps: 4e-10,
+            t: 8e-10,
+            nu: 0.3,
+        }
     }
 
     /// The 5 nm surface (eps0 = 0.08), one rougher still (sigma = 50 nm, eps0
     /// = 0.008: the LJ kernel is narrow against the panels) and one at 20 nm
     /// with a softer yield (Y = 1 GPa).
-    fn rougher_surfaces() -> [crate::Surface; 3] {
+    fn rougher_surfaces() -> [Surface; 3] {
         let base = rough();
         [
             base.clone(),
-            crate::Surface {
+            Surface {
                 sigma: 5e-8,
                 ..base.clone()
             },
-            crate::Surface {
+            Surface {
                 sigma: 2e-8,
                 y: 1e9,
                 ..base
@@ -180,17 +258,16 @@ mod tests {
         ]
     }
 
-    fn law_of(surface: &crate::Surface, asperity: Asperity, adhesion: bool) -> ForceLaw {
-        let spec = SceneSpec {
-            asperity,
-            start_gap: 8.0 * surface.sigma,
-            adhesion,
-            ..SceneSpec::default()
-        };
-        Scene::new(surface, &spec).unwrap().law().clone()
+    /// The GW law of `surface` with `asperity` (a yielding one), its adhesion
+    /// on or off, with the coefficients a scene gives it.
+    fn law_of(surface: &Surface, asperity: Asperity, adhesion: bool) -> PlasticLaw {
+        let g = surface.groups();
+        let b0 = if adhesion { g.b0 } else { 0.0 };
+        let elastic = Elastic::new(Contact::Gw, Coefficients::gw(g.a0, g.r0, b0, g.eps0));
+        PlasticLaw::new(Arc::new(elastic), Plastic::new(asperity, surface).unwrap())
     }
 
-    fn law(asperity: Asperity) -> ForceLaw {
+    fn law(asperity: Asperity) -> PlasticLaw {
         law_of(&rough(), asperity, true)
     }
 
@@ -212,9 +289,9 @@ mod tests {
 
     /// The correction from its definition, integrated adaptively over the
     /// yielded summits' heights.
-    fn brute(l: &ForceLaw, h: f64, branch: Branch, h_m: f64, tol: f64) -> f64 {
-        let p = l.plastic().unwrap();
-        let c = l.coef;
+    fn brute(l: &PlasticLaw, h: f64, branch: Branch, h_m: f64, tol: f64) -> f64 {
+        let p = l.summit();
+        let c = l.elastic.coef;
         let k = c.kernel.unwrap();
         let hm = h_m.min(h);
         let f = |s: f64| {
@@ -272,10 +349,10 @@ mod tests {
         let mut worst: f64 = 0.0;
         for s in &surfaces {
             let l = law_of(s, Asperity::KogutEtsion, true);
-            let scale = l.coef.hertz.max(l.coef.adhesion);
+            let scale = l.elastic.coef.hertz.max(l.elastic.coef.adhesion);
             for (h, h_m) in points {
                 for branch in [Branch::Load, Branch::Unload] {
-                    let got = l.force_at(h, branch, h_m) - l.force(h, branch);
+                    let got = l.force_at(h, branch, h_m) - l.elastic.force(h, branch);
                     let want = brute(&l, h, branch, h_m, 1e-13 * scale);
                     worst = worst.max((got - want).abs() / scale);
                     assert!(
@@ -320,9 +397,9 @@ mod tests {
         for s in &surfaces {
             for adhesion in [true, false] {
                 let l = law_of(s, Asperity::KogutEtsion, adhesion);
-                let p = *l.plastic().unwrap();
+                let p = *l.summit();
                 let table = l.correction_table().unwrap();
-                let scale = l.coef.hertz.max(l.coef.adhesion);
+                let scale = l.elastic.coef.hertz.max(l.elastic.coef.adhesion);
                 let h_ms = (0..=35)
                     .map(|k| -6.0 + 0.4137 * k as f64)
                     .chain([-15.3, -40.7]);
@@ -342,7 +419,7 @@ mod tests {
                         for unload in [false, true] {
                             let got = table.eval(h_m, u, unload).expect("inside the table");
                             let want =
-                                plastic_correction::direct(&p, &l.coef, h_m + u, h_m, unload);
+                                correction::direct(&p, &l.elastic.coef, h_m + u, h_m, unload);
                             let err = (got - want).abs() / scale;
                             worst = worst.max(err);
                             assert!(
@@ -366,7 +443,7 @@ mod tests {
     fn the_works_on_the_table_match_quadrature_of_the_force() {
         let l = law(Asperity::KogutEtsion);
         let breaks = l.correction_table().unwrap().breaks(-2.7);
-        let scale = l.coef.hertz.max(l.coef.adhesion);
+        let scale = l.elastic.coef.hertz.max(l.elastic.coef.adhesion);
         let (h_m, top) = (-2.7, 8.0);
         let mut worst: f64 = 0.0;
         for (a, b, branch, deepest) in [
@@ -395,11 +472,11 @@ mod tests {
     #[test]
     fn the_history_picks_the_curve() {
         let l = law(Asperity::KogutEtsion);
-        let scale = l.coef.hertz.max(l.coef.adhesion);
+        let scale = l.elastic.coef.hertz.max(l.elastic.coef.adhesion);
         let h_m = -4.0;
         for h in [-4.5, -6.0] {
             for branch in [Branch::Load, Branch::Unload] {
-                let got = l.force_at(h, branch, h_m) - l.force(h, branch);
+                let got = l.force_at(h, branch, h_m) - l.elastic.force(h, branch);
                 let want = brute(&l, h, branch, h, 1e-13 * scale);
                 assert!(
                     (got - want).abs() <= 1e-11 * scale,

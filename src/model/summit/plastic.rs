@@ -27,7 +27,7 @@
 //! jump by 3 % at w = 1 and by ~8 % at w = 110, as published, and its residual
 //! drops where P / a jumps (w = 6 and 110).
 
-use super::surface::Surface;
+use crate::model::surface::Surface;
 
 /// Which law an asperity (or the single sphere) follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

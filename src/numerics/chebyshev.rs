@@ -18,7 +18,7 @@ use std::sync::{Arc, OnceLock};
 pub const MAX_TERMS: usize = 16;
 
 /// The values of the tabulated function at the nodes of piece i
-/// ([`Grid::piece_nodes`], same order).
+/// ([`Layout::piece_nodes`], same order).
 pub type PieceValues = dyn Fn(usize) -> Vec<f64> + Send + Sync;
 
 /// A piecewise Chebyshev interpolant of one function on [lo, hi], each piece
@@ -33,7 +33,7 @@ pub type PieceValues = dyn Fn(usize) -> Vec<f64> + Send + Sync;
 /// thread ever waits on rayon work, and there is no deadlock.
 #[derive(Clone)]
 pub struct ChebyshevTable {
-    grid: Grid,
+    layout: Layout,
     inv_width: f64,
     /// w / 2 = dh/dt
     half_width: f64,
@@ -47,7 +47,7 @@ impl std::fmt::Debug for ChebyshevTable {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         let built = self.pieces.iter().filter(|p| p.get().is_some()).count();
         f.debug_struct("ChebyshevTable")
-            .field("grid", &self.grid)
+            .field("layout", &self.layout)
             .field("built", &built)
             .finish()
     }
@@ -102,7 +102,7 @@ impl Piece {
 
 /// The layout of a table: range, number of pieces and degree.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Grid {
+pub struct Layout {
     /// lower end of the range
     pub lo: f64,
     /// upper end of the range
@@ -113,7 +113,7 @@ pub struct Grid {
     pub degree: usize,
 }
 
-impl Grid {
+impl Layout {
     /// The interpolation nodes of piece i: mid_i + (w/2) t_j at the Chebyshev
     /// points t_j (degree + 1 of them).
     pub fn piece_nodes(&self, i: usize) -> Vec<f64> {
@@ -127,15 +127,19 @@ impl Grid {
 impl ChebyshevTable {
     /// A table of the function whose values at the nodes of piece i are
     /// `values(i)`; no piece is built yet.
-    pub fn new(grid: Grid, values: impl Fn(usize) -> Vec<f64> + Send + Sync + 'static) -> Self {
-        assert!(grid.degree < MAX_TERMS, "degree at most {}", MAX_TERMS - 1);
-        let w = (grid.hi - grid.lo) / grid.pieces as f64;
+    pub fn new(layout: Layout, values: impl Fn(usize) -> Vec<f64> + Send + Sync + 'static) -> Self {
+        assert!(
+            layout.degree < MAX_TERMS,
+            "degree at most {}",
+            MAX_TERMS - 1
+        );
+        let w = (layout.hi - layout.lo) / layout.pieces as f64;
         ChebyshevTable {
-            grid,
+            layout,
             inv_width: 1.0 / w,
             half_width: 0.5 * w,
-            stride: grid.degree + 1,
-            pieces: (0..grid.pieces).map(|_| OnceLock::new()).collect(),
+            stride: layout.degree + 1,
+            pieces: (0..layout.pieces).map(|_| OnceLock::new()).collect(),
             values: Arc::new(values),
         }
     }
@@ -143,33 +147,33 @@ impl ChebyshevTable {
     /// True when h is inside the tabulated range.
     #[inline]
     pub fn covers(&self, h: f64) -> bool {
-        h >= self.grid.lo && h <= self.grid.hi
+        h >= self.layout.lo && h <= self.layout.hi
     }
 
     /// The tabulated range.
     pub fn range(&self) -> (f64, f64) {
-        (self.grid.lo, self.grid.hi)
+        (self.layout.lo, self.layout.hi)
     }
 
     /// The number of pieces.
     pub fn piece_count(&self) -> usize {
-        self.grid.pieces
+        self.layout.pieces
     }
 
     /// The range [lo + i w, lo + (i+1) w] of piece i.
     pub fn piece_range(&self, i: usize) -> (f64, f64) {
         let w = 2.0 * self.half_width;
         (
-            self.grid.lo + i as f64 * w,
-            self.grid.lo + (i + 1) as f64 * w,
+            self.layout.lo + i as f64 * w,
+            self.layout.lo + (i + 1) as f64 * w,
         )
     }
 
     /// The piece that evaluates h, and h's local variable t in it.
     #[inline]
     pub fn locate(&self, h: f64) -> (usize, f64) {
-        let x = (h - self.grid.lo) * self.inv_width;
-        let i = (x as usize).min(self.grid.pieces - 1);
+        let x = (h - self.layout.lo) * self.inv_width;
+        let i = (x as usize).min(self.layout.pieces - 1);
         (i, 2.0 * (x - i as f64) - 1.0)
     }
 
@@ -354,15 +358,15 @@ mod tests {
 
     #[test]
     fn table_reproduces_a_smooth_function_and_its_derivative() {
-        let grid = Grid {
+        let layout = Layout {
             lo: -3.0,
             hi: 5.0,
             pieces: 16,
             degree: 13,
         };
-        let t = ChebyshevTable::new(grid, move |i| {
+        let t = ChebyshevTable::new(layout, move |i| {
             let f = |h: f64| (0.7 * h).sin() * (-0.1 * h * h).exp();
-            grid.piece_nodes(i).into_iter().map(f).collect()
+            layout.piece_nodes(i).into_iter().map(f).collect()
         });
         for k in 0..=800 {
             let h = -3.0 + 8.0 * k as f64 / 800.0;

@@ -1,4 +1,4 @@
-//! The potentials of a force law (docs/MODEL.md section 6, the exact solution):
+//! The potentials of the paper's law (docs/MODEL.md section 5, the exact solution):
 //!
 //! ```text
 //! E_load(h)   = integral_h^inf f_load  = A0 R0^-1/2 I_2.5(h)/2.5 - (8/3) pi A0 B0 Psi(h)
@@ -7,23 +7,24 @@
 //! Work done on the slider from a to b is E(a) - E(b). GW potentials are read
 //! from their own Chebyshev tables (built from Psi and I_2.5, I_1, not from the
 //! force tables, so the exact solution shares no table with the ODE); outside
-//! the tables and for the sphere, from the closed forms of [`ForceLaw`].
+//! the tables and for the sphere, from the closed forms of [`Elastic`].
 
-use super::chebyshev::ChebyshevTable;
-use super::force::{Branch, Contact, ForceLaw, branch_table};
-use super::gw_tables::{self, LoadUnload};
+use super::elastic::branch_table;
+use super::{Branch, Contact, Elastic};
+use crate::model::gw::tables::{self as gw_tables, LoadUnload};
+use crate::numerics::chebyshev::ChebyshevTable;
 use std::sync::Arc;
 
 /// The potentials E_load, E_unload of a force law.
 #[derive(Debug, Clone)]
 pub struct Energy {
-    law: Arc<ForceLaw>,
+    law: Arc<Elastic>,
     tables: Option<LoadUnload>,
 }
 
 impl Energy {
     /// The potential of `law`: tables for GW (built here), closed forms for the sphere.
-    pub fn new(law: Arc<ForceLaw>) -> Energy {
+    pub fn new(law: Arc<Elastic>) -> Energy {
         let tables = (law.contact == Contact::Gw).then(|| gw_tables::potential(&law.coef));
         Energy { law, tables }
     }

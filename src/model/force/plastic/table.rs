@@ -1,5 +1,5 @@
 //! A table of the GW elastic-plastic correction C(h_m, u), u = h - h_m
-//! ([`super::plastic_correction`]), per scene, each row and cell built on
+//! ([`super::correction`]), per scene, each row and cell built on
 //! first use.
 //!
 //! C is entire in h_m (h_m enters only through phi(h_m + z)), so the h_m
@@ -32,10 +32,11 @@
 //! come from one set of summit-height nodes per u node, summed with
 //! phi(h_m + z_i) for all 16 h_m nodes at once.
 
-use super::chebyshev::{MAX_TERMS, monomials, point};
-use super::force::Coefficients;
-use super::plastic::Plastic;
-use super::plastic_correction::{S_MAX, nodes, rising_root, tail_height};
+use super::correction::{S_MAX, nodes, tail_height};
+use crate::model::coefficients::Coefficients;
+use crate::model::summit::Plastic;
+use crate::numerics::chebyshev::{MAX_TERMS, monomials, point};
+use crate::numerics::roots::rising_root;
 use std::sync::OnceLock;
 
 /// Nodes per direction of a cell (degree 15).

@@ -1,5 +1,7 @@
-//! The interface force and its potential, in units of F_s (force) and F_s sigma (energy):
-//! F_s = A_n K for the GW ensemble, K sqrt(R) sigma^1.5 for the sphere (see `scene`).
+//! The paper's law: Hertz summits with the generalized adhesion and the
+//! pull-off hold, for the GW ensemble and the single sphere, in units of F_s
+//! (force) and F_s sigma (energy): F_s = A_n K for the GW ensemble, K sqrt(R)
+//! sigma^1.5 for the sphere (see `dynamics::scene`).
 //!
 //! Rough surface (GW ensemble, docs/MODEL.md section 3), positive = repulsive:
 //! ```text
@@ -17,133 +19,43 @@
 //!
 //! The GW force is read from Chebyshev tables on [-40, 40] and, deep in
 //! contact, on [-1000, -40] (per surface, each piece built on first use,
-//! [`super::gw_tables`]); beyond them the asymptotic series of [`super::gw`]
-//! are evaluated directly. The potential is [`super::energy`].
-//! With elastic-plastic asperities the force also depends on the deepest
-//! approach so far ([`ForceLaw::force_at`], `plastic_force.rs`).
+//! [`crate::model::gw::tables`]); beyond them the asymptotic series of
+//! [`crate::model::gw::integrals`] are evaluated directly. The potential is
+//! [`super::Energy`]. The law has no history and no rate: the exact engine
+//! uses its potentials.
 
-use super::chebyshev::ChebyshevTable;
-use super::gw::{self, Adhesion};
-use super::gw_tables::{self, LoadUnload};
-use super::plastic::Plastic;
-use super::plastic_table::CorrectionTable;
-use super::quadrature::{composite, gl8};
-use std::sync::Arc;
+use super::{Branch, Contact, ExactMethod, Law};
+use crate::model::coefficients::Coefficients;
+use crate::model::gw::integrals as gw;
+use crate::model::gw::tables::{self as gw_tables, LoadUnload};
+use crate::model::summit::Adhesion;
+use crate::numerics::chebyshev::ChebyshevTable;
+use crate::numerics::quadrature::{composite, gl8};
 
-/// Which branch of the force law acts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Branch {
-    /// approaching (v < 0): f_load
-    Load,
-    /// separating (v > 0): f_unload = f_load - P
-    Unload,
-}
-
-impl std::fmt::Display for Branch {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(match self {
-            Branch::Load => "load",
-            Branch::Unload => "unload",
-        })
-    }
-}
-
-/// The contact geometry.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Contact {
-    /// Greenwood-Williamson ensemble of asperities.
-    Gw,
-    /// One smooth sphere of the surface's summit radius R.
-    Sphere,
-}
-
-impl std::fmt::Display for Contact {
-    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str(match self {
-            Contact::Gw => "gw",
-            Contact::Sphere => "sphere",
-        })
-    }
-}
-
-/// Dimensionless coefficients of the three terms.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Coefficients {
-    /// Hertz: A0 R0^-1/2 (GW) or 1 (sphere, whose force scale is K sqrt(R) sigma^1.5)
-    pub hertz: f64,
-    /// adhesion: (8/3) pi A0 B0 (GW) or (8/3) pi R gamma / F_s (sphere)
-    pub adhesion: f64,
-    /// pull-off: 2 pi A0 B0 (GW) or 2 pi R gamma / F_s (sphere)
-    pub pull_off: f64,
-    /// eps / sigma; `None` when there is no adhesion (gamma = 0)
-    pub kernel: Option<Adhesion>,
-}
-
-impl Coefficients {
-    /// The GW ensemble's coefficients from the groups A0, R0, eps0 and B0 =
-    /// gamma / (K sigma) (0: no adhesion).
-    pub fn gw(a0: f64, r0: f64, b0: f64, eps0: f64) -> Coefficients {
-        Coefficients {
-            hertz: a0 / r0.sqrt(),
-            adhesion: 8.0 / 3.0 * std::f64::consts::PI * a0 * b0,
-            pull_off: 2.0 * std::f64::consts::PI * a0 * b0,
-            kernel: (b0 > 0.0).then_some(Adhesion { eps0 }),
-        }
-    }
-}
-
-/// The force law of one scene.
+/// The paper's law of one scene.
 #[derive(Debug, Clone)]
-pub struct ForceLaw {
+pub struct Elastic {
     /// the geometry the law belongs to
     pub contact: Contact,
     /// its dimensionless coefficients
     pub coef: Coefficients,
     /// GW only: f_load and f_unload tables (f_unload absent without adhesion).
     tables: Option<LoadUnload>,
-    /// GW only: the same deep in contact ([`gw_tables::FAR_GRID`]).
+    /// GW only: the same deep in contact ([`gw_tables::FAR_LAYOUT`]).
     far: Option<LoadUnload>,
-    /// the yielding asperity law (`None`: elastic; see `plastic_force`)
-    plastic: Option<Plastic>,
-    /// GW with a yielding law: the table of its correction, shared by clones
-    correction: Option<Arc<CorrectionTable>>,
 }
 
-impl ForceLaw {
-    /// The force law (for GW with its tables, whose pieces are built as they are used).
-    pub fn new(contact: Contact, coef: Coefficients) -> ForceLaw {
+impl Elastic {
+    /// The law (for GW with its tables, whose pieces are built as they are used).
+    pub fn new(contact: Contact, coef: Coefficients) -> Elastic {
         let tables = (contact == Contact::Gw).then(|| gw_tables::force(&coef));
         let far = (contact == Contact::Gw).then(|| gw_tables::force_far(&coef));
-        ForceLaw {
+        Elastic {
             contact,
             coef,
             tables,
             far,
-            plastic: None,
-            correction: None,
         }
-    }
-
-    /// The same law with yielding asperities (`None`: elastic).
-    pub fn with_plastic(self, plastic: Option<Plastic>) -> ForceLaw {
-        let correction = plastic
-            .filter(|_| self.contact == Contact::Gw)
-            .map(|p| Arc::new(CorrectionTable::new(p, self.coef)));
-        ForceLaw {
-            plastic,
-            correction,
-            ..self
-        }
-    }
-
-    /// The yielding asperity law, if any.
-    pub fn plastic(&self) -> Option<&Plastic> {
-        self.plastic.as_ref()
-    }
-
-    /// The table of the GW elastic-plastic correction, if the law has one.
-    pub(super) fn correction_table(&self) -> Option<&CorrectionTable> {
-        self.correction.as_deref()
     }
 
     /// f_load(h).
@@ -226,7 +138,7 @@ impl ForceLaw {
         let adhesion =
             |big: fn(&Adhesion, f64) -> f64| c.kernel.map_or(0.0, |adh| c.adhesion * big(&adh, h));
         match self.contact {
-            Contact::Gw => c.hertz * gw::i_n(1.5, h) - adhesion(Adhesion::big_g),
+            Contact::Gw => c.hertz * gw::i_n(1.5, h) - adhesion(gw::big_g),
             Contact::Sphere => c.hertz * (-h).max(0.0).powf(1.5) - adhesion(|a, h| a.g(h.abs())),
         }
     }
@@ -248,7 +160,8 @@ impl ForceLaw {
         let c = &self.coef;
         match self.contact {
             Contact::Gw => {
-                c.hertz * gw::i_n(2.5, h) / 2.5 - c.kernel.map_or(0.0, |a| c.adhesion * a.psi(h))
+                c.hertz * gw::i_n(2.5, h) / 2.5
+                    - c.kernel.map_or(0.0, |a| c.adhesion * gw::psi(&a, h))
             }
             Contact::Sphere => {
                 // integral_h^inf g(|h'|) dh' = Lam(h) for h >= 0, 2 Gam(inf) - Lam(-h) below
@@ -278,13 +191,49 @@ impl ForceLaw {
 
     /// True when the unloading branch differs from the loading one.
     pub fn has_pull_off(&self) -> bool {
-        self.coef.kernel.is_some() && self.coef.pull_off > 0.0
+        self.coef.has_pull_off()
+    }
+}
+
+impl Law for Elastic {
+    fn contact(&self) -> Contact {
+        self.contact
+    }
+
+    fn coefficients(&self) -> &Coefficients {
+        &self.coef
+    }
+
+    #[inline]
+    fn force(&self, h: f64, _v: f64, branch: Branch, _deepest: f64) -> f64 {
+        Elastic::force(self, h, branch)
+    }
+
+    fn work(&self, a: f64, b: f64, branch: Branch, _deepest: Option<f64>) -> f64 {
+        Elastic::work(self, a, b, branch)
+    }
+
+    /// The sphere's contact edge h = 0, where its force has a kink (Hertz)
+    /// and a jump (the pull-off hold).
+    fn edge(&self, _deepest: f64) -> Option<f64> {
+        (self.contact == Contact::Sphere).then_some(0.0)
+    }
+
+    fn kinks(&self, _deepest: f64) -> Vec<f64> {
+        match self.contact {
+            Contact::Sphere => vec![0.0],
+            Contact::Gw => Vec::new(),
+        }
+    }
+
+    fn exact(&self) -> ExactMethod {
+        ExactMethod::Potentials
     }
 }
 
 /// The table of `branch` in a load/unload pair (the load table serves both
 /// without adhesion).
-pub(super) fn branch_table(tables: &Option<LoadUnload>, branch: Branch) -> Option<&ChebyshevTable> {
+pub(crate) fn branch_table(tables: &Option<LoadUnload>, branch: Branch) -> Option<&ChebyshevTable> {
     let (load, unload) = tables.as_ref()?;
     Some(match (branch, unload) {
         (Branch::Unload, Some(u)) => u,

@@ -4,7 +4,7 @@
 //! force:     f_load = hertz I_1.5       - adhesion G,    f_unload = f_load - pull_off I_0
 //! potential: E_load = hertz I_2.5 / 2.5 - adhesion Psi,  E_unload = E_load - pull_off I_1
 //! ```
-//! on [`TABLE_GRID`] (h in [-40, 40], pieces of width 0.5, degree 13). A piece
+//! on [`TABLE_LAYOUT`] (h in [-40, 40], pieces of width 0.5, degree 13). A piece
 //! is built from the values at its own 14 nodes, so a scene pays only for the
 //! pieces its impacts visit (about 0.2 ms of quadrature each, twice that while
 //! the universal integrals are not yet known) and the coefficients are the same
@@ -13,14 +13,15 @@
 //! convolutions G and Psi once per table pair (shared by its load and unload
 //! tables). Threads that need the same piece at once (a parallel sweep) share
 //! its nodes; each computes its nodes by plain sequential code and never waits
-//! on rayon work. Deep in contact, on [`FAR_GRID`] (h in [-1000, -40], pieces
+//! on rayon work. Deep in contact, on [`FAR_LAYOUT`] (h in [-1000, -40], pieces
 //! of width 8), far force tables interpolate the closed-form series, whose
 //! node values cost no quadrature, so fast impacts read tables too.
 
-use super::chebyshev::{ChebyshevTable, Grid};
-use super::force::Coefficients;
-use super::gw::{self, ASYMPTOTIC_H, Adhesion};
-use super::gw_universal;
+use super::generated::universal as gw_universal;
+use super::integrals::{self as gw, ASYMPTOTIC_H};
+use crate::model::coefficients::Coefficients;
+use crate::model::summit::Adhesion;
+use crate::numerics::chebyshev::{ChebyshevTable, Layout};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
@@ -31,7 +32,7 @@ const PIECES: usize = 160;
 const NODES: usize = 14;
 
 /// The grid of every GW table: pieces of width 0.5, degree 13.
-pub const TABLE_GRID: Grid = Grid {
+pub const TABLE_LAYOUT: Layout = Layout {
     lo: -ASYMPTOTIC_H,
     hi: ASYMPTOTIC_H,
     pieces: PIECES,
@@ -42,7 +43,7 @@ pub const TABLE_GRID: Grid = Grid {
 /// asymptotic series: h in [-1000, -40], pieces of width 8, degree 13 (the
 /// quantities are analytic there on the scale |h|: the nearest singularity,
 /// near h = 0, is at least 40 away from a piece of half-width 4).
-pub const FAR_GRID: Grid = Grid {
+pub const FAR_LAYOUT: Layout = Layout {
     lo: -1000.0,
     hi: -ASYMPTOTIC_H,
     pieces: 120,
@@ -52,7 +53,7 @@ pub const FAR_GRID: Grid = Grid {
 /// A loading-branch table and, with adhesion, an unloading one.
 pub type LoadUnload = (ChebyshevTable, Option<ChebyshevTable>);
 
-/// Values of one function at the nodes of [`TABLE_GRID`], each computed on first use.
+/// Values of one function at the nodes of [`TABLE_LAYOUT`], each computed on first use.
 struct NodeCache([PieceNodes; PIECES]);
 
 /// The values at the nodes of one piece, and the next node no thread has started.
@@ -78,7 +79,7 @@ impl NodeCache {
     /// is left, and then waits only for nodes that others are computing.
     fn piece(&self, i: usize, f: impl Fn(f64) -> f64) -> Vec<f64> {
         let p = &self.0[i];
-        let nodes = TABLE_GRID.piece_nodes(i);
+        let nodes = TABLE_LAYOUT.piece_nodes(i);
         let value = |j: usize| *p.values[j].get_or_init(|| f(nodes[j]));
         loop {
             let j = p.next.fetch_add(1, Ordering::Relaxed);
@@ -135,7 +136,7 @@ pub fn potential(c: &Coefficients) -> LoadUnload {
     tables(c, POTENTIAL)
 }
 
-/// The far tables ([`FAR_GRID`]) of f_load and f_unload.
+/// The far tables ([`FAR_LAYOUT`]) of f_load and f_unload.
 pub fn force_far(c: &Coefficients) -> LoadUnload {
     far_tables(c, FORCE)
 }
@@ -144,7 +145,7 @@ pub fn force_far(c: &Coefficients) -> LoadUnload {
 const FORCE: Quantity = Quantity {
     i_n: &I15,
     n_div: 1.0,
-    conv: Adhesion::big_g,
+    conv: gw::big_g,
     i_pull: &I0,
 };
 
@@ -152,7 +153,7 @@ const FORCE: Quantity = Quantity {
 const POTENTIAL: Quantity = Quantity {
     i_n: &I25,
     n_div: 2.5,
-    conv: Adhesion::psi,
+    conv: gw::psi,
     i_pull: &I1,
 };
 
@@ -171,8 +172,8 @@ fn far_tables(c: &Coefficients, q: Quantity) -> LoadUnload {
         v
     };
     let table = move |unload: bool| {
-        ChebyshevTable::new(FAR_GRID, move |i| {
-            let nodes = FAR_GRID.piece_nodes(i);
+        ChebyshevTable::new(FAR_LAYOUT, move |i| {
+            let nodes = FAR_LAYOUT.piece_nodes(i);
             nodes.into_iter().map(|h| value(h, unload)).collect()
         })
     };
@@ -238,14 +239,14 @@ fn tables(c: &Coefficients, q: Quantity) -> LoadUnload {
     });
     let Some(adh) = c.kernel else {
         return (
-            ChebyshevTable::new(TABLE_GRID, move |i| values.hertz(i)),
+            ChebyshevTable::new(TABLE_LAYOUT, move |i| values.hertz(i)),
             None,
         );
     };
     let for_unload = values.clone();
     (
-        ChebyshevTable::new(TABLE_GRID, move |i| values.load(i, adh)),
-        Some(ChebyshevTable::new(TABLE_GRID, move |i| {
+        ChebyshevTable::new(TABLE_LAYOUT, move |i| values.load(i, adh)),
+        Some(ChebyshevTable::new(TABLE_LAYOUT, move |i| {
             for_unload.unload(i, adh)
         })),
     )
@@ -281,7 +282,7 @@ mod tests {
     fn the_stored_universal_values_are_what_i_n_computes() {
         for u in [&I0, &I1, &I15, &I25] {
             for i in 0..PIECES {
-                for (j, h) in TABLE_GRID.piece_nodes(i).into_iter().enumerate() {
+                for (j, h) in TABLE_LAYOUT.piece_nodes(i).into_iter().enumerate() {
                     let want = gw::i_n(u.n, h);
                     let got = u.values[i * NODES + j];
                     assert_eq!(

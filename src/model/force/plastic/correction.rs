@@ -1,6 +1,6 @@
 //! The GW ensemble's elastic-plastic correction C(h; h_m) from its definition
-//! (docs/MODEL.md section 11): a quadrature over the heights of the summits
-//! that have yielded. [`super::plastic_table`] tabulates it; this module gives
+//! (docs/MODEL.md section 10): a quadrature over the heights of the summits
+//! that have yielded. [`super::table`] tabulates it; this module gives
 //! its node values and the direct evaluation where the table does not reach.
 //!
 //! In the summit's interference at the deepest approach, z = s - h_m (h_m the
@@ -19,12 +19,15 @@
 //! z = end + L t^2 towards its end, which takes the (z - end)^k/2 branch
 //! points out, then integrated with 20-point Gauss-Legendre.
 
-use super::force::Coefficients;
-use super::gw::{i0_closed, phi};
-use super::plastic::{Plastic, pow15};
-use super::plastic_force::YIELD_TAIL;
-use super::quadrature::gl20;
+use crate::model::coefficients::Coefficients;
+use crate::model::gw::{i0_closed, phi};
+use crate::model::summit::{Plastic, pow15};
+use crate::numerics::quadrature::gl20;
+use crate::numerics::roots::rising_root;
 use std::sync::OnceLock;
+
+/// The weight of yielded asperities below which none is counted.
+pub const YIELD_TAIL: f64 = 1e-17;
 
 /// The highest summit height counted [sigma]: phi(10) = 8e-23.
 pub const S_MAX: f64 = 10.0;
@@ -129,39 +132,6 @@ pub fn direct(p: &Plastic, c: &Coefficients, h: f64, h_m: f64, unload: bool) -> 
 /// if any.
 fn contact_end(p: &Plastic, u: f64, z_lo: f64, z_hi: f64) -> Option<f64> {
     rising_root(|z| (z - u) - p.residual(z), z_lo, z_hi, 1e-15)
-}
-
-/// The root of a rising q in (lo, hi), if q changes sign there (at a jump
-/// over 0, the jump), to `tol` relative: Illinois regula falsi (superlinear,
-/// keeps the bracket).
-pub fn rising_root(q: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<f64> {
-    let (mut a, mut b) = (lo, hi);
-    let (mut qa, mut qb) = (q(a), q(b));
-    if qa >= 0.0 || qb <= 0.0 {
-        return None;
-    }
-    let mut side = 0;
-    for _ in 0..100 {
-        let z = (a * qb - b * qa) / (qb - qa);
-        let qz = q(z);
-        if qz == 0.0 || (b - a) <= tol * (1.0 + z.abs()) {
-            return Some(z);
-        }
-        if qz < 0.0 {
-            (a, qa) = (z, qz);
-            if side == -1 {
-                qb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, qb) = (z, qz);
-            if side == 1 {
-                qa *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    Some(0.5 * (a + b))
 }
 
 /// The nodes and weights of integral_x0^x1 f, 20-point Gauss-Legendre on

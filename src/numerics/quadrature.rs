@@ -115,6 +115,24 @@ pub fn composite(
     sum
 }
 
+/// integral_a^b f, split at a, b and the `cuts` inside [a, b] (where f is
+/// not smooth), each piece on 8-point Gauss-Legendre panels graded
+/// geometrically towards both of its ends.
+pub fn graded(mut cuts: Vec<f64>, a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
+    cuts.extend([a, b]);
+    cuts.retain(|&x| (a..=b).contains(&x));
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    cuts.windows(2)
+        .map(|w| {
+            let (x0, x1) = (w[0], w[1]);
+            let mid = 0.5 * (x0 + x1);
+            composite(gl8(), x0, mid, |u| 0.5 * (u - x0) + 1e-9, &f)
+                + composite(gl8(), mid, x1, |u| 0.5 * (x1 - u).max(1e-9), &f)
+        })
+        .sum()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

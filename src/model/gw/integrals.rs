@@ -1,0 +1,191 @@
+//! The Greenwood-Williamson integrals and the generalized-adhesion convolutions.
+//!
+//! Heights in units of sigma, s ~ N(0, 1) with density phi(s); the flat is at h.
+//!
+//! ```text
+//! I_n(h)  = integral_h^inf (s - h)^n phi(s) ds = integral_0^inf u^n phi(h + u) du     (n > -1)
+//! I_0(h)  = erfc(h / sqrt 2) / 2,     d/dh I_{n+1} = -(n + 1) I_n
+//!
+//! g, Gam, Lam: one summit's adhesion law and its antiderivatives (crate::model::summit::adhesion)
+//!
+//! G(h)    = integral g(|s - h|) phi(s) ds = integral_0^inf g(u) [phi(h+u) + phi(h-u)] du   (even in h)
+//! Psi(h)  = integral_h^inf G = Gam(inf) + integral sgn(s-h) Gam(|s-h|) phi(s) ds
+//!         = integral_0^inf [(2 Gam(inf) - Lam(u)) phi(h+u) + Lam(u) phi(h-u)] du
+//! ```
+//!
+//! All are computed by composite Gauss-Legendre quadrature (20 points a panel,
+//! panels graded towards u = 0 where the integrand has the u^n branch point or
+//! the pole of g at u = -eps0). For |h| >= [`ASYMPTOTIC_H`] the closed
+//! asymptotic series below are used instead, where they are exact to rounding:
+//!
+//! ```text
+//! h -> -inf:  I_n(h) = a^n sum_k C(n, 2k) (2k-1)!! a^-2k,   a = -h       (tail below h ~ phi(a))
+//! h -> +inf:  I_n(h) ~ phi(h)/h^(n+1) Gamma(n+1) -> 0 (underflows past h ~ 38.6)
+//! |h| -> inf: G(h) = sum_k g^(2k)(a) / (2^k k!),  a = |h|   (E[F(a - s)] for smooth F)
+//!             Psi(h) = sum_k Lam^(2k)(h) / (2^k k!)           for h -> +inf
+//!             Psi(h) = 2 Gam(inf) - Psi(-h)                   (Psi(h) + Psi(-h) = 2 Gam(inf))
+//! ```
+//!
+//! References: Greenwood & Williamson, Proc. R. Soc. A 295 (1966) 300;
+//! Muller, Yushchenko & Derjaguin, J. Colloid Interface Sci. 77 (1980) 91.
+
+use crate::model::summit::Adhesion;
+use crate::numerics::quadrature::{composite, gl20};
+
+/// 1/sqrt(2 pi)
+pub const INV_SQRT_2PI: f64 = 0.398_942_280_401_432_7;
+
+/// Beyond this |h| the asymptotic series replace quadrature.
+pub const ASYMPTOTIC_H: f64 = 40.0;
+
+/// Half-width of the Gaussian window kept in the quadratures: phi(10)/phi(0) = 2e-22.
+const WINDOW: f64 = 10.0;
+
+/// Standard normal density.
+#[inline]
+pub fn phi(s: f64) -> f64 {
+    INV_SQRT_2PI * (-0.5 * s * s).exp()
+}
+
+/// I_0(h) = erfc(h/sqrt 2)/2 in closed form (libm's erfc, ~1 ulp).
+pub fn i0_closed(h: f64) -> f64 {
+    0.5 * libm::erfc(h * std::f64::consts::FRAC_1_SQRT_2)
+}
+
+/// I_n(h) for any real n > -1.
+pub fn i_n(n: f64, h: f64) -> f64 {
+    if h <= -ASYMPTOTIC_H {
+        return i_n_left_series(n, -h);
+    }
+    if h >= ASYMPTOTIC_H {
+        return 0.0;
+    }
+    let (lo, hi) = if h >= 0.0 {
+        // phi(h+u)/phi(h) = exp(-h u - u^2/2) < exp(-50) beyond hi
+        (0.0, (h * h + 2.0 * 50.0).sqrt() - h)
+    } else {
+        ((-h - WINDOW).max(0.0), -h + WINDOW)
+    };
+    // For h > 0 the integrand decays on the scale 1/h.
+    let wmax = if h > 1.0 { 2.5 / h } else { 1.0 };
+    let mut sum = 0.0;
+    let mut a = lo;
+    if lo == 0.0 {
+        // First panel with u = b v^2, removing the u^n branch point at 0:
+        // integral_0^b u^n F(u) du = integral_0^1 2 b^(n+1) v^(2n+1) F(b v^2) dv
+        let b = wmax.min(hi);
+        let scale = 2.0 * b.powf(n + 1.0);
+        sum += gl20().panel(0.0, 1.0, &mut |v: f64| {
+            scale * v.powf(2.0 * n + 1.0) * phi(h + b * v * v)
+        });
+        a = b;
+    }
+    if a < hi {
+        sum += composite(gl20(), a, hi, |_| wmax, |u| u.powf(n) * phi(h + u));
+    }
+    sum
+}
+
+/// sum_k C(n, 2k) (2k-1)!! a^(n-2k): E[(a + s)^n] for a >> 1.
+fn i_n_left_series(n: f64, a: f64) -> f64 {
+    let inv_a2 = 1.0 / (a * a);
+    let mut term = 1.0; // C(n, 2k) (2k-1)!! a^-2k
+    let mut sum = 1.0;
+    for k in 1..40 {
+        let k2 = 2.0 * k as f64;
+        // C(n,2k)/C(n,2k-2) = (n-2k+2)(n-2k+1)/((2k)(2k-1)),  (2k-1)!!/(2k-3)!! = 2k-1
+        term *= (n - k2 + 2.0) * (n - k2 + 1.0) / (k2 * (k2 - 1.0)) * (k2 - 1.0) * inv_a2;
+        sum += term;
+        if term.abs() < 1e-18 * sum.abs() {
+            break;
+        }
+    }
+    a.powf(n) * sum
+}
+
+/// G(h) = integral g(|s-h|) phi(s) ds: the LJ force of the ensemble per unit
+/// of (8/3) pi A0 B0.
+pub fn big_g(adh: &Adhesion, h: f64) -> f64 {
+    let a = h.abs();
+    if a >= ASYMPTOTIC_H {
+        // g^(2k)(a) = eps0^2 (2)_2k (eps0+a)^(-2-2k) - eps0^8/4 (8)_2k (eps0+a)^(-8-2k)
+        return even_moment_series(adh, a, 2.0, 1.0, 8.0, 0.25);
+    }
+    convolve(adh, a, |u| adh.g(u), |u| adh.g(u))
+}
+
+/// Psi(h) = integral_h^inf G(h') dh': its potential.
+pub fn psi(adh: &Adhesion, h: f64) -> f64 {
+    if h >= ASYMPTOTIC_H {
+        // Lam^(2k)(a) = eps0^2 (1)_2k (eps0+a)^(-1-2k) - eps0^8/28 (7)_2k (eps0+a)^(-7-2k)
+        return even_moment_series(adh, h, 1.0, 1.0, 7.0, 1.0 / 28.0);
+    }
+    if h <= -ASYMPTOTIC_H {
+        return 2.0 * adh.gam_inf() - psi(adh, -h);
+    }
+    let two_gam_inf = 2.0 * adh.gam_inf();
+    convolve(adh, h, |u| two_gam_inf - adh.lam(u), |u| adh.lam(u))
+}
+
+/// integral_0^inf [fa(u) phi(h+u) + fb(u) phi(h-u)] du over the Gaussian window,
+/// panels graded towards the pole of g at u = -eps0.
+fn convolve(adh: &Adhesion, h: f64, fa: impl Fn(f64) -> f64, fb: impl Fn(f64) -> f64) -> f64 {
+    let a = h.abs();
+    let lo = (a - WINDOW).max(0.0);
+    let hi = a + WINDOW;
+    let eps0 = adh.eps0;
+    composite(
+        gl20(),
+        lo,
+        hi,
+        |u| (0.5 * (eps0 + u)).min(1.0),
+        // past |h| = WINDOW the far side's term (phi of |h| + u >= 10) is
+        // below 8e-23 of the near side's and is left out
+        |u| match (a > WINDOW, h > 0.0) {
+            (true, true) => fb(u) * phi(h - u),
+            (true, false) => fa(u) * phi(h + u),
+            _ => fa(u) * phi(h + u) + fb(u) * phi(h - u),
+        },
+    )
+}
+
+/// E[F(a - s)] = sum_k F^(2k)(a) / (2^k k!) for
+/// F(u) = c1 eps0^2 (eps0+u)^-p1 - c2 eps0^8 (eps0+u)^-p2,
+/// using F^(j)(u) = (-1)^j [c1 eps0^2 (p1)_j (eps0+u)^(-p1-j) - c2 eps0^8 (p2)_j (eps0+u)^(-p2-j)].
+/// g is (p1, c1, p2, c2) = (2, 1, 8, 1/4); Lam is (1, 1, 7, 1/28).
+fn even_moment_series(adh: &Adhesion, a: f64, p1: f64, c1: f64, p2: f64, c2: f64) -> f64 {
+    let eps0 = adh.eps0;
+    let inv = 1.0 / (eps0 + a);
+    let mut t1 = c1 * eps0.powi(2) * inv.powf(p1);
+    let mut t2 = c2 * eps0.powi(8) * inv.powf(p2);
+    let mut sum = t1 - t2;
+    for k in 1..60 {
+        let j = 2.0 * (k as f64 - 1.0);
+        // (p)_(j+2) / (p)_j = (p+j)(p+j+1); 2^k k! / 2^(k-1) (k-1)! = 2k
+        let step = inv * inv / (2.0 * k as f64);
+        t1 *= (p1 + j) * (p1 + j + 1.0) * step;
+        t2 *= (p2 + j) * (p2 + j + 1.0) * step;
+        let d = t1 - t2;
+        sum += d;
+        if d.abs() < 1e-18 * sum.abs() {
+            break;
+        }
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_and_quadrature_agree_at_the_switch() {
+        let adh = Adhesion { eps0: 1.626 };
+        let h = ASYMPTOTIC_H;
+        let q = convolve(&adh, h, |u| adh.g(u), |u| adh.g(u));
+        assert!((q / big_g(&adh, h) - 1.0).abs() < 1e-13);
+        let two = 2.0 * adh.gam_inf();
+        let q = convolve(&adh, h, |u| two - adh.lam(u), |u| adh.lam(u));
+        assert!((q / psi(&adh, h) - 1.0).abs() < 1e-13);
+    }
+}

@@ -1,0 +1,15 @@
+//! Numerical tools that know no physics: quadrature rules, piecewise Chebyshev
+//! tables, the quintic Hermite of one integrator step, bracketing root finders.
+//!
+//! ```text
+//! quadrature.rs  Gauss-Legendre rules, composite and graded composite quadrature
+//! chebyshev.rs   ChebyshevTable: piecewise Chebyshev interpolants on a Layout, exact integrals
+//! hermite.rs     Sample (tau, h, v, a) and the quintic Hermite through two of them; its roots
+//! roots.rs       the root of a rising function by Illinois regula falsi
+//! ```
+//! Nothing here imports the rest of the crate.
+
+pub mod chebyshev;
+pub mod hermite;
+pub mod quadrature;
+pub mod roots;
