@@ -57,8 +57,7 @@ pub mod studies;
 
 pub use dynamics::exact::solve as exact;
 pub use dynamics::{
-    Engine, ExactRun, Impact, Limit, Method, Outcome, Scene, SceneSpec, Solver, Terms, impact,
-    impact_by,
+    Engine, Impact, Limit, Method, Outcome, Run, Scene, SceneSpec, Solver, Terms, impact, impact_by,
 };
 pub use error::{Error, Result};
 pub use input::{builtin_surfaces, load_surfaces};

@@ -13,7 +13,7 @@ use gwimpact::Engine;
 use gwimpact::model::{Branch, Energy};
 use gwimpact::studies::Termination;
 use gwimpact::{
-    Contact, ExactRun, Outcome, Scene, SceneSpec, Surface, Terms, builtin_surfaces, exact,
+    Contact, Limit, Outcome, Run, Scene, SceneSpec, Surface, Terms, builtin_surfaces, exact,
     threshold, velocities,
 };
 use proptest::prelude::*;
@@ -103,7 +103,7 @@ impl Path<'_> {
 }
 
 /// The former exact solution, marched.
-fn marched(scene: &Scene, velocity: f64) -> ExactRun {
+fn marched(scene: &Scene, velocity: f64) -> Run {
     let energy = scene.energy();
     let d = scene.dimless();
     let v_in = velocity / scene.velocity_scale();
@@ -114,13 +114,15 @@ fn marched(scene: &Scene, velocity: f64) -> ExactRun {
     let mut ke = 0.5 * v_in * v_in;
     let mut reversals = 0;
     let mut h_min = f64::NAN;
-    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| ExactRun {
+    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| Run {
         outcome,
         v_out,
         e: v_out / v_in,
         h_min,
         reversals,
         h_final,
+        limit: (outcome == Outcome::Captured).then_some(Limit::Reversals),
+        timing: None,
     };
     loop {
         let (e_start, _) = energy.eval(h, branch);
@@ -209,7 +211,7 @@ fn e_noise(scene: &Scene, v: f64, e: f64) -> f64 {
 /// conditioned). Measured: where this exceeds TOL_FINAL (a stuck scene of 183
 /// reversals with f - p ~ 1e-11 at its end) the two solutions differ by 1.2e-9
 /// against 1.4e-6; elsewhere by at most 3.6e-12.
-fn final_noise(scene: &Scene, v: f64, x: &ExactRun) -> f64 {
+fn final_noise(scene: &Scene, v: f64, x: &Run) -> f64 {
     let d = scene.dimless();
     let v_in = v / scene.velocity_scale();
     let e = scene.energy();

@@ -6,7 +6,7 @@
 //! re-integrations from the step's start, so its error is the integrator's.
 
 use super::integrator::{Recorder, Watch, integrate};
-use super::results::Stats;
+use super::run::Stats;
 use super::solver::Solver;
 use super::strokes::Simulator;
 use crate::error::{Error, Result};

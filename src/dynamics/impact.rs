@@ -9,7 +9,7 @@
 //! (docs/MODEL.md section 5.) W_d and W_r are quadratures of the force law as the
 //! integrator sees it ([`Law::work`](crate::model::Law::work): exact on the table's pieces).
 
-use super::results::{Limit, Outcome, Stats, TracePoint};
+use super::run::{Limit, Outcome, Run, Stats, TracePoint};
 use super::scene::{Scene, check_speed};
 use super::strokes::Simulator;
 use crate::error::{Param, Result};
@@ -107,25 +107,11 @@ impl std::fmt::Display for Engine {
 pub fn impact_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Impact> {
     match engine {
         Engine::Ode => impact(scene, velocity, None),
-        Engine::Exact => {
-            let x = super::exact::solve(scene, velocity)?;
-            let time_history = Ends {
-                v_out: x.v_out,
-                contact_time: f64::NAN,
-                tau_end: f64::NAN,
-                limit: (x.outcome == Outcome::Captured).then_some(Limit::Reversals),
-                stats: Stats::default(),
-            };
-            Ok(assemble(
-                scene,
-                velocity,
-                x.outcome,
-                x.h_min,
-                x.reversals,
-                x.h_final,
-                time_history,
-            ))
-        }
+        Engine::Exact => Ok(Impact::of(
+            scene,
+            velocity,
+            &super::exact::solve(scene, velocity)?,
+        )),
     }
 }
 
@@ -142,85 +128,50 @@ pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>)
         solver: spec.solver,
         max_reversals: spec.max_reversals,
     };
-    let run = sim.run(trace)?;
-    let ends = Ends {
-        v_out: run.v_out,
-        contact_time: run.contact_time,
-        tau_end: run.tau_end,
-        limit: run.limit,
-        stats: run.stats,
-    };
-    Ok(assemble(
-        scene,
-        velocity,
-        run.outcome,
-        run.h_min,
-        run.reversals,
-        run.h_final,
-        ends,
-    ))
+    Ok(Impact::of(scene, velocity, &sim.run(trace)?))
 }
 
-/// What only a run in time (or its end) knows, dimensionless.
-struct Ends {
-    v_out: f64,
-    contact_time: f64,
-    tau_end: f64,
-    limit: Option<Limit>,
-    stats: Stats,
-}
+impl Impact {
+    /// The impact of `scene` at `velocity` [m/s] that `run` computed: the three
+    /// CORs, the SI results, the yield check and the first bounce's losses.
+    pub fn of(scene: &Scene, velocity: f64, run: &Run) -> Impact {
+        let dl = scene.dimless();
+        let spec = scene.spec();
+        let law = scene.law();
+        let h_min = run.h_min;
+        let works = bounce_works(law, h_min, dl.h0);
+        let preload_work = dl.preload * (dl.h0 - h_min);
+        let (w_d, w_r) = (works.0 - preload_work, works.1 - preload_work);
 
-/// The SI impact of a dimensionless run: the three CORs and the yield check.
-fn assemble(
-    scene: &Scene,
-    velocity: f64,
-    outcome: Outcome,
-    h_min: f64,
-    reversals: u32,
-    h_final: f64,
-    ends: Ends,
-) -> Impact {
-    let dl = scene.dimless();
-    let spec = scene.spec();
-    let law = scene.law();
-    let v_in = velocity / scene.velocity_scale();
-    let e = if outcome == Outcome::Rebound {
-        ends.v_out / v_in
-    } else {
-        0.0
-    };
-    let works = bounce_works(law, h_min, dl.h0);
-    let preload_work = dl.preload * (dl.h0 - h_min);
-    let (w_d, w_r) = (works.0 - preload_work, works.1 - preload_work);
-
-    let e_energy = if w_d > 0.0 {
-        (w_r.max(0.0) / w_d).sqrt()
-    } else {
-        0.0
-    };
-    let surface = scene.surface();
-    let e_paper = scene.e_paper(h_min);
-    Impact {
-        outcome,
-        velocity,
-        v_out: ends.v_out * scene.velocity_scale(),
-        e,
-        e_energy,
-        e_paper,
-        h_min,
-        d_min: h_min * surface.sigma,
-        reversals,
-        h_final,
-        contact_time: ends.contact_time * scene.time_scale(),
-        peak_force: law.force(h_min, 0.0, Branch::Load, h_min) * scene.force_scale(),
-        time: ends.tau_end * scene.time_scale(),
-        yield_check: YieldCheck::at(surface, spec.contact, spec.area, h_min),
-        losses: first_bounce_losses(law, h_min, dl.h0, works).map(|(l, p)| {
-            let joules = scene.force_scale() * surface.sigma;
-            (l * joules, p * joules)
-        }),
-        limit: ends.limit,
-        stats: ends.stats,
+        let e_energy = if w_d > 0.0 {
+            (w_r.max(0.0) / w_d).sqrt()
+        } else {
+            0.0
+        };
+        let surface = scene.surface();
+        let e_paper = scene.e_paper(h_min);
+        Impact {
+            outcome: run.outcome,
+            velocity,
+            v_out: run.v_out * scene.velocity_scale(),
+            e: run.e,
+            e_energy,
+            e_paper,
+            h_min,
+            d_min: h_min * surface.sigma,
+            reversals: run.reversals,
+            h_final: run.h_final,
+            contact_time: run.timing.map_or(f64::NAN, |t| t.contact_time) * scene.time_scale(),
+            peak_force: law.force(h_min, 0.0, Branch::Load, h_min) * scene.force_scale(),
+            time: run.timing.map_or(f64::NAN, |t| t.tau_end) * scene.time_scale(),
+            yield_check: YieldCheck::at(surface, spec.contact, spec.area, h_min),
+            losses: first_bounce_losses(law, h_min, dl.h0, works).map(|(l, p)| {
+                let joules = scene.force_scale() * surface.sigma;
+                (l * joules, p * joules)
+            }),
+            limit: run.limit,
+            stats: run.timing.map_or(Stats::default(), |t| t.stats),
+        }
     }
 }
 

@@ -292,7 +292,7 @@ pub fn integrate(
     }
 }
 
-impl super::results::Stats {
+impl super::run::Stats {
     /// Adds the counters of one ode_solvers run.
     pub fn add(&mut self, s: &OdeStats) {
         self.n_eval += u64::from(s.num_eval);

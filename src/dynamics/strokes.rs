@@ -15,7 +15,7 @@
 //! changes sign (or h reaches h0, or the sphere crosses its contact edge).
 
 use super::integrator::{self, Recorder, Stroke, Watch, integrate, max_steps};
-use super::results::{Limit, Outcome, Stats, TraceKind, TracePoint};
+use super::run::{Limit, Outcome, Run, Stats, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::scene::MIN_START_H0;
 use super::solver::{Method, Solver};
@@ -28,29 +28,6 @@ use ode_solvers::dop_shared::IntegrationError;
 /// start gap may be inside it). Above it the slider is in free flight and its
 /// steps are capped ([`Simulator::step_cap`]).
 pub const CONTACT_ZONE_H: f64 = MIN_START_H0;
-
-/// The dimensionless result of one ODE run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct OdeRun {
-    /// how the run ended
-    pub outcome: Outcome,
-    /// V_out (0 unless rebound)
-    pub v_out: f64,
-    /// first maximum approach
-    pub h_min: f64,
-    /// reversals located
-    pub reversals: u32,
-    /// where the run ended
-    pub h_final: f64,
-    /// when it ended
-    pub tau_end: f64,
-    /// time with f(h, branch) > 0 during the first approach and the first outward stroke
-    pub contact_time: f64,
-    /// the limit that ended a captured run
-    pub limit: Option<Limit>,
-    /// counters
-    pub stats: Stats,
-}
 
 /// How a stroke ended.
 enum StrokeEnd {
@@ -100,17 +77,31 @@ impl Walk<'_> {
         }
     }
 
-    fn finish(self, outcome: Outcome, s: Sample, v_out: f64, limit: Option<Limit>) -> OdeRun {
-        OdeRun {
+    /// The run that ended at `s` as `outcome`, at V_out = `v_out` (impact speed `v_in`).
+    fn finish(
+        self,
+        outcome: Outcome,
+        s: Sample,
+        (v_in, v_out): (f64, f64),
+        limit: Option<Limit>,
+    ) -> Run {
+        Run {
             outcome,
             v_out,
+            e: if outcome == Outcome::Rebound {
+                v_out / v_in
+            } else {
+                0.0
+            },
             h_min: if self.h_min.is_nan() { s.h } else { self.h_min },
             reversals: self.reversals,
             h_final: s.h,
-            tau_end: s.tau,
-            contact_time: self.contact_time,
             limit,
-            stats: self.stats,
+            timing: Some(Timing {
+                tau_end: s.tau,
+                contact_time: self.contact_time,
+                stats: self.stats,
+            }),
         }
     }
 }
@@ -120,7 +111,7 @@ enum AfterReversal<'t> {
     /// the next stroke, from this state on this branch
     Next(Walk<'t>, Sample, Branch),
     /// the run is over
-    Done(OdeRun),
+    Done(Run),
 }
 
 impl Simulator<'_> {
@@ -367,7 +358,7 @@ impl Simulator<'_> {
     }
 
     /// Runs the impact; `trace` collects every accepted step and event when given.
-    pub fn run(&self, trace: Option<&mut Vec<TracePoint>>) -> Result<OdeRun> {
+    pub fn run(&self, trace: Option<&mut Vec<TracePoint>>) -> Result<Run> {
         let mut walk = Walk {
             stats: Stats::default(),
             reversals: 0,
@@ -408,11 +399,16 @@ impl Simulator<'_> {
                 }
                 StrokeEnd::TimeLimit(s) => {
                     self.mark(&mut walk, &s, branch, TraceKind::Captured);
-                    return Ok(walk.finish(Outcome::Captured, s, 0.0, Some(Limit::Time)));
+                    return Ok(walk.finish(
+                        Outcome::Captured,
+                        s,
+                        (self.v_in, 0.0),
+                        Some(Limit::Time),
+                    ));
                 }
                 StrokeEnd::ReachedStart(s) => {
                     self.mark(&mut walk, &s, branch, TraceKind::Rebound);
-                    return Ok(walk.finish(Outcome::Rebound, s, s.v, None));
+                    return Ok(walk.finish(Outcome::Rebound, s, (self.v_in, s.v), None));
                 }
                 StrokeEnd::Reversal(s) => match self.reverse(walk, s, branch, 0.0) {
                     AfterReversal::Next(w, s, b) => (walk, state, branch) = (w, s, b),
@@ -455,14 +451,14 @@ impl Simulator<'_> {
             Branch::Load
         } else {
             self.mark(&mut walk, &s, branch, TraceKind::Stuck);
-            return AfterReversal::Done(walk.finish(Outcome::Stuck, s, 0.0, None));
+            return AfterReversal::Done(walk.finish(Outcome::Stuck, s, (self.v_in, 0.0), None));
         };
         self.mark(&mut walk, &s, branch, TraceKind::Reversal);
         if walk.reversals >= self.max_reversals {
             return AfterReversal::Done(walk.finish(
                 Outcome::Captured,
                 s,
-                0.0,
+                (self.v_in, 0.0),
                 Some(Limit::Reversals),
             ));
         }

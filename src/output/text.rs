@@ -2,7 +2,7 @@
 //! that print results).
 
 use crate::dynamics::scene::{DEFAULT_AREA, DEFAULT_MASS, DEFAULT_START_GAP};
-use crate::dynamics::{ExactRun, Impact, Scene};
+use crate::dynamics::{Impact, Run, Scene};
 use crate::model::{Contact, Surface, Works, YieldCheck};
 use crate::studies::Threshold;
 use std::fmt::Write as _;
@@ -24,7 +24,7 @@ fn default_note(value: f64, default: f64) -> &'static str {
 }
 
 /// One impact as a table of name / value lines, with the exact solution when given.
-pub fn impact_table(scene: &Scene, r: &Impact, exact: Option<&ExactRun>) -> String {
+pub fn impact_table(scene: &Scene, r: &Impact, exact: Option<&Run>) -> String {
     let mut lines = scene_lines(scene, r.velocity);
     lines.extend(result_lines(r));
     let mut text = lines.join("\n") + "\n";

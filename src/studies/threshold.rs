@@ -29,9 +29,7 @@ pub fn threshold(
             scene.require_conservative("an exact threshold")?;
             find_sides(lo, hi, rel_tol, |v| {
                 let x = exact::solve(scene, v)?;
-                // the exact solution has no time: only the reversal limit captures it
-                let limit = (x.outcome == Outcome::Captured).then_some(Limit::Reversals);
-                Ok(Side::of(x.outcome, limit))
+                Ok(Side::of(x.outcome, x.limit))
             })
         }
     }?;

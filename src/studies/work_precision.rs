@@ -10,7 +10,7 @@
 //! and the exact solution's own tables); RK4 at fixed steps from 4 t_s down to
 //! 4e-3 t_s (also in half decades).
 
-use crate::dynamics::{ExactRun, Method, Outcome, Scene, Solver, exact, impact};
+use crate::dynamics::{Method, Outcome, Run, Scene, Solver, exact, impact};
 use crate::error::{Error, Param, Result, show};
 use std::time::Instant;
 
@@ -142,7 +142,7 @@ fn time_one(
     scene: &Scene,
     velocity: f64,
     repeats: usize,
-    reference: &ExactRun,
+    reference: &Run,
     tolerance: f64,
 ) -> Result<Point> {
     let first = impact(scene, velocity, None)?;

@@ -1,4 +1,5 @@
-//! The exact energy solution: outcome, e and h_min with no time stepping.
+//! The exact energy solution: outcome, e and h_min with no time stepping (a
+//! [`Run`] without its time history).
 //!
 //! Without rate-dependent terms the kinetic energy along a stroke on one
 //! branch is a function of h alone (docs/MODEL.md section 6):
@@ -39,7 +40,7 @@
 //! Elastic-plastic asperities have a potential per stroke only (the history
 //! changes at each reversal): `plastic.rs` marches each stroke's work integral.
 
-use super::results::Outcome;
+use super::run::{Limit, Outcome, Run};
 use super::scene::{Dimless, Scene, check_speed};
 use crate::error::{Param, Result};
 use crate::model::{Branch, Energy, ExactMethod};
@@ -51,24 +52,6 @@ const MAX_DEPTH: u32 = 16;
 /// Rounding margin of the coefficient bounds, relative to the scale of the piece.
 const MARGIN: f64 = 1e-12;
 
-/// The result of the exact solution.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExactRun {
-    /// how the run ends
-    pub outcome: Outcome,
-    /// V_out (0 unless rebound)
-    pub v_out: f64,
-    /// e = V_out / V_in
-    pub e: f64,
-    /// first maximum approach, in sigma
-    pub h_min: f64,
-    /// reversals
-    pub reversals: u32,
-    /// where the run ends, in sigma
-    pub h_final: f64,
-}
-
-/// How a stroke ends.
 /// How a stroke ends.
 enum End {
     /// KE = 0 at this h (a reversal or the stick point)
@@ -377,7 +360,7 @@ fn ulp(x: f64) -> f64 {
 
 /// Solves the impact of `scene` at `velocity` [m/s] exactly; refuses scenes
 /// with rate-dependent terms.
-pub fn solve(scene: &Scene, velocity: f64) -> Result<ExactRun> {
+pub fn solve(scene: &Scene, velocity: f64) -> Result<Run> {
     check_speed(Param::Velocity, velocity)?;
     scene.require_conservative("an exact impact")?;
     let v_in = velocity / scene.velocity_scale();
@@ -398,7 +381,7 @@ pub fn solve(scene: &Scene, velocity: f64) -> Result<ExactRun> {
 }
 
 /// The exact solution in dimensionless units (the scene's own potentials).
-fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32) -> ExactRun {
+fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32) -> Run {
     let p = scene.preload;
     let stroke = |branch, h, ke, _h_m, stop| {
         let (e_start, _) = energy.eval(h, branch);
@@ -433,16 +416,19 @@ fn walk_strokes(
     max_reversals: u32,
     mut stroke: impl FnMut(Branch, f64, f64, f64, Option<f64>) -> End,
     forces: impl Fn(f64, f64) -> (f64, f64),
-) -> ExactRun {
+) -> Run {
     let (mut branch, mut h, mut ke) = (Branch::Load, scene.h0, 0.5 * v_in * v_in);
     let (mut reversals, mut h_min, mut h_m) = (0, f64::NAN, f64::INFINITY);
-    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| ExactRun {
+    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| Run {
         outcome,
         v_out,
         e: v_out / v_in,
         h_min,
         reversals,
         h_final,
+        // the exact solution has no time: only the reversal limit captures it
+        limit: (outcome == Outcome::Captured).then_some(Limit::Reversals),
+        timing: None,
     };
     loop {
         let stop = (branch == Branch::Unload).then_some(scene.h0);

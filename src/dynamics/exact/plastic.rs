@@ -19,7 +19,8 @@
 //! Nothing here shares the ODE's time stepping; the force law is shared
 //! (its correction is checked against adaptive quadrature on its own).
 
-use super::{End, ExactRun, walk_strokes};
+use super::{End, walk_strokes};
+use crate::dynamics::run::Run;
 use crate::dynamics::scene::Dimless;
 use crate::model::{Branch, Law};
 use crate::numerics::quadrature::gl8;
@@ -136,12 +137,7 @@ fn bisect(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool) -> f64 {
 }
 
 /// The exact solution of `law` (elastic-plastic) in dimensionless units.
-pub(super) fn solve_plastic(
-    law: &dyn Law,
-    scene: &Dimless,
-    v_in: f64,
-    max_reversals: u32,
-) -> ExactRun {
+pub(super) fn solve_plastic(law: &dyn Law, scene: &Dimless, v_in: f64, max_reversals: u32) -> Run {
     let p = scene.preload;
     let stroke = |branch, h, ke, h_m, stop| {
         let stroke = Stroke {

@@ -8,7 +8,7 @@
 //! is once it has left its folder.
 
 use super::csv::{Plain, Sci};
-use crate::dynamics::{ExactRun, Impact, Method, Scene, TracePoint};
+use crate::dynamics::{Impact, Method, Run, Scene, TracePoint};
 use crate::model::{Branch, Contact, Surface, Works};
 use crate::studies::Threshold;
 use crate::studies::main_job::SceneReport;
@@ -192,7 +192,7 @@ impl ImpactRow {
     }
 
     /// The same row with the exact solution's columns.
-    pub fn with_exact(self, x: &ExactRun) -> ImpactRow {
+    pub fn with_exact(self, x: &Run) -> ImpactRow {
         ImpactRow {
             outcome_exact: Some(x.outcome.to_string()),
             e_exact: Some(Plain(x.e)),

@@ -43,6 +43,40 @@ impl std::fmt::Display for Limit {
     }
 }
 
+/// One impact as an engine computed it, in the integrator's units (h in
+/// sigma, speeds in v_s).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// how the run ended
+    pub outcome: Outcome,
+    /// V_out at the start gap (0 unless rebound)
+    pub v_out: f64,
+    /// e = V_out / V_in (0 unless rebound)
+    pub e: f64,
+    /// the first maximum approach
+    pub h_min: f64,
+    /// reversals located (the first maximum approach is 1)
+    pub reversals: u32,
+    /// where the run ended
+    pub h_final: f64,
+    /// the limit that ended a captured run (the exact engine has no time: only
+    /// the reversal limit)
+    pub limit: Option<Limit>,
+    /// what only a time history knows: `None` from the exact engine
+    pub timing: Option<Timing>,
+}
+
+/// The part of a run only the ODE knows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// when the run ended
+    pub tau_end: f64,
+    /// time with f(h, branch) > 0 during the first approach and the first outward stroke
+    pub contact_time: f64,
+    /// counters
+    pub stats: Stats,
+}
+
 /// Counters of one run (no wall time: output stays reproducible).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Stats {
