@@ -34,7 +34,7 @@ use gwimpact::error::{Error, Param};
 use gwimpact::model::Works;
 use gwimpact::model::quasi_static::{check_h, grid, works};
 use gwimpact::output::rows::{
-    ImpactRow, SceneColumns, ThresholdRow, WorkPrecisionRow, curves_rows, trace_rows, with_scene,
+    ImpactRow, SceneColumns, curves_rows, threshold_row, trace_rows, with_scene,
 };
 use gwimpact::studies::sweep::{MAX_POINTS, sweep_by};
 use gwimpact::studies::threshold::{Termination, check};
@@ -269,7 +269,7 @@ fn threshold<'py>(
     let (t, row) = detached(py, |_| {
         let scene = scene::scene(&surface, &spec)?;
         let t = gwimpact::threshold(&scene, v_lo, v_hi, rel_tol, engine)?;
-        let row = with_scene("", &scene, [ThresholdRow::new(&surface.name, &t)]);
+        let row = with_scene("", &scene, [threshold_row(&surface.name, &t)]);
         Ok((t, row))
     })?;
     if t.termination != Termination::Converged {
@@ -383,10 +383,7 @@ fn work_precision<'py>(
         let text = format!("{} at {:e} left out: {}", f.solver, f.tolerance, f.reason);
         warn(py, &category, &text)?;
     }
-    let rows: Vec<_> = points
-        .iter()
-        .map(|p| (WorkPrecisionRow::new(p), &sc))
-        .collect();
+    let rows: Vec<_> = points.iter().map(|p| (p, &sc)).collect();
     Columns::of(&rows)?.to_arrays(py)
 }
 

@@ -6,7 +6,7 @@ use super::flags::{
 use clap::Args;
 use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
-use gwimpact::output::rows::{ThresholdRow, with_scene};
+use gwimpact::output::rows::{threshold_row, with_scene};
 use gwimpact::output::text::threshold_table;
 use gwimpact::output::{csv_bytes, emit};
 use gwimpact::studies::threshold::{Termination, check};
@@ -68,7 +68,7 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
     let rows: Vec<_> = scenes
         .iter()
         .zip(&results)
-        .flat_map(|(scene, (n, t))| with_scene("", scene, [ThresholdRow::new(n, t)]))
+        .flat_map(|(scene, (n, t))| with_scene("", scene, [threshold_row(n, t)]))
         .collect();
     match (a.format, &a.out) {
         (Format::Csv, _) | (_, Some(_)) => emit(a.out.as_deref(), &csv_bytes(&rows)?)?,

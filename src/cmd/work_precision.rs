@@ -6,7 +6,7 @@ use super::flags::{
 use clap::Args;
 use gwimpact::error::{Param, Result};
 use gwimpact::output::figures::work_precision_figure;
-use gwimpact::output::rows::{CalibrationRow, SceneColumns, WorkPrecisionRow};
+use gwimpact::output::rows::SceneColumns;
 use gwimpact::output::{csv_bytes, emit, write_atomic};
 use gwimpact::studies::work_precision::{calibrate, check_repeats, measure};
 use gwimpact::{Scene, Solver};
@@ -55,10 +55,8 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     if a.calibrate {
         let accuracies = [1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11];
         let sc = SceneColumns::new("", &scene);
-        let rows: Vec<_> = calibrate(&scene, &accuracies)?
-            .iter()
-            .map(|c| (CalibrationRow::new(c), &sc))
-            .collect();
+        let calibration = calibrate(&scene, &accuracies)?;
+        let rows: Vec<_> = calibration.iter().map(|c| (c, &sc)).collect();
         return emit(a.out.as_deref(), &csv_bytes(&rows)?);
     }
     let (points, failures) = measure(&scene, a.velocity, a.repeats)?;
@@ -73,9 +71,6 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
         write_atomic(path, work_precision_figure(&points, &title)?.as_bytes())?;
     }
     let sc = SceneColumns::new("", &scene);
-    let rows: Vec<_> = points
-        .iter()
-        .map(|p| (WorkPrecisionRow::new(p), &sc))
-        .collect();
+    let rows: Vec<_> = points.iter().map(|p| (p, &sc)).collect();
     emit(a.out.as_deref(), &csv_bytes(&rows)?)
 }

@@ -5,7 +5,7 @@
 use super::csv::csv_bytes;
 use super::figures::{comparison_figure, curves_figure, map_figure, plastic_figure, sweep_figure};
 use super::files::write_atomic;
-use super::rows::{ImpactRow, JobThresholdRow, curves_rows, map_file_bytes, with_scene};
+use super::rows::{ImpactRow, curves_rows, job_threshold_row, map_file_bytes, with_scene};
 use super::summary::summary;
 use crate::error::Result;
 use crate::studies::SweepSeries;
@@ -50,7 +50,7 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
         let rows: Vec<_> = report
             .scenes
             .iter()
-            .flat_map(|r| with_scene(&r.row.name, &r.scene, [JobThresholdRow::new(r)]))
+            .flat_map(|r| with_scene(&r.row.name, &r.scene, [job_threshold_row(r)]))
             .collect();
         write_atomic(&dir.join("thresholds.csv"), &csv_bytes(&rows)?)?;
     }

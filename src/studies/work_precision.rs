@@ -14,8 +14,8 @@ use crate::dynamics::{Method, Outcome, Run, Scene, Solver, exact, impact};
 use crate::error::{Error, Param, Result, show};
 use std::time::Instant;
 
-/// One point of the diagram.
-#[derive(Debug, Clone, PartialEq)]
+/// One point of the diagram (a row of `work-precision`: its fields are the columns).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Point {
     /// the integrator
     pub solver: Method,
@@ -170,16 +170,17 @@ fn time_one(
 
 /// One row of the accuracy calibration: at target `accuracy` (rtol =
 /// accuracy / 1000), the worst and median |e - e_exact| over the speeds given.
-#[derive(Debug, Clone, PartialEq)]
+/// (A row of `work-precision --calibrate`: its fields are the columns.)
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Calibration {
-    /// the target |e - e_exact|
+    /// the target |e - e_exact| (`--accuracy`)
     pub accuracy: f64,
-    /// the rtol it picks
+    /// the Dop853 rtol it picks (atol = rtol / 100)
     pub rtol: f64,
     /// the largest |e - e_exact| over the rebounds
-    pub worst: f64,
-    /// the median
-    pub median: f64,
+    pub worst_error_e: f64,
+    /// the median |e - e_exact|
+    pub median_error_e: f64,
     /// rebounds compared
     pub rebounds: usize,
     /// runs whose outcome or reversal count differed from the exact solution's
@@ -237,8 +238,8 @@ pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> 
             Ok(Calibration {
                 accuracy,
                 rtol: s.spec().solver.rtol,
-                worst: errors.last().copied().unwrap_or(0.0),
-                median: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
+                worst_error_e: errors.last().copied().unwrap_or(0.0),
+                median_error_e: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
                 rebounds: errors.len(),
                 mismatches,
             })

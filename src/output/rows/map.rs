@@ -26,21 +26,6 @@ impl Serialize for MapAxes {
     }
 }
 
-/// The columns of a `map --quantity v_crit` point: as a `threshold` row.
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct MapVCritRow {
-    /// v_c [m/s] (NaN unless converged)
-    pub v_crit: Sci,
-    /// final bracket, no rebound [m/s] (NaN for a failed point)
-    pub v_lo: Sci,
-    /// final bracket, rebound [m/s] (NaN for a failed point)
-    pub v_hi: Sci,
-    /// impacts simulated (0 for a failed point)
-    pub iterations: usize,
-    /// why the search stopped (`converged`), or `failed: ` and why the point failed
-    pub termination: String,
-}
-
 /// The columns of a `map --quantity e` point: one impact.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct MapERow {
@@ -64,8 +49,8 @@ pub struct MapERow {
 /// The quantity's columns of a map row.
 #[derive(Debug, Clone, PartialEq)]
 pub enum MapQuantityRow {
-    /// `--quantity v_crit`
-    VCrit(MapVCritRow),
+    /// `--quantity v_crit`: as a `threshold` row
+    VCrit(ThresholdColumns),
     /// `--quantity e`
     E(MapERow),
 }
@@ -93,13 +78,7 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
         y: p.y,
     };
     let quantity = match (&p.result, spec.quantity) {
-        (Ok(PointResult::VCrit(t)), _) => MapQuantityRow::VCrit(MapVCritRow {
-            v_crit: Sci(t.v_crit),
-            v_lo: Sci(t.v_lo),
-            v_hi: Sci(t.v_hi),
-            iterations: t.iterations,
-            termination: t.termination.to_string(),
-        }),
+        (Ok(PointResult::VCrit(t)), _) => MapQuantityRow::VCrit(ThresholdColumns::new(t)),
         (Ok(PointResult::E(r)), _) => MapQuantityRow::E(MapERow {
             velocity: spec.velocity.map(|_| r.velocity),
             outcome: r.outcome.to_string(),
@@ -109,13 +88,9 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
             reversals: Some(r.reversals),
             error: String::new(),
         }),
-        (Err(why), crate::studies::map::Quantity::VCrit) => MapQuantityRow::VCrit(MapVCritRow {
-            v_crit: Sci(f64::NAN),
-            v_lo: Sci(f64::NAN),
-            v_hi: Sci(f64::NAN),
-            iterations: 0,
-            termination: format!("failed: {why}"),
-        }),
+        (Err(why), crate::studies::map::Quantity::VCrit) => {
+            MapQuantityRow::VCrit(ThresholdColumns::failed(why))
+        }
         (Err(why), crate::studies::map::Quantity::E) => MapQuantityRow::E(MapERow {
             velocity: spec.velocity,
             outcome: "failed".into(),
@@ -126,26 +101,8 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
             error: why.clone(),
         }),
     };
-    let s = &p.spec;
-    let scene = SceneColumns {
-        scene: String::new(),
-        contact: s.contact.to_string(),
-        asperity: s.asperity.to_string(),
-        adhesion: s.adhesion,
-        mass: s.mass,
-        area: (s.contact == Contact::Gw).then_some(s.area),
-        start_gap: s.start_gap,
-        damping: s.terms.damping,
-        preload: s.terms.preload,
-        max_time: p.max_time.unwrap_or(f64::NAN),
-        max_reversals: s.max_reversals,
-    };
-    let solver = SolverColumns {
-        solver: s.solver.method.to_string(),
-        rtol: s.solver.rtol,
-        atol: s.solver.atol,
-        step: (s.solver.method == Method::Rk4).then_some(s.solver.step),
-    };
+    let scene = SceneColumns::of("", &p.spec, p.max_time.unwrap_or(f64::NAN));
+    let solver = SolverColumns::of(&p.spec.solver);
     (axes, quantity, scene, solver)
 }
 

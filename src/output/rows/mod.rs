@@ -8,11 +8,10 @@
 //! is once it has left its folder.
 
 use super::csv::{Plain, Sci};
-use crate::dynamics::{Impact, Method, Run, Scene, TracePoint};
+use crate::dynamics::{Impact, Method, Run, Scene, SceneSpec, Solver, TracePoint};
 use crate::model::{Branch, Contact, Surface, Works};
 use crate::studies::Threshold;
 use crate::studies::main_job::SceneReport;
-use crate::studies::work_precision::Point;
 use serde::Serialize;
 
 /// One CSV row of `simulate` and `sweep` (SI units unless the name says sigma).
@@ -102,7 +101,12 @@ pub struct SceneColumns {
 impl SceneColumns {
     /// The columns of `scene`, named `name` (empty for a scene given by flags).
     pub fn new(name: &str, scene: &Scene) -> SceneColumns {
-        let spec = scene.spec();
+        SceneColumns::of(name, scene.spec(), scene.max_time())
+    }
+
+    /// The columns of the inputs `spec` with the time limit `max_time` [s]
+    /// (NaN where the scene is invalid and has none), named `name`.
+    pub fn of(name: &str, spec: &SceneSpec, max_time: f64) -> SceneColumns {
         SceneColumns {
             scene: name.to_string(),
             contact: spec.contact.to_string(),
@@ -113,7 +117,7 @@ impl SceneColumns {
             start_gap: spec.start_gap,
             damping: spec.terms.damping,
             preload: spec.terms.preload,
-            max_time: scene.max_time(),
+            max_time,
             max_reversals: spec.max_reversals,
         }
     }
@@ -135,7 +139,11 @@ pub struct SolverColumns {
 impl SolverColumns {
     /// The integrator settings of `scene`.
     pub fn new(scene: &Scene) -> SolverColumns {
-        let s = &scene.spec().solver;
+        SolverColumns::of(&scene.spec().solver)
+    }
+
+    /// The columns of the settings `s`.
+    pub fn of(s: &Solver) -> SolverColumns {
         SolverColumns {
             solver: s.method.to_string(),
             rtol: s.rtol,
@@ -203,28 +211,26 @@ impl ImpactRow {
     }
 }
 
-/// One row of `threshold --format csv`.
-#[derive(Debug, Clone, Serialize)]
-pub struct ThresholdRow {
-    /// surface name
-    pub surface: String,
+/// The columns of a threshold search: in the rows of `threshold`, of the main
+/// job's `thresholds.csv` and of `map --quantity v_crit`.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ThresholdColumns {
     /// v_c [m/s] (NaN unless converged)
     pub v_crit: Sci,
-    /// final bracket, no rebound [m/s]
+    /// final bracket, no rebound [m/s] (NaN for a map's failed point)
     pub v_lo: Sci,
-    /// final bracket, rebound [m/s]
+    /// final bracket, rebound [m/s] (NaN for a map's failed point)
     pub v_hi: Sci,
-    /// impacts simulated
+    /// impacts simulated (0 for a map's failed point)
     pub iterations: usize,
-    /// why the search stopped
+    /// why the search stopped (`converged`), or `failed: ` and why a map's point failed
     pub termination: String,
 }
 
-impl ThresholdRow {
-    /// The row of threshold `t` of surface `surface`.
-    pub fn new(surface: &str, t: &Threshold) -> ThresholdRow {
-        ThresholdRow {
-            surface: surface.to_string(),
+impl ThresholdColumns {
+    /// The columns of the search `t`.
+    pub fn new(t: &Threshold) -> ThresholdColumns {
+        ThresholdColumns {
             v_crit: Sci(t.v_crit),
             v_lo: Sci(t.v_lo),
             v_hi: Sci(t.v_hi),
@@ -232,40 +238,56 @@ impl ThresholdRow {
             termination: t.termination.to_string(),
         }
     }
+
+    /// The columns of a map's point that failed, with the reason.
+    pub fn failed(why: &str) -> ThresholdColumns {
+        ThresholdColumns {
+            v_crit: Sci(f64::NAN),
+            v_lo: Sci(f64::NAN),
+            v_hi: Sci(f64::NAN),
+            iterations: 0,
+            termination: format!("failed: {why}"),
+        }
+    }
 }
 
-/// One row of the main job's `thresholds.csv`.
-#[derive(Debug, Clone, Serialize)]
-pub struct JobThresholdRow {
+/// The surface a row is of (the first column of threshold rows).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SurfaceColumn {
     /// surface name
     pub surface: String,
-    /// the ODE threshold [m/s]
-    pub v_crit: Sci,
-    /// its final bracket, no rebound [m/s]
-    pub v_lo: Sci,
-    /// its final bracket, rebound [m/s]
-    pub v_hi: Sci,
-    /// impacts simulated
-    pub iterations: usize,
-    /// why the search stopped
-    pub termination: String,
+}
+
+/// One row of `threshold --format csv`: the surface and its search.
+pub type ThresholdRow = (SurfaceColumn, ThresholdColumns);
+
+/// The row of threshold `t` of surface `surface`.
+pub fn threshold_row(surface: &str, t: &Threshold) -> ThresholdRow {
+    (
+        SurfaceColumn {
+            surface: surface.to_string(),
+        },
+        ThresholdColumns::new(t),
+    )
+}
+
+/// The exact engine's threshold beside the ODE's (the main job).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ExactThresholdColumn {
     /// the exact solution's threshold [m/s]; empty with damping
     pub v_crit_exact: Option<Sci>,
 }
 
-impl JobThresholdRow {
-    /// The row of one scene of the main job.
-    pub fn new(r: &SceneReport) -> JobThresholdRow {
-        JobThresholdRow {
-            surface: r.row.surface.clone(),
-            v_crit: Sci(r.ode.v_crit),
-            v_lo: Sci(r.ode.v_lo),
-            v_hi: Sci(r.ode.v_hi),
-            iterations: r.ode.iterations,
-            termination: r.ode.termination.to_string(),
-            v_crit_exact: r.exact.as_ref().map(|t| Sci(t.v_crit)),
-        }
-    }
+/// One row of the main job's `thresholds.csv`: a threshold row and the exact engine's v_c.
+pub type JobThresholdRow = (SurfaceColumn, ThresholdColumns, ExactThresholdColumn);
+
+/// The row of one scene of the main job.
+pub fn job_threshold_row(r: &SceneReport) -> JobThresholdRow {
+    let (surface, search) = threshold_row(&r.row.surface, &r.ode);
+    let exact = ExactThresholdColumn {
+        v_crit_exact: r.exact.as_ref().map(|t| Sci(t.v_crit)),
+    };
+    (surface, search, exact)
 }
 
 /// One row of `curves.csv`: the paper's quasi-static works at one h.
@@ -368,74 +390,6 @@ impl SurfaceRow {
             R0: Sci(g.r0),
             eps0: Sci(g.eps0),
             t0: Sci(g.t0),
-        }
-    }
-}
-
-/// One row of `work-precision`.
-#[derive(Debug, Clone, Serialize)]
-pub struct WorkPrecisionRow {
-    /// integrator
-    pub solver: String,
-    /// rtol = atol (adaptive) or the step \[t_s\] (rk4)
-    pub tolerance: f64,
-    /// |e - e_exact|
-    pub error_e: f64,
-    /// |h_min - h_min,exact| \[sigma\]
-    pub error_h_min: f64,
-    /// median wall time per impact \[s\]
-    pub wall_time_s: f64,
-    /// right-hand-side evaluations
-    pub n_eval: u64,
-    /// accepted steps
-    pub n_steps: u64,
-    /// outcome and reversals as the exact solution's
-    pub outcome_matches: bool,
-}
-
-impl WorkPrecisionRow {
-    /// The row of one measured point.
-    pub fn new(p: &Point) -> WorkPrecisionRow {
-        WorkPrecisionRow {
-            solver: p.solver.to_string(),
-            tolerance: p.tolerance,
-            error_e: p.error_e,
-            error_h_min: p.error_h_min,
-            wall_time_s: p.wall_time_s,
-            n_eval: p.n_eval,
-            n_steps: p.n_steps,
-            outcome_matches: p.outcome_matches,
-        }
-    }
-}
-
-/// One row of `work-precision --calibrate`.
-#[derive(Debug, Clone, Serialize)]
-pub struct CalibrationRow {
-    /// the target |e - e_exact| (`--accuracy`)
-    pub accuracy: f64,
-    /// the Dop853 rtol it picks (atol = rtol / 100)
-    pub rtol: f64,
-    /// the largest |e - e_exact| over the rebounds
-    pub worst_error_e: f64,
-    /// the median |e - e_exact|
-    pub median_error_e: f64,
-    /// rebounds compared
-    pub rebounds: usize,
-    /// runs whose outcome or reversals differ from the exact solution's
-    pub mismatches: usize,
-}
-
-impl CalibrationRow {
-    /// The row of one calibration point.
-    pub fn new(c: &crate::studies::work_precision::Calibration) -> CalibrationRow {
-        CalibrationRow {
-            accuracy: c.accuracy,
-            rtol: c.rtol,
-            worst_error_e: c.worst,
-            median_error_e: c.median,
-            rebounds: c.rebounds,
-            mismatches: c.mismatches,
         }
     }
 }
