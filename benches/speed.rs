@@ -2,7 +2,7 @@
 //! one force evaluation (<= 30 ns), one impact at the default tolerance with
 //! |e - e_exact| <= 1e-8 (<= 100 us, table build excluded), one exact-solution
 //! impact, the table builds (every piece, and the pieces one impact visits), and a 1000-velocity sweep including the table build.
-//! Issue 11's targets, at `Solver::for_accuracy(1e-8)` (checked against the exact
+//! Issue 11's targets, at `SolverSettings::for_accuracy(1e-8)` (checked against the exact
 //! solution before timing): one impact at 0.05 m/s (<= 30 us), the 5-reversal
 //! sticking case near v_c at 0.03 m/s (<= 120 us), one impact at 5 m/s (<= 60 us).
 //!
@@ -15,7 +15,8 @@ use gwimpact::model::gw::tables::TABLE_LAYOUT;
 use gwimpact::model::{Asperity, Branch, Energy};
 use gwimpact::studies::Quiet;
 use gwimpact::{
-    Contact, Scene, SceneSpec, Solver, Surface, builtin_surfaces, exact, impact, sweep, velocities,
+    Contact, Scene, SceneSpec, SolverSettings, Surface, builtin_surfaces, exact, impact, sweep,
+    velocities,
 };
 use std::hint::black_box;
 use std::sync::Arc;
@@ -119,10 +120,10 @@ fn impacts(c: &mut Criterion) {
     });
 }
 
-/// Issue 11: one impact at `Solver::for_accuracy(1e-8)`, its error checked first.
+/// Issue 11: one impact at `SolverSettings::for_accuracy(1e-8)`, its error checked first.
 fn accuracy_1e8(c: &mut Criterion) {
     let spec = SceneSpec {
-        solver: Solver::for_accuracy(1e-8).unwrap(),
+        solver: SolverSettings::for_accuracy(1e-8).unwrap(),
         ..SceneSpec::default()
     };
     let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();

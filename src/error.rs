@@ -74,6 +74,12 @@ pub enum Param {
     YAxis,
     /// the asperity law (elastic, kogut-etsion, thornton)
     Asperity,
+    /// the contact geometry (gw, sphere)
+    Contact,
+    /// adhesion and pull-off on or off
+    Adhesion,
+    /// the name of a scene option
+    SceneOption,
     /// the x axis of the main job's map
     MapX,
     /// the y axis of the main job's map
@@ -120,6 +126,9 @@ impl Param {
             Param::XAxis => "x axis",
             Param::YAxis => "y axis",
             Param::Asperity => "asperity",
+            Param::Contact => "contact",
+            Param::Adhesion => "adhesion",
+            Param::SceneOption => "scene option",
             Param::MapX => "x axis of the main job's map",
             Param::MapY => "y axis of the main job's map",
             Param::Shard => "shard",

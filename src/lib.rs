@@ -57,7 +57,8 @@ pub mod studies;
 
 pub use dynamics::exact::solve as exact;
 pub use dynamics::{
-    Engine, Impact, Limit, Method, Outcome, Run, Scene, SceneSpec, Solver, Terms, impact, impact_by,
+    Engine, Impact, Limit, Method, Outcome, Run, Scene, SceneOptions, SceneSpec, SolverSettings,
+    Terms, impact, impact_by,
 };
 pub use error::{Error, Result};
 pub use input::{builtin_surfaces, load_surfaces};

@@ -1,11 +1,11 @@
 //! `--accuracy A` promises |e - e_exact| <= A. The promise rests on a
-//! calibration (rtol = A / 1000, Solver::for_accuracy); this checks it over 3
+//! calibration (rtol = A / 1000, SolverSettings::for_accuracy); this checks it over 3
 //! surfaces x 200 speeds from 0.3 v_c to 30 v_c, with a cluster just above
 //! v_c where e ~ sqrt(v - v_c) is most sensitive, against the exact solution.
 
 use gwimpact::studies::work_precision::calibration_speeds;
 use gwimpact::{
-    Engine, Outcome, Scene, SceneSpec, Solver, builtin_surfaces, exact, impact, threshold,
+    Engine, Outcome, Scene, SceneSpec, SolverSettings, builtin_surfaces, exact, impact, threshold,
 };
 use rayon::prelude::*;
 
@@ -13,7 +13,7 @@ fn worst_error(accuracy: f64) -> f64 {
     let mut worst: f64 = 0.0;
     for s in builtin_surfaces() {
         let spec = SceneSpec {
-            solver: Solver::for_accuracy(accuracy).unwrap(),
+            solver: SolverSettings::for_accuracy(accuracy).unwrap(),
             ..SceneSpec::default()
         };
         let scene = Scene::new(&s, &spec).unwrap();

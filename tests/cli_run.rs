@@ -153,11 +153,7 @@ fn run_scenes_csv_rejects_bad_cells() {
     check_all(vec![
         scene_row(
             "a,smooth,0.01,1,0",
-            &[
-                "s.csv:2",
-                "column 'points' = \"0\"",
-                "whole number in [1, 1000000]",
-            ],
+            &["s.csv:2", "column 'points' = \"0\"", "whole number >= 1"],
         ),
         scene_row(
             "a,smooth,0.01,1,1.5",
@@ -167,12 +163,14 @@ fn run_scenes_csv_rejects_bad_cells() {
             "a,smooth,0.01,1,-3",
             &["s.csv:2", "column 'points' = \"-3\""],
         ),
+        // a whole number, but more than a sweep takes
         scene_row(
             "a,smooth,0.01,1,1e9",
             &[
                 "s.csv:2",
-                "column 'points' = \"1e9\"",
-                "whole number in [1, 1000000]",
+                "scene 'a'",
+                "points = 1000000000",
+                "at most 1000000 per sweep",
             ],
         ),
         scene_row(

@@ -108,7 +108,7 @@ fn csv_of(args: &[&str]) -> (Vec<String>, Vec<Vec<String>>) {
 /// to the bit, the counters exactly, the outcome check, and a positive time.
 #[test]
 fn work_precision_rows_are_the_impacts_they_name() {
-    use gwimpact::{Method, Scene, SceneSpec, Solver, builtin_surfaces, exact, impact};
+    use gwimpact::{Method, Scene, SceneSpec, SolverSettings, builtin_surfaces, exact, impact};
     let (header, rows) = csv_of(&[
         "work-precision",
         "--surface",
@@ -131,16 +131,16 @@ fn work_precision_rows_are_the_impacts_they_name() {
         let method: Method = row[col("solver")].parse().unwrap();
         let tol = number("tolerance");
         let solver = match method {
-            Method::Rk4 => Solver {
+            Method::Rk4 => SolverSettings {
                 method,
                 step: tol,
-                ..Solver::default()
+                ..SolverSettings::default()
             },
-            _ => Solver {
+            _ => SolverSettings {
                 method,
                 rtol: tol,
                 atol: tol,
-                ..Solver::default()
+                ..SolverSettings::default()
             },
         };
         let r = impact(&scene.with_solver(solver).unwrap(), 0.05, None).unwrap();
@@ -163,7 +163,9 @@ fn work_precision_rows_are_the_impacts_they_name() {
 fn the_calibration_rows_are_recomputed_and_hold_their_promise() {
     use gwimpact::dynamics::solver::BEST_ACCURACY;
     use gwimpact::studies::work_precision::calibration_speeds;
-    use gwimpact::{Engine, Outcome, Scene, SceneSpec, Solver, builtin_surfaces, exact, impact};
+    use gwimpact::{
+        Engine, Outcome, Scene, SceneSpec, SolverSettings, builtin_surfaces, exact, impact,
+    };
     let (header, rows) = csv_of(&[
         "work-precision",
         "--surface",
@@ -185,10 +187,10 @@ fn the_calibration_rows_are_recomputed_and_hold_their_promise() {
         let rtol = accuracy / 1e3;
         assert_eq!(number("rtol"), rtol);
         let s = scene
-            .with_solver(Solver {
+            .with_solver(SolverSettings {
                 rtol,
                 atol: rtol / 100.0,
-                ..Solver::default()
+                ..SolverSettings::default()
             })
             .unwrap();
         let mut errors: Vec<f64> = Vec::new();

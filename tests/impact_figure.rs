@@ -6,7 +6,9 @@
 
 use gwimpact::dynamics::TracePoint;
 use gwimpact::output::impact_figure::{MAX_DRAWN, impact_figure};
-use gwimpact::{Contact, Impact, Method, Scene, SceneSpec, Solver, builtin_surfaces, impact};
+use gwimpact::{
+    Contact, Impact, Method, Scene, SceneSpec, SolverSettings, builtin_surfaces, impact,
+};
 
 const PANELS: [&str; 4] = [
     "force against gap",
@@ -135,10 +137,10 @@ fn a_sphere_says_only_what_applies_to_a_sphere() {
 #[test]
 fn a_long_trace_is_decimated_but_keeps_its_events() {
     let fine = SceneSpec {
-        solver: Solver {
+        solver: SolverSettings {
             method: Method::Rk4,
             step: 0.02,
-            ..Solver::default()
+            ..SolverSettings::default()
         },
         ..SceneSpec::default()
     };

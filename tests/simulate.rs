@@ -16,7 +16,7 @@ use gwimpact::error::{Naming, Param};
 use gwimpact::output::csv_bytes;
 use gwimpact::output::rows::trace_rows;
 use gwimpact::{
-    Contact, Error, Impact, Limit, Method, Outcome, Scene, SceneSpec, Solver, Surface,
+    Contact, Error, Impact, Limit, Method, Outcome, Scene, SceneSpec, SolverSettings, Surface,
     builtin_surfaces, exact, impact,
 };
 
@@ -264,21 +264,21 @@ fn trace_has_every_step_and_the_events_and_conserves_energy_between_contacts() {
 fn dopri5_agrees_with_dop853_and_rk4_converges() {
     let s = &builtin_surfaces()[1];
     let scene = default_scene(s);
-    let e = |solver: Solver| run(&scene.with_solver(solver).unwrap(), 0.1).e;
+    let e = |solver: SolverSettings| run(&scene.with_solver(solver).unwrap(), 0.1).e;
     let reference = exact(&scene, 0.1).unwrap().e;
-    let dopri = e(Solver {
+    let dopri = e(SolverSettings {
         method: Method::Dopri5,
         rtol: 1e-11,
         atol: 1e-13,
-        ..Solver::default()
+        ..SolverSettings::default()
     });
     assert!((dopri - reference).abs() < 1e-7);
     // RK4 is 4th order: halving the step cuts the error ~16x.
     let err = |step: f64| {
-        (e(Solver {
+        (e(SolverSettings {
             method: Method::Rk4,
             step,
-            ..Solver::default()
+            ..SolverSettings::default()
         }) - reference)
             .abs()
     };
@@ -315,10 +315,10 @@ fn the_rk4_step_limit_follows_the_time_limit() {
     // adhesive well lasts thousands of t_s. Now its limit is the time limit.
     let s = &builtin_surfaces()[0];
     let rk4 = |max_time| SceneSpec {
-        solver: Solver {
+        solver: SolverSettings {
             method: Method::Rk4,
             step: 0.01,
-            ..Solver::default()
+            ..SolverSettings::default()
         },
         max_time,
         ..SceneSpec::default()

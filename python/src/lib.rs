@@ -39,7 +39,7 @@ use gwimpact::output::rows::{
 use gwimpact::studies::sweep::{MAX_POINTS, sweep_by};
 use gwimpact::studies::threshold::{Termination, check};
 use gwimpact::studies::work_precision::{check_repeats, measure};
-use gwimpact::{Solver, impact, load_surfaces};
+use gwimpact::{SolverSettings, impact, load_surfaces};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
@@ -367,7 +367,7 @@ fn work_precision<'py>(
     let repeats = check_repeats(repeats).map_err(to_py)?;
     let surface = one_surface("work_precision", surface, surfaces)?;
     let spec = gwimpact::SceneSpec {
-        solver: Solver::default(),
+        solver: SolverSettings::default(),
         ..spec
     };
     let (points, failures, sc) = detached(py, |_| {

@@ -30,9 +30,8 @@ use gwimpact::dynamics::scene::{
 };
 use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::error::{Error, Param};
-use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
-use gwimpact::{Contact, Engine, Method, Scene, SceneSpec, Solver, Surface, load_surfaces};
+use gwimpact::{Engine, Scene, SceneOptions, SceneSpec, SolverSettings, Surface, load_surfaces};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
@@ -42,7 +41,7 @@ use std::sync::Mutex;
 /// The defaults, as `gwimpact.DEFAULTS`.
 pub fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
-    let s = Solver::default();
+    let s = SolverSettings::default();
     d.set_item("mass", DEFAULT_MASS)?;
     d.set_item("area", DEFAULT_AREA)?;
     d.set_item("start_gap", DEFAULT_START_GAP)?;
@@ -78,34 +77,39 @@ fn optional(key: &str, value: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
     }
 }
 
-/// The scene inputs of `kwargs` (keywords of `PHYSICS`, and of `SOLVER` when
-/// `with_solver`); `function` names the caller in a TypeError for an unknown keyword.
+/// The scene inputs of `kwargs` (the physics keywords, and the solver's when
+/// `with_solver`), gathered into the library's options, which fill in the
+/// defaults and the accuracy's tolerances as the CLI's flags do; `function`
+/// names the caller in a TypeError for an unknown keyword.
 pub fn spec(
     function: &str,
     kwargs: Option<&Bound<'_, PyDict>>,
     with_solver: bool,
 ) -> PyResult<SceneSpec> {
-    let mut spec = SceneSpec::default();
-    let (mut method, mut rtol, mut atol, mut accuracy) = (None::<String>, None, None, None);
-    let mut step = spec.solver.step;
+    let mut o = SceneOptions::default();
     for (k, v) in kwargs.into_iter().flat_map(|d| d.iter()) {
         let key: String = k.extract()?;
+        let number =
+            |o: &mut SceneOptions, x: f64| o.set_number(&key, x).map_err(crate::errors::to_py);
+        let text =
+            |o: &mut SceneOptions, t: String| o.set_text(&key, &t).map_err(crate::errors::to_py);
         match key.as_str() {
-            "mass" => spec.mass = get(&key, &v)?,
-            "area" => spec.area = get(&key, &v)?,
-            "start_gap" => spec.start_gap = get(&key, &v)?,
-            "contact" => spec.contact = contact(&get::<String>(&key, &v)?)?,
-            "asperity" => spec.asperity = asperity(&get::<String>(&key, &v)?)?,
-            "adhesion" => spec.adhesion = get(&key, &v)?,
-            "damping" => spec.terms.damping = optional(&key, &v)?,
-            "preload" => spec.terms.preload = optional(&key, &v)?,
-            "max_reversals" => spec.max_reversals = max_reversals(get(&key, &v)?)?,
-            "max_time" => spec.max_time = optional(&key, &v)?,
-            "solver" if with_solver => method = Some(get(&key, &v)?),
-            "rtol" if with_solver => rtol = Some(get::<f64>(&key, &v)?),
-            "atol" if with_solver => atol = Some(get::<f64>(&key, &v)?),
-            "step" if with_solver => step = get(&key, &v)?,
-            "accuracy" if with_solver => accuracy = optional(&key, &v)?,
+            "mass" | "area" | "start_gap" => number(&mut o, get(&key, &v)?)?,
+            "damping" | "preload" | "max_time" => {
+                if let Some(x) = optional(&key, &v)? {
+                    number(&mut o, x)?;
+                }
+            }
+            "contact" | "asperity" => text(&mut o, get(&key, &v)?)?,
+            "adhesion" => o.adhesion = Some(get(&key, &v)?),
+            "max_reversals" => o.max_reversals = Some(max_reversals(get(&key, &v)?)?),
+            "solver" if with_solver => text(&mut o, get(&key, &v)?)?,
+            "rtol" | "atol" | "step" if with_solver => number(&mut o, get(&key, &v)?)?,
+            "accuracy" if with_solver => {
+                if let Some(x) = optional(&key, &v)? {
+                    number(&mut o, x)?;
+                }
+            }
             _ => {
                 return Err(PyTypeError::new_err(format!(
                     "{function}() got an unexpected keyword argument '{key}'"
@@ -113,20 +117,7 @@ pub fn spec(
             }
         }
     }
-    // As the CLI: --accuracy picks Dop853's tolerances (default 1e-9), and an
-    // explicit solver, rtol or atol overrides it.
-    let base =
-        Solver::for_accuracy(accuracy.unwrap_or(DEFAULT_ACCURACY)).map_err(crate::errors::to_py)?;
-    spec.solver = Solver {
-        method: match method {
-            Some(m) => m.parse::<Method>().map_err(crate::errors::to_py)?,
-            None => base.method,
-        },
-        rtol: rtol.unwrap_or(base.rtol),
-        atol: atol.unwrap_or(base.atol),
-        step,
-    };
-    Ok(spec)
+    o.spec().map_err(crate::errors::to_py)
 }
 
 /// The `engine` keyword: "ode" (any scene) or "exact" (the energy solution;
@@ -139,28 +130,6 @@ pub fn engine(name: &str) -> PyResult<Engine> {
             "engine",
             gwimpact::error::one_line(name),
             "must be ode or exact",
-        )),
-    }
-}
-
-fn asperity(name: &str) -> PyResult<Asperity> {
-    Asperity::parse(name).ok_or_else(|| {
-        invalid(
-            "asperity",
-            gwimpact::error::one_line(name),
-            &format!("must be one of {}", Asperity::NAMES),
-        )
-    })
-}
-
-fn contact(name: &str) -> PyResult<Contact> {
-    match name {
-        "gw" => Ok(Contact::Gw),
-        "sphere" => Ok(Contact::Sphere),
-        _ => Err(invalid(
-            "contact",
-            gwimpact::error::one_line(name),
-            "must be gw or sphere",
         )),
     }
 }

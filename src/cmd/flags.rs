@@ -5,7 +5,7 @@ use gwimpact::dynamics::scene::DEFAULT_MAX_REVERSALS;
 use gwimpact::error::{Error, Param, Result};
 use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
-use gwimpact::{Contact, Method, SceneSpec, Solver, Surface, Terms, load_surfaces};
+use gwimpact::{Contact, SceneOptions, SceneSpec, Surface, load_surfaces};
 use std::path::{Path, PathBuf};
 
 /// Output format of results on stdout.
@@ -127,20 +127,33 @@ pub struct SolverArgs {
     pub step: f64,
 }
 
-impl SolverArgs {
-    /// The integrator settings: from --accuracy, with --solver, --rtol and
-    /// --atol overriding it where given (the solver's name parsed here).
-    pub fn solver(&self) -> Result<Solver> {
-        let base = Solver::for_accuracy(self.accuracy)?;
-        Ok(Solver {
-            method: match &self.solver {
-                Some(name) => name.parse::<Method>()?,
-                None => base.method,
-            },
-            rtol: self.rtol.unwrap_or(base.rtol),
-            atol: self.atol.unwrap_or(base.atol),
-            step: self.step,
-        })
+/// The flags of a scene: physics and integrator, one group that every
+/// command running impacts flattens.
+#[derive(Args, Clone)]
+pub struct SceneArgs {
+    #[command(flatten)]
+    pub physics: PhysicsArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+}
+
+impl SceneArgs {
+    /// The scene's options as the flags give them.
+    pub fn options(&self) -> Result<SceneOptions> {
+        let mut o = self.physics.options();
+        o.accuracy = Some(self.solver.accuracy);
+        if let Some(name) = &self.solver.solver {
+            o.set_text("solver", name)?;
+        }
+        o.rtol = self.solver.rtol;
+        o.atol = self.solver.atol;
+        o.step = Some(self.solver.step);
+        Ok(o)
+    }
+
+    /// The scene's inputs (validated by `Scene::new`).
+    pub fn spec(&self) -> Result<SceneSpec> {
+        self.options()?.spec()
     }
 }
 
@@ -156,25 +169,23 @@ impl AsperityArg {
 }
 
 impl PhysicsArgs {
-    /// The scene inputs with integrator `solver` (validated by `Scene::new`).
-    pub fn spec(&self, solver: Solver) -> SceneSpec {
-        SceneSpec {
-            mass: self.mass,
-            area: self.area,
-            start_gap: self.start_gap,
-            contact: match self.contact {
+    /// The scene's options these flags give (the integrator's left to its defaults).
+    pub fn options(&self) -> SceneOptions {
+        SceneOptions {
+            mass: Some(self.mass),
+            area: Some(self.area),
+            start_gap: Some(self.start_gap),
+            contact: Some(match self.contact {
                 ContactArg::Gw => Contact::Gw,
                 ContactArg::Sphere => Contact::Sphere,
-            },
-            asperity: self.asperity.law(),
-            adhesion: !self.no_adhesion,
-            terms: Terms {
-                damping: self.damping,
-                preload: self.preload,
-            },
-            solver,
-            max_reversals: self.max_reversals,
+            }),
+            asperity: Some(self.asperity.law()),
+            adhesion: Some(!self.no_adhesion),
+            damping: self.damping,
+            preload: self.preload,
+            max_reversals: Some(self.max_reversals),
             max_time: self.max_time,
+            ..SceneOptions::default()
         }
     }
 }
@@ -283,9 +294,7 @@ mod tests {
     #[derive(Parser)]
     struct Flags {
         #[command(flatten)]
-        physics: PhysicsArgs,
-        #[command(flatten)]
-        solver: SolverArgs,
+        scene: SceneArgs,
         #[command(flatten)]
         bracket: BracketArgs,
     }
@@ -295,12 +304,11 @@ mod tests {
     #[test]
     fn flag_defaults_are_the_library_defaults() {
         let f = Flags::parse_from(["x"]);
-        assert_eq!(f.physics.mass, DEFAULT_MASS);
-        assert_eq!(f.physics.area, DEFAULT_AREA);
-        assert_eq!(f.physics.start_gap, DEFAULT_START_GAP);
-        assert_eq!(f.physics.max_time, None);
-        assert_eq!(f.solver.solver().unwrap(), Solver::default());
-        assert_eq!(f.physics.spec(Solver::default()), SceneSpec::default());
+        assert_eq!(f.scene.physics.mass, DEFAULT_MASS);
+        assert_eq!(f.scene.physics.area, DEFAULT_AREA);
+        assert_eq!(f.scene.physics.start_gap, DEFAULT_START_GAP);
+        assert_eq!(f.scene.physics.max_time, None);
+        assert_eq!(f.scene.spec().unwrap(), SceneSpec::default());
         assert_eq!(f.bracket.v_lo, DEFAULT_V_LO);
         assert_eq!(f.bracket.v_hi, DEFAULT_V_HI);
         assert_eq!(f.bracket.rel_tol, DEFAULT_REL_TOL);

@@ -8,8 +8,8 @@
 //! before the file is touched.
 
 use super::flags::{
-    BracketArgs, EngineArg, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg,
-    one_surface, warn_if_fast,
+    BracketArgs, EngineArg, SceneArgs, SurfaceSource, check_outputs, check_svg, one_surface,
+    warn_if_fast,
 };
 use super::progress::Progress;
 use clap::{Args, ValueEnum};
@@ -60,9 +60,7 @@ pub struct MapArgs {
     #[command(flatten)]
     bracket: BracketArgs,
     #[command(flatten)]
-    physics: PhysicsArgs,
-    #[command(flatten)]
-    solver: SolverArgs,
+    scene: SceneArgs,
     /// which solution computes each impact (exact: no time stepping, no damping)
     #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
     engine: EngineArg,
@@ -105,7 +103,7 @@ fn spec(a: &MapArgs) -> Result<MapSpec> {
     let surfaces = a.source.load()?;
     let spec = MapSpec {
         surface: one_surface(&surfaces, &a.surface, "map")?.clone(),
-        scene: a.physics.spec(a.solver.solver()?),
+        scene: a.scene.spec()?,
         x,
         y,
         quantity: match a.quantity {

@@ -1,8 +1,7 @@
 //! `gwimpact simulate`: one impact, reported as a table or one CSV row.
 
 use super::flags::{
-    Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, one_surface,
-    warn_if_fast,
+    Format, SceneArgs, SurfaceSource, check_outputs, check_svg, one_surface, warn_if_fast,
 };
 use clap::Args;
 use gwimpact::error::Param;
@@ -23,9 +22,7 @@ pub struct SimulateArgs {
     #[arg(long, allow_hyphen_values = true)]
     velocity: f64,
     #[command(flatten)]
-    physics: PhysicsArgs,
-    #[command(flatten)]
-    solver: SolverArgs,
+    scene: SceneArgs,
     #[command(flatten)]
     source: SurfaceSource,
     /// also solve the impact exactly (energy solution, no time stepping) and report it
@@ -53,7 +50,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "simulate")?;
-    let scene = Scene::new(surface, &a.physics.spec(a.solver.solver()?))?;
+    let scene = Scene::new(surface, &a.scene.spec()?)?;
     if a.exact {
         scene
             .require_conservative("--exact")

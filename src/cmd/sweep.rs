@@ -1,8 +1,6 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
-use super::flags::{
-    EngineArg, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs, check_svg, warn_if_fast,
-};
+use super::flags::{EngineArg, SceneArgs, SurfaceSource, check_outputs, check_svg, warn_if_fast};
 use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::Result;
@@ -36,9 +34,7 @@ pub struct SweepArgs {
     #[arg(long)]
     log: bool,
     #[command(flatten)]
-    physics: PhysicsArgs,
-    #[command(flatten)]
-    solver: SolverArgs,
+    scene: SceneArgs,
     /// which solution computes each impact (exact: no time stepping, no damping)
     #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
     engine: EngineArg,
@@ -58,7 +54,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
-    let spec = a.physics.spec(a.solver.solver()?);
+    let spec = a.scene.spec()?;
     // Every scene is validated (and its law built) before any impact.
     let scenes = select(&surfaces, &a.surface)?
         .into_iter()

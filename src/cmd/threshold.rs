@@ -1,8 +1,6 @@
 //! `gwimpact threshold`: the sticking threshold v_c of one surface or all.
 
-use super::flags::{
-    BracketArgs, EngineArg, Format, PhysicsArgs, SolverArgs, SurfaceSource, check_outputs,
-};
+use super::flags::{BracketArgs, EngineArg, Format, SceneArgs, SurfaceSource, check_outputs};
 use clap::Args;
 use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
@@ -21,9 +19,7 @@ pub struct ThresholdArgs {
     #[command(flatten)]
     bracket: BracketArgs,
     #[command(flatten)]
-    physics: PhysicsArgs,
-    #[command(flatten)]
-    solver: SolverArgs,
+    scene: SceneArgs,
     /// which solution computes each impact (exact: no time stepping, no damping)
     #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
     engine: EngineArg,
@@ -42,7 +38,7 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
     check(a.bracket.v_lo, a.bracket.v_hi, a.bracket.rel_tol)?;
     check_outputs(&[a.out.as_deref()])?;
     let surfaces = a.source.load()?;
-    let spec = a.physics.spec(a.solver.solver()?);
+    let spec = a.scene.spec()?;
     // Every scene is validated before any work.
     let scenes = select(&surfaces, &a.surface)?
         .into_iter()

@@ -4,12 +4,12 @@ use super::flags::{
     PhysicsArgs, SurfaceSource, check_outputs, check_svg, one_surface, warn_if_fast,
 };
 use clap::Args;
+use gwimpact::Scene;
 use gwimpact::error::{Param, Result};
 use gwimpact::output::figures::work_precision_figure;
 use gwimpact::output::rows::SceneColumns;
 use gwimpact::output::{csv_bytes, emit, write_atomic};
 use gwimpact::studies::work_precision::{calibrate, check_repeats, measure};
-use gwimpact::{Scene, Solver};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -48,7 +48,7 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     check_svg(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
-    let scene = Scene::new(surface, &a.physics.spec(Solver::default()))?;
+    let scene = Scene::new(surface, &a.physics.options().spec()?)?;
     scene
         .require_conservative("work-precision")
         .map_err(|e| e.with_hint("leave out --damping"))?;

@@ -7,7 +7,7 @@
 
 use super::integrator::{Recorder, Watch, integrate};
 use super::run::Stats;
-use super::solver::Solver;
+use super::solver::SolverSettings;
 use super::strokes::Simulator;
 use crate::error::{Error, Result};
 use crate::model::Branch;
@@ -40,7 +40,7 @@ impl Simulator<'_> {
         stroke.h_edge = None;
         stroke.h_zone = None;
         stroke.rest = None;
-        let solver = Solver {
+        let solver = SolverSettings {
             step: tau - from.tau,
             ..self.solver
         };

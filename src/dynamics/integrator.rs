@@ -11,7 +11,7 @@
 //! a step limit per stroke (an error), the reversal limit and the time limit
 //! (both reported as `captured`).
 
-use super::solver::{Method, Solver};
+use super::solver::{Method, SolverSettings};
 use crate::model::{Branch, Law};
 use crate::numerics::hermite::Sample;
 use ode_solvers::dop_shared::{IntegrationError, Stats as OdeStats};
@@ -27,7 +27,7 @@ pub const MIN_STEPS_PER_STROKE: u32 = 200_000;
 /// its limit follows the time limit (it is never the step count that ends an
 /// RK4 run, only the time limit, reported as a capture); adaptive methods
 /// keep [`MIN_STEPS_PER_STROKE`], past which the run is an error.
-pub fn max_steps(solver: &Solver, tau0: f64, tau_end: f64) -> u32 {
+pub fn max_steps(solver: &SolverSettings, tau0: f64, tau_end: f64) -> u32 {
     let steps = match solver.method {
         Method::Rk4 => ((tau_end - tau0).max(0.0) / solver.step + 1.0).ceil(),
         _ => 0.0,
@@ -230,7 +230,7 @@ pub fn accel(
 /// Runs one solver from `start` to `tau_end` on `stroke`, steps at most
 /// `h_max`; `h_first` is the first step to try (0: let the solver choose).
 pub fn integrate(
-    solver: &Solver,
+    solver: &SolverSettings,
     stroke: Stroke,
     start: &Sample,
     tau_end: f64,

@@ -12,12 +12,14 @@ mod events;
 pub mod exact;
 pub mod impact;
 mod integrator;
+pub mod options;
 pub mod run;
 pub mod scene;
 pub mod solver;
 mod strokes;
 
 pub use impact::{Engine, Impact, impact, impact_by};
+pub use options::SceneOptions;
 pub use run::{Limit, Outcome, Run, Stats, Timing, TraceKind, TracePoint};
 pub use scene::{Dimless, Scene, SceneSpec, Terms};
-pub use solver::{Method, Solver};
+pub use solver::{Method, SolverSettings};

@@ -15,7 +15,7 @@
 //! builds the force law, so a scene and its law cannot be mismatched and a
 //! sweep over speeds never re-validates.
 
-use super::solver::Solver;
+use super::solver::SolverSettings;
 use crate::error::{Error, Param, Result, in_range, positive, show};
 use crate::model::force::law_of;
 use crate::model::gw;
@@ -64,6 +64,27 @@ pub fn check_speed(param: Param, v: f64) -> Result<f64> {
     Ok(v)
 }
 
+/// The range each numeric scene input accepts (the parameter, lowest,
+/// highest): wide enough for any slider and pad, narrow enough that the
+/// dimensionless scene stays representable. [`SceneSpec::check`] holds the
+/// inputs to it, and a map's axes their values.
+pub const RANGES: [(Param, f64, f64); 5] = [
+    (Param::Mass, 1e-12, 1.0),
+    (Param::Area, 1e-14, 1e-2),
+    (Param::StartGap, 1e-12, 1e-5),
+    (Param::Damping, 0.0, 1e3),
+    (Param::Preload, 0.0, 1e3),
+];
+
+/// Checks `value` of the numeric input `param` against its [`RANGES`] entry.
+pub fn check_input(param: Param, value: f64) -> Result<f64> {
+    let &(_, lo, hi) = RANGES
+        .iter()
+        .find(|r| r.0 == param)
+        .expect("a numeric scene input");
+    in_range(param, value, lo, hi)
+}
+
 /// Optional physics terms.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Terms {
@@ -91,7 +112,7 @@ pub struct SceneSpec {
     /// optional terms
     pub terms: Terms,
     /// integrator settings
-    pub solver: Solver,
+    pub solver: SolverSettings,
     /// reversals before a run is called captured
     pub max_reversals: u32,
     /// limit on simulated time \[s\]; `None`: [`DEFAULT_MAX_TIME`] or
@@ -109,7 +130,7 @@ impl Default for SceneSpec {
             asperity: Asperity::Elastic,
             adhesion: true,
             terms: Terms::default(),
-            solver: Solver::default(),
+            solver: SolverSettings::default(),
             max_reversals: DEFAULT_MAX_REVERSALS,
             max_time: None,
         }
@@ -121,11 +142,9 @@ impl SceneSpec {
     /// building anything.
     pub fn check(&self, surface: &Surface) -> Result<()> {
         surface.validate()?;
-        // Physical ranges, wide enough for any slider and pad, narrow enough that
-        // the dimensionless scene stays representable.
-        in_range(Param::Mass, self.mass, 1e-12, 1.0)?;
-        in_range(Param::Area, self.area, 1e-14, 1e-2)?;
-        in_range(Param::StartGap, self.start_gap, 1e-12, 1e-5)?;
+        check_input(Param::Mass, self.mass)?;
+        check_input(Param::Area, self.area)?;
+        check_input(Param::StartGap, self.start_gap)?;
         if let Some(t) = self.max_time {
             positive(Param::MaxTime, t)?;
             in_range(Param::MaxTime, t, 0.0, MAX_MAX_TIME)?;
@@ -139,10 +158,10 @@ impl SceneSpec {
         }
         self.solver.check()?;
         if let Some(c) = self.terms.damping {
-            in_range(Param::Damping, c, 0.0, 1e3)?;
+            check_input(Param::Damping, c)?;
         }
         if let Some(p) = self.terms.preload {
-            in_range(Param::Preload, p, 0.0, 1e3)?;
+            check_input(Param::Preload, p)?;
         }
         if self.contact == Contact::Gw {
             // (any positive gap is outside the sphere's contact)
@@ -253,6 +272,54 @@ pub struct Scene {
     energy: Arc<OnceLock<Energy>>,
     /// e_paper(h), its pieces built on first use (GW contact with adhesion only)
     paper: Option<Arc<PaperTable>>,
+    /// F_s, v_s, t_s and the time limit, computed once
+    scales: Scales,
+    /// the scene in the integrator's units
+    dimless: Dimless,
+}
+
+/// The scales of a scene (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Scales {
+    /// F_s \[N\]
+    force: f64,
+    /// v_s [m/s]
+    velocity: f64,
+    /// t_s \[s\]
+    time: f64,
+    /// the limit on simulated time \[s\]
+    max_time: f64,
+}
+
+impl Scales {
+    /// The scales of `spec` on `surface` (docs/MODEL.md section 5), and the
+    /// time limit: as given, or the longer of [`DEFAULT_MAX_TIME`] and
+    /// [`DEFAULT_MAX_TIME_TS`] t_s.
+    fn of(s: &Surface, spec: &SceneSpec) -> Scales {
+        let force = force_scale(s, spec);
+        let velocity = (force * s.sigma / spec.mass).sqrt();
+        let time = s.sigma / velocity;
+        Scales {
+            force,
+            velocity,
+            time,
+            max_time: spec
+                .max_time
+                .unwrap_or_else(|| DEFAULT_MAX_TIME.max(DEFAULT_MAX_TIME_TS * time)),
+        }
+    }
+
+    /// The dimensionless scene of `spec` on `surface` in these scales.
+    fn dimless(&self, s: &Surface, spec: &SceneSpec) -> Dimless {
+        let t = &spec.terms;
+        Dimless {
+            h0: spec.start_gap / s.sigma,
+            preload: t.preload.map_or(0.0, |p| p / self.force),
+            damping: t.damping.map(|c| c * self.velocity / self.force),
+            max_time: self.max_time / self.time,
+            time_scale: self.time,
+        }
+    }
 }
 
 impl Scene {
@@ -267,7 +334,11 @@ impl Scene {
         let law = law_of(spec.asperity, surface, elastic.clone());
         let paper = (spec.contact == Contact::Gw && spec.adhesion)
             .then(|| Arc::new(PaperTable::new(surface.groups())));
+        let scales = Scales::of(surface, &spec);
+        let dimless = scales.dimless(surface, &spec);
         Ok(Scene {
+            scales,
+            dimless,
             surface: surface.clone(),
             spec,
             elastic,
@@ -278,7 +349,7 @@ impl Scene {
     }
 
     /// The same scene run with other integrator settings (the law is shared).
-    pub fn with_solver(&self, solver: Solver) -> Result<Scene> {
+    pub fn with_solver(&self, solver: SolverSettings) -> Result<Scene> {
         solver.check()?;
         Ok(Scene {
             spec: SceneSpec {
@@ -341,38 +412,28 @@ impl Scene {
     /// Hertz sphere pressed by sigma) for the sphere, so that its dimensionless
     /// force is O(1) too and the tolerances mean the same for both models.
     pub fn force_scale(&self) -> f64 {
-        force_scale(&self.surface, &self.spec)
+        self.scales.force
     }
 
     /// Velocity scale v_s = sqrt(F_s sigma / m) [m/s].
     pub fn velocity_scale(&self) -> f64 {
-        (self.force_scale() * self.surface.sigma / self.spec.mass).sqrt()
+        self.scales.velocity
     }
 
     /// Time scale t_s = sigma / v_s \[s\].
     pub fn time_scale(&self) -> f64 {
-        self.surface.sigma / self.velocity_scale()
+        self.scales.time
     }
 
     /// The dimensionless scene.
     pub fn dimless(&self) -> Dimless {
-        let fs = self.force_scale();
-        let t = &self.spec.terms;
-        Dimless {
-            h0: self.spec.start_gap / self.surface.sigma,
-            preload: t.preload.map_or(0.0, |p| p / fs),
-            damping: t.damping.map(|c| c * self.velocity_scale() / fs),
-            max_time: self.max_time() / self.time_scale(),
-            time_scale: self.time_scale(),
-        }
+        self.dimless
     }
 
     /// The limit on simulated time \[s\]: as given, or the longer of
     /// [`DEFAULT_MAX_TIME`] and [`DEFAULT_MAX_TIME_TS`] t_s.
     pub fn max_time(&self) -> f64 {
-        self.spec
-            .max_time
-            .unwrap_or_else(|| DEFAULT_MAX_TIME.max(DEFAULT_MAX_TIME_TS * self.time_scale()))
+        self.scales.max_time
     }
 
     /// True when no rate-dependent term is present (the exact solution applies;

@@ -48,7 +48,7 @@ impl std::fmt::Display for Method {
 
 /// Integrator settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Solver {
+pub struct SolverSettings {
     /// the integrator
     pub method: Method,
     /// relative tolerance (adaptive methods)
@@ -59,11 +59,11 @@ pub struct Solver {
     pub step: f64,
 }
 
-impl Default for Solver {
+impl Default for SolverSettings {
     /// Dop853 at rtol = 1e-12, atol = 1e-14: the cheapest setting that keeps
     /// |e - e_exact| below 1e-9 over a 3 x 3000-speed scan (README, work-precision).
     fn default() -> Self {
-        Solver {
+        SolverSettings {
             method: Method::Dop853,
             rtol: 1e-12,
             atol: 1e-14,
@@ -72,7 +72,7 @@ impl Default for Solver {
     }
 }
 
-/// The default target accuracy |e - e_exact| of [`Solver::for_accuracy`].
+/// The default target accuracy |e - e_exact| of [`SolverSettings::for_accuracy`].
 pub const DEFAULT_ACCURACY: f64 = 1e-9;
 
 /// rtol = accuracy / ACCURACY_PER_RTOL for Dop853. Calibration (README,
@@ -83,18 +83,18 @@ pub const DEFAULT_ACCURACY: f64 = 1e-9;
 /// speeds from 0.3 to 30 v_c against the exact solution (tests/accuracy.rs).
 pub const ACCURACY_PER_RTOL: f64 = 1e3;
 
-/// The most accurate target [`Solver::for_accuracy`] promises. Below it the
+/// The most accurate target [`SolverSettings::for_accuracy`] promises. Below it the
 /// calibration fails (at 1e-10 the worst error over the calibration speeds is
 /// 2.3e-10 on `intermediate`, at 1e-11 1.5e-11): event location and the
 /// tables set a floor near 1e-10, which rtol alone does not move. Tighter runs
 /// remain possible with `--rtol`/`--atol`, without the promise.
 pub const BEST_ACCURACY: f64 = 1e-9;
 
-impl Solver {
+impl SolverSettings {
     /// Dop853 with the tolerances that keep |e - e_exact| below `accuracy`
     /// (rtol = accuracy / [`ACCURACY_PER_RTOL`], atol = rtol / 100: h and V are
     /// O(0.01) to O(100)).
-    pub fn for_accuracy(accuracy: f64) -> Result<Solver> {
+    pub fn for_accuracy(accuracy: f64) -> Result<SolverSettings> {
         if accuracy.is_finite() && accuracy < BEST_ACCURACY {
             return Err(Error::invalid(
                 Param::Accuracy,
@@ -104,11 +104,11 @@ impl Solver {
         }
         crate::error::in_range(Param::Accuracy, accuracy, BEST_ACCURACY, 0.1)?;
         let rtol = accuracy / ACCURACY_PER_RTOL;
-        Ok(Solver {
+        Ok(SolverSettings {
             method: Method::Dop853,
             rtol,
             atol: rtol / 100.0,
-            ..Solver::default()
+            ..SolverSettings::default()
         })
     }
 

@@ -18,7 +18,7 @@ use super::integrator::{self, Recorder, Stroke, Watch, integrate, max_steps};
 use super::run::{Limit, Outcome, Run, Stats, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::scene::MIN_START_H0;
-use super::solver::{Method, Solver};
+use super::solver::{Method, SolverSettings};
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Contact, Law};
 use crate::numerics::hermite::{Quintic, Sample};
@@ -51,7 +51,7 @@ pub struct Simulator<'a> {
     /// impact speed V_in
     pub v_in: f64,
     /// integrator settings
-    pub solver: Solver,
+    pub solver: SolverSettings,
     /// reversals before the run is captured
     pub max_reversals: u32,
 }

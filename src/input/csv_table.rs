@@ -68,11 +68,11 @@ pub struct CsvTable {
     pub file: String,
     columns: HashMap<String, usize>,
     /// the data rows, in file order
-    pub rows: Vec<CsvRow>,
+    pub rows: Vec<CsvRecord>,
 }
 
 /// One data row.
-pub struct CsvRow {
+pub struct CsvRecord {
     /// the line (from 1) the row starts on
     pub line: u64,
     cells: Vec<String>,
@@ -176,7 +176,7 @@ impl CsvTable {
                 csv_err(file, line, message)
             })?;
             let line = record.position().map_or(0, |p| line_at(text, p.byte()));
-            rows.push(CsvRow {
+            rows.push(CsvRecord {
                 line,
                 cells: record.iter().map(str::to_string).collect(),
             });
@@ -189,7 +189,7 @@ impl CsvTable {
     }
 
     /// The cell text of `column` in `row` ("" if the column is absent).
-    pub fn text<'a>(&self, row: &'a CsvRow, column: &str) -> &'a str {
+    pub fn text<'a>(&self, row: &'a CsvRecord, column: &str) -> &'a str {
         self.columns
             .get(column)
             .and_then(|&i| row.cells.get(i))
@@ -197,7 +197,7 @@ impl CsvTable {
     }
 
     /// A number cell; empty gives `None`.
-    pub fn number(&self, row: &CsvRow, column: &str) -> Result<Option<f64>> {
+    pub fn number(&self, row: &CsvRecord, column: &str) -> Result<Option<f64>> {
         let text = self.text(row, column);
         if text.is_empty() {
             return Ok(None);
@@ -212,13 +212,13 @@ impl CsvTable {
     }
 
     /// A number cell that must be present.
-    pub fn required_number(&self, row: &CsvRow, column: &str) -> Result<f64> {
+    pub fn required_number(&self, row: &CsvRecord, column: &str) -> Result<f64> {
         self.number(row, column)?
             .ok_or_else(|| self.cell_error(row, column, "", "empty cell, a number is required"))
     }
 
     /// An error about one cell.
-    pub fn cell_error(&self, row: &CsvRow, column: &str, text: &str, reason: &str) -> Error {
+    pub fn cell_error(&self, row: &CsvRecord, column: &str, text: &str, reason: &str) -> Error {
         csv_err(
             &self.file,
             row.line,
@@ -232,7 +232,7 @@ impl CsvTable {
     }
 
     /// `cause` (an error of a value on the row), reported at the row's line after `context`.
-    pub fn line_error(&self, row: &CsvRow, context: &str, cause: Error) -> Error {
+    pub fn line_error(&self, row: &CsvRecord, context: &str, cause: Error) -> Error {
         Error::Csv {
             file: self.file.clone(),
             line: row.line,

@@ -1,9 +1,9 @@
-//! Reading what the user gives: surfaces and scenes tables, into the types of
-//! `model` (Surface) and `studies` (SceneRow of the main job).
+//! Reading what the user gives: surfaces and scenes tables, into `Surface`s
+//! and the main job's `SceneRecord`s (a scene's options and its sweep).
 //!
 //! ```text
 //! surfaces.csv (name, eta, R, sigma, gamma, K, Y, eps, t)  -> Vec<Surface>     surfaces.rs
-//! scenes.csv (one main-job scene per row)                  -> Vec<SceneRow>    scenes.rs
+//! scenes.csv (one main-job scene per row)                  -> Vec<SceneRecord>    scenes.rs
 //! both read by one strict CSV reader (line numbers, cell errors)               csv_table.rs
 //! ```
 

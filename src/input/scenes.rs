@@ -1,62 +1,70 @@
 //! The scenes table of the main job (`cases/scenes.csv`): one row per scene.
 //!
-//! Columns: name, surface, mass \[kg\], area [m^2], start_gap \[m\], v_min, v_max
-//! [m/s], points, log, contact (gw|sphere), asperity (elastic|kogut-etsion|
-//! thornton), adhesion (true|false), damping
-//! [N s/m], preload \[N\], solver, rtol, atol, max_reversals, max_time \[s\].
-//! Required: name, surface, v_min, v_max, points. An empty cell takes the
-//! default; an empty damping or preload cell leaves that term out.
+//! Columns: name, surface, v_min, v_max [m/s], points, log (the sweep), and
+//! the scene's options (`dynamics::options`, by their names): mass \[kg\], area
+//! [m^2], start_gap \[m\], contact (gw|sphere), asperity (elastic|kogut-etsion|
+//! thornton), adhesion (true|false), damping [N s/m], preload \[N\], solver,
+//! rtol, atol, step, accuracy, max_reversals, max_time \[s\]. Required: name,
+//! surface, v_min, v_max, points. An empty cell takes the default; an empty
+//! damping or preload cell leaves that term out.
 
-use super::csv_table::{CsvRow, CsvTable};
+use super::csv_table::{CsvRecord, CsvTable};
+use crate::dynamics::options::OPTIONS;
 use crate::dynamics::scene::check_speed;
-use crate::dynamics::{Method, SceneSpec, Solver, Terms};
+use crate::dynamics::{SceneOptions, SceneSpec};
 use crate::error::{Param, Result};
-use crate::model::{Asperity, Contact};
-use crate::studies::main_job::SceneRow;
-use crate::studies::sweep::MAX_POINTS;
 
 /// The built-in copy of `cases/scenes.csv`.
 pub const BUILTIN_SCENES: &str = include_str!("../../cases/scenes.csv");
 
 const REQUIRED: [&str; 5] = ["name", "surface", "v_min", "v_max", "points"];
-const OPTIONAL: [&str; 14] = [
-    "mass",
-    "area",
-    "start_gap",
-    "log",
-    "contact",
-    "asperity",
-    "adhesion",
-    "damping",
-    "preload",
-    "solver",
-    "rtol",
-    "atol",
-    "max_reversals",
-    "max_time",
-];
+
+/// One scene of the main job, as its row gives it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneRecord {
+    /// the scene's name (it names output files)
+    pub name: String,
+    /// the surface's name
+    pub surface: String,
+    /// the scene's inputs (not yet validated against the surface)
+    pub spec: SceneSpec,
+    /// lowest speed of the sweep and of the threshold bracket [m/s]
+    pub v_min: f64,
+    /// highest speed [m/s]
+    pub v_max: f64,
+    /// speeds of the sweep
+    pub points: usize,
+    /// geometric spacing of the sweep
+    pub log: bool,
+    /// line in the scenes file
+    pub line: u64,
+}
 
 /// Parses a scenes CSV; `file` names it in errors.
-pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
-    let t = CsvTable::parse(file, text, &REQUIRED, &OPTIONAL)?;
+pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRecord>> {
+    let optional: Vec<&str> = std::iter::once("log")
+        .chain(OPTIONS.iter().map(|(name, _)| *name))
+        .collect();
+    let t = CsvTable::parse(file, text, &REQUIRED, &optional)?;
     if t.rows.is_empty() {
         return Err(t.file_error("no scenes: the file has a header but no rows"));
     }
-    let mut out: Vec<SceneRow> = Vec::new();
+    let mut out: Vec<SceneRecord> = Vec::new();
     for row in &t.rows {
         let name = scene_name(&t, row, &out)?;
         let surface = surface_name(&t, row)?;
         let points = t.required_number(row, "points")?;
-        if points.fract() != 0.0 || !(1.0..=MAX_POINTS as f64).contains(&points) {
+        // (the largest sweep is the main job's check, `studies::main_job`)
+        if points.fract() != 0.0 || !(1.0..=u32::MAX as f64).contains(&points) {
             return Err(t.cell_error(
                 row,
                 "points",
                 t.text(row, "points"),
-                &format!("must be a whole number in [1, {MAX_POINTS}]"),
+                "must be a whole number >= 1",
             ));
         }
         let (v_min, v_max) = speeds(&t, row)?;
-        out.push(SceneRow {
+        out.push(SceneRecord {
             name,
             surface,
             spec: spec(&t, row)?,
@@ -71,7 +79,7 @@ pub fn parse_scenes(file: &str, text: &str) -> Result<Vec<SceneRow>> {
 }
 
 /// The scene's name: present, unique, and usable in a file name.
-fn scene_name(t: &CsvTable, row: &CsvRow, before: &[SceneRow]) -> Result<String> {
+fn scene_name(t: &CsvTable, row: &CsvRecord, before: &[SceneRecord]) -> Result<String> {
     let name = t.text(row, "name").to_string();
     if name.is_empty() {
         return Err(t.cell_error(row, "name", "", "empty name"));
@@ -96,7 +104,7 @@ fn scene_name(t: &CsvTable, row: &CsvRow, before: &[SceneRow]) -> Result<String>
 }
 
 /// The surface's name: one surface, not `all`.
-fn surface_name(t: &CsvTable, row: &CsvRow) -> Result<String> {
+fn surface_name(t: &CsvTable, row: &CsvRecord) -> Result<String> {
     let surface = t.text(row, "surface").to_string();
     if surface.is_empty() {
         return Err(t.cell_error(row, "surface", "", "empty surface"));
@@ -113,7 +121,7 @@ fn surface_name(t: &CsvTable, row: &CsvRow) -> Result<String> {
 }
 
 /// (v_min, v_max): impact speeds with v_min < v_max.
-fn speeds(t: &CsvTable, row: &CsvRow) -> Result<(f64, f64)> {
+fn speeds(t: &CsvTable, row: &CsvRecord) -> Result<(f64, f64)> {
     let v_min = t.required_number(row, "v_min")?;
     let v_max = t.required_number(row, "v_max")?;
     for (column, param, v) in [("v_min", Param::VMin, v_min), ("v_max", Param::VMax, v_max)] {
@@ -135,63 +143,25 @@ fn speeds(t: &CsvTable, row: &CsvRow) -> Result<(f64, f64)> {
     Ok((v_min, v_max))
 }
 
-/// The scene inputs of a row; empty cells take the defaults.
-fn spec(t: &CsvTable, row: &CsvRow) -> Result<SceneSpec> {
-    let d = SceneSpec::default();
-    let num_or =
-        |c: &str, default: f64| -> Result<f64> { Ok(t.number(row, c)?.unwrap_or(default)) };
-    let max_rev = num_or("max_reversals", f64::from(d.max_reversals))?;
-    if max_rev.fract() != 0.0 || !(1.0..=1e9).contains(&max_rev) {
-        return Err(t.cell_error(
-            row,
-            "max_reversals",
-            t.text(row, "max_reversals"),
-            "must be a whole number in [1, 1e9]",
-        ));
+/// The scene inputs of a row: each non-empty option cell sets its option,
+/// the rest take the defaults.
+fn spec(t: &CsvTable, row: &CsvRecord) -> Result<SceneSpec> {
+    let mut options = SceneOptions::default();
+    for (column, _) in OPTIONS {
+        let text = t.text(row, column);
+        if !text.is_empty() {
+            options
+                .set_text(column, text)
+                .map_err(|e| t.cell_error(row, column, text, &e.reason()))?;
+        }
     }
-    let solver = Solver {
-        method: match t.text(row, "solver") {
-            "" => d.solver.method,
-            m => m
-                .parse::<Method>()
-                .map_err(|e| t.cell_error(row, "solver", m, &e.reason()))?,
-        },
-        rtol: num_or("rtol", d.solver.rtol)?,
-        atol: num_or("atol", d.solver.atol)?,
-        step: d.solver.step,
-    };
-    Ok(SceneSpec {
-        mass: num_or("mass", d.mass)?,
-        area: num_or("area", d.area)?,
-        start_gap: num_or("start_gap", d.start_gap)?,
-        contact: match t.text(row, "contact") {
-            "" | "gw" => Contact::Gw,
-            "sphere" => Contact::Sphere,
-            c => return Err(t.cell_error(row, "contact", c, "must be gw or sphere")),
-        },
-        asperity: match t.text(row, "asperity") {
-            "" => Asperity::Elastic,
-            a => Asperity::parse(a).ok_or_else(|| {
-                t.cell_error(
-                    row,
-                    "asperity",
-                    a,
-                    &format!("must be one of {}", Asperity::NAMES),
-                )
-            })?,
-        },
-        adhesion: boolean(t, row, "adhesion", true)?,
-        terms: Terms {
-            damping: t.number(row, "damping")?,
-            preload: t.number(row, "preload")?,
-        },
-        solver,
-        max_reversals: max_rev as u32,
-        max_time: t.number(row, "max_time")?,
-    })
+    // (only the accuracy can be refused here: the solver's name was read above)
+    options
+        .spec()
+        .map_err(|e| t.cell_error(row, "accuracy", t.text(row, "accuracy"), &e.reason()))
 }
 
-fn boolean(t: &CsvTable, row: &CsvRow, column: &str, default: bool) -> Result<bool> {
+fn boolean(t: &CsvTable, row: &CsvRecord, column: &str, default: bool) -> Result<bool> {
     match t.text(row, column) {
         "" => Ok(default),
         "true" | "yes" | "1" => Ok(true),
@@ -203,6 +173,8 @@ fn boolean(t: &CsvTable, row: &CsvRow, column: &str, default: bool) -> Result<bo
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::force::Contact;
+    use crate::model::summit::Asperity;
 
     #[test]
     fn the_asperity_column_is_optional_and_read() {

@@ -13,8 +13,9 @@ use super::map::{MapAxis, MapGrid, MapPoint, MapSpec, Quantity, map};
 use super::plastic_comparison::{Comparison, SPEEDS, compare};
 use super::threshold::{self, DEFAULT_V_HI, DEFAULT_V_LO, Termination, Threshold};
 use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
-use crate::dynamics::{Engine, Impact, Scene, SceneSpec, impact};
+use crate::dynamics::{Engine, Impact, Scene, impact};
 use crate::error::{Error, Param, Result};
+use crate::input::scenes::SceneRecord;
 use crate::model::surface::select;
 use crate::model::{Surface, Works, quasi_static};
 
@@ -39,34 +40,13 @@ pub fn map_axes(x: &str, y: &str) -> Result<(MapAxis, MapAxis)> {
     ))
 }
 
-/// One scene of the main job: a velocity sweep and its threshold.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SceneRow {
-    /// the scene's name (it names output files)
-    pub name: String,
-    /// the surface's name
-    pub surface: String,
-    /// the scene's inputs (not yet validated against the surface)
-    pub spec: SceneSpec,
-    /// lowest speed of the sweep and of the threshold bracket [m/s]
-    pub v_min: f64,
-    /// highest speed [m/s]
-    pub v_max: f64,
-    /// speeds of the sweep
-    pub points: usize,
-    /// geometric spacing of the sweep
-    pub log: bool,
-    /// line in the scenes file
-    pub line: u64,
-}
-
 /// What the main job is asked to do.
 #[derive(Debug, Clone)]
 pub struct Job {
     /// where the scenes came from (a file name, or the built-in table)
     pub label: String,
     /// the scenes, in order
-    pub scenes: Vec<SceneRow>,
+    pub scenes: Vec<SceneRecord>,
     /// the surfaces they refer to
     pub surfaces: Vec<Surface>,
     /// relative width of each threshold's final bracket
@@ -109,7 +89,7 @@ impl JobMap {
 #[derive(Debug, Clone)]
 pub struct SceneReport {
     /// the row of the scenes table
-    pub row: SceneRow,
+    pub row: SceneRecord,
     /// the validated scene
     pub scene: Scene,
     /// the sweep, one impact per speed
@@ -268,7 +248,7 @@ impl Job {
         })
     }
 
-    fn run_scene(&self, row: &SceneRow, monitor: &dyn Monitor) -> Result<SceneReport> {
+    fn run_scene(&self, row: &SceneRecord, monitor: &dyn Monitor) -> Result<SceneReport> {
         let surface = select(&self.surfaces, &row.surface)?[0];
         let vs = velocities(row.v_min, row.v_max, row.points, row.log)?;
         let scene = Scene::new(surface, &row.spec)?;

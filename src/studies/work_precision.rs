@@ -10,7 +10,7 @@
 //! and the exact solution's own tables); RK4 at fixed steps from 4 t_s down to
 //! 4e-3 t_s (also in half decades).
 
-use crate::dynamics::{Method, Outcome, Run, Scene, Solver, exact, impact};
+use crate::dynamics::{Method, Outcome, Run, Scene, SolverSettings, exact, impact};
 use crate::error::{Error, Param, Result, show};
 use std::time::Instant;
 
@@ -115,11 +115,11 @@ pub fn measure(scene: &Scene, velocity: f64, repeats: usize) -> Result<(Vec<Poin
 }
 
 /// Every solver setting measured, in the diagram's order.
-fn configurations() -> Vec<Solver> {
-    let mut configs: Vec<Solver> = Vec::new();
+fn configurations() -> Vec<SolverSettings> {
+    let mut configs: Vec<SolverSettings> = Vec::new();
     for method in [Method::Dopri5, Method::Dop853] {
         for tol in tolerances() {
-            configs.push(Solver {
+            configs.push(SolverSettings {
                 method,
                 rtol: tol,
                 atol: tol,
@@ -128,10 +128,10 @@ fn configurations() -> Vec<Solver> {
         }
     }
     for step in rk4_steps() {
-        configs.push(Solver {
+        configs.push(SolverSettings {
             method: Method::Rk4,
             step,
-            ..Solver::default()
+            ..SolverSettings::default()
         });
     }
     configs
@@ -195,7 +195,7 @@ pub fn calibration_speeds(v_c: f64) -> Vec<f64> {
     wide.chain(near).collect()
 }
 
-/// Checks [`Solver::for_accuracy`] on `scene` (conservative) at every target
+/// Checks [`SolverSettings::for_accuracy`] on `scene` (conservative) at every target
 /// in `accuracies`, over [`calibration_speeds`] around the exact v_c.
 pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> {
     use rayon::prelude::*;
@@ -213,10 +213,10 @@ pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> 
             // rtol straight from the calibration, below the accuracy that
             // for_accuracy promises too, to show where the promise would fail
             let rtol = accuracy / crate::dynamics::solver::ACCURACY_PER_RTOL;
-            let solver = Solver {
+            let solver = SolverSettings {
                 rtol,
                 atol: rtol / 100.0,
-                ..Solver::default()
+                ..SolverSettings::default()
             };
             let s = scene.with_solver(solver)?;
             let runs = speeds

@@ -8,7 +8,7 @@
 //! is once it has left its folder.
 
 use super::csv::{Plain, Sci};
-use crate::dynamics::{Impact, Method, Run, Scene, SceneSpec, Solver, TracePoint};
+use crate::dynamics::{Impact, Method, Run, Scene, SceneSpec, SolverSettings, TracePoint};
 use crate::model::{Branch, Contact, Surface, Works};
 use crate::studies::Threshold;
 use crate::studies::main_job::SceneReport;
@@ -143,7 +143,7 @@ impl SolverColumns {
     }
 
     /// The columns of the settings `s`.
-    pub fn of(s: &Solver) -> SolverColumns {
+    pub fn of(s: &SolverSettings) -> SolverColumns {
         SolverColumns {
             solver: s.method.to_string(),
             rtol: s.rtol,

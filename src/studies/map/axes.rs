@@ -24,16 +24,6 @@ pub enum MapParam {
     Velocity,
 }
 
-/// The ranges [`SceneSpec::check`] accepts for the scene parameters a map varies
-/// (pinned by a test); the speed is checked by `check_speed`.
-pub(super) const SCENE_RANGES: [(MapParam, f64, f64); 5] = [
-    (MapParam::Mass, 1e-12, 1.0),
-    (MapParam::Area, 1e-14, 1e-2),
-    (MapParam::StartGap, 1e-12, 1e-5),
-    (MapParam::Damping, 0.0, 1e3),
-    (MapParam::Preload, 0.0, 1e3),
-];
-
 impl MapParam {
     /// Every name [`MapParam::parse`] accepts, for messages.
     pub const NAMES: &'static str =
@@ -88,18 +78,19 @@ impl MapParam {
     }
 
     /// Checks `v` against the parameter's own range (the surfaces table's
-    /// [`SURFACE_RANGES`], the scene's ranges, (0, 1000] m/s for a speed).
+    /// [`SURFACE_RANGES`], the scene's [`RANGES`], (0, 1000] m/s for a speed).
     pub fn check(self, v: f64) -> Result<f64> {
-        let range = match self {
-            MapParam::Velocity => return check_speed(Param::Velocity, v),
-            MapParam::Surface(c) => SURFACE_RANGES.iter().find(|r| r.0 == c).map(|r| (r.1, r.2)),
-            other => SCENE_RANGES
-                .iter()
-                .find(|r| r.0 == other)
-                .map(|r| (r.1, r.2)),
-        };
-        let (lo, hi) = range.expect("every map parameter has a range");
-        in_range(self.param(), v, lo, hi)
+        match self {
+            MapParam::Velocity => check_speed(Param::Velocity, v),
+            MapParam::Surface(c) => {
+                let &(_, lo, hi, _) = SURFACE_RANGES
+                    .iter()
+                    .find(|r| r.0 == c)
+                    .expect("every surface column has a range");
+                in_range(self.param(), v, lo, hi)
+            }
+            other => check_input(other.param(), v),
+        }
     }
 
     /// Its value in the base surface and scene (`None`: an absent optional term,
@@ -116,22 +107,21 @@ impl MapParam {
         }
     }
 
-    /// Sets the parameter to `v` in a point's inputs.
+    /// Sets the parameter to `v` in a point's inputs: a surface column, one of
+    /// the scene's options (by its name), or the speed.
     pub(super) fn set(
         self,
         v: f64,
         surface: &mut Surface,
-        spec: &mut SceneSpec,
+        options: &mut SceneOptions,
         velocity: &mut Option<f64>,
     ) {
         match self {
             MapParam::Surface(c) => *surface_field(surface, c) = v,
-            MapParam::Mass => spec.mass = v,
-            MapParam::Area => spec.area = v,
-            MapParam::StartGap => spec.start_gap = v,
-            MapParam::Damping => spec.terms.damping = Some(v),
-            MapParam::Preload => spec.terms.preload = Some(v),
             MapParam::Velocity => *velocity = Some(v),
+            scene => options
+                .set_number(scene.name(), v)
+                .expect("a map's scene parameters are scene options"),
         }
     }
 }

@@ -30,8 +30,8 @@
 use super::Monitor;
 use super::sweep::MAX_POINTS;
 use super::threshold::{self, Termination, Threshold};
-use crate::dynamics::scene::{MAX_MAX_TIME, check_speed};
-use crate::dynamics::{Engine, Impact, Method, Scene, SceneSpec, impact_by};
+use crate::dynamics::scene::{MAX_MAX_TIME, check_input, check_speed};
+use crate::dynamics::{Engine, Impact, Method, Scene, SceneOptions, SceneSpec, impact_by};
 use crate::error::{Error, Param, Result, in_range, one_line, positive, show};
 use crate::model::Surface;
 use crate::model::surface::{DEFAULT_NU, SURFACE_RANGES, column_param};

@@ -170,12 +170,23 @@ impl MapSpec {
     }
 
     /// The inputs of the point at (x, y): the base surface, scene and speed
-    /// with the two parameters set.
+    /// with the two parameters set (the scene's through its options, as every
+    /// front end gives them).
     pub fn inputs(&self, x: f64, y: f64) -> (Surface, SceneSpec, Option<f64>) {
-        let (mut surface, mut spec, mut velocity) =
-            (self.surface.clone(), self.scene.clone(), self.velocity);
-        self.x.param.set(x, &mut surface, &mut spec, &mut velocity);
-        self.y.param.set(y, &mut surface, &mut spec, &mut velocity);
+        let (mut surface, mut options, mut velocity) = (
+            self.surface.clone(),
+            SceneOptions::from(&self.scene),
+            self.velocity,
+        );
+        self.x
+            .param
+            .set(x, &mut surface, &mut options, &mut velocity);
+        self.y
+            .param
+            .set(y, &mut surface, &mut options, &mut velocity);
+        let spec = options
+            .spec()
+            .expect("the options of a valid scene with numbers changed");
         (surface, spec, velocity)
     }
 

@@ -73,11 +73,22 @@ fn bad_axes_are_refused_as_a_whole() {
 #[test]
 fn scene_ranges_are_those_the_scene_accepts() {
     let s = builtin_surfaces()[0].clone();
-    for (p, lo, hi) in SCENE_RANGES {
+    for (param, lo, hi) in crate::dynamics::scene::RANGES {
+        let p = [
+            MapParam::Mass,
+            MapParam::Area,
+            MapParam::StartGap,
+            MapParam::Damping,
+            MapParam::Preload,
+        ]
+        .into_iter()
+        .find(|m| m.param() == param)
+        .expect("every scene range is a map parameter's");
         let at = |v: f64| {
-            let (mut surface, mut spec, mut velocity) = (s.clone(), SceneSpec::default(), None);
-            p.set(v, &mut surface, &mut spec, &mut velocity);
-            spec.check(&surface).is_ok()
+            let (mut surface, mut options, mut velocity) =
+                (s.clone(), SceneOptions::default(), None);
+            p.set(v, &mut surface, &mut options, &mut velocity);
+            options.spec().unwrap().check(&surface).is_ok()
         };
         let gap_ok = |v: f64| p != MapParam::StartGap || v >= 1e-9; // inside contact below
         for v in [lo, hi] {
