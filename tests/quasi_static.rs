@@ -6,11 +6,11 @@
 
 use gwimpact::builtin_surfaces;
 use gwimpact::model::Groups;
-use gwimpact::model::quasi_static::{Works, grid, works};
+use gwimpact::model::quasi_static::{Works, separations, works};
 use std::f64::consts::PI;
 
 fn curves() -> Vec<(String, Groups, Vec<Works>)> {
-    let hs = grid(-3.0, 3.0, 121).unwrap();
+    let hs = separations(-3.0, 3.0, 121).unwrap();
     builtin_surfaces()
         .iter()
         .map(|s| {

@@ -3,7 +3,7 @@
 //! summary.md, for the built-in surfaces and scenes.
 
 use gwimpact::input::{BUILTIN_SCENES, builtin_surfaces, parse_scenes};
-use gwimpact::model::quasi_static::{grid, works};
+use gwimpact::model::quasi_static::{separations, works};
 use gwimpact::output::summary::{claims_table, map_trends};
 use gwimpact::studies::claims;
 use gwimpact::studies::main_job::{CURVE_GRID, Job, JobMap, MAP_X, MAP_Y, map_axes};
@@ -23,7 +23,7 @@ fn generated(name: &str) -> String {
 #[test]
 fn the_readme_claims_table_is_the_generated_one() {
     let (lo, hi, n) = CURVE_GRID;
-    let hs = grid(lo, hi, n).unwrap();
+    let hs = separations(lo, hi, n).unwrap();
     let curves: Vec<_> = builtin_surfaces()
         .iter()
         .map(|s| {
@@ -61,7 +61,7 @@ fn the_readme_map_trends_are_the_main_jobs() {
             spec,
             points,
         }
-        .grid(),
+        .values(),
     );
     assert_eq!(
         generated("map"),

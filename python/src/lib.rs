@@ -32,7 +32,7 @@ use errors::to_py;
 use gwimpact::dynamics::scene::check_speed;
 use gwimpact::error::{Error, Param};
 use gwimpact::model::Works;
-use gwimpact::model::quasi_static::{check_h, grid, works};
+use gwimpact::model::quasi_static::{check_h, separations, works};
 use gwimpact::output::rows::{
     ImpactRow, SceneColumns, curves_rows, threshold_row, trace_rows, with_scene,
 };
@@ -324,7 +324,7 @@ fn curves<'py>(
         None => {
             let points = usize::try_from(points)
                 .map_err(|_| to_py(Error::invalid(Param::Points, points, "must be >= 2")))?;
-            let hs = grid(h_min, h_max, points).map_err(to_py)?;
+            let hs = separations(h_min, h_max, points).map_err(to_py)?;
             check_h(Param::HMin, h_min).map_err(to_py)?;
             check_h(Param::HMax, h_max).map_err(to_py)?;
             hs

@@ -5,7 +5,7 @@ use clap::Args;
 use gwimpact::error::{Param, Result};
 use gwimpact::model::Asperity;
 use gwimpact::model::Works;
-use gwimpact::model::quasi_static::{check_h, grid, plastic_law, plastic_work, works};
+use gwimpact::model::quasi_static::{check_h, plastic_law, plastic_work, separations, works};
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::curves_figure;
 use gwimpact::output::rows::curves_rows;
@@ -49,7 +49,7 @@ pub struct CurvesArgs {
 pub fn run(a: CurvesArgs) -> Result<()> {
     let hs = match &a.h {
         Some(list) => parse_list(Param::H, list)?,
-        None => grid(a.h_min, a.h_max, a.points)?,
+        None => separations(a.h_min, a.h_max, a.points)?,
     };
     if a.h.is_some() {
         for &h in &hs {

@@ -20,7 +20,8 @@ use gwimpact::output::rows::{map_header, map_row};
 use gwimpact::output::write_atomic;
 use gwimpact::studies::Monitor;
 use gwimpact::studies::map::{
-    MapAxis, MapFile, MapGrid, MapPoint, MapSpec, Quantity, Shard, complete_lines, map_each, merge,
+    MapAxis, MapFile, MapPoint, MapSpec, MapValues, Quantity, Shard, complete_lines, map_each,
+    merge,
 };
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -125,7 +126,7 @@ fn spec(a: &MapArgs) -> Result<MapSpec> {
 /// output already holds, and whether its rows will need sorting at the end.
 struct Start {
     todo: Vec<usize>,
-    grid: MapGrid,
+    grid: MapValues,
     failed: usize,
     sort: bool,
     /// the length of the output's complete lines (what is kept)
@@ -144,7 +145,7 @@ fn start(
     let n = spec.grid().len();
     let fresh = Start {
         todo: (0..n).filter(|&i| shard.contains(i)).collect(),
-        grid: MapGrid::new(spec),
+        grid: MapValues::new(spec),
         failed: 0,
         sort: false,
         keep: None,

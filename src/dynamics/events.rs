@@ -69,7 +69,7 @@ impl Simulator<'_> {
     ) -> Result<Sample> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
-        let edge = self.law.edge(self.history.get()).unwrap_or(0.0);
+        let edge = self.law.edge(self.deepest.get()).unwrap_or(0.0);
         let g = |h: f64, v: f64| match watch {
             Watch::Reversal | Watch::Rest => v,
             Watch::Start => h - h0,

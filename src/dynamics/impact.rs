@@ -122,7 +122,7 @@ pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>)
     let spec = scene.spec();
     let sim = Simulator {
         law: scene.law(),
-        history: std::cell::Cell::new(f64::INFINITY),
+        deepest: std::cell::Cell::new(f64::INFINITY),
         scene: scene.dimless(),
         v_in: velocity / scene.velocity_scale(),
         solver: spec.solver,

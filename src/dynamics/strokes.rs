@@ -45,7 +45,7 @@ pub struct Simulator<'a> {
     /// the scene's force law
     pub law: &'a dyn Law,
     /// the deepest approach so far (elastic-plastic laws; infinite before contact)
-    pub history: std::cell::Cell<f64>,
+    pub deepest: std::cell::Cell<f64>,
     /// the dimensionless scene
     pub scene: Dimless,
     /// impact speed V_in
@@ -121,7 +121,7 @@ impl Simulator<'_> {
         rec: &'r mut Recorder,
         h_stop: Option<f64>,
     ) -> Stroke<'r> {
-        let h_m = self.history.get();
+        let h_m = self.deepest.get();
         Stroke {
             law: self.law,
             branch,
@@ -143,7 +143,7 @@ impl Simulator<'_> {
         integrator::accel(
             self.law,
             branch,
-            self.history.get(),
+            self.deepest.get(),
             self.scene.preload,
             self.scene.damping,
             h,
@@ -326,7 +326,7 @@ impl Simulator<'_> {
                 total += dt;
             } else if (fp > 0.0) != (fq > 0.0) {
                 let qu = Quintic::new(&p, q);
-                let s = qu.root(|h, v| self.law.force(h, v, branch, self.history.get()));
+                let s = qu.root(|h, v| self.law.force(h, v, branch, self.deepest.get()));
                 total += if fp > 0.0 { s * dt } else { (1.0 - s) * dt };
             }
             p = *q;
@@ -336,9 +336,9 @@ impl Simulator<'_> {
     }
 
     /// Records `s` in the trace (when there is one), with the force of `branch`
-    /// after the history so far.
+    /// after the deepest approach so far.
     fn mark(&self, walk: &mut Walk, s: &Sample, branch: Branch, kind: TraceKind) {
-        walk.push(self.law, self.history.get(), s, branch, kind);
+        walk.push(self.law, self.deepest.get(), s, branch, kind);
     }
 
     /// The time limit ran out before the first reversal, at `s`: an input error.
@@ -440,8 +440,8 @@ impl Simulator<'_> {
         if walk.reversals == 1 {
             walk.h_min = s.h;
         }
-        let h_m = self.history.get().min(s.h);
-        self.history.set(h_m);
+        let h_m = self.deepest.get().min(s.h);
+        self.deepest.set(h_m);
         let s = Sample { v: 0.0, ..s };
         let f_load = self.law.force(s.h, 0.0, Branch::Load, h_m) - self.scene.preload;
         let f_unload = self.law.force(s.h, 0.0, Branch::Unload, h_m) - self.scene.preload;

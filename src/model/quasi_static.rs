@@ -193,7 +193,7 @@ pub fn check_h(param: Param, h: f64) -> Result<f64> {
 }
 
 /// `points` mean separations from `h_min` to `h_max` (ascending).
-pub fn grid(h_min: f64, h_max: f64, points: usize) -> Result<Vec<f64>> {
+pub fn separations(h_min: f64, h_max: f64, points: usize) -> Result<Vec<f64>> {
     for (param, v) in [(Param::HMin, h_min), (Param::HMax, h_max)] {
         if !v.is_finite() {
             return Err(Error::invalid(param, v, "must be a finite number"));

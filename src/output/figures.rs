@@ -358,7 +358,7 @@ pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
 /// as colours (v_c in m/s, or e), labelled contour lines, a colour bar, the axes
 /// in the parameters' units (log where the axis is), the base surface's point
 /// marked; grey cells are points without a value (failed, or no converged v_c).
-pub fn map_figure(map: &crate::studies::map::MapGrid) -> Result<String> {
+pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
     use super::plot::{HeatMap, render_heatmap};
     use crate::error::show;
     use crate::studies::map::{MapAxis, Quantity};

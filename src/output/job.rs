@@ -71,7 +71,7 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
     }
     if let Some(m) = &report.map {
         write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;
-        write_atomic(&dir.join("map.svg"), map_figure(&m.grid())?.as_bytes())?;
+        write_atomic(&dir.join("map.svg"), map_figure(&m.values())?.as_bytes())?;
     }
     write_atomic(&dir.join("summary.md"), summary(report, seconds).as_bytes())
 }

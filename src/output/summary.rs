@@ -6,7 +6,7 @@ use crate::dynamics::scene::{DEFAULT_MAX_TIME, DEFAULT_MAX_TIME_TS};
 use crate::error::show;
 use crate::studies::Claim;
 use crate::studies::main_job::JobReport;
-use crate::studies::map::{MapAxis, MapGrid, Quantity};
+use crate::studies::map::{MapAxis, MapValues, Quantity};
 use std::fmt::Write as _;
 
 /// The summary of `report`; `seconds` is the job's wall time.
@@ -199,14 +199,14 @@ fn map(s: &mut String, report: &JobReport) {
     let Some(m) = &report.map else {
         return;
     };
-    let grid = m.grid();
+    let values = m.values();
     let _ = writeln!(
         s,
         "\n## Sticking map\n\n{} x {} map around scene '{}' (`map.csv`, `map.svg`; its first line is the `gwimpact map` command that makes it, its second the base surface's values). {}",
-        grid.x.n,
-        grid.y.n,
+        values.x.n,
+        values.y.n,
         m.scene,
-        map_trends(&grid)
+        map_trends(&values)
     );
 }
 
@@ -220,14 +220,14 @@ fn axis_value(a: &MapAxis, v: f64) -> String {
 /// How the map's quantity follows one axis, e.g. "rises with gamma like
 /// gamma^0.77 at sigma = 1e-10 m, to gamma^1.23 at sigma = 1e-9 m": the
 /// least-squares power laws of the first and last lines across the other axis.
-fn trend(grid: &MapGrid, along_x: bool) -> String {
+fn trend(map: &MapValues, along_x: bool) -> String {
     let (along, other) = if along_x {
-        (&grid.x, &grid.y)
+        (&map.x, &map.y)
     } else {
-        (&grid.y, &grid.x)
+        (&map.y, &map.x)
     };
     let name = along.param.name();
-    let laws = grid.power_law(along_x);
+    let laws = map.power_law(along_x);
     let (Some(first), Some(last)) = (laws.first(), laws.last()) else {
         return format!("has too few values along {name} for a trend");
     };
@@ -250,12 +250,12 @@ fn trend(grid: &MapGrid, along_x: bool) -> String {
 /// gamma^p at ..., and falls with sigma like ...", with the range of the
 /// values and how many points have one. The README quotes it for the main
 /// job's map (tests/readme.rs checks it).
-pub fn map_trends(grid: &MapGrid) -> String {
-    let what = match grid.quantity {
+pub fn map_trends(map: &MapValues) -> String {
+    let what = match map.quantity {
         Quantity::VCrit => "v_c",
         Quantity::E => "e",
     };
-    let values: Vec<f64> = grid
+    let values: Vec<f64> = map
         .values
         .iter()
         .copied()
@@ -263,17 +263,17 @@ pub fn map_trends(grid: &MapGrid) -> String {
         .collect();
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let span = match (values.is_empty(), grid.quantity) {
+    let span = match (values.is_empty(), map.quantity) {
         (true, _) => "no point has a value".to_string(),
         (false, Quantity::VCrit) => format!("it spans {lo:.3e} to {hi:.3e} m/s"),
         (false, Quantity::E) => format!("it spans {lo:.4} to {hi:.4}"),
     };
     format!(
         "From the computed map (least-squares slopes in log-log), {what} {}, and {}; {span} ({} of {} points with a value).",
-        trend(grid, false),
-        trend(grid, true),
+        trend(map, false),
+        trend(map, true),
         values.len(),
-        grid.values.len()
+        map.values.len()
     )
 }
 

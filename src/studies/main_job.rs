@@ -9,7 +9,7 @@
 //! [`JobReport`] and the others still run. Writing the report is the caller's
 //! business (the CLI: `output::job`).
 
-use super::map::{MapAxis, MapGrid, MapPoint, MapSpec, Quantity, map};
+use super::map::{MapAxis, MapPoint, MapSpec, MapValues, Quantity, map};
 use super::plastic_comparison::{Comparison, SPEEDS, compare};
 use super::threshold::{self, DEFAULT_V_HI, DEFAULT_V_LO, Termination, Threshold};
 use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
@@ -76,8 +76,8 @@ pub struct JobMap {
 
 impl JobMap {
     /// The values on the grid, for the figure and the summary.
-    pub fn grid(&self) -> MapGrid {
-        let mut g = MapGrid::new(&self.spec);
+    pub fn values(&self) -> MapValues {
+        let mut g = MapValues::new(&self.spec);
         for p in &self.points {
             g.values[p.index] = p.value();
         }
@@ -291,7 +291,7 @@ impl Job {
             }
         }
         let (lo, hi, n) = CURVE_GRID;
-        let hs = quasi_static::grid(lo, hi, n)?;
+        let hs = quasi_static::separations(lo, hi, n)?;
         Ok(used
             .iter()
             .map(|s| {

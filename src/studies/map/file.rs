@@ -4,7 +4,7 @@ use super::*;
 
 /// A map's values on its grid, for a figure.
 #[derive(Debug, Clone, PartialEq)]
-pub struct MapGrid {
+pub struct MapValues {
     /// the base surface's name
     pub surface: String,
     /// what differs in the base scene from the default one ("" for none)
@@ -23,10 +23,10 @@ pub struct MapGrid {
     pub base: (Option<f64>, Option<f64>),
 }
 
-impl MapGrid {
+impl MapValues {
     /// The grid of `spec` with every value missing (NaN).
-    pub fn new(spec: &MapSpec) -> MapGrid {
-        MapGrid {
+    pub fn new(spec: &MapSpec) -> MapValues {
+        MapValues {
             surface: spec.surface.name.clone(),
             about: spec.about(),
             x: spec.x.clone(),
@@ -76,7 +76,7 @@ pub(super) fn slope(pts: &[(f64, f64)]) -> Option<f64> {
 
 /// One row of a map file, as written.
 #[derive(Debug, Clone, PartialEq)]
-pub struct FileRow {
+pub struct MapRecord {
     /// the line it starts on (from 1)
     pub line: u64,
     /// its point's index in the grid
@@ -103,9 +103,9 @@ pub struct MapFile {
     /// the line of the header (from 1)
     pub header_line: u64,
     /// what the settings say the map is (values NaN)
-    pub grid: MapGrid,
+    pub grid: MapValues,
     /// the rows, in file order
-    pub rows: Vec<FileRow>,
+    pub rows: Vec<MapRecord>,
 }
 
 /// `text` up to the end of its last complete line (what a map cut off while
@@ -198,7 +198,7 @@ impl MapFile {
     }
 
     /// The map the settings lines describe (axes, quantity, base point).
-    fn settings(file: &str, head: &[String]) -> Result<MapGrid> {
+    fn settings(file: &str, head: &[String]) -> Result<MapValues> {
         let command = &head[0];
         let at_line_1 = |e: Error| Error::Csv {
             file: file.to_string(),
@@ -221,7 +221,7 @@ impl MapFile {
                 .and_then(|(_, v)| v.parse::<f64>().ok())
         };
         let about = line("# scene: ").unwrap_or("");
-        Ok(MapGrid {
+        Ok(MapValues {
             surface: value("--surface")?.to_string(),
             about: if about == "defaults" { "" } else { about }.to_string(),
             values: vec![f64::NAN; x.n * y.n],
@@ -234,7 +234,12 @@ impl MapFile {
     }
 
     /// The rows of the CSV `body` (header first), each placed on the grid.
-    fn parse_rows(file: &str, body: &str, header_line: u64, map: &MapGrid) -> Result<Vec<FileRow>> {
+    fn parse_rows(
+        file: &str,
+        body: &str,
+        header_line: u64,
+        map: &MapValues,
+    ) -> Result<Vec<MapRecord>> {
         let err = |line: u64, m: String| file_error(file, line, m);
         let mut reader = csv::ReaderBuilder::new().from_reader(body.as_bytes());
         let header = reader
@@ -261,7 +266,7 @@ impl MapFile {
             Quantity::E => (column("e")?, column("error")?),
         };
         let grid = Grid::new(&map.x, &map.y);
-        let mut rows: Vec<FileRow> = Vec::new();
+        let mut rows: Vec<MapRecord> = Vec::new();
         let mut starts = Vec::new();
         for record in reader.records() {
             let record = record.map_err(|e| {
@@ -292,7 +297,7 @@ impl MapFile {
                 number(value_col).unwrap_or(f64::NAN)
             };
             starts.push(pos.byte() as usize);
-            rows.push(FileRow {
+            rows.push(MapRecord {
                 line,
                 index,
                 value,
@@ -309,7 +314,7 @@ impl MapFile {
     }
 
     /// The file's values on its grid (NaN where failed or missing).
-    pub fn values(&self) -> MapGrid {
+    pub fn values(&self) -> MapValues {
         let mut grid = self.grid.clone();
         for r in &self.rows {
             grid.values[r.index] = r.value;
@@ -324,7 +329,7 @@ impl MapFile {
 
     /// The file with its rows in canonical order (head, shard line and header kept).
     pub fn sorted_bytes(&self) -> Vec<u8> {
-        let mut rows: Vec<&FileRow> = self.rows.iter().collect();
+        let mut rows: Vec<&MapRecord> = self.rows.iter().collect();
         rows.sort_by_key(|r| r.index);
         let shard = self.shard.map(|s| format!("# shard {s}"));
         assemble(self.head.iter().chain(shard.iter()), &self.header, &rows)

@@ -6,7 +6,7 @@ use super::*;
 /// seen so far: `seen`, `first` holds where each point was first seen).
 pub(super) fn check_rows(
     file: &str,
-    rows: &[FileRow],
+    rows: &[MapRecord],
     shard: Shard,
     seen: &mut [bool],
     first: &mut HashMap<usize, (String, u64)>,
@@ -74,7 +74,7 @@ pub fn first_difference(a: &str, b: &str) -> String {
 pub(super) fn assemble<'a>(
     head: impl Iterator<Item = &'a String>,
     header: &str,
-    rows: &[&FileRow],
+    rows: &[&MapRecord],
 ) -> Vec<u8> {
     let mut out = String::new();
     for l in head {
@@ -93,7 +93,7 @@ pub(super) fn assemble<'a>(
 #[derive(Debug)]
 pub struct Merged<'a> {
     files: &'a [MapFile],
-    rows: Vec<&'a FileRow>,
+    rows: Vec<&'a MapRecord>,
 }
 
 impl Merged<'_> {
@@ -105,7 +105,7 @@ impl Merged<'_> {
     }
 
     /// The merged values, for a figure.
-    pub fn values(&self) -> MapGrid {
+    pub fn values(&self) -> MapValues {
         let mut grid = self.files[0].grid.clone();
         for r in &self.rows {
             grid.values[r.index] = r.value;
@@ -114,7 +114,7 @@ impl Merged<'_> {
     }
 
     /// The rows of failed points.
-    pub fn failed(&self) -> Vec<&FileRow> {
+    pub fn failed(&self) -> Vec<&MapRecord> {
         self.rows.iter().copied().filter(|r| r.failed).collect()
     }
 
@@ -159,7 +159,7 @@ pub fn merge(files: &[MapFile]) -> Result<Merged<'_>> {
     if let Some(&i) = missing.first() {
         return Err(missing_error(files, &missing, i));
     }
-    let mut rows: Vec<&FileRow> = files.iter().flat_map(|f| &f.rows).collect();
+    let mut rows: Vec<&MapRecord> = files.iter().flat_map(|f| &f.rows).collect();
     rows.sort_by_key(|r| r.index);
     Ok(Merged { files, rows })
 }

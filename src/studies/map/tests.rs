@@ -335,7 +335,7 @@ fn bad_map_files_are_refused_with_their_line() {
 #[test]
 fn power_laws_are_fitted_along_either_axis() {
     let m = spec("sigma=1e-10:1e-9:4:log", "gamma=0.05:0.2:3:log");
-    let mut g = MapGrid::new(&m);
+    let mut g = MapValues::new(&m);
     let grid = m.grid();
     for i in 0..grid.len() {
         let (x, y) = grid.at(i);
