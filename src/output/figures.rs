@@ -418,7 +418,7 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
 /// the first bounce puts into plastic work for the yielding cases.
 pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Result<String> {
     let line = |case: &crate::studies::plastic_comparison::Case,
-                pick: &dyn Fn(&crate::Impact) -> f64| Series {
+                pick: &dyn Fn(&crate::dynamics::Impact) -> f64| Series {
         label: case.label(),
         points: case.sweep.iter().map(|i| (i.velocity, pick(i))).collect(),
         style: Style::Line,

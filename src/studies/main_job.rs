@@ -9,10 +9,13 @@
 //! [`JobReport`] and the others still run. Writing the report is the caller's
 //! business (the CLI: `output::job`).
 
+use super::claims::{Claim, claims};
 use super::map::{MapAxis, MapPoint, MapSpec, MapValues, Quantity, map};
+use super::monitor::Monitor;
 use super::plastic_comparison::{Comparison, SPEEDS, compare};
+use super::series::SweepSeries;
+use super::sweep::{sweep, velocities};
 use super::threshold::{self, DEFAULT_V_HI, DEFAULT_V_LO, Termination, Threshold};
-use super::{Claim, Monitor, SweepSeries, claims, sweep, velocities};
 use crate::dynamics::{Engine, Impact, Scene, impact};
 use crate::error::{Error, Param, Result};
 use crate::input::scenes::SceneRecord;

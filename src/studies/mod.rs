@@ -12,6 +12,7 @@
 pub mod claims;
 pub mod main_job;
 pub mod map;
+pub mod monitor;
 pub mod plastic_comparison;
 pub mod series;
 pub mod sweep;
@@ -19,25 +20,7 @@ pub mod threshold;
 pub mod work_precision;
 
 pub use claims::{Claim, claims};
+pub use monitor::{Monitor, Quiet};
 pub use series::SweepSeries;
 pub use sweep::{sweep, velocities};
 pub use threshold::{Termination, Threshold, threshold};
-
-/// What a long study reports to, and asks whether to stop.
-pub trait Monitor: Sync {
-    /// A named stage of `len` units of work begins.
-    fn begin(&self, _what: &str, _len: u64) {}
-    /// The stage begun last is over.
-    fn end(&self) {}
-    /// One unit of work (an impact) finished.
-    fn step(&self) {}
-    /// True when the user asked to stop; the study then returns `Error::Interrupted`.
-    fn cancelled(&self) -> bool {
-        false
-    }
-}
-
-/// A monitor that shows nothing and never stops.
-pub struct Quiet;
-
-impl Monitor for Quiet {}

@@ -9,7 +9,8 @@
 //! quoted:  e, W_p, pull-off work W_l at 0.3, 1, 3 m/s
 //! ```
 
-use super::{Monitor, sweep, velocities};
+use super::monitor::Monitor;
+use super::sweep::{sweep, velocities};
 use crate::dynamics::{Impact, Scene, SceneSpec};
 use crate::error::Result;
 use crate::model::{Asperity, Surface};

@@ -4,7 +4,7 @@
 //! `collect` keeps order and each impact is a pure function of its scene and
 //! speed), so a sweep is deterministic. The monitor can stop it (Ctrl-C).
 
-use super::Monitor;
+use super::monitor::Monitor;
 use crate::dynamics::scene::check_speed;
 use crate::dynamics::{Engine, Impact, Scene, impact_by};
 use crate::error::{Error, Param, Result};

@@ -38,27 +38,20 @@
 //! potential, so this path shares no code with the ODE's force tables.
 //!
 //! Elastic-plastic asperities have a potential per stroke only (the history
-//! changes at each reversal): `plastic.rs` marches each stroke's work integral.
+//! changes at each reversal): `march.rs` marches each stroke's work integral.
+//! `walk.rs` is the walk from stroke to stroke, with the stick rule, that both
+//! use; `pieces.rs` the bounds on one table piece.
 
-use super::run::{Limit, Outcome, Run};
+use super::run::Run;
 use super::scene::{Dimless, Scene, check_speed};
 use crate::error::{Param, Result};
 use crate::model::{Branch, Energy, ExactMethod};
-use crate::numerics::chebyshev::{ChebyshevTable, MAX_TERMS, Tail};
+use crate::numerics::chebyshev::ChebyshevTable;
+use pieces::{Bounds, Local, Verdict};
+use walk::{End, walk_strokes};
 
 /// Halvings of a table piece before its judgement falls back to a step of the march.
 const MAX_DEPTH: u32 = 16;
-
-/// Rounding margin of the coefficient bounds, relative to the scale of the piece.
-const MARGIN: f64 = 1e-12;
-
-/// How a stroke ends.
-enum End {
-    /// KE = 0 at this h (a reversal or the stick point)
-    Root(f64),
-    /// reached h0 moving out, with this KE
-    Reached(f64),
-}
 
 struct Path<'a> {
     energy: &'a Energy,
@@ -365,7 +358,7 @@ pub fn solve(scene: &Scene, velocity: f64) -> Result<Run> {
     scene.require_conservative("an exact impact")?;
     let v_in = velocity / scene.velocity_scale();
     if scene.law().exact() == ExactMethod::Strokes {
-        return Ok(plastic::solve_plastic(
+        return Ok(march::solve(
             scene.law(),
             &scene.dimless(),
             v_in,
@@ -404,68 +397,6 @@ fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32
     walk_strokes(scene, v_in, max_reversals, stroke, forces)
 }
 
-/// The walk both exact solutions share: from h0 with KE_in on the loading
-/// branch, stroke after stroke. `stroke(branch, h, ke, h_m, stop)` says where
-/// the stroke from h with kinetic energy ke ends (`stop`: h0 on an outward
-/// stroke); at each root the stick rule takes `forces(h, h_m)` = (f_load - p,
-/// f_unload - p); h_m is the deepest root so far (the elastic-plastic laws'
-/// history, infinite before the first).
-fn walk_strokes(
-    scene: &Dimless,
-    v_in: f64,
-    max_reversals: u32,
-    mut stroke: impl FnMut(Branch, f64, f64, f64, Option<f64>) -> End,
-    forces: impl Fn(f64, f64) -> (f64, f64),
-) -> Run {
-    let (mut branch, mut h, mut ke) = (Branch::Load, scene.h0, 0.5 * v_in * v_in);
-    let (mut reversals, mut h_min, mut h_m) = (0, f64::NAN, f64::INFINITY);
-    let finish = |outcome, v_out: f64, h_min: f64, reversals, h_final| Run {
-        outcome,
-        v_out,
-        e: v_out / v_in,
-        h_min,
-        reversals,
-        h_final,
-        // the exact solution has no time: only the reversal limit captures it
-        limit: (outcome == Outcome::Captured).then_some(Limit::Reversals),
-        timing: None,
-    };
-    loop {
-        let stop = (branch == Branch::Unload).then_some(scene.h0);
-        match stroke(branch, h, ke, h_m, stop) {
-            End::Reached(ke_out) => {
-                return finish(
-                    Outcome::Rebound,
-                    (2.0 * ke_out).sqrt(),
-                    h_min,
-                    reversals,
-                    scene.h0,
-                );
-            }
-            End::Root(hr) => {
-                reversals += 1;
-                if reversals == 1 {
-                    h_min = hr;
-                }
-                h_m = h_m.min(hr);
-                let (f_load, f_unload) = forces(hr, h_m);
-                branch = if f_unload > 0.0 {
-                    Branch::Unload
-                } else if f_load < 0.0 {
-                    Branch::Load
-                } else {
-                    return finish(Outcome::Stuck, 0.0, h_min, reversals, hr);
-                };
-                if reversals >= max_reversals {
-                    return finish(Outcome::Captured, 0.0, h_min, reversals, hr);
-                }
-                h = hr;
-                ke = 0.0;
-            }
-        }
-    }
-}
-
+mod march;
 mod pieces;
-mod plastic;
-use pieces::*;
+mod walk;

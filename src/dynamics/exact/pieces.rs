@@ -1,6 +1,9 @@
 //! Bounds on one table piece of the potential, and what they decide.
 
-use super::*;
+use crate::numerics::chebyshev::{ChebyshevTable, MAX_TERMS, Tail};
+
+/// Rounding margin of the coefficient bounds, relative to the scale of the piece.
+pub(super) const MARGIN: f64 = 1e-12;
 
 /// What the coefficients say about U on a stretch, s in [-1, 1]:
 /// U = c0 + c1 s + rest with |rest| <= tail.value and |d rest/ds| <= tail.slope.

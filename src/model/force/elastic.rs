@@ -24,7 +24,7 @@
 //! [`super::Energy`]. The law has no history and no rate: the exact engine
 //! uses its potentials.
 
-use super::{Branch, Contact, ExactMethod, Law};
+use super::law::{Branch, Contact, ExactMethod, Law};
 use crate::model::coefficients::Coefficients;
 use crate::model::gw::integrals as gw;
 use crate::model::gw::tables::{self as gw_tables, LoadUnload};

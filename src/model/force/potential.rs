@@ -9,8 +9,9 @@
 //! force tables, so the exact solution shares no table with the ODE); outside
 //! the tables and for the sphere, from the closed forms of [`Elastic`].
 
+use super::elastic::Elastic;
 use super::elastic::branch_table;
-use super::{Branch, Contact, Elastic};
+use super::law::{Branch, Contact};
 use crate::model::gw::tables::{self as gw_tables, LoadUnload};
 use crate::numerics::chebyshev::ChebyshevTable;
 use std::sync::Arc;

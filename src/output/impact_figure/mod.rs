@@ -21,36 +21,13 @@
 //! unchanged in the document.
 
 use super::plot::{Panel, Series, Style, render_svg};
-use crate::dynamics::{Impact, Limit, Outcome, Scene, TraceKind, TracePoint};
-use crate::error::{Error, Result};
-use crate::model::{Asperity, Branch, Contact};
-use crate::numerics::hermite::{Quintic, Sample};
-
-/// Traces longer than this many rows are decimated before drawing.
-pub const MAX_DRAWN: usize = 5000;
-
-/// Buckets of a decimated trace (each keeps at most 8 rows, events apart).
-const BUCKETS: usize = 500;
-
-/// Longest drawn piece of a step, as a fraction of the span of each quantity: about 7 px
-/// of a panel, long enough that plotters' rounding to whole pixels does not show as steps.
-const SEGMENT: f64 = 0.015;
+use crate::dynamics::{Impact, Outcome, Scene, TraceKind, TracePoint};
+use crate::error::Result;
+use crate::model::{Branch, Contact};
 
 /// Least distance between consecutive drawn points of the path, as a fraction of the
 /// spans of the panel's two axes (about 6 to 9 px).
 const MIN_GAP: f64 = 0.02;
-
-/// Most pieces one integrator step is drawn in.
-const MAX_PIECES: usize = 16;
-
-/// Samples of each branch of the force law.
-const LAW_SAMPLES: usize = 160;
-
-/// How far the law is drawn past the visited range of h, as a fraction of that range.
-const LAW_MARGIN: f64 = 0.05;
-
-/// Longest line of the title's second part, in characters.
-const DETAIL_WIDTH: usize = 120;
 
 /// Palette indices (the plot module's Tableau 10).
 mod colour {
@@ -68,24 +45,6 @@ mod colour {
     pub const EDGE: usize = 9;
     /// the end (rebound, stuck, captured): red
     pub const END: usize = 3;
-}
-
-/// One drawn state in SI units: time \[s\], gap \[m\], speed [m/s], force \[N\].
-#[derive(Debug, Clone, Copy)]
-struct Row {
-    t: f64,
-    d: f64,
-    v: f64,
-    f: f64,
-    branch: Branch,
-    kind: TraceKind,
-}
-
-/// A unit of display: its size in SI and its name.
-#[derive(Debug, Clone)]
-struct Unit {
-    size: f64,
-    name: String,
 }
 
 /// The units and labels shared by the panels.
@@ -338,9 +297,10 @@ fn line(label: &str, points: Vec<(f64, f64)>, style: Style, colour: usize) -> Se
     }
 }
 
-mod trace;
-use trace::*;
 mod title;
-use title::*;
+mod trace;
+use title::{title, with_title};
+pub use trace::MAX_DRAWN;
+use trace::{Row, Unit, decimate, law_curves, prefixed, rows, significant, visited};
 #[cfg(test)]
 mod tests;

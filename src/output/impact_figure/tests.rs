@@ -1,5 +1,8 @@
 //! Tests of the impact figure.
+use super::title::*;
+use super::trace::*;
 use super::*;
+use crate::numerics::hermite::Sample;
 
 /// A synthetic trace of `n` steps: h and v oscillate, with an event every 1000 rows.
 fn trace(n: usize) -> Vec<TracePoint> {

@@ -1,6 +1,12 @@
 //! The figure's headline and detail lines.
 
-use super::*;
+use super::trace::{quantity, significant};
+use crate::dynamics::{Impact, Limit, Outcome, Scene};
+use crate::error::{Error, Result};
+use crate::model::{Asperity, Branch, Contact};
+
+/// Longest line of the title's second part, in characters.
+pub(super) const DETAIL_WIDTH: usize = 120;
 
 /// The title: a headline (surface, speed, outcome, e), then the details that apply.
 pub(super) fn title(scene: &Scene, impact: &Impact) -> Vec<String> {

@@ -1,6 +1,45 @@
 //! The rows of a trace drawn: decimation, the law's curves, units.
 
-use super::*;
+use crate::dynamics::{Impact, Scene, TraceKind, TracePoint};
+use crate::model::Branch;
+use crate::numerics::hermite::{Quintic, Sample};
+
+/// Traces longer than this many rows are decimated before drawing.
+pub const MAX_DRAWN: usize = 5000;
+
+/// Buckets of a decimated trace (each keeps at most 8 rows, events apart).
+pub(super) const BUCKETS: usize = 500;
+
+/// Longest drawn piece of a step, as a fraction of the span of each quantity: about 7 px
+/// of a panel, long enough that plotters' rounding to whole pixels does not show as steps.
+pub(super) const SEGMENT: f64 = 0.015;
+
+/// Most pieces one integrator step is drawn in.
+pub(super) const MAX_PIECES: usize = 16;
+
+/// Samples of each branch of the force law.
+pub(super) const LAW_SAMPLES: usize = 160;
+
+/// How far the law is drawn past the visited range of h, as a fraction of that range.
+pub(super) const LAW_MARGIN: f64 = 0.05;
+
+/// One drawn state in SI units: time \[s\], gap \[m\], speed [m/s], force \[N\].
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Row {
+    pub(super) t: f64,
+    pub(super) d: f64,
+    pub(super) v: f64,
+    pub(super) f: f64,
+    pub(super) branch: Branch,
+    pub(super) kind: TraceKind,
+}
+
+/// A unit of display: its size in SI and its name.
+#[derive(Debug, Clone)]
+pub(super) struct Unit {
+    pub(super) size: f64,
+    pub(super) name: String,
+}
 
 /// Indices of the rows drawn: all of a short trace; of a long one, every event row and per
 /// bucket the first, the last and the extremes of gap, speed and force.

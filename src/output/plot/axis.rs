@@ -1,6 +1,5 @@
 //! One axis of a panel: its range, ticks and tick labels.
 
-use super::usable_value;
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, ValueFormatter};
 use plotters::prelude::*;
 use std::ops::Range;
@@ -210,4 +209,9 @@ fn trim_fraction(s: &str) -> &str {
     } else {
         s
     }
+}
+
+/// True if the value can be placed on an axis of the given scale.
+pub(super) fn usable_value(v: f64, log: bool) -> bool {
+    v.is_finite() && (!log || v > 0.0)
 }

@@ -1,6 +1,6 @@
 //! Tests of the SVG charts and their axes.
-use super::axis::{LOG_MAJOR, LOG_MINOR, tick_label};
 use super::*;
+use crate::output::plot::axis::{LOG_MAJOR, LOG_MINOR, tick_label};
 
 /// The contents of the SVG `<text>` elements, trimmed.
 fn texts(svg: &str) -> Vec<String> {

@@ -1,6 +1,9 @@
 //! The rows of map files (`gwimpact map`, `merge`).
 
-use super::*;
+use super::scene::{SceneColumns, SolverColumns};
+use super::threshold::ThresholdColumns;
+use crate::output::csv::Sci;
+use serde::Serialize;
 
 /// The two parameter columns that open a map row, named after the
 /// parameters (e.g. `sigma,gamma`), in exponent form.
@@ -119,7 +122,7 @@ pub fn map_header(spec: &crate::studies::map::MapSpec) -> crate::error::Result<S
         velocity: spec.velocity,
         result: Err(String::new()),
     };
-    let bytes = crate::output::csv_bytes(&[map_row(spec, &sample)])?;
+    let bytes = crate::output::csv::csv_bytes(&[map_row(spec, &sample)])?;
     let text = String::from_utf8_lossy(&bytes);
     Ok(text.lines().next().unwrap_or("").to_string())
 }
@@ -132,6 +135,6 @@ pub fn map_file_bytes(
 ) -> crate::error::Result<Vec<u8>> {
     let rows: Vec<MapRow> = points.iter().map(|p| map_row(spec, p)).collect();
     let mut bytes = spec.head(crate::studies::map::Shard::ALL).into_bytes();
-    bytes.extend(crate::output::csv_bytes(&rows)?);
+    bytes.extend(crate::output::csv::csv_bytes(&rows)?);
     Ok(bytes)
 }

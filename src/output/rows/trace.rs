@@ -1,7 +1,9 @@
 //! The rows of `simulate --trace`: one per accepted step and located event.
 
-use super::*;
+use crate::dynamics::{Scene, TracePoint};
+use crate::model::Branch;
 use crate::model::ExactMethod;
+use serde::Serialize;
 
 /// One row of a trace.
 #[derive(Debug, Clone, Serialize)]

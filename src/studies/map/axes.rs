@@ -1,6 +1,11 @@
 //! Map parameters, axes, the quantity, shards and the grid of points.
 
-use super::*;
+use crate::dynamics::scene::{check_input, check_speed};
+use crate::dynamics::{SceneOptions, SceneSpec};
+use crate::error::{Error, Param, Result, in_range, one_line, show};
+use crate::model::Surface;
+use crate::model::surface::{SURFACE_RANGES, column_param};
+use crate::studies::sweep::MAX_POINTS;
 
 /// The surface columns a map can vary (`t`, listed but not used by the model, is not one).
 pub const SURFACE_PARAMS: [&str; 8] = ["eta", "R", "sigma", "gamma", "K", "Y", "eps", "nu"];

@@ -1,6 +1,9 @@
 //! Map files: the grid of results, reading a file back, resume and merge.
 
-use super::*;
+use super::axes::*;
+use super::spec::*;
+use crate::error::{Error, Param, Result, one_line};
+use std::collections::HashMap;
 
 /// A map's values on its grid, for a figure.
 #[derive(Debug, Clone, PartialEq)]
@@ -402,4 +405,91 @@ impl MapFile {
             .filter(|&i| shard.contains(i) && !seen[i])
             .collect())
     }
+}
+
+/// Checks that every row belongs to `shard` and appears once (over all files
+/// seen so far: `seen`, `first` holds where each point was first seen).
+pub(super) fn check_rows(
+    file: &str,
+    rows: &[MapRecord],
+    shard: Shard,
+    seen: &mut [bool],
+    first: &mut HashMap<usize, (String, u64)>,
+) -> Result<()> {
+    for r in rows {
+        if !shard.contains(r.index) {
+            return Err(file_error(
+                file,
+                r.line,
+                format!(
+                    "point {} belongs to shard {}/{}, not to this file's shard {shard}",
+                    r.index,
+                    r.index % shard.n,
+                    shard.n
+                ),
+            ));
+        }
+        if seen[r.index] {
+            let at = first
+                .get(&r.index)
+                .map_or(String::new(), |(f, l)| format!(" (first at {f}:{l})"));
+            return Err(file_error(
+                file,
+                r.line,
+                format!("point {} appears twice{at}", r.index),
+            ));
+        }
+        seen[r.index] = true;
+        first.insert(r.index, (file.to_string(), r.line));
+    }
+    Ok(())
+}
+
+/// "file has X where this run has Y": the first token where `a` and `b` differ,
+/// with the flag before it.
+pub fn first_difference(a: &str, b: &str) -> String {
+    let (ta, tb): (Vec<&str>, Vec<&str>) = (
+        a.split_whitespace().collect(),
+        b.split_whitespace().collect(),
+    );
+    let k = ta.iter().zip(&tb).take_while(|(x, y)| x == y).count();
+    let around = |t: &[&str]| -> String {
+        let from = if k > 0 && t.get(k - 1).is_some_and(|p| p.starts_with("--")) {
+            k - 1
+        } else {
+            k
+        };
+        let shown = t
+            .get(from..(k + 1).min(t.len()))
+            .map_or(String::new(), |s| s.join(" "));
+        if shown.is_empty() {
+            "nothing".into()
+        } else {
+            format!("'{}'", one_line(&shown))
+        }
+    };
+    format!(
+        "the file has {} where this run has {}",
+        around(&ta),
+        around(&tb)
+    )
+}
+
+/// Comment lines, header and rows as one file.
+pub(super) fn assemble<'a>(
+    head: impl Iterator<Item = &'a String>,
+    header: &str,
+    rows: &[&MapRecord],
+) -> Vec<u8> {
+    let mut out = String::new();
+    for l in head {
+        out.push_str(l);
+        out.push('\n');
+    }
+    out.push_str(header);
+    out.push('\n');
+    for r in rows {
+        out.push_str(&r.text);
+    }
+    out.into_bytes()
 }

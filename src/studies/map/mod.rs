@@ -27,17 +27,6 @@
 //! hold every point once, and puts the rows in canonical order, byte for byte as
 //! they were written, so a merged map equals the unsharded one.
 
-use super::Monitor;
-use super::sweep::MAX_POINTS;
-use super::threshold::{self, Termination, Threshold};
-use crate::dynamics::scene::{MAX_MAX_TIME, check_input, check_speed};
-use crate::dynamics::{Engine, Impact, Method, Scene, SceneOptions, SceneSpec, impact_by};
-use crate::error::{Error, Param, Result, in_range, one_line, positive, show};
-use crate::model::Surface;
-use crate::model::surface::{DEFAULT_NU, SURFACE_RANGES, column_param};
-use rayon::prelude::*;
-use std::collections::HashMap;
-
 mod axes;
 mod file;
 mod merge;

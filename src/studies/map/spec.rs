@@ -1,6 +1,15 @@
 //! What a map computes (MapSpec), its points, and the parallel loop over them.
 
-use super::*;
+use super::axes::*;
+use crate::dynamics::scene::{MAX_MAX_TIME, check_speed};
+use crate::dynamics::{Engine, Impact, Method, Scene, SceneOptions, SceneSpec, impact_by};
+use crate::error::{Error, Param, Result, in_range, positive, show};
+use crate::model::Surface;
+use crate::model::surface::DEFAULT_NU;
+use crate::studies::monitor::Monitor;
+use crate::studies::sweep::MAX_POINTS;
+use crate::studies::threshold::{self, Termination, Threshold};
+use rayon::prelude::*;
 
 /// Everything a map is made of: the base scene and what varies.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,5 +1,7 @@
 //! Tests of the map library.
 use super::*;
+use crate::dynamics::{Engine, SceneOptions, SceneSpec};
+use crate::error::{Param, Result};
 use crate::input::builtin_surfaces;
 
 fn axis(text: &str) -> Result<MapAxis> {

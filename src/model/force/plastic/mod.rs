@@ -27,7 +27,8 @@ pub mod table;
 
 pub use correction::YIELD_TAIL;
 
-use super::{Branch, Contact, Elastic, ExactMethod, Law};
+use super::elastic::Elastic;
+use super::law::{Branch, Contact, ExactMethod, Law};
 use crate::model::coefficients::Coefficients;
 use crate::model::summit::Plastic;
 use crate::numerics::quadrature::graded;

@@ -1,7 +1,19 @@
 //! Labelled contour lines of a heat map.
 
-use super::*;
+use super::map::{Chart, HeatMap};
+use crate::error::Result;
+use crate::output::plot::axis::{Axis, usable_value};
+use crate::output::plot::panels::svg_error;
+use plotters::coord::Shift;
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::collections::HashMap;
+
+/// Polylines shorter than this (pixels) get no label; labels closer than
+/// `LABEL_GAP` to another are left out.
+const LABEL_MIN_LENGTH: f64 = 90.0;
+const LABEL_GAP: f64 = 60.0;
 
 /// An edge of the grid between two neighbouring points: horizontal (from
 /// point (i, j) to (i + 1, j)) or vertical (to (i, j + 1)).
@@ -92,7 +104,12 @@ pub(super) fn polylines(segs: &[(EdgeId, EdgeId)]) -> Vec<Vec<EdgeId>> {
 
 /// The contour lines at the colour bar's ticks, with a halo, each long one
 /// labelled at its middle.
-pub(super) fn draw_contours(chart: &mut Chart<'_, '_>, map: &HeatMap, z: &Axis) -> Result<()> {
+pub(super) fn draw_contours(
+    chart: &mut Chart<'_, '_>,
+    map: &HeatMap,
+    z: &Axis,
+    levels: &[f64],
+) -> Result<()> {
     let (nx, ny) = (map.xs.len(), map.ys.len());
     let f: Vec<f64> = map
         .z
@@ -110,7 +127,7 @@ pub(super) fn draw_contours(chart: &mut Chart<'_, '_>, map: &HeatMap, z: &Axis) 
     let py: Vec<f64> = map.ys.iter().map(|&v| plot(v, map.log_y)).collect();
     let unplot = |u: f64, log: bool| if log { 10f64.powf(u) } else { u };
     let mut labels: Vec<(f64, f64)> = Vec::new();
-    for tick in z_ticks(z) {
+    for &tick in levels {
         let level = z.plotted(tick);
         if level <= z.lo || level >= z.hi {
             continue;

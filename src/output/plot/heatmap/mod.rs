@@ -13,43 +13,16 @@
 //! ```
 //! Text stays SVG `<text>` (no fonts needed), as in the line charts.
 
-use super::axis::Axis;
-use super::{svg_error, usable_value};
+use super::axis::{Axis, usable_value};
+use super::panels::svg_error;
 use crate::error::{Error, Result};
+use map::Chart;
+pub use map::HeatMap;
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-
-/// A grid of values to draw as a heat map.
-#[derive(Debug, Clone, Default)]
-pub struct HeatMap {
-    /// title above the map
-    pub title: String,
-    /// x axis label, with its unit
-    pub x_label: String,
-    /// y axis label, with its unit
-    pub y_label: String,
-    /// colour bar label, with its unit
-    pub z_label: String,
-    /// x values of the grid, increasing
-    pub xs: Vec<f64>,
-    /// y values of the grid, increasing
-    pub ys: Vec<f64>,
-    /// logarithmic x axis
-    pub log_x: bool,
-    /// logarithmic y axis
-    pub log_y: bool,
-    /// one value per grid point, x fastest; a non-finite value is drawn grey
-    pub z: Vec<f64>,
-    /// labelled contour lines at the colour bar's ticks
-    pub contours: bool,
-    /// a point to mark (x, y, label); with one coordinate only, a dashed line
-    pub marker: (Option<f64>, Option<f64>, String),
-    /// a line of text under the map (e.g. what grey means)
-    pub note: String,
-}
 
 /// Size of the whole figure in pixels.
 const SIZE: (u32, u32) = (860, 660);
@@ -63,10 +36,6 @@ const NO_VALUE: RGBColor = RGBColor(200, 200, 200);
 const LEVELS: usize = 256;
 /// Most labelled ticks on the colour bar (and so contour levels).
 const Z_TICKS: usize = 9;
-/// Polylines shorter than this (pixels) get no label; labels closer than
-/// `LABEL_GAP` to another are left out.
-const LABEL_MIN_LENGTH: f64 = 90.0;
-const LABEL_GAP: f64 = 60.0;
 
 /// The viridis colour map (matplotlib's), at 9 anchors.
 const VIRIDIS: [(u8, u8, u8); 9] = [
@@ -241,14 +210,11 @@ fn draw_map(
         .map_err(svg_error)?;
     draw_cells(&mut chart, map, &x, &y, &z)?;
     if map.contours {
-        draw_contours(&mut chart, map, &z)?;
+        draw_contours(&mut chart, map, &z, &z_ticks(&z))?;
     }
     draw_marker(&mut chart, map, &x, &y)?;
     Ok(chart.plotting_area().get_pixel_range().1)
 }
-
-/// A chart of the heat map, on its two axes.
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<Axis, Axis>>;
 
 /// The cells, one rectangle per run of equal colour along x, in pixels, each
 /// overlapping its right and upper neighbours by a pixel (so that no seam of
@@ -398,6 +364,7 @@ fn draw_bar(
 }
 
 mod contours;
-use contours::*;
+mod map;
+use contours::{boxed_text, draw_contours, text_box};
 #[cfg(test)]
 mod tests;

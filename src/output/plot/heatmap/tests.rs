@@ -1,4 +1,5 @@
 //! Tests of the heat map.
+use super::contours::{polylines, segments};
 use super::*;
 
 #[test]

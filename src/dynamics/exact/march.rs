@@ -1,4 +1,5 @@
-//! The exact energy solution with elastic-plastic asperities.
+//! The exact energy solution of a law whose force depends on the deepest
+//! approach (the elastic-plastic laws: [`ExactMethod::Strokes`](crate::model::ExactMethod)).
 //!
 //! Between two reversals the history is fixed (h_m, the deepest approach so
 //! far; on a stroke that goes deeper the force follows the virgin curve, which
@@ -19,7 +20,7 @@
 //! Nothing here shares the ODE's time stepping; the force law is shared
 //! (its correction is checked against adaptive quadrature on its own).
 
-use super::{End, walk_strokes};
+use super::walk::{End, walk_strokes};
 use crate::dynamics::run::Run;
 use crate::dynamics::scene::Dimless;
 use crate::model::{Branch, Law};
@@ -137,7 +138,7 @@ fn bisect(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool) -> f64 {
 }
 
 /// The exact solution of `law` (elastic-plastic) in dimensionless units.
-pub(super) fn solve_plastic(law: &dyn Law, scene: &Dimless, v_in: f64, max_reversals: u32) -> Run {
+pub(super) fn solve(law: &dyn Law, scene: &Dimless, v_in: f64, max_reversals: u32) -> Run {
     let p = scene.preload;
     let stroke = |branch, h, ke, h_m, stop| {
         let stroke = Stroke {

@@ -1,0 +1,101 @@
+//! The interface every law implements ([`Law`]), and the names it speaks in:
+//! the branch of the force law that acts, the contact geometry, and how the
+//! exact engine treats a law. (What a law provides: the documentation of
+//! [`super`].)
+
+use crate::model::coefficients::Coefficients;
+
+/// Which branch of the force law acts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Branch {
+    /// approaching (v < 0): f_load
+    Load,
+    /// separating (v > 0): f_unload = f_load - P
+    Unload,
+}
+
+impl std::fmt::Display for Branch {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Branch::Load => "load",
+            Branch::Unload => "unload",
+        })
+    }
+}
+
+/// The contact geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Contact {
+    /// Greenwood-Williamson ensemble of asperities.
+    Gw,
+    /// One smooth sphere of the surface's summit radius R.
+    Sphere,
+}
+
+impl std::fmt::Display for Contact {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Contact::Gw => "gw",
+            Contact::Sphere => "sphere",
+        })
+    }
+}
+
+/// How the exact energy solution treats a law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExactMethod {
+    /// No history and no rate: the potentials E_load, E_unload hold over the
+    /// whole run, and the engine reads its own tables of them
+    /// ([`Energy`], built from the GW integrals, not from the force tables).
+    Potentials,
+    /// The force depends on the deepest approach, which changes only at
+    /// reversals: each stroke has a potential, and the engine marches its work
+    /// integral, cut at the law's [`Law::kinks`].
+    Strokes,
+    /// The force depends on the speed: there is no potential, and the exact
+    /// engine refuses the scene.
+    Refused,
+}
+
+/// The force law of a scene (module documentation).
+pub trait Law: std::fmt::Debug + Send + Sync {
+    /// The contact geometry.
+    fn contact(&self) -> Contact;
+
+    /// The coefficients of the force's terms.
+    fn coefficients(&self) -> &Coefficients;
+
+    /// f(h, v; branch, deepest): the force at mean separation `h` moving at
+    /// `v` = dh/dtau on `branch`, after the deepest approach `deepest`
+    /// (`f64::INFINITY` before any contact; a law without history ignores it,
+    /// a rate-independent one ignores `v`).
+    fn force(&self, h: f64, v: f64, branch: Branch, deepest: f64) -> f64;
+
+    /// integral_a^b f(h, 0; branch, deepest) dh (a <= b) along a stroke that
+    /// follows the history `deepest`, or the virgin curve (deepest = h at
+    /// every h) for `None`: the work of the rate-free force.
+    fn work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> f64;
+
+    /// Where a step must end after the deepest approach `deepest`, because the
+    /// force has a kink or a jump there that the integrator would step over
+    /// (the sphere's contact edge); `None` where the force is smooth enough.
+    fn edge(&self, _deepest: f64) -> Option<f64> {
+        None
+    }
+
+    /// Every point where the force is not smooth in h after the deepest
+    /// approach `deepest` (`f64::INFINITY` before contact), where the exact
+    /// march cuts its steps.
+    fn kinks(&self, _deepest: f64) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// How the exact engine solves an impact under this law.
+    fn exact(&self) -> ExactMethod;
+
+    /// True when summits yield: the force depends on the deepest approach and
+    /// the first bounce's plastic work is reported.
+    fn yields(&self) -> bool {
+        false
+    }
+}

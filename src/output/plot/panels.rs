@@ -1,0 +1,340 @@
+//! Panels of line charts drawn into one SVG document (module documentation:
+//! [`super`]).
+
+use std::ops::Range;
+
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+
+use crate::error::{Error, Param, Result};
+
+use super::axis::{Axis, usable_value};
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Style {
+    /// A solid line through the points.
+    Line,
+    /// A dashed line through the points.
+    Dashed,
+    /// A dot at each point.
+    Points,
+    /// A solid line with a dot at each point.
+    LinePoints,
+}
+
+/// One data series of a panel.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend text; an empty label leaves the series out of the legend.
+    pub label: String,
+    /// The `(x, y)` points, drawn in this order.
+    pub points: Vec<(f64, f64)>,
+    /// How the points are drawn.
+    pub style: Style,
+    /// Palette index; `None` takes the series' own index in its panel.
+    pub colour: Option<usize>,
+}
+
+/// One chart of the grid.
+#[derive(Debug, Clone, Default)]
+pub struct Panel {
+    /// title above the chart
+    pub title: String,
+    /// x axis label, with its unit
+    pub x_label: String,
+    /// y axis label, with its unit
+    pub y_label: String,
+    /// the data
+    pub series: Vec<Series>,
+    /// logarithmic x axis
+    pub log_x: bool,
+    /// logarithmic y axis
+    pub log_y: bool,
+    /// vertical marker lines at x with a short label (e.g. a sticking threshold)
+    pub markers: Vec<(f64, String)>,
+    /// short text labels at data points (x, y), e.g. the tolerance of each point
+    pub notes: Vec<(f64, f64, String)>,
+}
+
+/// Size of one panel in pixels.
+const PANEL_SIZE: (u32, u32) = (560, 420);
+
+/// Series colours, picked by series index (the "Tableau 10" palette).
+const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
+/// Most tick labels on the x and y axes.
+const TICKS: (usize, usize) = (7, 10);
+
+/// Dash and gap lengths of dashed lines, in pixels.
+const DASH: (u32, u32) = (8, 5);
+
+/// Radius of a point, in pixels.
+const POINT_RADIUS: u32 = 3;
+
+/// Length of a legend line, in pixels.
+const LEGEND_LINE: i32 = 24;
+
+/// Renders the panels in a grid with `columns` columns into an SVG document string.
+///
+/// Each panel is 560 x 420 px; the grid has as many rows as needed, and with fewer panels
+/// than `columns` it is only as wide as the panels. No panels give a blank panel-sized
+/// document.
+///
+/// Fails with [`Error::InvalidParameter`] for zero columns or a grid too large for `u32`
+/// pixel sizes, and with [`Error::Render`] if plotters fails to draw.
+pub fn render_svg(panels: &[Panel], columns: usize) -> Result<String> {
+    if columns == 0 {
+        return Err(Error::invalid(
+            Param::Columns,
+            columns,
+            "must be at least 1",
+        ));
+    }
+    let columns = columns.min(panels.len()).max(1);
+    let rows = panels.len().div_ceil(columns).max(1);
+    let pixels = |count: usize, each: u32| u32::try_from(count).ok()?.checked_mul(each);
+    let size = pixels(columns, PANEL_SIZE.0)
+        .zip(pixels(rows, PANEL_SIZE.1))
+        .ok_or_else(|| Error::invalid(Param::Panels, panels.len(), "too many for one SVG"))?;
+
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(svg_error)?;
+        for (area, panel) in root.split_evenly((rows, columns)).iter().zip(panels) {
+            draw_panel(area, panel)?;
+        }
+        root.present().map_err(svg_error)?;
+    }
+    Ok(svg)
+}
+
+/// Maps a plotters error to the library's error.
+pub(super) fn svg_error(e: impl std::fmt::Display) -> Error {
+    Error::Render {
+        message: e.to_string(),
+    }
+}
+
+/// Draws the frame, axes, series, markers and legend of one panel.
+fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Result<()> {
+    let points: Vec<(f64, f64)> = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().copied())
+        .filter(|&p| usable(p, panel.log_x, panel.log_y))
+        .collect();
+    let marker_xs = panel.markers.iter().map(|m| m.0);
+    let x = Axis::fit(points.iter().map(|p| p.0).chain(marker_xs), panel.log_x);
+    let y = Axis::fit(points.iter().map(|p| p.1), panel.log_y);
+    let legend_corner = emptiest_corner(&points, &x, &y);
+
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(75);
+    if !panel.title.is_empty() {
+        builder.caption(&panel.title, ("sans-serif", 20));
+    }
+    let mut chart = builder.build_cartesian_2d(x, y).map_err(svg_error)?;
+
+    let mut mesh = chart.configure_mesh();
+    mesh.x_labels(TICKS.0)
+        .y_labels(TICKS.1)
+        .light_line_style(RGBColor(235, 235, 235))
+        .label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 15));
+    if !panel.x_label.is_empty() {
+        mesh.x_desc(&panel.x_label);
+    }
+    if !panel.y_label.is_empty() {
+        mesh.y_desc(&panel.y_label);
+    }
+    mesh.draw().map_err(svg_error)?;
+
+    for (index, series) in panel.series.iter().enumerate() {
+        draw_series(&mut chart, index, series)?;
+    }
+    draw_markers(&mut chart, panel)?;
+    draw_notes(&mut chart, panel)?;
+
+    if panel.series.iter().any(|s| !s.label.is_empty()) {
+        chart
+            .configure_series_labels()
+            .position(legend_corner)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.5))
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(svg_error)?;
+    }
+    Ok(())
+}
+
+/// The corner of the plot with the fewest data points (the upper right on a tie),
+/// where the legend hides the least: each corner region is 45 % of either axis.
+fn emptiest_corner(points: &[(f64, f64)], x: &Axis, y: &Axis) -> SeriesLabelPosition {
+    let frac = |a: &Axis, v: f64| (a.plotted(v) - a.lo) / (a.hi - a.lo);
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let count = |right: bool, upper: bool| {
+        points
+            .iter()
+            .filter(|&&(px, py)| {
+                let (fx, fy) = (frac(x, px), frac(y, py));
+                (if right { fx > 0.55 } else { fx < 0.45 })
+                    && (if upper { fy > 0.55 } else { fy < 0.45 })
+            })
+            .count()
+    };
+    let mut best = (SeriesLabelPosition::UpperRight, usize::MAX);
+    for (pos, right, upper) in corners {
+        let n = count(right, upper);
+        if n < best.1 {
+            best = (pos, n);
+        }
+    }
+    best.0
+}
+
+/// A chart of one panel, on its two axes.
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<Axis, Axis>>;
+
+/// Draws one series in its style and the colour of its index (or its own), and registers its legend
+/// entry.
+fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Series) -> Result<()> {
+    let colour = PALETTE[series.colour.unwrap_or(index) % PALETTE.len()];
+    let line = colour.stroke_width(2);
+    let dot = colour.filled();
+    let axes = chart.as_coord_spec();
+    let (log_x, log_y) = (axes.x_spec().log, axes.y_spec().log);
+    let points = series
+        .points
+        .iter()
+        .copied()
+        .filter(|&p| usable(p, log_x, log_y));
+    let runs = runs(&series.points, log_x, log_y);
+
+    let entry = match series.style {
+        Style::Line | Style::LinePoints => {
+            chart.draw_series(runs.into_iter().map(|run| PathElement::new(run, line)))
+        }
+        Style::Dashed => chart.draw_series(
+            runs.into_iter()
+                .map(|run| DashedPathElement::new(run, DASH.0, DASH.1, line)),
+        ),
+        Style::Points => {
+            chart.draw_series(points.clone().map(|p| Circle::new(p, POINT_RADIUS, dot)))
+        }
+    }
+    .map_err(svg_error)?;
+
+    if !series.label.is_empty() {
+        entry.label(&series.label);
+        let end = |(x, y): (i32, i32)| (x + LEGEND_LINE, y);
+        match series.style {
+            Style::Line => {
+                entry.legend(move |p| PathElement::new(vec![p, end(p)], line));
+            }
+            Style::Dashed => {
+                entry
+                    .legend(move |p| DashedPathElement::new(vec![p, end(p)], DASH.0, DASH.1, line));
+            }
+            Style::Points => {
+                entry
+                    .legend(move |(x, y)| Circle::new((x + LEGEND_LINE / 2, y), POINT_RADIUS, dot));
+            }
+            Style::LinePoints => {
+                entry.legend(move |p| {
+                    EmptyElement::at(p)
+                        + PathElement::new(vec![(0, 0), (LEGEND_LINE, 0)], line)
+                        + Circle::new((LEGEND_LINE / 2, 0), POINT_RADIUS, dot)
+                });
+            }
+        }
+    }
+
+    if series.style == Style::LinePoints {
+        chart
+            .draw_series(points.map(|p| Circle::new(p, POINT_RADIUS, dot)))
+            .map_err(svg_error)?;
+    }
+    Ok(())
+}
+
+/// Draws each usable marker as a vertical dashed line over the full height, labelled at
+/// its top.
+fn draw_markers<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, panel: &Panel) -> Result<()> {
+    let Range { start, end } = chart.y_range();
+    let style = BLACK.mix(0.7).stroke_width(1);
+    for (x, label) in panel
+        .markers
+        .iter()
+        .filter(|m| usable_value(m.0, panel.log_x))
+    {
+        chart
+            .draw_series(std::iter::once(DashedPathElement::new(
+                vec![(*x, start), (*x, end)],
+                DASH.0,
+                DASH.1,
+                style,
+            )))
+            .map_err(svg_error)?;
+        if !label.is_empty() {
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((*x, end))
+                        + Text::new(label.clone(), (4, 4), ("sans-serif", 13)),
+                ))
+                .map_err(svg_error)?;
+        }
+    }
+    Ok(())
+}
+
+fn draw_notes<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, panel: &Panel) -> Result<()> {
+    let usable = |p: &&(f64, f64, String)| usable((p.0, p.1), panel.log_x, panel.log_y);
+    chart
+        .draw_series(panel.notes.iter().filter(usable).map(|(x, y, text)| {
+            EmptyElement::at((*x, *y)) + Text::new(text.clone(), (5, -12), ("sans-serif", 11))
+        }))
+        .map_err(svg_error)?;
+    Ok(())
+}
+
+/// True if the point can be placed on axes of the given scales.
+fn usable(p: (f64, f64), log_x: bool, log_y: bool) -> bool {
+    usable_value(p.0, log_x) && usable_value(p.1, log_y)
+}
+
+/// Splits the points into runs of consecutive usable points, so that a line is broken
+/// where a point cannot be drawn rather than bridging it.
+fn runs(points: &[(f64, f64)], log_x: bool, log_y: bool) -> Vec<Vec<(f64, f64)>> {
+    points
+        .split(|&p| !usable(p, log_x, log_y))
+        .filter(|run| !run.is_empty())
+        .map(<[_]>::to_vec)
+        .collect()
+}
+
+#[cfg(test)]
+#[path = "tests.rs"]
+mod tests;

@@ -1,0 +1,102 @@
+//! The columns that say what a scene is, beside every row of its results.
+
+use crate::dynamics::{Method, Scene, SceneSpec, SolverSettings};
+use crate::model::Contact;
+use serde::Serialize;
+
+/// What a scene is, beside every row of its results.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SceneColumns {
+    /// the scene's name in the scenes table (empty for a scene given by flags)
+    pub scene: String,
+    /// gw or sphere
+    pub contact: String,
+    /// elastic, kogut-etsion or thornton
+    pub asperity: String,
+    /// adhesion and pull-off on
+    pub adhesion: bool,
+    /// slider mass \[kg\]
+    pub mass: f64,
+    /// nominal contact area [m^2] (GW only; empty for the sphere)
+    pub area: Option<f64>,
+    /// start gap d0 \[m\]
+    pub start_gap: f64,
+    /// viscous damping c [N s/m]; empty when the term is absent
+    pub damping: Option<f64>,
+    /// constant force towards the disk \[N\]; empty when absent
+    pub preload: Option<f64>,
+    /// simulated-time limit \[s\]
+    pub max_time: f64,
+    /// reversal limit
+    pub max_reversals: u32,
+}
+
+impl SceneColumns {
+    /// The columns of `scene`, named `name` (empty for a scene given by flags).
+    pub fn new(name: &str, scene: &Scene) -> SceneColumns {
+        SceneColumns::of(name, scene.spec(), scene.max_time())
+    }
+
+    /// The columns of the inputs `spec` with the time limit `max_time` [s]
+    /// (NaN where the scene is invalid and has none), named `name`.
+    pub fn of(name: &str, spec: &SceneSpec, max_time: f64) -> SceneColumns {
+        SceneColumns {
+            scene: name.to_string(),
+            contact: spec.contact.to_string(),
+            asperity: spec.asperity.to_string(),
+            adhesion: spec.adhesion,
+            mass: spec.mass,
+            area: (spec.contact == Contact::Gw).then_some(spec.area),
+            start_gap: spec.start_gap,
+            damping: spec.terms.damping,
+            preload: spec.terms.preload,
+            max_time,
+            max_reversals: spec.max_reversals,
+        }
+    }
+}
+
+/// The integrator a row was computed with.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SolverColumns {
+    /// dopri5, dop853 or rk4
+    pub solver: String,
+    /// relative tolerance (adaptive methods)
+    pub rtol: f64,
+    /// absolute tolerance, dimensionless (adaptive methods)
+    pub atol: f64,
+    /// fixed step \[t_s\] (rk4; empty otherwise)
+    pub step: Option<f64>,
+}
+
+impl SolverColumns {
+    /// The integrator settings of `scene`.
+    pub fn new(scene: &Scene) -> SolverColumns {
+        SolverColumns::of(&scene.spec().solver)
+    }
+
+    /// The columns of the settings `s`.
+    pub fn of(s: &SolverSettings) -> SolverColumns {
+        SolverColumns {
+            solver: s.method.to_string(),
+            rtol: s.rtol,
+            atol: s.atol,
+            step: (s.method == Method::Rk4).then_some(s.step),
+        }
+    }
+}
+
+/// A row of a scene's results with the scene's columns beside it.
+pub type WithScene<T> = (T, SceneColumns, SolverColumns);
+
+/// `rows` of scene `scene` (named `name`), each with the scene's columns.
+pub fn with_scene<T>(
+    name: &str,
+    scene: &Scene,
+    rows: impl IntoIterator<Item = T>,
+) -> Vec<WithScene<T>> {
+    let (sc, so) = (SceneColumns::new(name, scene), SolverColumns::new(scene));
+    rows.into_iter()
+        .map(|r| (r, sc.clone(), so.clone()))
+        .collect()
+}
