@@ -9,27 +9,66 @@
 //! # The chain, and where each link lives
 //!
 //! ```text
-//! surfaces  Surface (eta, R, sigma, gamma, K, Y, eps) -> groups A0, B0, R0, eps0     model/surface.rs, input/surfaces.rs
-//! force     f_load(h) = A0 R0^-1/2 I_1.5(h) - (8/3) pi A0 B0 G(h)                     model/force.rs, gw.rs
-//!           f_unload(h) = f_load(h) - 2 pi A0 B0 I_0(h)   (tables: model/gw_tables.rs, chebyshev.rs)
-//!           elastic-plastic asperities: f(h, branch; h_m), h_m the deepest approach  model/plastic.rs, plastic_force.rs
-//! scene     Scene::new(surface, SceneSpec) validates once and owns the ForceLaw      dynamics/scene.rs
-//!           h'' = f(h, branch) - p - c_d h'   in tau = t / t_s, h = d / sigma
-//! impact    impact(&scene, v_in, trace) -> Impact: outcome, e = V_out/V_in,          dynamics/impact.rs, strokes.rs
-//!           e_energy = sqrt(W_r/W_d), the paper's e_paper = W_r*/W_d*
-//!           exact(&scene, v_in) -> ExactRun: the same from the potentials            dynamics/exact.rs
-//! studies   sweep, threshold (v_c), work-precision, the main job                     studies/
-//! outputs   CSV rows, atomic files, SVG figures, summary.md                          output/
+//! surfaces  Surface (eta, R, sigma, gamma, K, Y, eps, nu) -> groups A0, B0, R0, eps0   model/surface.rs, input/surfaces.rs
+//! summit    Hertz P = d^1.5, the LJ adhesion g(u), elastic-plastic summits            model/summit/
+//! force     f(h, v; branch, h_m), a Law: f_load = A0 R0^-1/2 I_1.5 - (8/3) pi A0 B0 G,  model/force/, model/gw/
+//!           f_unload = f_load - 2 pi A0 B0 I_0 (elastic); plastic: + the yielded summits' correction
+//! scene     SceneOptions -> SceneSpec -> Scene::new validates once, owns the Law        dynamics/options.rs, scene.rs
+//!           h'' = f(h, h'; branch, h_m) - p - c_d h'   in tau = t / t_s, h = d / sigma
+//! impact    Run: the ODE (strokes, reversals, the stick rule) or the exact energy       dynamics/strokes.rs, exact/
+//!           solution; Impact::of: e = V_out/V_in, e_energy = sqrt(W_r/W_d), e_paper    dynamics/impact.rs
+//! studies   sweep, threshold (v_c), map, work-precision, the main job                   studies/
+//! outputs   CSV rows, atomic files, SVG figures, tables, summary.md                     output/
 //! ```
 //!
-//! # Modules
+//! # Architecture
 //!
-//! - [`model`]: what a surface is and the force it puts on the slider (dimensionless).
-//! - [`dynamics`]: the validated scene, the integrator and one impact.
-//! - [`studies`]: many impacts (sweeps, thresholds, work-precision, the main job).
-//! - [`input`]: the surfaces and scenes CSV tables.
-//! - [`output`]: CSV rows, files, figures, tables, the summary.
-//! - [`error`]: the one error type; parameters named physically, rendered as flags by the CLI.
+//! One library and a thin binary (`main.rs`, `cmd/`: flags in, files out). The
+//! folders follow the chain; each imports only the folders above it in this
+//! list (and `error.rs`, shared by all), and no file imports another through a
+//! parent's `mod.rs` or in a circle:
+//!
+//! ```text
+//! numerics/     tools that know no physics
+//!   quadrature.rs, chebyshev.rs, hermite.rs, roots.rs   Gauss-Legendre; piecewise Chebyshev tables;
+//!                                                       the quintic Hermite of a step; Illinois roots
+//! model/        what a surface is and the force it puts on the slider (dimensionless)
+//!   surface.rs        Surface: raw inputs, validation, groups
+//!   summit/           one summit: adhesion.rs (g, Gam, Lam), plastic.rs (Kogut-Etsion, Thornton)
+//!   coefficients.rs   the force's three terms: Hertz, adhesion, pull-off
+//!   gw/               the GW integrals: integrals.rs (I_n, G, Psi), tables.rs (their Chebyshev tables),
+//!                     generated/universal.rs (stored node values, made by examples/universal_nodes.rs)
+//!   force/            the force on the slider: law.rs (the Law interface, Branch, Contact,
+//!                     ExactMethod), elastic.rs, plastic/ (mod.rs, correction.rs, table.rs),
+//!                     potential.rs (the elastic potentials of the exact engine); mod.rs chooses a law
+//!   quasi_static.rs   the paper's works W_d*, W_l*, W_r*, e_paper, W_p*
+//!   validity.rs       the CEB yield check
+//! dynamics/     one impact
+//!   options.rs        SceneOptions: the inputs as front ends give them, the accuracy rule
+//!   scene.rs          SceneSpec (resolved inputs, their ranges) -> Scene (validated, its scales once)
+//!   solver.rs         Method and SolverSettings
+//!   run.rs            Run (both engines), Timing, Outcome, Limit, Stats, TracePoint
+//!   integrator.rs     the ode_solvers adapter: right-hand side, solout events, controller
+//!   events.rs         event location on a step: quintic bracket, Newton polish
+//!   strokes.rs        Simulator: strokes, reversals, the stick rule, contact time
+//!   exact/            the exact energy solution: mod.rs (potentials, table bounds), pieces.rs,
+//!                     walk.rs (stroke to stroke, the stick rule), march.rs (laws with history)
+//!   impact.rs         impact(), impact_by(), Engine; Impact::of(scene, v, run)
+//! input/        what the user gives: csv_table.rs (strict reader), surfaces.rs, scenes.rs (SceneRecord)
+//! studies/      many impacts
+//!   monitor.rs        Monitor: progress and cancellation
+//!   sweep.rs, threshold.rs, work_precision.rs, series.rs, claims.rs
+//!   map/              v_c or e over two parameters: axes.rs, spec.rs, file.rs (files, resume), merge.rs
+//!   plastic_comparison.rs, main_job.rs   the main job's studies
+//! output/       what gets written
+//!   csv.rs, files.rs  the CSV writer and number formats; atomic writes
+//!   rows/             one serde row per table, derived from the domain types: impact.rs, scene.rs,
+//!                     threshold.rs, tables.rs, map.rs, trace.rs
+//!   plot/             panels.rs (line charts), axis.rs, heatmap/ (mod.rs, map.rs, contours.rs)
+//!   figures.rs, impact_figure/ (mod.rs, trace.rs, title.rs)   the figures
+//!   text.rs, summary.rs, job.rs   terminal tables, summary.md, the main job's files
+//! ```
+//! (A module's unit tests, `tests.rs` or `mod tests`, may use all of it.)
 //!
 //! One impact of the default scene on the smooth HDI, checked against the exact
 //! energy solution, and its sticking threshold:

@@ -7,7 +7,7 @@
 //! e_paper  = W_r* / W_d* at h_min      (the paper's energy ratio; compare with e^2; Scene::e_paper)
 //! ```
 //! (docs/MODEL.md section 5.) W_d and W_r are quadratures of the force law as the
-//! integrator sees it ([`Law::work`](crate::model::Law::work): exact on the table's pieces).
+//! integrator sees it ([`Law::work`]: exact on the table's pieces).
 
 use super::run::{Limit, Outcome, Run, Stats, TracePoint};
 use super::scene::{Scene, check_speed};
@@ -47,7 +47,7 @@ pub struct Impact {
     /// summits past the yield interference at h_min
     pub yield_check: YieldCheck,
     /// the first bounce's losses \[J\] with elastic-plastic asperities:
-    /// (pull-off work, plastic work), see [`first_bounce_losses`]; `None` for
+    /// (pull-off work, plastic work), computed from the law's works; `None` for
     /// the elastic law (no plastic work)
     pub losses: Option<(f64, f64)>,
     /// the limit (reversals or time) that ended a captured run

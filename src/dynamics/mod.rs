@@ -1,11 +1,11 @@
 //! The dynamics: one impact of the slider on the surface.
 //!
 //! ```text
-//! SceneSpec (SI inputs) --Scene::new--> Scene (validated, owns its ForceLaw)   scene.rs, solver.rs
-//! impact(scene, v_in):  strokes on one branch each, reversals located,         impact.rs, strokes.rs
-//!                       the stick rule; ode_solvers behind an adapter          integrator.rs, events.rs, hermite.rs
-//! exact::solve(scene, v_in): the same impact from the potentials, no stepping  exact.rs
-//! Run: what either engine computed; Impact: its SI results and three CORs      run.rs, impact.rs
+//! SceneOptions --spec()--> SceneSpec --Scene::new--> Scene (validated, owns its Law)   options.rs, scene.rs, solver.rs
+//! impact(scene, v_in):  strokes on one branch each, reversals located,     impact.rs, strokes.rs,
+//!                       the stick rule; ode_solvers behind an adapter      integrator.rs, events.rs
+//! exact::solve(scene, v_in): the same impact from the potentials, no stepping   exact/
+//! Run: what either engine computed; Impact: its SI results and three CORs  run.rs, impact.rs
 //! ```
 
 mod events;

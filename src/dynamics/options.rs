@@ -108,7 +108,7 @@ pub struct SceneOptions {
     pub rtol: Option<f64>,
     /// absolute tolerance, dimensionless (absent: the accuracy's)
     pub atol: Option<f64>,
-    /// RK4 step [t_s]
+    /// RK4 step \[t_s\]
     pub step: Option<f64>,
     /// target |e - e_exact| (absent: [`DEFAULT_ACCURACY`])
     pub accuracy: Option<f64>,

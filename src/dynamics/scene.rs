@@ -325,13 +325,26 @@ impl Scales {
 impl Scene {
     /// Validates `spec` for `surface` and builds the force law (tables included).
     pub fn new(surface: &Surface, spec: &SceneSpec) -> Result<Scene> {
+        Scene::with_law(surface, spec, |elastic| {
+            law_of(spec.asperity, surface, elastic)
+        })
+    }
+
+    /// As [`Scene::new`], with the law that `law` makes from the scene's
+    /// elastic law (which it may wrap or ignore): a law of one's own, behind
+    /// the [`Law`] interface, runs through every engine and output.
+    pub fn with_law(
+        surface: &Surface,
+        spec: &SceneSpec,
+        law: impl FnOnce(Arc<Elastic>) -> Arc<dyn Law>,
+    ) -> Result<Scene> {
         spec.check(surface)?;
         let spec = SceneSpec {
             adhesion: spec.adhesion && surface.gamma > 0.0,
             ..spec.clone()
         };
         let elastic = Arc::new(Elastic::new(spec.contact, coefficients(surface, &spec)));
-        let law = law_of(spec.asperity, surface, elastic.clone());
+        let law = law(elastic.clone());
         let paper = (spec.contact == Contact::Gw && spec.adhesion)
             .then(|| Arc::new(PaperTable::new(surface.groups())));
         let scales = Scales::of(surface, &spec);

@@ -81,3 +81,19 @@ pub fn critical_interference(s: &Surface) -> f64 {
     let e_star = 0.75 * s.k;
     (std::f64::consts::PI * k_h * hardness / (2.0 * e_star)).powi(2) * s.r
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::summit::{Asperity, Plastic};
+
+    /// Kogut and Etsion's onset of yield is CEB's critical interference.
+    #[test]
+    fn the_onset_of_kogut_etsion_is_the_ceb_interference() {
+        let s = crate::model::summit::plastic::tests::smooth();
+        let ke = Plastic::new(Asperity::KogutEtsion, &s).unwrap();
+        let ceb = critical_interference(&s) / s.sigma;
+        assert!((ke.d_y / ceb - 1.0).abs() < 1e-14);
+        assert!(Plastic::new(Asperity::Elastic, &s).is_none());
+    }
+}

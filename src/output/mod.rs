@@ -1,14 +1,15 @@
 //! Outputs: CSV rows, atomic files, figures, tables and the main job's summary.
 //!
 //! ```text
-//! rows.rs     one serde struct per CSV table (impact, trace, threshold, curves, surfaces, ...)
-//! csv.rs      the one CSV writer, and the number formats of the columns
-//! files.rs    atomic writes (temporary sibling, then rename); stdout
-//! figures.rs  SVG figures of sweeps, curves and work-precision, drawn by plot/
-//! impact_figure.rs  the SVG figure of one impact: force against gap (the loop), gap, speed, force against time
-//! text.rs     terminal tables
-//! summary.rs  the main job's summary.md
-//! job.rs      every file of the main job, from its report
+//! rows/           one serde row per CSV table, derived from the domain types in one place
+//! csv.rs          the one CSV writer, and the number formats of the columns
+//! files.rs        atomic writes (temporary sibling, then rename); stdout
+//! figures.rs      SVG figures of sweeps, curves, work-precision, maps, drawn by plot/
+//! plot/           line-chart panels and heat maps (plotters, SVG)
+//! impact_figure/  the figure of one impact: force against gap (the loop), gap, speed, force against time
+//! text.rs         terminal tables
+//! summary.rs      the main job's summary.md
+//! job.rs          every file of the main job, from its report
 //! ```
 
 pub mod csv;

@@ -3,10 +3,12 @@
 //! ```text
 //! sweep(scene, speeds)          -> one Impact per speed, in parallel, in order      sweep.rs
 //! threshold(scene, bracket)     -> v_c, where the outcome turns to rebound          threshold.rs
-//! map::map_each(spec, points)   -> v_c or e over a grid of two parameters, sharded  map.rs
+//! map::map_each(spec, points)   -> v_c or e over a grid of two parameters, sharded  map/
 //! work_precision::measure       -> error against the exact solution vs run time     work_precision.rs
 //! SweepSeries, claims           -> what figures and the summary are made of         series.rs, claims.rs
-//! main_job::run(job)            -> every study of a scenes table, as one report     main_job.rs
+//! compare (plastic_comparison)  -> elastic against Kogut-Etsion on a rough surface  plastic_comparison.rs
+//! Job::run                      -> every study of a scenes table, as one report     main_job.rs
+//! Monitor                       -> where progress goes, and whether to stop         monitor.rs
 //! ```
 
 pub mod claims;

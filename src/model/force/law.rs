@@ -46,7 +46,7 @@ impl std::fmt::Display for Contact {
 pub enum ExactMethod {
     /// No history and no rate: the potentials E_load, E_unload hold over the
     /// whole run, and the engine reads its own tables of them
-    /// ([`Energy`], built from the GW integrals, not from the force tables).
+    /// ([`Energy`](super::Energy), built from the GW integrals, not from the force tables).
     Potentials,
     /// The force depends on the deepest approach, which changes only at
     /// reversals: each stroke has a potential, and the engine marches its work

@@ -169,12 +169,27 @@ pub fn pow15(x: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
-    use crate::input::builtin_surfaces;
+
+    /// The smooth HDI of Table 1.
+    pub(crate) fn smooth() -> Surface {
+        Surface {
+            name: "smooth".into(),
+            eta: 17.955e12,
+            r: 7.561e-6,
+            sigma: 0.246e-9,
+            gamma: 0.09,
+            k: 148.79e9,
+            y: 2.5e9,
+            eps: 4e-10,
+            t: 8e-10,
+            nu: 0.3,
+        }
+    }
 
     fn laws() -> [Plastic; 2] {
-        let s = &builtin_surfaces()[0];
+        let s = &smooth();
         [
             Plastic::new(Asperity::KogutEtsion, s).unwrap(),
             Plastic::new(Asperity::Thornton, s).unwrap(),
@@ -288,14 +303,5 @@ mod tests {
         let (p, a2) = th.virgin(6.0);
         assert!(close(p, 11.313708498984761) && close(a2, 6.0), "{p} {a2}");
         assert!(close(th.residual(6.0), 1.381197846482994));
-    }
-
-    #[test]
-    fn the_onset_matches_the_ceb_interference_for_kogut_etsion() {
-        let s = &builtin_surfaces()[0];
-        let ke = Plastic::new(Asperity::KogutEtsion, s).unwrap();
-        let ceb = crate::model::validity::critical_interference(s) / s.sigma;
-        assert!((ke.d_y / ceb - 1.0).abs() < 1e-14);
-        assert!(Plastic::new(Asperity::Elastic, s).is_none());
     }
 }

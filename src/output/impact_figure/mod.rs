@@ -68,7 +68,7 @@ struct Frame<'a> {
 /// scene's contact model (e_paper and summits past yield for GW only). An empty trace draws
 /// the law alone.
 ///
-/// Fails with [`Error::Render`] if the figure cannot be drawn.
+/// Fails with [`Error::Render`](crate::error::Error::Render) if the figure cannot be drawn.
 pub fn impact_figure(scene: &Scene, impact: &Impact, trace: &[TracePoint]) -> Result<String> {
     let rows = rows(scene, trace, &decimate(trace));
     let (lo, hi) = visited(scene, impact, trace);

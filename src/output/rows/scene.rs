@@ -37,7 +37,7 @@ impl SceneColumns {
         SceneColumns::of(name, scene.spec(), scene.max_time())
     }
 
-    /// The columns of the inputs `spec` with the time limit `max_time` [s]
+    /// The columns of the inputs `spec` with the time limit `max_time` \[s\]
     /// (NaN where the scene is invalid and has none), named `name`.
     pub fn of(name: &str, spec: &SceneSpec, max_time: f64) -> SceneColumns {
         SceneColumns {

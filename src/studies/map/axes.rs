@@ -83,7 +83,7 @@ impl MapParam {
     }
 
     /// Checks `v` against the parameter's own range (the surfaces table's
-    /// [`SURFACE_RANGES`], the scene's [`RANGES`], (0, 1000] m/s for a speed).
+    /// [`SURFACE_RANGES`], the scene's [`RANGES`](crate::dynamics::scene::RANGES), (0, 1000] m/s for a speed).
     pub fn check(self, v: f64) -> Result<f64> {
         match self {
             MapParam::Velocity => check_speed(Param::Velocity, v),

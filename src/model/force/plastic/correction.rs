@@ -29,7 +29,7 @@ use std::sync::OnceLock;
 /// The weight of yielded asperities below which none is counted.
 pub const YIELD_TAIL: f64 = 1e-17;
 
-/// The highest summit height counted [sigma]: phi(10) = 8e-23.
+/// The highest summit height counted \[sigma\]: phi(10) = 8e-23.
 pub const S_MAX: f64 = 10.0;
 
 /// The summit height s_tail above which the weight of the summits, I_0, is

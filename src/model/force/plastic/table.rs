@@ -18,8 +18,8 @@
 //! (u - u_b)^(k/2). The pieces next to a break are mapped by u = u_b + L t^2,
 //! which makes those terms polynomials in t. Widths: `fine` next to a break
 //! (2 eps0 with adhesion: the LJ kernel sets the scale where d_r jumps),
-//! doubling away from it up to [`PANEL`], and never wider than
-//! [`KAPPA`] q'(z_e) where the flattened tip's edge z_e = q^-1(u) lies in the
+//! doubling away from it up to `PANEL`, and never wider than
+//! `KAPPA` q'(z_e) where the flattened tip's edge z_e = q^-1(u) lies in the
 //! row: C follows phi(h_m + z_e), which changes on the scale 1 in z and so on
 //! the scale q' in u (q' falls like sqrt(d_y / z) past full plasticity). Past
 //! u = z_hi no yielded summit is in contact and only the adhesion tail is
