@@ -18,7 +18,9 @@
 //! - the crate's public API directly, on what gwimpact does not use: dense
 //!   output (the interpolation coefficients), `new` (initial step guess,
 //!   stiffness detection every 1000 steps), `DVector`, a backward run (negative
-//!   step), a stiff problem that ends in an error; hashes of every output point.
+//!   step), a stiff problem that ends in an error, signed zeros in the state (a
+//!   probe that a stepper skipping the zero coefficients' terms fails); hashes of
+//!   every output point.
 //!
 //! To regenerate (only with the unpatched crate; see vendor/README.md):
 //!
@@ -267,6 +269,22 @@ impl System<f64, Vector4<f64>> for VanDerPol {
     }
 }
 
+/// Catches a stepper that drops the terms of the zero coefficients (k * (h * 0.0)):
+/// y[0] starts at -0.0 and its derivative is a zero whose sign changes between
+/// the stage times of the first step (- + - at c_1, c_2, c_3), so that at stage 4
+/// the dropped +0.0 term would leave the stage input at -0.0 where the crate has
+/// +0.0; y[1]' reads that sign, y[2]' = y[1]. With h = 1 and tolerances so loose
+/// that the first step is accepted, such a stepper moves y[2] in its last digits.
+struct SignedZero;
+
+impl System<f64, Vector3<f64>> for SignedZero {
+    fn system(&self, t: f64, y: &Vector3<f64>, dy: &mut Vector3<f64>) {
+        dy[0] = 0.0 * ((t - 0.03) * (t - 0.06) * (t - 0.1));
+        dy[1] = if y[0].is_sign_negative() { 1.0 } else { 2.0 };
+        dy[2] = y[1];
+    }
+}
+
 fn direct(out: &mut String) {
     let y0 = Vector3::new(1.0, 1.0, 1.0);
     for (rtol, atol) in [(1e-10, 1e-12), (1e-6, 1e-8)] {
@@ -280,14 +298,22 @@ fn direct(out: &mut String) {
         let r = s.integrate();
         let ys = s.y_out().iter().map(|y| y.as_slice());
         let line = summary(s.x_out(), ys, r);
-        writeln!(out, "direct dop853 lorenz dense backward rtol={rtol:e} | {line}").unwrap();
+        writeln!(
+            out,
+            "direct dop853 lorenz dense backward rtol={rtol:e} | {line}"
+        )
+        .unwrap();
 
         let yd = DVector::from_vec(vec![1.0, 1.0, 1.0]);
         let mut s = Dop853::new(Lorenz, 0.0, 20.0, 0.01, yd, rtol, atol);
         let r = s.integrate();
         let ys = s.y_out().iter().map(|y| y.as_slice());
         let line = summary(s.x_out(), ys, r);
-        writeln!(out, "direct dop853 lorenz dvector dense rtol={rtol:e} | {line}").unwrap();
+        writeln!(
+            out,
+            "direct dop853 lorenz dvector dense rtol={rtol:e} | {line}"
+        )
+        .unwrap();
 
         let mut s = Dop853::from_param(
             Lorenz,
@@ -333,6 +359,29 @@ fn direct(out: &mut String) {
         let line = summary(s.x_out(), ys, r);
         writeln!(out, "direct dop853 van-der-pol y2={y2:?} | {line}").unwrap();
     }
+    let y0 = Vector3::new(-0.0, 0.0, 0.0);
+    let mut s = Dop853::from_param(
+        SignedZero,
+        0.0,
+        1.0,
+        0.0,
+        y0,
+        10.0,
+        10.0,
+        0.9,
+        0.0,
+        0.333,
+        6.0,
+        1.0,
+        1.0,
+        100000,
+        u32::MAX,
+        OutputType::Sparse,
+    );
+    let r = s.integrate();
+    let ys = s.y_out().iter().map(|y| y.as_slice());
+    let line = summary(s.x_out(), ys, r);
+    writeln!(out, "direct dop853 signed-zero probe | {line}").unwrap();
 }
 
 fn compute() -> String {
