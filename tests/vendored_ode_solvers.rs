@@ -32,7 +32,7 @@
 
 use gwimpact::model::Asperity;
 use gwimpact::{
-    Contact, Method, Scene, SceneSpec, Solver, Surface, Terms, builtin_surfaces, impact,
+    Contact, Method, Scene, SceneSpec, SolverSettings, Surface, Terms, builtin_surfaces, impact,
 };
 use ode_solvers::{DVector, Dop853, Dopri5, OutputType, System, Vector3, Vector4};
 use std::fmt::Write;
@@ -55,15 +55,15 @@ fn rough() -> Surface {
     }
 }
 
-fn solvers() -> Vec<Solver> {
-    let adaptive = |method, rtol: f64, atol: f64| Solver {
+fn solvers() -> Vec<SolverSettings> {
+    let adaptive = |method, rtol: f64, atol: f64| SolverSettings {
         method,
         rtol,
         atol,
-        ..Solver::default()
+        ..SolverSettings::default()
     };
     vec![
-        Solver::default(), // Dop853 1e-12 / 1e-14
+        SolverSettings::default(), // Dop853 1e-12 / 1e-14
         adaptive(Method::Dop853, 1e-10, 1e-12),
         adaptive(Method::Dop853, 1e-8, 1e-10),
         adaptive(Method::Dop853, 1e-6, 1e-8),
@@ -87,10 +87,10 @@ fn impacts(out: &mut String) {
         }
     }
     let smooth = &surfaces[0];
-    let rk4 = Solver {
+    let rk4 = SolverSettings {
         method: Method::Rk4,
         step: 0.05,
-        ..Solver::default()
+        ..SolverSettings::default()
     };
     scenes.push((
         "gw elastic".into(),
