@@ -191,7 +191,15 @@ fn kogut_etsion_with_a_very_large_yield_strength_is_elastic() {
         let (a, b) = (scene(&hard, elastic), scene(&hard, plastic));
         for v in [0.05, 0.5, 3.0] {
             let (x, y) = (impact(&a, v, None).unwrap(), impact(&b, v, None).unwrap());
-            assert!((x.e - y.e).abs() <= 1e-12, "{big} {v}: {} vs {}", x.e, y.e);
+            // The same force; but the sphere's yielding law has no per-step
+            // energy check (integrator::EnergyCheck), so where the elastic run
+            // redid a step the two paths part, each within the accuracy asked.
+            let tol = if x.stats.n_redone == y.stats.n_redone {
+                1e-12
+            } else {
+                DEFAULT_ACCURACY
+            };
+            assert!((x.e - y.e).abs() <= tol, "{big} {v}: {} vs {}", x.e, y.e);
             assert!((x.h_min - y.h_min).abs() <= 1e-12 * x.h_min.abs());
             assert_eq!(y.losses.unwrap().1, 0.0);
         }

@@ -40,6 +40,7 @@ impl Simulator<'_> {
         stroke.h_edge = None;
         stroke.h_zone = None;
         stroke.rest = None;
+        stroke.energy = None;
         let solver = SolverSettings {
             step: tau - from.tau,
             ..self.solver

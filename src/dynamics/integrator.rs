@@ -4,6 +4,9 @@
 //! ```text
 //! y = (h, h'),  y' = (h', f(h, branch) - p - c_d h')
 //! ```
+//! Every accepted step of a conservative stroke is checked against the energy
+//! (see [`EnergyCheck`]); one that fails is redone with a third of its size.
+//!
 //! Stiffness detection of ode_solvers is switched off (`n_stiff = u32::MAX`):
 //! this is a one-degree-of-freedom oscillator whose fastest time scale (the
 //! contact period) has to be resolved for accuracy anyway, so the stability-
@@ -64,6 +67,48 @@ const DOP853: Controller = Controller {
     fac_max: 6.0,
 };
 
+/// A step that fails the energy check is redone with this fraction of its size
+/// (the local error of Dop853 falls by 3^9 ~ 2e4).
+pub const REDO_SHRINK: f64 = 1.0 / 3.0;
+
+/// Consecutive redos at one state before a step is accepted unchecked (a
+/// bound on the work only: one redo has always been enough in the scans).
+pub const MAX_REDOS: u32 = 8;
+
+/// The energy check of an accepted step, on a conservative stroke (no
+/// damping, a rate-free law) of an adaptive method. Between reversals
+/// 1/2 h'^2 - integral f dh + p h is conserved, and the law's
+/// [`Law::step_work`] is exact (read off its tables or closed forms), so the
+/// step from p to s has the energy error
+/// ```text
+/// dE = 1/2 (v_s^2 - v_p^2) - integral_{h_p}^{h_s} (f - p) dh
+/// ```
+/// A step whose error meets the tolerances (|dh| <= sc_h, |dv| <= sc_v, as
+/// the error norm asks) has |dE| <~ |v| sc_v + |f| sc_h; the step is redone
+/// when |dE| exceeds [`EnergyCheck::FACTOR`] times that.
+///
+/// Why: Dop853's error estimate err5^2 / sqrt(err5^2 + 0.01 err3^2) can be
+/// small by chance for a step far too long (its 5th-order part nearly
+/// cancels at one step size). On the outward stroke from deep contact
+/// towards the contact edge, where the force's length scale drops from |h|
+/// to about one sigma, such steps were accepted with 1e2 to 3e3 times the
+/// tolerance, and e, which depends on the path only through the energy, was
+/// off by up to 4 times the accuracy asked.
+#[derive(Debug, Clone, Copy)]
+pub struct EnergyCheck {
+    /// the solver's relative tolerance
+    pub rtol: f64,
+    /// the solver's absolute tolerance
+    pub atol: f64,
+}
+
+impl EnergyCheck {
+    /// |dE| allowed, in units of the energy error of a step at the tolerances
+    /// (3 and 30 were tried: 3 redoes more steps for no gain, 30 lets 2x
+    /// larger errors through).
+    pub const FACTOR: f64 = 10.0;
+}
+
 /// What `solout` watches for.
 #[derive(Clone, Copy)]
 pub enum Watch {
@@ -102,6 +147,8 @@ pub struct Stroke<'a> {
     pub rest: Option<(f64, f64)>,
     /// solout receives the derivative at the step's end (false for Rk4)
     pub dy_at_end: bool,
+    /// the energy check of each accepted step, when the stroke is conservative
+    pub energy: Option<EnergyCheck>,
     /// what solout saw
     pub rec: &'a mut Recorder,
 }
@@ -118,6 +165,13 @@ pub struct Recorder {
     pub zone_crossed: bool,
     /// right-hand-side evaluations made by solout itself (Rk4)
     pub extra_evals: u64,
+    /// the last run stopped on a step that failed the energy check: its size
+    /// (the step was not recorded; the caller redoes it shorter)
+    pub redo: Option<f64>,
+    /// consecutive redos at the current state
+    pub redos_in_row: u32,
+    /// steps redone after the energy check
+    pub n_redone: u64,
     /// accepted steps of this stroke, when tracing or timing contact
     pub keep: Option<Vec<Sample>>,
 }
@@ -131,6 +185,9 @@ impl Recorder {
             event: None,
             zone_crossed: false,
             extra_evals: 0,
+            redo: None,
+            redos_in_row: 0,
+            n_redone: 0,
             keep: keep.then(Vec::new),
         }
     }
@@ -148,6 +205,53 @@ impl Stroke<'_> {
             h,
             v,
         )
+    }
+
+    /// The first event in the step from `p` to `s`, if any.
+    fn event_in(&self, p: &Sample, s: &Sample) -> Option<Watch> {
+        if self.dir * s.v <= 0.0 && self.dir * p.v > 0.0 {
+            return Some(Watch::Reversal);
+        }
+        // If both happen in one step, the earlier one wins (decided when locating).
+        if let Some(h0) = self.h_stop
+            && s.h >= h0
+            && p.h < h0
+        {
+            return Some(Watch::Start);
+        }
+        // Strict sign change: a stroke restarted on the edge (h = edge exactly) does not re-trigger.
+        if let Some(e) = self.h_edge
+            && (s.h - e) * (p.h - e) < 0.0
+        {
+            return Some(Watch::Edge);
+        }
+        if let Some((v_rest, a_rest)) = self.rest
+            && s.v.abs() <= v_rest
+            && s.a.abs() <= a_rest
+        {
+            return Some(Watch::Rest);
+        }
+        None
+    }
+
+    /// True when the step from `p` to `s` fails the energy check; false also
+    /// where the law has no exact work for it (the step goes unchecked).
+    fn energy_fails(&self, c: &EnergyCheck, p: &Sample, s: &Sample) -> bool {
+        let (lo, hi, sign) = if p.h <= s.h {
+            (p.h, s.h, 1.0)
+        } else {
+            (s.h, p.h, -1.0)
+        };
+        let deepest = self.h_m.is_finite().then_some(self.h_m);
+        let Some(work) = self.law.step_work(lo, hi, self.branch, deepest) else {
+            return false;
+        };
+        let work = sign * work - self.preload * (s.h - p.h);
+        let de = 0.5 * (s.v - p.v) * (s.v + p.v) - work;
+        let (v, h) = (s.v.abs().max(p.v.abs()), s.h.abs().max(p.h.abs()));
+        let f = (s.a + self.preload).abs().max((p.a + self.preload).abs());
+        let scale = v * (c.atol + c.rtol * v) + f * (c.atol + c.rtol * h);
+        de.abs() > EnergyCheck::FACTOR * scale
     }
 }
 
@@ -171,37 +275,30 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
             v: y[1],
             a,
         };
-        self.rec.prev = self.rec.cur;
+        let p = self.rec.cur;
+        let event = self.event_in(&p, &s);
+        // An event's step is not checked: the event is polished by re-integration from p.
+        if event.is_none()
+            && let Some(c) = &self.energy
+            && self.rec.redos_in_row < MAX_REDOS
+            && self.energy_fails(c, &p, &s)
+        {
+            self.rec.redo = Some(t - p.tau);
+            self.rec.redos_in_row += 1;
+            self.rec.n_redone += 1;
+            return true;
+        }
+        self.rec.redos_in_row = 0;
+        self.rec.prev = p;
         self.rec.cur = s;
         if let Some(keep) = &mut self.rec.keep {
             keep.push(s);
         }
-        if self.dir * s.v <= 0.0 && self.dir * self.rec.prev.v > 0.0 {
-            self.rec.event = Some(Watch::Reversal);
-        }
-        if let Some(h0) = self.h_stop
-            && s.h >= h0
-            && self.rec.prev.h < h0
-        {
-            // If both happen in one step, the earlier one wins (decided when locating).
-            self.rec.event.get_or_insert(Watch::Start);
-        }
-        // Strict sign change: a stroke restarted on the edge (h = edge exactly) does not re-trigger.
-        if let Some(e) = self.h_edge
-            && (s.h - e) * (self.rec.prev.h - e) < 0.0
-        {
-            self.rec.event.get_or_insert(Watch::Edge);
-        }
-        if let Some((v_rest, a_rest)) = self.rest
-            && s.v.abs() <= v_rest
-            && s.a.abs() <= a_rest
-        {
-            self.rec.event.get_or_insert(Watch::Rest);
-        }
+        self.rec.event = event;
         // No location needed: the leg ends on the accepted step, the next goes on from it.
         if let Some(z) = self.h_zone
             && self.rec.event.is_none()
-            && (s.h - z) * (self.rec.prev.h - z) < 0.0
+            && (s.h - z) * (p.h - z) < 0.0
         {
             self.rec.zone_crossed = true;
         }

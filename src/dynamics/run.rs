@@ -93,6 +93,9 @@ pub struct Stats {
     pub n_unpolished: u64,
     /// strokes integrated
     pub n_strokes: u64,
+    /// accepted steps redone shorter because they failed the energy check
+    /// (not counted in `n_steps`; see `integrator::EnergyCheck`)
+    pub n_redone: u64,
 }
 
 impl std::fmt::Display for Stats {
@@ -102,6 +105,9 @@ impl std::fmt::Display for Stats {
             "{} evaluations, {} steps ({} rejected), {} strokes, {} events",
             self.n_eval, self.n_steps, self.n_rejected, self.n_strokes, self.n_events
         )?;
+        if self.n_redone > 0 {
+            write!(f, " ({} redone after the energy check)", self.n_redone)?;
+        }
         if self.n_unpolished > 0 {
             write!(f, " ({} not polished to convergence)", self.n_unpolished)?;
         }

@@ -14,7 +14,9 @@
 //! time ([`super::integrator`]), stopped by `solout` on the step where h'
 //! changes sign (or h reaches h0, or the sphere crosses its contact edge).
 
-use super::integrator::{self, Recorder, Stroke, Watch, integrate, max_steps};
+use super::integrator::{
+    self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
+};
 use super::run::{Limit, Outcome, Run, Stats, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::scene::MIN_START_H0;
@@ -134,8 +136,20 @@ impl Simulator<'_> {
             h_zone: self.step_cap().is_finite().then_some(CONTACT_ZONE_H),
             rest: self.scene.damping.map(|_| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
+            energy: self.energy_check(),
             rec,
         }
+    }
+
+    /// The energy check of accepted steps ([`EnergyCheck`]): adaptive methods
+    /// on undamped strokes (steps where the law has no exact work, or a
+    /// rate-dependent law, go unchecked: [`Law::step_work`]).
+    fn energy_check(&self) -> Option<EnergyCheck> {
+        let adaptive = matches!(self.solver.method, Method::Dop853 | Method::Dopri5);
+        (adaptive && self.scene.damping.is_none()).then_some(EnergyCheck {
+            rtol: self.solver.rtol,
+            atol: self.solver.atol,
+        })
     }
 
     /// h'' on `branch`.
@@ -186,7 +200,9 @@ impl Simulator<'_> {
     /// Integrates one stroke from `start` until its event or the time limit,
     /// trying `h_first` as its first step (0: the solver's own initial step). It
     /// runs in legs split where h crosses [`CONTACT_ZONE_H`], each with its step
-    /// cap; a leg goes on from the last accepted step with that step's size.
+    /// cap; a leg goes on from the last accepted step with that step's size,
+    /// or, after a step that failed the energy check, from the state before it
+    /// with a third of its size.
     fn integrate_stroke(
         &self,
         branch: Branch,
@@ -221,6 +237,10 @@ impl Simulator<'_> {
                 source,
             })?;
             stats.add(&s);
+            if let Some(dt) = rec.redo.take() {
+                h_first = REDO_SHRINK * dt;
+                continue;
+            }
             if !rec.zone_crossed {
                 return Ok(());
             }
@@ -243,6 +263,9 @@ impl Simulator<'_> {
         self.integrate_stroke(branch, &mut rec, h_stop, h_first, stats)?;
         stats.n_eval += rec.extra_evals;
         stats.n_strokes += 1;
+        // a redone step was accepted by the solver but not kept
+        stats.n_steps -= rec.n_redone;
+        stats.n_redone += rec.n_redone;
         let last_step = rec.cur.tau - rec.prev.tau;
         let mut kept = rec.keep.take().unwrap_or_default();
         if !(rec.cur.h.is_finite() && rec.cur.v.is_finite()) {

@@ -164,16 +164,8 @@ impl Elastic {
                     - c.kernel.map_or(0.0, |a| c.adhesion * gw::psi(&a, h))
             }
             Contact::Sphere => {
-                // integral_h^inf g(|h'|) dh' = Lam(h) for h >= 0, 2 Gam(inf) - Lam(-h) below
-                let psi = |a: Adhesion| {
-                    if h >= 0.0 {
-                        a.lam(h)
-                    } else {
-                        2.0 * a.gam_inf() - a.lam(-h)
-                    }
-                };
                 c.hertz * (-h).max(0.0).powf(2.5) / 2.5
-                    - c.kernel.map_or(0.0, |a| c.adhesion * psi(a))
+                    - c.kernel.map_or(0.0, |a| c.adhesion * a.tail(h))
             }
         }
     }
@@ -211,6 +203,20 @@ impl Law for Elastic {
 
     fn work(&self, a: f64, b: f64, branch: Branch, _deepest: Option<f64>) -> f64 {
         Elastic::work(self, a, b, branch)
+    }
+
+    /// The work where a table holds at least one end of the step (the part
+    /// of a step beyond h = 40, where the force is the adhesion tail, is a
+    /// short quadrature); the sphere's closed form everywhere.
+    fn step_work(&self, a: f64, b: f64, branch: Branch, _deepest: Option<f64>) -> Option<f64> {
+        let on_tables = match (
+            branch_table(&self.tables, branch),
+            branch_table(&self.far, branch),
+        ) {
+            (Some(table), Some(far)) => a <= table.range().1 && a >= far.range().0,
+            _ => self.contact == Contact::Sphere,
+        };
+        on_tables.then(|| Elastic::work(self, a, b, branch))
     }
 
     /// The sphere's contact edge h = 0, where its force has a kink (Hertz)

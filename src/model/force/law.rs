@@ -76,6 +76,14 @@ pub trait Law: std::fmt::Debug + Send + Sync {
     /// every h) for `None`: the work of the rate-free force.
     fn work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> f64;
 
+    /// [`Law::work`] over one integrator step from `a` to `b`, where it is
+    /// exact and cheap (read off tables or a closed form, no quadrature):
+    /// the integrator checks each step's energy against it. `None` where it
+    /// is not, and always for a rate-dependent law (the step goes unchecked).
+    fn step_work(&self, _a: f64, _b: f64, _branch: Branch, _deepest: Option<f64>) -> Option<f64> {
+        None
+    }
+
     /// Where a step must end after the deepest approach `deepest`, because the
     /// force has a kink or a jump there that the integrator would step over
     /// (the sphere's contact edge); `None` where the force is smooth enough.

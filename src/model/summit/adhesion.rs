@@ -45,4 +45,14 @@ impl Adhesion {
         let x = self.eps0 / (self.eps0 + u);
         self.eps0 * (x - x.powi(7) / 28.0)
     }
+
+    /// integral_z^inf g(|z'|) dz' for z of either sign (z: the signed gap of
+    /// a sphere, negative in contact): Lam(z) for z >= 0, 2 Gam(inf) - Lam(-z) below.
+    pub fn tail(&self, z: f64) -> f64 {
+        if z >= 0.0 {
+            self.lam(z)
+        } else {
+            2.0 * self.gam_inf() - self.lam(-z)
+        }
+    }
 }

@@ -135,6 +135,25 @@ impl PlasticLaw {
         }
     }
 
+    /// [`Self::correction_work`] where the table holds [a, b], `None` elsewhere.
+    fn correction_work_on_table(
+        &self,
+        a: f64,
+        b: f64,
+        branch: Branch,
+        h_m: Option<f64>,
+    ) -> Option<f64> {
+        let table = self.correction_table()?;
+        let unload = branch == Branch::Unload;
+        let split = h_m.map_or(b, |m| m.clamp(a, b));
+        let virgin = table.virgin_integral(a, split, unload)?;
+        let stroke = match h_m {
+            Some(m) if split < b => table.stroke_integral(m, split - m, b - m, unload)?,
+            _ => 0.0,
+        };
+        Some(virgin + stroke)
+    }
+
     /// integral_a^b C(h; h_m) dh: along the virgin curve below h_m, one
     /// stroke at h_m above it; by quadrature where the table does not reach.
     fn correction_work(
@@ -181,6 +200,17 @@ impl Law for PlasticLaw {
 
     fn work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> f64 {
         self.work_at(a, b, branch, deepest)
+    }
+
+    /// GW: where the elastic tables and the correction's table hold the
+    /// step. The sphere: never (its virgin curve with adhesion has no closed
+    /// work, and a quadrature per step would cost more than the step).
+    fn step_work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> Option<f64> {
+        if self.elastic.contact == Contact::Sphere {
+            return None;
+        }
+        let elastic = self.elastic.step_work(a, b, branch, None)?;
+        Some(elastic + self.correction_work_on_table(a, b, branch, deepest)?)
     }
 
     /// The sphere's contact edge, h = -d_r after yield (the kink of Hertz,
