@@ -152,7 +152,12 @@ fn the_first_bounce_balances_pull_off_and_plastic_work() {
 /// touching summits yields), so the plastic correction is computed and must
 /// change e by at most 1e-12; from Y = 5e9 Pa no summit's weight counts and
 /// the elastic tables alone are used (bit for bit) up to 3 m/s; Y = 1e12 Pa
-/// for both contacts.
+/// for both contacts. The sphere's yielding law evaluates Hertz as d sqrt(d),
+/// the elastic one as d^1.5 (an ulp apart), so where a step's acceptance (the
+/// error estimate or the energy check) sits at its threshold the two runs take
+/// different steps and part by the integrator's error: there the limit is
+/// shown by the exact solutions (to 1e-12) and each run is held to the
+/// accuracy asked.
 #[test]
 fn kogut_etsion_with_a_very_large_yield_strength_is_elastic() {
     let tail = Surface {
@@ -191,15 +196,25 @@ fn kogut_etsion_with_a_very_large_yield_strength_is_elastic() {
         let (a, b) = (scene(&hard, elastic), scene(&hard, plastic));
         for v in [0.05, 0.5, 3.0] {
             let (x, y) = (impact(&a, v, None).unwrap(), impact(&b, v, None).unwrap());
-            // The same force; but the sphere's yielding law has no per-step
-            // energy check (integrator::EnergyCheck), so where the elastic run
-            // redid a step the two paths part, each within the accuracy asked.
-            let tol = if x.stats.n_redone == y.stats.n_redone {
-                1e-12
+            let path = |i: &Impact| (i.stats.n_eval, i.stats.n_rejected, i.stats.n_redone);
+            if path(&x) == path(&y) {
+                assert!((x.e - y.e).abs() <= 1e-12, "{big} {v}: {} vs {}", x.e, y.e);
             } else {
-                DEFAULT_ACCURACY
-            };
-            assert!((x.e - y.e).abs() <= tol, "{big} {v}: {} vs {}", x.e, y.e);
+                let (xa, xb) = (
+                    gwimpact::exact(&a, v).unwrap(),
+                    gwimpact::exact(&b, v).unwrap(),
+                );
+                assert!(
+                    (xa.e - xb.e).abs() <= 1e-12,
+                    "{big} {v}: {} vs {}",
+                    xa.e,
+                    xb.e
+                );
+                assert!(
+                    (x.e - xa.e).abs() <= DEFAULT_ACCURACY
+                        && (y.e - xb.e).abs() <= DEFAULT_ACCURACY
+                );
+            }
             assert!((x.h_min - y.h_min).abs() <= 1e-12 * x.h_min.abs());
             assert_eq!(y.losses.unwrap().1, 0.0);
         }
@@ -311,4 +326,112 @@ fn the_quasi_static_plastic_work_is_the_impacts() {
         0.0
     );
     assert!(plastic_law(&r, Asperity::Thornton).is_err());
+}
+
+/// The yield strengths of the grid below: the paper's 2.5 GPa down to its 30th.
+const YIELD_STRENGTHS: [f64; 5] = [2.5e9, 1.25e9, 5e8, 2e8, 2.5e9 / 30.0];
+
+/// The speeds of the grid [m/s].
+const GRID_SPEEDS: [f64; 7] = [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0];
+
+/// The scenes of the grid: the 5 nm surface (start gap 40 nm) and the smooth
+/// HDI of Table 1 (default start gap), each as the GW ensemble and as the
+/// sphere, with the yield strength `y`.
+fn grid_scenes(y: f64, asperity: Asperity, adhesion: bool) -> Vec<(String, Scene)> {
+    let mut out = Vec::new();
+    for (surface, start_gap) in [(rough(), 4e-8), (smooth(), 6.5e-9)] {
+        let s = Surface { y, ..surface };
+        for contact in [Contact::Gw, Contact::Sphere] {
+            let spec = SceneSpec {
+                contact,
+                asperity,
+                adhesion,
+                start_gap,
+                ..SceneSpec::default()
+            };
+            out.push((format!("{} {contact} Y {y:e}", s.name), scene(&s, spec)));
+        }
+    }
+    out
+}
+
+/// e and the plastic work [J] over the grid's speeds (rebounds only: a stuck
+/// run has e = 0 and its plastic work is that of its first bounce).
+fn grid_row(sc: &Scene) -> Vec<(f64, f64, f64)> {
+    GRID_SPEEDS
+        .iter()
+        .map(|&v| {
+            let i = impact(sc, v, None).unwrap();
+            let plastic = i.losses.map_or(0.0, |l| l.1);
+            (i.e, plastic, 0.5 * sc.spec().mass * v * v)
+        })
+        .collect()
+}
+
+/// Without adhesion, Kogut-Etsion summits never return more than they
+/// stored: over 0.01 to 10 m/s and yield strengths from the paper's to its
+/// 30th, on the 5 nm and the paper's smooth surface, ensemble and sphere,
+/// the plastic work is >= 0, e is at most the elastic law's, and e falls (or
+/// stays, where nothing yields) as Y falls. The ODE's error in e is within
+/// the promised accuracy, so the comparisons allow it twice.
+#[test]
+fn kogut_etsion_dissipates_and_falls_with_the_yield_strength() {
+    let tol = 2.0 * DEFAULT_ACCURACY;
+    let elastic: Vec<Vec<(f64, f64, f64)>> = grid_scenes(2.5e9, Asperity::Elastic, false)
+        .iter()
+        .map(|(_, sc)| grid_row(sc))
+        .collect();
+    let mut previous: Option<Vec<Vec<(f64, f64, f64)>>> = None;
+    for y in YIELD_STRENGTHS {
+        let rows: Vec<Vec<(f64, f64, f64)>> = grid_scenes(y, Asperity::KogutEtsion, false)
+            .iter()
+            .map(|(name, sc)| {
+                let row = grid_row(sc);
+                for ((e, plastic, ke_in), v) in row.iter().zip(GRID_SPEEDS) {
+                    assert!(
+                        *plastic >= -1e-12 * ke_in,
+                        "{name} at {v}: plastic work {plastic:e} J"
+                    );
+                    assert!(*e <= 1.0 + DEFAULT_ACCURACY, "{name} at {v}: e {e}");
+                }
+                row
+            })
+            .collect();
+        for (k, row) in rows.iter().enumerate() {
+            for (j, &(e, _, _)) in row.iter().enumerate() {
+                assert!(
+                    e <= elastic[k][j].0 + tol,
+                    "scene {k} Y {y:e} at {}: e {e} above elastic {}",
+                    GRID_SPEEDS[j],
+                    elastic[k][j].0
+                );
+                if let Some(p) = &previous {
+                    assert!(
+                        e <= p[k][j].0 + tol,
+                        "scene {k} at {}: e rose from {} to {e} as Y fell to {y:e}",
+                        GRID_SPEEDS[j],
+                        p[k][j].0
+                    );
+                }
+            }
+        }
+        previous = Some(rows);
+    }
+}
+
+/// With adhesion the plastic work stays >= 0 on the same grid (the LJ term on
+/// the flattened tip is conservative over a full approach and separation);
+/// e may exceed the elastic law's (the pull-off hold acts over a shorter way).
+#[test]
+fn with_adhesion_kogut_etsion_dissipates() {
+    for y in YIELD_STRENGTHS {
+        for (name, sc) in grid_scenes(y, Asperity::KogutEtsion, true) {
+            for ((_, plastic, ke_in), v) in grid_row(&sc).iter().zip(GRID_SPEEDS) {
+                assert!(
+                    *plastic >= -1e-12 * ke_in,
+                    "{name} at {v}: plastic work {plastic:e} J"
+                );
+            }
+        }
+    }
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Reference values of the elastic-plastic asperity laws (MODEL.md section 10)
-at d_c = d_y = 2 sigma and k = 0.577 (nu = 0.3), in mpmath at 30 digits: the
+at d_c = d_y = 2 sigma, in mpmath at 30 digits: the
 values src/model/plastic.rs tests against, printed as the
 nearest f64 (shortest round trip). Run: python3 tests/data/plastic_values.py
 
@@ -11,11 +11,13 @@ Residual interference after loading to d_m: d_r = d_m - P_m / a_m.
 import mpmath as mp
 
 mp.mp.dps = 30
-D_C, K_H = mp.mpf(2), mp.mpf("0.577")
+D_C = mp.mpf(2)
 
-# Kogut and Etsion (2002), the published fits: (upper end of w, force
-# prefactor and exponent, area prefactor and exponent); w > 110 fully plastic.
-KE_FITS = [(6, "1.03", "1.425", "0.93", "1.136"), (110, "1.40", "1.263", "0.94", "1.146")]
+# Kogut and Etsion (2002), their exponents with the prefactors rescaled so that
+# each fit meets the one before it: (upper end of w, force prefactor and
+# exponent, area prefactor and exponent); past w = 110 force and area grow like w.
+C6, A6 = mp.mpf(6) ** mp.mpf("0.162"), mp.mpf(6) ** mp.mpf("-0.010")
+KE_FITS = [(6, 1, "1.425", 1, "1.136"), (110, C6, "1.263", A6, "1.146")]
 
 
 def kogut_etsion(d):
@@ -24,8 +26,9 @@ def kogut_etsion(d):
         return d ** mp.mpf(1.5), d
     for top, cp, ep, ca, ea in KE_FITS:
         if w <= top:
-            return D_C ** mp.mpf(1.5) * mp.mpf(cp) * w ** mp.mpf(ep), D_C * mp.mpf(ca) * w ** mp.mpf(ea)
-    return D_C ** mp.mpf(1.5) * 3 * w / K_H, 2 * d
+            return D_C ** mp.mpf(1.5) * cp * w ** mp.mpf(ep), D_C * ca * w ** mp.mpf(ea)
+    p110, a110 = kogut_etsion(110 * D_C)
+    return p110 * w / 110, a110 * w / 110
 
 
 def thornton(d):

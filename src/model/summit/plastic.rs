@@ -1,17 +1,18 @@
-//! Elastic-plastic asperities (docs/MODEL.md section 11): the force of one
+//! Elastic-plastic asperities (docs/MODEL.md section 10): the force of one
 //! asperity against its interference, with the history of the deepest
-//! interference reached, for the Kogut-Etsion law (2002) and Thornton's
-//! elastic-perfectly plastic sphere (1997).
+//! interference reached, for the Kogut-Etsion law (2002, its fits rescaled to
+//! be continuous) and Thornton's elastic-perfectly plastic sphere (1997).
 //!
 //! Dimensionless: interference d = delta / sigma, force in units of
-//! K sqrt(R) sigma^1.5 (so Hertz is d^1.5), contact area in units of pi R sigma.
-//! With E* = 3K/4:
+//! K sqrt(R) sigma^1.5 (so Hertz is d^1.5), squared contact radius in units of
+//! R sigma (a^2 = A / (pi R sigma)). With E* = 3K/4:
 //! ```text
 //! Kogut-Etsion  d_c = (pi k H / (2 E*))^2 R / sigma,  H = 2.8 Y,  k = 0.454 + 0.41 nu,  w = d / d_c
-//!     w <= 1          P = d^1.5                 a^2 = d
-//!     1 < w <= 6      P = d_c^1.5 1.03 w^1.425   a^2 = d_c 0.93 w^1.136
-//!     6 < w <= 110    P = d_c^1.5 1.40 w^1.263   a^2 = d_c 0.94 w^1.146
-//!     w > 110         P = d_c^1.5 3 w / k        a^2 = 2 d       (P = H A, A = 2 pi R delta)
+//!               P_c = d_c^1.5, a_c^2 = d_c (P/P_c, A/A_c below)
+//!     w <= 1          P/P_c = w^1.5                A/A_c = w
+//!     1 < w <= 6      P/P_c = w^1.425              A/A_c = w^1.136
+//!     6 < w <= 110    P/P_c = c6 w^1.263           A/A_c = a6 w^1.146       c6 = 6^0.162, a6 = 6^-0.010
+//!     w > 110         P = P(110) w / 110           A = A(110) w / 110       (fully plastic)
 //! Thornton      d_y = (pi p_y / (2 E*))^2 R / sigma,  p_y = 1.6 Y
 //!     d <= d_y        P = d^1.5
 //!     d > d_y         P = d_y^1.5 + 1.5 sqrt(d_y) (d - d_y)      (F_y + pi p_y R (delta - delta_y))
@@ -22,10 +23,16 @@
 //! ```
 //! The residual is Hertz about the flattened tip: KE's d_m - 3 P_m / (4 E* a_m)
 //! and Thornton's delta* - (3 F* / (4 E* sqrt(R_p)))^(2/3) with R_p = 4 E* a*^3 /
-//! (3 F*) both reduce to d_m - P_m / a_m in these units. Thornton's law is
-//! continuous and tangent-continuous at the onset (d_r = 0 there); KE's fits
-//! jump by 3 % at w = 1 and by ~8 % at w = 110, as published, and its residual
-//! drops where P / a jumps (w = 6 and 110).
+//! (3 F*) both reduce to d_m - P_m / a_m in these units. Both laws are
+//! continuous in force, area and residual; the residual rises from 0 at the
+//! onset (KE: d_r / d_c = w - w^0.857 on its first branch). Kogut and Etsion's
+//! published prefactors (1.03, 0.93; 1.40, 0.94; past w = 110 P = H A) jump at
+//! w = 1, 6 and 110, and the jump at w = 1 makes a summit return more work
+//! than it stored: they are not offered (docs/MODEL.md section 10 keeps the
+//! arithmetic).
+//!
+//! References: Kogut & Etsion, J. Appl. Mech. 69 (2002) 657; Thornton, J.
+//! Appl. Mech. 64 (1997) 383.
 
 use crate::model::surface::Surface;
 
@@ -73,8 +80,35 @@ pub struct Plastic {
     pub law: Asperity,
     /// interference at the onset of yield, d_c (KE) or d_y (Thornton) \[sigma\]
     pub d_y: f64,
-    /// KE's hardness factor k = 0.454 + 0.41 nu
-    pub k: f64,
+}
+
+/// Kogut and Etsion's fits rescaled to meet (module documentation): c6, a6,
+/// and P/P_c, A/A_c at w = 110, where the fully plastic regime starts.
+struct Fits {
+    c6: f64,
+    a6: f64,
+    p110: f64,
+    a110: f64,
+    /// the virgin work past the onset up to w = 6 and 110, in units of P_c d_c
+    w6: f64,
+    w110: f64,
+}
+
+/// The fits' constants (universal: they do not depend on the surface).
+fn fits() -> &'static Fits {
+    static FITS: std::sync::OnceLock<Fits> = std::sync::OnceLock::new();
+    FITS.get_or_init(|| {
+        let (c6, a6) = (6f64.powf(0.162), 6f64.powf(-0.010));
+        let w6 = (6f64.powf(2.425) - 1.0) / 2.425;
+        Fits {
+            c6,
+            a6,
+            p110: c6 * 110f64.powf(1.263),
+            a110: a6 * 110f64.powf(1.146),
+            w6,
+            w110: w6 + c6 * (110f64.powf(2.263) - 6f64.powf(2.263)) / 2.263,
+        }
+    })
 }
 
 impl Plastic {
@@ -91,7 +125,6 @@ impl Plastic {
         Some(Plastic {
             law,
             d_y: delta / surface.sigma,
-            k,
         })
     }
 
@@ -110,37 +143,84 @@ impl Plastic {
             }
             _ => {
                 let w = d / dy;
+                let f = fits();
                 if w <= 6.0 {
-                    (p_y * 1.03 * w.powf(1.425), dy * 0.93 * w.powf(1.136))
+                    (p_y * w.powf(1.425), dy * w.powf(1.136))
                 } else if w <= 110.0 {
-                    (p_y * 1.40 * w.powf(1.263), dy * 0.94 * w.powf(1.146))
+                    (p_y * f.c6 * w.powf(1.263), dy * f.a6 * w.powf(1.146))
                 } else {
-                    (p_y * 3.0 * w / self.k, 2.0 * d)
+                    (p_y * f.p110 * (w / 110.0), dy * f.a110 * (w / 110.0))
                 }
             }
         }
     }
 
-    /// Where the law is not smooth, as multiples w = d / d_y of the onset:
-    /// the onset itself; for KE the fits' breakpoints 6 and 110 and the end of
-    /// the range where the residual is clamped at 0, w0 = (1.03 / sqrt 0.93)^(1 /
-    /// (1 - 1.425 + 1.136/2)) = 1.586 (below it the fit gives d_m - P_m / a_m < 0).
+    /// The work stored on the virgin loading curve up to interference `d`,
+    /// integral_0^d P (0 for d <= 0), in closed form piece by piece:
+    /// ```text
+    /// d <= d_y          d^2.5 / 2.5
+    /// Thornton          W_y + P_y (d - d_y) + 0.75 sqrt(d_y) (d - d_y)^2
+    /// KE (P_c d_c = d_c^2.5)   W_y + P_c d_c (w^2.425 - 1) / 2.425                          w <= 6
+    ///                   ... + P_c d_c c6 (w^2.263 - 6^2.263) / 2.263                    w <= 110
+    ///                   ... + P_c d_c P(110)/P_c (w^2 - 110^2) / 220                     w > 110
+    /// ```
+    pub fn virgin_work(&self, d: f64) -> f64 {
+        let dy = self.d_y;
+        if d <= dy {
+            return d.max(0.0).powf(2.5) / 2.5;
+        }
+        let (p_y, w_y) = (pow15(dy), dy.powf(2.5) / 2.5);
+        match self.law {
+            Asperity::Thornton => {
+                let x = d - dy;
+                w_y + p_y * x + 0.75 * dy.sqrt() * x * x
+            }
+            _ => {
+                let (w, f, unit) = (d / dy, fits(), p_y * dy);
+                let past = if w <= 6.0 {
+                    (w.powf(2.425) - 1.0) / 2.425
+                } else if w <= 110.0 {
+                    f.w6 + f.c6 * (w.powf(2.263) - 6f64.powf(2.263)) / 2.263
+                } else {
+                    f.w110 + f.p110 * (w * w - 110.0 * 110.0) / 220.0
+                };
+                w_y + unit * past
+            }
+        }
+    }
+
+    /// integral_0^d P(x; d_m) dx along a stroke after the deepest
+    /// interference `d_m` (d <= d_m): Hertz about the residual,
+    /// P_m (d - d_r)^2.5 / (2.5 (d_m - d_r)^1.5), which is Hertz itself while
+    /// d_m is elastic.
+    pub fn stroke_work(&self, d: f64, d_m: f64) -> f64 {
+        if d_m <= self.d_y {
+            return d.max(0.0).powf(2.5) / 2.5;
+        }
+        let r = self.residual(d_m);
+        if d <= r {
+            return 0.0;
+        }
+        self.virgin(d_m).0 * (d - r).powf(2.5) / (2.5 * pow15(d_m - r))
+    }
+
+    /// Where the law is not smooth (its slope jumps), as multiples w = d / d_y
+    /// of the onset: the onset itself, and for KE the fits' ends 6 and 110.
     pub fn kinks(&self) -> Vec<f64> {
         match self.law {
-            Asperity::KogutEtsion => {
-                let w0 = (1.03 / 0.93f64.sqrt()).powf(1.0 / (1.0 - 1.425 + 0.5 * 1.136));
-                vec![1.0, w0, 6.0, 110.0]
-            }
+            Asperity::KogutEtsion => vec![1.0, 6.0, 110.0],
             _ => vec![1.0],
         }
     }
 
-    /// The residual interference d_r after loading to `d_m` (0 while elastic).
+    /// The residual interference d_r after loading to `d_m` (0 while elastic;
+    /// it rises continuously from 0 at the onset).
     pub fn residual(&self, d_m: f64) -> f64 {
         if d_m <= self.d_y {
             return 0.0;
         }
         let (p, a2) = self.virgin(d_m);
+        // (>= 0 for both laws; the max only guards the rounding just past the onset)
         (d_m - p / a2.sqrt()).max(0.0)
     }
 
@@ -196,24 +276,141 @@ pub(crate) mod tests {
         ]
     }
 
+    /// Both laws are continuous in force, area and residual everywhere: at
+    /// the onset and, for KE, where its fits meet (w = 6, 110); the residual
+    /// starts at 0.
     #[test]
-    fn the_onset_of_yield_is_continuous_with_zero_residual() {
+    fn the_laws_are_continuous_with_zero_residual_at_the_onset() {
         for p in laws() {
-            let (below, above) = (p.d_y * (1.0 - 1e-12), p.d_y * (1.0 + 1e-12));
-            let (f0, a0) = p.virgin(below);
-            let (f1, a1) = p.virgin(above);
-            // KE's fits jump by 3 % (force) and 7 % (area) at w = 1, as published
-            assert!((f1 / f0 - 1.0).abs() < 4e-2, "{p:?}: {f0} {f1}");
-            assert!((a1 / a0 - 1.0).abs() < 8e-2, "{p:?}: {a0} {a1}");
-            assert!(p.residual(above) < 0.08 * p.d_y, "{p:?}");
-            assert_eq!(p.residual(below), 0.0);
+            for w in [1.0, 6.0, 110.0] {
+                let (below, above) = (p.d_y * w * (1.0 - 1e-12), p.d_y * w * (1.0 + 1e-12));
+                let ((f0, a0), (f1, a1)) = (p.virgin(below), p.virgin(above));
+                let (r0, r1) = (p.residual(below), p.residual(above));
+                assert!((f1 / f0 - 1.0).abs() < 1e-10, "{p:?} w {w}: {f0} {f1}");
+                assert!((a1 / a0 - 1.0).abs() < 1e-10, "{p:?} w {w}: {a0} {a1}");
+                assert!(
+                    (r1 - r0).abs() < 1e-10 * p.d_y * w,
+                    "{p:?} w {w}: {r0} {r1}"
+                );
+            }
+            assert_eq!(p.residual(p.d_y * (1.0 - 1e-12)), 0.0);
+            assert!(p.residual(p.d_y * (1.0 + 1e-12)) < 1e-10 * p.d_y);
         }
-        // Thornton is exactly continuous in force, area and residual
-        let t = laws()[1];
-        let (f1, a1) = t.virgin(t.d_y * (1.0 + 1e-12));
-        assert!((f1 / t.d_y.powf(1.5) - 1.0).abs() < 1e-11);
-        assert!((a1 / t.d_y - 1.0).abs() < 1e-11);
-        assert!(t.residual(t.d_y * (1.0 + 1e-12)) < 1e-10 * t.d_y);
+    }
+
+    /// Work stored on the virgin curve up to `d_m`, integral_0^d_m P dd (Hertz
+    /// in closed form up to the onset, 0.4 d^2.5; past it Gauss-Legendre, 64
+    /// points on each stretch between the kinks, where P is a smooth power of
+    /// d: exact to rounding), and returned on unloading from it,
+    /// P_m (d_m - d_r) / 2.5 (Hertz about the residual, exactly).
+    fn stored_and_returned(p: &Plastic, d_m: f64) -> (f64, f64) {
+        let rule = crate::numerics::quadrature::GaussLegendre::new(64);
+        let mut cuts: Vec<f64> = p
+            .kinks()
+            .iter()
+            .map(|w| w * p.d_y)
+            .filter(|&d| d < d_m)
+            .collect();
+        cuts.push(d_m);
+        let elastic = 0.4 * d_m.min(p.d_y).powf(2.5);
+        let plastic: f64 = cuts
+            .windows(2)
+            .map(|c| rule.panel(c[0], c[1], &mut |d| p.virgin(d).0))
+            .sum();
+        let (p_m, r) = (p.virgin(d_m).0, p.residual(d_m));
+        (elastic + plastic, p_m * (d_m - r) / 2.5)
+    }
+
+    /// The consistency every law must meet (docs/MODEL.md section 10): for
+    /// every deepest interference from the onset to 1000 onsets, a summit
+    /// returns at most the work it stored, and the dissipated fraction goes to
+    /// 0 continuously as w_m -> 1+ (MODEL.md: 2.2e-5 for KE at w_m = 1.0001).
+    /// Hertz (the elastic law) stores and returns the same.
+    #[test]
+    fn no_law_returns_more_work_than_it_stored() {
+        for p in laws() {
+            let fraction = |w: f64| {
+                let (stored, returned) = stored_and_returned(&p, w * p.d_y);
+                (stored - returned) / stored
+            };
+            let ws = (0..=600).map(|k| 1.0 + 999.0 * (k as f64 / 600.0).powi(3));
+            for w in ws {
+                assert!(
+                    fraction(w) >= -1e-12,
+                    "{:?} w_m {w}: {}",
+                    p.law,
+                    fraction(w)
+                );
+            }
+            let near: Vec<f64> = [1e-2, 1e-3, 1e-4, 1e-5]
+                .iter()
+                .map(|x| fraction(1.0 + x))
+                .collect();
+            assert!(
+                near.windows(2).all(|f| f[1] < f[0] && f[1] >= 0.0),
+                "{:?}: {near:?}",
+                p.law
+            );
+            assert!(near[3] < 1e-5, "{:?}: {near:?}", p.law);
+        }
+        let ke = laws()[0];
+        let f = {
+            let (stored, returned) = stored_and_returned(&ke, 1.0001 * ke.d_y);
+            (stored - returned) / stored
+        };
+        assert!((f / 2.2e-5 - 1.0).abs() < 0.05, "KE at w_m = 1.0001: {f:e}");
+        let hertz = |d: f64| (0.4 * d.powf(2.5), d.powf(1.5) * d / 2.5);
+        let (stored, returned) = hertz(3.7);
+        assert!((stored - returned).abs() <= 1e-15 * stored);
+    }
+
+    /// The closed-form works against Gauss-Legendre quadrature of the force
+    /// (64 points between kinks, in x = lo + t^2 from where the force starts
+    /// as a power 1.5, so every integrand is a smooth power: exact to
+    /// rounding), on the virgin curve and on strokes, to 1e-13 relative.
+    #[test]
+    fn the_closed_form_works_are_the_integrals_of_the_force() {
+        let rule = crate::numerics::quadrature::GaussLegendre::new(64);
+        let integral = |f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, cuts: &[f64]| {
+            let mut c: Vec<f64> = cuts.iter().copied().filter(|&x| x > lo && x < hi).collect();
+            c.insert(0, lo);
+            c.push(hi);
+            let (t0, t1) = (0.0, (c[1] - lo).sqrt());
+            let first = rule.panel(t0, t1, &mut |t| 2.0 * t * f(lo + t * t));
+            first
+                + c[1..]
+                    .windows(2)
+                    .map(|w| rule.panel(w[0], w[1], &mut |x| f(x)))
+                    .sum::<f64>()
+        };
+        for p in laws() {
+            let kinks: Vec<f64> = p.kinks().iter().map(|w| w * p.d_y).collect();
+            for w in [0.3, 1.0, 1.7, 6.0, 40.0, 110.0, 500.0] {
+                let d = w * p.d_y;
+                let want = integral(&|x| p.virgin(x).0, 0.0, d, &kinks);
+                let got = p.virgin_work(d);
+                assert!(
+                    (got / want - 1.0).abs() < 1e-13,
+                    "{:?} w {w}: {got} {want}",
+                    p.law
+                );
+                for frac in [0.2, 0.9, 1.0] {
+                    let x = frac * d;
+                    let r = p.residual(d);
+                    let want = if x > r {
+                        integral(&|y| p.force(y, d).0, r, x, &[])
+                    } else {
+                        0.0
+                    };
+                    let got = p.stroke_work(x, d);
+                    assert!(
+                        (got - want).abs() <= 1e-13 * p.virgin_work(d),
+                        "{:?} w {w} at {frac}: {got} {want}",
+                        p.law
+                    );
+                }
+            }
+        }
     }
 
     #[test]
@@ -235,31 +432,23 @@ pub(crate) mod tests {
         }
     }
 
-    /// The residual grows with the load within each regime of the fits; KE's
-    /// drops where P / a jumps up (w = 6 by 0.025 d_c, w = 110 by 1.56 d_c).
+    /// The residual grows with the load over the whole range, for both laws.
     #[test]
-    fn the_residual_grows_with_the_load_within_each_fit() {
-        let [ke, thornton] = laws();
-        let rs = |p: &Plastic, ws: &[f64]| -> Vec<f64> {
-            ws.iter().map(|w| p.residual(w * p.d_y)).collect()
-        };
-        for ws in [
-            &[1.6, 2.0, 4.0, 5.99][..],
-            &[6.01, 20.0, 60.0, 109.9],
-            &[110.1, 300.0, 1000.0],
-        ] {
-            let r = rs(&ke, ws);
-            assert!(r.windows(2).all(|w| w[1] > w[0]), "{ws:?}: {r:?}");
+    fn the_residual_grows_with_the_load() {
+        for p in laws() {
+            let r: Vec<f64> = [
+                1.01, 1.6, 2.0, 5.99, 6.01, 60.0, 109.9, 110.1, 300.0, 1000.0,
+            ]
+            .iter()
+            .map(|w| p.residual(w * p.d_y))
+            .collect();
+            assert!(r.windows(2).all(|w| w[1] > w[0]), "{:?}: {r:?}", p.law);
         }
-        let drop = ke.residual(109.999 * ke.d_y) - ke.residual(110.001 * ke.d_y);
-        assert!((drop / ke.d_y - 1.56).abs() < 0.01, "{}", drop / ke.d_y);
-        let r = rs(&thornton, &[1.01, 1.5, 3.0, 50.0, 1000.0]);
-        assert!(r.windows(2).all(|w| w[1] > w[0]), "{r:?}");
     }
 
     /// The laws' numbers against reference values from the formulas of
     /// docs/MODEL.md section 10 evaluated in mpmath at 30 digits
-    /// (tests/data/plastic_values.py, d_c = d_y = 2, k = 0.577), so that a
+    /// (tests/data/plastic_values.py, d_c = d_y = 2), so that a
     /// wrong coefficient shows; held to 1e-13 relative (the f64 evaluation of
     /// the powers differs from them by at most 4e-15).
     #[test]
@@ -267,23 +456,27 @@ pub(crate) mod tests {
         let ke = Plastic {
             law: Asperity::KogutEtsion,
             d_y: 2.0,
-            k: 0.577,
         };
         let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-13;
         for (w, p, a2, r) in [
             (
                 2.0,
-                7.8225790766322785,
-                4.0877376893859925,
-                0.13091338279731798,
+                7.594736967604153,
+                4.3954168703075185,
+                0.3774640679287085,
             ),
             (
                 50.0,
-                553.9520126979983,
-                166.4092542065106,
-                57.05788728564293,
+                528.9378085189065,
+                173.8873977024714,
+                59.888347197920766,
             ),
-            (200.0, 2941.1720534622427, 800.0, 296.0138648180243),
+            (
+                200.0,
+                2603.285311233501,
+                780.4081763501626,
+                306.81181300331514,
+            ),
         ] {
             let (got_p, got_a2) = ke.virgin(w * 2.0);
             assert!(

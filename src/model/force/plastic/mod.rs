@@ -49,8 +49,8 @@ pub struct PlasticLaw {
 impl PlasticLaw {
     /// The law of `summit`s on top of the `elastic` law of the same scene.
     pub fn new(elastic: Arc<Elastic>, summit: Plastic) -> PlasticLaw {
-        let correction = (elastic.contact == Contact::Gw)
-            .then(|| Arc::new(CorrectionTable::new(summit, elastic.coef)));
+        let correction =
+            (elastic.contact == Contact::Gw).then(|| CorrectionTable::shared(summit, elastic.coef));
         PlasticLaw {
             elastic,
             summit,
@@ -135,6 +135,48 @@ impl PlasticLaw {
         }
     }
 
+    /// The sphere's work integral_a^b f dh in closed form: [a, b] is cut at
+    /// the deepest approach h_m; below it the virgin curve (d = -h), above it
+    /// the stroke at d_m = -h_m, whose residual d_r is fixed, so
+    /// ```text
+    /// Hertz      c_h (W(-a') - W(-b'))      W = virgin_work or stroke_work
+    /// adhesion   c_a (T(a' + d_r) - T(b' + d_r))     T = Adhesion::tail
+    /// pull-off   c_p |[a', b'] below -d_r|           (unloading only)
+    /// ```
+    /// On the virgin curve past yield the adhesion's gap h + d_r(h) moves
+    /// with h and has no closed integral: `None` there (with adhesion).
+    fn sphere_work(&self, a: f64, b: f64, branch: Branch, h_m: Option<f64>) -> Option<f64> {
+        let p = &self.summit;
+        let c = &self.elastic.coef;
+        let deepest = h_m.unwrap_or(f64::INFINITY);
+        let m = deepest.clamp(a, b);
+        let unload = branch == Branch::Unload;
+        let below = |x: f64, y: f64, edge: f64| (y.min(edge) - x).max(0.0);
+        // [a, m]: virgin
+        let mut hertz = p.virgin_work(-a) - p.virgin_work(-m);
+        let (mut adhesion, mut pull) = (0.0, 0.0);
+        if let Some(k) = c.kernel {
+            if m > a && a < -p.d_y {
+                return None;
+            }
+            adhesion = k.tail(a) - k.tail(m);
+            pull = if unload { below(a, m, 0.0) } else { 0.0 };
+        }
+        // [m, b]: the stroke at d_m = -deepest
+        if m < b {
+            let d_m = -deepest;
+            hertz += p.stroke_work(-m, d_m) - p.stroke_work(-b, d_m);
+            if let Some(k) = c.kernel {
+                let r = p.residual(d_m);
+                adhesion += k.tail(m + r) - k.tail(b + r);
+                if unload {
+                    pull += below(m, b, -r);
+                }
+            }
+        }
+        Some(c.hertz * hertz - c.adhesion * adhesion - c.pull_off * pull)
+    }
+
     /// [`Self::correction_work`] where the table holds [a, b], `None` elsewhere.
     fn correction_work_on_table(
         &self,
@@ -203,14 +245,16 @@ impl Law for PlasticLaw {
     }
 
     /// GW: where the elastic tables and the correction's table hold the
-    /// step. The sphere: never (its virgin curve with adhesion has no closed
-    /// work, and a quadrature per step would cost more than the step).
+    /// step. The sphere: in closed form ([`Self::sphere_work`]) except on
+    /// the virgin curve past yield with adhesion.
     fn step_work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> Option<f64> {
-        if self.elastic.contact == Contact::Sphere {
-            return None;
+        match self.elastic.contact {
+            Contact::Sphere => self.sphere_work(a, b, branch, deepest),
+            Contact::Gw => {
+                let elastic = self.elastic.step_work(a, b, branch, None)?;
+                Some(elastic + self.correction_work_on_table(a, b, branch, deepest)?)
+            }
         }
-        let elastic = self.elastic.step_work(a, b, branch, None)?;
-        Some(elastic + self.correction_work_on_table(a, b, branch, deepest)?)
     }
 
     /// The sphere's contact edge, h = -d_r after yield (the kink of Hertz,
@@ -219,12 +263,17 @@ impl Law for PlasticLaw {
         (self.elastic.contact == Contact::Sphere).then(|| self.contact_edge(deepest))
     }
 
-    /// h = 0, the deepest approach itself and, for the sphere, its contact
-    /// edge and the yield kinks w d_y of its summit law.
+    /// h = 0, the deepest approach itself; for the ensemble the breaks of the
+    /// correction on a stroke (h_m + u_b: where a moving contact edge crosses
+    /// a kink of the summit law, [`table`]); for the sphere its contact edge
+    /// and the yield kinks w d_y of its summit law.
     fn kinks(&self, deepest: f64) -> Vec<f64> {
         let mut k = vec![0.0];
         if deepest.is_finite() {
             k.push(deepest);
+            if let Some(t) = self.correction_table() {
+                k.extend(t.breaks(deepest).iter().map(|u| deepest + u));
+            }
         }
         if self.elastic.contact == Contact::Sphere {
             if deepest.is_finite() {
@@ -519,5 +568,105 @@ mod tests {
         let below = l.force_at(h_m - 1e-9, Branch::Load, h_m);
         let above = l.force_at(h_m + 1e-9, Branch::Load, h_m);
         assert!((below - at).abs() < 1e-6 * at && (above - at).abs() < 1e-6 * at);
+    }
+
+    /// The sphere's closed-form step work against adaptive quadrature of its
+    /// force, cut at the law's kinks, for both laws with and without
+    /// adhesion, on the virgin curve, on strokes and across the deepest
+    /// approach; `None` exactly where the virgin curve past yield meets
+    /// adhesion.
+    #[test]
+    fn the_spheres_step_work_is_the_integral_of_its_force() {
+        let s = Surface {
+            sigma: 0.246e-9,
+            ..rough()
+        };
+        let mut worst: f64 = 0.0;
+        for asperity in [Asperity::KogutEtsion, Asperity::Thornton] {
+            for adhesion in [true, false] {
+                let fs = s.k * s.r.sqrt() * s.sigma.powf(1.5);
+                let gamma = if adhesion { s.gamma } else { 0.0 };
+                let coef = Coefficients {
+                    hertz: 1.0,
+                    adhesion: 8.0 / 3.0 * std::f64::consts::PI * s.r * gamma / fs,
+                    pull_off: 2.0 * std::f64::consts::PI * s.r * gamma / fs,
+                    kernel: adhesion.then_some(crate::model::summit::Adhesion {
+                        eps0: s.eps / s.sigma,
+                    }),
+                };
+                let l = PlasticLaw::new(
+                    Arc::new(Elastic::new(Contact::Sphere, coef)),
+                    Plastic::new(asperity, &s).unwrap(),
+                );
+                let d_y = l.summit().d_y;
+                // the force scale: Hertz at the deepest interference tried
+                let scale = (150.0 * d_y).powf(1.5);
+                for (a, b, deepest) in [
+                    (-0.5 * d_y, 3.0, None),
+                    (-3.0 * d_y, 3.0, None),
+                    (-150.0 * d_y, -20.0 * d_y, None),
+                    (-8.0 * d_y, 2.0, Some(-8.0 * d_y)),
+                    (-120.0 * d_y, -7.0 * d_y, Some(-120.0 * d_y)),
+                    (-0.7 * d_y, 1.0, Some(-0.7 * d_y)),
+                    (-9.0 * d_y, 2.0, Some(-5.0 * d_y)),
+                    (-0.9 * d_y, 1.0, Some(-0.5 * d_y)),
+                    (-7.3 * d_y, -7.1 * d_y, Some(-7.4 * d_y)),
+                    (-0.6 * d_y, 2.0, Some(-0.8 * d_y)),
+                    (-30.0 * d_y, 1.0, Some(-200.0 * d_y)),
+                ] {
+                    for branch in [Branch::Load, Branch::Unload] {
+                        let got = l.step_work(a, b, branch, deepest);
+                        let virgin_past_yield = deepest.is_none_or(|m| m > a) && a < -d_y;
+                        if adhesion && virgin_past_yield {
+                            assert_eq!(got, None, "{asperity} {a} {b} {deepest:?}");
+                            continue;
+                        }
+                        let f = |h: f64| l.force_at(h, branch, deepest.unwrap_or(h));
+                        let mut cuts = l.kinks(deepest.unwrap_or(f64::INFINITY));
+                        cuts.extend([a, b]);
+                        if let Some(m) = deepest {
+                            cuts.extend(l.kinks(m));
+                        }
+                        cuts.retain(|&x| (a..=b).contains(&x));
+                        cuts.sort_by(f64::total_cmp);
+                        cuts.dedup();
+                        let want: f64 = cuts
+                            .windows(2)
+                            .map(|w| adaptive(&f, w[0], w[1], 1e-15 * scale * (w[1] - w[0]), 30))
+                            .sum();
+                        let got = got.unwrap();
+                        let err = (got - want).abs() / (scale * (b - a));
+                        worst = worst.max(err);
+                        assert!(
+                            err <= 1e-13,
+                            "{asperity} adhesion {adhesion} {a} {b} {branch} {deepest:?}: {got} vs {want}"
+                        );
+                    }
+                }
+            }
+        }
+        eprintln!("worst |W_closed - W_quadrature| / (force scale x range) = {worst:.2e}");
+    }
+
+    /// Scenes with the same law and coefficients share one correction table
+    /// (a map's points over mass or start gap); another yield strength or
+    /// the adhesion switched off gets its own.
+    #[test]
+    fn scenes_with_the_same_law_share_their_correction_table() {
+        let s = rough();
+        let (a, b) = (
+            law_of(&s, Asperity::KogutEtsion, true),
+            law_of(&s, Asperity::KogutEtsion, true),
+        );
+        let ptr = |l: &PlasticLaw| l.correction.clone().unwrap();
+        assert!(Arc::ptr_eq(&ptr(&a), &ptr(&b)));
+        let softer = Surface {
+            y: 2e9,
+            ..s.clone()
+        };
+        let c = law_of(&softer, Asperity::KogutEtsion, true);
+        assert!(!Arc::ptr_eq(&ptr(&a), &ptr(&c)));
+        let dry = law_of(&s, Asperity::KogutEtsion, false);
+        assert!(!Arc::ptr_eq(&ptr(&a), &ptr(&dry)));
     }
 }

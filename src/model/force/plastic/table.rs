@@ -34,10 +34,11 @@
 
 use super::correction::{S_MAX, nodes, tail_height};
 use crate::model::coefficients::Coefficients;
-use crate::model::summit::Plastic;
+use crate::model::summit::{Asperity, Plastic};
 use crate::numerics::chebyshev::{MAX_TERMS, monomials, point};
 use crate::numerics::roots::rising_root;
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Nodes per direction of a cell (degree 15).
 const N: usize = MAX_TERMS;
@@ -138,7 +139,39 @@ impl std::fmt::Debug for CorrectionTable {
     }
 }
 
+/// What a correction table depends on: the summit law (its kind and onset)
+/// and the force's coefficients, as bits.
+type TableKey = (bool, u64, [u64; 4]);
+
 impl CorrectionTable {
+    /// The table of `law` with coefficients `coef`, shared by every scene
+    /// with the same ones (a map over the slider's mass or start gap visits
+    /// one surface: its points share one table and the cells it has built).
+    /// Up to 64 tables are kept, then the cache starts afresh; a table lives
+    /// on while a scene holds it.
+    pub fn shared(law: Plastic, coef: Coefficients) -> Arc<CorrectionTable> {
+        static CACHE: Mutex<Option<HashMap<TableKey, Arc<CorrectionTable>>>> = Mutex::new(None);
+        let key = (
+            law.law == Asperity::Thornton,
+            law.d_y.to_bits(),
+            [
+                coef.hertz.to_bits(),
+                coef.adhesion.to_bits(),
+                coef.pull_off.to_bits(),
+                coef.kernel.map_or(u64::MAX, |k| k.eps0.to_bits()),
+            ],
+        );
+        let mut guard = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+        let tables = guard.get_or_insert_with(HashMap::new);
+        if tables.len() >= 64 && !tables.contains_key(&key) {
+            tables.clear();
+        }
+        tables
+            .entry(key)
+            .or_insert_with(|| Arc::new(CorrectionTable::new(law, coef)))
+            .clone()
+    }
+
     /// The table of `law` with coefficients `coef`; nothing is built yet.
     pub fn new(law: Plastic, coef: Coefficients) -> CorrectionTable {
         let h_top = tail_height() - law.d_y;
