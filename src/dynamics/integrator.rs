@@ -4,8 +4,10 @@
 //! ```text
 //! y = (h, h'),  y' = (h', f(h, branch) - p - c_d h')
 //! ```
-//! Every accepted step of a conservative stroke is checked against the energy
-//! (see [`EnergyCheck`]); one that fails is redone with a third of its size.
+//! With damping the state carries the work the damper has taken since the
+//! run's start, W' = c_d h'^2 (`y = (h, h', W)`), so that every accepted step
+//! of an adaptive method, damped or not, is checked against the energy (see
+//! [`EnergyCheck`]); one that fails is redone with a third of its size.
 //!
 //! Stiffness detection of ode_solvers is switched off (`n_stiff = u32::MAX`):
 //! this is a one-degree-of-freedom oscillator whose fastest time scale (the
@@ -17,8 +19,9 @@
 use super::solver::{Method, SolverSettings};
 use crate::model::{Branch, Law};
 use crate::numerics::hermite::Sample;
+use nalgebra::{DefaultAllocator, Dim, OVector, allocator::Allocator};
 use ode_solvers::dop_shared::{IntegrationError, Stats as OdeStats};
-use ode_solvers::{Dop853, Dopri5, OutputType, Rk4, System, Vector2};
+use ode_solvers::{Dop853, Dopri5, OutputType, Rk4, System, Vector2, Vector3};
 
 /// Most accepted steps one stroke of an adaptive method may take before the
 /// run is an error (its steps are set by accuracy, so the count needed to
@@ -75,17 +78,18 @@ pub const REDO_SHRINK: f64 = 1.0 / 3.0;
 /// bound on the work only: one redo has always been enough in the scans).
 pub const MAX_REDOS: u32 = 8;
 
-/// The energy check of an accepted step, on a conservative stroke (no
-/// damping, a rate-free law) of an adaptive method. Between reversals
-/// 1/2 h'^2 - integral f dh + p h is conserved, and the law's
-/// [`Law::step_work`] is exact (read off its tables or closed forms), so the
-/// step from p to s has the energy error
+/// The energy check of an accepted step of an adaptive method (for a
+/// rate-free law: [`Law::step_work`]). Between reversals
+/// 1/2 h'^2 - integral f dh + p h + W is conserved (W: the damper's work,
+/// integrated with the state), and the law's work is exact (read off its
+/// tables or closed forms), so the step from p to s has the energy error
 /// ```text
-/// dE = 1/2 (v_s^2 - v_p^2) - integral_{h_p}^{h_s} (f - p) dh
+/// dE = 1/2 (v_s^2 - v_p^2) - integral_{h_p}^{h_s} (f - p) dh + (W_s - W_p)
 /// ```
-/// A step whose error meets the tolerances (|dh| <= sc_h, |dv| <= sc_v, as
-/// the error norm asks) has |dE| <~ |v| sc_v + |f| sc_h; the step is redone
-/// when |dE| exceeds [`EnergyCheck::FACTOR`] times that.
+/// A step whose error meets the tolerances (|dh| <= sc_h, |dv| <= sc_v,
+/// |dW| <= sc_W, as the error norm asks) has |dE| <~ |v| sc_v + |f| sc_h +
+/// sc_W; the step is redone when |dE| exceeds [`EnergyCheck::FACTOR`] times
+/// that.
 ///
 /// Why: Dop853's error estimate err5^2 / sqrt(err5^2 + 0.01 err3^2) can be
 /// small by chance for a step far too long (its 5th-order part nearly
@@ -172,6 +176,8 @@ pub struct Recorder {
     pub redos_in_row: u32,
     /// steps redone after the energy check
     pub n_redone: u64,
+    /// the damper's work W since the run's start, at `cur` (0 undamped)
+    pub w: f64,
     /// accepted steps of this stroke, when tracing or timing contact
     pub keep: Option<Vec<Sample>>,
 }
@@ -188,6 +194,7 @@ impl Recorder {
             redo: None,
             redos_in_row: 0,
             n_redone: 0,
+            w: 0.0,
             keep: keep.then(Vec::new),
         }
     }
@@ -234,9 +241,16 @@ impl Stroke<'_> {
         None
     }
 
-    /// True when the step from `p` to `s` fails the energy check; false also
-    /// where the law has no exact work for it (the step goes unchecked).
-    fn energy_fails(&self, c: &EnergyCheck, p: &Sample, s: &Sample) -> bool {
+    /// dW/dtau = c_d h'^2: the power the damper takes.
+    #[inline]
+    fn dissipation(&self, v: f64) -> f64 {
+        self.damping.map_or(0.0, |c| c * v * v)
+    }
+
+    /// True when the step from `p` to `s`, at whose end the damper's work is
+    /// `w_s` (`rec.w` at `p`), fails the energy check; false also where the
+    /// law has no exact work for it (the step goes unchecked).
+    fn energy_fails(&self, c: &EnergyCheck, p: &Sample, s: &Sample, w_s: f64) -> bool {
         let (lo, hi, sign) = if p.h <= s.h {
             (p.h, s.h, 1.0)
         } else {
@@ -247,41 +261,32 @@ impl Stroke<'_> {
             return false;
         };
         let work = sign * work - self.preload * (s.h - p.h);
-        let de = 0.5 * (s.v - p.v) * (s.v + p.v) - work;
+        let de = 0.5 * (s.v - p.v) * (s.v + p.v) - work + (w_s - self.rec.w);
         let (v, h) = (s.v.abs().max(p.v.abs()), s.h.abs().max(p.h.abs()));
         let f = (s.a + self.preload).abs().max((p.a + self.preload).abs());
-        let scale = v * (c.atol + c.rtol * v) + f * (c.atol + c.rtol * h);
+        let scale = v * (c.atol + c.rtol * v)
+            + f * (c.atol + c.rtol * h)
+            + self.damping.map_or(0.0, |_| c.atol + c.rtol * w_s.abs());
         de.abs() > EnergyCheck::FACTOR * scale
     }
-}
 
-impl System<f64, Vector2<f64>> for Stroke<'_> {
-    #[inline]
-    fn system(&self, _t: f64, y: &Vector2<f64>, dy: &mut Vector2<f64>) {
-        dy[0] = y[1];
-        dy[1] = self.accel(y[0], y[1]);
-    }
-
-    fn solout(&mut self, t: f64, y: &Vector2<f64>, dy: &Vector2<f64>) -> bool {
-        let a = if self.dy_at_end {
-            dy[1]
-        } else {
+    /// What `solout` does with an accepted step to (`t`, `h`, `v`), where
+    /// h'' = `a_end` (None: not passed by the solver) and the damper's work
+    /// is `w`: records it, or rejects it for the energy check; true stops the
+    /// run (an event, the zone's edge, a redo).
+    fn on_step(&mut self, t: f64, h: f64, v: f64, a_end: Option<f64>, w: f64) -> bool {
+        let a = a_end.unwrap_or_else(|| {
             self.rec.extra_evals += 1;
-            self.accel(y[0], y[1])
-        };
-        let s = Sample {
-            tau: t,
-            h: y[0],
-            v: y[1],
-            a,
-        };
+            self.accel(h, v)
+        });
+        let s = Sample { tau: t, h, v, a };
         let p = self.rec.cur;
         let event = self.event_in(&p, &s);
         // An event's step is not checked: the event is polished by re-integration from p.
         if event.is_none()
             && let Some(c) = &self.energy
             && self.rec.redos_in_row < MAX_REDOS
-            && self.energy_fails(c, &p, &s)
+            && self.energy_fails(c, &p, &s, w)
         {
             self.rec.redo = Some(t - p.tau);
             self.rec.redos_in_row += 1;
@@ -291,6 +296,7 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
         self.rec.redos_in_row = 0;
         self.rec.prev = p;
         self.rec.cur = s;
+        self.rec.w = w;
         if let Some(keep) = &mut self.rec.keep {
             keep.push(s);
         }
@@ -303,6 +309,32 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
             self.rec.zone_crossed = true;
         }
         self.rec.event.is_some() || self.rec.zone_crossed
+    }
+}
+
+impl System<f64, Vector2<f64>> for Stroke<'_> {
+    #[inline]
+    fn system(&self, _t: f64, y: &Vector2<f64>, dy: &mut Vector2<f64>) {
+        dy[0] = y[1];
+        dy[1] = self.accel(y[0], y[1]);
+    }
+
+    fn solout(&mut self, t: f64, y: &Vector2<f64>, dy: &Vector2<f64>) -> bool {
+        self.on_step(t, y[0], y[1], self.dy_at_end.then_some(dy[1]), 0.0)
+    }
+}
+
+/// The damped stroke: (h, h', W) with W' = c_d h'^2.
+impl System<f64, Vector3<f64>> for Stroke<'_> {
+    #[inline]
+    fn system(&self, _t: f64, y: &Vector3<f64>, dy: &mut Vector3<f64>) {
+        dy[0] = y[1];
+        dy[1] = self.accel(y[0], y[1]);
+        dy[2] = self.dissipation(y[1]);
+    }
+
+    fn solout(&mut self, t: f64, y: &Vector3<f64>, dy: &Vector3<f64>) -> bool {
+        self.on_step(t, y[0], y[1], Some(dy[1]), y[2])
     }
 }
 
@@ -326,6 +358,8 @@ pub fn accel(
 
 /// Runs one solver from `start` to `tau_end` on `stroke`, steps at most
 /// `h_max`; `h_first` is the first step to try (0: let the solver choose).
+/// A damped stroke of an adaptive method carries the damper's work W in its
+/// state (from 0 at `start`); Rk4 is not checked and never does.
 pub fn integrate(
     solver: &SolverSettings,
     stroke: Stroke,
@@ -334,16 +368,56 @@ pub fn integrate(
     h_max: f64,
     h_first: f64,
 ) -> std::result::Result<OdeStats, IntegrationError> {
-    let y0 = Vector2::new(start.h, start.v);
-    let (rtol, atol) = (solver.rtol, solver.atol);
     let n_max = max_steps(solver, start.tau, tau_end);
+    stroke.rec.w = 0.0;
+    let run = Run {
+        solver,
+        t0: start.tau,
+        tau_end,
+        h_max,
+        h_first,
+        n_max,
+    };
     match solver.method {
-        Method::Dopri5 => {
+        Method::Rk4 => {
+            let end = tau_end.min(start.tau + solver.step * f64::from(n_max));
+            let y0 = Vector2::new(start.h, start.v);
+            Rk4::new(stroke, start.tau, y0, end, solver.step.min(end - start.tau)).integrate()
+        }
+        _ if stroke.damping.is_some() => run.adaptive(stroke, Vector3::new(start.h, start.v, 0.0)),
+        _ => run.adaptive(stroke, Vector2::new(start.h, start.v)),
+    }
+}
+
+/// The span and limits of one adaptive run.
+struct Run<'s> {
+    solver: &'s SolverSettings,
+    t0: f64,
+    tau_end: f64,
+    h_max: f64,
+    h_first: f64,
+    n_max: u32,
+}
+
+impl Run<'_> {
+    /// Dop853 or Dopri5 (with Hairer's controllers) from `y0`, sparse output.
+    fn adaptive<D: Dim, S: System<f64, OVector<f64, D>>>(
+        &self,
+        stroke: S,
+        y0: OVector<f64, D>,
+    ) -> std::result::Result<OdeStats, IntegrationError>
+    where
+        OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+        DefaultAllocator: Allocator<D>,
+    {
+        let (rtol, atol) = (self.solver.rtol, self.solver.atol);
+        let (t0, t1, h_max, h0, n) = (self.t0, self.tau_end, self.h_max, self.h_first, self.n_max);
+        if self.solver.method == Method::Dopri5 {
             let c = DOPRI5;
             Dopri5::from_param(
                 stroke,
-                start.tau,
-                tau_end,
+                t0,
+                t1,
                 0.0,
                 y0,
                 rtol,
@@ -353,19 +427,18 @@ pub fn integrate(
                 c.fac_min,
                 c.fac_max,
                 h_max,
-                h_first,
-                n_max,
+                h0,
+                n,
                 u32::MAX,
                 OutputType::Sparse,
             )
             .integrate()
-        }
-        Method::Dop853 => {
+        } else {
             let c = DOP853;
             Dop853::from_param(
                 stroke,
-                start.tau,
-                tau_end,
+                t0,
+                t1,
                 0.0,
                 y0,
                 rtol,
@@ -375,16 +448,12 @@ pub fn integrate(
                 c.fac_min,
                 c.fac_max,
                 h_max,
-                h_first,
-                n_max,
+                h0,
+                n,
                 u32::MAX,
                 OutputType::Sparse,
             )
             .integrate()
-        }
-        Method::Rk4 => {
-            let end = tau_end.min(start.tau + solver.step * f64::from(n_max));
-            Rk4::new(stroke, start.tau, y0, end, solver.step.min(end - start.tau)).integrate()
         }
     }
 }

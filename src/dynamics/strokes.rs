@@ -142,11 +142,11 @@ impl Simulator<'_> {
     }
 
     /// The energy check of accepted steps ([`EnergyCheck`]): adaptive methods
-    /// on undamped strokes (steps where the law has no exact work, or a
+    /// (steps where the law has no exact work, and every step of a
     /// rate-dependent law, go unchecked: [`Law::step_work`]).
     fn energy_check(&self) -> Option<EnergyCheck> {
         let adaptive = matches!(self.solver.method, Method::Dop853 | Method::Dopri5);
-        (adaptive && self.scene.damping.is_none()).then_some(EnergyCheck {
+        adaptive.then_some(EnergyCheck {
             rtol: self.solver.rtol,
             atol: self.solver.atol,
         })
