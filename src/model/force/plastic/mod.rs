@@ -245,7 +245,7 @@ impl Law for PlasticLaw {
     }
 
     /// GW: where the elastic tables and the correction's table hold the
-    /// step. The sphere: in closed form ([`Self::sphere_work`]) except on
+    /// step. The sphere: in closed form (`sphere_work`) except on
     /// the virgin curve past yield with adhesion.
     fn step_work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> Option<f64> {
         match self.elastic.contact {
