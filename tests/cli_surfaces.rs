@@ -42,10 +42,10 @@ fn surfaces_csv_rejects_bad_files_and_headers() {
         ),
         surf_file(
             format!(
-                "name,eta,R,sigma,gamma,K,Y,eps\n{}\n",
-                &SURF_ROW[..SURF_ROW.rfind(',').unwrap()]
+                "name,eta,R,sigma,gamma,K,Y\n{}\n",
+                SURF_ROW.rsplitn(3, ',').nth(2).unwrap()
             ),
-            &["f.csv:1", "missing column 't'"],
+            &["f.csv:1", "missing column 'eps'"],
         ),
         surf_file(
             format!("{SURF_HEADER},extra\n{SURF_ROW},1\n"),

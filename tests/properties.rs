@@ -316,15 +316,17 @@ fn check_loaders(text: &str) -> Result<(), TestCaseError> {
                         ("K", s.k),
                         ("Y", s.y),
                         ("eps", s.eps),
-                        ("t", s.t),
                     ] {
                         let read: Option<f64> = cell(column).and_then(|c| c.parse().ok());
                         prop_assert_eq!(read, Some(v), "{} of {:?}", column, text);
                     }
-                    let nu = cell("nu")
-                        .filter(|c| !c.is_empty())
-                        .map_or(Some(0.3), |c| c.parse().ok());
-                    prop_assert_eq!(nu, Some(s.nu));
+                    // the optional columns: absent or empty, their defaults
+                    for (column, v, default) in [("t", s.t, 0.0), ("nu", s.nu, 0.3)] {
+                        let read = cell(column)
+                            .filter(|c| !c.is_empty())
+                            .map_or(Some(default), |c| c.parse().ok());
+                        prop_assert_eq!(read, Some(v), "{} of {:?}", column, text);
+                    }
                 }
             }
         }

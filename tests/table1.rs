@@ -108,8 +108,8 @@ fn surfaces_csv_errors_name_the_file_line_and_column() {
         ("", "empty file"),
         (head, "no surfaces"),
         (
-            "name,eta,R,sigma,gamma,K,Y,eps\nx,1,1,1,1,1,1,1\n",
-            "missing column 't'",
+            "name,eta,R,sigma,gamma,K,Y,t\nx,1,1,1,1,1,1,1\n",
+            "missing column 'eps'",
         ),
         (
             "name,eta,R,sigma,gamma,K,Y,eps,t,extra\n",
@@ -140,8 +140,8 @@ fn surfaces_csv_errors_name_the_file_line_and_column() {
             "f.csv:3: column 'name' = \"a\": duplicate surface name",
         ),
         (
-            &format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,4e-10,\n"),
-            "column 't' = \"\": empty cell",
+            &format!("{head}a,1e13,7e-6,2e-10,0.09,1e11,2e9,,1e-9\n"),
+            "column 'eps' = \"\": empty cell",
         ),
         (
             &format!("{head}a,1e13,1e-10,2e-10,0.09,1e11,2e9,4e-11,1e-9\n"),

@@ -1,17 +1,18 @@
 //! The surfaces CSV (`--surfaces FILE`, built in: `cases/surfaces.csv`): one row
-//! per surface, columns [`SURFACE_COLUMNS`] in SI units and optionally `nu`
-//! (Poisson's ratio, [`DEFAULT_NU`] when absent), every row validated.
+//! per surface, columns [`SURFACE_COLUMNS`] in SI units and optionally `t`
+//! (the lubricant thickness, reported only: 0 when absent) and `nu` (Poisson's
+//! ratio, [`DEFAULT_NU`] when absent), every row validated.
 
 use super::csv_table::{CsvTable, is_plain_name, read_text};
 use crate::error::Result;
-use crate::model::surface::{DEFAULT_NU, SURFACE_COLUMNS, Surface};
+use crate::model::surface::{DEFAULT_NU, OPTIONAL_SURFACE_COLUMNS, SURFACE_COLUMNS, Surface};
 
 /// The built-in copy of `cases/surfaces.csv` (the paper's Table 1).
 pub const BUILTIN_SURFACES: &str = include_str!("../../cases/surfaces.csv");
 
 /// Parses a surfaces CSV; `file` names it in errors.
 pub fn parse_surfaces(file: &str, text: &str) -> Result<Vec<Surface>> {
-    let table = CsvTable::parse(file, text, &SURFACE_COLUMNS, &["nu"])?;
+    let table = CsvTable::parse(file, text, &SURFACE_COLUMNS, &OPTIONAL_SURFACE_COLUMNS)?;
     if table.rows.is_empty() {
         return Err(table.file_error("no surfaces: the file has a header but no rows"));
     }
@@ -51,7 +52,7 @@ pub fn parse_surfaces(file: &str, text: &str) -> Result<Vec<Surface>> {
             k: num("K")?,
             y: num("Y")?,
             eps: num("eps")?,
-            t: num("t")?,
+            t: table.number(row, "t")?.unwrap_or(0.0),
             nu: table.number(row, "nu")?.unwrap_or(DEFAULT_NU),
         };
         surface
@@ -80,6 +81,17 @@ pub fn load_surfaces(path: Option<&std::path::Path>) -> Result<Vec<Surface>> {
 mod tests {
     use super::*;
     use crate::error::Error;
+
+    #[test]
+    fn t_and_nu_may_be_left_out() {
+        let text = "name,eta,R,sigma,gamma,K,Y,eps\nx,1e13,1e-6,1e-9,0.09,1e11,1e9,4e-10\n";
+        let s = &parse_surfaces("f.csv", text).unwrap()[0];
+        assert_eq!((s.t, s.nu), (0.0, DEFAULT_NU));
+        let with_t = text
+            .replace(",eps\n", ",eps,t\n")
+            .replace("4e-10\n", "4e-10,2e-9\n");
+        assert_eq!(parse_surfaces("f.csv", &with_t).unwrap()[0].t, 2e-9);
+    }
 
     #[test]
     fn a_bad_cell_names_the_file_line_and_value() {

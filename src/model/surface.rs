@@ -8,8 +8,12 @@
 
 use crate::error::{Error, Param, Result, in_range, non_negative, positive, show};
 
-/// Column names of a surfaces file, in order.
-pub const SURFACE_COLUMNS: [&str; 9] = ["name", "eta", "R", "sigma", "gamma", "K", "Y", "eps", "t"];
+/// The columns a surfaces file must have, in order.
+pub const SURFACE_COLUMNS: [&str; 8] = ["name", "eta", "R", "sigma", "gamma", "K", "Y", "eps"];
+
+/// The columns a surfaces file may have: `t` (reported only, 0 when absent)
+/// and `nu` ([`DEFAULT_NU`] when absent).
+pub const OPTIONAL_SURFACE_COLUMNS: [&str; 2] = ["t", "nu"];
 
 /// The physical range accepted for each raw input (column, lowest, highest, unit).
 /// Wide on purpose (real head-disk surfaces sit well inside): a value outside is
