@@ -415,6 +415,12 @@ impl Error {
         }
     }
 
+    /// Whether this is a write to a pipe whose reader has gone (`gwimpact ... | head`):
+    /// the command line then ends quietly, as command-line tools do.
+    pub fn is_broken_pipe(&self) -> bool {
+        matches!(self, Error::Write { source, .. } if source.kind() == std::io::ErrorKind::BrokenPipe)
+    }
+
     /// True for errors in what the user gave (exit code 2), false for failed
     /// computations and failed writes (1).
     pub fn is_input_error(&self) -> bool {

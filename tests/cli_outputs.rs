@@ -224,3 +224,28 @@ fn valid_inputs_succeed_with_documented_headers() {
         "temporary file left: {names:?}"
     );
 }
+
+/// `gwimpact ... | head`: when the reader of stdout goes away, the program
+/// ends quietly with 0 (no "Broken pipe" error), as command-line tools do.
+#[test]
+fn a_closed_pipe_on_stdout_ends_the_program_quietly() {
+    use std::io::{BufRead, BufReader};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(BIN)
+        .args(["sweep", "--surface", "smooth", "--v-min", "0.01"])
+        .args(["--v-max", "1", "--points", "20000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut header = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut header)
+        .unwrap();
+    assert!(header.starts_with("surface,velocity,"), "{header}");
+    // the reader (and with it the pipe) is dropped here, as `head -1` does
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{:?}: {stderr}", out.status);
+    assert!(!stderr.contains("error"), "{stderr}");
+}
