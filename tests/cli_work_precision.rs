@@ -166,14 +166,7 @@ fn the_calibration_rows_are_recomputed_and_hold_their_promise() {
     use gwimpact::{
         Engine, Outcome, Scene, SceneSpec, SolverSettings, builtin_surfaces, exact, impact,
     };
-    let (header, rows) = csv_of(&[
-        "work-precision",
-        "--surface",
-        "smooth",
-        "--velocity",
-        "0.05",
-        "--calibrate",
-    ]);
+    let (header, rows) = csv_of(&["work-precision", "--surface", "smooth", "--calibrate"]);
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     assert_eq!(rows.len(), 6);
     let scene = Scene::new(&builtin_surfaces()[0], &SceneSpec::default()).unwrap();

@@ -17,9 +17,14 @@ pub struct WorkPrecisionArgs {
     /// surface name
     #[arg(long)]
     surface: String,
-    /// impact speed [m/s]
-    #[arg(long, allow_hyphen_values = true)]
-    velocity: f64,
+    /// impact speed [m/s] (not with --calibrate, which sets its own speeds)
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        required_unless_present = "calibrate",
+        conflicts_with = "calibrate"
+    )]
+    velocity: Option<f64>,
     #[command(flatten)]
     physics: PhysicsArgs,
     #[command(flatten)]
@@ -35,14 +40,16 @@ pub struct WorkPrecisionArgs {
     plot: Option<PathBuf>,
     /// instead: check the --accuracy calibration (rtol = accuracy / 1000) at
     /// accuracies 1e-6 ... 1e-11 (below 1e-9 not promised) over 200 speeds from 0.3 to 30 v_c (a cluster
-    /// just above v_c) against the exact solution (--velocity is not used)
+    /// just above v_c) against the exact solution
     #[arg(long)]
     calibrate: bool,
 }
 
 pub fn run(a: WorkPrecisionArgs) -> Result<()> {
-    gwimpact::dynamics::scene::check_speed(Param::Velocity, a.velocity)?;
-    warn_if_fast("velocity", a.velocity);
+    if let Some(v) = a.velocity {
+        gwimpact::dynamics::scene::check_speed(Param::Velocity, v)?;
+        warn_if_fast("velocity", v);
+    }
     check_repeats(i64::try_from(a.repeats).unwrap_or(i64::MAX))?;
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_svg(a.plot.as_deref())?;
@@ -52,14 +59,15 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     scene
         .require_conservative("work-precision")
         .map_err(|e| e.with_hint("leave out --damping"))?;
-    if a.calibrate {
+    let Some(velocity) = a.velocity else {
+        // clap requires --velocity unless --calibrate is given
         let accuracies = [1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11];
         let sc = SceneColumns::new("", &scene);
         let calibration = calibrate(&scene, &accuracies)?;
         let rows: Vec<_> = calibration.iter().map(|c| (c, &sc)).collect();
         return emit(a.out.as_deref(), &csv_bytes(&rows)?);
-    }
-    let (points, failures) = measure(&scene, a.velocity, a.repeats)?;
+    };
+    let (points, failures) = measure(&scene, velocity, a.repeats)?;
     for f in &failures {
         eprintln!(
             "warning: {} at {:e} left out: {}",
@@ -67,7 +75,7 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
         );
     }
     if let Some(path) = &a.plot {
-        let title = format!("{} at {} m/s", surface.name, a.velocity);
+        let title = format!("{} at {velocity} m/s", surface.name);
         write_atomic(path, work_precision_figure(&points, &title)?.as_bytes())?;
     }
     let sc = SceneColumns::new("", &scene);
