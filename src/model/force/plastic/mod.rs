@@ -31,7 +31,8 @@ use super::elastic::Elastic;
 use super::law::{Branch, Contact, ExactMethod, Law};
 use crate::model::coefficients::Coefficients;
 use crate::model::summit::Plastic;
-use crate::numerics::quadrature::graded;
+use crate::model::summit::Adhesion;
+use crate::numerics::quadrature::{composite, gl20, graded};
 use correction::tail_height;
 use std::sync::Arc;
 use table::CorrectionTable;
@@ -143,8 +144,9 @@ impl PlasticLaw {
     /// adhesion   c_a (T(a' + d_r) - T(b' + d_r))     T = Adhesion::tail
     /// pull-off   c_p |[a', b'] below -d_r|           (unloading only)
     /// ```
-    /// On the virgin curve past yield the adhesion's gap h + d_r(h) moves
-    /// with h and has no closed integral: `None` there (with adhesion).
+    /// On the virgin curve past yield the adhesion's gap h + d_r(-h) moves
+    /// with h and has no closed integral: there it is summed by quadrature
+    /// ([`Self::virgin_adhesion`]).
     fn sphere_work(&self, a: f64, b: f64, branch: Branch, h_m: Option<f64>) -> Option<f64> {
         let p = &self.summit;
         let c = &self.elastic.coef;
@@ -156,10 +158,9 @@ impl PlasticLaw {
         let mut hertz = p.virgin_work(-a) - p.virgin_work(-m);
         let (mut adhesion, mut pull) = (0.0, 0.0);
         if let Some(k) = c.kernel {
-            if m > a && a < -p.d_y {
-                return None;
-            }
-            adhesion = k.tail(a) - k.tail(m);
+            // [a, -d_y] past yield, where d_r > 0; above it d_r = 0, gap = h
+            let onset = (-p.d_y).clamp(a, m);
+            adhesion = self.virgin_adhesion(&k, a, onset) + k.tail(onset) - k.tail(m);
             pull = if unload { below(a, m, 0.0) } else { 0.0 };
         }
         // [m, b]: the stroke at d_m = -deepest
@@ -175,6 +176,27 @@ impl PlasticLaw {
             }
         }
         Some(c.hertz * hertz - c.adhesion * adhesion - c.pull_off * pull)
+    }
+
+    /// integral_a^b g(|h + d_r(-h)|) dh on the virgin curve past yield
+    /// (b <= -d_y): 20-point Gauss-Legendre panels between the law's kinks
+    /// (where d_r is smooth), each no wider than eps0 + |gap|, the distance of
+    /// g's pole (u = -eps0) from the gap there, so every panel converges at
+    /// the same rate (about 1e-20 relative: rounding, not the rule, is the error).
+    fn virgin_adhesion(&self, k: &Adhesion, a: f64, b: f64) -> f64 {
+        if b <= a {
+            return 0.0;
+        }
+        let p = &self.summit;
+        let gap = |h: f64| (h + p.residual(-h)).abs();
+        let mut cuts: Vec<f64> = p.kinks().iter().map(|w| -w * p.d_y).collect();
+        cuts.extend([a, b]);
+        cuts.retain(|&x| (a..=b).contains(&x));
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        cuts.windows(2)
+            .map(|w| composite(gl20(), w[0], w[1], |h| k.eps0 + gap(h), |h| k.g(gap(h))))
+            .sum()
     }
 
     /// [`Self::correction_work`] where the table holds [a, b], `None` elsewhere.
@@ -245,8 +267,8 @@ impl Law for PlasticLaw {
     }
 
     /// GW: where the elastic tables and the correction's table hold the
-    /// step. The sphere: in closed form (`sphere_work`) except on
-    /// the virgin curve past yield with adhesion.
+    /// step. The sphere: in closed form (`sphere_work`), by quadrature
+    /// for the adhesion on the virgin curve past yield.
     fn step_work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> Option<f64> {
         match self.elastic.contact {
             Contact::Sphere => self.sphere_work(a, b, branch, deepest),
@@ -572,9 +594,9 @@ mod tests {
 
     /// The sphere's closed-form step work against adaptive quadrature of its
     /// force, cut at the law's kinks, for both laws with and without
-    /// adhesion, on the virgin curve, on strokes and across the deepest
-    /// approach; `None` exactly where the virgin curve past yield meets
-    /// adhesion.
+    /// adhesion, on the virgin curve (past yield with adhesion: the
+    /// quadrature of `virgin_adhesion`), on strokes and across the deepest
+    /// approach.
     #[test]
     fn the_spheres_step_work_is_the_integral_of_its_force() {
         let s = Surface {
@@ -605,6 +627,9 @@ mod tests {
                     (-0.5 * d_y, 3.0, None),
                     (-3.0 * d_y, 3.0, None),
                     (-150.0 * d_y, -20.0 * d_y, None),
+                    (-1.5 * d_y, -0.5 * d_y, None),
+                    (-1.0001 * d_y, -0.9999 * d_y, None),
+                    (-1000.0 * d_y, 3.0, None),
                     (-8.0 * d_y, 2.0, Some(-8.0 * d_y)),
                     (-120.0 * d_y, -7.0 * d_y, Some(-120.0 * d_y)),
                     (-0.7 * d_y, 1.0, Some(-0.7 * d_y)),
@@ -616,11 +641,6 @@ mod tests {
                 ] {
                     for branch in [Branch::Load, Branch::Unload] {
                         let got = l.step_work(a, b, branch, deepest);
-                        let virgin_past_yield = deepest.is_none_or(|m| m > a) && a < -d_y;
-                        if adhesion && virgin_past_yield {
-                            assert_eq!(got, None, "{asperity} {a} {b} {deepest:?}");
-                            continue;
-                        }
                         let f = |h: f64| l.force_at(h, branch, deepest.unwrap_or(h));
                         let mut cuts = l.kinks(deepest.unwrap_or(f64::INFINITY));
                         cuts.extend([a, b]);
@@ -630,22 +650,68 @@ mod tests {
                         cuts.retain(|&x| (a..=b).contains(&x));
                         cuts.sort_by(f64::total_cmp);
                         cuts.dedup();
-                        let want: f64 = cuts
-                            .windows(2)
-                            .map(|w| adaptive(&f, w[0], w[1], 1e-15 * scale * (w[1] - w[0]), 30))
-                            .sum();
+                        let integral = |f: &dyn Fn(f64) -> f64| -> f64 {
+                            cuts.windows(2)
+                                .map(|w| adaptive(&f, w[0], w[1], 1e-15 * scale * (w[1] - w[0]), 30))
+                                .sum()
+                        };
+                        let want = integral(&f);
+                        // relative to integral |f|: the adhesion, small against
+                        // the Hertz force deep in contact, is held to it as well
+                        let size = integral(&|h| f(h).abs());
                         let got = got.unwrap();
-                        let err = (got - want).abs() / (scale * (b - a));
+                        let err = (got - want).abs() / size.max(f64::MIN_POSITIVE);
                         worst = worst.max(err);
+                        // the closed forms are differences of antiderivatives:
+                        // on the 2e-4 d_y step at the onset they cancel to
+                        // ~4e-4 of their size, so rounding (1e-16) shows as
+                        // up to 7e-13 there (1e-14 on the other steps)
                         assert!(
-                            err <= 1e-13,
+                            err <= 1e-12,
                             "{asperity} adhesion {adhesion} {a} {b} {branch} {deepest:?}: {got} vs {want}"
                         );
                     }
                 }
             }
         }
-        eprintln!("worst |W_closed - W_quadrature| / (force scale x range) = {worst:.2e}");
+        eprintln!("worst |W_closed - W_quadrature| / integral |f| = {worst:.2e}");
+    }
+
+    /// The adhesion's work on the virgin curve past yield (the one part of the
+    /// sphere's step work by quadrature) against adaptive quadrature of its
+    /// integrand, relative to its own size, for both laws and from steps
+    /// just past the onset (|gap| ~ eps0 and below) to 1000 onsets deep.
+    #[test]
+    fn the_virgin_adhesion_matches_adaptive_quadrature() {
+        for (sigma, eps) in [(0.246e-9, 4e-10), (5e-9, 4e-10), (5e-9, 4e-11)] {
+            let s = Surface { sigma, eps, ..rough() };
+            let k = Adhesion { eps0: s.eps / s.sigma };
+            for asperity in [Asperity::KogutEtsion, Asperity::Thornton] {
+                let l = law_of(&s, asperity, true);
+                let p = l.summit();
+                let d_y = p.d_y;
+                let f = |h: f64| k.g((h + p.residual(-h)).abs());
+                for (a, b) in [
+                    (-1.001, -1.0),
+                    (-1.5, -1.0),
+                    (-7.0, -5.0),
+                    (-150.0, -1.0),
+                    (-1000.0, -100.0),
+                ] {
+                    let (a, b) = (a * d_y, b * d_y);
+                    let mut cuts = vec![a, b, -6.0 * d_y, -110.0 * d_y];
+                    cuts.retain(|&x| (a..=b).contains(&x));
+                    cuts.sort_by(f64::total_cmp);
+                    let want: f64 = cuts
+                        .windows(2)
+                        .map(|w| adaptive(&f, w[0], w[1], 1e-17 * (w[1] - w[0]), 40))
+                        .sum();
+                    let got = l.virgin_adhesion(&k, a, b);
+                    let err = (got - want).abs() / want;
+                    assert!(err <= 1e-13, "{asperity} sigma {sigma} [{a}, {b}]: {got} vs {want}");
+                }
+            }
+        }
     }
 
     /// Scenes with the same law and coefficients share one correction table
