@@ -13,6 +13,13 @@ use crate::error::{Error, Result};
 use crate::model::Branch;
 use crate::numerics::hermite::{Quintic, Sample};
 
+/// A span shorter than this many ulps of the time is advanced by a Taylor step,
+/// not integrated: ode_solvers stops with "step size underflow" at a step of
+/// 10 ulps of its time (it happens where an accepted step ends a few ulps
+/// before an event, as at the sphere's pull-off edge near v_c). The Taylor
+/// step's error there, |jerk| span^3 / 6, is ~1e-40.
+const TAYLOR_SPAN_ULPS: f64 = 100.0;
+
 /// Newton iterations allowed per event (each one re-integrates part of a step).
 const MAX_POLISH: usize = 6;
 
@@ -33,6 +40,15 @@ impl Simulator<'_> {
         if tau <= from.tau {
             return Ok(*from);
         }
+        let span = tau - from.tau;
+        if span <= TAYLOR_SPAN_ULPS * f64::EPSILON * tau.abs() {
+            return Ok(Sample {
+                tau,
+                h: from.h + span * (from.v + 0.5 * span * from.a),
+                v: from.v + span * from.a,
+                a: from.a,
+            });
+        }
         let mut rec = Recorder::new(from, false);
         let mut stroke = self.stroke(branch, &mut rec, None);
         // no event tests while polishing
@@ -42,16 +58,16 @@ impl Simulator<'_> {
         stroke.rest = None;
         stroke.energy = None;
         let solver = SolverSettings {
-            step: tau - from.tau,
+            step: span,
             ..self.solver
         };
         // The span is shorter than an accepted step: try it as one step.
-        let s = integrate(&solver, stroke, from, tau, f64::INFINITY, tau - from.tau).map_err(
-            |source| Error::Integration {
+        let s = integrate(&solver, stroke, from, tau, f64::INFINITY, span).map_err(|source| {
+            Error::Integration {
                 stage: "event polishing".into(),
                 source,
-            },
-        )?;
+            }
+        })?;
         stats.add(&s);
         // rec.cur.a is h'' at the end: the solver's last evaluation (Rk4: solout's)
         stats.n_eval += rec.extra_evals;
