@@ -11,14 +11,17 @@
 //! The path is marched in steps of 0.05 sigma (widened by 1/40 of the distance
 //! to the nearest of the points below), cut at every
 //! point where the force is not smooth (h_m, the sphere's contact edge -d_r,
-//! its yield kinks, h = 0), each step integrated with 8-point Gauss-Legendre.
+//! its yield kinks, h = 0), each step's work taken from the law's closed form
+//! or tables where it has them (`Law::step_work`: the sphere everywhere, the
+//! ensemble where its tables reach), else by 8-point Gauss-Legendre.
 //! A root of KE is caught by the sign of KE at a step's end, or, for a KE that
 //! dips below zero and recovers inside a step, by the sign change of the force
 //! along the motion that such a minimum needs; it is refined by bracketed
 //! Newton steps on KE (whose derivative is the force) down to adjacent floats.
 //! The stick rule at each root uses the same force with the updated history.
-//! Nothing here shares the ODE's time stepping; the force law is shared
-//! (its correction is checked against adaptive quadrature on its own).
+//! Nothing here shares the ODE's time stepping; the force law and its step
+//! work are shared (both are checked against adaptive quadrature of the force
+//! on their own, in `model::force::plastic`).
 
 use super::walk::{End, walk_strokes};
 use crate::dynamics::run::Run;
@@ -45,9 +48,15 @@ impl Stroke<'_> {
     }
 
     /// KE gained moving from a to b (either order): integral_a^b (f - p) dh
-    /// (dKE = h'' dh whichever way the slider moves).
+    /// (dKE = h'' dh whichever way the slider moves): the law's step work
+    /// where it has one (closed form or exact on its tables), else 8-point
+    /// Gauss-Legendre.
     fn gain(&self, a: f64, b: f64) -> f64 {
-        gl8().panel(a, b, &mut |h| self.slope(h))
+        let (lo, hi, sign) = if a <= b { (a, b, 1.0) } else { (b, a, -1.0) };
+        match self.law.step_work(lo, hi, self.branch, Some(self.h_m)) {
+            Some(w) => sign * w - self.preload * (b - a),
+            None => gl8().panel(a, b, &mut |h| self.slope(h)),
+        }
     }
 
     /// Where the march must cut: the points where the force is not smooth.

@@ -30,8 +30,8 @@ pub use correction::YIELD_TAIL;
 use super::elastic::Elastic;
 use super::law::{Branch, Contact, ExactMethod, Law};
 use crate::model::coefficients::Coefficients;
-use crate::model::summit::Plastic;
 use crate::model::summit::Adhesion;
+use crate::model::summit::Plastic;
 use crate::numerics::quadrature::{composite, gl20, graded};
 use correction::tail_height;
 use std::sync::Arc;
@@ -127,12 +127,7 @@ impl PlasticLaw {
             Contact::Gw => {
                 self.elastic.work(a, b, branch) + self.correction_work(p, a, b, branch, h_m)
             }
-            Contact::Sphere => {
-                let deepest = h_m.unwrap_or(a);
-                let mut cuts = vec![0.0, deepest, deepest + p.d_y, self.contact_edge(deepest)];
-                cuts.extend(p.kinks().iter().map(|w| -w * p.d_y));
-                graded(cuts, a, b, |h| self.force_at(h, branch, h_m.unwrap_or(h)))
-            }
+            Contact::Sphere => self.sphere_work(a, b, branch, h_m),
         }
     }
 
@@ -147,7 +142,7 @@ impl PlasticLaw {
     /// On the virgin curve past yield the adhesion's gap h + d_r(-h) moves
     /// with h and has no closed integral: there it is summed by quadrature
     /// ([`Self::virgin_adhesion`]).
-    fn sphere_work(&self, a: f64, b: f64, branch: Branch, h_m: Option<f64>) -> Option<f64> {
+    fn sphere_work(&self, a: f64, b: f64, branch: Branch, h_m: Option<f64>) -> f64 {
         let p = &self.summit;
         let c = &self.elastic.coef;
         let deepest = h_m.unwrap_or(f64::INFINITY);
@@ -175,7 +170,7 @@ impl PlasticLaw {
                 }
             }
         }
-        Some(c.hertz * hertz - c.adhesion * adhesion - c.pull_off * pull)
+        c.hertz * hertz - c.adhesion * adhesion - c.pull_off * pull
     }
 
     /// integral_a^b g(|h + d_r(-h)|) dh on the virgin curve past yield
@@ -271,7 +266,7 @@ impl Law for PlasticLaw {
     /// for the adhesion on the virgin curve past yield.
     fn step_work(&self, a: f64, b: f64, branch: Branch, deepest: Option<f64>) -> Option<f64> {
         match self.elastic.contact {
-            Contact::Sphere => self.sphere_work(a, b, branch, deepest),
+            Contact::Sphere => Some(self.sphere_work(a, b, branch, deepest)),
             Contact::Gw => {
                 let elastic = self.elastic.step_work(a, b, branch, None)?;
                 Some(elastic + self.correction_work_on_table(a, b, branch, deepest)?)
@@ -652,7 +647,9 @@ mod tests {
                         cuts.dedup();
                         let integral = |f: &dyn Fn(f64) -> f64| -> f64 {
                             cuts.windows(2)
-                                .map(|w| adaptive(&f, w[0], w[1], 1e-15 * scale * (w[1] - w[0]), 30))
+                                .map(|w| {
+                                    adaptive(&f, w[0], w[1], 1e-15 * scale * (w[1] - w[0]), 30)
+                                })
                                 .sum()
                         };
                         let want = integral(&f);
@@ -684,8 +681,14 @@ mod tests {
     #[test]
     fn the_virgin_adhesion_matches_adaptive_quadrature() {
         for (sigma, eps) in [(0.246e-9, 4e-10), (5e-9, 4e-10), (5e-9, 4e-11)] {
-            let s = Surface { sigma, eps, ..rough() };
-            let k = Adhesion { eps0: s.eps / s.sigma };
+            let s = Surface {
+                sigma,
+                eps,
+                ..rough()
+            };
+            let k = Adhesion {
+                eps0: s.eps / s.sigma,
+            };
             for asperity in [Asperity::KogutEtsion, Asperity::Thornton] {
                 let l = law_of(&s, asperity, true);
                 let p = l.summit();
@@ -708,7 +711,10 @@ mod tests {
                         .sum();
                     let got = l.virgin_adhesion(&k, a, b);
                     let err = (got - want).abs() / want;
-                    assert!(err <= 1e-13, "{asperity} sigma {sigma} [{a}, {b}]: {got} vs {want}");
+                    assert!(
+                        err <= 1e-13,
+                        "{asperity} sigma {sigma} [{a}, {b}]: {got} vs {want}"
+                    );
                 }
             }
         }
