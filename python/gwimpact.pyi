@@ -176,7 +176,7 @@ def simulate(
     mass [kg], area [m^2] (nominal contact area A_n), start_gap [m] (d0),
     damping [N s/m], preload [N] (towards the disk), max_time [s] (None: 1e-3 s
     or 1e6 time scales t_s, whichever is longer), step [t_s] (rk4 only);
-    accuracy is the target |e - e_exact| (>= 1e-9): it picks Dop853's rtol =
+    accuracy is the target |e - e_exact| (>= 1e-10): it picks Dop853's rtol =
     accuracy / 1000 and atol = rtol / 100, as --accuracy does; solver, rtol and
     atol (dimensionless: h = d / sigma, V = v / v_s) override it. exact=True adds the exact
     energy solution's outcome_exact, e_exact, h_min_exact, reversals_exact;

@@ -1,33 +1,184 @@
-//! `--accuracy A` promises |e - e_exact| <= A. The promise rests on a
-//! calibration (rtol = A / 1000, SolverSettings::for_accuracy); this checks it over 3
-//! surfaces x 200 speeds from 0.3 v_c to 30 v_c, with a cluster just above
-//! v_c where e ~ sqrt(v - v_c) is most sensitive, against the exact solution.
+//! `--accuracy A` promises |e - e_ref| <= A at every speed the program
+//! accepts. The promise rests on a calibration (rtol = A / ACCURACY_PER_RTOL,
+//! SolverSettings::for_accuracy); this checks it on every family of scenes it
+//! was made on, against a reference the integrator does not share:
+//!
+//! - the elastic ensemble and sphere, and the preloaded ensemble: the exact
+//!   energy solution, at [`calibration_speeds`] (150 speeds from 0.3 v_c to
+//!   1000 m/s and 50 just above v_c, where e ~ sqrt(v - v_c) is most
+//!   sensitive), on the 3 surfaces of Table 1;
+//! - the damped ensemble (no energy solution): Dop853 at rtol 1e-14, the
+//!   same speeds;
+//! - the Thornton and Kogut-Etsion spheres: the exact solution, the same
+//!   speeds up to 100 m/s;
+//! - the Kogut-Etsion ensemble on the 5 nm surface of `cases/rough.csv`
+//!   (summits yield from 0.1 m/s): the exact solution, 40 speeds from 0.01
+//!   to 10 m/s.
+//!
+//! Outcomes and reversal counts must agree with the reference's too.
 
+use gwimpact::dynamics::solver::BEST_ACCURACY;
+use gwimpact::model::summit::Asperity;
 use gwimpact::studies::work_precision::calibration_speeds;
 use gwimpact::{
-    Engine, Outcome, Scene, SceneSpec, SolverSettings, builtin_surfaces, exact, impact, threshold,
+    Contact, Engine, Outcome, Scene, SceneSpec, SolverSettings, Surface, Terms, builtin_surfaces,
+    exact, impact, load_surfaces, threshold, velocities,
 };
 use rayon::prelude::*;
 
-fn worst_error(accuracy: f64) -> f64 {
+/// A family of scenes: its surfaces, its scene (at a solver), its speeds and
+/// whether its reference is the exact solution or a tight ODE run.
+struct Family {
+    name: &'static str,
+    surfaces: Vec<Surface>,
+    spec: SceneSpec,
+    speeds: fn(&Surface, &SceneSpec) -> Vec<f64>,
+    exact_reference: bool,
+}
+
+/// [`calibration_speeds`] up to `v_max`, around the exact v_c of the scene
+/// without its damper (the damper moves v_c little).
+fn around_v_c(surface: &Surface, spec: &SceneSpec, v_max: f64) -> Vec<f64> {
+    let conservative = SceneSpec {
+        terms: Terms {
+            damping: None,
+            ..spec.terms
+        },
+        ..spec.clone()
+    };
+    let scene = Scene::new(surface, &conservative).unwrap();
+    // (the sphere's v_c is ~8e-5 m/s, the ensemble's 3e-2)
+    let v_c = threshold(&scene, 1e-7, 10.0, 1e-9, Engine::Exact)
+        .unwrap()
+        .v_crit;
+    assert!(v_c.is_finite(), "{}: no threshold", surface.name);
+    let mut speeds = calibration_speeds(v_c);
+    speeds.retain(|&v| v <= v_max);
+    assert!(
+        speeds.len() > 150,
+        "{}: {} speeds",
+        surface.name,
+        speeds.len()
+    );
+    speeds
+}
+
+fn families() -> Vec<Family> {
+    let table1 = builtin_surfaces();
+    let rough = load_surfaces(Some(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/cases/rough.csv"
+    ))))
+    .unwrap();
+    let base = SceneSpec::default();
+    let family = |name, spec, speeds, exact_reference| Family {
+        name,
+        surfaces: table1.clone(),
+        spec,
+        speeds,
+        exact_reference,
+    };
+    let sphere = |asperity| SceneSpec {
+        contact: Contact::Sphere,
+        asperity,
+        ..base.clone()
+    };
+    vec![
+        family(
+            "elastic GW",
+            base.clone(),
+            |s, spec| around_v_c(s, spec, 1e3),
+            true,
+        ),
+        family(
+            "elastic sphere",
+            sphere(Asperity::Elastic),
+            |s, spec| around_v_c(s, spec, 1e3),
+            true,
+        ),
+        family(
+            "preload 0.01 N",
+            SceneSpec {
+                terms: Terms {
+                    preload: Some(1e-2),
+                    damping: None,
+                },
+                ..base.clone()
+            },
+            |s, spec| around_v_c(s, spec, 1e3),
+            true,
+        ),
+        family(
+            "damping 1 N s/m",
+            SceneSpec {
+                terms: Terms {
+                    preload: None,
+                    damping: Some(1.0),
+                },
+                ..base.clone()
+            },
+            |s, spec| around_v_c(s, spec, 1e3),
+            false,
+        ),
+        family(
+            "Thornton sphere",
+            sphere(Asperity::Thornton),
+            |s, spec| around_v_c(s, spec, 100.0),
+            true,
+        ),
+        family(
+            "Kogut-Etsion sphere",
+            sphere(Asperity::KogutEtsion),
+            |s, spec| around_v_c(s, spec, 100.0),
+            true,
+        ),
+        Family {
+            name: "Kogut-Etsion GW, 5 nm",
+            surfaces: rough,
+            spec: SceneSpec {
+                asperity: Asperity::KogutEtsion,
+                start_gap: 4e-8,
+                ..base.clone()
+            },
+            speeds: |_, _| velocities(0.01, 10.0, 40, true).unwrap(),
+            exact_reference: true,
+        },
+    ]
+}
+
+/// The largest |e - e_ref| of `family` at `accuracy`, over its surfaces and
+/// speeds; panics where the outcome or the reversal count differs.
+fn worst_error(family: &Family, accuracy: f64) -> f64 {
     let mut worst: f64 = 0.0;
-    for s in builtin_surfaces() {
+    for s in &family.surfaces {
         let spec = SceneSpec {
             solver: SolverSettings::for_accuracy(accuracy).unwrap(),
-            ..SceneSpec::default()
+            ..family.spec.clone()
         };
-        let scene = Scene::new(&s, &spec).unwrap();
-        let v_c = threshold(&scene, 1e-3, 1.0, 1e-9, Engine::Exact)
-            .unwrap()
-            .v_crit;
-        let errors: Vec<f64> = calibration_speeds(v_c)
+        let scene = Scene::new(s, &spec).unwrap();
+        let tight = scene
+            .with_solver(SolverSettings {
+                rtol: 1e-14,
+                atol: 1e-16,
+                ..spec.solver
+            })
+            .unwrap();
+        let errors: Vec<f64> = (family.speeds)(s, &spec)
             .par_iter()
             .map(|&v| {
-                let (r, x) = (impact(&scene, v, None).unwrap(), exact(&scene, v).unwrap());
-                assert_eq!(r.outcome, x.outcome, "{} at {v}", s.name);
-                assert_eq!(r.reversals, x.reversals, "{} at {v}", s.name);
+                let r = impact(&scene, v, None).unwrap();
+                let (outcome, reversals, e) = if family.exact_reference {
+                    let x = exact(&scene, v).unwrap();
+                    (x.outcome, x.reversals, x.e)
+                } else {
+                    let x = impact(&tight, v, None).unwrap();
+                    (x.outcome, x.reversals, x.e)
+                };
+                let at = format!("{} on {} at {v} m/s", family.name, s.name);
+                assert_eq!(r.outcome, outcome, "{at}");
+                assert_eq!(r.reversals, reversals, "{at}");
                 if r.outcome == Outcome::Rebound {
-                    (r.e - x.e).abs()
+                    (r.e - e).abs()
                 } else {
                     0.0
                 }
@@ -39,17 +190,27 @@ fn worst_error(accuracy: f64) -> f64 {
 }
 
 #[test]
-fn the_default_accuracy_holds_from_0_3_to_30_v_c() {
-    let worst = worst_error(1e-9);
-    eprintln!("accuracy 1e-9: worst |e - e_exact| = {worst:e}");
-    assert!(worst <= 1e-9, "{worst:e}");
+fn the_default_accuracy_holds_on_every_family_at_every_speed() {
+    for family in families() {
+        let worst = worst_error(&family, 1e-9);
+        eprintln!(
+            "{}: accuracy 1e-9: worst |e - e_ref| = {worst:e}",
+            family.name
+        );
+        assert!(worst <= 1e-9, "{}: {worst:e}", family.name);
+    }
 }
 
 #[test]
-fn looser_accuracies_hold_too() {
-    for a in [1e-6, 1e-7, 1e-8] {
-        let worst = worst_error(a);
-        eprintln!("accuracy {a:e}: worst |e - e_exact| = {worst:e}");
-        assert!(worst <= a, "accuracy {a:e}: {worst:e}");
+fn looser_and_the_best_accuracies_hold_too() {
+    for family in families() {
+        for a in [1e-6, 1e-8, BEST_ACCURACY] {
+            let worst = worst_error(&family, a);
+            eprintln!(
+                "{}: accuracy {a:e}: worst |e - e_ref| = {worst:e}",
+                family.name
+            );
+            assert!(worst <= a, "{} at accuracy {a:e}: {worst:e}", family.name);
+        }
     }
 }

@@ -256,12 +256,12 @@ fn accuracy_picks_the_tolerances_and_holds() {
     );
     check_all(vec![
         sim_bad(
-            &["--accuracy", "1e-10"],
-            &["accuracy = 1e-10", "must be >= 1e-9"],
+            &["--accuracy", "1e-11"],
+            &["accuracy = 1e-11", "must be >= 1e-10"],
         ),
         sim_bad(
             &["--accuracy", "0.5"],
-            &["accuracy = 0.5", "must be in [1e-9, 0.1]"],
+            &["accuracy = 0.5", "must be in [1e-10, 0.1]"],
         ),
         sim_bad(&["--accuracy", "nan"], &["accuracy = NaN"]),
     ]);

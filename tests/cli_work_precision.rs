@@ -158,7 +158,7 @@ fn work_precision_rows_are_the_impacts_they_name() {
 
 /// `--calibrate`: at each target accuracy, the worst and median |e - e_exact|
 /// over the calibration speeds around the exact v_c, recomputed here impact by
-/// impact; every promised accuracy (>= 1e-9) holds, with no outcome mismatch.
+/// impact; every promised accuracy (>= BEST_ACCURACY) holds, with no outcome mismatch.
 #[test]
 fn the_calibration_rows_are_recomputed_and_hold_their_promise() {
     use gwimpact::dynamics::solver::BEST_ACCURACY;
@@ -177,7 +177,7 @@ fn the_calibration_rows_are_recomputed_and_hold_their_promise() {
     for row in &rows {
         let number = |name: &str| row[col(name)].parse::<f64>().unwrap();
         let accuracy = number("accuracy");
-        let rtol = accuracy / 1e3;
+        let rtol = accuracy / gwimpact::dynamics::solver::ACCURACY_PER_RTOL;
         assert_eq!(number("rtol"), rtol);
         let s = scene
             .with_solver(SolverSettings {

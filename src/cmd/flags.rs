@@ -109,7 +109,7 @@ pub struct BracketArgs {
 #[derive(Args, Clone)]
 pub struct SolverArgs {
     /// target accuracy of the COR, |e - e_exact|: picks Dop853's rtol and atol
-    /// from the calibration in the README (1e-9: rtol 1e-12, atol 1e-14)
+    /// from the calibration (rtol = accuracy / 1000, atol = rtol / 100; 1e-9: rtol 1e-12, atol 1e-14; 1e-10 at best)
     #[arg(long, allow_hyphen_values = true, default_value = "1e-9")]
     pub accuracy: f64,
     /// time integrator: dopri5, dop853 or rk4 (fixed step) [default: dop853]

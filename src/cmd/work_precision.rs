@@ -39,7 +39,7 @@ pub struct WorkPrecisionArgs {
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
     /// instead: check the --accuracy calibration (rtol = accuracy / 1000) at
-    /// accuracies 1e-6 ... 1e-11 (below 1e-9 not promised) over 200 speeds from 0.3 to 30 v_c (a cluster
+    /// accuracies 1e-6 ... 1e-11 (below 1e-10 not promised) over 200 speeds from 0.3 v_c to 1000 m/s (a cluster
     /// just above v_c) against the exact solution
     #[arg(long)]
     calibrate: bool,

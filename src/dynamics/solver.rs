@@ -60,13 +60,14 @@ pub struct SolverSettings {
 }
 
 impl Default for SolverSettings {
-    /// Dop853 at rtol = 1e-12, atol = 1e-14: the cheapest setting that keeps
-    /// |e - e_exact| below 1e-9 over a 3 x 3000-speed scan (README, work-precision).
+    /// Dop853 at the tolerances of [`DEFAULT_ACCURACY`]: rtol = 1e-12,
+    /// atol = 1e-14 ([`SolverSettings::for_accuracy`]).
     fn default() -> Self {
+        let rtol = DEFAULT_ACCURACY / ACCURACY_PER_RTOL;
         SolverSettings {
             method: Method::Dop853,
-            rtol: 1e-12,
-            atol: 1e-14,
+            rtol,
+            atol: rtol / 100.0,
             step: 0.05,
         }
     }
@@ -75,20 +76,29 @@ impl Default for SolverSettings {
 /// The default target accuracy |e - e_exact| of [`SolverSettings::for_accuracy`].
 pub const DEFAULT_ACCURACY: f64 = 1e-9;
 
-/// rtol = accuracy / ACCURACY_PER_RTOL for Dop853. Calibration (README,
-/// `work-precision --calibrate`): over 3 surfaces x 3000 speeds from 1e-3 to
-/// 1 m/s the largest |e - e_energy| was 6.8e-10 at rtol 1e-12, 3.5e-9 at
-/// 3e-12 and 3.3e-8 at 1e-10, i.e. at most ~1200 rtol; 1000 keeps the default
-/// (1e-9 -> rtol 1e-12, atol 1e-14) and is checked over 3 surfaces x 200
-/// speeds from 0.3 to 30 v_c against the exact solution (tests/accuracy.rs).
-pub const ACCURACY_PER_RTOL: f64 = 1e3;
+/// rtol = accuracy / ACCURACY_PER_RTOL for Dop853 (atol = rtol / 100).
+///
+/// Calibration (tests/accuracy.rs, `work-precision --calibrate`): with every
+/// accepted step energy-checked (`dynamics::strokes`), the error of e is a
+/// small multiple of rtol at every speed but just above v_c, where e ~
+/// sqrt(v - v_c) is small and an energy error dE shows in e as dE / (2 e).
+/// Over the calibration speeds (0.3 v_c to 1000 m/s, and 50 speeds in
+/// (v_c, 1.01 v_c]) of seven families (elastic GW, elastic sphere, preload,
+/// damping, Thornton and Kogut-Etsion spheres, Kogut-Etsion GW) the largest
+/// |e - e_ref| at 1000 is 0.77 A, there. Away from v_c (3 surfaces x 200
+/// speeds from 1e-3 to 1000 m/s) it is 0.036 A for the ensemble and 0.11 A
+/// for the sphere; a looser 250 gives 0.072 A there, but 2.0 A in the
+/// cluster above v_c: so 1000 stays.
+pub const ACCURACY_PER_RTOL: f64 = 1000.0;
 
-/// The most accurate target [`SolverSettings::for_accuracy`] promises. Below it the
-/// calibration fails (at 1e-10 the worst error over the calibration speeds is
-/// 2.3e-10 on `intermediate`, at 1e-11 1.5e-11): event location and the
-/// tables set a floor near 1e-10, which rtol alone does not move. Tighter runs
-/// remain possible with `--rtol`/`--atol`, without the promise.
-pub const BEST_ACCURACY: f64 = 1e-9;
+/// The most accurate target [`SolverSettings::for_accuracy`] promises: at
+/// 1e-10 (rtol 1e-13) every family holds it (worst 0.68 A, the elastic sphere
+/// above v_c). 1e-11 is not promised: the exact solution of Kogut-Etsion
+/// ensembles deep in contact (h_min ~ -400 at 10 m/s) is itself off by
+/// 2.3e-11 (the ODE at rtol 1e-13 and 1e-14 agree to 3e-13 there), so the
+/// promise could not be checked. Tighter runs remain possible with
+/// `--rtol`/`--atol`, without the promise.
+pub const BEST_ACCURACY: f64 = 1e-10;
 
 impl SolverSettings {
     /// Dop853 with the tolerances that keep |e - e_exact| below `accuracy`
@@ -99,7 +109,9 @@ impl SolverSettings {
             return Err(Error::invalid(
                 Param::Accuracy,
                 crate::error::show(accuracy),
-                "must be >= 1e-9, the best accuracy the calibration guarantees (set --rtol and --atol for tighter runs, without a guarantee)",
+                &format!(
+                    "must be >= {BEST_ACCURACY:e}, the best accuracy the calibration guarantees (set --rtol and --atol for tighter runs, without a guarantee)"
+                ),
             ));
         }
         crate::error::in_range(Param::Accuracy, accuracy, BEST_ACCURACY, 0.1)?;

@@ -10,6 +10,7 @@
 //! and the exact solution's own tables); RK4 at fixed steps from 4 t_s down to
 //! 4e-3 t_s (also in half decades).
 
+use crate::dynamics::scene::MAX_VELOCITY;
 use crate::dynamics::{Method, Outcome, Run, Scene, SolverSettings, exact, impact};
 use crate::error::{Error, Param, Result, show};
 use std::time::Instant;
@@ -169,7 +170,7 @@ fn time_one(
 }
 
 /// One row of the accuracy calibration: at target `accuracy` (rtol =
-/// accuracy / 1000), the worst and median |e - e_exact| over the speeds given.
+/// accuracy / ACCURACY_PER_RTOL), the worst and median |e - e_exact| over the speeds given.
 /// (A row of `work-precision --calibrate`: its fields are the columns.)
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Calibration {
@@ -187,10 +188,12 @@ pub struct Calibration {
     pub mismatches: usize,
 }
 
-/// The speeds of the calibration: 150 geometric ones over [0.3, 30] v_c and
-/// 50 in (v_c, 1.01 v_c], where e ~ sqrt(v - v_c) is most sensitive.
+/// The speeds of the calibration: 150 geometric ones from 0.3 v_c to
+/// [`MAX_VELOCITY`], the fastest impact the program accepts, and 50 in
+/// (v_c, 1.01 v_c], where e ~ sqrt(v - v_c) is most sensitive.
 pub fn calibration_speeds(v_c: f64) -> Vec<f64> {
-    let wide = (0..150).map(|i| 0.3 * v_c * 100f64.powf(i as f64 / 149.0));
+    let (lo, hi) = (0.3 * v_c, MAX_VELOCITY);
+    let wide = (0..150).map(|i| lo * (hi / lo).powf(i as f64 / 149.0));
     let near = (1..=50).map(|i| v_c * (1.0 + 1e-2 * (i as f64 / 50.0).powi(2)));
     wide.chain(near).collect()
 }
