@@ -415,6 +415,18 @@ impl Error {
         }
     }
 
+    /// Names the impact a failed integration belongs to (its surface and
+    /// speed), so that a sweep's or a threshold's failure says which one.
+    pub fn at_impact(self, surface: &str, velocity: f64) -> Self {
+        match self {
+            Error::Integration { stage, source } => Error::Integration {
+                stage: format!("{stage} ({surface} at {} m/s)", show(velocity)),
+                source,
+            },
+            other => other,
+        }
+    }
+
     /// Whether this is a write to a pipe whose reader has gone (`gwimpact ... | head`):
     /// the command line then ends quietly, as command-line tools do.
     pub fn is_broken_pipe(&self) -> bool {

@@ -30,7 +30,7 @@ fn computation_failure_exits_1_and_leaves_outputs_untouched() {
                 "--trace",
                 "t.csv",
             ],
-            &["integration failed"],
+            &["integration failed", "(soft at 1 m/s)"],
         )
         .file("f.csv", &surfaces)
         .code(1),
@@ -54,7 +54,8 @@ fn computation_failure_exits_1_and_leaves_outputs_untouched() {
                 "--plot",
                 "p.svg",
             ],
-            &["integration failed"],
+            // the sweep names the impact that failed
+            &["integration failed", "(soft at "],
         )
         .file("f.csv", &surfaces)
         .code(1),

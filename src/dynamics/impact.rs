@@ -128,7 +128,10 @@ pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>)
         solver: spec.solver,
         max_reversals: spec.max_reversals,
     };
-    Ok(Impact::of(scene, velocity, &sim.run(trace)?))
+    let run = sim
+        .run(trace)
+        .map_err(|e| e.at_impact(&scene.surface().name, velocity))?;
+    Ok(Impact::of(scene, velocity, &run))
 }
 
 impl Impact {
