@@ -11,6 +11,7 @@
 
 use super::run::{Limit, Outcome, Run, Stats, TracePoint};
 use super::scene::{Scene, check_speed};
+use super::solver::{Method, SolverSettings};
 use super::strokes::Simulator;
 use crate::error::{Param, Result};
 use crate::model::{Branch, Law, YieldCheck};
@@ -115,22 +116,67 @@ pub fn impact_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Impact>
     }
 }
 
+/// Below this e a rebound is run again at tighter tolerances (see
+/// [`near_threshold`]).
+pub const SMALL_E: f64 = 0.125;
+
+/// The tolerances of a second run for a rebound just above v_c, or `None`.
+///
+/// There e ~ sqrt(v - v_c) is small, and an energy error dE of the run
+/// (relative to the impact energy) shows in e as dE / (2 e). Measured over
+/// 1000 random scenes with v = v_c (1 + 1e-6 .. 1) (`validate`'s), dE reaches
+/// 2.4e-12 at rtol 1e-12 (|de| = 9.5e-10 at e = 1.25e-3), and it is not
+/// smooth in rtol: 1.1e-11 at rtol 4.6e-13 on one scene (|de| = 9.7e-10 at
+/// e = 5.5e-3). A rebound with e < SMALL_E is therefore run again with rtol
+/// and atol scaled by e / SMALL_E (down to 1e-14 and 1e-16): the worst |de|
+/// over those scenes falls to 8.9e-11, and over the calibration speeds
+/// (tests/accuracy.rs) from 0.77 A to 0.31 A. It costs a second run only
+/// within about 1 % of v_c. Fixed-step RK4 is left as it is.
+pub fn near_threshold(solver: &SolverSettings, run: &Run) -> Option<SolverSettings> {
+    let adaptive = solver.method != Method::Rk4;
+    let small = run.outcome == Outcome::Rebound && run.e < SMALL_E;
+    let scale = run.e / SMALL_E;
+    let finer = SolverSettings {
+        rtol: (solver.rtol * scale).max(1e-14),
+        atol: (solver.atol * scale).max(1e-16),
+        ..*solver
+    };
+    (adaptive && small && finer.rtol < solver.rtol).then_some(finer)
+}
+
 /// Runs one impact of `scene` at speed `velocity` [m/s]; `trace` collects
-/// every accepted step and event when given.
-pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>) -> Result<Impact> {
+/// every accepted step and event when given. A rebound just above v_c is run
+/// again at tighter tolerances ([`near_threshold`]); its counters add both runs.
+pub fn impact(
+    scene: &Scene,
+    velocity: f64,
+    mut trace: Option<&mut Vec<TracePoint>>,
+) -> Result<Impact> {
     check_speed(Param::Velocity, velocity)?;
     let spec = scene.spec();
-    let sim = Simulator {
-        law: scene.law(),
-        deepest: std::cell::Cell::new(f64::INFINITY),
-        scene: scene.dimless(),
-        v_in: velocity / scene.velocity_scale(),
-        solver: spec.solver,
-        max_reversals: spec.max_reversals,
+    let run_with = |solver: SolverSettings, trace: Option<&mut Vec<TracePoint>>| {
+        let sim = Simulator {
+            law: scene.law(),
+            deepest: std::cell::Cell::new(f64::INFINITY),
+            scene: scene.dimless(),
+            v_in: velocity / scene.velocity_scale(),
+            solver,
+            max_reversals: spec.max_reversals,
+        };
+        sim.run(trace)
+            .map_err(|e| e.at_impact(&scene.surface().name, velocity))
     };
-    let run = sim
-        .run(trace)
-        .map_err(|e| e.at_impact(&scene.surface().name, velocity))?;
+    let mut run = run_with(spec.solver, trace.as_deref_mut())?;
+    if let Some(finer) = near_threshold(&spec.solver, &run) {
+        if let Some(t) = trace.as_deref_mut() {
+            t.clear();
+        }
+        let first = run.timing.map(|t| t.stats);
+        run = run_with(finer, trace)?;
+        if let (Some(timing), Some(first)) = (run.timing.as_mut(), first) {
+            timing.stats.merge(&first);
+        }
+    }
     Ok(Impact::of(scene, velocity, &run))
 }
 

@@ -98,6 +98,19 @@ pub struct Stats {
     pub n_redone: u64,
 }
 
+impl Stats {
+    /// Adds the counters of `other` (a first run that was done again).
+    pub fn merge(&mut self, other: &Stats) {
+        self.n_eval += other.n_eval;
+        self.n_steps += other.n_steps;
+        self.n_rejected += other.n_rejected;
+        self.n_events += other.n_events;
+        self.n_unpolished += other.n_unpolished;
+        self.n_strokes += other.n_strokes;
+        self.n_redone += other.n_redone;
+    }
+}
+
 impl std::fmt::Display for Stats {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         write!(

@@ -78,22 +78,20 @@ pub const DEFAULT_ACCURACY: f64 = 1e-9;
 
 /// rtol = accuracy / ACCURACY_PER_RTOL for Dop853 (atol = rtol / 100).
 ///
-/// Calibration (tests/accuracy.rs, `work-precision --calibrate`): with every
-/// accepted step energy-checked (`dynamics::strokes`), the error of e is a
-/// small multiple of rtol at every speed but just above v_c, where e ~
-/// sqrt(v - v_c) is small and an energy error dE shows in e as dE / (2 e).
-/// Over the calibration speeds (0.3 v_c to 1000 m/s, and 50 speeds in
-/// (v_c, 1.01 v_c]) of seven families (elastic GW, elastic sphere, preload,
-/// damping, Thornton and Kogut-Etsion spheres, Kogut-Etsion GW) the largest
-/// |e - e_ref| at 1000 is 0.77 A, there. Away from v_c (3 surfaces x 200
-/// speeds from 1e-3 to 1000 m/s) it is 0.036 A for the ensemble and 0.11 A
-/// for the sphere; a looser 250 gives 0.072 A there, but 2.0 A in the
-/// cluster above v_c: so 1000 stays.
+/// Calibration (tests/accuracy.rs): with every accepted step energy-checked
+/// (`dynamics::strokes`) and the rebounds just above v_c run again at tighter
+/// tolerances (`impact::near_threshold`), over the calibration speeds (0.3 v_c
+/// to 1000 m/s, and 50 speeds in (v_c, 1.01 v_c]) of seven families (elastic
+/// GW, elastic sphere, preload, damping, Thornton and Kogut-Etsion spheres,
+/// Kogut-Etsion GW) at 1e-6, 1e-8, 1e-9 and 1e-10 the largest |e - e_ref| is
+/// 0.31 A (0.77 A before the second run near v_c). Away from v_c (3 surfaces
+/// x 200 speeds from 1e-3 to 1000 m/s) it is 0.036 A for the ensemble and
+/// 0.11 A for the sphere; a looser 250 gives 0.072 A there, but 2.0 A in the
+/// cluster above v_c (before the second run): so 1000 stays.
 pub const ACCURACY_PER_RTOL: f64 = 1000.0;
 
 /// The most accurate target [`SolverSettings::for_accuracy`] promises: at
-/// 1e-10 (rtol 1e-13) every family holds it (worst 0.68 A, the elastic sphere
-/// above v_c). 1e-11 is not promised: the exact solution of Kogut-Etsion
+/// 1e-10 (rtol 1e-13) every family holds it (worst 0.31 A, elastic GW). 1e-11 is not promised: the exact solution of Kogut-Etsion
 /// ensembles deep in contact (h_min ~ -400 at 10 m/s) is itself off by
 /// 2.3e-11 (the ODE at rtol 1e-13 and 1e-14 agree to 3e-13 there), so the
 /// promise could not be checked. Tighter runs remain possible with
