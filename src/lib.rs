@@ -17,7 +17,7 @@
 //!           h'' = f(h, h'; branch, h_m) - p - c_d h'   in tau = t / t_s, h = d / sigma
 //! impact    Run: the ODE (strokes, reversals, the stick rule) or the exact energy       dynamics/strokes.rs, exact/
 //!           solution; Impact::of: e = V_out/V_in, e_energy = sqrt(W_r/W_d), e_paper    dynamics/impact.rs
-//! studies   sweep, threshold (v_c), map, work-precision, the main job                   studies/
+//! studies   sweep, threshold (v_c), map, work-precision, the main job, validate         studies/
 //! outputs   CSV rows, atomic files, SVG figures, tables, summary.md                     output/
 //! ```
 //!
@@ -60,6 +60,7 @@
 //!   sweep.rs, threshold.rs, work_precision.rs, series.rs, claims.rs
 //!   map/              v_c or e over two parameters: axes.rs, spec.rs, file.rs (files, resume), merge.rs
 //!   plastic_comparison.rs, main_job.rs   the main job's studies
+//!   validation/       `validate`: references.rs, sphere.rs, dynamics.rs, laws.rs (one Check each)
 //! output/       what gets written
 //!   csv.rs, files.rs  the CSV writer and number formats; atomic writes
 //!   rows/             one serde row per table, derived from the domain types: impact.rs, scene.rs,
@@ -67,6 +68,7 @@
 //!   plot/             panels.rs (line charts), axis.rs, heatmap/ (mod.rs, map.rs, contours.rs)
 //!   figures.rs, impact_figure/ (mod.rs, trace.rs, title.rs)   the figures
 //!   text.rs, summary.rs, job.rs   terminal tables, summary.md, the main job's files
+//!   validation.rs     the outputs of `validate`
 //! ```
 //! (A module's unit tests, `tests.rs` or `mod tests`, may use all of it.)
 //!

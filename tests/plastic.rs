@@ -47,34 +47,16 @@ fn gw(asperity: Asperity, adhesion: bool) -> SceneSpec {
 }
 
 /// Thornton (1997): e(v / v_y) for the elastic-perfectly plastic sphere
-/// without adhesion (docs/MODEL.md section 11).
-fn thornton_e(surface: &Surface, mass: f64, v: f64) -> f64 {
-    let e_star = 0.75 * surface.k;
-    let p_y = 1.6 * surface.y;
-    let d_y = (std::f64::consts::PI * p_y / (2.0 * e_star)).powi(2) * surface.r;
-    let w_y = 8.0 / 15.0 * e_star * surface.r.sqrt() * d_y.powf(2.5);
-    let x = (2.0 * w_y / mass).sqrt() / v;
-    if x >= 1.0 {
-        return 1.0;
-    }
-    (6.0 * 3f64.sqrt() / 5.0).sqrt()
-        * (1.0 - x * x / 6.0).sqrt()
-        * (x / (x + 2.0 * (6.0 / 5.0 - x * x / 5.0).sqrt())).powf(0.25)
-}
+/// without adhesion (docs/MODEL.md section 11), as `gwimpact validate` checks it.
+use gwimpact::studies::validation::{thornton_e, thornton_v_y};
 
 #[test]
 fn thorntons_sphere_gives_the_closed_form_cor() {
     let s = smooth();
     let sc = scene(&s, sphere(Asperity::Thornton, false));
     let mass = sc.spec().mass;
-    let v_y = {
-        let probe = thornton_e(&s, mass, 1.0);
-        assert!(probe < 1.0);
-        // v_y from the closed form's own definition: the largest v with e = 1
-        let e_star = 0.75 * s.k;
-        let d_y = (std::f64::consts::PI * 1.6 * s.y / (2.0 * e_star)).powi(2) * s.r;
-        (2.0 * 8.0 / 15.0 * e_star * s.r.sqrt() * d_y.powf(2.5) / mass).sqrt()
-    };
+    let v_y = thornton_v_y(&s, mass);
+    assert!(thornton_e(&s, mass, 1.0) < 1.0);
     let mut worst: f64 = 0.0;
     for r in [
         0.3, 0.9, 0.999, 1.5, 2.0, 3.0, 7.0, 20.0, 60.0, 200.0, 600.0, 1000.0,

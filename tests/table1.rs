@@ -4,12 +4,9 @@ use gwimpact::Error;
 use gwimpact::error::Param;
 use gwimpact::input::surfaces::{builtin_surfaces, parse_surfaces};
 
-/// (name, A0, B0, R0, eps0, t0) as printed in Table 1, with the printed decimals.
-const PRINTED: [(&str, f64, f64, f64, f64, f64); 3] = [
-    ("smooth", 33.396e-3, 24.588e-4, 30736.0, 1.626, 3.25),
-    ("intermediate", 32.831e-3, 22.238e-4, 24676.0, 1.471, 4.41),
-    ("supersmooth", 33.393e-3, 20.786e-4, 21687.0, 1.375, 6.87),
-];
+/// (name, [A0, B0, R0, eps0, t0]) as printed in Table 1, with the printed
+/// decimals (the table `gwimpact validate` checks too).
+use gwimpact::studies::validation::TABLE1_PRINTED as PRINTED;
 
 /// |computed - printed| must be at most half a unit in the printed last place
 /// (plus 1e-9 relative slack for binary rounding of the printed decimal itself).
@@ -27,7 +24,7 @@ fn within_truncation(computed: f64, printed: f64, unit: f64) -> bool {
 fn derived_groups_match_table_1_to_the_printed_rounding() {
     let surfaces = builtin_surfaces();
     assert_eq!(surfaces.len(), 3);
-    for (name, a0, b0, r0, eps0, t0) in PRINTED {
+    for (name, [a0, b0, r0, eps0, t0]) in PRINTED {
         let s = surfaces
             .iter()
             .find(|s| s.name == name)

@@ -10,6 +10,7 @@ mod simulate;
 mod surfaces;
 mod sweep;
 mod threshold;
+mod validate;
 mod work_precision;
 
 use clap::{Parser, Subcommand};
@@ -46,6 +47,8 @@ enum Command {
     Map(map::MapArgs),
     /// Join the shards of a map (`map --shard K/N`) into the map, in canonical order
     Merge(map::MergeArgs),
+    /// Run every correctness check against its independent reference (exit 1 if one fails)
+    Validate(validate::ValidateArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -60,5 +63,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::WorkPrecision(a) => work_precision::run(a),
         Command::Map(a) => map::run(a),
         Command::Merge(a) => map::run_merge(a),
+        Command::Validate(a) => validate::run(a),
     }
 }

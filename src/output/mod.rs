@@ -9,6 +9,7 @@
 //! impact_figure/  the figure of one impact: force against gap (the loop), gap, speed, force against time
 //! text.rs         terminal tables
 //! summary.rs      the main job's summary.md
+//! validation.rs   the outputs of `validate`: table, CSV, markdown, figure
 //! job.rs          every file of the main job, from its report
 //! ```
 
@@ -21,6 +22,7 @@ pub mod plot;
 pub mod rows;
 pub mod summary;
 pub mod text;
+pub mod validation;
 
 pub use csv::csv_bytes;
 pub use files::{check_writable, emit, write_atomic};

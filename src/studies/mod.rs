@@ -9,6 +9,7 @@
 //! compare (plastic_comparison)  -> elastic against Kogut-Etsion on a rough surface  plastic_comparison.rs
 //! Job::run                      -> every study of a scenes table, as one report     main_job.rs
 //! Monitor                       -> where progress goes, and whether to stop         monitor.rs
+//! validation::catalogue         -> every correctness check against its reference    validation/
 //! ```
 
 pub mod claims;
@@ -19,6 +20,7 @@ pub mod plastic_comparison;
 pub mod series;
 pub mod sweep;
 pub mod threshold;
+pub mod validation;
 pub mod work_precision;
 
 pub use claims::{Claim, claims};

@@ -1,0 +1,67 @@
+//! `gwimpact validate`: runs the catalogue of correctness checks
+//! (`studies::validation`), prints its table and writes validation.csv,
+//! validation.md and validation.svg; exit 1 if any check fails.
+
+use clap::Args;
+use gwimpact::error::{Error, Result};
+use gwimpact::output::validation::{
+    validation_figure, validation_markdown, validation_rows, validation_table,
+};
+use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::studies::validation::{Size, catalogue};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct ValidateArgs {
+    /// fewer cases of every check (under a minute on 2 cores), as CI runs it
+    #[arg(long)]
+    quick: bool,
+    /// the folder for validation.csv, validation.md and validation.svg
+    #[arg(long, default_value = "validation", value_name = "DIR")]
+    out_dir: PathBuf,
+}
+
+pub fn run(a: ValidateArgs) -> Result<()> {
+    let refuse = |reason: String| Error::OutputPath {
+        path: a.out_dir.clone(),
+        reason,
+    };
+    if a.out_dir.exists() && !a.out_dir.is_dir() {
+        return Err(refuse("--out-dir is a file, not a folder".into()));
+    }
+    std::fs::create_dir_all(&a.out_dir).map_err(|e| refuse(e.to_string()))?;
+    let started = std::time::Instant::now();
+    let size = if a.quick { Size::Quick } else { Size::Full };
+    let checks = catalogue(size)?;
+    let command = format!("gwimpact validate{}", if a.quick { " --quick" } else { "" });
+    write_atomic(
+        &a.out_dir.join("validation.csv"),
+        &csv_bytes(&validation_rows(&checks))?,
+    )?;
+    write_atomic(
+        &a.out_dir.join("validation.md"),
+        validation_markdown(&checks, &command).as_bytes(),
+    )?;
+    write_atomic(
+        &a.out_dir.join("validation.svg"),
+        validation_figure(&checks)?.as_bytes(),
+    )?;
+    emit(None, validation_table(&checks).as_bytes())?;
+    eprintln!(
+        "wrote {}/validation.csv, .md and .svg in {:.1} s",
+        a.out_dir.display(),
+        started.elapsed().as_secs_f64()
+    );
+    let failed: Vec<&str> = checks
+        .iter()
+        .filter(|c| !c.passed())
+        .map(|c| c.check)
+        .collect();
+    if failed.is_empty() {
+        return Ok(());
+    }
+    Err(Error::Failed {
+        what: "validate".into(),
+        message: format!("{} check(s) failed: {}", failed.len(), failed.join("; ")),
+    })
+}

@@ -1,0 +1,108 @@
+//! The result of one check, the sizes of a run, and the seeded generator of
+//! the random scenes.
+
+/// One check of the catalogue and its result.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Check {
+    /// what is checked
+    pub check: &'static str,
+    /// what it is checked against
+    pub reference: &'static str,
+    /// how many cases were compared
+    pub cases: usize,
+    /// the largest error over the cases (its measure is in `error`)
+    pub worst_error: f64,
+    /// the largest error allowed
+    pub tolerance: f64,
+    /// how the error is measured, and why the tolerance is what it is
+    pub error: &'static str,
+}
+
+impl Check {
+    /// worst_error <= tolerance (false for a NaN).
+    pub fn passed(&self) -> bool {
+        self.worst_error <= self.tolerance
+    }
+}
+
+/// How many cases each check runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Size {
+    /// a subset (under a minute on 2 cores): for CI
+    Quick,
+    /// the whole catalogue (a few minutes)
+    Full,
+}
+
+impl Size {
+    /// `quick` cases when quick, `full` otherwise.
+    pub(super) fn pick(self, quick: usize, full: usize) -> usize {
+        match self {
+            Size::Quick => quick,
+            Size::Full => full,
+        }
+    }
+}
+
+/// A small seeded generator (SplitMix64) for the random scenes: the same
+/// scenes on every machine and every run.
+pub(super) struct Rng(pub(super) u64);
+
+impl Rng {
+    /// The next number, uniform in [0, 1).
+    pub(super) fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Log-uniform in [lo, hi].
+    pub(super) fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo * (hi / lo).powf(self.uniform())
+    }
+}
+
+/// The largest of `errors` (0 for none; NaN if any is NaN, so the check fails).
+pub(super) fn worst(errors: impl IntoIterator<Item = f64>) -> f64 {
+    errors.into_iter().fold(0.0, |w: f64, e| {
+        if e.is_nan() || w.is_nan() {
+            f64::NAN
+        } else {
+            w.max(e)
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_nan_error_fails_its_check_and_worst_keeps_it() {
+        assert!(worst([1.0, f64::NAN, 2.0]).is_nan());
+        assert_eq!(worst([1.0, 3.0, 2.0]), 3.0);
+        let c = Check {
+            check: "c",
+            reference: "r",
+            cases: 1,
+            worst_error: f64::NAN,
+            tolerance: 1.0,
+            error: "",
+        };
+        assert!(!c.passed());
+    }
+
+    #[test]
+    fn the_generator_is_uniform_in_0_1_and_repeatable() {
+        let (mut a, mut b) = (Rng(7), Rng(7));
+        let xs: Vec<f64> = (0..10_000).map(|_| a.uniform()).collect();
+        assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        // the mean of 10^4 uniforms has a standard deviation of 0.0029
+        assert!((mean - 0.5).abs() < 0.015, "{mean}");
+        assert_eq!(xs[9_999], (0..10_000).map(|_| b.uniform()).last().unwrap());
+    }
+}

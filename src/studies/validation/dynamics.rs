@@ -1,0 +1,188 @@
+//! The time integration against references that share none of its stepping:
+//! the exact energy solution (a march of the kinetic energy along the path,
+//! `dynamics::exact`) on seeded random scenes and at the thresholds, and, for
+//! the damper, which has no energy solution, Dop853 at rtol 1e-14.
+
+use super::check::{Check, Rng, Size, worst};
+use crate::dynamics::exact::solve as exact;
+use crate::dynamics::solver::DEFAULT_ACCURACY;
+use crate::dynamics::{Engine, Outcome, Scene, SceneSpec, SolverSettings, Terms, impact};
+use crate::error::Result;
+use crate::input::builtin_surfaces;
+use crate::studies::sweep::velocities;
+use crate::studies::threshold::threshold;
+use rayon::prelude::*;
+
+/// The relative tolerance of the thresholds compared (each bisection ends
+/// with a bracket this wide around its v_c).
+const THRESHOLD_REL_TOL: f64 = 1e-6;
+
+/// |e - e_ref| of one impact at `v` against `outcome, reversals, e` of the
+/// reference: infinite when the outcome or the reversal count differs, 0 for
+/// two stuck runs, NaN when the run fails.
+fn error_against(scene: &Scene, v: f64, reference: Result<(Outcome, u32, f64)>) -> f64 {
+    match (impact(scene, v, None), reference) {
+        (Ok(r), Ok((outcome, reversals, e))) => {
+            if r.outcome != outcome || r.reversals != reversals {
+                f64::INFINITY
+            } else if r.outcome == Outcome::Rebound {
+                (r.e - e).abs()
+            } else {
+                0.0
+            }
+        }
+        _ => f64::NAN,
+    }
+}
+
+fn exact_reference(scene: &Scene, v: f64) -> Result<(Outcome, u32, f64)> {
+    exact(scene, v).map(|x| (x.outcome, x.reversals, x.e))
+}
+
+/// A random scene on a Table 1 surface: mass 1e-7..1e-5 kg, area 3e-9..3e-8
+/// m^2, start gap 4..20 nm (log-uniform), and a speed: every other one just
+/// above the exact v_c (v_c (1 + 1e-6..1)), where e is most sensitive, the
+/// others log-uniform in 1e-3..30 m/s.
+fn random_scene(rng: &mut Rng, near_v_c: bool) -> Result<(Scene, f64)> {
+    let surfaces = builtin_surfaces();
+    let s = &surfaces[(rng.uniform() * surfaces.len() as f64) as usize];
+    let spec = SceneSpec {
+        mass: rng.log_uniform(1e-7, 1e-5),
+        area: rng.log_uniform(3e-9, 3e-8),
+        start_gap: rng.log_uniform(4e-9, 2e-8),
+        ..SceneSpec::default()
+    };
+    let scene = Scene::new(s, &spec)?;
+    let v = if near_v_c {
+        let v_c = threshold(&scene, 1e-5, 30.0, 1e-9, Engine::Exact)?.v_crit;
+        v_c * (1.0 + rng.log_uniform(1e-6, 1.0))
+    } else {
+        rng.log_uniform(1e-3, 30.0)
+    };
+    Ok((scene, v))
+}
+
+/// ODE against the exact solution on seeded random scenes.
+pub fn random_scenes(size: Size) -> Result<Check> {
+    let mut rng = Rng(2026);
+    let scenes = (0..size.pick(100, 1000))
+        .map(|i| random_scene(&mut rng, i % 2 == 0))
+        .collect::<Result<Vec<_>>>()?;
+    let errors: Vec<f64> = scenes
+        .par_iter()
+        .map(|(scene, v)| error_against(scene, *v, exact_reference(scene, *v)))
+        .collect();
+    Ok(Check {
+        check: "ODE against the exact solution, random scenes (half just above v_c)",
+        reference: "the exact energy solution (no time stepping)",
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: DEFAULT_ACCURACY,
+        error: "|e - e_exact| (outcome and reversals must agree); the default accuracy",
+    })
+}
+
+/// The threshold by the ODE against the exact solution's, on the three
+/// surfaces and on random scenes.
+pub fn thresholds(size: Size) -> Result<Check> {
+    let mut rng = Rng(1966);
+    let mut scenes: Vec<Scene> = builtin_surfaces()
+        .iter()
+        .map(|s| Scene::new(s, &SceneSpec::default()))
+        .collect::<Result<_>>()?;
+    for _ in 0..size.pick(3, 30) {
+        scenes.push(random_scene(&mut rng, false)?.0);
+    }
+    let errors: Vec<f64> = scenes
+        .par_iter()
+        .map(|scene| {
+            let by =
+                |engine| threshold(scene, 1e-5, 30.0, THRESHOLD_REL_TOL, engine).map(|t| t.v_crit);
+            match (by(Engine::Ode), by(Engine::Exact)) {
+                (Ok(ode), Ok(x)) => (ode - x).abs() / x,
+                _ => f64::NAN,
+            }
+        })
+        .collect();
+    Ok(Check {
+        check: "sticking threshold v_c by the ODE",
+        reference: "v_c by the exact energy solution",
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: THRESHOLD_REL_TOL,
+        error: "relative difference; each bisection's bracket is 1e-6 wide",
+    })
+}
+
+/// The damped impact at the default settings against Dop853 at rtol 1e-14.
+pub fn damping(size: Size) -> Result<Check> {
+    let speeds = velocities(0.03, 10.0, size.pick(8, 40), true)?;
+    let mut errors = Vec::new();
+    for s in builtin_surfaces() {
+        for c in [0.1, 1.0] {
+            let spec = SceneSpec {
+                terms: Terms {
+                    damping: Some(c),
+                    preload: None,
+                },
+                ..SceneSpec::default()
+            };
+            let scene = Scene::new(&s, &spec)?;
+            let tight = scene.with_solver(SolverSettings {
+                rtol: 1e-14,
+                atol: 1e-16,
+                ..spec.solver
+            })?;
+            errors.extend(
+                speeds
+                    .par_iter()
+                    .map(|&v| {
+                        let reference =
+                            impact(&tight, v, None).map(|x| (x.outcome, x.reversals, x.e));
+                        error_against(&scene, v, reference)
+                    })
+                    .collect::<Vec<_>>(),
+            );
+        }
+    }
+    Ok(Check {
+        check: "viscous damping (c = 0.1, 1 N s/m)",
+        reference: "Dop853 at rtol 1e-14, atol 1e-16 (no energy solution exists)",
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: DEFAULT_ACCURACY,
+        error: "|e - e_ref| (outcome and reversals must agree); the default accuracy",
+    })
+}
+
+/// The preloaded impact against the exact solution with the preload's potential.
+pub fn preload(size: Size) -> Result<Check> {
+    let speeds = velocities(0.03, 10.0, size.pick(8, 40), true)?;
+    let mut errors = Vec::new();
+    for s in builtin_surfaces() {
+        for p in [0.01, 0.05] {
+            let spec = SceneSpec {
+                terms: Terms {
+                    damping: None,
+                    preload: Some(p),
+                },
+                ..SceneSpec::default()
+            };
+            let scene = Scene::new(&s, &spec)?;
+            errors.extend(
+                speeds
+                    .par_iter()
+                    .map(|&v| error_against(&scene, v, exact_reference(&scene, v)))
+                    .collect::<Vec<_>>(),
+            );
+        }
+    }
+    Ok(Check {
+        check: "preload (0.01, 0.05 N)",
+        reference: "the exact energy solution with the preload's potential",
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: DEFAULT_ACCURACY,
+        error: "|e - e_exact| (outcome and reversals must agree); the default accuracy",
+    })
+}

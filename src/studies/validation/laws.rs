@@ -1,0 +1,157 @@
+//! The asperity laws' admissibility: the elastic-plastic laws reduce to the
+//! paper's elastic law as Y -> infinity, no summit returns more work than it
+//! stored, and the first bounce's energy balance closes.
+
+use super::check::{Check, Size, worst};
+use crate::dynamics::solver::DEFAULT_ACCURACY;
+use crate::dynamics::{Outcome, Scene, SceneSpec, impact};
+use crate::error::Result;
+use crate::input::builtin_surfaces;
+use crate::model::summit::{Asperity, Plastic};
+use crate::model::{Contact, Surface};
+use crate::numerics::quadrature::GaussLegendre;
+use crate::studies::plastic_comparison::{ROUGH_START_GAP, rough};
+use crate::studies::sweep::velocities;
+use rayon::prelude::*;
+
+const YIELDING: [Asperity; 2] = [Asperity::KogutEtsion, Asperity::Thornton];
+
+/// Where each yielding law applies: Kogut-Etsion to the ensemble and the
+/// sphere, Thornton to the sphere.
+const LAWS: [(Contact, Asperity); 3] = [
+    (Contact::Gw, Asperity::KogutEtsion),
+    (Contact::Sphere, Asperity::KogutEtsion),
+    (Contact::Sphere, Asperity::Thornton),
+];
+
+/// The 5 nm surface (summits yield from 0.1 m/s) with the yield strength `y`.
+fn rough_surface(y: f64) -> Surface {
+    Surface {
+        y,
+        ..rough(&builtin_surfaces()[0])
+    }
+}
+
+fn scene(surface: &Surface, contact: Contact, asperity: Asperity) -> Result<Scene> {
+    let spec = SceneSpec {
+        contact,
+        asperity,
+        start_gap: if contact == Contact::Gw {
+            ROUGH_START_GAP
+        } else {
+            SceneSpec::default().start_gap
+        },
+        ..SceneSpec::default()
+    };
+    Scene::new(surface, &spec)
+}
+
+/// Y = 1e12 Pa (the largest accepted): no summit yields, and e must be the
+/// elastic law's, for the ensemble and the sphere.
+pub fn elastic_limit(size: Size) -> Result<Check> {
+    let s = rough_surface(1e12);
+    let speeds = velocities(0.1, 10.0, size.pick(4, 20), true)?;
+    let mut errors = Vec::new();
+    for (contact, asperity) in LAWS {
+        let elastic = scene(&s, contact, Asperity::Elastic)?;
+        let plastic = scene(&s, contact, asperity)?;
+        errors.extend(
+            speeds
+                .par_iter()
+                .map(
+                    |&v| match (impact(&plastic, v, None), impact(&elastic, v, None)) {
+                        (Ok(p), Ok(e)) => (p.e - e.e).abs(),
+                        _ => f64::NAN,
+                    },
+                )
+                .collect::<Vec<_>>(),
+        );
+    }
+    Ok(Check {
+        check: "Kogut-Etsion and Thornton with Y -> infinity (1e12 Pa)",
+        reference: "the paper's elastic law on the same scene",
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: DEFAULT_ACCURACY,
+        error: "|e - e_elastic|, ensemble and sphere on the 5 nm surface; the default accuracy",
+    })
+}
+
+/// Work a summit stores on its virgin curve up to `d_m` (Gauss-Legendre, 64
+/// points between the law's kinks, where the force is a smooth power of d:
+/// exact to rounding, independent of the law's closed-form works), and
+/// returns unloading from it: P_m (d_m - d_r) / 2.5 (Hertz about the residual).
+fn stored_and_returned(p: &Plastic, d_m: f64) -> (f64, f64) {
+    let rule = GaussLegendre::new(64);
+    let mut cuts = vec![0.0];
+    cuts.extend(p.kinks().iter().map(|w| w * p.d_y).filter(|&d| d < d_m));
+    cuts.push(d_m);
+    let stored: f64 = cuts
+        .windows(2)
+        .map(|c| rule.panel(c[0], c[1], &mut |d| p.virgin(d).0))
+        .sum();
+    let (p_m, r) = (p.virgin(d_m).0, p.residual(d_m));
+    (stored, p_m * (d_m - r) / 2.5)
+}
+
+/// For deepest interferences from just past the onset to 1000 onsets, each
+/// yielding law returns at most the work it stored (the first law: a summit
+/// that returned more would create energy).
+pub fn consistency() -> Check {
+    let mut errors = Vec::new();
+    for asperity in YIELDING {
+        for s in builtin_surfaces().iter().chain([&rough_surface(2.5e9)]) {
+            let Some(p) = Plastic::new(asperity, s) else {
+                errors.push(f64::NAN);
+                continue;
+            };
+            for i in 0..200 {
+                let w_m = 1.0001 * (1000f64 / 1.0001).powf(i as f64 / 199.0);
+                let (stored, returned) = stored_and_returned(&p, w_m * p.d_y);
+                errors.push((returned / stored - 1.0).max(0.0));
+            }
+        }
+    }
+    Check {
+        check: "per summit, returned work <= stored work (every yielding law)",
+        reference: "energy conservation: unloading cannot return more than loading stored",
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: 1e-12,
+        error: "max(returned / stored - 1, 0) for w_m = 1.0001..1000; rounding allows 1e-12",
+    }
+}
+
+/// KE_in - KE_out = pull-off work + plastic work on the first bounce, for
+/// both yielding laws on the 5 nm surface (the ensemble) and the sphere.
+pub fn energy_balance(size: Size) -> Result<Check> {
+    let s = rough_surface(2.5e9);
+    let speeds = velocities(0.3, 10.0, size.pick(4, 20), true)?;
+    let mut errors = Vec::new();
+    for (contact, asperity) in LAWS {
+        let sc = scene(&s, contact, asperity)?;
+        let m = sc.spec().mass;
+        errors.extend(
+            speeds
+                .par_iter()
+                .map(|&v| match impact(&sc, v, None) {
+                    Ok(i) if i.outcome == Outcome::Rebound => {
+                        let (pull_off, plastic) = i.losses.unwrap_or((f64::NAN, f64::NAN));
+                        let ke_in = 0.5 * m * v * v;
+                        let ke_out = 0.5 * m * i.v_out * i.v_out;
+                        ((ke_in - ke_out) - (pull_off + plastic)).abs() / ke_in
+                    }
+                    _ => f64::NAN,
+                })
+                .collect::<Vec<_>>(),
+        );
+    }
+    Ok(Check {
+        check: "first bounce's energy balance (Kogut-Etsion, Thornton)",
+        reference: "KE_in - KE_out = pull-off work + plastic work",
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: DEFAULT_ACCURACY,
+        error: "|gap| / KE_in, ensemble and sphere on the 5 nm surface; the ODE's KE_out is good to the default accuracy",
+    })
+}

@@ -1,0 +1,47 @@
+//! `gwimpact validate`: the catalogue of correctness checks, each run against
+//! a reference the code under test does not share, and held to a tolerance
+//! that the method's own error justifies (stated with each check).
+//!
+//! ```text
+//! check.rs       Check (one result), Size (quick or full), the seeded generator
+//! references.rs  the GW integrals against 40-digit mpmath values; Table 1's groups as printed
+//! sphere.rs      Hertz's sphere (e = 1, maximum compression, contact time); Thornton's
+//!                closed form; Johnson's e ~ v^-1/4 limit
+//! dynamics.rs    ODE against the exact energy solution on seeded random scenes; thresholds
+//!                by both engines; damping against a tight ODE run; preload
+//! laws.rs        Kogut-Etsion with Y -> infinity is the elastic law; every law returns at
+//!                most the work it stored; the first bounce's energy balance
+//! ```
+//! A check passes when its worst error is at most its tolerance (a NaN
+//! fails). `--quick` runs fewer cases of the same checks.
+
+mod check;
+mod dynamics;
+mod laws;
+mod references;
+mod sphere;
+
+pub use check::{Check, Size};
+pub use references::TABLE1_PRINTED;
+pub use sphere::{thornton_e, thornton_v_y};
+
+use crate::error::Result;
+
+/// Runs every check of the catalogue, in its order.
+pub fn catalogue(size: Size) -> Result<Vec<Check>> {
+    Ok(vec![
+        references::gw_integrals(),
+        references::adhesion_convolutions(),
+        references::table1_groups(),
+        sphere::hertz(size)?,
+        sphere::thornton(size)?,
+        sphere::johnson_limit()?,
+        dynamics::random_scenes(size)?,
+        dynamics::thresholds(size)?,
+        dynamics::damping(size)?,
+        dynamics::preload(size)?,
+        laws::elastic_limit(size)?,
+        laws::consistency(),
+        laws::energy_balance(size)?,
+    ])
+}
