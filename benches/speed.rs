@@ -1,12 +1,12 @@
-//! Speed targets of issue 5, on the default scene (smooth HDI, 0.05 m/s, defaults):
+//! The speed targets, on the default scene (smooth HDI, 0.05 m/s, defaults):
 //! one force evaluation (<= 30 ns), one impact at the default tolerance with
 //! |e - e_exact| <= 1e-8 (<= 100 us, table build excluded), one exact-solution
 //! impact, the table builds (every piece, and the pieces one impact visits), and a 1000-velocity sweep including the table build.
-//! Issue 11's targets, at `SolverSettings::for_accuracy(1e-8)` (checked against the exact
+//! The accuracy-matched targets, at `SolverSettings::for_accuracy(1e-8)` (checked against the exact
 //! solution before timing): one impact at 0.05 m/s (<= 30 us), the 5-reversal
 //! sticking case near v_c at 0.03 m/s (<= 120 us), one impact at 5 m/s (<= 60 us).
 //!
-//! Issue 14: a yielding impact against the elastic one of the same scene.
+//! The elastic-plastic laws: a yielding impact against the elastic one of the same scene.
 //!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
@@ -120,7 +120,7 @@ fn impacts(c: &mut Criterion) {
     });
 }
 
-/// Issue 11: one impact at `SolverSettings::for_accuracy(1e-8)`, its error checked first.
+/// One impact at `SolverSettings::for_accuracy(1e-8)`, its error checked first.
 fn accuracy_1e8(c: &mut Criterion) {
     let spec = SceneSpec {
         solver: SolverSettings::for_accuracy(1e-8).unwrap(),
@@ -146,7 +146,7 @@ fn accuracy_1e8(c: &mut Criterion) {
     }
 }
 
-/// Issue 14: a yielding impact against the elastic one of the same scene
+/// A yielding impact against the elastic one of the same scene
 /// (the issue's rough surface: sigma = 5 nm, the rest smooth; start gap 40 nm),
 /// and Thornton's sphere against the elastic sphere.
 fn plastic(c: &mut Criterion) {

@@ -1,4 +1,4 @@
-//! The vendored ode_solvers (vendor/ode_solvers, issue 24) gives the same bits
+//! The vendored ode_solvers (vendor/ode_solvers) gives the same bits
 //! as the crates.io ode_solvers 0.6.2 it patches.
 //!
 //! `tests/data/ode_solvers_golden.txt` was written by this test built against

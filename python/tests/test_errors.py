@@ -176,10 +176,10 @@ def test_wrong_types_raise_type_error():
 def test_contact_and_accuracy_are_checked():
     with pytest.raises(ValueError, match=r"^invalid contact = flat: must be gw or sphere$"):
         gwimpact.simulate("smooth", 0.05, contact="flat")
-    with pytest.raises(ValueError, match=r"^invalid accuracy = 2: must be in \[1e-9, 0.1\]"):
+    with pytest.raises(ValueError, match=r"^invalid accuracy = 2: must be in \[1e-10, 0.1\]"):
         gwimpact.simulate("smooth", 0.05, accuracy=2.0)
-    with pytest.raises(ValueError, match=r"^invalid accuracy = 1e-10: must be >= 1e-9"):
-        gwimpact.simulate("smooth", 0.05, accuracy=1e-10)
+    with pytest.raises(ValueError, match=r"^invalid accuracy = 1e-11: must be >= 1e-10"):
+        gwimpact.simulate("smooth", 0.05, accuracy=1e-11)
     # accuracy picks the tolerances as --accuracy does (rtol = accuracy / 1000);
     # an explicit rtol overrides it
     r = gwimpact.simulate("smooth", 0.05, accuracy=1e-6)

@@ -1,5 +1,5 @@
 //! Elastic against elastic-plastic asperities on a rough surface (the main
-//! job's comparison, issue 14): the first scene's surface with rms summit
+//! job's comparison): the first scene's surface with rms summit
 //! height [`ROUGH_SIGMA`] (yield starts at everyday speeds there), start gap
 //! [`ROUGH_START_GAP`], swept over [`SPEEDS`] under the elastic and the
 //! Kogut-Etsion law, with and without adhesion, and quoted at [`QUOTED`].
