@@ -81,9 +81,10 @@ pub fn run(a: RunArgs) -> Result<()> {
     write_job(&report, &a.out_dir, started.elapsed().as_secs_f64())?;
     let (done, failed) = (report.scenes.len(), report.failed.len());
     eprintln!(
-        "wrote {} ({done} scenes, {failed} failed) in {:.2} s",
+        "wrote {} ({done} scenes, {failed} failed) in {:.2} s; start with {}",
         a.out_dir.display(),
-        started.elapsed().as_secs_f64()
+        started.elapsed().as_secs_f64(),
+        a.out_dir.join("summary.md").display()
     );
     if failed == 0 {
         return Ok(());

@@ -78,9 +78,15 @@ fn scene_lines(scene: &Scene, velocity: f64) -> Vec<String> {
             default_note(spec.start_gap, DEFAULT_START_GAP)
         ),
         format!(
-            "contact        {}, adhesion {}",
+            "contact        {}, asperity law {}, adhesion {}",
             spec.contact,
+            spec.asperity,
             if spec.adhesion { "on" } else { "off" }
+        ),
+        format!(
+            "terms          damping {}, preload {}",
+            spec.terms.damping.map_or("none".into(), |c| format!("{} N s/m", sig(c))),
+            spec.terms.preload.map_or("none".into(), |p| format!("{} N", sig(p)))
         ),
         format!(
             "solver         {} rtol {} atol {}",
@@ -136,9 +142,10 @@ fn result_lines(r: &Impact) -> Vec<String> {
 fn yield_line(y: &YieldCheck) -> String {
     match y.contact {
         Contact::Gw => format!(
-            "yield          delta_c = {} m; {} of contacting summits past it at h_min",
+            "yield          delta_c = {} m; {} % of the contacting summits (about {} summits) past it at h_min",
             sig(y.delta_c),
-            sig(y.fraction)
+            sig(100.0 * y.fraction),
+            sig(y.count)
         ),
         Contact::Sphere => format!(
             "yield          delta_c = {} m; the sphere's largest interference is {} it",
