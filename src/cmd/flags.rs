@@ -236,6 +236,19 @@ pub fn parse_list(param: Param, text: &str) -> Result<Vec<f64>> {
 
 /// Refuses output paths that cannot be written (missing folder, a folder) before
 /// any work, so a failing command creates no file and leaves existing ones intact.
+/// Makes the output folder `dir` (and its parents) unless it is there;
+/// refuses a path that is a file.
+pub fn make_out_dir(dir: &Path) -> Result<()> {
+    let refuse = |reason: String| gwimpact::error::Error::OutputPath {
+        path: dir.to_path_buf(),
+        reason,
+    };
+    if dir.exists() && !dir.is_dir() {
+        return Err(refuse("--out-dir is a file, not a folder".into()));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| refuse(e.to_string()))
+}
+
 pub fn check_outputs(paths: &[Option<&Path>]) -> Result<()> {
     for p in paths.iter().flatten() {
         gwimpact::output::check_writable(p)?;

@@ -4,6 +4,7 @@
 //! written; a scene whose computation fails is reported and the others are
 //! still written (exit 1).
 
+use super::flags::make_out_dir;
 use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::{Error, Result};
@@ -65,14 +66,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         surfaces_file: a.surfaces.as_ref().map(|p| p.display().to_string()),
     };
     job.check()?;
-    let refuse = |reason: String| Error::OutputPath {
-        path: a.out_dir.clone(),
-        reason,
-    };
-    if a.out_dir.exists() && !a.out_dir.is_dir() {
-        return Err(refuse("--out-dir is a file, not a folder".into()));
-    }
-    std::fs::create_dir_all(&a.out_dir).map_err(|e| refuse(e.to_string()))?;
+    make_out_dir(&a.out_dir)?;
     let started = std::time::Instant::now();
     let report = job.run(&Progress::new())?;
     for f in &report.failed {

@@ -2,6 +2,7 @@
 //! (`studies::validation`), prints its table and writes validation.csv,
 //! validation.md and validation.svg; exit 1 if any check fails.
 
+use super::flags::make_out_dir;
 use clap::Args;
 use gwimpact::error::{Error, Result};
 use gwimpact::output::validation::{
@@ -22,14 +23,7 @@ pub struct ValidateArgs {
 }
 
 pub fn run(a: ValidateArgs) -> Result<()> {
-    let refuse = |reason: String| Error::OutputPath {
-        path: a.out_dir.clone(),
-        reason,
-    };
-    if a.out_dir.exists() && !a.out_dir.is_dir() {
-        return Err(refuse("--out-dir is a file, not a folder".into()));
-    }
-    std::fs::create_dir_all(&a.out_dir).map_err(|e| refuse(e.to_string()))?;
+    make_out_dir(&a.out_dir)?;
     let started = std::time::Instant::now();
     let size = if a.quick { Size::Quick } else { Size::Full };
     let checks = catalogue(size)?;

@@ -85,8 +85,12 @@ fn scene_lines(scene: &Scene, velocity: f64) -> Vec<String> {
         ),
         format!(
             "terms          damping {}, preload {}",
-            spec.terms.damping.map_or("none".into(), |c| format!("{} N s/m", sig(c))),
-            spec.terms.preload.map_or("none".into(), |p| format!("{} N", sig(p)))
+            spec.terms
+                .damping
+                .map_or("none".into(), |c| format!("{} N s/m", sig(c))),
+            spec.terms
+                .preload
+                .map_or("none".into(), |p| format!("{} N", sig(p)))
         ),
         format!(
             "solver         {} rtol {} atol {}",
