@@ -54,9 +54,11 @@ fn the_v_c_label_of_a_sweep_figure_is_the_threshold_csv_value() {
     );
     assert_eq!(thr.code, Some(0), "{}", thr.stderr);
     let mut rows = csv::Reader::from_reader(thr.stdout.as_bytes());
-    let v_crit = rows.records().next().unwrap().unwrap()[1].to_string();
+    let v_crit: f64 = rows.records().next().unwrap().unwrap()[1].parse().unwrap();
     let svg = std::fs::read_to_string(d.join("s.svg")).unwrap();
-    let label = format!("v_c = {v_crit} m/s");
+    // 5 significant digits in mm/s, in the figure and on stderr alike
+    let label = gwimpact::output::figures::v_crit_label(v_crit);
+    assert_eq!(label, format!("v_c = {:.3} mm/s", v_crit * 1e3), "{v_crit}");
     assert!(svg.contains(&label), "{label} not in the figure");
     assert!(sweep.stderr.contains(&label), "{}", sweep.stderr);
     assert!(

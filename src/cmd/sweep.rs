@@ -133,8 +133,11 @@ fn v_crit_for_plot(
         return Ok(None);
     }
     progress.note(&format!(
-        "{}: v_c = {:e} m/s (threshold search in [{}, {}] m/s, rel-tol {DEFAULT_REL_TOL:e})",
-        s.name, t.v_crit, a.v_min, a.v_max
+        "{}: {} (threshold search in [{}, {}] m/s, rel-tol {DEFAULT_REL_TOL:e}; every digit: `threshold`)",
+        s.name,
+        gwimpact::output::figures::v_crit_label(t.v_crit),
+        a.v_min,
+        a.v_max
     ));
     Ok(Some(t.v_crit))
 }

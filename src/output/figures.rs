@@ -34,9 +34,16 @@ fn series(label: String, x: &[f64], y: &[f64], style: Style) -> Series {
 /// Points drawn per sweep at most (about four per bucket, see [`SweepSeries::decimated`]).
 const DRAWN_BUCKETS: usize = 1000;
 
-/// The v_c label: the value as the threshold CSVs print it.
+/// The v_c label of the figures and of stderr: 5 significant digits in mm/s,
+/// the natural unit near v_c (the CSVs keep every digit in m/s).
 pub fn v_crit_label(v: f64) -> String {
-    format!("v_c = {v:e} m/s")
+    let mm = v * 1e3;
+    let decimals = if mm > 0.0 && mm.is_finite() {
+        (4 - mm.log10().floor() as i32).max(0) as usize
+    } else {
+        0
+    };
+    format!("v_c = {mm:.decimals$} mm/s")
 }
 
 /// A sweep's title: its name and what differs from the default scene.
@@ -454,4 +461,17 @@ pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Res
         },
     ];
     render_svg(&panels, 2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::v_crit_label;
+
+    #[test]
+    fn v_c_is_labelled_with_5_significant_digits_in_mm_per_s() {
+        assert_eq!(v_crit_label(0.0339416623), "v_c = 33.942 mm/s");
+        assert_eq!(v_crit_label(8.17761019e-5), "v_c = 0.081776 mm/s");
+        assert_eq!(v_crit_label(1.5), "v_c = 1500.0 mm/s");
+        assert_eq!(v_crit_label(0.99999e-3), "v_c = 0.99999 mm/s");
+    }
 }
