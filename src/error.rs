@@ -189,6 +189,31 @@ pub enum Naming {
     Physical,
     /// command-line flags, as a user of the `gwimpact` binary typed them
     Flags,
+    /// Python keywords: the flags' names in snake case (`start_gap`, `v_hi`),
+    /// and every `--flag` a message names written so too
+    Keywords,
+}
+
+/// `text` with every `--flag` written as the keyword of the same name
+/// (`--v-hi` -> `v_hi`, `--contact sphere` -> `contact sphere`).
+fn as_keywords(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find("--") {
+        out.push_str(&rest[..i]);
+        let after = &rest[i + 2..];
+        let end = after
+            .find(|c: char| !(c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-'))
+            .unwrap_or(after.len());
+        if end == 0 {
+            out.push_str("--");
+        } else {
+            out.push_str(&after[..end].replace('-', "_"));
+        }
+        rest = &after[end..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Everything the library can refuse or fail at.
@@ -383,7 +408,7 @@ impl Error {
 
     /// The message with parameters spelled as `naming` says.
     pub fn render(&self, naming: Naming) -> String {
-        match (self, naming) {
+        let text = match (self, naming) {
             (
                 Error::InvalidParameter {
                     param,
@@ -391,10 +416,14 @@ impl Error {
                     reason,
                     hint,
                 },
-                Naming::Flags,
+                Naming::Flags | Naming::Keywords,
             ) => format!(
                 "invalid {} = {}: {reason}{}",
-                param.flag(),
+                if naming == Naming::Keywords {
+                    param.flag().replace('-', "_")
+                } else {
+                    param.flag().to_string()
+                },
                 one_line(value),
                 hint_suffix(hint)
             ),
@@ -412,6 +441,11 @@ impl Error {
                 csv_message(message, cause.as_deref(), naming)
             ),
             _ => self.to_string(),
+        };
+        if naming == Naming::Keywords {
+            as_keywords(&text)
+        } else {
+            text
         }
     }
 
@@ -502,6 +536,21 @@ pub fn in_range(param: Param, value: f64, lo: f64, hi: f64) -> Result<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn keywords_name_the_python_keywords_where_flags_name_the_cli_flags() {
+        let e = Error::invalid(Param::StartGap, "0", "must be > 0")
+            .with_hint("see --v-hi and --contact sphere");
+        assert_eq!(
+            e.render(Naming::Flags),
+            "invalid start-gap = 0: must be > 0 (see --v-hi and --contact sphere)"
+        );
+        assert_eq!(
+            e.render(Naming::Keywords),
+            "invalid start_gap = 0: must be > 0 (see v_hi and contact sphere)"
+        );
+        assert_eq!(as_keywords("a -- b --max-time, --"), "a -- b max_time, --");
+    }
 
     #[test]
     fn parameters_are_named_physically_by_the_library_and_by_flag_for_the_cli() {

@@ -1,5 +1,6 @@
 //! The library's errors as Python exceptions, with the CLI's message
-//! (`Error::render(Naming::Flags)`; the CLI prints it after "error: ").
+//! in the keywords' names (`Error::render(Naming::Keywords)`: `start_gap`,
+//! `v_hi`, where the CLI prints `start-gap`, `--v-hi` after "error: ").
 //!
 //! ```text
 //! Interrupted                              -> KeyboardInterrupt
@@ -18,7 +19,7 @@ use std::io::ErrorKind;
 
 /// The Python exception of `e`.
 pub fn to_py(e: Error) -> PyErr {
-    let message = e.render(Naming::Flags);
+    let message = e.render(Naming::Keywords);
     match &e {
         Error::Interrupted => PyKeyboardInterrupt::new_err(message),
         Error::Read { source, .. } => match source.kind() {

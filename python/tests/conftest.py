@@ -8,6 +8,7 @@ comparisons with the CLI are skipped when it does not.
 import csv
 import io
 import math
+import re
 import os
 import pathlib
 import subprocess
@@ -51,16 +52,25 @@ def cli_csv(cli):
     return run
 
 
+def as_keywords(message):
+    """The CLI's message as Python words it: the parameter after 'invalid'
+    and every --flag in snake case (start-gap -> start_gap, --v-hi -> v_hi)."""
+    message = re.sub(r"--([a-z][a-z0-9-]*)", lambda m: m.group(1).replace("-", "_"), message)
+    return re.sub(r"(^|: )invalid ([a-z0-9-]+) = ",
+                  lambda m: f"{m.group(1)}invalid {m.group(2).replace('-', '_')} = ", message)
+
+
 @pytest.fixture(scope="session")
 def cli_error(cli):
-    """cli_error(*args) -> the message the CLI prints after 'error: '."""
+    """cli_error(*args) -> the message the CLI prints after 'error: ', in the
+    Python keywords' words (as_keywords), which is what Python must raise."""
 
     def run(*args):
         p = cli(*args)
         assert p.returncode == 2, (p.returncode, p.stdout, p.stderr)
         lines = [l for l in p.stderr.splitlines() if l.startswith("error: ")]
         assert lines, p.stderr
-        return lines[-1][len("error: "):]
+        return as_keywords(lines[-1][len("error: "):])
 
     return run
 

@@ -221,3 +221,11 @@ def test_an_unconverged_threshold_warns_and_has_no_value():
         t = gwimpact.threshold("smooth", v_lo=0.1, v_hi=1.0)
     assert math.isnan(t["v_crit"]) and t["termination"].startswith("no transition")
     assert (t["v_lo"], t["v_hi"]) == (0.1, 1.0)
+
+
+def test_errors_name_the_keywords_not_the_cli_flags():
+    with pytest.raises(ValueError, match=r"^invalid start_gap = 0: "):
+        gwimpact.simulate("smooth", 0.05, start_gap=0)
+    with pytest.raises(ValueError) as e:
+        gwimpact.simulate("smooth", 0.05, asperity="thornton")
+    assert "use contact sphere" in str(e.value) and "--" not in str(e.value)
