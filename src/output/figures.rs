@@ -58,21 +58,21 @@ fn title(s: &SweepSeries, what: &str) -> String {
 /// (GW only) and e, drawn last so that it lies on top.
 fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
     let mut series = vec![series(
-        "e_energy = sqrt(W_r/W_d) at h_min".into(),
+        "e_energy = sqrt(W_r/W_d)".into(),
         &s.velocity,
         &s.e_energy,
         Style::Dashed,
     )];
     if s.e_paper.iter().any(Option::is_some) {
         series.push(series_of(
-            "sqrt(e_paper), the paper's ratio as a velocity ratio",
+            "sqrt(e_paper) (quasi-static)",
             &s.velocity,
             &s.sqrt_paper(),
             Style::Points,
         ));
     }
     series.push(series_of(
-        "e = v_out / v_in (dynamics)",
+        "e = v_out/v_in (dynamics)",
         &s.velocity,
         &s.e,
         Style::Line,
@@ -102,7 +102,7 @@ fn energy_panel(s: &SweepSeries, log: bool) -> Panel {
         y_label: "energy ratio KE_out / KE_in [-]".into(),
         series: vec![
             series_of(
-                "e_paper = W_r*/W_d* at h_min (quasi-static)",
+                "e_paper = W_r*/W_d* (quasi-static)",
                 &s.velocity,
                 &paper,
                 Style::Points,
@@ -163,21 +163,21 @@ fn per_sweep(
 }
 
 /// Dynamic against quasi-static COR, four panels for a reader at 900 px: e
-/// against speed (v_c of each scene in its legend, to 5 decimals), the paper's sqrt(e_paper)
+/// against speed (v_c of each scene in its legend, 5 significant digits in mm/s), the paper's sqrt(e_paper)
 /// at the same first approach against speed, e against sqrt(e_paper) with the
 /// line where they would agree, and e against the depth of the first
 /// approach. One colour per scene throughout; solid lines only.
 pub fn comparison_figure(all: &[SweepSeries], log: bool) -> Result<String> {
     let all: Vec<SweepSeries> = all.iter().map(|s| s.decimated(DRAWN_BUCKETS)).collect();
-    let named = |s: &SweepSeries| {
-        let about = match s.about.as_str() {
-            "" => String::new(),
-            a => format!(", {a}"),
-        };
-        match s.v_crit {
-            Some(v) => format!("{} (v_c {v:.5} m/s{about})", s.name),
-            None => format!("{}{about}", s.name),
-        }
+    // short enough that the legend fits beside the curves: the scene's name
+    // (which says what differs) and its v_c, 5 significant digits in mm/s
+    let named = |s: &SweepSeries| match s.v_crit {
+        Some(v) => format!(
+            "{}: {}",
+            s.name,
+            v_crit_label(v).trim_start_matches("v_c = ")
+        ),
+        None => s.name.clone(),
     };
     let plain = |s: &SweepSeries| s.name.clone();
     let by_speed =
@@ -195,7 +195,7 @@ pub fn comparison_figure(all: &[SweepSeries], log: bool) -> Result<String> {
     let speed = "impact speed v_in [m/s]";
     let panels = [
         panel(
-            "Dynamic COR e against impact speed",
+            "Dynamic COR e against impact speed (legend: v_c)",
             speed,
             "e = v_out / v_in [-]",
             per_sweep(&all, by_speed(|s| s.e.clone()), Style::Line, named),

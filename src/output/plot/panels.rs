@@ -140,7 +140,7 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
     let marker_xs = panel.markers.iter().map(|m| m.0);
     let x = Axis::fit(points.iter().map(|p| p.0).chain(marker_xs), panel.log_x);
     let y = Axis::fit(points.iter().map(|p| p.1), panel.log_y);
-    let legend_corner = emptiest_corner(&points, &x, &y);
+    let legend_corner = emptiest_corner(panel, &x, &y);
 
     let mut builder = ChartBuilder::on(area);
     builder
@@ -185,29 +185,77 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
     Ok(())
 }
 
-/// The corner of the plot with the fewest data points (the upper right on a tie),
-/// where the legend hides the least: each corner region is 45 % of either axis.
-fn emptiest_corner(points: &[(f64, f64)], x: &Axis, y: &Axis) -> SeriesLabelPosition {
+/// The plot area of one panel in pixels (the panel less its margins, axis
+/// label areas and caption).
+const PLOT_PX: (f64, f64) = (461.0, 320.0);
+
+/// The legend's width and height as fractions of the plot, estimated from
+/// its labels (13 px sans-serif: about 6.5 px a character, 19 px a line),
+/// with a margin of 2 % of the plot around it.
+fn legend_extent(panel: &Panel) -> (f64, f64) {
+    let labels: Vec<&str> = panel
+        .series
+        .iter()
+        .map(|s| s.label.as_str())
+        .filter(|l| !l.is_empty())
+        .collect();
+    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as f64;
+    let width = f64::from(LEGEND_LINE) + 24.0 + 6.5 * chars;
+    let height = 14.0 + 19.0 * labels.len() as f64;
+    (width / PLOT_PX.0 + 0.02, height / PLOT_PX.1 + 0.02)
+}
+
+/// What the legend would hide: every point, and for drawn lines samples
+/// every 0.5 % of the plot along each segment, as (x, y) plot fractions.
+fn drawn_samples(panel: &Panel, x: &Axis, y: &Axis) -> Vec<(f64, f64)> {
     let frac = |a: &Axis, v: f64| (a.plotted(v) - a.lo) / (a.hi - a.lo);
+    let mut samples = Vec::new();
+    for s in &panel.series {
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .filter(|&&p| usable(p, panel.log_x, panel.log_y))
+            .map(|&(px, py)| (frac(x, px), frac(y, py)))
+            .collect();
+        samples.extend(&pts);
+        if s.style == Style::Points {
+            continue;
+        }
+        for w in pts.windows(2) {
+            let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+            let steps = ((x1 - x0).hypot(y1 - y0) / 0.005).ceil().min(400.0) as usize;
+            samples.extend((1..steps).map(|k| {
+                let t = k as f64 / steps as f64;
+                (x0 + t * (x1 - x0), y0 + t * (y1 - y0))
+            }));
+        }
+    }
+    samples
+}
+
+/// The corner where the legend, at its estimated size, hides the least of
+/// what is drawn (points, and lines by their length); the upper right on a tie.
+fn emptiest_corner(panel: &Panel, x: &Axis, y: &Axis) -> SeriesLabelPosition {
+    let (w, h) = legend_extent(panel);
+    let samples = drawn_samples(panel, x, y);
     let corners = [
         (SeriesLabelPosition::UpperRight, true, true),
         (SeriesLabelPosition::LowerRight, true, false),
         (SeriesLabelPosition::UpperLeft, false, true),
         (SeriesLabelPosition::LowerLeft, false, false),
     ];
-    let count = |right: bool, upper: bool| {
-        points
+    let hidden = |right: bool, upper: bool| {
+        samples
             .iter()
-            .filter(|&&(px, py)| {
-                let (fx, fy) = (frac(x, px), frac(y, py));
-                (if right { fx > 0.55 } else { fx < 0.45 })
-                    && (if upper { fy > 0.55 } else { fy < 0.45 })
+            .filter(|&&(fx, fy)| {
+                (if right { fx > 1.0 - w } else { fx < w })
+                    && (if upper { fy > 1.0 - h } else { fy < h })
             })
             .count()
     };
     let mut best = (SeriesLabelPosition::UpperRight, usize::MAX);
     for (pos, right, upper) in corners {
-        let n = count(right, upper);
+        let n = hidden(right, upper);
         if n < best.1 {
             best = (pos, n);
         }
