@@ -424,13 +424,34 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
 /// e against speed for every case, and the share of the impact energy that
 /// the first bounce puts into plastic work for the yielding cases.
 pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Result<String> {
-    let line = |case: &crate::studies::plastic_comparison::Case,
-                pick: &dyn Fn(&crate::dynamics::Impact) -> f64| Series {
-        label: case.label(),
-        points: case.sweep.iter().map(|i| (i.velocity, pick(i))).collect(),
-        style: Style::Line,
-        colour: None,
+    use crate::model::Asperity;
+    // Where two cases coincide (below yield, or with and without adhesion
+    // for the plastic work), one is dashed and drawn over the other, so that
+    // both stay visible; each case keeps its colour in both panels.
+    let lines = |dashed: &dyn Fn(&crate::studies::plastic_comparison::Case) -> bool,
+                 keep: &dyn Fn(&crate::studies::plastic_comparison::Case) -> bool,
+                 pick: &dyn Fn(&crate::dynamics::Impact) -> f64| {
+        let mut series: Vec<Series> = c
+            .cases
+            .iter()
+            .enumerate()
+            .filter(|(_, k)| keep(k))
+            .map(|(index, k)| Series {
+                label: k.label(),
+                points: k.sweep.iter().map(|i| (i.velocity, pick(i))).collect(),
+                style: if dashed(k) {
+                    Style::Dashed
+                } else {
+                    Style::Line
+                },
+                colour: Some(index),
+            })
+            .collect();
+        series.sort_by_key(|s| s.style == Style::Dashed);
+        series
     };
+    let elastic =
+        |k: &crate::studies::plastic_comparison::Case| k.scene.spec().asperity == Asperity::Elastic;
     let mass = c.cases.first().map_or(1.0, |k| k.scene.spec().mass);
     let s = &c.surface;
     let panels = [
@@ -438,7 +459,7 @@ pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Res
             title: format!("{}: COR against speed", s.name),
             x_label: "impact speed v_in [m/s]".into(),
             y_label: "e = v_out / v_in [-]".into(),
-            series: c.cases.iter().map(|k| line(k, &|i| i.e)).collect(),
+            series: lines(&elastic, &|_| true, &|i| i.e),
             log_x: true,
             log_y: false,
             notes: Vec::new(),
@@ -448,12 +469,9 @@ pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Res
             title: "plastic work at the first bounce".into(),
             x_label: "impact speed v_in [m/s]".into(),
             y_label: "W_p / (m v_in^2 / 2) [%]".into(),
-            series: c
-                .cases
-                .iter()
-                .filter(|k| k.scene.spec().asperity != crate::model::Asperity::Elastic)
-                .map(|k| line(k, &|i| 100.0 * i.plastic_share(mass).unwrap_or(0.0)))
-                .collect(),
+            series: lines(&|k| !k.scene.spec().adhesion, &|k| !elastic(k), &|i| {
+                100.0 * i.plastic_share(mass).unwrap_or(0.0)
+            }),
             log_x: true,
             log_y: false,
             notes: Vec::new(),
