@@ -109,12 +109,15 @@ fn velocities(
 ///           branch, kinetic_energy [J], energy_lost [J], kind: array}, one
 ///           entry per accepted step and located event
 /// **scene   mass [kg] = 1.6e-6, area [m^2] = 1e-8, start_gap [m] = 6.5e-9,
-///           contact = "gw" | "sphere", adhesion = True, damping [N s/m] = None,
+///           contact = "gw" | "sphere", asperity = "elastic" | "kogut-etsion"
+///           | "thornton" (the summits' law; thornton with contact = "sphere"),
+///           adhesion = True, damping [N s/m] = None,
 ///           preload [N] = None, max_reversals = 1000, max_time [s] = None
 ///           (1e-3 s or 1e6 time scales t_s, whichever is longer),
 ///           solver = "dop853" | "dopri5" | "rk4", rtol = 1e-12, atol = 1e-14,
-///           step [t_s] = 0.05 (rk4), accuracy = 1e-9 (the target |e - e_exact|; picks
-///           rtol and atol as --accuracy does; rtol/atol override it)
+///           step [t_s] = 0.05 (rk4), accuracy = 1e-9 (the target |e - e_exact|,
+///           at best 1e-10; picks rtol and atol as --accuracy does;
+///           rtol/atol override it)
 ///
 /// e = v_out / v_in (0 unless rebound); e_energy = sqrt(W_r / W_d) at the
 /// simulated h_min; e_paper = W_r*/W_d* (the paper's energy ratio, compare
