@@ -328,10 +328,16 @@ pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
     // The points labelled with their tolerance (rtol = atol) at whole
     // decades, and every RK4 step (in t_s), so that labels do not pile up.
     let decade = |t: f64| (t.log10() - t.log10().round()).abs() < 1e-9;
+    // Dop853's (the default's) first: where labels would overlap, the
+    // plot keeps the first (`legible_notes`).
     let notes = |pick: fn(&Point) -> f64| -> Vec<(f64, f64, String)> {
-        points
+        let mut labelled: Vec<&Point> = points
             .iter()
             .filter(|p| p.solver == Method::Rk4 || decade(p.tolerance))
+            .collect();
+        labelled.sort_by_key(|p| p.solver != Method::Dop853);
+        labelled
+            .iter()
             .map(|p| (p.wall_time_s, pick(p), format!("{:.1e}", p.tolerance)))
             .map(|(x, y, t)| (x, y, t.replace(".0e", "e")))
             .collect()

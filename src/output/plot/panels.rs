@@ -141,6 +141,7 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
     let x = Axis::fit(points.iter().map(|p| p.0).chain(marker_xs), panel.log_x);
     let y = Axis::fit(points.iter().map(|p| p.1), panel.log_y);
     let legend_corner = emptiest_corner(panel, &x, &y);
+    let notes = legible_notes(panel, &x, &y);
 
     let mut builder = ChartBuilder::on(area);
     builder
@@ -170,7 +171,7 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
         draw_series(&mut chart, index, series)?;
     }
     draw_markers(&mut chart, panel)?;
-    draw_notes(&mut chart, panel)?;
+    draw_notes(&mut chart, &notes)?;
 
     if panel.series.iter().any(|s| !s.label.is_empty()) {
         chart
@@ -358,14 +359,42 @@ fn draw_markers<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, panel: &Panel) -> Result<
     Ok(())
 }
 
-fn draw_notes<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, panel: &Panel) -> Result<()> {
-    let usable = |p: &&(f64, f64, String)| usable((p.0, p.1), panel.log_x, panel.log_y);
+fn draw_notes<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, notes: &[(f64, f64, String)]) -> Result<()> {
     chart
-        .draw_series(panel.notes.iter().filter(usable).map(|(x, y, text)| {
+        .draw_series(notes.iter().map(|(x, y, text)| {
             EmptyElement::at((*x, *y)) + Text::new(text.clone(), (5, -12), ("sans-serif", 11))
         }))
         .map_err(svg_error)?;
     Ok(())
+}
+
+/// The panel's notes that can be drawn, in their order, leaving out each one
+/// whose label (11 px sans-serif: about 5.5 px a character, 12 px high, set
+/// 5 px right of and 12 px above its point) would overlap one kept before it,
+/// so that labels do not pile up where points crowd.
+fn legible_notes(panel: &Panel, x: &Axis, y: &Axis) -> Vec<(f64, f64, String)> {
+    let frac = |a: &Axis, v: f64| (a.plotted(v) - a.lo) / (a.hi - a.lo);
+    let mut kept: Vec<(f64, f64, f64, f64)> = Vec::new();
+    let mut notes = Vec::new();
+    for (px, py, text) in &panel.notes {
+        if !usable((*px, *py), panel.log_x, panel.log_y) {
+            continue;
+        }
+        let left = frac(x, *px) + 5.0 / PLOT_PX.0;
+        let bottom = frac(y, *py) + 0.0 / PLOT_PX.1;
+        let (w, h) = (
+            5.5 * text.chars().count() as f64 / PLOT_PX.0,
+            12.0 / PLOT_PX.1,
+        );
+        let overlaps = kept.iter().any(|&(l, b, kw, kh)| {
+            left < l + kw && l < left + w && bottom < b + kh && b < bottom + h
+        });
+        if !overlaps {
+            kept.push((left, bottom, w, h));
+            notes.push((*px, *py, text.clone()));
+        }
+    }
+    notes
 }
 
 /// True if the point can be placed on axes of the given scales.

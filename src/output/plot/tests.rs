@@ -378,3 +378,58 @@ fn tick_labels_are_short() {
         assert_eq!(tick_label(v), label, "{v}");
     }
 }
+
+#[test]
+fn labels_that_would_overlap_are_left_out_and_the_first_is_kept() {
+    let mut p = panel("notes", vec![series("s", curve(|x| x), Style::Points)]);
+    p.notes = vec![
+        (5.0, 5.0, "first".into()),
+        (5.01, 5.01, "on top of it".into()),
+        (9.0, 1.0, "elsewhere".into()),
+    ];
+    let svg = render_svg(&[p], 1).unwrap();
+    let t = texts(&svg);
+    assert!(
+        t.contains(&"first".to_string()) && t.contains(&"elsewhere".to_string()),
+        "{t:?}"
+    );
+    assert!(!t.contains(&"on top of it".to_string()), "{t:?}");
+}
+
+#[test]
+fn the_legend_avoids_the_corners_a_line_crosses_not_only_its_points() {
+    // three points in each left corner, and a line up the right edge whose
+    // two end points alone would leave the right corners looking emptiest
+    let dots = vec![
+        (0.2, 0.2),
+        (0.4, 0.4),
+        (0.3, 0.1),
+        (0.2, 9.8),
+        (0.4, 9.6),
+        (0.3, 9.9),
+    ];
+    let edge = vec![(9.9, 0.1), (9.9, 9.9)];
+    let corner = |style| {
+        let p = panel(
+            "legend",
+            vec![
+                series("dots", dots.clone(), Style::Points),
+                series("edge", edge.clone(), style),
+            ],
+        );
+        let all = || p.series.iter().flat_map(|s| s.points.iter().copied());
+        let (x, y) = (
+            Axis::fit(all().map(|q| q.0), false),
+            Axis::fit(all().map(|q| q.1), false),
+        );
+        emptiest_corner(&p, &x, &y)
+    };
+    assert!(matches!(
+        corner(Style::Line),
+        SeriesLabelPosition::UpperLeft
+    ));
+    assert!(matches!(
+        corner(Style::Points),
+        SeriesLabelPosition::UpperRight
+    ));
+}
