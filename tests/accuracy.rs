@@ -26,14 +26,31 @@ use gwimpact::{
 };
 use rayon::prelude::*;
 
-/// A family of scenes: its surfaces, its scene (at a solver), its speeds and
-/// whether its reference is the exact solution or a tight ODE run.
+/// A family of scenes: its surfaces, its scene (at a solver) and its speeds.
+/// Its reference is the exact solution, or a tight ODE run for a damped
+/// scene, which has none.
 struct Family {
     name: &'static str,
     surfaces: Vec<Surface>,
     spec: SceneSpec,
-    speeds: fn(&Surface, &SceneSpec) -> Vec<f64>,
-    exact_reference: bool,
+    speeds: Speeds,
+}
+
+/// Where a family is run.
+enum Speeds {
+    /// [`calibration_speeds`] around the scene's v_c, up to v_max [m/s]
+    AroundVc(f64),
+    /// `n` geometric speeds from `lo` to `hi` [m/s]
+    Geometric(f64, f64, usize),
+}
+
+impl Speeds {
+    fn of(&self, surface: &Surface, spec: &SceneSpec) -> Vec<f64> {
+        match *self {
+            Speeds::AroundVc(v_max) => around_v_c(surface, spec, v_max),
+            Speeds::Geometric(lo, hi, n) => velocities(lo, hi, n, true).unwrap(),
+        }
+    }
 }
 
 /// [`calibration_speeds`] up to `v_max`, around the exact v_c of the scene
@@ -71,67 +88,28 @@ fn families() -> Vec<Family> {
     ))))
     .unwrap();
     let base = SceneSpec::default();
-    let family = |name, spec, speeds, exact_reference| Family {
+    let family = |name, spec, v_max| Family {
         name,
         surfaces: table1.clone(),
         spec,
-        speeds,
-        exact_reference,
+        speeds: Speeds::AroundVc(v_max),
     };
     let sphere = |asperity| SceneSpec {
         contact: Contact::Sphere,
         asperity,
         ..base.clone()
     };
+    let terms = |preload, damping| SceneSpec {
+        terms: Terms { preload, damping },
+        ..base.clone()
+    };
     vec![
-        family(
-            "elastic GW",
-            base.clone(),
-            |s, spec| around_v_c(s, spec, 1e3),
-            true,
-        ),
-        family(
-            "elastic sphere",
-            sphere(Asperity::Elastic),
-            |s, spec| around_v_c(s, spec, 1e3),
-            true,
-        ),
-        family(
-            "preload 0.01 N",
-            SceneSpec {
-                terms: Terms {
-                    preload: Some(1e-2),
-                    damping: None,
-                },
-                ..base.clone()
-            },
-            |s, spec| around_v_c(s, spec, 1e3),
-            true,
-        ),
-        family(
-            "damping 1 N s/m",
-            SceneSpec {
-                terms: Terms {
-                    preload: None,
-                    damping: Some(1.0),
-                },
-                ..base.clone()
-            },
-            |s, spec| around_v_c(s, spec, 1e3),
-            false,
-        ),
-        family(
-            "Thornton sphere",
-            sphere(Asperity::Thornton),
-            |s, spec| around_v_c(s, spec, 100.0),
-            true,
-        ),
-        family(
-            "Kogut-Etsion sphere",
-            sphere(Asperity::KogutEtsion),
-            |s, spec| around_v_c(s, spec, 100.0),
-            true,
-        ),
+        family("elastic GW", base.clone(), 1e3),
+        family("elastic sphere", sphere(Asperity::Elastic), 1e3),
+        family("preload 0.01 N", terms(Some(1e-2), None), 1e3),
+        family("damping 1 N s/m", terms(None, Some(1.0)), 1e3),
+        family("Thornton sphere", sphere(Asperity::Thornton), 100.0),
+        family("Kogut-Etsion sphere", sphere(Asperity::KogutEtsion), 100.0),
         Family {
             name: "Kogut-Etsion GW, 5 nm",
             surfaces: rough,
@@ -140,8 +118,7 @@ fn families() -> Vec<Family> {
                 start_gap: 4e-8,
                 ..base.clone()
             },
-            speeds: |_, _| velocities(0.01, 10.0, 40, true).unwrap(),
-            exact_reference: true,
+            speeds: Speeds::Geometric(0.01, 10.0, 40),
         },
     ]
 }
@@ -163,11 +140,14 @@ fn worst_error(family: &Family, accuracy: f64) -> f64 {
                 ..spec.solver
             })
             .unwrap();
-        let errors: Vec<f64> = (family.speeds)(s, &spec)
+        let exact_reference = spec.terms.damping.is_none();
+        let errors: Vec<f64> = family
+            .speeds
+            .of(s, &spec)
             .par_iter()
             .map(|&v| {
                 let r = impact(&scene, v, None).unwrap();
-                let (outcome, reversals, e) = if family.exact_reference {
+                let (outcome, reversals, e) = if exact_reference {
                     let x = exact(&scene, v).unwrap();
                     (x.outcome, x.reversals, x.e)
                 } else {

@@ -285,103 +285,106 @@ impl System<f64, Vector3<f64>> for SignedZero {
     }
 }
 
+/// Integrates `$solver` and writes one line of the golden file:
+/// `label | ` and the run's [`summary`].
+macro_rules! record {
+    ($out:expr, $solver:expr, $($label:tt)+) => {{
+        let mut s = $solver;
+        let r = s.integrate();
+        let line = summary(s.x_out(), s.y_out().iter().map(|y| y.as_slice()), r);
+        writeln!($out, "{} | {line}", format_args!($($label)+)).unwrap();
+    }};
+}
+
 fn direct(out: &mut String) {
     let y0 = Vector3::new(1.0, 1.0, 1.0);
     for (rtol, atol) in [(1e-10, 1e-12), (1e-6, 1e-8)] {
-        let mut s = Dop853::new(Lorenz, 0.0, 20.0, 0.01, y0, rtol, atol);
-        let r = s.integrate();
-        let ys = s.y_out().iter().map(|y| y.as_slice());
-        let line = summary(s.x_out(), ys, r);
-        writeln!(out, "direct dop853 lorenz dense rtol={rtol:e} | {line}").unwrap();
-
-        let mut s = Dop853::new(Lorenz, 20.0, 0.0, -0.01, y0, rtol, atol);
-        let r = s.integrate();
-        let ys = s.y_out().iter().map(|y| y.as_slice());
-        let line = summary(s.x_out(), ys, r);
-        writeln!(
+        record!(
             out,
-            "direct dop853 lorenz dense backward rtol={rtol:e} | {line}"
-        )
-        .unwrap();
+            Dop853::new(Lorenz, 0.0, 20.0, 0.01, y0, rtol, atol),
+            "direct dop853 lorenz dense rtol={rtol:e}"
+        );
+
+        record!(
+            out,
+            Dop853::new(Lorenz, 20.0, 0.0, -0.01, y0, rtol, atol),
+            "direct dop853 lorenz dense backward rtol={rtol:e}"
+        );
 
         let yd = DVector::from_vec(vec![1.0, 1.0, 1.0]);
-        let mut s = Dop853::new(Lorenz, 0.0, 20.0, 0.01, yd, rtol, atol);
-        let r = s.integrate();
-        let ys = s.y_out().iter().map(|y| y.as_slice());
-        let line = summary(s.x_out(), ys, r);
-        writeln!(
+        record!(
             out,
-            "direct dop853 lorenz dvector dense rtol={rtol:e} | {line}"
-        )
-        .unwrap();
+            Dop853::new(Lorenz, 0.0, 20.0, 0.01, yd, rtol, atol),
+            "direct dop853 lorenz dvector dense rtol={rtol:e}"
+        );
 
-        let mut s = Dop853::from_param(
-            Lorenz,
+        record!(
+            out,
+            Dop853::from_param(
+                Lorenz,
+                0.0,
+                20.0,
+                0.0,
+                y0,
+                rtol,
+                atol,
+                0.9,
+                0.0,
+                0.333,
+                6.0,
+                20.0,
+                0.0,
+                100000,
+                u32::MAX,
+                OutputType::Sparse,
+            ),
+            "direct dop853 lorenz sparse rtol={rtol:e}"
+        );
+
+        record!(
+            out,
+            Dopri5::new(Lorenz, 0.0, 20.0, 0.01, y0, rtol, atol),
+            "direct dopri5 lorenz dense rtol={rtol:e}"
+        );
+    }
+    for y2 in [0.0, -0.0] {
+        record!(
+            out,
+            Dop853::new(
+                VanDerPol,
+                0.0,
+                3000.0,
+                1.0,
+                Vector4::new(2.0, 0.0, y2, y2),
+                1e-6,
+                1e-6,
+            ),
+            "direct dop853 van-der-pol y2={y2:?}"
+        );
+    }
+    let y0 = Vector3::new(-0.0, 0.0, 0.0);
+    record!(
+        out,
+        Dop853::from_param(
+            SignedZero,
             0.0,
-            20.0,
+            1.0,
             0.0,
             y0,
-            rtol,
-            atol,
+            10.0,
+            10.0,
             0.9,
             0.0,
             0.333,
             6.0,
-            20.0,
-            0.0,
+            1.0,
+            1.0,
             100000,
             u32::MAX,
             OutputType::Sparse,
-        );
-        let r = s.integrate();
-        let ys = s.y_out().iter().map(|y| y.as_slice());
-        let line = summary(s.x_out(), ys, r);
-        writeln!(out, "direct dop853 lorenz sparse rtol={rtol:e} | {line}").unwrap();
-
-        let mut s = Dopri5::new(Lorenz, 0.0, 20.0, 0.01, y0, rtol, atol);
-        let r = s.integrate();
-        let ys = s.y_out().iter().map(|y| y.as_slice());
-        let line = summary(s.x_out(), ys, r);
-        writeln!(out, "direct dopri5 lorenz dense rtol={rtol:e} | {line}").unwrap();
-    }
-    for y2 in [0.0, -0.0] {
-        let mut s = Dop853::new(
-            VanDerPol,
-            0.0,
-            3000.0,
-            1.0,
-            Vector4::new(2.0, 0.0, y2, y2),
-            1e-6,
-            1e-6,
-        );
-        let r = s.integrate();
-        let ys = s.y_out().iter().map(|y| y.as_slice());
-        let line = summary(s.x_out(), ys, r);
-        writeln!(out, "direct dop853 van-der-pol y2={y2:?} | {line}").unwrap();
-    }
-    let y0 = Vector3::new(-0.0, 0.0, 0.0);
-    let mut s = Dop853::from_param(
-        SignedZero,
-        0.0,
-        1.0,
-        0.0,
-        y0,
-        10.0,
-        10.0,
-        0.9,
-        0.0,
-        0.333,
-        6.0,
-        1.0,
-        1.0,
-        100000,
-        u32::MAX,
-        OutputType::Sparse,
+        ),
+        "direct dop853 signed-zero probe"
     );
-    let r = s.integrate();
-    let ys = s.y_out().iter().map(|y| y.as_slice());
-    let line = summary(s.x_out(), ys, r);
-    writeln!(out, "direct dop853 signed-zero probe | {line}").unwrap();
 }
 
 fn compute() -> String {
