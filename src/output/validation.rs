@@ -103,7 +103,8 @@ pub fn validation_markdown(checks: &[Check], command: &str) -> String {
     out.push_str("![worst error over tolerance per check](validation.svg)\n\n");
     out.push_str("| # | check | reference | cases | worst error | tolerance | result |\n");
     out.push_str("|---|---|---|---|---|---|---|\n");
-    for r in validation_rows(checks) {
+    let rows = validation_rows(checks);
+    for r in &rows {
         let _ = writeln!(
             out,
             "| {} | {} | {} | {} | {:.2e} | {:.2e} | {} |",
@@ -117,7 +118,7 @@ pub fn validation_markdown(checks: &[Check], command: &str) -> String {
         );
     }
     out.push_str("\nHow each error is measured, and why its tolerance is what it is:\n\n");
-    for r in validation_rows(checks) {
+    for r in &rows {
         let _ = writeln!(out, "{}. {}: {}.", r.number, r.check, r.error);
     }
     out

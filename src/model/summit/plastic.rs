@@ -213,6 +213,35 @@ impl Plastic {
         }
     }
 
+    /// Work stored on the virgin curve up to `d_m`, integral_0^d_m P dd (Hertz
+    /// in closed form up to the onset, 0.4 d^2.5; past it Gauss-Legendre, 64
+    /// points on each stretch between the kinks, where P is a smooth power of
+    /// d: exact to rounding), and returned on unloading from it,
+    /// P_m (d_m - d_r) / 2.5 (Hertz about the residual, exactly).
+    ///
+    /// By quadrature of the force, independent of the closed-form works
+    /// ([`Self::virgin_work`], [`Self::stroke_work`]): the reference of the
+    /// consistency every law must meet (returned <= stored), in the unit
+    /// tests and in `gwimpact validate`.
+    pub fn stored_and_returned(&self, d_m: f64) -> (f64, f64) {
+        let p = self;
+        let rule = crate::numerics::quadrature::GaussLegendre::new(64);
+        let mut cuts: Vec<f64> = p
+            .kinks()
+            .iter()
+            .map(|w| w * p.d_y)
+            .filter(|&d| d < d_m)
+            .collect();
+        cuts.push(d_m);
+        let elastic = 0.4 * d_m.min(p.d_y).powf(2.5);
+        let plastic: f64 = cuts
+            .windows(2)
+            .map(|c| rule.panel(c[0], c[1], &mut |d| p.virgin(d).0))
+            .sum();
+        let (p_m, r) = (p.virgin(d_m).0, p.residual(d_m));
+        (elastic + plastic, p_m * (d_m - r) / 2.5)
+    }
+
     /// The residual interference d_r after loading to `d_m` (0 while elastic;
     /// it rises continuously from 0 at the onset).
     pub fn residual(&self, d_m: f64) -> f64 {
@@ -298,29 +327,6 @@ pub(crate) mod tests {
         }
     }
 
-    /// Work stored on the virgin curve up to `d_m`, integral_0^d_m P dd (Hertz
-    /// in closed form up to the onset, 0.4 d^2.5; past it Gauss-Legendre, 64
-    /// points on each stretch between the kinks, where P is a smooth power of
-    /// d: exact to rounding), and returned on unloading from it,
-    /// P_m (d_m - d_r) / 2.5 (Hertz about the residual, exactly).
-    fn stored_and_returned(p: &Plastic, d_m: f64) -> (f64, f64) {
-        let rule = crate::numerics::quadrature::GaussLegendre::new(64);
-        let mut cuts: Vec<f64> = p
-            .kinks()
-            .iter()
-            .map(|w| w * p.d_y)
-            .filter(|&d| d < d_m)
-            .collect();
-        cuts.push(d_m);
-        let elastic = 0.4 * d_m.min(p.d_y).powf(2.5);
-        let plastic: f64 = cuts
-            .windows(2)
-            .map(|c| rule.panel(c[0], c[1], &mut |d| p.virgin(d).0))
-            .sum();
-        let (p_m, r) = (p.virgin(d_m).0, p.residual(d_m));
-        (elastic + plastic, p_m * (d_m - r) / 2.5)
-    }
-
     /// The consistency every law must meet (docs/MODEL.md section 10): for
     /// every deepest interference from the onset to 1000 onsets, a summit
     /// returns at most the work it stored, and the dissipated fraction goes to
@@ -330,7 +336,7 @@ pub(crate) mod tests {
     fn no_law_returns_more_work_than_it_stored() {
         for p in laws() {
             let fraction = |w: f64| {
-                let (stored, returned) = stored_and_returned(&p, w * p.d_y);
+                let (stored, returned) = p.stored_and_returned(w * p.d_y);
                 (stored - returned) / stored
             };
             let ws = (0..=600).map(|k| 1.0 + 999.0 * (k as f64 / 600.0).powi(3));
@@ -355,7 +361,7 @@ pub(crate) mod tests {
         }
         let ke = laws()[0];
         let f = {
-            let (stored, returned) = stored_and_returned(&ke, 1.0001 * ke.d_y);
+            let (stored, returned) = ke.stored_and_returned(1.0001 * ke.d_y);
             (stored - returned) / stored
         };
         assert!((f / 2.2e-5 - 1.0).abs() < 0.05, "KE at w_m = 1.0001: {f:e}");

@@ -114,17 +114,16 @@ pub fn thresholds(size: Size) -> Result<Check> {
     })
 }
 
-/// The damped impact at the default settings against Dop853 at rtol 1e-14.
-pub fn damping(size: Size) -> Result<Check> {
+/// |e - e_ref| on the three surfaces at 0.03-10 m/s for each of `terms`:
+/// against the exact solution, or, for a damped scene (which has none),
+/// against Dop853 at rtol 1e-14.
+fn errors_with_terms(size: Size, terms: &[Terms]) -> Result<Vec<f64>> {
     let speeds = velocities(0.03, 10.0, size.pick(8, 40), true)?;
     let mut errors = Vec::new();
     for s in builtin_surfaces() {
-        for c in [0.1, 1.0] {
+        for &terms in terms {
             let spec = SceneSpec {
-                terms: Terms {
-                    damping: Some(c),
-                    preload: None,
-                },
+                terms,
                 ..SceneSpec::default()
             };
             let scene = Scene::new(&s, &spec)?;
@@ -137,14 +136,28 @@ pub fn damping(size: Size) -> Result<Check> {
                 speeds
                     .par_iter()
                     .map(|&v| {
-                        let reference =
-                            impact(&tight, v, None).map(|x| (x.outcome, x.reversals, x.e));
+                        let reference = match terms.damping {
+                            Some(_) => {
+                                impact(&tight, v, None).map(|x| (x.outcome, x.reversals, x.e))
+                            }
+                            None => exact_reference(&scene, v),
+                        };
                         error_against(&scene, v, reference)
                     })
                     .collect::<Vec<_>>(),
             );
         }
     }
+    Ok(errors)
+}
+
+/// The damped impact at the default settings against Dop853 at rtol 1e-14.
+pub fn damping(size: Size) -> Result<Check> {
+    let damper = |c| Terms {
+        damping: Some(c),
+        preload: None,
+    };
+    let errors = errors_with_terms(size, &[damper(0.1), damper(1.0)])?;
     Ok(Check {
         check: "viscous damping (c = 0.1, 1 N s/m)",
         reference: "Dop853 at rtol 1e-14, atol 1e-16 (no energy solution exists)",
@@ -157,26 +170,11 @@ pub fn damping(size: Size) -> Result<Check> {
 
 /// The preloaded impact against the exact solution with the preload's potential.
 pub fn preload(size: Size) -> Result<Check> {
-    let speeds = velocities(0.03, 10.0, size.pick(8, 40), true)?;
-    let mut errors = Vec::new();
-    for s in builtin_surfaces() {
-        for p in [0.01, 0.05] {
-            let spec = SceneSpec {
-                terms: Terms {
-                    damping: None,
-                    preload: Some(p),
-                },
-                ..SceneSpec::default()
-            };
-            let scene = Scene::new(&s, &spec)?;
-            errors.extend(
-                speeds
-                    .par_iter()
-                    .map(|&v| error_against(&scene, v, exact_reference(&scene, v)))
-                    .collect::<Vec<_>>(),
-            );
-        }
-    }
+    let preload = |p| Terms {
+        damping: None,
+        preload: Some(p),
+    };
+    let errors = errors_with_terms(size, &[preload(0.01), preload(0.05)])?;
     Ok(Check {
         check: "preload (0.01, 0.05 N)",
         reference: "the exact energy solution with the preload's potential",

@@ -9,7 +9,6 @@ use crate::error::Result;
 use crate::input::builtin_surfaces;
 use crate::model::summit::{Asperity, Plastic};
 use crate::model::{Contact, Surface};
-use crate::numerics::quadrature::GaussLegendre;
 use crate::studies::plastic_comparison::{ROUGH_START_GAP, rough};
 use crate::studies::sweep::velocities;
 use rayon::prelude::*;
@@ -77,26 +76,10 @@ pub fn elastic_limit(size: Size) -> Result<Check> {
     })
 }
 
-/// Work a summit stores on its virgin curve up to `d_m` (Gauss-Legendre, 64
-/// points between the law's kinks, where the force is a smooth power of d:
-/// exact to rounding, independent of the law's closed-form works), and
-/// returns unloading from it: P_m (d_m - d_r) / 2.5 (Hertz about the residual).
-fn stored_and_returned(p: &Plastic, d_m: f64) -> (f64, f64) {
-    let rule = GaussLegendre::new(64);
-    let mut cuts = vec![0.0];
-    cuts.extend(p.kinks().iter().map(|w| w * p.d_y).filter(|&d| d < d_m));
-    cuts.push(d_m);
-    let stored: f64 = cuts
-        .windows(2)
-        .map(|c| rule.panel(c[0], c[1], &mut |d| p.virgin(d).0))
-        .sum();
-    let (p_m, r) = (p.virgin(d_m).0, p.residual(d_m));
-    (stored, p_m * (d_m - r) / 2.5)
-}
-
 /// For deepest interferences from just past the onset to 1000 onsets, each
 /// yielding law returns at most the work it stored (the first law: a summit
-/// that returned more would create energy).
+/// that returned more would create energy), both by quadrature of its force
+/// ([`Plastic::stored_and_returned`]).
 pub fn consistency() -> Check {
     let mut errors = Vec::new();
     for asperity in YIELDING {
@@ -107,7 +90,7 @@ pub fn consistency() -> Check {
             };
             for i in 0..200 {
                 let w_m = 1.0001 * (1000f64 / 1.0001).powf(i as f64 / 199.0);
-                let (stored, returned) = stored_and_returned(&p, w_m * p.d_y);
+                let (stored, returned) = p.stored_and_returned(w_m * p.d_y);
                 errors.push((returned / stored - 1.0).max(0.0));
             }
         }
