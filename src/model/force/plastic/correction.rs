@@ -1,7 +1,8 @@
 //! The GW ensemble's elastic-plastic correction C(h; h_m) from its definition
 //! (docs/MODEL.md section 10): a quadrature over the heights of the summits
-//! that have yielded. [`super::table`] tabulates it; this module gives
-//! its node values and the direct evaluation where the table does not reach.
+//! that have yielded. The table (`table.rs`, beside this file) tabulates
+//! it; this module gives its node values and the direct evaluation where the
+//! table does not reach.
 //!
 //! In the summit's interference at the deepest approach, z = s - h_m (h_m the
 //! deepest separation so far, h >= h_m, u = h - h_m >= 0), a summit has

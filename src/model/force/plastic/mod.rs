@@ -324,15 +324,8 @@ mod tests {
     fn rough() -> Surface {
         Surface {
             name: "rough".into(),
-            eta: 17.955e12,
-            r: 7.561e-6,
             sigma: 5e-9,
-            gamma: 0.09,
-            k: 148.79e9,
-            y: 2.5e9,
-            eps: 4e-10,
-            t: 8e-10,
-            nu: 0.3,
+            ..crate::model::summit::plastic::tests::smooth()
         }
     }
 
