@@ -359,3 +359,30 @@ fn captured_runs_name_their_limit() {
     );
     assert_eq!(run(&default_scene(s), 0.05).limit, None);
 }
+
+/// A damper of 0 N s/m is no damper: the undamped impact, bit for bit (the
+/// damped integration carries the damper's work as a third state, which
+/// would change the step control).
+#[test]
+fn zero_damping_gives_the_undamped_numbers_bit_for_bit() {
+    use gwimpact::Terms;
+    for s in builtin_surfaces() {
+        let zero = SceneSpec {
+            terms: Terms {
+                damping: Some(0.0),
+                preload: None,
+            },
+            ..SceneSpec::default()
+        };
+        let (a, b) = (default_scene(&s), Scene::new(&s, &zero).unwrap());
+        for v in [0.01, 0.035, 0.1, 1.0, 10.0] {
+            let (x, y) = (run(&a, v), run(&b, v));
+            assert_eq!(
+                (x.e, x.h_min, x.stats),
+                (y.e, y.h_min, y.stats),
+                "{} at {v}",
+                s.name
+            );
+        }
+    }
+}

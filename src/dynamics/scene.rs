@@ -251,7 +251,7 @@ pub struct Dimless {
     pub h0: f64,
     /// preload p = F_p / F_s, 0 when absent
     pub preload: f64,
-    /// damping c_d = c v_s / F_s, `None` when absent
+    /// damping c_d = c v_s / F_s, `None` when absent or 0
     pub damping: Option<f64>,
     /// time limit in units of t_s
     pub max_time: f64,
@@ -315,7 +315,11 @@ impl Scales {
         Dimless {
             h0: spec.start_gap / s.sigma,
             preload: t.preload.map_or(0.0, |p| p / self.force),
-            damping: t.damping.map(|c| c * self.velocity / self.force),
+            // a damper of 0 is no damper: the undamped integration, bit for bit
+            damping: t
+                .damping
+                .filter(|&c| c != 0.0)
+                .map(|c| c * self.velocity / self.force),
             max_time: self.max_time / self.time,
             time_scale: self.time,
         }
