@@ -7,6 +7,9 @@
 //! sticking case near v_c at 0.03 m/s (<= 120 us), one impact at 5 m/s (<= 60 us).
 //!
 //! The elastic-plastic laws: a yielding impact against the elastic one of the same scene.
+//! Viscoelastic summits: an impact against the elastic one of the same scene
+//! (target: at most 3x), on the GW ensemble (A = 1e-9 s, the main job's) and the
+//! sphere (x = 0.5), with and without adhesion.
 //!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
@@ -198,6 +201,42 @@ fn plastic(c: &mut Criterion) {
     }
 }
 
+fn viscoelastic(c: &mut Criterion) {
+    use gwimpact::dynamics::Terms;
+    let smooth = &builtin_surfaces()[0];
+    let sphere_a = gwimpact::studies::validation::a_for_x(smooth, 1.6e-6, 0.3, 0.5);
+    for (contact, adhesion, a, v) in [
+        (Contact::Gw, true, 1e-9, 0.3),
+        (Contact::Gw, true, 1e-9, 3.0),
+        (Contact::Gw, false, 1e-9, 0.3),
+        (Contact::Sphere, false, sphere_a, 0.3),
+    ] {
+        for viscoelastic in [None, Some(a)] {
+            let spec = SceneSpec {
+                contact,
+                adhesion,
+                terms: Terms {
+                    viscoelastic,
+                    ..Terms::default()
+                },
+                ..SceneSpec::default()
+            };
+            let s = Scene::new(smooth, &spec).unwrap();
+            let _ = impact(&s, v, None).unwrap(); // tables built before timing
+            let law = if viscoelastic.is_some() {
+                "viscoelastic"
+            } else {
+                "elastic"
+            };
+            let adh = if adhesion { "adhesion" } else { "no adhesion" };
+            c.bench_function(
+                &format!("viscoelastic/{contact} {adh} {v} m/s {law}"),
+                |b| b.iter(|| black_box(impact(&s, black_box(v), None).unwrap())),
+            );
+        }
+    }
+}
+
 fn sweep_1000(c: &mut Criterion) {
     let surface = &builtin_surfaces()[0];
     let spec = SceneSpec::default();
@@ -222,6 +261,6 @@ fn sweep_1000(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, plastic, sweep_1000
+    targets = force, tables, impacts, accuracy_1e8, plastic, viscoelastic, sweep_1000
 }
 criterion_main!(benches);

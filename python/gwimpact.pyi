@@ -23,7 +23,7 @@ SolverName = Literal["dop853", "dopri5", "rk4"]
 EngineName = Literal["ode", "exact"]
 MapParamName = Literal[
     "eta", "R", "sigma", "gamma", "K", "Y", "eps", "nu",
-    "mass", "area", "start_gap", "damping", "preload", "velocity",
+    "mass", "area", "start_gap", "damping", "preload", "viscoelastic", "velocity",
 ]
 PathLike = Union[str, "os.PathLike[str]"]
 ArrayLike = npt.ArrayLike
@@ -39,6 +39,7 @@ class Defaults(TypedDict):
     adhesion: bool
     damping: None
     preload: None
+    viscoelastic: None
     max_reversals: int
     max_time: None
     solver: str
@@ -163,6 +164,7 @@ def simulate(
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -174,7 +176,8 @@ def simulate(
     """One impact at `velocity` [m/s]: the row of `gwimpact simulate --format csv`.
 
     mass [kg], area [m^2] (nominal contact area A_n), start_gap [m] (d0),
-    damping [N s/m], preload [N] (towards the disk), max_time [s] (None: 1e-3 s
+    damping [N s/m], preload [N] (towards the disk), viscoelastic [s] (the
+    summits' dissipative constant A; elastic asperities only), max_time [s] (None: 1e-3 s
     or 1e6 time scales t_s, whichever is longer), step [t_s] (rk4 only);
     accuracy is the target |e - e_exact| (>= 1e-10): it picks Dop853's rtol =
     accuracy / 1000 and atol = rtol / 100, as --accuracy does; solver, rtol and
@@ -198,6 +201,7 @@ def sweep(
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -227,6 +231,7 @@ def threshold(
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -259,6 +264,7 @@ def map(
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -271,7 +277,7 @@ def map(
     at `velocity` [m/s] (quantity "e") at every point of the grid x by y, each a
     pair (parameter, increasing values in SI units): a surface column (eta, R,
     sigma, gamma, K, Y, eps, nu) or scene keyword (mass, area, start_gap, damping,
-    preload; velocity for quantity "e"). The columns of `gwimpact map`, each a
+    preload, viscoelastic; velocity for quantity "e"). The columns of `gwimpact map`, each a
     2-D array shaped (len(y values), len(x values)): result[c][j, k] is the point
     (x[k], y[j]). Failed points keep their row (termination / error column) and a
     RuntimeWarning counts them. Parallel, GIL released; Ctrl-C raises
@@ -305,6 +311,7 @@ def work_precision(
     adhesion: bool = True,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
 ) -> Columns:

@@ -36,6 +36,8 @@ pub enum Param {
     Damping,
     /// constant force towards the disk \[N\]
     Preload,
+    /// the summits' viscoelastic dissipative constant A \[s\]
+    Viscoelastic,
     /// the time integrator's name
     Solver,
     /// lowest speed of a sweep [m/s]
@@ -107,6 +109,7 @@ impl Param {
             Param::Step => "RK4 step",
             Param::Damping => "damping",
             Param::Preload => "preload",
+            Param::Viscoelastic => "viscoelastic",
             Param::Solver => "solver",
             Param::VMin => "lowest speed",
             Param::VMax => "highest speed",
@@ -175,6 +178,7 @@ impl Param {
             Param::Step => "t_s",
             Param::Damping => "N s/m",
             Param::Preload => "N",
+            Param::Viscoelastic => "s",
             Param::HMin | Param::HMax | Param::H => "sigma",
             Param::Surface(_, unit) => unit,
             _ => "",

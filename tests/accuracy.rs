@@ -100,7 +100,11 @@ fn families() -> Vec<Family> {
         ..base.clone()
     };
     let terms = |preload, damping| SceneSpec {
-        terms: Terms { preload, damping },
+        terms: Terms {
+            preload,
+            damping,
+            viscoelastic: None,
+        },
         ..base.clone()
     };
     vec![

@@ -128,7 +128,7 @@ fn run_scenes_csv_rejects_bad_files_and_headers() {
         // the built-in scenes against surfaces without theirs: the built-in file's line
         bad(
             &["run", "--out-dir", "od", "--surfaces", "f.csv"],
-            &["cases/scenes.csv (built-in):5", "unknown surface 'smooth'"],
+            &["cases/scenes.csv (built-in):7", "unknown surface 'smooth'"],
         )
         .file(
             "f.csv",

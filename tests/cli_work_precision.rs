@@ -34,9 +34,16 @@ fn work_precision_rejects_bad_repeats_and_scenes() {
             &["--velocity", "1e300"],
             &["velocity = 1e300", "at most 1000 m/s"],
         ),
-        wp(
-            &["--damping", "1e-3"],
-            &["damping = 0.001", "exact solution"],
+        bad(
+            &[
+                "work-precision",
+                "--surface",
+                "smooth",
+                "--calibrate",
+                "--viscoelastic",
+                "1e-10",
+            ],
+            &["viscoelastic = 1e-10", "exact solution"],
         ),
         wp(
             &["--surface", "all"],
@@ -203,4 +210,41 @@ fn the_calibration_rows_are_recomputed_and_hold_their_promise() {
             assert!(number("worst_error_e") <= accuracy, "{row:?}");
         }
     }
+}
+
+/// A scene with rate-dependent terms has no exact solution: its diagram is
+/// measured against Dop853 at rtol 1e-14, and says so (column and stderr);
+/// at the tightest tolerances the errors fall to the reference's own level.
+#[test]
+fn a_viscoelastic_scene_is_measured_against_the_reference_ode() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gwimpact"))
+        .args([
+            "work-precision",
+            "--surface",
+            "smooth",
+            "--velocity",
+            "0.3",
+            "--viscoelastic",
+            "1e-10",
+            "--repeats",
+            "1",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("reference ODE solution"), "{stderr}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.iter().all(|r| r[col("reference")] == "ode rtol 1e-14"));
+    // Dop853 at rtol 1e-12 against the reference at 1e-14: within the accuracy rtol 1e-12 promises (1e-9)
+    let at = rows
+        .iter()
+        .find(|r| r[col("solver")] == "dop853" && r[col("tolerance")] == "1e-12")
+        .unwrap();
+    let err: f64 = at[col("error_e")].parse().unwrap();
+    assert!(err < 1e-9, "{err}");
 }

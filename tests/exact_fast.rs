@@ -121,6 +121,8 @@ fn marched(scene: &Scene, velocity: f64) -> Run {
         h_min,
         reversals,
         h_final,
+        viscous_work: None,
+        damper_work: None,
         limit: (outcome == Outcome::Captured).then_some(Limit::Reversals),
         timing: None,
     };
@@ -302,6 +304,7 @@ fn sphere_without_adhesion_and_with_preloads() {
                     terms: Terms {
                         preload: Some(0.05),
                         damping: None,
+                        viscoelastic: None,
                     },
                     ..SceneSpec::default()
                 },
@@ -313,6 +316,7 @@ fn sphere_without_adhesion_and_with_preloads() {
                     terms: Terms {
                         preload: Some(5.0),
                         damping: None,
+                        viscoelastic: None,
                     },
                     ..SceneSpec::default()
                 },
@@ -337,6 +341,7 @@ fn captured_at_the_reversal_limit_after_the_same_reversals() {
             terms: Terms {
                 preload: Some(2.0),
                 damping: None,
+                viscoelastic: None,
             },
             ..SceneSpec::default()
         };
@@ -360,6 +365,7 @@ fn next_to_the_sticking_threshold() {
                 terms: Terms {
                     preload,
                     damping: None,
+                    viscoelastic: None,
                 },
                 ..SceneSpec::default()
             };
@@ -423,6 +429,7 @@ fn random_scene() -> impl Strategy<Value = (Surface, SceneSpec)> {
                 terms: Terms {
                     preload,
                     damping: None,
+                    viscoelastic: None,
                 },
                 ..SceneSpec::default()
             };

@@ -75,6 +75,7 @@ fn cases() -> Vec<Case> {
                 terms: Terms {
                     damping: num("damping"),
                     preload: num("preload"),
+                    viscoelastic: None,
                 },
                 max_reversals: num("max_reversals").map_or(d.max_reversals, |v| v as u32),
                 ..d

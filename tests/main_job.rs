@@ -32,7 +32,8 @@ fn the_builtin_job_runs_every_scene_and_its_thresholds_agree() {
         assert_eq!(r.ode.termination, Termination::Converged, "{}", row.name);
         // The bracket is as narrow as asked, and rebound lies above it.
         assert!((r.ode.v_hi - r.ode.v_lo) / r.ode.v_hi <= job.rel_tol);
-        let damped = row.spec.terms.damping.is_some();
+        // damping and viscoelastic summits are rate-dependent: no exact threshold
+        let damped = row.spec.terms.damping.is_some() || row.spec.terms.viscoelastic.is_some();
         match &r.exact {
             // The exact solution's threshold lies in the ODE's final bracket
             // (widened by one bracket width: both are bisections to rel_tol).
@@ -50,7 +51,7 @@ fn the_builtin_job_runs_every_scene_and_its_thresholds_agree() {
             }
             None => assert!(
                 damped,
-                "{}: an undamped scene has an exact threshold",
+                "{}: a scene without rate-dependent terms has an exact threshold",
                 row.name
             ),
         }

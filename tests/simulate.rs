@@ -371,6 +371,7 @@ fn zero_damping_gives_the_undamped_numbers_bit_for_bit() {
             terms: Terms {
                 damping: Some(0.0),
                 preload: None,
+                viscoelastic: None,
             },
             ..SceneSpec::default()
         };

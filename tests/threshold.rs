@@ -55,6 +55,7 @@ fn thresholds_agree_with_a_preload_where_the_slider_turns_just_past_the_start_ga
         terms: Terms {
             preload: Some(0.05),
             damping: None,
+            viscoelastic: None,
         },
         ..SceneSpec::default()
     };

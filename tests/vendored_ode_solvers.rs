@@ -136,6 +136,7 @@ fn impacts(out: &mut String) {
             Terms {
                 damping: Some(1.0),
                 preload: None,
+                viscoelastic: None,
             },
         ),
         (
@@ -143,6 +144,7 @@ fn impacts(out: &mut String) {
             Terms {
                 damping: None,
                 preload: Some(0.05),
+                viscoelastic: None,
             },
         ),
     ] {

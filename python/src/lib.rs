@@ -112,7 +112,8 @@ fn velocities(
 ///           contact = "gw" | "sphere", asperity = "elastic" | "kogut-etsion"
 ///           | "thornton" (the summits' law; thornton with contact = "sphere"),
 ///           adhesion = True, damping [N s/m] = None,
-///           preload [N] = None, max_reversals = 1000, max_time [s] = None
+///           preload [N] = None, viscoelastic [s] = None, max_reversals = 1000,
+///           max_time [s] = None
 ///           (1e-3 s or 1e6 time scales t_s, whichever is longer),
 ///           solver = "dop853" | "dopri5" | "rk4", rtol = 1e-12, atol = 1e-14,
 ///           step [t_s] = 0.05 (rk4), accuracy = 1e-9 (the target |e - e_exact|,
@@ -142,7 +143,7 @@ fn simulate<'py>(
         if exact {
             scene
                 .require_conservative("--exact")
-                .map_err(|e| e.with_hint("leave out --damping or --exact"))?;
+                .map_err(|e| e.with_hint("leave out --damping, --viscoelastic or --exact"))?;
         }
         let mut points = trace.then(Vec::new);
         let r = impact(&scene, velocity, points.as_mut())?;
@@ -348,13 +349,14 @@ fn curves<'py>(
     Columns::of(&rows)?.to_arrays(py)
 }
 
-/// Error of e and h_min against the exact energy solution, against the
-/// median wall time of one impact [s] over `repeats` timed runs, for every
-/// integrator: dopri5 and dop853 at rtol = atol = 1e-3 ... 1e-13 in half
-/// decades, rk4 at steps 4 ... 4e-3 t_s. The rows of `gwimpact
-/// work-precision`. Physics keywords as simulate's (no solver keywords; no
-/// damping: the exact solution needs a conservative scene). A configuration
-/// that fails is left out with a RuntimeWarning.
+/// Error of e and h_min against the exact energy solution (with damping or
+/// viscoelastic summits, which have none: against Dop853 at rtol 1e-14; the
+/// "reference" column says which), against the median wall time of one
+/// impact [s] over `repeats` timed runs, for every integrator: dopri5 and
+/// dop853 at rtol = atol = 1e-3 ... 1e-13 in half decades, rk4 at steps 4 ...
+/// 4e-3 t_s. The rows of `gwimpact work-precision`. Physics keywords as
+/// simulate's (no solver keywords). A configuration that fails is left out
+/// with a RuntimeWarning.
 #[pyfunction]
 #[pyo3(signature = (surface, velocity, *, repeats = 15, surfaces = None, **physics))]
 fn work_precision<'py>(
@@ -375,9 +377,6 @@ fn work_precision<'py>(
     };
     let (points, failures, sc) = detached(py, |_| {
         let scene = scene::scene(&surface, &spec)?;
-        scene
-            .require_conservative("work-precision")
-            .map_err(|e| e.with_hint("leave out --damping"))?;
         let (points, failures) = measure(&scene, velocity, repeats)?;
         Ok((points, failures, SceneColumns::new("", &scene)))
     })?;

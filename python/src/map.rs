@@ -35,7 +35,7 @@ fn axis(which: Param, arg: &str, value: &Bound<'_, PyAny>) -> PyResult<MapAxis> 
 /// at `velocity` (quantity "e") at every point of the grid `x` x `y`, each
 /// a pair (name, increasing values): a surface column (eta, R, sigma,
 /// gamma, K, Y, eps, nu) or scene keyword (mass, area, start_gap, damping,
-/// preload; velocity for quantity "e"), in SI units; the other parameters
+/// preload, viscoelastic; velocity for quantity "e"), in SI units; the other parameters
 /// come from `surface` and the keywords (as simulate's). Runs in parallel
 /// with the GIL released; Ctrl-C stops it. Returns the columns of `gwimpact
 /// map` as 2-D arrays shaped (len(y values), len(x values)). A point that

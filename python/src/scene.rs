@@ -11,6 +11,8 @@
 //! adhesion       --no-adhesion       True       False drops adhesion and pull-off (as gamma = 0)
 //! damping        --damping           None       N s/m (viscous, optional term)
 //! preload        --preload           None       N (constant force towards the disk, optional term)
+//! viscoelastic   --viscoelastic      None       s (the summits' dissipative constant A, optional;
+//!                                               elastic asperities only)
 //! max_reversals  --max-reversals     1000       reversals before a run is called captured
 //! max_time       --max-time          None       s of simulated time before a run is called captured
 //!                                               (None: 1e-3 s or 1e6 time scales t_s, whichever is longer)
@@ -50,6 +52,7 @@ pub fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("adhesion", true)?;
     d.set_item("damping", py.None())?;
     d.set_item("preload", py.None())?;
+    d.set_item("viscoelastic", py.None())?;
     d.set_item("max_reversals", DEFAULT_MAX_REVERSALS)?;
     d.set_item("max_time", py.None())?;
     d.set_item("solver", s.method.to_string())?;
@@ -95,7 +98,7 @@ pub fn spec(
             |o: &mut SceneOptions, t: String| o.set_text(&key, &t).map_err(crate::errors::to_py);
         match key.as_str() {
             "mass" | "area" | "start_gap" => number(&mut o, get(&key, &v)?)?,
-            "damping" | "preload" | "max_time" => {
+            "damping" | "preload" | "viscoelastic" | "max_time" => {
                 if let Some(x) = optional(&key, &v)? {
                     number(&mut o, x)?;
                 }

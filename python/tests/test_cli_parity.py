@@ -22,6 +22,9 @@ SCENES = [
     (["--max-reversals", "2", "--max-time", "1e-4"], {"max_reversals": 2, "max_time": 1e-4}),
     (["--contact", "sphere", "--asperity", "thornton"], {"contact": "sphere", "asperity": "thornton"}),
     (["--asperity", "kogut-etsion"], {"asperity": "kogut-etsion"}),
+    (["--viscoelastic", "1e-9"], {"viscoelastic": 1e-9}),
+    (["--contact", "sphere", "--viscoelastic", "1e-6", "--damping", "1e-7"],
+     {"contact": "sphere", "viscoelastic": 1e-6, "damping": 1e-7}),
 ]
 
 

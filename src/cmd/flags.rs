@@ -82,6 +82,11 @@ pub struct PhysicsArgs {
     /// constant force towards the disk [N] (optional term)
     #[arg(long, allow_hyphen_values = true)]
     pub preload: Option<f64>,
+    /// viscoelastic summits: the dissipative constant A [s] of the
+    /// Kuwabara-Kono term on each summit's Hertz force (optional;
+    /// rate-dependent; elastic asperities only)
+    #[arg(long, allow_hyphen_values = true)]
+    pub viscoelastic: Option<f64>,
     /// reversals before the run is called captured
     #[arg(long, allow_hyphen_values = true, default_value_t = DEFAULT_MAX_REVERSALS)]
     pub max_reversals: u32,
@@ -183,6 +188,7 @@ impl PhysicsArgs {
             adhesion: Some(!self.no_adhesion),
             damping: self.damping,
             preload: self.preload,
+            viscoelastic: self.viscoelastic,
             max_reversals: Some(self.max_reversals),
             max_time: self.max_time,
             ..SceneOptions::default()

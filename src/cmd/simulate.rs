@@ -54,7 +54,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     if a.exact {
         scene
             .require_conservative("--exact")
-            .map_err(|e| e.with_hint("leave out --damping or --exact"))?;
+            .map_err(|e| e.with_hint("leave out --damping, --viscoelastic or --exact"))?;
     }
     let mut trace = (a.trace.is_some() || a.plot.is_some()).then(Vec::new);
     let r = impact(&scene, a.velocity, trace.as_mut())?;

@@ -9,7 +9,7 @@ use gwimpact::error::{Param, Result};
 use gwimpact::output::figures::work_precision_figure;
 use gwimpact::output::rows::SceneColumns;
 use gwimpact::output::{csv_bytes, emit, write_atomic};
-use gwimpact::studies::work_precision::{calibrate, check_repeats, measure};
+use gwimpact::studies::work_precision::{Reference, calibrate, check_repeats, measure};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -56,10 +56,10 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
     let scene = Scene::new(surface, &a.physics.options().spec()?)?;
-    scene
-        .require_conservative("work-precision")
-        .map_err(|e| e.with_hint("leave out --damping"))?;
     let Some(velocity) = a.velocity else {
+        scene
+            .require_conservative("work-precision --calibrate")
+            .map_err(|e| e.with_hint("leave out --damping and --viscoelastic"))?;
         // clap requires --velocity unless --calibrate is given
         let accuracies = [1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11];
         let sc = SceneColumns::new("", &scene);
@@ -68,6 +68,12 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
         return emit(a.out.as_deref(), &csv_bytes(&rows)?);
     };
     let (points, failures) = measure(&scene, velocity, a.repeats)?;
+    if Reference::of(&scene) == Reference::Ode {
+        eprintln!(
+            "note: the scene has rate-dependent terms and no exact solution: errors are against {}",
+            Reference::Ode
+        );
+    }
     for f in &failures {
         eprintln!(
             "warning: {} at {:e} left out: {}",

@@ -5,7 +5,7 @@
 //! step's ends, then polished by Newton on the event function with short
 //! re-integrations from the step's start, so its error is the integrator's.
 
-use super::integrator::{Recorder, Watch, integrate};
+use super::integrator::{Losses, Recorder, Watch, integrate};
 use super::run::Stats;
 use super::solver::SolverSettings;
 use super::strokes::Simulator;
@@ -29,25 +29,29 @@ const MAX_POLISH: usize = 6;
 const TAYLOR_SHIFT: f64 = 1e-4;
 
 impl Simulator<'_> {
-    /// Integrates without events from `from` to `tau`, returning the end state.
+    /// Integrates without events from `from` to `tau`, returning the end
+    /// state and the losses on the way (none over a Taylor step: it is taken
+    /// only over spans of ~1e-14 of a step, at an event where the losses'
+    /// power vanishes or is bounded).
     pub(super) fn advance(
         &self,
         branch: Branch,
         from: &Sample,
         tau: f64,
         stats: &mut Stats,
-    ) -> Result<Sample> {
+    ) -> Result<(Sample, Losses)> {
         if tau <= from.tau {
-            return Ok(*from);
+            return Ok((*from, Losses::default()));
         }
         let span = tau - from.tau;
         if span <= TAYLOR_SPAN_ULPS * f64::EPSILON * tau.abs() {
-            return Ok(Sample {
+            let s = Sample {
                 tau,
                 h: from.h + span * (from.v + 0.5 * span * from.a),
                 v: from.v + span * from.a,
                 a: from.a,
-            });
+            };
+            return Ok((s, Losses::default()));
         }
         let mut rec = Recorder::new(from, false);
         let mut stroke = self.stroke(branch, &mut rec, None);
@@ -71,10 +75,13 @@ impl Simulator<'_> {
         stats.add(&s);
         // rec.cur.a is h'' at the end: the solver's last evaluation (Rk4: solout's)
         stats.n_eval += rec.extra_evals;
-        Ok(rec.cur)
+        Ok((rec.cur, rec.losses))
     }
 
-    /// Locates the event in the step (p, q), before step fraction `s_hi`, and polishes it.
+    /// Locates the event in the step (p, q), before step fraction `s_hi`, and
+    /// polishes it: the state there, and the losses from p to it (a Newton
+    /// shift finished by Taylor expansion, at most 1e-4 of the step, adds
+    /// none: the losses' power is O(v) at a reversal and 0 out of contact).
     pub(super) fn locate(
         &self,
         branch: Branch,
@@ -83,7 +90,7 @@ impl Simulator<'_> {
         q: &Sample,
         s_hi: f64,
         stats: &mut Stats,
-    ) -> Result<Sample> {
+    ) -> Result<(Sample, Losses)> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
         let edge = self.law.edge(self.deepest.get()).unwrap_or(0.0);
@@ -96,9 +103,10 @@ impl Simulator<'_> {
         let tau_hi = quintic.tau(s_hi);
         let dt = q.tau - p.tau;
         let mut state = *q;
+        let mut losses = Losses::default();
         let mut converged = false;
         for _ in 0..MAX_POLISH {
-            state = self.advance(branch, p, tau, stats)?;
+            (state, losses) = self.advance(branch, p, tau, stats)?;
             let (resid, rate) = match watch {
                 Watch::Reversal | Watch::Rest => (state.v, state.a),
                 Watch::Start => (state.h - h0, state.v),
@@ -137,6 +145,6 @@ impl Simulator<'_> {
             }
             Watch::Start | Watch::Rest => {}
         }
-        Ok(state)
+        Ok((state, losses))
     }
 }

@@ -51,6 +51,12 @@ pub struct Impact {
     /// (pull-off work, plastic work), computed from the law's works; `None` for
     /// the elastic law (no plastic work)
     pub losses: Option<(f64, f64)>,
+    /// the first bounce's viscous work \[J\] with viscoelastic summits (`None`
+    /// without them)
+    pub viscous_work: Option<f64>,
+    /// the first bounce's damper work \[J\] (`None` undamped, from the
+    /// exact engine and with Rk4; not a CSV column: the energy balance's)
+    pub damper_work: Option<f64>,
     /// the limit (reversals or time) that ended a captured run
     pub limit: Option<Limit>,
     /// counters
@@ -218,6 +224,12 @@ impl Impact {
                 let joules = scene.force_scale() * surface.sigma;
                 (l * joules, p * joules)
             }),
+            viscous_work: run
+                .viscous_work
+                .map(|w| w * scene.force_scale() * surface.sigma),
+            damper_work: run
+                .damper_work
+                .map(|w| w * scene.force_scale() * surface.sigma),
             limit: run.limit,
             stats: run.timing.map_or(Stats::default(), |t| t.stats),
         }

@@ -2,12 +2,15 @@
 //! recorder and event detection in `solout`, and the solver call.
 //!
 //! ```text
-//! y = (h, h'),  y' = (h', f(h, branch) - p - c_d h')
+//! y = (h, h'),  y' = (h', f(h, h', branch) - p - c_d h')
 //! ```
 //! With damping the state carries the work the damper has taken since the
-//! run's start, W' = c_d h'^2 (`y = (h, h', W)`), so that every accepted step
-//! of an adaptive method, damped or not, is checked against the energy (see
-//! [`EnergyCheck`]); one that fails is redone with a third of its size.
+//! run's start, W' = c_d h'^2 (`y = (h, h', W)`), and with a rate-dependent
+//! law the viscous work, W_v' = D (the power of [`Law::force_and_loss`]);
+//! with both, `y = (h, h', W, W_v)`. So every accepted step of an adaptive
+//! method is checked against the energy (see [`EnergyCheck`]); one that fails
+//! is redone with a third of its size. The losses are reported too
+//! ([`Losses`]).
 //!
 //! Stiffness detection of ode_solvers is switched off (`n_stiff = u32::MAX`):
 //! this is a one-degree-of-freedom oscillator whose fastest time scale (the
@@ -21,7 +24,7 @@ use crate::model::{Branch, Law};
 use crate::numerics::hermite::Sample;
 use nalgebra::{DefaultAllocator, Dim, OVector, allocator::Allocator};
 use ode_solvers::dop_shared::{IntegrationError, Stats as OdeStats};
-use ode_solvers::{Dop853, Dopri5, OutputType, Rk4, System, Vector2, Vector3};
+use ode_solvers::{Dop853, Dopri5, OutputType, Rk4, System, Vector2, Vector3, Vector4};
 
 /// Most accepted steps one stroke of an adaptive method may take before the
 /// run is an error (its steps are set by accuracy, so the count needed to
@@ -33,12 +36,14 @@ pub const MIN_STEPS_PER_STROKE: u32 = 200_000;
 /// its limit follows the time limit (it is never the step count that ends an
 /// RK4 run, only the time limit, reported as a capture); adaptive methods
 /// keep [`MIN_STEPS_PER_STROKE`], past which the run is an error.
-pub fn max_steps(solver: &SolverSettings, tau0: f64, tau_end: f64) -> u32 {
+/// A law's [`Law::step_budget`] multiplies the adaptive methods' limit.
+pub fn max_steps(solver: &SolverSettings, law: &dyn Law, tau0: f64, tau_end: f64) -> u32 {
     let steps = match solver.method {
         Method::Rk4 => ((tau_end - tau0).max(0.0) / solver.step + 1.0).ceil(),
         _ => 0.0,
     };
-    steps.clamp(f64::from(MIN_STEPS_PER_STROKE), f64::from(u32::MAX)) as u32
+    let least = f64::from(MIN_STEPS_PER_STROKE) * law.step_budget();
+    steps.max(least).clamp(0.0, f64::from(u32::MAX)) as u32
 }
 
 /// The step-size controller of an adaptive method (order q of the error estimate):
@@ -78,9 +83,9 @@ pub const REDO_SHRINK: f64 = 1.0 / 3.0;
 /// bound on the work only: one redo has always been enough in the scans).
 pub const MAX_REDOS: u32 = 8;
 
-/// The energy check of an accepted step of an adaptive method (for a
-/// rate-free law: [`Law::step_work`]). Between reversals
-/// 1/2 h'^2 - integral f dh + p h + W is conserved (W: the damper's work,
+/// The energy check of an accepted step of an adaptive method
+/// ([`Law::step_work`]). Between reversals 1/2 h'^2 - integral f dh + p h + W
+/// is conserved (f the rate-free force, W the damper's and the viscous work,
 /// integrated with the state), and the law's work is exact (read off its
 /// tables or closed forms), so the step from p to s has the energy error
 /// ```text
@@ -138,6 +143,13 @@ pub struct Stroke<'a> {
     pub preload: f64,
     /// c_d
     pub damping: Option<f64>,
+    /// the law's force depends on the speed: the state carries its loss,
+    /// offset by this energy (the impact energy's scale), so that the
+    /// solver's relative tolerance holds it to that scale rather than to its
+    /// own size: at the sphere's contact edge the loss is born with a
+    /// sqrt(delta) singularity, and measured against itself (0 at the edge)
+    /// no step is ever short enough
+    pub viscous: Option<f64>,
     /// -1 inward, +1 outward, 0 watches no reversal
     pub dir: f64,
     /// the start gap h0 on an outward stroke
@@ -176,8 +188,15 @@ pub struct Recorder {
     pub redos_in_row: u32,
     /// steps redone after the energy check
     pub n_redone: u64,
-    /// the damper's work W since the run's start, at `cur` (0 undamped)
+    /// the work the state carries (damper and viscous) since the start of
+    /// the current solver run, at `cur` (0 without either)
     pub w: f64,
+    /// the losses since the stroke's start, at `cur`
+    pub losses: Losses,
+    /// the same at `prev`
+    pub losses_prev: Losses,
+    /// the same at the start of the current solver run
+    pub losses_base: Losses,
     /// accepted steps of this stroke, when tracing or timing contact
     pub keep: Option<Vec<Sample>>,
 }
@@ -195,6 +214,9 @@ impl Recorder {
             redos_in_row: 0,
             n_redone: 0,
             w: 0.0,
+            losses: Losses::default(),
+            losses_prev: Losses::default(),
+            losses_base: Losses::default(),
             keep: keep.then(Vec::new),
         }
     }
@@ -247,6 +269,17 @@ impl Stroke<'_> {
         self.damping.map_or(0.0, |c| c * v * v)
     }
 
+    /// (h'', the damper's power, the viscous power) at (h, v).
+    #[inline]
+    fn accel_and_losses(&self, h: f64, v: f64) -> (f64, f64, f64) {
+        let (f, loss) = self.law.force_and_loss(h, v, self.branch, self.h_m);
+        let mut a = f - self.preload;
+        if let Some(c) = self.damping {
+            a -= c * v;
+        }
+        (a, self.dissipation(v), loss)
+    }
+
     /// True when the step from `p` to `s`, at whose end the damper's work is
     /// `w_s` (`rec.w` at `p`), fails the energy check; false also where the
     /// law has no exact work for it (the step goes unchecked).
@@ -263,18 +296,30 @@ impl Stroke<'_> {
         let work = sign * work - self.preload * (s.h - p.h);
         let de = 0.5 * (s.v - p.v) * (s.v + p.v) - work + (w_s - self.rec.w);
         let (v, h) = (s.v.abs().max(p.v.abs()), s.h.abs().max(p.h.abs()));
-        let f = (s.a + self.preload).abs().max((p.a + self.preload).abs());
+        let mut f = (s.a + self.preload).abs().max((p.a + self.preload).abs());
+        if self.viscous.is_some() {
+            // the work is the rate-free force's, which the viscous part may
+            // nearly cancel in h'' (overdamped summits): its error scales with it
+            let rate_free = |x: &Sample| self.law.force(x.h, 0.0, self.branch, self.h_m).abs();
+            f = f.max(rate_free(p)).max(rate_free(s));
+        }
         let scale = v * (c.atol + c.rtol * v)
             + f * (c.atol + c.rtol * h)
-            + self.damping.map_or(0.0, |_| c.atol + c.rtol * w_s.abs());
+            + if self.damping.is_some() || self.viscous.is_some() {
+                c.atol + c.rtol * (w_s.abs() + self.viscous.unwrap_or(0.0))
+            } else {
+                0.0
+            };
         de.abs() > EnergyCheck::FACTOR * scale
     }
 
     /// What `solout` does with an accepted step to (`t`, `h`, `v`), where
-    /// h'' = `a_end` (None: not passed by the solver) and the damper's work
-    /// is `w`: records it, or rejects it for the energy check; true stops the
-    /// run (an event, the zone's edge, a redo).
-    fn on_step(&mut self, t: f64, h: f64, v: f64, a_end: Option<f64>, w: f64) -> bool {
+    /// h'' = `a_end` (None: not passed by the solver) and the solver run's
+    /// losses are `run_losses` (their sum the work the state carries):
+    /// records it, or rejects it for the energy check; true stops the run (an
+    /// event, the zone's edge, a redo).
+    fn on_step(&mut self, t: f64, h: f64, v: f64, a_end: Option<f64>, run_losses: Losses) -> bool {
+        let w = run_losses.damper + run_losses.viscous;
         let a = a_end.unwrap_or_else(|| {
             self.rec.extra_evals += 1;
             self.accel(h, v)
@@ -297,6 +342,8 @@ impl Stroke<'_> {
         self.rec.prev = p;
         self.rec.cur = s;
         self.rec.w = w;
+        self.rec.losses_prev = self.rec.losses;
+        self.rec.losses = self.rec.losses_base.plus(&run_losses);
         if let Some(keep) = &mut self.rec.keep {
             keep.push(s);
         }
@@ -320,21 +367,79 @@ impl System<f64, Vector2<f64>> for Stroke<'_> {
     }
 
     fn solout(&mut self, t: f64, y: &Vector2<f64>, dy: &Vector2<f64>) -> bool {
-        self.on_step(t, y[0], y[1], self.dy_at_end.then_some(dy[1]), 0.0)
+        let a = self.dy_at_end.then_some(dy[1]);
+        self.on_step(t, y[0], y[1], a, Losses::default())
     }
 }
 
-/// The damped stroke: (h, h', W) with W' = c_d h'^2.
+/// The stroke with one loss: (h, h', W) with W' = c_d h'^2 (damped) or the
+/// viscous power (a rate-dependent law).
 impl System<f64, Vector3<f64>> for Stroke<'_> {
     #[inline]
     fn system(&self, _t: f64, y: &Vector3<f64>, dy: &mut Vector3<f64>) {
         dy[0] = y[1];
-        dy[1] = self.accel(y[0], y[1]);
-        dy[2] = self.dissipation(y[1]);
+        if self.viscous.is_some() {
+            let (a, _, loss) = self.accel_and_losses(y[0], y[1]);
+            dy[1] = a;
+            dy[2] = loss;
+        } else {
+            dy[1] = self.accel(y[0], y[1]);
+            dy[2] = self.dissipation(y[1]);
+        }
     }
 
     fn solout(&mut self, t: f64, y: &Vector3<f64>, dy: &Vector3<f64>) -> bool {
-        self.on_step(t, y[0], y[1], Some(dy[1]), y[2])
+        let losses = if let Some(offset) = self.viscous {
+            Losses {
+                damper: 0.0,
+                viscous: y[2] - offset,
+            }
+        } else {
+            Losses {
+                damper: y[2],
+                viscous: 0.0,
+            }
+        };
+        self.on_step(t, y[0], y[1], self.dy_at_end.then_some(dy[1]), losses)
+    }
+}
+
+/// The damped stroke of a rate-dependent law: (h, h', W, W_v).
+impl System<f64, Vector4<f64>> for Stroke<'_> {
+    #[inline]
+    fn system(&self, _t: f64, y: &Vector4<f64>, dy: &mut Vector4<f64>) {
+        let (a, damper, viscous) = self.accel_and_losses(y[0], y[1]);
+        dy[0] = y[1];
+        dy[1] = a;
+        dy[2] = damper;
+        dy[3] = viscous;
+    }
+
+    fn solout(&mut self, t: f64, y: &Vector4<f64>, dy: &Vector4<f64>) -> bool {
+        let losses = Losses {
+            damper: y[2],
+            viscous: y[3] - self.viscous.unwrap_or(0.0),
+        };
+        self.on_step(t, y[0], y[1], self.dy_at_end.then_some(dy[1]), losses)
+    }
+}
+
+/// The work the losses have taken (dimensionless, in F_s sigma).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Losses {
+    /// the damper's
+    pub damper: f64,
+    /// the rate-dependent law's (viscous work)
+    pub viscous: f64,
+}
+
+impl Losses {
+    /// The sum, term by term.
+    pub fn plus(&self, other: &Losses) -> Losses {
+        Losses {
+            damper: self.damper + other.damper,
+            viscous: self.viscous + other.viscous,
+        }
     }
 }
 
@@ -359,7 +464,8 @@ pub fn accel(
 /// Runs one solver from `start` to `tau_end` on `stroke`, steps at most
 /// `h_max`; `h_first` is the first step to try (0: let the solver choose).
 /// A damped stroke of an adaptive method carries the damper's work W in its
-/// state (from 0 at `start`); Rk4 is not checked and never does.
+/// state (from 0 at `start`), a rate-dependent law's the viscous work (Rk4
+/// too); Rk4 is not checked and carries no damper's work.
 pub fn integrate(
     solver: &SolverSettings,
     stroke: Stroke,
@@ -368,8 +474,9 @@ pub fn integrate(
     h_max: f64,
     h_first: f64,
 ) -> std::result::Result<OdeStats, IntegrationError> {
-    let n_max = max_steps(solver, start.tau, tau_end);
+    let n_max = max_steps(solver, stroke.law, start.tau, tau_end);
     stroke.rec.w = 0.0;
+    stroke.rec.losses_base = stroke.rec.losses;
     let run = Run {
         solver,
         t0: start.tau,
@@ -381,11 +488,23 @@ pub fn integrate(
     match solver.method {
         Method::Rk4 => {
             let end = tau_end.min(start.tau + solver.step * f64::from(n_max));
-            let y0 = Vector2::new(start.h, start.v);
-            Rk4::new(stroke, start.tau, y0, end, solver.step.min(end - start.tau)).integrate()
+            let step = solver.step.min(end - start.tau);
+            if let Some(offset) = stroke.viscous {
+                let y0 = Vector3::new(start.h, start.v, offset);
+                Rk4::new(stroke, start.tau, y0, end, step).integrate()
+            } else {
+                let y0 = Vector2::new(start.h, start.v);
+                Rk4::new(stroke, start.tau, y0, end, step).integrate()
+            }
         }
-        _ if stroke.damping.is_some() => run.adaptive(stroke, Vector3::new(start.h, start.v, 0.0)),
-        _ => run.adaptive(stroke, Vector2::new(start.h, start.v)),
+        _ => match (stroke.damping, stroke.viscous) {
+            (Some(_), Some(offset)) => {
+                run.adaptive(stroke, Vector4::new(start.h, start.v, 0.0, offset))
+            }
+            (None, Some(offset)) => run.adaptive(stroke, Vector3::new(start.h, start.v, offset)),
+            (Some(_), None) => run.adaptive(stroke, Vector3::new(start.h, start.v, 0.0)),
+            (None, None) => run.adaptive(stroke, Vector2::new(start.h, start.v)),
+        },
     }
 }
 

@@ -8,7 +8,8 @@
 //! absent option          -> its default (docs/MODEL.md section 9; SceneSpec::default)
 //! accuracy A             -> Dop853 at rtol = A / 1000, atol = rtol / 100 (SolverSettings::for_accuracy;
 //!                           absent: DEFAULT_ACCURACY), then solver, rtol and atol override it
-//! damping, preload       -> the optional terms (absent: the term is left out)
+//! damping, preload,      -> the optional terms (absent: the term is left out)
+//! viscoelastic
 //! ```
 //! Options are named as the scenes CSV's columns and the Python keywords
 //! ([`OPTIONS`]); [`SceneOptions::set_text`] reads one from its text (a CSV
@@ -34,7 +35,7 @@ pub enum Kind {
 
 /// The options by name (the scenes CSV's columns, the Python keywords), with
 /// what each holds.
-pub const OPTIONS: [(&str, Kind); 15] = [
+pub const OPTIONS: [(&str, Kind); 16] = [
     ("mass", Kind::Number),
     ("area", Kind::Number),
     ("start_gap", Kind::Number),
@@ -43,6 +44,7 @@ pub const OPTIONS: [(&str, Kind); 15] = [
     ("adhesion", Kind::Flag),
     ("damping", Kind::Number),
     ("preload", Kind::Number),
+    ("viscoelastic", Kind::Number),
     ("max_reversals", Kind::Count),
     ("max_time", Kind::Number),
     ("solver", Kind::Name),
@@ -68,6 +70,7 @@ pub fn param(name: &str) -> Param {
         "adhesion" => Param::Adhesion,
         "damping" => Param::Damping,
         "preload" => Param::Preload,
+        "viscoelastic" => Param::Viscoelastic,
         "max_reversals" => Param::MaxReversals,
         "max_time" => Param::MaxTime,
         "solver" => Param::Solver,
@@ -98,6 +101,8 @@ pub struct SceneOptions {
     pub damping: Option<f64>,
     /// constant force towards the disk \[N\] (absent: none)
     pub preload: Option<f64>,
+    /// the summits' viscoelastic constant A \[s\] (absent: elastic summits)
+    pub viscoelastic: Option<f64>,
     /// reversals before a run is called captured
     pub max_reversals: Option<u32>,
     /// limit on simulated time \[s\] (absent: the default rule of [`SceneSpec::max_time`])
@@ -126,6 +131,7 @@ impl From<&SceneSpec> for SceneOptions {
             adhesion: Some(spec.adhesion),
             damping: spec.terms.damping,
             preload: spec.terms.preload,
+            viscoelastic: spec.terms.viscoelastic,
             max_reversals: Some(spec.max_reversals),
             max_time: spec.max_time,
             solver: Some(spec.solver.method),
@@ -155,6 +161,7 @@ impl SceneOptions {
             terms: Terms {
                 damping: self.damping,
                 preload: self.preload,
+                viscoelastic: self.viscoelastic,
             },
             solver: SolverSettings {
                 method: self.solver.unwrap_or(base.method),
@@ -175,6 +182,7 @@ impl SceneOptions {
             "start_gap" => &mut self.start_gap,
             "damping" => &mut self.damping,
             "preload" => &mut self.preload,
+            "viscoelastic" => &mut self.viscoelastic,
             "max_time" => &mut self.max_time,
             "rtol" => &mut self.rtol,
             "atol" => &mut self.atol,

@@ -59,6 +59,12 @@ pub struct Run {
     pub reversals: u32,
     /// where the run ended
     pub h_final: f64,
+    /// the first bounce's viscous work (in F_s sigma) of a rate-dependent
+    /// law (`None` for a rate-free one, and from the exact engine)
+    pub viscous_work: Option<f64>,
+    /// the first bounce's damper work (in F_s sigma; `None` undamped, and
+    /// from the exact engine and Rk4, which does not carry it)
+    pub damper_work: Option<f64>,
     /// the limit that ended a captured run (the exact engine has no time: only
     /// the reversal limit)
     pub limit: Option<Limit>,

@@ -68,12 +68,13 @@ pub fn check_speed(param: Param, v: f64) -> Result<f64> {
 /// highest): wide enough for any slider and pad, narrow enough that the
 /// dimensionless scene stays representable. [`SceneSpec::check`] holds the
 /// inputs to it, and a map's axes their values.
-pub const RANGES: [(Param, f64, f64); 5] = [
+pub const RANGES: [(Param, f64, f64); 6] = [
     (Param::Mass, 1e-12, 1.0),
     (Param::Area, 1e-14, 1e-2),
     (Param::StartGap, 1e-12, 1e-5),
     (Param::Damping, 0.0, 1e3),
     (Param::Preload, 0.0, 1e3),
+    (Param::Viscoelastic, 0.0, 1.0),
 ];
 
 /// Checks `value` of the numeric input `param` against its [`RANGES`] entry.
@@ -92,6 +93,9 @@ pub struct Terms {
     pub damping: Option<f64>,
     /// constant force towards the disk \[N\]
     pub preload: Option<f64>,
+    /// the summits' viscoelastic dissipative constant A \[s\] (rate-dependent:
+    /// no exact solution; docs/MODEL.md section 11)
+    pub viscoelastic: Option<f64>,
 }
 
 /// Scene inputs before validation, in SI units; `Default` gives the defaults of docs/MODEL.md section 9.
@@ -163,6 +167,19 @@ impl SceneSpec {
         if let Some(p) = self.terms.preload {
             check_input(Param::Preload, p)?;
         }
+        if let Some(a) = self.terms.viscoelastic {
+            check_input(Param::Viscoelastic, a)?;
+            if a != 0.0 && self.asperity != Asperity::Elastic {
+                return Err(Error::invalid(
+                    Param::Viscoelastic,
+                    show(a),
+                    &format!(
+                        "is for elastic summits: viscoelastic and {} summits are not combined in this model",
+                        self.asperity
+                    ),
+                ));
+            }
+        }
         if self.contact == Contact::Gw {
             // (any positive gap is outside the sphere's contact)
             self.check_start_outside_contact(surface)?;
@@ -209,6 +226,9 @@ impl SceneSpec {
         }
         if let Some(p) = self.terms.preload {
             out.push(format!("preload {} N", show(p)));
+        }
+        if let Some(a) = self.terms.viscoelastic {
+            out.push(format!("viscoelastic A = {} s", show(a)));
         }
         if self.max_reversals != d.max_reversals {
             out.push(format!("reversal limit {}", self.max_reversals));
@@ -329,8 +349,12 @@ impl Scales {
 impl Scene {
     /// Validates `spec` for `surface` and builds the force law (tables included).
     pub fn new(surface: &Surface, spec: &SceneSpec) -> Result<Scene> {
+        let a = spec
+            .terms
+            .viscoelastic
+            .map(|a| a / Scales::of(surface, spec).time);
         Scene::with_law(surface, spec, |elastic| {
-            law_of(spec.asperity, surface, elastic)
+            law_of(spec.asperity, a, surface, elastic)
         })
     }
 
@@ -456,7 +480,7 @@ impl Scene {
     /// True when no rate-dependent term is present (the exact solution applies;
     /// with elastic-plastic asperities each stroke has its own potential).
     pub fn is_conservative_between_reversals(&self) -> bool {
-        self.spec.terms.damping.is_none_or(|c| c == 0.0)
+        self.spec.terms.damping.is_none_or(|c| c == 0.0) && !self.law.rate_dependent()
     }
 
     /// Refuses a scene with rate-dependent terms for `what` (which needs the
@@ -468,6 +492,13 @@ impl Scene {
                 show(c),
                 &format!(
                     "{what} uses the exact solution, which does not apply with rate-dependent terms"
+                ),
+            )),
+            _ if self.law.rate_dependent() => Err(Error::invalid(
+                Param::Viscoelastic,
+                show(self.spec.terms.viscoelastic.unwrap_or(f64::NAN)),
+                &format!(
+                    "{what} uses the exact solution, which does not apply to viscoelastic summits (their force depends on the speed)"
                 ),
             )),
             _ => Ok(()),

@@ -15,7 +15,7 @@
 //! changes sign (or h reaches h0, or the sphere crosses its contact edge).
 
 use super::integrator::{
-    self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
+    self, EnergyCheck, Losses, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
 use super::run::{Limit, Outcome, Run, Stats, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
@@ -64,6 +64,12 @@ struct Walk<'t> {
     reversals: u32,
     h_min: f64,
     contact_time: f64,
+    /// the losses of the first bounce (the strokes that time contact)
+    losses: Losses,
+    /// the damper's work is carried (a damped adaptive run)
+    damped: bool,
+    /// the law has a viscous work to report
+    rate_dependent: bool,
     trace: Option<&'t mut Vec<TracePoint>>,
 }
 
@@ -98,6 +104,8 @@ impl Walk<'_> {
             h_min: if self.h_min.is_nan() { s.h } else { self.h_min },
             reversals: self.reversals,
             h_final: s.h,
+            viscous_work: self.rate_dependent.then_some(self.losses.viscous),
+            damper_work: self.damped.then_some(self.losses.damper),
             limit,
             timing: Some(Timing {
                 tau_end: s.tau,
@@ -130,11 +138,16 @@ impl Simulator<'_> {
             h_m,
             preload: self.scene.preload,
             damping: self.scene.damping,
+            viscous: self
+                .law
+                .rate_dependent()
+                .then(|| 0.5 * self.speed_bound().powi(2)),
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
             h_stop,
             h_edge: self.law.edge(h_m),
             h_zone: self.step_cap().is_finite().then_some(CONTACT_ZONE_H),
-            rest: self.scene.damping.map(|_| self.rest_thresholds()),
+            rest: (self.scene.damping.is_some() || self.law.rate_dependent())
+                .then(|| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
             energy: self.energy_check(),
             rec,
@@ -249,7 +262,7 @@ impl Simulator<'_> {
     }
 
     /// Integrates one stroke from `start` until its event or the time limit:
-    /// how it ended, its kept samples and its last accepted step size.
+    /// how it ended, its kept samples, its last accepted step size and its losses.
     fn run_stroke(
         &self,
         branch: Branch,
@@ -257,7 +270,7 @@ impl Simulator<'_> {
         keep: bool,
         h_first: f64,
         stats: &mut Stats,
-    ) -> Result<(StrokeEnd, Vec<Sample>, f64)> {
+    ) -> Result<(StrokeEnd, Vec<Sample>, f64, Losses)> {
         let h_stop = (branch == Branch::Unload).then_some(self.scene.h0);
         let mut rec = Recorder::new(start, keep);
         self.integrate_stroke(branch, &mut rec, h_stop, h_first, stats)?;
@@ -274,7 +287,7 @@ impl Simulator<'_> {
                 tau: rec.cur.tau,
             });
         }
-        let end = match rec.event {
+        let (end, losses) = match rec.event {
             // Rk4 stops at its step limit before the time limit without an error of
             // its own (the adaptive solvers return MaxNumStepReached): make it one.
             None if rec.cur.tau < self.scene.max_time * (1.0 - 1e-12) => {
@@ -282,20 +295,21 @@ impl Simulator<'_> {
                     stage: format!("the {branch} stroke starting at tau = {:.6e}", start.tau),
                     source: IntegrationError::MaxNumStepReached {
                         x: rec.cur.tau,
-                        n_step: max_steps(&self.solver, start.tau, self.scene.max_time),
+                        n_step: max_steps(&self.solver, self.law, start.tau, self.scene.max_time),
                     },
                 });
             }
-            None => StrokeEnd::TimeLimit(rec.cur),
-            Some(Watch::Rest) => StrokeEnd::Rest(rec.cur),
+            None => (StrokeEnd::TimeLimit(rec.cur), rec.losses),
+            Some(Watch::Rest) => (StrokeEnd::Rest(rec.cur), rec.losses),
             Some(watch) => {
-                let ev = self.locate_end(branch, watch, &rec.prev, &rec.cur, h_stop, stats)?;
+                let (end, ev, from_prev) =
+                    self.locate_end(branch, watch, &rec.prev, &rec.cur, h_stop, stats)?;
                 kept.pop();
-                kept.push(ev.1);
-                ev.0
+                kept.push(ev);
+                (end, rec.losses_prev.plus(&from_prev))
             }
         };
-        Ok((end, kept, last_step))
+        Ok((end, kept, last_step, losses))
     }
 
     /// Locates the event `watch` seen in the step (p, q) and says how the stroke ended.
@@ -307,7 +321,7 @@ impl Simulator<'_> {
         q: &Sample,
         h_stop: Option<f64>,
         stats: &mut Stats,
-    ) -> Result<(StrokeEnd, Sample)> {
+    ) -> Result<(StrokeEnd, Sample, Losses)> {
         // On an outward stroke the slider may pass h0 and turn back inside
         // one step (h(q) < h0 again): the crossing comes first if h at the
         // turning point is past h0. The crossing is then sought before it.
@@ -323,14 +337,14 @@ impl Simulator<'_> {
             }
             _ => (watch, 1.0),
         };
-        let ev = self.locate(branch, watch, p, q, s_hi, stats)?;
+        let (ev, losses) = self.locate(branch, watch, p, q, s_hi, stats)?;
         let end = match watch {
             Watch::Reversal => StrokeEnd::Reversal(ev),
             Watch::Start => StrokeEnd::ReachedStart(ev),
             Watch::Edge => StrokeEnd::Edge(ev),
             Watch::Rest => StrokeEnd::Rest(ev),
         };
-        Ok((end, ev))
+        Ok((end, ev, losses))
     }
 
     /// Time with f(h, branch) > 0 over the kept samples of a stroke (start
@@ -387,6 +401,9 @@ impl Simulator<'_> {
             reversals: 0,
             h_min: f64::NAN,
             contact_time: 0.0,
+            losses: Losses::default(),
+            rate_dependent: self.law.rate_dependent(),
+            damped: self.scene.damping.is_some() && self.solver.method != Method::Rk4,
             trace,
         };
         let mut state = Sample {
@@ -405,11 +422,12 @@ impl Simulator<'_> {
             // The first bounce: the approach and the first outward stroke (cut at edges).
             let timing = walk.reversals == 0 || (walk.reversals == 1 && branch == Branch::Unload);
             let keep = timing || walk.trace.is_some();
-            let (end, samples, last_step) =
+            let (end, samples, last_step, losses) =
                 self.run_stroke(branch, &state, keep, step, &mut walk.stats)?;
             step = last_step;
             if timing {
                 walk.contact_time += self.repulsive_time(branch, &state, &samples);
+                walk.losses = walk.losses.plus(&losses);
             }
             for s in samples.iter().take(samples.len().saturating_sub(1)) {
                 self.mark(&mut walk, s, branch, TraceKind::Step);
@@ -438,9 +456,14 @@ impl Simulator<'_> {
                     AfterReversal::Done(run) => return Ok(run),
                 },
                 StrokeEnd::Rest(s) => {
-                    // At rest the residual force is held by the damper: it counts as zero.
-                    let slack =
-                        self.scene.damping.unwrap_or(0.0) * s.v.abs() + self.rest_thresholds().1;
+                    // At rest the residual force is held by the damper and the
+                    // summits' viscous force: it counts as zero.
+                    let (h_m, b) = (self.deepest.get(), branch);
+                    let viscous =
+                        self.law.force(s.h, s.v, b, h_m) - self.law.force(s.h, 0.0, b, h_m);
+                    let slack = self.scene.damping.unwrap_or(0.0) * s.v.abs()
+                        + viscous.abs()
+                        + self.rest_thresholds().1;
                     match self.reverse(walk, s, branch, slack) {
                         AfterReversal::Next(w, s, b) => (walk, state, branch) = (w, s, b),
                         AfterReversal::Done(run) => return Ok(run),

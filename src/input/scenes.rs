@@ -3,10 +3,10 @@
 //! Columns: name, surface, v_min, v_max [m/s], points, log (the sweep), and
 //! the scene's options (`dynamics::options`, by their names): mass \[kg\], area
 //! [m^2], start_gap \[m\], contact (gw|sphere), asperity (elastic|kogut-etsion|
-//! thornton), adhesion (true|false), damping [N s/m], preload \[N\], solver,
+//! thornton), adhesion (true|false), damping [N s/m], preload \[N\], viscoelastic \[s\], solver,
 //! rtol, atol, step, accuracy, max_reversals, max_time \[s\]. Required: name,
 //! surface, v_min, v_max, points. An empty cell takes the default; an empty
-//! damping or preload cell leaves that term out.
+//! damping, preload or viscoelastic cell leaves that term out.
 
 use super::csv_table::{CsvRecord, CsvTable};
 use crate::dynamics::options::OPTIONS;

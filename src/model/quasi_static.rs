@@ -121,7 +121,7 @@ pub fn plastic_law(surface: &Surface, asperity: Asperity) -> Result<Arc<dyn Law>
     }
     let g = surface.groups();
     let elastic = Elastic::new(Contact::Gw, Coefficients::gw(g.a0, g.r0, g.b0, g.eps0));
-    Ok(law_of(asperity, surface, Arc::new(elastic)))
+    Ok(law_of(asperity, None, surface, Arc::new(elastic)))
 }
 
 /// W_p*(h) in units of A_n K sigma: the plastic work of a quasi-static load to

@@ -1,9 +1,11 @@
 //! The files of the main job, written from its report: one sweep CSV per
-//! scene, `thresholds.csv`, `curves.csv`, `map.csv`, `plastic.csv` and the
-//! figures, `summary.md`.
+//! scene, `thresholds.csv`, `curves.csv`, `map.csv`, `plastic.csv`,
+//! `viscoelastic.csv` and the figures, `summary.md`.
 
 use super::csv::csv_bytes;
-use super::figures::{comparison_figure, curves_figure, map_figure, plastic_figure, sweep_figure};
+use super::figures::{
+    comparison_figure, curves_figure, map_figure, plastic_figure, sweep_figure, viscoelastic_figure,
+};
 use super::files::write_atomic;
 use super::rows::{ImpactRow, curves_rows, job_threshold_row, map_file_bytes, with_scene};
 use super::summary::summary;
@@ -68,6 +70,24 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
             .collect();
         write_atomic(&dir.join("plastic.csv"), &csv_bytes(&rows)?)?;
         write_atomic(&dir.join("plastic.svg"), plastic_figure(c)?.as_bytes())?;
+    }
+    if let Some(c) = &report.viscoelastic {
+        let rows: Vec<_> = c
+            .cases
+            .iter()
+            .flat_map(|k| {
+                with_scene(
+                    &c.name,
+                    &k.scene,
+                    k.sweep.iter().map(|i| ImpactRow::new(&k.scene, i)),
+                )
+            })
+            .collect();
+        write_atomic(&dir.join("viscoelastic.csv"), &csv_bytes(&rows)?)?;
+        write_atomic(
+            &dir.join("viscoelastic.svg"),
+            viscoelastic_figure(c)?.as_bytes(),
+        )?;
     }
     if let Some(m) = &report.map {
         write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;

@@ -26,6 +26,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     claims(&mut s, report);
     map(&mut s, report);
     plastic(&mut s, report);
+    viscoelastic(&mut s, report);
     if !report.failed.is_empty() {
         let _ = writeln!(s, "\n## Failed scenes\n");
         for f in &report.failed {
@@ -38,6 +39,10 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
         [
             (report.map.is_some(), ", `map.csv`, `map.svg`"),
             (report.plastic.is_some(), ", `plastic.csv`, `plastic.svg`"),
+            (
+                report.viscoelastic.is_some(),
+                ", `viscoelastic.csv`, `viscoelastic.svg`",
+            ),
         ]
         .iter()
         .filter(|x| x.0)
@@ -290,6 +295,64 @@ fn plastic(s: &mut String, report: &JobReport) {
         show(crate::studies::plastic_comparison::ROUGH_START_GAP)
     );
     let _ = write!(s, "{}", quoted_table(c));
+}
+
+fn viscoelastic(s: &mut String, report: &JobReport) {
+    let Some(c) = &report.viscoelastic else {
+        return;
+    };
+    let peak = c.peak.map_or(
+        "e(v) has no interior maximum over the sweep".to_string(),
+        |p| {
+            format!(
+                "With adhesion e(v) rises from the sticking threshold, peaks at e = {:.6} at {:.4} m/s and falls beyond it, where the viscous loss grows faster than the pull-off loss shrinks: a maximum that no quasi-static COR has (the paper's rises towards 1)",
+                p.e, p.velocity
+            )
+        },
+    );
+    let _ = writeln!(
+        s,
+        "
+## Viscoelastic summits
+
+Scene `{}` (A = {} s, illustrative) against the same scene with elastic summits (A = 0), with and without adhesion (`viscoelastic.csv`, `viscoelastic.svg`). {peak}. Viscous work: the first bounce's loss to the summits' internal friction.
+",
+        c.name,
+        show(c.a)
+    );
+    let _ = write!(s, "{}", viscoelastic_table(c));
+}
+
+/// The viscoelastic comparison's quoted impacts as a markdown table.
+pub fn viscoelastic_table(c: &crate::studies::viscoelastic_comparison::Comparison) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        &mut s,
+        "| summits | adhesion | v_in [m/s] | outcome | e | viscous work [J] | share of the impact energy |\n|---|---|---|---|---|---|---|"
+    );
+    for k in &c.cases {
+        let spec = k.scene.spec();
+        for i in &k.quoted {
+            let (work, share) = i
+                .viscous_work
+                .map_or(("-".to_string(), "-".to_string()), |w| {
+                    let ke = 0.5 * spec.mass * i.velocity * i.velocity;
+                    (format!("{w:.4e}"), format!("{:.4}%", 100.0 * w / ke))
+                });
+            let _ = writeln!(
+                &mut s,
+                "| {} | {} | {} | {} | {:.6} | {work} | {share} |",
+                spec.terms
+                    .viscoelastic
+                    .map_or("elastic".to_string(), |a| format!("A = {} s", show(a))),
+                if spec.adhesion { "yes" } else { "no" },
+                i.velocity,
+                i.outcome,
+                i.e,
+            );
+        }
+    }
+    s
 }
 
 /// The quoted impacts of the comparison as a markdown table (the README's is

@@ -26,7 +26,7 @@ fn default_note(value: f64, default: f64) -> &'static str {
 /// One impact as a table of name / value lines, with the exact solution when given.
 pub fn impact_table(scene: &Scene, r: &Impact, exact: Option<&Run>) -> String {
     let mut lines = scene_lines(scene, r.velocity);
-    lines.extend(result_lines(r));
+    lines.extend(result_lines(r, scene.spec().mass));
     let mut text = lines.join("\n") + "\n";
     if let Some(x) = exact {
         let _ = writeln!(
@@ -84,13 +84,16 @@ fn scene_lines(scene: &Scene, velocity: f64) -> Vec<String> {
             if spec.adhesion { "on" } else { "off" }
         ),
         format!(
-            "terms          damping {}, preload {}",
+            "terms          damping {}, preload {}, viscoelastic {}",
             spec.terms
                 .damping
                 .map_or("none".into(), |c| format!("{} N s/m", sig(c))),
             spec.terms
                 .preload
-                .map_or("none".into(), |p| format!("{} N", sig(p)))
+                .map_or("none".into(), |p| format!("{} N", sig(p))),
+            spec.terms
+                .viscoelastic
+                .map_or("none".into(), |a| format!("A = {} s", sig(a)))
         ),
         format!(
             "solver         {} rtol {} atol {}",
@@ -101,8 +104,8 @@ fn scene_lines(scene: &Scene, velocity: f64) -> Vec<String> {
     ]
 }
 
-/// What the impact gave.
-fn result_lines(r: &Impact) -> Vec<String> {
+/// What the impact gave (the slider's mass `mass` [kg] for the share of the impact energy).
+fn result_lines(r: &Impact, mass: f64) -> Vec<String> {
     let mut lines = vec![
         format!(
             "outcome        {}{}",
@@ -137,6 +140,13 @@ fn result_lines(r: &Impact) -> Vec<String> {
             "plastic work   {} J   (first bounce; pull-off work {} J)",
             sig(plastic),
             sig(pull_off)
+        ));
+    }
+    if let Some(w) = r.viscous_work {
+        lines.push(format!(
+            "viscous work   {} J   (first bounce; {} % of the impact energy)",
+            sig(w),
+            sig(100.0 * w / (0.5 * mass * r.velocity * r.velocity))
         ));
     }
     lines.push(format!("stats          {}", r.stats));

@@ -16,6 +16,7 @@ use super::plastic_comparison::{Comparison, SPEEDS, compare};
 use super::series::SweepSeries;
 use super::sweep::{sweep, velocities};
 use super::threshold::{self, DEFAULT_V_HI, DEFAULT_V_LO, Termination, Threshold};
+use super::viscoelastic_comparison as viscoelastic;
 use crate::dynamics::{Engine, Impact, Scene, impact};
 use crate::error::{Error, Param, Result};
 use crate::input::scenes::SceneRecord;
@@ -135,6 +136,8 @@ pub struct JobReport {
     pub map: Option<JobMap>,
     /// elastic against elastic-plastic asperities (when asked and the table has a scene)
     pub plastic: Option<Comparison>,
+    /// elastic against viscoelastic summits (when the table has a scene with them)
+    pub viscoelastic: Option<viscoelastic::Comparison>,
 }
 
 impl Job {
@@ -236,9 +239,11 @@ impl Job {
             }
             _ => None,
         };
+        let viscoelastic = self.viscoelastic(monitor, &mut failed)?;
         Ok(JobReport {
             map,
             plastic,
+            viscoelastic,
             label: self.label.clone(),
             claims: if curves.is_empty() {
                 Vec::new()
@@ -249,6 +254,32 @@ impl Job {
             failed,
             curves,
         })
+    }
+
+    /// The comparison of elastic and viscoelastic summits on the first scene
+    /// with viscoelastic summits (a failure is reported like a failed scene).
+    fn viscoelastic(
+        &self,
+        monitor: &dyn Monitor,
+        failed: &mut Vec<SceneFailure>,
+    ) -> Result<Option<viscoelastic::Comparison>> {
+        let with = |r: &&SceneRecord| r.spec.terms.viscoelastic.is_some_and(|a| a > 0.0);
+        let Some(row) = self.scenes.iter().find(with) else {
+            return Ok(None);
+        };
+        let surface = select(&self.surfaces, &row.surface)?[0];
+        match viscoelastic::compare(&row.name, surface, &row.spec, viscoelastic::SPEEDS, monitor) {
+            Ok(c) => Ok(Some(c)),
+            Err(Error::Interrupted) => Err(Error::Interrupted),
+            Err(e) => {
+                failed.push(SceneFailure {
+                    name: format!("viscoelastic comparison ({})", row.name),
+                    line: row.line,
+                    message: e.to_string(),
+                });
+                Ok(None)
+            }
+        }
     }
 
     fn run_scene(&self, row: &SceneRecord, monitor: &dyn Monitor) -> Result<SceneReport> {

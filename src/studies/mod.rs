@@ -7,6 +7,7 @@
 //! work_precision::measure       -> error against the exact solution vs run time     work_precision.rs
 //! SweepSeries, claims           -> what figures and the summary are made of         series.rs, claims.rs
 //! compare (plastic_comparison)  -> elastic against Kogut-Etsion on a rough surface  plastic_comparison.rs
+//! compare (viscoelastic_comparison) -> elastic against viscoelastic summits, e's peak viscoelastic_comparison.rs
 //! Job::run                      -> every study of a scenes table, as one report     main_job.rs
 //! Monitor                       -> where progress goes, and whether to stop         monitor.rs
 //! validation::catalogue         -> every correctness check against its reference    validation/
@@ -21,6 +22,7 @@ pub mod series;
 pub mod sweep;
 pub mod threshold;
 pub mod validation;
+pub mod viscoelastic_comparison;
 pub mod work_precision;
 
 pub use claims::{Claim, claims};

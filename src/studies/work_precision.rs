@@ -2,7 +2,9 @@
 //! against run time, for every integrator and a range of tolerances.
 //!
 //! ```text
-//! error_e     = |e_ode - e_exact|          error_h_min = |h_min,ode - h_min,exact|
+//! error_e     = |e_ode - e_ref|            error_h_min = |h_min,ode - h_min,ref|
+//! reference   the exact energy solution; for a scene with rate-dependent terms (damping,
+//!             viscoelastic summits), which has none, Dop853 at rtol 1e-14, atol 1e-16
 //! wall_time_s = median over `repeats` timed runs (after one warm-up), table build excluded
 //! ```
 //! Adaptive methods run at rtol = atol = tol for tol = 1e-3 ... 1e-12 in
@@ -32,8 +34,74 @@ pub struct Point {
     pub n_eval: u64,
     /// accepted steps
     pub n_steps: u64,
-    /// the run ended as the exact solution does
+    /// the run ended as the reference does
     pub outcome_matches: bool,
+    /// what the errors are measured against ([`Reference`])
+    pub reference: Reference,
+}
+
+/// What a work-precision diagram measures its errors against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Reference {
+    /// the exact energy solution (scenes without rate-dependent terms)
+    #[serde(rename = "exact")]
+    Exact,
+    /// Dop853 at rtol [`REFERENCE_RTOL`] and atol 1e-16 (rate-dependent terms)
+    #[serde(rename = "ode rtol 1e-14")]
+    Ode,
+}
+
+impl std::fmt::Display for Reference {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            Reference::Exact => "the exact energy solution",
+            Reference::Ode => "a reference ODE solution (Dop853, rtol 1e-14, atol 1e-16)",
+        })
+    }
+}
+
+/// The relative tolerance of the reference solution of a scene with
+/// rate-dependent terms (atol = rtol / 100): the tightest the program
+/// accepts, so errors below ~1e-13 are the reference's own.
+pub const REFERENCE_RTOL: f64 = 1e-14;
+
+impl Reference {
+    /// The reference of `scene`'s diagrams.
+    pub fn of(scene: &Scene) -> Reference {
+        if scene.is_conservative_between_reversals() {
+            Reference::Exact
+        } else {
+            Reference::Ode
+        }
+    }
+
+    /// Its solution of `scene` at `velocity`.
+    fn solve(self, scene: &Scene, velocity: f64) -> Result<Run> {
+        match self {
+            Reference::Exact => exact::solve(scene, velocity),
+            Reference::Ode => {
+                let tight = scene.with_solver(SolverSettings {
+                    method: Method::Dop853,
+                    rtol: REFERENCE_RTOL,
+                    atol: REFERENCE_RTOL / 100.0,
+                    ..scene.spec().solver
+                })?;
+                let r = impact(&tight, velocity, None)?;
+                Ok(Run {
+                    outcome: r.outcome,
+                    v_out: 0.0,
+                    e: r.e,
+                    h_min: r.h_min,
+                    reversals: r.reversals,
+                    h_final: r.h_final,
+                    viscous_work: None,
+                    damper_work: None,
+                    limit: r.limit,
+                    timing: None,
+                })
+            }
+        }
+    }
 }
 
 /// Tolerances 1e-3 ... 1e-13 in half decades.
@@ -74,21 +142,25 @@ pub fn check_repeats(repeats: i64) -> Result<usize> {
     Ok(repeats as usize)
 }
 
-/// Measures every configuration on `scene` at `velocity` (the scene must be
-/// conservative). A configuration that fails to integrate is reported in the
+/// Measures every configuration on `scene` at `velocity` against its
+/// [`Reference`]. A configuration that fails to integrate is reported in the
 /// second list, not as a point.
 pub fn measure(scene: &Scene, velocity: f64, repeats: usize) -> Result<(Vec<Point>, Vec<Failure>)> {
-    scene.require_conservative("work-precision")?;
     if repeats == 0 {
         return Err(Error::invalid(Param::Repeats, 0, "must be >= 1"));
     }
-    let reference = exact::solve(scene, velocity)?;
+    let kind = Reference::of(scene);
+    let reference = kind.solve(scene, velocity)?;
     if reference.outcome != Outcome::Rebound {
+        let by = match kind {
+            Reference::Exact => "exact solution",
+            Reference::Ode => "reference solution",
+        };
         return Err(Error::invalid(
             Param::Velocity,
             show(velocity),
             &format!(
-                "the slider does not come back at this speed (exact solution: {} after {} reversals), so e = 0 for every solver and its error measures nothing: choose a speed above the sticking threshold",
+                "the slider does not come back at this speed ({by}: {} after {} reversals), so e = 0 for every solver and its error measures nothing: choose a speed above the sticking threshold",
                 reference.outcome, reference.reversals
             ),
         ));
@@ -102,7 +174,7 @@ pub fn measure(scene: &Scene, velocity: f64, repeats: usize) -> Result<(Vec<Poin
             solver.rtol
         };
         let s = scene.with_solver(solver)?;
-        match time_one(&s, velocity, repeats, &reference, tolerance) {
+        match time_one(&s, velocity, repeats, (&reference, kind), tolerance) {
             Ok(p) => points.push(p),
             Err(e) if !e.is_input_error() => failures.push(Failure {
                 solver: solver.method,
@@ -143,7 +215,7 @@ fn time_one(
     scene: &Scene,
     velocity: f64,
     repeats: usize,
-    reference: &Run,
+    (reference, kind): (&Run, Reference),
     tolerance: f64,
 ) -> Result<Point> {
     let first = impact(scene, velocity, None)?;
@@ -166,6 +238,7 @@ fn time_one(
         n_steps: first.stats.n_steps,
         outcome_matches: first.outcome == reference.outcome
             && first.reversals == reference.reversals,
+        reference: kind,
     })
 }
 

@@ -36,6 +36,8 @@ pub(super) fn walk_strokes(
         h_min,
         reversals,
         h_final,
+        viscous_work: None,
+        damper_work: None,
         // the exact solution has no time: only the reversal limit captures it
         limit: (outcome == Outcome::Captured).then_some(Limit::Reversals),
         timing: None,

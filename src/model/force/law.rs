@@ -71,6 +71,29 @@ pub trait Law: std::fmt::Debug + Send + Sync {
     /// a rate-independent one ignores `v`).
     fn force(&self, h: f64, v: f64, branch: Branch, deepest: f64) -> f64;
 
+    /// [`Law::force`] and the power its rate-dependent part takes from the
+    /// slider, D = (f(h, 0) - f(h, v)) v >= 0 (0 for a rate-independent law,
+    /// the default): the integrator carries the integral of D as a state,
+    /// the viscous work, and checks each step's energy with it.
+    #[inline]
+    fn force_and_loss(&self, h: f64, v: f64, branch: Branch, deepest: f64) -> (f64, f64) {
+        (self.force(h, v, branch, deepest), 0.0)
+    }
+
+    /// True when the force depends on the speed (its losses are reported as
+    /// the `viscous_work`; the exact engine refuses it).
+    fn rate_dependent(&self) -> bool {
+        false
+    }
+
+    /// How many times the default budget of steps a stroke may take
+    /// (`integrator::MIN_STEPS_PER_STROKE`): 1, or more for a law whose own
+    /// time scale makes the explicit integrator's stable step short (an
+    /// overdamped summit creeps over ~a time scales with steps of ~1/a).
+    fn step_budget(&self) -> f64 {
+        1.0
+    }
+
     /// integral_a^b f(h, 0; branch, deepest) dh (a <= b) along a stroke that
     /// follows the history `deepest`, or the virgin curve (deepest = h at
     /// every h) for `None`: the work of the rate-free force.
@@ -78,8 +101,9 @@ pub trait Law: std::fmt::Debug + Send + Sync {
 
     /// [`Law::work`] over one integrator step from `a` to `b`, where it is
     /// exact and cheap (read off tables or a closed form, no quadrature):
-    /// the integrator checks each step's energy against it. `None` where it
-    /// is not, and always for a rate-dependent law (the step goes unchecked).
+    /// the integrator checks each step's energy against it (for a
+    /// rate-dependent law with the viscous work it carries). `None` where it
+    /// is not (the step goes unchecked).
     fn step_work(&self, _a: f64, _b: f64, _branch: Branch, _deepest: Option<f64>) -> Option<f64> {
         None
     }

@@ -11,6 +11,8 @@
 //! plastic/       elastic-plastic summits (Kogut-Etsion, Thornton): the sphere's force, and
 //!                the GW force as the elastic tables plus a correction over the yielded
 //!                summits (correction.rs by quadrature, table.rs tabulated)
+//! viscoelastic.rs  viscoelastic summits: the paper's law plus the clipped Kuwabara-Kono
+//!                term, which depends on the speed
 //! ```
 //!
 //! # What a law provides
@@ -42,19 +44,32 @@ pub mod elastic;
 pub mod law;
 pub mod plastic;
 pub mod potential;
+pub mod viscoelastic;
 
 pub use elastic::Elastic;
 pub use law::{Branch, Contact, ExactMethod, Law};
 pub use plastic::{PlasticLaw, YIELD_TAIL};
 pub use potential::Energy;
+pub use viscoelastic::Viscoelastic;
 
 use crate::model::summit::{Asperity, Plastic};
 use crate::model::surface::Surface;
 use std::sync::Arc;
 
 /// The law a scene's asperities obey (the one place a law is chosen): the
-/// elastic law `elastic` itself, or its yielding variant for `surface`.
-pub fn law_of(asperity: Asperity, surface: &Surface, elastic: Arc<Elastic>) -> Arc<dyn Law> {
+/// elastic law `elastic` itself, its yielding variant for `surface`, or its
+/// viscoelastic variant of dissipative constant `viscoelastic` = A / t_s (the
+/// scene refuses yielding and viscoelastic summits together; a = 0 is the
+/// elastic law itself).
+pub fn law_of(
+    asperity: Asperity,
+    viscoelastic: Option<f64>,
+    surface: &Surface,
+    elastic: Arc<Elastic>,
+) -> Arc<dyn Law> {
+    if let Some(a) = viscoelastic.filter(|&a| a != 0.0) {
+        return Arc::new(Viscoelastic::new(elastic, a));
+    }
     match Plastic::new(asperity, surface) {
         None => elastic,
         Some(summit) => Arc::new(PlasticLaw::new(elastic, summit)),

@@ -54,6 +54,9 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
     if let Some(p) = spec.terms.preload {
         parts.push(format!("preload {} (not in F)", quantity(p, "N")));
     }
+    if let Some(a) = spec.terms.viscoelastic {
+        parts.push(format!("viscoelastic A = {}", quantity(a, "s")));
+    }
     parts.push(format!("e_energy = {:.4}", impact.e_energy));
     if let Some(p) = impact.e_paper {
         parts.push(format!("e_paper = {p:.4} (sqrt {:.4})", p.sqrt()));

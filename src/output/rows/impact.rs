@@ -45,6 +45,8 @@ pub struct ImpactRow {
     pub yield_count: f64,
     /// first-bounce plastic work \[J\] (0 for the elastic law)
     pub plastic_work: f64,
+    /// first-bounce viscous work \[J\] (viscoelastic summits; empty otherwise)
+    pub viscous_work: Option<f64>,
     /// `reversals` or `time` for a captured run, empty otherwise
     pub captured_by: String,
     /// the exact solution's outcome (`simulate --exact` only, like the next three)
@@ -84,6 +86,7 @@ impl ImpactRow {
             yield_fraction: r.yield_check.fraction,
             yield_count: r.yield_check.count,
             plastic_work: r.losses.map_or(0.0, |l| l.1),
+            viscous_work: r.viscous_work,
             captured_by: r.limit.map_or(String::new(), |l| l.to_string()),
             outcome_exact: None,
             e_exact: None,

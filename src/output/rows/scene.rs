@@ -25,6 +25,8 @@ pub struct SceneColumns {
     pub damping: Option<f64>,
     /// constant force towards the disk \[N\]; empty when absent
     pub preload: Option<f64>,
+    /// the summits' viscoelastic constant A \[s\]; empty when absent
+    pub viscoelastic: Option<f64>,
     /// simulated-time limit \[s\]
     pub max_time: f64,
     /// reversal limit
@@ -50,6 +52,7 @@ impl SceneColumns {
             start_gap: spec.start_gap,
             damping: spec.terms.damping,
             preload: spec.terms.preload,
+            viscoelastic: spec.terms.viscoelastic,
             max_time,
             max_reversals: spec.max_reversals,
         }

@@ -22,7 +22,7 @@ pub struct TraceRow {
     branch: String,
     /// kinetic energy \[J\]
     kinetic_energy: f64,
-    /// mechanical energy lost so far (pull-off and damping) \[J\]; NaN with
+    /// mechanical energy lost so far (pull-off, damping, viscous) \[J\]; NaN with
     /// elastic-plastic asperities (their force has no potential over a run)
     energy_lost: f64,
     /// step, start, reversal, edge, rebound, stuck, captured
@@ -32,8 +32,9 @@ pub struct TraceRow {
 /// The rows of a trace. Energy lost so far = E_mech(0) - E_mech(t) with
 /// E_mech = KE + E_load(h) + p h (the loading potential; docs/MODEL.md section 4);
 /// NaN with elastic-plastic asperities, whose potential depends on the history.
+/// (Viscoelastic summits' rate-free force is the paper's law: its potentials apply.)
 pub fn trace_rows(scene: &Scene, velocity: f64, points: &[TracePoint]) -> Vec<TraceRow> {
-    let potentials = scene.law().exact() == ExactMethod::Potentials;
+    let potentials = scene.law().exact() == ExactMethod::Potentials || scene.law().rate_dependent();
     let energy = potentials.then(|| scene.energy());
     let dl = scene.dimless();
     let sigma = scene.surface().sigma;

@@ -25,14 +25,15 @@ pub enum MapParam {
     Damping,
     /// constant force towards the disk \[N\]
     Preload,
+    /// the summits' viscoelastic constant A \[s\]
+    Viscoelastic,
     /// impact speed [m/s] (`--quantity e` only)
     Velocity,
 }
 
 impl MapParam {
     /// Every name [`MapParam::parse`] accepts, for messages.
-    pub const NAMES: &'static str =
-        "eta, R, sigma, gamma, K, Y, eps, nu, mass, area, start_gap, damping, preload, velocity";
+    pub const NAMES: &'static str = "eta, R, sigma, gamma, K, Y, eps, nu, mass, area, start_gap, damping, preload, viscoelastic, velocity";
 
     /// The parameter called `name` (a surfaces CSV column or a scene column;
     /// `start-gap` is accepted for `start_gap`).
@@ -46,6 +47,7 @@ impl MapParam {
             "start_gap" | "start-gap" => MapParam::StartGap,
             "damping" => MapParam::Damping,
             "preload" => MapParam::Preload,
+            "viscoelastic" => MapParam::Viscoelastic,
             "velocity" => MapParam::Velocity,
             _ => return None,
         })
@@ -60,6 +62,7 @@ impl MapParam {
             MapParam::StartGap => "start_gap",
             MapParam::Damping => "damping",
             MapParam::Preload => "preload",
+            MapParam::Viscoelastic => "viscoelastic",
             MapParam::Velocity => "velocity",
         }
     }
@@ -73,6 +76,7 @@ impl MapParam {
             MapParam::StartGap => Param::StartGap,
             MapParam::Damping => Param::Damping,
             MapParam::Preload => Param::Preload,
+            MapParam::Viscoelastic => Param::Viscoelastic,
             MapParam::Velocity => Param::Velocity,
         }
     }
@@ -108,6 +112,7 @@ impl MapParam {
             MapParam::StartGap => Some(spec.start_gap),
             MapParam::Damping => spec.terms.damping,
             MapParam::Preload => spec.terms.preload,
+            MapParam::Viscoelastic => spec.terms.viscoelastic,
             MapParam::Velocity => velocity,
         }
     }

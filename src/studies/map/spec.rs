@@ -116,7 +116,7 @@ impl MapSpec {
     }
 
     /// The scene's numeric inputs that no axis varies and that are present
-    /// (mass, area, start gap, and damping and preload when given).
+    /// (mass, area, start gap, and damping, preload and viscoelastic when given).
     fn fixed_scene_values(&self) -> Vec<(MapParam, f64)> {
         let s = &self.scene;
         [
@@ -125,6 +125,7 @@ impl MapSpec {
             (MapParam::StartGap, Some(s.start_gap)),
             (MapParam::Damping, s.terms.damping),
             (MapParam::Preload, s.terms.preload),
+            (MapParam::Viscoelastic, s.terms.viscoelastic),
         ]
         .into_iter()
         .filter_map(|(p, v)| v.filter(|_| !self.varies(p)).map(|v| (p, v)))
@@ -152,21 +153,32 @@ impl MapSpec {
         s.solver.check()
     }
 
-    /// The exact solution has no rate-dependent terms: refuse damping up front.
+    /// The exact solution has no rate-dependent terms: refuse damping and
+    /// viscoelastic summits up front.
     fn check_exact(&self) -> Result<()> {
         for (axis, which) in self.axes() {
-            if axis.param == MapParam::Damping {
-                return Err(Error::invalid(
-                    which,
-                    axis,
-                    "the exact engine does not apply with damping (a rate-dependent term): use the ODE engine",
-                ));
-            }
+            let what = match axis.param {
+                MapParam::Damping => "damping",
+                MapParam::Viscoelastic => "viscoelastic summits",
+                _ => continue,
+            };
+            return Err(Error::invalid(
+                which,
+                axis,
+                &format!(
+                    "the exact engine does not apply with {what} (a rate-dependent term): use the ODE engine"
+                ),
+            ));
         }
-        match self.scene.terms.damping {
-            Some(c) if c != 0.0 => Err(Error::invalid(
-                Param::Damping,
-                show(c),
+        let terms = &self.scene.terms;
+        let rate = [
+            (Param::Damping, terms.damping),
+            (Param::Viscoelastic, terms.viscoelastic),
+        ];
+        match rate.into_iter().find(|(_, v)| v.is_some_and(|v| v != 0.0)) {
+            Some((param, Some(v))) => Err(Error::invalid(
+                param,
+                show(v),
                 "the exact engine does not apply with rate-dependent terms: use the ODE engine",
             )),
             _ => Ok(()),
@@ -250,6 +262,7 @@ impl MapSpec {
                 MapParam::StartGap => spec.start_gap = d.start_gap,
                 MapParam::Damping => spec.terms.damping = None,
                 MapParam::Preload => spec.terms.preload = None,
+                MapParam::Viscoelastic => spec.terms.viscoelastic = None,
                 _ => {}
             }
         }

@@ -82,6 +82,7 @@ fn scene_ranges_are_those_the_scene_accepts() {
             MapParam::StartGap,
             MapParam::Damping,
             MapParam::Preload,
+            MapParam::Viscoelastic,
         ]
         .into_iter()
         .find(|m| m.param() == param)

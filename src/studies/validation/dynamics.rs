@@ -156,6 +156,7 @@ pub fn damping(size: Size) -> Result<Check> {
     let damper = |c| Terms {
         damping: Some(c),
         preload: None,
+        viscoelastic: None,
     };
     let errors = errors_with_terms(size, &[damper(0.1), damper(1.0)])?;
     Ok(Check {
@@ -173,6 +174,7 @@ pub fn preload(size: Size) -> Result<Check> {
     let preload = |p| Terms {
         damping: None,
         preload: Some(p),
+        viscoelastic: None,
     };
     let errors = errors_with_terms(size, &[preload(0.01), preload(0.05)])?;
     Ok(Check {

@@ -11,6 +11,9 @@
 //!                by both engines; damping against a tight ODE run; preload
 //! laws.rs        Kogut-Etsion with Y -> infinity is the elastic law; every law returns at
 //!                most the work it stored; the first bounce's energy balance
+//! viscoelastic.rs  the viscoelastic sphere against Mueller and Poeschel's Pade approximant
+//!                and Schwager and Poeschel's small-x limit; the energy balance with the
+//!                viscous work
 //! ```
 //! A check passes when its worst error is at most its tolerance (a NaN
 //! fails). `--quick` runs fewer cases of the same checks.
@@ -20,10 +23,12 @@ mod dynamics;
 mod laws;
 mod references;
 mod sphere;
+mod viscoelastic;
 
 pub use check::{Check, Size};
 pub use references::TABLE1_PRINTED;
 pub use sphere::{thornton_e, thornton_v_y};
+pub use viscoelastic::{C1, a_for_x, pade_e, sphere_e};
 
 use crate::error::Result;
 
@@ -43,5 +48,8 @@ pub fn catalogue(size: Size) -> Result<Vec<Check>> {
         laws::elastic_limit(size)?,
         laws::consistency(),
         laws::energy_balance(size)?,
+        viscoelastic::mueller_poeschel(size)?,
+        viscoelastic::small_x_limit()?,
+        viscoelastic::energy_balance(size)?,
     ])
 }
