@@ -84,7 +84,7 @@ impl Law for Viscoelastic {
         self.force_and_loss(h, v, branch, f64::INFINITY).0
     }
 
-    /// (Both are held within +-[`FORCE_CAP`]: a trial stage of a step far too
+    /// (Both are held within +-1e200 (`FORCE_CAP`): a trial stage of a step far too
     /// long for an overdamped summit can reach speeds whose force overflows,
     /// and inf - inf in the solver's error estimate is a NaN that it can
     /// never reject its way out of; a huge finite force is rejected as usual.)
