@@ -16,7 +16,7 @@
 //!                       J(h, c) = integral_{h+c}^inf [(s-h)^1.5 - c (s-h)^0.5] phi(s) ds
 //!                       R(h, c) = integral_0^c sqrt(u) (c - u) phi(h + u) du
 //! ```
-//! (summits with u < c have stopped pushing: [`gw::clipped`]); for the sphere
+//! (summits with u < c have stopped pushing: [`crate::model::gw::clipped`]); for the sphere
 //! (u = -h, one summit) it is sqrt(u) max(b, -u) while u > 0. At v = 0 the rate
 //! part is 0 exactly, so the stick rule and every work (e_energy, the losses)
 //! are the paper's law's.

@@ -56,7 +56,7 @@ fn sphere(surface: &Surface, a: f64) -> Result<Scene> {
     Scene::new(surface, &spec)
 }
 
-/// The sphere's e at `x` (on `surface`, at [`SPHERE_SPEED`]).
+/// The sphere's e at `x` (on `surface`, at 0.1 m/s, `SPHERE_SPEED`).
 pub fn sphere_e(surface: &Surface, x: f64) -> Result<f64> {
     let mass = SceneSpec::default().mass;
     let scene = sphere(surface, a_for_x(surface, mass, SPHERE_SPEED, x))?;
