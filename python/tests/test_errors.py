@@ -118,7 +118,9 @@ def test_curves_refuse_what_the_cli_refuses(cli_error, args, call):
 @pytest.mark.parametrize("args,kw", [
     (["--repeats", "0"], {"repeats": 0}),
     (["--velocity", "0"], {"velocity": 0}),
-    (["--damping", "1"], {"damping": 1.0}),
+    (["--viscoelastic", "1e-9", "--asperity", "kogut-etsion"],
+     {"viscoelastic": 1e-9, "asperity": "kogut-etsion"}),
+    (["--viscoelastic", "-1"], {"viscoelastic": -1.0}),
 ])
 def test_work_precision_refuses_what_the_cli_refuses(cli_error, args, kw):
     base = {"--surface": "smooth", "--velocity": "0.05"}
