@@ -60,7 +60,8 @@
 //! ```text
 //! first panel, window = [0, c] with c <= 0.1 / (1 + p):   half gl8,  4 evaluations (b = c)
 //! first panel otherwise:  b = min(c, 1.5, 4.5 / p),       half gl20, 10 evaluations
-//! the rest:               equal panels <= min(20/3, 10 / p) wide,  gl20, 20 each (at most 3 for h <= 0)
+//! the rest:               equal panels <= min(20/3, 10 / p) wide,  gl20, 20 each (at most 3 for h <= 0),
+//!                         or gl8, 8 each, where they are at most 1 wide
 //! ```
 //! For tiny c the first panel is R itself, b = c, and its integrand
 //! 2 c^2.5 v^2 (1 - v^2) phi(h + c v^2) is a quartic times a constant to
@@ -90,6 +91,17 @@ const SMALL: f64 = 0.1;
 /// its bound width * p for h = p > 0.
 const PANEL: f64 = 2.0 * WINDOW / 3.0;
 const PANEL_P: f64 = 10.0;
+
+/// The widest panel (in t) that gl8 integrates instead of gl20 is NARROW /
+/// (1 + p) (the last piece of a window just past the first panel, e.g. [1.5,
+/// c] for c < 2.5 and h <= 0). Its error on the integrand sqrt(q + t) (c_q - t)
+/// exp(-t (t + 2p) / 2), (b - a)^17 (8!)^4 / (17 (16!)^3) max|f^(16)|, is
+/// about 1e-17 of the panel's integral for b - a <= 1 at p = 0 (the
+/// Gaussian's 16th derivative is at most 15!! = 2e6 times its peak); for h > 0
+/// the decay exp(-p t) adds p^16 to it, hence the width / (1 + p). Measured
+/// against the gl20 panels on 288 000 (h, c) in [-1200, 40] x [1e-13, 1e5]:
+/// 489 values change, by at most 4e-29 of I_1.5 + c I_0.5.
+const NARROW: f64 = 1.0;
 
 /// The deepest h of the far table; below it the series is evaluated directly.
 const FAR_LO: f64 = FAR_LAYOUT.lo;
@@ -258,16 +270,22 @@ impl Integrand {
         2.0 * b * b.sqrt() * sum
     }
 
-    /// integral_a^b of the integrand in t, on equal gl20 panels no wider than
-    /// min(PANEL, PANEL_P / p).
+    /// integral_a^b of the integrand in t, on equal panels no wider than
+    /// min(PANEL, PANEL_P / p): gl20, or gl8 where they are at most
+    /// [`NARROW`] / (1 + p) wide.
     fn panels(&self, a: f64, b: f64) -> f64 {
         let n = ((b - a) / PANEL.min(PANEL_P / self.p)).ceil().max(1.0) as usize;
         let w = (b - a) / n as f64;
+        let rule = if w * (1.0 + self.p) <= NARROW {
+            gl8()
+        } else {
+            gl20()
+        };
         let mut sum = 0.0;
         for k in 0..n {
             let left = a + k as f64 * w;
             let right = if k + 1 == n { b } else { left + w };
-            sum += gl20().panel(left, right, &mut |t: f64| {
+            sum += rule.panel(left, right, &mut |t: f64| {
                 (self.q + t).sqrt() * (self.c_q - t) * self.gauss(t)
             });
         }
