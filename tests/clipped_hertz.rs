@@ -8,7 +8,7 @@
 //! ```
 //! and I_0.5 (its table) against `i_n` and the mpmath references.
 
-use gwimpact::model::gw::clipped::{clipped, i_half, remainder};
+use gwimpact::model::gw::clipped::{clipped, i_half, i_three_halves, remainder, separation};
 use gwimpact::model::gw::i_n;
 
 /// The accuracy promised for J, relative to I_1.5 + c I_0.5 (the size of the
@@ -154,6 +154,53 @@ fn j_matches_the_direct_quadrature_of_its_definition() {
         "J: worst |J - J_direct| / (I_1.5 + c I_0.5) = {:e} at h = {}, c = {}",
         worst.0, worst.1, worst.2
     );
+}
+
+/// The separating force's rate part J - I_1.5, by whichever form
+/// `separation` picks (R over [0, c], or J over [c, inf) with the I_1.5
+/// table), against the direct J minus i_n's I_1.5 on the grid and on the
+/// (h, c) a fast outward stroke visits (h in [-30, 0), c in [1, 30]): the
+/// same promise as J's, J_REL of I_1.5 + c I_0.5.
+#[test]
+fn the_separation_rate_part_matches_the_direct_quadrature() {
+    let mut worst = 0.0_f64;
+    let fast: Vec<(f64, f64)> = (0..60)
+        .flat_map(|i| {
+            let h = -30.0 + 0.5 * i as f64 + 0.137;
+            [1.0, 1.7, 3.0, 6.0, 10.0, 15.0, 22.0, 30.0].map(|c| (h, c))
+        })
+        .filter(|(h, _)| *h < 0.0)
+        .collect();
+    let grid = HS.iter().flat_map(|&h| CS.map(|c| (h, c)));
+    for (h, c) in grid.chain(fast) {
+        let got = separation(h, c);
+        let want = direct(h, c, 1) - i_n(1.5, h);
+        let err = (got - want).abs();
+        let tol = J_REL * scale(h, c) + TINY;
+        assert!(
+            err <= tol,
+            "h = {h}, c = {c}: {got:e} vs {want:e}, error {err:e} > {tol:e}"
+        );
+        worst = worst.max(err / scale(h, c).max(TINY));
+    }
+    eprintln!("separation: worst error / (I_1.5 + c I_0.5) = {worst:e}");
+}
+
+/// I_1.5's table (for the J form) against i_n between the nodes: within 1e-13
+/// relative where it is not subnormal (the same limit as I_0.5's, below).
+#[test]
+fn i_three_halves_matches_i_n_between_the_nodes() {
+    for k in 0..8000 {
+        let h = -1200.0 + 1240.0 * (k as f64 + 0.371) / 8000.0;
+        let want = i_n(1.5, h);
+        if want > TINY {
+            let got = i_three_halves(h);
+            assert!(
+                (got / want - 1.0).abs() <= 1e-13,
+                "h = {h}: {got:e} vs {want:e}"
+            );
+        }
+    }
 }
 
 #[test]

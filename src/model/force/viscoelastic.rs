@@ -13,6 +13,7 @@
 //! ```text
 //! approach   (b >= 0):  hertz * b I_0.5(h)
 //! separation (b = -c):  hertz * (J(h, c) - I_1.5(h)) = hertz * (R(h, c) - c I_0.5(h))
+//!                       (by the form with the shorter window: clipped::separation)
 //!                       J(h, c) = integral_{h+c}^inf [(s-h)^1.5 - c (s-h)^0.5] phi(s) ds
 //!                       R(h, c) = integral_0^c sqrt(u) (c - u) phi(h + u) du
 //! ```
@@ -60,10 +61,15 @@ impl Viscoelastic {
     /// the Hertz coefficient (module documentation).
     #[inline]
     fn rate(&self, h: f64, v: f64) -> f64 {
+        if v == 0.0 {
+            // (what the arms below give, without the table: the stick rule's
+            // and the energy check's rate-free force)
+            return 0.0;
+        }
         let b = -1.5 * self.a * v;
         match self.elastic.contact {
             Contact::Gw if b >= 0.0 => b * clipped::i_half(h),
-            Contact::Gw => clipped::remainder(h, -b) + b * clipped::i_half(h),
+            Contact::Gw => clipped::separation(h, -b),
             Contact::Sphere if h < 0.0 => (-h).sqrt() * b.max(h),
             Contact::Sphere => 0.0,
         }

@@ -92,6 +92,11 @@ const SMALL: f64 = 0.1;
 const PANEL: f64 = 2.0 * WINDOW / 3.0;
 const PANEL_P: f64 = 10.0;
 
+/// The upper end (in t) of J's window in [`separation`]: exp(-t^2 / 2) = 2e-16
+/// there, and the integrand beyond, sqrt(u) (u - c) phi(h + u), adds below
+/// 1e-15 of I_1.5 + c I_0.5 (at least I_1.5(0) = 0.43 in contact).
+const J_WINDOW: f64 = 8.5;
+
 /// The widest panel (in t) that gl8 integrates instead of gl20 is NARROW /
 /// (1 + p) (the last piece of a window just past the first panel, e.g. [1.5,
 /// c] for c < 2.5 and h <= 0). Its error on the integrand sqrt(q + t) (c_q - t)
@@ -106,31 +111,59 @@ const NARROW: f64 = 1.0;
 /// The deepest h of the far table; below it the series is evaluated directly.
 const FAR_LO: f64 = FAR_LAYOUT.lo;
 
-/// The tables of [`i_half`]: N(h) on [`TABLE_LAYOUT`], I_0.5 on [`FAR_LAYOUT`].
+/// The tables of one GW integral I_n (n = 0.5 for [`i_half`], 1.5 for
+/// [`i_three_halves`]): N(h) = I_n(h) exp(max(h, 0)^2 / 2) on [`TABLE_LAYOUT`],
+/// I_n on [`FAR_LAYOUT`].
 struct Tables {
+    n: f64,
     near: ChebyshevTable,
     far: ChebyshevTable,
 }
 
-static TABLES: LazyLock<Tables> = LazyLock::new(|| Tables {
-    near: ChebyshevTable::new(TABLE_LAYOUT, |i| {
-        let nodes = TABLE_LAYOUT.piece_nodes(i);
-        nodes.into_iter().map(scaled_i_half).collect()
-    }),
-    far: ChebyshevTable::new(FAR_LAYOUT, |i| {
-        let nodes = FAR_LAYOUT.piece_nodes(i);
-        nodes.into_iter().map(|h| i_n(0.5, h)).collect()
-    }),
-});
+impl Tables {
+    fn new(n: f64) -> Tables {
+        Tables {
+            n,
+            near: ChebyshevTable::new(TABLE_LAYOUT, move |i| {
+                let nodes = TABLE_LAYOUT.piece_nodes(i);
+                nodes.into_iter().map(|h| scaled(n, h)).collect()
+            }),
+            far: ChebyshevTable::new(FAR_LAYOUT, move |i| {
+                let nodes = FAR_LAYOUT.piece_nodes(i);
+                nodes.into_iter().map(|h| i_n(n, h)).collect()
+            }),
+        }
+    }
 
-/// N(h) = I_0.5(h) exp(max(h, 0)^2 / 2), the near table's function. The
+    /// I_n(h) from the tables (module documentation).
+    fn eval(&self, h: f64) -> f64 {
+        if h >= 0.0 {
+            if h >= ASYMPTOTIC_H {
+                return 0.0;
+            }
+            return self.near.eval(h) * gauss(h);
+        }
+        if h >= -ASYMPTOTIC_H {
+            self.near.eval(h)
+        } else if h >= FAR_LO {
+            self.far.eval(h)
+        } else {
+            i_n(self.n, h)
+        }
+    }
+}
+
+static I_HALF: LazyLock<Tables> = LazyLock::new(|| Tables::new(0.5));
+static I_THREE_HALVES: LazyLock<Tables> = LazyLock::new(|| Tables::new(1.5));
+
+/// N(h) = I_n(h) exp(max(h, 0)^2 / 2), the near table's function. The
 /// factor is applied as exp(p / 4)^2 (1 + e / 2), finite to h = 40; past
-/// h ~ 37.5 I_0.5 is subnormal (below 2e-308) and N loses relative accuracy
+/// h ~ 37.5 I_n is subnormal (below 2e-308) and N loses relative accuracy
 /// with it, harmlessly: it is multiplied back to a subnormal.
-fn scaled_i_half(h: f64) -> f64 {
+fn scaled(n: f64, h: f64) -> f64 {
     let (p, e) = square(h.max(0.0));
     let quarter = (0.25 * p).exp();
-    i_n(0.5, h) * quarter * quarter * (1.0 + 0.5 * e)
+    i_n(n, h) * quarter * quarter * (1.0 + 0.5 * e)
 }
 
 /// h^2 = p + e exactly (Dekker's product: h split into two 26-bit halves
@@ -156,19 +189,13 @@ pub fn gauss(h: f64) -> f64 {
 /// of the exact value, and of `i_n(0.5, h)` to 1e-13 (both limited by `i_n`'s
 /// own rounding at h in [30, 37.5], ~1e-15 elsewhere; `tests/clipped_hertz.rs`).
 pub fn i_half(h: f64) -> f64 {
-    if h >= 0.0 {
-        if h >= ASYMPTOTIC_H {
-            return 0.0;
-        }
-        return TABLES.near.eval(h) * gauss(h);
-    }
-    if h >= -ASYMPTOTIC_H {
-        TABLES.near.eval(h)
-    } else if h >= FAR_LO {
-        TABLES.far.eval(h)
-    } else {
-        i_n(0.5, h)
-    }
+    I_HALF.eval(h)
+}
+
+/// I_1.5(h), from tables built as [`i_half`]'s (the separating force's J form
+/// needs it apart from the force tables, which hold it with the adhesion).
+pub fn i_three_halves(h: f64) -> f64 {
+    I_THREE_HALVES.eval(h)
 }
 
 /// J(h, c) = I_1.5(h) - c I_0.5(h) + R(h, c) for c >= 0, I_1.5 by `i_n`
@@ -209,6 +236,37 @@ pub fn remainder(h: f64, c: f64) -> f64 {
         sum += f.panels(from - f.q, f.c_q.min(f.top));
     }
     f.phi_p * sum
+}
+
+/// The rate part of a separating summit ensemble's Hertz term, J(h, c) -
+/// I_1.5(h) = R(h, c) - c I_0.5(h), by whichever of its two forms has the
+/// shorter window: R over u in [0, c], or J over u in [c, inf) (the summits
+/// still pushing), which is empty once c is past the Gaussian window (then
+/// J = 0 to 1e-21 and the rate part is -I_1.5, the whole Hertz force). The
+/// J form is taken only in contact (h < 0: out of it I_1.5 underflows and
+/// loses its relative accuracy) and for c >= 1, away from the sqrt branch
+/// point at u = 0 that R's first panel removes. The two forms agree within
+/// 1e-14 of I_1.5 + c I_0.5 (`tests/clipped_hertz.rs`).
+pub fn separation(h: f64, c: f64) -> f64 {
+    if h.is_nan() || c.is_nan() {
+        return f64::NAN;
+    }
+    if c <= 0.0 || h >= ASYMPTOTIC_H {
+        return 0.0;
+    }
+    let f = Integrand::new(h, c);
+    let (start, end) = f.window();
+    // the window of J: u in [c, q + J_WINDOW] (h < 0, so top = W)
+    let j_width = (f.q + J_WINDOW - c).max(0.0);
+    if h < 0.0 && c >= 1.0 && j_width < end - start {
+        let j = if j_width > 0.0 {
+            -f.phi_p * f.panels(f.c_q, J_WINDOW)
+        } else {
+            0.0
+        };
+        return j - i_three_halves(h);
+    }
+    remainder(h, c) - c * i_half(h)
 }
 
 /// The integrand of R in t = u - q, for one (h, c) (see the module's comment).
