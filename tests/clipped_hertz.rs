@@ -8,7 +8,9 @@
 //! ```
 //! and I_0.5 (its table) against `i_n` and the mpmath references.
 
-use gwimpact::model::gw::clipped::{clipped, i_half, i_three_halves, remainder, separation};
+use gwimpact::model::gw::clipped::{
+    OUT_OF_CONTACT, clipped, i_half, i_three_halves, remainder, separation,
+};
 use gwimpact::model::gw::i_n;
 
 /// The accuracy promised for J, relative to I_1.5 + c I_0.5 (the size of the
@@ -160,10 +162,11 @@ fn j_matches_the_direct_quadrature_of_its_definition() {
 /// `separation` picks (R over [0, c], or J over [c, inf) with the I_1.5
 /// table), against the direct J minus i_n's I_1.5 on the grid and on the
 /// (h, c) a fast outward stroke visits (h in [-30, 0), c in [1, 30]): the
-/// same promise as J's, J_REL of I_1.5 + c I_0.5.
+/// same promise as J's, J_REL of I_1.5 + c I_0.5; out of contact (h >= 8.5,
+/// where R is left out) within c I_0.5 < 3e-18 c.
 #[test]
 fn the_separation_rate_part_matches_the_direct_quadrature() {
-    let mut worst = 0.0_f64;
+    let (mut worst, mut worst_out) = (0.0_f64, 0.0_f64);
     let fast: Vec<(f64, f64)> = (0..60)
         .flat_map(|i| {
             let h = -30.0 + 0.5 * i as f64 + 0.137;
@@ -176,14 +179,26 @@ fn the_separation_rate_part_matches_the_direct_quadrature() {
         let got = separation(h, c);
         let want = direct(h, c, 1) - i_n(1.5, h);
         let err = (got - want).abs();
-        let tol = J_REL * scale(h, c) + TINY;
+        // out of contact R is left out: the error is at most R <= c I_0.5
+        let left_out = if h >= OUT_OF_CONTACT {
+            c * i_n(0.5, h)
+        } else {
+            0.0
+        };
+        let tol = left_out + J_REL * scale(h, c) + TINY;
         assert!(
             err <= tol,
             "h = {h}, c = {c}: {got:e} vs {want:e}, error {err:e} > {tol:e}"
         );
-        worst = worst.max(err / scale(h, c).max(TINY));
+        if h < OUT_OF_CONTACT {
+            worst = worst.max(err / scale(h, c).max(TINY));
+        } else {
+            worst_out = worst_out.max(err);
+        }
     }
-    eprintln!("separation: worst error / (I_1.5 + c I_0.5) = {worst:e}");
+    eprintln!(
+        "separation: worst error / (I_1.5 + c I_0.5) = {worst:e} in contact; out of it, worst error {worst_out:e}"
+    );
 }
 
 /// I_1.5's table (for the J form) against i_n between the nodes: within 1e-13

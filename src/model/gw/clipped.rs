@@ -238,6 +238,13 @@ pub fn remainder(h: f64, c: f64) -> f64 {
     f.phi_p * sum
 }
 
+/// Above this h (1e-17 of the summits touch) [`separation`] leaves R out:
+/// its quadrature is the slowest there (panels of width 10 / h, ~1 us), and
+/// R <= c I_0.5(h) < 3e-18 c is 1e-21 c of the force scale after the Hertz
+/// coefficient. The rate part is then max(-c I_0.5, -I_1.5) (J >= 0: it
+/// never pulls), within R of the exact one.
+pub const OUT_OF_CONTACT: f64 = 8.5;
+
 /// The rate part of a separating summit ensemble's Hertz term, J(h, c) -
 /// I_1.5(h) = R(h, c) - c I_0.5(h), by whichever of its two forms has the
 /// shorter window: R over u in [0, c], or J over u in [c, inf) (the summits
@@ -246,13 +253,18 @@ pub fn remainder(h: f64, c: f64) -> f64 {
 /// J form is taken only in contact (h < 0: out of it I_1.5 underflows and
 /// loses its relative accuracy) and for c >= 1, away from the sqrt branch
 /// point at u = 0 that R's first panel removes. The two forms agree within
-/// 1e-14 of I_1.5 + c I_0.5 (`tests/clipped_hertz.rs`).
+/// 1e-14 of I_1.5 + c I_0.5 (`tests/clipped_hertz.rs`); above
+/// [`OUT_OF_CONTACT`] the value is within R <= c I_0.5 of it.
 pub fn separation(h: f64, c: f64) -> f64 {
     if h.is_nan() || c.is_nan() {
         return f64::NAN;
     }
     if c <= 0.0 || h >= ASYMPTOTIC_H {
         return 0.0;
+    }
+    if h >= OUT_OF_CONTACT {
+        // R <= c I_0.5 < 3e-18 c: J = max(I_1.5 - c I_0.5, 0) to that
+        return (-c * i_half(h)).max(-i_three_halves(h));
     }
     let f = Integrand::new(h, c);
     let (start, end) = f.window();
