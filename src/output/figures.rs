@@ -78,7 +78,7 @@ fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
         Style::Line,
     ));
     Panel {
-        title: title(s, "COR against impact speed"),
+        title: title(s, "COR against speed"),
         x_label: "impact speed v_in [m/s]".into(),
         y_label: "velocity ratio [-]".into(),
         series,
