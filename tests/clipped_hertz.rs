@@ -201,6 +201,19 @@ fn the_separation_rate_part_matches_the_direct_quadrature() {
     );
 }
 
+/// A clip far past the Gaussian window leaves no summit pushing: the rate
+/// part is -I_1.5 exactly, never a difference of two terms of size c I_0.5
+/// (which at h = 0, c = 1e16 had come out repulsive, +10).
+#[test]
+fn a_huge_clip_gives_minus_i_15_at_every_h() {
+    for h in [-50.0, -5.0, -1e-9, 0.0, 0.5, 3.0, 8.0, 9.0] {
+        for c in [1e3, 1e8, 1e12, 1e16, 1e300] {
+            let got = separation(h, c);
+            assert_eq!(got, -i_three_halves(h), "h = {h}, c = {c}");
+        }
+    }
+}
+
 /// I_1.5's table (for the J form) against i_n between the nodes: within 1e-13
 /// relative where it is not subnormal (the same limit as I_0.5's, below).
 #[test]

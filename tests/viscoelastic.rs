@@ -1,4 +1,4 @@
-//! Viscoelastic summits (docs/MODEL.md section 11): the single sphere against
+//! Viscoelastic summits (docs/MODEL.md section 12): the single sphere against
 //! Mueller and Poeschel's Pade approximant and Schwager and Poeschel's
 //! small-x limit; the energy balance with the viscous work for every contact
 //! and term; A -> 0 is the paper's law; e falls as A rises, and without

@@ -94,7 +94,7 @@ pub struct Terms {
     /// constant force towards the disk \[N\]
     pub preload: Option<f64>,
     /// the summits' viscoelastic dissipative constant A \[s\] (rate-dependent:
-    /// no exact solution; docs/MODEL.md section 11)
+    /// no exact solution; docs/MODEL.md section 12)
     pub viscoelastic: Option<f64>,
 }
 

@@ -155,8 +155,8 @@ impl Simulator<'_> {
     }
 
     /// The energy check of accepted steps ([`EnergyCheck`]): adaptive methods
-    /// (steps where the law has no exact work, and every step of a
-    /// rate-dependent law, go unchecked: [`Law::step_work`]).
+    /// (steps where the law has no exact work go unchecked: [`Law::step_work`];
+    /// a rate-dependent law's are checked with the viscous work the state carries).
     fn energy_check(&self) -> Option<EnergyCheck> {
         let adaptive = matches!(self.solver.method, Method::Dop853 | Method::Dopri5);
         adaptive.then_some(EnergyCheck {
@@ -387,10 +387,17 @@ impl Simulator<'_> {
                 crate::error::show(self.scene.max_time * self.scene.time_scale),
                 self.scene.max_time
             ),
-            &format!(
-                "the slider has not reached the disk by then (h = {:.4} sigma): raise it",
-                s.h
-            ),
+            &if s.h < CONTACT_ZONE_H {
+                format!(
+                    "the slider is still on its first approach by then, in contact (h = {:.4} sigma; overdamped summits make it creep): raise it",
+                    s.h
+                )
+            } else {
+                format!(
+                    "the slider has not reached the disk by then (h = {:.4} sigma): raise it",
+                    s.h
+                )
+            },
         )
     }
 

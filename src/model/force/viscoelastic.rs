@@ -1,4 +1,4 @@
-//! Viscoelastic summits (docs/MODEL.md section 11): the paper's law with the
+//! Viscoelastic summits (docs/MODEL.md section 12): the paper's law with the
 //! Kuwabara-Kono dissipative term on every summit's Hertz force, clipped so
 //! that it never pulls.
 //!
@@ -41,6 +41,11 @@ use std::sync::Arc;
 /// The largest force (and power) the law returns, far beyond any state an
 /// accepted step reaches (dimensionless; the sphere at 1000 m/s is ~1e13).
 const FORCE_CAP: f64 = 1e200;
+
+/// The largest [`Law::step_budget`]: 1e3 times the usual steps a stroke, the
+/// budget of a = 1e3 (A = 1e3 t_s, the most overdamped summits tested); past it
+/// a creeping stroke ends in the step-limit error rather than in hours of work.
+pub const MAX_STEP_BUDGET: f64 = 1e3;
 
 /// The paper's law with viscoelastic summits.
 #[derive(Debug, Clone)]
@@ -105,10 +110,10 @@ impl Law for Viscoelastic {
         true
     }
 
-    /// max(1, a): an overdamped summit (a >> 1) creeps for ~a time scales
-    /// with stable steps of ~1/a.
+    /// max(1, a), at most [`MAX_STEP_BUDGET`]: an overdamped summit (a >> 1)
+    /// creeps for ~a time scales with stable steps of ~1/a.
     fn step_budget(&self) -> f64 {
-        self.a.max(1.0)
+        self.a.clamp(1.0, MAX_STEP_BUDGET)
     }
 
     /// The rate-free force's work: the paper's law's.

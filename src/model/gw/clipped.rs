@@ -268,6 +268,11 @@ pub fn separation(h: f64, c: f64) -> f64 {
     }
     let f = Integrand::new(h, c);
     let (start, end) = f.window();
+    if c >= f.q + f.top {
+        // every summit of the window has stopped pushing: J = 0 (to 1e-21),
+        // exactly, rather than as R - c I_0.5, two terms of size c I_0.5
+        return -i_three_halves(h);
+    }
     // the window of J: u in [c, q + J_WINDOW] (h < 0, so top = W)
     let j_width = (f.q + J_WINDOW - c).max(0.0);
     if h < 0.0 && c >= 1.0 && j_width < end - start {
