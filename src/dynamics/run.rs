@@ -1,5 +1,5 @@
 //! What a run reports, shared by the ODE path (`strokes`) and the
-//! exact path ([`super::exact`]).
+//! exact path (`dynamics::exact`).
 
 use crate::model::Branch;
 use crate::numerics::hermite::Sample;

@@ -9,6 +9,7 @@ use super::figures::{
 use super::files::write_atomic;
 use super::rows::{ImpactRow, curves_rows, job_threshold_row, map_file_bytes, with_scene};
 use super::summary::summary;
+use crate::dynamics::{Impact, Scene};
 use crate::error::Result;
 use crate::studies::SweepSeries;
 use crate::studies::main_job::JobReport;
@@ -18,14 +19,10 @@ use std::path::Path;
 /// the job's wall time, quoted in the summary.
 pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
     for r in &report.scenes {
-        let rows = with_scene(
-            &r.row.name,
-            &r.scene,
-            r.sweep.iter().map(|i| ImpactRow::new(&r.scene, i)),
-        );
+        let sweep = std::iter::once((&r.scene, r.sweep.as_slice()));
         write_atomic(
             &dir.join(format!("sweep_{}.csv", r.row.name)),
-            &csv_bytes(&rows)?,
+            &sweeps_csv(&r.row.name, sweep)?,
         )?;
     }
     if !report.curves.is_empty() {
@@ -57,33 +54,13 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
         write_atomic(&dir.join("thresholds.csv"), &csv_bytes(&rows)?)?;
     }
     if let Some(c) = &report.plastic {
-        let rows: Vec<_> = c
-            .cases
-            .iter()
-            .flat_map(|k| {
-                with_scene(
-                    "",
-                    &k.scene,
-                    k.sweep.iter().map(|i| ImpactRow::new(&k.scene, i)),
-                )
-            })
-            .collect();
-        write_atomic(&dir.join("plastic.csv"), &csv_bytes(&rows)?)?;
+        let cases = c.cases.iter().map(|k| (&k.scene, k.sweep.as_slice()));
+        write_atomic(&dir.join("plastic.csv"), &sweeps_csv("", cases)?)?;
         write_atomic(&dir.join("plastic.svg"), plastic_figure(c)?.as_bytes())?;
     }
     if let Some(c) = &report.viscoelastic {
-        let rows: Vec<_> = c
-            .cases
-            .iter()
-            .flat_map(|k| {
-                with_scene(
-                    &c.name,
-                    &k.scene,
-                    k.sweep.iter().map(|i| ImpactRow::new(&k.scene, i)),
-                )
-            })
-            .collect();
-        write_atomic(&dir.join("viscoelastic.csv"), &csv_bytes(&rows)?)?;
+        let cases = c.cases.iter().map(|k| (&k.scene, k.sweep.as_slice()));
+        write_atomic(&dir.join("viscoelastic.csv"), &sweeps_csv(&c.name, cases)?)?;
         write_atomic(
             &dir.join("viscoelastic.svg"),
             viscoelastic_figure(c)?.as_bytes(),
@@ -94,4 +71,18 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
         write_atomic(&dir.join("map.svg"), map_figure(&m.values())?.as_bytes())?;
     }
     write_atomic(&dir.join("summary.md"), summary(report, seconds).as_bytes())
+}
+
+/// The CSV of one or several sweeps, one (scene, impacts) each, every row
+/// with its scene's columns (named `name`): a scene's or a comparison's file.
+fn sweeps_csv<'a>(
+    name: &str,
+    cases: impl Iterator<Item = (&'a Scene, &'a [Impact])>,
+) -> Result<Vec<u8>> {
+    let rows: Vec<_> = cases
+        .flat_map(|(scene, sweep)| {
+            with_scene(name, scene, sweep.iter().map(|i| ImpactRow::new(scene, i)))
+        })
+        .collect();
+    csv_bytes(&rows)
 }

@@ -13,7 +13,9 @@
 //! 4e-3 t_s (also in half decades).
 
 use crate::dynamics::scene::MAX_VELOCITY;
-use crate::dynamics::{Method, Outcome, Run, Scene, SolverSettings, exact, impact};
+use crate::dynamics::{
+    Engine, Impact, Method, Outcome, Scene, SolverSettings, exact, impact, impact_by,
+};
 use crate::error::{Error, Param, Result, show};
 use std::time::Instant;
 
@@ -76,9 +78,9 @@ impl Reference {
     }
 
     /// Its solution of `scene` at `velocity`.
-    fn solve(self, scene: &Scene, velocity: f64) -> Result<Run> {
+    fn solve(self, scene: &Scene, velocity: f64) -> Result<Impact> {
         match self {
-            Reference::Exact => exact::solve(scene, velocity),
+            Reference::Exact => impact_by(scene, velocity, Engine::Exact),
             Reference::Ode => {
                 let tight = scene.with_solver(SolverSettings {
                     method: Method::Dop853,
@@ -86,19 +88,7 @@ impl Reference {
                     atol: REFERENCE_RTOL / 100.0,
                     ..scene.spec().solver
                 })?;
-                let r = impact(&tight, velocity, None)?;
-                Ok(Run {
-                    outcome: r.outcome,
-                    v_out: 0.0,
-                    e: r.e,
-                    h_min: r.h_min,
-                    reversals: r.reversals,
-                    h_final: r.h_final,
-                    viscous_work: None,
-                    damper_work: None,
-                    limit: r.limit,
-                    timing: None,
-                })
+                impact(&tight, velocity, None)
             }
         }
     }
@@ -215,7 +205,7 @@ fn time_one(
     scene: &Scene,
     velocity: f64,
     repeats: usize,
-    (reference, kind): (&Run, Reference),
+    (reference, kind): (&Impact, Reference),
     tolerance: f64,
 ) -> Result<Point> {
     let first = impact(scene, velocity, None)?;
