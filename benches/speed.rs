@@ -118,6 +118,12 @@ fn impacts(c: &mut Criterion) {
     c.bench_function("impact/exact energy solution", |b| {
         b.iter(|| black_box(exact(&s, black_box(V)).unwrap()))
     });
+    // deep in contact: h_min = -220 at 5 m/s, -15000 at 1000 m/s (the fastest accepted)
+    for v in [5.0, 1000.0] {
+        c.bench_function(&format!("impact/exact energy solution {v} m/s"), |b| {
+            b.iter(|| black_box(exact(&s, black_box(v)).unwrap()))
+        });
+    }
     c.bench_function("impact/simulate stuck case (0.03 m/s, 4 reversals)", |b| {
         b.iter(|| black_box(impact(&s, black_box(0.03), None).unwrap()))
     });

@@ -5,8 +5,10 @@
 //! roots and extrema refined by bisection to adjacent floats. The current
 //! solution (coefficient bounds and Newton on the table pieces) must give the
 //! same outcome and reversal count, and e, h_min and h_final within 1e-12, on
-//! the built-in surfaces over 1e-3..10 m/s, the sphere, without adhesion, with
-//! preloads, next to the sticking threshold, and on random scenes.
+//! the built-in surfaces over 1e-3..10 m/s (and deep in contact up to
+//! 1000 m/s), the sphere, without adhesion, with preloads, next to the
+//! sticking threshold, and on random scenes. The stretches where the sign
+//! of f - p is taken as certain are checked on random scenes.
 
 mod common;
 use gwimpact::Engine;
@@ -331,6 +333,30 @@ fn sphere_without_adhesion_and_with_preloads() {
 }
 
 #[test]
+fn deep_in_contact_up_to_the_fastest_speed_accepted() {
+    // 10..1000 m/s: h_min from about -400 to -15000 (GW), -2e6 (sphere),
+    // where the solution takes its root from the certain sign of f - p.
+    let vs = velocities(10.0, 1000.0, 40, true).unwrap();
+    for s in builtin_surfaces() {
+        for (name, contact, adhesion) in [
+            ("GW", Contact::Gw, true),
+            ("GW, no adhesion", Contact::Gw, false),
+            ("sphere", Contact::Sphere, true),
+            ("sphere, no adhesion", Contact::Sphere, false),
+        ] {
+            let spec = SceneSpec {
+                contact,
+                adhesion,
+                ..SceneSpec::default()
+            };
+            let what = format!("{} {name}", s.name);
+            let w = compare_all(&scene(&s, spec), &vs, &what);
+            eprintln!("{what}: {w:?}");
+        }
+    }
+}
+
+#[test]
 fn captured_at_the_reversal_limit_after_the_same_reversals() {
     // With a 2 N preload the smooth HDI sticks after 17 or 18 reversals; below
     // that limit the run is captured, and every root up to it must agree.
@@ -437,8 +463,42 @@ fn random_scene() -> impl Strategy<Value = (Surface, SceneSpec)> {
         })
 }
 
+/// f - p at h on both branches, from the potential (f = -dE/dh).
+fn net_forces(energy: &Energy, p: f64, h: f64) -> [f64; 2] {
+    [Branch::Load, Branch::Unload].map(|b| -energy.eval(h, b).1 - p)
+}
+
 proptest! {
     #![proptest_config(common::proptest_config(64))]
+
+    /// The stretches the solution trusts without looking: f - p > 0 at and
+    /// below `repulsive_below` (down to 1e4 times deeper), and for the sphere
+    /// f - p <= 0 from h = 0 up, strictly unless nothing pulls.
+    #[test]
+    fn the_certain_signs_hold((surface, spec) in random_scene(), t in 0.0..1.0f64) {
+        let sc = scene(&surface, spec);
+        let (energy, p) = (sc.energy(), sc.dimless().preload);
+        let signs = energy.certain_sign(p);
+        let edge = signs.repulsive_below;
+        prop_assert!(edge < 0.0);
+        for h in [edge, edge * (1.0 + t), edge * 10f64.powf(4.0 * t) - 40.0 * t] {
+            for f in net_forces(energy, p, h) {
+                prop_assert!(f > 0.0, "f - p = {f} at h = {h} (edge {edge})");
+            }
+        }
+        if signs.attractive_above.is_finite() {
+            prop_assert_eq!(sc.spec().contact, Contact::Sphere);
+            for h in [0.0, 1e3 * t, 1e-3 * t] {
+                for f in net_forces(energy, p, h) {
+                    if signs.flat_above {
+                        prop_assert_eq!(f, 0.0);
+                    } else {
+                        prop_assert!(f < 0.0, "f - p = {f} at h = {h}");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn random_scenes_agree((surface, spec) in random_scene()) {

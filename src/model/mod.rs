@@ -23,7 +23,9 @@ pub mod surface;
 pub mod validity;
 
 pub use coefficients::Coefficients;
-pub use force::{Branch, Contact, Elastic, Energy, ExactMethod, Law, PlasticLaw, YIELD_TAIL};
+pub use force::{
+    Branch, CertainSign, Contact, Elastic, Energy, ExactMethod, Law, PlasticLaw, YIELD_TAIL,
+};
 pub use quasi_static::Works;
 pub use summit::{Asperity, Plastic};
 pub use surface::{Groups, Surface};

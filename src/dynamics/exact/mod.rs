@@ -28,11 +28,21 @@
 //! evaluations.
 //!
 //! **Outside the tables and for the sphere** (closed forms, no coefficients)
-//! the path is marched in steps of 0.05 sigma (widened by |h|/40 past
-//! |h| = 40); in each step a root is caught either by the sign of KE at its
-//! end or, for a KE that dips below zero and recovers inside the step, by the
-//! sign change of dKE/dpath (= the force along the motion) that a minimum
-//! needs. Roots and extrema there are refined by bisection to adjacent floats.
+//! the path is split where the sign of f - p is certain on both branches:
+//! deep in contact, h <= h_r = -((3/4 adhesion + pull_off + p) / hertz)^(2/3),
+//! the Hertz term beats everything that pulls (f - p > 0), and the sphere out
+//! of contact pulls (f - p < 0 for h >= 0 when adhesion or a pressing preload
+//! acts; f - p = 0 when neither does); the bound is proved at
+//! `Elastic::repulsive_below`. On such a stretch KE is monotone along the
+//! path: where it rises or stays there is no root and
+//! nothing is evaluated; where it falls, trial points at twice the tangent's
+//! reach bracket the one root and Newton's method (as on the tables) refines
+//! it, about ten evaluations at any depth. Between them the path is marched
+//! in steps of 0.05 sigma (widened by |h|/40 past |h| = 40); in each step a
+//! root is caught either by the sign of KE at its end or, for a KE that dips
+//! below zero and recovers inside the step, by the sign change of dKE/dpath
+//! (= the force along the motion) that a minimum needs. Roots and extrema
+//! there are refined by bisection to adjacent floats.
 //!
 //! The stick rule is applied at each root with f = -dE/dh from the same
 //! potential, so this path shares no code with the ODE's force tables.
@@ -45,7 +55,7 @@
 use super::run::Run;
 use super::scene::{Dimless, Scene, check_speed};
 use crate::error::{Param, Result};
-use crate::model::{Branch, Energy, ExactMethod};
+use crate::model::{Branch, CertainSign, Energy, ExactMethod};
 use crate::numerics::chebyshev::ChebyshevTable;
 use pieces::{Bounds, Local, Verdict};
 use walk::{End, walk_strokes};
@@ -63,6 +73,8 @@ struct Path<'a> {
     total: f64,
     /// -1 inward, +1 outward
     dir: f64,
+    /// where the sign of f - p is certain on both branches
+    signs: CertainSign,
 }
 
 impl Path<'_> {
@@ -87,7 +99,7 @@ impl Path<'_> {
                 Some((table, b)) => (b, self.scan_table(table, a, b)),
                 None => {
                     let b = self.outside_end(a, limit);
-                    (b, self.march(a, b))
+                    (b, self.outside(a, b))
                 }
             };
             if let Some(r) = root {
@@ -120,6 +132,83 @@ impl Path<'_> {
             Some((_, hi)) if self.dir < 0.0 && a > hi => limit.max(hi),
             Some((lo, _)) if self.dir > 0.0 && a < lo => limit.min(lo),
             _ => limit,
+        }
+    }
+
+    /// The first root from a to b outside the tables (b may be infinite),
+    /// stretch by stretch: where f - p has a certain sign s
+    /// ([`Energy::certain_sign`]), dKE/dpath = dir (f - p) has the sign of
+    /// dir s, so KE either rises or stays (no root, no evaluation) or falls
+    /// (at most one root: [`Path::falling_root`]); elsewhere the march.
+    fn outside(&self, a: f64, b: f64) -> Option<f64> {
+        let (below, above) = (self.signs.repulsive_below, self.signs.attractive_above);
+        let edges = if self.dir < 0.0 {
+            [above, below]
+        } else {
+            [below, above]
+        };
+        let mut x = a;
+        for edge in edges.into_iter().chain([b]) {
+            // the next stretch, x to y, along the path and not past b
+            let y = if self.dir < 0.0 {
+                edge.max(b).min(x)
+            } else {
+                edge.min(b).max(x)
+            };
+            if y == x {
+                continue;
+            }
+            let mid = 0.5 * (x + y);
+            let sign = if mid <= below {
+                1.0
+            } else if mid >= above {
+                -1.0
+            } else {
+                0.0
+            };
+            let flat = sign < 0.0 && self.signs.flat_above;
+            let root = if sign == 0.0 {
+                self.march(x, y)
+            } else if self.dir * sign < 0.0 && !flat {
+                self.falling_root(x, y)
+            } else {
+                None
+            };
+            if root.is_some() {
+                return root;
+            }
+            x = y;
+        }
+        None
+    }
+
+    /// The root of a KE that falls strictly along the path from a (KE(a) >= 0)
+    /// towards b (b may be infinite), if it has one before b: trial points
+    /// at twice the tangent's reach KE / |dKE/dpath| from the last point with
+    /// KE > 0 (a concave KE is bracketed by the first, a convex one within
+    /// a few, as the reach at least doubles the distance covered each time
+    /// the tangent falls short), then [`Path::newton`] in the bracket.
+    fn falling_root(&self, a: f64, b: f64) -> Option<f64> {
+        let (mut good, (mut k, mut d)) = (a, self.ke_path(a));
+        if k <= 0.0 {
+            return Some(a);
+        }
+        loop {
+            let reach = if d < 0.0 { 2.0 * k / -d } else { 0.0 };
+            let step = reach.max(0.05 * (good.abs() / 40.0).max(1.0));
+            let x = if self.dir < 0.0 {
+                (good - step).max(b)
+            } else {
+                (good + step).min(b)
+            };
+            let at_x = self.ke(x);
+            if at_x.0 <= 0.0 {
+                return Some(self.newton(good, x, at_x));
+            }
+            if x == b {
+                return None;
+            }
+            (good, k, d) = (x, at_x.0, self.dir * at_x.1);
         }
     }
 
@@ -376,6 +465,7 @@ pub fn solve(scene: &Scene, velocity: f64) -> Result<Run> {
 /// The exact solution in dimensionless units (the scene's own potentials).
 fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32) -> Run {
     let p = scene.preload;
+    let signs = energy.certain_sign(p);
     let stroke = |branch, h, ke, _h_m, stop| {
         let (e_start, _) = energy.eval(h, branch);
         let path = Path {
@@ -385,6 +475,7 @@ fn solve_dimless(energy: &Energy, scene: &Dimless, v_in: f64, max_reversals: u32
             preload: p,
             total: ke + e_start + p * h,
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
+            signs,
         };
         path.first_end(h, stop)
     };

@@ -49,7 +49,7 @@ pub mod viscoelastic;
 pub use elastic::Elastic;
 pub use law::{Branch, Contact, ExactMethod, Law};
 pub use plastic::{PlasticLaw, YIELD_TAIL};
-pub use potential::Energy;
+pub use potential::{CertainSign, Energy};
 pub use viscoelastic::Viscoelastic;
 
 use crate::model::summit::{Asperity, Plastic};

@@ -16,6 +16,17 @@ use crate::model::gw::tables::{self as gw_tables, LoadUnload};
 use crate::numerics::chebyshev::ChebyshevTable;
 use std::sync::Arc;
 
+/// Where the sign of f - p (force less preload) is certain on both branches.
+#[derive(Debug, Clone, Copy)]
+pub struct CertainSign {
+    /// f - p > 0 for every h <= this
+    pub repulsive_below: f64,
+    /// f - p <= 0 for every h >= this (infinite when nowhere)
+    pub attractive_above: f64,
+    /// f - p = 0 above `attractive_above` (no force and no preload there)
+    pub flat_above: bool,
+}
+
 /// The potentials E_load, E_unload of a force law.
 #[derive(Debug, Clone)]
 pub struct Energy {
@@ -34,6 +45,17 @@ impl Energy {
     /// branches without adhesion). [`Energy::eval`] reads it where it covers h.
     pub fn table(&self, branch: Branch) -> Option<&ChebyshevTable> {
         branch_table(&self.tables, branch)
+    }
+
+    /// The stretches where the sign of f - p is certain on both branches
+    /// ([`Elastic::repulsive_below`], [`Elastic::attractive_above_0`]).
+    pub fn certain_sign(&self, preload: f64) -> CertainSign {
+        let above = self.law.attractive_above_0(preload);
+        CertainSign {
+            repulsive_below: self.law.repulsive_below(preload),
+            attractive_above: above.map_or(f64::INFINITY, |_| 0.0),
+            flat_above: above == Some(false),
+        }
     }
 
     /// E on `branch` and dE/dh (= -f): from the table, else from the closed
