@@ -92,11 +92,12 @@ impl Piece {
     /// sum_k c_k t^(k+1) / (k + 1) over the first `terms` coefficients.
     #[inline]
     fn antiderivative(&self, terms: usize, t: f64) -> f64 {
-        let mut acc = 0.0;
-        for &a in self.anti[..terms].iter().rev() {
-            acc = acc * t + a;
+        // the GW tables' 14 terms as a fixed-length array, so the loop is
+        // unrolled (the same operations in the same order: the same bits)
+        match self.anti.first_chunk::<14>() {
+            Some(a14) if terms == 14 => horner(a14, t) * t,
+            _ => horner(&self.anti[..terms], t) * t,
         }
-        acc * t
     }
 }
 
@@ -230,32 +231,24 @@ impl ChebyshevTable {
     #[inline]
     pub fn eval(&self, h: f64) -> f64 {
         let (i, t) = self.locate(h);
-        let c = self.piece(i);
-        // Even and odd parts as two independent Horner chains in t^2 (half the
-        // latency of one chain); plain mul + add, since f64::mul_add is a
-        // software call on targets without FMA.
-        let t2 = t * t;
-        let (mut even, mut odd) = (0.0, 0.0);
-        for (k, &ck) in c.iter().enumerate().rev() {
-            if k % 2 == 0 {
-                even = even * t2 + ck;
-            } else {
-                odd = odd * t2 + ck;
-            }
+        let c = &self.built(i).c;
+        // The GW tables' 14 terms as a fixed-length array, so the loop below
+        // is unrolled (the same operations in the same order: the same bits).
+        match c.first_chunk::<14>() {
+            Some(c14) if self.stride == 14 => horner_even_odd(c14, t),
+            _ => horner_even_odd(&c[..self.stride], t),
         }
-        even + t * odd
     }
 
     /// p(h) and p'(h).
     #[inline]
     pub fn eval_with_derivative(&self, h: f64) -> (f64, f64) {
         let (i, t) = self.locate(h);
-        let c = self.piece(i);
-        let (mut p, mut dp) = (0.0_f64, 0.0_f64);
-        for &ck in c.iter().rev() {
-            dp = dp * t + p;
-            p = p * t + ck;
-        }
+        let c = &self.built(i).c;
+        let (p, dp) = match c.first_chunk::<14>() {
+            Some(c14) if self.stride == 14 => horner_with_derivative(c14, t),
+            _ => horner_with_derivative(&c[..self.stride], t),
+        };
         (p, dp * self.inv_width * 2.0)
     }
 
@@ -285,6 +278,44 @@ impl ChebyshevTable {
 /// The Chebyshev point t_j = cos(pi (j + 1/2)/m) of m (j < m).
 pub fn point(j: usize, m: usize) -> f64 {
     (std::f64::consts::PI * (j as f64 + 0.5) / m as f64).cos()
+}
+
+/// sum_k c_k t^k with its even and odd parts as two independent Horner
+/// chains in t^2 (half the latency of one chain); plain mul + add, since
+/// f64::mul_add is a software call on targets without FMA.
+#[inline(always)]
+fn horner_even_odd(c: &[f64], t: f64) -> f64 {
+    let t2 = t * t;
+    let (mut even, mut odd) = (0.0, 0.0);
+    for (k, &ck) in c.iter().enumerate().rev() {
+        if k % 2 == 0 {
+            even = even * t2 + ck;
+        } else {
+            odd = odd * t2 + ck;
+        }
+    }
+    even + t * odd
+}
+
+/// sum_k c_k t^k by one Horner chain.
+#[inline(always)]
+fn horner(c: &[f64], t: f64) -> f64 {
+    let mut acc = 0.0;
+    for &ck in c.iter().rev() {
+        acc = acc * t + ck;
+    }
+    acc
+}
+
+/// sum_k c_k t^k and its derivative in t, by one Horner chain.
+#[inline(always)]
+fn horner_with_derivative(c: &[f64], t: f64) -> (f64, f64) {
+    let (mut p, mut dp) = (0.0_f64, 0.0_f64);
+    for &ck in c.iter().rev() {
+        dp = dp * t + p;
+        p = p * t + ck;
+    }
+    (p, dp)
 }
 
 /// The monomial coefficients c_0..c_d (d + 1 = m = `f.len()` <= [`MAX_TERMS`]) of
