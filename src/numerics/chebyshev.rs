@@ -89,6 +89,26 @@ struct Piece {
 }
 
 impl Piece {
+    /// integral_t0^t1 p(t) dt = sum_k c_k (t1^(k+1) - t0^(k+1)) / (k + 1),
+    /// `span` = t1 - t0, without the cancellation of A(t1) - A(t0) for close
+    /// t0, t1 (a short step's work would be the rounding of A):
+    /// t1^(k+1) - t0^(k+1) = (t1 - t0) S_k with S_k = sum_{j<=k} t1^j t0^(k-j),
+    /// S_0 = 1, S_k = t1 S_(k-1) + t0^k, so the error is relative to the
+    /// integral itself. Over a whole piece (t0 = -1, t1 = 1) it is `full`.
+    #[inline]
+    fn definite(&self, terms: usize, t0: f64, t1: f64, span: f64) -> f64 {
+        if t0 == -1.0 && t1 == 1.0 {
+            return self.full;
+        }
+        let (mut s, mut t0k, mut sum) = (1.0, 1.0, self.anti[0]);
+        for &a in &self.anti[1..terms] {
+            t0k *= t0;
+            s = t1 * s + t0k;
+            sum += a * s;
+        }
+        span * sum
+    }
+
     /// sum_k c_k t^(k+1) / (k + 1) over the first `terms` coefficients.
     #[inline]
     fn antiderivative(&self, terms: usize, t: f64) -> f64 {
@@ -260,15 +280,19 @@ impl ChebyshevTable {
         }
         let (ia, ta) = self.locate(a);
         let (ib, tb) = self.locate(b);
-        let anti = |i: usize, t: f64| self.built(i).antiderivative(self.stride, t);
         let mut sum = 0.0;
         for i in ia..=ib {
             sum += if i != ia && i != ib {
                 self.built(i).full
             } else {
-                let t0 = if i == ia { ta } else { -1.0 };
-                let t1 = if i == ib { tb } else { 1.0 };
-                anti(i, t1) - anti(i, t0)
+                let (lo, hi) = self.piece_range(i);
+                let (t0, h0) = if i == ia { (ta, a) } else { (-1.0, lo) };
+                let (t1, h1) = if i == ib { (tb, b) } else { (1.0, hi) };
+                // the span in t from the span in h: t itself carries the
+                // rounding of h - lo (~1e-14 on the GW tables), which a step
+                // of 1e-16 sigma would be all of
+                let span = (h1 - h0) * 2.0 * self.inv_width;
+                self.built(i).definite(self.stride, t0, t1, span)
             };
         }
         sum * self.half_width
@@ -407,6 +431,45 @@ mod tests {
             assert!((t.eval(h) - exact).abs() < 1e-14, "h = {h}");
             assert!((p - exact).abs() < 1e-14);
             assert!((dp - dexact).abs() < 1e-12, "h = {h}: {dp} vs {dexact}");
+        }
+    }
+
+    /// The integral over a span far below the rounding of t (h - lo carries
+    /// ~1e-14 on a table from -40): f dh to relative rounding, not a multiple
+    /// of t's quantum (what A(t1) - A(t0) gave: 2.3e-18 for every step shorter
+    /// than 1e-14 sigma, which made the energy check redo such steps until
+    /// the step size underflowed); and across a piece boundary and over
+    /// whole pieces as the antiderivative gives.
+    #[test]
+    fn short_spans_integrate_to_f_times_the_span() {
+        let layout = Layout {
+            lo: -40.0,
+            hi: 40.0,
+            pieces: 160,
+            degree: 13,
+        };
+        let f = |h: f64| (0.7 * h).sin() + 2.0;
+        let t = ChebyshevTable::new(layout, move |i| {
+            layout.piece_nodes(i).into_iter().map(f).collect()
+        });
+        for (a, dh) in [
+            (0.004242813806993, 6e-18),
+            (0.3, 1e-16),
+            (-17.2, 3e-15),
+            (5.1, 1e-9),
+        ] {
+            let b = a + dh;
+            let got = t.integral(a, b);
+            let want = f(0.5 * (a + b)) * (b - a);
+            assert!(
+                (got - want).abs() <= 1e-12 * want.abs(),
+                "[{a}, {a} + {dh}]: {got:e} vs {want:e}"
+            );
+        }
+        let big_f = |h: f64| 2.0 * h - (0.7 * h).cos() / 0.7;
+        for (a, b) in [(0.1, 0.75), (-3.3, 7.9), (-40.0, 40.0)] {
+            let want = big_f(b) - big_f(a);
+            assert!((t.integral(a, b) - want).abs() < 1e-12, "[{a}, {b}]");
         }
     }
 }
