@@ -21,11 +21,11 @@ pub struct ValidationRow<'a> {
     pub reference: &'a str,
     /// cases compared
     pub cases: usize,
-    /// the largest error
+    /// the largest error over the cases [as the error column says]
     pub worst_error: f64,
-    /// the largest error allowed
+    /// the largest error allowed [as the error column says]
     pub tolerance: f64,
-    /// worst_error / tolerance
+    /// worst_error / tolerance \[1\]
     pub ratio: f64,
     /// worst_error <= tolerance
     pub passed: bool,

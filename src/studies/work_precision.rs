@@ -22,23 +22,25 @@ use std::time::Instant;
 /// One point of the diagram (a row of `work-precision`: its fields are the columns).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Point {
-    /// the integrator
+    /// the integrator: `dop853`, `dopri5` or `rk4`
     pub solver: Method,
-    /// rtol = atol for adaptive methods; the step (units of t_s) for rk4
+    /// rtol = atol for adaptive methods; the step for rk4 [1, or t_s for rk4]
     pub tolerance: f64,
-    /// |e - e_exact|
+    /// |e - e_ref| against the reference (column `reference`) \[1\]
     pub error_e: f64,
-    /// |h_min - h_min,exact| \[sigma\]
+    /// |h_min - h_min,ref| \[sigma\]
     pub error_h_min: f64,
-    /// median wall time of one impact \[s\]
+    /// median wall time of one impact \[s\] (table build excluded)
     pub wall_time_s: f64,
     /// right-hand-side evaluations
     pub n_eval: u64,
     /// accepted steps
     pub n_steps: u64,
-    /// the run ended as the reference does
+    /// the run ended as the reference does (outcome and reversal count)
     pub outcome_matches: bool,
-    /// what the errors are measured against ([`Reference`])
+    /// what the errors are measured against: `exact` (the exact energy solution)
+    /// or `ode rtol 1e-14` (Dop853 at rtol 1e-14, atol 1e-16: scenes with
+    /// rate-dependent terms, which have no exact solution)
     pub reference: Reference,
 }
 
@@ -237,13 +239,13 @@ fn time_one(
 /// (A row of `work-precision --calibrate`: its fields are the columns.)
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Calibration {
-    /// the target |e - e_exact| (`--accuracy`)
+    /// the target |e - e_exact| \[1\] (`--accuracy`)
     pub accuracy: f64,
-    /// the Dop853 rtol it picks (atol = rtol / 100)
+    /// the Dop853 rtol it picks \[1\] (atol = rtol / 100)
     pub rtol: f64,
-    /// the largest |e - e_exact| over the rebounds
+    /// the largest |e - e_exact| over the rebounds \[1\]
     pub worst_error_e: f64,
-    /// the median |e - e_exact|
+    /// the median |e - e_exact| \[1\]
     pub median_error_e: f64,
     /// rebounds compared
     pub rebounds: usize,

@@ -5,31 +5,38 @@ use crate::output::csv::Plain;
 use serde::Serialize;
 
 /// One CSV row of `simulate` and `sweep` (SI units unless the name says sigma).
+///
+/// Each field's doc comment is its column's entry in docs/columns.md (unit in
+/// brackets, `\[1\]` for a pure number; `tests/columns.rs` generates the page).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ImpactRow {
-    /// surface name
+    /// surface name (a row of the surfaces CSV)
     pub surface: String,
-    /// impact speed [m/s]
+    /// impact speed v_in [m/s]
     pub velocity: f64,
-    /// rebound, stuck or captured
+    /// `rebound` (back at the start gap, moving out), `stuck` (at rest where
+    /// neither branch moves it) or `captured` (still bouncing at a limit)
     pub outcome: String,
-    /// velocity-ratio COR
+    /// velocity-ratio COR v_out / v_in \[1\] (0 unless rebound)
     pub e: f64,
-    /// sqrt(W_r / W_d)
+    /// sqrt(W_r / W_d) \[1\]: this model's energy ratio at the simulated h_min (0 when W_r < 0)
     pub e_energy: f64,
-    /// the paper's energy ratio; empty for the sphere
+    /// the paper's W_r*/W_d* at h_min \[1\], an energy ratio (compare with e^2); empty for the sphere
     pub e_paper: Option<f64>,
-    /// first maximum approach \[sigma\]
+    /// first maximum approach, as a mean separation \[sigma\] (negative: below the mean summit height)
     pub h_min: f64,
-    /// the same \[m\]
+    /// the same \[m\] (for the sphere: minus the largest compression)
     pub d_min: f64,
-    /// reversals
+    /// located reversals (v = 0)
     pub reversals: u32,
     /// where the run ended \[sigma\]
     pub h_final: f64,
-    /// first-bounce contact time \[s\]
+    /// time with net repulsive interface force on the first bounce \[s\]
     pub contact_time: f64,
-    /// f_load(h_min) F_s \[N\]
+    /// interface force at h_min on loading, f_load(h_min) F_s \[N\] (preload not
+    /// included; F_s = A_n K, or K sqrt(R) sigma^1.5 for the sphere; the slider is
+    /// at rest there, so with viscoelastic summits this is without their viscous
+    /// part, which peaks earlier on the approach)
     pub peak_force: f64,
     /// right-hand-side evaluations
     pub n_eval: u64,
@@ -37,28 +44,31 @@ pub struct ImpactRow {
     pub n_steps: u64,
     /// rejected steps
     pub n_rejected: u64,
-    /// rebound speed [m/s]
+    /// rebound speed at the start gap [m/s]
     pub v_out: f64,
-    /// fraction of contacting summits past yield at h_min
+    /// fraction of the contacting summits past the CEB yield interference at h_min \[1\] (sphere: 0 or 1)
     pub yield_fraction: f64,
-    /// number of summits past yield at h_min
+    /// number of summits past the CEB yield interference at h_min \[1\] (the
+    /// ensemble's expected number, eta A_n I_0(h_min + delta_c / sigma); sphere: 0 or 1)
     pub yield_count: f64,
-    /// first-bounce plastic work \[J\] (0 for the elastic law)
+    /// work lost to the asperities' plastic deformation on the first bounce \[J\]:
+    /// the loss that is not pull-off work (0 for the elastic law; docs/laws.md)
     pub plastic_work: f64,
-    /// first-bounce viscous work \[J\] (viscoelastic summits; empty otherwise)
+    /// work lost to the summits' internal friction on the first bounce \[J\]
+    /// (viscoelastic summits; empty otherwise; docs/laws.md)
     pub viscous_work: Option<f64>,
-    /// `reversals` or `time` for a captured run, empty otherwise
+    /// `reversals` or `time` for a captured run (the limit it reached), empty otherwise
     pub captured_by: String,
-    /// the exact solution's outcome (`simulate --exact` only, like the next three)
+    /// the exact energy solution's outcome (`simulate --exact` only, as are the next three)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub outcome_exact: Option<String>,
-    /// the exact solution's e
+    /// the exact energy solution's e \[1\]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub e_exact: Option<Plain>,
-    /// the exact solution's h_min \[sigma\]
+    /// the exact energy solution's h_min \[sigma\]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub h_min_exact: Option<Plain>,
-    /// the exact solution's reversals
+    /// the exact energy solution's reversals
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reversals_exact: Option<u32>,
 }

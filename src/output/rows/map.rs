@@ -35,15 +35,15 @@ pub struct MapERow {
     /// impact speed [m/s] (no column when velocity is an axis: the axis column holds it)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub velocity: Option<f64>,
-    /// rebound, stuck, captured, or `failed`
+    /// `rebound`, `stuck`, `captured` (as in the impact rows), or `failed`
     pub outcome: String,
-    /// velocity-ratio COR (NaN for a failed point)
+    /// velocity-ratio COR v_out / v_in \[1\] (NaN for a failed point)
     pub e: f64,
-    /// sqrt(W_r / W_d) (NaN for a failed point)
+    /// sqrt(W_r / W_d) \[1\] (NaN for a failed point)
     pub e_energy: f64,
     /// first maximum approach \[sigma\] (NaN for a failed point)
     pub h_min: f64,
-    /// reversals (empty for a failed point)
+    /// located reversals (empty for a failed point)
     pub reversals: Option<u32>,
     /// why the point failed; empty otherwise
     pub error: String,

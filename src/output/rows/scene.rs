@@ -4,32 +4,34 @@ use crate::dynamics::{Method, Scene, SceneSpec, SolverSettings};
 use crate::model::Contact;
 use serde::Serialize;
 
-/// What a scene is, beside every row of its results.
+/// What a scene is, beside every row of its results (each field's doc comment
+/// is its column's entry in docs/columns.md).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct SceneColumns {
     /// the scene's name in the scenes table (empty for a scene given by flags)
     pub scene: String,
-    /// gw or sphere
+    /// `gw` (the GW ensemble) or `sphere` (one smooth sphere)
     pub contact: String,
-    /// elastic, kogut-etsion or thornton
+    /// the asperities' law: `elastic` (the paper's Hertz law), `kogut-etsion` or `thornton`
     pub asperity: String,
-    /// adhesion and pull-off on
+    /// adhesion and pull-off on (`false` with `--no-adhesion` or gamma = 0)
     pub adhesion: bool,
     /// slider mass \[kg\]
     pub mass: f64,
-    /// nominal contact area [m^2] (GW only; empty for the sphere)
+    /// nominal contact area A_n [m^2] (GW only; empty for the sphere)
     pub area: Option<f64>,
-    /// start gap d0 \[m\]
+    /// start (and rebound) gap d0 \[m\]
     pub start_gap: f64,
     /// viscous damping c [N s/m]; empty when the term is absent
     pub damping: Option<f64>,
     /// constant force towards the disk \[N\]; empty when absent
     pub preload: Option<f64>,
-    /// the summits' viscoelastic constant A \[s\]; empty when absent
+    /// the summits' dissipative constant A \[s\] (viscoelastic summits); empty when absent
     pub viscoelastic: Option<f64>,
-    /// simulated-time limit \[s\]
+    /// the time limit the run had \[s\] (default: 1e-3 s or 1e6 t_s, whichever is
+    /// longer; NaN in a map row whose scene is invalid)
     pub max_time: f64,
-    /// reversal limit
+    /// the reversal limit (then `captured`)
     pub max_reversals: u32,
 }
 
@@ -62,11 +64,11 @@ impl SceneColumns {
 /// The integrator a row was computed with.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct SolverColumns {
-    /// dopri5, dop853 or rk4
+    /// the integrator: `dop853`, `dopri5` or `rk4`
     pub solver: String,
-    /// relative tolerance (adaptive methods)
+    /// relative tolerance \[1\] (adaptive methods)
     pub rtol: f64,
-    /// absolute tolerance, dimensionless (adaptive methods)
+    /// absolute tolerance \[1\] on the dimensionless h and V (adaptive methods)
     pub atol: f64,
     /// fixed step \[t_s\] (rk4; empty otherwise)
     pub step: Option<f64>,

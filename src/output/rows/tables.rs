@@ -10,21 +10,21 @@ use serde::Serialize;
 pub struct CurvesRow {
     /// surface name
     pub surface: String,
-    /// mean separation \[sigma\]
+    /// mean separation h \[sigma\]
     pub h: Sci,
-    /// W_d1*
+    /// W_d1*, the paper's stored work's first part [A_n K sigma]
     pub wd1: Sci,
-    /// W_d2*
+    /// W_d2*, its second part [A_n K sigma]
     pub wd2: Sci,
-    /// W_d* = W_d1* + W_d2*
+    /// W_d* = W_d1* + W_d2*, the work stored on loading [A_n K sigma]
     pub wd: Sci,
-    /// W_l*
+    /// W_l* = 2 pi A0 B0 I_1(h), the pull-off loss [A_n K sigma]
     pub wl: Sci,
-    /// W_r*
+    /// W_r*, the work returned on unloading [A_n K sigma]
     pub wr: Sci,
-    /// e_paper = W_r* / W_d*
+    /// e_paper = W_r* / W_d* \[1\], the paper's COR (an energy ratio)
     pub e: Sci,
-    /// W_p*, the plastic work (`curves --asperity` with a yielding law only)
+    /// W_p*, the plastic work [A_n K sigma] (`curves --asperity` with a yielding law only)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub wp: Option<Sci>,
 }
@@ -69,19 +69,21 @@ pub struct SurfaceRow {
     pub Y: Sci,
     /// LJ equilibrium spacing \[m\]
     pub eps: Sci,
-    /// lubricant thickness \[m\] (not used by the model)
+    /// lubricant thickness \[m\]: listed, not used by the model (an optional
+    /// column of the surfaces CSV, 0 when absent)
     pub t: Sci,
-    /// Poisson's ratio
+    /// Poisson's ratio \[1\] (an optional column of the surfaces CSV, 0.3 when
+    /// absent; the CEB yield check and the elastic-plastic laws)
     pub nu: Sci,
-    /// A0 = eta R sigma
+    /// A0 = eta R sigma \[1\]
     pub A0: Sci,
-    /// B0 = gamma / (K sigma)
+    /// B0 = gamma / (K sigma) \[1\]
     pub B0: Sci,
-    /// R0 = R / sigma
+    /// R0 = R / sigma \[1\]
     pub R0: Sci,
-    /// eps0 = eps / sigma
+    /// eps0 = eps / sigma \[1\]
     pub eps0: Sci,
-    /// t0 = t / sigma
+    /// t0 = t / sigma \[1\]
     pub t0: Sci,
 }
 

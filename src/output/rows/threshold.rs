@@ -9,15 +9,17 @@ use serde::Serialize;
 /// job's `thresholds.csv` and of `map --quantity v_crit`.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ThresholdColumns {
-    /// v_c [m/s] (NaN unless converged)
+    /// the sticking threshold v_c [m/s]: the geometric midpoint of the final
+    /// bracket (NaN unless converged)
     pub v_crit: Sci,
-    /// final bracket, no rebound [m/s] (NaN for a map's failed point)
+    /// the final bracket's lower end, no rebound there [m/s] (NaN for a map's failed point)
     pub v_lo: Sci,
-    /// final bracket, rebound [m/s] (NaN for a map's failed point)
+    /// the final bracket's upper end, a rebound there [m/s] (NaN for a map's failed point)
     pub v_hi: Sci,
-    /// impacts simulated (0 for a map's failed point)
+    /// impacts simulated: 32 for the scan of the bracket, then one per bisection
+    /// (0 for a map's failed point)
     pub iterations: usize,
-    /// why the search stopped (`converged`), or `failed: ` and why a map's point failed
+    /// why the search stopped (`converged`, or why not), or `failed: ` and why a map's point failed
     pub termination: String,
 }
 
@@ -48,7 +50,7 @@ impl ThresholdColumns {
 /// The surface a row is of (the first column of threshold rows).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct SurfaceColumn {
-    /// surface name
+    /// surface name (a row of the surfaces CSV)
     pub surface: String,
 }
 
@@ -68,7 +70,8 @@ pub fn threshold_row(surface: &str, t: &Threshold) -> ThresholdRow {
 /// The exact engine's threshold beside the ODE's (the main job).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ExactThresholdColumn {
-    /// the exact solution's threshold [m/s]; empty with damping
+    /// the same search on the exact energy solution [m/s]; empty for a scene with
+    /// rate-dependent terms (damping, viscoelastic summits), which has none
     pub v_crit_exact: Option<Sci>,
 }
 

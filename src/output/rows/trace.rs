@@ -12,20 +12,26 @@ pub struct TraceRow {
     t: f64,
     /// mean separation \[m\]
     d: f64,
-    /// d / sigma
+    /// the same in units of sigma \[sigma\]
     h: f64,
     /// velocity [m/s] (positive away from the disk)
     v: f64,
     /// interface force on the acting branch \[N\] (positive repulsive)
     force: f64,
-    /// load or unload
+    /// the acting branch: `load` (approaching) or `unload` (separating)
     branch: String,
     /// kinetic energy \[J\]
     kinetic_energy: f64,
-    /// mechanical energy lost so far (pull-off, damping, viscous) \[J\]; NaN with
-    /// elastic-plastic asperities (their force has no potential over a run)
+    /// mechanical energy lost so far (pull-off, damping, viscous) \[J\]:
+    /// E_mech(0) - E_mech(t) with E_mech = KE + E_load(h) + p h. It can exceed the
+    /// impact energy: a slider that sticks has also fallen into the adhesive well
+    /// (E_load < 0 near contact), and the energy the attraction gave it counts as
+    /// lost once the pull-off keeps it from climbing out. NaN with elastic-plastic
+    /// asperities, whose force has no one potential over a run (the first bounce's
+    /// losses are the `plastic_work` column)
     energy_lost: f64,
-    /// step, start, reversal, edge, rebound, stuck, captured
+    /// `step`, `start`, `reversal`, `edge` (the sphere's contact edge h = 0, or
+    /// h = -d_r after yield), `rebound`, `stuck` or `captured`
     kind: String,
 }
 
