@@ -72,6 +72,10 @@
 //! ```
 //! (A module's unit tests, `tests.rs` or `mod tests`, may use all of it.)
 //!
+//! A library user needs only the root: `use gwimpact::{Scene, SceneOptions,
+//! SceneSpec, builtin_surfaces, impact, exact, sweep, threshold}`. A new asperity law is one module behind [`Law`] and one arm in
+//! [`model::force::law_of`] (see `tests/toy_law.rs`, a law added from outside).
+//!
 //! One impact of the default scene on the smooth HDI, checked against the exact
 //! energy solution, and its sticking threshold:
 //!
@@ -85,6 +89,78 @@
 //! let t = threshold(&scene, 1e-3, 1.0, 1e-6, Engine::Exact).unwrap();
 //! assert!((t.v_crit - 0.0339417).abs() < 1e-7);
 //! ```
+//!
+//! # The repository around the crate
+//!
+//! ```text
+//! cases/      surfaces.csv (Table 1, built in), scenes.csv (the main job's scenes, built in;
+//!             add a row to add a scene), extreme.csv, rough.csv (a 5 nm rms surface for
+//!             the elastic-plastic laws)
+//! tests/      cli_<command>.rs: the bad-input suite and outputs of each subcommand, on the
+//!             harness in tests/common/; one file per library subject; docs.rs and columns.rs
+//!             keep the README and docs/ in step with the code
+//!   data/     the mpmath references and the scripts that make them; ode_solvers_golden.txt
+//!             (what the crates.io ode_solvers gives, for tests/vendored_ode_solvers.rs)
+//!   golden/   the golden outputs (tests/golden/README.md says where each came from)
+//! benches/    criterion benchmarks and the SciPy peer script
+//! docs/       the model (MODEL.md), the user pages (commands, columns, results, laws, maps,
+//!             performance, python, validation) and the figures
+//! examples/   Python examples; universal_nodes.rs (makes model/gw/generated/universal.rs)
+//! python/     the Python package (PyO3) over this library
+//! vendor/     ode_solvers 0.6.2 under its own licence, with a speed patch (vendor/README.md)
+//! ```
+//!
+//! # How it works
+//!
+//! The numerical methods, in brief (docs/MODEL.md has every equation):
+//!
+//! - **Force law** (`src/model/force/`, `src/model/gw/`, `src/numerics/chebyshev.rs`):
+//!   the GW integrals I_n and the adhesion convolutions G and Psi by graded
+//!   Gauss-Legendre quadrature (proven against 40-digit mpmath values to 1e-12,
+//!   `tests/gw_integrals.rs`; measured worst case 5.4e-14), tabulated per surface on
+//!   \[-40, 40\] as piecewise Chebyshev interpolants (width 0.5, degree 13; each piece
+//!   built on first use) and deep in contact on \[-1000, -40\] (width 8, interpolating
+//!   the series), with closed asymptotic series beyond, so any h is covered. Table error
+//!   against quadrature: below 1e-10 of max(|f|, adhesion scale) everywhere
+//!   (`tests/force_table.rs`; measured ~4e-15).
+//! - **Strokes and events** (`src/dynamics/strokes.rs`, `events.rs`, `integrator.rs`):
+//!   each stroke on one branch is one ode_solvers run in dimensionless time; `solout`
+//!   stops on the step where v changes sign (or h reaches h0); a quintic Hermite through
+//!   (h, v, a) brackets the event, Newton with short re-integrations polishes it; the
+//!   stick rule picks the next branch. Every accepted step is checked against the energy
+//!   (the exact work integral of the force table; with damping the state also carries the
+//!   damper's work): a step whose energy error exceeds 10 times what its tolerances allow
+//!   is redone at a third of its size. This catches the rare step that Dop853's error
+//!   estimate accepts far too long (its 5th-order part nearly cancels), which on the
+//!   outward stroke from deep contact had put e off by up to 4 times the accuracy asked.
+//! - **Exact solution** (`src/dynamics/exact/`, potentials in
+//!   `src/model/force/potential.rs`): the kinetic energy as a function of h on each
+//!   branch, from the energy tables; table pieces are passed or decided by bounds from
+//!   their coefficients and roots refined by Newton (marching and bisection past |h| = 40
+//!   and for the sphere); no time stepping. It agrees with the ODE on outcome, reversal
+//!   count, e and h_min (`tests/simulate.rs`, `tests/threshold.rs`, `tests/extreme.rs`).
+//! - **Sphere contact**: steps are cut where the sphere touches (h = 0), where its force
+//!   has a kink (Hertz) and a jump (pull-off), and it has its own force scale K sqrt(R)
+//!   sigma^1.5, so tolerances mean the same as for the GW ensemble.
+//! - **Damping**: an overdamped slider creeps towards the edge of the stick region with v
+//!   -> 0 and no sign change; below 1e-9 of the speed and force scales it is at rest and
+//!   the stick rule (with the damper holding the residual force) decides. A time limit
+//!   reached before the slider has touched the disk is an input error (`max-time` too
+//!   short), not a capture.
+//! - **Stiffness**: ode_solvers' stiffness test is switched off deliberately (`n_stiff =
+//!   u32::MAX`). This is a one-degree-of-freedom oscillator: its fastest scale, the
+//!   contact period, must be resolved for accuracy anyway, so the stability-limited step
+//!   is the accuracy-limited step. Runaway work is bounded by a step limit per stroke (an
+//!   error), the reversal limit and the time limit (both reported as `captured`).
+//! - **Validity** (`src/model/validity.rs`): the CEB yield interference (99.4 sigma for
+//!   the smooth HDI) and the fraction of contacting summits past it at h_min are in every
+//!   row; a warning goes to stderr when at least one summit yields.
+//! - **Extreme scenes** (`cases/extreme.csv`, `tests/extreme.rs`): 1e-5 to 10 m/s (past
+//!   yield), a 1 ug slider on 1 mm^2 (stiff), gamma = 0, 10x gamma, start gaps from 0.8
+//!   nm to 1 um, sigma from 0.05 to 5 nm, R from 0.5 to 100 um, eps 0.2 to 0.6 nm, sphere
+//!   contact, heavy damping, a preload, a reversal limit and a start gap inside contact
+//!   (a clear error).
+//!
 
 #![warn(missing_docs)]
 

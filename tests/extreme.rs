@@ -5,7 +5,7 @@
 //! output finite, 0 <= e <= 1, no energy created, and ODE = exact where the
 //! exact solution applies.
 //!
-//! Tolerances: the README promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9) at
+//! Tolerances: `--accuracy` promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9) at
 //! the default settings, for any scene the program accepts; these scenes hold
 //! e to it against the exact solution and against e_energy, and h_min to it
 //! relative to max(|h_min|, 1) (the largest |e - e_energy| is printed by

@@ -1,6 +1,6 @@
 //! The force and energy tables against direct quadrature of their definitions.
 //!
-//! The README promises <= 1e-10 relative to the peak force magnitude over the
+//! The crate docs (How it works) promise <= 1e-10 relative to the peak force magnitude over the
 //! whole range. This test is stricter: at every h the error must be <= [`TOL`]
 //! times the larger of |f(h)| and the adhesion force scale (8/3) pi A0 B0 (the
 //! size of the attractive part), so the deep-contact region (|f| up to 5e-2)

@@ -6,8 +6,8 @@
 //! written as the shortest decimal that reads back to the same f64, so equal
 //! bytes are equal bits). `tests/golden/README.md` states where each file came
 //! from: the command, the commit, and the independent check it passed when it
-//! was made (`tests/golden/check.py`). The README's quoted numbers are tied to
-//! these files by `tests/readme.rs`.
+//! was made (`tests/golden/check.py`). The numbers the README and docs/results.md
+//! quote are tied to these files by `tests/docs.rs`.
 //!
 //! A change meant to move numbers regenerates the files in the same commit and
 //! says why and by how much:
@@ -59,7 +59,7 @@ pub const CASES: &[(&str, &[&str])] = &[
             "csv",
         ],
     ),
-    // v_c against the start gap (README: 3 nm, 6.5 nm, 20 nm, 1 um)
+    // v_c against the start gap (docs/results.md: 3 nm, 6.5 nm, 20 nm, 1 um)
     (
         "threshold_gap_3nm",
         &[
@@ -147,7 +147,7 @@ pub const CASES: &[(&str, &[&str])] = &[
             "--log",
         ],
     ),
-    // e_paper at h = 0 and h = -1 (README), and the works around them
+    // e_paper at h = 0 and h = -1 (docs/results.md), and the works around them
     (
         "curves",
         &[

@@ -6,7 +6,7 @@ use gwimpact::model::gw::{INV_SQRT_2PI, big_g, i_n, i0_closed, phi, psi};
 use gwimpact::model::quasi_static::{gam_moment, gap_moment};
 use gwimpact::model::summit::Adhesion;
 
-/// Relative tolerance for h in [-50, 50]: the README promises 1e-12; the
+/// Relative tolerance for h in [-50, 50]: the crate docs (How it works) promise 1e-12; the
 /// quadrature reaches 5.4e-14 (worst over the references), held to 4x that.
 const REL: f64 = 2e-13;
 /// Below this a reference is taken as vanishing (f64 loses relative precision

@@ -2,7 +2,7 @@
 //! Thornton's closed-form COR, the energy balance of the first bounce, the
 //! elastic limit (Y very large) and the monotone trends.
 //!
-//! Tolerances: the README promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9)
+//! Tolerances: `--accuracy` promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9)
 //! at the default settings, and e is held to it against Thornton's closed form
 //! (measured 1.9e-11) and the exact solution (measured 2.1e-10), h_min to it
 //! relative to 1 + |h_min|; the energy balance to 1e-9 of the impact energy

@@ -4,8 +4,8 @@
 //!     `gwimpact::impact`: no panic, no error, every output finite,
 //!     0 <= e <= 1 + 1e-9, 0 <= e_energy <= 1, outcome consistent with e, and
 //!     no energy created: the ODE agrees with the exact energy solution in
-//!     outcome and reversal count, and in e to the default accuracy the README
-//!     promises (DEFAULT_ACCURACY, 1e-9; measured over 2000 such scenes: at
+//!     outcome and reversal count, and in e to the accuracy `--accuracy` promises
+//!     by default (DEFAULT_ACCURACY, 1e-9; measured over 2000 such scenes: at
 //!     most 2.6e-10, median 2.4e-13).
 //! (b) Random bytes and mutated CSV text through both CSV loaders: `Ok` or a
 //!     one-line `Err`, never a panic; what is accepted is what the text says
@@ -93,7 +93,7 @@ proptest! {
         }
 
         // e is V_out / V_in of an energy-conserving (or -losing) stroke pair: at
-        // most 1, up to the accuracy the README promises (a rebound with no
+        // most 1, up to the accuracy `--accuracy` promises (a rebound with no
         // loss, gamma = 0, ends at e = 1 to within it).
         prop_assert!(r.e >= 0.0 && r.e <= 1.0 + DEFAULT_ACCURACY, "e = {}", r.e);
         prop_assert!(r.e_energy >= 0.0 && r.e_energy <= 1.0, "e_energy = {}", r.e_energy);

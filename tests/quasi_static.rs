@@ -2,7 +2,7 @@
 //! independent reference values, limits, and the paper's qualitative claims
 //! checked on the reproduced curves (h in [-3, 3], 121 points, as `curves`).
 //! Where the reproduction disagrees with the paper's text the test asserts
-//! what the curves show, and the README says so.
+//! what the curves show, and docs/results.md says so.
 
 use gwimpact::builtin_surfaces;
 use gwimpact::model::Groups;

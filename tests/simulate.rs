@@ -1,7 +1,7 @@
 //! The impact simulator against the exact energy solution, the energy-ratio COR
 //! and the closed-form limits of MODEL.md section 7.
 //!
-//! Tolerances: the README promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9) at
+//! Tolerances: `--accuracy` promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9) at
 //! the default settings, and the tests hold e to it, against the exact solution
 //! and against e_energy (which differs from e_exact only by the effect of the
 //! ODE's own h_min, measured below 1e-10); h_min and h_final are held to the

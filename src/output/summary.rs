@@ -190,7 +190,7 @@ fn claims(s: &mut String, report: &JobReport) {
     );
 }
 
-/// The claims as a markdown table; the README's table is this text (a test
+/// The claims as a markdown table; docs/results.md's table is this text (a test
 /// checks it against the built-in surfaces' curves).
 pub fn claims_table(claims: &[Claim]) -> String {
     let mut s = String::from("| claim | holds | what the curves show |\n|---|---|---|\n");
@@ -253,8 +253,8 @@ fn trend(map: &MapValues, along_x: bool) -> String {
 
 /// The trends of a map, from its computed values: "v_c rises with gamma like
 /// gamma^p at ..., and falls with sigma like ...", with the range of the
-/// values and how many points have one. The README quotes it for the main
-/// job's map (tests/readme.rs checks it).
+/// values and how many points have one. docs/results.md quotes it for the
+/// main job's map (tests/docs.rs checks it).
 pub fn map_trends(map: &MapValues) -> String {
     let what = match map.quantity {
         Quantity::VCrit => "v_c",
@@ -355,8 +355,8 @@ pub fn viscoelastic_table(c: &crate::studies::viscoelastic_comparison::Compariso
     s
 }
 
-/// The quoted impacts of the comparison as a markdown table (the README's is
-/// this text; tests/readme.rs checks it).
+/// The quoted impacts of the comparison as a markdown table (docs/laws.md's is
+/// this text; tests/docs.rs checks it).
 pub fn quoted_table(c: &crate::studies::plastic_comparison::Comparison) -> String {
     let mut s = String::new();
     let _ = writeln!(
