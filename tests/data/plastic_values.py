@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reference values of the elastic-plastic asperity laws (MODEL.md section 10)
+"""Reference values of the elastic-plastic asperity laws (MODEL.md section 11)
 at d_c = d_y = 2 sigma, in mpmath at 30 digits: the
 values src/model/plastic.rs tests against, printed as the
 nearest f64 (shortest round trip). Run: python3 tests/data/plastic_values.py

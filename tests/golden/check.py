@@ -18,7 +18,7 @@ no code with gwimpact (see tests/golden/README.md for what each file passed):
   Python table (the energy solution does not apply with damping);
 - the paper's quasi-static works of MODEL.md section 6 by mpmath quadrature;
 - the single sphere's potentials in closed form (mpmath), and Thornton's closed
-  form for his elastic-perfectly plastic sphere (MODEL.md section 10).
+  form for his elastic-perfectly plastic sphere (MODEL.md section 11).
 
 Each check prints its worst difference and the tolerance it is held to; the
 script exits 1 if any check fails.

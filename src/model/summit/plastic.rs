@@ -1,4 +1,4 @@
-//! Elastic-plastic asperities (docs/MODEL.md section 10): the force of one
+//! Elastic-plastic asperities (docs/MODEL.md section 11): the force of one
 //! asperity against its interference, with the history of the deepest
 //! interference reached, for the Kogut-Etsion law (2002, its fits rescaled to
 //! be continuous) and Thornton's elastic-perfectly plastic sphere (1997).
@@ -28,7 +28,7 @@
 //! onset (KE: d_r / d_c = w - w^0.857 on its first branch). Kogut and Etsion's
 //! published prefactors (1.03, 0.93; 1.40, 0.94; past w = 110 P = H A) jump at
 //! w = 1, 6 and 110, and the jump at w = 1 makes a summit return more work
-//! than it stored: they are not offered (docs/MODEL.md section 10 keeps the
+//! than it stored: they are not offered (docs/MODEL.md section 11 keeps the
 //! arithmetic).
 //!
 //! References: Kogut & Etsion, J. Appl. Mech. 69 (2002) 657; Thornton, J.
@@ -327,7 +327,7 @@ pub(crate) mod tests {
         }
     }
 
-    /// The consistency every law must meet (docs/MODEL.md section 10): for
+    /// The consistency every law must meet (docs/MODEL.md section 11): for
     /// every deepest interference from the onset to 1000 onsets, a summit
     /// returns at most the work it stored, and the dissipated fraction goes to
     /// 0 continuously as w_m -> 1+ (MODEL.md: 2.2e-5 for KE at w_m = 1.0001).
@@ -453,7 +453,7 @@ pub(crate) mod tests {
     }
 
     /// The laws' numbers against reference values from the formulas of
-    /// docs/MODEL.md section 10 evaluated in mpmath at 30 digits
+    /// docs/MODEL.md section 11 evaluated in mpmath at 30 digits
     /// (tests/data/plastic_values.py, d_c = d_y = 2), so that a
     /// wrong coefficient shows; held to 1e-13 relative (the f64 evaluation of
     /// the powers differs from them by at most 4e-15).

@@ -1,5 +1,5 @@
 //! The GW ensemble's elastic-plastic correction C(h; h_m) from its definition
-//! (docs/MODEL.md section 10): a quadrature over the heights of the summits
+//! (docs/MODEL.md section 11): a quadrature over the heights of the summits
 //! that have yielded. The table (`table.rs`, beside this file) tabulates
 //! it; this module gives its node values and the direct evaluation where the
 //! table does not reach.

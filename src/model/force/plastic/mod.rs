@@ -1,6 +1,6 @@
 //! The force law with elastic-plastic asperities ([`crate::model::summit::plastic`]):
 //! the force also depends on the deepest approach so far, h_m (docs/MODEL.md
-//! section 10).
+//! section 11).
 //!
 //! One asperity of height s (GW) or the sphere (s = 0) at mean separation h,
 //! after the deepest separation h_m' = min(h_m, h) (h_m' = h: the virgin curve):
