@@ -44,7 +44,7 @@ pub struct ImpactRow {
     pub n_steps: u64,
     /// rejected steps
     pub n_rejected: u64,
-    /// rebound speed at the start gap [m/s]
+    /// rebound speed at the start gap [m/s] (0 unless rebound)
     pub v_out: f64,
     /// fraction of the contacting summits past the CEB yield interference at h_min \[1\] (sphere: 0 or 1)
     pub yield_fraction: f64,
