@@ -406,3 +406,54 @@ fn every_column_of_every_output_file_is_a_documented_field() {
         }
     }
 }
+
+/// Row structs that derive `Serialize` but are not written as rows of their
+/// own, with the reason.
+const NOT_ROWS: &[(&str, &str)] = &[(
+    "Check",
+    "a check's result; validation.csv writes it as ValidationRow",
+)];
+
+/// The `pub struct`s under `dir` that derive `Serialize`.
+fn serialized_structs(dir: &Path, out: &mut Vec<String>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            serialized_structs(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            let src = std::fs::read_to_string(&path).unwrap();
+            let mut derives = false;
+            for line in src.lines().map(str::trim) {
+                if line.starts_with("#[derive(") {
+                    derives = line.contains("Serialize");
+                } else if let Some(rest) = line.strip_prefix("pub struct ") {
+                    if derives {
+                        let name = rest.split(|c: char| !c.is_alphanumeric() && c != '_');
+                        out.push(name.take(1).collect());
+                    }
+                    derives = false;
+                } else if !line.starts_with("#[") && !line.starts_with("///") {
+                    derives = false;
+                }
+            }
+        }
+    }
+}
+
+/// A new row type (a new command's CSV, say) fails here until it is a
+/// group of the dictionary, and its files are in OUTPUTS.
+#[test]
+fn every_serialized_row_struct_is_in_the_dictionary() {
+    let mut structs = Vec::new();
+    serialized_structs(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("src"),
+        &mut structs,
+    );
+    assert!(structs.iter().any(|s| s == "ImpactRow"), "{structs:?}");
+    for name in structs {
+        assert!(
+            GROUPS.iter().any(|g| g.name == name) || NOT_ROWS.iter().any(|(n, _)| *n == name),
+            "`{name}` derives Serialize but is not in the column dictionary (GROUPS in tests/columns.rs)"
+        );
+    }
+}
