@@ -602,3 +602,155 @@ fn ctrl_c_keeps_the_rows_written_and_resume_completes_the_map() {
         resumed
     );
 }
+
+/// A map over two scene parameters (mass, start_gap): each is an axis column
+/// and a scene column, so its file once held each twice.
+const SCENE_AXES: [&str; 12] = [
+    "map",
+    "--surface",
+    "smooth",
+    "--x",
+    "mass=1e-6:2e-6:2",
+    "--y",
+    "start_gap=5e-9:7e-9:3",
+    "--quantity",
+    "e",
+    "--velocity",
+    "0.1",
+    "--engine",
+];
+
+/// The map over [`SCENE_AXES`] (exact engine) to `out` in `dir`, with `extra` flags.
+fn scene_axes_map(dir: &Path, out: &str, extra: &[&str], code: i32) -> Run {
+    let mut args = s(&SCENE_AXES);
+    args.extend(s(&["exact", "--out", out]));
+    args.extend(s(extra));
+    run_ok(dir, &args, code)
+}
+
+/// The files `map` wrote with the same arguments before the header held each
+/// column once (gwimpact at 64a8693): the whole map and its two shards.
+fn old_file(name: &str) -> Vec<u8> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/map_v0")
+        .join(name);
+    std::fs::read(path).unwrap()
+}
+
+#[test]
+fn a_map_over_scene_parameters_names_each_column_once() {
+    let dir = tempfile::tempdir().unwrap();
+    scene_axes_map(dir.path(), "new.csv", &[], 0);
+    let text = std::fs::read_to_string(dir.path().join("new.csv")).unwrap();
+    let header = text.lines().find(|l| !l.starts_with('#')).unwrap();
+    let names: Vec<&str> = header.split(',').collect();
+    assert_eq!(names[..2], ["mass", "start_gap"]);
+    let mut unique = names.clone();
+    unique.sort_unstable();
+    unique.dedup();
+    assert_eq!(unique.len(), names.len(), "{header}");
+    // the rest of the scene columns are kept
+    for c in [
+        "scene", "contact", "asperity", "area", "damping", "max_time", "rtol",
+    ] {
+        assert!(names.contains(&c), "{c} missing from {header}");
+    }
+    // the same numbers as the old file: its rows but the repeated cells
+    let old = String::from_utf8(old_file("whole.csv")).unwrap();
+    let old_header: Vec<&str> = old.lines().nth(4).unwrap().split(',').collect();
+    let repeated: Vec<usize> = (2..old_header.len())
+        .filter(|&k| old_header[k] == "mass" || old_header[k] == "start_gap")
+        .collect();
+    assert_eq!(repeated.len(), 2, "{old_header:?}");
+    for (new_row, old_row) in text.lines().skip(5).zip(old.lines().skip(5)) {
+        let kept: Vec<&str> = old_row
+            .split(',')
+            .enumerate()
+            .filter(|(k, _)| !repeated.contains(k))
+            .map(|(_, c)| c)
+            .collect();
+        assert_eq!(new_row, kept.join(","));
+    }
+    assert_eq!(text.lines().count(), old.lines().count());
+}
+
+#[test]
+fn old_map_files_with_a_repeated_axis_column_resume_and_merge_into_todays_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    scene_axes_map(d, "new.csv", &[], 0);
+    let new = std::fs::read(d.join("new.csv")).unwrap();
+    // an old map cut after its second row: rewritten, then continued
+    let old = old_file("whole.csv");
+    let cut = old
+        .iter()
+        .enumerate()
+        .filter(|(_, b)| **b == b'\n')
+        .nth(6)
+        .unwrap()
+        .0;
+    std::fs::write(d.join("old.csv"), &old[..=cut]).unwrap();
+    let r = scene_axes_map(d, "old.csv", &["--resume"], 0);
+    assert!(
+        r.stderr.contains("old.csv: written by an earlier gwimpact, with the axis columns 'mass' and 'start_gap' repeated")
+            && r.stderr.contains("map: 4 points"),
+        "{}",
+        r.stderr
+    );
+    assert_eq!(std::fs::read(d.join("old.csv")).unwrap(), new);
+    // a complete old map: rewritten, nothing computed
+    std::fs::write(d.join("old.csv"), &old).unwrap();
+    let r = scene_axes_map(d, "old.csv", &["--resume"], 0);
+    assert!(r.stderr.contains("map: 0 points"), "{}", r.stderr);
+    assert_eq!(std::fs::read(d.join("old.csv")).unwrap(), new);
+    // old shards, alone or with a new one
+    std::fs::write(d.join("s0.csv"), old_file("shard_0_of_2.csv")).unwrap();
+    std::fs::write(d.join("s1.csv"), old_file("shard_1_of_2.csv")).unwrap();
+    scene_axes_map(d, "s1_new.csv", &["--shard", "1/2"], 0);
+    for (pair, notes) in [(["s0.csv", "s1.csv"], 2), (["s0.csv", "s1_new.csv"], 1)] {
+        let r = run_ok(
+            d,
+            &s(&["merge", pair[0], pair[1], "--out", "merged.csv"]),
+            0,
+        );
+        assert_eq!(
+            r.stderr.matches("merged with each column once").count(),
+            notes,
+            "{}",
+            r.stderr
+        );
+        assert_eq!(
+            std::fs::read(d.join("merged.csv")).unwrap(),
+            new,
+            "{pair:?}"
+        );
+    }
+}
+
+#[test]
+fn an_old_map_file_whose_repeated_column_disagrees_with_its_axis_is_refused() {
+    let old = String::from_utf8(old_file("whole.csv")).unwrap();
+    // row 2 (line 7): the repeated mass cell says 3e-6 where the axis says 2e-6
+    let mut lines: Vec<String> = old.lines().map(String::from).collect();
+    let mut cells: Vec<&str> = lines[6].split(',').collect();
+    assert_eq!((cells[0], cells[13]), ("2e-6", "2e-6"));
+    cells[13] = "3e-6";
+    lines[6] = cells.join(",");
+    let edited = lines.join("\n") + "\n";
+    let mut resume = s(&SCENE_AXES);
+    resume.extend(s(&["exact", "--out", "old.csv", "--resume"]));
+    let merge = s(&["merge", "old.csv", "--out", "merged.csv"]);
+    let expect = ["old.csv:7: its column 14 repeats axis mass but holds 3e-6, not 2e-6"];
+    check_all(vec![
+        Case {
+            args: resume,
+            ..bad(&[], &expect)
+        }
+        .file("old.csv", &edited),
+        Case {
+            args: merge,
+            ..bad(&[], &expect)
+        }
+        .file("old.csv", &edited),
+    ]);
+}

@@ -173,13 +173,21 @@ fn start(
     }
     let file = MapFile::parse(&path.display().to_string(), text)?;
     let todo = file.missing(head, shard, header)?;
+    let mut keep = text.len() as u64;
+    if !file.repeated.is_empty() {
+        // a file of an earlier version: rewritten as this one writes it, then continued
+        let bytes = file.bytes();
+        write_atomic(path, &bytes)?;
+        keep = bytes.len() as u64;
+        note_repeated(&file, "rewritten");
+    }
     let last = file.rows.iter().map(|r| r.index).max();
     Ok(Start {
         sort: !file.in_order() || todo.first().zip(last).is_some_and(|(t, l)| *t < l),
         failed: file.rows.iter().filter(|r| r.failed).count(),
         grid: file.values(),
         todo,
-        keep: Some(text.len() as u64),
+        keep: Some(keep),
     })
 }
 
@@ -278,6 +286,18 @@ pub fn run(a: MapArgs) -> Result<()> {
     failures("map", s.failed + failed_now, s.grid.values.len(), shard)
 }
 
+/// Says on stderr that map file `f` of an earlier version (an axis column
+/// repeated) was read and `done` (rewritten, merged) with each column once.
+fn note_repeated(f: &MapFile, done: &str) {
+    let names: Vec<String> = f.repeated.iter().map(|n| format!("'{n}'")).collect();
+    let s = if names.len() > 1 { "s" } else { "" };
+    eprintln!(
+        "{}: written by an earlier gwimpact, with the axis column{s} {} repeated among the scene columns: {done} with each column once (every value kept)",
+        f.file,
+        names.join(" and ")
+    );
+}
+
 /// Reports a failed point on stderr (the first few only; all are in the file).
 fn note_failure(progress: &Progress, spec: &MapSpec, p: &MapPoint, why: &str, count: usize) {
     const SHOWN: usize = 5;
@@ -322,6 +342,9 @@ pub fn run_merge(a: MergeArgs) -> Result<()> {
         .map(|p| MapFile::parse(&p.display().to_string(), &read_text(p)?))
         .collect::<Result<Vec<_>>>()?;
     let merged = merge(&files)?;
+    for f in files.iter().filter(|f| !f.repeated.is_empty()) {
+        note_repeated(f, "merged");
+    }
     write_atomic(&a.out, &merged.bytes())?;
     if let Some(p) = &a.plot {
         write_atomic(p, map_figure(&merged.values())?.as_bytes())?;

@@ -67,8 +67,64 @@ impl Serialize for MapQuantityRow {
     }
 }
 
-/// One row of a map: the two parameters, the quantity, the point's scene.
-pub type MapRow = (MapAxes, MapQuantityRow, SceneColumns, SolverColumns);
+/// The scene columns of a map row without those an axis already holds: a
+/// map over `mass` has one `mass` column, the first (earlier versions
+/// repeated it among the scene columns; `MapFile::parse` reads such files).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapScene {
+    /// the point's scene
+    pub columns: SceneColumns,
+    /// the two axes' column names (scene columns named so are left out)
+    pub axes: [&'static str; 2],
+}
+
+impl Serialize for MapScene {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        // every field named: a field added to SceneColumns fails to compile here
+        let SceneColumns {
+            scene,
+            contact,
+            asperity,
+            adhesion,
+            mass,
+            area,
+            start_gap,
+            damping,
+            preload,
+            viscoelastic,
+            max_time,
+            max_reversals,
+        } = &self.columns;
+        let mut st = s.serialize_struct("MapScene", 12)?;
+        macro_rules! fields {
+            ($($f:ident),*) => {$(
+                if !self.axes.contains(&stringify!($f)) {
+                    st.serialize_field(stringify!($f), $f)?;
+                }
+            )*};
+        }
+        fields!(
+            scene,
+            contact,
+            asperity,
+            adhesion,
+            mass,
+            area,
+            start_gap,
+            damping,
+            preload,
+            viscoelastic,
+            max_time,
+            max_reversals
+        );
+        st.end()
+    }
+}
+
+/// One row of a map: the two parameters, the quantity, the point's scene
+/// (each column once).
+pub type MapRow = (MapAxes, MapQuantityRow, MapScene, SolverColumns);
 
 /// The row of point `p` of map `spec`. The scene columns are the point's
 /// (with the axes' values); `max_time` is NaN where the point's scene is invalid.
@@ -104,7 +160,10 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
             error: why.clone(),
         }),
     };
-    let scene = SceneColumns::of("", &p.spec, p.max_time.unwrap_or(f64::NAN));
+    let scene = MapScene {
+        columns: SceneColumns::of("", &p.spec, p.max_time.unwrap_or(f64::NAN)),
+        axes: [axes.x_name, axes.y_name],
+    };
     let solver = SolverColumns::of(&p.spec.solver);
     (axes, quantity, scene, solver)
 }

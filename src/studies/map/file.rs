@@ -109,6 +109,11 @@ pub struct MapFile {
     pub grid: MapValues,
     /// the rows, in file order
     pub rows: Vec<MapRecord>,
+    /// the axis columns the file repeated among its scene columns, as files
+    /// of earlier versions do (e.g. `mass` twice): left out of `header` and
+    /// the rows' text, which read as this version writes them. Empty for a
+    /// file of this version.
+    pub repeated: Vec<String>,
 }
 
 /// `text` up to the end of its last complete line (what a map cut off while
@@ -153,8 +158,7 @@ impl MapFile {
         }
         let header_line = 1 + text[..body_start].matches('\n').count() as u64;
         let body = &text[body_start..];
-        let header = body.lines().next().unwrap_or("").to_string();
-        let rows = Self::parse_rows(file, body, header_line, &grid)?;
+        let (header, rows, repeated) = Self::parse_rows(file, body, header_line, &grid)?;
         Ok(MapFile {
             file: file.to_string(),
             head,
@@ -163,6 +167,7 @@ impl MapFile {
             header_line,
             grid,
             rows,
+            repeated,
         })
     }
 
@@ -236,13 +241,16 @@ impl MapFile {
         })
     }
 
-    /// The rows of the CSV `body` (header first), each placed on the grid.
+    /// The header, the rows of the CSV `body` (header first), each placed on
+    /// the grid, and the axis columns it repeats (see [`MapFile::repeated`]).
+    /// A repeated column's cells must hold the axis's value; the header and
+    /// the rows' text come back without it.
     fn parse_rows(
         file: &str,
         body: &str,
         header_line: u64,
         map: &MapValues,
-    ) -> Result<Vec<MapRecord>> {
+    ) -> Result<(String, Vec<MapRecord>, Vec<String>)> {
         let err = |line: u64, m: String| file_error(file, line, m);
         let mut reader = csv::ReaderBuilder::new().from_reader(body.as_bytes());
         let header = reader
@@ -264,6 +272,15 @@ impl MapFile {
                 ),
             ));
         }
+        // (column, axis column it repeats): an axis name past the axes
+        let repeats: Vec<(usize, usize)> = (2..header.len())
+            .filter_map(|k| match &header[k] {
+                h if h == x_name => Some((k, 0)),
+                h if h == y_name => Some((k, 1)),
+                _ => None,
+            })
+            .collect();
+        let dropped: Vec<usize> = repeats.iter().map(|&(k, _)| k).collect();
         let (value_col, fail_col) = match map.quantity {
             Quantity::VCrit => (column("v_crit")?, column("termination")?),
             Quantity::E => (column("e")?, column("error")?),
@@ -290,6 +307,20 @@ impl MapFile {
                     one_line(record.get(1).unwrap_or(""))
                 ))
             })?;
+            for &(k, axis) in &repeats {
+                if number(k).is_none() || number(k) != number(axis) {
+                    return Err(err(
+                        line,
+                        format!(
+                            "its column {} repeats axis {} but holds {}, not {}",
+                            k + 1,
+                            &header[k],
+                            one_line(record.get(k).unwrap_or("")),
+                            one_line(&record[axis])
+                        ),
+                    ));
+                }
+            }
             let failed = match map.quantity {
                 Quantity::VCrit => &record[fail_col] != "converged",
                 Quantity::E => !record[fail_col].is_empty(),
@@ -305,15 +336,25 @@ impl MapFile {
                 index,
                 value,
                 failed,
-                text: String::new(),
+                text: if dropped.is_empty() {
+                    String::new() // the file's own bytes, cut out below
+                } else {
+                    csv_line(&record, &dropped).map_err(|e| err(line, e))?
+                },
             });
+        }
+        if !dropped.is_empty() {
+            let repeated = dropped.iter().map(|&k| header[k].to_string()).collect();
+            let header = csv_line(&header, &dropped).map_err(|e| err(header_line, e))?;
+            return Ok((header.trim_end().to_string(), rows, repeated));
         }
         starts.push(body.len());
         for (k, row) in rows.iter_mut().enumerate() {
             let text = body[starts[k]..starts[k + 1]].trim_end_matches(['\n', '\r']);
             row.text = format!("{text}\n");
         }
-        Ok(rows)
+        let header = body.lines().next().unwrap_or("").to_string();
+        Ok((header, rows, Vec::new()))
     }
 
     /// The file's values on its grid (NaN where failed or missing).
@@ -334,8 +375,19 @@ impl MapFile {
     pub fn sorted_bytes(&self) -> Vec<u8> {
         let mut rows: Vec<&MapRecord> = self.rows.iter().collect();
         rows.sort_by_key(|r| r.index);
+        self.bytes_of(&rows)
+    }
+
+    /// The file as this version writes it, rows in file order: the same bytes
+    /// but where the file repeated an axis column ([`MapFile::repeated`]).
+    pub fn bytes(&self) -> Vec<u8> {
+        self.bytes_of(&self.rows.iter().collect::<Vec<_>>())
+    }
+
+    /// Head, shard line, header and `rows`.
+    fn bytes_of(&self, rows: &[&MapRecord]) -> Vec<u8> {
         let shard = self.shard.map(|s| format!("# shard {s}"));
-        assemble(self.head.iter().chain(shard.iter()), &self.header, &rows)
+        assemble(self.head.iter().chain(shard.iter()), &self.header, rows)
     }
 
     /// The points of `shard` missing from this file, after checking that it is
@@ -443,6 +495,20 @@ pub(super) fn check_rows(
         first.insert(r.index, (file.to_string(), r.line));
     }
     Ok(())
+}
+
+/// The fields of `record` but those at `dropped`, as one CSV line (quoted
+/// as `map` writes its rows), with its newline.
+fn csv_line(record: &csv::StringRecord, dropped: &[usize]) -> std::result::Result<String, String> {
+    let kept = record
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !dropped.contains(k))
+        .map(|(_, f)| f);
+    let mut w = csv::WriterBuilder::new().from_writer(Vec::new());
+    w.write_record(kept).map_err(|e| e.to_string())?;
+    let bytes = w.into_inner().map_err(|e| e.to_string())?;
+    String::from_utf8(bytes).map_err(|e| e.to_string())
 }
 
 /// "file has X where this run has Y": the first token where `a` and `b` differ,
