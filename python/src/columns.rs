@@ -17,12 +17,20 @@
 //! format (`Sci`, `Plain`: every format round-trips, output/csv.rs), so they
 //! keep their exact value; names and outcomes are written with
 //! `serialize_str` and stay text whatever they look like.
+//!
+//! Memory: a column is stored by the type its cells have had so far (8 bytes
+//! a number, 1 a flag, 4 a text: an index into the column's distinct texts),
+//! and becomes a numpy array without a copy (numbers, flags) or an object
+//! array of one Python str per distinct text. A 10^6-row sweep holds ~300 MB
+//! (37 columns), not 32 bytes a cell plus a String per text cell. Only a
+//! column whose cells change type (no row struct has one) keeps every cell.
 
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict, PyString};
 use serde::Serialize;
 use serde::ser::{self, Impossible};
+use std::collections::HashMap;
 use std::fmt::Display;
 
 /// One cell.
@@ -39,7 +47,7 @@ pub enum Cell {
 #[derive(Debug, Default)]
 pub struct Columns {
     names: Vec<&'static str>,
-    cells: Vec<Vec<Cell>>,
+    columns: Vec<Column>,
     rows: usize,
 }
 
@@ -48,50 +56,45 @@ impl Columns {
     pub fn of<T: Serialize>(rows: &[T]) -> PyResult<Columns> {
         let mut c = Columns::default();
         for r in rows {
-            c.push(r)?;
+            c.push(r).map_err(NotARow::into_py)?;
         }
         Ok(c)
     }
 
-    /// Appends one row (a struct); a column it lacks gets `None`; a column it
-    /// names twice (with one value) is one column.
-    pub fn push<T: Serialize>(&mut self, row: &T) -> PyResult<()> {
-        let fields = row
-            .serialize(RowSerializer)
-            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.0))?;
-        for (name, cell) in fields {
-            let i = match self.names.iter().position(|n| *n == name) {
-                Some(i) => i,
-                None => {
-                    self.names.push(name);
-                    self.cells.push(vec![Cell::None; self.rows]);
-                    self.names.len() - 1
-                }
+    /// Appends one row (a struct, or a tuple of them); a column it lacks gets
+    /// `None`. A row naming a column twice is refused (a bug in a row struct).
+    pub fn push<T: Serialize>(&mut self, row: &T) -> Result<(), NotARow> {
+        let fields = row.serialize(RowSerializer)?;
+        for (k, (name, cell)) in fields.into_iter().enumerate() {
+            // rows of one struct name their columns in one order: try the k-th first
+            let i = match self.names.get(k) {
+                Some(n) if *n == name => k,
+                _ => match self.names.iter().position(|n| *n == name) {
+                    Some(i) => i,
+                    None => {
+                        self.names.push(name);
+                        self.columns.push(Column::default());
+                        self.names.len() - 1
+                    }
+                },
             };
-            // A column named twice in one row (a map's axis that is also a
-            // scene column, e.g. mass) holds one value: kept once.
-            match self.cells[i].get(self.rows) {
-                None => self.cells[i].push(cell),
-                Some(first) if *first == cell => {}
-                Some(_) => {
-                    return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-                        "column '{name}' appears twice in a row with different values"
-                    )));
-                }
+            let column = &mut self.columns[i];
+            if column.len > self.rows {
+                return Err(NotARow(format!("column '{name}' appears twice in a row")));
             }
+            column.pad(self.rows);
+            column.push(cell);
         }
         self.rows += 1;
-        for col in &mut self.cells {
-            col.resize(self.rows, Cell::None);
-        }
         Ok(())
     }
 
-    /// `{column: numpy array}`.
-    pub fn to_arrays<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    /// `{column: numpy array}`, each column's memory handed over (or freed) in turn.
+    pub fn into_arrays(self, py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
         let d = PyDict::new(py);
-        for (name, col) in self.names.iter().zip(&self.cells) {
-            d.set_item(name, array(py, col)?)?;
+        for (name, mut column) in self.names.into_iter().zip(self.columns) {
+            column.pad(self.rows);
+            d.set_item(name, column.into_array(py)?)?;
         }
         Ok(d)
     }
@@ -99,8 +102,9 @@ impl Columns {
     /// `{column: scalar}` of row `i`.
     pub fn to_row<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        for (name, col) in self.names.iter().zip(&self.cells) {
-            d.set_item(name, scalar(py, &col[i], kind(col))?)?;
+        for (name, column) in self.names.iter().zip(&self.columns) {
+            let k = column.kind(self.rows);
+            d.set_item(name, scalar(py, &column.cell(i), k)?)?;
         }
         Ok(d)
     }
@@ -115,7 +119,193 @@ enum Kind {
     Object,
 }
 
-fn kind(col: &[Cell]) -> Kind {
+/// One column: its first `len` cells, stored by their type.
+#[derive(Debug, Default)]
+struct Column {
+    store: Store,
+    /// the rows whose cell is None, in a typed store (which holds a placeholder there)
+    nones: Vec<usize>,
+    len: usize,
+}
+
+/// A column's values: one type of cell (and Nones), or any cells.
+#[derive(Debug, Default)]
+enum Store {
+    /// every cell None
+    #[default]
+    Unset,
+    Float(Vec<f64>),
+    Int(Vec<i64>),
+    Bool(Vec<bool>),
+    /// indices into the column's distinct texts ([`NO_TEXT`] for a None)
+    Text {
+        ids: Vec<usize>,
+        texts: Vec<String>,
+        index: HashMap<String, usize>,
+    },
+    /// cells of several types
+    Mixed(Vec<Cell>),
+}
+
+impl Column {
+    /// Fills the rows before `rows` that this column has no cell for with None.
+    fn pad(&mut self, rows: usize) {
+        while self.len < rows {
+            self.push(Cell::None);
+        }
+    }
+
+    fn push(&mut self, cell: Cell) {
+        let at = self.len;
+        self.len += 1;
+        match (&mut self.store, cell) {
+            (_, Cell::None) => self.push_none(at),
+            (Store::Mixed(cells), c) => cells.push(c),
+            (Store::Float(v), Cell::Float(x)) => v.push(x),
+            (Store::Int(v), Cell::Int(x)) => v.push(x),
+            (Store::Bool(v), Cell::Bool(x)) => v.push(x),
+            (Store::Text { ids, texts, index }, Cell::Str(s)) => ids.push(intern(texts, index, s)),
+            (Store::Unset, c) => {
+                // the rows so far were None: a typed store with placeholders there
+                self.nones = (0..at).collect();
+                self.store = typed(at, c);
+            }
+            (_, c) => {
+                // a cell of another type: every cell from now on
+                let mut cells: Vec<Cell> = (0..at).map(|i| self.cell(i)).collect();
+                cells.push(c);
+                self.store = Store::Mixed(cells);
+                self.nones = Vec::new();
+            }
+        }
+    }
+
+    /// A None at row `at`: nothing in an unset column, a placeholder elsewhere.
+    fn push_none(&mut self, at: usize) {
+        match &mut self.store {
+            Store::Unset => return,
+            Store::Mixed(cells) => return cells.push(Cell::None),
+            Store::Float(v) => v.push(f64::NAN),
+            Store::Int(v) => v.push(0),
+            Store::Bool(v) => v.push(false),
+            Store::Text { ids, .. } => ids.push(NO_TEXT),
+        }
+        self.nones.push(at);
+    }
+
+    /// Cell `i` as it was pushed (None past the last one).
+    fn cell(&self, i: usize) -> Cell {
+        if i >= self.len || self.nones.binary_search(&i).is_ok() {
+            return Cell::None;
+        }
+        match &self.store {
+            Store::Unset => Cell::None,
+            Store::Float(v) => Cell::Float(v[i]),
+            Store::Int(v) => Cell::Int(v[i]),
+            Store::Bool(v) => Cell::Bool(v[i]),
+            Store::Text { ids, texts, .. } => Cell::Str(texts[ids[i]].clone()),
+            Store::Mixed(cells) => cells[i].clone(),
+        }
+    }
+
+    /// The column's type, as its cells decide: any text makes it object; a
+    /// float, or an integer beside a None, float64; then int64; flags are
+    /// bool, object beside a None; a column of Nones is float64 (NaN).
+    fn kind(&self, rows: usize) -> Kind {
+        let none = !self.nones.is_empty() || self.len < rows;
+        match &self.store {
+            Store::Unset | Store::Float(_) => Kind::Float,
+            Store::Int(_) if none => Kind::Float,
+            Store::Int(_) => Kind::Int,
+            Store::Bool(_) if none => Kind::Object,
+            Store::Bool(_) => Kind::Bool,
+            Store::Text { .. } => Kind::Object,
+            Store::Mixed(cells) => mixed_kind(cells),
+        }
+    }
+
+    /// The column as a numpy array (after `pad` to the row count).
+    fn into_array(self, py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+        let k = self.kind(self.len);
+        let nones = self.nones;
+        Ok(match (self.store, k) {
+            (Store::Unset, _) => PyArray1::from_vec(py, vec![f64::NAN; self.len]).into_any(),
+            (Store::Float(v), _) => PyArray1::from_vec(py, v).into_any(),
+            (Store::Int(v), Kind::Int) => PyArray1::from_vec(py, v).into_any(),
+            (Store::Int(v), _) => {
+                let mut x: Vec<f64> = v.into_iter().map(|i| i as f64).collect();
+                for i in nones {
+                    x[i] = f64::NAN;
+                }
+                PyArray1::from_vec(py, x).into_any()
+            }
+            (Store::Bool(v), Kind::Bool) => PyArray1::from_vec(py, v).into_any(),
+            (Store::Bool(v), _) => {
+                let flag = |b: bool| PyBool::new(py, b).to_owned().into_any().unbind();
+                let mut items: Vec<Py<PyAny>> = v.into_iter().map(flag).collect();
+                for i in nones {
+                    items[i] = py.None();
+                }
+                PyArray1::from_vec(py, items).into_any()
+            }
+            (Store::Text { ids, texts, .. }, _) => {
+                let strs: Vec<Py<PyAny>> = texts
+                    .iter()
+                    .map(|s| PyString::new(py, s).into_any().unbind())
+                    .collect();
+                let items: Vec<Py<PyAny>> = ids
+                    .into_iter()
+                    .map(|id| match strs.get(id) {
+                        Some(s) => s.clone_ref(py),
+                        None => py.None(), // NO_TEXT
+                    })
+                    .collect();
+                PyArray1::from_vec(py, items).into_any()
+            }
+            (Store::Mixed(cells), k) => mixed_array(py, &cells, k)?,
+        })
+    }
+}
+
+/// The text index of a None cell in a text column.
+const NO_TEXT: usize = usize::MAX;
+
+/// The store of a column whose first `at` cells are None and whose next is `c`.
+fn typed(at: usize, c: Cell) -> Store {
+    fn with<T: Clone>(placeholder: T, at: usize, x: T) -> Vec<T> {
+        let mut v = vec![placeholder; at];
+        v.push(x);
+        v
+    }
+    match c {
+        Cell::None => Store::Unset,
+        Cell::Float(x) => Store::Float(with(f64::NAN, at, x)),
+        Cell::Int(x) => Store::Int(with(0, at, x)),
+        Cell::Bool(x) => Store::Bool(with(false, at, x)),
+        Cell::Str(s) => {
+            let (mut texts, mut index) = (Vec::new(), HashMap::new());
+            let id = intern(&mut texts, &mut index, s);
+            Store::Text {
+                ids: with(NO_TEXT, at, id),
+                texts,
+                index,
+            }
+        }
+    }
+}
+
+/// The index of text `s` among a column's distinct `texts`, added if new.
+fn intern(texts: &mut Vec<String>, index: &mut HashMap<String, usize>, s: String) -> usize {
+    if let Some(&id) = index.get(&s) {
+        return id;
+    }
+    texts.push(s.clone());
+    index.insert(s, texts.len() - 1);
+    texts.len() - 1
+}
+
+/// The type of a column of cells of several types (see [`Column::kind`]).
+fn mixed_kind(col: &[Cell]) -> Kind {
     let has = |f: fn(&Cell) -> bool| col.iter().any(f);
     let none = has(|c| matches!(c, Cell::None));
     if has(|c| matches!(c, Cell::Str(_))) {
@@ -127,12 +317,11 @@ fn kind(col: &[Cell]) -> Kind {
     } else if has(|c| matches!(c, Cell::Bool(_))) {
         if none { Kind::Object } else { Kind::Bool }
     } else {
-        Kind::Float // empty, or None only (an optional number never set)
+        Kind::Float
     }
 }
 
-fn array<'py>(py: Python<'py>, col: &[Cell]) -> PyResult<Bound<'py, PyAny>> {
-    let k = kind(col);
+fn mixed_array<'py>(py: Python<'py>, col: &[Cell], k: Kind) -> PyResult<Bound<'py, PyAny>> {
     Ok(match k {
         Kind::Float => PyArray1::from_iter(py, col.iter().map(float)).into_any(),
         Kind::Int => PyArray1::from_iter(py, col.iter().map(|c| float_or_int(c).1)).into_any(),
@@ -183,6 +372,13 @@ impl Display for NotARow {
 }
 
 impl std::error::Error for NotARow {}
+
+impl NotARow {
+    /// As the RuntimeError of a bug in a row struct.
+    pub fn into_py(self) -> PyErr {
+        pyo3::exceptions::PyRuntimeError::new_err(self.0)
+    }
+}
 
 impl ser::Error for NotARow {
     fn custom<T: Display>(msg: T) -> Self {

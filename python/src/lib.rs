@@ -34,9 +34,9 @@ use gwimpact::error::{Error, Param};
 use gwimpact::model::Works;
 use gwimpact::model::quasi_static::{check_h, separations, works};
 use gwimpact::output::rows::{
-    ImpactRow, SceneColumns, curves_rows, threshold_row, trace_rows, with_scene,
+    ImpactRow, SceneColumns, SolverColumns, curves_rows, threshold_row, trace_rows, with_scene,
 };
-use gwimpact::studies::sweep::{MAX_POINTS, sweep_by};
+use gwimpact::studies::sweep::{MAX_POINTS, sweep_each};
 use gwimpact::studies::threshold::{Termination, check};
 use gwimpact::studies::work_precision::{check_repeats, measure};
 use gwimpact::{SolverSettings, impact, load_surfaces};
@@ -161,7 +161,7 @@ fn simulate<'py>(
     })?;
     let d = Columns::of(&row)?.to_row(py, 0)?;
     if let Some(t) = trace_rows {
-        d.set_item("trace", Columns::of(&t)?.to_arrays(py)?)?;
+        d.set_item("trace", Columns::of(&t)?.into_arrays(py)?)?;
     }
     if let Some(w) = warning {
         warn(py, &py.get_type::<YieldWarning>(), &w)?;
@@ -190,36 +190,38 @@ fn sweep<'py>(
     let engine = scene::engine(engine)?;
     let vs = speeds(velocities)?;
     let chosen = surfaces_of(surface, surfaces)?;
-    let (rows, warnings) = detached(py, |stop| {
+    let (columns, warnings) = detached(py, |stop| {
         // every scene is validated (and its law built) before any impact
         let scenes = chosen
             .iter()
             .map(|s| scene::scene(s, &spec))
             .collect::<gwimpact::Result<Vec<_>>>()?;
-        let mut rows = Vec::with_capacity(vs.len() * scenes.len());
+        // each impact's row goes into the columns as the sweep hands it on
+        // (CHUNK impacts at a time), not into a Vec of impacts, then one of rows
+        let mut columns = Columns::default();
         let mut warnings = Vec::new();
         for scene in &scenes {
-            let impacts = sweep_by(scene, &vs, engine, stop)?;
-            let past_yield = impacts
-                .iter()
-                .filter(|r| r.losses.is_none() && r.yield_check.is_significant())
-                .count();
+            let (sc, so) = (SceneColumns::new("", scene), SolverColumns::new(scene));
+            let mut past_yield = 0;
+            sweep_each(scene, &vs, engine, stop, |r| {
+                past_yield += usize::from(r.losses.is_none() && r.yield_check.is_significant());
+                columns
+                    .push(&(ImpactRow::new(scene, r), &sc, &so))
+                    .map_err(|e| Error::Render {
+                        message: format!("a sweep row: {e}"),
+                    })
+            })?;
             if past_yield > 0 {
                 warnings.push(format!(
                     "{}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
                     scene.surface().name,
-                    impacts.len()
+                    vs.len()
                 ));
             }
-            rows.extend(with_scene(
-                "",
-                scene,
-                impacts.iter().map(|r| ImpactRow::new(scene, r)),
-            ));
         }
-        Ok((rows, warnings))
+        Ok((columns, warnings))
     })?;
-    let d = Columns::of(&rows)?.to_arrays(py)?;
+    let d = columns.into_arrays(py)?;
     for w in warnings {
         warn(py, &py.get_type::<YieldWarning>(), &w)?;
     }
@@ -346,7 +348,7 @@ fn curves<'py>(
             .collect();
         Ok(curves_rows(&curves))
     })?;
-    Columns::of(&rows)?.to_arrays(py)
+    Columns::of(&rows)?.into_arrays(py)
 }
 
 /// Error of e and h_min against the exact energy solution (with damping or
@@ -386,7 +388,7 @@ fn work_precision<'py>(
         warn(py, &category, &text)?;
     }
     let rows: Vec<_> = points.iter().map(|p| (p, &sc)).collect();
-    Columns::of(&rows)?.to_arrays(py)
+    Columns::of(&rows)?.into_arrays(py)
 }
 
 /// Impact dynamics of a slider on an adhesive rough (Greenwood-Williamson)

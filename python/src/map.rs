@@ -76,7 +76,7 @@ pub fn map<'py>(
     let points = detached(py, |stop| compute(&spec, stop))?;
     let failed: Vec<String> = points.iter().filter_map(|p| p.failure()).collect();
     let rows: Vec<_> = points.iter().map(|p| map_row(&spec, p)).collect();
-    let flat = Columns::of(&rows)?.to_arrays(py)?;
+    let flat = Columns::of(&rows)?.into_arrays(py)?;
     let shape = (spec.y.n, spec.x.n);
     let d = PyDict::new(py);
     for (name, column) in flat.iter() {
