@@ -10,7 +10,7 @@ computation RuntimeError; Ctrl-C during a sweep KeyboardInterrupt.
 """
 
 import os
-from typing import Literal, Optional, Tuple, TypedDict, Union
+from typing import Callable, Literal, Optional, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -29,6 +29,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 ArrayLike = npt.ArrayLike
 Columns = dict[str, np.ndarray]
 Row = dict[str, Union[float, int, bool, str, None]]
+Progress = Union[None, bool, Callable[[int, int], object]]
 
 class Defaults(TypedDict):
     mass: float
@@ -193,6 +194,7 @@ def sweep(
     *,
     engine: EngineName = "ode",
     surfaces: Optional[PathLike] = None,
+    progress: Progress = None,
     mass: float = 1.6e-6,
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
@@ -256,6 +258,7 @@ def map(
     rel_tol: float = 1e-6,
     engine: EngineName = "ode",
     surfaces: Optional[PathLike] = None,
+    progress: Progress = None,
     mass: float = 1.6e-6,
     area: float = 1e-8,
     start_gap: float = 6.5e-9,

@@ -22,12 +22,13 @@ mod columns;
 mod detach;
 mod errors;
 mod map;
+mod progress;
 mod scene;
 mod surface;
 
 use arrays::floats_1d;
 use columns::Columns;
-use detach::{detached, released};
+use detach::{detached, released, watched};
 use errors::to_py;
 use gwimpact::dynamics::scene::check_speed;
 use gwimpact::error::{Error, Param};
@@ -41,6 +42,7 @@ use gwimpact::studies::threshold::{Termination, check};
 use gwimpact::studies::work_precision::{check_repeats, measure};
 use gwimpact::{SolverSettings, impact, load_surfaces};
 use numpy::{PyArray1, PyArrayMethods};
+use progress::Progress;
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -177,20 +179,23 @@ fn simulate<'py>(
 /// (the integration) or "exact" (the energy solution, no damping; its time
 /// columns are NaN). Keywords as simulate's. Ctrl-C stops it (KeyboardInterrupt).
 #[pyfunction]
-#[pyo3(signature = (surface, velocities, *, engine = "ode", surfaces = None, **scene))]
+#[pyo3(signature = (surface, velocities, *, engine = "ode", surfaces = None, progress = None, **scene))]
 fn sweep<'py>(
     py: Python<'py>,
     surface: &Bound<'py, PyAny>,
     velocities: &Bound<'py, PyAny>,
     engine: &str,
     surfaces: Option<PathBuf>,
+    progress: Option<&Bound<'py, PyAny>>,
     scene: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = scene::spec("sweep", scene, true)?;
     let engine = scene::engine(engine)?;
     let vs = speeds(velocities)?;
     let chosen = surfaces_of(surface, surfaces)?;
-    let (columns, warnings) = detached(py, |stop| {
+    let total = (vs.len() * chosen.len()) as u64;
+    let mut progress = Progress::from_arg(progress, "sweep", total)?;
+    let (columns, warnings) = watched(py, &mut progress, |stop| {
         // every scene is validated (and its law built) before any impact
         let scenes = chosen
             .iter()

@@ -9,8 +9,9 @@
 
 use crate::arrays::floats_1d;
 use crate::columns::Columns;
-use crate::detach::detached;
+use crate::detach::watched;
 use crate::errors::to_py;
+use crate::progress::Progress;
 use crate::scene::{self, one_surface};
 use gwimpact::error::Param;
 use gwimpact::output::rows::map_row;
@@ -43,7 +44,7 @@ fn axis(which: Param, arg: &str, value: &Bound<'_, PyAny>) -> PyResult<MapAxis> 
 /// RuntimeWarning counts them.
 #[pyfunction]
 #[pyo3(signature = (surface, x, y, *, quantity = "v_crit", velocity = None, v_lo = 1e-3, v_hi = 1.0,
-                    rel_tol = 1e-6, engine = "ode", surfaces = None, **scene))]
+                    rel_tol = 1e-6, engine = "ode", surfaces = None, progress = None, **scene))]
 #[allow(clippy::too_many_arguments)]
 pub fn map<'py>(
     py: Python<'py>,
@@ -57,6 +58,7 @@ pub fn map<'py>(
     rel_tol: f64,
     engine: &str,
     surfaces: Option<PathBuf>,
+    progress: Option<&Bound<'py, PyAny>>,
     scene: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = MapSpec {
@@ -73,7 +75,8 @@ pub fn map<'py>(
         surfaces_file: surfaces.map(|p| p.display().to_string()),
     };
     spec.check().map_err(to_py)?;
-    let points = detached(py, |stop| compute(&spec, stop))?;
+    let mut progress = Progress::from_arg(progress, "map", spec.grid().len() as u64)?;
+    let points = watched(py, &mut progress, |stop| compute(&spec, stop))?;
     let failed: Vec<String> = points.iter().filter_map(|p| p.failure()).collect();
     let rows: Vec<_> = points.iter().map(|p| map_row(&spec, p)).collect();
     let flat = Columns::of(&rows)?.into_arrays(py)?;

@@ -1,0 +1,112 @@
+"""progress= on sweep and map: a bar on sys.stderr (True) or f(done, total)
+(a callable), called from the calling thread with the GIL held; an exception
+it raises stops the call and is the call's exception; results unchanged."""
+
+import threading
+import time
+
+import gwimpact
+import numpy as np
+import pytest
+
+# ~1 s of impacts on 2 cores: several reports (every 0.1 s) before the end
+SPEEDS = gwimpact.velocities(0.02, 1.0, 3000, log=True)
+
+
+def test_a_callback_sees_done_rise_to_total_on_the_calling_thread():
+    calls, threads = [], set()
+
+    def f(done, total):
+        calls.append((done, total))
+        threads.add(threading.get_ident())
+
+    got = gwimpact.sweep("smooth", SPEEDS, progress=f)
+    want = gwimpact.sweep("smooth", SPEEDS)
+    for k in want:  # the same rows, bit for bit
+        assert np.array_equal(got[k], want[k], equal_nan=want[k].dtype.kind == "f"), k
+    assert len(calls) >= 3, calls
+    done = [d for d, _ in calls]
+    assert done == sorted(done) and 0 < done[0] and done[-1] == len(SPEEDS)
+    assert {t for _, t in calls} == {len(SPEEDS)}
+    assert calls[-2][0] < len(SPEEDS)  # reports during the run, not only at the end
+    assert threads == {threading.get_ident()}
+
+
+def test_the_total_counts_every_surface_and_every_map_point():
+    calls = []
+    gwimpact.sweep("all", SPEEDS[:50], progress=lambda d, t: calls.append((d, t)))
+    assert calls[-1] == (150, 150)
+    calls.clear()
+    gwimpact.map("smooth", x=("sigma", [1e-10, 2e-10, 3e-10]), y=("gamma", [0.05, 0.1]),
+                 engine="exact", progress=lambda d, t: calls.append((d, t)))
+    assert calls[-1] == (6, 6)
+
+
+def test_an_exception_in_the_callback_is_the_calls_exception_and_stops_it():
+    class Enough(Exception):
+        pass
+
+    calls = []
+
+    def f(done, total):
+        calls.append(done)
+        raise Enough(f"stopped at {done} of {total}")
+
+    vs = gwimpact.velocities(0.02, 1.0, 100000, log=True)  # ~30 s if not stopped
+    start = time.perf_counter()
+    with pytest.raises(Enough, match=r"stopped at \d+ of 100000"):
+        gwimpact.sweep("smooth", vs, progress=f)
+    assert time.perf_counter() - start < 10
+    assert len(calls) == 1 and calls[0] < 100000
+    # and for a map, and a callback that is wrong in itself (TypeError)
+    with pytest.raises(TypeError):
+        gwimpact.map("smooth", x=("sigma", np.geomspace(1e-10, 1e-9, 40)), y=("gamma", [0.05, 0.1]),
+                     engine="exact", progress=lambda: None)
+    # the module is usable afterwards
+    assert gwimpact.sweep("smooth", [0.1])["outcome"][0] == "rebound"
+
+
+def test_other_threads_run_while_a_watched_sweep_runs():
+    """The GIL is held only while the callback runs: a Python thread goes on."""
+    ticks, stop = [], False
+
+    def count():
+        while not stop:
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        start = time.perf_counter()
+        # the callback itself calls into Python and into gwimpact
+        gwimpact.sweep("smooth", SPEEDS, progress=lambda d, n: gwimpact.velocities(0.1, 1, 3))
+        end = time.perf_counter()
+    finally:
+        stop = True
+        t.join()
+    during = [x for x in ticks if start < x < end]
+    assert len(during) > 0.2 * (end - start) / 0.001
+
+
+def test_progress_true_draws_a_bar_on_stderr(capsys):
+    d = gwimpact.sweep("smooth", SPEEDS, progress=True)
+    err = capsys.readouterr().err
+    lines = err.splitlines()
+    # not a terminal: whole lines (at most one a second), the last one complete
+    assert lines and all(l.startswith("sweep [") for l in lines), err
+    assert lines[-1].startswith("sweep [" + "=" * 40 + "] 3000/3000 "), lines[-1]
+    assert " eta " in lines[-1] and len(d["e"]) == 3000
+    gwimpact.map("smooth", x=("sigma", [1e-10, 2e-10]), y=("gamma", [0.05]), engine="exact",
+                 progress=True)
+    assert capsys.readouterr().err.splitlines()[-1].startswith("map [" + "=" * 40 + "] 2/2 ")
+
+
+def test_progress_off_prints_nothing_and_bad_values_are_refused(capsys):
+    for off in (None, False):
+        gwimpact.sweep("smooth", [0.05, 0.1], progress=off)
+    assert capsys.readouterr().err == ""
+    with pytest.raises(TypeError, match="argument 'progress': must be True, False, None or a callable"):
+        gwimpact.sweep("smooth", [0.05], progress="yes")
+    with pytest.raises(TypeError, match="argument 'progress'"):
+        gwimpact.map("smooth", x=("sigma", [1e-10]), y=("gamma", [0.05]), progress=1)
