@@ -7,6 +7,9 @@ or object arrays of str; an empty optional number is NaN), ready for
 pandas.DataFrame(...). Bad input raises ValueError (TypeError for a wrong
 type) with the CLI's message; an unreadable file raises OSError; a failed
 computation RuntimeError; Ctrl-C during a sweep KeyboardInterrupt.
+help(gwimpact.FUNCTION) lists every keyword with its meaning, unit and
+default; sweep and map take progress=True (a bar on sys.stderr) or
+progress=f (called as f(done, total)).
 """
 
 import os
@@ -56,11 +59,23 @@ class YieldWarning(UserWarning):
     """Summits driven past the CEB yield interference (elastic model past its validity)."""
 
 class Surface:
-    """A combined head-disk surface (GW summits), SI units: one row of the surfaces CSV.
+    """A combined head-disk surface (GW summits), SI units; the same columns as
+    the surfaces CSV (`gwimpact surfaces --format csv`).
 
-    Derived groups: A0 = eta R sigma, B0 = gamma / (K sigma), R0 = R / sigma,
-    eps0 = eps / sigma, t0 = t / sigma. Values are checked as the surfaces
-    CSV is (ValueError with the CLI's message).
+    name   the name it is shown (and selected) by
+    eta    summit density [1/m^2]
+    R      summit radius [m]
+    sigma  standard deviation of summit heights [m]
+    gamma  surface energy [N/m] (J/m^2); 0 turns adhesion off
+    K      Hertz constant K = (4/3) E* [Pa]
+    Y      yield strength [Pa] (the yield check and the elastic-plastic laws)
+    eps    Lennard-Jones equilibrium spacing [m]
+    t      lubricant thickness [m] (reported only)
+    nu     Poisson's ratio (default 0.3)
+
+    Derived (read-only): A0 = eta R sigma, B0 = gamma / (K sigma), R0 = R / sigma,
+    eps0 = eps / sigma, t0 = t / sigma. Values are checked as the surfaces CSV
+    is (ValueError with the CLI's message).
     """
 
     def __init__(
@@ -137,18 +152,34 @@ class Surface:
         t: float = ...,
         nu: float = ...,
     ) -> Surface:
-        """A copy with some raw inputs changed, checked again."""
+        """A copy with some raw inputs changed, checked again.
+
+        name, eta, R, sigma, gamma, K, Y, eps, t, nu
+                       the constructor's keywords (the class's docstring gives
+                       their meaning and SI unit); those left out are kept
+        """
     def __eq__(self, other: object) -> bool: ...
 
 SurfaceArg = Union[str, Surface]
 
 def surfaces(path: Optional[PathLike] = None) -> dict[str, Surface]:
-    """The surfaces of the CSV at `path` (columns name,eta,R,sigma,gamma,K,Y,eps,t and optionally nu),
-    or the built-in Table 1 (smooth, intermediate, supersmooth), by name."""
+    """{name: Surface}: the surfaces of a surfaces CSV, by name, in file order.
+
+    path           the CSV (columns name, eta, R, sigma, gamma, K, Y, eps, and
+                   optionally t and nu, in SI units, as cases/surfaces.csv);
+                   None: the built-in Table 1 (smooth, intermediate,
+                   supersmooth)
+    """
 
 def velocities(v_min: float, v_max: float, points: int, log: bool = False) -> npt.NDArray[np.float64]:
-    """`points` speeds [m/s] from v_min to v_max, evenly spaced or geometric (log):
-    the grid of `gwimpact sweep --v-min --v-max --points [--log]`."""
+    """A float64 array of speeds [m/s], the sweep grid of the CLI's
+    `--v-min --v-max --points [--log]`.
+
+    v_min          the first speed [m/s]
+    v_max          the last speed [m/s] (>= v_min)
+    points         the number of speeds (1 to 10^6)
+    log            geometric spacing (else even); False
+    """
 
 def simulate(
     surface: SurfaceArg,
@@ -174,18 +205,55 @@ def simulate(
     step: float = 0.05,
     accuracy: float = 1e-9,
 ) -> dict:
-    """One impact at `velocity` [m/s]: the row of `gwimpact simulate --format csv`.
+    """One impact at speed `velocity` towards the disk: the row of `gwimpact
+    simulate --format csv` as {column: value} (floats, ints, bools, str; an
+    empty optional number is NaN).
 
-    mass [kg], area [m^2] (nominal contact area A_n), start_gap [m] (d0),
-    damping [N s/m], preload [N] (towards the disk), viscoelastic [s] (the
-    summits' dissipative constant A; elastic asperities only), max_time [s] (None: 1e-3 s
-    or 1e6 time scales t_s, whichever is longer), step [t_s] (rk4 only);
-    accuracy is the target |e - e_exact| (>= 1e-10): it picks Dop853's rtol =
-    accuracy / 1000 and atol = rtol / 100, as --accuracy does; solver, rtol and
-    atol (dimensionless: h = d / sigma, V = v / v_s) override it. exact=True adds the exact
-    energy solution's outcome_exact, e_exact, h_min_exact, reversals_exact;
-    trace=True adds "trace": {t [s], d [m], h, v [m/s], force [N], branch,
-    kinetic_energy [J], energy_lost [J], kind: array}.
+    surface        a surface name (a row of `surfaces`, or of the built-in
+                   Table 1) or a Surface
+    velocity       impact speed towards the disk [m/s]
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    exact          also solve the impact exactly (energy solution, no time
+                   stepping; no damping or viscoelastic term): adds
+                   outcome_exact, e_exact, h_min_exact, reversals_exact; False
+    trace          adds "trace": {t [s], d [m], h [sigma], v [m/s], force [N],
+                   branch, kinetic_energy [J], energy_lost [J], kind: array},
+                   one entry per accepted step and located event; False
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    solver         the time integrator: "dop853" or "dopri5" (adaptive
+                   Runge-Kutta) or "rk4" (fixed step); "dop853"
+    rtol           relative tolerance of dop853 and dopri5 (dimensionless); from
+                   accuracy (1e-12)
+    atol           absolute tolerance, in the dimensionless h = d / sigma and
+                   V = v / v_s; from accuracy (1e-14)
+    step           the fixed step of rk4 [t_s, the impact's time scale]; 0.05
+    accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
+                   It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
+                   CLI's --accuracy does; solver, rtol and atol override it
+
+    e = v_out / v_in (0 unless rebound); e_energy = sqrt(W_r / W_d) at the
+    simulated h_min; e_paper = W_r*/W_d* (the paper's energy ratio, compare
+    with e^2). h in units of sigma, the rest SI. A YieldWarning tells when
+    summits pass yield.
     """
 
 def sweep(
@@ -212,10 +280,54 @@ def sweep(
     step: float = 0.05,
     accuracy: float = 1e-9,
 ) -> Columns:
-    """One impact per speed of the 1-D `velocities` [m/s], in parallel with the
-    GIL released, in input order: the rows of `gwimpact sweep` as {column: array}.
-    `surface` may be "all". engine: "ode" or "exact" (the energy solution, no
-    damping; time columns NaN). Ctrl-C raises KeyboardInterrupt."""
+    """One impact per speed, in parallel with the GIL released, in input
+    order: the rows of `gwimpact sweep` as {column: array} (float64, int64,
+    bool, or object arrays of str; an empty optional number is NaN), ready
+    for pandas.DataFrame. Ctrl-C stops it (KeyboardInterrupt).
+
+    surface        a surface name, "all" (the surfaces' rows one after the
+                   other) or a Surface
+    velocities     the impact speeds [m/s], any 1-D array-like (at most 10^6)
+    engine         "ode" (the integration) or "exact" (the energy solution; no
+                   damping or viscoelastic term; its time columns are NaN);
+                   "ode"
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    progress       True: a bar on sys.stderr (redrawn on a terminal, else a
+                   line a second); a callable f(done, total): called from this
+                   thread about ten times a second and once at the end with
+                   done = total (an exception it raises ends the call with that
+                   exception); None or False: nothing; None
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    solver         the time integrator: "dop853" or "dopri5" (adaptive
+                   Runge-Kutta) or "rk4" (fixed step); "dop853"
+    rtol           relative tolerance of dop853 and dopri5 (dimensionless); from
+                   accuracy (1e-12)
+    atol           absolute tolerance, in the dimensionless h = d / sigma and
+                   V = v / v_s; from accuracy (1e-14)
+    step           the fixed step of rk4 [t_s, the impact's time scale]; 0.05
+    accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
+                   It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
+                   CLI's --accuracy does; solver, rtol and atol override it
+    """
 
 def threshold(
     surface: SurfaceArg,
@@ -242,9 +354,52 @@ def threshold(
     step: float = 0.05,
     accuracy: float = 1e-9,
 ) -> dict:
-    """The sticking threshold v_c [m/s] in [v_lo, v_hi] (scan, then bisection in
-    log v to (v_hi - v_lo) / v_hi <= rel_tol): the row of `gwimpact threshold
-    --format csv`. v_crit is NaN unless converged (a RuntimeWarning says why)."""
+    """The sticking threshold v_c [m/s] of one surface: the speed where the
+    outcome changes from stuck or captured (below) to rebound (above). A
+    32-speed geometric scan of [v_lo, v_hi] then bisection in log v until
+    (v_hi - v_lo) / v_hi <= rel_tol. Returns the row of `gwimpact threshold
+    --format csv` (v_crit is NaN unless the search converged; a
+    RuntimeWarning says why).
+
+    surface        a surface name (a row of `surfaces`, or of the built-in
+                   Table 1) or a Surface
+    v_lo           the bracket's low end [m/s]; 1e-3
+    v_hi           the bracket's high end [m/s]; 1.0
+    rel_tol        the bracket's relative width at the end (dimensionless); 1e-6
+    engine         "ode" or "exact" (the energy solution; no damping or
+                   viscoelastic term) decides each impact; "ode"
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    solver         the time integrator: "dop853" or "dopri5" (adaptive
+                   Runge-Kutta) or "rk4" (fixed step); "dop853"
+    rtol           relative tolerance of dop853 and dopri5 (dimensionless); from
+                   accuracy (1e-12)
+    atol           absolute tolerance, in the dimensionless h = d / sigma and
+                   V = v / v_s; from accuracy (1e-14)
+    step           the fixed step of rk4 [t_s, the impact's time scale]; 0.05
+    accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
+                   It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
+                   CLI's --accuracy does; solver, rtol and atol override it
+    """
 
 def map(
     surface: SurfaceArg,
@@ -276,15 +431,70 @@ def map(
     step: float = 0.05,
     accuracy: float = 1e-9,
 ) -> Columns:
-    """v_c [m/s] (quantity "v_crit", searched as threshold() does) or one impact
-    at `velocity` [m/s] (quantity "e") at every point of the grid x by y, each a
-    pair (parameter, increasing values in SI units): a surface column (eta, R,
-    sigma, gamma, K, Y, eps, nu) or scene keyword (mass, area, start_gap, damping,
-    preload, viscoelastic; velocity for quantity "e"). The columns of `gwimpact map`, each a
-    2-D array shaped (len(y values), len(x values)): result[c][j, k] is the point
-    (x[k], y[j]). Failed points keep their row (termination / error column) and a
-    RuntimeWarning counts them. Parallel, GIL released; Ctrl-C raises
-    KeyboardInterrupt."""
+    """v_c [m/s] (quantity "v_crit", searched as threshold() does) or one
+    impact at `velocity` (quantity "e") at every point of the grid x by y.
+    Runs in parallel with the GIL released; Ctrl-C stops it
+    (KeyboardInterrupt). Returns the columns of `gwimpact map` as 2-D arrays
+    shaped (len(y values), len(x values)): result[c][j, k] is the point
+    (x[k], y[j]). A point that fails keeps its row with the reason
+    (termination or error column) and a RuntimeWarning counts them.
+
+    surface        the base surface: a name (a row of `surfaces`, or of the
+                   built-in Table 1) or a Surface; what no axis varies comes
+                   from it and from the keywords
+    x              the x axis: a pair (parameter, increasing values in its SI
+                   unit), the parameter a surface column (eta [1/m^2], R [m],
+                   sigma [m], gamma [N/m], K [Pa], Y [Pa], eps [m], nu) or a
+                   scene keyword (mass [kg], area [m^2], start_gap [m],
+                   damping [N s/m], preload [N], viscoelastic [s]; velocity
+                   [m/s] for quantity "e")
+    y              the y axis, in the same form
+    quantity       "v_crit" (the sticking threshold) or "e" (one impact's
+                   outcome and COR); "v_crit"
+    velocity       impact speed of quantity "e" [m/s] (unless velocity is an
+                   axis); None
+    v_lo           the threshold bracket's low end [m/s]; 1e-3
+    v_hi           the threshold bracket's high end [m/s]; 1.0
+    rel_tol        the bracket's relative width at the end (dimensionless); 1e-6
+    engine         "ode" or "exact" (the energy solution; no damping or
+                   viscoelastic term); "ode"
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    progress       True: a bar on sys.stderr (redrawn on a terminal, else a
+                   line a second); a callable f(done, total): called from this
+                   thread about ten times a second and once at the end with
+                   done = total (an exception it raises ends the call with that
+                   exception); None or False: nothing; None
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    solver         the time integrator: "dop853" or "dopri5" (adaptive
+                   Runge-Kutta) or "rk4" (fixed step); "dop853"
+    rtol           relative tolerance of dop853 and dopri5 (dimensionless); from
+                   accuracy (1e-12)
+    atol           absolute tolerance, in the dimensionless h = d / sigma and
+                   V = v / v_s; from accuracy (1e-14)
+    step           the fixed step of rk4 [t_s, the impact's time scale]; 0.05
+    accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
+                   It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
+                   CLI's --accuracy does; solver, rtol and atol override it
+    """
 
 def curves(
     surface: SurfaceArg,
@@ -295,10 +505,22 @@ def curves(
     points: int = 121,
     surfaces: Optional[PathLike] = None,
 ) -> Columns:
-    """The paper's quasi-static works W_d1*, W_d2*, W_d*, W_l*, W_r* (units of
-    A_n K sigma) and e_paper = W_r*/W_d* against h = d / sigma (its Figs. 3-6),
-    at `h` or on the grid h_min..h_max: the rows of `gwimpact curves --format csv`.
-    `surface` may be "all"."""
+    """The paper's quasi-static works against mean separation h = d / sigma
+    (its Figs. 3-6), in units of A_n K sigma: W_d1*, W_d2*, W_d* = W_d1* +
+    W_d2*, W_l* = 2 pi A0 B0 I_1(h), W_r* = W_d* - W_l* and e_paper = W_r* /
+    W_d* (columns wd1, wd2, wd, wl, wr, e): the rows of `gwimpact curves
+    --format csv` as {column: array}.
+
+    surface        a surface name, "all" (the surfaces' rows one after the
+                   other) or a Surface
+    h              the separations [sigma] (a number or a 1-D array-like,
+                   |h| <= 1000); None: the grid of h_min, h_max, points
+    h_min          the grid's first h [sigma]; -3.0
+    h_max          the grid's last h [sigma]; 3.0
+    points         the grid's number of h (>= 2); 121
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    """
 
 def work_precision(
     surface: SurfaceArg,
@@ -318,7 +540,38 @@ def work_precision(
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
 ) -> Columns:
-    """|e - e_exact| and |h_min - h_min,exact| against the median wall time of
-    one impact [s] (over `repeats` timed runs) for every integrator and
-    tolerance: the rows of `gwimpact work-precision`. A failed configuration
-    is left out with a RuntimeWarning."""
+    """Error of e and h_min against the exact energy solution (with damping or
+    viscoelastic summits, which have none: against Dop853 at rtol 1e-14; the
+    "reference" column says which), against the median wall time of one
+    impact [s] over `repeats` timed runs, for every integrator: dopri5 and
+    dop853 at rtol = atol = 1e-3 ... 1e-13 in half decades, rk4 at steps 4 ...
+    4e-3 t_s. The rows of `gwimpact work-precision` as {column: array}. A
+    configuration that fails is left out with a RuntimeWarning. It takes the
+    physics keywords only (the integrators are what it varies).
+
+    surface        a surface name (a row of `surfaces`, or of the built-in
+                   Table 1) or a Surface
+    velocity       impact speed towards the disk [m/s]
+    repeats        timed runs per configuration (the median is reported); 15
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    """

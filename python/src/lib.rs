@@ -6,16 +6,21 @@
 //! surfaces(path=None)                       -> {name: Surface}             gwimpact surfaces
 //! velocities(v_min, v_max, points, log)     -> float64 array               (the sweep grid)
 //! simulate(surface, velocity, **scene)      -> {column: scalar}            gwimpact simulate --format csv
-//! sweep(surface, velocities, **scene)       -> {column: array}             gwimpact sweep
+//! sweep(surface, velocities, progress, **scene) -> {column: array}         gwimpact sweep
 //! threshold(surface, **scene)               -> {column: scalar}            gwimpact threshold --format csv
 //! curves(surface, h=None)                   -> {column: array}             gwimpact curves --format csv
-//! map(surface, x=(name, values), y=...)     -> {column: 2-D array}         gwimpact map
+//! map(surface, x=(name, values), y=..., progress) -> {column: 2-D array}  gwimpact map
 //! work_precision(surface, velocity, ...)    -> {column: array}             gwimpact work-precision
 //! ```
 //! The columns come from the library's serde row structs (`columns.rs`), so
 //! they follow the CSV when it changes. Errors carry the CLI's message
 //! (`errors.rs`); studies run with the GIL released and stop on Ctrl-C
-//! (`detach.rs`); scene keywords are parsed in `scene.rs`.
+//! (`detach.rs`), sweep and map report progress (`progress.rs`); scene
+//! keywords are parsed in `scene.rs`, and every function's docstring lists
+//! its keywords (the shared lists in `docs.rs`).
+
+#[macro_use]
+mod docs;
 
 mod arrays;
 mod columns;
@@ -68,9 +73,12 @@ pub(crate) fn warn<'py>(
     PyErr::warn(py, category, &text, 1)
 }
 
-/// {name: Surface}: the surfaces of the CSV at `path` (columns name,eta,R,sigma,gamma,K,Y,eps,t
-/// in SI units, as `cases/surfaces.csv`), or the built-in Table 1 (smooth,
-/// intermediate, supersmooth), by name, in file order.
+/// {name: Surface}: the surfaces of a surfaces CSV, by name, in file order.
+///
+/// path           the CSV (columns name, eta, R, sigma, gamma, K, Y, eps, and
+///                optionally t and nu, in SI units, as cases/surfaces.csv);
+///                None: the built-in Table 1 (smooth, intermediate,
+///                supersmooth)
 #[pyfunction]
 #[pyo3(signature = (path = None))]
 fn surfaces(py: Python<'_>, path: Option<PathBuf>) -> PyResult<Bound<'_, PyDict>> {
@@ -82,8 +90,13 @@ fn surfaces(py: Python<'_>, path: Option<PathBuf>) -> PyResult<Bound<'_, PyDict>
     Ok(d)
 }
 
-/// A float64 array, the sweep grid of the CLI's `--v-min --v-max --points [--log]`: `points`
-/// speeds [m/s] from v_min to v_max, evenly spaced or geometric (log).
+/// A float64 array of speeds [m/s], the sweep grid of the CLI's
+/// `--v-min --v-max --points [--log]`.
+///
+/// v_min          the first speed [m/s]
+/// v_max          the last speed [m/s] (>= v_min)
+/// points         the number of speeds (1 to 10^6)
+/// log            geometric spacing (else even); False
 #[pyfunction]
 #[pyo3(signature = (v_min, v_max, points, log = false))]
 fn velocities(
@@ -99,28 +112,22 @@ fn velocities(
     Ok(PyArray1::from_vec(py, vs))
 }
 
-/// One impact at speed `velocity` [m/s] towards the disk: the row of
-/// `gwimpact simulate --format csv` as {column: value} (floats, ints, bools,
-/// str; an empty optional number is NaN).
+/// One impact at speed `velocity` towards the disk: the row of `gwimpact
+/// simulate --format csv` as {column: value} (floats, ints, bools, str; an
+/// empty optional number is NaN).
 ///
-/// surface   a name (looked up in `surfaces`, a CSV path, or the built-in
-///           Table 1) or a Surface
-/// exact     also solve the impact exactly (energy solution, no time
-///           stepping): adds outcome_exact, e_exact, h_min_exact, reversals_exact
-/// trace     adds "trace": {t [s], d [m], h [sigma], v [m/s], force [N],
-///           branch, kinetic_energy [J], energy_lost [J], kind: array}, one
-///           entry per accepted step and located event
-/// **scene   mass [kg] = 1.6e-6, area [m^2] = 1e-8, start_gap [m] = 6.5e-9,
-///           contact = "gw" | "sphere", asperity = "elastic" | "kogut-etsion"
-///           | "thornton" (the summits' law; thornton with contact = "sphere"),
-///           adhesion = True, damping [N s/m] = None,
-///           preload [N] = None, viscoelastic [s] = None, max_reversals = 1000,
-///           max_time [s] = None
-///           (1e-3 s or 1e6 time scales t_s, whichever is longer),
-///           solver = "dop853" | "dopri5" | "rk4", rtol = 1e-12, atol = 1e-14,
-///           step [t_s] = 0.05 (rk4), accuracy = 1e-9 (the target |e - e_exact|,
-///           at best 1e-10; picks rtol and atol as --accuracy does;
-///           rtol/atol override it)
+/// surface        a surface name (a row of `surfaces`, or of the built-in
+///                Table 1) or a Surface
+/// velocity       impact speed towards the disk [m/s]
+#[doc = surfaces_keyword!()]
+/// exact          also solve the impact exactly (energy solution, no time
+///                stepping; no damping or viscoelastic term): adds
+///                outcome_exact, e_exact, h_min_exact, reversals_exact; False
+/// trace          adds "trace": {t [s], d [m], h [sigma], v [m/s], force [N],
+///                branch, kinetic_energy [J], energy_lost [J], kind: array},
+///                one entry per accepted step and located event; False
+#[doc = physics_keywords!()]
+#[doc = solver_keywords!()]
 ///
 /// e = v_out / v_in (0 unless rebound); e_energy = sqrt(W_r / W_d) at the
 /// simulated h_min; e_paper = W_r*/W_d* (the paper's energy ratio, compare
@@ -171,13 +178,21 @@ fn simulate<'py>(
     Ok(d)
 }
 
-/// One impact per speed of `velocities` (any 1-D array-like, m/s), in
-/// parallel with the GIL released, in input order: the rows of `gwimpact
-/// sweep` as {column: array} (float64, int64, bool, or object arrays of str;
-/// an empty optional number is NaN), ready for pandas.DataFrame. `surface`
-/// may be "all" (the surfaces' rows one after the other). `engine`: "ode"
-/// (the integration) or "exact" (the energy solution, no damping; its time
-/// columns are NaN). Keywords as simulate's. Ctrl-C stops it (KeyboardInterrupt).
+/// One impact per speed, in parallel with the GIL released, in input
+/// order: the rows of `gwimpact sweep` as {column: array} (float64, int64,
+/// bool, or object arrays of str; an empty optional number is NaN), ready
+/// for pandas.DataFrame. Ctrl-C stops it (KeyboardInterrupt).
+///
+/// surface        a surface name, "all" (the surfaces' rows one after the
+///                other) or a Surface
+/// velocities     the impact speeds [m/s], any 1-D array-like (at most 10^6)
+/// engine         "ode" (the integration) or "exact" (the energy solution; no
+///                damping or viscoelastic term; its time columns are NaN);
+///                "ode"
+#[doc = surfaces_keyword!()]
+#[doc = progress_keyword!()]
+#[doc = physics_keywords!()]
+#[doc = solver_keywords!()]
 #[pyfunction]
 #[pyo3(signature = (surface, velocities, *, engine = "ode", surfaces = None, progress = None, **scene))]
 fn sweep<'py>(
@@ -258,8 +273,18 @@ fn speeds(velocities: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
 /// 32-speed geometric scan of [v_lo, v_hi] then bisection in log v until
 /// (v_hi - v_lo) / v_hi <= rel_tol. Returns the row of `gwimpact threshold
 /// --format csv` (v_crit is NaN unless the search converged; a
-/// RuntimeWarning says why). `engine` decides each impact: "ode" or "exact"
-/// (no damping). Keywords as simulate's.
+/// RuntimeWarning says why).
+///
+/// surface        a surface name (a row of `surfaces`, or of the built-in
+///                Table 1) or a Surface
+/// v_lo           the bracket's low end [m/s]; 1e-3
+/// v_hi           the bracket's high end [m/s]; 1.0
+/// rel_tol        the bracket's relative width at the end (dimensionless); 1e-6
+/// engine         "ode" or "exact" (the energy solution; no damping or
+///                viscoelastic term) decides each impact; "ode"
+#[doc = surfaces_keyword!()]
+#[doc = physics_keywords!()]
+#[doc = solver_keywords!()]
 #[pyfunction]
 #[pyo3(signature = (surface, *, v_lo = 1e-3, v_hi = 1.0, rel_tol = 1e-6, engine = "ode", surfaces = None, **scene))]
 #[allow(clippy::too_many_arguments)]
@@ -297,9 +322,17 @@ fn threshold<'py>(
 /// The paper's quasi-static works against mean separation h = d / sigma
 /// (its Figs. 3-6), in units of A_n K sigma: W_d1*, W_d2*, W_d* = W_d1* +
 /// W_d2*, W_l* = 2 pi A0 B0 I_1(h), W_r* = W_d* - W_l* and e_paper = W_r* /
-/// W_d* (columns wd1, wd2, wd, wl, wr, e), at the h of the 1-D array-like `h`
-/// or on the grid of `points` from h_min to h_max. |h| <= 1000. `surface`
-/// may be "all".
+/// W_d* (columns wd1, wd2, wd, wl, wr, e): the rows of `gwimpact curves
+/// --format csv` as {column: array}.
+///
+/// surface        a surface name, "all" (the surfaces' rows one after the
+///                other) or a Surface
+/// h              the separations [sigma] (a number or a 1-D array-like,
+///                |h| <= 1000); None: the grid of h_min, h_max, points
+/// h_min          the grid's first h [sigma]; -3.0
+/// h_max          the grid's last h [sigma]; 3.0
+/// points         the grid's number of h (>= 2); 121
+#[doc = surfaces_keyword!()]
 #[pyfunction]
 #[pyo3(signature = (surface, h = None, *, h_min = -3.0, h_max = 3.0, points = 121, surfaces = None))]
 fn curves<'py>(
@@ -361,9 +394,16 @@ fn curves<'py>(
 /// "reference" column says which), against the median wall time of one
 /// impact [s] over `repeats` timed runs, for every integrator: dopri5 and
 /// dop853 at rtol = atol = 1e-3 ... 1e-13 in half decades, rk4 at steps 4 ...
-/// 4e-3 t_s. The rows of `gwimpact work-precision`. Physics keywords as
-/// simulate's (no solver keywords). A configuration that fails is left out
-/// with a RuntimeWarning.
+/// 4e-3 t_s. The rows of `gwimpact work-precision` as {column: array}. A
+/// configuration that fails is left out with a RuntimeWarning. It takes the
+/// physics keywords only (the integrators are what it varies).
+///
+/// surface        a surface name (a row of `surfaces`, or of the built-in
+///                Table 1) or a Surface
+/// velocity       impact speed towards the disk [m/s]
+/// repeats        timed runs per configuration (the median is reported); 15
+#[doc = surfaces_keyword!()]
+#[doc = physics_keywords!()]
 #[pyfunction]
 #[pyo3(signature = (surface, velocity, *, repeats = 15, surfaces = None, **physics))]
 fn work_precision<'py>(

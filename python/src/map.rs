@@ -32,16 +32,37 @@ fn axis(which: Param, arg: &str, value: &Bound<'_, PyAny>) -> PyResult<MapAxis> 
     MapAxis::listed(which, &pair.0, &values).map_err(to_py)
 }
 
-/// v_c [m/s] (quantity "v_crit", searched as `threshold` does) or one impact
-/// at `velocity` (quantity "e") at every point of the grid `x` x `y`, each
-/// a pair (name, increasing values): a surface column (eta, R, sigma,
-/// gamma, K, Y, eps, nu) or scene keyword (mass, area, start_gap, damping,
-/// preload, viscoelastic; velocity for quantity "e"), in SI units; the other parameters
-/// come from `surface` and the keywords (as simulate's). Runs in parallel
-/// with the GIL released; Ctrl-C stops it. Returns the columns of `gwimpact
-/// map` as 2-D arrays shaped (len(y values), len(x values)). A point that
-/// fails keeps its row with the reason (termination or error column) and a
-/// RuntimeWarning counts them.
+/// v_c [m/s] (quantity "v_crit", searched as threshold() does) or one
+/// impact at `velocity` (quantity "e") at every point of the grid x by y.
+/// Runs in parallel with the GIL released; Ctrl-C stops it
+/// (KeyboardInterrupt). Returns the columns of `gwimpact map` as 2-D arrays
+/// shaped (len(y values), len(x values)): result[c][j, k] is the point
+/// (x[k], y[j]). A point that fails keeps its row with the reason
+/// (termination or error column) and a RuntimeWarning counts them.
+///
+/// surface        the base surface: a name (a row of `surfaces`, or of the
+///                built-in Table 1) or a Surface; what no axis varies comes
+///                from it and from the keywords
+/// x              the x axis: a pair (parameter, increasing values in its SI
+///                unit), the parameter a surface column (eta [1/m^2], R [m],
+///                sigma [m], gamma [N/m], K [Pa], Y [Pa], eps [m], nu) or a
+///                scene keyword (mass [kg], area [m^2], start_gap [m],
+///                damping [N s/m], preload [N], viscoelastic [s]; velocity
+///                [m/s] for quantity "e")
+/// y              the y axis, in the same form
+/// quantity       "v_crit" (the sticking threshold) or "e" (one impact's
+///                outcome and COR); "v_crit"
+/// velocity       impact speed of quantity "e" [m/s] (unless velocity is an
+///                axis); None
+/// v_lo           the threshold bracket's low end [m/s]; 1e-3
+/// v_hi           the threshold bracket's high end [m/s]; 1.0
+/// rel_tol        the bracket's relative width at the end (dimensionless); 1e-6
+/// engine         "ode" or "exact" (the energy solution; no damping or
+///                viscoelastic term); "ode"
+#[doc = surfaces_keyword!()]
+#[doc = progress_keyword!()]
+#[doc = physics_keywords!()]
+#[doc = solver_keywords!()]
 #[pyfunction]
 #[pyo3(signature = (surface, x, y, *, quantity = "v_crit", velocity = None, v_lo = 1e-3, v_hi = 1.0,
                     rel_tol = 1e-6, engine = "ode", surfaces = None, progress = None, **scene))]

@@ -40,27 +40,57 @@ use pyo3::types::{PyDict, PyString};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
-/// The defaults, as `gwimpact.DEFAULTS`.
+/// The physics keywords, which every study takes (in the docs' order).
+pub const PHYSICS: [&str; 11] = [
+    "mass",
+    "area",
+    "start_gap",
+    "contact",
+    "asperity",
+    "adhesion",
+    "damping",
+    "preload",
+    "viscoelastic",
+    "max_reversals",
+    "max_time",
+];
+
+/// The solver keywords, which the studies that integrate take.
+pub const SOLVER: [&str; 5] = ["solver", "rtol", "atol", "step", "accuracy"];
+
+/// The defaults of [`PHYSICS`] and [`SOLVER`], as `gwimpact.DEFAULTS`; a
+/// keyword without one is an error (the module does not load).
 pub fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     let s = SolverSettings::default();
-    d.set_item("mass", DEFAULT_MASS)?;
-    d.set_item("area", DEFAULT_AREA)?;
-    d.set_item("start_gap", DEFAULT_START_GAP)?;
-    d.set_item("contact", "gw")?;
-    d.set_item("asperity", "elastic")?;
-    d.set_item("adhesion", true)?;
-    d.set_item("damping", py.None())?;
-    d.set_item("preload", py.None())?;
-    d.set_item("viscoelastic", py.None())?;
-    d.set_item("max_reversals", DEFAULT_MAX_REVERSALS)?;
-    d.set_item("max_time", py.None())?;
-    d.set_item("solver", s.method.to_string())?;
-    d.set_item("rtol", s.rtol)?;
-    d.set_item("atol", s.atol)?;
-    d.set_item("step", s.step)?;
-    d.set_item("accuracy", DEFAULT_ACCURACY)?;
+    for name in PHYSICS.iter().chain(&SOLVER) {
+        let value = match *name {
+            "mass" => DEFAULT_MASS.into_pyobject(py)?.into_any(),
+            "area" => DEFAULT_AREA.into_pyobject(py)?.into_any(),
+            "start_gap" => DEFAULT_START_GAP.into_pyobject(py)?.into_any(),
+            "contact" => "gw".into_pyobject(py)?.into_any(),
+            "asperity" => "elastic".into_pyobject(py)?.into_any(),
+            "adhesion" => true.into_pyobject(py)?.to_owned().into_any(),
+            "damping" | "preload" | "viscoelastic" | "max_time" => py.None().into_bound(py),
+            "max_reversals" => DEFAULT_MAX_REVERSALS.into_pyobject(py)?.into_any(),
+            "solver" => s.method.to_string().into_pyobject(py)?.into_any(),
+            "rtol" => s.rtol.into_pyobject(py)?.into_any(),
+            "atol" => s.atol.into_pyobject(py)?.into_any(),
+            "step" => s.step.into_pyobject(py)?.into_any(),
+            "accuracy" => DEFAULT_ACCURACY.into_pyobject(py)?.into_any(),
+            _ => return Err(unhandled(name)),
+        };
+        d.set_item(name, value)?;
+    }
     Ok(d)
+}
+
+/// The error of a keyword listed in [`PHYSICS`] or [`SOLVER`] that the code
+/// does not handle (a bug: each list entry needs a default and a parser).
+fn unhandled(name: &str) -> PyErr {
+    pyo3::exceptions::PyRuntimeError::new_err(format!(
+        "internal error: keyword '{name}' is listed but not handled (python/src/scene.rs)"
+    ))
 }
 
 /// `value` as T, or a TypeError naming the keyword.
@@ -92,6 +122,12 @@ pub fn spec(
     let mut o = SceneOptions::default();
     for (k, v) in kwargs.into_iter().flat_map(|d| d.iter()) {
         let key: String = k.extract()?;
+        // only the listed keywords (those of DEFAULTS and the docs)
+        if !(PHYSICS.contains(&key.as_str()) || with_solver && SOLVER.contains(&key.as_str())) {
+            return Err(PyTypeError::new_err(format!(
+                "{function}() got an unexpected keyword argument '{key}'"
+            )));
+        }
         let number =
             |o: &mut SceneOptions, x: f64| o.set_number(&key, x).map_err(crate::errors::to_py);
         let text =
@@ -106,18 +142,14 @@ pub fn spec(
             "contact" | "asperity" => text(&mut o, get(&key, &v)?)?,
             "adhesion" => o.adhesion = Some(get(&key, &v)?),
             "max_reversals" => o.max_reversals = Some(max_reversals(get(&key, &v)?)?),
-            "solver" if with_solver => text(&mut o, get(&key, &v)?)?,
-            "rtol" | "atol" | "step" if with_solver => number(&mut o, get(&key, &v)?)?,
-            "accuracy" if with_solver => {
+            "solver" => text(&mut o, get(&key, &v)?)?,
+            "rtol" | "atol" | "step" => number(&mut o, get(&key, &v)?)?,
+            "accuracy" => {
                 if let Some(x) = optional(&key, &v)? {
                     number(&mut o, x)?;
                 }
             }
-            _ => {
-                return Err(PyTypeError::new_err(format!(
-                    "{function}() got an unexpected keyword argument '{key}'"
-                )));
-            }
+            _ => return Err(unhandled(&key)),
         }
     }
     o.spec().map_err(crate::errors::to_py)

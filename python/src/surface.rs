@@ -153,8 +153,11 @@ impl PySurface {
         Columns::of(&[SurfaceRow::new(&self.inner)])?.to_row(py, 0)
     }
 
-    /// A copy with some raw inputs changed (keywords as the constructor's),
-    /// checked again.
+    /// A copy with some raw inputs changed, checked again.
+    ///
+    /// name, eta, R, sigma, gamma, K, Y, eps, t, nu
+    ///                the constructor's keywords (the class's docstring gives
+    ///                their meaning and SI unit); those left out are kept
     #[pyo3(signature = (**changes))]
     fn replace(&self, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let mut s = self.inner.clone();
