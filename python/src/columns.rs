@@ -619,3 +619,63 @@ impl ser::Serializer for CellSerializer {
         unsupported("an enum with data")
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A column of `cells` pushed in order.
+    fn column(cells: &[Cell]) -> Column {
+        let mut c = Column::default();
+        for x in cells {
+            c.push(x.clone());
+        }
+        c
+    }
+
+    /// The kinds of the dtype rules, from the typed stores and from cells
+    /// (the rules the stores must follow), and every cell read back as pushed.
+    #[test]
+    fn typed_stores_keep_every_cell_and_the_dtype_rules_of_plain_cells() {
+        use Cell::*;
+        let cases: Vec<Vec<Cell>> = vec![
+            vec![Float(1.5), Float(f64::NAN), None, Float(2.0)],
+            vec![Int(3), Int(-4)],
+            vec![None, Int(3), None],
+            vec![Bool(true), Bool(false)],
+            vec![Bool(true), None],
+            vec![
+                None,
+                Str("a".into()),
+                Str("b".into()),
+                None,
+                Str("a".into()),
+            ],
+            vec![None, None],
+            vec![],
+            // type changes: every cell kept, the plain-cell rules apply
+            vec![Int(1), Float(2.5)],
+            vec![None, Float(1.0), Str("x".into()), None],
+            vec![Bool(true), Int(2)],
+            vec![Str("a".into()), Int(1), None, Bool(false)],
+        ];
+        for cells in &cases {
+            let c = column(cells);
+            assert_eq!(c.kind(cells.len()), mixed_kind(cells), "{cells:?}");
+            for (i, want) in cells.iter().enumerate() {
+                let got = c.cell(i);
+                let same = match (&got, want) {
+                    (Float(a), Float(b)) => a.to_bits() == b.to_bits(),
+                    _ => got == *want,
+                };
+                assert!(same, "{cells:?}[{i}]: {got:?}");
+            }
+            assert_eq!(c.cell(cells.len()), None); // past the end: a row without it
+        }
+        // one stored text per distinct text
+        let c = column(&cases[5]);
+        assert!(matches!(&c.store, Store::Text { texts, .. } if texts.len() == 2));
+        // a column shorter than the rows has Nones: int64 becomes float64
+        assert_eq!(column(&[Int(1)]).kind(2), Kind::Float);
+    }
+}
