@@ -629,7 +629,9 @@ fn scene_axes_map(dir: &Path, out: &str, extra: &[&str], code: i32) -> Run {
 }
 
 /// The files `map` wrote with the same arguments before the header held each
-/// column once (gwimpact at 64a8693): the whole map and its two shards.
+/// column once (gwimpact at 64a8693): the whole map and its two shards, with
+/// one e_energy cell in each of two files set to its value after the
+/// cancellation-free table integral (1d3c438: it moved by 1 ulp).
 fn old_file(name: &str) -> Vec<u8> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data/map_v0")
