@@ -45,7 +45,7 @@ pub struct MapArgs {
     /// the x axis (fastest in the file): N values of PARAM from MIN to MAX,
     /// geometrically spaced with :log. PARAM is a surface column (eta, R,
     /// sigma, gamma, K, Y, eps) or a scene parameter (mass, area, start_gap,
-    /// damping, preload; velocity for --quantity e), in SI units
+    /// damping, preload, viscoelastic; velocity for --quantity e), in SI units
     #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", allow_hyphen_values = true)]
     x: String,
     /// the y axis, in the same form
