@@ -92,6 +92,16 @@ pub enum Param {
     Quantity,
     /// the map files a merge reads
     MapFiles,
+    /// a parameter to fit (`PARAM[=LO:HI][:log]`)
+    Fit,
+    /// a measured coefficient of restitution
+    E,
+    /// the standard deviation of a measured e
+    EErr,
+    /// a measurement's outcome (rebound or stuck)
+    Outcome,
+    /// the measurements of a fit
+    Data,
 }
 
 impl Param {
@@ -137,6 +147,11 @@ impl Param {
             Param::Shard => "shard",
             Param::Quantity => "quantity",
             Param::MapFiles => "map files",
+            Param::Fit => "fit",
+            Param::E => "e",
+            Param::EErr => "e_err",
+            Param::Outcome => "outcome",
+            Param::Data => "data",
         }
     }
 

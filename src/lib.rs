@@ -17,7 +17,7 @@
 //!           h'' = f(h, h'; branch, h_m) - p - c_d h'   in tau = t / t_s, h = d / sigma
 //! impact    Run: the ODE (strokes, reversals, the stick rule) or the exact energy       dynamics/strokes.rs, exact/
 //!           solution; Impact::of: e = V_out/V_in, e_energy = sqrt(W_r/W_d), e_paper    dynamics/impact.rs
-//! studies   sweep, threshold (v_c), map, work-precision, the main job, validate         studies/
+//! studies   sweep, threshold (v_c), map, fit, work-precision, the main job, validate    studies/
 //! outputs   CSV rows, atomic files, SVG figures, tables, summary.md                     output/
 //! ```
 //!
@@ -59,6 +59,7 @@
 //!   monitor.rs        Monitor: progress and cancellation
 //!   sweep.rs, threshold.rs, work_precision.rs, series.rs, claims.rs
 //!   map/              v_c or e over two parameters: axes.rs, spec.rs, file.rs (files, resume), merge.rs
+//!   fit/              parameters fitted to measured e(v): data.rs, params.rs, spec.rs, model.rs, solve.rs, stats.rs
 //!   plastic_comparison.rs, main_job.rs   the main job's studies
 //!   validation/       `validate`: references.rs, sphere.rs, dynamics.rs, laws.rs (one Check each)
 //! output/       what gets written

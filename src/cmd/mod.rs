@@ -2,6 +2,7 @@
 //! Each command parses its flags, calls the library and writes what it returns.
 
 mod curves;
+mod fit;
 mod flags;
 mod map;
 mod progress;
@@ -47,6 +48,8 @@ enum Command {
     Map(map::MapArgs),
     /// Join the shards of a map (`map --shard K/N`) into the map, in canonical order
     Merge(map::MergeArgs),
+    /// Fit 1 to 3 parameters to measured COR against speed: estimates, standard errors, v_c
+    Fit(fit::FitArgs),
     /// Run every correctness check against its independent reference (exit 1 if one fails)
     Validate(validate::ValidateArgs),
 }
@@ -63,6 +66,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::WorkPrecision(a) => work_precision::run(a),
         Command::Map(a) => map::run(a),
         Command::Merge(a) => map::run_merge(a),
+        Command::Fit(a) => fit::run(a),
         Command::Validate(a) => validate::run(a),
     }
 }

@@ -5,6 +5,7 @@
 //! csv.rs          the one CSV writer, and the number formats of the columns
 //! files.rs        atomic writes (temporary sibling, then rename); stdout
 //! figures.rs      SVG figures of sweeps, curves, work-precision, maps, drawn by plot/
+//! fit_report.rs   a fit's files and terminal report; fit_figure.rs its figure
 //! plot/           line-chart panels and heat maps (plotters, SVG)
 //! impact_figure/  the figure of one impact: force against gap (the loop), gap, speed, force against time
 //! text.rs         terminal tables
@@ -16,6 +17,8 @@
 pub mod csv;
 pub mod figures;
 pub mod files;
+pub mod fit_figure;
+pub mod fit_report;
 pub mod impact_figure;
 pub mod job;
 pub mod plot;

@@ -4,6 +4,7 @@
 //! sweep(scene, speeds)          -> one Impact per speed, in parallel, in order      sweep.rs
 //! threshold(scene, bracket)     -> v_c, where the outcome turns to rebound          threshold.rs
 //! map::map_each(spec, points)   -> v_c or e over a grid of two parameters, sharded  map/
+//! fit::fit(spec)                -> parameters fitted to measured e(v), their errors fit/
 //! work_precision::measure       -> error against the exact solution vs run time     work_precision.rs
 //! SweepSeries, claims           -> what figures and the summary are made of         series.rs, claims.rs
 //! compare (plastic_comparison)  -> elastic against Kogut-Etsion on a rough surface  plastic_comparison.rs
@@ -14,6 +15,7 @@
 //! ```
 
 pub mod claims;
+pub mod fit;
 pub mod main_job;
 pub mod map;
 pub mod monitor;

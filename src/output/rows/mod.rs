@@ -7,6 +7,7 @@
 //! structs as one record, headers included), so that every file says what it
 //! is once it has left its folder.
 
+mod fit;
 mod impact;
 mod map;
 mod scene;
@@ -14,6 +15,7 @@ mod tables;
 mod threshold;
 mod trace;
 
+pub use fit::*;
 pub use impact::*;
 pub use map::*;
 pub use scene::*;

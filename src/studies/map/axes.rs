@@ -119,7 +119,7 @@ impl MapParam {
 
     /// Sets the parameter to `v` in a point's inputs: a surface column, one of
     /// the scene's options (by its name), or the speed.
-    pub(super) fn set(
+    pub(crate) fn set(
         self,
         v: f64,
         surface: &mut Surface,
