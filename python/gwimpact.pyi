@@ -319,3 +319,48 @@ def work_precision(
     one impact [s] (over `repeats` timed runs) for every integrator and
     tolerance: the rows of `gwimpact work-precision`. A failed configuration
     is left out with a RuntimeWarning."""
+
+FitBounds = Union[
+    None, Literal["log"], Tuple[float, float], Tuple[float, float, Literal["log"]]
+]
+
+def fit(
+    velocity: ArrayLike,
+    e: ArrayLike,
+    e_err: Optional[ArrayLike] = None,
+    *,
+    surface: SurfaceArg,
+    fit: dict[MapParamName, FitBounds],
+    outcome: Optional[list[Literal["rebound", "stuck"]]] = None,
+    engine: EngineName = "ode",
+    v_lo: float = 1e-3,
+    v_hi: float = 1.0,
+    rel_tol: float = 1e-6,
+    curves: bool = False,
+    surfaces: Optional[PathLike] = None,
+    mass: float = 1.6e-6,
+    area: float = 1e-8,
+    start_gap: float = 6.5e-9,
+    contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
+    adhesion: bool = True,
+    damping: Optional[float] = None,
+    preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
+    max_reversals: int = 1000,
+    max_time: Optional[float] = None,
+    solver: SolverName = "dop853",
+    rtol: float = 1e-12,
+    atol: float = 1e-14,
+    step: float = 0.05,
+    accuracy: float = 1e-9,
+) -> dict:
+    """1 to 3 parameters (any map parameter but velocity: {name: None | "log" |
+    (lo, hi) | (lo, hi, "log")}, default bounds the valid range) fitted to the
+    measured e at `velocity` [m/s] by weighted least squares (e_err: one standard
+    deviation each; None: unweighted), as `gwimpact fit`: the columns of `fit
+    --out` as arrays, and "correlation" (2-D), "chi2", "dof", "chi2_per_dof",
+    "v_crit", "identifiable", "warnings" (each also a RuntimeWarning),
+    "termination", "impacts", "residuals" (the columns of `--residuals`); with
+    curves=True "curve" and, for one parameter, "profile". Bad input raises
+    ValueError before any work."""

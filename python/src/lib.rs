@@ -11,6 +11,7 @@
 //! curves(surface, h=None)                   -> {column: array}             gwimpact curves --format csv
 //! map(surface, x=(name, values), y=...)     -> {column: 2-D array}         gwimpact map
 //! work_precision(surface, velocity, ...)    -> {column: array}             gwimpact work-precision
+//! fit(velocity, e, surface=, fit={...})     -> {column: array, ...}        gwimpact fit (fit.rs)
 //! ```
 //! The columns come from the library's serde row structs (`columns.rs`), so
 //! they follow the CSV when it changes. Errors carry the CLI's message
@@ -21,6 +22,7 @@ mod arrays;
 mod columns;
 mod detach;
 mod errors;
+mod fit;
 mod map;
 mod scene;
 mod surface;
@@ -406,6 +408,7 @@ fn gwimpact_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(threshold, m)?)?;
     m.add_function(wrap_pyfunction!(curves, m)?)?;
     m.add_function(wrap_pyfunction!(map::map, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(work_precision, m)?)?;
     Ok(())
 }
