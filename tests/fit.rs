@@ -540,3 +540,35 @@ fn the_command_writes_its_parameters_residuals_and_figure() {
     let svg = std::fs::read_to_string(dir.path().join("f.svg")).unwrap();
     assert!(svg.contains("profile of chi^2 along gamma") && svg.contains("v_c = "));
 }
+
+/// A base surface so adhesive that its slider sticks at every measured
+/// speed: there chi^2 is flat (every residual is -e_i, the Jacobian 0) and
+/// LM alone could not leave the start; the scan finds the basin of the truth.
+#[test]
+fn the_scan_finds_the_optimum_where_the_start_sticks_at_every_speed() {
+    use gwimpact::studies::fit::Model;
+    let truth = one_parameter();
+    let e = truth.true_e();
+    let mut sticky = smooth();
+    sticky.gamma = 5.0; // v_c = 0.85 m/s, above every speed
+    let case = Case {
+        surface: sticky,
+        params: vec![param("gamma=0.01:10:log")],
+        ..one_parameter()
+    };
+    let spec = case.spec(case.data(&e, SIGMA, 9));
+    let model = Model::new(&spec, &Quiet);
+    let start = spec.start();
+    let r0 = model.residuals(&start);
+    let measured = spec.data.points.iter().map(|m| m.e);
+    assert!(
+        r0.iter().zip(measured).all(|(r, e)| *r == -e / SIGMA),
+        "sticks everywhere"
+    );
+    let j0 = model.jacobian(&start, &r0);
+    assert!(j0.iter().all(|row| row[0] == 0.0), "flat at the start");
+    let r = fit(&spec, &Quiet).unwrap();
+    report("sticky start", &case, &r);
+    let z = (r.estimate[0] - 0.12) / r.errors.std_error[0];
+    assert!(z.abs() < 3.0, "{z}");
+}

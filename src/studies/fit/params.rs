@@ -178,3 +178,43 @@ pub fn u_of(s: f64) -> f64 {
 pub fn s_of(u: f64) -> (f64, f64) {
     ((1.0 + u.sin()) / 2.0, u.cos() / 2.0)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_unit_cube_maps_onto_the_bounds_with_exact_ends() {
+        for text in ["gamma=0.01:1:log", "mass=1e-7:3e-6", "eps"] {
+            let p = FitParam::parse(text).unwrap();
+            assert_eq!((p.at_unit(0.0), p.at_unit(1.0)), (p.lo, p.hi), "{text}");
+            for s in [0.1, 0.5, 0.9] {
+                assert!((p.unit(p.at_unit(s)) - s).abs() < 1e-12, "{text} at {s}");
+            }
+        }
+        // geometric on a log scale: the middle of [0.01, 1] is 0.1
+        let g = FitParam::parse("gamma=0.01:1:log").unwrap();
+        assert!((g.at_unit(0.5) / 0.1 - 1.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn the_optimizers_coordinate_stays_inside_the_unit_interval() {
+        for u in [-10.0, -1.0, 0.0, 0.3, 7.0] {
+            let (s, _) = s_of(u);
+            assert!((0.0..=1.0).contains(&s));
+        }
+        for s in [0.0, 0.25, 1.0] {
+            assert!((s_of(u_of(s)).0 - s).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn the_spec_round_trips_and_default_bounds_are_the_valid_range() {
+        let p = FitParam::parse("sigma=1e-10:1e-9:log").unwrap();
+        assert_eq!(FitParam::parse(&p.spec()).unwrap(), p);
+        let y = FitParam::parse("Y").unwrap();
+        assert_eq!((y.lo, y.hi, y.log), (1e5, 1e12, false));
+        let a = FitParam::new("viscoelastic", Some((1e-12, 1e-8)), true).unwrap();
+        assert_eq!(a.spec(), "viscoelastic=1e-12:1e-8:log");
+    }
+}
