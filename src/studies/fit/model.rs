@@ -97,14 +97,20 @@ impl<'a> Model<'a> {
 
     /// The weighted residuals at `values` (every one [`MISS`] where there is no curve).
     pub fn residuals(&self, values: &[f64]) -> Vec<f64> {
-        let points = &self.spec.data.points;
-        let curve = self.curve(values, &self.spec.data.velocities());
-        points
+        self.residuals_of(self.curve(values, &self.spec.data.velocities()).as_ref())
+    }
+
+    /// The weighted residuals of `curve`, e(v) at the measured speeds (every
+    /// one [`MISS`] for `None`).
+    pub fn residuals_of(&self, curve: Option<&Curve>) -> Vec<f64> {
+        self.spec
+            .data
+            .points
             .iter()
             .enumerate()
             .map(|(i, m)| {
                 let w = m.e_err.unwrap_or(1.0);
-                curve.as_ref().map_or(MISS, |c| (c.e[i] - m.e) / w)
+                curve.map_or(MISS, |c| (c.e[i] - m.e) / w)
             })
             .collect()
     }

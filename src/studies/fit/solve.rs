@@ -21,11 +21,11 @@ use super::params::{s_of, u_of};
 use super::spec::FitSpec;
 use super::stats::{Errors, errors};
 use crate::dynamics::SceneSpec;
-use crate::error::Result;
+use crate::error::{Result, show};
 use crate::model::Surface;
 use crate::studies::monitor::Monitor;
 use crate::studies::threshold::{self, Threshold};
-use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
+use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 
 /// Scan points per parameter for 1, 2 and 3 fitted parameters.
@@ -34,6 +34,10 @@ pub const SCAN: [usize; 3] = [11, 7, 5];
 /// How many of the scan's local minima LM starts from, least chi^2 first
 /// (besides the base values).
 pub const SCAN_STARTS: usize = 2;
+
+/// LM starts at least this far (a share of the span, in q) inside the
+/// bounds: at a bound ds/du = 0, and LM could not move that parameter.
+const START_MARGIN: f64 = 1e-3;
 
 /// LM's relative tolerances on chi^2 (ftol) and on the scaled step (xtol):
 /// far below what the impacts' own error lets chi^2 resolve, so LM stops when
@@ -221,12 +225,18 @@ fn scan_minima(n: usize, chi: &[f64]) -> Vec<usize> {
     minima
 }
 
-/// LM from `start`: the optimum's values, chi^2 and why it stopped.
-fn minimize(model: &Model, start: &[f64]) -> Result<(Vec<f64>, f64, String)> {
+/// LM from `start`: where it ended.
+fn minimize(model: &Model, start: &[f64]) -> Result<Optimum> {
     let params = &model.spec.params;
     let n = params.len();
     let rows = model.spec.data.points.len().max(n);
-    let u0 = DVector::from_fn(n, |j, _| u_of(params[j].unit(start[j])));
+    let u0 = DVector::from_fn(n, |j, _| {
+        u_of(
+            params[j]
+                .unit(start[j])
+                .clamp(START_MARGIN, 1.0 - START_MARGIN),
+        )
+    });
     let mut problem = Problem {
         model,
         u: u0.clone(),
@@ -242,8 +252,26 @@ fn minimize(model: &Model, start: &[f64]) -> Result<(Vec<f64>, f64, String)> {
         .with_patience(PATIENCE)
         .minimize(problem);
     model.interrupted()?;
-    let chi2 = problem.r.iter().map(|r| r * r).sum();
-    Ok((problem.values, chi2, format!("{:?}", report.termination)))
+    Ok(Optimum {
+        chi2: problem.r.iter().map(|r| r * r).sum(),
+        values: problem.values,
+        // MINPACK's "no further improvement is possible" at the tolerances
+        // asked: the impacts' own error is what stops it, as intended
+        converged: report.termination.was_successful()
+            || matches!(
+                report.termination,
+                TerminationReason::NoImprovementPossible(_)
+            ),
+        termination: format!("{:?}", report.termination),
+    })
+}
+
+/// Where one LM run ended.
+struct Optimum {
+    values: Vec<f64>,
+    chi2: f64,
+    converged: bool,
+    termination: String,
 }
 
 /// Log-spaced speeds over the data's range (widened by 1.5 each way), with
@@ -279,34 +307,45 @@ pub fn fit(spec: &FitSpec, monitor: &dyn Monitor) -> Result<FitResult> {
             .take(SCAN_STARTS)
             .map(|i| scan[i].clone()),
     );
-    let mut best: Option<(Vec<f64>, f64, String)> = None;
+    let mut best: Option<Optimum> = None;
     for s in &starts {
         let found = minimize(&model, s)?;
-        if best.as_ref().is_none_or(|b| found.1 < b.1) {
+        if best.as_ref().is_none_or(|b| found.chi2 < b.chi2) {
             best = Some(found);
         }
     }
-    let (estimate, chi2, termination) = best.expect("at least one start");
+    let best = best.expect("at least one start");
+    let estimate = best.values.clone();
     let points = &spec.data.points;
     let speeds = spec.data.velocities();
-    let fitted = model.curve(&estimate, &speeds);
-    let started = model.curve(&start, &speeds);
+    let (fitted, started) = (
+        model.curve(&estimate, &speeds),
+        model.curve(&start, &speeds),
+    );
     model.interrupted()?;
-    let r = model.residuals(&estimate);
+    let r = model.residuals_of(fitted.as_ref());
+    let chi2_start = model
+        .residuals_of(started.as_ref())
+        .iter()
+        .map(|x| x * x)
+        .sum();
     let jac = model.jacobian(&estimate, &r);
-    let none = |len| Curve {
-        e: vec![f64::NAN; len],
-        rebound: vec![false; len],
+    let none = || Curve {
+        e: vec![f64::NAN; points.len()],
+        rebound: vec![false; points.len()],
     };
-    let fitted = fitted.unwrap_or_else(|| none(points.len()));
-    let started = started.unwrap_or_else(|| none(points.len()));
+    let (fitted, started) = (fitted.unwrap_or_else(none), started.unwrap_or_else(none));
     let informative = points
         .iter()
         .zip(&fitted.rebound)
         .filter(|(m, rebound)| !m.stuck() || **rebound)
         .count();
     let dof = informative as i64 - n as i64;
-    let chi2_per_dof = if dof > 0 { chi2 / dof as f64 } else { f64::NAN };
+    let chi2_per_dof = if dof > 0 {
+        best.chi2 / dof as f64
+    } else {
+        f64::NAN
+    };
     let s2 = if spec.data.weighted() {
         1.0
     } else {
@@ -317,47 +356,17 @@ pub fn fit(spec: &FitSpec, monitor: &dyn Monitor) -> Result<FitResult> {
     let weights: Vec<f64> = points.iter().map(|m| m.e_err.unwrap_or(1.0)).collect();
     let spans: Vec<f64> = spec.params.iter().map(|p| p.hi - p.lo).collect();
     let errors = errors(&names, &estimate, &log, &spans, &jac, &weights, s2);
+    let at_bound = at_bounds(spec, &estimate);
     let mut warnings = errors.warnings.clone();
-    if informative < n {
-        warnings.push(format!(
-            "not identifiable: {informative} measured speeds with a rebound (measured or fitted) for {n} parameters: give more speeds above v_c"
-        ));
-    }
-    let at_bound: Vec<bool> = spec
-        .params
-        .iter()
-        .zip(&estimate)
-        .map(|(p, &v)| {
-            let s = p.unit(v);
-            !(AT_BOUND..=1.0 - AT_BOUND).contains(&s)
-        })
-        .collect();
-    for ((p, &v), _) in spec
-        .params
-        .iter()
-        .zip(&estimate)
-        .zip(&at_bound)
-        .filter(|(_, b)| **b)
-    {
-        warnings.push(format!(
-            "{} = {} is at its bound [{}, {}]: the optimum may lie outside; its standard error assumes it does not",
-            p.param.name(),
-            crate::error::show(v),
-            crate::error::show(p.lo),
-            crate::error::show(p.hi)
-        ));
-    }
+    warnings.extend(more_warnings(
+        spec,
+        &estimate,
+        &at_bound,
+        informative,
+        &best,
+    ));
     if r.iter().all(|&x| x == MISS) {
         warnings.push("the fitted scene could not be computed".into());
-    }
-    if !(termination.starts_with("Converged")
-        || termination.starts_with("Orthogonal")
-        || termination.starts_with("ResidualsZero")
-        || termination.starts_with("NoImprovementPossible"))
-    {
-        warnings.push(format!(
-            "the optimizer stopped without converging ({termination})"
-        ));
     }
     let scene = spec.scene(&estimate)?;
     let v_crit = threshold::threshold(&scene, spec.v_lo, spec.v_hi, spec.rel_tol, spec.engine)
@@ -377,12 +386,12 @@ pub fn fit(spec: &FitSpec, monitor: &dyn Monitor) -> Result<FitResult> {
         .collect();
     let (surface, spec_fitted) = spec.inputs(&estimate)?;
     Ok(FitResult {
-        chi2_start: model.chi2(&start),
+        chi2_start,
         start,
         estimate,
         errors,
         at_bound,
-        chi2,
+        chi2: best.chi2,
         dof,
         chi2_per_dof,
         residuals,
@@ -391,10 +400,59 @@ pub fn fit(spec: &FitSpec, monitor: &dyn Monitor) -> Result<FitResult> {
         scene: spec_fitted,
         max_time: scene.max_time(),
         warnings,
-        termination,
+        termination: best.termination,
         impacts: model.impacts(),
         delta: model.delta,
     })
+}
+
+/// Whether each estimate is at its bound (within [`AT_BOUND`] of the span, in q).
+fn at_bounds(spec: &FitSpec, estimate: &[f64]) -> Vec<bool> {
+    spec.params
+        .iter()
+        .zip(estimate)
+        .map(|(p, &v)| !(AT_BOUND..=1.0 - AT_BOUND).contains(&p.unit(v)))
+        .collect()
+}
+
+/// The warnings besides the Jacobian's: fewer rebounding speeds than
+/// parameters, estimates at their bounds, an optimizer that did not converge.
+fn more_warnings(
+    spec: &FitSpec,
+    estimate: &[f64],
+    at_bound: &[bool],
+    informative: usize,
+    best: &Optimum,
+) -> Vec<String> {
+    let n = spec.params.len();
+    let mut out = Vec::new();
+    if informative < n {
+        out.push(format!(
+            "not identifiable: {informative} measured speeds with a rebound (measured or fitted) for {n} parameters: give more speeds above v_c"
+        ));
+    }
+    for ((p, &v), _) in spec
+        .params
+        .iter()
+        .zip(estimate)
+        .zip(at_bound)
+        .filter(|(_, b)| **b)
+    {
+        out.push(format!(
+            "{} = {} is at its bound [{}, {}]: the optimum may lie outside; its standard error assumes it does not",
+            p.param.name(),
+            show(v),
+            show(p.lo),
+            show(p.hi)
+        ));
+    }
+    if !best.converged {
+        out.push(format!(
+            "the optimizer stopped without converging ({})",
+            best.termination
+        ));
+    }
+    out
 }
 
 /// e(v) of the fitted and the starting scene of `r` over the data's speeds
