@@ -572,3 +572,21 @@ fn the_scan_finds_the_optimum_where_the_start_sticks_at_every_speed() {
     let z = (r.estimate[0] - 0.12) / r.errors.std_error[0];
     assert!(z.abs() < 3.0, "{z}");
 }
+
+/// The elastic law reads the yield strength only for its validity check: a
+/// fit of Y says e does not depend on it, with no standard error.
+#[test]
+fn a_parameter_e_does_not_depend_on_is_reported() {
+    let case = Case {
+        params: vec![param("Y=1e8:1e11:log")],
+        truth: vec![2.5e9],
+        ..one_parameter()
+    };
+    let r = fit(&case.spec(case.data(&case.true_e(), SIGMA, 4)), &Quiet).unwrap();
+    assert!(!r.errors.identifiable && r.errors.std_error[0].is_nan());
+    assert!(
+        r.warnings[0].starts_with("not identifiable: e does not depend on Y at these speeds"),
+        "{:?}",
+        r.warnings
+    );
+}
