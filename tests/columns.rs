@@ -58,6 +58,8 @@ const GROUPS: &[Group] = &[
         "Calibration",
     ),
     group("validation", "src/output/validation.rs", "ValidationRow"),
+    group("fit parameter", "src/output/rows/fit.rs", "FitParamRow"),
+    group("fit residual", "src/output/rows/fit.rs", "FitResidualRow"),
 ];
 
 const fn group(title: &'static str, file: &'static str, name: &'static str) -> Group {
@@ -135,6 +137,16 @@ const OUTPUTS: &[Output] = &[
         made: &["calibration.csv"],
     },
     Output {
+        what: "`fit --out F` (after the `#` lines: [fit.md](fit.md)), one row per fitted parameter",
+        groups: &["fit parameter", "scene", "solver"],
+        made: &["fit.csv"],
+    },
+    Output {
+        what: "`fit --residuals F`, one row per measured speed",
+        groups: &["fit residual"],
+        made: &["fit_residuals.csv"],
+    },
+    Output {
         what: "`validate`'s `validation.csv`",
         groups: &["validation"],
         made: &["validation/validation.csv"],
@@ -163,6 +175,8 @@ const RUNS: &[&str] = &[
     "work-precision --surface smooth --velocity 0.05 --repeats 1 --out work_precision.csv",
     "work-precision --surface smooth --calibrate --out calibration.csv",
     "validate --quick --out-dir validation",
+    "fit --data fit_data.csv --surface smooth --fit gamma=0.05:0.15 --engine exact \
+     --out fit.csv --residuals fit_residuals.csv",
     // a plain and a viscoelastic scene and a 2 x 2 map: every file of the main job
     "run scenes.csv --out-dir job --map-x sigma=1e-10:1e-9:2 --map-y gamma=0.01:0.2:2",
 ];
@@ -170,6 +184,10 @@ const RUNS: &[&str] = &[
 const SCENES: &str = "name,surface,v_min,v_max,points,viscoelastic\n\
                       a,smooth,0.01,1,2,\n\
                       b,smooth,0.01,1,2,1e-9\n";
+
+/// Four measured speeds for the `fit` run (the values need not fit well).
+const FIT_DATA: &str =
+    "velocity,e,e_err\n0.05,0.65,0.01\n0.1,0.87,0.01\n0.3,0.97,0.01\n1,0.99,0.01\n";
 
 /// One column as the source declares it.
 #[derive(Debug)]
@@ -342,6 +360,7 @@ fn axes(text: &str) -> Vec<String> {
 fn every_column_of_every_output_file_is_a_documented_field() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("scenes.csv"), SCENES).unwrap();
+    std::fs::write(dir.path().join("fit_data.csv"), FIT_DATA).unwrap();
     for run in RUNS {
         let (args, stdout) = match run.split_once(" > ") {
             Some((args, name)) => (args, Some(name)),

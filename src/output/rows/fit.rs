@@ -4,30 +4,31 @@ use super::scene::{SceneColumns, SolverColumns};
 use crate::studies::fit::{FitResult, FitSpec, Residual};
 use serde::Serialize;
 
-/// One fitted parameter.
+/// One fitted parameter (each field's doc comment is its column's entry in
+/// docs/columns.md; `tests/columns.rs` generates the page).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct FitParamRow {
     /// the parameter's name (a map axis name: gamma, sigma, mass, ...)
     pub parameter: &'static str,
-    /// the estimate (SI)
+    /// the estimate \[the parameter's SI unit\]
     pub estimate: f64,
-    /// its standard error (SI; NaN when not identifiable)
+    /// its standard error \[the parameter's SI unit\] (NaN when not identifiable)
     pub std_error: f64,
-    /// lower bound
+    /// lower bound \[the parameter's SI unit\]
     pub lo: f64,
-    /// upper bound
+    /// upper bound \[the parameter's SI unit\]
     pub hi: f64,
     /// `linear` or `log` (the coordinate fitted and scanned)
     pub scale: &'static str,
-    /// where the fit started (the base value in the bounds)
+    /// where the fit started \[the parameter's SI unit\] (the base value, moved inside the bounds)
     pub start: f64,
     /// the estimate is at its bound
     pub at_bound: bool,
-    /// correlation with the 1st parameter (the rows' order)
+    /// correlation with the 1st parameter \[1\] (the rows' order)
     pub corr_1: f64,
-    /// with the 2nd (empty with fewer parameters)
+    /// with the 2nd \[1\] (empty with fewer parameters)
     pub corr_2: Option<f64>,
-    /// with the 3rd (empty with fewer parameters)
+    /// with the 3rd \[1\] (empty with fewer parameters)
     pub corr_3: Option<f64>,
     /// the base surface's name
     pub surface: String,
@@ -72,19 +73,19 @@ pub fn fit_rows(spec: &FitSpec, r: &FitResult) -> Vec<FitRow> {
 pub struct FitResidualRow {
     /// impact speed [m/s]
     pub velocity: f64,
-    /// measured e (0: stuck)
+    /// measured e \[1\] (0: stuck)
     pub e: f64,
-    /// its standard deviation (empty: unweighted)
+    /// its standard deviation \[1\] (empty: unweighted)
     pub e_err: Option<f64>,
-    /// e of the fitted scene
+    /// e of the fitted scene \[1\]
     pub e_fit: f64,
     /// rebound or stuck (the fitted scene's outcome; stuck also for captured)
     pub outcome_fit: &'static str,
-    /// e_fit - e
+    /// e_fit - e \[1\]
     pub residual: f64,
-    /// (e_fit - e) / e_err (as residual when unweighted)
+    /// (e_fit - e) / e_err \[1\] (as residual when unweighted)
     pub normalized: f64,
-    /// e of the starting scene
+    /// e of the starting scene \[1\]
     pub e_start: f64,
 }
 
