@@ -611,12 +611,61 @@ def fit(
     step: float = 0.05,
     accuracy: float = 1e-9,
 ) -> dict:
-    """1 to 3 parameters (any map parameter but velocity: {name: None | "log" |
-    (lo, hi) | (lo, hi, "log")}, default bounds the valid range) fitted to the
-    measured e at `velocity` [m/s] by weighted least squares (e_err: one standard
-    deviation each; None: unweighted), as `gwimpact fit`: the columns of `fit
-    --out` as arrays, and "correlation" (2-D), "chi2", "dof", "chi2_per_dof",
-    "v_crit", "identifiable", "warnings" (each also a RuntimeWarning),
-    "termination", "impacts", "residuals" (the columns of `--residuals`); with
-    curves=True "curve" and, for one parameter, "profile". Bad input raises
-    ValueError before any work."""
+    """Fits 1 to 3 parameters of the surface and scene to measured restitution
+    by weighted least squares (Levenberg-Marquardt from the base values and
+    from a coarse scan of the bounds), as `gwimpact fit` does. Returns the
+    columns of `gwimpact fit --out` as arrays (parameter, estimate,
+    std_error, lo, hi, scale, start, at_bound, corr_1..3, then the fitted
+    scene's), and "correlation" (2-D), "chi2", "dof", "chi2_per_dof",
+    "v_crit" (NaN when not found), "identifiable", "warnings" (list of str,
+    each also a RuntimeWarning), "termination", "impacts", "residuals" (the
+    columns of `--residuals`). Bad input raises ValueError before any work.
+
+    velocity       the measured impact speeds [m/s], a 1-D array-like
+    e              the measured COR at each speed (0: stuck), a 1-D array-like
+    e_err          one standard deviation of each e; None (unweighted)
+    surface        a surface name (a row of `surfaces`, or of the built-in
+                   Table 1) or a Surface: the base values
+    fit            {name: None | "log" | (lo, hi) | (lo, hi, "log")}: the
+                   parameters (any map parameter but velocity, in SI units),
+                   within their valid range by default, on a log scale with "log"
+    outcome        "rebound" or "stuck" per speed (stuck is e = 0); None (from e)
+    engine         "ode" or "exact" (the energy solution; no damping or
+                   viscoelastic term) decides each impact; "ode"
+    v_lo           the low end of the fitted scene's v_c bracket [m/s]; 1e-3
+    v_hi           the high end of that bracket [m/s]; 1.0
+    rel_tol        that bracket's relative width at the end (dimensionless); 1e-6
+    curves         also return "curve" (velocity, e_fit, e_start over the
+                   data's speeds) and, for one parameter, "profile" (the
+                   parameter against chi2); False
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    solver         the time integrator: "dop853" or "dopri5" (adaptive
+                   Runge-Kutta) or "rk4" (fixed step); "dop853"
+    rtol           relative tolerance of dop853 and dopri5 (dimensionless); from
+                   accuracy (1e-12)
+    atol           absolute tolerance, in the dimensionless h = d / sigma and
+                   V = v / v_s; from accuracy (1e-14)
+    step           the fixed step of rk4 [t_s, the impact's time scale]; 0.05
+    accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
+                   It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
+                   CLI's --accuracy does; solver, rtol and atol override it"""

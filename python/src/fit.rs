@@ -64,24 +64,36 @@ fn outcomes(value: &Bound<'_, PyAny>) -> PyResult<Vec<Observed>> {
         .collect()
 }
 
-/// Fits 1 to 3 parameters of `surface` and the scene (`fit`: {name: None |
-/// "log" | (lo, hi) | (lo, hi, "log")}, any map parameter but velocity,
-/// within its valid range by default) to the measured `e` at the speeds
-/// `velocity` [m/s] (1-D array-likes; `e_err` the standard deviations, None:
-/// unweighted; `outcome` optionally "rebound"/"stuck" per speed, stuck being
-/// e = 0), by weighted least squares (Levenberg-Marquardt from the base
-/// values and from a coarse scan of the bounds), as `gwimpact fit` does.
-/// `engine` "ode" or "exact"; v_lo, v_hi, rel_tol: the bracket of the fitted
-/// scene's v_c; other keywords as simulate's.
-///
-/// Returns the columns of `gwimpact fit --out` as arrays (parameter,
-/// estimate, std_error, lo, hi, scale, start, at_bound, corr_1..3, then the
-/// fitted scene's), and "correlation" (2-D), "chi2", "dof", "chi2_per_dof",
+/// Fits 1 to 3 parameters of the surface and scene to measured restitution
+/// by weighted least squares (Levenberg-Marquardt from the base values and
+/// from a coarse scan of the bounds), as `gwimpact fit` does. Returns the
+/// columns of `gwimpact fit --out` as arrays (parameter, estimate,
+/// std_error, lo, hi, scale, start, at_bound, corr_1..3, then the fitted
+/// scene's), and "correlation" (2-D), "chi2", "dof", "chi2_per_dof",
 /// "v_crit" (NaN when not found), "identifiable", "warnings" (list of str,
 /// each also a RuntimeWarning), "termination", "impacts", "residuals" (the
-/// columns of `--residuals`). With curves=True also "curve" (v, e_fit,
-/// e_start over the data's speeds) and, for one parameter, "profile"
-/// (the parameter, chi2). Bad input raises ValueError before any work.
+/// columns of `--residuals`). Bad input raises ValueError before any work.
+///
+/// velocity       the measured impact speeds [m/s], a 1-D array-like
+/// e              the measured COR at each speed (0: stuck), a 1-D array-like
+/// e_err          one standard deviation of each e; None (unweighted)
+/// surface        a surface name (a row of `surfaces`, or of the built-in
+///                Table 1) or a Surface: the base values
+/// fit            {name: None | "log" | (lo, hi) | (lo, hi, "log")}: the
+///                parameters (any map parameter but velocity, in SI units),
+///                within their valid range by default, on a log scale with "log"
+/// outcome        "rebound" or "stuck" per speed (stuck is e = 0); None (from e)
+/// engine         "ode" or "exact" (the energy solution; no damping or
+///                viscoelastic term) decides each impact; "ode"
+/// v_lo           the low end of the fitted scene's v_c bracket [m/s]; 1e-3
+/// v_hi           the high end of that bracket [m/s]; 1.0
+/// rel_tol        that bracket's relative width at the end (dimensionless); 1e-6
+/// curves         also return "curve" (velocity, e_fit, e_start over the
+///                data's speeds) and, for one parameter, "profile" (the
+///                parameter against chi2); False
+#[doc = surfaces_keyword!()]
+#[doc = physics_keywords!()]
+#[doc = solver_keywords!()]
 #[pyfunction]
 #[pyo3(signature = (velocity, e, e_err = None, *, surface, fit, outcome = None, engine = "ode",
                     v_lo = 1e-3, v_hi = 1.0, rel_tol = 1e-6, curves = false, surfaces = None, **scene))]
@@ -142,7 +154,7 @@ pub fn fit<'py>(
         };
         Ok((r, curve, prof))
     })?;
-    let d = Columns::of(&fit_rows(&spec, &r))?.to_arrays(py)?;
+    let d = Columns::of(&fit_rows(&spec, &r))?.into_arrays(py)?;
     d.set_item(
         "correlation",
         PyArray2::from_vec2(py, &r.errors.correlation)?,
@@ -158,7 +170,7 @@ pub fn fit<'py>(
     d.set_item("impacts", r.impacts)?;
     d.set_item(
         "residuals",
-        Columns::of(&fit_residual_rows(&r))?.to_arrays(py)?,
+        Columns::of(&fit_residual_rows(&r))?.into_arrays(py)?,
     )?;
     if curves {
         let c = PyDict::new(py);

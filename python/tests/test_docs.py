@@ -29,6 +29,8 @@ PROBES = {
     "threshold": lambda **kw: gwimpact.threshold("smooth", v_lo=-1.0, **kw),
     "map": lambda **kw: gwimpact.map("smooth", x="bad", y="bad", **kw),
     "work_precision": lambda **kw: gwimpact.work_precision("smooth", -1.0, **kw),
+    "fit": lambda **kw: gwimpact.fit([0.1], [0.5], surface="smooth", fit={"gamma": None},
+                                     v_lo=-1.0, **kw),
 }
 
 
@@ -98,7 +100,7 @@ def stub():
 
 
 def test_the_module_has_the_functions_checked_here():
-    assert FUNCTIONS == ["curves", "map", "simulate", "surfaces", "sweep", "threshold",
+    assert FUNCTIONS == ["curves", "fit", "map", "simulate", "surfaces", "sweep", "threshold",
                          "velocities", "work_precision"]
     assert set(PROBES) <= set(FUNCTIONS)
 

@@ -9,8 +9,9 @@ import gwimpact
 import numpy as np
 import pytest
 
-# ~1 s of impacts on 2 cores: several reports (every 0.1 s) before the end
-SPEEDS = gwimpact.velocities(0.02, 1.0, 3000, log=True)
+# ~0.5 s of impacts on 2 cores (50 us each): several reports (every 0.1 s)
+# before the end, even on a quiet machine (3000 took 0.1 s and saw two)
+SPEEDS = gwimpact.velocities(0.02, 1.0, 20000, log=True)
 
 
 def test_a_callback_sees_done_rise_to_total_on_the_calling_thread():
@@ -95,8 +96,9 @@ def test_progress_true_draws_a_bar_on_stderr(capsys):
     lines = err.splitlines()
     # not a terminal: whole lines (at most one a second), the last one complete
     assert lines and all(l.startswith("sweep [") for l in lines), err
-    assert lines[-1].startswith("sweep [" + "=" * 40 + "] 3000/3000 "), lines[-1]
-    assert " eta " in lines[-1] and len(d["e"]) == 3000
+    n = len(SPEEDS)
+    assert lines[-1].startswith("sweep [" + "=" * 40 + f"] {n}/{n} "), lines[-1]
+    assert " eta " in lines[-1] and len(d["e"]) == n
     gwimpact.map("smooth", x=("sigma", [1e-10, 2e-10]), y=("gamma", [0.05]), engine="exact",
                  progress=True)
     assert capsys.readouterr().err.splitlines()[-1].startswith("map [" + "=" * 40 + "] 2/2 ")
