@@ -1,6 +1,7 @@
 //! What issue "outputs a researcher can trust" asks of the command line: the
 //! v_c drawn is the v_c computed, failures exit 1 with a way forward, figure
-//! paths are SVG, suspicious speeds are flagged, long sweeps stream.
+//! paths name their format (.svg, .png or .pdf), suspicious speeds are
+//! flagged, long sweeps stream.
 
 mod common;
 use common::*;
@@ -116,7 +117,7 @@ fn a_threshold_search_that_finds_nothing_exits_1_and_says_where_to_look() {
 }
 
 #[test]
-fn figure_paths_must_be_svg_and_bad_speeds_are_refused_or_flagged() {
+fn figure_paths_must_name_a_format_and_bad_speeds_are_refused_or_flagged() {
     check_all(vec![
         bad(
             &[
@@ -126,9 +127,9 @@ fn figure_paths_must_be_svg_and_bad_speeds_are_refused_or_flagged() {
                 "--velocity",
                 "0.05",
                 "--plot",
-                "x.png",
+                "x.png.txt",
             ],
-            &["x.png", "SVG"],
+            &["x.png.txt", ".svg, .png or .pdf"],
         ),
         bad(
             &[
@@ -142,13 +143,31 @@ fn figure_paths_must_be_svg_and_bad_speeds_are_refused_or_flagged() {
                 "--points",
                 "3",
                 "--plot",
-                "x.png",
+                "x.jpg",
             ],
-            &["x.png", "SVG"],
+            &["x.jpg", ".svg, .png or .pdf"],
         ),
         bad(
             &["curves", "--surface", "smooth", "--plot", "curves"],
-            &["curves", "SVG"],
+            &["curves", "extension names the format"],
+        ),
+        bad(
+            &[
+                "map",
+                "--surface",
+                "smooth",
+                "--x",
+                "sigma=1e-10:1e-9:2:log",
+                "--y",
+                "gamma=0.01:0.2:2",
+                "--plot",
+                "m.eps",
+            ],
+            &["m.eps", ".svg, .png or .pdf"],
+        ),
+        bad(
+            &["merge", "existing.csv", "--out", "o.csv", "--plot", "m.eps"],
+            &["m.eps", ".svg, .png or .pdf"],
         ),
         // a speed that sticks has e = 0 for every solver: nothing to measure
         bad(

@@ -1,6 +1,6 @@
 //! `gwimpact curves`: the paper's quasi-static energies and COR against h (Figs. 3-6).
 
-use super::flags::{AsperityArg, Format, SurfaceSource, check_outputs, check_svg, parse_list};
+use super::flags::{AsperityArg, Format, SurfaceSource, check_figure, check_outputs, parse_list};
 use clap::Args;
 use gwimpact::error::{Param, Result};
 use gwimpact::model::Asperity;
@@ -10,7 +10,7 @@ use gwimpact::model::surface::select;
 use gwimpact::output::figures::curves_figure;
 use gwimpact::output::rows::curves_rows;
 use gwimpact::output::text::curves_table;
-use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::output::{csv_bytes, emit, write_figure};
 use rayon::prelude::*;
 use std::path::PathBuf;
 
@@ -37,7 +37,8 @@ pub struct CurvesArgs {
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// draw the four panels of Figs. 3-6 (and W_p* with --asperity)
-    #[arg(long, value_name = "FILE.svg")]
+    /// (SVG, PNG at 300 dpi or PDF, as the extension says)
+    #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
     /// add the plastic work W_p* of this asperity law (kogut-etsion; GW ensemble)
     #[arg(long, value_enum, default_value_t = AsperityArg::Elastic)]
@@ -60,7 +61,7 @@ pub fn run(a: CurvesArgs) -> Result<()> {
         check_h(Param::HMax, a.h_max)?;
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
-    check_svg(a.plot.as_deref())?;
+    check_figure(a.plot.as_deref())?;
     let asperity = a.asperity.law();
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
@@ -88,7 +89,7 @@ pub fn run(a: CurvesArgs) -> Result<()> {
         (Format::Table, None) => curves_table(&curves).into_bytes(),
     };
     if let (Some(path), Some(svg)) = (&a.plot, figure) {
-        write_atomic(path, svg.as_bytes())?;
+        write_figure(path, &svg)?;
     }
     emit(a.out.as_deref(), &text)
 }

@@ -5,6 +5,7 @@ use gwimpact::dynamics::scene::DEFAULT_MAX_REVERSALS;
 use gwimpact::error::{Error, Param, Result};
 use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
+use gwimpact::output::FigureFormat;
 use gwimpact::{Contact, SceneOptions, SceneSpec, Surface, load_surfaces};
 use std::path::{Path, PathBuf};
 
@@ -262,18 +263,10 @@ pub fn check_outputs(paths: &[Option<&Path>]) -> Result<()> {
     Ok(())
 }
 
-/// Refuses a figure path that does not end in `.svg` (figures are SVG only),
-/// before any work.
-pub fn check_svg(path: Option<&Path>) -> Result<()> {
-    match path {
-        Some(p) if p.extension().is_none_or(|e| !e.eq_ignore_ascii_case("svg")) => {
-            Err(Error::OutputPath {
-                path: p.to_path_buf(),
-                reason: "figures are written as SVG: name the file *.svg (rsvg-convert makes a PNG of it)".into(),
-            })
-        }
-        _ => Ok(()),
-    }
+/// Refuses a figure path whose extension is not .svg, .png or .pdf (or a PNG
+/// or PDF without a font to set its text in), before any work.
+pub fn check_figure(path: Option<&Path>) -> Result<()> {
+    path.map_or(Ok(()), |p| FigureFormat::check(p).map(|_| ()))
 }
 
 /// Speeds above this [m/s] draw a warning: head-disk contacts happen at mm/s

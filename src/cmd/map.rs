@@ -8,7 +8,7 @@
 //! before the file is touched.
 
 use super::flags::{
-    BracketArgs, EngineArg, SceneArgs, SurfaceSource, check_outputs, check_svg, one_surface,
+    BracketArgs, EngineArg, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
     warn_if_fast,
 };
 use super::progress::Progress;
@@ -17,7 +17,7 @@ use gwimpact::error::{Error, Param, Result, show};
 use gwimpact::input::csv_table::read_text;
 use gwimpact::output::figures::map_figure;
 use gwimpact::output::rows::{map_header, map_row};
-use gwimpact::output::write_atomic;
+use gwimpact::output::{write_atomic, write_figure};
 use gwimpact::studies::Monitor;
 use gwimpact::studies::map::{
     MapAxis, MapFile, MapPoint, MapSpec, MapValues, Quantity, Shard, complete_lines, map_each,
@@ -80,7 +80,8 @@ pub struct MapArgs {
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// draw the heat map: colours, labelled contours, colour bar, base surface marked
-    #[arg(long, value_name = "FILE.svg")]
+    /// (SVG, PNG at 300 dpi or PDF, as the extension says)
+    #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
 }
 
@@ -93,7 +94,8 @@ pub struct MergeArgs {
     #[arg(long, value_name = "FILE.csv")]
     out: PathBuf,
     /// draw the heat map of the merged map
-    #[arg(long, value_name = "FILE.svg")]
+    /// (SVG, PNG at 300 dpi or PDF, as the extension says)
+    #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
 }
 
@@ -221,7 +223,7 @@ pub fn run(a: MapArgs) -> Result<()> {
         .transpose()?
         .unwrap_or(Shard::ALL);
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
-    check_svg(a.plot.as_deref())?;
+    check_figure(a.plot.as_deref())?;
     if let Some(v) = a.velocity {
         warn_if_fast("velocity", v);
     }
@@ -269,7 +271,7 @@ pub fn run(a: MapArgs) -> Result<()> {
         write_atomic(p, &file.sorted_bytes())?;
     }
     if let Some(p) = &a.plot {
-        write_atomic(p, map_figure(&s.grid)?.as_bytes())?;
+        write_figure(p, &map_figure(&s.grid)?)?;
     }
     eprintln!(
         "map: {written} points to {target} in {seconds:.2} s ({:.1} points/s)",
@@ -315,7 +317,7 @@ fn failures(what: &str, failed: usize, points: usize, shard: Shard) -> Result<()
 
 pub fn run_merge(a: MergeArgs) -> Result<()> {
     check_outputs(&[Some(a.out.as_path()), a.plot.as_deref()])?;
-    check_svg(a.plot.as_deref())?;
+    check_figure(a.plot.as_deref())?;
     let files = a
         .files
         .iter()
@@ -324,7 +326,7 @@ pub fn run_merge(a: MergeArgs) -> Result<()> {
     let merged = merge(&files)?;
     write_atomic(&a.out, &merged.bytes())?;
     if let Some(p) = &a.plot {
-        write_atomic(p, map_figure(&merged.values())?.as_bytes())?;
+        write_figure(p, &map_figure(&merged.values())?)?;
     }
     eprintln!(
         "merge: {} points from {} files to {}",

@@ -1,7 +1,7 @@
 //! `gwimpact simulate`: one impact, reported as a table or one CSV row.
 
 use super::flags::{
-    Format, SceneArgs, SurfaceSource, check_outputs, check_svg, one_surface, warn_if_fast,
+    Format, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface, warn_if_fast,
 };
 use clap::Args;
 use gwimpact::error::Param;
@@ -9,7 +9,7 @@ use gwimpact::error::Result;
 use gwimpact::output::impact_figure::impact_figure;
 use gwimpact::output::rows::{ImpactRow, trace_rows, with_scene};
 use gwimpact::output::text::impact_table;
-use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::output::{csv_bytes, emit, write_atomic, write_figure};
 use gwimpact::{Scene, exact, impact};
 use std::path::PathBuf;
 
@@ -37,7 +37,8 @@ pub struct SimulateArgs {
     trace: Option<PathBuf>,
     /// draw the impact: force against gap on both branches with the path taken
     /// (the hysteresis loop, events marked), and gap and speed against time
-    #[arg(long, value_name = "FILE.svg")]
+    /// (SVG, PNG at 300 dpi or PDF, as the extension says)
+    #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
@@ -47,7 +48,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     gwimpact::dynamics::scene::check_speed(Param::Velocity, a.velocity)?;
     warn_if_fast("velocity", a.velocity);
     check_outputs(&[a.trace.as_deref(), a.plot.as_deref()])?;
-    check_svg(a.plot.as_deref())?;
+    check_figure(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "simulate")?;
     let scene = Scene::new(surface, &a.scene.spec()?)?;
@@ -65,7 +66,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         write_atomic(path, &csv_bytes(&trace_rows(&scene, a.velocity, points))?)?;
     }
     if let (Some(path), Some(points)) = (&a.plot, &trace) {
-        write_atomic(path, impact_figure(&scene, &r, points)?.as_bytes())?;
+        write_figure(path, &impact_figure(&scene, &r, points)?)?;
     }
     let x = if a.exact {
         Some(exact(&scene, a.velocity)?)

@@ -1,6 +1,8 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
-use super::flags::{EngineArg, SceneArgs, SurfaceSource, check_outputs, check_svg, warn_if_fast};
+use super::flags::{
+    EngineArg, SceneArgs, SurfaceSource, check_figure, check_outputs, warn_if_fast,
+};
 use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::Result;
@@ -8,7 +10,7 @@ use gwimpact::model::surface::select;
 use gwimpact::output::figures::sweep_figure;
 use gwimpact::output::files::CsvSink;
 use gwimpact::output::rows::{ImpactRow, SceneColumns, SolverColumns};
-use gwimpact::output::write_atomic;
+use gwimpact::output::write_figure;
 use gwimpact::studies::sweep::sweep_each;
 use gwimpact::studies::threshold::{DEFAULT_REL_TOL, Termination};
 use gwimpact::studies::{Monitor, SweepSeries};
@@ -44,7 +46,8 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// draw e, e_energy and sqrt(e_paper) against speed, threshold marked
-    #[arg(long, value_name = "FILE.svg")]
+    /// (SVG, PNG at 300 dpi or PDF, as the extension says)
+    #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
 }
 
@@ -52,7 +55,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let vs = velocities(a.v_min, a.v_max, a.points, a.log)?;
     warn_if_fast("v-max", a.v_max);
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
-    check_svg(a.plot.as_deref())?;
+    check_figure(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let spec = a.scene.spec()?;
     // Every scene is validated (and its law built) before any impact.
@@ -104,7 +107,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     }
     progress.end();
     if let Some(path) = &a.plot {
-        write_atomic(path, sweep_figure(&figure, a.log)?.as_bytes())?;
+        write_figure(path, &sweep_figure(&figure, a.log)?)?;
     }
     let target = sink.target();
     let rows = sink.finish()?;

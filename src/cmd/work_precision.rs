@@ -1,14 +1,14 @@
 //! `gwimpact work-precision`: error against run time for every integrator.
 
 use super::flags::{
-    PhysicsArgs, SurfaceSource, check_outputs, check_svg, one_surface, warn_if_fast,
+    PhysicsArgs, SurfaceSource, check_figure, check_outputs, one_surface, warn_if_fast,
 };
 use clap::Args;
 use gwimpact::Scene;
 use gwimpact::error::{Param, Result};
 use gwimpact::output::figures::work_precision_figure;
 use gwimpact::output::rows::SceneColumns;
-use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::output::{csv_bytes, emit, write_figure};
 use gwimpact::studies::work_precision::{Reference, calibrate, check_repeats, measure};
 use std::path::PathBuf;
 
@@ -36,7 +36,8 @@ pub struct WorkPrecisionArgs {
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// draw the log-log error against time diagram
-    #[arg(long, value_name = "FILE.svg")]
+    /// (SVG, PNG at 300 dpi or PDF, as the extension says)
+    #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
     /// instead: check the --accuracy calibration (rtol = accuracy / 1000) at
     /// accuracies 1e-6 ... 1e-11 (below 1e-10 not promised) over 200 speeds from 0.3 v_c to 1000 m/s (a cluster
@@ -52,7 +53,7 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     }
     check_repeats(i64::try_from(a.repeats).unwrap_or(i64::MAX))?;
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
-    check_svg(a.plot.as_deref())?;
+    check_figure(a.plot.as_deref())?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
     let scene = Scene::new(surface, &a.physics.options().spec()?)?;
@@ -82,7 +83,7 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     }
     if let Some(path) = &a.plot {
         let title = format!("{} at {velocity} m/s", surface.name);
-        write_atomic(path, work_precision_figure(&points, &title)?.as_bytes())?;
+        write_figure(path, &work_precision_figure(&points, &title)?)?;
     }
     let sc = SceneColumns::new("", &scene);
     let rows: Vec<_> = points.iter().map(|p| (p, &sc)).collect();

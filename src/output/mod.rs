@@ -5,6 +5,7 @@
 //! csv.rs          the one CSV writer, and the number formats of the columns
 //! files.rs        atomic writes (temporary sibling, then rename); stdout
 //! figures.rs      SVG figures of sweeps, curves, work-precision, maps, drawn by plot/
+//! figure_file.rs  a figure written as .svg, .png (300 dpi) or .pdf, the extension picks
 //! plot/           line-chart panels and heat maps (plotters, SVG)
 //! impact_figure/  the figure of one impact: force against gap (the loop), gap, speed, force against time
 //! text.rs         terminal tables
@@ -14,6 +15,7 @@
 //! ```
 
 pub mod csv;
+pub mod figure_file;
 pub mod figures;
 pub mod files;
 pub mod impact_figure;
@@ -25,4 +27,5 @@ pub mod text;
 pub mod validation;
 
 pub use csv::csv_bytes;
+pub use figure_file::{FigureFormat, write_figure};
 pub use files::{check_writable, emit, write_atomic};
