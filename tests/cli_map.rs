@@ -519,6 +519,61 @@ fn an_e_map_has_the_impact_columns() {
     );
 }
 
+/// The figure of an e map colours the rebounds by e and shows the stuck and
+/// captured points as regions of their own, counted in the key, with the
+/// sticking boundary drawn; `merge --plot` (from the file's rows) draws the
+/// same figure as `map --plot` (from the computed points).
+#[test]
+fn an_e_map_figure_shows_stuck_and_captured_points_as_regions_with_their_boundary() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // two reversals at most: some slow impacts are captured, not stuck
+    let e_map = [
+        "--quantity",
+        "e",
+        "--x",
+        "gamma=0.02:0.2:6",
+        "--y",
+        "velocity=0.005:0.2:6:log",
+        "--max-reversals",
+        "2",
+        "--plot",
+        "e.svg",
+    ];
+    run_ok(d, &map_args(&e_map), 0);
+    let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
+    let count = |what: &str| text.matches(&format!(",{what},")).count();
+    let (stuck, captured) = (count("stuck"), count("captured"));
+    assert!(stuck > 0 && captured > 0 && count("rebound") > 0, "{text}");
+    let svg = std::fs::read_to_string(d.join("e.svg")).unwrap();
+    for key in [
+        format!("stuck ({stuck})"),
+        format!("captured ({captured})"),
+        "sticking boundary".to_string(),
+    ] {
+        assert!(svg.contains(&format!("\n{key}\n")), "no '{key}' in the key");
+    }
+    // the regions' colours (figures.rs: STUCK, CAPTURED) fill cells, the
+    // boundary's black casing (6 px) is drawn on the map and in the key
+    assert!(svg.contains(r##"fill="#B2182B""##) && svg.contains(r##"fill="#F4A582""##));
+    assert!(svg.matches(r#"stroke-width="6""#).count() >= 2);
+    // the colour bar spans the rebounds' e, not the stuck points' e = 0
+    assert!(!svg.contains("\n0\n</text>"), "a tick at e = 0");
+    run_ok(
+        d,
+        &s(&[
+            "merge",
+            "out.csv",
+            "--out",
+            "merged.csv",
+            "--plot",
+            "merged.svg",
+        ]),
+        0,
+    );
+    assert_eq!(std::fs::read_to_string(d.join("merged.svg")).unwrap(), svg);
+}
+
 #[cfg(unix)]
 #[test]
 fn ctrl_c_keeps_the_rows_written_and_resume_completes_the_map() {

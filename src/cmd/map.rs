@@ -248,7 +248,7 @@ pub fn run(a: MapArgs) -> Result<()> {
                 source: std::io::Error::other(e),
             })?;
         written += 1;
-        s.grid.values[p.index] = p.value();
+        s.grid.set(p.index, p.value(), p.outcome());
         if let Some(why) = p.failure() {
             failed_now += 1;
             note_failure(&progress, &spec, p, &why, failed_now);

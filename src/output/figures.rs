@@ -367,12 +367,22 @@ pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
     render_svg(&panels, 2)
 }
 
+/// Colours of the stuck and captured points of a COR map: outside viridis
+/// (dark blue to yellow) and apart from the grey of failed points.
+const STUCK: (u8, u8, u8) = (178, 24, 43);
+const CAPTURED: (u8, u8, u8) = (244, 165, 130);
+
 /// The heat map of a map (`gwimpact map --plot`, `merge --plot`): the values
 /// as colours (v_c in m/s, or e), labelled contour lines, a colour bar, the axes
 /// in the parameters' units (log where the axis is), the base surface's point
 /// marked; grey cells are points without a value (failed, or no converged v_c).
+/// A COR map colours only the rebounds by e: stuck and captured points (no
+/// rebound, so no e to speak of: their rows say e = 0) are regions of their
+/// own colours, named in the key with their counts, and the sticking boundary
+/// (between rebound and no rebound) is drawn dashed.
 pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
-    use super::plot::{HeatMap, render_heatmap};
+    use super::plot::{Boundary, HeatMap, Region, render_heatmap};
+    use crate::dynamics::Outcome;
     use crate::error::show;
     use crate::studies::map::{MapAxis, Quantity};
     let label = |a: &MapAxis| match a.param.unit() {
@@ -390,7 +400,7 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
                 Some(v) => format!("COR e at v_in = {} m/s", show(v)),
                 None => "COR e".to_string(),
             },
-            "e = v_out / v_in [-]",
+            "e = v_out / v_in [-] (rebounds)",
             "failed (see the error column)",
         ),
     };
@@ -410,6 +420,48 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
     if !inside(&map.x, map.base.0) || !inside(&map.y, map.base.1) {
         notes.push(format!("the base {} lies outside the map", map.surface));
     }
+    let mut z = map.values.clone();
+    let (mut region_of, mut regions, mut boundary) = (Vec::new(), Vec::new(), None);
+    if map.quantity == Quantity::E {
+        let kinds = [(Outcome::Stuck, STUCK), (Outcome::Captured, CAPTURED)];
+        region_of = map
+            .outcomes
+            .iter()
+            .map(|o| kinds.iter().position(|(k, _)| Some(*k) == *o))
+            .collect();
+        for (k, (kind, colour)) in kinds.iter().enumerate() {
+            // named in the key only where there are some (the colour still reserved)
+            let n = region_of.iter().filter(|r| **r == Some(k)).count();
+            regions.push(Region {
+                label: if n > 0 {
+                    format!("{kind} ({n})")
+                } else {
+                    String::new()
+                },
+                colour: *colour,
+            });
+        }
+        for (z, r) in z.iter_mut().zip(&region_of) {
+            if r.is_some() {
+                *z = f64::NAN;
+            }
+        }
+        let side: Vec<f64> = map
+            .outcomes
+            .iter()
+            .map(|o| match o {
+                Some(Outcome::Rebound) => 1.0,
+                Some(_) => 0.0,
+                None => f64::NAN,
+            })
+            .collect();
+        if side.contains(&1.0) && side.contains(&0.0) {
+            boundary = Some(Boundary {
+                label: "sticking boundary".into(),
+                side,
+            });
+        }
+    }
     render_heatmap(&HeatMap {
         title,
         x_label: label(&map.x),
@@ -419,10 +471,13 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
         ys: map.y.values(),
         log_x: map.x.log,
         log_y: map.y.log,
-        z: map.values.clone(),
+        z,
         contours: true,
         marker: (map.base.0, map.base.1, format!("{} (base)", map.surface)),
         note: notes.join("; "),
+        region_of,
+        regions,
+        boundary,
     })
 }
 

@@ -83,7 +83,7 @@ impl JobMap {
     pub fn values(&self) -> MapValues {
         let mut g = MapValues::new(&self.spec);
         for p in &self.points {
-            g.values[p.index] = p.value();
+            g.set(p.index, p.value(), p.outcome());
         }
         g
     }

@@ -18,5 +18,5 @@ mod axis;
 pub mod heatmap;
 mod panels;
 
-pub use heatmap::{HeatMap, render_heatmap};
+pub use heatmap::{Boundary, HeatMap, Region, render_heatmap};
 pub use panels::{Panel, Series, Style, render_svg};

@@ -2,6 +2,7 @@
 
 use super::axes::*;
 use super::spec::*;
+use crate::dynamics::Outcome;
 use crate::error::{Error, Param, Result, one_line};
 use std::collections::HashMap;
 
@@ -22,6 +23,9 @@ pub struct MapValues {
     pub velocity: Option<f64>,
     /// one value per point (x fastest); NaN where the point failed or is missing
     pub values: Vec<f64>,
+    /// per point, the impact's outcome (quantity e); `None` for a v_crit map
+    /// and where the point failed or is missing
+    pub outcomes: Vec<Option<Outcome>>,
     /// the base point (`None` where the base has no value)
     pub base: (Option<f64>, Option<f64>),
 }
@@ -37,8 +41,15 @@ impl MapValues {
             quantity: spec.quantity,
             velocity: spec.velocity,
             values: vec![f64::NAN; spec.grid().len()],
+            outcomes: vec![None; spec.grid().len()],
             base: spec.base_point(),
         }
+    }
+
+    /// Sets point `index`'s value and outcome.
+    pub fn set(&mut self, index: usize, value: f64, outcome: Option<Outcome>) {
+        self.values[index] = value;
+        self.outcomes[index] = outcome;
     }
 
     /// The local power law of the values along one axis: for each value w of
@@ -66,6 +77,13 @@ impl MapValues {
     }
 }
 
+/// The outcome a map row names in its `outcome` column (as [`Outcome`] displays it).
+fn outcome_named(text: &str) -> Option<Outcome> {
+    [Outcome::Rebound, Outcome::Stuck, Outcome::Captured]
+        .into_iter()
+        .find(|o| o.to_string() == text)
+}
+
 /// The least-squares slope through `pts` (None for fewer than two distinct x).
 pub(super) fn slope(pts: &[(f64, f64)]) -> Option<f64> {
     let n = pts.len() as f64;
@@ -88,6 +106,8 @@ pub struct MapRecord {
     pub value: f64,
     /// the point failed (termination not converged, or an error)
     pub failed: bool,
+    /// the impact's outcome (quantity e; `None` when failed)
+    pub outcome: Option<Outcome>,
     /// the record's text, with its newline
     pub text: String,
 }
@@ -228,6 +248,7 @@ impl MapFile {
             surface: value("--surface")?.to_string(),
             about: if about == "defaults" { "" } else { about }.to_string(),
             values: vec![f64::NAN; x.n * y.n],
+            outcomes: vec![None; x.n * y.n],
             base: (base_of(&x), base_of(&y)),
             x,
             y,
@@ -268,6 +289,10 @@ impl MapFile {
             Quantity::VCrit => (column("v_crit")?, column("termination")?),
             Quantity::E => (column("e")?, column("error")?),
         };
+        let outcome_col = match map.quantity {
+            Quantity::VCrit => None,
+            Quantity::E => Some(column("outcome")?),
+        };
         let grid = Grid::new(&map.x, &map.y);
         let mut rows: Vec<MapRecord> = Vec::new();
         let mut starts = Vec::new();
@@ -299,12 +324,25 @@ impl MapFile {
             } else {
                 number(value_col).unwrap_or(f64::NAN)
             };
+            let outcome = match outcome_col {
+                Some(c) if !failed => Some(outcome_named(&record[c]).ok_or_else(|| {
+                    err(
+                        line,
+                        format!(
+                            "outcome '{}' is none of rebound, stuck, captured",
+                            one_line(&record[c])
+                        ),
+                    )
+                })?),
+                _ => None,
+            };
             starts.push(pos.byte() as usize);
             rows.push(MapRecord {
                 line,
                 index,
                 value,
                 failed,
+                outcome,
                 text: String::new(),
             });
         }
@@ -320,7 +358,7 @@ impl MapFile {
     pub fn values(&self) -> MapValues {
         let mut grid = self.grid.clone();
         for r in &self.rows {
-            grid.values[r.index] = r.value;
+            grid.set(r.index, r.value, r.outcome);
         }
         grid
     }

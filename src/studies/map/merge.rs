@@ -24,7 +24,7 @@ impl Merged<'_> {
     pub fn values(&self) -> MapValues {
         let mut grid = self.files[0].grid.clone();
         for r in &self.rows {
-            grid.values[r.index] = r.value;
+            grid.set(r.index, r.value, r.outcome);
         }
         grid
     }

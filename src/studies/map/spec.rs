@@ -2,7 +2,7 @@
 
 use super::axes::*;
 use crate::dynamics::scene::{MAX_MAX_TIME, check_speed};
-use crate::dynamics::{Engine, Impact, Method, Scene, SceneOptions, SceneSpec, impact_by};
+use crate::dynamics::{Engine, Impact, Method, Outcome, Scene, SceneOptions, SceneSpec, impact_by};
 use crate::error::{Error, Param, Result, in_range, positive, show};
 use crate::model::Surface;
 use crate::model::surface::DEFAULT_NU;
@@ -402,6 +402,14 @@ impl MapPoint {
                 Some(t.termination.to_string())
             }
             Ok(_) => None,
+        }
+    }
+
+    /// The impact's outcome (quantity e); `None` for v_c and when failed.
+    pub fn outcome(&self) -> Option<Outcome> {
+        match &self.result {
+            Ok(PointResult::E(r)) => Some(r.outcome),
+            _ => None,
         }
     }
 

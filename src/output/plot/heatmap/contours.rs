@@ -102,6 +102,35 @@ pub(super) fn polylines(segs: &[(EdgeId, EdgeId)]) -> Vec<Vec<EdgeId>> {
     out
 }
 
+/// The polylines of `level` through field `f` (one value per point, x
+/// fastest; NaN where there is none), in the axes' values: each vertex where
+/// the level crosses a grid edge, interpolated linearly in plotted units.
+pub(super) fn contour_lines(map: &HeatMap, f: &[f64], level: f64) -> Vec<Vec<(f64, f64)>> {
+    let (nx, ny) = (map.xs.len(), map.ys.len());
+    let plot = |v: f64, log: bool| if log { v.log10() } else { v };
+    let px: Vec<f64> = map.xs.iter().map(|&v| plot(v, map.log_x)).collect();
+    let py: Vec<f64> = map.ys.iter().map(|&v| plot(v, map.log_y)).collect();
+    let unplot = |u: f64, log: bool| if log { 10f64.powf(u) } else { u };
+    let point = |(horizontal, i, j): EdgeId| {
+        let (a, b) = if horizontal {
+            (j * nx + i, j * nx + i + 1)
+        } else {
+            (j * nx + i, (j + 1) * nx + i)
+        };
+        let t = (level - f[a]) / (f[b] - f[a]);
+        let (u, w) = if horizontal {
+            (px[i] + t * (px[i + 1] - px[i]), py[j])
+        } else {
+            (px[i], py[j] + t * (py[j + 1] - py[j]))
+        };
+        (unplot(u, map.log_x), unplot(w, map.log_y))
+    };
+    polylines(&segments(f, nx, ny, level))
+        .iter()
+        .map(|line| line.iter().map(|&e| point(e)).collect())
+        .collect()
+}
+
 /// The contour lines at the colour bar's ticks, with a halo, each long one
 /// labelled at its middle.
 pub(super) fn draw_contours(
@@ -110,7 +139,6 @@ pub(super) fn draw_contours(
     z: &Axis,
     levels: &[f64],
 ) -> Result<()> {
-    let (nx, ny) = (map.xs.len(), map.ys.len());
     let f: Vec<f64> = map
         .z
         .iter()
@@ -122,32 +150,13 @@ pub(super) fn draw_contours(
             }
         })
         .collect();
-    let plot = |v: f64, log: bool| if log { v.log10() } else { v };
-    let px: Vec<f64> = map.xs.iter().map(|&v| plot(v, map.log_x)).collect();
-    let py: Vec<f64> = map.ys.iter().map(|&v| plot(v, map.log_y)).collect();
-    let unplot = |u: f64, log: bool| if log { 10f64.powf(u) } else { u };
     let mut labels: Vec<(f64, f64)> = Vec::new();
     for &tick in levels {
         let level = z.plotted(tick);
         if level <= z.lo || level >= z.hi {
             continue;
         }
-        let point = |(horizontal, i, j): EdgeId| {
-            let (a, b) = if horizontal {
-                (j * nx + i, j * nx + i + 1)
-            } else {
-                (j * nx + i, (j + 1) * nx + i)
-            };
-            let t = (level - f[a]) / (f[b] - f[a]);
-            let (u, w) = if horizontal {
-                (px[i] + t * (px[i + 1] - px[i]), py[j])
-            } else {
-                (px[i], py[j] + t * (py[j + 1] - py[j]))
-            };
-            (unplot(u, map.log_x), unplot(w, map.log_y))
-        };
-        for line in polylines(&segments(&f, nx, ny, level)) {
-            let pts: Vec<(f64, f64)> = line.iter().map(|&e| point(e)).collect();
+        for pts in contour_lines(map, &f, level) {
             for (width, c) in [(4, WHITE.mix(0.35)), (2, BLACK.mix(0.85))] {
                 chart
                     .draw_series(std::iter::once(PathElement::new(
@@ -157,6 +166,30 @@ pub(super) fn draw_contours(
                     .map_err(svg_error)?;
             }
             label_line(chart, &pts, &z.format_ext(&tick), &mut labels)?;
+        }
+    }
+    Ok(())
+}
+
+/// The boundary line's strokes (pixels), drawn in this order: a black
+/// casing, a white core. Solid and cased, so that it is read neither as a
+/// contour (thin black, labelled) nor as the base's dashed line, on dark
+/// and light colours alike.
+pub(super) const BOUNDARY_LINE: [(RGBColor, u32); 2] = [(BLACK, 6), (WHITE, 2)];
+
+/// The boundary between two kinds of points.
+pub(super) fn draw_boundary(chart: &mut Chart<'_, '_>, map: &HeatMap) -> Result<()> {
+    let Some(b) = &map.boundary else {
+        return Ok(());
+    };
+    for pts in contour_lines(map, &b.side, 0.5) {
+        for (colour, width) in BOUNDARY_LINE {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    pts.clone(),
+                    colour.stroke_width(width),
+                )))
+                .map_err(svg_error)?;
         }
     }
     Ok(())

@@ -28,8 +28,36 @@ pub struct HeatMap {
     pub contours: bool,
     /// a point to mark (x, y, label); with one coordinate only, a dashed line
     pub marker: (Option<f64>, Option<f64>, String),
-    /// a line of text under the map (e.g. what grey means)
+    /// a line of text under the map (e.g. what grey means), after the key
     pub note: String,
+    /// per point, the index of the region in `regions` it belongs to, drawn in
+    /// the region's colour instead of by value; empty: no regions
+    pub region_of: Vec<Option<usize>>,
+    /// the regions, named with their colours in the key under the map
+    pub regions: Vec<Region>,
+    /// a line drawn between two kinds of points, named in the key
+    pub boundary: Option<Boundary>,
+}
+
+/// Points of a heat map drawn in a colour of their own (e.g. stuck impacts
+/// on a map of the COR, which has no value there).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Region {
+    /// its name in the key, e.g. "stuck (12)"; empty: not in the key
+    pub label: String,
+    /// its cells' colour
+    pub colour: (u8, u8, u8),
+}
+
+/// A line between two kinds of points, e.g. rebound and stuck: the 0.5
+/// contour of `side`, 1 at the points of one kind and 0 at those of the other
+/// (NaN at a point of neither), so it runs midway between neighbours that differ.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Boundary {
+    /// its name in the key
+    pub label: String,
+    /// one value per point (x fastest): 1, 0 or NaN
+    pub side: Vec<f64>,
 }
 
 /// A chart of the heat map, on its two axes.

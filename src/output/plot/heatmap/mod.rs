@@ -5,11 +5,14 @@
 //! cell k of an axis     spans the midpoints to its neighbours (geometric midpoints
 //!                       on a log axis); the end cells are symmetric about their value
 //! colour                viridis of t = (z - z_lo) / (z_hi - z_lo) (log z when the finite
-//!                       values span more than a factor 30), 256 levels; no value: grey
+//!                       values span more than a factor 30), 256 levels; no value: grey;
+//!                       a point of a region (e.g. stuck): the region's colour
 //! contour levels        the colour bar's labelled ticks inside (z_lo, z_hi)
 //! contour lines         marching squares through the grid points (linear in the
 //!                       plotted units; a saddle is decided by the cell's mean),
 //!                       joined into polylines, each long one labelled once
+//! boundary              the 0.5 contour of a 1/0 field (e.g. rebound/stuck), cased white
+//! key                   under the map: each region's colour, the boundary line, the note
 //! ```
 //! Text stays SVG `<text>` (no fonts needed), as in the line charts.
 
@@ -17,7 +20,7 @@ use super::axis::{Axis, usable_value};
 use super::panels::svg_error;
 use crate::error::{Error, Result};
 use map::Chart;
-pub use map::HeatMap;
+pub use map::{Boundary, HeatMap, Region};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::element::DashedPathElement;
@@ -88,8 +91,7 @@ pub fn render_heatmap(map: &HeatMap) -> Result<String> {
         let (plot, bar) = body.split_horizontally(SIZE.0 - BAR_COLUMN);
         let range = draw_map(&plot, map, x, y, z)?;
         draw_bar(&root, &bar, z, &map.z_label, range)?;
-        note.draw(&Text::new(map.note.clone(), (12, 4), ("sans-serif", 13)))
-            .map_err(svg_error)?;
+        draw_key(&note, map)?;
         root.present().map_err(svg_error)?;
     }
     Ok(svg)
@@ -212,6 +214,7 @@ fn draw_map(
     if map.contours {
         draw_contours(&mut chart, map, &z, &z_ticks(&z))?;
     }
+    draw_boundary(&mut chart, map)?;
     draw_marker(&mut chart, map, &x, &y)?;
     Ok(chart.plotting_area().get_pixel_range().1)
 }
@@ -237,13 +240,18 @@ fn draw_cells(
         .iter()
         .map(|&u| chart.backend_coord(&(x0, y.value(u))).1)
         .collect();
+    // a region's cells have a level of their own after the colour levels and grey
+    let paint = |k: usize| match map.region_of.get(k).copied().flatten() {
+        Some(r) => (LEVELS + 1 + r, rgb(map.regions[r].colour)),
+        None => colour(z, map.z[k]),
+    };
     let mut cells = Vec::new();
-    for (j, row) in map.z.chunks(nx).enumerate() {
+    for j in 0..ny {
         let mut start = 0;
         while start < nx {
-            let (level, c) = colour(z, row[start]);
+            let (level, c) = paint(j * nx + start);
             let mut end = start + 1;
-            while end < nx && colour(z, row[end]).0 == level {
+            while end < nx && paint(j * nx + end).0 == level {
                 end += 1;
             }
             let right = px[end] + i32::from(end < nx);
@@ -260,6 +268,55 @@ fn draw_cells(
         area.draw(cell).map_err(svg_error)?;
     }
     Ok(())
+}
+
+/// An `RGBColor` of a region's colour.
+fn rgb((r, g, b): (u8, u8, u8)) -> RGBColor {
+    RGBColor(r, g, b)
+}
+
+/// The key under the map: a swatch and the name of each region, a piece of
+/// the boundary line and its name, then the note.
+fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap) -> Result<()> {
+    const SIZE: u32 = 13;
+    let (top, mid) = (4, 4 + SIZE as i32 / 2 + 1);
+    let mut x = 12;
+    let label = |x: &mut i32, text: &str| -> Result<()> {
+        row.draw(&Text::new(
+            text.to_string(),
+            (*x, top),
+            ("sans-serif", SIZE),
+        ))
+        .map_err(svg_error)?;
+        *x += text_box(text, SIZE).0 + 10;
+        Ok(())
+    };
+    for r in map.regions.iter().filter(|r| !r.label.is_empty()) {
+        row.draw(&Rectangle::new(
+            [(x, top), (x + 14, top + 14)],
+            rgb(r.colour).filled(),
+        ))
+        .map_err(svg_error)?;
+        row.draw(&Rectangle::new(
+            [(x, top), (x + 14, top + 14)],
+            BLACK.stroke_width(1),
+        ))
+        .map_err(svg_error)?;
+        x += 19;
+        label(&mut x, &r.label)?;
+    }
+    if let Some(b) = &map.boundary {
+        for (colour, width) in BOUNDARY_LINE {
+            row.draw(&PathElement::new(
+                vec![(x, mid), (x + 28, mid)],
+                colour.stroke_width(width),
+            ))
+            .map_err(svg_error)?;
+        }
+        x += 33;
+        label(&mut x, &b.label)?;
+    }
+    label(&mut x, &map.note)
 }
 
 /// The marked point (a ringed dot), or a dashed line where only one
@@ -365,6 +422,6 @@ fn draw_bar(
 
 mod contours;
 mod map;
-use contours::{boxed_text, draw_contours, text_box};
+use contours::{BOUNDARY_LINE, boxed_text, draw_boundary, draw_contours, text_box};
 #[cfg(test)]
 mod tests;
