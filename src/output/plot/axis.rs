@@ -152,17 +152,42 @@ impl ValueFormatter<f64> for Axis {
         tick_label(*v)
     }
 
-    /// One format per axis: every label in exponent form when any tick would
-    /// need it, so an axis never mixes 0.002 with 5e-4.
+    /// One format per axis, so an axis never mixes 0.002 with 5e-4: plain
+    /// decimals where [`Axis::decimal_labels`] allows, else exponent form.
     fn format_ext(&self, v: &f64) -> String {
+        if self.decimal_labels() {
+            decimal_label(*v)
+        } else {
+            exponent_label(*v)
+        }
+    }
+}
+
+/// Largest magnitude labelled in decimals: at most 5 digits before the point.
+const DECIMAL_MAX: f64 = 1e5;
+/// Smallest tick labelled in decimals: at most 4 decimals (0.0001, 0.0005).
+const DECIMAL_MIN: f64 = 1e-4;
+
+impl Axis {
+    /// Whether the axis's magnitudes are moderate enough for plain decimals
+    /// (0.0015, 0.01, 250, 12000; not 1e-10 or 2.5e6):
+    /// ```text
+    /// log     both ends in [1e-4, 1e5): every tick, 1, 2, 3 or 5 times a power of
+    ///         ten, is at least 1e-4 (4 decimals at most)
+    /// linear  the larger end in [1e-3, 1e5): the ticks are multiples of a round
+    ///         step of at least a ninth of the span (10 ticks at most), so
+    ///         0.0001 or more unless the span is narrow, where 6 significant
+    ///         digits show in either form
+    /// ```
+    pub(super) fn decimal_labels(&self) -> bool {
         let (a, b) = (self.value(self.lo).abs(), self.value(self.hi).abs());
         let largest = a.max(b);
-        let smallest_tick = if self.log { a.min(b) } else { largest / 10.0 };
-        if largest >= 1e5 || smallest_tick < 1e-3 {
-            exponent_label(*v)
+        let small_end_ok = if self.log {
+            a.min(b) >= DECIMAL_MIN
         } else {
-            decimal_label(*v)
-        }
+            largest >= 10.0 * DECIMAL_MIN
+        };
+        largest < DECIMAL_MAX && small_end_ok
     }
 }
 

@@ -145,13 +145,13 @@ fn log_axes_get_decade_ticks_and_skip_non_positive_values() {
     p.markers = vec![(0.5, "threshold".into()), (-1.0, "hidden".into())];
     let svg = render_one(&p);
     let texts = texts(&svg);
-    // One format per axis: the x axis spans 1e-3 to 100, so every label is in
-    // exponent form (it used to mix 0.001 with 1e-20-style labels elsewhere).
+    // One format per axis: the x axis spans 1e-3 to 100, moderate magnitudes,
+    // so its labels are decimals; the y axis's 1e-20 to 1e-18 are exponents.
     for tick in [
-        "1e-3",
-        "1e-2",
-        "1e0",
-        "1e2",
+        "0.001",
+        "0.01",
+        "1",
+        "100",
         "1e-20",
         "1e-19",
         "1e-18",
@@ -164,7 +164,9 @@ fn log_axes_get_decade_ticks_and_skip_non_positive_values() {
     }
     assert!(!texts.iter().any(|t| t == "hidden"));
     assert!(
-        !texts.iter().any(|t| t == "0.001" || t == "100"),
+        !texts
+            .iter()
+            .any(|t| t == "1e-3" || t == "1e2" || t.starts_with("0.0000")),
         "{texts:?}"
     );
     // the line is broken at the two unusable points: two runs, plus the legend line
@@ -377,6 +379,40 @@ fn tick_labels_are_short() {
     for (v, label) in cases {
         assert_eq!(tick_label(v), label, "{v}");
     }
+}
+
+#[test]
+fn axis_labels_are_decimal_where_the_range_allows() {
+    use plotters::coord::ranged1d::ValueFormatter;
+    let labels = |lo: f64, hi: f64, log: bool| {
+        let a = Axis::fit([lo, hi].into_iter(), log);
+        let ticks = if log {
+            a.log_ticks(7, &LOG_MAJOR)
+        } else {
+            a.linear_ticks(10, false)
+        };
+        ticks.iter().map(|t| a.format_ext(t)).collect::<Vec<_>>()
+    };
+    // a sweep from 1 mm/s: its padded end is below 1e-3, its ticks are not
+    assert_eq!(labels(1e-3, 1.0, true), ["0.001", "0.01", "0.1", "1"]);
+    assert_eq!(labels(2e-4, 1e-2, true)[0], "0.0002");
+    assert_eq!(labels(0.02, 3e4, true).last().unwrap(), "10000");
+    // the paper's W_l* axis (Fig. 4): 4 decimals
+    assert_eq!(
+        labels(0.0, 1.55e-3, false),
+        [
+            "0", "0.0002", "0.0004", "0.0006", "0.0008", "0.001", "0.0012", "0.0014", "0.0016"
+        ]
+    );
+    assert_eq!(labels(0.95, 1.0, false)[..2], ["0.95", "0.96"]);
+    // beyond: exponent form on the whole axis
+    assert_eq!(
+        labels(1e-10, 1e-9, true),
+        ["1e-10", "2e-10", "5e-10", "1e-9"]
+    );
+    assert_eq!(labels(1e-6, 1.0, true)[..3], ["1e-6", "1e-5", "1e-4"]);
+    assert_eq!(labels(0.0, 5e-4, false)[1..3], ["1e-4", "2e-4"]);
+    assert_eq!(labels(0.0, 2e5, false)[1], "5e4");
 }
 
 #[test]
