@@ -168,7 +168,7 @@ fn map_rejects_bad_axes_quantities_and_shards() {
             &["invalid surface = all", "map takes one surface"],
         ),
         map_bad(&["--surface", "rough"], &["unknown surface 'rough'"]),
-        map_bad(&["--plot", "m.png"], &["m.png", "SVG"]),
+        map_bad(&["--plot", "m.tiff"], &["m.tiff", ".svg, .png or .pdf"]),
         map_bad(
             &["--out", "missing/out.csv"],
             &["missing/out.csv", "does not exist"],
@@ -384,7 +384,7 @@ fn three_shards_in_separate_processes_merge_into_the_unsharded_map_byte_for_byte
     let svg = std::fs::read_to_string(d.join("m.svg")).unwrap();
     for text in [
         "smooth: sticking threshold v_c",
-        "sigma [m]",
+        "sigma [nm]",
         "gamma [N/m]",
         "v_c [m/s]",
         "smooth (base)",

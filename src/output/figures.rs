@@ -374,7 +374,8 @@ const CAPTURED: (u8, u8, u8) = (244, 165, 130);
 
 /// The heat map of a map (`gwimpact map --plot`, `merge --plot`): the values
 /// as colours (v_c in m/s, or e), labelled contour lines, a colour bar, the axes
-/// in the parameters' units (log where the axis is), the base surface's point
+/// in the parameters' units (lengths under a micrometre in nm; log where the
+/// axis is), the base surface's point
 /// marked; grey cells are points without a value (failed, or no converged v_c).
 /// A COR map colours only the rebounds by e: stuck and captured points (no
 /// rebound, so no e to speak of: their rows say e = 0) are regions of their
@@ -385,9 +386,19 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
     use crate::dynamics::Outcome;
     use crate::error::show;
     use crate::studies::map::{MapAxis, Quantity};
-    let label = |a: &MapAxis| match a.param.unit() {
+    // lengths below a micrometre (roughness, gaps) in nm, so that their ticks
+    // read 0.1, 0.2, 0.5, 1 rather than 1e-10 ... 1e-9; the rest in their units
+    let shown = |a: &MapAxis| match a.param.unit() {
+        "m" if a.min.abs().max(a.max.abs()) < 1e-6 => ("nm", 1e9),
+        unit => (unit, 1.0),
+    };
+    let label = |a: &MapAxis| match shown(a).0 {
         "" => a.param.name().to_string(),
         unit => format!("{} [{unit}]", a.param.name()),
+    };
+    let values = |a: &MapAxis| -> Vec<f64> {
+        let scale = shown(a).1;
+        a.values().iter().map(|v| v * scale).collect()
     };
     let (what, z_label, grey) = match map.quantity {
         Quantity::VCrit => (
@@ -467,13 +478,17 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
         x_label: label(&map.x),
         y_label: label(&map.y),
         z_label: z_label.into(),
-        xs: map.x.values(),
-        ys: map.y.values(),
+        xs: values(&map.x),
+        ys: values(&map.y),
         log_x: map.x.log,
         log_y: map.y.log,
         z,
         contours: true,
-        marker: (map.base.0, map.base.1, format!("{} (base)", map.surface)),
+        marker: (
+            map.base.0.map(|v| v * shown(&map.x).1),
+            map.base.1.map(|v| v * shown(&map.y).1),
+            format!("{} (base)", map.surface),
+        ),
         note: notes.join("; "),
         region_of,
         regions,
