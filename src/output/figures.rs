@@ -374,7 +374,7 @@ const CAPTURED: (u8, u8, u8) = (244, 165, 130);
 
 /// The heat map of a map (`gwimpact map --plot`, `merge --plot`): the values
 /// as colours (v_c in m/s, or e), labelled contour lines, a colour bar, the axes
-/// in the parameters' units (lengths under a micrometre in nm; log where the
+/// in the parameters' units (lengths up to a micrometre in nm; log where the
 /// axis is), the base surface's point
 /// marked; grey cells are points without a value (failed, or no converged v_c).
 /// A COR map colours only the rebounds by e: stuck and captured points (no
@@ -386,10 +386,10 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
     use crate::dynamics::Outcome;
     use crate::error::show;
     use crate::studies::map::{MapAxis, Quantity};
-    // lengths below a micrometre (roughness, gaps) in nm, so that their ticks
+    // lengths up to a micrometre (roughness, gaps) in nm, so that their ticks
     // read 0.1, 0.2, 0.5, 1 rather than 1e-10 ... 1e-9; the rest in their units
     let shown = |a: &MapAxis| match a.param.unit() {
-        "m" if a.min.abs().max(a.max.abs()) < 1e-6 => ("nm", 1e9),
+        "m" if a.min.abs().max(a.max.abs()) <= 1e-6 => ("nm", 1e9),
         unit => (unit, 1.0),
     };
     let label = |a: &MapAxis| match shown(a).0 {

@@ -31,7 +31,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 const SIZE: (u32, u32) = (860, 660);
 /// Width of the colour bar's column (bar, ticks, labels, its title).
 const BAR_COLUMN: u32 = 150;
-/// Height of the note line under the map.
+/// Height of the note line under the map (of each, when the key needs one of its own).
 const NOTE_HEIGHT: u32 = 26;
 /// Colour of cells without a value.
 const NO_VALUE: RGBColor = RGBColor(200, 200, 200);
@@ -87,7 +87,8 @@ pub fn render_heatmap(map: &HeatMap) -> Result<String> {
         let body = root
             .titled(&map.title, ("sans-serif", 18))
             .map_err(svg_error)?;
-        let (body, note) = body.split_vertically(body.dim_in_pixel().1 - NOTE_HEIGHT);
+        let lines = 1 + u32::from(key_on_its_own_line(map));
+        let (body, note) = body.split_vertically(body.dim_in_pixel().1 - lines * NOTE_HEIGHT);
         let (plot, bar) = body.split_horizontally(SIZE.0 - BAR_COLUMN);
         let range = draw_map(&plot, map, x, y, z)?;
         draw_bar(&root, &bar, z, &map.z_label, range)?;
@@ -275,23 +276,50 @@ fn rgb((r, g, b): (u8, u8, u8)) -> RGBColor {
     RGBColor(r, g, b)
 }
 
+/// Text size of the key [px], and the room before a region's name (its
+/// swatch), before the boundary's name (its piece of line) and after a name.
+const KEY_TEXT: u32 = 13;
+const KEY_SWATCH: i32 = 19;
+const KEY_LINE: i32 = 33;
+const KEY_GAP: i32 = 10;
+
+/// The named regions of the key.
+fn named_regions(map: &HeatMap) -> impl Iterator<Item = &Region> {
+    map.regions.iter().filter(|r| !r.label.is_empty())
+}
+
+/// Whether the key and the note need a line each: the note does not fit
+/// after the key on the figure's width (text widths estimated, no font opened).
+fn key_on_its_own_line(map: &HeatMap) -> bool {
+    let name = |text: &str| text_box(text, KEY_TEXT).0 + KEY_GAP;
+    let regions: i32 = named_regions(map)
+        .map(|r| KEY_SWATCH + name(&r.label))
+        .sum();
+    let boundary = map
+        .boundary
+        .as_ref()
+        .map_or(0, |b| KEY_LINE + name(&b.label));
+    let key = regions + boundary;
+    key > 0 && 12 + key + name(&map.note) > SIZE.0 as i32
+}
+
 /// The key under the map: a swatch and the name of each region, a piece of
-/// the boundary line and its name, then the note.
+/// the boundary line and its name, then the note (on a line of its own when
+/// [`key_on_its_own_line`]).
 fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap) -> Result<()> {
-    const SIZE: u32 = 13;
-    let (top, mid) = (4, 4 + SIZE as i32 / 2 + 1);
+    let (top, mid) = (4, 4 + KEY_TEXT as i32 / 2 + 1);
     let mut x = 12;
-    let label = |x: &mut i32, text: &str| -> Result<()> {
+    let label = |(x, top): (&mut i32, i32), text: &str| -> Result<()> {
         row.draw(&Text::new(
             text.to_string(),
             (*x, top),
-            ("sans-serif", SIZE),
+            ("sans-serif", KEY_TEXT),
         ))
         .map_err(svg_error)?;
-        *x += text_box(text, SIZE).0 + 10;
+        *x += text_box(text, KEY_TEXT).0 + KEY_GAP;
         Ok(())
     };
-    for r in map.regions.iter().filter(|r| !r.label.is_empty()) {
+    for r in named_regions(map) {
         row.draw(&Rectangle::new(
             [(x, top), (x + 14, top + 14)],
             rgb(r.colour).filled(),
@@ -302,8 +330,8 @@ fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap) -> Result<(
             BLACK.stroke_width(1),
         ))
         .map_err(svg_error)?;
-        x += 19;
-        label(&mut x, &r.label)?;
+        x += KEY_SWATCH;
+        label((&mut x, top), &r.label)?;
     }
     if let Some(b) = &map.boundary {
         for (colour, width) in BOUNDARY_LINE {
@@ -313,10 +341,15 @@ fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap) -> Result<(
             ))
             .map_err(svg_error)?;
         }
-        x += 33;
-        label(&mut x, &b.label)?;
+        x += KEY_LINE;
+        label((&mut x, top), &b.label)?;
     }
-    label(&mut x, &map.note)
+    if key_on_its_own_line(map) {
+        x = 12;
+        label((&mut x, top + NOTE_HEIGHT as i32 - 4), &map.note)
+    } else {
+        label((&mut x, top), &map.note)
+    }
 }
 
 /// The marked point (a ringed dot), or a dashed line where only one

@@ -94,3 +94,53 @@ fn texts(svg: &str) -> Vec<String> {
         })
         .collect()
 }
+
+#[test]
+fn the_note_goes_under_the_key_only_when_it_does_not_fit_beside_it() {
+    let stuck = Region {
+        label: "stuck (16)".into(),
+        colour: (178, 24, 43),
+    };
+    let long = "grey: 300 of 400 points failed (see the error column); the base smooth lies outside the map";
+    let captured = Region {
+        label: "captured (26)".into(),
+        colour: (244, 165, 130),
+    };
+    let boundary = Some(Boundary {
+        label: "sticking boundary".into(),
+        side: Vec::new(),
+    });
+    let map = |regions: Vec<Region>, note: &str| HeatMap {
+        regions,
+        note: note.into(),
+        boundary: boundary.clone(),
+        ..HeatMap::default()
+    };
+    // the key and note of the figure that asked for this (860 px wide)
+    assert!(key_on_its_own_line(&map(
+        vec![stuck.clone(), captured.clone()],
+        long
+    )));
+    let short = "grey: 3 of 400 points failed";
+    assert!(!key_on_its_own_line(&map(
+        vec![stuck.clone(), captured],
+        short
+    )));
+    // no key (a v_c map): the note keeps its one line, however long
+    let v_c = HeatMap {
+        note: long.repeat(2),
+        ..HeatMap::default()
+    };
+    assert!(!key_on_its_own_line(&v_c));
+    // an unnamed region is not in the key
+    let unnamed = Region {
+        label: String::new(),
+        ..stuck
+    };
+    let unnamed = HeatMap {
+        regions: vec![unnamed],
+        note: long.into(),
+        ..HeatMap::default()
+    };
+    assert!(!key_on_its_own_line(&unnamed));
+}
