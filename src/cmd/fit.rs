@@ -1,7 +1,7 @@
 //! `gwimpact fit`: the model's parameters fitted to measured e against speed.
 
 use super::flags::{
-    BracketArgs, EngineArg, SceneArgs, SurfaceSource, check_outputs, check_svg, one_surface,
+    BracketArgs, EngineArg, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
 };
 use super::progress::Progress;
 use clap::Args;
@@ -9,7 +9,7 @@ use gwimpact::error::Result;
 use gwimpact::input::csv_table::read_text;
 use gwimpact::output::fit_figure::fit_figure;
 use gwimpact::output::fit_report::{fit_params_bytes, fit_residuals_bytes, fit_text};
-use gwimpact::output::{emit, write_atomic};
+use gwimpact::output::{emit, write_atomic, write_figure};
 use gwimpact::studies::fit::{FitData, FitParam, FitSpec, curves, fit, profile};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -56,7 +56,7 @@ pub struct FitArgs {
     residuals: Option<PathBuf>,
     /// draw the data (error bars) against the fitted and starting e(v), v_c
     /// marked, the residuals, and for one parameter the profile of chi^2
-    #[arg(long, value_name = "FILE.svg")]
+    #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
 }
 
@@ -88,7 +88,7 @@ fn spec(a: &FitArgs) -> Result<FitSpec> {
 pub fn run(a: FitArgs) -> Result<()> {
     let spec = spec(&a)?;
     check_outputs(&[a.out.as_deref(), a.residuals.as_deref(), a.plot.as_deref()])?;
-    check_svg(a.plot.as_deref())?;
+    check_figure(a.plot.as_deref())?;
     let started = Instant::now();
     let progress = Progress::new();
     let r = fit(&spec, &progress)?;
@@ -102,7 +102,7 @@ pub fn run(a: FitArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         let curve = curves(&spec, &r, &progress)?;
         let profile = profile(&spec, &r, &progress)?;
-        write_atomic(p, fit_figure(&spec, &r, &curve, &profile)?.as_bytes())?;
+        write_figure(p, &fit_figure(&spec, &r, &curve, &profile)?)?;
     }
     emit(None, fit_text(&spec, &r).as_bytes())?;
     for w in &r.warnings {
