@@ -468,8 +468,8 @@ fn bad_input_is_refused_with_one_line_and_exit_2_before_any_work() {
         with(DATA, &["--fit", "gamma", "--mass", "-1"], &["mass = -1"]),
         with(
             DATA,
-            &["--fit", "gamma", "--plot", "f.png"],
-            &["f.png", "SVG"],
+            &["--fit", "gamma", "--plot", "f.gif"],
+            &["f.gif", ".svg, .png or .pdf"],
         ),
         with(
             DATA,

@@ -3,10 +3,11 @@
 
 use super::data::FitData;
 use super::params::FitParam;
-use crate::dynamics::{Engine, Method, Scene, SceneOptions, SceneSpec};
+use crate::dynamics::{Engine, Scene, SceneOptions, SceneSpec};
 use crate::error::{Error, Param, Result, show};
 use crate::model::Surface;
 use crate::studies::map::MapParam;
+use crate::studies::map::scene_flags;
 use crate::studies::threshold;
 
 /// At most this many parameters are fitted at once (the scan's grid grows as
@@ -167,23 +168,7 @@ impl FitSpec {
                 flag(p.param().flag(), show(v));
             }
         }
-        flag("contact", s.contact.to_string());
-        if s.asperity != crate::model::Asperity::Elastic {
-            flag("asperity", s.asperity.to_string());
-        }
-        flag("max-reversals", s.max_reversals.to_string());
-        if let Some(t) = s.max_time {
-            flag("max-time", show(t));
-        }
-        flag("solver", s.solver.method.to_string());
-        flag("rtol", show(s.solver.rtol));
-        flag("atol", show(s.solver.atol));
-        if s.solver.method == Method::Rk4 {
-            flag("step", show(s.solver.step));
-        }
-        if !s.adhesion {
-            c.push_str(" --no-adhesion");
-        }
+        c.push_str(&scene_flags(s));
         c
     }
 }

@@ -294,27 +294,10 @@ impl MapSpec {
             }
         }
         flag("engine", self.engine.to_string());
-        let s = &self.scene;
         for (p, v) in self.fixed_scene_values() {
             flag(p.param().flag(), show(v));
         }
-        flag("contact", s.contact.to_string());
-        if s.asperity != crate::model::Asperity::Elastic {
-            flag("asperity", s.asperity.to_string());
-        }
-        flag("max-reversals", s.max_reversals.to_string());
-        if let Some(t) = s.max_time {
-            flag("max-time", show(t));
-        }
-        flag("solver", s.solver.method.to_string());
-        flag("rtol", show(s.solver.rtol));
-        flag("atol", show(s.solver.atol));
-        if s.solver.method == Method::Rk4 {
-            flag("step", show(s.solver.step));
-        }
-        if !s.adhesion {
-            c.push_str(" --no-adhesion");
-        }
+        c.push_str(&scene_flags(&self.scene));
         c
     }
 
@@ -471,4 +454,31 @@ pub fn map(spec: &MapSpec, monitor: &dyn Monitor) -> Result<Vec<MapPoint>> {
         Ok(())
     })?;
     Ok(out)
+}
+
+/// The flags of a scene's settings other than its numeric parameters (those
+/// a map axis or a fit can vary): contact, asperity, reversal and time
+/// limits, solver, and `--no-adhesion`, as the command lines of map and fit
+/// files give them (" --name value" each).
+pub(crate) fn scene_flags(s: &SceneSpec) -> String {
+    let mut c = String::new();
+    let mut flag = |name: &str, value: String| c.push_str(&format!(" --{name} {value}"));
+    flag("contact", s.contact.to_string());
+    if s.asperity != crate::model::Asperity::Elastic {
+        flag("asperity", s.asperity.to_string());
+    }
+    flag("max-reversals", s.max_reversals.to_string());
+    if let Some(t) = s.max_time {
+        flag("max-time", show(t));
+    }
+    flag("solver", s.solver.method.to_string());
+    flag("rtol", show(s.solver.rtol));
+    flag("atol", show(s.solver.atol));
+    if s.solver.method == Method::Rk4 {
+        flag("step", show(s.solver.step));
+    }
+    if !s.adhesion {
+        c.push_str(" --no-adhesion");
+    }
+    c
 }
