@@ -3,7 +3,7 @@
 //! validation` after a change that moves a check's numbers, and say why); the
 //! command writes its three files and fails cleanly on a bad output folder.
 
-use gwimpact::output::validation::{validation_figure, validation_markdown};
+use gwimpact::output::validation::{validate_command, validation_figure, validation_markdown};
 use gwimpact::studies::validation::{Size, catalogue};
 
 mod common;
@@ -22,7 +22,9 @@ fn docs_validation_md_is_the_full_catalogue_as_it_runs_now() {
         );
     }
     let docs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
-    let md = validation_markdown(&checks, "gwimpact validate");
+    // what `gwimpact validate` (the default --out-dir) writes
+    let command = validate_command(false, std::path::Path::new("validation"));
+    let md = validation_markdown(&checks, &command);
     let svg = validation_figure(&checks).unwrap();
     if std::env::var("GWIMPACT_DOCS").is_ok_and(|v| v == "update") {
         std::fs::write(docs.join("validation.md"), &md).unwrap();
@@ -62,10 +64,16 @@ fn validate_quick_writes_its_files_and_prints_every_check() {
         assert!(dir.path().join(f).is_file(), "{f}");
     }
     let csv = std::fs::read_to_string(dir.path().join("validation.csv")).unwrap();
+    let command = validate_command(true, dir.path());
     assert!(
-        csv.starts_with("number,check,reference,cases,worst_error,tolerance,ratio,passed,error\n")
+        csv.starts_with(&format!(
+            "# {command}\nnumber,check,reference,scenes,cases,worst_error,tolerance,ratio,passed,error\n"
+        )),
+        "{csv}"
     );
-    assert_eq!(csv.lines().count(), checks + 1);
+    assert_eq!(csv.lines().count(), checks + 2);
+    let md = std::fs::read_to_string(dir.path().join("validation.md")).unwrap();
+    assert!(md.contains(&format!("Made by `{command}`")), "{md}");
 }
 
 #[test]

@@ -6,9 +6,9 @@ use super::flags::make_out_dir;
 use clap::Args;
 use gwimpact::error::{Error, Result};
 use gwimpact::output::validation::{
-    validation_figure, validation_markdown, validation_rows, validation_table,
+    validate_command, validation_csv, validation_figure, validation_markdown, validation_table,
 };
-use gwimpact::output::{csv_bytes, emit, write_atomic};
+use gwimpact::output::{emit, write_atomic};
 use gwimpact::studies::validation::{Size, catalogue};
 use std::path::PathBuf;
 
@@ -27,10 +27,10 @@ pub fn run(a: ValidateArgs) -> Result<()> {
     let started = std::time::Instant::now();
     let size = if a.quick { Size::Quick } else { Size::Full };
     let checks = catalogue(size)?;
-    let command = format!("gwimpact validate{}", if a.quick { " --quick" } else { "" });
+    let command = validate_command(a.quick, &a.out_dir);
     write_atomic(
         &a.out_dir.join("validation.csv"),
-        &csv_bytes(&validation_rows(&checks))?,
+        &validation_csv(&checks, &command)?,
     )?;
     write_atomic(
         &a.out_dir.join("validation.md"),

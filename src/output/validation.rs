@@ -5,6 +5,7 @@ use super::plot::{Panel, Series, Style, render_svg};
 use crate::error::Result;
 use crate::studies::validation::Check;
 use std::fmt::Write as _;
+use std::path::Path;
 
 /// Where a check whose worst error is 0 is drawn on the figure's log axis.
 const FIGURE_FLOOR: f64 = 1e-6;
@@ -19,6 +20,10 @@ pub struct ValidationRow<'a> {
     pub check: &'a str,
     /// what it is checked against
     pub reference: &'a str,
+    /// which scenes the check runs (surfaces, contact, law, adhesion,
+    /// speeds, and what else differs from the defaults), or which arguments
+    /// for a check of a pure function
+    pub scenes: &'a str,
     /// cases compared
     pub cases: usize,
     /// the largest error over the cases [as the error column says]
@@ -42,6 +47,7 @@ pub fn validation_rows(checks: &[Check]) -> Vec<ValidationRow<'_>> {
             number: i + 1,
             check: c.check,
             reference: c.reference,
+            scenes: &c.scenes,
             cases: c.cases,
             worst_error: c.worst_error,
             tolerance: c.tolerance,
@@ -50,6 +56,34 @@ pub fn validation_rows(checks: &[Check]) -> Vec<ValidationRow<'_>> {
             error: c.error,
         })
         .collect()
+}
+
+/// The command line of a run, as `validation.csv`'s first line and
+/// `validation.md` state it: `gwimpact validate [--quick] --out-dir DIR`
+/// (DIR single-quoted for the shell when it holds anything but letters,
+/// digits and `_-./:+,@%=`).
+pub fn validate_command(quick: bool, out_dir: &Path) -> String {
+    let dir = out_dir.display().to_string();
+    let plain = !dir.is_empty()
+        && dir
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "_-./:+,@%=".contains(c));
+    let dir = if plain {
+        dir
+    } else {
+        format!("'{}'", dir.replace('\'', r"'\''"))
+    };
+    format!(
+        "gwimpact validate{} --out-dir {dir}",
+        if quick { " --quick" } else { "" }
+    )
+}
+
+/// `validation.csv`: the line `# COMMAND`, then the header and one row per check.
+pub fn validation_csv(checks: &[Check], command: &str) -> Result<Vec<u8>> {
+    let mut out = format!("# {command}\n").into_bytes();
+    out.extend(super::csv_bytes(&validation_rows(checks))?);
+    Ok(out)
 }
 
 fn verdict(passed: bool) -> &'static str {
@@ -89,8 +123,8 @@ pub fn validation_table(checks: &[Check]) -> String {
     out
 }
 
-/// `validation.md`: the command, then one section of the table per check
-/// with its reference and how its error is measured.
+/// `validation.md`: the command, the table (one row per check), then per
+/// check the scenes it runs and how its error is measured.
 pub fn validation_markdown(checks: &[Check], command: &str) -> String {
     let mut out = String::from("# Validation\n\n");
     let _ = writeln!(
@@ -116,6 +150,10 @@ pub fn validation_markdown(checks: &[Check], command: &str) -> String {
             r.tolerance,
             verdict(r.passed)
         );
+    }
+    out.push_str("\nThe scenes each check runs (defaults where not said: Dop853 at rtol 1e-12, atol 1e-14):\n\n");
+    for r in &rows {
+        let _ = writeln!(out, "{}. {}: {}.", r.number, r.check, r.scenes);
     }
     out.push_str("\nHow each error is measured, and why its tolerance is what it is:\n\n");
     for r in &rows {
@@ -167,4 +205,21 @@ pub fn validation_figure(checks: &[Check]) -> Result<String> {
         notes,
     };
     render_svg(&[panel], 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_command_line_names_quick_and_quotes_an_odd_folder() {
+        assert_eq!(
+            validate_command(false, Path::new("validation")),
+            "gwimpact validate --out-dir validation"
+        );
+        assert_eq!(
+            validate_command(true, Path::new("/tmp/a b/it's")),
+            r"gwimpact validate --quick --out-dir '/tmp/a b/it'\''s'"
+        );
+    }
 }

@@ -8,6 +8,10 @@ pub struct Check {
     pub check: &'static str,
     /// what it is checked against
     pub reference: &'static str,
+    /// which scenes (or, for a pure function, which arguments) the check
+    /// runs: surfaces, contact, law, adhesion, speeds, and whatever else
+    /// differs from the defaults; per size when `--quick` runs fewer
+    pub scenes: String,
     /// how many cases were compared
     pub cases: usize,
     /// the largest error over the cases (its measure is in `error`)
@@ -87,6 +91,7 @@ mod tests {
         let c = Check {
             check: "c",
             reference: "r",
+            scenes: String::new(),
             cases: 1,
             worst_error: f64::NAN,
             tolerance: 1.0,

@@ -75,6 +75,10 @@ pub fn random_scenes(size: Size) -> Result<Check> {
     Ok(Check {
         check: "ODE against the exact solution, random scenes (half just above v_c)",
         reference: "the exact energy solution (no time stepping)",
+        scenes: format!(
+            "{} random scenes (seed 2026): GW ensemble, elastic law, adhesion, on a Table 1 surface drawn at random; mass 1e-7 to 1e-5 kg, area 3e-9 to 3e-8 m^2, start gap 4 to 20 nm (log-uniform); every other speed v_c (1 + 1e-6 to 1), the others 1e-3 to 30 m/s (log-uniform)",
+            size.pick(100, 1000)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,
@@ -107,6 +111,10 @@ pub fn thresholds(size: Size) -> Result<Check> {
     Ok(Check {
         check: "sticking threshold v_c by the ODE",
         reference: "v_c by the exact energy solution",
+        scenes: format!(
+            "GW ensemble, elastic law, adhesion: the three Table 1 surfaces (smooth, intermediate, supersmooth) at mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm, and {} random scenes drawn as in the random-scenes check (seed 1966); bisection over 1e-5 to 30 m/s to 1e-6 relative, by the ODE and by the exact solution",
+            size.pick(3, 30)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: THRESHOLD_REL_TOL,
@@ -162,6 +170,10 @@ pub fn damping(size: Size) -> Result<Check> {
     Ok(Check {
         check: "viscous damping (c = 0.1, 1 N s/m)",
         reference: "Dop853 at rtol 1e-14, atol 1e-16 (no energy solution exists)",
+        scenes: format!(
+            "GW ensemble, elastic law, adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm; damping c = 0.1 and 1 N s/m; {} speeds 0.03 to 10 m/s (log); reference Dop853 at rtol 1e-14, atol 1e-16",
+            size.pick(8, 40)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,
@@ -180,6 +192,10 @@ pub fn preload(size: Size) -> Result<Check> {
     Ok(Check {
         check: "preload (0.01, 0.05 N)",
         reference: "the exact energy solution with the preload's potential",
+        scenes: format!(
+            "GW ensemble, elastic law, adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm; preload 0.01 and 0.05 N; {} speeds 0.03 to 10 m/s (log)",
+            size.pick(8, 40)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,

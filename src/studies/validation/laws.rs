@@ -69,6 +69,10 @@ pub fn elastic_limit(size: Size) -> Result<Check> {
     Ok(Check {
         check: "Kogut-Etsion and Thornton with Y -> infinity (1e12 Pa)",
         reference: "the paper's elastic law on the same scene",
+        scenes: format!(
+            "the 5 nm surface (smooth, sigma = 5 nm) with Y = 1e12 Pa, adhesion, mass 1.6e-6 kg: GW ensemble with Kogut-Etsion (area 1e-8 m^2, start gap 40 nm), sphere with Kogut-Etsion and with Thornton (start gap 6.5 nm), each against the elastic law; {} speeds 0.1 to 10 m/s (log)",
+            size.pick(4, 20)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,
@@ -98,6 +102,7 @@ pub fn consistency() -> Check {
     Check {
         check: "per summit, returned work <= stored work (every yielding law)",
         reference: "energy conservation: unloading cannot return more than loading stored",
+        scenes: "one summit under Kogut-Etsion and under Thornton, on the three Table 1 surfaces and the 5 nm surface (Y = 2.5 GPa): 200 deepest interferences 1.0001 to 1000 d_y (log); no impact".into(),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: 1e-12,
@@ -132,6 +137,10 @@ pub fn energy_balance(size: Size) -> Result<Check> {
     Ok(Check {
         check: "first bounce's energy balance (Kogut-Etsion, Thornton)",
         reference: "KE_in - KE_out = pull-off work + plastic work",
+        scenes: format!(
+            "the 5 nm surface (smooth, sigma = 5 nm) with Y = 2.5 GPa, adhesion, mass 1.6e-6 kg: GW ensemble with Kogut-Etsion (area 1e-8 m^2, start gap 40 nm), sphere with Kogut-Etsion and with Thornton (start gap 6.5 nm); {} speeds 0.3 to 10 m/s (log)",
+            size.pick(4, 20)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,

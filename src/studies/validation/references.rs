@@ -51,6 +51,7 @@ pub fn gw_integrals() -> Check {
     Check {
         check: "GW integrals I_n(h)",
         reference: "mpmath, 40 digits (tests/data/make_reference.py)",
+        scenes: "I_n(h) at n = 0, 0.5, 1, 1.5, 2, 2.5, each at 70 h in [-50, 50] (tests/data/gw_reference.csv); no scene".into(),
         cases,
         worst_error,
         tolerance: MPMATH_REL,
@@ -76,6 +77,7 @@ pub fn adhesion_convolutions() -> Check {
     Check {
         check: "adhesion convolutions G, Psi and the work moments",
         reference: "mpmath, 40 digits (tests/data/make_reference.py)",
+        scenes: "G, Psi and the two work moments (Wd2, Wd1a) at eps0 = 0.1, 1.375, 1.471, 1.626, 10 (Table 1's three and two extremes), each at 70 h in [-50, 50]; no scene".into(),
         cases,
         worst_error,
         tolerance: MPMATH_REL,
@@ -121,6 +123,7 @@ pub fn table1_groups() -> Check {
     Check {
         check: "Table 1's groups A0, B0, R0, eps0, t0",
         reference: "the paper's Table 1 as printed",
+        scenes: "A0, B0, R0, eps0, t0 of the smooth, intermediate and supersmooth surfaces (cases/surfaces.csv); no scene".into(),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: 0.5 * (1.0 + 1e-9),

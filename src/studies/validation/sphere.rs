@@ -56,6 +56,10 @@ pub fn hertz(size: Size) -> Result<Check> {
     Ok(Check {
         check: "Hertz sphere: e = 1, maximum compression, contact time",
         reference: "Hertz's closed form (Johnson, Contact Mechanics, 11.4)",
+        scenes: format!(
+            "sphere, elastic law, no adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, start gap 6.5 nm; {} speeds 1e-3 to 10 m/s (log)",
+            size.pick(4, 16)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,
@@ -106,6 +110,10 @@ pub fn thornton(size: Size) -> Result<Check> {
     Ok(Check {
         check: "Thornton's sphere, no adhesion: e",
         reference: "Thornton's closed form (J. Appl. Mech. 64, 1997)",
+        scenes: format!(
+            "sphere, Thornton law (Y = 2.5 GPa), no adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, start gap 6.5 nm; {} speeds 0.3 to 1000 v_y (log)",
+            size.pick(8, 40)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,
@@ -132,6 +140,7 @@ pub fn johnson_limit() -> Result<Check> {
     Ok(Check {
         check: "Johnson's high-speed limit e ~ v^-1/4 (Thornton's sphere)",
         reference: "the exponent -1/4 (Johnson, Contact Mechanics, 11.5)",
+        scenes: "sphere, Thornton law (Y = 2.5 GPa), no adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, start gap 6.5 nm; speeds 300 and 1000 v_y".into(),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: 5e-4,

@@ -91,6 +91,10 @@ pub fn mueller_poeschel(size: Size) -> Result<Check> {
     Ok(Check {
         check: "viscoelastic sphere, no adhesion: e(x), x = 0.01 ... 2",
         reference: "Mueller & Poeschel's [3/6] Pade approximant (Phys. Rev. E 84, 2011)",
+        scenes: format!(
+            "sphere, elastic law with viscoelastic damping, no adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, start gap 6.5 nm; 0.1 m/s, with A set for {} values of x from 0.01 to 2 (log)",
+            size.pick(8, 24)
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: 2e-3,
@@ -108,6 +112,7 @@ pub fn small_x_limit() -> Result<Check> {
     Ok(Check {
         check: "viscoelastic sphere, no adhesion: (1 - e) / x^2 at x = 0.01",
         reference: "the exact limit C1 = 1.15344 (Schwager & Poeschel, Phys. Rev. E 78, 2008)",
+        scenes: "sphere, elastic law with viscoelastic damping, no adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, start gap 6.5 nm; 0.1 m/s, with A set for x = 0.01".into(),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: 1e-3,
@@ -148,6 +153,14 @@ pub fn energy_balance(size: Size) -> Result<Check> {
     Ok(Check {
         check: "viscoelastic summits: first-bounce energy balance",
         reference: "KE_in - KE_out = pull-off work + viscous work (conservation of energy)",
+        scenes: format!(
+            "GW ensemble (A = 1e-11, 1e-9 s) and sphere (A = 3e-7, 3e-5 s), elastic law with viscoelastic damping, adhesion on and off, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm; speeds {} m/s; single-bounce rebounds only",
+            speeds
+                .iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
         cases: errors.len(),
         worst_error: worst(errors),
         tolerance: DEFAULT_ACCURACY,
