@@ -51,12 +51,17 @@ impl Progress {
         !matches!(self, Progress::Off)
     }
 
-    /// `done` units are finished.
+    /// `done` units are finished. All of them is left to [`Progress::finish`],
+    /// so the end is reported once (a periodic report can see the last unit
+    /// done before the call returns).
     pub fn report(&mut self, py: Python<'_>, done: u64) -> PyResult<()> {
         match self {
             Progress::Off => Ok(()),
-            Progress::Bar(bar) => bar.draw(py, done, false),
-            Progress::Callback { f, total } => f.call1(py, (done, *total)).map(drop),
+            Progress::Bar(bar) if done < bar.total => bar.draw(py, done, false),
+            Progress::Callback { f, total } if done < *total => {
+                f.call1(py, (done, *total)).map(drop)
+            }
+            _ => Ok(()),
         }
     }
 
