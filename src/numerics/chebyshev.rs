@@ -17,6 +17,11 @@ use std::sync::{Arc, OnceLock};
 /// The most coefficients a piece holds (degree <= 15).
 pub const MAX_TERMS: usize = 16;
 
+/// The terms of the GW tables' pieces (degree 13): evaluated as a
+/// fixed-length array, so the loops of evaluation and integration unroll (the same operations in the
+/// same order as the general loop: the same bits).
+const UNROLLED_TERMS: usize = 14;
+
 /// The values of the tabulated function at the nodes of piece i
 /// ([`Layout::piece_nodes`], same order).
 pub type PieceValues = dyn Fn(usize) -> Vec<f64> + Send + Sync;
@@ -100,24 +105,21 @@ impl Piece {
         if t0 == -1.0 && t1 == 1.0 {
             return self.full;
         }
-        let (mut s, mut t0k, mut sum) = (1.0, 1.0, self.anti[0]);
-        for &a in &self.anti[1..terms] {
-            t0k *= t0;
-            s = t1 * s + t0k;
-            sum += a * s;
-        }
+        let sum = match self.anti.first_chunk::<UNROLLED_TERMS>() {
+            Some(fixed) if terms == UNROLLED_TERMS => divided_sum(fixed, t0, t1),
+            _ => divided_sum(&self.anti[..terms], t0, t1),
+        };
         span * sum
     }
 
-    /// sum_k c_k t^(k+1) / (k + 1) over the first `terms` coefficients.
-    #[inline]
+    /// sum_k c_k t^(k+1) / (k + 1) over the first `terms` coefficients (only
+    /// for `full`, once per piece built).
     fn antiderivative(&self, terms: usize, t: f64) -> f64 {
-        // the GW tables' 14 terms as a fixed-length array, so the loop is
-        // unrolled (the same operations in the same order: the same bits)
-        match self.anti.first_chunk::<14>() {
-            Some(a14) if terms == 14 => horner(a14, t) * t,
-            _ => horner(&self.anti[..terms], t) * t,
+        let mut acc = 0.0;
+        for &a in self.anti[..terms].iter().rev() {
+            acc = acc * t + a;
         }
+        acc * t
     }
 }
 
@@ -252,10 +254,8 @@ impl ChebyshevTable {
     pub fn eval(&self, h: f64) -> f64 {
         let (i, t) = self.locate(h);
         let c = &self.built(i).c;
-        // The GW tables' 14 terms as a fixed-length array, so the loop below
-        // is unrolled (the same operations in the same order: the same bits).
-        match c.first_chunk::<14>() {
-            Some(c14) if self.stride == 14 => horner_even_odd(c14, t),
+        match c.first_chunk::<UNROLLED_TERMS>() {
+            Some(fixed) if self.stride == UNROLLED_TERMS => horner_even_odd(fixed, t),
             _ => horner_even_odd(&c[..self.stride], t),
         }
     }
@@ -265,8 +265,8 @@ impl ChebyshevTable {
     pub fn eval_with_derivative(&self, h: f64) -> (f64, f64) {
         let (i, t) = self.locate(h);
         let c = &self.built(i).c;
-        let (p, dp) = match c.first_chunk::<14>() {
-            Some(c14) if self.stride == 14 => horner_with_derivative(c14, t),
+        let (p, dp) = match c.first_chunk::<UNROLLED_TERMS>() {
+            Some(fixed) if self.stride == UNROLLED_TERMS => horner_with_derivative(fixed, t),
             _ => horner_with_derivative(&c[..self.stride], t),
         };
         (p, dp * self.inv_width * 2.0)
@@ -321,14 +321,16 @@ fn horner_even_odd(c: &[f64], t: f64) -> f64 {
     even + t * odd
 }
 
-/// sum_k c_k t^k by one Horner chain.
+/// sum_k a_k S_k with S_0 = 1, S_k = t1 S_(k-1) + t0^k (`Piece::definite`).
 #[inline(always)]
-fn horner(c: &[f64], t: f64) -> f64 {
-    let mut acc = 0.0;
-    for &ck in c.iter().rev() {
-        acc = acc * t + ck;
+fn divided_sum(a: &[f64], t0: f64, t1: f64) -> f64 {
+    let (mut s, mut t0k, mut sum) = (1.0, 1.0, a[0]);
+    for &ak in &a[1..] {
+        t0k *= t0;
+        s = t1 * s + t0k;
+        sum += ak * s;
     }
-    acc
+    sum
 }
 
 /// sum_k c_k t^k and its derivative in t, by one Horner chain.
