@@ -35,9 +35,10 @@
 //! acts; f - p = 0 when neither does); the bound is proved at
 //! `Elastic::repulsive_below`. On such a stretch KE is monotone along the
 //! path: where it rises or stays there is no root and
-//! nothing is evaluated; where it falls, trial points at twice the tangent's
-//! reach bracket the one root and Newton's method (as on the tables) refines
-//! it, about ten evaluations at any depth. Between them the path is marched
+//! nothing is evaluated; where it falls, a trial point brackets the one root
+//! (deep in contact just past where a (-h)^2.5 potential would have it, else
+//! at twice the tangent's reach) and Newton's method (as on the tables)
+//! refines it: five or six evaluations at any depth. Between them the path is marched
 //! in steps of 0.05 sigma (widened by |h|/40 past |h| = 40); in each step a
 //! root is caught either by the sign of KE at its end or, for a KE that dips
 //! below zero and recovers inside the step, by the sign change of dKE/dpath
@@ -62,6 +63,10 @@ use walk::{End, walk_strokes};
 
 /// Halvings of a table piece before its judgement falls back to a step of the march.
 const MAX_DEPTH: u32 = 16;
+
+/// The power of the potential's leading term deep in contact: the Hertz
+/// force's (-h)^1.5, integrated.
+const HERTZ_POWER: f64 = 2.5;
 
 struct Path<'a> {
     energy: &'a Energy,
@@ -184,17 +189,19 @@ impl Path<'_> {
 
     /// The root of a KE that falls strictly along the path from a (KE(a) >= 0)
     /// towards b (b may be infinite), if it has one before b: trial points
-    /// at twice the tangent's reach KE / |dKE/dpath| from the last point with
-    /// KE > 0 (a concave KE is bracketed by the first, a convex one within
-    /// a few, as the reach at least doubles the distance covered each time
-    /// the tangent falls short), then [`Path::newton`] in the bracket.
+    /// from the last point with KE > 0 (see [`Path::trial_reach`]), then
+    /// [`Path::newton`] in the bracket.
     fn falling_root(&self, a: f64, b: f64) -> Option<f64> {
         let (mut good, (mut k, mut d)) = (a, self.ke_path(a));
         if k <= 0.0 {
             return Some(a);
         }
         loop {
-            let reach = if d < 0.0 { 2.0 * k / -d } else { 0.0 };
+            let reach = if d < 0.0 {
+                self.trial_reach(good, k / -d)
+            } else {
+                0.0
+            };
             let step = reach.max(0.05 * (good.abs() / 40.0).max(1.0));
             let x = if self.dir < 0.0 {
                 (good - step).max(b)
@@ -209,6 +216,33 @@ impl Path<'_> {
                 return None;
             }
             (good, k, d) = (x, at_x.0, self.dir * at_x.1);
+        }
+    }
+
+    /// How far past x (KE > 0 there, falling at the tangent's reach r = KE /
+    /// |dKE/dpath|) the next trial point of [`Path::falling_root`] goes.
+    ///
+    /// Inward below `repulsive_below` the potential rises as the Hertz term's
+    /// (-h)^2.5 (with lower powers of -h): for U - U(x) = C (a^2.5 - a_x^2.5),
+    /// a = -h, with the slope at x, the root is at
+    /// a = a_x (1 + 2.5 r / a_x)^(1/2.5). The trial goes 1% past it, so that
+    /// it brackets the root and [`Path::newton`] starts next to it (the
+    /// tangent overshoots a convex U by far: at 30 m/s on the smooth HDI the
+    /// root is at h = -922, but twice the tangent's reach from the table's
+    /// edge lands at h = -81600, and Newton took 14 evaluations to come back
+    /// from there). Where the
+    /// model falls short the trial is a new start, closer.
+    ///
+    /// Elsewhere (the sphere's adhesive pull out of contact) twice the
+    /// tangent's reach: a concave KE is bracketed by the first trial, a
+    /// convex one within a few, as the reach at least doubles the distance
+    /// covered each time the tangent falls short.
+    fn trial_reach(&self, x: f64, r: f64) -> f64 {
+        if self.dir < 0.0 && x < 0.0 && x <= self.signs.repulsive_below {
+            let a = -x;
+            1.01 * a * ((1.0 + HERTZ_POWER * r / a).powf(1.0 / HERTZ_POWER) - 1.0)
+        } else {
+            2.0 * r
         }
     }
 
@@ -378,14 +412,22 @@ impl Path<'_> {
     /// (KE <= 0, with (KE, KE') there): of two adjacent floats around a sign
     /// change of KE, the one with KE <= 0 (as bisection to adjacent floats
     /// gives). Newton's method from `bad`, x <- x - KE / KE', each step kept
-    /// inside the bracket (else bisection), then float by float.
+    /// inside the bracket (else bisection), then float by float once a step
+    /// is within 4 ulps: from y, or from x itself when y falls on or past
+    /// the bracket's end there (Newton from one side of a convex KE never
+    /// moves `good`, and its last step can round onto `bad`; bisecting the
+    /// whole bracket then cost ~45 evaluations deep in contact).
     fn newton(&self, mut good: f64, mut bad: f64, (mut k, mut dk): (f64, f64)) -> f64 {
         let mut x = bad;
         for _ in 0..100 {
             let y = x - k / dk;
             let inside = (y - good) * (bad - y) > 0.0;
-            if inside && (y - x).abs() <= 4.0 * ulp(x) {
-                return self.by_floats(y, good, bad);
+            if (y - x).abs() <= 4.0 * ulp(x) {
+                return if inside {
+                    self.by_floats(y, self.ke(y).0 > 0.0, good, bad)
+                } else {
+                    self.by_floats(x, k > 0.0, good, bad)
+                };
             }
             let y = if inside { y } else { 0.5 * (good + bad) };
             if y == good || y == bad {
@@ -402,9 +444,10 @@ impl Path<'_> {
         self.bisect(good, bad, false)
     }
 
-    /// From x strictly inside (good, bad), the adjacent pair around the sign
-    /// change of KE, one float at a time (bisection if that takes long).
-    fn by_floats(&self, mut x: f64, mut good: f64, mut bad: f64) -> f64 {
+    /// From x in [good, bad] (`positive`: KE(x) > 0), the adjacent pair
+    /// around the sign change of KE, one float at a time (bisection if that
+    /// takes long).
+    fn by_floats(&self, mut x: f64, mut positive: bool, mut good: f64, mut bad: f64) -> f64 {
         let towards = |from: f64, to: f64| {
             if to > from {
                 from.next_up()
@@ -412,7 +455,6 @@ impl Path<'_> {
                 from.next_down()
             }
         };
-        let mut positive = self.ke(x).0 > 0.0;
         for _ in 0..16 {
             // Walk towards the other sign; the pair is found at the first change.
             let (next, end) = if positive {
