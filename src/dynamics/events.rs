@@ -53,7 +53,7 @@ impl Simulator<'_> {
             };
             return Ok((s, Losses::default()));
         }
-        let mut rec = Recorder::new(from, false);
+        let mut rec = Recorder::new(from, false, false);
         let mut stroke = self.stroke(branch, &mut rec, None);
         // no event tests while polishing
         stroke.dir = 0.0;

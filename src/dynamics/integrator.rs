@@ -21,7 +21,7 @@
 
 use super::solver::{Method, SolverSettings};
 use crate::model::{Branch, Law};
-use crate::numerics::hermite::Sample;
+use crate::numerics::hermite::{Quintic, Sample};
 use nalgebra::{DefaultAllocator, Dim, OVector, allocator::Allocator};
 use ode_solvers::dop_shared::{IntegrationError, Stats as OdeStats};
 use ode_solvers::{Dop853, Dopri5, OutputType, Rk4, System, Vector2, Vector3, Vector4};
@@ -197,13 +197,18 @@ pub struct Recorder {
     pub losses_prev: Losses,
     /// the same at the start of the current solver run
     pub losses_base: Losses,
-    /// accepted steps of this stroke, when tracing or timing contact
+    /// accepted steps of this stroke, when tracing
     pub keep: Option<Vec<Sample>>,
+    /// when timing contact: the time with f > 0 over the accepted steps
+    /// before the last one (prev, cur), which an event may still cut short
+    /// ([`repulsive_span`]); the steps are summed as they come, none is kept
+    pub repulsive: Option<f64>,
 }
 
 impl Recorder {
-    /// A recorder starting at `start`, keeping the steps when `keep`.
-    pub fn new(start: &Sample, keep: bool) -> Recorder {
+    /// A recorder starting at `start`, keeping the steps when `keep`, timing
+    /// contact when `timing`.
+    pub fn new(start: &Sample, keep: bool, timing: bool) -> Recorder {
         Recorder {
             prev: *start,
             cur: *start,
@@ -218,6 +223,7 @@ impl Recorder {
             losses_prev: Losses::default(),
             losses_base: Losses::default(),
             keep: keep.then(Vec::new),
+            repulsive: timing.then_some(0.0),
         }
     }
 }
@@ -339,6 +345,19 @@ impl Stroke<'_> {
             return true;
         }
         self.rec.redos_in_row = 0;
+        if let Some(t) = self.rec.repulsive {
+            // the step before is final now (before the first, (start, start) adds 0)
+            let span = repulsive_span(
+                self.law,
+                self.branch,
+                self.h_m,
+                self.preload,
+                self.damping,
+                &self.rec.prev,
+                &p,
+            );
+            self.rec.repulsive = Some(t + span);
+        }
         self.rec.prev = p;
         self.rec.cur = s;
         self.rec.w = w;
@@ -440,6 +459,32 @@ impl Losses {
             damper: self.damper + other.damper,
             viscous: self.viscous + other.viscous,
         }
+    }
+}
+
+/// The time with f(h, branch) > 0 in the step from `p` to `q`: all of it,
+/// none, or, where the sign changes, the part on the repulsive side of the
+/// crossing, located on the step's quintic with f itself. f at a sample is
+/// its h'' + p + c_d h' (no new evaluation).
+pub fn repulsive_span(
+    law: &dyn Law,
+    branch: Branch,
+    h_m: f64,
+    preload: f64,
+    damping: Option<f64>,
+    p: &Sample,
+    q: &Sample,
+) -> f64 {
+    let force = |s: &Sample| s.a + preload + damping.map_or(0.0, |c| c * s.v);
+    let (fp, fq) = (force(p), force(q));
+    let dt = q.tau - p.tau;
+    if fp > 0.0 && fq > 0.0 {
+        dt
+    } else if (fp > 0.0) != (fq > 0.0) {
+        let s = Quintic::new(p, q).root(|h, v| law.force(h, v, branch, h_m));
+        if fp > 0.0 { s * dt } else { (1.0 - s) * dt }
+    } else {
+        0.0
     }
 }
 

@@ -42,6 +42,20 @@ enum StrokeEnd {
     Rest(Sample),
 }
 
+/// One integrated stroke.
+struct StrokeRun {
+    /// how it ended
+    end: StrokeEnd,
+    /// its accepted steps, the last one ending at the event (a trace only)
+    kept: Vec<Sample>,
+    /// its last accepted step size
+    last_step: f64,
+    /// its losses
+    losses: Losses,
+    /// its time with f > 0, when timed (the first bounce)
+    contact_time: Option<f64>,
+}
+
 /// Simulates one impact in dimensionless units.
 pub struct Simulator<'a> {
     /// the scene's force law
@@ -261,18 +275,19 @@ impl Simulator<'_> {
         }
     }
 
-    /// Integrates one stroke from `start` until its event or the time limit:
-    /// how it ended, its kept samples, its last accepted step size and its losses.
+    /// Integrates one stroke from `start` until its event or the time limit,
+    /// keeping its samples when `keep` (a trace) and timing its contact when
+    /// `timing`.
     fn run_stroke(
         &self,
         branch: Branch,
         start: &Sample,
-        keep: bool,
+        (keep, timing): (bool, bool),
         h_first: f64,
         stats: &mut Stats,
-    ) -> Result<(StrokeEnd, Vec<Sample>, f64, Losses)> {
+    ) -> Result<StrokeRun> {
         let h_stop = (branch == Branch::Unload).then_some(self.scene.h0);
-        let mut rec = Recorder::new(start, keep);
+        let mut rec = Recorder::new(start, keep, timing);
         self.integrate_stroke(branch, &mut rec, h_stop, h_first, stats)?;
         stats.n_eval += rec.extra_evals;
         stats.n_strokes += 1;
@@ -287,7 +302,14 @@ impl Simulator<'_> {
                 tau: rec.cur.tau,
             });
         }
-        let (end, losses) = match rec.event {
+        // the last step's share of the contact time, up to its event when it has one
+        let repulsive = |rec: &Recorder, end: &Sample| {
+            let (h_m, p, c) = (self.deepest.get(), self.scene.preload, self.scene.damping);
+            rec.repulsive.map(|t| {
+                t + integrator::repulsive_span(self.law, branch, h_m, p, c, &rec.prev, end)
+            })
+        };
+        let (end, losses, contact_time) = match rec.event {
             // Rk4 stops at its step limit before the time limit without an error of
             // its own (the adaptive solvers return MaxNumStepReached): make it one.
             None if rec.cur.tau < self.scene.max_time * (1.0 - 1e-12) => {
@@ -299,17 +321,34 @@ impl Simulator<'_> {
                     },
                 });
             }
-            None => (StrokeEnd::TimeLimit(rec.cur), rec.losses),
-            Some(Watch::Rest) => (StrokeEnd::Rest(rec.cur), rec.losses),
+            None => (
+                StrokeEnd::TimeLimit(rec.cur),
+                rec.losses,
+                repulsive(&rec, &rec.cur),
+            ),
+            Some(Watch::Rest) => (
+                StrokeEnd::Rest(rec.cur),
+                rec.losses,
+                repulsive(&rec, &rec.cur),
+            ),
             Some(watch) => {
                 let (end, ev, from_prev) =
                     self.locate_end(branch, watch, &rec.prev, &rec.cur, h_stop, stats)?;
-                kept.pop();
-                kept.push(ev);
-                (end, rec.losses_prev.plus(&from_prev))
+                if keep {
+                    kept.pop();
+                    kept.push(ev);
+                }
+                let losses = rec.losses_prev.plus(&from_prev);
+                (end, losses, repulsive(&rec, &ev))
             }
         };
-        Ok((end, kept, last_step, losses))
+        Ok(StrokeRun {
+            end,
+            kept,
+            last_step,
+            losses,
+            contact_time,
+        })
     }
 
     /// Locates the event `watch` seen in the step (p, q) and says how the stroke ended.
@@ -345,31 +384,6 @@ impl Simulator<'_> {
             Watch::Rest => StrokeEnd::Rest(ev),
         };
         Ok((end, ev, losses))
-    }
-
-    /// Time with f(h, branch) > 0 over the kept samples of a stroke (start
-    /// prepended). f at a sample is its h'' + p + c_d h' (no new evaluation);
-    /// a crossing is located on the step's quintic with f itself.
-    fn repulsive_time(&self, branch: Branch, start: &Sample, samples: &[Sample]) -> f64 {
-        let force =
-            |s: &Sample| s.a + self.scene.preload + self.scene.damping.map_or(0.0, |c| c * s.v);
-        let mut total = 0.0;
-        let mut p = *start;
-        let mut fp = force(&p);
-        for q in samples {
-            let fq = force(q);
-            let dt = q.tau - p.tau;
-            if fp > 0.0 && fq > 0.0 {
-                total += dt;
-            } else if (fp > 0.0) != (fq > 0.0) {
-                let qu = Quintic::new(&p, q);
-                let s = qu.root(|h, v| self.law.force(h, v, branch, self.deepest.get()));
-                total += if fp > 0.0 { s * dt } else { (1.0 - s) * dt };
-            }
-            p = *q;
-            fp = fq;
-        }
-        total
     }
 
     /// Records `s` in the trace (when there is one), with the force of `branch`
@@ -428,15 +442,20 @@ impl Simulator<'_> {
         loop {
             // The first bounce: the approach and the first outward stroke (cut at edges).
             let timing = walk.reversals == 0 || (walk.reversals == 1 && branch == Branch::Unload);
-            let keep = timing || walk.trace.is_some();
-            let (end, samples, last_step, losses) =
-                self.run_stroke(branch, &state, keep, step, &mut walk.stats)?;
+            let keep = walk.trace.is_some();
+            let StrokeRun {
+                end,
+                kept,
+                last_step,
+                losses,
+                contact_time,
+            } = self.run_stroke(branch, &state, (keep, timing), step, &mut walk.stats)?;
             step = last_step;
-            if timing {
-                walk.contact_time += self.repulsive_time(branch, &state, &samples);
+            if let Some(t) = contact_time {
+                walk.contact_time += t;
                 walk.losses = walk.losses.plus(&losses);
             }
-            for s in samples.iter().take(samples.len().saturating_sub(1)) {
+            for s in kept.iter().take(kept.len().saturating_sub(1)) {
                 self.mark(&mut walk, s, branch, TraceKind::Step);
             }
             match end {
