@@ -8,7 +8,8 @@
 //! the built-in surfaces over 1e-3..10 m/s (and deep in contact up to
 //! 1000 m/s), the sphere, without adhesion, with preloads, next to the
 //! sticking threshold, and on random scenes. The stretches where the sign
-//! of f - p is taken as certain are checked on random scenes.
+//! of f - p is taken as certain, and the bound on |f - p| that sets the
+//! march's long steps, are checked on random scenes.
 
 mod common;
 use gwimpact::Engine;
@@ -496,6 +497,29 @@ proptest! {
                         prop_assert!(f < 0.0, "f - p = {f} at h = {h}");
                     }
                 }
+            }
+        }
+    }
+
+    /// The bound that lets the march take long steps: |f - p| <= F(lo) at
+    /// every h >= lo, on both branches, from below the repulsive edge to far
+    /// out of contact.
+    #[test]
+    fn the_force_bound_holds(
+        (surface, spec) in random_scene(),
+        depth in 0.0..1.0f64,
+        t in proptest::collection::vec(0.0..1.0f64, 8),
+    ) {
+        let sc = scene(&surface, spec);
+        let (energy, p) = (sc.energy(), sc.dimless().preload);
+        let edge = energy.certain_sign(p).repulsive_below;
+        let lo = (3.0 * edge - 5.0) * depth + 60.0 * (1.0 - depth) * t[0] - 30.0 * t[1];
+        let bound = energy.force_bound(lo, p);
+        for (i, u) in t.iter().enumerate() {
+            // lo itself, then points spread over 100 sigma above it
+            let h = if i == 0 { lo } else { lo + 100.0 * u * u };
+            for f in net_forces(energy, p, h) {
+                prop_assert!(f.abs() <= bound, "|f - p| = {} at h = {h} > {bound} (lo {lo})", f.abs());
             }
         }
     }

@@ -34,16 +34,17 @@
 //! of contact pulls (f - p < 0 for h >= 0 when adhesion or a pressing preload
 //! acts; f - p = 0 when neither does); the bound is proved at
 //! `Elastic::repulsive_below`. On such a stretch KE is monotone along the
-//! path: where it rises or stays there is no root and
-//! nothing is evaluated; where it falls, a trial point brackets the one root
-//! (deep in contact just past where a (-h)^2.5 potential would have it, else
-//! at twice the tangent's reach) and Newton's method (as on the tables)
-//! refines it: five or six evaluations at any depth. Between them the path is marched
-//! in steps of 0.05 sigma (widened by |h|/40 past |h| = 40); in each step a
-//! root is caught either by the sign of KE at its end or, for a KE that dips
-//! below zero and recovers inside the step, by the sign change of dKE/dpath
-//! (= the force along the motion) that a minimum needs. Roots and extrema
-//! there are refined by bisection to adjacent floats.
+//! path: where it rises or stays there is no root and nothing is evaluated;
+//! where it falls, a trial point brackets the one root (deep in contact just
+//! past where a (-h)^2.5 potential would have it, else at twice the tangent's
+//! reach) and Newton's method (as on the tables) refines it: five or six
+//! evaluations at any depth. Between them the path is marched in steps of
+//! 0.05 sigma (widened by |h|/40 past |h| = 40), or as far as KE certainly
+//! stays above half its value (KE / (2F), F a bound on |f - p| there); in
+//! each short step a root is caught either by the sign of KE at its end or,
+//! for a KE that dips below zero and recovers inside the step, by the sign
+//! change of dKE/dpath (= the force along the motion) that a minimum needs.
+//! Roots and extrema there are refined by bisection to adjacent floats.
 //!
 //! The stick rule is applied at each root with f = -dE/dh from the same
 //! potential, so this path shares no code with the ODE's force tables.
@@ -247,17 +248,29 @@ impl Path<'_> {
     }
 
     /// The march from a to b (b may be infinite): the first root, if any.
+    ///
+    /// A step is 0.05 sigma (widened by |h|/40 past |h| = 40), or longer
+    /// where KE cannot fall to zero: with |dKE/dh| = |f - p| <= F on the
+    /// stretch ([`Energy::force_bound`]), KE stays above KE(a)/2 for
+    /// KE(a) / (2 F) past a, and such a step needs no root search. (On the
+    /// sphere's stretch between h_r and its contact edge this took an impact
+    /// from 136 evaluations to 14, the roots included.)
     fn march(&self, mut a: f64, b: f64) -> Option<f64> {
         let mut at_a = self.ke_path(a);
+        let bound = self.energy.force_bound(a.min(b), self.preload);
         loop {
-            let step = 0.05 * (a.abs() / 40.0).max(1.0);
+            let base = 0.05 * (a.abs() / 40.0).max(1.0);
+            let clear = 0.5 * at_a.0 / bound;
+            let step = base.max(clear);
             let mut x = a + self.dir * step;
             let last = self.dir * (x - b) >= 0.0;
             if last {
                 x = b;
             }
             let at_x = self.ke_path(x);
-            if let Some(r) = self.step_root(a, at_a, x, at_x) {
+            if clear < base
+                && let Some(r) = self.step_root(a, at_a, x, at_x)
+            {
                 return Some(r);
             }
             if last {

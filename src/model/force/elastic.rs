@@ -198,6 +198,22 @@ impl Elastic {
         -(b / c.hertz).powf(2.0 / 3.0) * (1.0 + 1e-9) - f64::MIN_POSITIVE
     }
 
+    /// A bound on |f(h) - p| for every h >= `lo`, on both branches: the
+    /// Hertz term is largest at `lo` (I_1.5 falls with h; for GW
+    /// I_1.5(lo) = E[(s - lo)_+^1.5] <= E[(s - lo)^2]^(3/4) = (1 + lo^2)^(3/4),
+    /// Lyapunov's inequality; the sphere's is max(-lo, 0)^1.5 itself), and what
+    /// pulls is at most (3/4) adhesion + pull_off, as in
+    /// [`Elastic::repulsive_below`]; 1e-9 of it covers its own rounding.
+    pub fn force_bound(&self, lo: f64, preload: f64) -> f64 {
+        let c = &self.coef;
+        let hertz = match self.contact {
+            Contact::Gw => (1.0 + lo * lo).powf(0.75),
+            Contact::Sphere => (-lo).max(0.0).powf(1.5),
+        };
+        let pulls = c.kernel.map_or(0.0, |_| 0.75 * c.adhesion + c.pull_off);
+        (c.hertz * hertz + pulls + preload.abs()) * (1.0 + 1e-9)
+    }
+
     /// The sphere out of contact (h >= 0): there f - p = -adhesion g(h) - p
     /// (no Hertz term, no pull-off hold) on both branches. Some(strict) when
     /// f - p <= 0 for every h >= 0 (p >= 0): strictly (`true`) when the

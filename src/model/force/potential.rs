@@ -58,6 +58,11 @@ impl Energy {
         }
     }
 
+    /// A bound on |f - p| for h >= `lo` on both branches ([`Elastic::force_bound`]).
+    pub fn force_bound(&self, lo: f64, preload: f64) -> f64 {
+        self.law.force_bound(lo, preload)
+    }
+
     /// E on `branch` and dE/dh (= -f): from the table, else from the closed
     /// forms (deep in contact the series, not a far table: the exact solution
     /// is the reference, and where the stored energy is large against the
