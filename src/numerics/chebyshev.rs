@@ -98,8 +98,8 @@ impl Piece {
     /// `span` = t1 - t0, without the cancellation of A(t1) - A(t0) for close
     /// t0, t1 (a short step's work would be the rounding of A):
     /// t1^(k+1) - t0^(k+1) = (t1 - t0) S_k with S_k = sum_{j<=k} t1^j t0^(k-j),
-    /// S_0 = 1, S_k = t1 S_(k-1) + t0^k, so the error is relative to the
-    /// integral itself. Over a whole piece (t0 = -1, t1 = 1) it is `full`.
+    /// summed by [`divided_sum`], so the error is relative to the integral
+    /// itself. Over a whole piece (t0 = -1, t1 = 1) it is `full`.
     #[inline]
     fn definite(&self, terms: usize, t0: f64, t1: f64, span: f64) -> f64 {
         if t0 == -1.0 && t1 == 1.0 {
@@ -321,16 +321,32 @@ fn horner_even_odd(c: &[f64], t: f64) -> f64 {
     even + t * odd
 }
 
-/// sum_k a_k S_k with S_0 = 1, S_k = t1 S_(k-1) + t0^k (`Piece::definite`).
+/// sum_k a_k S_k with S_k = sum_{j<=k} t1^j t0^(k-j) (`Piece::definite`),
+/// from S_k = t1^2 S_(k-2) + t0^(k-1) (t1 + t0), S_0 = 1, S_1 = t1 + t0: two
+/// independent chains (even and odd k) and two sums, half the latency of
+/// S_k = t1 S_(k-1) + t0^k. It runs in every accepted step's energy check,
+/// whose verdict the next step waits for: 5% of an impact's cycles.
 #[inline(always)]
 fn divided_sum(a: &[f64], t0: f64, t1: f64) -> f64 {
-    let (mut s, mut t0k, mut sum) = (1.0, 1.0, a[0]);
-    for &ak in &a[1..] {
-        t0k *= t0;
-        s = t1 * s + t0k;
-        sum += ak * s;
+    let (t12, t02, u) = (t1 * t1, t0 * t0, t1 + t0);
+    let (mut se, mut so) = (1.0, u);
+    let (mut pe, mut po) = (t0 * u, t02 * u); // t0^(k-1) u for k = 2, 3
+    let (mut sum_e, mut sum_o) = (a[0], if a.len() > 1 { a[1] * so } else { 0.0 });
+    let mut k = 2;
+    while k + 1 < a.len() {
+        se = t12 * se + pe;
+        so = t12 * so + po;
+        sum_e += a[k] * se;
+        sum_o += a[k + 1] * so;
+        pe *= t02;
+        po *= t02;
+        k += 2;
     }
-    sum
+    if k < a.len() {
+        se = t12 * se + pe;
+        sum_e += a[k] * se;
+    }
+    sum_e + sum_o
 }
 
 /// sum_k c_k t^k and its derivative in t, by one Horner chain.
