@@ -4,7 +4,8 @@
 //! impact, the table builds (every piece, and the pieces one impact visits), and a 1000-velocity sweep including the table build.
 //! The accuracy-matched targets, at `SolverSettings::for_accuracy(1e-8)` (checked against the exact
 //! solution before timing): one impact at 0.05 m/s (<= 30 us), the 5-reversal
-//! sticking case near v_c at 0.03 m/s (<= 120 us), one impact at 5 m/s (<= 60 us).
+//! sticking case near v_c at 0.03 m/s (<= 120 us), one impact at 5 m/s (<= 60 us),
+//! and the first against ode_solvers used leanly on the same force (<= 1.3x).
 //!
 //! The elastic-plastic laws: a yielding impact against the elastic one of the same scene.
 //! Viscoelastic summits: an impact against the elastic one of the same scene
@@ -155,6 +156,96 @@ fn accuracy_1e8(c: &mut Criterion) {
     }
 }
 
+/// The same impact as `impact/accuracy 1e-8` with ode_solvers used leanly:
+/// the same force (the law's tables), Dop853 with the same tolerances and
+/// controller, stiffness detection off and sparse output as gwimpact runs it,
+/// but nothing else: no event location (the approach stops at the step where
+/// h' changes sign and the rebound starts from that step's end, the run stops
+/// at the step that passes h0), no energy check, no step cap, no contact time.
+/// Its e is off by far more than 1e-8; it is the cost floor of the stepping.
+struct Lean<'a> {
+    law: &'a dyn gwimpact::model::Law,
+    branch: Branch,
+    preload: f64,
+    h0: f64,
+}
+
+impl ode_solvers::System<f64, ode_solvers::Vector2<f64>> for Lean<'_> {
+    fn system(&self, _t: f64, y: &ode_solvers::Vector2<f64>, dy: &mut ode_solvers::Vector2<f64>) {
+        dy[0] = y[1];
+        dy[1] = self.law.force(y[0], y[1], self.branch, f64::INFINITY) - self.preload;
+    }
+
+    fn solout(
+        &mut self,
+        _t: f64,
+        y: &ode_solvers::Vector2<f64>,
+        _dy: &ode_solvers::Vector2<f64>,
+    ) -> bool {
+        match self.branch {
+            Branch::Load => y[1] >= 0.0,
+            Branch::Unload => y[0] >= self.h0,
+        }
+    }
+}
+
+/// One lean impact (see [`Lean`]): (V_out / V_in, evaluations).
+fn lean_impact(s: &Scene, velocity: f64) -> (f64, u32) {
+    let d = s.dimless();
+    let (rtol, atol) = (s.spec().solver.rtol, s.spec().solver.atol);
+    let v_in = velocity / s.velocity_scale();
+    let mut y = ode_solvers::Vector2::new(d.h0, -v_in);
+    let (mut t, mut evals) = (0.0, 0);
+    for branch in [Branch::Load, Branch::Unload] {
+        let lean = Lean {
+            law: s.law(),
+            branch,
+            preload: d.preload,
+            h0: d.h0,
+        };
+        let mut solver = ode_solvers::Dop853::from_param(
+            lean,
+            t,
+            d.max_time,
+            0.0,
+            y,
+            rtol,
+            atol,
+            0.9,
+            0.0,
+            0.333,
+            6.0,
+            f64::INFINITY,
+            0.0,
+            200_000,
+            u32::MAX,
+            ode_solvers::OutputType::Sparse,
+        );
+        evals += solver.integrate().unwrap().num_eval;
+        t = *solver.x_out().last().unwrap();
+        y = *solver.y_out().last().unwrap();
+    }
+    (y[1] / v_in, evals)
+}
+
+fn lean(c: &mut Criterion) {
+    let spec = SceneSpec {
+        solver: SolverSettings::for_accuracy(1e-8).unwrap(),
+        ..SceneSpec::default()
+    };
+    let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();
+    let (e, evals) = lean_impact(&s, V);
+    let x = exact(&s, V).unwrap();
+    eprintln!(
+        "lean ode_solvers impact: e = {e:.9} (exact {:.9}), {evals} evaluations",
+        x.e
+    );
+    c.bench_function(
+        "impact/ode_solvers used leanly (accuracy 1e-8 tolerances)",
+        |b| b.iter(|| black_box(lean_impact(&s, black_box(V)))),
+    );
+}
+
 /// A yielding impact against the elastic one of the same scene
 /// (the rough surface: sigma = 5 nm, the rest smooth; start gap 40 nm),
 /// and Thornton's sphere against the elastic sphere.
@@ -267,6 +358,6 @@ fn sweep_1000(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, plastic, viscoelastic, sweep_1000
+    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, sweep_1000
 }
 criterion_main!(benches);
