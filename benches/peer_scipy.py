@@ -13,7 +13,7 @@ checks of the quadrature). Nothing here is used by gwimpact at run time.
 
 What it does
 ------------
-1. Rebuilds the force law of MODEL.md section 4 in Python, independently of the
+1. Rebuilds the force law of MODEL.md section 3 in Python, independently of the
    Rust code: I_1.5(h) and G(h) by scipy.integrate.quad (algebraic-weight QAWS
    rule for the u^1.5 branch point, breaks at s = h for the kink of g(|s-h|)),
    I_0 in closed form (erfc). f_load and f_unload are tabulated on [-40, 40] as a
@@ -27,7 +27,7 @@ What it does
    branch)) with scipy.integrate.solve_ivp(method='DOP853', rtol=tol, atol=tol),
    stroke by stroke: inward strokes on f_load end at the terminal event v = 0
    (direction +1); outward strokes on f_unload end at v = 0 (direction -1) or
-   h = h0 (direction +1). At each v = 0 point the stick rule of MODEL.md section 5
+   h = h0 (direction +1). At each v = 0 point the stick rule of MODEL.md section 4
    picks the next branch: f_unload > 0 -> out on unload, f_load < 0 -> in on
    load, else stuck. e = V_out / V_in at h = h0. As in gwimpact the step is capped
    at 4 / V_bound (V_bound^2 = V_in^2 + 4 Gam(inf) (8/3) pi A0 B0, an energy bound
@@ -122,7 +122,7 @@ QUAD = dict(epsabs=1e-300, epsrel=1e-13, limit=500)
 
 
 # ---------------------------------------------------------------------------
-# GW integrals by direct quadrature (MODEL.md sections 2-4)
+# GW integrals by direct quadrature (MODEL.md sections 2-3)
 # ---------------------------------------------------------------------------
 
 def phi(s: float) -> float:

@@ -1,4 +1,4 @@
-//! The paper's quasi-static energies (MODEL.md section 6): identities against
+//! The paper's quasi-static energies (MODEL.md section 5): identities against
 //! independent reference values, limits, and the paper's qualitative claims
 //! checked on the reproduced curves (h in [-3, 3], 121 points, as `curves`).
 //! Where the reproduction disagrees with the paper's text the test asserts

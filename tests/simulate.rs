@@ -1,5 +1,5 @@
 //! The impact simulator against the exact energy solution, the energy-ratio COR
-//! and the closed-form limits of MODEL.md section 7.
+//! and the closed-form limits of MODEL.md section 10.
 //!
 //! Tolerances: `--accuracy` promises |e - e_exact| <= DEFAULT_ACCURACY (1e-9) at
 //! the default settings, and the tests hold e to it, against the exact solution
@@ -142,7 +142,7 @@ fn smooth_sphere_reproduces_hertz_compression_and_contact_time() {
         for v in [0.01, 0.1, 1.0] {
             let r = run(&scene, v);
             let delta_max = (5.0 * scene.spec().mass * v * v / (4.0 * s.k * s.r.sqrt())).powf(0.4);
-            // MODEL.md section 7: 2 integral_0^1 (1 - x^2.5)^-1/2 dx = 2.943275 (to its 7 digits)
+            // MODEL.md section 10: 2 integral_0^1 (1 - x^2.5)^-1/2 dx = 2.943275 (to its 7 digits)
             let t_contact = 2.943275 * delta_max / v;
             assert_eq!(r.outcome, Outcome::Rebound);
             assert_relative_eq!(-r.d_min, delta_max, max_relative = 1e-6);

@@ -312,7 +312,7 @@ struct Scales {
 }
 
 impl Scales {
-    /// The scales of `spec` on `surface` (docs/MODEL.md section 5), and the
+    /// The scales of `spec` on `surface` (docs/MODEL.md section 4), and the
     /// time limit: as given, or the longer of [`DEFAULT_MAX_TIME`] and
     /// [`DEFAULT_MAX_TIME_TS`] t_s.
     fn of(s: &Surface, spec: &SceneSpec) -> Scales {

@@ -1,5 +1,5 @@
 //! The dimensionless coefficients of the force's three terms, in units of the
-//! scene's force scale F_s (docs/MODEL.md section 4):
+//! scene's force scale F_s (docs/MODEL.md section 3):
 //!
 //! ```text
 //!              GW ensemble (F_s = A_n K)     sphere (F_s = K sqrt(R) sigma^1.5)

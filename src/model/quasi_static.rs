@@ -1,5 +1,5 @@
 //! The paper's quasi-static work integrals and its coefficient of restitution
-//! (its Figs. 3 to 6), kept with the paper's own bookkeeping (docs/MODEL.md section 6).
+//! (its Figs. 3 to 6), kept with the paper's own bookkeeping (docs/MODEL.md section 5).
 //!
 //! All in units of A_n K sigma; Delta = compression / sigma, weight phi(h + Delta):
 //! ```text

@@ -1,5 +1,5 @@
 //! The paper's qualitative claims about its quasi-static curves (docs/MODEL.md
-//! section 5), checked on the reproduced curves.
+//! section 10), checked on the reproduced curves.
 
 use crate::model::Works;
 
@@ -64,7 +64,7 @@ fn above_zero(w: &[Works]) -> Vec<Works> {
     w.iter().copied().filter(|x| x.h >= 0.0).collect()
 }
 
-/// Checks the claims of the paper (docs/MODEL.md section 5) on curves sampled on an ascending h grid.
+/// Checks the claims of the paper (docs/MODEL.md section 10) on curves sampled on an ascending h grid.
 pub fn claims(curves: &Curves) -> Vec<Claim> {
     let mut out = deformation_and_loss(curves);
     if curves.len() > 1 {

@@ -16,7 +16,7 @@ no code with gwimpact (see tests/golden/README.md for what each file passed):
   integral of that table (no time stepping), with a preload term;
 - the damped threshold by SciPy's DOP853 at rtol = atol = 1e-12 on the same
   Python table (the energy solution does not apply with damping);
-- the paper's quasi-static works of MODEL.md section 6 by mpmath quadrature;
+- the paper's quasi-static works of MODEL.md section 5 by mpmath quadrature;
 - the single sphere's potentials in closed form (mpmath), and Thornton's closed
   form for his elastic-perfectly plastic sphere (MODEL.md section 11).
 
@@ -114,7 +114,7 @@ class Law:
 
 def exact_gw(law: Law, h0: float, v_in: float, preload: float = 0.0, dh: float = 0.01):
     """(outcome, e, h_min, reversals) from the energy integral of the Python law:
-    KE(x) = KE_start + integral_start^x (f - p) dh on one branch (MODEL.md section 5)."""
+    KE(x) = KE_start + integral_start^x (f - p) dh on one branch (MODEL.md section 6)."""
     top = min(h0, 40.0)
     # enter the table at `top` with the work of the attraction above it
     ke = 0.5 * v_in * v_in - law.above(h0) + preload * (h0 - top)

@@ -1,6 +1,6 @@
 //! The walk both exact solutions share: from the start gap with the impact's
 //! kinetic energy on the loading branch, stroke after stroke, the stick rule
-//! at each root of the kinetic energy (docs/MODEL.md section 5).
+//! at each root of the kinetic energy (docs/MODEL.md section 6).
 
 use crate::dynamics::run::{Limit, Outcome, Run};
 use crate::dynamics::scene::Dimless;

@@ -1,6 +1,6 @@
 //! The force on the slider, one module per asperity law behind one interface
 //! ([`Law`]), in units of the scene's force scale F_s (positive repulsive) and
-//! of sigma (docs/MODEL.md sections 4, 10 and 11).
+//! of sigma (docs/MODEL.md sections 3, 11 and 12).
 //!
 //! ```text
 //! f(h, v; branch, h_m)    h the mean separation, v = dh/dtau, branch Load (approaching)

@@ -1,4 +1,4 @@
-//! The potentials of the paper's law (docs/MODEL.md section 5, the exact solution):
+//! The potentials of the paper's law (docs/MODEL.md section 6, the exact solution):
 //!
 //! ```text
 //! E_load(h)   = integral_h^inf f_load  = A0 R0^-1/2 I_2.5(h)/2.5 - (8/3) pi A0 B0 Psi(h)

@@ -1,4 +1,4 @@
-//! The generalized-adhesion law of one summit (docs/MODEL.md section 3): the
+//! The generalized-adhesion law of one summit (docs/MODEL.md section 2): the
 //! Lennard-Jones surface pressure integrated over a sphere (Derjaguin).
 //!
 //! ```text
