@@ -81,28 +81,18 @@ pub struct MapScene {
 impl Serialize for MapScene {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        // every field named: a field added to SceneColumns fails to compile here
-        let SceneColumns {
-            scene,
-            contact,
-            asperity,
-            adhesion,
-            mass,
-            area,
-            start_gap,
-            damping,
-            preload,
-            viscoelastic,
-            max_time,
-            max_reversals,
-        } = &self.columns;
         let mut st = s.serialize_struct("MapScene", 12)?;
+        // every field named once: a field added to SceneColumns fails to
+        // compile in the pattern
         macro_rules! fields {
-            ($($f:ident),*) => {$(
-                if !self.axes.contains(&stringify!($f)) {
-                    st.serialize_field(stringify!($f), $f)?;
-                }
-            )*};
+            ($($f:ident),*) => {
+                let SceneColumns { $($f),* } = &self.columns;
+                $(
+                    if !self.axes.contains(&stringify!($f)) {
+                        st.serialize_field(stringify!($f), $f)?;
+                    }
+                )*
+            };
         }
         fields!(
             scene,
