@@ -7,7 +7,7 @@ use crate::dynamics::{Engine, Scene, SceneOptions, SceneSpec};
 use crate::error::{Error, Param, Result, show};
 use crate::model::Surface;
 use crate::studies::map::MapParam;
-use crate::studies::map::scene_flags;
+use crate::studies::map::{scene_flags, scene_values};
 use crate::studies::threshold;
 
 /// At most this many parameters are fitted at once (the scan's grid grows as
@@ -153,22 +153,11 @@ impl FitSpec {
         flag("v-lo", show(self.v_lo));
         flag("v-hi", show(self.v_hi));
         flag("rel-tol", show(self.rel_tol));
-        let s = &self.scene;
         let fitted = |p: MapParam| self.params.iter().any(|f| f.param == p);
-        let scene_values = [
-            (MapParam::Mass, Some(s.mass)),
-            (MapParam::Area, Some(s.area)),
-            (MapParam::StartGap, Some(s.start_gap)),
-            (MapParam::Damping, s.terms.damping),
-            (MapParam::Preload, s.terms.preload),
-            (MapParam::Viscoelastic, s.terms.viscoelastic),
-        ];
-        for (p, v) in scene_values {
-            if let Some(v) = v.filter(|_| !fitted(p)) {
-                flag(p.param().flag(), show(v));
-            }
+        for (p, v) in scene_values(&self.scene, fitted) {
+            flag(p.param().flag(), show(v));
         }
-        c.push_str(&scene_flags(s));
+        c.push_str(&scene_flags(&self.scene));
         c
     }
 }

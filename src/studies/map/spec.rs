@@ -116,20 +116,9 @@ impl MapSpec {
     }
 
     /// The scene's numeric inputs that no axis varies and that are present
-    /// (mass, area, start gap, and damping, preload and viscoelastic when given).
+    /// ([`scene_values`]).
     fn fixed_scene_values(&self) -> Vec<(MapParam, f64)> {
-        let s = &self.scene;
-        [
-            (MapParam::Mass, Some(s.mass)),
-            (MapParam::Area, Some(s.area)),
-            (MapParam::StartGap, Some(s.start_gap)),
-            (MapParam::Damping, s.terms.damping),
-            (MapParam::Preload, s.terms.preload),
-            (MapParam::Viscoelastic, s.terms.viscoelastic),
-        ]
-        .into_iter()
-        .filter_map(|(p, v)| v.filter(|_| !self.varies(p)).map(|v| (p, v)))
-        .collect()
+        scene_values(&self.scene, |p| self.varies(p))
     }
 
     /// Checks the scene inputs no axis varies, each in its own range (whether
@@ -454,6 +443,26 @@ pub fn map(spec: &MapSpec, monitor: &dyn Monitor) -> Result<Vec<MapPoint>> {
         Ok(())
     })?;
     Ok(out)
+}
+
+/// The scene's numeric inputs that are present (mass, area, start gap, and
+/// damping, preload and viscoelastic when given), without those `varied`
+/// says a map axis or a fit sets.
+pub(crate) fn scene_values(
+    s: &SceneSpec,
+    varied: impl Fn(MapParam) -> bool,
+) -> Vec<(MapParam, f64)> {
+    [
+        (MapParam::Mass, Some(s.mass)),
+        (MapParam::Area, Some(s.area)),
+        (MapParam::StartGap, Some(s.start_gap)),
+        (MapParam::Damping, s.terms.damping),
+        (MapParam::Preload, s.terms.preload),
+        (MapParam::Viscoelastic, s.terms.viscoelastic),
+    ]
+    .into_iter()
+    .filter_map(|(p, v)| v.filter(|_| !varied(p)).map(|v| (p, v)))
+    .collect()
 }
 
 /// The flags of a scene's settings other than its numeric parameters (those
