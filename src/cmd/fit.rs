@@ -1,7 +1,7 @@
 //! `gwimpact fit`: the model's parameters fitted to measured e against speed.
 
 use super::flags::{
-    BracketArgs, EngineArg, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
+    BracketArgs, EngineFlag, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
 };
 use super::progress::Progress;
 use clap::Args;
@@ -41,9 +41,8 @@ pub struct FitArgs {
     bracket: BracketArgs,
     #[command(flatten)]
     scene: SceneArgs,
-    /// which solution computes each impact (exact: no time stepping, no damping)
-    #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
-    engine: EngineArg,
+    #[command(flatten)]
+    engine: EngineFlag,
     #[command(flatten)]
     source: SurfaceSource,
     /// write one row per fitted parameter (estimate, std_error, bounds,

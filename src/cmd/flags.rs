@@ -199,17 +199,25 @@ impl PhysicsArgs {
 
 /// Which solution computes each impact.
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum EngineArg {
+enum EngineArg {
     /// the ODE integration (any scene)
     Ode,
     /// the exact energy solution: no time stepping (no damping)
     Exact,
 }
 
-impl EngineArg {
+/// `--engine`, as sweep, threshold, map and fit take it.
+#[derive(Args, Clone, Copy)]
+pub struct EngineFlag {
+    /// which solution computes each impact (exact: no time stepping, no damping)
+    #[arg(long = "engine", value_name = "ENGINE", value_enum, default_value_t = EngineArg::Ode)]
+    choice: EngineArg,
+}
+
+impl EngineFlag {
     /// The library's engine.
     pub fn engine(self) -> gwimpact::Engine {
-        match self {
+        match self.choice {
             EngineArg::Ode => gwimpact::Engine::Ode,
             EngineArg::Exact => gwimpact::Engine::Exact,
         }

@@ -8,7 +8,7 @@
 //! before the file is touched.
 
 use super::flags::{
-    BracketArgs, EngineArg, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
+    BracketArgs, EngineFlag, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
     warn_if_fast,
 };
 use super::progress::Progress;
@@ -62,9 +62,8 @@ pub struct MapArgs {
     bracket: BracketArgs,
     #[command(flatten)]
     scene: SceneArgs,
-    /// which solution computes each impact (exact: no time stepping, no damping)
-    #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
-    engine: EngineArg,
+    #[command(flatten)]
+    engine: EngineFlag,
     #[command(flatten)]
     source: SurfaceSource,
     /// compute only the points whose index (x fastest) is K mod N, K in

@@ -1,7 +1,7 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
 use super::flags::{
-    EngineArg, SceneArgs, SurfaceSource, check_figure, check_outputs, warn_if_fast,
+    EngineFlag, SceneArgs, SurfaceSource, check_figure, check_outputs, warn_if_fast,
 };
 use super::progress::Progress;
 use clap::Args;
@@ -37,9 +37,8 @@ pub struct SweepArgs {
     log: bool,
     #[command(flatten)]
     scene: SceneArgs,
-    /// which solution computes each impact (exact: no time stepping, no damping)
-    #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
-    engine: EngineArg,
+    #[command(flatten)]
+    engine: EngineFlag,
     #[command(flatten)]
     source: SurfaceSource,
     /// write the rows here instead of stdout

@@ -1,6 +1,6 @@
 //! `gwimpact threshold`: the sticking threshold v_c of one surface or all.
 
-use super::flags::{BracketArgs, EngineArg, Format, SceneArgs, SurfaceSource, check_outputs};
+use super::flags::{BracketArgs, EngineFlag, Format, SceneArgs, SurfaceSource, check_outputs};
 use clap::Args;
 use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
@@ -20,9 +20,8 @@ pub struct ThresholdArgs {
     bracket: BracketArgs,
     #[command(flatten)]
     scene: SceneArgs,
-    /// which solution computes each impact (exact: no time stepping, no damping)
-    #[arg(long, value_enum, default_value_t = EngineArg::Ode)]
-    engine: EngineArg,
+    #[command(flatten)]
+    engine: EngineFlag,
     #[command(flatten)]
     source: SurfaceSource,
     /// print a table or CSV; the iter column counts the impacts simulated
