@@ -12,6 +12,8 @@ import re
 import os
 import pathlib
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -104,3 +106,27 @@ def assert_columns_match(py, header, rows):
             want = parse_cell(rows[i][j], column[i])
             got = column[i].item() if isinstance(column[i], np.generic) else column[i]
             assert same(got, want), f"{name}[{i}]: python {got!r}, CLI {rows[i][j]!r}"
+
+
+def assert_python_runs_during(work):
+    """Runs work() while another Python thread ticks every millisecond, and
+    checks that the thread ran during it (the GIL was not held throughout):
+    at least a fifth of the ticks it would make alone."""
+    ticks, stop = [], False
+
+    def count():
+        while not stop:
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        start = time.perf_counter()
+        work()
+        end = time.perf_counter()
+    finally:
+        stop = True
+        t.join()
+    during = [x for x in ticks if start < x < end]
+    assert len(during) > 0.2 * (end - start) / 0.001

@@ -11,6 +11,7 @@ import time
 import gwimpact
 import numpy as np
 import pytest
+from conftest import assert_python_runs_during
 
 KINDS = {"f": np.float64, "i": np.int64, "b": np.bool_, "O": object}
 
@@ -87,27 +88,8 @@ def test_sweeps_from_python_threads_agree_with_serial_calls():
 
 def test_the_gil_is_released_during_a_sweep():
     """A Python thread keeps running while another sweeps."""
-    ticks = []
-    stop = False
-
-    def count():
-        while not stop:
-            ticks.append(time.perf_counter())
-            time.sleep(0.001)
-
-    import threading
-
-    t = threading.Thread(target=count)
-    t.start()
-    try:
-        start = time.perf_counter()
-        gwimpact.sweep("smooth", gwimpact.velocities(0.05, 1, 3000, log=True))
-        end = time.perf_counter()
-    finally:
-        stop = True
-        t.join()
-    during = [x for x in ticks if start < x < end]
-    assert len(during) > 0.2 * (end - start) / 0.001
+    speeds = gwimpact.velocities(0.05, 1, 3000, log=True)
+    assert_python_runs_during(lambda: gwimpact.sweep("smooth", speeds))
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGINT")

@@ -8,6 +8,7 @@ import time
 import gwimpact
 import numpy as np
 import pytest
+from conftest import assert_python_runs_during
 
 # ~0.5 s of impacts on 2 cores (50 us each): several reports (every 0.1 s)
 # before the end, even on a quiet machine (3000 took 0.1 s and saw two)
@@ -69,25 +70,12 @@ def test_an_exception_in_the_callback_is_the_calls_exception_and_stops_it():
 
 def test_other_threads_run_while_a_watched_sweep_runs():
     """The GIL is held only while the callback runs: a Python thread goes on."""
-    ticks, stop = [], False
 
-    def count():
-        while not stop:
-            ticks.append(time.perf_counter())
-            time.sleep(0.001)
-
-    t = threading.Thread(target=count)
-    t.start()
-    try:
-        start = time.perf_counter()
+    def watched():
         # the callback itself calls into Python and into gwimpact
         gwimpact.sweep("smooth", SPEEDS, progress=lambda d, n: gwimpact.velocities(0.1, 1, 3))
-        end = time.perf_counter()
-    finally:
-        stop = True
-        t.join()
-    during = [x for x in ticks if start < x < end]
-    assert len(during) > 0.2 * (end - start) / 0.001
+
+    assert_python_runs_during(watched)
 
 
 def test_progress_true_draws_a_bar_on_stderr(capsys):
