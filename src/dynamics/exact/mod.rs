@@ -203,7 +203,7 @@ impl Path<'_> {
             } else {
                 0.0
             };
-            let step = reach.max(0.05 * (good.abs() / 40.0).max(1.0));
+            let step = reach.max(march_step(good));
             let x = if self.dir < 0.0 {
                 (good - step).max(b)
             } else {
@@ -259,7 +259,7 @@ impl Path<'_> {
         let mut at_a = self.ke_path(a);
         let bound = self.energy.force_bound(a.min(b), self.preload);
         loop {
-            let base = 0.05 * (a.abs() / 40.0).max(1.0);
+            let base = march_step(a);
             let clear = 0.5 * at_a.0 / bound;
             let step = base.max(clear);
             let mut x = a + self.dir * step;
@@ -488,6 +488,12 @@ impl Path<'_> {
         }
         self.bisect(good, bad, false)
     }
+}
+
+/// The march's step at h: 0.05 sigma, widened by |h|/40 past |h| = 40 (also
+/// the least a trial point of [`Path::falling_root`] moves).
+fn march_step(h: f64) -> f64 {
+    0.05 * (h.abs() / 40.0).max(1.0)
 }
 
 /// The spacing of floats at x.
