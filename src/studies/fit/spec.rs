@@ -7,7 +7,7 @@ use crate::dynamics::{Engine, Scene, SceneOptions, SceneSpec};
 use crate::error::{Error, Param, Result, show};
 use crate::model::Surface;
 use crate::studies::map::MapParam;
-use crate::studies::map::{scene_flags, scene_values};
+use crate::studies::map::{check_exact_terms, scene_flags, scene_values};
 use crate::studies::threshold;
 
 /// At most this many parameters are fitted at once (the scan's grid grows as
@@ -81,20 +81,7 @@ impl FitSpec {
                 ));
             }
         }
-        let t = &self.scene.terms;
-        for (param, v) in [
-            (Param::Damping, t.damping),
-            (Param::Viscoelastic, t.viscoelastic),
-        ] {
-            if let Some(v) = v.filter(|&v| v != 0.0) {
-                return Err(Error::invalid(
-                    param,
-                    show(v),
-                    "the exact engine does not apply with rate-dependent terms: use the ODE engine",
-                ));
-            }
-        }
-        Ok(())
+        check_exact_terms(&self.scene)
     }
 
     /// Where the fit starts: each parameter's value in the base surface and

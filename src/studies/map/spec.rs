@@ -159,19 +159,7 @@ impl MapSpec {
                 ),
             ));
         }
-        let terms = &self.scene.terms;
-        let rate = [
-            (Param::Damping, terms.damping),
-            (Param::Viscoelastic, terms.viscoelastic),
-        ];
-        match rate.into_iter().find(|(_, v)| v.is_some_and(|v| v != 0.0)) {
-            Some((param, Some(v))) => Err(Error::invalid(
-                param,
-                show(v),
-                "the exact engine does not apply with rate-dependent terms: use the ODE engine",
-            )),
-            _ => Ok(()),
-        }
+        check_exact_terms(&self.scene)
     }
 
     /// The grid of the two axes.
@@ -443,6 +431,23 @@ pub fn map(spec: &MapSpec, monitor: &dyn Monitor) -> Result<Vec<MapPoint>> {
         Ok(())
     })?;
     Ok(out)
+}
+
+/// Refuses the exact engine for a scene with a rate-dependent term (damping or
+/// viscoelastic summits, the first one given and not zero), as map and fit do.
+pub(crate) fn check_exact_terms(s: &SceneSpec) -> Result<()> {
+    let rate = [
+        (Param::Damping, s.terms.damping),
+        (Param::Viscoelastic, s.terms.viscoelastic),
+    ];
+    match rate.into_iter().find(|(_, v)| v.is_some_and(|v| v != 0.0)) {
+        Some((param, Some(v))) => Err(Error::invalid(
+            param,
+            show(v),
+            "the exact engine does not apply with rate-dependent terms: use the ODE engine",
+        )),
+        _ => Ok(()),
+    }
 }
 
 /// The scene's numeric inputs that are present (mass, area, start gap, and
