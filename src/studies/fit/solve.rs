@@ -20,7 +20,7 @@ use super::model::{Curve, MISS, Model};
 use super::params::{s_of, u_of};
 use super::spec::FitSpec;
 use super::stats::{Errors, errors};
-use crate::dynamics::SceneSpec;
+use crate::dynamics::{Scene, SceneSpec};
 use crate::error::{Result, show};
 use crate::model::Surface;
 use crate::studies::monitor::Monitor;
@@ -368,7 +368,8 @@ pub fn fit(spec: &FitSpec, monitor: &dyn Monitor) -> Result<FitResult> {
     if r.iter().all(|&x| x == MISS) {
         warnings.push("the fitted scene could not be computed".into());
     }
-    let scene = spec.scene(&estimate)?;
+    let (surface, spec_fitted) = spec.inputs(&estimate)?;
+    let scene = Scene::new(&surface, &spec_fitted)?;
     let v_crit = threshold::threshold(&scene, spec.v_lo, spec.v_hi, spec.rel_tol, spec.engine)
         .map_err(|e| e.to_string());
     model.interrupted()?;
@@ -384,7 +385,6 @@ pub fn fit(spec: &FitSpec, monitor: &dyn Monitor) -> Result<FitResult> {
             e_start: started.e[i],
         })
         .collect();
-    let (surface, spec_fitted) = spec.inputs(&estimate)?;
     Ok(FitResult {
         chi2_start,
         start,
