@@ -29,22 +29,6 @@ const FIT_FORM: &str =
     "expected PARAM, PARAM=LO:HI, PARAM:log or PARAM=LO:HI:log, e.g. gamma=0.01:1:log";
 
 impl FitParam {
-    /// The valid range of `param`: the table [`MapParam::check`] checks against.
-    fn range(param: MapParam) -> (f64, f64) {
-        match param {
-            MapParam::Surface(c) => crate::model::surface::SURFACE_RANGES
-                .iter()
-                .find(|r| r.0 == c)
-                .map(|r| (r.1, r.2))
-                .expect("every surface column has a range"),
-            other => crate::dynamics::scene::RANGES
-                .iter()
-                .find(|r| r.0 == other.param())
-                .map(|r| (r.1, r.2))
-                .expect("every scene parameter of a map has a range"),
-        }
-    }
-
     /// The parameter `name` with `bounds` (default: its valid range) on a log
     /// scale or not. Refused: an unknown name, the speed, bounds outside the
     /// valid range or not increasing, a log scale with a bound <= 0.
@@ -102,7 +86,8 @@ impl FitParam {
                 )));
             }
         };
-        let (lo, hi) = bounds.unwrap_or_else(|| Self::range(param));
+        let (lo, hi) =
+            bounds.unwrap_or_else(|| param.range().expect("a fitted parameter is not the speed"));
         for v in [lo, hi] {
             param
                 .check(v)

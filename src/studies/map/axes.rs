@@ -1,6 +1,6 @@
 //! Map parameters, axes, the quantity, shards and the grid of points.
 
-use crate::dynamics::scene::{check_input, check_speed};
+use crate::dynamics::scene::{RANGES, check_speed};
 use crate::dynamics::{SceneOptions, SceneSpec};
 use crate::error::{Error, Param, Result, in_range, one_line, show};
 use crate::model::Surface;
@@ -89,17 +89,30 @@ impl MapParam {
     /// Checks `v` against the parameter's own range (the surfaces table's
     /// [`SURFACE_RANGES`], the scene's [`RANGES`](crate::dynamics::scene::RANGES), (0, 1000] m/s for a speed).
     pub fn check(self, v: f64) -> Result<f64> {
-        match self {
-            MapParam::Velocity => check_speed(Param::Velocity, v),
-            MapParam::Surface(c) => {
-                let &(_, lo, hi, _) = SURFACE_RANGES
-                    .iter()
-                    .find(|r| r.0 == c)
-                    .expect("every surface column has a range");
-                in_range(self.param(), v, lo, hi)
-            }
-            other => check_input(other.param(), v),
+        match self.range() {
+            None => check_speed(Param::Velocity, v),
+            Some((lo, hi)) => in_range(self.param(), v, lo, hi),
         }
+    }
+
+    /// The valid range of a surface column or scene input: its row of
+    /// [`SURFACE_RANGES`] or of the scene's [`RANGES`]; `None` for the speed
+    /// ([`check_speed`]'s (0, 1000] m/s).
+    pub fn range(self) -> Option<(f64, f64)> {
+        let (lo, hi) = match self {
+            MapParam::Velocity => return None,
+            MapParam::Surface(c) => SURFACE_RANGES
+                .iter()
+                .find(|r| r.0 == c)
+                .map(|r| (r.1, r.2))
+                .expect("every surface column has a range"),
+            other => RANGES
+                .iter()
+                .find(|r| r.0 == other.param())
+                .map(|r| (r.1, r.2))
+                .expect("every scene input of a map has a range"),
+        };
+        Some((lo, hi))
     }
 
     /// Its value in the base surface and scene (`None`: an absent optional term,
