@@ -127,7 +127,7 @@ pub fn fit_text(spec: &FitSpec, r: &FitResult) -> String {
             m.e,
             m.e_fit,
             m.residual(),
-            if m.rebound_fit { "rebound" } else { "stuck" },
+            m.outcome_fit(),
             m.e_start
         ));
     }

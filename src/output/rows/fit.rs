@@ -98,7 +98,7 @@ pub fn fit_residual_rows(r: &FitResult) -> Vec<FitResidualRow> {
             e: m.e,
             e_err: m.e_err,
             e_fit: m.e_fit,
-            outcome_fit: if m.rebound_fit { "rebound" } else { "stuck" },
+            outcome_fit: m.outcome_fit(),
             residual: m.residual(),
             normalized: m.normalized(),
             e_start: m.e_start,

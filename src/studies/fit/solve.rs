@@ -86,6 +86,11 @@ impl Residual {
     pub fn normalized(&self) -> f64 {
         self.residual() / self.e_err.unwrap_or(1.0)
     }
+
+    /// The fitted scene's outcome at this speed: "rebound" or "stuck".
+    pub fn outcome_fit(&self) -> &'static str {
+        if self.rebound_fit { "rebound" } else { "stuck" }
+    }
 }
 
 /// Everything a fit reports.
