@@ -417,3 +417,87 @@ fn with_adhesion_kogut_etsion_dissipates() {
         }
     }
 }
+
+mod common;
+
+proptest::proptest! {
+    // Deep impacts cross thousands of table rows (22675 at 1000 m/s), built
+    // once per surface and shared by the cases after: a few cases.
+    #![proptest_config(common::proptest_config(10))]
+
+    /// Kogut-Etsion on the built-in surfaces at any speed up to the 1000 m/s
+    /// limit (h_min down to -22675 sigma), with or without adhesion: a single
+    /// bounce with no rate-dependent term has e_energy = e and closes
+    /// KE_in - KE_out = pull-off + plastic work, and the exact solution gives
+    /// the ODE's e, each to the promised accuracy (the works are exact on the
+    /// tables, so the ODE's error is what is left: 1e-9 of e, of KE_in for the
+    /// balance). Past h_m = -1000 the works were quadratures over panels
+    /// hundreds of sigma wide until 2026-12-23: e_energy - e was 3.05e-5 at
+    /// 33.3 m/s without adhesion.
+    #[test]
+    fn deep_kogut_etsion_bounces_balance(
+        which in 0usize..3,
+        adhesion in proptest::bool::ANY,
+        log_v in (0.05f64).ln()..(1000f64).ln(),
+    ) {
+        let s = gwimpact::builtin_surfaces().remove(which);
+        let spec = SceneSpec { asperity: Asperity::KogutEtsion, adhesion, ..SceneSpec::default() };
+        let sc = scene(&s, spec);
+        let v = log_v.exp();
+        let i = assert_balance(&sc, v);
+        proptest::prop_assert!(
+            (i.e_energy - i.e).abs() <= DEFAULT_ACCURACY,
+            "{} adhesion {adhesion} at {v} m/s: e {} e_energy {}", s.name, i.e, i.e_energy
+        );
+        let x = gwimpact::exact(&sc, v).unwrap();
+        proptest::prop_assert!(
+            (x.e - i.e).abs() <= DEFAULT_ACCURACY,
+            "{} adhesion {adhesion} at {v} m/s: e {} exact {}", s.name, i.e, x.e
+        );
+        eprintln!("{} adhesion {adhesion} at {v:.4} m/s: h_min {:.1}, |e_energy - e| {:.1e}, |e_exact - e| {:.1e}",
+            s.name, i.h_min, (i.e_energy - i.e).abs(), (x.e - i.e).abs());
+    }
+}
+
+/// A run deeper than the correction table reaches is refused with one line
+/// naming the speed and the depth, not computed past the table.
+#[test]
+fn an_impact_deeper_than_the_table_is_refused() {
+    let spec = SceneSpec {
+        asperity: Asperity::KogutEtsion,
+        mass: 1e-4,
+        ..SceneSpec::default()
+    };
+    let err = impact(&scene(&smooth(), spec), 1000.0, None).unwrap_err();
+    let text = err.to_string();
+    assert!(err.is_input_error(), "{text}");
+    assert!(
+        text.contains("impact speed = 1000") && text.contains("-32768 sigma"),
+        "{text}"
+    );
+}
+
+/// The speeds the independent check reported on the smooth HDI (30.1 and
+/// 33.3 m/s without adhesion, 49.3 m/s with it: h_min -992, -1083 and -1526)
+/// and the speed limit (h_min -22675), with the same checks as the property
+/// above.
+#[test]
+fn the_reported_deep_bounces_balance() {
+    for (v, adhesion) in [(30.1, false), (33.3, false), (49.3, true), (1000.0, true)] {
+        let spec = SceneSpec {
+            asperity: Asperity::KogutEtsion,
+            adhesion,
+            ..SceneSpec::default()
+        };
+        let sc = scene(&smooth(), spec);
+        let i = assert_balance(&sc, v);
+        let x = gwimpact::exact(&sc, v).unwrap();
+        assert!(
+            (i.e_energy - i.e).abs() <= DEFAULT_ACCURACY && (x.e - i.e).abs() <= DEFAULT_ACCURACY,
+            "{v} m/s adhesion {adhesion}: e {} e_energy {} exact {}",
+            i.e,
+            i.e_energy,
+            x.e
+        );
+    }
+}

@@ -13,7 +13,7 @@ use super::run::{Limit, Outcome, Run, Stats, TracePoint};
 use super::scene::{Scene, check_speed};
 use super::solver::{Method, SolverSettings};
 use super::strokes::Simulator;
-use crate::error::{Param, Result};
+use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Law, YieldCheck};
 
 /// Everything one impact reports.
@@ -114,12 +114,29 @@ impl std::fmt::Display for Engine {
 pub fn impact_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Impact> {
     match engine {
         Engine::Ode => impact(scene, velocity, None),
-        Engine::Exact => Ok(Impact::of(
-            scene,
-            velocity,
-            &super::exact::solve(scene, velocity)?,
-        )),
+        Engine::Exact => {
+            let run = super::exact::solve(scene, velocity)?;
+            within_reach(scene, velocity, &run)?;
+            Ok(Impact::of(scene, velocity, &run))
+        }
     }
+}
+
+/// Refuses a run that went deeper than its law's force and works hold
+/// ([`crate::Law::reach`]: the elastic-plastic ensemble's correction table):
+/// its numbers would not be what the law promises.
+fn within_reach(scene: &Scene, velocity: f64, run: &Run) -> Result<()> {
+    let reach = scene.law().reach();
+    if run.h_min < reach {
+        let reason = format!(
+            "this impact reaches h = {:.0} sigma, deeper than the elastic-plastic correction is \
+             tabulated ({reach} sigma, past the 1000 m/s limit of the built-in surfaces); lower \
+             the speed or the mass, or raise the area",
+            run.h_min
+        );
+        return Err(Error::invalid(Param::Velocity, velocity, &reason));
+    }
+    Ok(())
 }
 
 /// Below this e a rebound is run again at tighter tolerances (see
@@ -169,8 +186,11 @@ pub fn impact(
             solver,
             max_reversals: spec.max_reversals,
         };
-        sim.run(trace)
-            .map_err(|e| e.at_impact(&scene.surface().name, velocity))
+        let run = sim
+            .run(trace)
+            .map_err(|e| e.at_impact(&scene.surface().name, velocity))?;
+        within_reach(scene, velocity, &run)?;
+        Ok(run)
     };
     let mut run = run_with(spec.solver, trace.as_deref_mut())?;
     if let Some(finer) = near_threshold(&spec.solver, &run) {

@@ -13,7 +13,9 @@
 //! point where the force is not smooth (h_m, the sphere's contact edge -d_r,
 //! its yield kinks, h = 0), each step's work taken from the law's closed form
 //! or tables where it has them (`Law::step_work`: the sphere everywhere, the
-//! ensemble where its tables reach), else by 8-point Gauss-Legendre.
+//! ensemble where its elastic tables reach), else from the law's own work
+//! integral (`Law::work`: the ensemble deeper than h = -1000, where the
+//! correction changes on the scale 1 inside steps hundreds of sigma wide).
 //! A root of KE is caught by the sign of KE at a step's end, or, for a KE that
 //! dips below zero and recovers inside a step, by the sign change of the force
 //! along the motion that such a minimum needs; it is refined by bracketed
@@ -27,7 +29,6 @@ use super::walk::{End, walk_strokes};
 use crate::dynamics::run::Run;
 use crate::dynamics::scene::Dimless;
 use crate::model::{Branch, Law};
-use crate::numerics::quadrature::gl8;
 
 /// The march's step near contact [sigma].
 const STEP: f64 = 0.05;
@@ -49,14 +50,16 @@ impl Stroke<'_> {
 
     /// KE gained moving from a to b (either order): integral_a^b (f - p) dh
     /// (dKE = h'' dh whichever way the slider moves): the law's step work
-    /// where it has one (closed form or exact on its tables), else 8-point
-    /// Gauss-Legendre.
+    /// where it has one (closed form or exact on its tables), else its work
+    /// integral.
     fn gain(&self, a: f64, b: f64) -> f64 {
         let (lo, hi, sign) = if a <= b { (a, b, 1.0) } else { (b, a, -1.0) };
-        match self.law.step_work(lo, hi, self.branch, Some(self.h_m)) {
-            Some(w) => sign * w - self.preload * (b - a),
-            None => gl8().panel(a, b, &mut |h| self.slope(h)),
-        }
+        let deepest = Some(self.h_m);
+        let work = self
+            .law
+            .step_work(lo, hi, self.branch, deepest)
+            .unwrap_or_else(|| self.law.work(lo, hi, self.branch, deepest));
+        sign * work - self.preload * (b - a)
     }
 
     /// Where the march must cut: the points where the force is not smooth.

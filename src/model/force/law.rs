@@ -130,4 +130,11 @@ pub trait Law: std::fmt::Debug + Send + Sync {
     fn yields(&self) -> bool {
         false
     }
+
+    /// The deepest approach \[sigma\] down to which the law's force and works
+    /// are what it promises (`f64::NEG_INFINITY`, the default: everywhere);
+    /// an impact that goes deeper is refused (`dynamics::impact`).
+    fn reach(&self) -> f64 {
+        f64::NEG_INFINITY
+    }
 }

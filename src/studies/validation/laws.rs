@@ -147,3 +147,56 @@ pub fn energy_balance(size: Size) -> Result<Check> {
         error: "|gap| / KE_in, ensemble and sphere on the 5 nm surface; the ODE's KE_out is good to the default accuracy",
     })
 }
+
+/// Kogut-Etsion on the smooth HDI deep in contact, past h_m = -1000 (where
+/// its correction table ended until 2026-12-23) up to the 1000 m/s limit
+/// (h_min = -22675): for each single bounce e_energy = e, the energy balance
+/// closes and the exact energy solution gives the ODE's e.
+pub fn deep_contact(size: Size) -> Result<Check> {
+    let s = &builtin_surfaces()[0];
+    let speeds = if size == Size::Quick {
+        vec![33.3]
+    } else {
+        velocities(30.0, 1000.0, 6, true)?
+    };
+    let mut errors = Vec::new();
+    for adhesion in [false, true] {
+        let spec = SceneSpec {
+            asperity: Asperity::KogutEtsion,
+            adhesion,
+            ..SceneSpec::default()
+        };
+        let sc = Scene::new(s, &spec)?;
+        let m = sc.spec().mass;
+        errors.extend(
+            speeds
+                .par_iter()
+                .map(
+                    |&v| match (impact(&sc, v, None), crate::dynamics::exact::solve(&sc, v)) {
+                        (Ok(i), Ok(x)) if i.outcome == Outcome::Rebound => {
+                            let (pull_off, plastic) = i.losses.unwrap_or((f64::NAN, f64::NAN));
+                            let ke_in = 0.5 * m * v * v;
+                            let gap = 0.5 * m * (v * v - i.v_out * i.v_out) - (pull_off + plastic);
+                            let balance = gap.abs() / ke_in;
+                            balance.max((i.e_energy - i.e).abs()).max((x.e - i.e).abs())
+                        }
+                        _ => f64::NAN,
+                    },
+                )
+                .collect::<Vec<_>>(),
+        );
+    }
+    let list = speeds.iter().map(|v| format!("{v}")).collect::<Vec<_>>();
+    Ok(Check {
+        check: "Kogut-Etsion deep in contact (h_min below -1000 sigma)",
+        reference: "e_energy from the work integrals, KE_in - KE_out = pull-off + plastic work, the exact energy solution",
+        scenes: format!(
+            "the smooth HDI (Table 1), GW ensemble with Kogut-Etsion, with and without adhesion, the default slider (1.6e-6 kg, 1e-8 m^2, start gap 6.5 nm); speeds {} m/s",
+            list.join(", ")
+        ),
+        cases: errors.len(),
+        worst_error: worst(errors),
+        tolerance: DEFAULT_ACCURACY,
+        error: "the largest of |e_energy - e|, |balance| / KE_in and |e_exact - e|; the default accuracy",
+    })
+}

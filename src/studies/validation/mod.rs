@@ -10,7 +10,8 @@
 //! dynamics.rs    ODE against the exact energy solution on seeded random scenes; thresholds
 //!                by both engines; damping against a tight ODE run; preload
 //! laws.rs        Kogut-Etsion with Y -> infinity is the elastic law; every law returns at
-//!                most the work it stored; the first bounce's energy balance
+//!                most the work it stored; the first bounce's energy balance, also deep
+//!                in contact (to 1000 m/s)
 //! viscoelastic.rs  the viscoelastic sphere against Mueller and Poeschel's Pade approximant
 //!                and Schwager and Poeschel's small-x limit; the energy balance with the
 //!                viscous work
@@ -48,6 +49,7 @@ pub fn catalogue(size: Size) -> Result<Vec<Check>> {
         laws::elastic_limit(size)?,
         laws::consistency(),
         laws::energy_balance(size)?,
+        laws::deep_contact(size)?,
         viscoelastic::mueller_poeschel(size)?,
         viscoelastic::small_x_limit()?,
         viscoelastic::energy_balance(size)?,

@@ -309,6 +309,16 @@ impl Law for PlasticLaw {
     fn yields(&self) -> bool {
         true
     }
+
+    /// The ensemble's correction table ends at [`table::FLOOR`]: past it the
+    /// force is summed directly, but the works would be quadratures of a
+    /// function that changes on the scale 1 over thousands of sigma.
+    fn reach(&self) -> f64 {
+        match self.elastic.contact {
+            Contact::Gw => table::FLOOR,
+            Contact::Sphere => f64::NEG_INFINITY,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -524,6 +534,64 @@ mod tests {
             }
         }
         eprintln!("worst |C_table - C_direct| / force scale = {worst:.2e}");
+    }
+
+    /// The table deep in contact, on the built-in surfaces (where the summits
+    /// yield only past 99 sigma) and the 5 nm one, with and without adhesion:
+    /// rows from the depth of a 5 m/s impact to the table's floor (h_min is
+    /// -234, -906, -1083, -7501 and -22675 at 5.3, 27.1, 33.3, 300 and
+    /// 1000 m/s on the smooth HDI), each over every u an outward stroke from
+    /// it reaches (to the start gap, |h_m| + 40): a grid across the whole
+    /// range, one 0.137 sigma fine where the tips' edges cross the row's
+    /// summits (u near -h_m and near q(-h_m), where C changes on the scale 1)
+    /// and beside every break. Before 2026-12-23 the rows ended at -1000 and
+    /// the pieces past u = z_hi were as wide as their distance from 0: at
+    /// h_m = -906 the unloading correction at u = 917 was 92 times the
+    /// truth. Held to the 1e-11 of the test above, of the force scale or of
+    /// |C| where that is larger (deep in contact C reaches 1e4 times the
+    /// scale, and the direct sum's rounding is relative to it).
+    #[test]
+    fn the_correction_table_holds_deep_in_contact() {
+        let mut surfaces: Vec<Surface> = crate::builtin_surfaces();
+        surfaces.push(rough());
+        let mut worst: f64 = 0.0;
+        for s in &surfaces {
+            for adhesion in [true, false] {
+                let l = law_of(s, Asperity::KogutEtsion, adhesion);
+                let p = *l.summit();
+                let table = l.correction_table().unwrap();
+                let scale = l.elastic.coef.hertz.max(l.elastic.coef.adhesion);
+                for h_m in [-233.88, -906.38, -1083.16, -7500.56, -22675.12, -32767.4] {
+                    let depth = -h_m;
+                    let q = |z: f64| z - p.residual(z);
+                    let mut us: Vec<f64> = (0..=300)
+                        .map(|k| (depth + 40.0) * (k as f64 + 0.37) / 301.0)
+                        .collect();
+                    for centre in [depth, q(depth)] {
+                        us.extend((0..=300).map(|k| centre - 20.0 + 0.137 * k as f64));
+                    }
+                    for b in table.breaks(h_m) {
+                        us.extend([b - 1e-3, b - 1e-7, b + 1e-7, b + 1e-3]);
+                    }
+                    us.retain(|&u| u >= 0.0);
+                    for &u in &us {
+                        for unload in [false, true] {
+                            let got = table.eval(h_m, u, unload).expect("inside the table");
+                            let want =
+                                correction::direct(&p, &l.elastic.coef, h_m + u, h_m, unload);
+                            let err = (got - want).abs() / scale.max(want.abs());
+                            worst = worst.max(err);
+                            assert!(
+                                err <= 1e-11,
+                                "{} adhesion {adhesion} h_m {h_m} u {u} unload {unload}: {got} vs {want}",
+                                s.name
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        eprintln!("deep rows: worst |C_table - C_direct| / force scale = {worst:.2e}");
     }
 
     /// The works read exactly from the table (virgin curve, one stroke)

@@ -3,7 +3,7 @@
 //! first use.
 //!
 //! C is entire in h_m (h_m enters only through phi(h_m + z)), so the h_m
-//! direction is cut into rows of width 1 on [-1000, H_top], where
+//! direction is cut into rows of width 1 on [[`FLOOR`], H_top], where
 //! H_top = s_tail - d_y and I_0(s_tail) = YIELD_TAIL (above it nothing has
 //! yielded and C is not evaluated). A row's yielded summits lie in
 //! z in [z_lo, z_hi] = [max(d_y, -S_MAX - b), S_MAX - a] (h_m in [a, b]).
@@ -18,13 +18,30 @@
 //! (u - u_b)^(k/2). The pieces next to a break are mapped by u = u_b + L t^2,
 //! which makes those terms polynomials in t. Widths: `fine` next to a break
 //! (2 eps0 with adhesion: the LJ kernel sets the scale where d_r jumps),
-//! doubling away from it up to `PANEL`, and never wider than
-//! `KAPPA` q'(z_e) where the flattened tip's edge z_e = q^-1(u) lies in the
-//! row: C follows phi(h_m + z_e), which changes on the scale 1 in z and so on
-//! the scale q' in u (q' falls like sqrt(d_y / z) past full plasticity). Past
-//! u = z_hi no yielded summit is in contact and only the adhesion tail is
-//! left: there each piece is as wide as its distance from 0, on to
-//! [`U_TOP`] + |a|.
+//! doubling away from it, and never wider than what C's shape allows there:
+//! ```text
+//! KAPPA q'(z_e)   where the flattened tip's edge z_e = q^-1(u) lies in [z_lo, z_hi]
+//! PANEL           where the elastic tip's edge z = u lies in [z_lo, z_hi]
+//! max(PANEL, D)   elsewhere, D the piece's distance from those two ranges of u
+//! ```
+//! Where an edge crosses the row's summits C follows phi(h_m + z_e), which
+//! changes on the scale 1 in z, so on the scale q' in u for the flattened
+//! tip's edge (q' falls like sqrt(d_y / z) past full plasticity) and 1 for the
+//! elastic tip's. Elsewhere every summit of weight is either in contact on
+//! both sides of u or out of it, and C is analytic at least as far as D: a
+//! piece no wider than D interpolates like one whose nearest singularity is
+//! its width away (16 Chebyshev nodes converge like 5.8^-15). That holds past
+//! u = z_hi too, where no yielded summit is in contact and only the adhesion
+//! tail is left, on to [`U_TOP`] + |a|. (Until 2026-12-23 the u pieces were at
+//! most PANEL wide up to z_hi, about 2 |h_m| pieces a row, and the tail's
+//! pieces as wide as their distance from u = 0: on a deep row the first tail
+//! piece was |h_m| wide while C changes on the scale 10 there, so a trace's
+//! unloading force past z_hi was wrong by up to 92 times at 27 m/s.)
+//!
+//! On the virgin curve (u = 0) each row has a one-dimensional interpolant
+//! through C(h_m, 0) at 16 Chebyshev nodes in h_m instead, from one set of
+//! summit-height nodes: a deep impact's approach crosses thousands of rows
+//! (22675 at 1000 m/s on the smooth HDI) and needs nothing else of them.
 //!
 //! A cell (one row x one u piece) holds the tensor-product interpolant
 //! through C at 16 x 16 Chebyshev nodes, as monomials in both local
@@ -46,10 +63,15 @@ const N: usize = MAX_TERMS;
 /// Width of the h_m rows [sigma].
 const H_WIDTH: f64 = 1.0;
 
-/// The deepest h_m tabulated (that of the far force tables).
-const H_LO: f64 = -1000.0;
+/// The deepest h_m tabulated \[sigma\]: 2^15, past the deepest approach of
+/// the built-in surfaces at the 1000 m/s speed limit (h_min = -22675 on the
+/// smooth HDI with the default slider, the deepest of the three). Rows are
+/// built on first use, so a scene pays only for the depth it reaches; an
+/// impact that goes deeper is refused ([`crate::Law::reach`]).
+pub const FLOOR: f64 = -32768.0;
 
-/// Widest u piece where a yielded summit is in contact [sigma].
+/// Widest u piece where the elastic tip's edge crosses the row's summits
+/// \[sigma\].
 const PANEL: f64 = 0.5;
 
 /// The widest u piece where the flattened tip's edge is in the row, in units
@@ -107,6 +129,12 @@ struct Cell {
     unload: Option<Box<[f64; N * N]>>,
 }
 
+/// One row's interpolants of C(h_m, 0), p[a] the coefficient of t_h^a.
+struct Virgin {
+    load: [f64; N],
+    unload: Option<[f64; N]>,
+}
+
 /// One h_m row: its u pieces and their cells.
 struct Row {
     u_pieces: Vec<UPiece>,
@@ -117,13 +145,14 @@ struct Row {
 pub struct CorrectionTable {
     law: Plastic,
     coef: Coefficients,
-    /// number of h_m rows from [`H_LO`]
+    /// number of h_m rows from [`FLOOR`]
     h_pieces: usize,
     /// above this h_m nothing has yielded: s_tail - d_y
     h_top: f64,
     /// the width of a u piece next to a break, at most
     fine: f64,
-    rows: Box<[OnceLock<Row>]>,
+    rows: Box<[OnceLock<Box<Row>>]>,
+    virgin: Box<[OnceLock<Virgin>]>,
 }
 
 impl std::fmt::Debug for CorrectionTable {
@@ -175,7 +204,7 @@ impl CorrectionTable {
     /// The table of `law` with coefficients `coef`; nothing is built yet.
     pub fn new(law: Plastic, coef: Coefficients) -> CorrectionTable {
         let h_top = tail_height() - law.d_y;
-        let h_pieces = ((h_top - H_LO) / H_WIDTH).ceil().max(0.0) as usize;
+        let h_pieces = ((h_top - FLOOR) / H_WIDTH).ceil().max(0.0) as usize;
         let fine = coef
             .kernel
             .map_or(FINE_MAX, |k| (FINE * k.eps0).min(FINE_MAX));
@@ -186,6 +215,7 @@ impl CorrectionTable {
             h_top,
             fine,
             rows: (0..h_pieces).map(|_| OnceLock::new()).collect(),
+            virgin: (0..h_pieces).map(|_| OnceLock::new()).collect(),
         }
     }
 
@@ -194,6 +224,9 @@ impl CorrectionTable {
     #[inline]
     pub fn eval(&self, h_m: f64, u: f64, unload: bool) -> Option<f64> {
         let (i, t_h) = self.locate_h(h_m)?;
+        if u == 0.0 {
+            return Some(horner(self.virgin_row(i, unload), t_h));
+        }
         let row = self.row(i);
         if !(u >= 0.0 && u < row.u_pieces.last()?.hi) {
             return None;
@@ -214,11 +247,9 @@ impl CorrectionTable {
         let (i1, t1) = self.locate_h(b)?;
         let mut sum = 0.0;
         for i in i0..=i1 {
-            let t_u = self.row(i).u_pieces[0].local(0.0);
-            let p = collapse_u(self.coefficients(i, 0, unload), t_u);
             let lo = if i == i0 { t0 } else { -1.0 };
             let hi = if i == i1 { t1 } else { 1.0 };
-            sum += 0.5 * H_WIDTH * integral(&p, lo, hi);
+            sum += 0.5 * H_WIDTH * integral(self.virgin_row(i, unload), lo, hi);
         }
         Some(sum)
     }
@@ -266,47 +297,60 @@ impl CorrectionTable {
         (self.law.d_y.max(-S_MAX - b), S_MAX - a)
     }
 
-    /// The h_m row of `h_m` and its local variable, if inside the table.
+    /// The h_m row of `h_m` and its local variable, if inside the table. The
+    /// local variable is measured from the row's own start (an integer, exact):
+    /// from [`FLOOR`] it would carry the rounding of h_m + 32768, 3.6e-12
+    /// sigma, a staircase in the force and an error in a step's work that does
+    /// not shrink with the step (which the integrator's energy check rejects
+    /// until the step underflows).
     #[inline]
     fn locate_h(&self, h_m: f64) -> Option<(usize, f64)> {
-        let x = (h_m - H_LO) / H_WIDTH;
+        let x = (h_m - FLOOR) / H_WIDTH;
         if self.h_pieces == 0 || !(x >= 0.0 && x <= self.h_pieces as f64) {
             return None;
         }
         let i = (x as usize).min(self.h_pieces - 1);
-        Some((i, 2.0 * (x - i as f64) - 1.0))
+        let a = FLOOR + i as f64 * H_WIDTH;
+        Some((i, 2.0 * (h_m - a) / H_WIDTH - 1.0))
     }
 
     /// Row i (built on first use): its u pieces, no cell yet.
     #[inline]
     fn row(&self, i: usize) -> &Row {
         self.rows[i].get_or_init(|| {
-            let a = H_LO + i as f64 * H_WIDTH;
+            let a = FLOOR + i as f64 * H_WIDTH;
             let (z_lo, z_hi) = self.z_range(a, a + H_WIDTH);
             let cap = |u0: f64, u1: f64| self.width_cap(u0, u1, z_lo, z_hi);
             let u_pieces = u_pieces(
                 &breaks(&self.law, z_lo, z_hi),
                 z_hi,
-                a.abs(),
+                U_TOP + a.abs(),
                 self.fine,
                 &cap,
             );
             let cells = (0..u_pieces.len()).map(|_| OnceLock::new()).collect();
-            Row { u_pieces, cells }
+            Box::new(Row { u_pieces, cells })
         })
     }
 
-    /// The widest u piece over [u0, u1]: [`KAPPA`] q'(z_e) where the
-    /// flattened tip's edge z_e (q(z_e) = u) lies in [z_lo, z_hi] for some u
-    /// of the piece, else [`PANEL`]. Within a piece the edge stays in one fit
-    /// (the breaks are at the fits' ends), where q' falls with z, so the
-    /// smallest q' is at the piece's upper end clipped to the edge's range
-    /// [q(z_lo), q(z_hi)]; q' is the smaller one-sided difference there.
+    /// The widest u piece over [u0, u1] (module documentation): [`KAPPA`]
+    /// q'(z_e) where the flattened tip's edge z_e (q(z_e) = u) lies in
+    /// [z_lo, z_hi] for some u of the piece, [`PANEL`] where the elastic tip's
+    /// edge z = u does, else the piece's distance from both ranges (at least
+    /// PANEL). Within a piece the flattened edge stays in one fit (the breaks
+    /// are at the fits' ends), where q' falls with z, so the smallest q' is at
+    /// the piece's upper end clipped to the edge's range [q(z_lo), q(z_hi)];
+    /// q' is the smaller one-sided difference there.
     fn width_cap(&self, u0: f64, u1: f64, z_lo: f64, z_hi: f64) -> f64 {
         let q = |z: f64| z - self.law.residual(z);
         let (q_lo, q_hi) = (q(z_lo), q(z_hi));
-        if u1.max(u0) < q_lo || u0.min(u1) > q_hi {
-            return PANEL;
+        let (lo, hi) = (u0.min(u1), u0.max(u1));
+        if hi < q_lo || lo > q_hi {
+            if hi >= z_lo && lo <= z_hi {
+                return PANEL;
+            }
+            let distance = |a: f64, b: f64| (a - hi).max(lo - b).max(0.0);
+            return distance(q_lo, q_hi).min(distance(z_lo, z_hi)).max(PANEL);
         }
         let u = u0.max(u1).clamp(q_lo, q_hi);
         // a width cap needs no more than six digits of the edge
@@ -315,6 +359,29 @@ impl CorrectionTable {
         let dz = 1e-6 * (1.0 + z.abs());
         let slope = ((q(z + dz) - q(z)) / dz).min((q(z) - q(z - dz)) / dz);
         (KAPPA * slope).clamp(1e-6, PANEL)
+    }
+
+    /// Row i's interpolant of C(h_m, 0) on the branch asked (built on first
+    /// use, from one set of summit-height nodes at u = 0).
+    #[inline]
+    fn virgin_row(&self, i: usize, unload: bool) -> &[f64; N] {
+        let v = self.virgin[i].get_or_init(|| {
+            let a = FLOOR + i as f64 * H_WIDTH;
+            let (z_lo, z_hi) = self.z_range(a, a + H_WIDTH);
+            let q = nodes(&self.law, &self.coef, 0.0, z_lo, z_hi);
+            let (mut load, mut unload) = ([0.0; N], [0.0; N]);
+            for k in 0..N {
+                (load[k], unload[k]) = q.at(a + 0.5 * H_WIDTH * (point(k, N) + 1.0));
+            }
+            Virgin {
+                load: monomials(&load),
+                unload: self.coef.kernel.is_some().then(|| monomials(&unload)),
+            }
+        });
+        match (&v.unload, unload) {
+            (Some(p), true) => p,
+            _ => &v.load,
+        }
     }
 
     /// The interpolant of cell (i, j) on the branch asked (built on first use).
@@ -332,7 +399,7 @@ impl CorrectionTable {
     #[cold]
     #[inline(never)]
     fn build(&self, i: usize, piece: &UPiece) -> Cell {
-        let a = H_LO + i as f64 * H_WIDTH;
+        let a = FLOOR + i as f64 * H_WIDTH;
         let hs: Vec<f64> = (0..N)
             .map(|k| a + 0.5 * H_WIDTH * (point(k, N) + 1.0))
             .collect();
@@ -383,11 +450,11 @@ fn breaks(law: &Plastic, z_lo: f64, z_hi: f64) -> Vec<f64> {
 /// from the last break on to `smooth` (= z_hi) from that break only, each
 /// next to a break at most `fine` wide (and mapped towards it), widths
 /// doubling away from it, never over `cap(lo, hi)` of the piece; past `smooth`
-/// each piece as wide as its distance from 0, on to [`U_TOP`] + `depth`.
+/// on to `end` the same from `smooth`, starting [`PANEL`] wide.
 fn u_pieces(
     breaks: &[f64],
     smooth: f64,
-    depth: f64,
+    end: f64,
     fine: f64,
     cap: &impl Fn(f64, f64) -> f64,
 ) -> Vec<UPiece> {
@@ -409,22 +476,16 @@ fn u_pieces(
         right.reverse();
         out.extend(right);
     }
-    // smooth = z_hi > d_y > 0, so the doubling starts above 0
-    let mut lo = *ends.last().expect("0 is a break");
-    while lo < U_TOP + depth {
-        out.push(UPiece {
-            lo,
-            hi: 2.0 * lo,
-            map: Map::Linear,
-        });
-        lo *= 2.0;
+    let last = *ends.last().expect("0 is a break");
+    if end > last {
+        out.extend(graded_side(last, end, PANEL, cap));
     }
     out
 }
 
 /// Pieces from the break `from` towards `to` (either side): the first mapped
 /// towards `from`, at most `fine` wide, then doubling, each no wider than
-/// its `cap`; what is left at the end, up to 1.5 widths, is one
+/// its `cap` (which is at most [`PANEL`] near the row's summits); what is left at the end, up to 1.5 widths, is one
 /// piece or, if wider than one width, two halves.
 fn graded_side(from: f64, to: f64, fine: f64, cap: &impl Fn(f64, f64) -> f64) -> Vec<UPiece> {
     let dir = if to >= from { 1.0 } else { -1.0 };
@@ -451,7 +512,7 @@ fn graded_side(from: f64, to: f64, fine: f64, cap: &impl Fn(f64, f64) -> f64) ->
         out.push(piece(pos, pos + dir * width, map));
         pos += dir * width;
         map = Map::Linear;
-        width = (2.0 * width).min(PANEL);
+        width *= 2.0;
     }
     out
 }
@@ -482,13 +543,10 @@ fn collapse_h(c: &[f64; N * N], t_h: f64) -> [f64; N] {
     p
 }
 
-/// The monomials in t_h of c at a fixed t_u: sum_b c[a N + b] t_u^b.
-fn collapse_u(c: &[f64; N * N], t_u: f64) -> [f64; N] {
-    let mut p = [0.0; N];
-    for (pa, row) in p.iter_mut().zip(c.chunks_exact(N)) {
-        *pa = row.iter().rev().fold(0.0, |acc, x| acc * t_u + x);
-    }
-    p
+/// sum_a p[a] t^a.
+#[inline]
+fn horner(p: &[f64; N], t: f64) -> f64 {
+    p.iter().rev().fold(0.0, |acc, x| acc * t + x)
 }
 
 /// p(t) (t + 1)/2 as monomials (one degree more).
