@@ -112,13 +112,21 @@ impl std::fmt::Display for Engine {
 /// (contact_time, time) or zero (stats), and a captured run is captured by the
 /// reversal limit (the exact solution has no time).
 pub fn impact_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Impact> {
+    Ok(Impact::of(
+        scene,
+        velocity,
+        &run_by(scene, velocity, engine)?,
+    ))
+}
+
+/// The run of one impact of `scene` at `velocity` [m/s] by `engine`: what
+/// [`impact_by`] reports e, the outcome and h_min from, without the columns
+/// [`Impact::of`] adds (e_energy, e_paper, the losses: quadratures a fit,
+/// which needs e alone, does not use).
+pub fn run_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Run> {
     match engine {
-        Engine::Ode => impact(scene, velocity, None),
-        Engine::Exact => Ok(Impact::of(
-            scene,
-            velocity,
-            &super::exact::solve(scene, velocity)?,
-        )),
+        Engine::Ode => run(scene, velocity, None),
+        Engine::Exact => super::exact::solve(scene, velocity),
     }
 }
 
@@ -153,11 +161,12 @@ pub fn near_threshold(solver: &SolverSettings, run: &Run) -> Option<SolverSettin
 /// Runs one impact of `scene` at speed `velocity` [m/s]; `trace` collects
 /// every accepted step and event when given. A rebound just above v_c is run
 /// again at tighter tolerances ([`near_threshold`]); its counters add both runs.
-pub fn impact(
-    scene: &Scene,
-    velocity: f64,
-    mut trace: Option<&mut Vec<TracePoint>>,
-) -> Result<Impact> {
+pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>) -> Result<Impact> {
+    Ok(Impact::of(scene, velocity, &run(scene, velocity, trace)?))
+}
+
+/// The ODE run of [`impact`].
+fn run(scene: &Scene, velocity: f64, mut trace: Option<&mut Vec<TracePoint>>) -> Result<Run> {
     check_speed(Param::Velocity, velocity)?;
     let spec = scene.spec();
     let run_with = |solver: SolverSettings, trace: Option<&mut Vec<TracePoint>>| {
@@ -183,7 +192,7 @@ pub fn impact(
             timing.stats.merge(&first);
         }
     }
-    Ok(Impact::of(scene, velocity, &run))
+    Ok(run)
 }
 
 impl Impact {

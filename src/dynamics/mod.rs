@@ -18,7 +18,7 @@ pub mod scene;
 pub mod solver;
 mod strokes;
 
-pub use impact::{Engine, Impact, impact, impact_by};
+pub use impact::{Engine, Impact, impact, impact_by, run_by};
 pub use options::SceneOptions;
 pub use run::{Limit, Outcome, Run, Stats, Timing, TraceKind, TracePoint};
 pub use scene::{Dimless, Scene, SceneSpec, Terms};

@@ -19,7 +19,7 @@
 //! solver then takes the step back, as it does for any step that is worse.
 
 use super::spec::FitSpec;
-use crate::dynamics::{Outcome, impact_by};
+use crate::dynamics::{Outcome, run_by};
 use crate::error::{Error, Result};
 use crate::studies::monitor::Monitor;
 use rayon::prelude::*;
@@ -85,7 +85,7 @@ impl<'a> Model<'a> {
                     self.stopped.store(true, Ordering::Relaxed);
                     return None;
                 }
-                let r = impact_by(&scene, v, self.spec.engine).ok()?;
+                let r = run_by(&scene, v, self.spec.engine).ok()?;
                 self.impacts.fetch_add(1, Ordering::Relaxed);
                 self.monitor.step();
                 Some((r.e, r.outcome == Outcome::Rebound))
