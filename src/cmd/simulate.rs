@@ -4,6 +4,7 @@ use super::flags::{
     Format, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface, warn_if_fast,
 };
 use clap::Args;
+use gwimpact::dynamics::creep;
 use gwimpact::error::Param;
 use gwimpact::error::Result;
 use gwimpact::output::impact_figure::impact_figure;
@@ -56,6 +57,9 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         scene
             .require_conservative("--exact")
             .map_err(|e| e.with_hint("leave out --damping, --viscoelastic or --exact"))?;
+    }
+    if let Some(w) = creep::warning(&scene, &[a.velocity]) {
+        eprintln!("warning: {w}");
     }
     let mut trace = (a.trace.is_some() || a.plot.is_some()).then(Vec::new);
     let r = impact(&scene, a.velocity, trace.as_mut())?;

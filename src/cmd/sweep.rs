@@ -5,6 +5,7 @@ use super::flags::{
 };
 use super::progress::Progress;
 use clap::Args;
+use gwimpact::dynamics::creep;
 use gwimpact::error::Result;
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::sweep_figure;
@@ -62,6 +63,11 @@ pub fn run(a: SweepArgs) -> Result<()> {
         .into_iter()
         .map(|s| Scene::new(s, &spec))
         .collect::<Result<Vec<_>>>()?;
+    for scene in &scenes {
+        if let Some(w) = creep::warning(scene, &vs) {
+            eprintln!("warning: {}: {w}", scene.surface().name);
+        }
+    }
     let started = Instant::now();
     let progress = Progress::new();
     progress.begin("sweep", (vs.len() * scenes.len()) as u64);

@@ -6,8 +6,10 @@
 //!                       the stick rule; ode_solvers behind an adapter      integrator.rs, events.rs
 //! exact::solve(scene, v_in): the same impact from the potentials, no stepping   exact/
 //! Run: what either engine computed; Impact: its SI results and three CORs  run.rs, impact.rs
+//! creep_cost(scene, v_in): a damped impact's evaluations, estimated before it   creep.rs
 //! ```
 
+pub mod creep;
 mod events;
 pub mod exact;
 pub mod impact;

@@ -217,7 +217,7 @@ impl Simulator<'_> {
     /// set the step, so it is not capped there (fast impacts are not slowed in
     /// contact). The sphere needs no cap: every step across its contact edge
     /// h = 0 is cut there (Watch::Edge); nor does fixed-step Rk4.
-    fn step_cap(&self) -> f64 {
+    pub(super) fn step_cap(&self) -> f64 {
         match (self.law.contact(), self.solver.method) {
             (Contact::Gw, Method::Dopri5 | Method::Dop853) => 4.0 / self.speed_bound(),
             _ => f64::INFINITY,
