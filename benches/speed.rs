@@ -12,6 +12,12 @@
 //! (target: at most 3x), on the GW ensemble (A = 1e-9 s, the main job's) and the
 //! sphere (x = 0.5), with and without adhesion.
 //!
+//! A fit of 2 parameters to 20 speeds (docs/fit.md's example: gamma and eps,
+//! intermediate surface) by each engine, in a warm process: the Psi
+//! convolutions of the eps values it visits are cached between iterations
+//! (`model::gw::tables`), as for repeated fits from Python; a CLI fit pays
+//! them once (docs/fit.md gives those timings).
+//!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
@@ -355,9 +361,45 @@ fn sweep_1000(c: &mut Criterion) {
     group.finish();
 }
 
+fn fit_by_engine(c: &mut Criterion) {
+    use gwimpact::Engine;
+    use gwimpact::studies::fit::{FitData, FitParam, FitSpec, fit};
+    use gwimpact::studies::threshold::{DEFAULT_REL_TOL, DEFAULT_V_HI, DEFAULT_V_LO};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/fit_example.csv");
+    let data = FitData::parse(path, &std::fs::read_to_string(path).unwrap()).unwrap();
+    let surfaces = builtin_surfaces();
+    let surface = surfaces.iter().find(|s| s.name == "intermediate").unwrap();
+    let params = ["gamma=0.01:1:log", "eps=1e-10:1e-9:log"]
+        .map(|p| FitParam::parse(p).unwrap())
+        .to_vec();
+    let mut group = c.benchmark_group("fit");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(10));
+    for engine in [Engine::Ode, Engine::Exact] {
+        let spec = FitSpec {
+            surface: surface.clone(),
+            scene: SceneSpec::default(),
+            params: params.clone(),
+            data: data.clone(),
+            engine,
+            v_lo: DEFAULT_V_LO,
+            v_hi: DEFAULT_V_HI,
+            rel_tol: DEFAULT_REL_TOL,
+            surfaces_file: None,
+        };
+        spec.check().unwrap();
+        group.bench_function(
+            format!("2 parameters, 20 speeds, {engine} (all cores)"),
+            |b| b.iter(|| black_box(fit(&spec, &Quiet).unwrap())),
+        );
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, sweep_1000
+    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, sweep_1000, fit_by_engine
 }
 criterion_main!(benches);
