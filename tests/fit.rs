@@ -515,6 +515,12 @@ fn the_command_writes_its_parameters_residuals_and_figure() {
         "# gwimpact fit --data d.csv --surface smooth --fit gamma=0.01:1:log --engine exact"
     ));
     assert!(p.contains("# fitted v_c = "), "{p}");
+    // the optimizer's stop in words, not Rust's debug text
+    let engine_line = lines.iter().find(|l| l.contains("optimizer: ")).unwrap();
+    assert!(
+        engine_line.contains("optimizer: converged (") && !engine_line.contains('{'),
+        "{engine_line}"
+    );
     let header = lines.iter().find(|l| !l.starts_with('#')).unwrap();
     assert!(header.starts_with(
         "parameter,estimate,std_error,lo,hi,scale,start,at_bound,corr_1,corr_2,corr_3,surface,scene,contact,asperity,adhesion,mass,area,start_gap"

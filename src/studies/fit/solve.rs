@@ -267,8 +267,38 @@ fn minimize(model: &Model, start: &[f64]) -> Result<Optimum> {
                 report.termination,
                 TerminationReason::NoImprovementPossible(_)
             ),
-        termination: format!("{:?}", report.termination),
+        termination: termination_text(&report.termination),
     })
+}
+
+/// Why LM stopped, in words for the report (its tolerances FTOL and XTOL).
+fn termination_text(t: &TerminationReason) -> String {
+    use TerminationReason as T;
+    match t {
+        T::Converged { ftol, xtol } => {
+            let tests = match (ftol, xtol) {
+                (true, true) => format!(
+                    "chi^2 changed by less than ftol = {FTOL:e} and the parameters by less than xtol = {XTOL:e}"
+                ),
+                (true, false) => format!("chi^2 changed by less than ftol = {FTOL:e}"),
+                _ => format!("the parameters changed by less than xtol = {XTOL:e}"),
+            };
+            format!("converged ({tests})")
+        }
+        T::ResidualsZero => "converged (every residual is zero)".into(),
+        T::Orthogonal => "converged (the residuals are orthogonal to the Jacobian)".into(),
+        T::NoImprovementPossible(tol) => {
+            format!("converged (no further improvement possible at the {tol} asked)")
+        }
+        T::LostPatience => {
+            format!("stopped at its limit of {PATIENCE} x (parameters + 1) evaluations")
+        }
+        T::Numerical(what) => format!("stopped: a non-finite number in the {what}"),
+        T::User(what) => format!("stopped: the {what} could not be computed"),
+        T::NoParameters => "stopped: no parameters to fit".into(),
+        T::NoResiduals => "stopped: no measurements".into(),
+        T::WrongDimensions(what) => format!("stopped: the {what} has the wrong size"),
+    }
 }
 
 /// Where one LM run ended.
@@ -453,7 +483,7 @@ fn more_warnings(
     }
     if !best.converged {
         out.push(format!(
-            "the optimizer stopped without converging ({})",
+            "the optimizer did not converge ({})",
             best.termination
         ));
     }
@@ -523,4 +553,57 @@ pub fn profile(spec: &FitSpec, r: &FitResult, monitor: &dyn Monitor) -> Result<V
         .collect();
     model.interrupted()?;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every stop reads as words: no Rust debug text (braces, variant names).
+    #[test]
+    fn every_termination_is_said_in_words() {
+        use TerminationReason as T;
+        let all = [
+            T::Converged {
+                ftol: true,
+                xtol: true,
+            },
+            T::Converged {
+                ftol: true,
+                xtol: false,
+            },
+            T::Converged {
+                ftol: false,
+                xtol: true,
+            },
+            T::ResidualsZero,
+            T::Orthogonal,
+            T::NoImprovementPossible("ftol"),
+            T::LostPatience,
+            T::Numerical("jacobian"),
+            T::User("residuals"),
+            T::NoParameters,
+            T::NoResiduals,
+            T::WrongDimensions("jacobian"),
+        ];
+        for t in &all {
+            let text = termination_text(t);
+            let debug = format!("{t:?}");
+            let variant = debug.split(['(', ' ']).next().unwrap();
+            assert!(!text.contains(['{', '}', '"']), "{text}");
+            assert!(!text.contains(variant), "{text} names {variant}");
+            assert_eq!(
+                text.starts_with("converged"),
+                t.was_successful() || matches!(t, T::NoImprovementPossible(_)),
+                "{text}"
+            );
+        }
+        assert_eq!(
+            termination_text(&T::Converged {
+                ftol: false,
+                xtol: true
+            }),
+            "converged (the parameters changed by less than xtol = 1e-10)"
+        );
+    }
 }
