@@ -250,3 +250,90 @@ fn a_closed_pipe_on_stdout_ends_the_program_quietly() {
     assert!(out.status.success(), "{:?}: {stderr}", out.status);
     assert!(!stderr.contains("error"), "{stderr}");
 }
+
+/// Every number column of a sweep reads alike in every row: all in exponent
+/// form or none (works, times and lengths span decades, and the shortest
+/// decimal switches to an exponent below 1e-5), over scenes whose values
+/// cross that line: viscoelastic summits (viscous_work from 1e-8 to 1e-5 J),
+/// the Thornton sphere (d_min and contact_time), Kogut-Etsion summits
+/// (plastic_work). yield_fraction and yield_count are left out: their
+/// underflowed values (1e-314 where 0 is meant) are another change's.
+#[test]
+fn every_number_column_of_a_sweep_has_one_format() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenes: [&[&str]; 3] = [
+        &[
+            "--surface",
+            "smooth",
+            "--v-min",
+            "0.01",
+            "--v-max",
+            "10",
+            "--points",
+            "60",
+            "--log",
+            "--viscoelastic",
+            "1e-9",
+        ],
+        &[
+            "--surface",
+            "smooth",
+            "--contact",
+            "sphere",
+            "--asperity",
+            "thornton",
+            "--no-adhesion",
+            "--v-min",
+            "0.001",
+            "--v-max",
+            "3",
+            "--points",
+            "9",
+            "--log",
+        ],
+        &[
+            "--surfaces",
+            "../cases/rough.csv",
+            "--surface",
+            "rough",
+            "--start-gap",
+            "4e-8",
+            "--asperity",
+            "kogut-etsion",
+            "--v-min",
+            "0.01",
+            "--v-max",
+            "10",
+            "--points",
+            "9",
+            "--log",
+        ],
+    ];
+    let cases = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases");
+    for scene in scenes {
+        let mut args = vec!["sweep".to_string()];
+        args.extend(scene.iter().map(|a| match *a {
+            "../cases/rough.csv" => cases.join("rough.csv").display().to_string(),
+            a => a.to_string(),
+        }));
+        args.extend(["--out".to_string(), "s.csv".to_string()]);
+        let r = run_in(dir.path(), &args, Duration::from_secs(60));
+        assert_eq!(r.code, Some(0), "{args:?}: {}", r.stderr);
+        let text = std::fs::read_to_string(dir.path().join("s.csv")).unwrap();
+        let mut reader = csv::Reader::from_reader(text.as_bytes());
+        let header = reader.headers().unwrap().clone();
+        let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+        for (j, name) in header.iter().enumerate() {
+            if name.starts_with("yield_") {
+                continue;
+            }
+            let forms: std::collections::BTreeSet<bool> = rows
+                .iter()
+                .map(|row| &row[j])
+                .filter(|c| c.parse::<f64>().is_ok_and(f64::is_finite))
+                .map(|c| c.contains('e'))
+                .collect();
+            assert!(forms.len() <= 1, "{args:?}: column {name} mixes formats");
+        }
+    }
+}

@@ -3,10 +3,14 @@
 //!
 //! ```text
 //! f64 field       shortest round-trip decimal (serde; ryu):  0.03394166906086319
-//! Sci(f64)        shortest round-trip exponent form ({:e}):   3.394166906086319e-2
-//! Plain(f64)      Rust's Display ({}):                        0, 0.5, 1e-7
+//!                 (ryu switches to exponent form below 1e-5:  1.25e-7)
+//! Sci(f64), sci   shortest round-trip exponent form ({:e}):   3.394166906086319e-2
+//! Plain(f64)      Rust's Display ({}), never an exponent:     0, 0.5, 0.0000001
 //! ```
-//! Every format round-trips (parsing gives back the same f64).
+//! Every format round-trips (parsing gives back the same f64). A column
+//! whose values span decades down past 1e-5 (works in J, times in s, lengths
+//! in m) is written in exponent form (`Sci`, or `#[serde(serialize_with =
+//! "sci")]` on an f64 field) so that every row of it reads alike.
 
 use crate::error::{Error, Result};
 use serde::{Serialize, Serializer};
@@ -19,6 +23,17 @@ impl Serialize for Sci {
     fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         s.collect_str(&format_args!("{:e}", self.0))
     }
+}
+
+/// Writes an f64 field in exponent form, as [`Sci`] does
+/// (`#[serde(serialize_with = "sci")]`).
+pub fn sci<S: Serializer>(v: &f64, s: S) -> std::result::Result<S::Ok, S::Error> {
+    Sci(*v).serialize(s)
+}
+
+/// Writes an `Option<f64>` field in exponent form (empty for `None`).
+pub fn sci_opt<S: Serializer>(v: &Option<f64>, s: S) -> std::result::Result<S::Ok, S::Error> {
+    v.map(Sci).serialize(s)
 }
 
 /// A number written by `Display` (`{}`).

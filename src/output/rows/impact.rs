@@ -1,7 +1,7 @@
 //! The rows of `simulate` and `sweep`: one impact each.
 
 use crate::dynamics::{Impact, Run, Scene};
-use crate::output::csv::Plain;
+use crate::output::csv::{Plain, sci, sci_opt};
 use serde::Serialize;
 
 /// One CSV row of `simulate` and `sweep` (SI units unless the name says sigma).
@@ -26,12 +26,14 @@ pub struct ImpactRow {
     /// first maximum approach, as a mean separation \[sigma\] (negative: below the mean summit height)
     pub h_min: f64,
     /// the same \[m\] (for the sphere: minus the largest compression)
+    #[serde(serialize_with = "sci")]
     pub d_min: f64,
     /// located reversals (v = 0)
     pub reversals: u32,
     /// where the run ended \[sigma\]
     pub h_final: f64,
     /// time with net repulsive interface force on the first bounce \[s\]
+    #[serde(serialize_with = "sci")]
     pub contact_time: f64,
     /// interface force at h_min on loading, f_load(h_min) F_s \[N\] (preload not
     /// included; F_s = A_n K, or K sqrt(R) sigma^1.5 for the sphere; the slider is
@@ -53,9 +55,11 @@ pub struct ImpactRow {
     pub yield_count: f64,
     /// work lost to the asperities' plastic deformation on the first bounce \[J\]:
     /// the loss that is not pull-off work (0 for the elastic law; docs/laws.md)
+    #[serde(serialize_with = "sci")]
     pub plastic_work: f64,
     /// work lost to the summits' internal friction on the first bounce \[J\]
     /// (viscoelastic summits; empty otherwise; docs/laws.md)
+    #[serde(serialize_with = "sci_opt")]
     pub viscous_work: Option<f64>,
     /// `reversals` or `time` for a captured run (the limit it reached), empty otherwise
     pub captured_by: String,
