@@ -251,6 +251,46 @@ fn a_closed_pipe_on_stdout_ends_the_program_quietly() {
     assert!(!stderr.contains("error"), "{stderr}");
 }
 
+/// An `--out` that cannot be created (no file can be made under /proc) fails
+/// with one line naming the path given, not the temporary file written first.
+#[test]
+fn an_unwritable_out_names_the_path_given() {
+    check_all(vec![
+        bad(
+            &[
+                "sweep",
+                "--surface",
+                "smooth",
+                "--v-min",
+                "0.01",
+                "--v-max",
+                "1",
+                "--points",
+                "2",
+                "--out",
+                "/proc/nope.csv",
+            ],
+            &["error: /proc/nope.csv: "],
+        )
+        .code(1),
+        bad(
+            &[
+                "map",
+                "--surface",
+                "smooth",
+                "--x",
+                "gamma=0.05:0.1:2",
+                "--y",
+                "mass=1e-6:2e-6:2",
+                "--out",
+                "/proc/nope.csv",
+            ],
+            &["error: /proc/nope.csv: "],
+        )
+        .code(1),
+    ]);
+}
+
 /// Every number column of a sweep reads alike in every row: all in exponent
 /// form or none (works, times and lengths span decades, and the shortest
 /// decimal switches to an exponent below 1e-5), over scenes whose values

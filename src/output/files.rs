@@ -99,8 +99,10 @@ impl CsvSink {
                 std::env::temp_dir().join(format!("gwimpact-stdout-{}.csv", std::process::id()))
             }
         };
+        // an error names the file the user asked for (its temporary sibling
+        // is ours), or the temporary file when the rows go to stdout
         let file = std::fs::File::create(&tmp).map_err(|source| Error::Write {
-            path: tmp.clone(),
+            path: path.map_or_else(|| tmp.clone(), Path::to_path_buf),
             source,
         })?;
         Ok(CsvSink {
@@ -118,7 +120,7 @@ impl CsvSink {
             .as_mut()
             .expect("a sink is written only before finish");
         w.serialize(row).map_err(|e| Error::Write {
-            path: self.tmp.clone(),
+            path: self.shown().to_path_buf(),
             source: std::io::Error::other(e),
         })?;
         self.rows += 1;
@@ -134,7 +136,7 @@ impl CsvSink {
     pub fn finish(mut self) -> Result<u64> {
         let w = self.writer.take().expect("finish is called once");
         let tmp_err = |source| Error::Write {
-            path: self.tmp.clone(),
+            path: self.shown().to_path_buf(),
             source,
         };
         let file = w
@@ -161,6 +163,11 @@ impl CsvSink {
             }
         }
         Ok(self.rows)
+    }
+
+    /// The file an error names: the target, or the temporary file for stdout.
+    fn shown(&self) -> &Path {
+        self.path.as_deref().unwrap_or(&self.tmp)
     }
 
     /// Where the rows end up, for messages.
