@@ -239,3 +239,38 @@ fn surfaces_csv_rejects_bad_cells_and_unphysical_values() {
         ),
     ]);
 }
+
+/// The table's header gives every dimensional input its unit (nu and the
+/// groups after `|` are pure numbers).
+#[test]
+fn the_table_gives_every_input_its_unit() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = run_in(
+        dir.path(),
+        &["surfaces".to_string()],
+        std::time::Duration::from_secs(30),
+    );
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    let header = run.stdout.lines().next().unwrap();
+    let inputs: Vec<&str> = header
+        .split('|')
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .collect();
+    assert_eq!(
+        inputs,
+        [
+            "name",
+            "eta[1/m2]",
+            "R[m]",
+            "sigma[m]",
+            "gamma[J/m2]",
+            "K[Pa]",
+            "Y[Pa]",
+            "eps[m]",
+            "t[m]",
+            "nu"
+        ]
+    );
+}

@@ -188,12 +188,12 @@ pub fn threshold_table(results: &[(String, Threshold)]) -> String {
 /// Surfaces with their dimensionless groups.
 pub fn surfaces_table(surfaces: &[Surface]) -> String {
     let mut out = format!(
-        "{:<14} {:>11} {:>11} {:>11} {:>6} {:>11} {:>9} {:>9} {:>9} {:>5} | {:>10} {:>10} {:>9} {:>7} {:>6}\n",
+        "{:<14} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>9} {:>9} {:>5} | {:>10} {:>10} {:>9} {:>7} {:>6}\n",
         "name",
         "eta[1/m2]",
         "R[m]",
         "sigma[m]",
-        "gamma",
+        "gamma[J/m2]",
         "K[Pa]",
         "Y[Pa]",
         "eps[m]",
@@ -209,7 +209,7 @@ pub fn surfaces_table(surfaces: &[Surface]) -> String {
         let g = s.groups();
         let _ = writeln!(
             out,
-            "{:<14} {:>11.4e} {:>11.4e} {:>11.4e} {:>6} {:>11.4e} {:>9.2e} {:>9.2e} {:>9.2e} {:>5} | {:>10.4e} {:>10.4e} {:>9.0} {:>7.4} {:>6.3}",
+            "{:<14} {:>11.4e} {:>11.4e} {:>11.4e} {:>11} {:>11.4e} {:>9.2e} {:>9.2e} {:>9.2e} {:>5} | {:>10.4e} {:>10.4e} {:>9.0} {:>7.4} {:>6.3}",
             s.name,
             s.eta,
             s.r,
