@@ -124,7 +124,48 @@ fn simulate_rejects_bad_solver_settings() {
             &["--solver", "rk4", "--step", "-0.1"],
             &["step = -0.1", "must be in [1e-5, 10] t_s"],
         ),
+        // checked also where the solver does not read it
+        sim_bad(
+            &["--step", "-1"],
+            &["step = -1", "must be in [1e-5, 10] t_s"],
+        ),
+        sim_bad(
+            &["--solver", "rk4", "--rtol", "0"],
+            &["rtol = 0", "must be in [1e-14, 1)"],
+        ),
     ]);
+}
+
+/// A solver flag the chosen solver does not read runs, with one warning that
+/// names it; the flags it reads draw none.
+#[test]
+fn a_solver_flag_the_solver_does_not_use_is_said_to_be_unused() {
+    let warnings = |extra: &[&str]| {
+        let dir = tempfile::tempdir().unwrap();
+        let r = run_in(dir.path(), &sim(extra), std::time::Duration::from_secs(30));
+        assert_eq!(r.code, Some(0), "{extra:?}: {}", r.stderr);
+        r.stderr
+            .lines()
+            .filter(|l| l.starts_with("warning: --"))
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        warnings(&["--step", "0.1"]),
+        ["warning: --step 0.1 is unused: dop853 chooses its own steps (step is rk4's)"]
+    );
+    assert_eq!(
+        warnings(&["--solver", "dopri5", "--step", "0.1"]),
+        ["warning: --step 0.1 is unused: dopri5 chooses its own steps (step is rk4's)"]
+    );
+    assert_eq!(
+        warnings(&["--solver", "rk4", "--step", "0.05", "--rtol", "1e-8"]),
+        [
+            "warning: --rtol 1e-8 is unused: rk4 takes fixed steps (rtol and atol are the adaptive solvers')"
+        ]
+    );
+    assert!(warnings(&["--rtol", "1e-10", "--atol", "1e-12"]).is_empty());
+    assert!(warnings(&["--solver", "rk4", "--step", "0.05"]).is_empty());
 }
 
 #[test]

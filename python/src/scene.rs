@@ -34,7 +34,7 @@ use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::error::{Error, Param};
 use gwimpact::model::surface::select;
 use gwimpact::{Engine, Scene, SceneOptions, SceneSpec, SolverSettings, Surface, load_surfaces};
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use std::path::PathBuf;
@@ -152,7 +152,17 @@ pub fn spec(
             _ => return Err(unhandled(&key)),
         }
     }
-    o.spec().map_err(crate::errors::to_py)
+    let spec = o.spec().map_err(crate::errors::to_py)?;
+    // a solver keyword the chosen solver does not read: checked, then said
+    if let Some(d) = kwargs {
+        spec.solver.check().map_err(crate::errors::to_py)?;
+        let py = d.py();
+        for (name, value, why) in o.unused() {
+            let category = py.get_type::<PyUserWarning>();
+            crate::warn(py, &category, &format!("{name} = {value} is unused: {why}"))?;
+        }
+    }
+    Ok(spec)
 }
 
 /// The `engine` keyword: "ode" (any scene) or "exact" (the energy solution;

@@ -128,9 +128,10 @@ pub struct SolverArgs {
     /// --accuracy) [default: from --accuracy]
     #[arg(long, allow_hyphen_values = true)]
     pub atol: Option<f64>,
-    /// fixed step for rk4, in units of the time scale t_s
-    #[arg(long, allow_hyphen_values = true, default_value = "0.05")]
-    pub step: f64,
+    /// fixed step for rk4, in units of the time scale t_s (unused by the
+    /// other solvers: a warning says so) [default: 0.05]
+    #[arg(long, allow_hyphen_values = true)]
+    pub step: Option<f64>,
 }
 
 /// The flags of a scene: physics and integrator, one group that every
@@ -153,13 +154,20 @@ impl SceneArgs {
         }
         o.rtol = self.solver.rtol;
         o.atol = self.solver.atol;
-        o.step = Some(self.solver.step);
+        o.step = self.solver.step;
         Ok(o)
     }
 
-    /// The scene's inputs (validated by `Scene::new`).
+    /// The scene's inputs (validated by `Scene::new`); warns on stderr of a
+    /// solver flag the chosen solver does not use, once its value is checked.
     pub fn spec(&self) -> Result<SceneSpec> {
-        self.options()?.spec()
+        let o = self.options()?;
+        let spec = o.spec()?;
+        spec.solver.check()?;
+        for (name, value, why) in o.unused() {
+            eprintln!("warning: --{name} {value} is unused: {why}");
+        }
+        Ok(spec)
     }
 }
 

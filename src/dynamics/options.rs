@@ -174,6 +174,29 @@ impl SceneOptions {
         })
     }
 
+    /// The solver options given that the chosen solver does not read, as
+    /// (option, its value as written, why) for a front end to warn of: rk4
+    /// takes fixed steps and ignores rtol and atol; dopri5 and dop853 choose
+    /// their own steps and ignore step. Such values are still checked
+    /// ([`SolverSettings::check`]).
+    pub fn unused(&self) -> Vec<(&'static str, String, String)> {
+        let method = self.solver.unwrap_or(Method::Dop853);
+        let given = if method == Method::Rk4 {
+            vec![("rtol", self.rtol), ("atol", self.atol)]
+        } else {
+            vec![("step", self.step)]
+        };
+        let why = if method == Method::Rk4 {
+            "rk4 takes fixed steps (rtol and atol are the adaptive solvers')".to_string()
+        } else {
+            format!("{method} chooses its own steps (step is rk4's)")
+        };
+        given
+            .into_iter()
+            .filter_map(|(name, v)| v.map(|v| (name, crate::error::show(v), why.clone())))
+            .collect()
+    }
+
     /// Sets the number option `name` (a [`Kind::Number`] one) to `value`.
     pub fn set_number(&mut self, name: &str, value: f64) -> Result<()> {
         let slot = match name {

@@ -122,7 +122,8 @@ impl SolverSettings {
         })
     }
 
-    /// Checks the tolerances (and the RK4 step) are usable.
+    /// Checks the tolerances and the RK4 step are usable (each always, also
+    /// where the method does not read it: a bad value is a slip either way).
     pub fn check(&self) -> Result<()> {
         for (param, v, lo) in [
             (Param::Rtol, self.rtol, 1e-14),
@@ -136,9 +137,6 @@ impl SolverSettings {
                 ));
             }
         }
-        if self.method == Method::Rk4 {
-            crate::error::in_range(Param::Step, self.step, 1e-5, 10.0)?;
-        }
-        Ok(())
+        crate::error::in_range(Param::Step, self.step, 1e-5, 10.0).map(drop)
     }
 }

@@ -188,7 +188,8 @@ fn configurations() -> Vec<SolverSettings> {
                 method,
                 rtol: tol,
                 atol: tol,
-                step: 0.0,
+                // unused by the adaptive methods; the default passes the check
+                ..SolverSettings::default()
             });
         }
     }
