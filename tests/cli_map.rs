@@ -192,6 +192,50 @@ fn map_rejects_bad_axes_quantities_and_shards() {
             ],
             "--quantity",
         ),
+        // viscoelastic summits are elastic: a plastic law with a viscoelastic
+        // axis (or a fixed viscoelastic term) is refused before any point
+        map_bad(
+            &[
+                "--x",
+                "viscoelastic=1e-10:1e-9:3:log",
+                "--engine",
+                "ode",
+                "--asperity",
+                "kogut-etsion",
+            ],
+            &[
+                "x = viscoelastic=1e-10:1e-9:3:log",
+                "varies the viscoelastic term",
+                "viscoelastic and kogut-etsion summits are not combined",
+            ],
+        ),
+        map_bad(
+            &[
+                "--y",
+                "viscoelastic=1e-10:1e-9:3",
+                "--engine",
+                "ode",
+                "--contact",
+                "sphere",
+                "--asperity",
+                "thornton",
+            ],
+            &["y = viscoelastic=1e-10:1e-9:3", "thornton summits"],
+        ),
+        map_bad(
+            &[
+                "--engine",
+                "ode",
+                "--viscoelastic",
+                "1e-9",
+                "--asperity",
+                "kogut-etsion",
+            ],
+            &[
+                "viscoelastic = 1e-9",
+                "kogut-etsion summits are not combined",
+            ],
+        ),
     ]);
 }
 

@@ -4,8 +4,8 @@ use super::axes::*;
 use crate::dynamics::scene::{MAX_MAX_TIME, check_speed};
 use crate::dynamics::{Engine, Impact, Method, Outcome, Scene, SceneOptions, SceneSpec, impact_by};
 use crate::error::{Error, Param, Result, in_range, positive, show};
-use crate::model::Surface;
 use crate::model::surface::DEFAULT_NU;
+use crate::model::{Asperity, Surface};
 use crate::studies::monitor::Monitor;
 use crate::studies::sweep::MAX_POINTS;
 use crate::studies::threshold::{self, Termination, Threshold};
@@ -63,6 +63,7 @@ impl MapSpec {
         }
         self.check_quantity()?;
         self.check_fixed()?;
+        self.check_law()?;
         if self.engine == Engine::Exact {
             self.check_exact()?;
         }
@@ -140,6 +141,32 @@ impl MapSpec {
             ));
         }
         s.solver.check()
+    }
+
+    /// Viscoelastic summits are elastic ones (`SceneSpec::check` refuses the
+    /// pair for one scene): a map that would give every point a viscoelastic
+    /// term and a plastic law is refused before any work, naming the axis.
+    fn check_law(&self) -> Result<()> {
+        let law = self.scene.asperity;
+        if law == Asperity::Elastic {
+            return Ok(());
+        }
+        let why = format!(
+            "viscoelastic summits are elastic: viscoelastic and {law} summits are not combined in this model"
+        );
+        for (axis, which) in self.axes() {
+            if axis.param == MapParam::Viscoelastic {
+                return Err(Error::invalid(
+                    which,
+                    axis,
+                    &format!("varies the viscoelastic term, but {why}"),
+                ));
+            }
+        }
+        match self.scene.terms.viscoelastic {
+            Some(a) if a != 0.0 => Err(Error::invalid(Param::Viscoelastic, show(a), &why)),
+            _ => Ok(()),
+        }
     }
 
     /// The exact solution has no rate-dependent terms: refuse damping and
