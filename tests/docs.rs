@@ -321,3 +321,50 @@ fn the_pages_name_no_issues() {
         }
     }
 }
+
+/// The README's commands, one per entry: its code blocks' lines starting
+/// `gwimpact `, with their `\` continuation lines joined.
+fn readme_commands() -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let (mut in_code, mut continued) = (false, false);
+    for line in read("README.md").lines() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+            continued = false;
+            continue;
+        }
+        if !in_code {
+            continue;
+        }
+        let text = line.trim().trim_end_matches('\\').trim_end();
+        if continued {
+            let last = out.last_mut().expect("a continued command");
+            last.push(' ');
+            last.push_str(text);
+        } else if text.starts_with("gwimpact ") {
+            out.push(text.to_string());
+        }
+        continued = line.trim_end().ends_with('\\') && (continued || text.starts_with("gwimpact "));
+    }
+    out
+}
+
+/// Every README recipe that writes a table of many rows (sweep, map,
+/// work-precision, fit) writes it to a file with `--out`, so that trying
+/// one does not flood the terminal with CSV.
+#[test]
+fn the_readmes_table_commands_write_to_files() {
+    let commands = readme_commands();
+    let tables: Vec<&String> = commands
+        .iter()
+        .filter(|c| {
+            ["sweep", "map", "work-precision", "fit"]
+                .iter()
+                .any(|t| c.starts_with(&format!("gwimpact {t} ")))
+        })
+        .collect();
+    assert!(tables.len() >= 4, "{commands:?}");
+    for c in tables {
+        assert!(c.contains(" --out "), "no --out: {c}");
+    }
+}
