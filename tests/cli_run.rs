@@ -419,6 +419,11 @@ fn the_main_jobs_map_is_the_map_its_first_line_makes() {
     assert!(dir.join("od/map.svg").is_file());
     let summary = std::fs::read_to_string(dir.join("od/summary.md")).unwrap();
     assert!(summary.contains("3 x 2 map around scene 'd'"), "{summary}");
+    // scene d's damping is why it has no exact threshold
+    assert!(
+        summary.contains("| n/a (damping: rate-dependent) |"),
+        "{summary}"
+    );
     // the comparison of asperity laws, on a 5 nm variant of the scene's surface
     assert!(summary.contains("## Elastic against elastic-plastic asperities"));
     assert!(summary.contains("smooth-5nm (smooth with sigma = 5e-9 m)"));

@@ -110,10 +110,26 @@ fn thresholds(s: &mut String, report: &JobReport) {
             r.ode.v_crit,
             r.exact
                 .as_ref()
-                .map_or("n/a (damping)".into(), |t| format!("{:.6e}", t.v_crit)),
+                .map_or_else(|| no_exact(&r.row.spec), |t| format!("{:.6e}", t.v_crit)),
             r.ode.termination
         );
     }
+}
+
+/// Why a scene has no exact threshold: its rate-dependent terms, named.
+fn no_exact(spec: &SceneSpec) -> String {
+    let terms: Vec<&str> = [
+        (spec.terms.damping, "damping"),
+        (spec.terms.viscoelastic, "viscoelastic summits"),
+    ]
+    .into_iter()
+    .filter(|(v, _)| v.is_some_and(|v| v != 0.0))
+    .map(|(_, name)| name)
+    .collect();
+    if terms.is_empty() {
+        return "n/a".into();
+    }
+    format!("n/a ({}: rate-dependent)", terms.join(" and "))
 }
 
 fn quoted(s: &mut String, report: &JobReport) {
@@ -383,4 +399,42 @@ pub fn quoted_table(c: &crate::studies::plastic_comparison::Comparison) -> Strin
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::scene::Terms;
+
+    fn with(damping: Option<f64>, viscoelastic: Option<f64>) -> SceneSpec {
+        SceneSpec {
+            terms: Terms {
+                damping,
+                preload: None,
+                viscoelastic,
+            },
+            ..SceneSpec::default()
+        }
+    }
+
+    /// The missing exact threshold names the scene's own rate-dependent terms.
+    #[test]
+    fn no_exact_threshold_names_the_terms_the_scene_has() {
+        assert_eq!(
+            no_exact(&with(None, Some(1e-9))),
+            "n/a (viscoelastic summits: rate-dependent)"
+        );
+        assert_eq!(
+            no_exact(&with(Some(0.5), None)),
+            "n/a (damping: rate-dependent)"
+        );
+        assert_eq!(
+            no_exact(&with(Some(0.5), Some(1e-9))),
+            "n/a (damping and viscoelastic summits: rate-dependent)"
+        );
+        assert_eq!(
+            no_exact(&with(Some(0.0), Some(1e-9))),
+            no_exact(&with(None, Some(1e-9)))
+        );
+    }
 }
