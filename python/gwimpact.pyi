@@ -8,8 +8,8 @@ pandas.DataFrame(...). Bad input raises ValueError (TypeError for a wrong
 type) with the CLI's message; an unreadable file raises OSError; a failed
 computation RuntimeError; Ctrl-C during a sweep KeyboardInterrupt.
 help(gwimpact.FUNCTION) lists every keyword with its meaning, unit and
-default; sweep and map take progress=True (a bar on sys.stderr) or
-progress=f (called as f(done, total)).
+default; sweep, threshold, map and work_precision take progress=True (a
+bar on sys.stderr) or progress=f (called as f(done, total)).
 """
 
 import os
@@ -337,6 +337,7 @@ def threshold(
     rel_tol: float = 1e-6,
     engine: EngineName = "ode",
     surfaces: Optional[PathLike] = None,
+    progress: Progress = None,
     mass: float = 1.6e-6,
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
@@ -370,6 +371,11 @@ def threshold(
                    viscoelastic term) decides each impact; "ode"
     surfaces       path of a surfaces CSV that `surface` names a row of (as
                    cases/surfaces.csv); None: the built-in Table 1
+    progress       True: a bar on sys.stderr (redrawn on a terminal, else a
+                   line a second); a callable f(done, total): called from this
+                   thread about ten times a second and once at the end with
+                   done = total (an exception it raises ends the call with that
+                   exception); None or False: nothing; None
     mass           slider mass [kg]; 1.6e-6
     area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
     start_gap      start (and rebound) gap d0 [m]; 6.5e-9
@@ -528,6 +534,7 @@ def work_precision(
     *,
     repeats: int = 15,
     surfaces: Optional[PathLike] = None,
+    progress: Progress = None,
     mass: float = 1.6e-6,
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
@@ -555,6 +562,11 @@ def work_precision(
     repeats        timed runs per configuration (the median is reported); 15
     surfaces       path of a surfaces CSV that `surface` names a row of (as
                    cases/surfaces.csv); None: the built-in Table 1
+    progress       True: a bar on sys.stderr (redrawn on a terminal, else a
+                   line a second); a callable f(done, total): called from this
+                   thread about ten times a second and once at the end with
+                   done = total (an exception it raises ends the call with that
+                   exception); None or False: nothing; None
     mass           slider mass [kg]; 1.6e-6
     area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
     start_gap      start (and rebound) gap d0 [m]; 6.5e-9

@@ -172,3 +172,30 @@ fn a_bracket_end_captured_by_a_limit_is_not_converged() {
         t.termination
     );
 }
+
+/// A monitor that counts the impacts it sees.
+#[derive(Default)]
+struct Count(std::sync::atomic::AtomicU64);
+
+impl gwimpact::studies::Monitor for Count {
+    fn step(&self) {
+        self.0.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+/// The progress total of a search, `impacts(lo, hi, rel_tol)`, is the number
+/// of impacts a converging search simulates (its `iterations`), and the
+/// monitor sees each of them once.
+#[test]
+fn a_converging_search_simulates_the_impacts_its_progress_total_counts() {
+    use gwimpact::studies::threshold::{impacts, threshold_by};
+    let scene = Scene::new(&builtin_surfaces()[0], &SceneSpec::default()).unwrap();
+    for (lo, hi, rel_tol) in [(1e-3, 1.0, 1e-6), (1e-2, 0.1, 1e-3), (1e-4, 10.0, 1e-9)] {
+        let count = Count::default();
+        let t = threshold_by(&scene, lo, hi, rel_tol, Engine::Exact, &count).unwrap();
+        assert_eq!(t.termination, Termination::Converged);
+        let seen = count.0.load(std::sync::atomic::Ordering::Relaxed);
+        assert_eq!(seen, t.iterations as u64, "[{lo}, {hi}] to {rel_tol}");
+        assert_eq!(impacts(lo, hi, rel_tol), seen, "[{lo}, {hi}] to {rel_tol}");
+    }
+}

@@ -7,16 +7,17 @@
 //! velocities(v_min, v_max, points, log)     -> float64 array               (the sweep grid)
 //! simulate(surface, velocity, **scene)      -> {column: scalar}            gwimpact simulate --format csv
 //! sweep(surface, velocities, progress, **scene) -> {column: array}         gwimpact sweep
-//! threshold(surface, **scene)               -> {column: scalar}            gwimpact threshold --format csv
+//! threshold(surface, progress, **scene)     -> {column: scalar}            gwimpact threshold --format csv
 //! curves(surface, h=None)                   -> {column: array}             gwimpact curves --format csv
 //! map(surface, x=(name, values), y=..., progress) -> {column: 2-D array}  gwimpact map
-//! work_precision(surface, velocity, ...)    -> {column: array}             gwimpact work-precision
+//! work_precision(surface, velocity, progress) -> {column: array}           gwimpact work-precision
 //! fit(velocity, e, surface=, fit={...})     -> {column: array, ...}        gwimpact fit (fit.rs)
 //! ```
 //! The columns come from the library's serde row structs (`columns.rs`), so
 //! they follow the CSV when it changes. Errors carry the CLI's message
 //! (`errors.rs`); studies run with the GIL released and stop on Ctrl-C
-//! (`detach.rs`), sweep and map report progress (`progress.rs`); scene
+//! (`detach.rs`), sweep, threshold, map and work_precision report progress
+//! (`progress.rs`); scene
 //! keywords are parsed in `scene.rs`, and every function's docstring lists
 //! its keywords (the shared lists in `docs.rs`).
 
@@ -45,8 +46,8 @@ use gwimpact::output::rows::{
     ImpactRow, SceneColumns, SolverColumns, curves_rows, threshold_row, trace_rows, with_scene,
 };
 use gwimpact::studies::sweep::{MAX_POINTS, sweep_each};
-use gwimpact::studies::threshold::{Termination, check};
-use gwimpact::studies::work_precision::{check_repeats, measure};
+use gwimpact::studies::threshold::{Termination, check, threshold_by};
+use gwimpact::studies::work_precision::{check_repeats, configurations_count, measure_by};
 use gwimpact::{SolverSettings, impact, load_surfaces};
 use numpy::{PyArray1, PyArrayMethods};
 use progress::Progress;
@@ -285,10 +286,11 @@ fn speeds(velocities: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
 /// engine         "ode" or "exact" (the energy solution; no damping or
 ///                viscoelastic term) decides each impact; "ode"
 #[doc = surfaces_keyword!()]
+#[doc = progress_keyword!()]
 #[doc = physics_keywords!()]
 #[doc = solver_keywords!()]
 #[pyfunction]
-#[pyo3(signature = (surface, *, v_lo = 1e-3, v_hi = 1.0, rel_tol = 1e-6, engine = "ode", surfaces = None, **scene))]
+#[pyo3(signature = (surface, *, v_lo = 1e-3, v_hi = 1.0, rel_tol = 1e-6, engine = "ode", surfaces = None, progress = None, **scene))]
 #[allow(clippy::too_many_arguments)]
 fn threshold<'py>(
     py: Python<'py>,
@@ -298,15 +300,19 @@ fn threshold<'py>(
     rel_tol: f64,
     engine: &str,
     surfaces: Option<PathBuf>,
+    progress: Option<&Bound<'py, PyAny>>,
     scene: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = scene::spec("threshold", scene, true)?;
     let engine = scene::engine(engine)?;
     check(v_lo, v_hi, rel_tol).map_err(to_py)?;
     let surface = one_surface("threshold", surface, surfaces)?;
-    let (t, row) = detached(py, |_| {
+    // the impacts of a converging search: the scan, then one per halving
+    let total = gwimpact::studies::threshold::impacts(v_lo, v_hi, rel_tol);
+    let mut progress = Progress::from_arg(progress, "threshold", total)?;
+    let (t, row) = watched(py, &mut progress, |stop| {
         let scene = scene::scene(&surface, &spec)?;
-        let t = gwimpact::threshold(&scene, v_lo, v_hi, rel_tol, engine)?;
+        let t = threshold_by(&scene, v_lo, v_hi, rel_tol, engine, stop)?;
         let row = with_scene("", &scene, [threshold_row(&surface.name, &t)]);
         Ok((t, row))
     })?;
@@ -405,15 +411,18 @@ fn curves<'py>(
 /// velocity       impact speed towards the disk [m/s]
 /// repeats        timed runs per configuration (the median is reported); 15
 #[doc = surfaces_keyword!()]
+#[doc = progress_keyword!()]
 #[doc = physics_keywords!()]
 #[pyfunction]
-#[pyo3(signature = (surface, velocity, *, repeats = 15, surfaces = None, **physics))]
+#[pyo3(signature = (surface, velocity, *, repeats = 15, surfaces = None, progress = None, **physics))]
+#[allow(clippy::too_many_arguments)]
 fn work_precision<'py>(
     py: Python<'py>,
     surface: &Bound<'py, PyAny>,
     velocity: f64,
     repeats: i64,
     surfaces: Option<PathBuf>,
+    progress: Option<&Bound<'py, PyAny>>,
     physics: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = scene::spec("work_precision", physics, false)?;
@@ -424,9 +433,10 @@ fn work_precision<'py>(
         solver: SolverSettings::default(),
         ..spec
     };
-    let (points, failures, sc) = detached(py, |_| {
+    let mut progress = Progress::from_arg(progress, "work_precision", configurations_count())?;
+    let (points, failures, sc) = watched(py, &mut progress, |stop| {
         let scene = scene::scene(&surface, &spec)?;
-        let (points, failures) = measure(&scene, velocity, repeats)?;
+        let (points, failures) = measure_by(&scene, velocity, repeats, stop)?;
         Ok((points, failures, SceneColumns::new("", &scene)))
     })?;
     let category = py.get_type::<pyo3::exceptions::PyRuntimeWarning>();

@@ -13,9 +13,9 @@ use crate::detach::watched;
 use crate::errors::to_py;
 use crate::progress::Progress;
 use crate::scene::{self, one_surface};
-use gwimpact::error::Param;
+use gwimpact::error::{Error, Param};
 use gwimpact::output::rows::map_row;
-use gwimpact::studies::map::{MapAxis, MapSpec, Quantity, map as compute};
+use gwimpact::studies::map::{MapAxis, MapSpec, Quantity, map_each};
 use pyo3::exceptions::{PyRuntimeWarning, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -97,10 +97,22 @@ pub fn map<'py>(
     };
     spec.check().map_err(to_py)?;
     let mut progress = Progress::from_arg(progress, "map", spec.grid().len() as u64)?;
-    let points = watched(py, &mut progress, |stop| compute(&spec, stop))?;
-    let failed: Vec<String> = points.iter().filter_map(|p| p.failure()).collect();
-    let rows: Vec<_> = points.iter().map(|p| map_row(&spec, p)).collect();
-    let flat = Columns::of(&rows)?.into_arrays(py)?;
+    let points = spec.grid().len();
+    // each point's row goes into the columns as the map hands it on
+    // (a chunk of points at a time), not into a Vec of points, then one of rows
+    let (columns, failed) = watched(py, &mut progress, |stop| {
+        let indices: Vec<usize> = (0..points).collect();
+        let mut columns = Columns::default();
+        let mut failed: Vec<String> = Vec::new();
+        map_each(&spec, &indices, stop, |p| {
+            failed.extend(p.failure());
+            columns.push(&map_row(&spec, p)).map_err(|e| Error::Render {
+                message: format!("a map row: {e}"),
+            })
+        })?;
+        Ok((columns, failed))
+    })?;
+    let flat = columns.into_arrays(py)?;
     let shape = (spec.y.n, spec.x.n);
     let d = PyDict::new(py);
     for (name, column) in flat.iter() {
@@ -110,7 +122,7 @@ pub fn map<'py>(
         let text = format!(
             "{} of {} points failed (see the termination or error column); the first: {first}",
             failed.len(),
-            points.len()
+            points
         );
         crate::warn(py, &py.get_type::<PyRuntimeWarning>(), &text)?;
     }

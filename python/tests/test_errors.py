@@ -231,3 +231,18 @@ def test_errors_name_the_keywords_not_the_cli_flags():
     with pytest.raises(ValueError) as e:
         gwimpact.simulate("smooth", 0.05, asperity="thornton")
     assert "use contact sphere" in str(e.value) and "--" not in str(e.value)
+
+
+def test_a_solver_keyword_the_solver_does_not_use_is_checked_and_warned_of():
+    """step is rk4's: with dop853 a bad one is refused, a good one runs with a
+    UserWarning (as the CLI warns); rtol with rk4 likewise."""
+    import warnings
+    with pytest.raises(ValueError, match=r"invalid step = -1: must be in \[1e-5, 10\] t_s"):
+        gwimpact.simulate("smooth", 0.1, step=-1.0)
+    with pytest.warns(UserWarning, match=r"step = 0.1 is unused: dop853 chooses its own steps"):
+        gwimpact.simulate("smooth", 0.1, step=0.1)
+    with pytest.warns(UserWarning, match=r"rtol = 1e-8 is unused: rk4 takes fixed steps"):
+        gwimpact.simulate("smooth", 0.1, solver="rk4", rtol=1e-8)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gwimpact.simulate("smooth", 0.1, solver="rk4", step=0.05)

@@ -100,3 +100,37 @@ def test_progress_off_prints_nothing_and_bad_values_are_refused(capsys):
         gwimpact.sweep("smooth", [0.05], progress="yes")
     with pytest.raises(TypeError, match="argument 'progress'"):
         gwimpact.map("smooth", x=("sigma", [1e-10]), y=("gamma", [0.05]), progress=1)
+
+
+def test_threshold_and_work_precision_report_progress_with_unchanged_results():
+    """threshold counts its impacts (the scan's 32, then one per halving: the
+    total when it converges, its row's iterations column); work_precision its timed
+    solver configurations."""
+    calls = []
+    got = gwimpact.threshold("smooth", engine="exact", progress=lambda d, t: calls.append((d, t)))
+    want = gwimpact.threshold("smooth", engine="exact")
+    assert got.keys() == want.keys()
+    for k in want:  # the same row, bit for bit (NaN where empty)
+        assert got[k] == want[k] or (got[k] != got[k] and want[k] != want[k]), k
+    n = want["iterations"]
+    assert want["termination"] == "converged"
+    assert calls[-1] == (n, n), (calls, n)
+    assert {t for _, t in calls} == {n}
+    calls.clear()
+    got = gwimpact.work_precision("smooth", 0.1, repeats=1,
+                                  progress=lambda d, t: calls.append((d, t)))
+    configurations = len(got["solver"])  # none left out at this speed
+    assert calls[-1] == (configurations, configurations), calls
+    done = [d for d, _ in calls]
+    assert done == sorted(done)
+
+
+def test_map_fills_its_columns_as_points_finish_with_the_same_values():
+    """map builds its columns point by point (no list of points first): the
+    columns are the same as a sweep of the same impacts, point for point."""
+    xs = [0.05, 0.1, 0.2, 0.4]
+    got = gwimpact.map("smooth", x=("velocity", xs), y=("gamma", [0.09]), quantity="e",
+                       engine="exact")
+    want = gwimpact.sweep("smooth", xs, engine="exact")
+    assert got["e"].shape == (1, 4)
+    assert got["e"][0].tolist() == want["e"].tolist()

@@ -10,6 +10,7 @@
 use crate::dynamics::scene::check_speed;
 use crate::dynamics::{Engine, Limit, Outcome, Scene, exact, impact};
 use crate::error::{Error, Param, Result, show};
+use crate::studies::{Monitor, Quiet};
 use rayon::prelude::*;
 
 /// The sticking threshold of `scene` in [lo, hi], each outcome decided by `engine`.
@@ -20,16 +21,41 @@ pub fn threshold(
     rel_tol: f64,
     engine: Engine,
 ) -> Result<Threshold> {
+    threshold_by(scene, lo, hi, rel_tol, engine, &Quiet)
+}
+
+/// As [`threshold`]; `monitor` sees every impact (at most
+/// [`impacts`]`(lo, hi, rel_tol)` of them) and can stop the search.
+pub fn threshold_by(
+    scene: &Scene,
+    lo: f64,
+    hi: f64,
+    rel_tol: f64,
+    engine: Engine,
+    monitor: &dyn Monitor,
+) -> Result<Threshold> {
+    let watched = |v: f64, side: &dyn Fn(f64) -> Result<Side>| {
+        if monitor.cancelled() {
+            return Err(Error::Interrupted);
+        }
+        let s = side(v)?;
+        monitor.step();
+        Ok(s)
+    };
     let t = match engine {
         Engine::Ode => find_sides(lo, hi, rel_tol, |v| {
-            let r = impact(scene, v, None)?;
-            Ok(Side::of(r.outcome, r.limit))
+            watched(v, &|v| {
+                let r = impact(scene, v, None)?;
+                Ok(Side::of(r.outcome, r.limit))
+            })
         }),
         Engine::Exact => {
             scene.require_conservative("an exact threshold")?;
             find_sides(lo, hi, rel_tol, |v| {
-                let x = exact::solve(scene, v)?;
-                Ok(Side::of(x.outcome, x.limit))
+                watched(v, &|v| {
+                    let x = exact::solve(scene, v)?;
+                    Ok(Side::of(x.outcome, x.limit))
+                })
             })
         }
     }?;
@@ -59,6 +85,21 @@ pub const DEFAULT_V_HI: f64 = 1.0;
 
 /// Speeds tried by the initial scan.
 pub const SCAN_POINTS: usize = 32;
+
+/// The impacts a search of [lo, hi] to `rel_tol` simulates when it converges:
+/// the scan's [`SCAN_POINTS`], then one per halving of the bracket in log v.
+/// A bracket between scan speeds has v_hi / v_lo = r = (hi / lo)^(1 / 31);
+/// a halving takes r to sqrt(r), until 1 - 1 / r <= rel_tol (as [`bisect`]
+/// stops; it may stop one sooner where a and b become adjacent floats).
+pub fn impacts(lo: f64, hi: f64, rel_tol: f64) -> u64 {
+    let mut r = (hi / lo).powf(1.0 / (SCAN_POINTS - 1) as f64);
+    let mut n = SCAN_POINTS as u64;
+    while 1.0 - 1.0 / r > rel_tol && r > 1.0 + f64::EPSILON {
+        r = r.sqrt();
+        n += 1;
+    }
+    n
+}
 
 /// Why the search stopped.
 #[derive(Debug, Clone, PartialEq)]

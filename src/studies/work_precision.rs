@@ -17,6 +17,7 @@ use crate::dynamics::{
     Engine, Impact, Method, Outcome, Scene, SolverSettings, exact, impact, impact_by,
 };
 use crate::error::{Error, Param, Result, show};
+use crate::studies::{Monitor, Quiet};
 use std::time::Instant;
 
 /// One point of the diagram (a row of `work-precision`: its fields are the columns).
@@ -138,6 +139,23 @@ pub fn check_repeats(repeats: i64) -> Result<usize> {
 /// [`Reference`]. A configuration that fails to integrate is reported in the
 /// second list, not as a point.
 pub fn measure(scene: &Scene, velocity: f64, repeats: usize) -> Result<(Vec<Point>, Vec<Failure>)> {
+    measure_by(scene, velocity, repeats, &Quiet)
+}
+
+/// The number of configurations [`measure`] times (its units of progress).
+pub fn configurations_count() -> u64 {
+    configurations().len() as u64
+}
+
+/// As [`measure`]; `monitor` sees each configuration timed (one unit per
+/// configuration, [`configurations_count`] in all) and can stop the work
+/// between two of them.
+pub fn measure_by(
+    scene: &Scene,
+    velocity: f64,
+    repeats: usize,
+    monitor: &dyn Monitor,
+) -> Result<(Vec<Point>, Vec<Failure>)> {
     if repeats == 0 {
         return Err(Error::invalid(Param::Repeats, 0, "must be >= 1"));
     }
@@ -160,6 +178,9 @@ pub fn measure(scene: &Scene, velocity: f64, repeats: usize) -> Result<(Vec<Poin
     let mut points = Vec::new();
     let mut failures = Vec::new();
     for solver in configurations() {
+        if monitor.cancelled() {
+            return Err(Error::Interrupted);
+        }
         let tolerance = if solver.method == Method::Rk4 {
             solver.step
         } else {
@@ -175,6 +196,7 @@ pub fn measure(scene: &Scene, velocity: f64, repeats: usize) -> Result<(Vec<Poin
             }),
             Err(e) => return Err(e),
         }
+        monitor.step();
     }
     Ok((points, failures))
 }
