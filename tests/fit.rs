@@ -596,3 +596,103 @@ fn a_parameter_e_does_not_depend_on_is_reported() {
         r.warnings
     );
 }
+
+/// What the fit's own identifiability check says of a set of parameters.
+#[derive(Debug, PartialEq)]
+enum Verdict {
+    /// identifiable, every |correlation| below this
+    Separate(f64),
+    /// identifiable, some |correlation| above this (a combination is what is pinned down)
+    Correlated(f64),
+    /// not identifiable (standard errors NaN, a warning)
+    No,
+}
+
+/// The table of docs/fit.md "What e(v) can determine", row by row: the
+/// fit's identifiability check on the smooth surface's default scene, data
+/// from the truth (each parameter 10 % off its base value) with noise 0.002
+/// at 12 speeds 0.02-0.5 m/s, exact engine. The groups say why (MODEL.md
+/// section 4: e(v) depends on A0 = eta R sigma, B0 = gamma / (K sigma),
+/// R0 = R / sigma, eps0 = eps / sigma, h0 = d0 / sigma and
+/// V_in = v / v_s with v_s = sqrt(A_n K sigma / m)).
+#[test]
+fn the_identifiability_table_of_the_fit_page_holds() {
+    let s = smooth();
+    let d = SceneSpec::default();
+    let rows: [(&[&str], &[f64], Verdict); 9] = [
+        (
+            &["mass=1e-7:1e-5:log"],
+            &[1.1 * d.mass],
+            Verdict::Separate(1.0),
+        ),
+        (&["Y=1e8:1e11:log"], &[1.1 * s.y], Verdict::No),
+        (
+            &["mass=1e-7:1e-5:log", "area=1e-9:1e-7:log"],
+            &[1.1 * d.mass, 1.1 * d.area],
+            Verdict::No,
+        ),
+        (
+            &["gamma=0.01:1:log", "K=1e10:1e12:log", "mass=1e-7:1e-5:log"],
+            &[1.1 * s.gamma, 1.1 * s.k, 1.1 * d.mass],
+            Verdict::No,
+        ),
+        (
+            &["gamma=0.01:1:log", "K=1e10:1e12:log"],
+            &[1.1 * s.gamma, 1.1 * s.k],
+            Verdict::Correlated(0.9999),
+        ),
+        (
+            &["gamma=0.01:1:log", "eta=1e12:1e14:log"],
+            &[1.1 * s.gamma, 1.1 * s.eta],
+            Verdict::Correlated(0.9999),
+        ),
+        (
+            &["gamma=0.01:1:log", "eps=1e-10:1e-9:log"],
+            &[1.1 * s.gamma, 1.1 * s.eps],
+            Verdict::Separate(0.99),
+        ),
+        (
+            &["gamma=0.01:1:log", "sigma=1e-10:1e-9:log"],
+            &[1.1 * s.gamma, 1.1 * s.sigma],
+            Verdict::Separate(0.99),
+        ),
+        (
+            &["gamma=0.01:1:log", "start_gap=3e-9:3e-8:log"],
+            &[1.1 * s.gamma, 1.1 * d.start_gap],
+            Verdict::Separate(0.99),
+        ),
+    ];
+    let mut wrong = Vec::new();
+    for (params, truth, expected) in rows {
+        let case = Case {
+            surface: s.clone(),
+            scene: d.clone(),
+            params: params.iter().map(|p| param(p)).collect(),
+            truth: truth.to_vec(),
+            speeds: speeds(0.02, 0.5, 12),
+            engine: Engine::Exact,
+        };
+        let r = fit(&case.spec(case.data(&case.true_e(), SIGMA, 3)), &Quiet).unwrap();
+        let n = params.len();
+        let corr = (0..n)
+            .flat_map(|j| (j + 1..n).map(move |k| (j, k)))
+            .map(|(j, k)| r.errors.correlation[j][k].abs())
+            .fold(0.0, f64::max);
+        let verdict = match (r.errors.identifiable, &expected) {
+            (false, _) => Verdict::No,
+            (true, Verdict::Correlated(c)) if corr > *c => Verdict::Correlated(*c),
+            (true, Verdict::Separate(c)) if corr < *c => Verdict::Separate(*c),
+            (true, _) => Verdict::Separate(corr),
+        };
+        eprintln!(
+            "{params:?}: identifiable {}, max |corr| {corr:.6}, singular ratio {:.2e}",
+            r.errors.identifiable, r.errors.singular_ratio
+        );
+        if verdict != expected {
+            wrong.push(format!(
+                "{params:?}: {verdict:?}, the table says {expected:?}"
+            ));
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
