@@ -80,6 +80,63 @@ pub(super) fn worst(errors: impl IntoIterator<Item = f64>) -> f64 {
     })
 }
 
+/// The log-spaced speeds of a check, from `lo` to `hi` [m/s], `quick` or
+/// `full` of them: the values the check runs and the phrase its `scenes`
+/// column says, from the same numbers.
+pub(super) struct Speeds {
+    pub lo: f64,
+    pub hi: f64,
+    pub quick: usize,
+    pub full: usize,
+}
+
+impl Speeds {
+    /// The speeds run at `size`.
+    pub(super) fn values(&self, size: Size) -> crate::error::Result<Vec<f64>> {
+        crate::studies::sweep::velocities(self.lo, self.hi, size.pick(self.quick, self.full), true)
+    }
+
+    /// "8 speeds 0.03 to 10 m/s (log)".
+    pub(super) fn phrase(&self, size: Size) -> String {
+        use crate::error::show;
+        let n = size.pick(self.quick, self.full);
+        format!(
+            "{n} speeds {} to {} m/s (log)",
+            show(self.lo),
+            show(self.hi)
+        )
+    }
+}
+
+/// "the three Table 1 surfaces (smooth, intermediate, supersmooth)": the
+/// surfaces `builtin_surfaces` gives, which the checks loop over.
+pub(super) fn table1_phrase() -> String {
+    let names: Vec<String> = crate::input::builtin_surfaces()
+        .into_iter()
+        .map(|s| s.name)
+        .collect();
+    let count = match names.len() {
+        3 => "three".to_string(),
+        n => n.to_string(),
+    };
+    format!("the {count} Table 1 surfaces ({})", names.join(", "))
+}
+
+/// "mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm" of `spec` (without
+/// the area for the sphere, which has none).
+pub(super) fn scene_phrase(spec: &crate::dynamics::SceneSpec) -> String {
+    use crate::error::show;
+    let area = match spec.contact {
+        crate::model::Contact::Gw => format!(", area {} m^2", show(spec.area)),
+        crate::model::Contact::Sphere => String::new(),
+    };
+    format!(
+        "mass {} kg{area}, start gap {} nm",
+        show(spec.mass),
+        show(spec.start_gap * 1e9)
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -109,5 +166,34 @@ mod tests {
         // the mean of 10^4 uniforms has a standard deviation of 0.0029
         assert!((mean - 0.5).abs() < 0.015, "{mean}");
         assert_eq!(xs[9_999], (0..10_000).map(|_| b.uniform()).last().unwrap());
+    }
+
+    /// The phrases read as the checks wrote them by hand, and a phrase's
+    /// count and ends are those of the speeds run.
+    #[test]
+    fn the_phrases_say_the_values_the_checks_run() {
+        let d = crate::dynamics::SceneSpec::default();
+        assert_eq!(
+            scene_phrase(&d),
+            "mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm"
+        );
+        assert_eq!(
+            table1_phrase(),
+            "the three Table 1 surfaces (smooth, intermediate, supersmooth)"
+        );
+        let s = Speeds {
+            lo: 0.03,
+            hi: 10.0,
+            quick: 8,
+            full: 40,
+        };
+        for size in [Size::Quick, Size::Full] {
+            let v = s.values(size).unwrap();
+            assert_eq!(
+                s.phrase(size),
+                format!("{} speeds 0.03 to 10 m/s (log)", v.len())
+            );
+            assert_eq!((v[0], *v.last().unwrap()), (0.03, 10.0));
+        }
     }
 }

@@ -3,13 +3,12 @@
 //! `dynamics::exact`) on seeded random scenes and at the thresholds, and, for
 //! the damper, which has no energy solution, Dop853 at rtol 1e-14.
 
-use super::check::{Check, Rng, Size, worst};
+use super::check::{Check, Rng, Size, Speeds, scene_phrase, table1_phrase, worst};
 use crate::dynamics::exact::solve as exact;
 use crate::dynamics::solver::DEFAULT_ACCURACY;
 use crate::dynamics::{Engine, Outcome, Scene, SceneSpec, SolverSettings, Terms, impact};
 use crate::error::Result;
 use crate::input::builtin_surfaces;
-use crate::studies::sweep::velocities;
 use crate::studies::threshold::threshold;
 use rayon::prelude::*;
 
@@ -112,8 +111,11 @@ pub fn thresholds(size: Size) -> Result<Check> {
         check: "sticking threshold v_c by the ODE",
         reference: "v_c by the exact energy solution",
         scenes: format!(
-            "GW ensemble, elastic law, adhesion: the three Table 1 surfaces (smooth, intermediate, supersmooth) at mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm, and {} random scenes drawn as in the random-scenes check (seed 1966); bisection over 1e-5 to 30 m/s to 1e-6 relative, by the ODE and by the exact solution",
-            size.pick(3, 30)
+            "GW ensemble, elastic law, adhesion: {} at {}, and {} random scenes drawn as in the random-scenes check (seed 1966); bisection over 1e-5 to 30 m/s to {} relative, by the ODE and by the exact solution",
+            table1_phrase(),
+            scene_phrase(&SceneSpec::default()),
+            size.pick(3, 30),
+            crate::error::show(THRESHOLD_REL_TOL)
         ),
         cases: errors.len(),
         worst_error: worst(errors),
@@ -122,11 +124,29 @@ pub fn thresholds(size: Size) -> Result<Check> {
     })
 }
 
+/// The speeds of the damping and preload checks.
+const WITH_TERMS: Speeds = Speeds {
+    lo: 0.03,
+    hi: 10.0,
+    quick: 8,
+    full: 40,
+};
+
+/// "GW ensemble, elastic law, adhesion, on the three Table 1 surfaces (...);
+/// mass ..., area ..., start gap ...": the default scene the checks run.
+fn default_scenes() -> String {
+    format!(
+        "GW ensemble, elastic law, adhesion, on {}; {}",
+        table1_phrase(),
+        scene_phrase(&SceneSpec::default())
+    )
+}
+
 /// |e - e_ref| on the three surfaces at 0.03-10 m/s for each of `terms`:
 /// against the exact solution, or, for a damped scene (which has none),
 /// against Dop853 at rtol 1e-14.
 fn errors_with_terms(size: Size, terms: &[Terms]) -> Result<Vec<f64>> {
-    let speeds = velocities(0.03, 10.0, size.pick(8, 40), true)?;
+    let speeds = WITH_TERMS.values(size)?;
     let mut errors = Vec::new();
     for s in builtin_surfaces() {
         for &terms in terms {
@@ -171,8 +191,9 @@ pub fn damping(size: Size) -> Result<Check> {
         check: "viscous damping (c = 0.1, 1 N s/m)",
         reference: "Dop853 at rtol 1e-14, atol 1e-16 (no energy solution exists)",
         scenes: format!(
-            "GW ensemble, elastic law, adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm; damping c = 0.1 and 1 N s/m; {} speeds 0.03 to 10 m/s (log); reference Dop853 at rtol 1e-14, atol 1e-16",
-            size.pick(8, 40)
+            "{}; damping c = 0.1 and 1 N s/m; {}; reference Dop853 at rtol 1e-14, atol 1e-16",
+            default_scenes(),
+            WITH_TERMS.phrase(size)
         ),
         cases: errors.len(),
         worst_error: worst(errors),
@@ -193,8 +214,9 @@ pub fn preload(size: Size) -> Result<Check> {
         check: "preload (0.01, 0.05 N)",
         reference: "the exact energy solution with the preload's potential",
         scenes: format!(
-            "GW ensemble, elastic law, adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, area 1e-8 m^2, start gap 6.5 nm; preload 0.01 and 0.05 N; {} speeds 0.03 to 10 m/s (log)",
-            size.pick(8, 40)
+            "{}; preload 0.01 and 0.05 N; {}",
+            default_scenes(),
+            WITH_TERMS.phrase(size)
         ),
         cases: errors.len(),
         worst_error: worst(errors),

@@ -2,7 +2,7 @@
 //! Contact Mechanics, section 11.4), Thornton's elastic-perfectly plastic COR
 //! (J. Appl. Mech. 64, 1997) and its high-speed limit e ~ v^-1/4.
 
-use super::check::{Check, Size, worst};
+use super::check::{Check, Size, Speeds, scene_phrase, table1_phrase, worst};
 use crate::dynamics::solver::DEFAULT_ACCURACY;
 use crate::dynamics::{Outcome, Scene, SceneSpec, impact};
 use crate::error::Result;
@@ -22,6 +22,14 @@ fn sphere(surface: &Surface, asperity: Asperity) -> Result<Scene> {
     Scene::new(surface, &spec)
 }
 
+/// The speeds of the Hertz check.
+const HERTZ: Speeds = Speeds {
+    lo: 1e-3,
+    hi: 10.0,
+    quick: 4,
+    full: 16,
+};
+
 /// Hertz: one sphere of radius R, force K sqrt(R) d^1.5, mass m, speed v:
 /// ```text
 /// d_max = (5 m v^2 / (4 K sqrt(R)))^(2/5)
@@ -31,7 +39,7 @@ fn sphere(surface: &Surface, asperity: Asperity) -> Result<Scene> {
 /// over the three surfaces; the error is the largest of |e - 1|, the
 /// relative errors of d_max and t_c.
 pub fn hertz(size: Size) -> Result<Check> {
-    let speeds = velocities(1e-3, 10.0, size.pick(4, 16), true)?;
+    let speeds = HERTZ.values(size)?;
     let beta = libm::tgamma(0.4) * libm::tgamma(0.5) / libm::tgamma(0.9);
     let mut errors = Vec::new();
     for s in builtin_surfaces() {
@@ -57,8 +65,10 @@ pub fn hertz(size: Size) -> Result<Check> {
         check: "Hertz sphere: e = 1, maximum compression, contact time",
         reference: "Hertz's closed form (Johnson, Contact Mechanics, 11.4)",
         scenes: format!(
-            "sphere, elastic law, no adhesion, on the three Table 1 surfaces (smooth, intermediate, supersmooth); mass 1.6e-6 kg, start gap 6.5 nm; {} speeds 1e-3 to 10 m/s (log)",
-            size.pick(4, 16)
+            "sphere, elastic law, no adhesion, on {}; {}; {}",
+            table1_phrase(),
+            scene_phrase(sphere(&builtin_surfaces()[0], Asperity::Elastic)?.spec()),
+            HERTZ.phrase(size)
         ),
         cases: errors.len(),
         worst_error: worst(errors),
