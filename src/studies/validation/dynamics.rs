@@ -43,35 +43,66 @@ fn exact_reference(scene: &Scene, v: f64) -> Result<(Outcome, u32, f64)> {
 /// m^2, start gap 4..20 nm (log-uniform), and a speed: every other one just
 /// above the exact v_c (v_c (1 + 1e-6..1)), where e is most sensitive, the
 /// others log-uniform in 1e-3..30 m/s.
-fn random_scene(rng: &mut Rng, near_v_c: bool) -> Result<(Scene, f64)> {
-    let surfaces = builtin_surfaces();
-    let s = &surfaces[(rng.uniform() * surfaces.len() as f64) as usize];
+///
+/// Drawn first and built later ([`Draw::scene`]), so that a check draws
+/// every scene in the seed's order and builds each only where it is used
+/// (a scene's tables take some 0.5 MB: 1000 built at once took 500 MB).
+struct Draw {
+    surface: usize,
+    spec: SceneSpec,
+    /// v_c's factor less 1 when near v_c, else the speed [m/s]
+    speed: f64,
+    near_v_c: bool,
+}
+
+fn random_draw(rng: &mut Rng, near_v_c: bool) -> Draw {
+    let surface = (rng.uniform() * builtin_surfaces().len() as f64) as usize;
     let spec = SceneSpec {
         mass: rng.log_uniform(1e-7, 1e-5),
         area: rng.log_uniform(3e-9, 3e-8),
         start_gap: rng.log_uniform(4e-9, 2e-8),
         ..SceneSpec::default()
     };
-    let scene = Scene::new(s, &spec)?;
-    let v = if near_v_c {
-        let v_c = threshold(&scene, 1e-5, 30.0, 1e-9, Engine::Exact)?.v_crit;
-        v_c * (1.0 + rng.log_uniform(1e-6, 1.0))
+    let speed = if near_v_c {
+        rng.log_uniform(1e-6, 1.0)
     } else {
         rng.log_uniform(1e-3, 30.0)
     };
-    Ok((scene, v))
+    Draw {
+        surface,
+        spec,
+        speed,
+        near_v_c,
+    }
+}
+
+impl Draw {
+    /// The scene and its speed.
+    fn scene(&self) -> Result<(Scene, f64)> {
+        let scene = Scene::new(&builtin_surfaces()[self.surface], &self.spec)?;
+        let v = if self.near_v_c {
+            let v_c = threshold(&scene, 1e-5, 30.0, 1e-9, Engine::Exact)?.v_crit;
+            v_c * (1.0 + self.speed)
+        } else {
+            self.speed
+        };
+        Ok((scene, v))
+    }
 }
 
 /// ODE against the exact solution on seeded random scenes.
 pub fn random_scenes(size: Size) -> Result<Check> {
     let mut rng = Rng(2026);
-    let scenes = (0..size.pick(100, 1000))
-        .map(|i| random_scene(&mut rng, i % 2 == 0))
-        .collect::<Result<Vec<_>>>()?;
-    let errors: Vec<f64> = scenes
-        .par_iter()
-        .map(|(scene, v)| error_against(scene, *v, exact_reference(scene, *v)))
+    let draws: Vec<Draw> = (0..size.pick(100, 1000))
+        .map(|i| random_draw(&mut rng, i % 2 == 0))
         .collect();
+    let errors: Vec<f64> = draws
+        .par_iter()
+        .map(|d| {
+            let (scene, v) = d.scene()?;
+            Ok(error_against(&scene, v, exact_reference(&scene, v)))
+        })
+        .collect::<Result<_>>()?;
     Ok(Check {
         check: "ODE against the exact solution, random scenes (half just above v_c)",
         reference: "the exact energy solution (no time stepping)",
@@ -95,7 +126,7 @@ pub fn thresholds(size: Size) -> Result<Check> {
         .map(|s| Scene::new(s, &SceneSpec::default()))
         .collect::<Result<_>>()?;
     for _ in 0..size.pick(3, 30) {
-        scenes.push(random_scene(&mut rng, false)?.0);
+        scenes.push(random_draw(&mut rng, false).scene()?.0);
     }
     let errors: Vec<f64> = scenes
         .par_iter()
