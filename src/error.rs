@@ -64,6 +64,8 @@ pub enum Param {
     Columns,
     /// panels of a figure
     Panels,
+    /// printed width of a figure (`--figure-width`) [mm]
+    FigureWidth,
     /// the name of the surface to use
     SurfaceName,
     /// target accuracy |e - e_exact| of an impact
@@ -133,6 +135,7 @@ impl Param {
             Param::Repeats => "repeats",
             Param::Columns => "columns",
             Param::Panels => "panels",
+            Param::FigureWidth => "figure width",
             Param::SurfaceName => "surface",
             Param::Accuracy => "accuracy",
             Param::Surface(column, _) => column,

@@ -6,6 +6,7 @@
 
 use gwimpact::dynamics::TracePoint;
 use gwimpact::output::impact_figure::{MAX_DRAWN, impact_figure};
+use gwimpact::output::plot::Layout;
 use gwimpact::{
     Contact, Impact, Method, Scene, SceneSpec, SolverSettings, builtin_surfaces, impact,
 };
@@ -23,7 +24,7 @@ fn figure(spec: &SceneSpec, v: f64) -> (Impact, Vec<TracePoint>, String) {
     let scene = Scene::new(smooth, spec).unwrap();
     let mut trace = Vec::new();
     let r = impact(&scene, v, Some(&mut trace)).unwrap();
-    let svg = impact_figure(&scene, &r, &trace).unwrap();
+    let svg = impact_figure(&scene, &r, &trace, &Layout::screen()).unwrap();
     (r, trace, svg)
 }
 
@@ -164,7 +165,7 @@ fn an_empty_trace_draws_the_law_alone() {
     let smooth = &builtin_surfaces()[0];
     let scene = Scene::new(smooth, &SceneSpec::default()).unwrap();
     let r = impact(&scene, 0.05, None).unwrap();
-    let svg = impact_figure(&scene, &r, &[]).unwrap();
+    let svg = impact_figure(&scene, &r, &[], &Layout::screen()).unwrap();
     assert_well_formed(&svg);
     assert_contains(&svg, &PANELS);
     assert_contains(&svg, &["law: f_load, f_unload = f_load - P"]);

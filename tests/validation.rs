@@ -25,7 +25,7 @@ fn docs_validation_md_is_the_full_catalogue_as_it_runs_now() {
     // what `gwimpact validate` (the default --out-dir) writes
     let command = validate_command(false, std::path::Path::new("validation"));
     let md = validation_markdown(&checks, &command);
-    let svg = validation_figure(&checks).unwrap();
+    let svg = validation_figure(&checks, &gwimpact::output::plot::Layout::screen()).unwrap();
     if std::env::var("GWIMPACT_DOCS").is_ok_and(|v| v == "update") {
         std::fs::write(docs.join("validation.md"), &md).unwrap();
         std::fs::write(docs.join("validation.svg"), &svg).unwrap();

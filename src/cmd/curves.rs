@@ -1,6 +1,8 @@
 //! `gwimpact curves`: the paper's quasi-static energies and COR against h (Figs. 3-6).
 
-use super::flags::{AsperityArg, Format, SurfaceSource, check_figure, check_outputs, parse_list};
+use super::flags::{
+    AsperityArg, FigureWidth, Format, SurfaceSource, check_figure, check_outputs, parse_list,
+};
 use clap::Args;
 use gwimpact::error::{Param, Result};
 use gwimpact::model::Asperity;
@@ -40,6 +42,8 @@ pub struct CurvesArgs {
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureWidth,
     /// add the plastic work W_p* of this asperity law (kogut-etsion; GW ensemble)
     #[arg(long, value_enum, default_value_t = AsperityArg::Elastic)]
     asperity: AsperityArg,
@@ -62,6 +66,7 @@ pub fn run(a: CurvesArgs) -> Result<()> {
     }
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_figure(a.plot.as_deref())?;
+    let layout = a.figure.layout()?;
     let asperity = a.asperity.law();
     let surfaces = a.source.load()?;
     let chosen = select(&surfaces, &a.surface)?;
@@ -82,7 +87,7 @@ pub fn run(a: CurvesArgs) -> Result<()> {
     let figure = a
         .plot
         .as_ref()
-        .map(|_| curves_figure(&curves))
+        .map(|_| curves_figure(&curves, &layout))
         .transpose()?;
     let text = match (a.format, &a.out) {
         (Format::Csv, _) | (_, Some(_)) => csv_bytes(&curves_rows(&curves))?,

@@ -1,7 +1,8 @@
 //! `gwimpact fit`: the model's parameters fitted to measured e against speed.
 
 use super::flags::{
-    BracketArgs, EngineFlag, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
+    BracketArgs, EngineFlag, FigureWidth, SceneArgs, SurfaceSource, check_figure, check_outputs,
+    one_surface,
 };
 use super::progress::Progress;
 use clap::Args;
@@ -57,6 +58,8 @@ pub struct FitArgs {
     /// marked, the residuals, and for one parameter the profile of chi^2
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureWidth,
 }
 
 /// The fit's inputs from the flags, checked as a whole before any work.
@@ -88,6 +91,7 @@ pub fn run(a: FitArgs) -> Result<()> {
     let spec = spec(&a)?;
     check_outputs(&[a.out.as_deref(), a.residuals.as_deref(), a.plot.as_deref()])?;
     check_figure(a.plot.as_deref())?;
+    let layout = a.figure.layout()?;
     let started = Instant::now();
     let progress = Progress::new();
     let r = fit(&spec, &progress)?;
@@ -101,7 +105,7 @@ pub fn run(a: FitArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         let curve = curves(&spec, &r, &progress)?;
         let profile = profile(&spec, &r, &progress)?;
-        write_figure(p, &fit_figure(&spec, &r, &curve, &profile)?)?;
+        write_figure(p, &fit_figure(&spec, &r, &curve, &profile, &layout)?)?;
     }
     emit(None, fit_text(&spec, &r).as_bytes())?;
     for w in &r.warnings {

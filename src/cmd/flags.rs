@@ -6,6 +6,8 @@ use gwimpact::error::{Error, Param, Result};
 use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
 use gwimpact::output::FigureFormat;
+use gwimpact::output::job::FigureFiles;
+use gwimpact::output::plot::Layout;
 use gwimpact::{Contact, SceneOptions, SceneSpec, Surface, load_surfaces};
 use std::path::{Path, PathBuf};
 
@@ -275,6 +277,64 @@ pub fn check_outputs(paths: &[Option<&Path>]) -> Result<()> {
 /// or PDF without a font to set its text in), before any work.
 pub fn check_figure(path: Option<&Path>) -> Result<()> {
     path.map_or(Ok(()), |p| FigureFormat::check(p).map(|_| ()))
+}
+
+/// `--figure-width`, on every command that draws a figure.
+#[derive(Args, Clone)]
+pub struct FigureWidth {
+    /// printed width of the figure: single (89 mm, one journal column),
+    /// double (183 mm, a page's width) or a width in mm (40 to 420), its text
+    /// at 8 pt [default: the screen size, 560 x 420 px panels]
+    #[arg(long = "figure-width", value_name = "single|double|MM")]
+    width: Option<String>,
+}
+
+impl FigureWidth {
+    /// The figure's layout (checked before any work).
+    pub fn layout(&self) -> Result<Layout> {
+        self.width
+            .as_deref()
+            .map_or(Ok(Layout::screen()), Layout::parse)
+    }
+}
+
+/// A job's figure format (`run`, `validate`).
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FigureFormatArg {
+    /// SVG as drawn
+    Svg,
+    /// PNG at 300 dpi of the figure's size
+    Png,
+    /// vector PDF, the text embedded
+    Pdf,
+}
+
+/// `--figure-format` and `--figure-width` of a job that writes several figures.
+#[derive(Args, Clone)]
+pub struct JobFigures {
+    /// the format of the figures' files (their names end in .svg, .png or .pdf)
+    #[arg(long, value_enum, default_value_t = FigureFormatArg::Svg)]
+    figure_format: FigureFormatArg,
+    #[command(flatten)]
+    width: FigureWidth,
+}
+
+impl JobFigures {
+    /// The format and size of the figures, checked before any work (a PNG or
+    /// PDF needs a sans-serif font); `example` names a figure of the job in
+    /// the error.
+    pub fn files(&self, example: &Path) -> Result<FigureFiles> {
+        let format = match self.figure_format {
+            FigureFormatArg::Svg => FigureFormat::Svg,
+            FigureFormatArg::Png => FigureFormat::Png,
+            FigureFormatArg::Pdf => FigureFormat::Pdf,
+        };
+        FigureFormat::check(&example.with_extension(format.extension()))?;
+        Ok(FigureFiles {
+            format,
+            layout: self.width.layout()?,
+        })
+    }
 }
 
 /// Speeds above this [m/s] draw a warning: head-disk contacts happen at mm/s

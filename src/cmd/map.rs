@@ -8,8 +8,8 @@
 //! before the file is touched.
 
 use super::flags::{
-    BracketArgs, EngineFlag, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
-    warn_if_fast,
+    BracketArgs, EngineFlag, FigureWidth, SceneArgs, SurfaceSource, check_figure, check_outputs,
+    one_surface, warn_if_fast,
 };
 use super::progress::Progress;
 use clap::{Args, ValueEnum};
@@ -82,6 +82,8 @@ pub struct MapArgs {
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureWidth,
 }
 
 #[derive(Args)]
@@ -96,6 +98,8 @@ pub struct MergeArgs {
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureWidth,
 }
 
 /// The map's inputs from the flags, checked as a whole.
@@ -231,6 +235,7 @@ pub fn run(a: MapArgs) -> Result<()> {
         .unwrap_or(Shard::ALL);
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_figure(a.plot.as_deref())?;
+    let layout = a.figure.layout()?;
     if let Some(v) = a.velocity {
         warn_if_fast("velocity", v);
     }
@@ -278,7 +283,7 @@ pub fn run(a: MapArgs) -> Result<()> {
         write_atomic(p, &file.sorted_bytes())?;
     }
     if let Some(p) = &a.plot {
-        write_figure(p, &map_figure(&s.grid)?)?;
+        write_figure(p, &map_figure(&s.grid, &layout)?)?;
     }
     eprintln!(
         "map: {written} points to {target} in {seconds:.2} s ({:.1} points/s)",
@@ -337,6 +342,7 @@ fn failures(what: &str, failed: usize, points: usize, shard: Shard) -> Result<()
 pub fn run_merge(a: MergeArgs) -> Result<()> {
     check_outputs(&[Some(a.out.as_path()), a.plot.as_deref()])?;
     check_figure(a.plot.as_deref())?;
+    let layout = a.figure.layout()?;
     let files = a
         .files
         .iter()
@@ -348,7 +354,7 @@ pub fn run_merge(a: MergeArgs) -> Result<()> {
     }
     write_atomic(&a.out, &merged.bytes())?;
     if let Some(p) = &a.plot {
-        write_figure(p, &map_figure(&merged.values())?)?;
+        write_figure(p, &map_figure(&merged.values(), &layout)?)?;
     }
     eprintln!(
         "merge: {} points from {} files to {}",

@@ -4,7 +4,7 @@
 //! written; a scene whose computation fails is reported and the others are
 //! still written (exit 1).
 
-use super::flags::make_out_dir;
+use super::flags::{JobFigures, make_out_dir};
 use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::{Error, Result};
@@ -41,6 +41,8 @@ pub struct RunArgs {
     /// leave out the comparison of elastic and elastic-plastic asperities
     #[arg(long)]
     no_plastic: bool,
+    #[command(flatten)]
+    figures: JobFigures,
 }
 
 pub fn run(a: RunArgs) -> Result<()> {
@@ -52,6 +54,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         Some(p) => (p.display().to_string(), read_text(p)?),
     };
     check_rel_tol(a.rel_tol)?;
+    let figures = a.figures.files(&a.out_dir.join("cor_vs_velocity.svg"))?;
     let job = Job {
         scenes: parse_scenes(&label, &text)?,
         surfaces: load_surfaces(a.surfaces.as_deref())?,
@@ -72,7 +75,12 @@ pub fn run(a: RunArgs) -> Result<()> {
     for f in &report.failed {
         eprintln!("scene '{}' (line {}) failed: {}", f.name, f.line, f.message);
     }
-    write_job(&report, &a.out_dir, started.elapsed().as_secs_f64())?;
+    write_job(
+        &report,
+        &a.out_dir,
+        started.elapsed().as_secs_f64(),
+        &figures,
+    )?;
     let (done, failed) = (report.scenes.len(), report.failed.len());
     eprintln!(
         "wrote {} ({done} scenes, {failed} failed) in {:.2} s; start with {}",

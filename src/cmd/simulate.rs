@@ -1,7 +1,8 @@
 //! `gwimpact simulate`: one impact, reported as a table or one CSV row.
 
 use super::flags::{
-    Format, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface, warn_if_fast,
+    FigureWidth, Format, SceneArgs, SurfaceSource, check_figure, check_outputs, one_surface,
+    warn_if_fast,
 };
 use clap::Args;
 use gwimpact::error::Param;
@@ -40,6 +41,8 @@ pub struct SimulateArgs {
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureWidth,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
 }
@@ -49,6 +52,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     warn_if_fast("velocity", a.velocity);
     check_outputs(&[a.trace.as_deref(), a.plot.as_deref()])?;
     check_figure(a.plot.as_deref())?;
+    let layout = a.figure.layout()?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "simulate")?;
     let scene = Scene::new(surface, &a.scene.spec()?)?;
@@ -66,7 +70,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         write_atomic(path, &csv_bytes(&trace_rows(&scene, a.velocity, points))?)?;
     }
     if let (Some(path), Some(points)) = (&a.plot, &trace) {
-        write_figure(path, &impact_figure(&scene, &r, points)?)?;
+        write_figure(path, &impact_figure(&scene, &r, points, &layout)?)?;
     }
     let x = if a.exact {
         Some(exact(&scene, a.velocity)?)

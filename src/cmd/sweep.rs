@@ -1,13 +1,13 @@
 //! `gwimpact sweep`: COR against impact speed for one surface or all.
 
 use super::flags::{
-    EngineFlag, SceneArgs, SurfaceSource, check_figure, check_outputs, warn_if_fast,
+    EngineFlag, FigureWidth, SceneArgs, SurfaceSource, check_figure, check_outputs, warn_if_fast,
 };
 use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::Result;
 use gwimpact::model::surface::select;
-use gwimpact::output::figures::sweep_figure;
+use gwimpact::output::figures::{SweepLayout, sweep_figure};
 use gwimpact::output::files::CsvSink;
 use gwimpact::output::rows::{ImpactRow, SceneColumns, SolverColumns};
 use gwimpact::output::write_figure;
@@ -48,6 +48,12 @@ pub struct SweepArgs {
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    /// draw every surface in one panel (told apart by line pattern and mark,
+    /// also in greyscale) instead of a row of panels per surface
+    #[arg(long, requires = "plot")]
+    overlay: bool,
+    #[command(flatten)]
+    figure: FigureWidth,
 }
 
 pub fn run(a: SweepArgs) -> Result<()> {
@@ -55,6 +61,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     warn_if_fast("v-max", a.v_max);
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_figure(a.plot.as_deref())?;
+    let layout = a.figure.layout()?;
     let surfaces = a.source.load()?;
     let spec = a.scene.spec()?;
     // Every scene is validated (and its law built) before any impact.
@@ -106,7 +113,12 @@ pub fn run(a: SweepArgs) -> Result<()> {
     }
     progress.end();
     if let Some(path) = &a.plot {
-        write_figure(path, &sweep_figure(&figure, a.log)?)?;
+        let arrangement = if a.overlay {
+            SweepLayout::Overlay
+        } else {
+            SweepLayout::Rows
+        };
+        write_figure(path, &sweep_figure(&figure, a.log, arrangement, &layout)?)?;
     }
     let target = sink.target();
     let rows = sink.finish()?;

@@ -2,7 +2,7 @@
 //! (`studies::validation`), prints its table and writes validation.csv,
 //! validation.md and validation.svg; exit 1 if any check fails.
 
-use super::flags::make_out_dir;
+use super::flags::{JobFigures, make_out_dir};
 use clap::Args;
 use gwimpact::error::{Error, Result};
 use gwimpact::output::validation::{
@@ -17,12 +17,16 @@ pub struct ValidateArgs {
     /// fewer cases of every check (under a minute on 2 cores), as CI runs it
     #[arg(long)]
     quick: bool,
-    /// the folder for validation.csv, validation.md and validation.svg
+    /// the folder for validation.csv, validation.md and validation.svg (or
+    /// .png, .pdf: --figure-format)
     #[arg(long, default_value = "validation", value_name = "DIR")]
     out_dir: PathBuf,
+    #[command(flatten)]
+    figures: JobFigures,
 }
 
 pub fn run(a: ValidateArgs) -> Result<()> {
+    let figures = a.figures.files(&a.out_dir.join("validation.svg"))?;
     make_out_dir(&a.out_dir)?;
     let started = std::time::Instant::now();
     let size = if a.quick { Size::Quick } else { Size::Full };
@@ -34,16 +38,17 @@ pub fn run(a: ValidateArgs) -> Result<()> {
     )?;
     write_atomic(
         &a.out_dir.join("validation.md"),
-        validation_markdown(&checks, &command).as_bytes(),
+        figures
+            .rename_in(&validation_markdown(&checks, &command))
+            .as_bytes(),
     )?;
-    write_atomic(
-        &a.out_dir.join("validation.svg"),
-        validation_figure(&checks)?.as_bytes(),
-    )?;
+    let figure = validation_figure(&checks, &figures.layout)?;
+    figures.write(&a.out_dir, "validation", &figure)?;
     emit(None, validation_table(&checks).as_bytes())?;
     eprintln!(
-        "wrote {}/validation.csv, .md and .svg in {:.1} s",
+        "wrote {}/validation.csv, .md and .{} in {:.1} s",
         a.out_dir.display(),
+        figures.extension(),
         started.elapsed().as_secs_f64()
     );
     let failed: Vec<&str> = checks

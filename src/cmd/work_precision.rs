@@ -1,7 +1,7 @@
 //! `gwimpact work-precision`: error against run time for every integrator.
 
 use super::flags::{
-    PhysicsArgs, SurfaceSource, check_figure, check_outputs, one_surface, warn_if_fast,
+    FigureWidth, PhysicsArgs, SurfaceSource, check_figure, check_outputs, one_surface, warn_if_fast,
 };
 use clap::Args;
 use gwimpact::Scene;
@@ -39,6 +39,8 @@ pub struct WorkPrecisionArgs {
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureWidth,
     /// instead: check the --accuracy calibration (rtol = accuracy / 1000) at
     /// accuracies 1e-6 ... 1e-11 (below 1e-10 not promised) over 200 speeds from 0.3 v_c to 1000 m/s (a cluster
     /// just above v_c) against the exact solution
@@ -54,6 +56,7 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     check_repeats(i64::try_from(a.repeats).unwrap_or(i64::MAX))?;
     check_outputs(&[a.out.as_deref(), a.plot.as_deref()])?;
     check_figure(a.plot.as_deref())?;
+    let layout = a.figure.layout()?;
     let surfaces = a.source.load()?;
     let surface = one_surface(&surfaces, &a.surface, "work-precision")?;
     let scene = Scene::new(surface, &a.physics.options().spec()?)?;
@@ -83,7 +86,7 @@ pub fn run(a: WorkPrecisionArgs) -> Result<()> {
     }
     if let Some(path) = &a.plot {
         let title = format!("{} at {velocity} m/s", surface.name);
-        write_figure(path, &work_precision_figure(&points, &title)?)?;
+        write_figure(path, &work_precision_figure(&points, &title, &layout)?)?;
     }
     let sc = SceneColumns::new("", &scene);
     let rows: Vec<_> = points.iter().map(|p| (p, &sc)).collect();

@@ -51,6 +51,15 @@ pub const SANS_SERIF: [&str; 6] = [
 ];
 
 impl FigureFormat {
+    /// The extension of a file in this format.
+    pub fn extension(self) -> &'static str {
+        match self {
+            FigureFormat::Svg => "svg",
+            FigureFormat::Png => "png",
+            FigureFormat::Pdf => "pdf",
+        }
+    }
+
     /// The format `path`'s extension names (case ignored); anything but .svg,
     /// .png or .pdf is refused.
     pub fn of(path: &Path) -> Result<FigureFormat> {
@@ -147,31 +156,30 @@ fn pdf_bytes(tree: &usvg::Tree) -> Result<Vec<u8>> {
     })
 }
 
+/// Pixel rows of a PNG drawn at once. The figure is rendered strip by strip
+/// into one pixmap this high and each strip streamed to the encoder, so that
+/// the image takes width x 256 x 4 bytes (a 3500 px wide figure: 3.6 MB)
+/// however high it is, instead of twice its full size (pixmap and straight
+/// copy: a 3500 x 7875 px figure took 220 MB).
+const STRIP_ROWS: u32 = 256;
+
 /// The tree rendered at [`PNG_DPI`], as an 8-bit RGBA PNG whose pHYs chunk
-/// states that resolution.
+/// states that resolution, drawn in strips of [`STRIP_ROWS`].
+///
+/// Each strip is the whole tree drawn shifted up by the strip's first row
+/// and clipped to the strip: a whole number of pixels, so every pixel gets
+/// the coverage it gets in one full-size drawing.
 fn png_bytes(tree: &usvg::Tree) -> Result<Vec<u8>> {
     let scale = PNG_DPI / CSS_PX_PER_INCH;
     let size = tree.size().to_int_size().scale_by(scale);
     let failed = |what: String| Error::Render { message: what };
     let size = size.ok_or_else(|| failed("the figure has no size".into()))?;
-    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
-        .ok_or_else(|| failed(format!("no {} x {} image", size.width(), size.height())))?;
-    resvg::render(
-        tree,
-        tiny_skia::Transform::from_scale(scale, scale),
-        &mut pixmap.as_mut(),
-    );
-    // tiny-skia keeps premultiplied alpha; PNG stores it straight
-    let rgba: Vec<u8> = pixmap
-        .pixels()
-        .iter()
-        .flat_map(|p| {
-            let c = p.demultiply();
-            [c.red(), c.green(), c.blue(), c.alpha()]
-        })
-        .collect();
+    let (width, height) = (size.width(), size.height());
+    let strip = STRIP_ROWS.min(height);
+    let mut pixmap = tiny_skia::Pixmap::new(width, strip)
+        .ok_or_else(|| failed(format!("no {width} x {strip} image")))?;
     let mut bytes = Vec::new();
-    let mut encoder = png::Encoder::new(&mut bytes, size.width(), size.height());
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
     encoder.set_color(png::ColorType::Rgba);
     encoder.set_depth(png::BitDepth::Eight);
     let per_metre = (f64::from(PNG_DPI) / 0.0254).round() as u32;
@@ -180,10 +188,31 @@ fn png_bytes(tree: &usvg::Tree) -> Result<Vec<u8>> {
         yppu: per_metre,
         unit: png::Unit::Meter,
     }));
-    let encoded = encoder
-        .write_header()
-        .and_then(|mut w| w.write_image_data(&rgba));
-    encoded.map_err(|e| failed(format!("PNG encoding failed: {e}")))?;
+    let encoding = |e: png::EncodingError| failed(format!("PNG encoding failed: {e}"));
+    let mut writer = encoder.write_header().map_err(encoding)?;
+    let mut stream = writer.stream_writer().map_err(encoding)?;
+    let mut rgba = Vec::with_capacity(4 * width as usize * strip as usize);
+    for top in (0..height).step_by(strip as usize) {
+        let rows = strip.min(height - top);
+        pixmap.fill(tiny_skia::Color::TRANSPARENT);
+        let shift =
+            tiny_skia::Transform::from_scale(scale, scale).post_translate(0.0, -(top as f32));
+        resvg::render(tree, shift, &mut pixmap.as_mut());
+        // tiny-skia keeps premultiplied alpha; PNG stores it straight
+        rgba.clear();
+        rgba.extend(
+            pixmap.pixels()[..(rows * width) as usize]
+                .iter()
+                .flat_map(|p| {
+                    let c = p.demultiply();
+                    [c.red(), c.green(), c.blue(), c.alpha()]
+                }),
+        );
+        std::io::Write::write_all(&mut stream, &rgba)
+            .map_err(|e| failed(format!("PNG encoding failed: {e}")))?;
+    }
+    stream.finish().map_err(encoding)?;
+    writer.finish().map_err(encoding)?;
     Ok(bytes)
 }
 

@@ -11,7 +11,7 @@
 //! everywhere adhesion matters, because the paper adds the adhesion energy to
 //! the stored work instead of subtracting it (docs/MODEL.md sections 5 and 10).
 
-use super::plot::{Panel, Series, Style, render_svg};
+use super::plot::{Layout, Panel, Series, Style, render_svg};
 use crate::dynamics::Method;
 use crate::error::Result;
 use crate::model::Works;
@@ -54,14 +54,15 @@ fn title(s: &SweepSeries, what: &str) -> String {
     }
 }
 
-/// The velocity-ratio CORs of one sweep against speed: e_energy, sqrt(e_paper)
-/// (GW only) and e, drawn last so that it lies on top.
+/// The velocity-ratio CORs of one sweep against speed: e, sqrt(e_paper) (GW
+/// only) and e_energy, dashed and drawn last, so that where it equals e (on
+/// every rebound) both stay visible, in the plot and in the legend.
 fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
-    let mut series = vec![series(
-        "e_energy = sqrt(W_r/W_d)".into(),
+    let mut series = vec![series_of(
+        "e = v_out/v_in (dynamics)",
         &s.velocity,
-        &s.e_energy,
-        Style::Dashed,
+        &s.e,
+        Style::Line,
     )];
     if s.e_paper.iter().any(Option::is_some) {
         series.push(series_of(
@@ -72,10 +73,10 @@ fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
         ));
     }
     series.push(series_of(
-        "e = v_out/v_in (dynamics)",
+        "e_energy = sqrt(W_r/W_d)",
         &s.velocity,
-        &s.e,
-        Style::Line,
+        &s.e_energy,
+        Style::Dashed,
     ));
     Panel {
         title: title(s, "COR against speed"),
@@ -123,10 +124,84 @@ fn series_of(label: &str, x: &[f64], y: &[f64], style: Style) -> Series {
     series(label.to_string(), x, y, style)
 }
 
-/// Per sweep: the velocity-ratio CORs against speed (e on top, the converged
-/// v_c marked and labelled as in the threshold CSVs) and, for the GW
-/// ensemble, the energy ratios e_paper and e^2 in a panel of their own.
-pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
+/// How the sweeps of a sweep figure are laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepLayout {
+    /// a row per sweep: its CORs, and its energy ratios beside them
+    Rows,
+    /// every sweep in one panel of e, one of sqrt(e_paper)
+    Overlay,
+}
+
+/// The sweep figure in `arrangement`: [`sweep_rows`] or [`sweep_overlay`].
+pub fn sweep_figure(
+    all: &[SweepSeries],
+    log: bool,
+    arrangement: SweepLayout,
+    layout: &Layout,
+) -> Result<String> {
+    match arrangement {
+        SweepLayout::Rows => sweep_rows(all, log, layout),
+        SweepLayout::Overlay => sweep_overlay(all, log, layout),
+    }
+}
+
+/// Every sweep in one panel: e against speed, one keyed style per sweep
+/// (line pattern and mark, apart in greyscale; v_c in the legend, 5
+/// significant digits in mm/s); beside it the quasi-static sqrt(e_paper) of
+/// each GW sweep in the same styles. e_energy, equal to e on every rebound,
+/// is left to the rows layout.
+pub fn sweep_overlay(all: &[SweepSeries], log: bool, layout: &Layout) -> Result<String> {
+    let all: Vec<SweepSeries> = all.iter().map(|s| s.decimated(DRAWN_BUCKETS)).collect();
+    let keyed = |k: usize, label: String, x: &[f64], y: &[f64]| Series {
+        colour: Some(k),
+        ..series(label, x, y, Style::Keyed(k))
+    };
+    let named = |s: &SweepSeries| {
+        let name = match s.about.as_str() {
+            "" => s.name.clone(),
+            about => format!("{} ({about})", s.name),
+        };
+        match s.v_crit {
+            Some(v) => format!("{name}: {}", v_crit_label(v).trim_start_matches("v_c = ")),
+            None => name,
+        }
+    };
+    let e = all
+        .iter()
+        .enumerate()
+        .map(|(k, s)| keyed(k, named(s), &s.velocity, &s.e))
+        .collect();
+    let paper: Vec<Series> = all
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.e_paper.iter().any(Option::is_some))
+        .map(|(k, s)| keyed(k, s.name.clone(), &s.velocity, &s.sqrt_paper()))
+        .collect();
+    let speed = "impact speed v_in [m/s]";
+    let mut panels = vec![panel(
+        "COR e = v_out/v_in against speed (legend: v_c)",
+        speed,
+        "e [-]",
+        e,
+        log,
+    )];
+    if !paper.is_empty() {
+        panels.push(panel(
+            "quasi-static sqrt(e_paper) at the same first approach",
+            speed,
+            "sqrt(W_r*/W_d*) [-]",
+            paper,
+            log,
+        ));
+    }
+    render_svg(&panels, 2, layout)
+}
+
+/// Per sweep: the velocity-ratio CORs against speed (the converged v_c
+/// marked and labelled as in the threshold CSVs) and, for the GW ensemble,
+/// the energy ratios e_paper and e^2 in a panel of their own.
+pub fn sweep_rows(all: &[SweepSeries], log: bool, layout: &Layout) -> Result<String> {
     let mut panels = Vec::new();
     for s in all {
         let s = s.decimated(DRAWN_BUCKETS);
@@ -140,7 +215,7 @@ pub fn sweep_figure(all: &[SweepSeries], log: bool) -> Result<String> {
     } else {
         panels.len().min(2)
     };
-    render_svg(&panels, columns)
+    render_svg(&panels, columns, layout)
 }
 
 /// One series per sweep, in the sweep's colour.
@@ -167,7 +242,7 @@ fn per_sweep(
 /// at the same first approach against speed, e against sqrt(e_paper) with the
 /// line where they would agree, and e against the depth of the first
 /// approach. One colour per scene throughout; solid lines only.
-pub fn comparison_figure(all: &[SweepSeries], log: bool) -> Result<String> {
+pub fn comparison_figure(all: &[SweepSeries], log: bool, layout: &Layout) -> Result<String> {
     let all: Vec<SweepSeries> = all.iter().map(|s| s.decimated(DRAWN_BUCKETS)).collect();
     // short enough that the legend fits beside the curves: the scene's name
     // (which says what differs) and its v_c, 5 significant digits in mm/s
@@ -228,7 +303,7 @@ pub fn comparison_figure(all: &[SweepSeries], log: bool) -> Result<String> {
             true,
         ),
     ];
-    render_svg(&panels, 2)
+    render_svg(&panels, 2, layout)
 }
 
 fn panel(title: &str, x_label: &str, y_label: &str, series: Vec<Series>, log_x: bool) -> Panel {
@@ -245,7 +320,7 @@ fn panel(title: &str, x_label: &str, y_label: &str, series: Vec<Series>, log_x: 
 }
 
 /// The four panels of the paper's Figs. 3-6 (W_d*, W_l*, W_r*, e_paper against h).
-pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
+pub fn curves_figure(curves: &[(String, Vec<Works>)], layout: &Layout) -> Result<String> {
     type Pick = fn(&Works) -> f64;
     let panel = |title: &str, y_label: &str, pick: Pick| Panel {
         title: title.into(),
@@ -298,12 +373,12 @@ pub fn curves_figure(curves: &[(String, Vec<Works>)]) -> Result<String> {
             |w| w.wp.unwrap_or(f64::NAN),
         ));
     }
-    render_svg(&panels, 2)
+    render_svg(&panels, 2, layout)
 }
 
 /// The log-log work-precision diagram: error of e and of h_min against run
 /// time, one line per solver.
-pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
+pub fn work_precision_figure(points: &[Point], title: &str, layout: &Layout) -> Result<String> {
     let mut names: Vec<Method> = Vec::new();
     for p in points {
         if !names.contains(&p.solver) {
@@ -364,7 +439,7 @@ pub fn work_precision_figure(points: &[Point], title: &str) -> Result<String> {
             markers: vec![],
         },
     ];
-    render_svg(&panels, 2)
+    render_svg(&panels, 2, layout)
 }
 
 /// Colours of the stuck and captured points of a COR map: outside viridis
@@ -381,7 +456,7 @@ const CAPTURED: (u8, u8, u8) = (244, 165, 130);
 /// rebound, so no e to speak of: their rows say e = 0) are regions of their
 /// own colours, named in the key with their counts, and the sticking boundary
 /// (between rebound and no rebound) is drawn dashed.
-pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
+pub fn map_figure(map: &crate::studies::map::MapValues, layout: &Layout) -> Result<String> {
     use super::plot::{Boundary, HeatMap, Region, render_heatmap};
     use crate::dynamics::Outcome;
     use crate::error::show;
@@ -473,33 +548,39 @@ pub fn map_figure(map: &crate::studies::map::MapValues) -> Result<String> {
             });
         }
     }
-    render_heatmap(&HeatMap {
-        title,
-        x_label: label(&map.x),
-        y_label: label(&map.y),
-        z_label: z_label.into(),
-        xs: values(&map.x),
-        ys: values(&map.y),
-        log_x: map.x.log,
-        log_y: map.y.log,
-        z,
-        contours: true,
-        marker: (
-            map.base.0.map(|v| v * shown(&map.x).1),
-            map.base.1.map(|v| v * shown(&map.y).1),
-            format!("{} (base)", map.surface),
-        ),
-        note: notes.join("; "),
-        region_of,
-        regions,
-        boundary,
-    })
+    render_heatmap(
+        &HeatMap {
+            title,
+            x_label: label(&map.x),
+            y_label: label(&map.y),
+            z_label: z_label.into(),
+            xs: values(&map.x),
+            ys: values(&map.y),
+            log_x: map.x.log,
+            log_y: map.y.log,
+            z,
+            contours: true,
+            marker: (
+                map.base.0.map(|v| v * shown(&map.x).1),
+                map.base.1.map(|v| v * shown(&map.y).1),
+                format!("{} (base)", map.surface),
+            ),
+            note: notes.join("; "),
+            region_of,
+            regions,
+            boundary,
+        },
+        layout,
+    )
 }
 
 /// Elastic against elastic-plastic asperities (the main job's comparison):
 /// e against speed for every case, and the share of the impact energy that
 /// the first bounce puts into plastic work for the yielding cases.
-pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Result<String> {
+pub fn plastic_figure(
+    c: &crate::studies::plastic_comparison::Comparison,
+    layout: &Layout,
+) -> Result<String> {
     use crate::model::Asperity;
     // Where two cases coincide (below yield, or with and without adhesion
     // for the plastic work), one is dashed and drawn over the other, so that
@@ -554,7 +635,7 @@ pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Res
             markers: vec![],
         },
     ];
-    render_svg(&panels, 2)
+    render_svg(&panels, 2, layout)
 }
 
 /// Elastic against viscoelastic summits (the main job's comparison): e
@@ -564,6 +645,7 @@ pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Res
 /// loses to the viscous term.
 pub fn viscoelastic_figure(
     c: &crate::studies::viscoelastic_comparison::Comparison,
+    layout: &Layout,
 ) -> Result<String> {
     let series = |pick: &dyn Fn(&crate::dynamics::Impact) -> Option<f64>, viscous_only: bool| {
         c.cases
@@ -634,7 +716,7 @@ pub fn viscoelastic_figure(
             markers: vec![],
         },
     ];
-    render_svg(&panels, 2)
+    render_svg(&panels, 2, layout)
 }
 
 #[cfg(test)]

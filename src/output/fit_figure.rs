@@ -3,7 +3,7 @@
 //! single parameter the profile of chi^2 along it.
 
 use super::figures::v_crit_label;
-use super::plot::{Panel, Series, Style, render_svg};
+use super::plot::{Layout, Panel, Series, Style, render_svg};
 use crate::error::{Result, show};
 use crate::studies::fit::{FitResult, FitSpec};
 
@@ -37,25 +37,14 @@ fn data_panel(spec: &FitSpec, r: &FitResult, curve: &[(f64, f64, f64)]) -> Panel
             7,
         ),
         series(
-            "fitted e(v)",
+            &format!("fitted e(v), {}", spec.surface.name),
             curve.iter().map(|c| (c.0, c.1)).collect(),
             Style::Line,
             0,
         ),
     ];
-    // error bars: one unlabelled vertical segment per measurement
-    for m in r.residuals.iter() {
-        if let Some(s) = m.e_err {
-            all.push(series(
-                "",
-                vec![(m.velocity, m.e - s), (m.velocity, m.e + s)],
-                Style::Line,
-                3,
-            ));
-        }
-    }
     let label = if spec.data.weighted() {
-        "measured (+- e_err)"
+        "measured (± e_err)"
     } else {
         "measured"
     };
@@ -65,14 +54,33 @@ fn data_panel(spec: &FitSpec, r: &FitResult, curve: &[(f64, f64, f64)]) -> Panel
         Style::Points,
         3,
     ));
+    // error bars, drawn after the points so that a point does not hide its
+    // bar: one unlabelled vertical segment per measurement, in black
+    for m in r.residuals.iter() {
+        if let Some(s) = m.e_err {
+            all.push(series(
+                "",
+                vec![(m.velocity, m.e - s), (m.velocity, m.e + s)],
+                Style::Line,
+                BAR_COLOUR,
+            ));
+        }
+    }
     let names: Vec<String> = spec
         .params
         .iter()
         .zip(&r.estimate)
-        .map(|(p, v)| format!("{} = {}", p.param.name(), show(round(*v))))
+        .zip(&r.errors.std_error)
+        .map(|((p, v), se)| {
+            format!(
+                "{} = {}",
+                p.param.name(),
+                with_error(*v, *se, p.param.unit())
+            )
+        })
         .collect();
     Panel {
-        title: format!("{}: fit of {}", spec.surface.name, names.join(", ")),
+        title: format!("fitted {}", names.join(", ")),
         x_label: "impact speed v_in [m/s]".into(),
         y_label: "COR e = v_out/v_in [-]".into(),
         series: all,
@@ -83,6 +91,41 @@ fn data_panel(spec: &FitSpec, r: &FitResult, curve: &[(f64, f64, f64)]) -> Panel
             _ => Vec::new(),
         },
         notes: Vec::new(),
+    }
+}
+
+/// The palette index of the error bars (grey, over the points' red).
+const BAR_COLOUR: usize = 7;
+
+/// A fitted value with its standard error and unit in the concise form
+/// (value(error in its last digits), as CODATA writes constants), the error
+/// to 2 significant digits and the value to the same decimal: "0.1200(11)
+/// J/m^2" for 0.1200 ± 0.0011, "2.461(12)e-10 m" outside 1e-3..1e5; the value
+/// alone to 4 digits when the error is not finite (not identifiable). Short,
+/// so that two or three fitted values fit a panel's title in print.
+fn with_error(v: f64, se: f64, unit: &str) -> String {
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    if !(se.is_finite() && se > 0.0 && v.is_finite()) {
+        return format!("{}{unit}", show(round(v)));
+    }
+    let power = if v == 0.0 {
+        0
+    } else {
+        v.abs().log10().floor() as i32
+    };
+    let shift = if (-3..5).contains(&power) { 0 } else { power };
+    let (v, se) = (v / 10f64.powi(shift), se / 10f64.powi(shift));
+    let decimals = (1 - se.log10().floor() as i32).max(0);
+    let last = (se * 10f64.powi(decimals)).round();
+    let places = decimals as usize;
+    let body = format!("{v:.places$}({last})");
+    match shift {
+        0 => format!("{body}{unit}"),
+        _ => format!("{body}e{shift}{unit}"),
     }
 }
 
@@ -158,10 +201,25 @@ pub fn fit_figure(
     r: &FitResult,
     curve: &[(f64, f64, f64)],
     profile: &[(f64, f64)],
+    layout: &Layout,
 ) -> Result<String> {
     let mut panels = vec![data_panel(spec, r, curve), residual_panel(spec, r)];
     if !profile.is_empty() {
         panels.push(profile_panel(spec, r, profile));
     }
-    render_svg(&panels, 2)
+    render_svg(&panels, 2, layout)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::with_error;
+
+    #[test]
+    fn a_fitted_value_is_written_to_the_digits_of_its_error() {
+        assert_eq!(with_error(0.12003, 0.00112, "J/m^2"), "0.1200(11) J/m^2");
+        assert_eq!(with_error(2.4613e-10, 1.2e-12, "m"), "2.461(12)e-10 m");
+        assert_eq!(with_error(350.0, 12.0, "s"), "350(12) s");
+        assert_eq!(with_error(0.07019, 0.00045, "N/m"), "0.07019(45) N/m");
+        assert_eq!(with_error(0.5, f64::NAN, ""), "0.5");
+    }
 }

@@ -3,10 +3,13 @@
 //! `viscoelastic.csv` and the figures, `summary.md`.
 
 use super::csv::csv_bytes;
+use super::figure_file::{FigureFormat, figure_bytes};
 use super::figures::{
-    comparison_figure, curves_figure, map_figure, plastic_figure, sweep_figure, viscoelastic_figure,
+    SweepLayout, comparison_figure, curves_figure, map_figure, plastic_figure, sweep_figure,
+    viscoelastic_figure,
 };
 use super::files::write_atomic;
+use super::plot::Layout;
 use super::rows::{ImpactRow, curves_rows, job_threshold_row, map_file_bytes, with_scene};
 use super::summary::summary;
 use crate::dynamics::{Impact, Scene};
@@ -15,9 +18,54 @@ use crate::studies::SweepSeries;
 use crate::studies::main_job::JobReport;
 use std::path::Path;
 
-/// Writes every file of `report` into `dir` (which must exist); `seconds` is
-/// the job's wall time, quoted in the summary.
-pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
+/// The figures of a job (the main job, `validate`): the format and size they
+/// are written in, the same for all.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FigureFiles {
+    /// SVG, PNG or PDF
+    pub format: FigureFormat,
+    /// the screen size or a printed width
+    pub layout: Layout,
+}
+
+impl Default for FigureFiles {
+    /// SVG at the screen size, as the jobs always wrote them.
+    fn default() -> Self {
+        Self {
+            format: FigureFormat::Svg,
+            layout: Layout::screen(),
+        }
+    }
+}
+
+impl FigureFiles {
+    /// The extension of the figures' files: svg, png or pdf.
+    pub fn extension(&self) -> &'static str {
+        self.format.extension()
+    }
+
+    /// Writes the figure `svg` as `dir/stem.<extension>`.
+    pub fn write(&self, dir: &Path, stem: &str, svg: &str) -> Result<()> {
+        let path = dir.join(format!("{stem}.{}", self.extension()));
+        write_atomic(&path, &figure_bytes(self.format, svg)?)
+    }
+
+    /// `text` (a summary that names the figures `*.svg`) naming them with
+    /// this extension: every `.svg` of the job's texts is a figure's name.
+    pub fn rename_in(&self, text: &str) -> String {
+        text.replace(".svg", &format!(".{}", self.extension()))
+    }
+}
+
+/// Writes every file of `report` into `dir` (which must exist), the figures
+/// as `figures` says; `seconds` is the job's wall time, quoted in the summary.
+pub fn write_job(
+    report: &JobReport,
+    dir: &Path,
+    seconds: f64,
+    figures: &FigureFiles,
+) -> Result<()> {
+    let layout = &figures.layout;
     for r in &report.scenes {
         let sweep = std::iter::once((&r.scene, r.sweep.as_slice()));
         write_atomic(
@@ -30,22 +78,15 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
             &dir.join("curves.csv"),
             &csv_bytes(&curves_rows(&report.curves))?,
         )?;
-        write_atomic(
-            &dir.join("curves.svg"),
-            curves_figure(&report.curves)?.as_bytes(),
-        )?;
+        figures.write(dir, "curves", &curves_figure(&report.curves, layout)?)?;
     }
     if !report.scenes.is_empty() {
         let all: Vec<SweepSeries> = report.scenes.iter().map(|r| r.series.clone()).collect();
         let log = report.log_axes();
-        write_atomic(
-            &dir.join("cor_vs_velocity.svg"),
-            sweep_figure(&all, log)?.as_bytes(),
-        )?;
-        write_atomic(
-            &dir.join("comparison.svg"),
-            comparison_figure(&all, log)?.as_bytes(),
-        )?;
+        // every scene in one panel: six rows of two would be 6 x 2 panels
+        let sweeps = sweep_figure(&all, log, SweepLayout::Overlay, layout)?;
+        figures.write(dir, "cor_vs_velocity", &sweeps)?;
+        figures.write(dir, "comparison", &comparison_figure(&all, log, layout)?)?;
         let rows: Vec<_> = report
             .scenes
             .iter()
@@ -56,21 +97,19 @@ pub fn write_job(report: &JobReport, dir: &Path, seconds: f64) -> Result<()> {
     if let Some(c) = &report.plastic {
         let cases = c.cases.iter().map(|k| (&k.scene, k.sweep.as_slice()));
         write_atomic(&dir.join("plastic.csv"), &sweeps_csv("", cases)?)?;
-        write_atomic(&dir.join("plastic.svg"), plastic_figure(c)?.as_bytes())?;
+        figures.write(dir, "plastic", &plastic_figure(c, layout)?)?;
     }
     if let Some(c) = &report.viscoelastic {
         let cases = c.cases.iter().map(|k| (&k.scene, k.sweep.as_slice()));
         write_atomic(&dir.join("viscoelastic.csv"), &sweeps_csv(&c.name, cases)?)?;
-        write_atomic(
-            &dir.join("viscoelastic.svg"),
-            viscoelastic_figure(c)?.as_bytes(),
-        )?;
+        figures.write(dir, "viscoelastic", &viscoelastic_figure(c, layout)?)?;
     }
     if let Some(m) = &report.map {
         write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;
-        write_atomic(&dir.join("map.svg"), map_figure(&m.values())?.as_bytes())?;
+        figures.write(dir, "map", &map_figure(&m.values(), layout)?)?;
     }
-    write_atomic(&dir.join("summary.md"), summary(report, seconds).as_bytes())
+    let text = figures.rename_in(&summary(report, seconds));
+    write_atomic(&dir.join("summary.md"), text.as_bytes())
 }
 
 /// The CSV of one or several sweeps, one (scene, impacts) each, every row

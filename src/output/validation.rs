@@ -1,7 +1,7 @@
 //! The outputs of `gwimpact validate`: the terminal table, `validation.csv`,
 //! `validation.md` and the figure (worst error over tolerance per check).
 
-use super::plot::{Panel, Series, Style, render_svg};
+use super::plot::{Layout, Panel, Series, Style, render_svg};
 use crate::error::Result;
 use crate::studies::validation::Check;
 use std::fmt::Write as _;
@@ -164,7 +164,7 @@ pub fn validation_markdown(checks: &[Check], command: &str) -> String {
 
 /// The figure: worst error over tolerance per check (log scale), the line
 /// at 1 that a check must stay under.
-pub fn validation_figure(checks: &[Check]) -> Result<String> {
+pub fn validation_figure(checks: &[Check], layout: &Layout) -> Result<String> {
     let rows = validation_rows(checks);
     let n = rows.len() as f64;
     let points: Vec<(f64, f64)> = rows
@@ -204,7 +204,7 @@ pub fn validation_figure(checks: &[Check]) -> Result<String> {
         markers: vec![],
         notes,
     };
-    render_svg(&[panel], 1)
+    render_svg(&[panel], 1, layout)
 }
 
 #[cfg(test)]

@@ -20,7 +20,7 @@
 //! numbers that apply to the contact model) is written above its grid, which is nested
 //! unchanged in the document.
 
-use super::plot::{Panel, Series, Style, render_svg};
+use super::plot::{Layout, Panel, Series, Style, render_panels};
 use crate::dynamics::{Impact, Outcome, Scene, TraceKind, TracePoint};
 use crate::error::Result;
 use crate::model::{Branch, Contact};
@@ -69,7 +69,12 @@ struct Frame<'a> {
 /// the law alone.
 ///
 /// Fails with [`Error::Render`](crate::error::Error::Render) if the figure cannot be drawn.
-pub fn impact_figure(scene: &Scene, impact: &Impact, trace: &[TracePoint]) -> Result<String> {
+pub fn impact_figure(
+    scene: &Scene,
+    impact: &Impact,
+    trace: &[TracePoint],
+    layout: &Layout,
+) -> Result<String> {
     let rows = rows(scene, trace, &decimate(trace));
     let (lo, hi) = visited(scene, impact, trace);
     let law = law_curves(scene, lo, hi);
@@ -91,8 +96,8 @@ pub fn impact_figure(scene: &Scene, impact: &Impact, trace: &[TracePoint]) -> Re
         frame.speed_time(&rows),
         frame.force_time(&rows),
     ];
-    let svg = render_svg(&panels, 2)?;
-    with_title(&svg, &title(scene, impact))
+    let svg = render_panels(&panels, 2, layout)?;
+    with_title(&svg, &title(scene, impact), layout.heading_sizes()).map(|svg| layout.finish(svg))
 }
 
 impl Frame<'_> {

@@ -130,7 +130,7 @@ pub(super) fn wrap(parts: &[String], width: usize) -> Vec<String> {
 pub(super) const TITLE_LINES: (u32, u32) = (30, 20);
 
 /// `svg` (a document of [`render_svg`]) nested below the title `lines`, the first as a headline.
-pub(super) fn with_title(svg: &str, lines: &[String]) -> Result<String> {
+pub(super) fn with_title(svg: &str, lines: &[String], sizes: (f64, f64)) -> Result<String> {
     let size = |name: &str| -> Option<u32> {
         let open = &svg[svg.find("<svg")?..];
         let open = &open[..open.find('>')?];
@@ -150,8 +150,12 @@ pub(super) fn with_title(svg: &str, lines: &[String]) -> Result<String> {
     );
     for (k, text) in lines.iter().enumerate() {
         let (y, size, weight) = match k {
-            0 => (22, 19, "bold"),
-            _ => (TITLE_LINES.0 + TITLE_LINES.1 * k as u32 - 4, 14, "normal"),
+            0 => (22, sizes.0, "bold"),
+            _ => (
+                TITLE_LINES.0 + TITLE_LINES.1 * k as u32 - 4,
+                sizes.1,
+                "normal",
+            ),
         };
         out.push_str(&format!(
             "<text x=\"{}\" y=\"{y}\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"{size}\" font-weight=\"{weight}\" fill=\"#000000\">{}</text>\n",

@@ -152,7 +152,7 @@ impl ValueFormatter<f64> for Axis {
         tick_label(*v)
     }
 
-    /// One format per axis, so an axis never mixes 0.002 with 5e-4: plain
+    /// One format per axis, so an axis never mixes 0.002 with 5×10⁻⁴: plain
     /// decimals where [`Axis::decimal_labels`] allows, else exponent form.
     fn format_ext(&self, v: &f64) -> String {
         if self.decimal_labels() {
@@ -170,7 +170,7 @@ const DECIMAL_MIN: f64 = 1e-4;
 
 impl Axis {
     /// Whether the axis's magnitudes are moderate enough for plain decimals
-    /// (0.0015, 0.01, 250, 12000; not 1e-10 or 2.5e6):
+    /// (0.0015, 0.01, 250, 12000; not 10⁻¹⁰ or 2.5×10⁶):
     /// ```text
     /// log     both ends in [1e-4, 1e5): every tick, 1, 2, 3 or 5 times a power of
     ///         ten, is at least 1e-4 (4 decimals at most)
@@ -191,8 +191,8 @@ impl Axis {
     }
 }
 
-/// Formats a tick value with up to 6 significant digits, in scientific notation outside
-/// `[1e-3, 1e5)`.
+/// Formats a tick value with up to 6 significant digits, in exponent form
+/// ([`exponent_label`]) outside `[1e-3, 1e5)`.
 pub(super) fn tick_label(v: f64) -> String {
     if v == 0.0 {
         return "0".into();
@@ -215,16 +215,45 @@ fn decimal_label(v: f64) -> String {
     trim_fraction(&format!("{v:.decimals$}")).into()
 }
 
-/// `v` in exponent form, 6 significant digits ("5e-4", "1.25e6").
+/// `v` in exponent form, 6 significant digits, the power of ten set with
+/// superscript digits: "5×10⁻⁴", "1.25×10⁶", and "10⁻⁴" for a mantissa of 1
+/// (the typeset form; the text stays plain SVG text, the digits are U+2070-2079,
+/// ¹²³ and the superscript minus U+207B, all in DejaVu Sans).
 fn exponent_label(v: f64) -> String {
     if v == 0.0 {
         return "0".into();
     }
     let s = format!("{v:.5e}");
-    match s.split_once('e') {
-        Some((mantissa, exp)) => format!("{}e{exp}", trim_fraction(mantissa)),
-        None => s,
+    let Some((mantissa, exp)) = s.split_once('e') else {
+        return s;
+    };
+    let power = format!("10{}", superscript(exp));
+    match trim_fraction(mantissa) {
+        "1" => power,
+        "-1" => format!("-{power}"),
+        m => format!("{m}×{power}"),
     }
+}
+
+/// An integer's text ("-12") in superscript characters ("⁻¹²").
+fn superscript(digits: &str) -> String {
+    digits
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            '0' => '⁰',
+            '1' => '¹',
+            '2' => '²',
+            '3' => '³',
+            '4' => '⁴',
+            '5' => '⁵',
+            '6' => '⁶',
+            '7' => '⁷',
+            '8' => '⁸',
+            '9' => '⁹',
+            other => other,
+        })
+        .collect()
 }
 
 /// Removes trailing zeros after a decimal point, and the point if nothing follows it.

@@ -16,7 +16,9 @@
 
 mod axis;
 pub mod heatmap;
+pub mod layout;
 mod panels;
 
 pub use heatmap::{Boundary, HeatMap, Region, render_heatmap};
-pub use panels::{Panel, Series, Style, render_svg};
+pub use layout::Layout;
+pub use panels::{Panel, Series, Style, render_panels, render_svg};

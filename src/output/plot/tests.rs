@@ -1,5 +1,6 @@
 //! Tests of the SVG charts and their axes.
 use super::*;
+use crate::output::plot::Layout;
 use crate::output::plot::axis::{LOG_MAJOR, LOG_MINOR, tick_label};
 
 /// The contents of the SVG `<text>` elements, trimmed.
@@ -41,7 +42,7 @@ fn panel(title: &str, series: Vec<Series>) -> Panel {
 
 /// Renders one panel and checks it is an SVG document showing the panel's title.
 fn render_one(p: &Panel) -> String {
-    let svg = render_svg(std::slice::from_ref(p), 1)
+    let svg = render_svg(std::slice::from_ref(p), 1, &Layout::screen())
         .unwrap_or_else(|e| panic!("panel '{}' failed: {e}", p.title));
     assert!(svg.starts_with("<svg"), "{}", p.title);
     assert!(svg.trim_end().ends_with("</svg>"), "{}", p.title);
@@ -94,7 +95,7 @@ fn colours_follow_the_series_index_in_every_panel() {
             series("c", curve(|x| x * x), Style::Line),
         ],
     );
-    let svg = render_svg(&[first, second], 2).unwrap();
+    let svg = render_svg(&[first, second], 2, &Layout::screen()).unwrap();
     // "two" occurs only as the second title, which starts the second panel
     let (left, right) = svg.split_once("two").unwrap();
     let first_colour = r##"stroke="#1F77B4""##;
@@ -107,20 +108,20 @@ fn colours_follow_the_series_index_in_every_panel() {
 #[test]
 fn grid_has_columns_and_rows() {
     let panels = vec![panel("p", vec![]); 3];
-    let svg = render_svg(&panels, 2).unwrap();
+    let svg = render_svg(&panels, 2, &Layout::screen()).unwrap();
     assert!(svg.starts_with(r#"<svg width="1120" height="840""#));
     assert_eq!(texts(&svg).iter().filter(|t| *t == "p").count(), 3);
 
-    let svg = render_svg(&panels[..1], 4).unwrap();
+    let svg = render_svg(&panels[..1], 4, &Layout::screen()).unwrap();
     assert!(svg.starts_with(r#"<svg width="560" height="420""#));
 
-    let svg = render_svg(&[], 3).unwrap();
+    let svg = render_svg(&[], 3, &Layout::screen()).unwrap();
     assert!(svg.starts_with(r#"<svg width="560" height="420""#));
 }
 
 #[test]
 fn zero_columns_is_an_input_error() {
-    let err = render_svg(&[Panel::default()], 0).unwrap_err();
+    let err = render_svg(&[Panel::default()], 0, &Layout::screen()).unwrap_err();
     assert!(matches!(err, Error::InvalidParameter { .. }), "{err}");
 }
 
@@ -152,9 +153,9 @@ fn log_axes_get_decade_ticks_and_skip_non_positive_values() {
         "0.01",
         "1",
         "100",
-        "1e-20",
-        "1e-19",
-        "1e-18",
+        "10⁻²⁰",
+        "10⁻¹⁹",
+        "10⁻¹⁸",
         "threshold",
     ] {
         assert!(
@@ -166,7 +167,7 @@ fn log_axes_get_decade_ticks_and_skip_non_positive_values() {
     assert!(
         !texts
             .iter()
-            .any(|t| t == "1e-3" || t == "1e2" || t.starts_with("0.0000")),
+            .any(|t| t == "10⁻³" || t == "10²" || t.starts_with("0.0000")),
         "{texts:?}"
     );
     // the line is broken at the two unusable points: two runs, plus the legend line
@@ -184,7 +185,7 @@ fn tiny_linear_values_get_readable_ticks() {
         vec![series("gap", curve(|x| x * 1e-9), Style::Line)],
     );
     let texts = texts(&render_one(&p));
-    for tick in ["2e-9", "4e-9", "1e-8"] {
+    for tick in ["2×10⁻⁹", "4×10⁻⁹", "10⁻⁸"] {
         assert!(
             texts.iter().any(|t| t == tick),
             "'{tick}' missing in {texts:?}"
@@ -270,7 +271,7 @@ fn degenerate_inputs_render_a_frame() {
         let svg = render_one(p);
         assert!(svg.contains("<line"), "no frame for '{}'", p.title);
     }
-    let all = render_svg(&panels, 4).unwrap();
+    let all = render_svg(&panels, 4, &Layout::screen()).unwrap();
     assert!(all.matches("<text").count() >= panels.len());
 }
 
@@ -371,10 +372,11 @@ fn tick_labels_are_short() {
         (-0.002, "-0.002"),
         (1000.1, "1000.1"),
         (12345.0, "12345"),
-        (123_456.0, "1.23456e5"),
-        (2.5e6, "2.5e6"),
-        (1e-9, "1e-9"),
-        (-4.2e-20, "-4.2e-20"),
+        (123_456.0, "1.23456×10⁵"),
+        (2.5e6, "2.5×10⁶"),
+        (1e-9, "10⁻⁹"),
+        (-1e12, "-10¹²"),
+        (-4.2e-20, "-4.2×10⁻²⁰"),
     ];
     for (v, label) in cases {
         assert_eq!(tick_label(v), label, "{v}");
@@ -408,11 +410,11 @@ fn axis_labels_are_decimal_where_the_range_allows() {
     // beyond: exponent form on the whole axis
     assert_eq!(
         labels(1e-10, 1e-9, true),
-        ["1e-10", "2e-10", "5e-10", "1e-9"]
+        ["10⁻¹⁰", "2×10⁻¹⁰", "5×10⁻¹⁰", "10⁻⁹"]
     );
-    assert_eq!(labels(1e-6, 1.0, true)[..3], ["1e-6", "1e-5", "1e-4"]);
-    assert_eq!(labels(0.0, 5e-4, false)[1..3], ["1e-4", "2e-4"]);
-    assert_eq!(labels(0.0, 2e5, false)[1], "5e4");
+    assert_eq!(labels(1e-6, 1.0, true)[..3], ["10⁻⁶", "10⁻⁵", "10⁻⁴"]);
+    assert_eq!(labels(0.0, 5e-4, false)[1..3], ["10⁻⁴", "2×10⁻⁴"]);
+    assert_eq!(labels(0.0, 2e5, false)[1], "5×10⁴");
 }
 
 #[test]
@@ -423,7 +425,7 @@ fn labels_that_would_overlap_are_left_out_and_the_first_is_kept() {
         (5.01, 5.01, "on top of it".into()),
         (9.0, 1.0, "elsewhere".into()),
     ];
-    let svg = render_svg(&[p], 1).unwrap();
+    let svg = render_svg(&[p], 1, &Layout::screen()).unwrap();
     let t = texts(&svg);
     assert!(
         t.contains(&"first".to_string()) && t.contains(&"elsewhere".to_string()),

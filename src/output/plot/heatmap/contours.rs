@@ -132,13 +132,14 @@ pub(super) fn contour_lines(map: &HeatMap, f: &[f64], level: f64) -> Vec<Vec<(f6
 }
 
 /// The contour lines at the colour bar's ticks, with a halo, each long one
-/// labelled at its middle.
+/// labelled at its middle; returns the labels' boxes (left, top, width,
+/// height in pixels), which the base point's label keeps clear of.
 pub(super) fn draw_contours(
     chart: &mut Chart<'_, '_>,
     map: &HeatMap,
     z: &Axis,
     levels: &[f64],
-) -> Result<()> {
+) -> Result<Vec<(i32, i32, i32, i32)>> {
     let f: Vec<f64> = map
         .z
         .iter()
@@ -151,6 +152,7 @@ pub(super) fn draw_contours(
         })
         .collect();
     let mut labels: Vec<(f64, f64)> = Vec::new();
+    let mut boxes = Vec::new();
     for &tick in levels {
         let level = z.plotted(tick);
         if level <= z.lo || level >= z.hi {
@@ -165,10 +167,13 @@ pub(super) fn draw_contours(
                     )))
                     .map_err(svg_error)?;
             }
-            label_line(chart, &pts, &z.format_ext(&tick), &mut labels)?;
+            let text = z.format_ext(&tick);
+            if let Some(b) = label_line(chart, &pts, &text, &mut labels)? {
+                boxes.push(b);
+            }
         }
     }
-    Ok(())
+    Ok(boxes)
 }
 
 /// The boundary line's strokes (pixels), drawn in this order: a black
@@ -200,13 +205,13 @@ pub(super) fn draw_boundary(chart: &mut Chart<'_, '_>, map: &HeatMap) -> Result<
 pub(super) const LABEL_AT: [f64; 7] = [0.5, 0.35, 0.65, 0.2, 0.8, 0.1, 0.9];
 
 /// Labels a contour line when it is long enough, at the first place along it
-/// ([`LABEL_AT`]) that no other label is near.
+/// ([`LABEL_AT`]) that no other label is near; returns the label's box.
 pub(super) fn label_line(
     chart: &mut Chart<'_, '_>,
     pts: &[(f64, f64)],
     text: &str,
     labels: &mut Vec<(f64, f64)>,
-) -> Result<()> {
+) -> Result<Option<(i32, i32, i32, i32)>> {
     let pix: Vec<(f64, f64)> = pts
         .iter()
         .map(|p| chart.backend_coord(p))
@@ -218,7 +223,7 @@ pub(super) fn label_line(
     }
     let length = along[along.len() - 1];
     if length < LABEL_MIN_LENGTH {
-        return Ok(());
+        return Ok(None);
     }
     let clear = |p: &(f64, f64)| {
         labels
@@ -234,13 +239,14 @@ pub(super) fn label_line(
         })
         .find(clear);
     let Some(at) = spot else {
-        return Ok(());
+        return Ok(None);
     };
     labels.push(at);
     let area = chart.plotting_area().strip_coord_spec().use_screen_coord();
-    let (w, h) = text_box(text, 12);
+    let (w, h) = text_box(text, 13);
     let corner = (at.0 as i32 - w / 2, at.1 as i32 - h / 2);
-    boxed_text(&area, corner, text, 12)
+    boxed_text(&area, corner, text, 13)?;
+    Ok(Some((corner.0, corner.1, w, h)))
 }
 
 /// The size in pixels of the box around `text` in a sans-serif font of `size`

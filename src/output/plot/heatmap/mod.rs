@@ -17,6 +17,7 @@
 //! Text stays SVG `<text>` (no fonts needed), as in the line charts.
 
 use super::axis::{Axis, usable_value};
+use super::layout::{Layout, Text as Role};
 use super::panels::svg_error;
 use crate::error::{Error, Result};
 use map::Chart;
@@ -27,7 +28,8 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-/// Size of the whole figure in pixels.
+/// Size of the whole figure in pixels on the screen layout (at a printed
+/// width: that width, the same aspect ratio; text at 13 px, 7.9 pt, as on the screen).
 const SIZE: (u32, u32) = (860, 660);
 /// Width of the colour bar's column (bar, ticks, labels, its title).
 const BAR_COLUMN: u32 = 150;
@@ -67,7 +69,7 @@ fn viridis(t: f64) -> RGBColor {
 ///
 /// Fails with [`Error::Render`] when the grid is empty, `z` does not hold one
 /// value per point, or plotters fails to draw.
-pub fn render_heatmap(map: &HeatMap) -> Result<String> {
+pub fn render_heatmap(map: &HeatMap, layout: &Layout) -> Result<String> {
     let (nx, ny) = (map.xs.len(), map.ys.len());
     if nx == 0 || ny == 0 || map.z.len() != nx * ny {
         return Err(Error::Render {
@@ -82,20 +84,21 @@ pub fn render_heatmap(map: &HeatMap) -> Result<String> {
     let z = z_axis(&map.z);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        let size = layout.figure(SIZE);
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(svg_error)?;
         let body = root
-            .titled(&map.title, ("sans-serif", 18))
+            .titled(&map.title, ("sans-serif", layout.map_title()))
             .map_err(svg_error)?;
-        let lines = 1 + u32::from(key_on_its_own_line(map));
+        let lines = 1 + u32::from(key_on_its_own_line(map, size.0));
         let (body, note) = body.split_vertically(body.dim_in_pixel().1 - lines * NOTE_HEIGHT);
-        let (plot, bar) = body.split_horizontally(SIZE.0 - BAR_COLUMN);
-        let range = draw_map(&plot, map, x, y, z)?;
-        draw_bar(&root, &bar, z, &map.z_label, range)?;
-        draw_key(&note, map)?;
+        let (plot, bar) = body.split_horizontally(size.0 - BAR_COLUMN);
+        let range = draw_map(&plot, map, (x, y, z), layout)?;
+        draw_bar(&root, &bar, z, &map.z_label, range, layout)?;
+        draw_key(&note, map, size.0)?;
         root.present().map_err(svg_error)?;
     }
-    Ok(svg)
+    Ok(layout.finish(svg))
 }
 
 /// The axis spanning the cells of `values` (plotted units: log10 when `log`).
@@ -190,9 +193,8 @@ fn z_ticks(z: &Axis) -> Vec<f64> {
 fn draw_map(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
     map: &HeatMap,
-    x: Axis,
-    y: Axis,
-    z: Axis,
+    (x, y, z): (Axis, Axis, Axis),
+    layout: &Layout,
 ) -> Result<std::ops::Range<i32>> {
     let mut chart = ChartBuilder::on(area)
         .margin(12)
@@ -206,17 +208,19 @@ fn draw_map(
         .x_labels(7)
         .y_labels(8)
         .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", layout.text(Role::AxisLabel)))
         .x_desc(&map.x_label)
         .y_desc(&map.y_label)
         .draw()
         .map_err(svg_error)?;
     draw_cells(&mut chart, map, &x, &y, &z)?;
-    if map.contours {
-        draw_contours(&mut chart, map, &z, &z_ticks(&z))?;
-    }
+    let labels = if map.contours {
+        draw_contours(&mut chart, map, &z, &z_ticks(&z))?
+    } else {
+        Vec::new()
+    };
     draw_boundary(&mut chart, map)?;
-    draw_marker(&mut chart, map, &x, &y)?;
+    draw_marker(&mut chart, map, &x, &y, &labels)?;
     Ok(chart.plotting_area().get_pixel_range().1)
 }
 
@@ -290,7 +294,7 @@ fn named_regions(map: &HeatMap) -> impl Iterator<Item = &Region> {
 
 /// Whether the key and the note need a line each: the note does not fit
 /// after the key on the figure's width (text widths estimated, no font opened).
-fn key_on_its_own_line(map: &HeatMap) -> bool {
+fn key_on_its_own_line(map: &HeatMap, width: u32) -> bool {
     let name = |text: &str| text_box(text, KEY_TEXT).0 + KEY_GAP;
     let regions: i32 = named_regions(map)
         .map(|r| KEY_SWATCH + name(&r.label))
@@ -300,13 +304,13 @@ fn key_on_its_own_line(map: &HeatMap) -> bool {
         .as_ref()
         .map_or(0, |b| KEY_LINE + name(&b.label));
     let key = regions + boundary;
-    key > 0 && 12 + key + name(&map.note) > SIZE.0 as i32
+    key > 0 && 12 + key + name(&map.note) > width as i32
 }
 
 /// The key under the map: a swatch and the name of each region, a piece of
 /// the boundary line and its name, then the note (on a line of its own when
 /// [`key_on_its_own_line`]).
-fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap) -> Result<()> {
+fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap, width: u32) -> Result<()> {
     let (top, mid) = (4, 4 + KEY_TEXT as i32 / 2 + 1);
     let mut x = 12;
     let label = |(x, top): (&mut i32, i32), text: &str| -> Result<()> {
@@ -344,7 +348,7 @@ fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap) -> Result<(
         x += KEY_LINE;
         label((&mut x, top), &b.label)?;
     }
-    if key_on_its_own_line(map) {
+    if key_on_its_own_line(map, width) {
         x = 12;
         label((&mut x, top + NOTE_HEIGHT as i32 - 4), &map.note)
     } else {
@@ -354,7 +358,16 @@ fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap) -> Result<(
 
 /// The marked point (a ringed dot), or a dashed line where only one
 /// coordinate is known, with its label; nothing when it lies outside the map.
-fn draw_marker(chart: &mut Chart<'_, '_>, map: &HeatMap, x: &Axis, y: &Axis) -> Result<()> {
+/// A dot's label goes to the first of its upper right, lower right, upper
+/// left and lower left whose box covers none of the contour labels (`taken`,
+/// boxes in pixels) and stays inside the plot; the upper right when none does.
+fn draw_marker(
+    chart: &mut Chart<'_, '_>,
+    map: &HeatMap,
+    x: &Axis,
+    y: &Axis,
+    taken: &[(i32, i32, i32, i32)],
+) -> Result<()> {
     let inside = |a: &Axis, v: f64| usable_value(v, a.log) && (a.lo..=a.hi).contains(&a.plotted(v));
     let (mx, my) = (
         map.marker.0.filter(|&v| inside(x, v)),
@@ -376,7 +389,20 @@ fn draw_marker(chart: &mut Chart<'_, '_>, map: &HeatMap, x: &Axis, y: &Axis) -> 
                 ])
                 .map_err(svg_error)?;
             let (cx, cy) = chart.backend_coord(&(vx, vy));
-            (cx + 10, cy - h - 4)
+            let fits = |&(l, t): &(i32, i32)| {
+                let inside = l >= px.start && l + w <= px.end && t >= py.start && t + h <= py.end;
+                inside
+                    && taken.iter().all(|&(tl, tt, tw, th)| {
+                        l + w <= tl || tl + tw <= l || t + h <= tt || tt + th <= t
+                    })
+            };
+            let corners = [
+                (cx + 10, cy - h - 4),
+                (cx + 10, cy + 4),
+                (cx - 10 - w, cy - h - 4),
+                (cx - 10 - w, cy + 4),
+            ];
+            corners.into_iter().find(fits).unwrap_or(corners[0])
         }
         (Some(v), None, _, None) => {
             chart
@@ -404,6 +430,7 @@ fn draw_bar(
     z: Axis,
     label: &str,
     rows: std::ops::Range<i32>,
+    layout: &Layout,
 ) -> Result<()> {
     let x0 = column.get_base_pixel().0 + 14;
     let (x1, (top, bottom)) = (x0 + 26, (rows.start, rows.end));
@@ -440,7 +467,7 @@ fn draw_bar(
         root.draw(&Text::new(z.format_ext(&t), (x1 + 8, yy), style))
             .map_err(svg_error)?;
     }
-    let style = TextStyle::from(("sans-serif", 15).into_font())
+    let style = TextStyle::from(("sans-serif", layout.text(Role::AxisLabel)).into_font())
         .transform(FontTransform::Rotate270)
         .pos(Pos::new(HPos::Center, VPos::Center));
     let xl = column.get_base_pixel().0 + column.dim_in_pixel().0 as i32 - 16;

@@ -47,7 +47,7 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         note: "grey: no value".into(),
         ..HeatMap::default()
     };
-    let svg = render_heatmap(&map).unwrap();
+    let svg = render_heatmap(&map, &Layout::screen()).unwrap();
     let shown = texts(&svg);
     for text in [
         "v_c of smooth",
@@ -70,10 +70,13 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         "the missing value is grey"
     );
     // a marked point outside the map: no dot, no label
-    let outside = render_heatmap(&HeatMap {
-        marker: (Some(1e-6), Some(5.0), "smooth".into()),
-        ..map.clone()
-    })
+    let outside = render_heatmap(
+        &HeatMap {
+            marker: (Some(1e-6), Some(5.0), "smooth".into()),
+            ..map.clone()
+        },
+        &Layout::screen(),
+    )
     .unwrap();
     assert_eq!(outside.matches(r#"r="7""#).count(), 0);
     assert!(!texts(&outside).iter().any(|t| t == "smooth"));
@@ -81,7 +84,7 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         z: vec![1.0],
         ..map
     };
-    assert!(render_heatmap(&bad).is_err());
+    assert!(render_heatmap(&bad, &Layout::screen()).is_err());
 }
 
 /// The trimmed content of every `<text>` element of an SVG.
