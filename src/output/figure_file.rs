@@ -167,8 +167,10 @@ const STRIP_ROWS: u32 = 256;
 /// states that resolution, drawn in strips of [`STRIP_ROWS`].
 ///
 /// Each strip is the whole tree drawn shifted up by the strip's first row
-/// and clipped to the strip: a whole number of pixels, so every pixel gets
-/// the coverage it gets in one full-size drawing.
+/// (a whole number of pixels) and clipped to the strip. Against one
+/// full-size drawing the pixels agree but for a few on anti-aliased edges
+/// that tiny-skia clips differently (the impact figure, 3500 x 2863 pixels:
+/// 6 pixels differ, by 16 of 255 levels).
 fn png_bytes(tree: &usvg::Tree) -> Result<Vec<u8>> {
     let scale = PNG_DPI / CSS_PX_PER_INCH;
     let size = tree.size().to_int_size().scale_by(scale);

@@ -460,7 +460,8 @@ fn the_legend_avoids_the_corners_a_line_crosses_not_only_its_points() {
             Axis::fit(all().map(|q| q.0), false),
             Axis::fit(all().map(|q| q.1), false),
         );
-        emptiest_corner(&p, &x, &y)
+        let screen = Layout::screen();
+        emptiest_corner(&p, &x, &y, plot_px((560, 420), &screen), &screen)
     };
     assert!(matches!(
         corner(Style::Line),

@@ -120,21 +120,21 @@ fn the_note_goes_under_the_key_only_when_it_does_not_fit_beside_it() {
         ..HeatMap::default()
     };
     // the key and note of the figure that asked for this (860 px wide)
-    assert!(key_on_its_own_line(&map(
-        vec![stuck.clone(), captured.clone()],
-        long
-    )));
+    assert!(key_on_its_own_line(
+        &map(vec![stuck.clone(), captured.clone()], long),
+        SIZE.0
+    ));
     let short = "grey: 3 of 400 points failed";
-    assert!(!key_on_its_own_line(&map(
-        vec![stuck.clone(), captured],
-        short
-    )));
+    assert!(!key_on_its_own_line(
+        &map(vec![stuck.clone(), captured], short),
+        SIZE.0
+    ));
     // no key (a v_c map): the note keeps its one line, however long
     let v_c = HeatMap {
         note: long.repeat(2),
         ..HeatMap::default()
     };
-    assert!(!key_on_its_own_line(&v_c));
+    assert!(!key_on_its_own_line(&v_c, SIZE.0));
     // an unnamed region is not in the key
     let unnamed = Region {
         label: String::new(),
@@ -145,5 +145,5 @@ fn the_note_goes_under_the_key_only_when_it_does_not_fit_beside_it() {
         note: long.into(),
         ..HeatMap::default()
     };
-    assert!(!key_on_its_own_line(&unnamed));
+    assert!(!key_on_its_own_line(&unnamed, SIZE.0));
 }
