@@ -178,7 +178,7 @@ fn a_single_column_figure_stacks_its_panels() {
             .map(|v| v.parse().unwrap())
             .collect();
         // four panels, each 3:4 high
-        let rows = (4.0 / columns as f64).ceil();
+        let rows = (4.0_f64 / columns).ceil();
         let expected = view[2] / columns * 0.75 * rows;
         assert!((view[3] - expected).abs() <= rows, "{preset}: {view:?}");
     }
