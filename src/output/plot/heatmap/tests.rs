@@ -47,7 +47,7 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         note: "grey: no value".into(),
         ..HeatMap::default()
     };
-    let svg = render_heatmap(&map).unwrap();
+    let svg = render_heatmap(&map, &Layout::screen()).unwrap();
     let shown = texts(&svg);
     for text in [
         "v_c of smooth",
@@ -70,10 +70,13 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         "the missing value is grey"
     );
     // a marked point outside the map: no dot, no label
-    let outside = render_heatmap(&HeatMap {
-        marker: (Some(1e-6), Some(5.0), "smooth".into()),
-        ..map.clone()
-    })
+    let outside = render_heatmap(
+        &HeatMap {
+            marker: (Some(1e-6), Some(5.0), "smooth".into()),
+            ..map.clone()
+        },
+        &Layout::screen(),
+    )
     .unwrap();
     assert_eq!(outside.matches(r#"r="7""#).count(), 0);
     assert!(!texts(&outside).iter().any(|t| t == "smooth"));
@@ -81,7 +84,7 @@ fn a_heat_map_renders_with_its_labels_bar_and_marker() {
         z: vec![1.0],
         ..map
     };
-    assert!(render_heatmap(&bad).is_err());
+    assert!(render_heatmap(&bad, &Layout::screen()).is_err());
 }
 
 /// The trimmed content of every `<text>` element of an SVG.
@@ -117,21 +120,21 @@ fn the_note_goes_under_the_key_only_when_it_does_not_fit_beside_it() {
         ..HeatMap::default()
     };
     // the key and note of the figure that asked for this (860 px wide)
-    assert!(key_on_its_own_line(&map(
-        vec![stuck.clone(), captured.clone()],
-        long
-    )));
+    assert!(key_on_its_own_line(
+        &map(vec![stuck.clone(), captured.clone()], long),
+        SIZE.0
+    ));
     let short = "grey: 3 of 400 points failed";
-    assert!(!key_on_its_own_line(&map(
-        vec![stuck.clone(), captured],
-        short
-    )));
+    assert!(!key_on_its_own_line(
+        &map(vec![stuck.clone(), captured], short),
+        SIZE.0
+    ));
     // no key (a v_c map): the note keeps its one line, however long
     let v_c = HeatMap {
         note: long.repeat(2),
         ..HeatMap::default()
     };
-    assert!(!key_on_its_own_line(&v_c));
+    assert!(!key_on_its_own_line(&v_c, SIZE.0));
     // an unnamed region is not in the key
     let unnamed = Region {
         label: String::new(),
@@ -142,5 +145,5 @@ fn the_note_goes_under_the_key_only_when_it_does_not_fit_beside_it() {
         note: long.into(),
         ..HeatMap::default()
     };
-    assert!(!key_on_its_own_line(&unnamed));
+    assert!(!key_on_its_own_line(&unnamed, SIZE.0));
 }
