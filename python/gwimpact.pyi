@@ -55,8 +55,16 @@ class Defaults(TypedDict):
 DEFAULTS: Defaults
 """The scene keywords' defaults (those of the CLI's flags)."""
 
-class YieldWarning(UserWarning):
+class ValidityWarning(UserWarning):
+    """A result outside the model's limits: summits past yield, a real contact
+    area above 10 % of the nominal, or too few summits for a statistic."""
+
+class YieldWarning(ValidityWarning):
     """Summits driven past the CEB yield interference (elastic model past its validity)."""
+
+class InputWarning(UserWarning):
+    """An input far from a head-disk contact (an area, mass or speed), naming
+    the likely unit slip (the CLI's warning, with keywords)."""
 
 class Surface:
     """A combined head-disk surface (GW summits), SI units; the same columns as

@@ -215,7 +215,7 @@ pub enum Naming {
 
 /// `text` with every `--flag` written as the keyword of the same name
 /// (`--v-hi` -> `v_hi`, `--contact sphere` -> `contact sphere`).
-fn as_keywords(text: &str) -> String {
+pub fn as_keywords(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while let Some(i) = rest.find("--") {

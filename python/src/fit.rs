@@ -122,6 +122,9 @@ pub fn fit<'py>(
     let outcome = outcome.map(outcomes).transpose()?;
     let data =
         FitData::from_arrays(&vs, &es, errs.as_deref(), outcome.as_deref()).map_err(to_py)?;
+    if let Some(w) = data.slip() {
+        crate::warn(py, &py.get_type::<crate::InputWarning>(), &w)?;
+    }
     if fit.is_empty() {
         return Err(invalid(
             "fit",

@@ -38,9 +38,11 @@ use columns::Columns;
 use detach::{detached, released, watched};
 use errors::to_py;
 use gwimpact::dynamics::scene::check_speed;
-use gwimpact::error::{Error, Param};
+use gwimpact::error::{Error, Param, as_keywords as keywords};
 use gwimpact::model::Works;
 use gwimpact::model::quasi_static::{check_h, separations, works};
+use gwimpact::model::validity::speed_slip;
+use gwimpact::model::{ModelLimit, Tally};
 use gwimpact::output::rows::{
     ImpactRow, SceneColumns, SolverColumns, curves_rows, threshold_row, trace_rows, with_scene,
 };
@@ -60,8 +62,22 @@ use surface::PySurface;
 
 pyo3::create_exception!(
     gwimpact,
-    YieldWarning,
+    ValidityWarning,
     PyUserWarning,
+    "A result outside the model's limits: summits past yield, a real contact area above 10 % of the nominal, or too few summits for a statistic (docs/MODEL.md, where the model holds)."
+);
+
+pyo3::create_exception!(
+    gwimpact,
+    InputWarning,
+    PyUserWarning,
+    "An input far from a head-disk contact (an area, mass or speed), naming the likely unit slip."
+);
+
+pyo3::create_exception!(
+    gwimpact,
+    YieldWarning,
+    ValidityWarning,
     "Summits driven past the CEB yield interference: the elastic model is past its validity (see the yield_fraction column)."
 );
 
@@ -148,8 +164,11 @@ fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = scene::spec("simulate", scene, true)?;
     check_speed(Param::Velocity, velocity).map_err(to_py)?;
+    if let Some(w) = speed_slip("velocity", velocity) {
+        warn(py, &py.get_type::<InputWarning>(), &keywords(&w))?;
+    }
     let surface = one_surface("simulate", surface, surfaces)?;
-    let (row, trace_rows, warning) = released(py, || {
+    let (row, trace_rows, warning, contact) = released(py, || {
         let scene = scene::scene(&surface, &spec)?;
         if exact {
             scene
@@ -168,7 +187,13 @@ fn simulate<'py>(
             let w = r.yield_check.warning();
             w.strip_prefix("warning: ").unwrap_or(&w).to_string()
         });
-        Ok((with_scene("", &scene, [row]), trace, warning))
+        let contact: Vec<String> = r
+            .contact_check
+            .warnings()
+            .iter()
+            .map(|w| w.strip_prefix("warning: ").unwrap_or(w).to_string())
+            .collect();
+        Ok((with_scene("", &scene, [row]), trace, warning, contact))
     })?;
     let d = Columns::of(&row)?.to_row(py, 0)?;
     if let Some(t) = trace_rows {
@@ -176,6 +201,9 @@ fn simulate<'py>(
     }
     if let Some(w) = warning {
         warn(py, &py.get_type::<YieldWarning>(), &w)?;
+    }
+    for w in contact {
+        warn(py, &py.get_type::<ValidityWarning>(), &w)?;
     }
     Ok(d)
 }
@@ -209,6 +237,9 @@ fn sweep<'py>(
     let spec = scene::spec("sweep", scene, true)?;
     let engine = scene::engine(engine)?;
     let vs = speeds(velocities)?;
+    if let Some(w) = speed_slip("velocities", vs.iter().copied().fold(0.0, f64::max)) {
+        warn(py, &py.get_type::<InputWarning>(), &keywords(&w))?;
+    }
     let chosen = surfaces_of(surface, surfaces)?;
     let total = (vs.len() * chosen.len()) as u64;
     let mut progress = Progress::from_arg(progress, "sweep", total)?;
@@ -224,28 +255,31 @@ fn sweep<'py>(
         let mut warnings = Vec::new();
         for scene in &scenes {
             let (sc, so) = (SceneColumns::new("", scene), SolverColumns::new(scene));
-            let mut past_yield = 0;
+            let mut tally = Tally::default();
             sweep_each(scene, &vs, engine, stop, |r| {
-                past_yield += usize::from(r.losses.is_none() && r.yield_check.is_significant());
+                tally.add(r.velocity, &r.limits());
                 columns
                     .push(&(ImpactRow::new(scene, r), &sc, &so))
                     .map_err(|e| Error::Render {
                         message: format!("a sweep row: {e}"),
                     })
             })?;
-            if past_yield > 0 {
-                warnings.push(format!(
-                    "{}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
-                    scene.surface().name,
-                    vs.len()
-                ));
+            for (l, w) in ModelLimit::ALL
+                .iter()
+                .zip(tally.lines(&scene.surface().name))
+            {
+                warnings.extend(w.map(|w| (*l, w)));
             }
         }
         Ok((columns, warnings))
     })?;
     let d = columns.into_arrays(py)?;
-    for w in warnings {
-        warn(py, &py.get_type::<YieldWarning>(), &w)?;
+    for (limit, w) in warnings {
+        let category = match limit {
+            ModelLimit::Yield => py.get_type::<YieldWarning>(),
+            _ => py.get_type::<ValidityWarning>(),
+        };
+        warn(py, &category, &w)?;
     }
     Ok(d)
 }
@@ -447,6 +481,8 @@ fn gwimpact_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DEFAULTS", scene::defaults(py)?)?;
     m.add("YieldWarning", py.get_type::<YieldWarning>())?;
+    m.add("ValidityWarning", py.get_type::<ValidityWarning>())?;
+    m.add("InputWarning", py.get_type::<InputWarning>())?;
     m.add_class::<PySurface>()?;
     m.add_function(wrap_pyfunction!(surfaces, m)?)?;
     m.add_function(wrap_pyfunction!(velocities, m)?)?;

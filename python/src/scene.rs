@@ -152,7 +152,15 @@ pub fn spec(
             _ => return Err(unhandled(&key)),
         }
     }
-    o.spec().map_err(crate::errors::to_py)
+    let spec = o.spec().map_err(crate::errors::to_py)?;
+    // an area or mass far from a slider's: the CLI's warning, with keywords
+    if let Some(d) = kwargs {
+        for w in spec.slips() {
+            let text = gwimpact::error::as_keywords(&w);
+            crate::warn(d.py(), &d.py().get_type::<crate::InputWarning>(), &text)?;
+        }
+    }
+    Ok(spec)
 }
 
 /// The `engine` keyword: "ode" (any scene) or "exact" (the energy solution;

@@ -231,3 +231,25 @@ def test_errors_name_the_keywords_not_the_cli_flags():
     with pytest.raises(ValueError) as e:
         gwimpact.simulate("smooth", 0.05, asperity="thornton")
     assert "use contact sphere" in str(e.value) and "--" not in str(e.value)
+
+
+def test_the_model_limits_are_warnings():
+    # the default scene at 0.05 m/s reaches h_min = -6.09 sigma: A_r/A_n = 0.64
+    with pytest.warns(gwimpact.ValidityWarning, match="real contact area is 0.6"):
+        r = gwimpact.simulate("smooth", 0.05)
+    assert abs(r["area_fraction"] - 0.64) < 0.01 and r["summits_in_contact"] > 1e5
+    # a 1 um^2 pad holds 18 summits: not a statistic
+    with pytest.warns(gwimpact.ValidityWarning, match="not a statistic: 18 summits"):
+        gwimpact.simulate("smooth", 0.05, area=1e-12)
+    # one line per limit for a sweep, with the count
+    with pytest.warns(gwimpact.ValidityWarning, match="smooth: 3 of 3 impacts reach a real contact area"):
+        gwimpact.sweep("smooth", [0.05, 0.1, 0.2])
+
+
+def test_the_usual_slips_warn_as_the_cli_does():
+    with pytest.warns(gwimpact.InputWarning, match="velocity 50 is in m/s.*would be velocity 0.05"):
+        gwimpact.simulate("smooth", 50.0)
+    with pytest.warns(gwimpact.InputWarning, match="its area is area 1e-8"):
+        gwimpact.simulate("smooth", 0.05, area=100e-6)
+    with pytest.warns(gwimpact.InputWarning, match="1.6e-3 g would be mass 1.6e-6"):
+        gwimpact.simulate("smooth", 0.05, mass=1.6e-3)

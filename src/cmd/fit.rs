@@ -68,6 +68,9 @@ fn spec(a: &FitArgs) -> Result<FitSpec> {
         .collect::<Result<Vec<_>>>()?;
     let file = a.data.display().to_string();
     let data = FitData::parse(&file, &read_text(&a.data)?)?;
+    if let Some(w) = data.slip() {
+        eprintln!("warning: {w}");
+    }
     let surfaces = a.source.load()?;
     let spec = FitSpec {
         surface: one_surface(&surfaces, &a.surface, "fit")?.clone(),

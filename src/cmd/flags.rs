@@ -5,6 +5,7 @@ use gwimpact::dynamics::scene::DEFAULT_MAX_REVERSALS;
 use gwimpact::error::{Error, Param, Result};
 use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
+use gwimpact::model::validity::speed_slip;
 use gwimpact::output::FigureFormat;
 use gwimpact::{Contact, SceneOptions, SceneSpec, Surface, load_surfaces};
 use std::path::{Path, PathBuf};
@@ -158,8 +159,14 @@ impl SceneArgs {
     }
 
     /// The scene's inputs (validated by `Scene::new`).
+    /// Warns on stderr of an area or mass far from a slider's (the likely
+    /// unit slip; `SceneSpec::slips`).
     pub fn spec(&self) -> Result<SceneSpec> {
-        self.options()?.spec()
+        let spec = self.options()?.spec()?;
+        for w in spec.slips() {
+            eprintln!("warning: {w}");
+        }
+        Ok(spec)
     }
 }
 
@@ -277,17 +284,11 @@ pub fn check_figure(path: Option<&Path>) -> Result<()> {
     path.map_or(Ok(()), |p| FigureFormat::check(p).map(|_| ()))
 }
 
-/// Speeds above this [m/s] draw a warning: head-disk contacts happen at mm/s
-/// to m/s, so 40 is more likely meant as mm/s than as m/s.
-const FAST: f64 = 10.0;
-
-/// Warns on stderr when the speed given with `--flag` is far above head-disk practice.
+/// Warns on stderr when the speed given with `--flag` is far above head-disk
+/// practice (the rule Python shares: `gwimpact::model::validity::speed_slip`).
 pub fn warn_if_fast(flag: &str, v: f64) {
-    if v > FAST {
-        eprintln!(
-            "warning: --{flag} {v} is in m/s, far above head-disk impact speeds (about 1e-3 to 1 m/s); {v} mm/s would be --{flag} {}",
-            v / 1000.0
-        );
+    if let Some(w) = speed_slip(flag, v) {
+        eprintln!("warning: {w}");
     }
 }
 

@@ -15,13 +15,14 @@ use super::progress::Progress;
 use clap::{Args, ValueEnum};
 use gwimpact::error::{Error, Param, Result, show};
 use gwimpact::input::csv_table::read_text;
+use gwimpact::model::Tally;
 use gwimpact::output::figures::map_figure;
 use gwimpact::output::rows::{map_header, map_row};
 use gwimpact::output::{write_atomic, write_figure};
 use gwimpact::studies::Monitor;
 use gwimpact::studies::map::{
-    MapAxis, MapFile, MapPoint, MapSpec, MapValues, Quantity, Shard, complete_lines, map_each,
-    merge,
+    MapAxis, MapFile, MapPoint, MapSpec, MapValues, PointResult, Quantity, Shard, complete_lines,
+    map_each, merge,
 };
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -246,6 +247,8 @@ pub fn run(a: MapArgs) -> Result<()> {
     let progress = Progress::new();
     let started = Instant::now();
     let (mut written, mut failed_now) = (0usize, 0usize);
+    // impacts past the model's limits (quantity e; a threshold has no one impact)
+    let mut tally = Tally::default();
     progress.begin("map", s.todo.len() as u64);
     let result = map_each(&spec, &s.todo, &progress, |p| {
         w.serialize(map_row(&spec, p))
@@ -255,6 +258,9 @@ pub fn run(a: MapArgs) -> Result<()> {
                 source: std::io::Error::other(e),
             })?;
         written += 1;
+        if let Ok(PointResult::E(r)) = &p.result {
+            tally.add(r.velocity, &r.limits());
+        }
         s.grid.set(p.index, p.value(), p.outcome());
         if let Some(why) = p.failure() {
             failed_now += 1;
@@ -264,6 +270,9 @@ pub fn run(a: MapArgs) -> Result<()> {
     });
     progress.end();
     drop(w);
+    for line in tally.warnings("map") {
+        eprintln!("{line}");
+    }
     let seconds = started.elapsed().as_secs_f64();
     if let Err(Error::Interrupted) = result {
         eprintln!(

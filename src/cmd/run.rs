@@ -68,7 +68,22 @@ pub fn run(a: RunArgs) -> Result<()> {
     job.check()?;
     make_out_dir(&a.out_dir)?;
     let started = std::time::Instant::now();
+    for row in &job.scenes {
+        for w in row.spec.slips() {
+            eprintln!(
+                "warning: scene '{}' (line {}): {}",
+                row.name,
+                row.line,
+                w.replace("--", "")
+            );
+        }
+    }
     let report = job.run(&Progress::new())?;
+    for r in &report.scenes {
+        for w in r.tally().warnings(&r.row.name) {
+            eprintln!("{w}");
+        }
+    }
     for f in &report.failed {
         eprintln!("scene '{}' (line {}) failed: {}", f.name, f.line, f.message);
     }

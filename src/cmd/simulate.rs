@@ -62,6 +62,9 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     if let Some(note) = r.yield_note(scene.spec().mass) {
         eprintln!("{note}");
     }
+    for w in r.contact_check.warnings() {
+        eprintln!("{w}");
+    }
     if let (Some(path), Some(points)) = (&a.trace, &trace) {
         write_atomic(path, &csv_bytes(&trace_rows(&scene, a.velocity, points))?)?;
     }

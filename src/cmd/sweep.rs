@@ -6,6 +6,7 @@ use super::flags::{
 use super::progress::Progress;
 use clap::Args;
 use gwimpact::error::Result;
+use gwimpact::model::Tally;
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::sweep_figure;
 use gwimpact::output::files::CsvSink;
@@ -71,11 +72,11 @@ pub fn run(a: SweepArgs) -> Result<()> {
         let name = &scene.surface().name;
         let mut series = a.plot.as_ref().map(|_| SweepSeries::empty(name));
         let (sc, so) = (SceneColumns::new("", scene), SolverColumns::new(scene));
-        let mut past_yield = 0;
+        let mut tally = Tally::default();
         let mut plastic_range: Option<(f64, f64)> = None;
         let mass = scene.spec().mass;
         sweep_each(scene, &vs, a.engine.engine(), &progress, |r| {
-            past_yield += usize::from(r.yield_check.is_significant());
+            tally.add(r.velocity, &r.limits());
             if let Some(share) = r.plastic_share(mass) {
                 plastic_range = Some(
                     plastic_range.map_or((share, share), |(lo, hi)| (lo.min(share), hi.max(share))),
@@ -92,11 +93,9 @@ pub fn run(a: SweepArgs) -> Result<()> {
                 100.0 * lo,
                 100.0 * hi
             ));
-        } else if past_yield > 0 {
-            progress.note(&format!(
-                "warning: {name}: {past_yield} of {} impacts drive summits past the CEB yield interference (elastic model past its validity; see the yield_fraction column)",
-                vs.len()
-            ));
+        }
+        for w in tally.warnings(name) {
+            progress.note(&w);
         }
         if let Some(mut s) = series {
             s.about = spec.differences().join(", ");

@@ -2,13 +2,14 @@
 
 use super::flags::{BracketArgs, EngineFlag, Format, SceneArgs, SurfaceSource, check_outputs};
 use clap::Args;
+use gwimpact::dynamics::impact_by;
 use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
 use gwimpact::output::rows::{threshold_row, with_scene};
 use gwimpact::output::text::threshold_table;
 use gwimpact::output::{csv_bytes, emit};
-use gwimpact::studies::threshold::{Termination, check};
-use gwimpact::{Scene, threshold};
+use gwimpact::studies::threshold::{Termination, Threshold, check};
+use gwimpact::{Scene, SceneSpec, threshold};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -31,6 +32,22 @@ pub struct ThresholdArgs {
     /// write the rows as CSV to this file (with the scene's columns)
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
+}
+
+/// The table, with what differs from the default scene above it (as `run`'s
+/// summary says) and the start gap that sets v_c below it.
+fn table(spec: &SceneSpec, results: &[(String, Threshold)]) -> String {
+    let diff = spec.differences();
+    let head = if diff.is_empty() {
+        String::new()
+    } else {
+        format!("scene: {} (the rest as the defaults)\n", diff.join(", "))
+    };
+    format!(
+        "{head}{}start gap d0 = {} m: with no restoring force a rebound means back at d0, so v_c depends on d0 (docs/results.md, v_c against the start gap)\n",
+        threshold_table(results),
+        show(spec.start_gap)
+    )
 }
 
 pub fn run(a: ThresholdArgs) -> Result<()> {
@@ -57,6 +74,15 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
         if t.termination != Termination::Converged {
             eprintln!("{name}: {}", t.termination);
             failed.push(name.clone());
+        } else {
+            let at = impact_by(scene, t.v_crit, a.engine.engine())?;
+            let past: Vec<String> = at.limits().iter().map(|l| l.label()).collect();
+            if !past.is_empty() {
+                eprintln!(
+                    "warning: {name}: the impact at v_c is past the model's limits: {} (docs/MODEL.md, where the model holds)",
+                    past.join(", ")
+                );
+            }
         }
         results.push((name, t));
     }
@@ -67,7 +93,7 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
         .collect();
     match (a.format, &a.out) {
         (Format::Csv, _) | (_, Some(_)) => emit(a.out.as_deref(), &csv_bytes(&rows)?)?,
-        (Format::Table, None) => emit(None, threshold_table(&results).as_bytes())?,
+        (Format::Table, None) => emit(None, table(&spec, &results).as_bytes())?,
     }
     if failed.is_empty() {
         return Ok(());

@@ -14,7 +14,7 @@ use super::scene::{Scene, check_speed};
 use super::solver::{Method, SolverSettings};
 use super::strokes::Simulator;
 use crate::error::{Param, Result};
-use crate::model::{Branch, Law, YieldCheck};
+use crate::model::{Branch, ContactCheck, Law, ModelLimit, YieldCheck};
 
 /// Everything one impact reports.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,6 +47,8 @@ pub struct Impact {
     pub time: f64,
     /// summits past the yield interference at h_min
     pub yield_check: YieldCheck,
+    /// the real contact area and the summits in contact at h_min
+    pub contact_check: ContactCheck,
     /// the first bounce's losses \[J\] with elastic-plastic asperities:
     /// (pull-off work, plastic work), computed from the law's works; `None` for
     /// the elastic law (no plastic work)
@@ -69,6 +71,22 @@ impl Impact {
     pub fn plastic_share(&self, mass: f64) -> Option<f64> {
         self.losses
             .map(|(_, plastic)| plastic / (0.5 * mass * self.velocity * self.velocity))
+    }
+
+    /// The limits of the model this impact passed at h_min (docs/MODEL.md
+    /// section 15): yield with the elastic law only (an elastic-plastic law
+    /// models it), the area limit, too few summits.
+    pub fn limits(&self) -> Vec<ModelLimit> {
+        let passed = [
+            self.losses.is_none() && self.yield_check.is_significant(),
+            self.contact_check.past_area_limit(),
+            self.contact_check.too_few_summits(),
+        ];
+        ModelLimit::ALL
+            .into_iter()
+            .zip(passed)
+            .filter_map(|(l, p)| p.then_some(l))
+            .collect()
     }
 
     /// What the run says about yield, one line: for the elastic law the
@@ -220,6 +238,7 @@ impl Impact {
             peak_force: law.force(h_min, 0.0, Branch::Load, h_min) * scene.force_scale(),
             time: run.timing.map_or(f64::NAN, |t| t.tau_end) * scene.time_scale(),
             yield_check: YieldCheck::at(surface, spec.contact, spec.area, h_min),
+            contact_check: ContactCheck::at(surface, spec.contact, spec.area, h_min),
             losses: first_bounce_losses(law, h_min, dl.h0, works).map(|(l, p)| {
                 let joules = scene.force_scale() * surface.sigma;
                 (l * joules, p * joules)

@@ -21,6 +21,7 @@ use crate::model::force::law_of;
 use crate::model::gw;
 use crate::model::quasi_static::{self, PaperTable};
 use crate::model::summit::Adhesion;
+use crate::model::validity;
 use crate::model::{Asperity, Coefficients, Contact, Elastic, Energy, Law, Surface};
 use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
@@ -142,6 +143,20 @@ impl Default for SceneSpec {
 }
 
 impl SceneSpec {
+    /// The warnings of an area or mass far from a slider's, naming the likely
+    /// unit slip (docs/MODEL.md section 15; the area only for the GW
+    /// ensemble, which uses it; invalid values are left to [`SceneSpec::check`]).
+    pub fn slips(&self) -> Vec<String> {
+        let valid = |x: f64| x.is_finite() && x > 0.0;
+        let area = (self.contact == Contact::Gw && valid(self.area))
+            .then(|| validity::area_slip(self.area))
+            .flatten();
+        let mass = valid(self.mass)
+            .then(|| validity::mass_slip(self.mass))
+            .flatten();
+        area.into_iter().chain(mass).collect()
+    }
+
     /// Checks the inputs against `surface` (what [`Scene::new`] refuses), without
     /// building anything.
     pub fn check(&self, surface: &Surface) -> Result<()> {

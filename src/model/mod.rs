@@ -10,7 +10,8 @@
 //! force/            the force on the slider: the Law interface and one module per law (elastic,
 //!                   plastic), each for the GW ensemble and the sphere; the elastic potentials
 //! quasi_static.rs   the paper's quasi-static works W_d*, W_l*, W_r*, e_paper (and W_p*)
-//! validity.rs       the CEB yield check at the deepest approach
+//! validity/         where the model holds at the deepest approach (yield, light contact, a
+//!                   statistic) and the inputs' likely unit slips
 //! ```
 //! Each file imports only those above it in this list (and `numerics`).
 
@@ -29,4 +30,4 @@ pub use force::{
 pub use quasi_static::Works;
 pub use summit::{Asperity, Plastic};
 pub use surface::{Groups, Surface};
-pub use validity::YieldCheck;
+pub use validity::{ContactCheck, ModelLimit, Tally, YieldCheck};

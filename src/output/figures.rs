@@ -14,7 +14,7 @@
 use super::plot::{Panel, Series, Style, render_svg};
 use crate::dynamics::Method;
 use crate::error::Result;
-use crate::model::Works;
+use crate::model::{ModelLimit, Tally, Works};
 use crate::studies::SweepSeries;
 use crate::studies::work_precision::Point;
 
@@ -77,6 +77,7 @@ fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
         &s.e,
         Style::Line,
     ));
+    series.extend(limit_shades(&s.limits));
     Panel {
         title: title(s, "COR against speed"),
         x_label: "impact speed v_in [m/s]".into(),
@@ -90,6 +91,33 @@ fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
             .map(|v| vec![(v, v_crit_label(v))])
             .unwrap_or_default(),
     }
+}
+
+/// The speeds where a sweep passes a limit of the model, shaded, one band
+/// per limit from the lowest to the highest speed past it, with its key
+/// (docs/MODEL.md, where the model holds). Grey for the area limit, red for
+/// yield, purple for too few summits.
+pub fn limit_shades(t: &Tally) -> Vec<Series> {
+    ModelLimit::ALL
+        .iter()
+        .filter_map(|&l| {
+            let (lo, hi) = t.speeds(l)?;
+            let colour = match l {
+                ModelLimit::Area => 7,
+                ModelLimit::Yield => 3,
+                ModelLimit::Summits => 4,
+            };
+            Some(Series {
+                colour: Some(colour),
+                ..series(
+                    format!("{} ({} of {})", l.label(), t.count(l), t.total),
+                    &[lo, hi],
+                    &[f64::NAN, f64::NAN],
+                    Style::Shade,
+                )
+            })
+        })
+        .collect()
 }
 
 /// The energy ratios of one GW sweep: the paper's e_paper = W_r*/W_d* against e^2.
@@ -108,7 +136,10 @@ fn energy_panel(s: &SweepSeries, log: bool) -> Panel {
                 Style::Points,
             ),
             series_of("e^2 (dynamics)", &s.velocity, &e2, Style::Line),
-        ],
+        ]
+        .into_iter()
+        .chain(limit_shades(&s.limits))
+        .collect(),
         log_x: log,
         log_y: false,
         notes: Vec::new(),
@@ -198,7 +229,15 @@ pub fn comparison_figure(all: &[SweepSeries], log: bool) -> Result<String> {
             "Dynamic COR e against impact speed (legend: v_c)",
             speed,
             "e = v_out / v_in [-]",
-            per_sweep(&all, by_speed(|s| s.e.clone()), Style::Line, named),
+            {
+                // the speeds past each limit in any scene, shaded
+                let mut e = per_sweep(&all, by_speed(|s| s.e.clone()), Style::Line, named);
+                let t = all
+                    .iter()
+                    .fold(Tally::default(), |t, s| t.merged(&s.limits));
+                e.extend(limit_shades(&t));
+                e
+            },
             log,
         ),
         panel(
@@ -535,7 +574,17 @@ pub fn plastic_figure(c: &crate::studies::plastic_comparison::Comparison) -> Res
             title: format!("{}: COR against speed", s.name),
             x_label: "impact speed v_in [m/s]".into(),
             y_label: "e = v_out / v_in [-]".into(),
-            series: lines(&elastic, &|_| true, &|i| i.e),
+            series: {
+                // the speeds where any case passes a limit of the model
+                let mut e = lines(&elastic, &|_| true, &|i| i.e);
+                let all: Vec<_> = c
+                    .cases
+                    .iter()
+                    .flat_map(|k| k.sweep.iter().cloned())
+                    .collect();
+                e.extend(limit_shades(&crate::studies::main_job::tally(&all)));
+                e
+            },
             log_x: true,
             log_y: false,
             notes: Vec::new(),
@@ -598,6 +647,10 @@ pub fn viscoelastic_figure(
         style: Style::Points,
         colour: Some(c.cases.len()),
     });
+    // where the viscoelastic adhesive case (the peak's) passes a limit
+    cor.extend(limit_shades(&crate::studies::main_job::tally(
+        &c.cases[0].sweep,
+    )));
     let name = c.cases[0].scene.surface().name.clone();
     let mass = c.cases[0].scene.spec().mass;
     let markers = c.peak.map_or(Vec::new(), |p| {

@@ -4,8 +4,10 @@
 use crate::dynamics::SceneSpec;
 use crate::dynamics::scene::{DEFAULT_MAX_TIME, DEFAULT_MAX_TIME_TS};
 use crate::error::show;
+use crate::model::validity::{AREA_LIMIT, MIN_SUMMITS, MIN_SUMMITS_IN_CONTACT};
+use crate::model::{ModelLimit, Tally};
 use crate::studies::Claim;
-use crate::studies::main_job::JobReport;
+use crate::studies::main_job::{JobReport, tally};
 use crate::studies::map::{MapAxis, MapValues, Quantity};
 use std::fmt::Write as _;
 
@@ -20,6 +22,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
         report.failed.len()
     );
     scenes(&mut s, report);
+    validity(&mut s, report);
     thresholds(&mut s, report);
     quoted(&mut s, report);
     comparison(&mut s, report);
@@ -92,6 +95,66 @@ fn scenes(s: &mut String, report: &JobReport) {
     let _ = writeln!(s);
 }
 
+/// The sweep speeds past one limit: "32 of 200, 1.02 to 3 m/s", or "none".
+fn past(t: &Tally, limit: ModelLimit) -> String {
+    match t.speeds(limit) {
+        None => "none".into(),
+        Some((lo, hi)) => format!(
+            "{} of {}, {} to {} m/s",
+            t.count(limit),
+            t.total,
+            show_speed(lo),
+            show_speed(hi)
+        ),
+    }
+}
+
+/// A speed [m/s] to 4 significant digits.
+fn show_speed(v: f64) -> String {
+    show(format!("{v:.3e}").parse().unwrap_or(v))
+}
+
+/// Where `limits` put one result: "inside the model's limits" or "past yield, A_r/A_n > 10 %".
+fn where_it_lies(limits: &[ModelLimit]) -> String {
+    if limits.is_empty() {
+        "inside the model's limits".into()
+    } else {
+        let names: Vec<String> = limits.iter().map(|l| l.label()).collect();
+        format!("past its limits: {}", names.join(", "))
+    }
+}
+
+fn validity(s: &mut String, report: &JobReport) {
+    let _ = writeln!(
+        s,
+        "## Where the model holds
+
+Each sweep impact is checked at its deepest approach h_min (docs/MODEL.md, where the model holds): **yield**, at least one summit expected past the CEB yield interference with the elastic law (columns `yield_fraction`, `yield_count` >= 1; an elastic-plastic law models yield instead); **light contact**, the real contact area A_r/A_n = pi A0 I_1(h_min) above {:.0} % of the nominal, where GW's independent summits no longer hold (column `area_fraction`); **a statistic**, fewer than {} summits in contact (or {} on the area; column `summits_in_contact`). Results at these speeds are computed as for any other, but lie outside the model; the figures shade them.
+",
+        100.0 * AREA_LIMIT,
+        MIN_SUMMITS_IN_CONTACT,
+        MIN_SUMMITS
+    );
+    let _ = writeln!(
+        s,
+        "| scene | past yield | {} | {} |\n|---|---|---|---|",
+        ModelLimit::Area.label(),
+        ModelLimit::Summits.label()
+    );
+    for r in &report.scenes {
+        let t = r.tally();
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} |",
+            r.row.name,
+            past(&t, ModelLimit::Yield),
+            past(&t, ModelLimit::Area),
+            past(&t, ModelLimit::Summits)
+        );
+    }
+    let _ = writeln!(s);
+}
+
 fn thresholds(s: &mut String, report: &JobReport) {
     let _ = writeln!(
         s,
@@ -99,19 +162,22 @@ fn thresholds(s: &mut String, report: &JobReport) {
     );
     let _ = writeln!(
         s,
-        "| scene | surface | v_c (ODE) [m/s] | v_c (exact energy solution) [m/s] | status |\n|---|---|---|---|---|"
+        "| scene | surface | v_c (ODE) [m/s] | v_c (exact energy solution) [m/s] | status | the impact at v_c |\n|---|---|---|---|---|---|"
     );
     for r in &report.scenes {
         let _ = writeln!(
             s,
-            "| {} | {} | {:.6e} | {} | {} |",
+            "| {} | {} | {:.6e} | {} | {} | {} |",
             r.row.name,
             r.row.surface,
             r.ode.v_crit,
             r.exact
                 .as_ref()
                 .map_or("n/a (damping)".into(), |t| format!("{:.6e}", t.v_crit)),
-            r.ode.termination
+            r.ode.termination,
+            r.at_threshold
+                .as_ref()
+                .map_or("no v_c".into(), |i| where_it_lies(&i.limits()))
         );
     }
 }
@@ -301,12 +367,20 @@ fn viscoelastic(s: &mut String, report: &JobReport) {
     let Some(c) = &report.viscoelastic else {
         return;
     };
+    let t = tally(&c.cases[0].sweep);
     let peak = c.peak.map_or(
         "e(v) has no interior maximum over the sweep".to_string(),
         |p| {
             format!(
-                "With adhesion e(v) rises from the sticking threshold, peaks at e = {:.6} at {:.4} m/s and falls beyond it, where the viscous loss grows faster than the pull-off loss shrinks: a maximum that no quasi-static COR has (the paper's rises towards 1)",
-                p.e, p.velocity
+                "With adhesion e(v) rises from the sticking threshold, peaks at e = {:.6} at {:.4} m/s and falls beyond it, where the viscous loss grows faster than the pull-off loss shrinks: a maximum that no quasi-static COR has (the paper's rises towards 1). The peak lies {} (on the sweep's grid: {})",
+                p.e,
+                p.velocity,
+                where_it_lies(&t.covering(p.velocity)),
+                ModelLimit::ALL
+                    .iter()
+                    .map(|&l| format!("{} {}", l.label(), past(&t, l)))
+                    .collect::<Vec<_>>()
+                    .join("; ")
             )
         },
     );

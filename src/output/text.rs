@@ -3,6 +3,7 @@
 
 use crate::dynamics::scene::{DEFAULT_AREA, DEFAULT_MASS, DEFAULT_START_GAP};
 use crate::dynamics::{Impact, Run, Scene};
+use crate::model::validity::{AREA_LIMIT, count};
 use crate::model::{Contact, Surface, Works, YieldCheck};
 use crate::studies::Threshold;
 use std::fmt::Write as _;
@@ -135,6 +136,17 @@ fn result_lines(r: &Impact, mass: f64) -> Vec<String> {
         format!("peak force     {} N", sig(r.peak_force)),
         yield_line(&r.yield_check),
     ]);
+    let c = &r.contact_check;
+    if let (Some(a), Some(n), Some(all)) = (c.area_fraction, c.summits_in_contact, c.summits) {
+        lines.push(format!(
+            "light contact  A_r/A_n = {} at h_min ({}; limit {AREA_LIMIT}); about {} of {} summits in contact ({})",
+            sig(a),
+            if c.past_area_limit() { "past GW's light contact" } else { "light" },
+            count(n),
+            count(all),
+            if c.too_few_summits() { "not a statistic" } else { "a statistic" }
+        ));
+    }
     if let Some((pull_off, plastic)) = r.losses {
         lines.push(format!(
             "plastic work   {} J   (first bounce; pull-off work {} J)",
@@ -159,7 +171,7 @@ fn yield_line(y: &YieldCheck) -> String {
             "yield          delta_c = {} m; {} % of the contacting summits (about {} summits) past it at h_min",
             sig(y.delta_c),
             sig(100.0 * y.fraction),
-            sig(y.count)
+            count(y.count)
         ),
         Contact::Sphere => format!(
             "yield          delta_c = {} m; the sphere's largest interference is {} it",

@@ -21,7 +21,7 @@ use crate::dynamics::{Engine, Impact, Scene, impact};
 use crate::error::{Error, Param, Result};
 use crate::input::scenes::SceneRecord;
 use crate::model::surface::select;
-use crate::model::{Surface, Works, quasi_static};
+use crate::model::{Surface, Tally, Works, quasi_static};
 
 /// Speeds at which the summary quotes single impacts [m/s].
 pub const QUOTED_SPEEDS: [f64; 5] = [0.03, 0.05, 0.1, 0.3, 1.0];
@@ -106,6 +106,25 @@ pub struct SceneReport {
     pub exact: Option<Threshold>,
     /// impacts at [`QUOTED_SPEEDS`]
     pub quoted: Vec<Impact>,
+    /// the impact at the ODE threshold v_c (when it converged), for where it
+    /// lies against the model's limits
+    pub at_threshold: Option<Impact>,
+}
+
+impl SceneReport {
+    /// The sweep's impacts past each limit of the model, and their speeds.
+    pub fn tally(&self) -> Tally {
+        tally(&self.sweep)
+    }
+}
+
+/// The impacts of `sweep` past each limit of the model, and their speeds.
+pub fn tally(sweep: &[Impact]) -> Tally {
+    let mut t = Tally::default();
+    for r in sweep {
+        t.add(r.velocity, &r.limits());
+    }
+    t
 }
 
 /// A scene whose computation failed.
@@ -301,6 +320,10 @@ impl Job {
             .iter()
             .map(|&v| impact(&scene, v, None))
             .collect::<Result<Vec<_>>>()?;
+        let at_threshold = match ode.termination {
+            Termination::Converged => Some(impact(&scene, ode.v_crit, None)?),
+            _ => None,
+        };
         let mut series = SweepSeries::new(&row.name, &impacts);
         series.about = row.spec.differences().join(", ");
         series.v_crit = (ode.termination == Termination::Converged).then_some(ode.v_crit);
@@ -312,6 +335,7 @@ impl Job {
             ode,
             exact,
             quoted,
+            at_threshold,
         })
     }
 

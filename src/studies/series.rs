@@ -12,6 +12,7 @@
 //! the stored work instead of subtracting it (docs/MODEL.md sections 5 and 10).
 
 use crate::dynamics::{Impact, Outcome};
+use crate::model::Tally;
 
 /// One surface's sweep, reduced to what the figures need.
 #[derive(Debug, Clone)]
@@ -34,6 +35,9 @@ pub struct SweepSeries {
     pub h_min: Vec<f64>,
     /// the slider came back
     pub rebound: Vec<bool>,
+    /// the impacts past each limit of the model, and their speeds (of every
+    /// point pushed, kept whole by [`SweepSeries::decimated`])
+    pub limits: Tally,
 }
 
 impl SweepSeries {
@@ -56,6 +60,7 @@ impl SweepSeries {
             e_paper: Vec::new(),
             h_min: Vec::new(),
             rebound: Vec::new(),
+            limits: Tally::default(),
         }
     }
 
@@ -67,6 +72,7 @@ impl SweepSeries {
         self.e_paper.push(r.e_paper);
         self.h_min.push(r.h_min);
         self.rebound.push(r.outcome == Outcome::Rebound);
+        self.limits.add(r.velocity, &r.limits());
     }
 
     /// True when the sweep shows a change from no rebound to rebound (a
@@ -118,6 +124,7 @@ impl SweepSeries {
                 .filter(|&i| keep[i])
                 .map(|i| self.rebound[i])
                 .collect(),
+            limits: self.limits.clone(),
         }
     }
 

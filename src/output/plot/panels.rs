@@ -22,6 +22,11 @@ pub enum Style {
     Points,
     /// A solid line with a dot at each point.
     LinePoints,
+    /// A shaded band over the panel's full height between the x of its
+    /// first two points (their y is not used: NaN keeps them out of the
+    /// axes), drawn under every other series; e.g. the speeds where a limit
+    /// of the model is passed.
+    Shade,
 }
 
 /// One data series of a panel.
@@ -167,7 +172,15 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
     }
     mesh.draw().map_err(svg_error)?;
 
-    for (index, series) in panel.series.iter().enumerate() {
+    // bands under the curves; every series keeps its index (its colour)
+    let shades = |shade: bool| {
+        panel
+            .series
+            .iter()
+            .enumerate()
+            .filter(move |(_, s)| (s.style == Style::Shade) == shade)
+    };
+    for (index, series) in shades(true).chain(shades(false)) {
         draw_series(&mut chart, index, series)?;
     }
     draw_markers(&mut chart, panel)?;
@@ -293,6 +306,15 @@ fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Ser
         Style::Points => {
             chart.draw_series(points.clone().map(|p| Circle::new(p, POINT_RADIUS, dot)))
         }
+        Style::Shade => {
+            let Range { start, end } = chart.y_range();
+            let xs: Vec<f64> = series.points.iter().take(2).map(|p| p.0).collect();
+            chart.draw_series(
+                (xs.len() == 2 && xs.iter().all(|&x| usable_value(x, log_x))).then(|| {
+                    Rectangle::new([(xs[0], start), (xs[1], end)], colour.mix(0.15).filled())
+                }),
+            )
+        }
     }
     .map_err(svg_error)?;
 
@@ -316,6 +338,12 @@ fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Ser
                     EmptyElement::at(p)
                         + PathElement::new(vec![(0, 0), (LEGEND_LINE, 0)], line)
                         + Circle::new((LEGEND_LINE / 2, 0), POINT_RADIUS, dot)
+                });
+            }
+            Style::Shade => {
+                let fill = colour.mix(0.3).filled();
+                entry.legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 6), (x + LEGEND_LINE, y + 6)], fill)
                 });
             }
         }

@@ -51,6 +51,13 @@ pub struct ImpactRow {
     /// number of summits past the CEB yield interference at h_min \[1\] (the
     /// ensemble's expected number, eta A_n I_0(h_min + delta_c / sigma); sphere: 0 or 1)
     pub yield_count: f64,
+    /// real contact area fraction A_r / A_n = pi A0 I_1(h_min) at h_min \[1\]
+    /// (GW's light contact holds below 0.1: docs/MODEL.md, where the model
+    /// holds; can exceed 1 deep inside the ensemble; empty for the sphere)
+    pub area_fraction: Option<f64>,
+    /// summits in contact at h_min, eta A_n I_0(h_min) \[1\] (the ensemble's
+    /// expected number; below 10 not a statistic; empty for the sphere)
+    pub summits_in_contact: Option<f64>,
     /// work lost to the asperities' plastic deformation on the first bounce \[J\]:
     /// the loss that is not pull-off work (0 for the elastic law; docs/laws.md)
     pub plastic_work: f64,
@@ -95,6 +102,8 @@ impl ImpactRow {
             v_out: r.v_out,
             yield_fraction: r.yield_check.fraction,
             yield_count: r.yield_check.count,
+            area_fraction: r.contact_check.area_fraction,
+            summits_in_contact: r.contact_check.summits_in_contact,
             plastic_work: r.losses.map_or(0.0, |l| l.1),
             viscous_work: r.viscous_work,
             captured_by: r.limit.map_or(String::new(), |l| l.to_string()),

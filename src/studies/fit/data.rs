@@ -102,6 +102,17 @@ pub fn measurement(
 }
 
 impl FitData {
+    /// The warning when the measured speeds' median is far above head-disk
+    /// practice (mm/s typed as m/s; `validity::measured_speeds_slip`).
+    pub fn slip(&self) -> Option<String> {
+        let vs: Vec<f64> = self.points.iter().map(|m| m.velocity).collect();
+        let what = match &self.file {
+            Some(f) => format!("the data ({f})"),
+            None => "the data".into(),
+        };
+        crate::model::validity::measured_speeds_slip(&what, &vs)
+    }
+
     /// The measurements of a CSV text: columns `velocity` [m/s] and `e`,
     /// optionally `e_err` (one standard deviation, on every row) and `outcome`
     /// (`rebound`/`stuck`); `#` lines are comments. At least one row.

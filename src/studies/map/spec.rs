@@ -1,10 +1,11 @@
 //! What a map computes (MapSpec), its points, and the parallel loop over them.
 
 use super::axes::*;
-use crate::dynamics::scene::{MAX_MAX_TIME, check_speed};
+use crate::dynamics::scene::{MAX_MAX_TIME, MAX_START_CONTACT_FRACTION, MIN_START_H0, check_speed};
 use crate::dynamics::{Engine, Impact, Method, Outcome, Scene, SceneOptions, SceneSpec, impact_by};
 use crate::error::{Error, Param, Result, in_range, positive, show};
 use crate::model::Surface;
+use crate::model::gw::i0_closed;
 use crate::model::surface::DEFAULT_NU;
 use crate::studies::monitor::Monitor;
 use crate::studies::sweep::MAX_POINTS;
@@ -65,6 +66,39 @@ impl MapSpec {
         self.check_fixed()?;
         if self.engine == Engine::Exact {
             self.check_exact()?;
+        }
+        self.check_start_gap()
+    }
+
+    /// With an axis over sigma or the start gap, every point's start gap must
+    /// be outside contact (at most [`MAX_START_CONTACT_FRACTION`] of the
+    /// summits touch: h0 = d0 / sigma >= [`MIN_START_H0`]): a grid that
+    /// reaches inside is refused before any work, naming the first point (in
+    /// grid order: the smallest gap in sigma along an increasing axis).
+    fn check_start_gap(&self) -> Result<()> {
+        let sets_gap = |p: MapParam| matches!(p, MapParam::StartGap | MapParam::Surface("sigma"));
+        let Some((axis, which)) = self.axes().into_iter().find(|(a, _)| sets_gap(a.param)) else {
+            return Ok(());
+        };
+        let grid = self.grid();
+        for index in 0..grid.len() {
+            let (x, y) = grid.at(index);
+            let (surface, spec, _) = self.inputs(x, y);
+            let h0 = spec.start_gap / surface.sigma;
+            if i0_closed(h0) > MAX_START_CONTACT_FRACTION {
+                let value = if std::ptr::eq(axis, &self.x) { x } else { y };
+                return Err(Error::invalid(
+                    which,
+                    axis,
+                    &format!(
+                        "the start gap is inside contact from {} = {} on (start gap {} m, sigma {} m: h0 = {h0:.3} sigma, below {MIN_START_H0:.3}); end the axis before it or raise the start gap",
+                        axis.param.name(),
+                        show(value),
+                        show(spec.start_gap),
+                        show(surface.sigma)
+                    ),
+                ));
+            }
         }
         Ok(())
     }
@@ -210,7 +244,9 @@ impl MapSpec {
             }
         };
         point.result = match (self.quantity, velocity) {
-            (Quantity::E, Some(v)) => impact_by(&scene, v, self.engine).map(PointResult::E),
+            (Quantity::E, Some(v)) => {
+                impact_by(&scene, v, self.engine).map(|r| PointResult::E(Box::new(r)))
+            }
             _ => threshold::threshold(&scene, self.v_lo, self.v_hi, self.rel_tol, self.engine)
                 .map(PointResult::VCrit),
         }
@@ -328,8 +364,8 @@ impl MapSpec {
 pub enum PointResult {
     /// the threshold search (converged or not: see its termination)
     VCrit(Threshold),
-    /// the impact
-    E(Impact),
+    /// the impact (boxed: an impact is several times a threshold's size)
+    E(Box<Impact>),
 }
 
 /// One point of a map, computed.

@@ -437,3 +437,21 @@ fn a_listed_axis_maps_as_the_spaced_one() {
     assert_eq!(a, b);
     assert_eq!(a.len(), 6);
 }
+
+/// A map over sigma that reaches a start gap inside contact is refused
+/// before any work, naming where it starts: 6.5 nm / 3.09 = 2.10 nm, so the
+/// first of the 30 log-spaced sigmas past it is 2.27 nm.
+#[test]
+fn a_start_gap_inside_contact_is_refused_before_work() {
+    let m = spec("sigma=2e-10:3e-9:30:log", "gamma=0.05:0.1:2");
+    let why = m.check().unwrap_err().to_string();
+    assert!(
+        why.contains("the start gap is inside contact from sigma = 2.27"),
+        "{why}"
+    );
+    assert!(
+        spec("sigma=2e-10:2e-9:30:log", "gamma=0.05:0.1:2")
+            .check()
+            .is_ok()
+    );
+}

@@ -8,9 +8,10 @@
 //! ```
 //! References: Chang, Etsion & Bogy, J. Tribol. 109 (1987) 257.
 
-use super::force::Contact;
-use super::gw::i0_closed;
-use super::surface::Surface;
+use super::flush_subnormal;
+use crate::model::force::Contact;
+use crate::model::gw::i0_closed;
+use crate::model::surface::Surface;
 
 /// The yield check of one run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,7 +34,8 @@ impl YieldCheck {
         let (fraction, count) = match contact {
             Contact::Gw => {
                 let contacting = i0_closed(h_min);
-                let past = i0_closed(h_min + dc0);
+                // I_0 of ~38 sigma and beyond is subnormal: no summit, not 1e-314 of one
+                let past = flush_subnormal(i0_closed(h_min + dc0));
                 let fraction = if contacting > 0.0 {
                     past / contacting
                 } else {
@@ -63,8 +65,10 @@ impl YieldCheck {
     pub fn warning(&self) -> String {
         match self.contact {
             Contact::Gw => format!(
-                "warning: elastic model past its validity: {:.3e} of the contacting summits ({:.3e} summits) exceed the CEB yield interference {:.3e} m at h_min",
-                self.fraction, self.count, self.delta_c
+                "warning: elastic model past its validity: {:.3} of the contacting summits ({} summits) exceed the CEB yield interference {:.3e} m at h_min",
+                self.fraction,
+                super::count(self.count),
+                self.delta_c
             ),
             Contact::Sphere => format!(
                 "warning: elastic model past its validity: the sphere's largest interference exceeds the CEB yield interference {:.3e} m",
