@@ -424,48 +424,25 @@ fn a_cut_off_map_resumes_to_the_same_bytes_and_a_complete_one_computes_nothing()
 }
 
 #[test]
-fn failed_points_keep_their_rows_and_the_exit_code_says_so() {
+fn a_start_gap_inside_contact_is_refused_before_any_work() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    // at sigma = 1 um the default start gap (6.5 nm) is inside contact
+    // at sigma = 1 um the default start gap (6.5 nm) is inside contact: the
+    // map is refused before any work (it was a failed point after the work),
+    // one line naming where it starts, exit 2, no file
     let r = run_ok(
         d,
         &map_args(&["--x", "sigma=2.46e-10:1e-6:2", "--plot", "f.svg"]),
-        1,
+        2,
     );
+    let lines: Vec<&str> = r.stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "{}", r.stderr);
     assert!(
-        r.stderr
-            .contains("point 1 (sigma = 1e-6, gamma = 0.05): invalid start gap"),
+        lines[0].starts_with("error: invalid x = sigma=2.46e-10:1e-6:2: the start gap is inside contact from sigma = 1.0000e-6 on"),
         "{}",
         r.stderr
     );
-    assert!(
-        r.stderr.contains("error: map: 2 of 4 points failed"),
-        "{}",
-        r.stderr
-    );
-    let text = std::fs::read_to_string(d.join("out.csv")).unwrap();
-    let rows: Vec<&str> = text.lines().skip(5).collect();
-    assert_eq!(rows.len(), 4);
-    assert!(rows[0].contains(",converged,") && rows[2].contains(",converged,"));
-    assert!(
-        rows[1].starts_with("1e-6,5e-2,NaN,NaN,NaN,0,\"failed: invalid start gap"),
-        "{}",
-        rows[1]
-    );
-    assert!(
-        std::fs::read_to_string(d.join("f.svg"))
-            .unwrap()
-            .contains("grey: 2 of 4 points")
-    );
-    // merge says the same
-    let r = run_ok(d, &s(&["merge", "out.csv", "--out", "m.csv"]), 1);
-    assert!(
-        r.stderr.contains("error: merge: 2 of 4 points failed"),
-        "{}",
-        r.stderr
-    );
-    assert_eq!(std::fs::read_to_string(d.join("m.csv")).unwrap(), text);
+    assert!(!d.join("out.csv").exists() && !d.join("f.svg").exists());
 }
 
 #[test]

@@ -224,6 +224,8 @@ fn open(out: Option<&Path>, keep: Option<u64>, head: &str, header: &str) -> Resu
 
 pub fn run(a: MapArgs) -> Result<()> {
     let spec = spec(&a)?;
+    // a grid reaching a start gap inside contact: refused before any work
+    spec.check_start_gap()?;
     let shard = a
         .shard
         .as_deref()

@@ -67,15 +67,17 @@ impl MapSpec {
         if self.engine == Engine::Exact {
             self.check_exact()?;
         }
-        self.check_start_gap()
+        Ok(())
     }
 
     /// With an axis over sigma or the start gap, every point's start gap must
     /// be outside contact (at most [`MAX_START_CONTACT_FRACTION`] of the
     /// summits touch: h0 = d0 / sigma >= [`MIN_START_H0`]): a grid that
     /// reaches inside is refused before any work, naming the first point (in
-    /// grid order: the smallest gap in sigma along an increasing axis).
-    fn check_start_gap(&self) -> Result<()> {
+    /// grid order: the smallest gap in sigma along an increasing axis). Not
+    /// part of [`MapSpec::check`]: [`map`] computes such a grid, each point
+    /// inside contact failing alone; `gwimpact map` refuses it up front.
+    pub fn check_start_gap(&self) -> Result<()> {
         let sets_gap = |p: MapParam| matches!(p, MapParam::StartGap | MapParam::Surface("sigma"));
         let Some((axis, which)) = self.axes().into_iter().find(|(a, _)| sets_gap(a.param)) else {
             return Ok(());
@@ -91,11 +93,10 @@ impl MapSpec {
                     which,
                     axis,
                     &format!(
-                        "the start gap is inside contact from {} = {} on (start gap {} m, sigma {} m: h0 = {h0:.3} sigma, below {MIN_START_H0:.3}); end the axis before it or raise the start gap",
+                        "the start gap is inside contact from {} = {value:.4e} on (start gap {} m, sigma {:.4e} m: h0 = {h0:.3} sigma, below {MIN_START_H0:.3}); end the axis before it or raise the start gap",
                         axis.param.name(),
-                        show(value),
                         show(spec.start_gap),
-                        show(surface.sigma)
+                        surface.sigma
                     ),
                 ));
             }

@@ -444,9 +444,10 @@ fn a_listed_axis_maps_as_the_spaced_one() {
 #[test]
 fn a_start_gap_inside_contact_is_refused_before_work() {
     let m = spec("sigma=2e-10:3e-9:30:log", "gamma=0.05:0.1:2");
-    let why = m.check().unwrap_err().to_string();
+    assert!(m.check().is_ok()); // map() computes it, the points failing alone
+    let why = m.check_start_gap().unwrap_err().to_string();
     assert!(
-        why.contains("the start gap is inside contact from sigma = 2.27"),
+        why.contains("the start gap is inside contact from sigma = 2.2670e-9 on"),
         "{why}"
     );
     assert!(
