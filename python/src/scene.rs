@@ -153,13 +153,18 @@ pub fn spec(
         }
     }
     let spec = o.spec().map_err(crate::errors::to_py)?;
-    // a solver keyword the chosen solver does not read: checked, then said
+    // a solver keyword the chosen solver does not read: checked, then said;
+    // an area or mass far from a slider's: the CLI's warning, with keywords
     if let Some(d) = kwargs {
         spec.solver.check().map_err(crate::errors::to_py)?;
         let py = d.py();
         for (name, value, why) in o.unused() {
             let category = py.get_type::<PyUserWarning>();
             crate::warn(py, &category, &format!("{name} = {value} is unused: {why}"))?;
+        }
+        for w in spec.slips() {
+            let text = gwimpact::error::as_keywords(&w);
+            crate::warn(py, &py.get_type::<crate::InputWarning>(), &text)?;
         }
     }
     Ok(spec)

@@ -28,6 +28,11 @@ pub enum Style {
     /// The k-th of [`KEYED`] line patterns with the k-th of its marks at some
     /// points: series told apart in greyscale, not by colour alone.
     Keyed(usize),
+    /// A shaded band over the panel's full height between the x of its
+    /// first two points (their y is not used: NaN keeps them out of the
+    /// axes), drawn under every other series; e.g. the speeds where a limit
+    /// of the model is passed.
+    Shade,
 }
 
 /// A line pattern: solid, or (dash, gap) lengths in pixels.
@@ -212,7 +217,15 @@ fn draw_panel(
     }
     mesh.draw().map_err(svg_error)?;
 
-    for (index, series) in panel.series.iter().enumerate() {
+    // bands under the curves; every series keeps its index (its colour)
+    let shades = |shade: bool| {
+        panel
+            .series
+            .iter()
+            .enumerate()
+            .filter(move |(_, s)| (s.style == Style::Shade) == shade)
+    };
+    for (index, series) in shades(true).chain(shades(false)) {
         draw_series(&mut chart, index, series)?;
     }
     draw_markers(&mut chart, panel, &x, layout)?;
@@ -374,10 +387,19 @@ fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Ser
         Style::Line | Style::LinePoints => Some(None),
         Style::Dashed => Some(Some(DASH)),
         Style::Keyed(k) => Some(KEYED[k % KEYED.len()].0),
-        Style::Points => None,
+        Style::Points | Style::Shade => None,
     };
 
     let entry = match pattern {
+        _ if series.style == Style::Shade => {
+            let Range { start, end } = chart.y_range();
+            let xs: Vec<f64> = series.points.iter().take(2).map(|p| p.0).collect();
+            chart.draw_series(
+                (xs.len() == 2 && xs.iter().all(|&x| usable_value(x, log_x))).then(|| {
+                    Rectangle::new([(xs[0], start), (xs[1], end)], colour.mix(0.15).filled())
+                }),
+            )
+        }
         Some(None) => chart.draw_series(runs.into_iter().map(|run| PathElement::new(run, line))),
         Some(Some((dash, gap))) => chart.draw_series(
             runs.into_iter()
@@ -424,6 +446,12 @@ fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Ser
                     };
                 }
                 with_mark!(mark, colour, (LEGEND_LINE / 2, 0), legend);
+            }
+            Style::Shade => {
+                let fill = colour.mix(0.3).filled();
+                entry.legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 6), (x + LEGEND_LINE, y + 6)], fill)
+                });
             }
         }
     }
