@@ -160,8 +160,11 @@ fn the_threshold_table_shows_the_rows_numbers() {
     let args = ["threshold", "--surface", "all"];
     let table = stdout(&args);
     let rows = csv_rows(&args);
+    // a row a surface, then the note on the start gap
     let lines: Vec<&str> = table.lines().skip(1).collect();
-    assert_eq!(lines.len(), rows.len());
+    assert_eq!(lines.len(), rows.len() + 1, "{table}");
+    assert!(lines[rows.len()].starts_with("start gap d0 = "), "{table}");
+    let lines = &lines[..rows.len()];
     for (line, row) in lines.iter().zip(&rows) {
         let w: Vec<&str> = line.split_whitespace().collect();
         assert_eq!(w[0], row["surface"]);

@@ -154,10 +154,11 @@ pub fn energy_balance(size: Size) -> Result<Check> {
 /// closes and the exact energy solution gives the ODE's e.
 pub fn deep_contact(size: Size) -> Result<Check> {
     let s = &builtin_surfaces()[0];
+    // the speeds the independent check reported, then on to the limit
     let speeds = if size == Size::Quick {
         vec![33.3]
     } else {
-        velocities(30.0, 1000.0, 6, true)?
+        vec![30.1, 33.3, 49.3, 100.0, 300.0, 1000.0]
     };
     let mut errors = Vec::new();
     for adhesion in [false, true] {

@@ -151,8 +151,11 @@ pub struct CorrectionTable {
     h_top: f64,
     /// the width of a u piece next to a break, at most
     fine: f64,
+    /// the rows' u pieces and cells, and their virgin-curve interpolants,
+    /// each built on first use and boxed: 16 bytes a row until then (0.5 MB
+    /// each for the 33 000 rows; inline, the virgin ones alone took 8.7 MB)
     rows: Box<[OnceLock<Box<Row>>]>,
-    virgin: Box<[OnceLock<Virgin>]>,
+    virgin: Box<[OnceLock<Box<Virgin>>]>,
 }
 
 impl std::fmt::Debug for CorrectionTable {
@@ -373,10 +376,10 @@ impl CorrectionTable {
             for k in 0..N {
                 (load[k], unload[k]) = q.at(a + 0.5 * H_WIDTH * (point(k, N) + 1.0));
             }
-            Virgin {
+            Box::new(Virgin {
                 load: monomials(&load),
                 unload: self.coef.kernel.is_some().then(|| monomials(&unload)),
-            }
+            })
         });
         match (&v.unload, unload) {
             (Some(p), true) => p,
