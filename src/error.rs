@@ -64,7 +64,7 @@ pub enum Param {
     Columns,
     /// panels of a figure
     Panels,
-    /// printed width of a figure (`--figure-width`) [mm]
+    /// printed width of a figure (`--figure-width`) \[mm\]
     FigureWidth,
     /// the name of the surface to use
     SurfaceName,

@@ -6,13 +6,13 @@
 //! [`Explicit::reach`], so wherever the slider creeps, each unit of time
 //! costs at least c_d / reach steps of [`Explicit::evals`] evaluations,
 //! whatever the accuracy asked (the stiffness detection is off:
-//! [`super::integrator`]).
+//! `integrator`).
 //!
 //! An overdamped slider creeps on its way in: the damper stops its free
 //! flight after a gap V_in / c_d, and from there the attraction pulls it at
 //! the speed where damping and force balance, h' = (f - p) / c_d, until f - p
 //! no longer pulls (contact) or the creeping speed falls below the rest
-//! speed ([`super::strokes`]: 1e-9 of the largest speed). So
+//! speed (`strokes`: 1e-9 of the largest speed). So
 //! ```text
 //! h_s     = h0 - V_in / c_d                      (where the free flight ends)
 //! tau     = integral_{h_e}^{h_s} c_d / |f_load(h) - p| dh

@@ -89,7 +89,7 @@ pub const SCAN_POINTS: usize = 32;
 /// The impacts a search of [lo, hi] to `rel_tol` simulates when it converges:
 /// the scan's [`SCAN_POINTS`], then one per halving of the bracket in log v.
 /// A bracket between scan speeds has v_hi / v_lo = r = (hi / lo)^(1 / 31);
-/// a halving takes r to sqrt(r), until 1 - 1 / r <= rel_tol (as [`bisect`]
+/// a halving takes r to sqrt(r), until 1 - 1 / r <= rel_tol (as `bisect`
 /// stops; it may stop one sooner where a and b become adjacent floats).
 pub fn impacts(lo: f64, hi: f64, rel_tol: f64) -> u64 {
     let mut r = (hi / lo).powf(1.0 / (SCAN_POINTS - 1) as f64);

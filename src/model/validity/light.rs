@@ -44,7 +44,7 @@ pub struct ContactCheck {
 }
 
 impl ContactCheck {
-    /// The check at the first maximum approach `h_min` [sigma] on nominal `area` [m^2].
+    /// The check at the first maximum approach `h_min` \[sigma\] on nominal `area` [m^2].
     pub fn at(surface: &Surface, contact: Contact, area: f64, h_min: f64) -> ContactCheck {
         match contact {
             Contact::Gw => {

@@ -32,7 +32,7 @@ pub fn speed_slip(flag: &str, v: f64) -> Option<String> {
     })
 }
 
-/// A nominal area `a` [m^2] above [`LARGE_AREA`]: the pad's side typed as its area?
+/// A nominal area `a` [m^2] above `LARGE_AREA`: the pad's side typed as its area?
 pub fn area_slip(a: f64) -> Option<String> {
     (a > LARGE_AREA).then(|| {
         format!(
@@ -45,7 +45,7 @@ pub fn area_slip(a: f64) -> Option<String> {
     })
 }
 
-/// A slider mass `m` [kg] outside [`MASS_RANGE`]: grams typed as kg?
+/// A slider mass `m` \[kg\] outside `MASS_RANGE`: grams typed as kg?
 pub fn mass_slip(m: f64) -> Option<String> {
     let (lo, hi) = MASS_RANGE;
     if m > hi {

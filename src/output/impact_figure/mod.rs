@@ -16,7 +16,7 @@
 //! event location), and every path leaves out points closer than about 7 px to the last one
 //! drawn (plotters rounds each vertex to a whole pixel, so denser points draw as stairs).
 //!
-//! [`render_svg`] has no figure title, so the title (surface, speed, outcome, e, and the
+//! `render_svg` has no figure title, so the title (surface, speed, outcome, e, and the
 //! numbers that apply to the contact model) is written above its grid, which is nested
 //! unchanged in the document.
 

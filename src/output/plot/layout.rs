@@ -19,10 +19,10 @@
 
 use crate::error::{Error, Param, Result};
 
-/// Preset widths [mm]: one journal column and the full page width (Nature,
+/// Preset widths \[mm\]: one journal column and the full page width (Nature,
 /// Elsevier and Springer all use about 89 and 183 mm).
 pub const SINGLE_MM: f64 = 89.0;
-/// The full width of a two-column page [mm].
+/// The full width of a two-column page \[mm\].
 pub const DOUBLE_MM: f64 = 183.0;
 
 /// The widths a figure may be given [mm]: a quarter of a page column up to A3.
@@ -97,7 +97,7 @@ impl Layout {
         }
     }
 
-    /// The printed width [mm], if one is set.
+    /// The printed width \[mm\], if one is set.
     pub fn printed_width_mm(&self) -> Option<f64> {
         self.width_mm
     }

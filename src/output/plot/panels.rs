@@ -25,7 +25,7 @@ pub enum Style {
     Points,
     /// A solid line with a dot at each point.
     LinePoints,
-    /// The k-th of [`KEYED`] line patterns with the k-th of its marks at some
+    /// The k-th of `KEYED` line patterns with the k-th of its marks at some
     /// points: series told apart in greyscale, not by colour alone.
     Keyed(usize),
     /// A shaded band over the panel's full height between the x of its
