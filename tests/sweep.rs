@@ -76,3 +76,28 @@ fn velocity_grids_are_checked() {
         assert!(e.contains('=') && !e.contains('\n'), "{e}");
     }
 }
+
+/// A sweep's grid starts and ends at the speeds given, log or linear: the log
+/// grid from 30 to 1000 m/s ended at 1000.0000000000001, over the speed limit,
+/// so `sweep --v-min 30 --v-max 1000 --log` failed its last point.
+#[test]
+fn the_grid_ends_at_the_speeds_given() {
+    for (lo, hi) in [
+        (30.0, 1000.0),
+        (0.003, 3.0),
+        (1e-3, 1000.0),
+        (0.01, 10.0),
+        (0.37, 0.91),
+    ] {
+        for points in [2, 6, 7, 200] {
+            for log in [true, false] {
+                let v = velocities(lo, hi, points, log).unwrap();
+                assert_eq!((v[0], v[points - 1]), (lo, hi), "{lo} {hi} {points} {log}");
+                assert!(
+                    v.windows(2).all(|w| w[0] < w[1]),
+                    "{lo} {hi} {points} {log}"
+                );
+            }
+        }
+    }
+}

@@ -41,7 +41,11 @@ pub fn velocities(v_min: f64, v_max: f64, points: usize, log: bool) -> Result<Ve
     Ok((0..points)
         .map(|i| {
             let t = i as f64 / n;
-            if log {
+            // the ends as given: v_min (v_max / v_min)^1 can round past
+            // v_max (30 to 1000 m/s gave 1000.0000000000001, over the limit)
+            if i + 1 == points {
+                v_max
+            } else if log {
                 v_min * (v_max / v_min).powf(t)
             } else {
                 v_min + (v_max - v_min) * t
