@@ -300,6 +300,12 @@ impl CorrectionTable {
         (self.law.d_y.max(-S_MAX - b), S_MAX - a)
     }
 
+    /// The yielded summits' z range of row i.
+    fn row_z_range(&self, i: usize) -> (f64, f64) {
+        let a = row_start(i);
+        self.z_range(a, a + H_WIDTH)
+    }
+
     /// The h_m row of `h_m` and its local variable, if inside the table. The
     /// local variable is measured from the row's own start (an integer, exact):
     /// from [`FLOOR`] it would carry the rounding of h_m + 32768, 3.6e-12
@@ -313,15 +319,14 @@ impl CorrectionTable {
             return None;
         }
         let i = (x as usize).min(self.h_pieces - 1);
-        let a = FLOOR + i as f64 * H_WIDTH;
-        Some((i, 2.0 * (h_m - a) / H_WIDTH - 1.0))
+        Some((i, 2.0 * (h_m - row_start(i)) / H_WIDTH - 1.0))
     }
 
     /// Row i (built on first use): its u pieces, no cell yet.
     #[inline]
     fn row(&self, i: usize) -> &Row {
         self.rows[i].get_or_init(|| {
-            let a = FLOOR + i as f64 * H_WIDTH;
+            let a = row_start(i);
             let (z_lo, z_hi) = self.z_range(a, a + H_WIDTH);
             let cap = |u0: f64, u1: f64| self.width_cap(u0, u1, z_lo, z_hi);
             let u_pieces = u_pieces(
@@ -369,12 +374,11 @@ impl CorrectionTable {
     #[inline]
     fn virgin_row(&self, i: usize, unload: bool) -> &[f64; N] {
         let v = self.virgin[i].get_or_init(|| {
-            let a = FLOOR + i as f64 * H_WIDTH;
-            let (z_lo, z_hi) = self.z_range(a, a + H_WIDTH);
+            let (z_lo, z_hi) = self.row_z_range(i);
             let q = nodes(&self.law, &self.coef, 0.0, z_lo, z_hi);
             let (mut load, mut unload) = ([0.0; N], [0.0; N]);
-            for k in 0..N {
-                (load[k], unload[k]) = q.at(a + 0.5 * H_WIDTH * (point(k, N) + 1.0));
+            for (k, h_m) in h_nodes(i).into_iter().enumerate() {
+                (load[k], unload[k]) = q.at(h_m);
             }
             Box::new(Virgin {
                 load: monomials(&load),
@@ -402,11 +406,8 @@ impl CorrectionTable {
     #[cold]
     #[inline(never)]
     fn build(&self, i: usize, piece: &UPiece) -> Cell {
-        let a = FLOOR + i as f64 * H_WIDTH;
-        let hs: Vec<f64> = (0..N)
-            .map(|k| a + 0.5 * H_WIDTH * (point(k, N) + 1.0))
-            .collect();
-        let (z_lo, z_hi) = self.z_range(a, a + H_WIDTH);
+        let hs = h_nodes(i);
+        let (z_lo, z_hi) = self.row_z_range(i);
         let with_unload = self.coef.kernel.is_some();
         let (mut load, mut unload) = ([[0.0; N]; N], [[0.0; N]; N]);
         for l in 0..N {
@@ -421,6 +422,19 @@ impl CorrectionTable {
             unload: with_unload.then(|| tensor(&unload)),
         }
     }
+}
+
+/// The deepest approach where row i starts (an integer, exact).
+#[inline]
+fn row_start(i: usize) -> f64 {
+    FLOOR + i as f64 * H_WIDTH
+}
+
+/// Row i's Chebyshev nodes in h_m, those of its cells and of its virgin
+/// interpolant.
+fn h_nodes(i: usize) -> [f64; N] {
+    let a = row_start(i);
+    std::array::from_fn(|k| a + 0.5 * H_WIDTH * (point(k, N) + 1.0))
 }
 
 /// The u piece next to a break is at most this many eps0 wide...
