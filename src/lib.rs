@@ -50,9 +50,11 @@
 //!   run.rs            Run (both engines), Timing, Outcome, Limit, Stats, TracePoint
 //!   integrator.rs     the ode_solvers adapter: right-hand side, solout events, controller
 //!   events.rs         event location on a step: quintic bracket, Newton polish
-//!   strokes.rs        Simulator: strokes, reversals, the stick rule, contact time
+//!   stroke_walk.rs    the walk both engines share: stroke to stroke, the stick rule, the stays,
+//!                     the end of the run; StrokeEngine, one stroke of an engine
+//!   strokes.rs        Simulator: the ODE's strokes, reversals located, contact time
 //!   exact/            the exact energy solution: mod.rs (potentials, table bounds), pieces.rs,
-//!                     walk.rs (stroke to stroke, the stick rule), march.rs (laws with history)
+//!                     walk.rs (its stroke engine), march.rs (laws with history)
 //!   impact.rs         impact(), impact_by(), Engine; Impact::of(scene, v, run)
 //! input/        what the user gives: csv_table.rs (strict reader), surfaces.rs, scenes.rs (SceneRecord)
 //! studies/      many impacts
@@ -133,7 +135,7 @@
 //!   each stroke on one branch is one ode_solvers run in dimensionless time; `solout`
 //!   stops on the step where v changes sign (or h reaches h0); a quintic Hermite through
 //!   (h, v, a) brackets the event, Newton with short re-integrations polishes it; the
-//!   stick rule picks the next branch. Every accepted step is checked against the energy
+//!   stick rule picks the next branch (`stroke_walk.rs`, the exact engine's too). Every accepted step is checked against the energy
 //!   (the exact work integral of the force table; with damping the state also carries the
 //!   damper's work): a step whose energy error exceeds 10 times what its tolerances allow
 //!   is redone at a third of its size. This catches the rare step that Dop853's error

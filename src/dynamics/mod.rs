@@ -5,6 +5,7 @@
 //! SceneOptions --spec()--> SceneSpec --Scene::new--> Scene (validated, owns its Law)   options.rs, scene.rs, solver.rs
 //! impact(scene, v_in):  strokes on one branch each, reversals located,     impact.rs, strokes.rs,
 //!                       the stick rule; ode_solvers behind an adapter      integrator.rs, events.rs
+//! walk_strokes(engine): stroke to stroke, either engine's (StrokeEngine)   stroke_walk.rs
 //! SceneTerm: the forces beside the law (preload, damper, one's own)      terms.rs
 //! exact::solve(scene, v_in): the same impact from the potentials, no stepping   exact/
 //! Run: what either engine computed; Impact: its SI results and three CORs  run.rs, impact.rs
@@ -21,6 +22,7 @@ pub mod params;
 pub mod run;
 pub mod scene;
 pub mod solver;
+mod stroke_walk;
 mod strokes;
 pub mod terms;
 

@@ -13,17 +13,20 @@
 //! (docs/MODEL.md section 4.) Each stroke is one ode_solvers run in dimensionless
 //! time ([`super::integrator`]), stopped by `solout` on the step where h'
 //! changes sign (or h reaches h0, or the sphere crosses its contact edge).
+//! The walk from stroke to stroke (the stick rule, the stays, the end of the
+//! run) is the one both engines share (`stroke_walk`): here the ODE is its
+//! stroke engine.
 
 use super::integrator::{
     self, EnergyCheck, Losses, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
-use super::run::{
-    History, Limit, Outcome, Run, Stats, Stay, StopRule, Stopped, Timing, TraceKind, TracePoint,
-    stick_rule,
-};
+use super::run::{Run, Stats, StopRule, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::scene::MIN_START_H0;
 use super::solver::{Method, SolverSettings};
+use super::stroke_walk::{
+    Ask, Crossing, End, FirstBounce, Rules, StrokeDone, StrokeEngine, walk_strokes,
+};
 use super::terms::Terms;
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Contact, Law};
@@ -49,31 +52,15 @@ pub(crate) fn zone_edge(contact: Contact) -> f64 {
 /// entry or exit of a stay (not the edge -d_r of a yielded sphere).
 const SPHERE_EDGE: f64 = 1e-6;
 
-/// How a stroke ended.
-enum StrokeEnd {
-    Reversal(Sample),
-    ReachedStart(Sample),
-    TimeLimit(Sample),
-    /// the sphere's contact edge h = 0, or -d_r after yield (where its force has a kink or a jump)
-    Edge(Sample),
-    /// a damped slider creeping to rest without a sign change of v
-    Rest(Sample),
-}
-
 /// One integrated stroke.
 struct StrokeRun {
-    /// how it ended
-    end: StrokeEnd,
+    /// how it ended, where it crossed the GW contact zone's edge (located on
+    /// the step's quintic), its contact time when timed, its losses
+    walked: StrokeDone,
     /// its accepted steps, the last one ending at the event (a trace only)
     kept: Vec<Sample>,
     /// its last accepted step size
     last_step: f64,
-    /// its losses
-    losses: Losses,
-    /// its time with f > 0, when timed (the first bounce)
-    contact_time: Option<f64>,
-    /// where it crossed the GW contact zone's edge (located on the step's quintic)
-    crossing: Option<Sample>,
 }
 
 /// Simulates one impact in dimensionless units.
@@ -96,107 +83,81 @@ pub struct Simulator<'a> {
     pub stop: StopRule,
 }
 
-/// The running totals of one impact, and its trace when asked for.
-struct Walk<'t> {
+/// The ODE as the walk's stroke engine: the simulator, the run's counters,
+/// the step size carried from stroke to stroke, and the trace when asked for.
+struct Ode<'s, 't> {
+    sim: &'s Simulator<'s>,
     stats: Stats,
-    /// the reversals so far, the first maximum approach and the deepest
-    history: History,
-    contact_time: f64,
-    /// the losses of the first bounce (the strokes that time contact)
-    losses: Losses,
-    /// the rate-dependent terms' work is carried (an adaptive run with such terms)
-    damped: bool,
-    /// the law has a viscous work to report
-    rate_dependent: bool,
+    /// each stroke starts with the last accepted step of the one before (the
+    /// first with the solver's own initial step: 0)
+    step: f64,
     trace: Option<&'t mut Vec<TracePoint>>,
-    /// the stay in contact under way
-    open: Option<Stay>,
-    /// the stays that ended
-    contacts: Vec<Stay>,
 }
 
-impl Walk<'_> {
-    fn push(&mut self, law: &dyn Law, h_m: f64, s: &Sample, branch: Branch, kind: TraceKind) {
+impl StrokeEngine for Ode<'_, '_> {
+    /// One integrated stroke, its steps in the trace; a time limit on the
+    /// first approach is an input error ([`Simulator::too_short`]).
+    fn stroke(
+        &mut self,
+        (branch, h_m): (Branch, f64),
+        from: &Sample,
+        ask: Ask,
+    ) -> Result<StrokeDone> {
+        let keep = self.trace.is_some();
+        let StrokeRun {
+            walked,
+            kept,
+            last_step,
+        } = self
+            .sim
+            .run_stroke((branch, h_m), from, (keep, ask), self.step, &mut self.stats)?;
+        self.step = last_step;
+        for s in kept.iter().take(kept.len().saturating_sub(1)) {
+            self.mark(s, branch, h_m, TraceKind::Step);
+        }
+        match walked.end {
+            End::TimeLimit(s) if ask.approach => Err(self.sim.too_short(&s)),
+            _ => Ok(walked),
+        }
+    }
+
+    fn at_rest(&self, h: f64, h_m: f64) -> (f64, f64) {
+        let at_rest = |branch| integrator::accel(self.sim.law, self.sim.terms, branch, h_m, h, 0.0);
+        (at_rest(Branch::Load), at_rest(Branch::Unload))
+    }
+
+    fn interface_at_rest(&self, h: f64, h_m: f64) -> f64 {
+        self.sim.law.force(h, 0.0, Branch::Load, h_m)
+    }
+
+    fn timed(&self) -> bool {
+        true
+    }
+
+    fn mark(&mut self, s: &Sample, branch: Branch, h_m: f64, kind: TraceKind) {
         if let Some(t) = self.trace.as_deref_mut() {
             t.push(TracePoint {
                 sample: *s,
                 branch,
-                force: law.force(s.h, s.v, branch, h_m),
+                force: self.sim.law.force(s.h, s.v, branch, h_m),
                 kind,
             });
         }
     }
 
-    /// The entry into the contact zone, or the exit from it, at `s`.
-    fn cross(&mut self, s: &Sample) {
-        if s.v < 0.0 && self.open.is_none() {
-            self.open = Some(Stay::entered(s.tau, s.v));
-        } else if s.v > 0.0
-            && let Some(mut stay) = self.open.take()
-        {
-            (stay.tau_out, stay.v_out) = (s.tau, s.v);
-            self.contacts.push(stay);
-        }
+    /// The first bounce's losses (the rate-dependent terms' when an adaptive
+    /// run carries them, the law's viscous work when it has one) and the timing.
+    fn complete(&mut self, run: &mut Run, end: &Sample, first: &FirstBounce) {
+        let sim = self.sim;
+        let damped = !sim.lossy.is_empty() && sim.solver.method != Method::Rk4;
+        run.viscous_work = sim.law.rate_dependent().then_some(first.losses.viscous);
+        run.damper_work = damped.then_some(first.losses.of_terms());
+        run.timing = Some(Timing {
+            tau_end: end.tau,
+            contact_time: first.contact_time,
+            stats: self.stats,
+        });
     }
-
-    /// A reversal at `h` (`f_load` the interface force on loading there): the
-    /// stay under way (one opened here when its entry was not located) keeps
-    /// its deepest.
-    fn reversal_in_contact(&mut self, h: f64, f_load: f64) {
-        let stay = self.open.get_or_insert(Stay::entered(f64::NAN, f64::NAN));
-        stay.reverse(h, f_load);
-    }
-
-    /// The run that ended at `s` as `outcome`, at V_out = `v_out` (impact speed `v_in`).
-    fn finish(
-        mut self,
-        outcome: Outcome,
-        s: Sample,
-        (v_in, v_out): (f64, f64),
-        limit: Option<Limit>,
-    ) -> Run {
-        if let Some(mut stay) = self.open.take() {
-            // a rebound whose last step left the zone and reached h0 at once
-            if outcome == Outcome::Rebound {
-                (stay.tau_out, stay.v_out) = (s.tau, s.v);
-            }
-            self.contacts.push(stay);
-        }
-        Run {
-            outcome,
-            v_out,
-            e: if outcome == Outcome::Rebound {
-                v_out / v_in
-            } else {
-                0.0
-            },
-            h_min: if self.history.h_min.is_nan() {
-                s.h
-            } else {
-                self.history.h_min
-            },
-            reversals: self.history.reversals,
-            h_final: s.h,
-            viscous_work: self.rate_dependent.then_some(self.losses.viscous),
-            damper_work: self.damped.then_some(self.losses.of_terms()),
-            limit,
-            timing: Some(Timing {
-                tau_end: s.tau,
-                contact_time: self.contact_time,
-                stats: self.stats,
-            }),
-            stopped: Stopped::of(outcome, limit),
-            contacts: self.contacts,
-        }
-    }
-}
-
-/// What follows a reversal.
-enum AfterReversal<'t> {
-    /// the next stroke, from this state on this branch
-    Next(Walk<'t>, Sample, Branch),
-    /// the run is over
-    Done(Run),
 }
 
 impl Simulator<'_> {
@@ -354,19 +315,18 @@ impl Simulator<'_> {
     }
 
     /// Integrates one stroke from `start` until its event or the time limit,
-    /// keeping its samples when `keep` (a trace) and timing its contact when
-    /// `timing`.
+    /// keeping its samples when `keep` (a trace), timing its contact when
+    /// the walk asks, ending at its `h_stop`.
     fn run_stroke(
         &self,
         (branch, h_m): (Branch, f64),
         start: &Sample,
-        (keep, timing): (bool, bool),
+        (keep, ask): (bool, Ask),
         h_first: f64,
         stats: &mut Stats,
     ) -> Result<StrokeRun> {
-        let at_start = self.stop == StopRule::AtStart;
-        let h_stop = (branch == Branch::Unload && at_start).then_some(self.scene.h0);
-        let mut rec = Recorder::new(start, keep, timing);
+        let h_stop = ask.h_stop;
+        let mut rec = Recorder::new(start, keep, ask.timing);
         let crossing = self.integrate_stroke((branch, h_m), &mut rec, h_stop, h_first, stats)?;
         stats.n_eval += rec.extra_evals;
         stats.n_strokes += 1;
@@ -400,12 +360,12 @@ impl Simulator<'_> {
                 });
             }
             None => (
-                StrokeEnd::TimeLimit(rec.cur),
+                End::TimeLimit(rec.cur),
                 rec.losses,
                 repulsive(&rec, &rec.cur),
             ),
             Some(Watch::Rest) => (
-                StrokeEnd::Rest(rec.cur),
+                self.at_rest((branch, h_m), rec.cur),
                 rec.losses,
                 repulsive(&rec, &rec.cur),
             ),
@@ -421,12 +381,14 @@ impl Simulator<'_> {
             }
         };
         Ok(StrokeRun {
-            end,
+            walked: StrokeDone {
+                end,
+                crossing: crossing.and_then(Crossing::by_speed),
+                contact_time,
+                losses,
+            },
             kept,
             last_step,
-            losses,
-            contact_time,
-            crossing,
         })
     }
 
@@ -439,7 +401,7 @@ impl Simulator<'_> {
         q: &Sample,
         h_stop: Option<f64>,
         stats: &mut Stats,
-    ) -> Result<(StrokeEnd, Sample, Losses)> {
+    ) -> Result<(End, Sample, Losses)> {
         // On an outward stroke the slider may pass h0 and turn back inside
         // one step (h(q) < h0 again): the crossing comes first if h at the
         // turning point is past h0. The crossing is then sought before it.
@@ -457,19 +419,32 @@ impl Simulator<'_> {
         };
         let (ev, losses) = self.locate(on, watch, p, q, s_hi, stats)?;
         let end = match watch {
-            Watch::Reversal => StrokeEnd::Reversal(ev),
-            Watch::Start => StrokeEnd::ReachedStart(ev),
-            Watch::Edge => StrokeEnd::Edge(ev),
-            Watch::Rest => StrokeEnd::Rest(ev),
+            Watch::Reversal => End::Reversal(ev),
+            Watch::Start => End::ReachedStart(ev),
+            Watch::Edge => End::Edge(ev, self.edge_crossing(ev)),
+            Watch::Rest => self.at_rest(on, ev),
         };
         Ok((end, ev, losses))
     }
 
-    /// Records `s` in the trace (when there is one), with the force of `branch`
-    /// after the deepest approach so far.
-    fn mark(&self, walk: &mut Walk, s: &Sample, branch: Branch, kind: TraceKind) {
-        let h_m = walk.history.h_m;
-        walk.push(self.law, h_m, s, branch, kind);
+    /// The sphere's located contact edge h = 0 at `s` is where a stay begins
+    /// or ends (its edge -d_r after yield is not).
+    fn edge_crossing(&self, s: Sample) -> Option<Crossing> {
+        let at_zone = self.law.contact() == Contact::Sphere && s.h.abs() <= SPHERE_EDGE;
+        at_zone.then(|| Crossing::by_speed(s)).flatten()
+    }
+
+    /// A damped slider at rest at `s` on `branch` after `h_m`: the residual
+    /// force is held by the rate-dependent terms (the damper) and the
+    /// summits' viscous force, so it counts as zero: the stick rule's slack.
+    fn at_rest(&self, (branch, h_m): (Branch, f64), s: Sample) -> End {
+        let viscous = self.law.force(s.h, s.v, branch, h_m) - self.law.force(s.h, 0.0, branch, h_m);
+        let mut slack = 0.0;
+        for t in self.lossy {
+            slack += (t.force(s.h, s.v) - t.force(s.h, 0.0)).abs();
+        }
+        let slack = slack + viscous.abs() + self.rest_thresholds().1;
+        End::Rest { at: s, slack }
     }
 
     /// The time limit ran out before the first reversal, at `s`: an input error.
@@ -497,149 +472,26 @@ impl Simulator<'_> {
 
     /// Runs the impact; `trace` collects every accepted step and event when given.
     pub fn run(&self, trace: Option<&mut Vec<TracePoint>>) -> Result<Run> {
-        let mut walk = Walk {
+        let mut ode = Ode {
+            sim: self,
             stats: Stats::default(),
-            history: History::new(),
-            contact_time: 0.0,
-            losses: Losses::default(),
-            rate_dependent: self.law.rate_dependent(),
-            damped: !self.lossy.is_empty() && self.solver.method != Method::Rk4,
+            step: 0.0,
             trace,
-            open: None,
-            contacts: Vec::new(),
         };
-        let mut state = Sample {
+        let start = Sample {
             tau: 0.0,
             h: self.scene.h0,
             v: -self.v_in,
             a: self.accel((Branch::Load, f64::INFINITY), self.scene.h0, -self.v_in),
         };
-        walk.stats.n_eval += 1;
-        self.mark(&mut walk, &state, Branch::Load, TraceKind::Start);
-        let mut branch = Branch::Load;
-        // each stroke starts with the last accepted step of the one before (the
-        // first with the solver's own initial step)
-        let mut step = 0.0;
-        loop {
-            // The first bounce: the approach and the first outward stroke (cut at edges).
-            let reversals = walk.history.reversals;
-            let first = reversals == 0 || (reversals == 1 && branch == Branch::Unload);
-            let timing = first || self.stop == StopRule::Horizon;
-            let keep = walk.trace.is_some();
-            let StrokeRun {
-                end,
-                kept,
-                last_step,
-                losses,
-                contact_time,
-                crossing,
-            } = self.run_stroke(
-                (branch, walk.history.h_m),
-                &state,
-                (keep, timing),
-                step,
-                &mut walk.stats,
-            )?;
-            step = last_step;
-            if first && let Some(t) = contact_time {
-                walk.contact_time += t;
-                walk.losses = walk.losses.plus(&losses);
-            }
-            // a stay takes the strokes from the one that enters to the one that leaves
-            let entry = crossing.filter(|c| c.v < 0.0);
-            if let Some(c) = entry {
-                walk.cross(&c);
-            }
-            if let Some(stay) = walk.open.as_mut() {
-                stay.contact_time += contact_time.unwrap_or(0.0);
-                stay.losses = stay.losses.plus(&losses);
-            }
-            if let Some(c) = crossing.filter(|_| entry.is_none()) {
-                walk.cross(&c);
-            }
-            for s in kept.iter().take(kept.len().saturating_sub(1)) {
-                self.mark(&mut walk, s, branch, TraceKind::Step);
-            }
-            match end {
-                StrokeEnd::TimeLimit(s) if reversals == 0 => return Err(self.too_short(&s)),
-                StrokeEnd::Edge(s) => {
-                    self.mark(&mut walk, &s, branch, TraceKind::Edge);
-                    if self.law.contact() == Contact::Sphere && s.h.abs() <= SPHERE_EDGE {
-                        walk.cross(&s);
-                    }
-                    state = s;
-                }
-                StrokeEnd::TimeLimit(s) => {
-                    self.mark(&mut walk, &s, branch, TraceKind::Captured);
-                    return Ok(walk.finish(
-                        Outcome::Captured,
-                        s,
-                        (self.v_in, 0.0),
-                        Some(Limit::Time),
-                    ));
-                }
-                StrokeEnd::ReachedStart(s) => {
-                    self.mark(&mut walk, &s, branch, TraceKind::Rebound);
-                    return Ok(walk.finish(Outcome::Rebound, s, (self.v_in, s.v), None));
-                }
-                StrokeEnd::Reversal(s) => match self.reverse(walk, s, branch, 0.0) {
-                    AfterReversal::Next(w, s, b) => (walk, state, branch) = (w, s, b),
-                    AfterReversal::Done(run) => return Ok(run),
-                },
-                StrokeEnd::Rest(s) => {
-                    // At rest the residual force is held by the rate-dependent
-                    // terms (the damper) and the summits' viscous force: it counts as zero.
-                    let (h_m, b) = (walk.history.h_m, branch);
-                    let viscous =
-                        self.law.force(s.h, s.v, b, h_m) - self.law.force(s.h, 0.0, b, h_m);
-                    let mut slack = 0.0;
-                    for t in self.lossy {
-                        slack += (t.force(s.h, s.v) - t.force(s.h, 0.0)).abs();
-                    }
-                    let slack = slack + viscous.abs() + self.rest_thresholds().1;
-                    match self.reverse(walk, s, branch, slack) {
-                        AfterReversal::Next(w, s, b) => (walk, state, branch) = (w, s, b),
-                        AfterReversal::Done(run) => return Ok(run),
-                    }
-                }
-            }
-        }
-    }
-
-    /// The stick rule at a reversal (or at rest) `s`: the branch that moves the
-    /// slider on, or the end of the run (stuck, or captured by the reversal limit).
-    fn reverse<'t>(
-        &self,
-        mut walk: Walk<'t>,
-        s: Sample,
-        branch: Branch,
-        slack: f64,
-    ) -> AfterReversal<'t> {
-        let h_m = walk.history.reverse(s.h);
-        let s = Sample { v: 0.0, ..s };
-        let at_rest = |branch| integrator::accel(self.law, self.terms, branch, h_m, s.h, 0.0);
-        let (f_load, f_unload) = (at_rest(Branch::Load), at_rest(Branch::Unload));
-        if s.h < self.zone_edge() {
-            walk.reversal_in_contact(s.h, self.law.force(s.h, 0.0, Branch::Load, h_m));
-        }
-        let Some(next) = stick_rule(f_load, f_unload, slack) else {
-            self.mark(&mut walk, &s, branch, TraceKind::Stuck);
-            return AfterReversal::Done(walk.finish(Outcome::Stuck, s, (self.v_in, 0.0), None));
+        ode.stats.n_eval += 1;
+        let rules = Rules {
+            h0: self.scene.h0,
+            v_in: self.v_in,
+            stop: self.stop,
+            max_reversals: self.max_reversals,
+            zone_edge: self.zone_edge(),
         };
-        self.mark(&mut walk, &s, branch, TraceKind::Reversal);
-        if walk.history.reversals >= self.max_reversals {
-            return AfterReversal::Done(walk.finish(
-                Outcome::Captured,
-                s,
-                (self.v_in, 0.0),
-                Some(Limit::Reversals),
-            ));
-        }
-        let a = if next == Branch::Unload {
-            f_unload
-        } else {
-            f_load
-        };
-        AfterReversal::Next(walk, Sample { a, ..s }, next)
+        walk_strokes(&mut ode, start, &rules)
     }
 }

@@ -25,9 +25,10 @@
 //! work are shared (both are checked against adaptive quadrature of the force
 //! on their own, in `model::force::plastic`).
 
-use super::walk::{End, Strokes, walk_strokes};
+use super::walk::{End, Strokes, walk};
 use crate::dynamics::run::Run;
 use crate::dynamics::scene::Dimless;
+use crate::error::Result;
 use crate::model::{Branch, Law};
 
 /// The march's step near contact [sigma].
@@ -200,7 +201,13 @@ impl Strokes for Marched<'_> {
 
 /// The exact solution of `law` (elastic-plastic) in dimensionless units,
 /// with the linear potential p h of the scene's terms ([`crate::dynamics::Scene::exact_slope`]).
-pub(super) fn solve(law: &dyn Law, scene: &Dimless, p: f64, v_in: f64, max_reversals: u32) -> Run {
+pub(super) fn solve(
+    law: &dyn Law,
+    scene: &Dimless,
+    p: f64,
+    v_in: f64,
+    max_reversals: u32,
+) -> Result<Run> {
     let strokes = Marched { law, p };
-    walk_strokes(&strokes, scene, (law.contact(), p), v_in, max_reversals)
+    walk(&strokes, scene, (law.contact(), p), v_in, max_reversals)
 }

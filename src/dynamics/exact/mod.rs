@@ -51,9 +51,9 @@
 //!
 //! Elastic-plastic asperities have a potential per stroke only (the history
 //! changes at each reversal): `march.rs` marches each stroke's work integral.
-//! `walk.rs` is the walk from stroke to stroke, with the stick rule and the
-//! stays in the contact zone (`Run::contacts`), that both use; `pieces.rs`
-//! the bounds on one table piece.
+//! `walk.rs` makes both the stroke engine of the walk the ODE shares
+//! (`dynamics::stroke_walk`: stroke to stroke, the stick rule, the stays in
+//! the contact zone); `pieces.rs` the bounds on one table piece.
 
 use super::run::Run;
 use super::scene::{Dimless, Scene, check_speed};
@@ -61,7 +61,7 @@ use crate::error::{Param, Result};
 use crate::model::{Branch, CertainSign, Contact, Energy, ExactMethod};
 use crate::numerics::chebyshev::ChebyshevTable;
 use pieces::{Bounds, Local, Verdict};
-use walk::{End, walk_strokes};
+use walk::End;
 
 /// Halvings of a table piece before its judgement falls back to a step of the march.
 const MAX_DEPTH: u32 = 16;
@@ -509,21 +509,21 @@ pub fn solve(scene: &Scene, velocity: f64) -> Result<Run> {
     scene.require_conservative("an exact impact")?;
     let v_in = velocity / scene.velocity_scale();
     if scene.law().exact() == ExactMethod::Strokes {
-        return Ok(march::solve(
+        return march::solve(
             scene.law(),
             &scene.dimless(),
             scene.exact_slope(),
             v_in,
             scene.spec().max_reversals,
-        ));
+        );
     }
-    Ok(solve_dimless(
+    solve_dimless(
         scene.energy(),
         &scene.dimless(),
         (scene.law().contact(), scene.exact_slope()),
         v_in,
         scene.spec().max_reversals,
-    ))
+    )
 }
 
 /// The strokes of the exact solution on the scene's own potentials, with
@@ -574,13 +574,13 @@ fn solve_dimless(
     (contact, p): (Contact, f64),
     v_in: f64,
     max_reversals: u32,
-) -> Run {
+) -> Result<Run> {
     let strokes = Potentials {
         energy,
         p,
         signs: energy.certain_sign(p),
     };
-    walk_strokes(&strokes, scene, (contact, p), v_in, max_reversals)
+    walk::walk(&strokes, scene, (contact, p), v_in, max_reversals)
 }
 
 mod march;

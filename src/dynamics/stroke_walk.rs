@@ -1,0 +1,343 @@
+//! The walk of strokes both engines share (docs/MODEL.md sections 4 and 6):
+//! from the start gap on the loading branch, stroke after stroke, the stick
+//! rule at each reversal, the stays in the contact zone, and the end of the
+//! run by its stop rule or a limit.
+//!
+//! ```text
+//! state = start (h0, V = -V_in), branch = Load
+//! loop: engine.stroke(branch, h_m, state) -> its end, zone crossing, contact time, losses
+//!   reversal (or rest): h_m, forces at rest F_load, F_unload (the law's and the terms')
+//!       stick_rule(F_load, F_unload, slack) -> next branch from (h, 0) | stuck
+//!       reversal limit -> captured
+//!   edge (a kink of the sphere's force): go on on the same branch
+//!   back at h0 moving out -> rebound;  time limit -> captured
+//! ```
+//!
+//! A [`StrokeEngine`] integrates one stroke: the ODE ([`super::strokes`]) or
+//! the exact solutions (`exact::walk`). The states are [`Sample`]s; the exact
+//! solution has no time (its tau is NaN) and no acceleration to carry.
+
+use super::integrator::Losses;
+use super::run::{History, Limit, Outcome, Run, Stay, StopRule, Stopped, TraceKind, stick_rule};
+use crate::error::Result;
+use crate::model::Branch;
+use crate::numerics::hermite::Sample;
+
+/// What the walk asks of one stroke.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Ask {
+    /// where an outward stroke ends (h0 under [`StopRule::AtStart`])
+    pub h_stop: Option<f64>,
+    /// time its contact (the first bounce, or every stroke under [`StopRule::Horizon`])
+    pub timing: bool,
+    /// it is the first approach (no reversal yet): a time limit is an input error
+    pub approach: bool,
+}
+
+/// How a stroke ended.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum End {
+    /// a reversal (V = 0)
+    Reversal(Sample),
+    /// back at the stroke's stop h0, moving out
+    ReachedStart(Sample),
+    /// the time limit (after the first reversal)
+    TimeLimit(Sample),
+    /// the sphere's contact edge h = 0, or -d_r after yield (its force has a
+    /// kink or a jump there); the walk goes on on the same branch. The crossing
+    /// of the contact zone's edge there, if it is one.
+    Edge(Sample, Option<Crossing>),
+    /// a damped slider creeping to rest without a sign change of V; `slack`
+    /// widens the stick rule by the force the rate-dependent terms and the
+    /// summits' viscous force hold there
+    Rest { at: Sample, slack: f64 },
+}
+
+/// A crossing of the contact zone's edge (tau and V there).
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Crossing {
+    /// moving in: a stay begins
+    In(Sample),
+    /// moving out: the stay ends
+    Out(Sample),
+}
+
+impl Crossing {
+    /// The crossing at `s` by the sign of its speed (none at V = 0).
+    pub fn by_speed(s: Sample) -> Option<Crossing> {
+        if s.v < 0.0 {
+            Some(Crossing::In(s))
+        } else if s.v > 0.0 {
+            Some(Crossing::Out(s))
+        } else {
+            None
+        }
+    }
+}
+
+/// One stroke as the engine ran it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StrokeDone {
+    /// how it ended
+    pub end: End,
+    /// where it crossed the contact zone's edge (the last crossing when it
+    /// crossed more than once)
+    pub crossing: Option<Crossing>,
+    /// its time with net repulsive interface force, when timed
+    pub contact_time: Option<f64>,
+    /// its losses (zero without rate-dependent terms or law)
+    pub losses: Losses,
+}
+
+/// The first bounce's totals (the approach and the first outward stroke).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct FirstBounce {
+    /// its time with net repulsive interface force
+    pub contact_time: f64,
+    /// its losses
+    pub losses: Losses,
+}
+
+/// One stroke from a state on a branch to its end, and what the walk asks
+/// at a reversal: the ODE's and the exact solutions'.
+pub(crate) trait StrokeEngine {
+    /// The stroke on `branch` with the deepest approach `h_m` (infinite before
+    /// the first reversal) from `from`.
+    fn stroke(&mut self, on: (Branch, f64), from: &Sample, ask: Ask) -> Result<StrokeDone>;
+
+    /// The forces at rest at h on (loading, unloading) after the deepest
+    /// approach `h_m`: the law's plus the scene terms'.
+    fn at_rest(&self, h: f64, h_m: f64) -> (f64, f64);
+
+    /// The interface force alone at rest at h on loading after `h_m` (a stay's peak force).
+    fn interface_at_rest(&self, h: f64, h_m: f64) -> f64;
+
+    /// Its stays are timed (the exact solution's are not: NaN).
+    fn timed(&self) -> bool;
+
+    /// Records `s` in the trace, if there is one, with the force of `branch`
+    /// after `h_m`.
+    fn mark(&mut self, s: &Sample, branch: Branch, h_m: f64, kind: TraceKind);
+
+    /// Fills the engine's own parts of the run that ended at `end` (its
+    /// losses, its timing) from the first bounce's totals.
+    fn complete(&mut self, run: &mut Run, end: &Sample, first: &FirstBounce);
+}
+
+/// The walk's rules: the start gap, the stop rule, the limit, the zone.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Rules {
+    /// the start gap h0
+    pub h0: f64,
+    /// the impact speed V_in (> 0)
+    pub v_in: f64,
+    /// what ends the run besides the stick rule and the limits
+    pub stop: StopRule,
+    /// reversals before the run is captured
+    pub max_reversals: u32,
+    /// the contact zone's edge in h (`strokes::zone_edge`)
+    pub zone_edge: f64,
+}
+
+/// The walk's bookkeeping: the reversals, the stays, the first bounce.
+struct Walk {
+    history: History,
+    first: FirstBounce,
+    /// the engine's stays are timed
+    timed: bool,
+    /// the stay under way
+    open: Option<Stay>,
+    /// the stays that ended
+    contacts: Vec<Stay>,
+}
+
+/// What follows a reversal.
+enum AfterReversal {
+    /// the next stroke, from this state on this branch
+    Next(Sample, Branch),
+    /// the run is over
+    Done(Run),
+}
+
+impl Walk {
+    /// A stay entered at (tau, V) (NaN: not located).
+    fn stay(&self, tau: f64, v: f64) -> Stay {
+        let mut stay = Stay::entered(tau, v);
+        if !self.timed {
+            stay.contact_time = f64::NAN;
+        }
+        stay
+    }
+
+    /// The entry into the contact zone, or the exit from it.
+    fn cross(&mut self, c: Crossing) {
+        match c {
+            Crossing::In(s) => {
+                if self.open.is_none() {
+                    self.open = Some(self.stay(s.tau, s.v));
+                }
+            }
+            Crossing::Out(s) => {
+                if let Some(mut stay) = self.open.take() {
+                    (stay.tau_out, stay.v_out) = (s.tau, s.v);
+                    self.contacts.push(stay);
+                }
+            }
+        }
+    }
+
+    /// The run that ended at `s` as `outcome`, at V_out = `v_out`.
+    fn finish(
+        &mut self,
+        engine: &mut impl StrokeEngine,
+        (outcome, limit): (Outcome, Option<Limit>),
+        s: Sample,
+        (v_in, v_out): (f64, f64),
+    ) -> Run {
+        if let Some(mut stay) = self.open.take() {
+            // a rebound whose last step left the zone and reached h0 at once
+            if outcome == Outcome::Rebound {
+                (stay.tau_out, stay.v_out) = (s.tau, s.v);
+            }
+            self.contacts.push(stay);
+        }
+        let mut run = Run {
+            outcome,
+            v_out,
+            e: if outcome == Outcome::Rebound {
+                v_out / v_in
+            } else {
+                0.0
+            },
+            h_min: if self.history.h_min.is_nan() {
+                s.h
+            } else {
+                self.history.h_min
+            },
+            reversals: self.history.reversals,
+            h_final: s.h,
+            viscous_work: None,
+            damper_work: None,
+            limit,
+            timing: None,
+            stopped: Stopped::of(outcome, limit),
+            contacts: std::mem::take(&mut self.contacts),
+        };
+        engine.complete(&mut run, &s, &self.first);
+        run
+    }
+
+    /// The stick rule at a reversal (or at rest) `s` reached on `branch`: the
+    /// branch that moves the slider on, or the end of the run (stuck, or
+    /// captured by the reversal limit).
+    fn reverse(
+        &mut self,
+        engine: &mut impl StrokeEngine,
+        rules: &Rules,
+        (s, branch): (Sample, Branch),
+        slack: f64,
+    ) -> AfterReversal {
+        let h_m = self.history.reverse(s.h);
+        let s = Sample { v: 0.0, ..s };
+        let (f_load, f_unload) = engine.at_rest(s.h, h_m);
+        if s.h < rules.zone_edge {
+            // the stay under way (one opened here when its entry was not located)
+            let f = engine.interface_at_rest(s.h, h_m);
+            let fresh = self.stay(f64::NAN, f64::NAN);
+            self.open.get_or_insert(fresh).reverse(s.h, f);
+        }
+        let v_in = rules.v_in;
+        let Some(next) = stick_rule(f_load, f_unload, slack) else {
+            engine.mark(&s, branch, h_m, TraceKind::Stuck);
+            let run = self.finish(engine, (Outcome::Stuck, None), s, (v_in, 0.0));
+            return AfterReversal::Done(run);
+        };
+        engine.mark(&s, branch, h_m, TraceKind::Reversal);
+        if self.history.reversals >= rules.max_reversals {
+            let limit = Some(Limit::Reversals);
+            let run = self.finish(engine, (Outcome::Captured, limit), s, (v_in, 0.0));
+            return AfterReversal::Done(run);
+        }
+        let a = if next == Branch::Unload {
+            f_unload
+        } else {
+            f_load
+        };
+        AfterReversal::Next(Sample { a, ..s }, next)
+    }
+}
+
+/// Walks the strokes of `engine` from `start` (at h0 moving in) by `rules`.
+pub(crate) fn walk_strokes(
+    engine: &mut impl StrokeEngine,
+    start: Sample,
+    rules: &Rules,
+) -> Result<Run> {
+    let mut walk = Walk {
+        history: History::new(),
+        first: FirstBounce::default(),
+        timed: engine.timed(),
+        open: None,
+        contacts: Vec::new(),
+    };
+    engine.mark(&start, Branch::Load, walk.history.h_m, TraceKind::Start);
+    let (mut state, mut branch) = (start, Branch::Load);
+    loop {
+        // The first bounce: the approach and the first outward stroke (cut at edges).
+        let reversals = walk.history.reversals;
+        let first = reversals == 0 || (reversals == 1 && branch == Branch::Unload);
+        let at_start = rules.stop == StopRule::AtStart;
+        let ask = Ask {
+            h_stop: (branch == Branch::Unload && at_start).then_some(rules.h0),
+            timing: first || rules.stop == StopRule::Horizon,
+            approach: reversals == 0,
+        };
+        let h_m = walk.history.h_m;
+        let stroke = engine.stroke((branch, h_m), &state, ask)?;
+        if first && let Some(t) = stroke.contact_time {
+            walk.first.contact_time += t;
+            walk.first.losses = walk.first.losses.plus(&stroke.losses);
+        }
+        // a stay takes the strokes from the one that enters to the one that
+        // leaves: the entry is recorded before the stroke's share, the exit after
+        let entry = matches!(stroke.crossing, Some(Crossing::In(_)));
+        if entry && let Some(c) = stroke.crossing {
+            walk.cross(c);
+        }
+        if let Some(stay) = walk.open.as_mut() {
+            stay.contact_time += stroke.contact_time.unwrap_or(0.0);
+            stay.losses = stay.losses.plus(&stroke.losses);
+        }
+        if !entry && let Some(c) = stroke.crossing {
+            walk.cross(c);
+        }
+        let v_in = rules.v_in;
+        let (s, slack) = match stroke.end {
+            End::Edge(s, crossing) => {
+                engine.mark(&s, branch, h_m, TraceKind::Edge);
+                if let Some(c) = crossing {
+                    walk.cross(c);
+                }
+                state = s;
+                continue;
+            }
+            End::TimeLimit(s) => {
+                engine.mark(&s, branch, h_m, TraceKind::Captured);
+                let limit = Some(Limit::Time);
+                let run = walk.finish(engine, (Outcome::Captured, limit), s, (v_in, 0.0));
+                return Ok(run);
+            }
+            End::ReachedStart(s) => {
+                engine.mark(&s, branch, h_m, TraceKind::Rebound);
+                let run = walk.finish(engine, (Outcome::Rebound, None), s, (v_in, s.v));
+                return Ok(run);
+            }
+            End::Reversal(s) => (s, 0.0),
+            End::Rest { at, slack } => (at, slack),
+        };
+        match walk.reverse(engine, rules, (s, branch), slack) {
+            AfterReversal::Next(s, b) => (state, branch) = (s, b),
+            AfterReversal::Done(run) => return Ok(run),
+        }
+    }
+}
