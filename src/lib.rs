@@ -44,7 +44,10 @@
 //!   quasi_static.rs   the paper's works W_d*, W_l*, W_r*, e_paper, W_p*
 //!   validity.rs       the CEB yield check
 //! dynamics/     one impact
-//!   options.rs        SceneOptions: the inputs as front ends give them, the accuracy rule
+//!   params.rs         SCENE_PARAMS and Param: the parameters' names, flags, units, help (imports
+//!                     nothing; error.rs re-exports Param and Naming)
+//!   options.rs        SceneOptions: the inputs as front ends give them, the accuracy rule; what
+//!                     each parameter sets and its check (SceneParam::value, check)
 //!   scene.rs          SceneSpec (resolved inputs, their ranges) -> Scene (validated, its scales once)
 //!   solver.rs         Method and SolverSettings
 //!   run.rs            Run (both engines), Timing, Outcome, Limit, Stats, TracePoint

@@ -7,7 +7,8 @@
 //! the CSV reader and the Python keywords are made from the table, so this
 //! checks what is derived end to end and what is written by hand against it.
 
-use gwimpact::dynamics::params::{Group, SCENE_PARAMS, SceneParam, Value};
+use gwimpact::dynamics::options::Value;
+use gwimpact::dynamics::params::{Group, SCENE_PARAMS, SceneParam};
 use gwimpact::input::parse_scenes;
 use gwimpact::studies::map::MapParam;
 use gwimpact::{SceneOptions, SceneSpec};
@@ -30,7 +31,7 @@ fn help(command: &str) -> String {
 
 /// A text for the option that changes the default scene (`None`: none found).
 fn other_value(p: &SceneParam) -> Option<&'static str> {
-    let candidates: &[&str] = match p.value {
+    let candidates: &[&str] = match p.value() {
         Value::Number(_) => &["1e-7"],
         Value::Count(_) => &["7"],
         Value::Switch(_) => &["false"],
@@ -137,7 +138,7 @@ fn the_table_names_each_parameter_once() {
             assert!(p.param != q.param && p.key != q.key, "{} twice", p.key);
         }
         let kebab = p.key.replace('_', "-");
-        match p.value {
+        match p.value() {
             Value::Switch(_) => assert_eq!(p.flag, format!("no-{kebab}")),
             _ => assert_eq!(p.flag, kebab),
         }
@@ -146,7 +147,7 @@ fn the_table_names_each_parameter_once() {
         assert_eq!(p.param.keyword(), p.key);
         if p.axis {
             assert!(
-                matches!(p.value, Value::Number(_)),
+                matches!(p.value(), Value::Number(_)),
                 "{}: an axis is a number",
                 p.key
             );

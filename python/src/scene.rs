@@ -30,7 +30,8 @@
 
 use crate::errors::invalid;
 use crate::surface::PySurface;
-use gwimpact::dynamics::params::{Group, SCENE_PARAMS, SceneParam, Value, by_key};
+use gwimpact::dynamics::options::Value;
+use gwimpact::dynamics::params::{Group, SCENE_PARAMS, SceneParam, by_key};
 use gwimpact::dynamics::solver::DEFAULT_ACCURACY;
 use gwimpact::error::{Error, Naming, Param};
 use gwimpact::model::surface::select;
@@ -59,7 +60,7 @@ pub fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     };
     let spec = SceneSpec::default();
     for p in keywords(Group::Physics).chain(keywords(Group::Solver)) {
-        let value = match p.value {
+        let value = match p.value() {
             Value::Number(field) => (*field(&mut o)).into_pyobject(py)?.into_any(),
             Value::Count(field) => (*field(&mut o)).into_pyobject(py)?.into_any(),
             Value::Switch(field) => (*field(&mut o)).into_pyobject(py)?.into_any(),
@@ -120,7 +121,7 @@ pub fn spec(
                 "{function}() got an unexpected keyword argument '{key}'"
             )));
         };
-        match p.value {
+        match p.value() {
             Value::Number(field) => {
                 *field(&mut o) = if p.optional {
                     optional(&key, &v)?

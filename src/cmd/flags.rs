@@ -3,7 +3,8 @@
 use clap::builder::EnumValueParser;
 use clap::parser::ValueSource;
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches, ValueEnum, value_parser};
-use gwimpact::dynamics::params::{Group, SCENE_PARAMS, SceneParam, Value};
+use gwimpact::dynamics::options::Value;
+use gwimpact::dynamics::params::{Group, SCENE_PARAMS, SceneParam};
 use gwimpact::error::{Error, Naming, Param, Result};
 use gwimpact::model::Asperity;
 use gwimpact::model::surface::select;
@@ -108,7 +109,7 @@ fn flag(p: &'static SceneParam) -> Arg {
             None => arg,
         }
     };
-    match p.value {
+    match p.value() {
         Value::Switch(_) => arg.action(ArgAction::SetTrue),
         Value::Number(_) => valued(arg)
             .allow_hyphen_values(true)
@@ -139,7 +140,7 @@ impl Given {
                 continue;
             }
             let o = &mut g.options;
-            match p.value {
+            match p.value() {
                 Value::Number(field) => *field(o) = m.get_one::<f64>(p.key).copied(),
                 Value::Count(field) => *field(o) = m.get_one::<u32>(p.key).copied(),
                 Value::Switch(field) => *field(o) = Some(false),
@@ -473,7 +474,7 @@ mod tests {
             given.set_text(p.key, text).unwrap();
             let mut expected = SceneOptions::default();
             let mut d = library_defaults();
-            match p.value {
+            match p.value() {
                 Value::Number(field) => *field(&mut expected) = *field(&mut d),
                 Value::Count(field) => *field(&mut expected) = *field(&mut d),
                 Value::Switch(field) => *field(&mut expected) = *field(&mut d),
@@ -504,7 +505,7 @@ mod tests {
                 arg.get_help().map(|h| h.to_string()).as_deref(),
                 Some(p.help)
             );
-            if let Value::Number(field) = p.value {
+            if let Value::Number(field) = p.value() {
                 let f = Flags::parse_from(["x", &format!("--{}", p.flag), "0.25"]);
                 let mut o = f.scene.options().unwrap();
                 assert_eq!(*field(&mut o), Some(0.25), "--{}", p.flag);

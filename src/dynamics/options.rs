@@ -17,15 +17,89 @@
 //! (their keys in [`SCENE_PARAMS`]); [`SceneOptions::set_text`] reads one
 //! from its text (a CSV cell, a keyword's string).
 
-use super::params::{SCENE_PARAMS, Value, by_key};
+use super::params::{SCENE_PARAMS, SceneParam, Valid, by_key};
 use super::scene::{SceneSpec, Terms};
 use super::solver::{DEFAULT_ACCURACY, Method, SolverSettings};
-use crate::error::{Error, Param, Result, show};
+use crate::error::{Error, Param, Result, in_range, one_line, positive, show};
 use crate::model::{Asperity, Contact};
 
 /// The parameter the option called `name` sets (its errors name it).
 pub fn param(name: &str) -> Param {
     by_key(name).map_or(Param::SceneOption, |p| p.param)
+}
+
+/// What a scene parameter holds, and the field of [`SceneOptions`] it sets.
+#[derive(Debug, Clone, Copy)]
+pub enum Value {
+    /// a number in SI units
+    Number(fn(&mut SceneOptions) -> &mut Option<f64>),
+    /// a whole number
+    Count(fn(&mut SceneOptions) -> &mut Option<u32>),
+    /// true or false (on the command line, `--no-FLAG` sets false)
+    Switch(fn(&mut SceneOptions) -> &mut Option<bool>),
+    /// one of a few names, read from its text
+    Name(fn(&mut SceneOptions, &str) -> Result<()>),
+}
+
+/// What the entries of [`SCENE_PARAMS`] set and how they are checked: the
+/// part of a parameter that knows [`SceneOptions`] and builds [`Error`]s
+/// (the table itself, the names, depends on neither).
+impl SceneParam {
+    /// What it holds and which field of [`SceneOptions`] it sets.
+    pub fn value(&self) -> Value {
+        match self.param {
+            Param::Mass => Value::Number(|o| &mut o.mass),
+            Param::Area => Value::Number(|o| &mut o.area),
+            Param::StartGap => Value::Number(|o| &mut o.start_gap),
+            Param::StartGapSigma => Value::Number(|o| &mut o.start_gap_sigma),
+            Param::Contact => Value::Name(|o, text| {
+                o.contact = Some(contact(text)?);
+                Ok(())
+            }),
+            Param::Asperity => Value::Name(|o, text| {
+                o.asperity = Some(Asperity::parse(text).ok_or_else(|| {
+                    Error::invalid(
+                        Param::Asperity,
+                        one_line(text),
+                        &format!("must be one of {}", Asperity::NAMES),
+                    )
+                })?);
+                Ok(())
+            }),
+            Param::Adhesion => Value::Switch(|o| &mut o.adhesion),
+            Param::Damping => Value::Number(|o| &mut o.damping),
+            Param::Preload => Value::Number(|o| &mut o.preload),
+            Param::Viscoelastic => Value::Number(|o| &mut o.viscoelastic),
+            Param::MaxReversals => Value::Count(|o| &mut o.max_reversals),
+            Param::MaxTime => Value::Number(|o| &mut o.max_time),
+            Param::Solver => Value::Name(|o, text| {
+                o.solver = Some(text.parse::<Method>()?);
+                Ok(())
+            }),
+            Param::Rtol => Value::Number(|o| &mut o.rtol),
+            Param::Atol => Value::Number(|o| &mut o.atol),
+            Param::Step => Value::Number(|o| &mut o.step),
+            Param::Accuracy => Value::Number(|o| &mut o.accuracy),
+            other => unreachable!("{other:?} has no entry in SCENE_PARAMS"),
+        }
+    }
+
+    /// Checks a number against [`SceneParam::valid`].
+    pub fn check(&self, v: f64) -> Result<f64> {
+        match self.valid {
+            Valid::Range(lo, hi) => in_range(self.param, v, lo, hi),
+            Valid::Positive => positive(self.param, v),
+            Valid::Elsewhere => Ok(v),
+        }
+    }
+
+    /// The number field of `options` this parameter sets (`None`: not a number).
+    pub fn number<'a>(&self, options: &'a mut SceneOptions) -> Option<&'a mut Option<f64>> {
+        match self.value() {
+            Value::Number(field) => Some(field(options)),
+            _ => None,
+        }
+    }
 }
 
 /// A scene's inputs, each optional (module documentation).
@@ -175,7 +249,7 @@ impl SceneOptions {
         let Some(p) = by_key(name) else {
             return Err(unknown(name));
         };
-        match p.value {
+        match p.value() {
             Value::Number(field) => *field(self) = Some(number(name, text)?),
             Value::Count(field) => {
                 let v = number(name, text)?;

@@ -12,7 +12,7 @@
 //!               arguments from the table) and Param::flag
 //! name, unit    the library's messages (Param::name, Param::unit) and the
 //!               titles (SceneSpec::differences)
-//! value         which field of SceneOptions it sets, and what it holds
+//! param         the parameter errors name ([`Param`], with its names)
 //! valid         the range SceneSpec::check and a map axis hold it to
 //! group, help,  the command line's --help (its group, its line, its
 //! cli_default   [default: ...]); Python's DEFAULTS are the library's own
@@ -23,14 +23,233 @@
 //! ```
 //! What cannot be derived is tested against the table (tests/params.rs): the
 //! Python docstrings and stubs, docs/commands.md, docs/python.md and the
-//! scenes CSV's columns name every entry. Adding a parameter is one entry
-//! here, its field in [`SceneOptions`] and [`super::SceneSpec`], and its
-//! physics.
+//! scenes CSV's columns name every entry.
+//!
+//! This module is the parameters' names and depends on nothing else in the
+//! crate: `error.rs` names parameters by [`Param`] (re-exported there as
+//! `error::Param`). What a parameter sets and how its value is checked, the
+//! part that knows `SceneOptions` and builds errors, sits above it in
+//! `options.rs` (`SceneParam::value`, `check`, `number`). Adding a
+//! parameter is one entry here, its arm of `SceneParam::value`, its field in
+//! `SceneOptions` and `SceneSpec`, and its physics.
 
-use super::options::{SceneOptions, contact};
-use super::solver::Method;
-use crate::error::{Error, Param, Result, in_range, one_line, positive};
-use crate::model::Asperity;
+/// A parameter the library validates, with its physical name, its command-line
+/// flag and its unit (a scene parameter's are its entry of
+/// [`SCENE_PARAMS`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    /// slider mass \[kg\]
+    Mass,
+    /// nominal contact area A_n [m^2]
+    Area,
+    /// start (and rebound) gap d0 \[m\]
+    StartGap,
+    /// start gap in units of the surface's sigma
+    StartGapSigma,
+    /// impact speed v_in [m/s]
+    Velocity,
+    /// limit on simulated time \[s\]
+    MaxTime,
+    /// limit on reversals
+    MaxReversals,
+    /// relative tolerance of the integrator
+    Rtol,
+    /// absolute tolerance of the integrator (dimensionless)
+    Atol,
+    /// fixed step of RK4 \[t_s\]
+    Step,
+    /// viscous damping c [N s/m]
+    Damping,
+    /// constant force towards the disk \[N\]
+    Preload,
+    /// the summits' viscoelastic dissipative constant A \[s\]
+    Viscoelastic,
+    /// the time integrator's name
+    Solver,
+    /// lowest speed of a sweep [m/s]
+    VMin,
+    /// highest speed of a sweep [m/s]
+    VMax,
+    /// number of grid points
+    Points,
+    /// lower end of a threshold bracket [m/s]
+    VLo,
+    /// upper end of a threshold bracket [m/s]
+    VHi,
+    /// relative width of a threshold's final bracket
+    RelTol,
+    /// lowest mean separation of a curve grid \[sigma\]
+    HMin,
+    /// highest mean separation of a curve grid \[sigma\]
+    HMax,
+    /// one mean separation of a curve list \[sigma\]
+    H,
+    /// timed runs per work-precision configuration
+    Repeats,
+    /// columns of a figure grid
+    Columns,
+    /// panels of a figure
+    Panels,
+    /// printed width of a figure (`--figure-width`) \[mm\]
+    FigureWidth,
+    /// the name of the surface to use
+    SurfaceName,
+    /// target accuracy |e - e_exact| of an impact
+    Accuracy,
+    /// a column of a surface (its name in the surfaces CSV, its unit)
+    Surface(&'static str, &'static str),
+    /// the x axis of a map (`PARAM=MIN:MAX:N[:log]`)
+    XAxis,
+    /// the y axis of a map
+    YAxis,
+    /// the asperity law (elastic, kogut-etsion, thornton)
+    Asperity,
+    /// the contact geometry (gw, sphere)
+    Contact,
+    /// adhesion and pull-off on or off
+    Adhesion,
+    /// the name of a scene option
+    SceneOption,
+    /// the x axis of the main job's map
+    MapX,
+    /// the y axis of the main job's map
+    MapY,
+    /// which points of a map this run computes (`K/N`)
+    Shard,
+    /// what a map shows at each point (v_crit or e)
+    Quantity,
+    /// the map files a merge reads
+    MapFiles,
+    /// a parameter to fit (`PARAM[=LO:HI][:log]`)
+    Fit,
+    /// a measured coefficient of restitution
+    E,
+    /// the standard deviation of a measured e
+    EErr,
+    /// a measurement's outcome (rebound or stuck)
+    Outcome,
+    /// the measurements of a fit
+    Data,
+    /// the file a study writes
+    Out,
+    /// continuing a map file
+    Resume,
+    /// drawing a study's figure from its file
+    Plot,
+}
+
+impl Param {
+    /// The physical name used in the library's messages.
+    pub fn name(self) -> &'static str {
+        if let Some(p) = of(self) {
+            return p.name;
+        }
+        match self {
+            Param::Velocity => "impact speed",
+            Param::VMin => "lowest speed",
+            Param::VMax => "highest speed",
+            Param::Points => "points",
+            Param::VLo => "lower bracket end",
+            Param::VHi => "upper bracket end",
+            Param::RelTol => "relative bracket width",
+            Param::HMin => "lowest mean separation",
+            Param::HMax => "highest mean separation",
+            Param::H => "mean separation",
+            Param::Repeats => "repeats",
+            Param::Columns => "columns",
+            Param::Panels => "panels",
+            Param::FigureWidth => "figure width",
+            Param::SurfaceName => "surface",
+            Param::Surface(column, _) => column,
+            Param::XAxis => "x axis",
+            Param::YAxis => "y axis",
+            Param::SceneOption => "scene option",
+            Param::MapX => "x axis of the main job's map",
+            Param::MapY => "y axis of the main job's map",
+            Param::Shard => "shard",
+            Param::Quantity => "quantity",
+            Param::MapFiles => "map files",
+            Param::Fit => "fit",
+            Param::E => "e",
+            Param::EErr => "e_err",
+            Param::Outcome => "outcome",
+            Param::Data => "data",
+            Param::Out => "output file",
+            Param::Resume => "resume",
+            Param::Plot => "plot",
+            scene => unreachable!("{scene:?} is a scene parameter (dynamics::params)"),
+        }
+    }
+
+    /// The command-line spelling (the flag without its leading `--`).
+    pub fn flag(self) -> &'static str {
+        if let Some(p) = of(self) {
+            return p.flag;
+        }
+        match self {
+            Param::Velocity => "velocity",
+            Param::VMin => "v-min",
+            Param::VMax => "v-max",
+            Param::VLo => "v-lo",
+            Param::VHi => "v-hi",
+            Param::RelTol => "rel-tol",
+            Param::HMin => "h-min",
+            Param::HMax => "h-max",
+            Param::H => "h",
+            Param::XAxis => "x",
+            Param::YAxis => "y",
+            Param::MapX => "map-x",
+            Param::MapY => "map-y",
+            Param::MapFiles => "FILE",
+            Param::Out => "out",
+            other => other.name(),
+        }
+    }
+
+    /// The Python keyword: a scene parameter's key, else the flag in snake case.
+    pub fn keyword(self) -> String {
+        match of(self) {
+            Some(p) => p.key.to_string(),
+            None => self.flag().replace('-', "_"),
+        }
+    }
+
+    /// The parameter as `naming` spells it where a message says what to type:
+    /// `--start-gap` (flags), `start_gap` (keywords), `start gap` (physical).
+    pub fn spelled(self, naming: Naming) -> String {
+        match naming {
+            Naming::Physical => self.name().to_string(),
+            Naming::Flags => format!("--{}", self.flag()),
+            Naming::Keywords => self.keyword(),
+        }
+    }
+
+    /// The SI unit of the parameter ("" when it has none).
+    pub fn unit(self) -> &'static str {
+        if let Some(p) = of(self) {
+            return p.unit;
+        }
+        match self {
+            Param::Velocity | Param::VMin | Param::VMax | Param::VLo | Param::VHi => "m/s",
+            Param::HMin | Param::HMax | Param::H => "sigma",
+            Param::Surface(_, unit) => unit,
+            _ => "",
+        }
+    }
+}
+
+/// How parameters are spelled when an error is rendered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Naming {
+    /// physical names, as the library's `Display` shows them (a parameter a
+    /// message tells the user to set is spelled as its flag, `--contact`)
+    Physical,
+    /// command-line flags, as a user of the `gwimpact` binary typed them
+    Flags,
+    /// Python keywords: the flags' names in snake case (`start_gap`, `v_hi`),
+    /// and every parameter a message names written so too
+    Keywords,
+}
 
 /// Which flags of the command line a parameter is among (their --help order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,19 +258,6 @@ pub enum Group {
     Physics,
     /// the time integrator (the commands that integrate)
     Solver,
-}
-
-/// What a parameter holds, and the field of [`SceneOptions`] it sets.
-#[derive(Debug, Clone, Copy)]
-pub enum Value {
-    /// a number in SI units
-    Number(fn(&mut SceneOptions) -> &mut Option<f64>),
-    /// a whole number
-    Count(fn(&mut SceneOptions) -> &mut Option<u32>),
-    /// true or false (on the command line, `--no-FLAG` sets false)
-    Switch(fn(&mut SceneOptions) -> &mut Option<bool>),
-    /// one of a few names, read from its text
-    Name(fn(&mut SceneOptions, &str) -> Result<()>),
 }
 
 /// The values a number accepts.
@@ -80,8 +286,6 @@ pub struct SceneParam {
     pub name: &'static str,
     /// the SI unit ("" when it has none)
     pub unit: &'static str,
-    /// what it holds and where it goes
-    pub value: Value,
     /// the values it accepts (numbers)
     pub valid: Valid,
     /// the command line's group of flags
@@ -99,27 +303,10 @@ pub struct SceneParam {
 }
 
 impl SceneParam {
-    /// Checks a number against [`SceneParam::valid`].
-    pub fn check(&self, v: f64) -> Result<f64> {
-        match self.valid {
-            Valid::Range(lo, hi) => in_range(self.param, v, lo, hi),
-            Valid::Positive => positive(self.param, v),
-            Valid::Elsewhere => Ok(v),
-        }
-    }
-
     /// The range of a number held to one ([`Valid::Range`]).
     pub fn range(&self) -> Option<(f64, f64)> {
         match self.valid {
             Valid::Range(lo, hi) => Some((lo, hi)),
-            _ => None,
-        }
-    }
-
-    /// The number field of `options` this parameter sets (`None`: not a number).
-    pub fn number<'a>(&self, options: &'a mut SceneOptions) -> Option<&'a mut Option<f64>> {
-        match self.value {
-            Value::Number(field) => Some(field(options)),
             _ => None,
         }
     }
@@ -135,7 +322,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "mass",
         name: "mass",
         unit: "kg",
-        value: Value::Number(|o| &mut o.mass),
         valid: Valid::Range(1e-12, 1.0),
         group: Group::Physics,
         optional: false,
@@ -150,7 +336,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "area",
         name: "area",
         unit: "m^2",
-        value: Value::Number(|o| &mut o.area),
         valid: Valid::Range(1e-14, 1e-2),
         group: Group::Physics,
         optional: false,
@@ -165,7 +350,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "start-gap",
         name: "start gap",
         unit: "m",
-        value: Value::Number(|o| &mut o.start_gap),
         valid: Valid::Range(1e-12, 1e-5),
         group: Group::Physics,
         optional: false,
@@ -180,7 +364,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "start-gap-sigma",
         name: "start gap in sigma",
         unit: "sigma",
-        value: Value::Number(|o| &mut o.start_gap_sigma),
         valid: Valid::Positive,
         group: Group::Physics,
         optional: true,
@@ -195,10 +378,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "contact",
         name: "contact",
         unit: "",
-        value: Value::Name(|o, text| {
-            o.contact = Some(contact(text)?);
-            Ok(())
-        }),
         valid: Valid::Elsewhere,
         group: Group::Physics,
         optional: false,
@@ -213,16 +392,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "asperity",
         name: "asperity",
         unit: "",
-        value: Value::Name(|o, text| {
-            o.asperity = Some(Asperity::parse(text).ok_or_else(|| {
-                Error::invalid(
-                    Param::Asperity,
-                    one_line(text),
-                    &format!("must be one of {}", Asperity::NAMES),
-                )
-            })?);
-            Ok(())
-        }),
         valid: Valid::Elsewhere,
         group: Group::Physics,
         optional: false,
@@ -237,7 +406,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "no-adhesion",
         name: "adhesion",
         unit: "",
-        value: Value::Switch(|o| &mut o.adhesion),
         valid: Valid::Elsewhere,
         group: Group::Physics,
         optional: false,
@@ -252,7 +420,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "damping",
         name: "damping",
         unit: "N s/m",
-        value: Value::Number(|o| &mut o.damping),
         valid: Valid::Range(0.0, 1e3),
         group: Group::Physics,
         optional: true,
@@ -267,7 +434,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "preload",
         name: "preload",
         unit: "N",
-        value: Value::Number(|o| &mut o.preload),
         valid: Valid::Range(0.0, 1e3),
         group: Group::Physics,
         optional: true,
@@ -282,7 +448,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "viscoelastic",
         name: "viscoelastic",
         unit: "s",
-        value: Value::Number(|o| &mut o.viscoelastic),
         valid: Valid::Range(0.0, 1.0),
         group: Group::Physics,
         optional: true,
@@ -297,7 +462,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "max-reversals",
         name: "reversal limit",
         unit: "",
-        value: Value::Count(|o| &mut o.max_reversals),
         valid: Valid::Elsewhere,
         group: Group::Physics,
         optional: false,
@@ -312,7 +476,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "max-time",
         name: "time limit",
         unit: "s",
-        value: Value::Number(|o| &mut o.max_time),
         valid: Valid::Elsewhere,
         group: Group::Physics,
         optional: true,
@@ -327,10 +490,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "solver",
         name: "solver",
         unit: "",
-        value: Value::Name(|o, text| {
-            o.solver = Some(text.parse::<Method>()?);
-            Ok(())
-        }),
         valid: Valid::Elsewhere,
         group: Group::Solver,
         optional: false,
@@ -345,7 +504,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "rtol",
         name: "relative tolerance",
         unit: "",
-        value: Value::Number(|o| &mut o.rtol),
         valid: Valid::Elsewhere,
         group: Group::Solver,
         optional: false,
@@ -360,7 +518,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "atol",
         name: "absolute tolerance",
         unit: "",
-        value: Value::Number(|o| &mut o.atol),
         valid: Valid::Elsewhere,
         group: Group::Solver,
         optional: false,
@@ -375,7 +532,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "step",
         name: "RK4 step",
         unit: "t_s",
-        value: Value::Number(|o| &mut o.step),
         valid: Valid::Elsewhere,
         group: Group::Solver,
         optional: false,
@@ -390,7 +546,6 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         flag: "accuracy",
         name: "accuracy",
         unit: "",
-        value: Value::Number(|o| &mut o.accuracy),
         valid: Valid::Elsewhere,
         group: Group::Solver,
         optional: true,
