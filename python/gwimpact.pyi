@@ -27,6 +27,7 @@ EngineName = Literal["ode", "exact"]
 MapParamName = Literal[
     "eta", "R", "sigma", "gamma", "K", "Y", "eps", "nu",
     "mass", "area", "start_gap", "start_gap_sigma", "damping", "preload", "viscoelastic",
+    "lubricant_tension", "contact_angle", "mobile_fraction",
     "velocity",
 ]
 PathLike = Union[str, "os.PathLike[str]"]
@@ -43,6 +44,10 @@ class Defaults(TypedDict):
     contact: str
     asperity: str
     adhesion: bool
+    meniscus: bool
+    lubricant_tension: None
+    contact_angle: None
+    mobile_fraction: None
     damping: None
     preload: None
     viscoelastic: None
@@ -205,6 +210,10 @@ def simulate(
     contact: Contact = "gw",
     asperity: AsperityName = "elastic",
     adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
@@ -243,7 +252,12 @@ def simulate(
                    unloading about a residual) or "thornton" (Thornton's
                    elastic-perfectly plastic sphere, contact="sphere");
                    "elastic"
-    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
     damping        viscous damping c [N s/m]; None (no damping term)
     preload        constant force towards the disk [N]; None (no preload)
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
@@ -283,6 +297,10 @@ def sweep(
     contact: Contact = "gw",
     asperity: AsperityName = "elastic",
     adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
@@ -324,7 +342,12 @@ def sweep(
                    unloading about a residual) or "thornton" (Thornton's
                    elastic-perfectly plastic sphere, contact="sphere");
                    "elastic"
-    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
     damping        viscous damping c [N s/m]; None (no damping term)
     preload        constant force towards the disk [N]; None (no preload)
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
@@ -361,6 +384,10 @@ def threshold(
     contact: Contact = "gw",
     asperity: AsperityName = "elastic",
     adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
@@ -405,7 +432,12 @@ def threshold(
                    unloading about a residual) or "thornton" (Thornton's
                    elastic-perfectly plastic sphere, contact="sphere");
                    "elastic"
-    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
     damping        viscous damping c [N s/m]; None (no damping term)
     preload        constant force towards the disk [N]; None (no preload)
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
@@ -446,6 +478,10 @@ def map(
     contact: Contact = "gw",
     asperity: AsperityName = "elastic",
     adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
@@ -503,7 +539,12 @@ def map(
                    unloading about a residual) or "thornton" (Thornton's
                    elastic-perfectly plastic sphere, contact="sphere");
                    "elastic"
-    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
     damping        viscous damping c [N s/m]; None (no damping term)
     preload        constant force towards the disk [N]; None (no preload)
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
@@ -564,6 +605,10 @@ def work_precision(
     contact: Contact = "gw",
     asperity: AsperityName = "elastic",
     adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
@@ -602,7 +647,12 @@ def work_precision(
                    unloading about a residual) or "thornton" (Thornton's
                    elastic-perfectly plastic sphere, contact="sphere");
                    "elastic"
-    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
     damping        viscous damping c [N s/m]; None (no damping term)
     preload        constant force towards the disk [N]; None (no preload)
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
@@ -638,6 +688,10 @@ def fit(
     contact: Contact = "gw",
     asperity: AsperityName = "elastic",
     adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
@@ -690,7 +744,12 @@ def fit(
                    unloading about a residual) or "thornton" (Thornton's
                    elastic-perfectly plastic sphere, contact="sphere");
                    "elastic"
-    adhesion       adhesion and pull-off (False: as gamma = 0); True
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
     damping        viscous damping c [N s/m]; None (no damping term)
     preload        constant force towards the disk [N]; None (no preload)
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term

@@ -89,6 +89,14 @@ pub enum Param {
     Contact,
     /// adhesion and pull-off on or off
     Adhesion,
+    /// the lubricant meniscus on or off
+    Meniscus,
+    /// the meniscus's liquid surface tension gamma_L [N/m]
+    LubricantTension,
+    /// the meniscus's contact angle theta \[degrees\]
+    ContactAngle,
+    /// the mobile fraction phi_m of the lubricant film
+    MobileFraction,
     /// the name of a scene option
     SceneOption,
     /// the x axis of the main job's map

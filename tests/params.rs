@@ -33,18 +33,43 @@ fn other_value(p: &SceneParam) -> Option<&'static str> {
     let candidates: &[&str] = match p.value {
         Value::Number(_) => &["1e-7"],
         Value::Count(_) => &["7"],
-        Value::Switch(_) => &["false"],
+        Value::Switch(_) => &["false", "true"],
         Value::Name(_) => &["sphere", "thornton", "rk4"],
     };
     candidates.iter().copied().find(|text| {
-        let mut o = SceneOptions::default();
-        o.set_text(p.key, text).is_ok() && o.spec().is_ok_and(|s| s != SceneSpec::default())
+        let mut o = base(p.key);
+        o.set_text(p.key, text).is_ok() && o.spec().is_ok_and(|s| s != base_spec(p.key))
     })
 }
 
-/// A row of the scenes CSV with the one option column `key` set to `text`.
+/// The meniscus's constants, which need the meniscus on.
+const MENISCUS_CONSTANTS: [&str; 3] = ["lubricant_tension", "contact_angle", "mobile_fraction"];
+
+/// The options an option `key` is set on: the default ones, with the
+/// meniscus on for its constants.
+fn base(key: &str) -> SceneOptions {
+    let mut o = SceneOptions::default();
+    if MENISCUS_CONSTANTS.contains(&key) {
+        o.meniscus = Some(true);
+    }
+    o
+}
+
+/// The scene of [`base`].
+fn base_spec(key: &str) -> SceneSpec {
+    base(key).spec().unwrap()
+}
+
+/// A row of the scenes CSV with the one option column `key` set to `text`
+/// (and the meniscus on for its constants).
 fn scene_with(key: &str, text: &str) -> SceneSpec {
-    let csv = format!("name,surface,v_min,v_max,points,{key}\na,smooth,0.01,1,3,{text}\n");
+    let (extra, on) = if MENISCUS_CONSTANTS.contains(&key) {
+        (",meniscus", ",true")
+    } else {
+        ("", "")
+    };
+    let csv =
+        format!("name,surface,v_min,v_max,points,{key}{extra}\na,smooth,0.01,1,3,{text}{on}\n");
     parse_scenes("s.csv", &csv).unwrap()[0].spec.clone()
 }
 
@@ -77,7 +102,7 @@ fn missing() -> Vec<String> {
             lacks(p, "docs/commands.md (Physics flags) does not list it");
         }
         match other_value(p) {
-            Some(text) if scene_with(p.key, text) != SceneSpec::default() => {}
+            Some(text) if scene_with(p.key, text) != base_spec(p.key) => {}
             _ => lacks(p, "a scenes CSV column of it does not set it"),
         }
         if !columns.contains(&format!("`{}`", p.key)) {
@@ -128,7 +153,7 @@ fn every_scene_parameter_reaches_every_front_end_and_the_docs() {
 }
 
 /// The table's own consistency: one entry per parameter and key, flags the
-/// keys in kebab case (the switch `--no-adhesion` apart), units and
+/// keys in kebab case (a switch that turns off, `--no-adhesion`, apart), units and
 /// ranges as the library's messages state them.
 #[test]
 fn the_table_names_each_parameter_once() {
@@ -138,7 +163,11 @@ fn the_table_names_each_parameter_once() {
         }
         let kebab = p.key.replace('_', "-");
         match p.value {
-            Value::Switch(_) => assert_eq!(p.flag, format!("no-{kebab}")),
+            Value::Switch(_) => assert!(
+                p.flag == kebab || p.flag == format!("no-{kebab}"),
+                "{}: a switch's flag is its key or no-key",
+                p.key
+            ),
             _ => assert_eq!(p.flag, kebab),
         }
         assert_eq!(p.param.name(), p.name);

@@ -19,7 +19,12 @@ asperity       the summits' (or sphere's) law: \"elastic\" (Hertz, the paper's
                unloading about a residual) or \"thornton\" (Thornton's
                elastic-perfectly plastic sphere, contact=\"sphere\");
                \"elastic\"
-adhesion       adhesion and pull-off (False: as gamma = 0); True
+adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+               meniscus); True
+meniscus       the lubricant meniscus (needs the surface's t); False
+lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+mobile_fraction  the film's mobile fraction; None (1)
 damping        viscous damping c [N s/m]; None (no damping term)
 preload        constant force towards the disk [N]; None (no preload)
 viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term

@@ -142,7 +142,7 @@ impl Given {
             match p.value {
                 Value::Number(field) => *field(o) = m.get_one::<f64>(p.key).copied(),
                 Value::Count(field) => *field(o) = m.get_one::<u32>(p.key).copied(),
-                Value::Switch(field) => *field(o) = Some(false),
+                Value::Switch(field) => *field(o) = Some(!p.flag.starts_with("no-")),
                 Value::Name(_) => match p.param {
                     Param::Contact => {
                         o.contact = m.get_one::<ContactArg>(p.key).map(|c| c.contact());

@@ -48,7 +48,8 @@ pub struct MapArgs {
     /// the x axis (fastest in the file): N values of PARAM from MIN to MAX,
     /// geometrically spaced with :log. PARAM is a surface column (eta, R,
     /// sigma, gamma, K, Y, eps) or a scene parameter (mass, area, start_gap,
-    /// start_gap_sigma, damping, preload, viscoelastic; velocity for
+    /// start_gap_sigma, damping, preload, viscoelastic, lubricant_tension,
+    /// contact_angle, mobile_fraction; velocity for
     /// --quantity e), in SI units (start_gap_sigma in sigma)
     #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", allow_hyphen_values = true)]
     x: String,

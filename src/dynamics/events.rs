@@ -93,7 +93,7 @@ impl Simulator<'_> {
     ) -> Result<(Sample, Losses)> {
         let quintic = Quintic::new(p, q);
         let h0 = self.scene.h0;
-        let edge = self.law.edge(on.1).unwrap_or(0.0);
+        let edge = self.law.edge_ahead(on.0, p.h, on.1).unwrap_or(0.0);
         let g = |h: f64, v: f64| match watch {
             Watch::Reversal | Watch::Rest => v,
             Watch::Start => h - h0,

@@ -12,6 +12,9 @@
 //! viscoelastic
 //! start_gap_sigma N      -> start gap N sigma of the surface the scene meets (SceneSpec::start_gap_on;
 //!                           exclusive with start_gap)
+//! meniscus true          -> the lubricant meniscus, its lubricant_tension, contact_angle and
+//!                           mobile_fraction given or their defaults (model::meniscus); any of
+//!                           these three without meniscus true is refused (it would do nothing)
 //! ```
 //! Options are named as the scenes CSV's columns and the Python keywords
 //! (their keys in [`SCENE_PARAMS`]); [`SceneOptions::set_text`] reads one
@@ -21,6 +24,7 @@ use super::params::{SCENE_PARAMS, Value, by_key};
 use super::scene::{SceneSpec, Terms};
 use super::solver::{DEFAULT_ACCURACY, Method, SolverSettings};
 use crate::error::{Error, Param, Result, show};
+use crate::model::meniscus::Meniscus;
 use crate::model::{Asperity, Contact};
 
 /// The parameter the option called `name` sets (its errors name it).
@@ -45,6 +49,14 @@ pub struct SceneOptions {
     pub asperity: Option<Asperity>,
     /// adhesion and pull-off on (false: as gamma = 0)
     pub adhesion: Option<bool>,
+    /// the lubricant meniscus on (absent or false: none)
+    pub meniscus: Option<bool>,
+    /// the meniscus's gamma_L [N/m] (absent: [`crate::model::meniscus::DEFAULT_TENSION`])
+    pub lubricant_tension: Option<f64>,
+    /// the meniscus's contact angle \[degrees\] (absent: 0)
+    pub contact_angle: Option<f64>,
+    /// the film's mobile fraction (absent: 1)
+    pub mobile_fraction: Option<f64>,
     /// viscous damping [N s/m] (absent: no damper)
     pub damping: Option<f64>,
     /// constant force towards the disk \[N\] (absent: none)
@@ -78,6 +90,10 @@ impl From<&SceneSpec> for SceneOptions {
             contact: Some(spec.contact),
             asperity: Some(spec.asperity),
             adhesion: Some(spec.adhesion),
+            meniscus: Some(spec.meniscus.is_some()),
+            lubricant_tension: spec.meniscus.map(|m| m.tension),
+            contact_angle: spec.meniscus.map(|m| m.angle),
+            mobile_fraction: spec.meniscus.map(|m| m.mobile_fraction),
             damping: spec.terms.damping,
             preload: spec.terms.preload,
             viscoelastic: spec.terms.viscoelastic,
@@ -108,6 +124,7 @@ impl SceneOptions {
             ));
         }
         let base = SolverSettings::for_accuracy(self.accuracy.unwrap_or(DEFAULT_ACCURACY))?;
+        let meniscus = self.meniscus()?;
         Ok(SceneSpec {
             mass: self.mass.unwrap_or(d.mass),
             area: self.area.unwrap_or(d.area),
@@ -116,6 +133,7 @@ impl SceneOptions {
             contact: self.contact.unwrap_or(d.contact),
             asperity: self.asperity.unwrap_or(d.asperity),
             adhesion: self.adhesion.unwrap_or(d.adhesion),
+            meniscus,
             terms: Terms {
                 damping: self.damping,
                 preload: self.preload,
@@ -130,6 +148,33 @@ impl SceneOptions {
             max_reversals: self.max_reversals.unwrap_or(d.max_reversals),
             max_time: self.max_time,
         })
+    }
+
+    /// The meniscus the options ask for: `None` unless `meniscus` is true,
+    /// its constants as given or their defaults; a constant given without
+    /// it is refused (it would change nothing).
+    fn meniscus(&self) -> Result<Option<Meniscus>> {
+        let constants = [
+            (Param::LubricantTension, self.lubricant_tension),
+            (Param::ContactAngle, self.contact_angle),
+            (Param::MobileFraction, self.mobile_fraction),
+        ];
+        if self.meniscus != Some(true) {
+            if let Some((param, Some(v))) = constants.iter().find(|(_, v)| v.is_some()) {
+                return Err(Error::invalid(
+                    *param,
+                    show(*v),
+                    "is the meniscus's, which is off: switch it on (meniscus)",
+                ));
+            }
+            return Ok(None);
+        }
+        let d = Meniscus::default();
+        Ok(Some(Meniscus {
+            tension: self.lubricant_tension.unwrap_or(d.tension),
+            angle: self.contact_angle.unwrap_or(d.angle),
+            mobile_fraction: self.mobile_fraction.unwrap_or(d.mobile_fraction),
+        }))
     }
 
     /// The solver options given that the chosen solver does not read, as

@@ -59,6 +59,9 @@ pub enum Value {
 pub enum Valid {
     /// finite and in [lo, hi] (in the parameter's unit)
     Range(f64, f64),
+    /// finite and in [lo, hi), hi excluded (the meniscus's contact angle: a
+    /// wetting film, theta < 90 degrees)
+    Below(f64, f64),
     /// finite and > 0
     Positive,
     /// checked with the settings it belongs to (the solver's, the time limit's
@@ -73,8 +76,9 @@ pub struct SceneParam {
     pub param: Param,
     /// the CSV column, Python keyword and map axis (snake case)
     pub key: &'static str,
-    /// the command-line flag without its `--` (the key in kebab case;
-    /// `no-adhesion` for the switch)
+    /// the command-line flag without its `--` (the key in kebab case; a
+    /// switch's flag turns it off when it starts with `no-` (`no-adhesion`),
+    /// on otherwise (`meniscus`))
     pub flag: &'static str,
     /// the physical name the library's messages use
     pub name: &'static str,
@@ -103,15 +107,32 @@ impl SceneParam {
     pub fn check(&self, v: f64) -> Result<f64> {
         match self.valid {
             Valid::Range(lo, hi) => in_range(self.param, v, lo, hi),
+            Valid::Below(lo, hi) => {
+                in_range(self.param, v, lo, hi)?;
+                if v == hi {
+                    return Err(Error::invalid(
+                        self.param,
+                        crate::error::show(v),
+                        &format!(
+                            "must be in [{}, {}) {}",
+                            crate::error::show(lo),
+                            crate::error::show(hi),
+                            self.unit
+                        ),
+                    ));
+                }
+                Ok(v)
+            }
             Valid::Positive => positive(self.param, v),
             Valid::Elsewhere => Ok(v),
         }
     }
 
-    /// The range of a number held to one ([`Valid::Range`]).
+    /// The range of a number held to one ([`Valid::Range`], or
+    /// [`Valid::Below`] whose upper end is excluded).
     pub fn range(&self) -> Option<(f64, f64)> {
         match self.valid {
-            Valid::Range(lo, hi) => Some((lo, hi)),
+            Valid::Range(lo, hi) | Valid::Below(lo, hi) => Some((lo, hi)),
             _ => None,
         }
     }
@@ -128,7 +149,7 @@ impl SceneParam {
 /// Every parameter of the scene, in the order of the docs, the Python keywords
 /// and the scenes CSV (the command line puts `--accuracy` first among the
 /// solver's flags).
-pub const SCENE_PARAMS: [SceneParam; 17] = [
+pub const SCENE_PARAMS: [SceneParam; 21] = [
     SceneParam {
         param: Param::Mass,
         key: "mass",
@@ -244,7 +265,67 @@ pub const SCENE_PARAMS: [SceneParam; 17] = [
         axis: false,
         cli_default: None,
         value_name: None,
-        help: "drop adhesion and pull-off (as gamma = 0)",
+        help: "drop gamma's adhesion and pull-off (as gamma = 0; not the meniscus: with --meniscus, the meniscus alone)",
+    },
+    SceneParam {
+        param: Param::Meniscus,
+        key: "meniscus",
+        flag: "meniscus",
+        name: "meniscus",
+        unit: "",
+        value: Value::Switch(|o| &mut o.meniscus),
+        valid: Valid::Elsewhere,
+        group: Group::Physics,
+        optional: false,
+        axis: false,
+        cli_default: None,
+        value_name: None,
+        help: "the lubricant meniscus: on separation every summit within the surface's film t holds with 2 pi R gamma_L (1 + cos theta) (optional; needs the surface's t)",
+    },
+    SceneParam {
+        param: Param::LubricantTension,
+        key: "lubricant_tension",
+        flag: "lubricant-tension",
+        name: "lubricant tension",
+        unit: "N/m",
+        value: Value::Number(|o| &mut o.lubricant_tension),
+        valid: Valid::Range(0.0, 1.0),
+        group: Group::Physics,
+        optional: true,
+        axis: true,
+        cli_default: None,
+        value_name: Some("G"),
+        help: "the meniscus's liquid surface tension gamma_L [N/m] (with --meniscus) [default: 0.024, perfluoropolyether]",
+    },
+    SceneParam {
+        param: Param::ContactAngle,
+        key: "contact_angle",
+        flag: "contact-angle",
+        name: "contact angle",
+        unit: "deg",
+        value: Value::Number(|o| &mut o.contact_angle),
+        valid: Valid::Below(0.0, 90.0),
+        group: Group::Physics,
+        optional: true,
+        axis: true,
+        cli_default: None,
+        value_name: Some("T"),
+        help: "the meniscus's contact angle theta [degrees], in [0, 90) (with --meniscus) [default: 0]",
+    },
+    SceneParam {
+        param: Param::MobileFraction,
+        key: "mobile_fraction",
+        flag: "mobile-fraction",
+        name: "mobile fraction",
+        unit: "",
+        value: Value::Number(|o| &mut o.mobile_fraction),
+        valid: Valid::Range(0.0, 1.0),
+        group: Group::Physics,
+        optional: true,
+        axis: true,
+        cli_default: None,
+        value_name: Some("F"),
+        help: "the mobile part of the film, t_m = F t (with --meniscus) [default: 1]",
     },
     SceneParam {
         param: Param::Damping,

@@ -20,6 +20,7 @@ use super::terms::{Damper, ExactTerm, Preload, SceneTerm};
 use crate::error::{Error, Message, Naming, Param, Result, in_range, positive, show};
 use crate::model::force::law_of;
 use crate::model::gw;
+use crate::model::meniscus::{Hold, Meniscus};
 use crate::model::quasi_static::{self, PaperTable};
 use crate::model::summit::Adhesion;
 use crate::model::validity;
@@ -105,8 +106,11 @@ pub struct SceneSpec {
     pub contact: Contact,
     /// the asperities' (or the sphere's) law: elastic (the paper's), or yielding
     pub asperity: Asperity,
-    /// false drops the adhesion and the pull-off (as gamma = 0)
+    /// false drops the adhesion and the pull-off (as gamma = 0); not the meniscus
     pub adhesion: bool,
+    /// the lubricant meniscus (docs/MODEL.md section 16; it reads the
+    /// surface's t); `None`: no meniscus
+    pub meniscus: Option<Meniscus>,
     /// optional terms
     pub terms: Terms,
     /// integrator settings
@@ -128,6 +132,7 @@ impl Default for SceneSpec {
             contact: Contact::Gw,
             asperity: Asperity::Elastic,
             adhesion: true,
+            meniscus: None,
             terms: Terms::default(),
             solver: SolverSettings::default(),
             max_reversals: DEFAULT_MAX_REVERSALS,
@@ -213,6 +218,9 @@ impl SceneSpec {
                 ));
             }
         }
+        if let Some(m) = &self.meniscus {
+            self.check_meniscus(m, surface)?;
+        }
         if self.contact == Contact::Gw {
             // (any positive gap is outside the sphere's contact)
             self.check_start_outside_contact(surface)?;
@@ -225,6 +233,38 @@ impl SceneSpec {
                         .then(" sphere, or kogut-etsion for the GW ensemble"),
                 ));
             }
+        }
+        Ok(())
+    }
+
+    /// Refuses a meniscus the model does not have: its constants out of
+    /// range (tension >= 0, angle in [0, 90) degrees, mobile fraction in [0,
+    /// 1]), a surface without a film (t = 0, as a surfaces CSV without its t
+    /// column gives), and elastic-plastic summits (the meniscus would act on
+    /// the gap to the flattened tip, which this model does not follow).
+    fn check_meniscus(&self, m: &Meniscus, surface: &Surface) -> Result<()> {
+        check_input(Param::LubricantTension, m.tension)?;
+        check_input(Param::ContactAngle, m.angle)?;
+        check_input(Param::MobileFraction, m.mobile_fraction)?;
+        if surface.t <= 0.0 {
+            return Err(Error::invalid(
+                Param::Meniscus,
+                "on",
+                &format!(
+                    "needs the surface's lubricant thickness t, and {} has t = 0 (a surfaces CSV without a t column gives 0)",
+                    surface.name
+                ),
+            ));
+        }
+        if self.asperity != Asperity::Elastic {
+            return Err(Error::invalid(
+                Param::Meniscus,
+                "on",
+                &format!(
+                    "is for elastic (or viscoelastic) summits: the meniscus and {} summits are not combined in this model",
+                    self.asperity
+                ),
+            ));
         }
         Ok(())
     }
@@ -258,6 +298,14 @@ impl SceneSpec {
         }
         if !self.adhesion {
             out.push("no adhesion".into());
+        }
+        if let Some(m) = &self.meniscus {
+            out.push(format!(
+                "meniscus gamma_L {} N/m, theta {} deg, mobile fraction {}",
+                show(m.tension),
+                show(m.angle),
+                show(m.mobile_fraction)
+            ));
         }
         if let Some(c) = self.terms.damping {
             out.push(format!("damping {} N s/m", show(c)));
@@ -630,23 +678,31 @@ fn force_scale(s: &Surface, spec: &SceneSpec) -> f64 {
     }
 }
 
-/// The coefficients of the force law of a scene (docs/MODEL.md section 3).
+/// The coefficients of the force law of a scene (docs/MODEL.md sections 3 and 16).
 fn coefficients(s: &Surface, spec: &SceneSpec) -> Coefficients {
     let g = s.groups();
     let gamma = if spec.adhesion { s.gamma } else { 0.0 };
     let kernel = (gamma > 0.0).then_some(Adhesion { eps0: g.eps0 });
-    match spec.contact {
+    let fs = force_scale(s, spec);
+    let meniscus = spec.meniscus.map(|m| Hold {
+        // 2 pi (1 + cos theta) A0 B_L = N 2 pi R gamma_L (1 + cos theta) / (A_n K) for GW
+        coef: match spec.contact {
+            Contact::Gw => m.summit_hold(s.r) * s.eta / s.k,
+            Contact::Sphere => m.summit_hold(s.r) / fs,
+        },
+        reach: m.mobile_fraction * s.t / s.sigma,
+    });
+    let c = match spec.contact {
         Contact::Gw => Coefficients::gw(g.a0, g.r0, gamma / (s.k * s.sigma), g.eps0),
-        Contact::Sphere => {
-            let fs = force_scale(s, spec);
-            Coefficients {
-                hertz: 1.0,
-                adhesion: 8.0 / 3.0 * PI * s.r * gamma / fs,
-                pull_off: 2.0 * PI * s.r * gamma / fs,
-                kernel,
-            }
-        }
-    }
+        Contact::Sphere => Coefficients {
+            hertz: 1.0,
+            adhesion: 8.0 / 3.0 * PI * s.r * gamma / fs,
+            pull_off: 2.0 * PI * s.r * gamma / fs,
+            kernel,
+            meniscus: None,
+        },
+    };
+    Coefficients { meniscus, ..c }
 }
 
 #[cfg(test)]

@@ -223,7 +223,7 @@ impl Simulator<'_> {
                 .then(|| 0.5 * self.speed_bound().powi(2)),
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
             h_stop,
-            h_edge: self.law.edge(h_m),
+            h_edge: self.law.edge_ahead(branch, rec.cur.h, h_m),
             h_zone: self.step_cap().is_finite().then_some(CONTACT_ZONE_H),
             rest: (!self.lossy.is_empty() || self.law.rate_dependent())
                 .then(|| self.rest_thresholds()),

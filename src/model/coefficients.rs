@@ -7,8 +7,10 @@
 //! adhesion     (8/3) pi A0 B0                (8/3) pi R gamma / F_s
 //! pull-off     2 pi A0 B0                    2 pi R gamma / F_s
 //! ```
-//! with the summits' adhesion kernel (eps0 = eps / sigma) when gamma > 0.
+//! with the summits' adhesion kernel (eps0 = eps / sigma) when gamma > 0, and
+//! the lubricant meniscus's hold when the scene asks for it ([`Hold`]).
 
+use super::meniscus::Hold;
 use super::summit::Adhesion;
 
 /// Dimensionless coefficients of the three terms.
@@ -22,6 +24,8 @@ pub struct Coefficients {
     pub pull_off: f64,
     /// eps / sigma; `None` when there is no adhesion (gamma = 0)
     pub kernel: Option<Adhesion>,
+    /// the meniscus's hold on unloading; `None` without the meniscus
+    pub meniscus: Option<Hold>,
 }
 
 impl Coefficients {
@@ -33,11 +37,18 @@ impl Coefficients {
             adhesion: 8.0 / 3.0 * std::f64::consts::PI * a0 * b0,
             pull_off: 2.0 * std::f64::consts::PI * a0 * b0,
             kernel: (b0 > 0.0).then_some(Adhesion { eps0 }),
+            meniscus: None,
         }
     }
 
-    /// True when the unloading branch differs from the loading one (a pull-off hold).
+    /// True when the unloading branch differs from the loading one (a pull-off
+    /// hold: gamma's, or the meniscus's).
     pub fn has_pull_off(&self) -> bool {
-        self.kernel.is_some() && self.pull_off > 0.0
+        self.kernel.is_some() && self.pull_off > 0.0 || self.meniscus.is_some()
+    }
+
+    /// True when an unloading table is built: with the adhesion, or with the meniscus.
+    pub fn has_unload(&self) -> bool {
+        self.kernel.is_some() || self.meniscus.is_some()
     }
 }

@@ -5,7 +5,8 @@
 //! ```text
 //! surface.rs        Surface (eta, R, sigma, gamma, K, Y, eps, t, nu) -> groups A0, B0, R0, eps0, t0
 //! summit/           one summit: its adhesion law g, Gam, Lam; the elastic-plastic summit laws
-//! coefficients.rs   the force's three terms: Hertz, adhesion, pull-off coefficients
+//! meniscus.rs       the lubricant meniscus's inputs (gamma_L, theta, phi_m) and its hold's coefficients
+//! coefficients.rs   the force's terms: Hertz, adhesion, pull-off coefficients (and the meniscus's hold)
 //! gw/               the GW integrals I_n, G, Psi and their tables (the generated node values)
 //! force/            the force on the slider: the Law interface and one module per law (elastic,
 //!                   plastic), each for the GW ensemble and the sphere; the elastic potentials
@@ -18,6 +19,7 @@
 pub mod coefficients;
 pub mod force;
 pub mod gw;
+pub mod meniscus;
 pub mod quasi_static;
 pub mod summit;
 pub mod surface;
@@ -28,6 +30,7 @@ pub use force::{
     Branch, CertainSign, Contact, Elastic, Energy, ExactMethod, Law, LawScales, PlasticLaw,
     YIELD_TAIL,
 };
+pub use meniscus::Meniscus;
 pub use quasi_static::Works;
 pub use summit::{Asperity, Plastic};
 pub use surface::{Groups, Surface};

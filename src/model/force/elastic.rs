@@ -11,10 +11,15 @@
 //! E_load(h)   = integral_h^inf f_load = A0 R0^-1/2 I_2.5(h)/2.5 - (8/3) pi A0 B0 Psi(h)
 //! E_unload(h) = E_load(h) - 2 pi A0 B0 I_1(h)
 //! ```
+//! With the lubricant meniscus (docs/MODEL.md section 16, [`crate::model::meniscus`])
+//! the unloading branch also holds with P_m(h) = coef I_0(h - t_m0), and E_unload
+//! loses coef I_1(h - t_m0): the unload tables are built with it (they exist
+//! then even without adhesion), so the force costs what it costs without it.
 //! Smooth sphere of radius R (validation, docs/MODEL.md section 3), delta = -h sigma:
 //! ```text
 //! F_load = K sqrt(R) delta^1.5 - (8/3) pi R gamma g(|h|),   pull-off 2 pi R gamma while delta > 0
 //! ```
+//! and the meniscus's hold 2 pi R gamma_L (1 + cos theta) on unloading while h < t_m0.
 //! Work done on the slider from a to b is E(a) - E(b).
 //!
 //! The GW force is read from Chebyshev tables on [-40, 40] and, deep in
@@ -39,7 +44,7 @@ pub struct Elastic {
     pub contact: Contact,
     /// its dimensionless coefficients
     pub coef: Coefficients,
-    /// GW only: f_load and f_unload tables (f_unload absent without adhesion).
+    /// GW only: f_load and f_unload tables (f_unload absent without adhesion and meniscus).
     tables: Option<LoadUnload>,
     /// GW only: the same deep in contact ([`gw_tables::FAR_LAYOUT`]).
     far: Option<LoadUnload>,
@@ -84,7 +89,7 @@ impl Elastic {
             Some(t) if t.covers(h) => t.eval(h),
             _ => match branch {
                 Branch::Load => self.load_direct(h),
-                Branch::Unload => self.load_direct(h) - self.pull_off_direct(h),
+                Branch::Unload => self.load_direct(h) - self.hold_direct(h),
             },
         }
     }
@@ -108,7 +113,7 @@ impl Elastic {
         ) else {
             let e = |h| match branch {
                 Branch::Load => self.energy_load_direct(h),
-                Branch::Unload => self.energy_load_direct(h) - self.pull_off_work_direct(h),
+                Branch::Unload => self.energy_load_direct(h) - self.hold_work_direct(h),
             };
             return e(a) - e(b);
         };
@@ -155,6 +160,59 @@ impl Elastic {
         }
     }
 
+    /// The meniscus's hold P_m(h) on unloading (0 without the meniscus):
+    /// coef I_0(h - t_m0) over the GW ensemble, coef while h < t_m0 on the sphere.
+    #[inline]
+    pub fn meniscus_direct(&self, h: f64) -> f64 {
+        let Some(m) = self.coef.meniscus else {
+            return 0.0;
+        };
+        match self.contact {
+            Contact::Gw => m.coef * gw::i0_closed(h - m.reach),
+            Contact::Sphere if h < m.reach => m.coef,
+            Contact::Sphere => 0.0,
+        }
+    }
+
+    /// integral_h^inf P_m: coef I_1(h - t_m0) (GW) or coef max(0, t_m0 - h)
+    /// (sphere); 0 without the meniscus. The meniscus work of a bounce from
+    /// h_min out to h0 is its value at h_min less its value at h0.
+    pub fn meniscus_work_direct(&self, h: f64) -> f64 {
+        let Some(m) = self.coef.meniscus else {
+            return 0.0;
+        };
+        match self.contact {
+            Contact::Gw => m.coef * gw::i_n(1.0, h - m.reach),
+            Contact::Sphere => m.coef * (m.reach - h).max(0.0),
+        }
+    }
+
+    /// Everything that holds on unloading: P(h) + P_m(h) (the meniscus's term
+    /// is added only when present, so without it this is P(h) bit for bit).
+    pub fn hold_direct(&self, h: f64) -> f64 {
+        let p = self.pull_off_direct(h);
+        if self.coef.meniscus.is_some() {
+            p + self.meniscus_direct(h)
+        } else {
+            p
+        }
+    }
+
+    /// integral_h^inf of [`Elastic::hold_direct`].
+    pub fn hold_work_direct(&self, h: f64) -> f64 {
+        let w = self.pull_off_work_direct(h);
+        if self.coef.meniscus.is_some() {
+            w + self.meniscus_work_direct(h)
+        } else {
+            w
+        }
+    }
+
+    /// The largest hold the meniscus can put on the slider (0 without it).
+    fn meniscus_bound(&self) -> f64 {
+        self.coef.meniscus.map_or(0.0, |m| m.coef)
+    }
+
     /// E_load(h) = integral_h^inf f_load, from its closed form (quadrature for GW).
     pub fn energy_load_direct(&self, h: f64) -> f64 {
         let c = &self.coef;
@@ -187,15 +245,16 @@ impl Elastic {
     /// I_1.5(h) >= (-h)^1.5 (Jensen: x -> max(x, 0)^1.5 is convex and
     /// E[s - h] = -h; the sphere's Hertz term is (-h)^1.5 itself), 0 <= g <= 3/4
     /// (g = x^2 - x^8/4 with x in (0, 1]) so 0 <= G <= 3/4, and the pull-off
-    /// is at most `pull_off` (I_0 <= 1). Hence, with f_load >= f_unload,
+    /// is at most `pull_off` (I_0 <= 1), the meniscus's at most its coefficient.
+    /// Hence, with f_load >= f_unload,
     /// ```text
-    /// f(h) - p >= hertz (-h)^1.5 - B,   B = (3/4) adhesion + pull_off + p,
+    /// f(h) - p >= hertz (-h)^1.5 - B,   B = (3/4) adhesion + pull_off + meniscus + p,
     /// ```
     /// positive for -h > (B / hertz)^(2/3) (1e-9 beyond it covers the bound's rounding).
     pub fn repulsive_below(&self, p: f64) -> f64 {
         let c = &self.coef;
         let adhesive = c.kernel.map_or(0.0, |_| 0.75 * c.adhesion + c.pull_off);
-        let b = (adhesive + p).max(0.0);
+        let b = (adhesive + self.meniscus_bound() + p).max(0.0);
         -(b / c.hertz).powf(2.0 / 3.0) * (1.0 + 1e-9) - f64::MIN_POSITIVE
     }
 
@@ -203,7 +262,7 @@ impl Elastic {
     /// Hertz term is largest at `lo` (I_1.5 falls with h; for GW
     /// I_1.5(lo) = E[(s - lo)_+^1.5] <= E[(s - lo)^2]^(3/4) = (1 + lo^2)^(3/4),
     /// Lyapunov's inequality; the sphere's is max(-lo, 0)^1.5 itself), and what
-    /// pulls is at most (3/4) adhesion + pull_off, as in
+    /// pulls is at most (3/4) adhesion + pull_off (+ the meniscus's hold), as in
     /// [`Elastic::repulsive_below`]; 1e-9 of it covers its own rounding.
     pub fn force_bound(&self, lo: f64, p: f64) -> f64 {
         let c = &self.coef;
@@ -212,18 +271,25 @@ impl Elastic {
             Contact::Sphere => (-lo).max(0.0).powf(1.5),
         };
         let pulls = c.kernel.map_or(0.0, |_| 0.75 * c.adhesion + c.pull_off);
-        (c.hertz * hertz + pulls + p.abs()) * (1.0 + 1e-9)
+        (c.hertz * hertz + pulls + self.meniscus_bound() + p.abs()) * (1.0 + 1e-9)
     }
 
     /// The sphere out of contact (h >= 0): there f - p = -adhesion g(h) - p
     /// (no Hertz term, no pull-off hold) on both branches. Some(strict) when
     /// f - p <= 0 for every h >= 0 (p >= 0): strictly (`true`) when the
     /// constant force presses (p > 0) or the adhesion pulls (g > 0 for every finite
-    /// h), else f - p = 0 there. None for GW (its Hertz term never vanishes).
+    /// h), else f - p = 0 there. None for GW (its Hertz term never vanishes),
+    /// and for the sphere with the meniscus but neither of those (its hold
+    /// pulls on unloading up to t_m0 and nothing pulls beyond: neither strict
+    /// nor flat, so the path is marched).
     pub fn attractive_above_0(&self, p: f64) -> Option<bool> {
         let c = &self.coef;
         let pulls = c.kernel.is_some() && c.adhesion > 0.0;
-        (self.contact == Contact::Sphere && p >= 0.0).then_some(p > 0.0 || pulls)
+        let strict = p > 0.0 || pulls;
+        if c.meniscus.is_some() && !strict {
+            return None;
+        }
+        (self.contact == Contact::Sphere && p >= 0.0).then_some(strict)
     }
 
     /// True when the unloading branch differs from the loading one.
@@ -240,7 +306,7 @@ impl Law for Elastic {
     fn scales(&self) -> LawScales {
         let c = &self.coef;
         LawScales {
-            attraction: c.adhesion.max(c.pull_off),
+            attraction: c.adhesion.max(c.pull_off).max(self.meniscus_bound()),
             repulsion: c.hertz,
             well: c.kernel.map_or(0.0, |k| 2.0 * k.gam_inf() * c.adhesion),
             pull_off: c.has_pull_off(),
@@ -276,10 +342,23 @@ impl Law for Elastic {
         (self.contact == Contact::Sphere).then_some(0.0)
     }
 
+    /// On the sphere's unloading branch with the meniscus, the next of its
+    /// two jumps ahead of `h` (moving out): the contact edge 0, then the
+    /// film's edge t_m0; elsewhere [`Law::edge`].
+    fn edge_ahead(&self, branch: Branch, h: f64, deepest: f64) -> Option<f64> {
+        match (self.contact, branch, self.coef.meniscus) {
+            (Contact::Sphere, Branch::Unload, Some(m)) if h >= 0.0 && m.reach > 0.0 => {
+                Some(m.reach)
+            }
+            _ => Law::edge(self, deepest),
+        }
+    }
+
     fn kinks(&self, _deepest: f64) -> Vec<f64> {
-        match self.contact {
-            Contact::Sphere => vec![0.0],
-            Contact::Gw => Vec::new(),
+        match (self.contact, self.coef.meniscus) {
+            (Contact::Sphere, Some(m)) if m.reach > 0.0 => vec![0.0, m.reach],
+            (Contact::Sphere, _) => vec![0.0],
+            (Contact::Gw, _) => Vec::new(),
         }
     }
 

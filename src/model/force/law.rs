@@ -133,6 +133,14 @@ pub trait Law: std::fmt::Debug + Send + Sync {
         None
     }
 
+    /// Where a stroke on `branch` that starts at `h` must cut its step: the
+    /// law's [`Law::edge`] (the default), or for a force with more than one
+    /// jump on a branch (the sphere's unloading with the meniscus: the contact
+    /// edge, then the film's edge), the next one the stroke meets.
+    fn edge_ahead(&self, _branch: Branch, _h: f64, deepest: f64) -> Option<f64> {
+        self.edge(deepest)
+    }
+
     /// Every point where the force is not smooth in h after the deepest
     /// approach `deepest` (`f64::INFINITY` before contact), where the exact
     /// march cuts its steps.

@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! E_load(h)   = integral_h^inf f_load  = A0 R0^-1/2 I_2.5(h)/2.5 - (8/3) pi A0 B0 Psi(h)
-//! E_unload(h) = integral_h^inf f_unload = E_load(h) - 2 pi A0 B0 I_1(h)
+//! E_unload(h) = integral_h^inf f_unload = E_load(h) - 2 pi A0 B0 I_1(h)  [- coef I_1(h - t_m0), the meniscus]
 //! ```
 //! Work done on the slider from a to b is E(a) - E(b). GW potentials are read
 //! from their own Chebyshev tables (built from Psi and I_2.5, I_1, not from the
@@ -78,8 +78,8 @@ impl Energy {
         let mut e = law.energy_load_direct(h);
         let mut f = law.load_direct(h);
         if branch == Branch::Unload {
-            e -= law.pull_off_work_direct(h);
-            f -= law.pull_off_direct(h);
+            e -= law.hold_work_direct(h);
+            f -= law.hold_direct(h);
         }
         (e, -f)
     }

@@ -124,6 +124,10 @@ impl Law for Viscoelastic {
         self.elastic.edge(deepest)
     }
 
+    fn edge_ahead(&self, branch: Branch, h: f64, deepest: f64) -> Option<f64> {
+        self.elastic.edge_ahead(branch, h, deepest)
+    }
+
     fn kinks(&self, deepest: f64) -> Vec<f64> {
         self.elastic.kinks(deepest)
     }

@@ -4,6 +4,10 @@
 //! force:     f_load = hertz I_1.5       - adhesion G,    f_unload = f_load - pull_off I_0
 //! potential: E_load = hertz I_2.5 / 2.5 - adhesion Psi,  E_unload = E_load - pull_off I_1
 //! ```
+//! With the lubricant meniscus the unload tables also hold its term,
+//! - coef I_0(h - t_m0) and - coef I_1(h - t_m0) (docs/MODEL.md section 16;
+//! node values from the closed forms, no quadrature), and they exist then
+//! even without adhesion.
 //! on [`TABLE_LAYOUT`] (h in [-40, 40], pieces of width 0.5, degree 13). A piece
 //! is built from the values at its own 14 nodes, so a scene pays only for the
 //! pieces its impacts visit (about 0.2 ms of quadrature each, twice that while
@@ -169,6 +173,9 @@ fn far_tables(c: &Coefficients, q: Quantity) -> LoadUnload {
                 v -= c.pull_off * gw::i_n(q.i_pull.n, h);
             }
         }
+        if unload {
+            v -= meniscus(&c, q, h);
+        }
         v
     };
     let table = move |unload: bool| {
@@ -177,7 +184,21 @@ fn far_tables(c: &Coefficients, q: Quantity) -> LoadUnload {
             nodes.into_iter().map(|h| value(h, unload)).collect()
         })
     };
-    (table(false), c.kernel.map(|_| table(true)))
+    (table(false), c.has_unload().then(|| table(true)))
+}
+
+/// The meniscus's term of a quantity at h: coef I_0(h - t_m0) (force) or coef
+/// I_1(h - t_m0) (potential); 0 without the meniscus.
+fn meniscus(c: &Coefficients, q: Quantity, h: f64) -> f64 {
+    c.meniscus.map_or(0.0, |m| {
+        let x = h - m.reach;
+        let i = if q.i_pull.n == 0.0 {
+            gw::i0_closed(x)
+        } else {
+            gw::i_n(q.i_pull.n, x)
+        };
+        m.coef * i
+    })
 }
 
 /// A GW quantity `hertz * I_n / n_div - adhesion * conv + (unload only) - pull_off * I_pull`.
@@ -219,37 +240,46 @@ impl Values {
             .collect()
     }
 
-    /// The unloading branch at the nodes of piece i: load - pull_off * I_pull.
-    fn unload(&self, i: usize, adh: Adhesion) -> Vec<f64> {
+    /// The unloading branch at the nodes of piece i: load - pull_off * I_pull
+    /// (with adhesion) - the meniscus's term (with it).
+    fn unload(&self, i: usize, adh: Option<Adhesion>) -> Vec<f64> {
         let pull_off = self.c.pull_off;
-        self.load(i, adh)
-            .iter()
-            .zip(self.q.i_pull.piece(i))
-            .map(|(f, v)| f - pull_off * v)
-            .collect()
+        let mut v: Vec<f64> = match adh {
+            Some(adh) => self
+                .load(i, adh)
+                .iter()
+                .zip(self.q.i_pull.piece(i))
+                .map(|(f, v)| f - pull_off * v)
+                .collect(),
+            None => self.hertz(i),
+        };
+        if self.c.meniscus.is_some() {
+            for (v, h) in v.iter_mut().zip(TABLE_LAYOUT.piece_nodes(i)) {
+                *v -= meniscus(&self.c, self.q, h);
+            }
+        }
+        v
     }
 }
 
-/// The load and unload tables of a GW quantity; no unload table without adhesion.
+/// The load and unload tables of a GW quantity; no unload table without
+/// adhesion and meniscus.
 fn tables(c: &Coefficients, q: Quantity) -> LoadUnload {
     let values = Arc::new(Values {
         c: *c,
         q,
         conv: shared_conv(q.n_div == 1.0, c.kernel.map_or(0.0, |a| a.eps0)),
     });
-    let Some(adh) = c.kernel else {
-        return (
-            ChebyshevTable::new(TABLE_LAYOUT, move |i| values.hertz(i)),
-            None,
-        );
+    let adh = c.kernel;
+    let unload = c.has_unload().then(|| {
+        let for_unload = values.clone();
+        ChebyshevTable::new(TABLE_LAYOUT, move |i| for_unload.unload(i, adh))
+    });
+    let load = match adh {
+        Some(adh) => ChebyshevTable::new(TABLE_LAYOUT, move |i| values.load(i, adh)),
+        None => ChebyshevTable::new(TABLE_LAYOUT, move |i| values.hertz(i)),
     };
-    let for_unload = values.clone();
-    (
-        ChebyshevTable::new(TABLE_LAYOUT, move |i| values.load(i, adh)),
-        Some(ChebyshevTable::new(TABLE_LAYOUT, move |i| {
-            for_unload.unload(i, adh)
-        })),
-    )
+    (load, unload)
 }
 
 /// The convolution caches of the laws made so far, by (force or potential, eps0):

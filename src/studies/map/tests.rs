@@ -84,11 +84,26 @@ fn scene_ranges_are_those_the_scene_accepts() {
         let at = |v: f64| {
             let (mut surface, mut options, mut velocity) =
                 (s.clone(), SceneOptions::default(), None);
+            // the meniscus's constants act with the meniscus on
+            let meniscus = [
+                Param::LubricantTension,
+                Param::ContactAngle,
+                Param::MobileFraction,
+            ];
+            if meniscus.contains(&param) {
+                options.meniscus = Some(true);
+            }
             p.set(v, &mut surface, &mut options, &mut velocity);
             options.spec().unwrap().check(&surface).is_ok()
         };
         let gap_ok = |v: f64| p != MapParam::Scene(Param::StartGap) || v >= 1e-9; // inside contact below
+        // (the contact angle's upper end is excluded: Valid::Below)
+        let open = param == Param::ContactAngle;
         for v in [lo, hi] {
+            if open && v == hi {
+                assert!(!at(v) && p.check(v).is_err(), "{p:?} {v} refused");
+                continue;
+            }
             assert!(at(v) || !gap_ok(v), "{p:?} {v} accepted by the scene");
             assert!(p.check(v).is_ok());
         }

@@ -670,6 +670,7 @@ mod tests {
                     kernel: adhesion.then_some(crate::model::summit::Adhesion {
                         eps0: s.eps / s.sigma,
                     }),
+                    meniscus: None,
                 };
                 let l = PlasticLaw::new(
                     Arc::new(Elastic::new(Contact::Sphere, coef)),
