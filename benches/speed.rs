@@ -12,6 +12,10 @@
 //! (target: at most 3x), on the GW ensemble (A = 1e-9 s, the main job's) and the
 //! sphere (x = 0.5), with and without adhesion.
 //!
+//! The lubricant meniscus: an impact with `--meniscus` against the elastic one
+//! of the same scene at 0.1 m/s (both rebound on one bounce), by each engine
+//! (target: at most 1.2x; its hold is folded into the unload tables).
+//!
 //! A fit of 2 parameters to 20 speeds (docs/fit.md's example: gamma and eps,
 //! intermediate surface) by each engine, in a warm process: the Psi
 //! convolutions of the eps values it visits are cached between iterations
@@ -22,7 +26,7 @@
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use gwimpact::model::gw::tables::TABLE_LAYOUT;
-use gwimpact::model::{Asperity, Branch, Energy};
+use gwimpact::model::{Asperity, Branch, Energy, Meniscus};
 use gwimpact::studies::Quiet;
 use gwimpact::{
     Contact, Scene, SceneSpec, SolverSettings, Surface, builtin_surfaces, exact, impact, sweep,
@@ -134,6 +138,32 @@ fn impacts(c: &mut Criterion) {
     c.bench_function("impact/simulate stuck case (0.03 m/s, 4 reversals)", |b| {
         b.iter(|| black_box(impact(&s, black_box(0.03), None).unwrap()))
     });
+}
+
+/// The meniscus against the elastic law, same scene and speed (module documentation).
+fn meniscus(c: &mut Criterion) {
+    let v = 0.1;
+    let elastic = scene();
+    let spec = SceneSpec {
+        meniscus: Some(Meniscus::default()),
+        ..SceneSpec::default()
+    };
+    let wet = Scene::new(&builtin_surfaces()[0], &spec).unwrap();
+    for s in [&elastic, &wet] {
+        // warm the tables the impact visits, so neither timing builds them
+        impact(s, v, None).unwrap();
+        exact(s, v).unwrap();
+    }
+    let mut group = c.benchmark_group("meniscus");
+    for (name, s) in [("elastic", &elastic), ("meniscus", &wet)] {
+        group.bench_function(format!("{name} impact 0.1 m/s (ODE)"), |b| {
+            b.iter(|| black_box(impact(s, black_box(v), None).unwrap()))
+        });
+        group.bench_function(format!("{name} impact 0.1 m/s (exact)"), |b| {
+            b.iter(|| black_box(exact(s, black_box(v)).unwrap()))
+        });
+    }
+    group.finish();
 }
 
 /// One impact at `SolverSettings::for_accuracy(1e-8)`, its error checked first.
@@ -400,6 +430,6 @@ fn fit_by_engine(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, sweep_1000, fit_by_engine
+    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, meniscus, sweep_1000, fit_by_engine
 }
 criterion_main!(benches);

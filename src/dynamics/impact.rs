@@ -56,6 +56,9 @@ pub struct Impact {
     /// the first bounce's viscous work \[J\] with viscoelastic summits (`None`
     /// without them)
     pub viscous_work: Option<f64>,
+    /// the first bounce's meniscus work \[J\], W_m = E_m(h_min) - E_m(h0)
+    /// in closed form (docs/MODEL.md section 16; `None` without the meniscus)
+    pub meniscus_work: Option<f64>,
     /// the first bounce's damper work \[J\] (`None` undamped, from the
     /// exact engine and with Rk4; not a CSV column: the energy balance's)
     pub damper_work: Option<f64>,
@@ -301,6 +304,8 @@ impl Impact {
             viscous_work: run
                 .viscous_work
                 .map(|w| w * scene.force_scale() * surface.sigma),
+            meniscus_work: meniscus_work(scene, h_min)
+                .map(|w| w * scene.force_scale() * surface.sigma),
             damper_work: run
                 .damper_work
                 .map(|w| w * scene.force_scale() * surface.sigma),
@@ -308,6 +313,16 @@ impl Impact {
             stats: run.timing.map_or(Stats::default(), |t| t.stats),
         }
     }
+}
+
+/// The first bounce's meniscus work from h_min out to h0 (dimensionless),
+/// W_m = E_m(h_min) - E_m(h0) with E_m = integral_h^inf P_m in closed form;
+/// `None` without the meniscus.
+fn meniscus_work(scene: &Scene, h_min: f64) -> Option<f64> {
+    let elastic = scene.elastic();
+    elastic.coef.meniscus?;
+    let h0 = scene.dimless().h0;
+    Some(elastic.meniscus_work_direct(h_min) - elastic.meniscus_work_direct(h0))
 }
 
 /// (W_d, W_r): the work stored on loading from h0 to h_min (the virgin curve)

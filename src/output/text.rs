@@ -161,6 +161,13 @@ fn result_lines(r: &Impact, mass: f64) -> Vec<String> {
             sig(100.0 * w / (0.5 * mass * r.velocity * r.velocity))
         ));
     }
+    if let Some(w) = r.meniscus_work {
+        lines.push(format!(
+            "meniscus work  {} J   (first bounce, h_min out to the start gap; {} % of the impact energy)",
+            sig(w),
+            sig(100.0 * w / (0.5 * mass * r.velocity * r.velocity))
+        ));
+    }
     lines.push(format!("stats          {}", r.stats));
     lines
 }

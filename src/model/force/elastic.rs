@@ -182,7 +182,7 @@ impl Elastic {
             return 0.0;
         };
         match self.contact {
-            Contact::Gw => m.coef * gw::i_n(1.0, h - m.reach),
+            Contact::Gw => m.coef * gw::i1_closed(h - m.reach),
             Contact::Sphere => m.coef * (m.reach - h).max(0.0),
         }
     }

@@ -52,6 +52,14 @@ pub fn i0_closed(h: f64) -> f64 {
     0.5 * libm::erfc(h * std::f64::consts::FRAC_1_SQRT_2)
 }
 
+/// I_1(h) = phi(h) - h I_0(h) in closed form (integrate (s - h) phi(s) from
+/// h: phi' = -s phi). For h > 0 the two terms cancel: the absolute error is a
+/// few ulp of phi(h), relative to I_1 ~ phi(h) / h^2 it grows like h^2 eps
+/// (1e-13 at h = 3, where I_1 is 4e-4 of its value at 0).
+pub fn i1_closed(h: f64) -> f64 {
+    phi(h) - h * i0_closed(h)
+}
+
 /// I_n(h) for any real n > -1.
 pub fn i_n(n: f64, h: f64) -> f64 {
     if h <= -ASYMPTOTIC_H {
@@ -177,6 +185,21 @@ fn even_moment_series(adh: &Adhesion, a: f64, p1: f64, c1: f64, p2: f64, c2: f64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The closed form of I_1 is the quadrature's to its stated error: a
+    /// few ulp of max(I_1, phi) below h = 0, and h^2 eps relative above.
+    #[test]
+    fn i1_closed_is_the_quadrature() {
+        for k in -400..=80 {
+            let h = k as f64 * 0.1;
+            let (closed, quad) = (i1_closed(h), i_n(1.0, h));
+            let scale = if h <= 0.0 { quad } else { quad * (1.0 + h * h) };
+            assert!(
+                (closed - quad).abs() <= 1e-14 * scale,
+                "h = {h}: {closed} vs {quad}"
+            );
+        }
+    }
 
     #[test]
     fn series_and_quadrature_agree_at_the_switch() {

@@ -68,6 +68,13 @@ pub struct ImpactRow {
     /// (viscoelastic summits; empty otherwise; docs/laws.md)
     #[serde(serialize_with = "sci_opt")]
     pub viscous_work: Option<f64>,
+    /// work the lubricant meniscus takes on the first bounce, from h_min out
+    /// to the start gap \[J\]: W_m = 2 pi (1 + cos theta) A0 B_L [I_1(h_min -
+    /// t_m0) - I_1(h0 - t_m0)] A_n K sigma (closed form, docs/MODEL.md, the
+    /// meniscus; the sphere's is its hold times the wetted path); only with
+    /// `--meniscus` (no column without it)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub meniscus_work: Option<f64>,
     /// `reversals` or `time` for a captured run (the limit it reached), empty otherwise
     pub captured_by: String,
     /// the exact energy solution's outcome (`simulate --exact` only, as are the next three)
@@ -110,6 +117,7 @@ impl ImpactRow {
             summits_in_contact: r.contact_check.summits_in_contact,
             plastic_work: r.losses.map_or(0.0, |l| l.1),
             viscous_work: r.viscous_work,
+            meniscus_work: r.meniscus_work,
             captured_by: r.limit.map_or(String::new(), |l| l.to_string()),
             outcome_exact: None,
             e_exact: None,

@@ -4,7 +4,7 @@ use super::scene::{SceneColumns, SolverColumns};
 use super::threshold::ThresholdColumns;
 use crate::dynamics::{Impact, Outcome};
 use crate::model::ModelLimit;
-use crate::output::csv::Sci;
+use crate::output::csv::{Sci, sci_opt};
 use crate::studies::map::MapPoint;
 use serde::Serialize;
 
@@ -48,6 +48,10 @@ pub struct MapERow {
     pub h_min: f64,
     /// located reversals (empty for a failed point)
     pub reversals: Option<u32>,
+    /// the first bounce's meniscus work \[J\] (as in the impact rows; NaN for
+    /// a failed point; `--meniscus` only, no column without it)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub meniscus_work: Option<f64>,
     /// why the point failed; empty otherwise
     pub error: String,
 }
@@ -172,12 +176,23 @@ impl Serialize for MapScene {
         let mut st = s.serialize_struct("MapScene", 12)?;
         // every field named once: a field added to SceneColumns fails to
         // compile in the pattern
+        // (the meniscus's columns, in the middle, only when present)
         macro_rules! fields {
-            ($($f:ident),*) => {
-                let SceneColumns { $($f),* } = &self.columns;
+            ($($f:ident),* ; $($o:ident),* ; $($g:ident),*) => {
+                let SceneColumns { $($f,)* $($o,)* $($g),* } = &self.columns;
                 $(
                     if !self.axes.contains(&stringify!($f)) {
                         st.serialize_field(stringify!($f), $f)?;
+                    }
+                )*
+                $(
+                    if let Some(v) = $o && !self.axes.contains(&stringify!($o)) {
+                        st.serialize_field(stringify!($o), v)?;
+                    }
+                )*
+                $(
+                    if !self.axes.contains(&stringify!($g)) {
+                        st.serialize_field(stringify!($g), $g)?;
                     }
                 )*
             };
@@ -189,7 +204,10 @@ impl Serialize for MapScene {
             adhesion,
             mass,
             area,
-            start_gap,
+            start_gap;
+            lubricant_tension,
+            contact_angle,
+            mobile_fraction;
             damping,
             preload,
             viscoelastic,
@@ -229,6 +247,7 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
             e_energy: r.e_energy,
             h_min: r.h_min,
             reversals: Some(r.reversals),
+            meniscus_work: r.meniscus_work,
             error: String::new(),
         }),
         (Err(why), crate::studies::map::Quantity::VCrit) => {
@@ -241,6 +260,7 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
             e_energy: f64::NAN,
             h_min: f64::NAN,
             reversals: None,
+            meniscus_work: spec.scene.meniscus.map(|_| f64::NAN),
             error: why.to_string(),
         }),
     };

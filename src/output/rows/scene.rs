@@ -22,6 +22,16 @@ pub struct SceneColumns {
     pub area: Option<f64>,
     /// start (and rebound) gap d0 \[m\]
     pub start_gap: f64,
+    /// the meniscus's liquid surface tension gamma_L [N/m] (`--meniscus` only,
+    /// as are the next two; no column without it)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lubricant_tension: Option<f64>,
+    /// the meniscus's contact angle theta \[deg\]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_angle: Option<f64>,
+    /// the film's mobile fraction phi_m \[1\] (t_m = phi_m t)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mobile_fraction: Option<f64>,
     /// viscous damping c [N s/m]; empty when the term is absent
     pub damping: Option<f64>,
     /// constant force towards the disk \[N\]; empty when absent
@@ -52,6 +62,9 @@ impl SceneColumns {
             mass: spec.mass,
             area: (spec.contact == Contact::Gw).then_some(spec.area),
             start_gap: spec.start_gap,
+            lubricant_tension: spec.meniscus.map(|m| m.tension),
+            contact_angle: spec.meniscus.map(|m| m.angle),
+            mobile_fraction: spec.meniscus.map(|m| m.mobile_fraction),
             damping: spec.terms.damping,
             preload: spec.terms.preload,
             viscoelastic: spec.terms.viscoelastic,
