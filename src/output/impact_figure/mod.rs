@@ -136,9 +136,10 @@ impl Frame<'_> {
         let label = if self.scene.law().scales().pull_off {
             curves.push((f64::NAN, f64::NAN));
             curves.extend(law.iter().map(|l| (l.0 * 1e9, l.2 / fu)));
-            match self.narrow {
-                false => "law: f_load, f_unload = f_load - P",
-                true => "law: f_load, f_unload",
+            match (self.narrow, self.scene.spec().meniscus.is_some()) {
+                (false, false) => "law: f_load, f_unload = f_load - P",
+                (false, true) => "law: f_load, f_unload = f_load - P - P_m (meniscus)",
+                (true, _) => "law: f_load, f_unload",
             }
         } else {
             match self.narrow {

@@ -86,9 +86,13 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
         let h = impact.h_min;
         let p = (law.force(h, 0.0, Branch::Load, h) - law.force(h, 0.0, Branch::Unload, h))
             * scene.force_scale();
-        let name = match spec.contact {
-            Contact::Gw => "P(h_min)",
-            Contact::Sphere => "2 pi R gamma",
+        let name = match (spec.contact, spec.meniscus.is_some(), spec.adhesion) {
+            (Contact::Gw, false, _) => "P(h_min)",
+            (Contact::Gw, true, true) => "P(h_min) + P_m(h_min)",
+            (Contact::Gw, true, false) => "P_m(h_min)",
+            (Contact::Sphere, false, _) => "2 pi R gamma",
+            (Contact::Sphere, true, true) => "2 pi R (gamma + gamma_L (1 + cos theta))",
+            (Contact::Sphere, true, false) => "2 pi R gamma_L (1 + cos theta)",
         };
         parts.push(format!("loop height {name} = {}", quantity(p, "N")));
     }
