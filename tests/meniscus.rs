@@ -255,3 +255,139 @@ fn no_energy_is_created() {
         }
     }
 }
+
+const BIN: &str = env!("CARGO_BIN_EXE_gwimpact");
+
+fn gwimpact(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(BIN).args(args).output().unwrap()
+}
+
+/// `fit` recovers the gamma_L that made noise-free data (the exact engine's
+/// e at 12 speeds with gamma_L = 0.02 N/m), starting from the default 0.024;
+/// the fit stops at its own tolerance, well inside 1e-6 relative.
+#[test]
+fn fit_recovers_the_lubricant_tension() {
+    let dir = std::env::temp_dir().join(format!("gwimpact-meniscus-fit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (sweep, data, fit) = (
+        dir.join("sweep.csv"),
+        dir.join("data.csv"),
+        dir.join("fit.csv"),
+    );
+    let base = [
+        "--surface",
+        "intermediate",
+        "--meniscus",
+        "--engine",
+        "exact",
+    ];
+    let out = gwimpact(
+        &[
+            &["sweep"][..],
+            &base,
+            &[
+                "--lubricant-tension",
+                "0.02",
+                "--v-min",
+                "0.06",
+                "--v-max",
+                "0.6",
+            ],
+            &["--points", "12", "--out", sweep.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&sweep).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    let (v, e) = (col("velocity"), col("e"));
+    let mut csv = String::from("velocity,e,e_err\n");
+    for l in lines {
+        let cells: Vec<&str> = l.split(',').collect();
+        csv.push_str(&format!("{},{},0.002\n", cells[v], cells[e]));
+    }
+    std::fs::write(&data, csv).unwrap();
+    let out = gwimpact(
+        &[
+            &["fit"][..],
+            &base,
+            &["--data", data.to_str().unwrap()],
+            &["--fit", "lubricant_tension=0.001:0.1:log"],
+            &["--out", fit.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&fit).unwrap();
+    let mut rows = text.lines().filter(|l| !l.starts_with('#'));
+    let head: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let row: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let at = head.iter().position(|h| *h == "estimate").unwrap();
+    let estimate: f64 = row[at].parse().unwrap();
+    assert!((estimate / 0.02 - 1.0).abs() < 1e-6, "{estimate}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Bad input: one line naming the flag and value, exit 2, before any work.
+#[test]
+fn bad_meniscus_input_is_refused_with_one_line() {
+    let mut surfaces = std::env::temp_dir();
+    surfaces.push(format!("gwimpact-meniscus-{}.csv", std::process::id()));
+    std::fs::write(
+        &surfaces,
+        "name,eta,R,sigma,gamma,K,Y,eps\nx,17.955e12,7.561e-6,0.246e-9,0.09,148.79e9,2.5e9,4e-10\n",
+    )
+    .unwrap();
+    let s = surfaces.to_str().unwrap();
+    for (args, says) in [
+        (
+            &["--meniscus", "--lubricant-tension", "-1"][..],
+            "lubricant-tension = -1",
+        ),
+        (
+            &["--meniscus", "--contact-angle", "90"],
+            "contact-angle = 90: must be in [0, 90)",
+        ),
+        (
+            &["--meniscus", "--contact-angle", "-5"],
+            "contact-angle = -5",
+        ),
+        (
+            &["--meniscus", "--mobile-fraction", "1.5"],
+            "mobile-fraction = 1.5",
+        ),
+        (&["--lubricant-tension", "0.03"], "switch it on"),
+        (
+            &["--meniscus", "--asperity", "kogut-etsion"],
+            "kogut-etsion summits are not combined",
+        ),
+        (
+            &["--meniscus", "--surfaces", s, "--surface", "x"],
+            "has t = 0",
+        ),
+    ] {
+        let base = ["simulate", "--velocity", "0.5"];
+        let surface: &[&str] = if args.contains(&"--surfaces") {
+            &[]
+        } else {
+            &["--surface", "smooth"]
+        };
+        let out = gwimpact(&[&base[..], surface, args].concat());
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+    std::fs::remove_file(&surfaces).unwrap();
+}

@@ -12,6 +12,8 @@
 //! laws.rs        Kogut-Etsion with Y -> infinity is the elastic law; every law returns at
 //!                most the work it stored; the first bounce's energy balance, also deep
 //!                in contact (to 1000 m/s)
+//! meniscus.rs    the lubricant meniscus: P_m and W_m against a sum over the wetted summits;
+//!                the energy balance with W_m; gamma_L = 0 is no meniscus; ODE against exact
 //! viscoelastic.rs  the viscoelastic sphere against Mueller and Poeschel's Pade approximant
 //!                and Schwager and Poeschel's small-x limit; the energy balance with the
 //!                viscous work
@@ -22,6 +24,7 @@
 mod check;
 mod dynamics;
 mod laws;
+mod meniscus;
 mod references;
 mod sphere;
 mod viscoelastic;
@@ -53,5 +56,8 @@ pub fn catalogue(size: Size) -> Result<Vec<Check>> {
         viscoelastic::mueller_poeschel(size)?,
         viscoelastic::small_x_limit()?,
         viscoelastic::energy_balance(size)?,
+        meniscus::hold_and_work(size)?,
+        meniscus::energy_balance(size)?,
+        meniscus::limits_and_engines(size)?,
     ])
 }
