@@ -78,8 +78,8 @@ struct Output {
 const OUTPUTS: &[Output] = &[
     Output {
         what: "`simulate --format csv` (the exact solution's columns with `--exact` only), \
-               `sweep --out F`, the main job's `sweep_<scene>.csv`, `plastic.csv` and \
-               `viscoelastic.csv`",
+               `sweep --out F`, the main job's `sweep_<scene>.csv`, `plastic.csv`, \
+               `viscoelastic.csv`, `meniscus_with.csv` and `meniscus_without.csv`",
         groups: &["impact", "scene", "solver"],
         made: &[
             "simulate.out",
@@ -89,6 +89,8 @@ const OUTPUTS: &[Output] = &[
             "job/sweep_b.csv",
             "job/plastic.csv",
             "job/viscoelastic.csv",
+            "job/meniscus_with.csv",
+            "job/meniscus_without.csv",
         ],
     },
     Output {

@@ -1,12 +1,13 @@
 //! The files of the main job, written from its report: one sweep CSV per
 //! scene, `thresholds.csv`, `curves.csv`, `map.csv`, `plastic.csv`,
-//! `viscoelastic.csv` and the figures, `summary.md`.
+//! `viscoelastic.csv`, `meniscus_with.csv`, `meniscus_without.csv` and the
+//! figures, `summary.md`.
 
 use super::csv::csv_bytes;
 use super::figure_file::{FigureFormat, figure_bytes};
 use super::figures::{
-    SweepLayout, comparison_figure, curves_figure, map_figure, plastic_figure, sweep_figure,
-    viscoelastic_figure,
+    SweepLayout, comparison_figure, curves_figure, map_figure, meniscus_figure, plastic_figure,
+    sweep_figure, viscoelastic_figure,
 };
 use super::files::write_atomic;
 use super::plot::Layout;
@@ -103,6 +104,20 @@ pub fn write_job(
         let cases = c.cases.iter().map(|k| (&k.scene, k.sweep.as_slice()));
         write_atomic(&dir.join("viscoelastic.csv"), &sweeps_csv(&c.name, cases)?)?;
         figures.write(dir, "viscoelastic", &viscoelastic_figure(c, layout)?)?;
+    }
+    if let Some(c) = &report.meniscus {
+        // two files: the rows with the meniscus carry its columns, those without do not
+        let with = c
+            .surfaces
+            .iter()
+            .map(|k| (&k.with.scene, k.with.sweep.as_slice()));
+        let without = c
+            .surfaces
+            .iter()
+            .map(|k| (&k.without.scene, k.without.sweep.as_slice()));
+        write_atomic(&dir.join("meniscus_with.csv"), &sweeps_csv("", with)?)?;
+        write_atomic(&dir.join("meniscus_without.csv"), &sweeps_csv("", without)?)?;
+        figures.write(dir, "meniscus", &meniscus_figure(c, layout)?)?;
     }
     if let Some(m) = &report.map {
         write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;

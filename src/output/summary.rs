@@ -30,6 +30,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     map(&mut s, report);
     plastic(&mut s, report);
     viscoelastic(&mut s, report);
+    meniscus(&mut s, report);
     if !report.failed.is_empty() {
         let _ = writeln!(s, "\n## Failed scenes\n");
         for f in &report.failed {
@@ -45,6 +46,10 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
             (
                 report.viscoelastic.is_some(),
                 ", `viscoelastic.csv`, `viscoelastic.svg`",
+            ),
+            (
+                report.meniscus.is_some(),
+                ", `meniscus_with.csv`, `meniscus_without.csv`, `meniscus.svg`",
             ),
         ]
         .iter()
@@ -411,6 +416,127 @@ Scene `{}` (A = {} s, illustrative) against the same scene with elastic summits 
         show(c.a)
     );
     let _ = write!(s, "{}", viscoelastic_table(c));
+}
+
+fn meniscus(s: &mut String, report: &JobReport) {
+    let Some(c) = &report.meniscus else {
+        return;
+    };
+    let m = &c.meniscus;
+    let names: Vec<&str> = c.surfaces.iter().map(|k| k.name.as_str()).collect();
+    let _ = writeln!(
+        s,
+        "
+## The lubricant meniscus
+
+Each surface with a film, with and without the lubricant meniscus (docs/MODEL.md, the lubricant meniscus: on separation every summit within the mobile film t_m = phi_m t holds with 2 pi R gamma_L (1 + cos theta), nothing on approach; gamma_L = {} N/m, theta = {} deg, phi_m = {}, assumptions), on the scenes {} (`meniscus_with.csv`, `meniscus_without.csv`, `meniscus.svg`). W_m/W_l at h_min = 0 is the meniscus's work against gamma's pull-off work on a bounce from the mean summit plane, (1 + cos theta) gamma_L I_1(-t_m0) / (gamma I_1(0)). {}
+",
+        show(m.tension),
+        show(m.angle),
+        show(m.mobile_fraction),
+        names.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", "),
+        meniscus_sentence(c)
+    );
+    let quoted: Vec<String> = crate::studies::meniscus_comparison::QUOTED
+        .iter()
+        .map(|v| show(*v))
+        .collect();
+    let _ = writeln!(
+        s,
+        "| surface | t [nm] | t0 = t / sigma | W_m/W_l at h_min = 0 | v_c without [m/s] (ODE; exact) | v_c with [m/s] (ODE; exact) | change | e without -> with at {} m/s | v_c with lies |\n|---|---|---|---|---|---|---|---|---|",
+        quoted.join(", ")
+    );
+    let v_c = |case: &crate::studies::meniscus_comparison::Case| {
+        let exact = case
+            .exact
+            .as_ref()
+            .map_or("no exact solution".to_string(), |t| show_speed(t.v_crit));
+        format!("{}; {exact}", show_speed(case.ode.v_crit))
+    };
+    for k in &c.surfaces {
+        let sf = k.surface();
+        let e: Vec<String> = k
+            .without
+            .quoted
+            .iter()
+            .zip(&k.with.quoted)
+            .map(|(a, b)| format!("{:.4} -> {:.4}", a.e, b.e))
+            .collect();
+        let t = tally(&k.with.sweep);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.3} | {} | {} | {} | {:+.1} % | {} | {} |",
+            sf.name,
+            show(sf.t * 1e9),
+            sf.t / sf.sigma,
+            k.ratio_at_0()
+                .map_or("no LJ adhesion".into(), |r| format!("{r:.2}")),
+            v_c(&k.without),
+            v_c(&k.with),
+            100.0 * k.v_c_change(),
+            e.join("; "),
+            where_it_lies(&t.covering(k.with.ode.v_crit))
+        );
+    }
+    let _ = writeln!(s);
+}
+
+/// What the meniscus changes, from the numbers: which surface's v_c moves
+/// most, and whether that surface also has the thickest film against its
+/// roughness (t0) and the largest W_m/W_l.
+fn meniscus_sentence(c: &crate::studies::meniscus_comparison::Comparison) -> String {
+    let Some(most) = c.moves_most() else {
+        return "No threshold converged, so no change of v_c is quoted.".into();
+    };
+    let change = |k: &crate::studies::meniscus_comparison::SurfaceCase| {
+        format!("{} {:+.0} %", k.surface().name, 100.0 * k.v_c_change())
+    };
+    let t0 =
+        |k: &crate::studies::meniscus_comparison::SurfaceCase| k.surface().t / k.surface().sigma;
+    let all_up = c.surfaces.iter().all(|k| k.v_c_change() > 0.0);
+    let mut out = format!(
+        "The meniscus {} v_c ({}), most on {}",
+        if all_up { "raises" } else { "changes" },
+        c.surfaces.iter().map(change).collect::<Vec<_>>().join(", "),
+        most.surface().name
+    );
+    let thickest = c.surfaces.iter().all(|k| t0(k) <= t0(most));
+    let ratio =
+        |k: &crate::studies::meniscus_comparison::SurfaceCase| k.ratio_at_0().unwrap_or(f64::NAN);
+    let largest = c.surfaces.iter().all(|k| ratio(k) <= ratio(most));
+    if thickest && largest {
+        out.push_str(&format!(
+            ": its film reaches furthest past the summits, t0 = {:.2} sigma, and at h_min = 0 the meniscus takes {:.2} times gamma's pull-off work there ({}). A summit is held from t0 sigma further out than the LJ term reaches, so the thicker the film against the roughness, the more the meniscus holds.",
+            t0(most),
+            ratio(most),
+            c.surfaces
+                .iter()
+                .filter(|k| !std::ptr::eq(*k, most))
+                .map(|k| format!("{} on {} with t0 = {:.2}", format!("{:.2}", ratio(k)), k.surface().name, t0(k)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    } else {
+        out.push_str(&format!(
+            " (t0 = {:.2} sigma there, W_m/W_l at h_min = 0 = {:.2}): neither the thickest film nor the largest W_m/W_l alone orders the surfaces here.",
+            t0(most),
+            ratio(most)
+        ));
+    }
+    let about_4: Vec<&str> = c
+        .surfaces
+        .iter()
+        .filter(|k| (3.5..4.5).contains(&ratio(k)))
+        .map(|k| k.surface().name.as_str())
+        .collect();
+    out.push_str(&match about_4.as_slice() {
+        [] => " W_m is not about 4 times W_l on any of these surfaces.".to_string(),
+        names => format!(
+            " W_m is about 4 times W_l only on {} (the others: the table).",
+            names.join(" and ")
+        ),
+    });
+    out
 }
 
 /// The viscoelastic comparison's quoted impacts as a markdown table.

@@ -11,6 +11,7 @@
 
 use super::claims::{Claim, claims};
 use super::map::{MapAxis, MapPoint, MapSpec, MapValues, Quantity, map};
+use super::meniscus_comparison as meniscus;
 use super::monitor::Monitor;
 use super::plastic_comparison::{Comparison, SPEEDS, compare};
 use super::series::SweepSeries;
@@ -157,6 +158,8 @@ pub struct JobReport {
     pub plastic: Option<Comparison>,
     /// elastic against viscoelastic summits (when the table has a scene with them)
     pub viscoelastic: Option<viscoelastic::Comparison>,
+    /// each surface with a film with and without the lubricant meniscus
+    pub meniscus: Option<meniscus::Comparison>,
 }
 
 impl Job {
@@ -259,10 +262,12 @@ impl Job {
             _ => None,
         };
         let viscoelastic = self.viscoelastic(monitor, &mut failed)?;
+        let meniscus = self.meniscus(monitor, &mut failed)?;
         Ok(JobReport {
             map,
             plastic,
             viscoelastic,
+            meniscus,
             label: self.label.clone(),
             claims: if curves.is_empty() {
                 Vec::new()
@@ -294,6 +299,32 @@ impl Job {
                 failed.push(SceneFailure {
                     name: format!("viscoelastic comparison ({})", row.name),
                     line: row.line,
+                    message: e.to_string(),
+                });
+                Ok(None)
+            }
+        }
+    }
+
+    /// Each surface with a film with and without the meniscus (a failure is
+    /// reported like a failed scene).
+    fn meniscus(
+        &self,
+        monitor: &dyn Monitor,
+        failed: &mut Vec<SceneFailure>,
+    ) -> Result<Option<meniscus::Comparison>> {
+        let mut rows = Vec::new();
+        for row in &self.scenes {
+            let surface = select(&self.surfaces, &row.surface)?[0];
+            rows.push((row.name.clone(), surface.clone(), row.spec.clone()));
+        }
+        match meniscus::compare(&rows, meniscus::SPEEDS, self.rel_tol, monitor) {
+            Ok(c) => Ok(c),
+            Err(Error::Interrupted) => Err(Error::Interrupted),
+            Err(e) => {
+                failed.push(SceneFailure {
+                    name: "meniscus comparison".into(),
+                    line: self.scenes.first().map_or(0, |r| r.line),
                     message: e.to_string(),
                 });
                 Ok(None)

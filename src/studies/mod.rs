@@ -9,6 +9,7 @@
 //! SweepSeries, claims           -> what figures and the summary are made of         series.rs, claims.rs
 //! compare (plastic_comparison)  -> elastic against Kogut-Etsion on a rough surface  plastic_comparison.rs
 //! compare (viscoelastic_comparison) -> elastic against viscoelastic summits, e's peak viscoelastic_comparison.rs
+//! compare (meniscus_comparison) -> each surface with and without the lubricant meniscus    meniscus_comparison.rs
 //! Job::run                      -> every study of a scenes table, as one report     main_job.rs
 //! Monitor                       -> where progress goes, and whether to stop         monitor.rs
 //! validation::catalogue         -> every correctness check against its reference    validation/
@@ -18,6 +19,7 @@ pub mod claims;
 pub mod fit;
 pub mod main_job;
 pub mod map;
+pub mod meniscus_comparison;
 pub mod monitor;
 pub mod plastic_comparison;
 pub mod series;

@@ -14,11 +14,13 @@
 //! One file per figure: `sweep` (COR against speed, rows or overlaid),
 //! `comparison` (dynamic against quasi-static COR), `curves` (Figs. 3-6),
 //! `work_precision`, `map` (heat maps), `plastic` and `viscoelastic` (the
-//! main job's comparisons of laws); this file holds what they share.
+//! main job's comparisons of laws), `meniscus` (with and without it); this
+//! file holds what they share.
 
 mod comparison;
 mod curves;
 mod map;
+mod meniscus;
 mod plastic;
 mod sweep;
 mod viscoelastic;
@@ -27,6 +29,7 @@ mod work_precision;
 pub use comparison::comparison_figure;
 pub use curves::curves_figure;
 pub use map::map_figure;
+pub use meniscus::meniscus_figure;
 pub use plastic::plastic_figure;
 pub use sweep::{SweepLayout, sweep_figure, sweep_overlay, sweep_rows};
 pub use viscoelastic::viscoelastic_figure;

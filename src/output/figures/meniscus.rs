@@ -1,0 +1,77 @@
+//! With and without the lubricant meniscus.
+
+use super::*;
+
+/// With and without the lubricant meniscus (the main job's comparison): e
+/// against speed on each surface, solid with the meniscus and dashed
+/// without, each surface's v_c in its label; and the share of the impact
+/// energy the meniscus takes on the first bounce of a rebound. Shaded: where
+/// the sweeps with the meniscus pass a limit of the model.
+pub fn meniscus_figure(
+    c: &crate::studies::meniscus_comparison::Comparison,
+    layout: &Layout,
+) -> Result<String> {
+    let mut cor = Vec::new();
+    let mut share = Vec::new();
+    let mut all = Vec::new();
+    for (index, k) in c.surfaces.iter().enumerate() {
+        let name = &k.surface().name;
+        for (case, with) in [(&k.with, true), (&k.without, false)] {
+            cor.push(Series {
+                label: format!(
+                    "{name}, {} the meniscus (v_c {:.4} m/s)",
+                    if with { "with" } else { "without" },
+                    case.ode.v_crit
+                ),
+                points: case.sweep.iter().map(|i| (i.velocity, i.e)).collect(),
+                style: if with { Style::Line } else { Style::Dashed },
+                colour: Some(index),
+            });
+        }
+        let mass = k.with.scene.spec().mass;
+        share.push(Series {
+            label: name.clone(),
+            points: k
+                .with
+                .sweep
+                .iter()
+                .filter(|i| i.outcome == crate::dynamics::Outcome::Rebound)
+                .filter_map(|i| {
+                    i.meniscus_work.map(|w| {
+                        (
+                            i.velocity,
+                            100.0 * w / (0.5 * mass * i.velocity * i.velocity),
+                        )
+                    })
+                })
+                .collect(),
+            style: Style::Line,
+            colour: Some(index),
+        });
+        all.extend(k.with.sweep.iter().cloned());
+    }
+    cor.extend(limit_shades(&crate::studies::main_job::tally(&all)));
+    let panels = [
+        Panel {
+            title: "COR against speed, with and without the lubricant meniscus".into(),
+            x_label: "impact speed v_in [m/s]".into(),
+            y_label: "e = v_out / v_in [-]".into(),
+            series: cor,
+            log_x: true,
+            log_y: false,
+            notes: Vec::new(),
+            markers: vec![],
+        },
+        Panel {
+            title: "meniscus work at the first bounce (rebounds)".into(),
+            x_label: "impact speed v_in [m/s]".into(),
+            y_label: "W_m / (m v_in^2 / 2) [%]".into(),
+            series: share,
+            log_x: true,
+            log_y: true,
+            notes: Vec::new(),
+            markers: vec![],
+        },
+    ];
+    render_svg(&panels, 2, layout)
+}
