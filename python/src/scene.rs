@@ -9,7 +9,11 @@
 //! start_gap_sigma --start-gap-sigma  None       d0 in units of the surface's sigma (instead of start_gap)
 //! contact        --contact           "gw"       "gw" (GW ensemble) or "sphere" (one sphere of radius R)
 //! asperity       --asperity          "elastic"  "elastic", "kogut-etsion" or "thornton" (sphere only)
-//! adhesion       --no-adhesion       True       False drops adhesion and pull-off (as gamma = 0)
+//! adhesion       --no-adhesion       True       False drops gamma's adhesion and pull-off (as gamma = 0; not the meniscus)
+//! meniscus       --meniscus          False      the lubricant meniscus (needs the surface's t)
+//! lubricant_tension --lubricant-tension None   N/m, the meniscus's gamma_L (None: 0.024; with meniscus only)
+//! contact_angle  --contact-angle     None       deg, the meniscus's theta in [0, 90) (None: 0)
+//! mobile_fraction --mobile-fraction  None       the film's mobile part (None: 1)
 //! damping        --damping           None       N s/m (viscous, optional term)
 //! preload        --preload           None       N (constant force towards the disk, optional term)
 //! viscoelastic   --viscoelastic      None       s (the summits' dissipative constant A, optional;

@@ -26,6 +26,13 @@ SCENES = [
     (["--start-gap-sigma", "4"], {"start_gap_sigma": 4.0}),
     (["--contact", "sphere", "--viscoelastic", "1e-6", "--damping", "1e-7"],
      {"contact": "sphere", "viscoelastic": 1e-6, "damping": 1e-7}),
+    (["--meniscus"], {"meniscus": True}),
+    (["--no-adhesion", "--meniscus", "--lubricant-tension", "0.02", "--contact-angle", "30",
+      "--mobile-fraction", "0.5"],
+     {"adhesion": False, "meniscus": True, "lubricant_tension": 0.02, "contact_angle": 30.0,
+      "mobile_fraction": 0.5}),
+    (["--contact", "sphere", "--meniscus", "--viscoelastic", "1e-6"],
+     {"contact": "sphere", "meniscus": True, "viscoelastic": 1e-6}),
 ]
 
 
