@@ -57,7 +57,7 @@ pub struct Impact {
     /// without them)
     pub viscous_work: Option<f64>,
     /// the first bounce's meniscus work \[J\], W_m = E_m(h_min) - E_m(h0)
-    /// in closed form (docs/MODEL.md section 16; `None` without the meniscus)
+    /// in closed form (docs/MODEL.md section 13; `None` without the meniscus)
     pub meniscus_work: Option<f64>,
     /// the first bounce's damper work \[J\] (`None` undamped, from the
     /// exact engine and with Rk4; not a CSV column: the energy balance's)

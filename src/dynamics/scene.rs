@@ -108,7 +108,7 @@ pub struct SceneSpec {
     pub asperity: Asperity,
     /// false drops the adhesion and the pull-off (as gamma = 0); not the meniscus
     pub adhesion: bool,
-    /// the lubricant meniscus (docs/MODEL.md section 16; it reads the
+    /// the lubricant meniscus (docs/MODEL.md section 13; it reads the
     /// surface's t); `None`: no meniscus
     pub meniscus: Option<Meniscus>,
     /// optional terms
@@ -678,7 +678,7 @@ fn force_scale(s: &Surface, spec: &SceneSpec) -> f64 {
     }
 }
 
-/// The coefficients of the force law of a scene (docs/MODEL.md sections 3 and 16).
+/// The coefficients of the force law of a scene (docs/MODEL.md sections 3 and 13).
 fn coefficients(s: &Surface, spec: &SceneSpec) -> Coefficients {
     let g = s.groups();
     let gamma = if spec.adhesion { s.gamma } else { 0.0 };

@@ -1,4 +1,4 @@
-//! The lubricant meniscus (docs/MODEL.md section 16): on separation every
+//! The lubricant meniscus (docs/MODEL.md section 13): on separation every
 //! summit that reaches the film holds with 2 pi R gamma_L (1 + cos theta);
 //! on approach nothing. It is a branch-dependent term of the paper's law, the
 //! pull-off hold shifted out by the mobile film thickness t_m = phi_m t:

@@ -512,7 +512,7 @@ fn meniscus_sentence(c: &crate::studies::meniscus_comparison::Comparison) -> Str
             c.surfaces
                 .iter()
                 .filter(|k| !std::ptr::eq(*k, most))
-                .map(|k| format!("{} on {} with t0 = {:.2}", format!("{:.2}", ratio(k)), k.surface().name, t0(k)))
+                .map(|k| format!("{:.2} on {} with t0 = {:.2}", ratio(k), k.surface().name, t0(k)))
                 .collect::<Vec<_>>()
                 .join(", ")
         ));

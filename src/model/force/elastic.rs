@@ -11,7 +11,7 @@
 //! E_load(h)   = integral_h^inf f_load = A0 R0^-1/2 I_2.5(h)/2.5 - (8/3) pi A0 B0 Psi(h)
 //! E_unload(h) = E_load(h) - 2 pi A0 B0 I_1(h)
 //! ```
-//! With the lubricant meniscus (docs/MODEL.md section 16, [`crate::model::meniscus`])
+//! With the lubricant meniscus (docs/MODEL.md section 13, [`crate::model::meniscus`])
 //! the unloading branch also holds with P_m(h) = coef I_0(h - t_m0), and E_unload
 //! loses coef I_1(h - t_m0): the unload tables are built with it (they exist
 //! then even without adhesion), so the force costs what it costs without it.

@@ -4,9 +4,9 @@
 //! force:     f_load = hertz I_1.5       - adhesion G,    f_unload = f_load - pull_off I_0
 //! potential: E_load = hertz I_2.5 / 2.5 - adhesion Psi,  E_unload = E_load - pull_off I_1
 //! ```
-//! With the lubricant meniscus the unload tables also hold its term,
-//! - coef I_0(h - t_m0) and - coef I_1(h - t_m0) (docs/MODEL.md section 16;
-//! node values from the closed forms, no quadrature), and they exist then
+//! With the lubricant meniscus the unload tables also hold its term, minus
+//! coef I_0(h - t_m0) and minus coef I_1(h - t_m0) (docs/MODEL.md section
+//! 13; node values from the closed forms, no quadrature), and they exist then
 //! even without adhesion.
 //! on [`TABLE_LAYOUT`] (h in [-40, 40], pieces of width 0.5, degree 13). A piece
 //! is built from the values at its own 14 nodes, so a scene pays only for the
