@@ -391,3 +391,78 @@ fn bad_meniscus_input_is_refused_with_one_line() {
     }
     std::fs::remove_file(&surfaces).unwrap();
 }
+
+/// A map over the lubricant tension against sigma: v_c rises with gamma_L on
+/// every row (the meniscus only holds more), the e map's rows carry
+/// `meniscus_work`, and the axis without `--meniscus` is refused.
+#[test]
+fn a_map_over_the_lubricant_tension_works() {
+    let dir = std::env::temp_dir().join(format!("gwimpact-meniscus-map-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (vc, e) = (dir.join("vc.csv"), dir.join("e.csv"));
+    let axes = [
+        "--x",
+        "lubricant_tension=0:0.03:3",
+        "--y",
+        "sigma=2e-10:3e-10:2",
+    ];
+    let out = gwimpact(
+        &[
+            &["map", "--surface", "smooth", "--meniscus"][..],
+            &axes,
+            &["--out", vc.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&vc).unwrap();
+    let mut rows = text.lines().filter(|l| !l.starts_with('#'));
+    let head: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let at = head.iter().position(|h| *h == "v_crit").unwrap();
+    let v: Vec<f64> = rows
+        .map(|l| l.split(',').nth(at).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(v.len(), 6);
+    for row in v.chunks(3) {
+        assert!(row[0] < row[1] && row[1] < row[2], "{row:?}");
+    }
+    let out = gwimpact(
+        &[
+            &[
+                "map",
+                "--surface",
+                "smooth",
+                "--meniscus",
+                "--quantity",
+                "e",
+                "--velocity",
+                "0.2",
+            ][..],
+            &axes,
+            &["--out", e.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&e).unwrap();
+    let head = text.lines().find(|l| !l.starts_with('#')).unwrap();
+    assert!(head.split(',').any(|c| c == "meniscus_work"), "{head}");
+    let out = gwimpact(
+        &[
+            &["map", "--surface", "smooth", "--out", e.to_str().unwrap()][..],
+            &axes,
+        ]
+        .concat(),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("meniscus"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

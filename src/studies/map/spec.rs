@@ -67,6 +67,7 @@ impl MapSpec {
         self.check_quantity()?;
         self.check_fixed()?;
         self.check_law()?;
+        self.check_meniscus()?;
         if self.engine == Engine::Exact {
             self.check_exact()?;
         }
@@ -242,6 +243,40 @@ impl MapSpec {
             Some(a) if a != 0.0 => Err(Error::invalid(Param::Viscoelastic, show(a), &why)),
             _ => Ok(()),
         }
+    }
+
+    /// An axis of the meniscus's constants needs the meniscus (the base
+    /// scene's `meniscus`), and the meniscus elastic summits: refused before
+    /// any work, naming the axis (each point would be refused alike).
+    fn check_meniscus(&self) -> Result<()> {
+        const CONSTANTS: [Param; 3] = [
+            Param::LubricantTension,
+            Param::ContactAngle,
+            Param::MobileFraction,
+        ];
+        for (axis, which) in self.axes() {
+            let MapParam::Scene(p) = axis.param else {
+                continue;
+            };
+            if CONSTANTS.contains(&p) && self.scene.meniscus.is_none() {
+                return Err(Error::invalid(
+                    which,
+                    axis,
+                    "varies a constant of the meniscus, which is off: switch it on (meniscus)",
+                ));
+            }
+        }
+        if self.scene.meniscus.is_some() && self.scene.asperity != Asperity::Elastic {
+            return Err(Error::invalid(
+                Param::Meniscus,
+                "on",
+                &format!(
+                    "is for elastic (or viscoelastic) summits: the meniscus and {} summits are not combined in this model",
+                    self.scene.asperity
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The exact solution has no rate-dependent terms: refuse damping and
