@@ -4,7 +4,8 @@ use super::*;
 
 /// With and without the lubricant meniscus (the main job's comparison): e
 /// against speed on each surface, solid with the meniscus and dashed
-/// without, each surface's v_c in its label; and the share of the impact
+/// without (one legend entry per surface, so that the legend fits in the
+/// corner the curves leave empty; the v_c are in the summary's table); and the share of the impact
 /// energy the meniscus takes on the first bounce of a rebound. Shaded: where
 /// the sweeps with the meniscus pass a limit of the model.
 pub fn meniscus_figure(
@@ -17,12 +18,9 @@ pub fn meniscus_figure(
     for (index, k) in c.surfaces.iter().enumerate() {
         let name = &k.surface().name;
         for (case, with) in [(&k.with, true), (&k.without, false)] {
+            // one legend entry per surface (the solid line's); the style says which case
             cor.push(Series {
-                label: format!(
-                    "{name}, {} the meniscus (v_c {:.4} m/s)",
-                    if with { "with" } else { "without" },
-                    case.ode.v_crit
-                ),
+                label: if with { name.clone() } else { String::new() },
                 points: case.sweep.iter().map(|i| (i.velocity, i.e)).collect(),
                 style: if with { Style::Line } else { Style::Dashed },
                 colour: Some(index),
@@ -53,7 +51,7 @@ pub fn meniscus_figure(
     cor.extend(limit_shades(&crate::studies::main_job::tally(&all)));
     let panels = [
         Panel {
-            title: "COR against speed, with and without the lubricant meniscus".into(),
+            title: "e against speed: solid with the meniscus, dashed without".into(),
             x_label: "impact speed v_in [m/s]".into(),
             y_label: "e = v_out / v_in [-]".into(),
             series: cor,
