@@ -430,6 +430,29 @@ fn a_map_over_the_lubricant_tension_works() {
     for row in v.chunks(3) {
         assert!(row[0] < row[1] && row[1] < row[2], "{row:?}");
     }
+    // the file's own command line (its first line) makes the same map again:
+    // it must say --meniscus, or the constants it names are refused
+    let again = dir.join("again.csv");
+    let line = text
+        .lines()
+        .next()
+        .unwrap()
+        .strip_prefix("# gwimpact ")
+        .unwrap();
+    let mut args: Vec<&str> = line.split_whitespace().collect();
+    args.extend(["--out", again.to_str().unwrap()]);
+    let out = gwimpact(&args);
+    assert!(
+        out.status.success(),
+        "{line}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows = |t: &str| -> Vec<String> {
+        let data = t.lines().filter(|l| !l.starts_with('#'));
+        data.map(str::to_owned).collect()
+    };
+    let again = std::fs::read_to_string(&again).unwrap();
+    assert_eq!(rows(&text), rows(&again));
     let out = gwimpact(
         &[
             &[

@@ -647,7 +647,7 @@ pub(crate) fn scene_values(
 
 /// The flags of a scene's settings other than its numeric parameters (those
 /// a map axis or a fit can vary): contact, asperity, reversal and time
-/// limits, solver, and `--no-adhesion`, as the command lines of map and fit
+/// limits, solver, `--no-adhesion` and `--meniscus`, as the command lines of map and fit
 /// files give them (" --name value" each).
 pub(crate) fn scene_flags(s: &SceneSpec) -> String {
     let mut c = String::new();
@@ -668,6 +668,9 @@ pub(crate) fn scene_flags(s: &SceneSpec) -> String {
     }
     if !s.adhesion {
         c.push_str(" --no-adhesion");
+    }
+    if s.meniscus.is_some() {
+        c.push_str(" --meniscus");
     }
     c
 }
