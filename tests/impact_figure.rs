@@ -222,3 +222,37 @@ fn a_single_width_figure_keeps_its_text_inside() {
         assert_eq!(screen.matches("font-weight=\"bold\"").count(), 1);
     }
 }
+
+/// The figure says where the model holds, as the table does: GW's real contact
+/// area fraction at h_min against its limit, and the summits in contact when
+/// they are too few to be a statistic; the sphere, one summit, has neither.
+#[test]
+fn the_title_says_where_the_light_contact_holds() {
+    let (r, _, svg) = figure(&SceneSpec::default(), 0.05);
+    let a = r.contact_check.area_fraction.unwrap();
+    assert!(
+        a > 0.1,
+        "{a}: the default scene at 0.05 m/s is past the limit"
+    );
+    assert_contains(&svg, &["A_r/A_n = ", "past GW's light contact, limit 0.1"]);
+    assert!(!svg.contains("not a statistic"));
+    let small = SceneSpec {
+        area: 1e-12,
+        ..SceneSpec::default()
+    };
+    let (r, _, svg) = figure(&small, 0.1);
+    assert!(r.contact_check.too_few_summits());
+    assert_contains(&svg, &["summits in contact (not a statistic)"]);
+    // without adhesion a slow impact stays in light contact (A_r/A_n = 0.0037)
+    let dry = SceneSpec {
+        adhesion: false,
+        ..SceneSpec::default()
+    };
+    let light = figure(&dry, 0.001).2;
+    assert_contains(&light, &["at h_min (light contact, limit 0.1)"]);
+    let sphere = SceneSpec {
+        contact: Contact::Sphere,
+        ..SceneSpec::default()
+    };
+    assert!(!figure(&sphere, 0.05).2.contains("A_r/A_n"));
+}

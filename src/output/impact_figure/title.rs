@@ -3,6 +3,7 @@
 use super::trace::{quantity, significant};
 use crate::dynamics::{Impact, Limit, Outcome, Scene};
 use crate::error::{Error, Result};
+use crate::model::validity::{AREA_LIMIT, count};
 use crate::model::{Asperity, Branch, Contact};
 
 /// Longest line of the title's second part, in characters.
@@ -100,6 +101,7 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
         "contact time {}",
         quantity(impact.contact_time, "s")
     ));
+    parts.extend(light_contact(impact));
     let y = &impact.yield_check;
     if let Some((_, plastic)) = impact.losses {
         parts.push(format!(
@@ -121,6 +123,32 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
         }
         Contact::Sphere => format!("sphere within yield (delta_c = {} nm)", nm(y.delta_c)),
     });
+    parts
+}
+
+/// GW's light-contact check at h_min (docs/MODEL.md, where the model
+/// holds): the real contact area fraction against its limit, and the
+/// summits in contact when too few to be a statistic (none for the sphere).
+fn light_contact(impact: &Impact) -> Vec<String> {
+    let c = &impact.contact_check;
+    let (Some(a), Some(n)) = (c.area_fraction, c.summits_in_contact) else {
+        return Vec::new();
+    };
+    let mut parts = vec![format!(
+        "A_r/A_n = {} at h_min ({}, limit {AREA_LIMIT})",
+        significant(a),
+        if c.past_area_limit() {
+            "past GW's light contact"
+        } else {
+            "light contact"
+        }
+    )];
+    if c.too_few_summits() {
+        parts.push(format!(
+            "about {} summits in contact (not a statistic)",
+            count(n)
+        ));
+    }
     parts
 }
 
