@@ -51,6 +51,11 @@ class Defaults(TypedDict):
     damping: None
     preload: None
     viscoelastic: None
+    bearing_frequency: None
+    bearing_damping: None
+    bearing_load: None
+    bearing_exponent: None
+    horizon: None
     max_reversals: int
     max_time: None
     solver: str
@@ -217,6 +222,11 @@ def simulate(
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -263,6 +273,13 @@ def simulate(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
+                   for now: the bearing's run is the CLI's simulate); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
     max_reversals  reversals before a run is called captured; 1000
     max_time       simulated time before a run is called captured [s]; None
                    (1e-3 s or 1e6 time scales t_s, whichever is longer)
@@ -304,6 +321,11 @@ def sweep(
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -353,6 +375,13 @@ def sweep(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
+                   for now: the bearing's run is the CLI's simulate); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
     max_reversals  reversals before a run is called captured; 1000
     max_time       simulated time before a run is called captured [s]; None
                    (1e-3 s or 1e6 time scales t_s, whichever is longer)
@@ -391,6 +420,11 @@ def threshold(
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -443,6 +477,13 @@ def threshold(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
+                   for now: the bearing's run is the CLI's simulate); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
     max_reversals  reversals before a run is called captured; 1000
     max_time       simulated time before a run is called captured [s]; None
                    (1e-3 s or 1e6 time scales t_s, whichever is longer)
@@ -485,6 +526,11 @@ def map(
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -550,6 +596,13 @@ def map(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
+                   for now: the bearing's run is the CLI's simulate); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
     max_reversals  reversals before a run is called captured; 1000
     max_time       simulated time before a run is called captured [s]; None
                    (1e-3 s or 1e6 time scales t_s, whichever is longer)
@@ -612,6 +665,11 @@ def work_precision(
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
 ) -> Columns:
@@ -658,6 +716,13 @@ def work_precision(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
+                   for now: the bearing's run is the CLI's simulate); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
     max_reversals  reversals before a run is called captured; 1000
     max_time       simulated time before a run is called captured [s]; None
                    (1e-3 s or 1e6 time scales t_s, whichever is longer)
@@ -695,6 +760,11 @@ def fit(
     damping: Optional[float] = None,
     preload: Optional[float] = None,
     viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
     max_reversals: int = 1000,
     max_time: Optional[float] = None,
     solver: SolverName = "dop853",
@@ -755,6 +825,13 @@ def fit(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
+                   for now: the bearing's run is the CLI's simulate); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
     max_reversals  reversals before a run is called captured; 1000
     max_time       simulated time before a run is called captured [s]; None
                    (1e-3 s or 1e6 time scales t_s, whichever is longer)

@@ -184,6 +184,18 @@ pub enum Error {
         /// dimensionless time where it happened
         tau: f64,
     },
+    /// A run came to where a scene term's force is undefined (the stiffening
+    /// bearing's d = d_f - H), h and that floor in sigma; `dynamics::walk`
+    /// names the term's inputs in SI.
+    #[error(
+        "the run reached h = {h} sigma, where a scene term's force is undefined below h = {floor} sigma"
+    )]
+    Singular {
+        /// the deepest h the integrator reached
+        h: f64,
+        /// where the force is undefined
+        floor: f64,
+    },
     /// The run was interrupted by the user.
     #[error("interrupted")]
     Interrupted,

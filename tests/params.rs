@@ -46,12 +46,27 @@ fn other_value(p: &SceneParam) -> Option<&'static str> {
 /// The meniscus's constants, which need the meniscus on.
 const MENISCUS_CONSTANTS: [&str; 3] = ["lubricant_tension", "contact_angle", "mobile_fraction"];
 
+/// The air bearing's constants and horizon, which need its frequency (the
+/// exponent also its load).
+const BEARING_CONSTANTS: [&str; 4] = [
+    "bearing_damping",
+    "bearing_load",
+    "bearing_exponent",
+    "horizon",
+];
+
 /// The options an option `key` is set on: the default ones, with the
-/// meniscus on for its constants.
+/// meniscus on for its constants and the bearing for its.
 fn base(key: &str) -> SceneOptions {
     let mut o = SceneOptions::default();
     if MENISCUS_CONSTANTS.contains(&key) {
         o.meniscus = Some(true);
+    }
+    if BEARING_CONSTANTS.contains(&key) {
+        o.bearing_frequency = Some(1e5);
+    }
+    if key == "bearing_exponent" {
+        o.bearing_load = Some(0.03);
     }
     o
 }
@@ -66,6 +81,10 @@ fn base_spec(key: &str) -> SceneSpec {
 fn scene_with(key: &str, text: &str) -> SceneSpec {
     let (extra, on) = if MENISCUS_CONSTANTS.contains(&key) {
         (",meniscus", ",true")
+    } else if key == "bearing_exponent" {
+        (",bearing_frequency,bearing_load", ",1e5,0.03")
+    } else if BEARING_CONSTANTS.contains(&key) {
+        (",bearing_frequency", ",1e5")
     } else {
         ("", "")
     };

@@ -30,6 +30,13 @@ preload        constant force towards the disk [N]; None (no preload)
 viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                on each summit's Hertz force; elastic asperities only); None
                (no viscoelastic term)
+bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
+               for now: the bearing's run is the CLI's simulate); None
+bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+bearing_exponent  the stiffening exponent; None (1)
+horizon        the end of a bearing run [s]; None (100 bearing periods or
+               the time limit, whichever is longer)
 max_reversals  reversals before a run is called captured; 1000
 max_time       simulated time before a run is called captured [s]; None
                (1e-3 s or 1e6 time scales t_s, whichever is longer)"

@@ -18,6 +18,11 @@
 //! preload        --preload           None       N (constant force towards the disk, optional term)
 //! viscoelastic   --viscoelastic      None       s (the summits' dissipative constant A, optional;
 //!                                               elastic asperities only)
+//! bearing_frequency --bearing-frequency None   Hz, the air bearing (refused for now: its run is the CLI's simulate)
+//! bearing_damping --bearing-damping  None       its damping ratio in [0, 1) (None: 0.05)
+//! bearing_load   --bearing-load      None       N, its load (stiffening form; None: linear)
+//! bearing_exponent --bearing-exponent None      its stiffening exponent (None: 1; with a load only)
+//! horizon        --horizon           None       s, the end of a bearing run (None: 100 periods or max_time)
 //! max_reversals  --max-reversals     1000       reversals before a run is called captured
 //! max_time       --max-time          None       s of simulated time before a run is called captured
 //!                                               (None: 1e-3 s or 1e6 time scales t_s, whichever is longer)

@@ -6,6 +6,7 @@ use super::flags::{
 };
 use clap::Args;
 use gwimpact::dynamics::creep;
+use gwimpact::dynamics::{Impact, StopRule, walk};
 use gwimpact::error::Param;
 use gwimpact::error::Result;
 use gwimpact::output::impact_figure::impact_figure;
@@ -66,7 +67,13 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         eprintln!("warning: {w}");
     }
     let mut trace = (a.trace.is_some() || a.plot.is_some()).then(Vec::new);
-    let r = impact(&scene, a.velocity, trace.as_mut())?;
+    let r = if scene.bearing().is_some() {
+        // the air bearing's run: through its contacts until it flies, sticks or the horizon
+        let run = walk(&scene, a.velocity, StopRule::Flight, trace.as_mut())?;
+        Impact::of(&scene, a.velocity, &run)
+    } else {
+        impact(&scene, a.velocity, trace.as_mut())?
+    };
     if let Some(note) = r.yield_note(scene.spec().mass) {
         eprintln!("{note}");
     }

@@ -207,8 +207,17 @@ pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>)
     Ok(Impact::of(scene, velocity, &run(scene, velocity, trace)?))
 }
 
-/// The ODE run of [`impact`].
+/// The ODE run of [`impact`]. A scene with the air bearing is refused: its
+/// run is [`StopRule::Flight`]'s (`gwimpact simulate`), and the studies built
+/// on single impacts do not take it yet.
 fn run(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>) -> Result<Run> {
+    if let Some(b) = scene.spec().bearing {
+        return Err(Error::invalid(
+            Param::BearingFrequency,
+            crate::error::show(b.frequency),
+            "switches on the air bearing, whose run (through its contacts until the slider flies, sticks or the horizon) is simulate's for now: single impacts and the studies built on them (sweep, threshold, map, fit, the Python functions) do not take it yet",
+        ));
+    }
     walk(scene, velocity, StopRule::AtStart, trace)
 }
 
@@ -236,9 +245,10 @@ pub fn walk(
             max_reversals: spec.max_reversals,
             stop,
         };
-        let run = sim
-            .run(trace)
-            .map_err(|e| e.at_impact(&scene.surface().name, velocity))?;
+        let run = sim.run(trace).map_err(|e| match e {
+            Error::Singular { h, .. } => singular(scene, velocity, h),
+            e => e.at_impact(&scene.surface().name, velocity),
+        })?;
         within_reach(scene, velocity, &run)?;
         Ok(run)
     };
@@ -254,6 +264,28 @@ pub fn walk(
         }
     }
     Ok(run)
+}
+
+/// The error of a bearing run that reached h (in sigma) near the stiffening
+/// form's singular depth d_f - H (docs/MODEL.md section 14): an input error
+/// naming the load, H and both depths in SI.
+fn singular(scene: &Scene, velocity: f64, h: f64) -> Error {
+    let spec = scene.spec();
+    let sigma = scene.surface().sigma;
+    let (load, reach) = spec
+        .bearing
+        .and_then(|b| Some((b.load?, b.reach(spec.mass)?)))
+        .unwrap_or((f64::NAN, f64::NAN));
+    Error::invalid(
+        Param::BearingLoad,
+        crate::error::show(load),
+        &format!(
+            "gives the stiffening bearing H = {reach:.3e} m, so its force is undefined at d = d_f - H = {:.3e} m, and the run at {} m/s reached d = {:.3e} m (docs/MODEL.md section 14): a larger load or exponent, or a lower speed",
+            spec.start_gap - reach,
+            crate::error::show(velocity),
+            h * sigma
+        ),
+    )
 }
 
 impl Impact {

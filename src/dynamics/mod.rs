@@ -12,6 +12,7 @@
 //! creep_cost(scene, v_in): a damped impact's evaluations, estimated before it   creep.rs
 //! ```
 
+pub mod bearing;
 pub mod creep;
 mod events;
 pub mod exact;
@@ -26,6 +27,7 @@ mod stroke_walk;
 mod strokes;
 pub mod terms;
 
+pub use bearing::{Bearing, BearingSpec};
 pub use impact::{Engine, Impact, impact, impact_by, run_by, walk};
 pub use integrator::accel;
 pub use integrator::{Losses, MAX_CARRIED};

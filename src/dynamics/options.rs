@@ -20,6 +20,7 @@
 //! (their keys in [`SCENE_PARAMS`]); [`SceneOptions::set_text`] reads one
 //! from its text (a CSV cell, a keyword's string).
 
+use super::bearing::{BearingSpec, DEFAULT_DAMPING_RATIO, DEFAULT_EXPONENT};
 use super::params::{SCENE_PARAMS, SceneParam, Valid, by_key};
 use super::scene::{SceneSpec, Terms};
 use super::solver::{DEFAULT_ACCURACY, Method, SolverSettings};
@@ -78,6 +79,11 @@ impl SceneParam {
             Param::Damping => Value::Number(|o| &mut o.damping),
             Param::Preload => Value::Number(|o| &mut o.preload),
             Param::Viscoelastic => Value::Number(|o| &mut o.viscoelastic),
+            Param::BearingFrequency => Value::Number(|o| &mut o.bearing_frequency),
+            Param::BearingDamping => Value::Number(|o| &mut o.bearing_damping),
+            Param::BearingLoad => Value::Number(|o| &mut o.bearing_load),
+            Param::BearingExponent => Value::Number(|o| &mut o.bearing_exponent),
+            Param::Horizon => Value::Number(|o| &mut o.horizon),
             Param::MaxReversals => Value::Count(|o| &mut o.max_reversals),
             Param::MaxTime => Value::Number(|o| &mut o.max_time),
             Param::Solver => Value::Name(|o, text| {
@@ -152,6 +158,16 @@ pub struct SceneOptions {
     pub preload: Option<f64>,
     /// the summits' viscoelastic constant A \[s\] (absent: elastic summits)
     pub viscoelastic: Option<f64>,
+    /// the air bearing's frequency f_b \[Hz\] (absent: no bearing)
+    pub bearing_frequency: Option<f64>,
+    /// its damping ratio (absent: [`DEFAULT_DAMPING_RATIO`])
+    pub bearing_damping: Option<f64>,
+    /// its load P_b \[N\] (absent: the linear spring)
+    pub bearing_load: Option<f64>,
+    /// its stiffening exponent (absent: [`DEFAULT_EXPONENT`])
+    pub bearing_exponent: Option<f64>,
+    /// the end of a bearing run \[s\] (absent: the rule of [`SceneSpec::horizon`])
+    pub horizon: Option<f64>,
     /// reversals before a run is called captured
     pub max_reversals: Option<u32>,
     /// limit on simulated time \[s\] (absent: the default rule of [`SceneSpec::max_time`])
@@ -186,6 +202,11 @@ impl From<&SceneSpec> for SceneOptions {
             damping: spec.terms.damping,
             preload: spec.terms.preload,
             viscoelastic: spec.terms.viscoelastic,
+            bearing_frequency: spec.bearing.map(|b| b.frequency),
+            bearing_damping: spec.bearing.map(|b| b.damping_ratio),
+            bearing_load: spec.bearing.and_then(|b| b.load),
+            bearing_exponent: spec.bearing.and_then(|b| b.load.map(|_| b.exponent)),
+            horizon: spec.horizon,
             max_reversals: Some(spec.max_reversals),
             max_time: spec.max_time,
             solver: Some(spec.solver.method),
@@ -214,6 +235,7 @@ impl SceneOptions {
         }
         let base = SolverSettings::for_accuracy(self.accuracy.unwrap_or(DEFAULT_ACCURACY))?;
         let meniscus = self.meniscus()?;
+        let bearing = self.bearing()?;
         Ok(SceneSpec {
             mass: self.mass.unwrap_or(d.mass),
             area: self.area.unwrap_or(d.area),
@@ -236,6 +258,8 @@ impl SceneOptions {
             },
             max_reversals: self.max_reversals.unwrap_or(d.max_reversals),
             max_time: self.max_time,
+            bearing,
+            horizon: self.horizon,
         })
     }
 
@@ -263,6 +287,41 @@ impl SceneOptions {
             tension: self.lubricant_tension.unwrap_or(d.tension),
             angle: self.contact_angle.unwrap_or(d.angle),
             mobile_fraction: self.mobile_fraction.unwrap_or(d.mobile_fraction),
+        }))
+    }
+
+    /// The bearing the options ask for: `None` without its frequency; its
+    /// other constants (and the horizon) without the frequency are refused,
+    /// and so is an exponent without a load (each would change nothing).
+    fn bearing(&self) -> Result<Option<BearingSpec>> {
+        let Some(frequency) = self.bearing_frequency else {
+            let others = [
+                (Param::BearingDamping, self.bearing_damping),
+                (Param::BearingLoad, self.bearing_load),
+                (Param::BearingExponent, self.bearing_exponent),
+                (Param::Horizon, self.horizon),
+            ];
+            if let Some((param, Some(v))) = others.iter().find(|(_, v)| v.is_some()) {
+                return Err(Error::invalid(
+                    *param,
+                    show(*v),
+                    "is the air bearing's, which is off: give its frequency (bearing_frequency)",
+                ));
+            }
+            return Ok(None);
+        };
+        if let (None, Some(n)) = (self.bearing_load, self.bearing_exponent) {
+            return Err(Error::invalid(
+                Param::BearingExponent,
+                show(n),
+                "is the stiffening form's, which needs a load (bearing_load); without one the bearing is a linear spring",
+            ));
+        }
+        Ok(Some(BearingSpec {
+            frequency,
+            damping_ratio: self.bearing_damping.unwrap_or(DEFAULT_DAMPING_RATIO),
+            load: self.bearing_load,
+            exponent: self.bearing_exponent.unwrap_or(DEFAULT_EXPONENT),
         }))
     }
 

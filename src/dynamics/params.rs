@@ -116,6 +116,16 @@ pub enum Param {
     ContactAngle,
     /// the mobile fraction phi_m of the lubricant film
     MobileFraction,
+    /// the air bearing's heave frequency f_b \[Hz\]
+    BearingFrequency,
+    /// the air bearing's damping ratio zeta_b
+    BearingDamping,
+    /// the air bearing's load P_b \[N\]
+    BearingLoad,
+    /// the air bearing's stiffening exponent n_b
+    BearingExponent,
+    /// the end of a bearing run \[s\]
+    Horizon,
     /// the name of a scene option
     SceneOption,
     /// the x axis of the main job's map
@@ -328,7 +338,7 @@ impl SceneParam {
 /// Every parameter of the scene, in the order of the docs, the Python keywords
 /// and the scenes CSV (the command line puts `--accuracy` first among the
 /// solver's flags).
-pub const SCENE_PARAMS: [SceneParam; 21] = [
+pub const SCENE_PARAMS: [SceneParam; 26] = [
     SceneParam {
         param: Param::Mass,
         key: "mass",
@@ -524,6 +534,76 @@ pub const SCENE_PARAMS: [SceneParam; 21] = [
         cli_default: None,
         value_name: None,
         help: "viscoelastic summits: the dissipative constant A [s] of the Kuwabara-Kono term on each summit's Hertz force (optional; rate-dependent; elastic asperities only)",
+    },
+    SceneParam {
+        param: Param::BearingFrequency,
+        key: "bearing_frequency",
+        flag: "bearing-frequency",
+        name: "bearing frequency",
+        unit: "Hz",
+        valid: Valid::Positive,
+        group: Group::Physics,
+        optional: true,
+        axis: false,
+        cli_default: None,
+        value_name: Some("F"),
+        help: "the air bearing: its heave frequency f_b [Hz] switches it on, a spring about the flying height d_f = d0 with k_b = m (2 pi f_b)^2; the run goes on through its contacts until the slider flies, sticks or the horizon (optional)",
+    },
+    SceneParam {
+        param: Param::BearingDamping,
+        key: "bearing_damping",
+        flag: "bearing-damping",
+        name: "bearing damping ratio",
+        unit: "",
+        valid: Valid::Below(0.0, 1.0),
+        group: Group::Physics,
+        optional: true,
+        axis: false,
+        cli_default: None,
+        value_name: Some("Z"),
+        help: "the bearing's damping ratio zeta_b in [0, 1): c_b = 2 zeta_b sqrt(k_b m) (with --bearing-frequency) [default: 0.05]",
+    },
+    SceneParam {
+        param: Param::BearingLoad,
+        key: "bearing_load",
+        flag: "bearing-load",
+        name: "bearing load",
+        unit: "N",
+        valid: Valid::Positive,
+        group: Group::Physics,
+        optional: true,
+        axis: false,
+        cli_default: None,
+        value_name: Some("P"),
+        help: "the bearing's load P_b [N]: the stiffening form P_b [(H/(H+x))^n - 1], H = n P_b / k_b (with --bearing-frequency; absent: the linear spring)",
+    },
+    SceneParam {
+        param: Param::BearingExponent,
+        key: "bearing_exponent",
+        flag: "bearing-exponent",
+        name: "bearing exponent",
+        unit: "",
+        valid: Valid::Positive,
+        group: Group::Physics,
+        optional: true,
+        axis: false,
+        cli_default: None,
+        value_name: Some("N"),
+        help: "the stiffening exponent n_b > 0 (with --bearing-load) [default: 1]",
+    },
+    SceneParam {
+        param: Param::Horizon,
+        key: "horizon",
+        flag: "horizon",
+        name: "horizon",
+        unit: "s",
+        valid: Valid::Positive,
+        group: Group::Physics,
+        optional: true,
+        axis: false,
+        cli_default: None,
+        value_name: Some("T"),
+        help: "the end of a bearing run [s], at most 1e4 bearing periods (with --bearing-frequency) [default: 100 bearing periods or the time limit, whichever is longer]",
     },
     SceneParam {
         param: Param::MaxReversals,

@@ -14,6 +14,10 @@ pub enum Outcome {
     Stuck,
     /// still bouncing at the reversal or time limit
     Captured,
+    /// (a bearing run) outside the contact zone and certain never to reach it again
+    Flies,
+    /// (a bearing run) neither flying nor stuck at the horizon or the reversal limit
+    Bouncing,
 }
 
 impl std::fmt::Display for Outcome {
@@ -22,6 +26,8 @@ impl std::fmt::Display for Outcome {
             Outcome::Rebound => "rebound",
             Outcome::Stuck => "stuck",
             Outcome::Captured => "captured",
+            Outcome::Flies => "flies",
+            Outcome::Bouncing => "bouncing",
         })
     }
 }
@@ -34,9 +40,14 @@ pub enum StopRule {
     #[default]
     AtStart,
     /// h0 is no end: the run goes on through its contacts until it is stuck,
-    /// or at the reversal limit or the time horizon (the seam of the air
-    /// bearing, docs/MODEL.md: its certain flight is one more end here)
+    /// or at the reversal limit or the time horizon
     Horizon,
+    /// the air bearing's run (docs/MODEL.md section 14): as `Horizon`, and
+    /// it also ends when the slider certainly flies (at the start, or at a
+    /// reversal outside the contact zone, the energy E_f = V^2/2 + U(h) is
+    /// below U at the zone's edge, U the load branch's potential and the
+    /// conservative terms'); its limits end it `bouncing`, not `captured`
+    Flight,
 }
 
 /// Why a run stopped (the [`Outcome`] says what the slider did).
@@ -50,6 +61,8 @@ pub enum Stopped {
     Reversals,
     /// the time limit (the horizon)
     Horizon,
+    /// the certificate of flight held ([`StopRule::Flight`])
+    Flies,
 }
 
 impl Stopped {
@@ -58,8 +71,9 @@ impl Stopped {
         match (outcome, limit) {
             (Outcome::Rebound, _) => Stopped::AtStart,
             (Outcome::Stuck, _) => Stopped::Stick,
-            (Outcome::Captured, Some(Limit::Time)) => Stopped::Horizon,
-            (Outcome::Captured, _) => Stopped::Reversals,
+            (Outcome::Flies, _) => Stopped::Flies,
+            (Outcome::Captured | Outcome::Bouncing, Some(Limit::Time)) => Stopped::Horizon,
+            (Outcome::Captured | Outcome::Bouncing, _) => Stopped::Reversals,
         }
     }
 }
@@ -304,6 +318,10 @@ pub enum TraceKind {
     Stuck,
     /// the state at the limit that ended a captured run
     Captured,
+    /// where the flight of a bearing run became certain
+    Flies,
+    /// the state at the limit that ended a bouncing bearing run
+    Bouncing,
 }
 
 impl std::fmt::Display for TraceKind {
@@ -316,6 +334,8 @@ impl std::fmt::Display for TraceKind {
             TraceKind::Rebound => "rebound",
             TraceKind::Stuck => "stuck",
             TraceKind::Captured => "captured",
+            TraceKind::Flies => "flies",
+            TraceKind::Bouncing => "bouncing",
         })
     }
 }

@@ -15,6 +15,7 @@
 //! builds the force law, so a scene and its law cannot be mismatched and a
 //! sweep over speeds never re-validates.
 
+use super::bearing::{Bearing, BearingSpec, DEFAULT_HORIZON_PERIODS, MAX_HORIZON_PERIODS};
 use super::solver::SolverSettings;
 use super::terms::{Damper, ExactTerm, Preload, SceneTerm};
 use crate::error::{Error, Message, Naming, Param, Result, in_range, positive, show};
@@ -120,6 +121,14 @@ pub struct SceneSpec {
     /// limit on simulated time \[s\]; `None`: [`DEFAULT_MAX_TIME`] or
     /// [`DEFAULT_MAX_TIME_TS`] t_s, whichever is longer
     pub max_time: Option<f64>,
+    /// the air bearing (docs/MODEL.md section 14); `None`: none, and nothing
+    /// of it runs
+    pub bearing: Option<BearingSpec>,
+    /// the end of a bearing run \[s\]; `None`: the longer of
+    /// [`DEFAULT_HORIZON_PERIODS`] bearing periods and the time limit (read
+    /// with the bearing only: it is then the scene's time limit,
+    /// [`Scene::max_time`])
+    pub horizon: Option<f64>,
 }
 
 impl Default for SceneSpec {
@@ -137,6 +146,8 @@ impl Default for SceneSpec {
             solver: SolverSettings::default(),
             max_reversals: DEFAULT_MAX_REVERSALS,
             max_time: None,
+            bearing: None,
+            horizon: None,
         }
     }
 }
@@ -221,6 +232,9 @@ impl SceneSpec {
         if let Some(m) = &self.meniscus {
             self.check_meniscus(m, surface)?;
         }
+        if let Some(b) = &self.bearing {
+            self.check_bearing(b, surface)?;
+        }
         if self.contact == Contact::Gw {
             // (any positive gap is outside the sphere's contact)
             self.check_start_outside_contact(surface)?;
@@ -265,6 +279,48 @@ impl SceneSpec {
                     self.asperity
                 ),
             ));
+        }
+        Ok(())
+    }
+
+    /// Refuses a bearing the model does not have: a frequency <= 0, a
+    /// damping ratio outside [0, 1), a load or exponent <= 0, a stiffening
+    /// form whose H = n P_b / k_b does not exceed d_f (its force would be
+    /// undefined before the disk), and a horizon past
+    /// [`MAX_HORIZON_PERIODS`] periods. (A start gap inside the contact
+    /// zone is refused for every scene: [`SceneSpec::check`].)
+    fn check_bearing(&self, b: &BearingSpec, surface: &Surface) -> Result<()> {
+        check_input(Param::BearingFrequency, b.frequency)?;
+        check_input(Param::BearingDamping, b.damping_ratio)?;
+        if let Some(p) = b.load {
+            check_input(Param::BearingLoad, p)?;
+            check_input(Param::BearingExponent, b.exponent)?;
+            let reach = b.reach(self.mass).unwrap_or(f64::NAN);
+            let d_f = self.start_gap_on(surface);
+            if reach <= d_f {
+                return Err(Error::invalid(
+                    Param::BearingLoad,
+                    show(p),
+                    &format!(
+                        "gives H = n P_b / k_b = {reach:.3e} m, not above the flying height d_f = {d_f:.3e} m (the stiffening force is undefined at d = d_f - H): a larger load, exponent or a lower frequency"
+                    ),
+                ));
+            }
+        }
+        if let Some(t) = self.horizon {
+            positive(Param::Horizon, t)?;
+            let periods = t / b.period();
+            if periods > MAX_HORIZON_PERIODS {
+                return Err(Error::invalid(
+                    Param::Horizon,
+                    show(t),
+                    &format!(
+                        "is {periods:.3e} bearing periods, more than the {MAX_HORIZON_PERIODS:.0e} a run may take (at most {} s at {} Hz)",
+                        show(MAX_HORIZON_PERIODS * b.period()),
+                        show(b.frequency)
+                    ),
+                ));
+            }
         }
         Ok(())
     }
@@ -315,6 +371,20 @@ impl SceneSpec {
         }
         if let Some(a) = self.terms.viscoelastic {
             out.push(format!("viscoelastic A = {} s", show(a)));
+        }
+        if let Some(b) = &self.bearing {
+            let form = match b.load {
+                None => "linear".to_string(),
+                Some(p) => format!("load {} N, exponent {}", show(p), show(b.exponent)),
+            };
+            out.push(format!(
+                "bearing {} Hz, zeta {}, {form}",
+                show(b.frequency),
+                show(b.damping_ratio)
+            ));
+        }
+        if let Some(t) = self.horizon {
+            out.push(format!("horizon {} s", show(t)));
         }
         if self.max_reversals != d.max_reversals {
             out.push(format!("reversal limit {}", self.max_reversals));
@@ -419,13 +489,21 @@ impl Scales {
         let force = force_scale(s, spec);
         let velocity = (force * s.sigma / spec.mass).sqrt();
         let time = s.sigma / velocity;
+        let limit = spec
+            .max_time
+            .unwrap_or_else(|| DEFAULT_MAX_TIME.max(DEFAULT_MAX_TIME_TS * time));
+        // a bearing run ends at its horizon
+        let max_time = match &spec.bearing {
+            None => limit,
+            Some(b) => spec
+                .horizon
+                .unwrap_or_else(|| limit.max(DEFAULT_HORIZON_PERIODS * b.period())),
+        };
         Scales {
             force,
             velocity,
             time,
-            max_time: spec
-                .max_time
-                .unwrap_or_else(|| DEFAULT_MAX_TIME.max(DEFAULT_MAX_TIME_TS * time)),
+            max_time,
         }
     }
 
@@ -497,6 +575,9 @@ impl Scene {
         if let Some(c) = dimless.damping {
             scene.push_term(Arc::new(Damper(c)));
         }
+        if let Some(b) = scene.bearing() {
+            scene.push_term(Arc::new(b));
+        }
         Ok(scene)
     }
 
@@ -525,6 +606,15 @@ impl Scene {
             self.lossy.push(term.clone());
         }
         self.terms.push(term);
+    }
+
+    /// The air bearing in the integrator's units (`None` without one).
+    pub fn bearing(&self) -> Option<Bearing> {
+        let s = &self.scales;
+        self.spec.bearing.map(|b| {
+            let scales = (s.force, self.surface.sigma, s.velocity);
+            Bearing::new(&b, self.spec.mass, self.dimless.h0, scales)
+        })
     }
 
     /// The forces on the slider beside the law, in the order they are added.

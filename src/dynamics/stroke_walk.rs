@@ -109,6 +109,11 @@ pub(crate) trait StrokeEngine {
     /// approach `h_m`: the law's plus the scene terms'.
     fn at_rest(&self, h: f64, h_m: f64) -> (f64, f64);
 
+    /// U(from) - U(to), the work the rate-free forces do on the loading
+    /// branch after `h_m` from `from` to `to`: U is the law's E_load and the
+    /// conservative terms' potentials (the flight certificate's).
+    fn climb(&self, from: f64, to: f64, h_m: f64) -> f64;
+
     /// The interface force alone at rest at h on loading after `h_m` (a stay's peak force).
     fn interface_at_rest(&self, h: f64, h_m: f64) -> f64;
 
@@ -137,6 +142,30 @@ pub(crate) struct Rules {
     pub max_reversals: u32,
     /// the contact zone's edge in h (`strokes::zone_edge`)
     pub zone_edge: f64,
+    /// the margin [F_s sigma] by which E_f must be below U at the zone's
+    /// edge for the flight to be certain ([`StopRule::Flight`])
+    pub margin: f64,
+}
+
+impl Rules {
+    /// The outcome of a run ended by a limit.
+    fn limited(&self) -> Outcome {
+        if self.stop == StopRule::Flight {
+            Outcome::Bouncing
+        } else {
+            Outcome::Captured
+        }
+    }
+
+    /// The slider at rest, or moving at `v`, at `h` outside the contact zone
+    /// certainly flies: E_f = V^2/2 + U(h) < U(h_c) - margin
+    /// ([`StopRule::Flight`] only). E_f never grows (docs/MODEL.md section
+    /// 17), so it can never climb back to the zone's edge.
+    fn flies(&self, engine: &impl StrokeEngine, (h, v): (f64, f64), h_m: f64) -> bool {
+        self.stop == StopRule::Flight
+            && h > self.zone_edge
+            && 0.5 * v * v < engine.climb(self.zone_edge, h, h_m) - self.margin
+    }
 }
 
 /// The walk's bookkeeping: the reversals, the stays, the first bounce.
@@ -247,6 +276,11 @@ impl Walk {
             self.open.get_or_insert(fresh).reverse(s.h, f);
         }
         let v_in = rules.v_in;
+        if rules.flies(engine, (s.h, 0.0), h_m) {
+            engine.mark(&s, branch, h_m, TraceKind::Flies);
+            let run = self.finish(engine, (Outcome::Flies, None), s, (v_in, 0.0));
+            return AfterReversal::Done(run);
+        }
         let Some(next) = stick_rule(f_load, f_unload, slack) else {
             engine.mark(&s, branch, h_m, TraceKind::Stuck);
             let run = self.finish(engine, (Outcome::Stuck, None), s, (v_in, 0.0));
@@ -255,7 +289,7 @@ impl Walk {
         engine.mark(&s, branch, h_m, TraceKind::Reversal);
         if self.history.reversals >= rules.max_reversals {
             let limit = Some(Limit::Reversals);
-            let run = self.finish(engine, (Outcome::Captured, limit), s, (v_in, 0.0));
+            let run = self.finish(engine, (rules.limited(), limit), s, (v_in, 0.0));
             return AfterReversal::Done(run);
         }
         let a = if next == Branch::Unload {
@@ -281,6 +315,12 @@ pub(crate) fn walk_strokes(
         contacts: Vec::new(),
     };
     engine.mark(&start, Branch::Load, walk.history.h_m, TraceKind::Start);
+    if rules.flies(engine, (start.h, start.v), walk.history.h_m) {
+        // a disturbance too small to reach the zone: certain at t = 0
+        engine.mark(&start, Branch::Load, walk.history.h_m, TraceKind::Flies);
+        let v_in = rules.v_in;
+        return Ok(walk.finish(engine, (Outcome::Flies, None), start, (v_in, 0.0)));
+    }
     let (mut state, mut branch) = (start, Branch::Load);
     loop {
         // The first bounce: the approach and the first outward stroke (cut at edges).
@@ -289,7 +329,7 @@ pub(crate) fn walk_strokes(
         let at_start = rules.stop == StopRule::AtStart;
         let ask = Ask {
             h_stop: (branch == Branch::Unload && at_start).then_some(rules.h0),
-            timing: first || rules.stop == StopRule::Horizon,
+            timing: first || !at_start,
             approach: reversals == 0,
         };
         let h_m = walk.history.h_m;
@@ -322,9 +362,15 @@ pub(crate) fn walk_strokes(
                 continue;
             }
             End::TimeLimit(s) => {
-                engine.mark(&s, branch, h_m, TraceKind::Captured);
+                let outcome = rules.limited();
+                let kind = if outcome == Outcome::Bouncing {
+                    TraceKind::Bouncing
+                } else {
+                    TraceKind::Captured
+                };
+                engine.mark(&s, branch, h_m, kind);
                 let limit = Some(Limit::Time);
-                let run = walk.finish(engine, (Outcome::Captured, limit), s, (v_in, 0.0));
+                let run = walk.finish(engine, (outcome, limit), s, (v_in, 0.0));
                 return Ok(run);
             }
             End::ReachedStart(s) => {

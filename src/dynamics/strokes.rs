@@ -38,6 +38,14 @@ use ode_solvers::dop_shared::IntegrationError;
 /// steps are capped ([`Simulator::step_cap`]).
 pub const CONTACT_ZONE_H: f64 = MIN_START_H0;
 
+/// The flight certificate's margin ([`StopRule::Flight`]) as a fraction of
+/// the impact's kinetic energy: E_f must be below U at the zone's edge by a
+/// millionth of it. The integrator's energy error is far smaller (each
+/// accepted step's is held to 10 (|V| sc_V + |f| sc_h) at rtol <= 1e-9 by
+/// the energy check, `integrator::EnergyCheck`), so the certificate is not
+/// a rounding artefact.
+const FLIGHT_MARGIN: f64 = 1e-6;
+
 /// The edge of the contact zone in h, where a [`Stay`] begins and ends (both
 /// engines'): [`CONTACT_ZONE_H`] for the GW ensemble, the contact edge 0 for
 /// the sphere.
@@ -124,6 +132,20 @@ impl StrokeEngine for Ode<'_, '_> {
     fn at_rest(&self, h: f64, h_m: f64) -> (f64, f64) {
         let at_rest = |branch| integrator::accel(self.sim.law, self.sim.terms, branch, h_m, h, 0.0);
         (at_rest(Branch::Load), at_rest(Branch::Unload))
+    }
+
+    fn climb(&self, from: f64, to: f64, h_m: f64) -> f64 {
+        let deepest = h_m.is_finite().then_some(h_m);
+        let (lo, hi, sign) = if from <= to {
+            (from, to, 1.0)
+        } else {
+            (to, from, -1.0)
+        };
+        let mut work = sign * self.sim.law.work(lo, hi, Branch::Load, deepest);
+        for t in self.sim.terms {
+            work += t.work(from, to).unwrap_or(0.0);
+        }
+        work
     }
 
     fn interface_at_rest(&self, h: f64, h_m: f64) -> f64 {
@@ -234,6 +256,18 @@ impl Simulator<'_> {
         (self.v_in.powi(2) + 2.0 * (well + drop)).sqrt()
     }
 
+    /// The error of an integration that failed at `h` near a term's
+    /// [`floor`](super::terms::SceneTerm::floor): within 1 % of the way from
+    /// the start gap to it (for the stiffening bearing 1 + x/H < 0.01, where
+    /// its force is 100^n P_b and steps underflow long before the floor).
+    fn singular(&self, h: f64) -> Option<Error> {
+        let h0 = self.scene.h0;
+        self.terms.iter().find_map(|t| {
+            let floor = t.floor()?;
+            (h - floor < 0.01 * (h0 - floor)).then_some(Error::Singular { h, floor })
+        })
+    }
+
     /// The edge of the contact zone in h ([`zone_edge`]).
     fn zone_edge(&self) -> f64 {
         zone_edge(self.law.contact())
@@ -285,12 +319,14 @@ impl Simulator<'_> {
                 cap,
                 h_first.min(cap),
             )
-            .map_err(|source| Error::Integration {
-                stage: format!(
-                    "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
-                    from.tau, from.h
-                ),
-                source,
+            .map_err(|source| {
+                self.singular(rec.cur.h).unwrap_or(Error::Integration {
+                    stage: format!(
+                        "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
+                        from.tau, from.h
+                    ),
+                    source,
+                })
             })?;
             stats.add(&s);
             if let Some(dt) = rec.redo.take() {
@@ -491,6 +527,7 @@ impl Simulator<'_> {
             stop: self.stop,
             max_reversals: self.max_reversals,
             zone_edge: self.zone_edge(),
+            margin: FLIGHT_MARGIN * 0.5 * self.v_in * self.v_in,
         };
         walk_strokes(&mut ode, start, &rules)
     }

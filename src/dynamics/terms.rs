@@ -63,6 +63,14 @@ pub trait SceneTerm: std::fmt::Debug + Send + Sync {
     /// How the exact engine can use the term.
     fn exact(&self) -> ExactTerm;
 
+    /// The h at and below which the force is undefined (`None`: defined
+    /// everywhere, the default). A run whose integration fails within
+    /// 1 % of the way from the start gap to it stops with
+    /// [`Error::Singular`](crate::error::Error::Singular).
+    fn floor(&self) -> Option<f64> {
+        None
+    }
+
     /// The force scale \[F_s\] of the term at rest (the preload's p), beside
     /// the law's attraction: the rest thresholds are 1e-9 of the largest.
     fn rest_scale(&self) -> f64 {

@@ -65,6 +65,8 @@ pub(super) fn walk(
         stop: StopRule::AtStart,
         max_reversals,
         zone_edge: zone_edge(contact),
+        // (no flight certificate under AtStart)
+        margin: 0.0,
     };
     let mut engine = Exact {
         strokes,
@@ -142,6 +144,12 @@ impl<S: Strokes> StrokeEngine for Exact<'_, S> {
         let f_load = self.strokes.force(h, Branch::Load, h_m);
         let f_unload = self.strokes.force(h, Branch::Unload, h_m);
         (f_load - self.p, f_unload - self.p)
+    }
+
+    /// The loading stroke's kinetic energy gain from `from` to `to` (the
+    /// preload's work included).
+    fn climb(&self, from: f64, to: f64, h_m: f64) -> f64 {
+        self.strokes.ke_at(Branch::Load, from, 0.0, h_m, to)
     }
 
     fn interface_at_rest(&self, h: f64, h_m: f64) -> f64 {

@@ -256,6 +256,8 @@ impl Frame<'_> {
             TraceKind::Rebound => ("rebound (back at d0)".into(), colour::END),
             TraceKind::Stuck => ("stuck (at rest)".into(), colour::END),
             TraceKind::Captured => ("captured (run ends)".into(), colour::END),
+            TraceKind::Flies => ("flies (certain)".into(), colour::END),
+            TraceKind::Bouncing => ("bouncing (horizon)".into(), colour::END),
         }
     }
 }

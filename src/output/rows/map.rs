@@ -67,6 +67,10 @@ pub enum PointOutcome {
     Stuck,
     /// [`Outcome::Captured`]
     Captured,
+    /// [`Outcome::Flies`] (a bearing run)
+    Flies,
+    /// [`Outcome::Bouncing`] (a bearing run)
+    Bouncing,
     /// the point failed (its `error` says why)
     Failed,
 }
@@ -78,6 +82,8 @@ impl PointOutcome {
             PointOutcome::Rebound => Some(Outcome::Rebound),
             PointOutcome::Stuck => Some(Outcome::Stuck),
             PointOutcome::Captured => Some(Outcome::Captured),
+            PointOutcome::Flies => Some(Outcome::Flies),
+            PointOutcome::Bouncing => Some(Outcome::Bouncing),
             PointOutcome::Failed => None,
         }
     }
@@ -89,6 +95,8 @@ impl From<Outcome> for PointOutcome {
             Outcome::Rebound => PointOutcome::Rebound,
             Outcome::Stuck => PointOutcome::Stuck,
             Outcome::Captured => PointOutcome::Captured,
+            Outcome::Flies => PointOutcome::Flies,
+            Outcome::Bouncing => PointOutcome::Bouncing,
         }
     }
 }

@@ -1,0 +1,266 @@
+//! The air bearing (docs/MODEL.md section 14): its closed forms and limits.
+//!
+//! - no contact, linear bearing, no adhesion: the damped oscillator
+//!   x(t) = -(v_in / w_d) exp(-zeta w t) sin(w_d t), from a trace;
+//! - zeta = 0 and no adhesion: no contact gives energy (every e_k <= 1);
+//! - the run ends flies, stuck or bouncing, and a flight too small to reach
+//!   the zone is certain at t = 0;
+//! - the stiffening form's singular depth is a one-line error, not a NaN;
+//! - the refusals (one line, exit 2).
+
+use gwimpact::dynamics::{BearingSpec, StopRule, Stopped, TracePoint, walk};
+use gwimpact::{Outcome, Scene, SceneSpec, builtin_surfaces};
+use std::f64::consts::PI;
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_gwimpact");
+
+/// The smooth surface's scene with the bearing `b` (and `spec`'s other inputs).
+fn scene(b: BearingSpec, spec: SceneSpec) -> Scene {
+    let spec = SceneSpec {
+        bearing: Some(b),
+        ..spec
+    };
+    Scene::new(&builtin_surfaces()[0], &spec).unwrap()
+}
+
+fn linear(frequency: f64, damping_ratio: f64) -> BearingSpec {
+    BearingSpec {
+        frequency,
+        damping_ratio,
+        load: None,
+        exponent: 1.0,
+    }
+}
+
+#[test]
+fn without_contact_the_linear_bearing_is_the_damped_oscillator_in_closed_form() {
+    // 1 mm/s at 100 kHz: amplitude v / w = 1.6 nm, the zone's edge is 5.7 nm
+    // below d_f = 6.5 nm, so the slider never reaches it; no adhesion, so no
+    // interface force at all (the summits' Hertz force is 0 out there).
+    let (f, zeta, v) = (1e5, 0.05, 1e-3);
+    let periods = 20.0;
+    let spec = SceneSpec {
+        adhesion: false,
+        horizon: Some(periods / f),
+        ..SceneSpec::default()
+    };
+    let s = scene(linear(f, zeta), spec);
+    let mut trace: Vec<TracePoint> = Vec::new();
+    // the horizon rule: a trace of the whole motion (the flight rule would
+    // end it at t = 0, certain)
+    let run = walk(&s, v, StopRule::Horizon, Some(&mut trace)).unwrap();
+    assert_eq!(run.stopped, Stopped::Horizon);
+    assert!(run.contacts.is_empty(), "{:?}", run.contacts);
+
+    let (sigma, ts) = (s.surface().sigma, s.time_scale());
+    let vs = s.velocity_scale();
+    let w = 2.0 * PI * f;
+    let wd = w * (1.0 - zeta * zeta).sqrt();
+    let h0 = s.dimless().h0;
+    let (mut worst_x, mut worst_v) = (0.0_f64, 0.0_f64);
+    for p in &trace {
+        let t = p.sample.tau * ts;
+        let decay = (-zeta * w * t).exp();
+        let x = -(v / wd) * decay * (wd * t).sin();
+        let xdot = -(v / wd) * decay * (wd * (wd * t).cos() - zeta * w * (wd * t).sin());
+        worst_x = worst_x.max(((p.sample.h - h0) * sigma - x).abs());
+        worst_v = worst_v.max((p.sample.v * vs - xdot).abs());
+    }
+    let amplitude = v / w;
+    eprintln!(
+        "oscillator over {periods} periods, {} trace rows: |x - x_exact| <= {:.2e} of the amplitude, |v - v_exact| <= {:.2e} of v_in",
+        trace.len(),
+        worst_x / amplitude,
+        worst_v / v
+    );
+    // The promise of --accuracy 1e-9 (the default): speeds to 1e-9 of v_in,
+    // here over 20 periods of free flight.
+    assert!(worst_v <= 1e-9 * v, "{:.3e}", worst_v / v);
+    assert!(worst_x <= 1e-9 * amplitude, "{:.3e}", worst_x / amplitude);
+}
+
+#[test]
+fn a_disturbance_too_small_to_reach_the_zone_flies_at_once() {
+    // (on the default 1e-8 m^2 pad the LJ tail at d_f, about the bearing's
+    // restoring force there, pulls such a slider in: a 1500 um^2 pad)
+    let spec = SceneSpec {
+        area: 1.5e-9,
+        ..SceneSpec::default()
+    };
+    let s = scene(linear(3e5, 0.05), spec);
+    let run = walk(&s, 5e-4, StopRule::Flight, None).unwrap();
+    assert_eq!(run.outcome, Outcome::Flies);
+    assert_eq!(run.stopped, Stopped::Flies);
+    assert_eq!((run.reversals, run.contacts.len()), (0, 0));
+    assert_eq!(run.timing.unwrap().stats.n_steps, 0);
+}
+
+#[test]
+fn the_three_ends_of_a_bearing_run() {
+    // section 14's sizes: a 1500 um^2 pad, bearings of 3e5 to 1e6 Hz
+    let small = || SceneSpec {
+        area: 1.5e-9,
+        ..SceneSpec::default()
+    };
+    let flies = walk(
+        &scene(linear(1e6, 0.05), small()),
+        0.2,
+        StopRule::Flight,
+        None,
+    )
+    .unwrap();
+    assert_eq!(flies.outcome, Outcome::Flies);
+    assert!(flies.contacts.len() > 1, "{}", flies.contacts.len());
+    assert!(flies.h_final > gwimpact::dynamics::scene::MIN_START_H0);
+    let stuck = walk(
+        &scene(linear(3e5, 0.05), small()),
+        0.05,
+        StopRule::Flight,
+        None,
+    )
+    .unwrap();
+    assert_eq!(stuck.outcome, Outcome::Stuck);
+    assert!(stuck.h_final < gwimpact::dynamics::scene::MIN_START_H0);
+    // no damping and no adhesion loss to speak of: still bouncing at the horizon
+    let spec = SceneSpec {
+        horizon: Some(5e-6),
+        adhesion: false,
+        ..small()
+    };
+    let bouncing = walk(&scene(linear(1e6, 0.0), spec), 0.2, StopRule::Flight, None).unwrap();
+    assert_eq!(bouncing.outcome, Outcome::Bouncing);
+    assert_eq!(bouncing.stopped, Stopped::Horizon);
+    assert!(bouncing.contacts.len() >= 3, "{}", bouncing.contacts.len());
+}
+
+#[test]
+fn without_damping_or_adhesion_no_contact_gives_energy() {
+    // every contact's e_k = v_out / |v_in| at the zone's edge <= 1 to the
+    // integrator's accuracy (the elastic law is conservative: e_k = 1 up to it)
+    for (f, v) in [(3e5, 0.05), (1e6, 0.2), (1e6, 1.0)] {
+        let spec = SceneSpec {
+            area: 1.5e-9,
+            adhesion: false,
+            horizon: Some(20.0 / f),
+            ..SceneSpec::default()
+        };
+        let run = walk(&scene(linear(f, 0.0), spec), v, StopRule::Flight, None).unwrap();
+        let closed: Vec<_> = run
+            .contacts
+            .iter()
+            .filter(|c| c.v_out.is_finite())
+            .collect();
+        assert!(closed.len() >= 3, "f {f} v {v}: {} contacts", closed.len());
+        for c in closed {
+            let e = c.v_out / -c.v_in;
+            assert!(e <= 1.0 + 1e-9, "f {f} v {v}: e_k = {e}");
+            assert!(e >= 1.0 - 1e-9, "f {f} v {v}: e_k = {e} (no loss either)");
+        }
+    }
+}
+
+#[test]
+fn the_stiffening_bearings_singular_depth_is_an_error_naming_h() {
+    let out = Command::new(BIN)
+        .args([
+            "simulate",
+            "--surface",
+            "smooth",
+            "--velocity",
+            "4",
+            "--bearing-frequency",
+            "1e5",
+            "--bearing-load",
+            "0.03",
+            "--format",
+            "csv",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(out.stdout.is_empty());
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("H = 4.749e-8 m") && err.contains("d = d_f - H = -4.099e-8 m"),
+        "{err}"
+    );
+    assert!(!err.contains("NaN"), "{err}");
+}
+
+#[test]
+fn bearing_inputs_out_of_range_are_refused_in_one_line() {
+    let cases: [(&[&str], &str); 9] = [
+        (&["--bearing-frequency", "0"], "bearing-frequency = 0"),
+        (
+            &["--bearing-frequency", "1e5", "--bearing-damping", "1"],
+            "bearing-damping = 1",
+        ),
+        (
+            &["--bearing-frequency", "1e5", "--bearing-damping", "-0.1"],
+            "bearing-damping = -0.1",
+        ),
+        (
+            &["--bearing-frequency", "1e5", "--bearing-load", "1e-4"],
+            "not above the flying height",
+        ),
+        (
+            &[
+                "--bearing-frequency",
+                "1e5",
+                "--bearing-load",
+                "0.03",
+                "--bearing-exponent",
+                "0",
+            ],
+            "bearing-exponent = 0",
+        ),
+        (
+            &["--bearing-frequency", "1e5", "--bearing-exponent", "2"],
+            "needs a load",
+        ),
+        (&["--bearing-damping", "0.1"], "which is off"),
+        (
+            &["--bearing-frequency", "1e5", "--horizon", "1"],
+            "bearing periods",
+        ),
+        (
+            &["--bearing-frequency", "1e5", "--start-gap", "5e-10"],
+            "inside contact",
+        ),
+    ];
+    for (args, says) in cases {
+        let out = Command::new(BIN)
+            .args(["simulate", "--surface", "smooth", "--velocity", "0.1"])
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    // the studies on single impacts do not take the bearing yet: refused, not run as impacts
+    let out = Command::new(BIN)
+        .args([
+            "sweep",
+            "--surface",
+            "smooth",
+            "--v-min",
+            "0.1",
+            "--v-max",
+            "1",
+            "--points",
+            "2",
+        ])
+        .args(["--bearing-frequency", "1e5"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("simulate's for now")
+    );
+}
