@@ -264,3 +264,101 @@ fn bearing_inputs_out_of_range_are_refused_in_one_line() {
             .contains("simulate's for now")
     );
 }
+
+#[test]
+fn the_energy_balance_closes_on_every_run_of_a_scan() {
+    // m v_in^2/2 = m v^2/2 + U(d) - U(d_f) + every loss, at the end of each
+    // run: linear and stiffening bearings, damped and not, with a preload and
+    // a damper beside it, over speeds from no contact to several contacts
+    let small = SceneSpec {
+        area: 1.5e-9,
+        ..SceneSpec::default()
+    };
+    let bearings = [
+        linear(3e5, 0.05),
+        linear(1e6, 0.05),
+        linear(1e6, 0.0),
+        BearingSpec {
+            frequency: 3e5,
+            damping_ratio: 0.05,
+            load: Some(0.1),
+            exponent: 1.0,
+        },
+        BearingSpec {
+            frequency: 1e6,
+            damping_ratio: 0.02,
+            load: Some(1.0),
+            exponent: 2.0,
+        },
+    ];
+    let extras = [
+        SceneSpec { ..small.clone() },
+        SceneSpec {
+            terms: gwimpact::dynamics::scene::Terms {
+                preload: Some(1e-4),
+                damping: Some(1e-4),
+                viscoelastic: None,
+            },
+            ..small.clone()
+        },
+    ];
+    let mut worst = 0.0_f64;
+    let mut runs = 0;
+    for b in bearings {
+        for spec in &extras {
+            let spec = SceneSpec {
+                horizon: Some(30.0 / b.frequency),
+                ..spec.clone()
+            };
+            let s = scene(b, spec);
+            for v in [1e-3, 0.01, 0.03, 0.1, 0.3] {
+                let run = walk(&s, v, StopRule::Flight, None).unwrap();
+                let f = gwimpact::dynamics::Flight::of(&s, v, &run);
+                let ke_in = 0.5 * s.spec().mass * v * v;
+                let rel = f.balance_residual.abs() / ke_in;
+                assert!(
+                    rel <= 1e-9,
+                    "{b:?} v {v}: residual {rel:.3e} of KE_in ({:?})",
+                    run.outcome
+                );
+                worst = worst.max(rel);
+                runs += 1;
+            }
+        }
+    }
+    eprintln!("energy balance over {runs} runs: worst residual {worst:.2e} of KE_in");
+}
+
+#[test]
+fn as_the_bearing_softens_the_first_contact_is_todays_impact_at_the_zone_edge() {
+    // today's impact from d0 and its stay in the zone: the speeds at the edge
+    let v = 0.2;
+    let plain = Scene::new(&builtin_surfaces()[0], &SceneSpec::default()).unwrap();
+    let today = gwimpact::dynamics::run_by(&plain, v, gwimpact::Engine::Ode).unwrap();
+    let (v_in0, v_out0) = (today.contacts[0].v_in, today.contacts[0].v_out);
+    // The bearing's work over the approach is k x^2/2 ~ f_b^2 and its
+    // damping's c_b integral v^2 dt ~ zeta f_b: with zeta = 0.05 the speeds
+    // at the edge converge like f_b (first order), with zeta = 0 like f_b^2.
+    let diff = |f: f64, zeta: f64| {
+        let spec = SceneSpec {
+            horizon: Some(1e-6),
+            ..SceneSpec::default()
+        };
+        let run = walk(&scene(linear(f, zeta), spec), v, StopRule::Flight, None).unwrap();
+        let c = &run.contacts[0];
+        ((c.v_in - v_in0).abs() / -v_in0).max((c.v_out - v_out0).abs() / v_out0)
+    };
+    for (zeta, order) in [(0.05, 1.0), (0.0, 2.0)] {
+        let d: Vec<f64> = [1e5, 1e4, 1e3].iter().map(|&f| diff(f, zeta)).collect();
+        eprintln!(
+            "zeta {zeta}: first contact's relative speed difference at f_b = 1e5, 1e4, 1e3 Hz: {d:?}"
+        );
+        for w in d.windows(2) {
+            let rate = (w[0] / w[1]).log10();
+            assert!(
+                (rate - order).abs() < 0.1,
+                "zeta {zeta}: order {rate:.3} ({d:?})"
+            );
+        }
+    }
+}

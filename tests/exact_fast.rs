@@ -130,6 +130,9 @@ fn marched(scene: &Scene, velocity: f64) -> Run {
         timing: None,
         stopped: gwimpact::dynamics::Stopped::of(outcome, Some(Limit::Reversals)),
         contacts: Vec::new(),
+        interface_loss: 0.0,
+        v_final: 0.0,
+        total_losses: Default::default(),
     };
     loop {
         let (e_start, _) = energy.eval(h, branch);

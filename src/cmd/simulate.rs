@@ -6,12 +6,12 @@ use super::flags::{
 };
 use clap::Args;
 use gwimpact::dynamics::creep;
-use gwimpact::dynamics::{Impact, StopRule, walk};
+use gwimpact::dynamics::{Flight, Impact, StopRule, walk};
 use gwimpact::error::Param;
 use gwimpact::error::Result;
 use gwimpact::output::impact_figure::impact_figure;
 use gwimpact::output::rows::{ImpactRow, trace_rows, with_scene};
-use gwimpact::output::text::impact_table;
+use gwimpact::output::text::{flight_lines, impact_table};
 use gwimpact::output::{csv_bytes, emit, write_atomic, write_figure};
 use gwimpact::{Scene, exact, impact};
 use std::path::PathBuf;
@@ -67,12 +67,13 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         eprintln!("warning: {w}");
     }
     let mut trace = (a.trace.is_some() || a.plot.is_some()).then(Vec::new);
-    let r = if scene.bearing().is_some() {
+    let (r, flight) = if scene.bearing().is_some() {
         // the air bearing's run: through its contacts until it flies, sticks or the horizon
         let run = walk(&scene, a.velocity, StopRule::Flight, trace.as_mut())?;
-        Impact::of(&scene, a.velocity, &run)
+        let flight = Flight::of(&scene, a.velocity, &run);
+        (Impact::of(&scene, a.velocity, &run), Some(flight))
     } else {
-        impact(&scene, a.velocity, trace.as_mut())?
+        (impact(&scene, a.velocity, trace.as_mut())?, None)
     };
     if let Some(note) = r.yield_note(scene.spec().mass) {
         eprintln!("{note}");
@@ -98,8 +99,18 @@ pub fn run(a: SimulateArgs) -> Result<()> {
                 Some(x) => row.with_exact(x),
                 None => row,
             };
+            let row = match &flight {
+                Some(f) => row.with_flight(f),
+                None => row,
+            };
             emit(None, &csv_bytes(&with_scene("", &scene, [row]))?)
         }
-        Format::Table => emit(None, impact_table(&scene, &r, x.as_ref()).as_bytes()),
+        Format::Table => {
+            let mut text = impact_table(&scene, &r, x.as_ref());
+            if let Some(f) = &flight {
+                text.push_str(&flight_lines(f));
+            }
+            emit(None, text.as_bytes())
+        }
     }
 }

@@ -16,6 +16,7 @@ pub mod bearing;
 pub mod creep;
 mod events;
 pub mod exact;
+pub mod flight;
 pub mod impact;
 mod integrator;
 pub mod options;
@@ -28,6 +29,7 @@ mod strokes;
 pub mod terms;
 
 pub use bearing::{Bearing, BearingSpec};
+pub use flight::Flight;
 pub use impact::{Engine, Impact, impact, impact_by, run_by, walk};
 pub use integrator::accel;
 pub use integrator::{Losses, MAX_CARRIED};

@@ -107,6 +107,9 @@ pub struct Stay {
     /// that left, their flight parts included): the rate-dependent terms'
     /// per channel, in the scene's order, and the viscous work
     pub losses: crate::dynamics::integrator::Losses,
+    /// the interface's loss on the same strokes (pull-off and plastic work:
+    /// [`Run::interface_loss`]; 0 unless [`StopRule::Flight`])
+    pub interface_loss: f64,
 }
 
 impl Stay {
@@ -123,6 +126,7 @@ impl Stay {
             reversals: 0,
             contact_time: 0.0,
             losses: crate::dynamics::integrator::Losses::default(),
+            interface_loss: 0.0,
         }
     }
 
@@ -237,6 +241,18 @@ pub struct Run {
     /// its stays in contact, in order (the exact engine's have no times:
     /// their tau_in, tau_out and contact_time are NaN)
     pub contacts: Vec<Stay>,
+    /// the interface's loss over the whole run \[F_s sigma\]: on each stroke
+    /// from a to b, E_load(a) - E_load(b) (the first loading branch) less
+    /// the work of the branch that acted, i.e. the pull-off work (and the
+    /// plastic work), the tail outside the zone included; computed under
+    /// [`StopRule::Flight`] only (0 otherwise), for the energy balance
+    pub interface_loss: f64,
+    /// V where the run ended (at a reversal or at rest 0; at the time limit
+    /// the speed there)
+    pub v_final: f64,
+    /// the rate-dependent terms' and the law's viscous losses over the whole
+    /// run, every stroke's (per channel, as [`Stay::losses`])
+    pub total_losses: crate::dynamics::integrator::Losses,
 }
 
 /// The part of a run only the ODE knows.

@@ -53,6 +53,16 @@ pub(crate) enum End {
     Rest { at: Sample, slack: f64 },
 }
 
+impl End {
+    /// The state the stroke ended in.
+    fn at(&self) -> Sample {
+        match *self {
+            End::Reversal(s) | End::ReachedStart(s) | End::TimeLimit(s) | End::Edge(s, _) => s,
+            End::Rest { at, .. } => at,
+        }
+    }
+}
+
 /// A crossing of the contact zone's edge (tau and V there).
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Crossing {
@@ -109,10 +119,11 @@ pub(crate) trait StrokeEngine {
     /// approach `h_m`: the law's plus the scene terms'.
     fn at_rest(&self, h: f64, h_m: f64) -> (f64, f64);
 
-    /// U(from) - U(to), the work the rate-free forces do on the loading
-    /// branch after `h_m` from `from` to `to`: U is the law's E_load and the
-    /// conservative terms' potentials (the flight certificate's).
-    fn climb(&self, from: f64, to: f64, h_m: f64) -> f64;
+    /// U(from) - U(to), the work the rate-free forces do on `branch` after
+    /// `h_m` (infinite: none yet) from `from` to `to`: U is the law's
+    /// potential on that branch and the conservative terms' (the flight
+    /// certificate's on loading).
+    fn climb(&self, branch: Branch, from: f64, to: f64, h_m: f64) -> f64;
 
     /// The interface force alone at rest at h on loading after `h_m` (a stay's peak force).
     fn interface_at_rest(&self, h: f64, h_m: f64) -> f64;
@@ -164,7 +175,7 @@ impl Rules {
     fn flies(&self, engine: &impl StrokeEngine, (h, v): (f64, f64), h_m: f64) -> bool {
         self.stop == StopRule::Flight
             && h > self.zone_edge
-            && 0.5 * v * v < engine.climb(self.zone_edge, h, h_m) - self.margin
+            && 0.5 * v * v < engine.climb(Branch::Load, self.zone_edge, h, h_m) - self.margin
     }
 }
 
@@ -178,6 +189,10 @@ struct Walk {
     open: Option<Stay>,
     /// the stays that ended
     contacts: Vec<Stay>,
+    /// the interface's loss so far ([`Run::interface_loss`])
+    interface_loss: f64,
+    /// every stroke's losses so far ([`Run::total_losses`])
+    losses: Losses,
 }
 
 /// What follows a reversal.
@@ -251,6 +266,9 @@ impl Walk {
             timing: None,
             stopped: Stopped::of(outcome, limit),
             contacts: std::mem::take(&mut self.contacts),
+            interface_loss: self.interface_loss,
+            v_final: s.v,
+            total_losses: self.losses,
         };
         engine.complete(&mut run, &s, &self.first);
         run
@@ -313,6 +331,8 @@ pub(crate) fn walk_strokes(
         timed: engine.timed(),
         open: None,
         contacts: Vec::new(),
+        interface_loss: 0.0,
+        losses: Losses::default(),
     };
     engine.mark(&start, Branch::Load, walk.history.h_m, TraceKind::Start);
     if rules.flies(engine, (start.h, start.v), walk.history.h_m) {
@@ -334,6 +354,17 @@ pub(crate) fn walk_strokes(
         };
         let h_m = walk.history.h_m;
         let stroke = engine.stroke((branch, h_m), &state, ask)?;
+        // the interface's loss on the stroke (pull-off, plastic: the work
+        // it does short of the first loading branch's), bearing runs only
+        let lost = if rules.stop == StopRule::Flight {
+            let to = stroke.end.at().h;
+            engine.climb(Branch::Load, state.h, to, f64::INFINITY)
+                - engine.climb(branch, state.h, to, h_m)
+        } else {
+            0.0
+        };
+        walk.interface_loss += lost;
+        walk.losses = walk.losses.plus(&stroke.losses);
         if first && let Some(t) = stroke.contact_time {
             walk.first.contact_time += t;
             walk.first.losses = walk.first.losses.plus(&stroke.losses);
@@ -347,6 +378,7 @@ pub(crate) fn walk_strokes(
         if let Some(stay) = walk.open.as_mut() {
             stay.contact_time += stroke.contact_time.unwrap_or(0.0);
             stay.losses = stay.losses.plus(&stroke.losses);
+            stay.interface_loss += lost;
         }
         if !entry && let Some(c) = stroke.crossing {
             walk.cross(c);

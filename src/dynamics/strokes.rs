@@ -134,14 +134,14 @@ impl StrokeEngine for Ode<'_, '_> {
         (at_rest(Branch::Load), at_rest(Branch::Unload))
     }
 
-    fn climb(&self, from: f64, to: f64, h_m: f64) -> f64 {
+    fn climb(&self, branch: Branch, from: f64, to: f64, h_m: f64) -> f64 {
         let deepest = h_m.is_finite().then_some(h_m);
         let (lo, hi, sign) = if from <= to {
             (from, to, 1.0)
         } else {
             (to, from, -1.0)
         };
-        let mut work = sign * self.sim.law.work(lo, hi, Branch::Load, deepest);
+        let mut work = sign * self.sim.law.work(lo, hi, branch, deepest);
         for t in self.sim.terms {
             work += t.work(from, to).unwrap_or(0.0);
         }

@@ -24,6 +24,37 @@ fn default_note(value: f64, default: f64) -> &'static str {
     if value == default { "   (default)" } else { "" }
 }
 
+/// A bearing run's lines below the impact table (docs/MODEL.md section 14).
+pub fn flight_lines(f: &crate::dynamics::Flight) -> String {
+    let sci = |x: f64| {
+        if x.is_finite() {
+            format!("{x:.6e}")
+        } else {
+            "-".to_string()
+        }
+    };
+    [
+        format!("contacts           {}", f.contacts),
+        format!("e_1                {}", sci(f.e_1)),
+        format!("last contact       {} s", sci(f.last_contact_time)),
+        format!("settled spacing    {} m", sci(f.settle_spacing)),
+        format!(
+            "interface loss     {} J (pull-off and plastic, the tail outside the zone included)",
+            sci(f.losses.0)
+        ),
+        format!(
+            "damping loss       {} J (bearing damping, damper, viscous summits)",
+            sci(f.losses.1)
+        ),
+        format!(
+            "energy balance     {} J residual (m v_in^2/2 - m v^2/2 - U(d) + U(d_f) - losses)",
+            sci(f.balance_residual)
+        ),
+    ]
+    .join("\n")
+        + "\n"
+}
+
 /// One impact as a table of name / value lines, with the exact solution when given.
 pub fn impact_table(scene: &Scene, r: &Impact, exact: Option<&Run>) -> String {
     let mut lines = scene_lines(scene, r.velocity);

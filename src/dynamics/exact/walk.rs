@@ -146,10 +146,10 @@ impl<S: Strokes> StrokeEngine for Exact<'_, S> {
         (f_load - self.p, f_unload - self.p)
     }
 
-    /// The loading stroke's kinetic energy gain from `from` to `to` (the
+    /// The stroke's kinetic energy gain from `from` to `to` on `branch` (the
     /// preload's work included).
-    fn climb(&self, from: f64, to: f64, h_m: f64) -> f64 {
-        self.strokes.ke_at(Branch::Load, from, 0.0, h_m, to)
+    fn climb(&self, branch: Branch, from: f64, to: f64, h_m: f64) -> f64 {
+        self.strokes.ke_at(branch, from, 0.0, h_m, to)
     }
 
     fn interface_at_rest(&self, h: f64, h_m: f64) -> f64 {

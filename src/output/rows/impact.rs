@@ -1,6 +1,6 @@
 //! The rows of `simulate` and `sweep`: one impact each.
 
-use crate::dynamics::{Impact, Outcome, Run, Scene};
+use crate::dynamics::{Flight, Impact, Outcome, Run, Scene};
 use crate::output::csv::{Plain, sci, sci_opt};
 use serde::Serialize;
 
@@ -77,6 +77,33 @@ pub struct ImpactRow {
     pub meniscus_work: Option<f64>,
     /// `reversals` or `time` for a captured run (the limit it reached), empty otherwise
     pub captured_by: String,
+    /// stays in the contact zone of a bearing run (`--bearing-frequency`
+    /// only, as are the next six; no column without it)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contacts: Option<usize>,
+    /// the first contact's v_out / v_in at the zone's edge \[1\] (0: it
+    /// stuck inside; NaN: no contact)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub e_1: Option<f64>,
+    /// when the last contact ended (its entry when it did not; NaN: no contact) \[s\]
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub last_contact_time: Option<f64>,
+    /// where the slider settles \[m\]: flies, where the bearing and the
+    /// interface's far force balance; stuck, the rest point; NaN while bouncing
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub settle_spacing: Option<f64>,
+    /// the interface's loss over the whole run \[J\]: pull-off and plastic
+    /// work, the tail outside the zone included
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub interface_loss: Option<f64>,
+    /// the rate-dependent terms' (bearing damping, damper) and the summits'
+    /// viscous work over the whole run \[J\]
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub damping_loss: Option<f64>,
+    /// the energy balance's residual \[J\]: m v_in^2/2 - (m v^2/2 + U(d) -
+    /// U(d_f) + interface_loss + damping_loss) at the end (docs/MODEL.md section 14)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub balance_residual: Option<f64>,
     /// the exact energy solution's outcome (`simulate --exact` only, as are the next three)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub outcome_exact: Option<Outcome>,
@@ -119,10 +146,31 @@ impl ImpactRow {
             viscous_work: r.viscous_work,
             meniscus_work: r.meniscus_work,
             captured_by: r.limit.map_or(String::new(), |l| l.to_string()),
+            contacts: None,
+            e_1: None,
+            last_contact_time: None,
+            settle_spacing: None,
+            interface_loss: None,
+            damping_loss: None,
+            balance_residual: None,
             outcome_exact: None,
             e_exact: None,
             h_min_exact: None,
             reversals_exact: None,
+        }
+    }
+
+    /// The same row with a bearing run's columns ([`Flight`]).
+    pub fn with_flight(self, f: &Flight) -> ImpactRow {
+        ImpactRow {
+            contacts: Some(f.contacts),
+            e_1: Some(f.e_1),
+            last_contact_time: Some(f.last_contact_time),
+            settle_spacing: Some(f.settle_spacing),
+            interface_loss: Some(f.losses.0),
+            damping_loss: Some(f.losses.1),
+            balance_residual: Some(f.balance_residual),
+            ..self
         }
     }
 
