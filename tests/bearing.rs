@@ -362,3 +362,59 @@ fn as_the_bearing_softens_the_first_contact_is_todays_impact_at_the_zone_edge() 
         }
     }
 }
+
+#[test]
+fn the_contacts_file_has_a_row_per_contact_of_the_runs_row() {
+    let dir = std::env::temp_dir().join(format!("gwimpact-bearing-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("contacts.csv");
+    let out = Command::new(BIN)
+        .args([
+            "simulate",
+            "--surface",
+            "smooth",
+            "--area",
+            "1.5e-9",
+            "--velocity",
+            "0.2",
+        ])
+        .args([
+            "--bearing-frequency",
+            "1e6",
+            "--format",
+            "csv",
+            "--contacts",
+        ])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let table = |text: &str| -> Vec<std::collections::HashMap<String, String>> {
+        let mut lines = text.lines();
+        let head: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+        lines
+            .map(|l| {
+                head.iter()
+                    .cloned()
+                    .zip(l.split(',').map(String::from))
+                    .collect()
+            })
+            .collect()
+    };
+    let row = &table(&String::from_utf8(out.stdout).unwrap())[0];
+    let contacts = table(&std::fs::read_to_string(&file).unwrap());
+    assert_eq!(row["outcome"], "flies");
+    assert_eq!(row["contacts"].parse::<usize>().unwrap(), contacts.len());
+    assert!(contacts.len() > 1);
+    let e_1: f64 = row["e_1"].parse().unwrap();
+    assert_eq!(contacts[0]["e"].parse::<f64>().unwrap(), e_1);
+    assert_eq!(contacts[0]["bearing_frequency"], "1000000.0");
+    // each contact ends before the next begins, the last at last_contact_time
+    for w in contacts.windows(2) {
+        let t_out: f64 = w[0]["t_out"].parse().unwrap();
+        assert!(t_out < w[1]["t_in"].parse::<f64>().unwrap());
+    }
+    let last: f64 = contacts.last().unwrap()["t_out"].parse().unwrap();
+    assert_eq!(last, row["last_contact_time"].parse::<f64>().unwrap());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

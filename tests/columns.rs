@@ -50,6 +50,7 @@ const GROUPS: &[Group] = &[
     group("map impact", "src/output/rows/map.rs", "MapERow"),
     group("map validity", "src/output/rows/map.rs", "MapValidity"),
     group("trace", "src/output/rows/trace.rs", "TraceRow"),
+    group("contacts", "src/output/rows/contacts.rs", "ContactRow"),
     group("curves", "src/output/rows/tables.rs", "CurvesRow"),
     group("surfaces", "src/output/rows/tables.rs", "SurfaceRow"),
     group("work-precision", "src/studies/work_precision.rs", "Point"),
@@ -97,6 +98,11 @@ const OUTPUTS: &[Output] = &[
         what: "`simulate --trace F`: one row per accepted step and per located event",
         groups: &["trace"],
         made: &["trace.csv"],
+    },
+    Output {
+        what: "`simulate --contacts F` (with `--bearing-frequency`): one row per contact of the bearing run",
+        groups: &["contacts", "scene", "solver"],
+        made: &["contacts.csv"],
     },
     Output {
         what: "`threshold --out F` (and `--format csv`)",
@@ -162,6 +168,8 @@ const RUNS: &[&str] = &[
     "simulate --surface smooth --velocity 0.05 --format csv > simulate.out",
     "simulate --surface smooth --velocity 0.05 --exact --format csv > simulate_exact.out",
     "simulate --surface smooth --velocity 0.05 --trace trace.csv",
+    "simulate --surface smooth --area 1.5e-9 --velocity 0.2 --bearing-frequency 1e6 \
+     --contacts contacts.csv",
     "sweep --surface smooth --v-min 0.02 --v-max 0.05 --points 2 --out sweep.csv",
     "threshold --surface smooth --out threshold.csv",
     "map --surface smooth --x sigma=1e-10:1e-9:2 --y gamma=0.09:0.09:1 --out map.csv",

@@ -8,9 +8,9 @@ use clap::Args;
 use gwimpact::dynamics::creep;
 use gwimpact::dynamics::{Flight, Impact, StopRule, walk};
 use gwimpact::error::Param;
-use gwimpact::error::Result;
+use gwimpact::error::{Error, Result};
 use gwimpact::output::impact_figure::impact_figure;
-use gwimpact::output::rows::{ImpactRow, trace_rows, with_scene};
+use gwimpact::output::rows::{ContactRow, ImpactRow, trace_rows, with_scene};
 use gwimpact::output::text::{flight_lines, impact_table};
 use gwimpact::output::{csv_bytes, emit, write_atomic, write_figure};
 use gwimpact::{Scene, exact, impact};
@@ -43,6 +43,11 @@ pub struct SimulateArgs {
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
+    /// with the air bearing: write its contacts to this CSV, one row per
+    /// stay in the contact zone (times, speeds at the zone's edge, e_k,
+    /// h_min, peak force, contact time, losses) with the scene's columns
+    #[arg(long, value_name = "FILE.csv")]
+    contacts: Option<PathBuf>,
     #[command(flatten)]
     figure: FigureWidth,
     #[arg(long, value_enum, default_value_t = Format::Table)]
@@ -52,7 +57,7 @@ pub struct SimulateArgs {
 pub fn run(a: SimulateArgs) -> Result<()> {
     gwimpact::dynamics::scene::check_speed(Param::Velocity, a.velocity)?;
     warn_if_fast(Param::Velocity, a.velocity);
-    check_outputs(&[a.trace.as_deref(), a.plot.as_deref()])?;
+    check_outputs(&[a.trace.as_deref(), a.plot.as_deref(), a.contacts.as_deref()])?;
     check_figure(a.plot.as_deref())?;
     let layout = a.figure.layout()?;
     let surfaces = a.source.load()?;
@@ -67,9 +72,20 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         eprintln!("warning: {w}");
     }
     let mut trace = (a.trace.is_some() || a.plot.is_some()).then(Vec::new);
+    if a.contacts.is_some() && scene.bearing().is_none() {
+        return Err(Error::invalid(
+            Param::BearingFrequency,
+            "absent",
+            "is needed by --contacts, which lists a bearing run's contacts",
+        ));
+    }
     let (r, flight) = if scene.bearing().is_some() {
         // the air bearing's run: through its contacts until it flies, sticks or the horizon
         let run = walk(&scene, a.velocity, StopRule::Flight, trace.as_mut())?;
+        if let Some(path) = &a.contacts {
+            let rows = ContactRow::of(&scene, &run.contacts);
+            write_atomic(path, &csv_bytes(&with_scene("", &scene, rows))?)?;
+        }
         let flight = Flight::of(&scene, a.velocity, &run);
         (Impact::of(&scene, a.velocity, &run), Some(flight))
     } else {

@@ -184,7 +184,7 @@ impl Serialize for MapScene {
         let mut st = s.serialize_struct("MapScene", 12)?;
         // every field named once: a field added to SceneColumns fails to
         // compile in the pattern
-        // (the meniscus's columns, in the middle, only when present)
+        // (the meniscus's and the bearing's columns, in the middle, only when present)
         macro_rules! fields {
             ($($f:ident),* ; $($o:ident),* ; $($g:ident),*) => {
                 let SceneColumns { $($f,)* $($o,)* $($g),* } = &self.columns;
@@ -215,7 +215,11 @@ impl Serialize for MapScene {
             start_gap;
             lubricant_tension,
             contact_angle,
-            mobile_fraction;
+            mobile_fraction,
+            bearing_frequency,
+            bearing_damping,
+            bearing_load,
+            bearing_exponent;
             damping,
             preload,
             viscoelastic,

@@ -7,6 +7,7 @@
 //! structs as one record, headers included), so that every file says what it
 //! is once it has left its folder.
 
+mod contacts;
 mod fit;
 mod impact;
 mod map;
@@ -15,6 +16,7 @@ mod tables;
 mod threshold;
 mod trace;
 
+pub use contacts::*;
 pub use fit::*;
 pub use impact::*;
 pub use map::*;

@@ -32,6 +32,20 @@ pub struct SceneColumns {
     /// the film's mobile fraction phi_m \[1\] (t_m = phi_m t)
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mobile_fraction: Option<f64>,
+    /// the air bearing's heave frequency f_b \[Hz\] (`--bearing-frequency`
+    /// only, as is the next; no column without it)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bearing_frequency: Option<f64>,
+    /// the bearing's damping ratio zeta_b \[1\]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bearing_damping: Option<f64>,
+    /// the bearing's load P_b \[N\] (the stiffening form's, `--bearing-load`
+    /// only, as is the next)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bearing_load: Option<f64>,
+    /// the stiffening exponent n_b \[1\]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bearing_exponent: Option<f64>,
     /// viscous damping c [N s/m]; empty when the term is absent
     pub damping: Option<f64>,
     /// constant force towards the disk \[N\]; empty when absent
@@ -68,6 +82,10 @@ impl SceneColumns {
             damping: spec.terms.damping,
             preload: spec.terms.preload,
             viscoelastic: spec.terms.viscoelastic,
+            bearing_frequency: spec.bearing.map(|b| b.frequency),
+            bearing_damping: spec.bearing.map(|b| b.damping_ratio),
+            bearing_load: spec.bearing.and_then(|b| b.load),
+            bearing_exponent: spec.bearing.and_then(|b| b.load.map(|_| b.exponent)),
             max_time,
             max_reversals: spec.max_reversals,
         }

@@ -1,0 +1,82 @@
+//! `simulate --contacts F`: one row per contact of a bearing run
+//! (docs/MODEL.md section 14), with the scene's columns beside it.
+
+use crate::dynamics::{Scene, Stay};
+use crate::output::csv::{sci, sci_opt};
+use serde::Serialize;
+
+/// One contact: a stay in the contact zone, from h = h_c moving in to h =
+/// h_c moving out.
+#[derive(Debug, Clone, Serialize)]
+pub struct ContactRow {
+    /// the contact's number k, from 1
+    pub k: usize,
+    /// when it entered the zone \[s\]
+    #[serde(serialize_with = "sci")]
+    pub t_in: f64,
+    /// when it left the zone \[s\] (empty: it stuck inside, or the run ended there)
+    #[serde(serialize_with = "sci_opt")]
+    pub t_out: Option<f64>,
+    /// the speed at the zone's edge moving in [m/s] (positive)
+    pub v_in: f64,
+    /// the speed at the zone's edge moving out [m/s] (empty: no exit)
+    pub v_out: Option<f64>,
+    /// e_k = v_out / v_in \[1\] (0 when it stuck inside)
+    pub e: f64,
+    /// its deepest reversal, as a mean separation \[sigma\]
+    pub h_min: f64,
+    /// the same \[m\]
+    #[serde(serialize_with = "sci")]
+    pub d_min: f64,
+    /// the interface force on loading at h_min \[N\]
+    pub peak_force: f64,
+    /// located reversals inside it
+    pub reversals: u32,
+    /// its time with net repulsive interface force \[s\]
+    #[serde(serialize_with = "sci")]
+    pub contact_time: f64,
+    /// the interface's loss on its strokes \[J\]: pull-off and plastic work
+    /// (its strokes' flight parts included)
+    #[serde(serialize_with = "sci")]
+    pub interface_loss: f64,
+    /// the rate-dependent terms' work on its strokes \[J\]: the bearing's
+    /// damping and the damper
+    #[serde(serialize_with = "sci")]
+    pub damping_loss: f64,
+    /// the summits' viscous work on its strokes \[J\] (viscoelastic summits; 0 otherwise)
+    #[serde(serialize_with = "sci")]
+    pub viscous_work: f64,
+}
+
+impl ContactRow {
+    /// The rows of `stays`, a run of `scene`, in SI.
+    pub fn of(scene: &Scene, stays: &[Stay]) -> Vec<ContactRow> {
+        let (sigma, ts, vs) = (
+            scene.surface().sigma,
+            scene.time_scale(),
+            scene.velocity_scale(),
+        );
+        let joule = scene.force_scale() * sigma;
+        let exit = |x: f64| x.is_finite().then_some(x);
+        stays
+            .iter()
+            .enumerate()
+            .map(|(k, s)| ContactRow {
+                k: k + 1,
+                t_in: s.tau_in * ts,
+                t_out: exit(s.tau_out).map(|t| t * ts),
+                v_in: -s.v_in * vs,
+                v_out: exit(s.v_out).map(|v| v * vs),
+                e: exit(s.v_out).map_or(0.0, |v| v / -s.v_in),
+                h_min: s.h_min,
+                d_min: s.h_min * sigma,
+                peak_force: s.peak_force * scene.force_scale(),
+                reversals: s.reversals,
+                contact_time: s.contact_time * ts,
+                interface_loss: s.interface_loss * joule,
+                damping_loss: s.losses.of_terms() * joule,
+                viscous_work: s.losses.viscous * joule,
+            })
+            .collect()
+    }
+}
