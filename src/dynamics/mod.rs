@@ -12,9 +12,11 @@
 //! creep_cost(scene, v_in): a damped impact's evaluations, estimated before it   creep.rs
 //! ```
 
+pub mod bearing;
 pub mod creep;
 mod events;
 pub mod exact;
+pub mod flight;
 pub mod impact;
 mod integrator;
 pub mod options;
@@ -26,6 +28,8 @@ mod stroke_walk;
 mod strokes;
 pub mod terms;
 
+pub use bearing::{Bearing, BearingSpec};
+pub use flight::Flight;
 pub use impact::{Engine, Impact, impact, impact_by, run_by, walk};
 pub use integrator::accel;
 pub use integrator::{Losses, MAX_CARRIED};

@@ -14,6 +14,10 @@ pub enum Outcome {
     Stuck,
     /// still bouncing at the reversal or time limit
     Captured,
+    /// (a bearing run) outside the contact zone and certain never to reach it again
+    Flies,
+    /// (a bearing run) neither flying nor stuck at the horizon or the reversal limit
+    Bouncing,
 }
 
 impl std::fmt::Display for Outcome {
@@ -22,6 +26,8 @@ impl std::fmt::Display for Outcome {
             Outcome::Rebound => "rebound",
             Outcome::Stuck => "stuck",
             Outcome::Captured => "captured",
+            Outcome::Flies => "flies",
+            Outcome::Bouncing => "bouncing",
         })
     }
 }
@@ -34,9 +40,14 @@ pub enum StopRule {
     #[default]
     AtStart,
     /// h0 is no end: the run goes on through its contacts until it is stuck,
-    /// or at the reversal limit or the time horizon (the seam of the air
-    /// bearing, docs/MODEL.md: its certain flight is one more end here)
+    /// or at the reversal limit or the time horizon
     Horizon,
+    /// the air bearing's run (docs/MODEL.md section 14): as `Horizon`, and
+    /// it also ends when the slider certainly flies (at the start, or at a
+    /// reversal outside the contact zone, the energy E_f = V^2/2 + U(h) is
+    /// below U at the zone's edge, U the load branch's potential and the
+    /// conservative terms'); its limits end it `bouncing`, not `captured`
+    Flight,
 }
 
 /// Why a run stopped (the [`Outcome`] says what the slider did).
@@ -50,6 +61,8 @@ pub enum Stopped {
     Reversals,
     /// the time limit (the horizon)
     Horizon,
+    /// the certificate of flight held ([`StopRule::Flight`])
+    Flies,
 }
 
 impl Stopped {
@@ -58,8 +71,9 @@ impl Stopped {
         match (outcome, limit) {
             (Outcome::Rebound, _) => Stopped::AtStart,
             (Outcome::Stuck, _) => Stopped::Stick,
-            (Outcome::Captured, Some(Limit::Time)) => Stopped::Horizon,
-            (Outcome::Captured, _) => Stopped::Reversals,
+            (Outcome::Flies, _) => Stopped::Flies,
+            (Outcome::Captured | Outcome::Bouncing, Some(Limit::Time)) => Stopped::Horizon,
+            (Outcome::Captured | Outcome::Bouncing, _) => Stopped::Reversals,
         }
     }
 }
@@ -93,6 +107,9 @@ pub struct Stay {
     /// that left, their flight parts included): the rate-dependent terms'
     /// per channel, in the scene's order, and the viscous work
     pub losses: crate::dynamics::integrator::Losses,
+    /// the interface's loss on the same strokes (pull-off and plastic work:
+    /// [`Run::interface_loss`]; 0 unless [`StopRule::Flight`])
+    pub interface_loss: f64,
 }
 
 impl Stay {
@@ -109,6 +126,7 @@ impl Stay {
             reversals: 0,
             contact_time: 0.0,
             losses: crate::dynamics::integrator::Losses::default(),
+            interface_loss: 0.0,
         }
     }
 
@@ -223,6 +241,18 @@ pub struct Run {
     /// its stays in contact, in order (the exact engine's have no times:
     /// their tau_in, tau_out and contact_time are NaN)
     pub contacts: Vec<Stay>,
+    /// the interface's loss over the whole run \[F_s sigma\]: on each stroke
+    /// from a to b, E_load(a) - E_load(b) (the first loading branch) less
+    /// the work of the branch that acted, i.e. the pull-off work (and the
+    /// plastic work), the tail outside the zone included; computed under
+    /// [`StopRule::Flight`] only (0 otherwise), for the energy balance
+    pub interface_loss: f64,
+    /// V where the run ended (at a reversal or at rest 0; at the time limit
+    /// the speed there)
+    pub v_final: f64,
+    /// the rate-dependent terms' and the law's viscous losses over the whole
+    /// run, every stroke's (per channel, as [`Stay::losses`])
+    pub total_losses: crate::dynamics::integrator::Losses,
 }
 
 /// The part of a run only the ODE knows.
@@ -304,6 +334,10 @@ pub enum TraceKind {
     Stuck,
     /// the state at the limit that ended a captured run
     Captured,
+    /// where the flight of a bearing run became certain
+    Flies,
+    /// the state at the limit that ended a bouncing bearing run
+    Bouncing,
 }
 
 impl std::fmt::Display for TraceKind {
@@ -316,6 +350,8 @@ impl std::fmt::Display for TraceKind {
             TraceKind::Rebound => "rebound",
             TraceKind::Stuck => "stuck",
             TraceKind::Captured => "captured",
+            TraceKind::Flies => "flies",
+            TraceKind::Bouncing => "bouncing",
         })
     }
 }

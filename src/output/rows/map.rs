@@ -67,6 +67,10 @@ pub enum PointOutcome {
     Stuck,
     /// [`Outcome::Captured`]
     Captured,
+    /// [`Outcome::Flies`] (a bearing run)
+    Flies,
+    /// [`Outcome::Bouncing`] (a bearing run)
+    Bouncing,
     /// the point failed (its `error` says why)
     Failed,
 }
@@ -78,6 +82,8 @@ impl PointOutcome {
             PointOutcome::Rebound => Some(Outcome::Rebound),
             PointOutcome::Stuck => Some(Outcome::Stuck),
             PointOutcome::Captured => Some(Outcome::Captured),
+            PointOutcome::Flies => Some(Outcome::Flies),
+            PointOutcome::Bouncing => Some(Outcome::Bouncing),
             PointOutcome::Failed => None,
         }
     }
@@ -89,6 +95,8 @@ impl From<Outcome> for PointOutcome {
             Outcome::Rebound => PointOutcome::Rebound,
             Outcome::Stuck => PointOutcome::Stuck,
             Outcome::Captured => PointOutcome::Captured,
+            Outcome::Flies => PointOutcome::Flies,
+            Outcome::Bouncing => PointOutcome::Bouncing,
         }
     }
 }
@@ -176,7 +184,7 @@ impl Serialize for MapScene {
         let mut st = s.serialize_struct("MapScene", 12)?;
         // every field named once: a field added to SceneColumns fails to
         // compile in the pattern
-        // (the meniscus's columns, in the middle, only when present)
+        // (the meniscus's and the bearing's columns, in the middle, only when present)
         macro_rules! fields {
             ($($f:ident),* ; $($o:ident),* ; $($g:ident),*) => {
                 let SceneColumns { $($f,)* $($o,)* $($g),* } = &self.columns;
@@ -207,7 +215,11 @@ impl Serialize for MapScene {
             start_gap;
             lubricant_tension,
             contact_angle,
-            mobile_fraction;
+            mobile_fraction,
+            bearing_frequency,
+            bearing_damping,
+            bearing_load,
+            bearing_exponent;
             damping,
             preload,
             viscoelastic,
