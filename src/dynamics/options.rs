@@ -103,12 +103,17 @@ impl SceneParam {
         match self.valid {
             Valid::Range(lo, hi) => in_range(self.param, v, lo, hi),
             Valid::Below(lo, hi) => {
-                in_range(self.param, v, lo, hi)?;
-                if v == hi {
+                // in_range's finiteness check, then [lo, hi) in one message
+                in_range(self.param, v, f64::NEG_INFINITY, f64::INFINITY)?;
+                if !(lo..hi).contains(&v) {
+                    let unit = match self.unit {
+                        "" => String::new(),
+                        u => format!(" {u}"),
+                    };
                     return Err(Error::invalid(
                         self.param,
                         show(v),
-                        &format!("must be in [{}, {}) {}", show(lo), show(hi), self.unit),
+                        &format!("must be in [{}, {}){unit}", show(lo), show(hi)),
                     ));
                 }
                 Ok(v)
