@@ -24,7 +24,7 @@ use super::bearing::{BearingSpec, DEFAULT_DAMPING_RATIO, DEFAULT_EXPONENT};
 use super::params::{SCENE_PARAMS, SceneParam, Valid, by_key};
 use super::scene::{SceneSpec, Terms};
 use super::solver::{DEFAULT_ACCURACY, Method, SolverSettings};
-use crate::error::{Error, Param, Result, in_range, one_line, positive, show};
+use crate::error::{Error, Message, Param, Result, in_range, one_line, positive, show};
 use crate::model::meniscus::Meniscus;
 use crate::model::{Asperity, Contact};
 
@@ -279,10 +279,12 @@ impl SceneOptions {
         ];
         if self.meniscus != Some(true) {
             if let Some((param, Some(v))) = constants.iter().find(|(_, v)| v.is_some()) {
-                return Err(Error::invalid(
+                return Err(Error::invalid_because(
                     *param,
                     show(*v),
-                    "is the meniscus's, which is off: switch it on (meniscus)",
+                    Message::from("is the meniscus's, which is off: switch it on (")
+                        .param(Param::Meniscus)
+                        .then(")"),
                 ));
             }
             return Ok(None);
@@ -307,10 +309,12 @@ impl SceneOptions {
                 (Param::Horizon, self.horizon),
             ];
             if let Some((param, Some(v))) = others.iter().find(|(_, v)| v.is_some()) {
-                return Err(Error::invalid(
+                return Err(Error::invalid_because(
                     *param,
                     show(*v),
-                    "is the air bearing's, which is off: give its frequency (bearing_frequency)",
+                    Message::from("is the air bearing's, which is off: give its frequency (")
+                        .param(Param::BearingFrequency)
+                        .then(")"),
                 ));
             }
             return Ok(None);

@@ -259,10 +259,14 @@ impl MapSpec {
                 continue;
             };
             if CONSTANTS.contains(&p) && self.scene.meniscus.is_none() {
-                return Err(Error::invalid(
+                return Err(Error::invalid_because(
                     which,
                     axis,
-                    "varies a constant of the meniscus, which is off: switch it on (meniscus)",
+                    Message::from(
+                        "varies a constant of the meniscus, which is off: switch it on (",
+                    )
+                    .param(Param::Meniscus)
+                    .then(")"),
                 ));
             }
         }
