@@ -5,7 +5,8 @@
 //! step's ends, then polished by Newton on the event function with short
 //! re-integrations from the step's start, so its error is the integrator's.
 
-use super::integrator::{Losses, Recorder, Watch, integrate};
+use super::integrator::{Recorder, Watch, integrate};
+use super::run::Losses;
 use super::run::Stats;
 use super::solver::SolverSettings;
 use super::strokes::Simulator;

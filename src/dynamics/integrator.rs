@@ -21,6 +21,7 @@
 //! a step limit per stroke (an error), the reversal limit and the time limit
 //! (both reported as `captured`).
 
+use super::run::Losses;
 use super::solver::{Method, SolverSettings};
 use super::terms::Terms;
 use crate::model::{Branch, Law};
@@ -423,47 +424,6 @@ impl<const N: usize> System<f64, SVector<f64, N>> for Stroke<'_> {
             self.losses_of(y.as_slice())
         };
         self.on_step(t, y[0], y[1], self.dy_at_end.then_some(dy[1]), losses)
-    }
-}
-
-/// Most rate-dependent scene terms whose work one run can carry.
-pub const MAX_CARRIED: usize = 3;
-
-/// The work the losses have taken (dimensionless, in F_s sigma), per channel.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Losses {
-    /// each carried rate-dependent scene term's, in the scene's order (the
-    /// damper's), zero past the last
-    pub terms: [f64; MAX_CARRIED],
-    /// the rate-dependent law's (viscous work)
-    pub viscous: f64,
-}
-
-impl Losses {
-    /// The sum, term by term.
-    pub fn plus(&self, other: &Losses) -> Losses {
-        let mut terms = self.terms;
-        for (t, o) in terms.iter_mut().zip(other.terms) {
-            *t += o;
-        }
-        Losses {
-            terms,
-            viscous: self.viscous + other.viscous,
-        }
-    }
-
-    /// The scene terms' work, all channels summed.
-    pub fn of_terms(&self) -> f64 {
-        let mut w = self.terms[0];
-        for t in &self.terms[1..] {
-            w += t;
-        }
-        w
-    }
-
-    /// All the work the state carries: the terms' and the viscous.
-    fn carried(&self) -> f64 {
-        self.of_terms() + self.viscous
     }
 }
 

@@ -106,7 +106,7 @@ pub struct Stay {
     /// the losses of its strokes (from the stroke that entered to the one
     /// that left, their flight parts included): the rate-dependent terms'
     /// per channel, in the scene's order, and the viscous work
-    pub losses: crate::dynamics::integrator::Losses,
+    pub losses: Losses,
     /// the interface's loss on the same strokes (pull-off and plastic work:
     /// [`Run::interface_loss`]; 0 unless [`StopRule::Flight`])
     pub interface_loss: f64,
@@ -125,7 +125,7 @@ impl Stay {
             peak_force: f64::NAN,
             reversals: 0,
             contact_time: 0.0,
-            losses: crate::dynamics::integrator::Losses::default(),
+            losses: Losses::default(),
             interface_loss: 0.0,
         }
     }
@@ -252,7 +252,7 @@ pub struct Run {
     pub v_final: f64,
     /// the rate-dependent terms' and the law's viscous losses over the whole
     /// run, every stroke's (per channel, as [`Stay::losses`])
-    pub total_losses: crate::dynamics::integrator::Losses,
+    pub total_losses: Losses,
 }
 
 /// The part of a run only the ODE knows.
@@ -367,4 +367,45 @@ pub struct TracePoint {
     pub force: f64,
     /// what the row is
     pub kind: TraceKind,
+}
+
+/// Most rate-dependent scene terms whose work one run can carry.
+pub const MAX_CARRIED: usize = 3;
+
+/// The work the losses have taken (dimensionless, in F_s sigma), per channel.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Losses {
+    /// each carried rate-dependent scene term's, in the scene's order (the
+    /// damper's), zero past the last
+    pub terms: [f64; MAX_CARRIED],
+    /// the rate-dependent law's (viscous work)
+    pub viscous: f64,
+}
+
+impl Losses {
+    /// The sum, term by term.
+    pub fn plus(&self, other: &Losses) -> Losses {
+        let mut terms = self.terms;
+        for (t, o) in terms.iter_mut().zip(other.terms) {
+            *t += o;
+        }
+        Losses {
+            terms,
+            viscous: self.viscous + other.viscous,
+        }
+    }
+
+    /// The scene terms' work, all channels summed.
+    pub fn of_terms(&self) -> f64 {
+        let mut w = self.terms[0];
+        for t in &self.terms[1..] {
+            w += t;
+        }
+        w
+    }
+
+    /// All the work the state carries: the terms' and the viscous.
+    pub(crate) fn carried(&self) -> f64 {
+        self.of_terms() + self.viscous
+    }
 }

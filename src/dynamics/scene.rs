@@ -586,13 +586,13 @@ impl Scene {
     /// [`MAX_CARRIED`](super::MAX_CARRIED) rate-dependent terms:
     /// a further one is refused.
     pub fn with_term(&self, term: Arc<dyn SceneTerm>) -> Result<Scene> {
-        if term.rate_dependent() && self.lossy.len() >= super::integrator::MAX_CARRIED {
+        if term.rate_dependent() && self.lossy.len() >= super::run::MAX_CARRIED {
             return Err(Error::invalid(
                 Param::Damping,
                 format!("{term:?}"),
                 &format!(
                     "is one rate-dependent scene term too many (at most {})",
-                    super::integrator::MAX_CARRIED
+                    super::run::MAX_CARRIED
                 ),
             ));
         }

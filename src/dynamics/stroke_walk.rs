@@ -17,7 +17,7 @@
 //! the exact solutions (`exact::walk`). The states are [`Sample`]s; the exact
 //! solution has no time (its tau is NaN) and no acceleration to carry.
 
-use super::integrator::Losses;
+use super::run::Losses;
 use super::run::{History, Limit, Outcome, Run, Stay, StopRule, Stopped, TraceKind, stick_rule};
 use crate::error::Result;
 use crate::model::Branch;

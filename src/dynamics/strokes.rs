@@ -18,9 +18,9 @@
 //! stroke engine.
 
 use super::integrator::{
-    self, EnergyCheck, Losses, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
+    self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
-use super::run::{Run, Stats, StopRule, Timing, TraceKind, TracePoint};
+use super::run::{Losses, Run, Stats, StopRule, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::scene::MIN_START_H0;
 use super::solver::{Method, SolverSettings};

@@ -4,7 +4,7 @@
 //! root of the kinetic energy (docs/MODEL.md section 6), and the stays in
 //! the contact zone it passes through.
 
-use crate::dynamics::integrator::Losses;
+use crate::dynamics::run::Losses;
 use crate::dynamics::run::{Run, StopRule, TraceKind};
 use crate::dynamics::scene::Dimless;
 use crate::dynamics::stroke_walk::{
