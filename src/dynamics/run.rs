@@ -61,6 +61,9 @@ pub enum Stopped {
     Reversals,
     /// the time limit (the horizon)
     Horizon,
+    /// a stroke's step budget (`integrator::max_steps`; bearing runs only,
+    /// elsewhere it is an error)
+    StepBudget,
     /// the certificate of flight held ([`StopRule::Flight`])
     Flies,
 }
@@ -73,6 +76,7 @@ impl Stopped {
             (Outcome::Stuck, _) => Stopped::Stick,
             (Outcome::Flies, _) => Stopped::Flies,
             (Outcome::Captured | Outcome::Bouncing, Some(Limit::Time)) => Stopped::Horizon,
+            (Outcome::Captured | Outcome::Bouncing, Some(Limit::Steps)) => Stopped::StepBudget,
             (Outcome::Captured | Outcome::Bouncing, _) => Stopped::Reversals,
         }
     }
@@ -196,6 +200,8 @@ pub enum Limit {
     Reversals,
     /// the time limit
     Time,
+    /// a stroke's step budget (a bearing run's: [`StopRule::Flight`])
+    Steps,
 }
 
 impl std::fmt::Display for Limit {
@@ -203,6 +209,7 @@ impl std::fmt::Display for Limit {
         f.write_str(match self {
             Limit::Reversals => "reversals",
             Limit::Time => "time",
+            Limit::Steps => "step budget",
         })
     }
 }

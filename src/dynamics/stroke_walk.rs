@@ -43,6 +43,9 @@ pub(crate) enum End {
     ReachedStart(Sample),
     /// the time limit (after the first reversal)
     TimeLimit(Sample),
+    /// the stroke's step budget ran out ([`StopRule::Flight`] only: the
+    /// other rules make it an error)
+    StepBudget(Sample),
     /// the sphere's contact edge h = 0, or -d_r after yield (its force has a
     /// kink or a jump there); the walk goes on on the same branch. The crossing
     /// of the contact zone's edge there, if it is one.
@@ -57,7 +60,11 @@ impl End {
     /// The state the stroke ended in.
     fn at(&self) -> Sample {
         match *self {
-            End::Reversal(s) | End::ReachedStart(s) | End::TimeLimit(s) | End::Edge(s, _) => s,
+            End::Reversal(s)
+            | End::ReachedStart(s)
+            | End::TimeLimit(s)
+            | End::StepBudget(s)
+            | End::Edge(s, _) => s,
             End::Rest { at, .. } => at,
         }
     }
@@ -393,7 +400,7 @@ pub(crate) fn walk_strokes(
                 state = s;
                 continue;
             }
-            End::TimeLimit(s) => {
+            End::TimeLimit(s) | End::StepBudget(s) => {
                 let outcome = rules.limited();
                 let kind = if outcome == Outcome::Bouncing {
                     TraceKind::Bouncing
@@ -401,7 +408,11 @@ pub(crate) fn walk_strokes(
                     TraceKind::Captured
                 };
                 engine.mark(&s, branch, h_m, kind);
-                let limit = Some(Limit::Time);
+                let limit = Some(if matches!(stroke.end, End::StepBudget(_)) {
+                    Limit::Steps
+                } else {
+                    Limit::Time
+                });
                 let run = walk.finish(engine, (outcome, limit), s, (v_in, 0.0));
                 return Ok(run);
             }

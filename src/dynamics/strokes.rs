@@ -291,7 +291,9 @@ impl Simulator<'_> {
     /// runs in legs split where h crosses [`CONTACT_ZONE_H`], each with its step
     /// cap; a leg goes on from the last accepted step with that step's size,
     /// or, after a step that failed the energy check, from the state before it
-    /// with a third of its size.
+    /// with a third of its size. Returns the last zone crossing and whether
+    /// the step budget ran out first (a bearing run's end,
+    /// [`End::StepBudget`]; elsewhere an error).
     fn integrate_stroke(
         &self,
         (branch, h_m): (Branch, f64),
@@ -299,7 +301,7 @@ impl Simulator<'_> {
         h_stop: Option<f64>,
         h_first: f64,
         stats: &mut Stats,
-    ) -> Result<Option<Sample>> {
+    ) -> Result<(Option<Sample>, bool)> {
         let mut h_first = h_first;
         let mut crossing = None;
         loop {
@@ -311,30 +313,43 @@ impl Simulator<'_> {
             };
             rec.zone_crossed = false;
             let stroke = self.stroke((branch, h_m), rec, h_stop);
-            let s = integrate(
+            let solved = integrate(
                 &self.solver,
                 stroke,
                 &from,
                 self.scene.max_time,
                 cap,
                 h_first.min(cap),
-            )
-            .map_err(|source| {
-                self.singular(rec.cur.h).unwrap_or(Error::Integration {
-                    stage: format!(
-                        "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
-                        from.tau, from.h
-                    ),
-                    source,
-                })
-            })?;
-            stats.add(&s);
-            if let Some(dt) = rec.redo.take() {
+            );
+            let budget = match solved {
+                // a bearing run's end: the last accepted step is in `rec`
+                // (the solver's counts are lost: its budget counts as steps)
+                Err(IntegrationError::MaxNumStepReached { n_step, .. })
+                    if self.stop == StopRule::Flight =>
+                {
+                    stats.n_steps += u64::from(n_step);
+                    true
+                }
+                solved => {
+                    let s = solved.map_err(|source| {
+                        self.singular(rec.cur.h).unwrap_or(Error::Integration {
+                            stage: format!(
+                                "the {branch} stroke starting at tau = {:.6e}, h = {:.6}",
+                                from.tau, from.h
+                            ),
+                            source,
+                        })
+                    })?;
+                    stats.add(&s);
+                    false
+                }
+            };
+            if !budget && let Some(dt) = rec.redo.take() {
                 h_first = REDO_SHRINK * dt;
                 continue;
             }
             if !rec.zone_crossed {
-                return Ok(crossing);
+                return Ok((crossing, budget));
             }
             // the crossing on the step's quintic (no evaluation of the law)
             let q = Quintic::new(&rec.prev, &rec.cur);
@@ -346,6 +361,9 @@ impl Simulator<'_> {
                 v,
                 a,
             });
+            if budget {
+                return Ok((crossing, budget));
+            }
             h_first = rec.cur.tau - rec.prev.tau;
         }
     }
@@ -363,7 +381,8 @@ impl Simulator<'_> {
     ) -> Result<StrokeRun> {
         let h_stop = ask.h_stop;
         let mut rec = Recorder::new(start, keep, ask.timing);
-        let crossing = self.integrate_stroke((branch, h_m), &mut rec, h_stop, h_first, stats)?;
+        let (crossing, budget) =
+            self.integrate_stroke((branch, h_m), &mut rec, h_stop, h_first, stats)?;
         stats.n_eval += rec.extra_evals;
         stats.n_strokes += 1;
         // a redone step was accepted by the solver but not kept
@@ -384,6 +403,17 @@ impl Simulator<'_> {
             })
         };
         let (end, losses, contact_time) = match rec.event {
+            // a bearing run at its step budget (or Rk4 short of the time limit) is bouncing
+            None if budget
+                || (self.stop == StopRule::Flight
+                    && rec.cur.tau < self.scene.max_time * (1.0 - 1e-12)) =>
+            {
+                (
+                    End::StepBudget(rec.cur),
+                    rec.losses,
+                    repulsive(&rec, &rec.cur),
+                )
+            }
             // Rk4 stops at its step limit before the time limit without an error of
             // its own (the adaptive solvers return MaxNumStepReached): make it one.
             None if rec.cur.tau < self.scene.max_time * (1.0 - 1e-12) => {

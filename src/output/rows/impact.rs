@@ -75,7 +75,9 @@ pub struct ImpactRow {
     /// `--meniscus` (no column without it)
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
     pub meniscus_work: Option<f64>,
-    /// `reversals` or `time` for a captured run (the limit it reached), empty otherwise
+    /// `reversals` or `time` for a captured run (the limit it reached), empty
+    /// otherwise; a bouncing bearing run's limit the same way, or `step budget`
+    /// (a stroke took all the steps the integrator allows it)
     pub captured_by: String,
     /// stays in the contact zone of a bearing run (`--bearing-frequency`
     /// only, as are the next six; no column without it)
