@@ -95,3 +95,37 @@ fn a_bearing_run_at_its_step_budget_is_bouncing_and_says_so() {
     let err = walk(&s, 0.05, StopRule::AtStart, None).unwrap_err();
     assert!(err.to_string().contains("step"), "{err}");
 }
+
+/// U(h) - U(h_c) on the first loading branch [F_s sigma]: the law's E_load
+/// and the conservative terms' potentials.
+fn rise(s: &Scene, h_c: f64, h: f64) -> f64 {
+    let mut w = -s.law().work(h_c, h, Branch::Load, None);
+    for t in s.terms() {
+        w -= t.work(h_c, h).unwrap_or(0.0);
+    }
+    w
+}
+
+#[test]
+fn the_flies_certificate_sees_the_barrier_between_the_slider_and_the_zone() {
+    // 150 kHz on the 1500 um^2 pad: the LJ tail outpulls the bearing just
+    // outside the zone, so U rises from h_c to a barrier near 12 sigma and
+    // falls to d_f. At 0.5 m/s the run flies after 16 contacts, certified
+    // at a reversal between the barrier and d_f where E_f = U(h) is above
+    // U(h_c) (the simple test E_f < U(h_c) fails) but below the barrier.
+    let s = Scene::new(&builtin_surfaces()[0], &small(linear(1.5e5, 0.05))).unwrap();
+    let h_c = gwimpact::dynamics::scene::MIN_START_H0;
+    let run = walk(&s, 0.5, StopRule::Flight, None).unwrap();
+    assert_eq!((run.outcome, run.contacts.len()), (Outcome::Flies, 16));
+    let v_in = 0.5 / s.velocity_scale();
+    let margin = 1e-6 * 0.5 * v_in * v_in;
+    let e_f = rise(&s, h_c, run.h_final);
+    assert!(run.h_final > h_c && run.v_final == 0.0);
+    assert!(e_f > margin, "the simple test holds too: {e_f:e}");
+    let barrier = (0..=400)
+        .map(|k| rise(&s, h_c, h_c + (run.h_final - h_c) * f64::from(k) / 400.0))
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(e_f < barrier - margin, "{e_f:e} vs the barrier {barrier:e}");
+    // at the bottom of a flight, between the barrier and d_f
+    assert!(run.h_final < s.dimless().h0);
+}

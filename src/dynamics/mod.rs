@@ -6,6 +6,7 @@
 //! impact(scene, v_in):  strokes on one branch each, reversals located,     impact.rs, strokes.rs,
 //!                       the stick rule; ode_solvers behind an adapter      integrator.rs, events.rs
 //! walk_strokes(engine): stroke to stroke, either engine's (StrokeEngine)   stroke_walk.rs
+//! a bearing run's flies test: the highest U between the slider and the zone   certificate.rs
 //! SceneTerm: the forces beside the law (preload, damper, one's own)      terms.rs
 //! exact::solve(scene, v_in): the same impact from the potentials, no stepping   exact/
 //! Run: what either engine computed; Impact: its SI results and three CORs  run.rs, impact.rs
@@ -13,6 +14,7 @@
 //! ```
 
 pub mod bearing;
+mod certificate;
 pub mod creep;
 mod events;
 pub mod exact;

@@ -17,6 +17,7 @@
 //! the exact solutions (`exact::walk`). The states are [`Sample`]s; the exact
 //! solution has no time (its tau is NaN) and no acceleration to carry.
 
+use super::certificate::highest_climb;
 use super::run::Losses;
 use super::run::{History, Limit, Outcome, Run, Stay, StopRule, Stopped, TraceKind, stick_rule};
 use crate::error::Result;
@@ -176,13 +177,14 @@ impl Rules {
     }
 
     /// The slider at rest, or moving at `v`, at `h` outside the contact zone
-    /// certainly flies: E_f = V^2/2 + U(h) < U(h_c) - margin
+    /// certainly flies: E_f = V^2/2 + U(h) < max of U over [h_c, h] - margin
     /// ([`StopRule::Flight`] only). E_f never grows (docs/MODEL.md section
-    /// 17), so it can never climb back to the zone's edge.
+    /// 14), so it can never climb back over that point to the zone
+    /// ([`super::certificate`]).
     fn flies(&self, engine: &impl StrokeEngine, (h, v): (f64, f64), h_m: f64) -> bool {
         self.stop == StopRule::Flight
             && h > self.zone_edge
-            && 0.5 * v * v < engine.climb(Branch::Load, self.zone_edge, h, h_m) - self.margin
+            && 0.5 * v * v < highest_climb(engine, (self.zone_edge, h), h_m) - self.margin
     }
 }
 

@@ -1,0 +1,59 @@
+//! The flies certificate of a bearing run (docs/MODEL.md section 14): the
+//! slider outside the contact zone at h with E_f = V^2/2 + U(h) can never
+//! reach the zone again when E_f < U(h') for some h' between the zone's
+//! edge h_c and h, U the load branch's potential and the conservative
+//! terms' (E_f never grows, and on its way in the slider passes h').
+//!
+//! ```text
+//! certain  <=>  V^2/2 < max over h' in [h_c, h] of U(h') - U(h)  - margin
+//! ```
+//! Any h' gives a sound certificate, so the search below can only make it
+//! later than the best one, never wrong: it takes U at the ends and at a
+//! grid of [`CELLS`] cells, then polishes the best node to the zero of the
+//! force F = -U' bracketed in its neighbouring cells, where F goes from
+//! pulling in (F < 0, U rising with h) to pushing out (F > 0): U's local
+//! maximum there, the barrier between the interface's well and the
+//! bearing's. A barrier narrower than a cell with no node above the ends
+//! is missed (the certificate then waits for a later reversal, as the
+//! simple test E_f < U(h_c) would).
+
+use super::stroke_walk::StrokeEngine;
+use crate::model::Branch;
+
+/// The grid's cells over [h_c, h].
+pub(crate) const CELLS: usize = 32;
+
+/// max over h' in [h_c, h] of U(h') - U(h) (>= 0: h' = h), on the load
+/// branch after the deepest approach `h_m` (module documentation).
+pub(crate) fn highest_climb(engine: &impl StrokeEngine, (h_c, h): (f64, f64), h_m: f64) -> f64 {
+    let climb = |x: f64| engine.climb(Branch::Load, x, h, h_m);
+    let node = |k: usize| h_c + (h - h_c) * k as f64 / CELLS as f64;
+    let (mut best_k, mut best) = (CELLS, 0.0);
+    for k in 0..CELLS {
+        let u = climb(node(k));
+        if u > best {
+            (best_k, best) = (k, u);
+        }
+    }
+    if best_k == 0 || best_k == CELLS {
+        return best;
+    }
+    // U's local maximum near the best node: F < 0 below it, F > 0 above
+    let force = |x: f64| engine.at_rest(x, h_m).0;
+    let (mut lo, mut hi) = (node(best_k - 1), node(best_k + 1));
+    if !(force(lo) < 0.0 && force(hi) > 0.0) {
+        return best;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if force(mid) < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    best.max(climb(0.5 * (lo + hi)))
+}
