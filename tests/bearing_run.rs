@@ -129,3 +129,126 @@ fn the_flies_certificate_sees_the_barrier_between_the_slider_and_the_zone() {
     // at the bottom of a flight, between the barrier and d_f
     assert!(run.h_final < s.dimless().h0);
 }
+
+/// The rows of a CSV text as maps from column to text.
+fn table(text: &str) -> Vec<std::collections::HashMap<String, String>> {
+    let mut lines = text.lines();
+    let head: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    lines
+        .map(|l| {
+            head.iter()
+                .cloned()
+                .zip(l.split(',').map(String::from))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn the_energy_balance_closes_from_the_files_alone() {
+    // every loss in its own column: the bearing's damping, a damper and a
+    // preload beside it, on the 1500 um^2 pad at 0.1 m/s (several contacts)
+    let dir = std::env::temp_dir().join(format!("gwimpact-balance-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("contacts.csv");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gwimpact"))
+        .args(["simulate", "--surface", "smooth", "--area", "1.5e-9"])
+        .args(["--velocity", "0.1", "--bearing-frequency", "1e6"])
+        .args(["--damping", "1e-4", "--preload", "1e-4", "--format", "csv"])
+        .arg("--contacts")
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let row = &table(&String::from_utf8(out.stdout).unwrap())[0];
+    let contacts = table(&std::fs::read_to_string(&file).unwrap());
+    std::fs::remove_dir_all(&dir).unwrap();
+    let num = |r: &std::collections::HashMap<String, String>, c: &str| -> f64 {
+        r[c].parse()
+            .unwrap_or_else(|_| panic!("{c} = {:?}", r.get(c)))
+    };
+    let losses = [
+        "pull_off_loss",
+        "plastic_loss",
+        "tail_loss",
+        "bearing_damping_loss",
+        "damper_loss",
+        "viscous_loss",
+    ];
+    let (m, v) = (num(row, "mass"), num(row, "velocity"));
+    let ke_in = 0.5 * m * v * v;
+    let v_final = num(row, "v_final");
+    let spent: f64 = losses.iter().map(|c| num(row, c)).sum();
+    let residual = ke_in - (0.5 * m * v_final * v_final + num(row, "potential_change") + spent);
+    eprintln!(
+        "{} contacts, {}: residual from the columns {residual:.3e} J ({:.2e} of KE_in), the row's {}",
+        contacts.len(),
+        row["outcome"],
+        residual / ke_in,
+        row["balance_residual"]
+    );
+    // the columns' balance is the row's residual to rounding, and closes to
+    // the accuracy (1e-9 of KE_in, the default --accuracy)
+    assert!((residual - num(row, "balance_residual")).abs() <= 1e-14 * ke_in);
+    assert!(residual.abs() <= 1e-9 * ke_in, "{:.3e}", residual / ke_in);
+    assert!(contacts.len() >= 2, "{}", contacts.len());
+    // the bearing's damping and the damper take c_b and c_d of the same
+    // integral of v^2 dt: their ratio is c_b / c_d (c_b = 2 zeta m w)
+    let c_b = 2.0 * 0.05 * m * 2.0 * std::f64::consts::PI * 1e6;
+    let ratio = num(row, "bearing_damping_loss") / num(row, "damper_loss");
+    assert!(
+        (ratio / (c_b / 1e-4) - 1.0).abs() < 1e-9,
+        "{ratio} vs {}",
+        c_b / 1e-4
+    );
+    // each loss is >= 0, the contacts' share of it no more than the run's
+    for c in losses {
+        let total = num(row, c);
+        let share: f64 = contacts.iter().map(|r| num(r, c)).sum();
+        assert!(total >= 0.0 && share >= 0.0, "{c}: {total} {share}");
+        assert!(
+            share <= total * (1.0 + 1e-12) + 1e-30,
+            "{c}: {share} > {total}"
+        );
+    }
+    assert!(num(row, "pull_off_loss") > 0.0 && num(row, "tail_loss") > 0.0);
+    // the flight's certainty came at the run's end (no trace)
+    assert_eq!(row["outcome"], "flies");
+    assert!(num(row, "certain_time") > num(row, "last_contact_time"));
+}
+
+#[test]
+fn with_a_trace_the_run_goes_on_to_the_horizon() {
+    use gwimpact::dynamics::{TraceKind, TracePoint};
+    for (f, v, outcome) in [(1e6, 0.2, Outcome::Flies), (3e5, 0.05, Outcome::Stuck)] {
+        let s = Scene::new(&builtin_surfaces()[0], &small(linear(f, 0.05))).unwrap();
+        let alone = walk(&s, v, StopRule::Flight, None).unwrap();
+        let mut trace: Vec<TracePoint> = Vec::new();
+        let traced = walk(&s, v, StopRule::Flight, Some(&mut trace)).unwrap();
+        assert_eq!((alone.outcome, traced.outcome), (outcome, outcome));
+        // certain when the run alone ended; the trace to the horizon
+        let end = alone.timing.unwrap().tau_end;
+        assert_eq!(alone.certain_tau, end);
+        assert_eq!(traced.certain_tau, end);
+        let last = trace.last().unwrap();
+        assert_eq!(last.sample.tau, s.dimless().max_time, "f {f}");
+        assert_eq!(traced.timing.unwrap().tau_end, s.dimless().max_time);
+        // the same contacts: none after the end became certain
+        // (as text: a stay that did not end has NaN exit fields)
+        assert_eq!(
+            format!("{:?}", alone.contacts),
+            format!("{:?}", traced.contacts)
+        );
+        let certain = trace
+            .iter()
+            .filter(|p| p.kind == TraceKind::Flies || p.kind == TraceKind::Stuck)
+            .count();
+        assert!(certain >= 1);
+        assert!(trace.iter().all(|p| p.sample.tau <= s.dimless().max_time));
+        assert!(trace.len() > 10);
+    }
+}

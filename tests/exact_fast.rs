@@ -133,6 +133,8 @@ fn marched(scene: &Scene, velocity: f64) -> Run {
         interface_loss: 0.0,
         v_final: 0.0,
         total_losses: Default::default(),
+        interface: Default::default(),
+        certain_tau: f64::NAN,
     };
     loop {
         let (e_start, _) = energy.eval(h, branch);

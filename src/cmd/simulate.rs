@@ -35,7 +35,9 @@ pub struct SimulateArgs {
     /// located event: t [s], d [m] gap, h = d/sigma, v [m/s] (positive away
     /// from the disk), force [N] on the acting branch (positive repulsive),
     /// branch (load/unload), kinetic_energy [J], energy_lost [J] so far, kind
-    /// (step, start, reversal, edge, rebound, stuck, captured)
+    /// (step, start, reversal, edge, rebound, stuck, captured; a bearing run's
+    /// flies and bouncing); a bearing run's trace goes on to the horizon even
+    /// after its end is certain
     #[arg(long, value_name = "FILE.csv")]
     trace: Option<PathBuf>,
     /// draw the impact: force against gap on both branches with the path taken

@@ -10,7 +10,7 @@
 //! whose residual (left less right) is the integrator's energy error.
 
 use super::Scene;
-use super::run::Run;
+use super::run::{InterfaceLoss, Losses, Run};
 use crate::model::Branch;
 
 /// A bearing run's summary, in SI.
@@ -35,6 +35,61 @@ pub struct Flight {
     /// the losses of the balance \[J\]: the interface's, and the carried ones
     /// (rate-dependent terms and the summits' viscous work)
     pub losses: (f64, f64),
+    /// every term of the balance on its own \[J\]
+    pub balance: Balance,
+    /// when the outcome became certain \[s\] (NaN while bouncing)
+    pub certain_time: f64,
+    /// the speed where the run ended [m/s] (positive away from the disk)
+    pub v_final: f64,
+}
+
+/// The energy balance of a run (or the losses of a contact) term by term,
+/// in J: m v_in^2/2 = kinetic + potential_change + the losses + residual.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Balance {
+    /// m v^2 / 2 at the end
+    pub kinetic: f64,
+    /// U(d) - U(d_f) at the end (U = U_b + A_n K sigma E_load(h) (+ p d))
+    pub potential_change: f64,
+    /// pull-off work inside the zone
+    pub pull_off: f64,
+    /// plastic work inside the zone
+    pub plastic: f64,
+    /// the interface's loss outside the zone (the pull-off tail)
+    pub tail: f64,
+    /// the bearing's damping
+    pub bearing_damping: f64,
+    /// the damper (and any rate-dependent term of one's own, `Scene::with_term`)
+    pub damper: f64,
+    /// the summits' viscous work
+    pub viscous: f64,
+}
+
+impl Balance {
+    /// The losses `carried` and `interface` of `scene` \[F_s sigma\], in J
+    /// (no kinetic or potential part).
+    pub fn losses(scene: &Scene, carried: &Losses, interface: &InterfaceLoss) -> Balance {
+        let joule = scene.force_scale() * scene.surface().sigma;
+        let bearing = bearing_channel(scene).map_or(0.0, |k| carried.terms[k]);
+        Balance {
+            kinetic: 0.0,
+            potential_change: 0.0,
+            pull_off: interface.pull_off * joule,
+            plastic: interface.plastic * joule,
+            tail: interface.tail * joule,
+            bearing_damping: bearing * joule,
+            damper: (carried.of_terms() - bearing) * joule,
+            viscous: carried.viscous * joule,
+        }
+    }
+}
+
+/// The carried channel ([`Losses::terms`]) of the bearing's damping:
+/// `Scene::new` adds the damper (when there is one) before the bearing,
+/// and terms of one's own come after both. `None` without bearing damping.
+fn bearing_channel(scene: &Scene) -> Option<usize> {
+    let damped = scene.bearing().is_some_and(|b| b.damping > 0.0);
+    damped.then(|| usize::from(scene.dimless().damping.is_some()))
 }
 
 impl Flight {
@@ -69,7 +124,15 @@ impl Flight {
             super::Outcome::Flies => balance_point(scene).map_or(f64::NAN, |h| h * sigma),
             _ => f64::NAN,
         };
+        let balance = Balance {
+            kinetic: 0.5 * run.v_final * run.v_final * joule,
+            potential_change: -drop * joule,
+            ..Balance::losses(scene, &run.total_losses, &run.interface)
+        };
         Flight {
+            balance,
+            certain_time: run.certain_tau * ts,
+            v_final: run.v_final * scene.velocity_scale(),
             contacts: run.contacts.len(),
             e_1,
             last_contact_time,

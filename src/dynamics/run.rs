@@ -114,6 +114,8 @@ pub struct Stay {
     /// the interface's loss on the same strokes (pull-off and plastic work:
     /// [`Run::interface_loss`]; 0 unless [`StopRule::Flight`])
     pub interface_loss: f64,
+    /// the same by kind, inside the zone and outside it
+    pub interface: InterfaceLoss,
 }
 
 impl Stay {
@@ -131,6 +133,7 @@ impl Stay {
             contact_time: 0.0,
             losses: Losses::default(),
             interface_loss: 0.0,
+            interface: InterfaceLoss::default(),
         }
     }
 
@@ -260,6 +263,41 @@ pub struct Run {
     /// the rate-dependent terms' and the law's viscous losses over the whole
     /// run, every stroke's (per channel, as [`Stay::losses`])
     pub total_losses: Losses,
+    /// [`Run::interface_loss`] by kind, inside the zone and outside it
+    pub interface: InterfaceLoss,
+    /// when the outcome became certain (flies, stuck; NaN while bouncing,
+    /// and from the exact engine, which has no time). A run with a trace
+    /// goes on to the horizon after it ([`StopRule::Flight`]), so this can
+    /// be earlier than its end.
+    pub certain_tau: f64,
+}
+
+/// The interface's loss on a bearing run's strokes \[F_s sigma\]: on a
+/// stroke on `branch` after the deepest approach h_m from a to b,
+/// W_load,inf - W_branch,h_m (the work short of the first loading
+/// branch's, [`Run::interface_loss`]) is the pull-off work W_load,h_m -
+/// W_branch,h_m (the branches' hysteresis) and the plastic work
+/// W_load,inf - W_load,h_m (the history's), and each is taken apart where
+/// the path is inside the contact zone and where it is outside it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct InterfaceLoss {
+    /// pull-off work inside the zone
+    pub pull_off: f64,
+    /// plastic work inside the zone
+    pub plastic: f64,
+    /// pull-off and plastic work outside the zone (P(h) > 0 at every h: the tail)
+    pub tail: f64,
+}
+
+impl InterfaceLoss {
+    /// The sum, kind by kind.
+    pub fn plus(&self, o: &InterfaceLoss) -> InterfaceLoss {
+        InterfaceLoss {
+            pull_off: self.pull_off + o.pull_off,
+            plastic: self.plastic + o.plastic,
+            tail: self.tail + o.tail,
+        }
+    }
 }
 
 /// The part of a run only the ODE knows.

@@ -18,8 +18,10 @@
 //! solution has no time (its tau is NaN) and no acceleration to carry.
 
 use super::certificate::highest_climb;
-use super::run::Losses;
-use super::run::{History, Limit, Outcome, Run, Stay, StopRule, Stopped, TraceKind, stick_rule};
+use super::run::{
+    History, InterfaceLoss, Limit, Losses, Outcome, Run, Stay, StopRule, Stopped, TraceKind,
+    stick_rule,
+};
 use crate::error::Result;
 use crate::model::Branch;
 use crate::numerics::hermite::Sample;
@@ -146,6 +148,45 @@ pub(crate) trait StrokeEngine {
     /// Fills the engine's own parts of the run that ended at `end` (its
     /// losses, its timing) from the first bounce's totals.
     fn complete(&mut self, run: &mut Run, end: &Sample, first: &FirstBounce);
+
+    /// The time limit a [`StopRule::Flight`] run goes on to after its end is
+    /// certain (a trace shows the whole motion), or `None`: it ends there
+    /// (the default).
+    fn horizon(&self) -> Option<f64> {
+        None
+    }
+}
+
+/// The interface's loss on a stroke on `branch` after `h_m` from `a` to
+/// `b` ([`InterfaceLoss`]), its part above the zone's edge `h_c` the tail;
+/// and its total W_load,inf - W_branch,h_m ([`Run::interface_loss`]).
+fn interface_loss(
+    engine: &impl StrokeEngine,
+    (branch, h_m): (Branch, f64),
+    (a, b): (f64, f64),
+    h_c: f64,
+) -> (f64, InterfaceLoss) {
+    let split = |from: f64, to: f64| {
+        let total = engine.climb(Branch::Load, from, to, f64::INFINITY)
+            - engine.climb(branch, from, to, h_m);
+        let pull_off =
+            engine.climb(Branch::Load, from, to, h_m) - engine.climb(branch, from, to, h_m);
+        (total, pull_off, total - pull_off)
+    };
+    let (total, pull_off, plastic) = split(a, b);
+    // the part of the path above h_c, in the stroke's direction
+    let (lo, hi) = (a.min(b).max(h_c), a.max(b));
+    let (_, tail_pull_off, tail_plastic) = match (hi > h_c, a <= b) {
+        (false, _) => (0.0, 0.0, 0.0),
+        (true, true) => split(lo, hi),
+        (true, false) => split(hi, lo),
+    };
+    let split = InterfaceLoss {
+        pull_off: pull_off - tail_pull_off,
+        plastic: plastic - tail_plastic,
+        tail: tail_pull_off + tail_plastic,
+    };
+    (total, split)
 }
 
 /// The walk's rules: the start gap, the stop rule, the limit, the zone.
@@ -200,8 +241,13 @@ struct Walk {
     contacts: Vec<Stay>,
     /// the interface's loss so far ([`Run::interface_loss`])
     interface_loss: f64,
+    /// the same by kind ([`Run::interface`])
+    interface: InterfaceLoss,
     /// every stroke's losses so far ([`Run::total_losses`])
     losses: Losses,
+    /// the outcome that became certain, and when, in a run that goes on to
+    /// its horizon ([`StrokeEngine::horizon`])
+    certain: Option<(Outcome, f64)>,
 }
 
 /// What follows a reversal.
@@ -213,6 +259,23 @@ enum AfterReversal {
 }
 
 impl Walk {
+    /// Whether a [`StopRule::Flight`] run whose end became certain (as
+    /// `outcome`, at `tau`) goes on to the horizon ([`StrokeEngine::horizon`]); it keeps the
+    /// first certain outcome (stuck after flies is still flies: the slider
+    /// came to rest in the bearing's well).
+    fn goes_on(
+        &mut self,
+        engine: &impl StrokeEngine,
+        rules: &Rules,
+        (outcome, tau): (Outcome, f64),
+    ) -> bool {
+        let on = rules.stop == StopRule::Flight && engine.horizon().is_some();
+        if on && self.certain.is_none() {
+            self.certain = Some((outcome, tau));
+        }
+        on
+    }
+
     /// A stay entered at (tau, V) (NaN: not located).
     fn stay(&self, tau: f64, v: f64) -> Stay {
         let mut stay = Stay::entered(tau, v);
@@ -247,6 +310,12 @@ impl Walk {
         s: Sample,
         (v_in, v_out): (f64, f64),
     ) -> Run {
+        // a run that went on to its horizon reports what became certain
+        let (outcome, limit, certain_tau) = match self.certain {
+            Some((o, tau)) => (o, None, tau),
+            None if matches!(outcome, Outcome::Flies | Outcome::Stuck) => (outcome, limit, s.tau),
+            None => (outcome, limit, f64::NAN),
+        };
         if let Some(mut stay) = self.open.take() {
             // a rebound whose last step left the zone and reached h0 at once
             if outcome == Outcome::Rebound {
@@ -278,6 +347,8 @@ impl Walk {
             interface_loss: self.interface_loss,
             v_final: s.v,
             total_losses: self.losses,
+            interface: self.interface,
+            certain_tau,
         };
         engine.complete(&mut run, &s, &self.first);
         run
@@ -303,18 +374,30 @@ impl Walk {
             self.open.get_or_insert(fresh).reverse(s.h, f);
         }
         let v_in = rules.v_in;
-        if rules.flies(engine, (s.h, 0.0), h_m) {
+        if self.certain.is_none() && rules.flies(engine, (s.h, 0.0), h_m) {
             engine.mark(&s, branch, h_m, TraceKind::Flies);
-            let run = self.finish(engine, (Outcome::Flies, None), s, (v_in, 0.0));
-            return AfterReversal::Done(run);
+            if !self.goes_on(engine, rules, (Outcome::Flies, s.tau)) {
+                let run = self.finish(engine, (Outcome::Flies, None), s, (v_in, 0.0));
+                return AfterReversal::Done(run);
+            }
         }
         let Some(next) = stick_rule(f_load, f_unload, slack) else {
             engine.mark(&s, branch, h_m, TraceKind::Stuck);
-            let run = self.finish(engine, (Outcome::Stuck, None), s, (v_in, 0.0));
+            let mut end = s;
+            if self.goes_on(engine, rules, (Outcome::Stuck, s.tau))
+                && let Some(horizon) = engine.horizon()
+            {
+                // at rest to the horizon: the trace's last row
+                end.tau = horizon;
+                engine.mark(&end, branch, h_m, TraceKind::Stuck);
+            }
+            let run = self.finish(engine, (Outcome::Stuck, None), end, (v_in, 0.0));
             return AfterReversal::Done(run);
         };
         engine.mark(&s, branch, h_m, TraceKind::Reversal);
-        if self.history.reversals >= rules.max_reversals {
+        // (once the end is certain only the horizon ends the run: at most
+        // 1e4 bearing periods, bearing::MAX_HORIZON_PERIODS)
+        if self.certain.is_none() && self.history.reversals >= rules.max_reversals {
             let limit = Some(Limit::Reversals);
             let run = self.finish(engine, (rules.limited(), limit), s, (v_in, 0.0));
             return AfterReversal::Done(run);
@@ -341,14 +424,18 @@ pub(crate) fn walk_strokes(
         open: None,
         contacts: Vec::new(),
         interface_loss: 0.0,
+        interface: InterfaceLoss::default(),
         losses: Losses::default(),
+        certain: None,
     };
     engine.mark(&start, Branch::Load, walk.history.h_m, TraceKind::Start);
     if rules.flies(engine, (start.h, start.v), walk.history.h_m) {
         // a disturbance too small to reach the zone: certain at t = 0
         engine.mark(&start, Branch::Load, walk.history.h_m, TraceKind::Flies);
-        let v_in = rules.v_in;
-        return Ok(walk.finish(engine, (Outcome::Flies, None), start, (v_in, 0.0)));
+        if !walk.goes_on(engine, rules, (Outcome::Flies, start.tau)) {
+            let v_in = rules.v_in;
+            return Ok(walk.finish(engine, (Outcome::Flies, None), start, (v_in, 0.0)));
+        }
     }
     let (mut state, mut branch) = (start, Branch::Load);
     loop {
@@ -365,14 +452,14 @@ pub(crate) fn walk_strokes(
         let stroke = engine.stroke((branch, h_m), &state, ask)?;
         // the interface's loss on the stroke (pull-off, plastic: the work
         // it does short of the first loading branch's), bearing runs only
-        let lost = if rules.stop == StopRule::Flight {
-            let to = stroke.end.at().h;
-            engine.climb(Branch::Load, state.h, to, f64::INFINITY)
-                - engine.climb(branch, state.h, to, h_m)
+        let (lost, kinds) = if rules.stop == StopRule::Flight {
+            let path = (state.h, stroke.end.at().h);
+            interface_loss(engine, (branch, h_m), path, rules.zone_edge)
         } else {
-            0.0
+            (0.0, InterfaceLoss::default())
         };
         walk.interface_loss += lost;
+        walk.interface = walk.interface.plus(&kinds);
         walk.losses = walk.losses.plus(&stroke.losses);
         if first && let Some(t) = stroke.contact_time {
             walk.first.contact_time += t;
@@ -388,6 +475,7 @@ pub(crate) fn walk_strokes(
             stay.contact_time += stroke.contact_time.unwrap_or(0.0);
             stay.losses = stay.losses.plus(&stroke.losses);
             stay.interface_loss += lost;
+            stay.interface = stay.interface.plus(&kinds);
         }
         if !entry && let Some(c) = stroke.crossing {
             walk.cross(c);

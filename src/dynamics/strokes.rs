@@ -167,6 +167,11 @@ impl StrokeEngine for Ode<'_, '_> {
         }
     }
 
+    /// A bearing run with a trace goes on to the time limit (its horizon).
+    fn horizon(&self) -> Option<f64> {
+        self.trace.is_some().then_some(self.sim.scene.max_time)
+    }
+
     /// The first bounce's losses (the rate-dependent terms' when an adaptive
     /// run carries them, the law's viscous work when it has one) and the timing.
     fn complete(&mut self, run: &mut Run, end: &Sample, first: &FirstBounce) {

@@ -33,21 +33,32 @@ pub fn flight_lines(f: &crate::dynamics::Flight) -> String {
             "-".to_string()
         }
     };
+    let b = &f.balance;
     [
         format!("contacts           {}", f.contacts),
         format!("e_1                {}", sci(f.e_1)),
         format!("last contact       {} s", sci(f.last_contact_time)),
+        format!("certain at         {} s", sci(f.certain_time)),
         format!("settled spacing    {} m", sci(f.settle_spacing)),
         format!(
-            "interface loss     {} J (pull-off and plastic, the tail outside the zone included)",
-            sci(f.losses.0)
+            "energy at the end  {} J kinetic, {} J potential (U(d) - U(d_f))",
+            sci(b.kinetic),
+            sci(b.potential_change)
         ),
         format!(
-            "damping loss       {} J (bearing damping, damper, viscous summits)",
-            sci(f.losses.1)
+            "losses             {} J pull-off, {} J plastic (in the zone), {} J outside it (the tail)",
+            sci(b.pull_off),
+            sci(b.plastic),
+            sci(b.tail)
         ),
         format!(
-            "energy balance     {} J residual (m v_in^2/2 - m v^2/2 - U(d) + U(d_f) - losses)",
+            "                   {} J bearing damping, {} J damper, {} J viscous summits",
+            sci(b.bearing_damping),
+            sci(b.damper),
+            sci(b.viscous)
+        ),
+        format!(
+            "energy balance     {} J residual (m v_in^2/2 - kinetic - potential - losses)",
             sci(f.balance_residual)
         ),
     ]
@@ -58,7 +69,11 @@ pub fn flight_lines(f: &crate::dynamics::Flight) -> String {
 /// One impact as a table of name / value lines, with the exact solution when given.
 pub fn impact_table(scene: &Scene, r: &Impact, exact: Option<&Run>) -> String {
     let mut lines = scene_lines(scene, r.velocity);
-    lines.extend(result_lines(r, scene.spec().mass));
+    lines.extend(result_lines(
+        r,
+        scene.spec().mass,
+        scene.bearing().is_some(),
+    ));
     let mut text = lines.join("\n") + "\n";
     if let Some(x) = exact {
         let _ = writeln!(
@@ -137,18 +152,20 @@ fn scene_lines(scene: &Scene, velocity: f64) -> Vec<String> {
 }
 
 /// What the impact gave (the slider's mass `mass` [kg] for the share of the impact energy).
-fn result_lines(r: &Impact, mass: f64) -> Vec<String> {
-    let mut lines = vec![
-        format!(
-            "outcome        {}{}",
-            r.outcome,
-            r.limit
-                .map_or(String::new(), |l| format!(" (by the {l} limit)"))
-        ),
-        format!("e              {:.10}", r.e),
-        format!("e_energy       {:.10}", r.e_energy),
-    ];
-    if let Some(ep) = r.e_paper {
+/// A bearing run's (`flight`) leaves out the single impact's CORs, which
+/// describe the rebound to d0 (its contacts' e_k are its CORs).
+fn result_lines(r: &Impact, mass: f64, flight: bool) -> Vec<String> {
+    let mut lines = vec![format!(
+        "outcome        {}{}",
+        r.outcome,
+        r.limit
+            .map_or(String::new(), |l| format!(" (by the {l} limit)"))
+    )];
+    if !flight {
+        lines.push(format!("e              {:.10}", r.e));
+        lines.push(format!("e_energy       {:.10}", r.e_energy));
+    }
+    if let Some(ep) = r.e_paper.filter(|_| !flight) {
         lines.push(format!(
             "e_paper        {:.10}   (energy ratio; sqrt = {})",
             ep,

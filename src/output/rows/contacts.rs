@@ -1,6 +1,7 @@
 //! `simulate --contacts F`: one row per contact of a bearing run
 //! (docs/MODEL.md section 14), with the scene's columns beside it.
 
+use crate::dynamics::flight::Balance;
 use crate::dynamics::{Scene, Stay};
 use crate::output::csv::{sci, sci_opt};
 use serde::Serialize;
@@ -35,17 +36,26 @@ pub struct ContactRow {
     /// its time with net repulsive interface force \[s\]
     #[serde(serialize_with = "sci")]
     pub contact_time: f64,
-    /// the interface's loss on its strokes \[J\]: pull-off and plastic work
-    /// (its strokes' flight parts included)
+    /// the pull-off work inside the zone on its strokes \[J\] (the strokes
+    /// from the one that entered to the one that left; this and the next
+    /// five are their losses, each once)
     #[serde(serialize_with = "sci")]
-    pub interface_loss: f64,
-    /// the rate-dependent terms' work on its strokes \[J\]: the bearing's
-    /// damping and the damper
+    pub pull_off_loss: f64,
+    /// the plastic work inside the zone on its strokes \[J\]
     #[serde(serialize_with = "sci")]
-    pub damping_loss: f64,
+    pub plastic_loss: f64,
+    /// the interface's loss outside the zone on its strokes \[J\] (the pull-off tail)
+    #[serde(serialize_with = "sci")]
+    pub tail_loss: f64,
+    /// the bearing's damping on its strokes \[J\]
+    #[serde(serialize_with = "sci")]
+    pub bearing_damping_loss: f64,
+    /// the damper's work on its strokes \[J\]
+    #[serde(serialize_with = "sci")]
+    pub damper_loss: f64,
     /// the summits' viscous work on its strokes \[J\] (viscoelastic summits; 0 otherwise)
     #[serde(serialize_with = "sci")]
-    pub viscous_work: f64,
+    pub viscous_loss: f64,
 }
 
 impl ContactRow {
@@ -56,12 +66,12 @@ impl ContactRow {
             scene.time_scale(),
             scene.velocity_scale(),
         );
-        let joule = scene.force_scale() * sigma;
         let exit = |x: f64| x.is_finite().then_some(x);
         stays
             .iter()
             .enumerate()
-            .map(|(k, s)| ContactRow {
+            .map(|(k, s)| (k, s, Balance::losses(scene, &s.losses, &s.interface)))
+            .map(|(k, s, b)| ContactRow {
                 k: k + 1,
                 t_in: s.tau_in * ts,
                 t_out: exit(s.tau_out).map(|t| t * ts),
@@ -73,9 +83,12 @@ impl ContactRow {
                 peak_force: s.peak_force * scene.force_scale(),
                 reversals: s.reversals,
                 contact_time: s.contact_time * ts,
-                interface_loss: s.interface_loss * joule,
-                damping_loss: s.losses.of_terms() * joule,
-                viscous_work: s.losses.viscous * joule,
+                pull_off_loss: b.pull_off,
+                plastic_loss: b.plastic,
+                tail_loss: b.tail,
+                bearing_damping_loss: b.bearing_damping,
+                damper_loss: b.damper,
+                viscous_loss: b.viscous,
             })
             .collect()
     }

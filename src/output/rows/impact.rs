@@ -94,16 +94,40 @@ pub struct ImpactRow {
     /// interface's far force balance; stuck, the rest point; NaN while bouncing
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
     pub settle_spacing: Option<f64>,
-    /// the interface's loss over the whole run \[J\]: pull-off and plastic
-    /// work, the tail outside the zone included
+    /// when the outcome became certain \[s\] (flies, stuck; NaN while
+    /// bouncing); with `--trace` the run goes on to the horizon after it
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
-    pub interface_loss: Option<f64>,
-    /// the rate-dependent terms' (bearing damping, damper) and the summits'
-    /// viscous work over the whole run \[J\]
+    pub certain_time: Option<f64>,
+    /// the speed where the run ended [m/s] (positive away from the disk; 0 at a
+    /// reversal or at rest), the balance's m v^2/2
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
-    pub damping_loss: Option<f64>,
-    /// the energy balance's residual \[J\]: m v_in^2/2 - (m v^2/2 + U(d) -
-    /// U(d_f) + interface_loss + damping_loss) at the end (docs/MODEL.md section 14)
+    pub v_final: Option<f64>,
+    /// U(d) - U(d_f) where the run ended \[J\], U = U_b + A_n K sigma
+    /// E_load(h) (+ p d): the bearing's, the interface's and the preload's potentials
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub potential_change: Option<f64>,
+    /// the pull-off work inside the contact zone over the whole run \[J\]
+    /// (this and the next five are the run's losses, each once)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub pull_off_loss: Option<f64>,
+    /// the plastic work inside the zone over the whole run \[J\] (0 for the elastic law)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub plastic_loss: Option<f64>,
+    /// the interface's loss outside the zone over the whole run \[J\]: the
+    /// pull-off tail (P(h) > 0 at every h), and plastic work there if any
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub tail_loss: Option<f64>,
+    /// the bearing's damping c_b integral v^2 dt over the whole run \[J\]
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub bearing_damping_loss: Option<f64>,
+    /// the damper's c_d integral v^2 dt over the whole run \[J\] (0 without `--damping`)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub damper_loss: Option<f64>,
+    /// the summits' viscous work over the whole run \[J\] (0 unless viscoelastic)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub viscous_loss: Option<f64>,
+    /// the energy balance's residual \[J\]: m v_in^2/2 - (m v_final^2/2 +
+    /// potential_change + the six losses) (docs/MODEL.md section 14)
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
     pub balance_residual: Option<f64>,
     /// the exact energy solution's outcome (`simulate --exact` only, as are the next three)
@@ -152,8 +176,15 @@ impl ImpactRow {
             e_1: None,
             last_contact_time: None,
             settle_spacing: None,
-            interface_loss: None,
-            damping_loss: None,
+            certain_time: None,
+            v_final: None,
+            potential_change: None,
+            pull_off_loss: None,
+            plastic_loss: None,
+            tail_loss: None,
+            bearing_damping_loss: None,
+            damper_loss: None,
+            viscous_loss: None,
             balance_residual: None,
             outcome_exact: None,
             e_exact: None,
@@ -164,13 +195,21 @@ impl ImpactRow {
 
     /// The same row with a bearing run's columns ([`Flight`]).
     pub fn with_flight(self, f: &Flight) -> ImpactRow {
+        let b = &f.balance;
         ImpactRow {
+            certain_time: Some(f.certain_time),
+            v_final: Some(f.v_final),
+            potential_change: Some(b.potential_change),
+            pull_off_loss: Some(b.pull_off),
+            plastic_loss: Some(b.plastic),
+            tail_loss: Some(b.tail),
+            bearing_damping_loss: Some(b.bearing_damping),
+            damper_loss: Some(b.damper),
+            viscous_loss: Some(b.viscous),
             contacts: Some(f.contacts),
             e_1: Some(f.e_1),
             last_contact_time: Some(f.last_contact_time),
             settle_spacing: Some(f.settle_spacing),
-            interface_loss: Some(f.losses.0),
-            damping_loss: Some(f.losses.1),
             balance_residual: Some(f.balance_residual),
             ..self
         }
