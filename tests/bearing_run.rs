@@ -252,3 +252,36 @@ fn with_a_trace_the_run_goes_on_to_the_horizon() {
         assert!(trace.len() > 10);
     }
 }
+
+#[test]
+fn a_bearing_runs_plot_draws_the_spacing_and_the_contacts_loops() {
+    let dir = std::env::temp_dir().join(format!("gwimpact-flight-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("run.svg");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gwimpact"))
+        .args(["simulate", "--surface", "smooth", "--area", "1.5e-9"])
+        .args(["--velocity", "0.05", "--bearing-frequency", "5e5", "--plot"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(&file).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    for text in [
+        "flies after 3 contacts (certain at 4.736 us)",
+        "spacing against time (to 11.84 us; the run goes on to 1.328 ms)",
+        "d_f (flying height)",
+        "d_c (the contact zone",
+        "contact entries (moving in)",
+        "force against gap over the contacts",
+        "contact 3",
+        // where the model holds (section 15)
+        "past GW's light contact",
+    ] {
+        assert!(svg.contains(text), "{text}");
+    }
+}

@@ -9,7 +9,7 @@ use gwimpact::dynamics::creep;
 use gwimpact::dynamics::{Flight, Impact, StopRule, walk};
 use gwimpact::error::Param;
 use gwimpact::error::{Error, Result};
-use gwimpact::output::impact_figure::impact_figure;
+use gwimpact::output::impact_figure::{flight_figure, impact_figure};
 use gwimpact::output::rows::{ContactRow, ImpactRow, trace_rows, with_scene};
 use gwimpact::output::text::{flight_lines, impact_table};
 use gwimpact::output::{csv_bytes, emit, write_atomic, write_figure};
@@ -43,6 +43,8 @@ pub struct SimulateArgs {
     /// draw the impact: force against gap on both branches with the path taken
     /// (the hysteresis loop, events marked), and gap and speed against time
     /// (SVG, PNG at 300 dpi or PDF, as the extension says)
+    /// (a bearing run: the spacing against time with d_f, the contact zone's
+    /// edge and each contact's entry and exit, and the contacts' force-gap loops)
     #[arg(long, value_name = "FILE.svg|png|pdf")]
     plot: Option<PathBuf>,
     /// with the air bearing: write its contacts to this CSV, one row per
@@ -81,6 +83,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
             "is needed by --contacts, which lists a bearing run's contacts",
         ));
     }
+    let mut contacts = None;
     let (r, flight) = if scene.bearing().is_some() {
         // the air bearing's run: through its contacts until it flies, sticks or the horizon
         let run = walk(&scene, a.velocity, StopRule::Flight, trace.as_mut())?;
@@ -89,6 +92,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
             write_atomic(path, &csv_bytes(&with_scene("", &scene, rows))?)?;
         }
         let flight = Flight::of(&scene, a.velocity, &run);
+        contacts = Some(run.contacts.clone());
         (Impact::of(&scene, a.velocity, &run), Some(flight))
     } else {
         (impact(&scene, a.velocity, trace.as_mut())?, None)
@@ -103,7 +107,11 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         write_atomic(path, &csv_bytes(&trace_rows(&scene, a.velocity, points))?)?;
     }
     if let (Some(path), Some(points)) = (&a.plot, &trace) {
-        write_figure(path, &impact_figure(&scene, &r, points, &layout)?)?;
+        let svg = match (&flight, &contacts) {
+            (Some(f), Some(c)) => flight_figure(&scene, (&r, f), c, points, &layout)?,
+            _ => impact_figure(&scene, &r, points, &layout)?,
+        };
+        write_figure(path, &svg)?;
     }
     let x = if a.exact {
         Some(exact(&scene, a.velocity)?)

@@ -129,7 +129,7 @@ pub(super) fn details(scene: &Scene, impact: &Impact) -> Vec<String> {
 /// GW's light-contact check at h_min (docs/MODEL.md, where the model
 /// holds): the real contact area fraction against its limit, and the
 /// summits in contact when too few to be a statistic (none for the sphere).
-fn light_contact(impact: &Impact) -> Vec<String> {
+pub(super) fn light_contact(impact: &Impact) -> Vec<String> {
     let c = &impact.contact_check;
     let (Some(a), Some(n)) = (c.area_fraction, c.summits_in_contact) else {
         return Vec::new();
