@@ -22,6 +22,14 @@
 //! (`model::gw::tables`), as for repeated fits from Python; a CLI fit pays
 //! them once (docs/fit.md gives those timings).
 //!
+//! The air bearing (group `bearing`, 1500 um^2 pad): a run that flies after
+//! 3 contacts (500 kHz, 0.05 m/s); a run certified at the start (300 kHz,
+//! 0.5 mm/s: too small a disturbance to reach the zone; target: less than one
+//! impact today, timed beside it in the same group); and the free flight's
+//! accepted steps per bearing period at `--accuracy 1e-8` (target <= 20),
+//! printed from a contact-free run's n_steps (1 mm/s, no adhesion, 100
+//! periods, the horizon rule).
+//!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
@@ -427,9 +435,65 @@ fn fit_by_engine(c: &mut Criterion) {
     group.finish();
 }
 
+/// The air bearing's runs (module documentation).
+fn bearing(c: &mut Criterion) {
+    use gwimpact::dynamics::{BearingSpec, StopRule, walk};
+    let linear = |frequency| BearingSpec {
+        frequency,
+        damping_ratio: 0.05,
+        load: None,
+        exponent: 1.0,
+    };
+    let with = |b: BearingSpec, spec: SceneSpec| {
+        let spec = SceneSpec {
+            area: 1.5e-9,
+            bearing: Some(b),
+            ..spec
+        };
+        Scene::new(&builtin_surfaces()[0], &spec).unwrap()
+    };
+    // free flight: steps per period of a run with no contact to the horizon
+    let periods = 100.0;
+    let free = with(
+        linear(1e5),
+        SceneSpec {
+            adhesion: false,
+            horizon: Some(periods / 1e5),
+            solver: SolverSettings::for_accuracy(1e-8).unwrap(),
+            ..SceneSpec::default()
+        },
+    );
+    let run = walk(&free, 1e-3, StopRule::Horizon, None).unwrap();
+    assert!(run.contacts.is_empty());
+    let steps = run.timing.unwrap().stats.n_steps;
+    eprintln!(
+        "bearing free flight at --accuracy 1e-8: {steps} accepted steps over {periods} periods = {:.2} a period",
+        steps as f64 / periods
+    );
+    let three = with(linear(5e5), SceneSpec::default());
+    let start = with(linear(3e5), SceneSpec::default());
+    let today = scene();
+    let flies = walk(&three, 0.05, StopRule::Flight, None).unwrap();
+    assert_eq!(flies.contacts.len(), 3);
+    let at_once = walk(&start, 5e-4, StopRule::Flight, None).unwrap();
+    assert_eq!(at_once.timing.unwrap().stats.n_steps, 0);
+    impact(&today, V, None).unwrap();
+    let mut group = c.benchmark_group("bearing");
+    group.bench_function("flies after 3 contacts (500 kHz, 0.05 m/s)", |b| {
+        b.iter(|| black_box(walk(&three, black_box(0.05), StopRule::Flight, None).unwrap()))
+    });
+    group.bench_function("certified at the start (300 kHz, 0.5 mm/s)", |b| {
+        b.iter(|| black_box(walk(&start, black_box(5e-4), StopRule::Flight, None).unwrap()))
+    });
+    group.bench_function("one impact today (default scene, 0.05 m/s)", |b| {
+        b.iter(|| black_box(impact(&today, black_box(V), None).unwrap()))
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, meniscus, sweep_1000, fit_by_engine
+    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, meniscus, sweep_1000, fit_by_engine, bearing
 }
 criterion_main!(benches);
