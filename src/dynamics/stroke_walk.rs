@@ -255,7 +255,7 @@ enum AfterReversal {
     /// the next stroke, from this state on this branch
     Next(Sample, Branch),
     /// the run is over
-    Done(Run),
+    Done(Box<Run>),
 }
 
 impl Walk {
@@ -378,7 +378,7 @@ impl Walk {
             engine.mark(&s, branch, h_m, TraceKind::Flies);
             if !self.goes_on(engine, rules, (Outcome::Flies, s.tau)) {
                 let run = self.finish(engine, (Outcome::Flies, None), s, (v_in, 0.0));
-                return AfterReversal::Done(run);
+                return AfterReversal::Done(Box::new(run));
             }
         }
         let Some(next) = stick_rule(f_load, f_unload, slack) else {
@@ -392,7 +392,7 @@ impl Walk {
                 engine.mark(&end, branch, h_m, TraceKind::Stuck);
             }
             let run = self.finish(engine, (Outcome::Stuck, None), end, (v_in, 0.0));
-            return AfterReversal::Done(run);
+            return AfterReversal::Done(Box::new(run));
         };
         engine.mark(&s, branch, h_m, TraceKind::Reversal);
         // (once the end is certain only the horizon ends the run: at most
@@ -400,7 +400,7 @@ impl Walk {
         if self.certain.is_none() && self.history.reversals >= rules.max_reversals {
             let limit = Some(Limit::Reversals);
             let run = self.finish(engine, (rules.limited(), limit), s, (v_in, 0.0));
-            return AfterReversal::Done(run);
+            return AfterReversal::Done(Box::new(run));
         }
         let a = if next == Branch::Unload {
             f_unload
@@ -516,7 +516,7 @@ pub(crate) fn walk_strokes(
         };
         match walk.reverse(engine, rules, (s, branch), slack) {
             AfterReversal::Next(s, b) => (state, branch) = (s, b),
-            AfterReversal::Done(run) => return Ok(run),
+            AfterReversal::Done(run) => return Ok(*run),
         }
     }
 }
