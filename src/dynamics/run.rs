@@ -265,8 +265,9 @@ pub struct Run {
     pub total_losses: Losses,
     /// [`Run::interface_loss`] by kind, inside the zone and outside it
     pub interface: InterfaceLoss,
-    /// when the outcome became certain (flies, stuck; NaN while bouncing,
-    /// and from the exact engine, which has no time). A run with a trace
+    /// when the outcome became certain (flies, stuck; the end of a run of
+    /// the other rules; NaN while bouncing, and from the exact engine, which
+    /// has no time). A run with a trace
     /// goes on to the horizon after it ([`StopRule::Flight`]), so this can
     /// be earlier than its end.
     pub certain_tau: f64,

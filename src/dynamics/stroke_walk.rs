@@ -313,8 +313,9 @@ impl Walk {
         // a run that went on to its horizon reports what became certain
         let (outcome, limit, certain_tau) = match self.certain {
             Some((o, tau)) => (o, None, tau),
-            None if matches!(outcome, Outcome::Flies | Outcome::Stuck) => (outcome, limit, s.tau),
-            None => (outcome, limit, f64::NAN),
+            // still bouncing at a limit: never certain
+            None if outcome == Outcome::Bouncing => (outcome, limit, f64::NAN),
+            None => (outcome, limit, s.tau),
         };
         if let Some(mut stay) = self.open.take() {
             // a rebound whose last step left the zone and reached h0 at once
