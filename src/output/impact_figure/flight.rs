@@ -31,9 +31,9 @@ const D_C: &str = "d_c (the contact zone's edge, 1e-3 of the summits touch)";
 /// bearing's ring-down, the same to the horizon.
 const SHOWN_PAST_EVENTS: f64 = 2.5;
 
-/// The spacing d [nm] against time of `runs` of `scene`, d_f and d_c
+/// The spacing d \[nm\] against time of `runs` of `scene`, d_f and d_c
 /// dashed, each contact's entry (orange) and exit (blue) at d_c, and where
-/// each run's end became certain (red); up to [`SHOWN_PAST_EVENTS`] times
+/// each run's end became certain (red); up to `SHOWN_PAST_EVENTS` (2.5) times
 /// the last event's time (the panel's title says when that is short of the
 /// horizon).
 pub fn spacing_panel(scene: &Scene, runs: &[SpacingRun]) -> Panel {
