@@ -66,7 +66,13 @@ pub fn run(a: SimulateArgs) -> Result<()> {
     if a.exact {
         scene
             .require_conservative("--exact")
-            .map_err(|e| e.with_hint("leave out --damping, --viscoelastic or --exact"))?;
+            .map_err(|e| {
+                e.with_hint(if scene.bearing().is_some() {
+                    "set --bearing-damping 0 and leave out --damping and --viscoelastic, or leave out --exact"
+                } else {
+                    "leave out --damping, --viscoelastic or --exact"
+                })
+            })?;
     }
     if let Some(w) = creep::warning(&scene, &[a.velocity]) {
         eprintln!("warning: {w}");

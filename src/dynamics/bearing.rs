@@ -196,8 +196,13 @@ impl SceneTerm for Bearing {
         self.damping * v * v
     }
 
+    /// Its potential at zeta_b = 0; refused with damping (rate-dependent).
     fn exact(&self) -> ExactTerm {
-        ExactTerm::Refused("the air bearing".into())
+        if self.damping > 0.0 {
+            ExactTerm::Refused("the bearing's damping (zeta_b > 0)".into())
+        } else {
+            ExactTerm::Potential
+        }
     }
 
     fn floor(&self) -> Option<f64> {

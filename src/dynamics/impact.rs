@@ -269,7 +269,7 @@ pub fn walk(
 /// The error of a bearing run that reached h (in sigma) near the stiffening
 /// form's singular depth d_f - H (docs/MODEL.md section 14): an input error
 /// naming the load, H and both depths in SI.
-fn singular(scene: &Scene, velocity: f64, h: f64) -> Error {
+pub(crate) fn singular(scene: &Scene, velocity: f64, h: f64) -> Error {
     let spec = scene.spec();
     let sigma = scene.surface().sigma;
     let (load, reach) = spec

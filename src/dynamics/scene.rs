@@ -736,9 +736,20 @@ impl Scene {
     /// Refuses a scene with rate-dependent terms for `what` (which needs the
     /// exact energy solution).
     pub fn require_conservative(&self, what: &str) -> Result<()> {
+        if let Some(b) = self.spec.bearing
+            && b.damping_ratio > 0.0
+        {
+            return Err(Error::invalid(
+                Param::BearingDamping,
+                show(b.damping_ratio),
+                &format!(
+                    "{what} uses the exact solution, which does not apply with the bearing's damping (rate-dependent): set it to 0"
+                ),
+            ));
+        }
         let refused = self.terms.iter().find_map(|t| match t.exact() {
             ExactTerm::Refused(why) => Some((t, why)),
-            ExactTerm::Linear(_) => None,
+            ExactTerm::Linear(_) | ExactTerm::Potential => None,
         });
         match refused {
             Some((t, why)) => Err(Error::invalid(

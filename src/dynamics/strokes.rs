@@ -44,7 +44,7 @@ pub const CONTACT_ZONE_H: f64 = MIN_START_H0;
 /// accepted step's is held to 10 (|V| sc_V + |f| sc_h) at rtol <= 1e-9 by
 /// the energy check, `integrator::EnergyCheck`), so the certificate is not
 /// a rounding artefact.
-const FLIGHT_MARGIN: f64 = 1e-6;
+pub(crate) const FLIGHT_MARGIN: f64 = 1e-6;
 
 /// The edge of the contact zone in h, where a [`Stay`] begins and ends (both
 /// engines'): [`CONTACT_ZONE_H`] for the GW ensemble, the contact edge 0 for

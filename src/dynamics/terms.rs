@@ -25,6 +25,11 @@ pub enum ExactTerm {
     /// U = slope h: folded into the potential's linear coefficient (the
     /// preload), which the exact engine's bounds and roots handle
     Linear(f64),
+    /// a conservative term whose potential ([`SceneTerm::potential`]) the
+    /// exact engine adds to both branch potentials and marches (its force
+    /// at rest must be monotone in h): the air bearing at zeta_b = 0, in the
+    /// bearing's run (`exact/bearing.rs`); a scene without the bearing is refused
+    Potential,
     /// the exact engine cannot solve a scene with it; why, in words that
     /// complete "which does not apply with ..." (e.g. "rate-dependent terms")
     Refused(String),

@@ -57,7 +57,8 @@
 
 use super::run::Run;
 use super::scene::{Dimless, Scene, check_speed};
-use crate::error::{Param, Result};
+use super::terms::ExactTerm;
+use crate::error::{Error, Param, Result};
 use crate::model::{Branch, CertainSign, Contact, Energy, ExactMethod};
 use crate::numerics::chebyshev::ChebyshevTable;
 use pieces::{Bounds, Local, Verdict};
@@ -503,11 +504,32 @@ fn ulp(x: f64) -> f64 {
 }
 
 /// Solves the impact of `scene` at `velocity` [m/s] exactly; refuses scenes
-/// with rate-dependent terms.
+/// with rate-dependent terms. With the air bearing (zeta_b = 0) the run is
+/// the bearing's (`bearing.rs`): through its contacts until it flies,
+/// sticks or reaches the horizon, timed.
 pub fn solve(scene: &Scene, velocity: f64) -> Result<Run> {
     check_speed(Param::Velocity, velocity)?;
     scene.require_conservative("an exact impact")?;
     let v_in = velocity / scene.velocity_scale();
+    if scene.bearing().is_some() {
+        return bearing::solve(scene, v_in).map_err(|e| match e {
+            Error::Singular { h, .. } => super::impact::singular(scene, velocity, h),
+            e => e,
+        });
+    }
+    if let Some(t) = scene
+        .terms()
+        .iter()
+        .find(|t| t.exact() == ExactTerm::Potential)
+    {
+        return Err(Error::invalid(
+            Param::Velocity,
+            velocity,
+            &format!(
+                "is an exact impact with the scene term {t:?}, whose potential the exact engine marches in a bearing run only"
+            ),
+        ));
+    }
     if scene.law().exact() == ExactMethod::Strokes {
         return march::solve(
             scene.law(),
@@ -583,6 +605,7 @@ fn solve_dimless(
     walk::walk(&strokes, scene, (contact, p), v_in, max_reversals)
 }
 
+mod bearing;
 mod march;
 mod pieces;
 mod walk;

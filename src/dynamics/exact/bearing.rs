@@ -1,0 +1,614 @@
+//! The exact solution of a bearing run (docs/MODEL.md section 14) with
+//! zeta_b = 0 and no rate-dependent term. Each stroke is conservative, so
+//! along it the kinetic energy is a function of h alone, with the terms'
+//! potentials (the bearing's U_b, the preload's p h) added to both branch
+//! potentials, and the time is its quadrature:
+//! ```text
+//! U(h, branch) = E(h, branch) + sum_i U_i(h)         (E: the elastic law's potential)
+//! KE(h)        = T - U(h),   T = KE_start + U(h_start)
+//! tau_b - tau_a = integral_a^b dh / sqrt(2 KE(h))    (V = dh/dtau, KE = V^2 / 2)
+//! ```
+//! The run is the walk both engines share (`stroke_walk`, [`StopRule::Flight`]):
+//! contact by contact to the horizon, the stick rule at each root, the flight
+//! certificate at the start and at the reversals outside the zone.
+//!
+//! **Roots.** Where the total force -dU/dh has a certain sign (deep in
+//! contact, where the law's Hertz term beats what pulls and the bearing
+//! pushes out; for the sphere above its contact edge and d_f) KE is
+//! monotone along the path, and there is no root where it rises and one
+//! where it falls (bracketed by trial points at twice the tangent's reach).
+//! Elsewhere the path is marched in steps of [`NEAR_STEP`] inside and
+//! within 1 sigma of the contact zone (where the law's force changes on
+//! the scale sigma) and 1/8 of the distance to the zone's edge beyond (at
+//! least 1 sigma: there only the LJ tail, which varies on the scale of
+//! that distance, and the terms act). A root is caught by the sign of KE at a step's end or, for a KE
+//! that dips below zero and recovers inside the step, by the sign change
+//! (falling to rising) of dKE/dpath that its minimum needs; it is refined
+//! by bracketed Newton steps on KE (dKE/dh = -dU/dh comes with U) to
+//! adjacent floats. A dip is missed only if the total force -dU/dh has two
+//! zeros inside one step: two equilibria closer than the step, which the
+//! bearing (linear or stiffening, strictly monotone) and the law make only
+//! near a fold of the flying height (section 15), where a slider that
+//! grazes the dip is the marginal case of a sticking threshold.
+//!
+//! **Times.** Each stroke is cut at the zone's edge (the stay's entry or
+//! exit time) and at the law's kinks (the sphere's h = 0), and on each
+//! stretch [a, b]
+//! ```text
+//! h = a + (b - a) sin^2(theta),  tau_b - tau_a = integral_0^(pi/2) |b - a| sin(2 theta) / sqrt(2 KE(h)) dtheta
+//! ```
+//! At a simple turning point (KE = 0 with a force F != 0 there, every
+//! reversal) KE ~ |F| |h - root| ~ sin^2 (or cos^2), so the square root's
+//! zero cancels against sin(2 theta) and the integrand is as smooth as the
+//! potential: adaptive Gauss-Kronrod ([`crate::numerics::kronrod`]) holds
+//! its error estimate to [`TIME_TOL`] (1e-11) of the stretch's time (the
+//! ODE at the default accuracy agrees with these times to 1.3e-12 of the
+//! run's over 500 contacts, tests/bearing_exact.rs). A near-double
+//! turning point (|F| small at the root: a slider that barely turns at the
+//! top of a barrier) leaves a peak of width ~ sqrt(|F| / (c L)) in theta at
+//! that end (KE ~ |F| (h - r) + c (h - r)^2, L = |b - a|), which the
+//! halvings resolve at a cost of about log(1 / |F|) panels; an exact double
+//! root (an equilibrium) is not reached in finite time and never ends a
+//! stroke. Rounding limits the times: KE = T - U is exact only to
+//! ~1e-16 |U| (at a node where it rounds to <= 0, within rounding of a
+//! root, the integrand takes the root's linear KE, |F| |h - root|), and a
+//! root is known to adjacent floats, in the last of which the slider spends
+//! sqrt(2 ulp(h) / |F|) (about 3e-7 t_s at |F| = 1e-2 F_s): per stroke an
+//! error of that order, far below the ODE's at its tightest tolerance.
+//!
+//! The horizon is a time: the stroke it falls in is cut where the time
+//! reaches it (Newton on the time, dtau/dh = 1 / |V|, kept in a bracket),
+//! and the run ends there (bouncing), as the ODE's.
+
+use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
+use crate::dynamics::scene::Scene;
+use crate::dynamics::stroke_walk::{
+    self, Ask, Crossing, FirstBounce, Rules, StrokeDone, StrokeEngine, walk_strokes,
+};
+use crate::dynamics::strokes::{FLIGHT_MARGIN, zone_edge};
+use crate::dynamics::terms::SceneTerm;
+use crate::error::{Error, Param, Result};
+use crate::model::{Branch, Energy, ExactMethod};
+use crate::numerics::hermite::Sample;
+use crate::numerics::kronrod;
+use std::cell::Cell;
+use std::f64::consts::FRAC_PI_2;
+use std::sync::Arc;
+
+/// The largest step of the march inside and within 1 sigma of the contact zone \[sigma\].
+const NEAR_STEP: f64 = 0.25;
+
+/// The relative tolerance of each stretch's time quadrature (its error
+/// estimate's; the estimate bounds G7's error, and K15's is far smaller:
+/// module documentation). Below about 1e-12 the rounding noise of
+/// KE = T - U (|U| >> KE deep in contact) is the estimate's floor on the
+/// rougher surfaces, and the halvings stop at the panel limit instead.
+pub(crate) const TIME_TOL: f64 = 1e-11;
+
+/// Steps of one stroke's march before it is an error (a stroke that never
+/// turns: the potentials of a bearing run rise without bound both ways).
+const MAX_STEPS: u32 = 1_000_000;
+
+/// The potential of a bearing run: the elastic law's E on each branch and
+/// the terms' potentials, with its evaluations counted.
+struct Potential<'a> {
+    energy: &'a Energy,
+    terms: &'a [Arc<dyn SceneTerm>],
+    evals: Cell<u64>,
+}
+
+impl Potential<'_> {
+    /// (U, dU/dh) at h on `branch` (NaN below a stiffening bearing's floor).
+    fn eval(&self, h: f64, branch: Branch) -> (f64, f64) {
+        self.evals.set(self.evals.get() + 1);
+        let (mut u, mut du) = self.energy.eval(h, branch);
+        for t in self.terms {
+            u += t.potential(h).unwrap_or(0.0);
+            du -= t.force(h, 0.0);
+        }
+        (u, du)
+    }
+}
+
+/// One stroke: `branch` with T = KE_start + U(h_start), moving `dir`.
+struct Path<'a> {
+    pot: &'a Potential<'a>,
+    branch: Branch,
+    total: f64,
+    /// -1 inward, +1 outward
+    dir: f64,
+    /// the contact zone's edge (the march's step near it is [`NEAR_STEP`])
+    edge: f64,
+    /// where the total force's sign is certain
+    signs: Signs,
+}
+
+/// Where the total force -dU/dh has a certain sign: > 0 at and below
+/// `pushes_below` (the law's f - p > 0 there, [`Energy::certain_sign`], and
+/// the bearing pushes out below d_f), < 0 at and above `pulls_above` (the
+/// law's f - p <= 0 and the bearing pulls in above d_f; infinite for the GW
+/// ensemble, whose Hertz term never vanishes).
+#[derive(Debug, Clone, Copy)]
+struct Signs {
+    pushes_below: f64,
+    pulls_above: f64,
+}
+
+impl Path<'_> {
+    /// (KE, dKE/dh) at h.
+    fn ke(&self, h: f64) -> (f64, f64) {
+        let (u, du) = self.pot.eval(h, self.branch);
+        (self.total - u, -du)
+    }
+
+    /// (KE, dKE/dpath) at h.
+    fn ke_path(&self, h: f64) -> (f64, f64) {
+        let (k, dk) = self.ke(h);
+        (k, self.dir * dk)
+    }
+
+    /// The march's step from h where the sign of the total force is not
+    /// certain (module documentation).
+    fn step(&self, h: f64) -> f64 {
+        let reach = h - self.edge;
+        if reach < 1.0 {
+            NEAR_STEP
+        } else {
+            (reach / 8.0).max(1.0)
+        }
+    }
+
+    /// The first root of KE past `start` (KE(start) >= 0).
+    ///
+    /// Where the total force has a certain sign ([`Signs`]) KE is monotone
+    /// along the path: where it rises the march jumps to the stretch's end
+    /// (no root, no evaluation); where it falls (to infinity: the stretch
+    /// is unbounded ahead) trial points at twice the tangent's reach, at
+    /// least a step, bracket its one root. Elsewhere steps of [`Path::step`].
+    fn root(&self, start: f64) -> Result<f64> {
+        let (below, above) = (self.signs.pushes_below, self.signs.pulls_above);
+        let mut a = start;
+        let mut at_a = self.ke_path(a);
+        for _ in 0..MAX_STEPS {
+            let pushes = a <= below;
+            let pulls = a >= above;
+            let x = if (pushes && self.dir > 0.0) || (pulls && self.dir < 0.0) {
+                // KE rises to the stretch's end
+                if pushes {
+                    below.next_up()
+                } else {
+                    above.next_down()
+                }
+            } else if pushes || pulls {
+                // KE falls for ever: one root ahead
+                let reach = if at_a.1 < 0.0 {
+                    2.0 * at_a.0 / -at_a.1
+                } else {
+                    0.0
+                };
+                a + self.dir * reach.max(self.step(a))
+            } else {
+                let x = a + self.dir * self.step(a);
+                // not past the start of a stretch of certain sign
+                if self.dir < 0.0 {
+                    x.max(below)
+                } else {
+                    x.min(above)
+                }
+            };
+            let (x, at_x) = self.defined(a, x)?;
+            if at_x.0 <= 0.0 {
+                // a bracket whose near end has KE > 0: a, or the maximum
+                // inside when the stroke starts at a root (KE(a) = 0)
+                let good = if at_a.0 > 0.0 {
+                    a
+                } else {
+                    self.bisect(a, x, true)
+                };
+                return Ok(self.refine(good, x));
+            }
+            if at_a.1 < 0.0 && at_x.1 > 0.0 {
+                // a minimum inside the step: a root if KE falls to 0 there
+                let m = self.bisect(a, x, true);
+                if self.ke(m).0 <= 0.0 {
+                    return Ok(self.refine(a, m));
+                }
+            }
+            (a, at_a) = (x, at_x);
+        }
+        Err(Error::NonFinite {
+            what: format!("an exact bearing stroke from h = {start} that does not turn"),
+            tau: f64::NAN,
+        })
+    }
+
+    /// x and (KE, dKE/dpath) there, or, where x is past a stiffening
+    /// bearing's floor (KE undefined), the first defined point halving
+    /// the way back to a; an error when there is none (a run that reaches
+    /// the floor).
+    fn defined(&self, a: f64, mut x: f64) -> Result<(f64, (f64, f64))> {
+        for _ in 0..1100 {
+            let at_x = self.ke_path(x);
+            if at_x.0.is_finite() {
+                return Ok((x, at_x));
+            }
+            let m = 0.5 * (a + x);
+            if m == a || m == x {
+                break;
+            }
+            x = m;
+        }
+        Err(Error::Singular {
+            h: x,
+            floor: self.floor(),
+        })
+    }
+
+    /// Where the terms' forces are undefined (for the error), NaN if nowhere.
+    fn floor(&self) -> f64 {
+        self.pot
+            .terms
+            .iter()
+            .find_map(|t| t.floor())
+            .unwrap_or(f64::NAN)
+    }
+
+    /// Bisection between a and b to adjacent floats for the sign change of
+    /// KE (or, with `slope`, of dKE/dpath); the end on b's side.
+    fn bisect(&self, mut a: f64, mut b: f64, slope: bool) -> f64 {
+        let val = |h: f64| {
+            let (k, d) = self.ke_path(h);
+            if slope { d } else { k }
+        };
+        let positive_a = val(a) > 0.0;
+        for _ in 0..1100 {
+            let m = 0.5 * (a + b);
+            if m == a || m == b {
+                break;
+            }
+            if (val(m) > 0.0) == positive_a {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        b
+    }
+
+    /// The root between `good` (KE > 0, or a start at KE = 0) and `bad`
+    /// (KE <= 0): of the two adjacent floats around the sign change, the one
+    /// with KE <= 0. Newton from `bad`, kept inside the bracket (else
+    /// bisection); once its step is within 4 ulps the bracket is closed
+    /// around the converged point (steps of 4 ulps, growing) and bisected:
+    /// Newton from one side of a convex KE never moves the other end.
+    fn refine(&self, mut good: f64, mut bad: f64) -> f64 {
+        let (mut x, (mut k, mut dk)) = (bad, self.ke(bad));
+        for _ in 0..60 {
+            if !(dk != 0.0 && dk.is_finite()) {
+                break;
+            }
+            let y = x - k / dk;
+            if (y - x).abs() <= 4.0 * ulp(x) {
+                break;
+            }
+            let y = if (y - good) * (bad - y) > 0.0 {
+                y
+            } else {
+                0.5 * (good + bad)
+            };
+            if y == good || y == bad {
+                break;
+            }
+            (k, dk) = self.ke(y);
+            x = y;
+            if k > 0.0 {
+                good = x;
+            } else {
+                bad = x;
+            }
+        }
+        // close the bracket around x from the side it is on
+        let positive = k > 0.0;
+        let other = if positive { bad } else { good };
+        let towards = (other - x).signum();
+        let mut d = 4.0 * ulp(x);
+        for _ in 0..12 {
+            let p = x + towards * d;
+            if (p - good) * (bad - p) <= 0.0 {
+                break;
+            }
+            if (self.ke(p).0 > 0.0) != positive {
+                if positive {
+                    bad = p;
+                } else {
+                    good = p;
+                }
+                break;
+            }
+            if positive {
+                good = p;
+            } else {
+                bad = p;
+            }
+            d *= 4.0;
+        }
+        self.bisect(good, bad, false)
+    }
+
+    /// The time from a to b along the stroke (module documentation).
+    fn time(&self, a: f64, b: f64) -> f64 {
+        if a == b {
+            return 0.0;
+        }
+        let l = b - a;
+        let slopes = (self.ke(a).1, self.ke(b).1);
+        let integrand = |theta: f64| {
+            let (s, c) = theta.sin_cos();
+            // h from the nearer end: b - l cos^2 is exact to rounding near b
+            let near_a = s * s < 0.5;
+            let h = if near_a { a + l * s * s } else { b - l * c * c };
+            let mut k = self.ke(h).0;
+            if !(k > 0.0) {
+                // within rounding of a root: the nearer end's linear KE,
+                // |dKE/dh| |h - end| = |dKE/dh| |l| sin^2 (cos^2 at b)
+                k = if near_a {
+                    slopes.0.abs() * l.abs() * s * s
+                } else {
+                    slopes.1.abs() * l.abs() * c * c
+                };
+            }
+            2.0 * l.abs() * s * c / (2.0 * k).sqrt()
+        };
+        kronrod::integral(0.0, FRAC_PI_2, TIME_TOL, integrand).value
+    }
+
+    /// Where between a and b (a stretch of the stroke) the time since a
+    /// reaches `target` (less than the stretch's time): Newton on the time,
+    /// dtau/dpath = 1 / |V|, kept inside the bracket.
+    fn at_time(&self, a: f64, b: f64, target: f64) -> f64 {
+        let (mut lo, mut hi) = (a, b);
+        let mut x = 0.5 * (a + b);
+        for _ in 0..100 {
+            let t = self.time(a, x);
+            if (t - target).abs() <= TIME_TOL * target {
+                return x;
+            }
+            if t < target {
+                lo = x;
+            } else {
+                hi = x;
+            }
+            let speed = (2.0 * self.ke(x).0.max(0.0)).sqrt();
+            let y = x + self.dir * (target - t) * speed;
+            let y = if (y - lo) * (hi - y) > 0.0 {
+                y
+            } else {
+                0.5 * (lo + hi)
+            };
+            if y == lo || y == hi {
+                return y;
+            }
+            x = y;
+        }
+        x
+    }
+}
+
+/// The spacing of floats at x.
+fn ulp(x: f64) -> f64 {
+    x.abs().next_up() - x.abs()
+}
+
+/// The exact bearing run as the walk's stroke engine.
+struct Timed<'a> {
+    pot: &'a Potential<'a>,
+    /// the contact zone's edge
+    edge: f64,
+    /// where the law's force is not smooth (the time quadrature cuts there)
+    kinks: Vec<f64>,
+    /// the horizon (tau)
+    max_time: f64,
+    /// t_s \[s\] (to state the horizon in an error)
+    time_scale: f64,
+    signs: Signs,
+}
+
+impl Timed<'_> {
+    fn path(&self, branch: Branch, h: f64, ke: f64) -> Path<'_> {
+        Path {
+            pot: self.pot,
+            branch,
+            total: ke + self.pot.eval(h, branch).0,
+            dir: if branch == Branch::Load { -1.0 } else { 1.0 },
+            edge: self.edge,
+            signs: self.signs,
+        }
+    }
+
+    /// The horizon ran out before the first reversal, at h: an input error
+    /// (as the ODE's).
+    fn too_short(&self, h: f64) -> Error {
+        Error::invalid(
+            Param::MaxTime,
+            format!(
+                "{} s ({:.4e} t_s)",
+                crate::error::show(self.max_time * self.time_scale),
+                self.max_time
+            ),
+            &format!("the slider has not reached the disk by then (h = {h:.4} sigma): raise it"),
+        )
+    }
+}
+
+impl StrokeEngine for Timed<'_> {
+    /// The stroke from `from` to its root (a bearing run's strokes all end
+    /// at one), timed stretch by stretch, or cut at the horizon.
+    fn stroke(
+        &mut self,
+        (branch, _h_m): (Branch, f64),
+        from: &Sample,
+        ask: Ask,
+    ) -> Result<StrokeDone> {
+        let path = self.path(branch, from.h, 0.5 * from.v * from.v);
+        let end = path.root(from.h)?;
+        let along = |x: f64| path.dir * (x - from.h);
+        // the zone's edge when the stroke crosses it (in on loading, out on
+        // unloading), and the kinks strictly inside
+        let inward = branch == Branch::Load;
+        let crosses = (inward && from.h >= self.edge && end < self.edge)
+            || (!inward && from.h < self.edge && end >= self.edge);
+        let mut cuts: Vec<f64> = self
+            .kinks
+            .iter()
+            .copied()
+            .filter(|&k| along(k) > 0.0 && along(k) < along(end) && k != self.edge)
+            .collect();
+        if crosses {
+            cuts.push(self.edge);
+        }
+        cuts.sort_by(|x, y| along(*x).total_cmp(&along(*y)));
+        cuts.push(end);
+        let (mut a, mut tau) = (from.h, from.tau);
+        let mut crossing = None;
+        for b in cuts {
+            let dt = path.time(a, b);
+            if tau + dt > self.max_time {
+                if ask.approach {
+                    return Err(self.too_short(from.h));
+                }
+                let h = path.at_time(a, b, self.max_time - tau);
+                let v = path.dir * (2.0 * path.ke(h).0.max(0.0)).sqrt();
+                let at = Sample {
+                    tau: self.max_time,
+                    h,
+                    v,
+                    a: f64::NAN,
+                };
+                return Ok(done(stroke_walk::End::TimeLimit(at), crossing));
+            }
+            tau += dt;
+            if crosses && b == self.edge && b != end {
+                // KE >= 0 before the root; it may round below zero when the root grazes the edge
+                let v = path.dir * (2.0 * path.ke(b).0.max(0.0)).sqrt();
+                let at = state(tau, b, v);
+                crossing = Some(if inward {
+                    Crossing::In(at)
+                } else {
+                    Crossing::Out(at)
+                });
+            }
+            a = b;
+        }
+        if crosses && crossing.is_none() {
+            // the root is on the edge itself
+            let at = state(tau, end, 0.0);
+            crossing = Some(if inward {
+                Crossing::In(at)
+            } else {
+                Crossing::Out(at)
+            });
+        }
+        Ok(done(
+            stroke_walk::End::Reversal(state(tau, end, 0.0)),
+            crossing,
+        ))
+    }
+
+    /// -dU/dh on both branches, the terms' forces included.
+    fn at_rest(&self, h: f64, _h_m: f64) -> (f64, f64) {
+        let f = |branch| -self.pot.eval(h, branch).1;
+        (f(Branch::Load), f(Branch::Unload))
+    }
+
+    fn climb(&self, branch: Branch, from: f64, to: f64, _h_m: f64) -> f64 {
+        self.pot.eval(from, branch).0 - self.pot.eval(to, branch).0
+    }
+
+    /// f = -dE/dh from the law's potential alone.
+    fn interface_at_rest(&self, h: f64, _h_m: f64) -> f64 {
+        -self.pot.energy.eval(h, Branch::Load).1
+    }
+
+    /// Its stays' contact times are not computed (NaN); their entry and exit times are.
+    fn timed(&self) -> bool {
+        false
+    }
+
+    /// No trace: the exact solution has no steps.
+    fn mark(&mut self, _s: &Sample, _branch: Branch, _h_m: f64, _kind: TraceKind) {}
+
+    /// The end's time and the potential's evaluations (no losses: none is
+    /// rate-dependent).
+    fn complete(&mut self, run: &mut Run, end: &Sample, _first: &FirstBounce) {
+        run.timing = Some(Timing {
+            tau_end: end.tau,
+            contact_time: f64::NAN,
+            stats: Stats {
+                n_eval: self.pot.evals.get(),
+                ..Stats::default()
+            },
+        });
+    }
+}
+
+/// A state at time tau (no acceleration carried).
+fn state(tau: f64, h: f64, v: f64) -> Sample {
+    Sample {
+        tau,
+        h,
+        v,
+        a: f64::NAN,
+    }
+}
+
+/// A stroke that ended as `end`, crossing the zone's edge as `crossing`.
+fn done(end: stroke_walk::End, crossing: Option<Crossing>) -> StrokeDone {
+    StrokeDone {
+        end,
+        crossing,
+        contact_time: None,
+        losses: Losses::default(),
+    }
+}
+
+/// The exact bearing run of `scene` (with the air bearing, zeta_b = 0 and no
+/// rate-dependent term: `exact::solve` has checked) at V_in = `v_in`.
+pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
+    if scene.law().exact() != ExactMethod::ElasticPotentials {
+        return Err(Error::invalid(
+            Param::Asperity,
+            scene.spec().asperity,
+            "has no potential over a whole bearing run (its force depends on the deepest approach): the exact engine's bearing runs take the elastic asperities only",
+        ));
+    }
+    let pot = Potential {
+        energy: scene.energy(),
+        terms: scene.terms(),
+        evals: Cell::new(0),
+    };
+    let dl = scene.dimless();
+    let edge = zone_edge(scene.law().contact());
+    // the bearing's force changes sign at d_f (the start gap)
+    let h_f = dl.h0;
+    let law_signs = scene.energy().certain_sign(scene.exact_slope());
+    let rules = Rules {
+        h0: dl.h0,
+        v_in,
+        stop: StopRule::Flight,
+        max_reversals: scene.spec().max_reversals,
+        zone_edge: edge,
+        margin: FLIGHT_MARGIN * 0.5 * v_in * v_in,
+    };
+    let mut engine = Timed {
+        pot: &pot,
+        edge,
+        kinks: scene.law().kinks(f64::INFINITY),
+        max_time: dl.max_time,
+        time_scale: dl.time_scale,
+        signs: Signs {
+            pushes_below: law_signs.repulsive_below.min(h_f),
+            pulls_above: law_signs.attractive_above.max(h_f),
+        },
+    };
+    walk_strokes(&mut engine, state(0.0, dl.h0, -v_in), &rules)
+}

@@ -1,0 +1,287 @@
+//! The exact engine's bearing runs (docs/MODEL.md section 14: zeta_b = 0, no
+//! rate-dependent term) against the ODE, contact by contact: the outcome,
+//! the number of contacts and reversals identical, and every contact's
+//! speeds at the zone's edge, h_min and entry and exit times to the
+//! accuracy of the ODE (the reference here is the exact run).
+
+use gwimpact::dynamics::{BearingSpec, Flight, Run, StopRule, walk};
+use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact};
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_gwimpact");
+
+fn scene(surface: usize, b: BearingSpec, spec: SceneSpec) -> Scene {
+    let spec = SceneSpec {
+        bearing: Some(b),
+        ..spec
+    };
+    Scene::new(&builtin_surfaces()[surface], &spec).unwrap()
+}
+
+fn linear(frequency: f64) -> BearingSpec {
+    BearingSpec {
+        frequency,
+        damping_ratio: 0.0,
+        load: None,
+        exponent: 1.0,
+    }
+}
+
+/// Section 14's pad, 1500 um^2, with or without adhesion.
+fn pad(adhesion: bool) -> SceneSpec {
+    SceneSpec {
+        area: 1.5e-9,
+        adhesion,
+        ..SceneSpec::default()
+    }
+}
+
+/// The worst differences between the ODE's and the exact run's contacts.
+#[derive(Debug, Default, Clone, Copy)]
+struct Worst {
+    /// speeds at the zone's edge, over V_in
+    speed: f64,
+    /// e_k = v_out,k / |v_in,k|
+    e_k: f64,
+    /// the same scaled by |v_in,k| / V_in (to compare with `speed`: an
+    /// error dv in both speeds moves e_k by at most (1 + e_k) dv / |v_in,k|)
+    e_k_scaled: f64,
+    /// h_min,k over 1 + |h_min,k|
+    h_min: f64,
+    /// entry and exit times over the run's end time
+    time: f64,
+}
+
+fn compare(ode: &Run, ex: &Run, v_in: f64) -> Worst {
+    assert_eq!(ode.outcome, ex.outcome);
+    assert_eq!(ode.contacts.len(), ex.contacts.len());
+    assert_eq!(ode.reversals, ex.reversals);
+    let tau_end = ex.timing.unwrap().tau_end;
+    let mut w = Worst::default();
+    // both NaN (a contact that stuck has no exit) is agreement
+    let d = |a: f64, b: f64| {
+        assert_eq!(a.is_nan(), b.is_nan(), "{a} vs {b}");
+        if a.is_nan() { 0.0 } else { (a - b).abs() }
+    };
+    for (o, x) in ode.contacts.iter().zip(&ex.contacts) {
+        w.speed = w
+            .speed
+            .max(d(o.v_in, x.v_in).max(d(o.v_out, x.v_out)) / v_in);
+        let de = d(o.v_out / -o.v_in, x.v_out / -x.v_in);
+        w.e_k = w.e_k.max(de);
+        w.e_k_scaled = w.e_k_scaled.max(de * -x.v_in / v_in);
+        w.h_min = w.h_min.max(d(o.h_min, x.h_min) / (1.0 + x.h_min.abs()));
+        w.time = w
+            .time
+            .max(d(o.tau_in, x.tau_in).max(d(o.tau_out, x.tau_out)) / tau_end);
+    }
+    w
+}
+
+/// Both engines on `s` at `v` [m/s]: the worst differences, the contacts.
+fn both(s: &Scene, v: f64) -> (Worst, usize) {
+    let ode = walk(s, v, StopRule::Flight, None).unwrap();
+    let ex = exact(s, v).unwrap();
+    (
+        compare(&ode, &ex, v / s.velocity_scale()),
+        ex.contacts.len(),
+    )
+}
+
+#[test]
+fn ode_and_exact_agree_contact_by_contact_over_many_contacts() {
+    let stiffening = BearingSpec {
+        load: Some(0.2),
+        ..linear(5e5)
+    };
+    let cases = [
+        // no adhesion: every contact gives back what it took, to the reversal limit
+        (
+            "smooth, 1 MHz, no adhesion, 0.2 m/s",
+            0,
+            linear(1e6),
+            pad(false),
+            0.2,
+        ),
+        (
+            "smooth, 300 kHz, no adhesion, 0.05 m/s",
+            0,
+            linear(3e5),
+            pad(false),
+            0.05,
+        ),
+        // the pull-off takes a share of each contact until the slider sticks
+        ("smooth, 500 kHz, 0.05 m/s", 0, linear(5e5), pad(true), 0.05),
+        ("rough, 1 MHz, 0.2 m/s", 1, linear(1e6), pad(true), 0.2),
+        (
+            "supersmooth, 1 MHz, 0.1 m/s",
+            2,
+            linear(1e6),
+            pad(true),
+            0.1,
+        ),
+        (
+            "smooth, stiffening 0.2 N, 500 kHz, 0.05 m/s",
+            0,
+            stiffening,
+            pad(true),
+            0.05,
+        ),
+        (
+            "smooth, stiffening 0.2 N, no adhesion, 0.1 m/s",
+            0,
+            stiffening,
+            pad(false),
+            0.1,
+        ),
+    ];
+    let mut worst = Worst::default();
+    let mut fewest = usize::MAX;
+    for (name, surface, b, spec, v) in cases {
+        let (w, contacts) = both(&scene(surface, b, spec), v);
+        eprintln!("{name}: {contacts} contacts, worst {w:?}");
+        fewest = fewest.min(contacts);
+        worst = Worst {
+            speed: worst.speed.max(w.speed),
+            e_k: worst.e_k.max(w.e_k),
+            e_k_scaled: worst.e_k_scaled.max(w.e_k_scaled),
+            h_min: worst.h_min.max(w.h_min),
+            time: worst.time.max(w.time),
+        };
+    }
+    eprintln!("over all: {worst:?}");
+    assert!(fewest >= 10, "{fewest}");
+    // The ODE at the default accuracy (1e-9) against the exact runs. Its
+    // speeds at the zone's edge come off the crossing step's quintic
+    // interpolant, not off a step's end, and are the loosest: measured
+    // 4.1e-9 of V_in, held to 1e-8; e_k then to (1 + e_k) 1e-8 V_in / |v_in,k|
+    // (measured 3.8e-8 at a late contact where |v_in,k| is small;
+    // docs/MODEL.md section 14 states the bound). h_min is a located
+    // reversal (measured 7.1e-10 of 1 + |h_min|), the times the quintic's
+    // root against the exact quadrature (measured 7.4e-11 of the run's end).
+    assert!(worst.speed <= 1e-8, "{worst:?}");
+    assert!(worst.e_k_scaled <= 2e-8, "{worst:?}");
+    assert!(worst.h_min <= 1e-8, "{worst:?}");
+    assert!(worst.time <= 1e-9, "{worst:?}");
+}
+
+#[test]
+fn the_exact_runs_energy_balance_closes_to_rounding() {
+    // no loss but the interface's, which the walk sums from the same
+    // potentials: the balance's residual is rounding, on every run
+    for (surface, b, spec, v) in [
+        (0, linear(5e5), pad(true), 0.05),
+        (1, linear(1e6), pad(true), 0.2),
+        (0, linear(1e6), pad(false), 0.2),
+    ] {
+        let s = scene(surface, b, spec);
+        let run = exact(&s, v).unwrap();
+        let f = Flight::of(&s, v, &run);
+        let ke_in = 0.5 * s.spec().mass * v * v;
+        eprintln!(
+            "{:?}, {} contacts: residual {:.2e} of KE_in",
+            run.outcome,
+            f.contacts,
+            f.balance_residual / ke_in
+        );
+        assert!(
+            f.balance_residual.abs() <= 1e-12 * ke_in,
+            "{}",
+            f.balance_residual / ke_in
+        );
+    }
+}
+
+#[test]
+fn a_slider_that_cannot_reach_the_zone_flies_at_once_in_both_engines() {
+    let s = scene(0, linear(3e5), pad(true));
+    let ex = exact(&s, 5e-4).unwrap();
+    let ode = walk(&s, 5e-4, StopRule::Flight, None).unwrap();
+    assert_eq!((ex.outcome, ex.reversals), (ode.outcome, ode.reversals));
+    assert_eq!(ex.outcome, gwimpact::Outcome::Flies);
+    assert!(ex.contacts.is_empty());
+}
+
+#[test]
+fn the_horizon_ends_both_engines_at_the_same_state() {
+    // no adhesion: bouncing; the horizon falls inside a stroke
+    let spec = SceneSpec {
+        horizon: Some(7.3e-6),
+        ..pad(false)
+    };
+    let s = scene(0, linear(1e6), spec);
+    let ode = walk(&s, 0.2, StopRule::Flight, None).unwrap();
+    let ex = exact(&s, 0.2).unwrap();
+    let v_in = 0.2 / s.velocity_scale();
+    compare(&ode, &ex, v_in);
+    assert_eq!(ex.outcome, gwimpact::Outcome::Bouncing);
+    let (to, tx) = (ode.timing.unwrap().tau_end, ex.timing.unwrap().tau_end);
+    assert!((to - tx).abs() <= 1e-9 * tx, "{to} vs {tx}");
+    assert!(
+        (ode.h_final - ex.h_final).abs() <= 1e-8,
+        "{} vs {}",
+        ode.h_final,
+        ex.h_final
+    );
+    assert!(
+        (ode.v_final - ex.v_final).abs() <= 1e-8 * v_in,
+        "{} vs {}",
+        ode.v_final,
+        ex.v_final
+    );
+}
+
+#[test]
+fn exact_with_the_bearings_damping_is_refused_in_one_line() {
+    let out = Command::new(BIN)
+        .args([
+            "simulate",
+            "--surface",
+            "smooth",
+            "--velocity",
+            "0.05",
+            "--area",
+            "1.5e-9",
+        ])
+        .args(["--bearing-frequency", "5e5", "--exact"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("bearing-damping = 0.05") && err.contains("--bearing-damping 0"),
+        "{err}"
+    );
+    // at zeta_b = 0 it runs, and reports the exact run beside the ODE's
+    let out = Command::new(BIN)
+        .args([
+            "simulate",
+            "--surface",
+            "smooth",
+            "--velocity",
+            "0.05",
+            "--area",
+            "1.5e-9",
+        ])
+        .args([
+            "--bearing-frequency",
+            "5e5",
+            "--bearing-damping",
+            "0",
+            "--exact",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("exact") && l.contains("stuck")),
+        "{text}"
+    );
+}
