@@ -22,6 +22,9 @@
 //! (`model::gw::tables`), as for repeated fits from Python; a CLI fit pays
 //! them once (docs/fit.md gives those timings).
 //!
+//! The exact engine's bearing run at zeta_b = 0, per contact (target: under
+//! 10 us), beside the ODE's same run.
+//!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
@@ -427,9 +430,59 @@ fn fit_by_engine(c: &mut Criterion) {
     group.finish();
 }
 
+/// The exact engine's bearing run at zeta_b = 0 (docs/MODEL.md section 14),
+/// per contact (target: under 10 us), beside the ODE's same run: section
+/// 14's 1500 um^2 pad on the smooth HDI, a linear 1 MHz bearing, 0.2 m/s
+/// without adhesion (500 contacts to the reversal limit) and 500 kHz,
+/// 0.05 m/s with adhesion (stuck after 10 contacts).
+fn bearing_exact(c: &mut Criterion) {
+    use gwimpact::dynamics::{BearingSpec, StopRule, walk};
+    let bearing = |frequency| BearingSpec {
+        frequency,
+        damping_ratio: 0.0,
+        load: None,
+        exponent: 1.0,
+    };
+    let mut group = c.benchmark_group("bearing_exact");
+    group.sample_size(10);
+    for (name, frequency, adhesion, v) in [
+        ("1 MHz, no adhesion, 0.2 m/s", 1e6, false, 0.2),
+        ("500 kHz, 0.05 m/s", 5e5, true, 0.05),
+    ] {
+        let spec = SceneSpec {
+            area: 1.5e-9,
+            adhesion,
+            bearing: Some(bearing(frequency)),
+            ..SceneSpec::default()
+        };
+        let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();
+        // warm the tables the run visits
+        let x = exact(&s, v).unwrap();
+        let ode = walk(&s, v, StopRule::Flight, None).unwrap();
+        assert_eq!(
+            (x.outcome, x.contacts.len()),
+            (ode.outcome, ode.contacts.len())
+        );
+        let n = x.contacts.len();
+        eprintln!(
+            "bearing_exact/{name}: {:?}, {n} contacts, {} evaluations ({} per contact); divide the times by {n}",
+            x.outcome,
+            x.timing.unwrap().stats.n_eval,
+            x.timing.unwrap().stats.n_eval / n as u64
+        );
+        group.bench_function(format!("exact run, {name} ({n} contacts)"), |b| {
+            b.iter(|| black_box(exact(&s, black_box(v)).unwrap()))
+        });
+        group.bench_function(format!("ODE run, {name} ({n} contacts)"), |b| {
+            b.iter(|| black_box(walk(&s, black_box(v), StopRule::Flight, None).unwrap()))
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, meniscus, sweep_1000, fit_by_engine
+    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, meniscus, sweep_1000, fit_by_engine, bearing_exact
 }
 criterion_main!(benches);

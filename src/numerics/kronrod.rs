@@ -53,9 +53,9 @@ fn panel(a: f64, b: f64, f: &mut impl FnMut(f64) -> f64) -> (f64, f64) {
     let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
     let centre = f(mid);
     let (mut k, mut g) = (KRONROD[7] * centre, GAUSS[3] * centre);
-    for i in 0..7 {
-        let pair = f(mid - half * NODES[i]) + f(mid + half * NODES[i]);
-        k += KRONROD[i] * pair;
+    for (i, (x, w)) in NODES.iter().zip(KRONROD).take(7).enumerate() {
+        let pair = f(mid - half * x) + f(mid + half * x);
+        k += w * pair;
         if i % 2 == 1 {
             g += GAUSS[i / 2] * pair;
         }
@@ -76,7 +76,7 @@ pub struct Quadrature {
 
 /// integral_a^b f to the relative tolerance `rel` (module documentation):
 /// globally adaptive, the panel with the largest estimate halved until the
-/// estimates sum to at most `rel` |value|, or [`MAX_PANELS`] panels.
+/// estimates sum to at most `rel` |value|, or 200 panels (`MAX_PANELS`).
 pub fn integral(a: f64, b: f64, rel: f64, mut f: impl FnMut(f64) -> f64) -> Quadrature {
     let (k, g) = panel(a, b, &mut f);
     // (a, b, K15, |K15 - G7|) of each panel

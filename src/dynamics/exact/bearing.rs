@@ -348,7 +348,7 @@ impl Path<'_> {
             let near_a = s * s < 0.5;
             let h = if near_a { a + l * s * s } else { b - l * c * c };
             let mut k = self.ke(h).0;
-            if !(k > 0.0) {
+            if k.is_nan() || k <= 0.0 {
                 // within rounding of a root: the nearer end's linear KE,
                 // |dKE/dh| |h - end| = |dKE/dh| |l| sin^2 (cos^2 at b)
                 k = if near_a {

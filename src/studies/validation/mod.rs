@@ -14,6 +14,9 @@
 //!                in contact (to 1000 m/s)
 //! meniscus.rs    the lubricant meniscus: P_m and W_m against a sum over the wetted summits;
 //!                the energy balance with W_m; gamma_L = 0 is no meniscus; ODE against exact
+//! bearing.rs     the air bearing: the damped oscillator in closed form; f_b -> 0 against
+//!                today's impact; ODE against the exact engine over many contacts; the
+//!                energy balance of every run of a scan
 //! viscoelastic.rs  the viscoelastic sphere against Mueller and Poeschel's Pade approximant
 //!                and Schwager and Poeschel's small-x limit; the energy balance with the
 //!                viscous work
@@ -21,6 +24,7 @@
 //! A check passes when its worst error is at most its tolerance (a NaN
 //! fails). `--quick` runs fewer cases of the same checks.
 
+mod bearing;
 mod check;
 mod dynamics;
 mod laws;
@@ -59,5 +63,9 @@ pub fn catalogue(size: Size) -> Result<Vec<Check>> {
         meniscus::hold_and_work(size)?,
         meniscus::energy_balance(size)?,
         meniscus::limits_and_engines(size)?,
+        bearing::oscillator(size)?,
+        bearing::small_frequency_limit(size)?,
+        bearing::engines(size)?,
+        bearing::energy_balance(size)?,
     ])
 }
