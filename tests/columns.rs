@@ -51,6 +51,11 @@ const GROUPS: &[Group] = &[
     group("map validity", "src/output/rows/map.rs", "MapValidity"),
     group("trace", "src/output/rows/trace.rs", "TraceRow"),
     group("contacts", "src/output/rows/contacts.rs", "ContactRow"),
+    group(
+        "transition",
+        "src/output/rows/transitions.rs",
+        "TransitionRow",
+    ),
     group("curves", "src/output/rows/tables.rs", "CurvesRow"),
     group("surfaces", "src/output/rows/tables.rs", "SurfaceRow"),
     group("work-precision", "src/studies/work_precision.rs", "Point"),
@@ -86,6 +91,7 @@ const OUTPUTS: &[Output] = &[
             "simulate.out",
             "simulate_exact.out",
             "sweep.csv",
+            "sweep_bearing.csv",
             "job/sweep_a.csv",
             "job/sweep_b.csv",
             "job/plastic.csv",
@@ -108,6 +114,11 @@ const OUTPUTS: &[Output] = &[
         what: "`threshold --out F` (and `--format csv`)",
         groups: &["surface", "threshold", "scene", "solver"],
         made: &["threshold.csv"],
+    },
+    Output {
+        what: "`threshold --out F` with `--bearing-frequency`: one row per change of outcome",
+        groups: &["transition", "scene", "solver"],
+        made: &["threshold_bearing.csv"],
     },
     Output {
         what: "the main job's `thresholds.csv`",
@@ -171,7 +182,11 @@ const RUNS: &[&str] = &[
     "simulate --surface smooth --area 1.5e-9 --velocity 0.2 --bearing-frequency 1e6 \
      --contacts contacts.csv",
     "sweep --surface smooth --v-min 0.02 --v-max 0.05 --points 2 --out sweep.csv",
+    "sweep --surface smooth --area 1.5e-9 --bearing-frequency 5e5 --v-min 0.01 --v-max 0.05 \
+     --points 3 --out sweep_bearing.csv",
     "threshold --surface smooth --out threshold.csv",
+    "threshold --surface smooth --area 1.5e-9 --bearing-frequency 5e5 --v-lo 0.015 \
+     --v-hi 0.025 --out threshold_bearing.csv",
     "map --surface smooth --x sigma=1e-10:1e-9:2 --y gamma=0.09:0.09:1 --out map.csv",
     "map --surface smooth --x sigma=1e-10:1e-9:2 --y gamma=0.09:0.09:1 --shard 0/2 --out s0.csv",
     "map --surface smooth --x sigma=1e-10:1e-9:2 --y gamma=0.09:0.09:1 --shard 1/2 --out s1.csv",

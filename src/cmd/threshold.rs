@@ -6,10 +6,11 @@ use clap::Args;
 use gwimpact::dynamics::impact_by;
 use gwimpact::error::{Error, Result, show};
 use gwimpact::model::surface::select;
-use gwimpact::output::rows::{threshold_row, with_scene};
-use gwimpact::output::text::threshold_table;
+use gwimpact::output::rows::{threshold_row, transition_rows, with_scene};
+use gwimpact::output::text::{threshold_table, transitions_table};
 use gwimpact::output::{csv_bytes, emit};
 use gwimpact::studies::threshold::{Termination, Threshold, check, impacts};
+use gwimpact::studies::{self, Quiet};
 use gwimpact::{Scene, SceneSpec, threshold};
 use std::path::PathBuf;
 
@@ -61,6 +62,9 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
         .into_iter()
         .map(|s| Scene::new(s, &spec))
         .collect::<Result<Vec<_>>>()?;
+    if spec.bearing.is_some() {
+        return transitions(&a, &scenes);
+    }
     let (lo, hi) = (a.bracket.v_lo, a.bracket.v_hi);
     for scene in &scenes {
         let ends = [(lo, "slower"), (hi, "faster")].map(|(v, end)| Bound {
@@ -121,6 +125,42 @@ pub fn run(a: ThresholdArgs) -> Result<()> {
             show(a.bracket.v_lo),
             show(a.bracket.v_hi),
             failed.join(", ")
+        ),
+    })
+}
+
+/// With the air bearing: every change of outcome along v_in in the bracket
+/// ([`gwimpact::studies::transitions`]), one row per transition; exit 1 when
+/// a surface has none (as a threshold search with no answer).
+fn transitions(a: &ThresholdArgs, scenes: &[Scene]) -> Result<()> {
+    let (lo, hi, tol) = (a.bracket.v_lo, a.bracket.v_hi, a.bracket.rel_tol);
+    let mut results = Vec::new();
+    let mut rows = Vec::new();
+    for scene in scenes {
+        let t = studies::transitions::transitions(scene, lo, hi, tol, a.engine.engine(), &Quiet)?;
+        let name = scene.surface().name.clone();
+        rows.extend(with_scene("", scene, transition_rows(&name, &t)));
+        results.push((name, t));
+    }
+    match (a.format, &a.out) {
+        (Format::Csv, _) | (_, Some(_)) => emit(a.out.as_deref(), &csv_bytes(&rows)?)?,
+        (Format::Table, None) => emit(None, transitions_table(&results).as_bytes())?,
+    }
+    let none: Vec<&str> = results
+        .iter()
+        .filter(|(_, t)| t.list.is_empty())
+        .map(|(n, _)| n.as_str())
+        .collect();
+    if none.is_empty() {
+        return Ok(());
+    }
+    Err(Error::Failed {
+        what: "threshold".into(),
+        message: format!(
+            "no change of outcome in [{}, {}] m/s for {} (the bearing run is the same class over the whole bracket: widen it)",
+            show(lo),
+            show(hi),
+            none.join(", ")
         ),
     })
 }

@@ -9,6 +9,7 @@
 //! (docs/MODEL.md section 5.) W_d and W_r are quadratures of the force law as the
 //! integrator sees it ([`Law::work`]: exact on the table's pieces).
 
+use super::flight::Flight;
 use super::run::{Limit, Outcome, Run, Stats, StopRule, TracePoint};
 use super::scene::{Scene, check_speed};
 use super::solver::{Method, SolverSettings};
@@ -66,6 +67,9 @@ pub struct Impact {
     pub limit: Option<Limit>,
     /// counters
     pub stats: Stats,
+    /// a bearing run's summary (its contacts, e_1, the balance: [`flight_by`];
+    /// `None` for a single impact)
+    pub flight: Option<Flight>,
 }
 
 impl Impact {
@@ -133,11 +137,34 @@ impl std::fmt::Display for Engine {
 /// (contact_time, time) or zero (stats), and a captured run is captured by the
 /// reversal limit (the exact solution has no time).
 pub fn impact_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Impact> {
+    if scene.bearing().is_some() {
+        return flight_by(scene, velocity, engine);
+    }
     Ok(Impact::of(
         scene,
         velocity,
         &run_by(scene, velocity, engine)?,
     ))
+}
+
+/// The bearing run of `scene` at `velocity` [m/s] by `engine`, through its
+/// contacts until the slider flies, sticks or the horizon
+/// ([`StopRule::Flight`]): the first contact's columns as [`Impact::of`]
+/// gives them, and [`Impact::flight`] the run's summary ([`Flight::of`]).
+/// What the studies (sweep, threshold, map, Python) run with the bearing.
+pub fn flight_by(scene: &Scene, velocity: f64, engine: Engine) -> Result<Impact> {
+    let run = match engine {
+        Engine::Ode => walk(scene, velocity, StopRule::Flight, None)?,
+        Engine::Exact => {
+            let run = super::exact::solve(scene, velocity)?;
+            within_reach(scene, velocity, &run)?;
+            run
+        }
+    };
+    Ok(Impact {
+        flight: Some(Flight::of(scene, velocity, &run)),
+        ..Impact::of(scene, velocity, &run)
+    })
 }
 
 /// The run of one impact of `scene` at `velocity` [m/s] by `engine`: what
@@ -343,6 +370,7 @@ impl Impact {
                 .map(|w| w * scene.force_scale() * surface.sigma),
             limit: run.limit,
             stats: run.timing.map_or(Stats::default(), |t| t.stats),
+            flight: None,
         }
     }
 }

@@ -30,7 +30,7 @@ pub mod terms;
 
 pub use bearing::{Bearing, BearingSpec};
 pub use flight::Flight;
-pub use impact::{Engine, Impact, impact, impact_by, run_by, walk};
+pub use impact::{Engine, Impact, flight_by, impact, impact_by, run_by, walk};
 pub use integrator::accel;
 pub use options::SceneOptions;
 pub use run::{Limit, Outcome, Run, Stats, Stay, StopRule, Stopped, Timing, TraceKind, TracePoint};

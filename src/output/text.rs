@@ -6,6 +6,7 @@ use crate::dynamics::{Impact, Run, Scene};
 use crate::model::validity::{AREA_LIMIT, count};
 use crate::model::{Contact, Surface, Works, YieldCheck};
 use crate::studies::Threshold;
+use crate::studies::transitions::Transitions;
 use std::fmt::Write as _;
 
 /// A number for tables: 6 significant digits.
@@ -231,6 +232,52 @@ pub fn threshold_table(results: &[(String, Threshold)]) -> String {
             "{n:<14} {:>14.8e} {:>14.8e} {:>14.8e} {:>6}  {}",
             t.v_crit, t.v_lo, t.v_hi, t.iterations, t.termination
         );
+    }
+    out
+}
+
+/// `threshold` with the bearing: per surface its transitions along v_in,
+/// each with the classes (and contacts) on its sides and the limits of the
+/// model passed above it.
+pub fn transitions_table(results: &[(String, Transitions)]) -> String {
+    let mut out = format!(
+        "{:<14} {:>3} {:>14} {:>14} {:>14}  {:<24} {:<24} {}\n",
+        "surface",
+        "#",
+        "v[m/s]",
+        "v_lo",
+        "v_hi",
+        "below (contacts)",
+        "above (contacts)",
+        "past limits"
+    );
+    for (n, t) in results {
+        for (k, x) in t.list.iter().enumerate() {
+            let side = |(r, c): (crate::studies::Regime, usize)| format!("{r} ({c})");
+            let limits: Vec<String> = x.limits.iter().map(|l| l.label()).collect();
+            let _ = writeln!(
+                out,
+                "{n:<14} {:>3} {:>14.8e} {:>14.8e} {:>14.8e}  {:<24} {:<24} {}",
+                k + 1,
+                x.velocity(),
+                x.v_lo,
+                x.v_hi,
+                side(x.below),
+                side(x.above),
+                if limits.is_empty() {
+                    "none".into()
+                } else {
+                    limits.join(", ")
+                }
+            );
+        }
+        if t.list.is_empty() {
+            let _ = writeln!(
+                out,
+                "{n:<14} no change of outcome: {} over the whole bracket",
+                t.first.0
+            );
+        }
     }
     out
 }

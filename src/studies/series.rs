@@ -11,6 +11,7 @@
 //! everywhere adhesion matters, because the paper adds the adhesion energy to
 //! the stored work instead of subtracting it (docs/MODEL.md sections 5 and 10).
 
+use super::Regime;
 use crate::dynamics::{Impact, Outcome};
 use crate::model::Tally;
 
@@ -35,6 +36,13 @@ pub struct SweepSeries {
     pub h_min: Vec<f64>,
     /// the slider came back
     pub rebound: Vec<bool>,
+    /// a bearing run's class (`None`: not a bearing run)
+    pub regime: Vec<Option<Regime>>,
+    /// a bearing run's first e_1 at the zone's edge (NaN: no contact, or not
+    /// a bearing run)
+    pub e_1: Vec<f64>,
+    /// a bearing run's contacts (NaN: not a bearing run)
+    pub contacts: Vec<f64>,
     /// the impacts past each limit of the model, and their speeds (of every
     /// point pushed, kept whole by [`SweepSeries::decimated`])
     pub limits: Tally,
@@ -60,6 +68,9 @@ impl SweepSeries {
             e_paper: Vec::new(),
             h_min: Vec::new(),
             rebound: Vec::new(),
+            regime: Vec::new(),
+            e_1: Vec::new(),
+            contacts: Vec::new(),
             limits: Tally::default(),
         }
     }
@@ -72,7 +83,50 @@ impl SweepSeries {
         self.e_paper.push(r.e_paper);
         self.h_min.push(r.h_min);
         self.rebound.push(r.outcome == Outcome::Rebound);
+        self.regime.push(Regime::of(r));
+        self.e_1.push(r.flight.map_or(f64::NAN, |f| f.e_1));
+        self.contacts
+            .push(r.flight.map_or(f64::NAN, |f| f.contacts as f64));
         self.limits.add(r.velocity, &r.limits());
+    }
+
+    /// True when the sweep's runs are bearing runs (their outcome, contacts
+    /// and e_1 are what its figure draws).
+    pub fn is_bearing(&self) -> bool {
+        self.regime.iter().any(Option::is_some)
+    }
+
+    /// The spans of speed over which consecutive runs are of class `regime`, as
+    /// (from, to) pairs, each from halfway to the previous run's speed to
+    /// halfway to the next one's (the ends of the sweep at its ends; halfway
+    /// in log v when `log`), so that the spans of all outcomes tile the range.
+    pub fn regime_spans(&self, regime: Regime, log: bool) -> Vec<(f64, f64)> {
+        let v = &self.velocity;
+        let n = v.len();
+        let mid = |i: usize| {
+            if log {
+                (v[i] * v[i + 1]).sqrt()
+            } else {
+                0.5 * (v[i] + v[i + 1])
+            }
+        };
+        let mut out = Vec::new();
+        let mut i = 0;
+        while i < n {
+            if self.regime[i] != Some(regime) {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            while i + 1 < n && self.regime[i + 1] == Some(regime) {
+                i += 1;
+            }
+            let from = if start == 0 { v[0] } else { mid(start - 1) };
+            let to = if i + 1 == n { v[n - 1] } else { mid(i) };
+            out.push((from, to));
+            i += 1;
+        }
+        out
     }
 
     /// True when the sweep shows a change from no rebound to rebound (a
@@ -107,6 +161,22 @@ impl SweepSeries {
                 (keep[i - 1], keep[i]) = (true, true);
             }
         }
+        if self.is_bearing() {
+            // a bearing sweep's figure draws its outcome bands, e_1 and contacts
+            for start in (0..n).step_by(size) {
+                let run = start..(start + size).min(n);
+                for key in [&self.e_1, &self.contacts] {
+                    let by = |a: &usize, b: &usize| key[*a].total_cmp(&key[*b]);
+                    keep[run.clone().min_by(by).unwrap_or(start)] = true;
+                    keep[run.clone().max_by(by).unwrap_or(start)] = true;
+                }
+            }
+            for i in 1..n {
+                if self.regime[i] != self.regime[i - 1] {
+                    (keep[i - 1], keep[i]) = (true, true);
+                }
+            }
+        }
         let pick = |v: &[f64]| -> Vec<f64> { (0..n).filter(|&i| keep[i]).map(|i| v[i]).collect() };
         SweepSeries {
             name: self.name.clone(),
@@ -124,6 +194,12 @@ impl SweepSeries {
                 .filter(|&i| keep[i])
                 .map(|i| self.rebound[i])
                 .collect(),
+            regime: (0..n)
+                .filter(|&i| keep[i])
+                .map(|i| self.regime[i])
+                .collect(),
+            e_1: pick(&self.e_1),
+            contacts: pick(&self.contacts),
             limits: self.limits.clone(),
         }
     }

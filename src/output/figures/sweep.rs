@@ -1,6 +1,7 @@
 //! The sweep figure: COR against speed, a row per sweep or every sweep overlaid.
 
 use super::*;
+use crate::studies::Regime;
 
 /// The velocity-ratio CORs of one sweep against speed: e, sqrt(e_paper) (GW
 /// only) and e_energy, dashed and drawn last, so that where it equals e (on
@@ -72,6 +73,63 @@ fn energy_panel(s: &SweepSeries, log: bool) -> Panel {
     }
 }
 
+/// A bearing sweep's panels: the first contact's e_1 over the outcome bands
+/// (shaded spans of each class along v_in, keyed with their counts of the
+/// `whole` sweep's runs), and the contacts per run with the limits of the
+/// model shaded (the scene's differences in its title: two long titles do
+/// not fit side by side). `s` is `whole` decimated for drawing.
+fn bearing_panels(s: &SweepSeries, whole: &SweepSeries, log: bool) -> [Panel; 2] {
+    let mut bands = Vec::new();
+    for regime in Regime::ALL {
+        let count = whole.regime.iter().filter(|&&r| r == Some(regime)).count();
+        if count == 0 {
+            continue;
+        }
+        let (x, y): (Vec<f64>, Vec<f64>) = s
+            .regime_spans(regime, log)
+            .into_iter()
+            .flat_map(|(a, b)| [(a, f64::NAN), (b, f64::NAN)])
+            .unzip();
+        bands.push(Series {
+            colour: Some(regime.colour()),
+            ..series(
+                format!("{regime} ({count} of {})", whole.velocity.len()),
+                &x,
+                &y,
+                Style::Shade,
+            )
+        });
+    }
+    let mut e_1 = vec![series_of(
+        "e_1 (first contact, at the zone's edge)",
+        &s.velocity,
+        &s.e_1,
+        Style::LinePoints,
+    )];
+    e_1.extend(bands);
+    let mut contacts = vec![series_of(
+        "contacts before the end",
+        &s.velocity,
+        &s.contacts,
+        Style::LinePoints,
+    )];
+    contacts.extend(limit_shades(&s.limits));
+    [
+        Panel {
+            title: format!("{}: outcome and e_1 against speed", s.name),
+            y_label: "e_1 = v_out/v_in at the zone's edge [-]".into(),
+            ..panel("", "impact speed v_in [m/s]", "", e_1, log)
+        },
+        Panel {
+            title: match s.about.as_str() {
+                "" => "contacts against speed".into(),
+                about => format!("{about}: contacts"),
+            },
+            ..panel("", "impact speed v_in [m/s]", "contacts [-]", contacts, log)
+        },
+    ]
+}
+
 /// How the sweeps of a sweep figure are laid out.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SweepLayout {
@@ -81,15 +139,19 @@ pub enum SweepLayout {
     Overlay,
 }
 
-/// The sweep figure in `arrangement`: [`sweep_rows`] or [`sweep_overlay`].
+/// The sweep figure in `arrangement`: [`sweep_rows`] or [`sweep_overlay`]
+/// (bearing sweeps are drawn in rows: each one's outcome bands need panels
+/// of their own).
 pub fn sweep_figure(
     all: &[SweepSeries],
     log: bool,
     arrangement: SweepLayout,
     layout: &Layout,
 ) -> Result<String> {
+    let bearing = all.iter().any(SweepSeries::is_bearing);
     match arrangement {
         SweepLayout::Rows => sweep_rows(all, log, layout),
+        SweepLayout::Overlay if bearing => sweep_rows(all, log, layout),
         SweepLayout::Overlay => sweep_overlay(all, log, layout),
     }
 }
@@ -151,11 +213,16 @@ pub fn sweep_overlay(all: &[SweepSeries], log: bool, layout: &Layout) -> Result<
 
 /// Per sweep: the velocity-ratio CORs against speed (the converged v_c
 /// marked and labelled as in the threshold CSVs) and, for the GW ensemble,
-/// the energy ratios e_paper and e^2 in a panel of their own.
+/// the energy ratios e_paper and e^2 in a panel of their own; a bearing
+/// sweep's outcome bands with e_1, and its contacts ([`bearing_panels`]).
 pub fn sweep_rows(all: &[SweepSeries], log: bool, layout: &Layout) -> Result<String> {
     let mut panels = Vec::new();
-    for s in all {
-        let s = s.decimated(DRAWN_BUCKETS);
+    for whole in all {
+        let s = whole.decimated(DRAWN_BUCKETS);
+        if s.is_bearing() {
+            panels.extend(bearing_panels(&s, whole, log));
+            continue;
+        }
         panels.push(cor_panel(&s, log));
         if s.e_paper.iter().any(Option::is_some) {
             panels.push(energy_panel(&s, log));

@@ -28,10 +28,11 @@ pub enum Style {
     /// The k-th of `KEYED` line patterns with the k-th of its marks at some
     /// points: series told apart in greyscale, not by colour alone.
     Keyed(usize),
-    /// A shaded band over the panel's full height between the x of its
-    /// first two points (their y is not used: NaN keeps them out of the
-    /// axes), drawn under every other series; e.g. the speeds where a limit
-    /// of the model is passed.
+    /// Shaded bands over the panel's full height, one between the x of each
+    /// pair of its points (the first and second, the third and fourth, ...;
+    /// their y is not used: NaN keeps them out of the axes), drawn under
+    /// every other series; e.g. the speeds where a limit of the model is
+    /// passed, or the spans of one outcome.
     Shade,
 }
 
@@ -393,12 +394,12 @@ fn draw_series<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, index: usize, series: &Ser
     let entry = match pattern {
         _ if series.style == Style::Shade => {
             let Range { start, end } = chart.y_range();
-            let xs: Vec<f64> = series.points.iter().take(2).map(|p| p.0).collect();
-            chart.draw_series(
-                (xs.len() == 2 && xs.iter().all(|&x| usable_value(x, log_x))).then(|| {
-                    Rectangle::new([(xs[0], start), (xs[1], end)], colour.mix(0.15).filled())
-                }),
-            )
+            let spans = series.points.chunks_exact(2).filter_map(|pair| {
+                let (a, b) = (pair[0].0, pair[1].0);
+                (usable_value(a, log_x) && usable_value(b, log_x))
+                    .then(|| Rectangle::new([(a, start), (b, end)], colour.mix(0.15).filled()))
+            });
+            chart.draw_series(spans)
         }
         Some(None) => chart.draw_series(runs.into_iter().map(|run| PathElement::new(run, line))),
         Some(Some((dash, gap))) => chart.draw_series(

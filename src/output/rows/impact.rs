@@ -119,9 +119,10 @@ pub struct ImpactRow {
 }
 
 impl ImpactRow {
-    /// The row of impact `r` of `scene`.
+    /// The row of impact `r` of `scene` (with a bearing run's columns when
+    /// `r` is one: [`ImpactRow::with_flight`]).
     pub fn new(scene: &Scene, r: &Impact) -> ImpactRow {
-        ImpactRow {
+        let row = ImpactRow {
             surface: scene.surface().name.clone(),
             velocity: r.velocity,
             outcome: r.outcome,
@@ -157,6 +158,10 @@ impl ImpactRow {
             e_exact: None,
             h_min_exact: None,
             reversals_exact: None,
+        };
+        match &r.flight {
+            Some(f) => row.with_flight(f),
+            None => row,
         }
     }
 

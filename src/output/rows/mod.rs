@@ -15,6 +15,7 @@ mod scene;
 mod tables;
 mod threshold;
 mod trace;
+mod transitions;
 
 pub use contacts::*;
 pub use fit::*;
@@ -24,3 +25,4 @@ pub use scene::*;
 pub use tables::*;
 pub use threshold::*;
 pub use trace::*;
+pub use transitions::*;
