@@ -28,6 +28,7 @@ MapParamName = Literal[
     "eta", "R", "sigma", "gamma", "K", "Y", "eps", "nu",
     "mass", "area", "start_gap", "start_gap_sigma", "damping", "preload", "viscoelastic",
     "lubricant_tension", "contact_angle", "mobile_fraction",
+    "bearing_frequency", "bearing_damping",
     "velocity",
 ]
 PathLike = Union[str, "os.PathLike[str]"]

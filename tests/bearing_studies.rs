@@ -178,3 +178,175 @@ fn a_bearing_sweeps_figure_keys_its_outcome_bands() {
     assert!(!text.contains("bouncing ("), "no run bounces here");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `map` over a bearing axis and speed, in `dir`, with `extra` flags.
+fn map_in(dir: &std::path::Path, quantity: &str, extra: &[&str]) -> std::process::Output {
+    Command::new(BIN)
+        .current_dir(dir)
+        .args(["map", "--surface", "smooth", "--quantity", quantity])
+        .args([
+            "--x",
+            "bearing-frequency=3e5:1e6:3:log",
+            "--y",
+            "velocity=0.015:0.05:2",
+        ])
+        .args(SCENE)
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_bearing_map_holds_each_points_run_and_its_shards_merge_to_it() {
+    let dir = std::env::temp_dir().join(format!("gwimpact-bearing-map-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let ok = |o: std::process::Output| {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr))
+    };
+    ok(map_in(
+        &dir,
+        "outcome",
+        &["--out", "whole.csv", "--plot", "whole.svg"],
+    ));
+    ok(map_in(
+        &dir,
+        "outcome",
+        &["--shard", "0/2", "--out", "a.csv"],
+    ));
+    ok(map_in(
+        &dir,
+        "outcome",
+        &["--shard", "1/2", "--out", "b.csv"],
+    ));
+    ok(Command::new(BIN)
+        .current_dir(&dir)
+        .args(["merge", "a.csv", "b.csv", "--out", "merged.csv"])
+        .output()
+        .unwrap());
+    let whole = std::fs::read_to_string(dir.join("whole.csv")).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(dir.join("merged.csv")).unwrap(),
+        whole
+    );
+    // each point is the bearing run simulate makes at its frequency and speed
+    let rows: Vec<&str> = whole.lines().filter(|l| !l.starts_with('#')).collect();
+    let head: Vec<&str> = rows[0].split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    assert_eq!(rows.len(), 1 + 6);
+    let mut outcomes = Vec::new();
+    for row in &rows[1..] {
+        let cells: Vec<&str> = row.split(',').collect();
+        let (f, v) = (cells[col("bearing_frequency")], cells[col("velocity")]);
+        let sim = run(&[
+            "simulate",
+            "--surface",
+            "smooth",
+            "--velocity",
+            v,
+            "--area",
+            "1.5e-9",
+            "--bearing-frequency",
+            f,
+            "--format",
+            "csv",
+        ]);
+        let text = String::from_utf8(sim.stdout).unwrap();
+        let mut lines = text.lines();
+        let sim_head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let sim_row: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let at = |name: &str| sim_row[sim_head.iter().position(|h| *h == name).unwrap()];
+        for name in ["outcome", "e", "h_min", "contacts", "e_1"] {
+            assert_eq!(cells[col(name)], at(name), "{name} at {f} Hz, {v} m/s");
+        }
+        outcomes.push(cells[col("outcome")].to_string());
+    }
+    // the grid crosses from flying to sticking
+    assert!(outcomes.iter().any(|o| o == "flies") && outcomes.iter().any(|o| o == "stuck"));
+    // the outcome map is categorical: a key per class present, no colour bar
+    let svg = std::fs::read_to_string(dir.join("whole.svg")).unwrap();
+    assert!(svg.contains("outcome of the bearing run"));
+    assert!(svg.contains("flies (") && svg.contains("stuck ("));
+    for q in ["contacts", "e_1"] {
+        ok(map_in(
+            &dir,
+            q,
+            &["--out", &format!("{q}.csv"), "--plot", &format!("{q}.svg")],
+        ));
+        let bar = if q == "contacts" {
+            "contacts [-]"
+        } else {
+            "e_1 = v_out / v_in at the zone"
+        };
+        assert!(
+            std::fs::read_to_string(dir.join(format!("{q}.svg")))
+                .unwrap()
+                .contains(bar)
+        );
+    }
+    assert!(!svg.contains("contacts [-]"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_bearings_map_quantities_need_it_and_v_crit_refuses_it() {
+    let refused = |args: &[&str], want: &str| {
+        let out = run(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(want), "{err}");
+    };
+    let base = [
+        "map",
+        "--surface",
+        "smooth",
+        "--x",
+        "sigma=1e-10:2e-10:2",
+        "--y",
+        "gamma=0.05:0.1:2",
+    ];
+    refused(
+        &[&base[..], &["--quantity", "contacts", "--velocity", "0.03"]].concat(),
+        "quantity = contacts: is a bearing run's: give --bearing-frequency",
+    );
+    refused(
+        &[&base[..], &["--bearing-frequency", "5e5"]].concat(),
+        "quantity = v_crit: is not defined with the air bearing",
+    );
+    refused(
+        &[
+            "map",
+            "--surface",
+            "smooth",
+            "--x",
+            "bearing-frequency=1e5:1e6:2",
+            "--y",
+            "velocity=0.01:0.1:2",
+            "--quantity",
+            "outcome",
+        ],
+        "is needed by the axis of --bearing-frequency",
+    );
+}
+
+#[test]
+fn fit_refuses_the_bearing_in_one_line() {
+    let dir = std::env::temp_dir().join(format!("gwimpact-bearing-fit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let data = dir.join("e.csv");
+    std::fs::write(&data, "velocity,e\n0.05,0.8\n0.1,0.9\n").unwrap();
+    let out = Command::new(BIN)
+        .args(["fit", "--surface", "smooth", "--fit", "gamma", "--data"])
+        .arg(&data)
+        .args(SCENE)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("switches on the air bearing, which a fit does not take"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

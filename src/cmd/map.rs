@@ -38,6 +38,14 @@ pub enum QuantityArg {
     VCrit,
     /// the outcome and COR of one impact at --velocity
     E,
+    /// a bearing run's contacts at --velocity (with --bearing-frequency)
+    Contacts,
+    /// a bearing run's first-contact e_1 at --velocity (with --bearing-frequency)
+    #[value(name = "e_1")]
+    E1,
+    /// a bearing run's outcome at --velocity, drawn by class: no contact,
+    /// flies, stuck, bouncing (with --bearing-frequency)
+    Outcome,
 }
 
 #[derive(Args)]
@@ -49,8 +57,9 @@ pub struct MapArgs {
     /// geometrically spaced with :log. PARAM is a surface column (eta, R,
     /// sigma, gamma, K, Y, eps) or a scene parameter (mass, area, start_gap,
     /// start_gap_sigma, damping, preload, viscoelastic, lubricant_tension,
-    /// contact_angle, mobile_fraction; velocity for
-    /// --quantity e), in SI units (start_gap_sigma in sigma)
+    /// contact_angle, mobile_fraction, bearing_frequency, bearing_damping;
+    /// velocity for --quantity e and the bearing's), in SI units
+    /// (start_gap_sigma in sigma)
     #[arg(long, value_name = "PARAM=MIN:MAX:N[:log]", allow_hyphen_values = true)]
     x: String,
     /// the y axis, in the same form
@@ -120,6 +129,9 @@ fn spec(a: &MapArgs) -> Result<MapSpec> {
         quantity: match a.quantity {
             QuantityArg::VCrit => Quantity::VCrit,
             QuantityArg::E => Quantity::E,
+            QuantityArg::Contacts => Quantity::Contacts,
+            QuantityArg::E1 => Quantity::E1,
+            QuantityArg::Outcome => Quantity::Outcome,
         },
         velocity: a.velocity,
         v_lo: a.bracket.v_lo,
@@ -296,7 +308,12 @@ pub fn run(a: MapArgs) -> Result<()> {
         if let Some(r) = p.checked_impact() {
             tally.add(r.velocity, &r.limits());
         }
-        s.grid.set(p.index, p.value(), p.outcome(), p.past_limits());
+        s.grid.set(
+            p.index,
+            p.value_of(spec.quantity),
+            p.outcome(),
+            p.past_limits(),
+        );
         if let Some(why) = p.failure() {
             failed_now += 1;
             note_failure(&progress, &spec, p, &why, failed_now);
@@ -353,8 +370,8 @@ fn damping_warning(spec: &MapSpec) -> Option<String> {
         }
     }
     let speeds = |velocity: Option<f64>| match spec.quantity {
-        Quantity::E => velocity.into_iter().collect::<Vec<_>>(),
         Quantity::VCrit => vec![spec.v_lo, spec.v_hi],
+        _ => velocity.into_iter().collect::<Vec<_>>(),
     };
     let bounds = corners
         .iter()
@@ -375,8 +392,8 @@ fn damping_warning(spec: &MapSpec) -> Option<String> {
         .collect();
     let points = spec.grid().len();
     let then = match spec.quantity {
-        Quantity::E => format!("for up to {points} points"),
         Quantity::VCrit => format!("for up to {points} points, each a threshold search"),
+        _ => format!("for up to {points} points"),
     };
     heavy_damping::warning(bounds, &then)
 }

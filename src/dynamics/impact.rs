@@ -235,14 +235,13 @@ pub fn impact(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>)
 }
 
 /// The ODE run of [`impact`]. A scene with the air bearing is refused: its
-/// run is [`StopRule::Flight`]'s (`gwimpact simulate`), and the studies built
-/// on single impacts do not take it yet.
+/// run is [`StopRule::Flight`]'s ([`flight_by`]), not a single impact's.
 fn run(scene: &Scene, velocity: f64, trace: Option<&mut Vec<TracePoint>>) -> Result<Run> {
     if let Some(b) = scene.spec().bearing {
         return Err(Error::invalid(
             Param::BearingFrequency,
             crate::error::show(b.frequency),
-            "switches on the air bearing, whose run (through its contacts until the slider flies, sticks or the horizon) is simulate's for now: single impacts and the studies built on them (sweep, threshold, map, fit, the Python functions) do not take it yet",
+            "switches on the air bearing, whose run goes on through its contacts until the slider flies, sticks or the horizon: simulate, sweep, threshold, map and Python run it, but a single impact (this use of it) does not",
         ));
     }
     walk(scene, velocity, StopRule::AtStart, trace)

@@ -346,6 +346,9 @@ pub fn map_trends(map: &MapValues) -> String {
     let what = match map.quantity {
         Quantity::VCrit => "v_c",
         Quantity::E => "e",
+        Quantity::Contacts => "the number of contacts",
+        Quantity::E1 => "e_1",
+        Quantity::Outcome => "the number of contacts (the outcome's map)",
     };
     let values: Vec<f64> = map
         .values
@@ -358,7 +361,7 @@ pub fn map_trends(map: &MapValues) -> String {
     let span = match (values.is_empty(), map.quantity) {
         (true, _) => "no point has a value".to_string(),
         (false, Quantity::VCrit) => format!("it spans {lo:.3e} to {hi:.3e} m/s"),
-        (false, Quantity::E) => format!("it spans {lo:.4} to {hi:.4}"),
+        (false, _) => format!("it spans {lo:.4} to {hi:.4}"),
     };
     format!(
         "From the computed map (least-squares slopes in log-log), {what} {}, and {}; {span} ({} of {} points with a value).",

@@ -5,12 +5,18 @@ use crate::dynamics::Outcome;
 use crate::error::show;
 use crate::model::ModelLimit;
 use crate::output::plot::{Boundary, HeatMap, Marks, Region, render_heatmap};
+use crate::studies::Regime;
 use crate::studies::map::{MapAxis, MapValues, Quantity};
 
 /// Colours of the stuck and captured points of a COR map: outside viridis
 /// (dark blue to yellow) and apart from the grey of failed points.
 const STUCK: (u8, u8, u8) = (178, 24, 43);
 const CAPTURED: (u8, u8, u8) = (244, 165, 130);
+
+/// Colours of an outcome map's classes, in [`Regime::ALL`]'s order: those of
+/// the sweep figure's bands (the plots' palette's cyan, green, orange, brown).
+const REGIME_COLOURS: [(u8, u8, u8); 4] =
+    [(23, 190, 207), (44, 160, 44), (255, 127, 14), (140, 86, 75)];
 
 /// The heat map of a map (`gwimpact map --plot`, `merge --plot`): the values
 /// as colours (v_c in m/s, or e), labelled contour lines, a colour bar, the axes
@@ -30,7 +36,8 @@ pub fn map_figure(map: &MapValues, layout: &Layout) -> Result<String> {
     let mut z = map.values.clone();
     let (region_of, regions, boundary) = match map.quantity {
         Quantity::E => outcome_regions(map),
-        Quantity::VCrit => (Vec::new(), Vec::new(), None),
+        Quantity::Outcome => regime_regions(map),
+        _ => (Vec::new(), Vec::new(), None),
     };
     for (z, r) in z.iter_mut().zip(&region_of) {
         if r.is_some() {
@@ -98,14 +105,72 @@ fn words(map: &MapValues) -> (String, &'static str, &'static str) {
             "without a converged v_c (see the termination column)",
         ),
         Quantity::E => (
-            match map.velocity {
-                Some(v) => format!("COR e at v_in = {} m/s", show(v)),
-                None => "COR e".to_string(),
-            },
+            at_speed(map, "COR e"),
             "e = v_out / v_in [-] (rebounds)",
             "failed (see the error column)",
         ),
+        Quantity::Contacts => (
+            at_speed(map, "contacts of the bearing run"),
+            "contacts [-]",
+            "failed (see the error column)",
+        ),
+        Quantity::E1 => (
+            at_speed(map, "first contact's e_1"),
+            "e_1 = v_out / v_in at the zone's edge [-]",
+            "without a contact, or failed (see the error column)",
+        ),
+        // (no colour bar: every point is a region of its class)
+        Quantity::Outcome => (
+            at_speed(map, "outcome of the bearing run"),
+            "",
+            "failed (see the error column)",
+        ),
     }
+}
+
+/// `what`, at the map's speed when it has one (velocity not an axis).
+fn at_speed(map: &MapValues, what: &str) -> String {
+    match map.velocity {
+        Some(v) => format!("{what} at v_in = {} m/s", show(v)),
+        None => what.to_string(),
+    }
+}
+
+/// An outcome map's regions: every point with a run is in the region of its
+/// class ([`Regime`]: no contact, flies, stuck, bouncing; the map's values
+/// are the contacts, so a flight with none is `no contact`), each a discrete
+/// colour keyed with its count; failed points stay grey.
+fn regime_regions(map: &MapValues) -> (Vec<Option<usize>>, Vec<Region>, Option<Boundary>) {
+    let class = |o: &Option<Outcome>, contacts: f64| {
+        Some(match (*o)? {
+            Outcome::Flies if contacts == 0.0 => Regime::NoContact,
+            Outcome::Flies => Regime::Flies,
+            Outcome::Stuck => Regime::Stuck,
+            _ => Regime::Bouncing,
+        })
+    };
+    let region_of: Vec<Option<usize>> = map
+        .outcomes
+        .iter()
+        .zip(&map.values)
+        .map(|(o, &c)| class(o, c).map(|r| r as usize))
+        .collect();
+    let regions = Regime::ALL
+        .iter()
+        .enumerate()
+        .map(|(k, regime)| {
+            let n = region_of.iter().filter(|r| **r == Some(k)).count();
+            Region {
+                label: if n > 0 {
+                    format!("{regime} ({n})")
+                } else {
+                    String::new()
+                },
+                colour: REGIME_COLOURS[k],
+            }
+        })
+        .collect();
+    (region_of, regions, None)
 }
 
 /// The notes under the map: how many points are grey (`grey` says what they
@@ -187,7 +252,7 @@ fn limit_marks(map: &MapValues) -> Option<Marks> {
         .collect();
     let at = match map.quantity {
         Quantity::VCrit => " at v_c",
-        Quantity::E => "",
+        _ => "",
     };
     Some(Marks {
         label: format!(

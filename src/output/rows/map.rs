@@ -52,6 +52,14 @@ pub struct MapERow {
     /// a failed point; `--meniscus` only, no column without it)
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
     pub meniscus_work: Option<f64>,
+    /// a bearing run's stays in the contact zone (as in the impact rows;
+    /// empty for a failed point; with the bearing only, as is `e_1`)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contacts: Option<Option<usize>>,
+    /// a bearing run's first contact's v_out / v_in at the zone's edge \[1\]
+    /// (0: it stuck inside; NaN: no contact, or a failed point)
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sci_opt")]
+    pub e_1: Option<f64>,
     /// why the point failed; empty otherwise
     pub error: String,
 }
@@ -250,6 +258,8 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
         y_name: spec.y.param.name(),
         y: p.y,
     };
+    // a failed point's row has the bearing's columns when its map's rows do
+    let bearing = spec.scene.bearing.is_some();
     let quantity = match (&p.result, spec.quantity) {
         (Ok(PointResult::VCrit(t)), _) => MapQuantityRow::VCrit(ThresholdColumns::new(t)),
         (Ok(PointResult::E(r)), _) => MapQuantityRow::E(MapERow {
@@ -260,12 +270,14 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
             h_min: r.h_min,
             reversals: Some(r.reversals),
             meniscus_work: r.meniscus_work,
+            contacts: r.flight.map(|f| Some(f.contacts)),
+            e_1: r.flight.map(|f| f.e_1),
             error: String::new(),
         }),
         (Err(why), crate::studies::map::Quantity::VCrit) => {
             MapQuantityRow::VCrit(ThresholdColumns::failed(&why.to_string()))
         }
-        (Err(why), crate::studies::map::Quantity::E) => MapQuantityRow::E(MapERow {
+        (Err(why), _) => MapQuantityRow::E(MapERow {
             velocity: spec.velocity,
             outcome: PointOutcome::Failed,
             e: f64::NAN,
@@ -273,6 +285,8 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
             h_min: f64::NAN,
             reversals: None,
             meniscus_work: spec.scene.meniscus.map(|_| f64::NAN),
+            contacts: bearing.then_some(None),
+            e_1: bearing.then_some(f64::NAN),
             error: why.to_string(),
         }),
     };

@@ -42,11 +42,19 @@ pub struct FitSpec {
 }
 
 impl FitSpec {
-    /// Refuses, before any work: no parameter or more than [`MAX_FIT_PARAMS`],
+    /// Refuses, before any work: the air bearing, no parameter or more than [`MAX_FIT_PARAMS`],
     /// a parameter twice, the exact engine with a rate-dependent term (fitted
     /// or fixed), a bracket that is not one, and a starting scene that is not
     /// valid.
     pub fn check(&self) -> Result<()> {
+        if let Some(b) = self.scene.bearing {
+            // (the fitted curve e(v) and its v_c are single impacts' notions)
+            return Err(Error::invalid(
+                Param::BearingFrequency,
+                crate::error::show(b.frequency),
+                "switches on the air bearing, which a fit does not take: it fits single impacts' e(v) and v_c, while a bearing run's first contact feels the bearing and sticking can be a band of speeds (fit without the bearing, or compare e_1 from a sweep)",
+            ));
+        }
         if self.params.is_empty() || self.params.len() > MAX_FIT_PARAMS {
             return Err(Error::invalid_because(
                 Param::Fit,

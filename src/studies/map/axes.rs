@@ -384,16 +384,41 @@ pub enum Quantity {
     VCrit,
     /// the outcome and COR of one impact at a given speed
     E,
+    /// a bearing run's contacts at a given speed (computed as [`Quantity::E`])
+    Contacts,
+    /// a bearing run's first-contact e_1 at a given speed
+    E1,
+    /// a bearing run's outcome at a given speed (drawn by class: no contact,
+    /// flies, stuck, bouncing)
+    Outcome,
 }
 
 impl Quantity {
-    /// The quantity called `name` (`v_crit` or `e`).
+    /// The quantity called `name` (`v_crit`, `e`, `contacts`, `e_1` or `outcome`).
     pub fn parse(name: &str) -> Result<Quantity> {
         match name {
             "v_crit" => Ok(Quantity::VCrit),
             "e" => Ok(Quantity::E),
-            _ => Err(Error::invalid(Param::Quantity, name, "must be v_crit or e")),
+            "contacts" => Ok(Quantity::Contacts),
+            "e_1" => Ok(Quantity::E1),
+            "outcome" => Ok(Quantity::Outcome),
+            _ => Err(Error::invalid(
+                Param::Quantity,
+                name,
+                "must be v_crit, e, contacts, e_1 or outcome",
+            )),
         }
+    }
+
+    /// True for the quantities of one run at a speed (e and the bearing's),
+    /// false for v_crit (a search over speed).
+    pub fn at_a_speed(self) -> bool {
+        self != Quantity::VCrit
+    }
+
+    /// True for the quantities only a bearing run has.
+    pub fn of_the_bearing(self) -> bool {
+        matches!(self, Quantity::Contacts | Quantity::E1 | Quantity::Outcome)
     }
 }
 
@@ -402,6 +427,9 @@ impl std::fmt::Display for Quantity {
         f.write_str(match self {
             Quantity::VCrit => "v_crit",
             Quantity::E => "e",
+            Quantity::Contacts => "contacts",
+            Quantity::E1 => "e_1",
+            Quantity::Outcome => "outcome",
         })
     }
 }

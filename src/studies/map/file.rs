@@ -514,6 +514,13 @@ impl Columns {
         let (value, fail, outcome) = match map.quantity {
             Quantity::VCrit => (column("v_crit")?, column("termination")?, None),
             Quantity::E => (column("e")?, column("error")?, Some(column("outcome")?)),
+            // the outcome's class needs the contacts too (none: flies from the start)
+            Quantity::Contacts | Quantity::Outcome => (
+                column("contacts")?,
+                column("error")?,
+                Some(column("outcome")?),
+            ),
+            Quantity::E1 => (column("e_1")?, column("error")?, Some(column("outcome")?)),
         };
         Ok(Columns {
             value,
@@ -563,12 +570,12 @@ impl Columns {
         }
         let failed = match map.quantity {
             Quantity::VCrit => &record[self.fail] != "converged",
-            Quantity::E => !record[self.fail].is_empty(),
+            _ => !record[self.fail].is_empty(),
         };
         let outcome = match self.outcome {
             Some(c) if !failed => Some(outcome_named(&record[c]).ok_or_else(|| {
                 format!(
-                    "outcome '{}' is none of rebound, stuck, captured",
+                    "outcome '{}' is none of rebound, stuck, captured, flies, bouncing",
                     text_of(c)
                 )
             })?),

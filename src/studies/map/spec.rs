@@ -154,7 +154,47 @@ impl MapSpec {
         self.x.param == p || self.y.param == p
     }
 
+    /// True when the map's points have the air bearing (the base scene's).
+    fn has_bearing(&self) -> bool {
+        self.scene.bearing.is_some()
+    }
+
     fn check_quantity(&self) -> Result<()> {
+        let q = self.quantity;
+        // a bearing axis varies the base's bearing (so that every row, the
+        // header's sample too, has the bearing's columns)
+        let bearing_axis = [Param::BearingFrequency, Param::BearingDamping]
+            .into_iter()
+            .find(|&p| self.varies(MapParam::Scene(p)));
+        if let Some(p) = bearing_axis
+            && !self.has_bearing()
+        {
+            return Err(Error::invalid_because(
+                Param::BearingFrequency,
+                "absent",
+                Message::from("is needed by the axis of ")
+                    .param(p)
+                    .then(" (it varies the base's bearing): give ")
+                    .param(Param::BearingFrequency)
+                    .then(" F"),
+            ));
+        }
+        if q.of_the_bearing() && !self.has_bearing() {
+            return Err(Error::invalid_because(
+                Param::Quantity,
+                q,
+                Message::from("is a bearing run's: give ")
+                    .param(Param::BearingFrequency)
+                    .then(" F"),
+            ));
+        }
+        if q == Quantity::VCrit && self.has_bearing() {
+            return Err(Error::invalid(
+                Param::Quantity,
+                q,
+                "is not defined with the air bearing (sticking can be a band of speeds): map its outcome at a speed instead (--quantity outcome), or list the changes of outcome with threshold",
+            ));
+        }
         match (self.quantity, self.velocity) {
             (Quantity::VCrit, v) => {
                 for (axis, which) in self.axes() {
@@ -175,16 +215,16 @@ impl MapSpec {
                 }
                 threshold::check(self.v_lo, self.v_hi, self.rel_tol)
             }
-            (Quantity::E, Some(v)) if self.varies(MapParam::Velocity) => Err(Error::invalid(
+            (_, Some(v)) if self.varies(MapParam::Velocity) => Err(Error::invalid(
                 Param::Velocity,
                 show(v),
                 "velocity is already an axis",
             )),
-            (Quantity::E, Some(v)) => check_speed(Param::Velocity, v).map(|_| ()),
-            (Quantity::E, None) if self.varies(MapParam::Velocity) => Ok(()),
-            (Quantity::E, None) => Err(Error::invalid_because(
+            (_, Some(v)) => check_speed(Param::Velocity, v).map(|_| ()),
+            (_, None) if self.varies(MapParam::Velocity) => Ok(()),
+            (q, None) => Err(Error::invalid_because(
                 Param::Quantity,
-                "e",
+                q,
                 Message::from("needs an impact speed: give ")
                     .param(Param::Velocity)
                     .then(" V, or make velocity an axis"),
@@ -350,7 +390,7 @@ impl MapSpec {
             }
         };
         let result = match (self.quantity, velocity) {
-            (Quantity::E, Some(v)) => {
+            (q, Some(v)) if q.at_a_speed() => {
                 impact_by(&scene, v, self.engine).map(|r| PointResult::E(Box::new(r)))
             }
             _ => threshold::threshold(&scene, self.v_lo, self.v_hi, self.rel_tol, self.engine)
@@ -395,6 +435,13 @@ impl MapSpec {
                 if p == Param::StartGapSigma {
                     options.start_gap = None;
                 }
+                if p == Param::BearingFrequency {
+                    // the bearing's other constants need its frequency
+                    options.bearing_damping = None;
+                    options.bearing_load = None;
+                    options.bearing_exponent = None;
+                    options.horizon = None;
+                }
             }
         }
         let spec = options
@@ -426,7 +473,7 @@ impl MapSpec {
                 flag("v-hi", show(self.v_hi));
                 flag("rel-tol", show(self.rel_tol));
             }
-            Quantity::E => {
+            _ => {
                 if let Some(v) = self.velocity {
                     flag("velocity", show(v));
                 }
@@ -559,6 +606,23 @@ impl MapPoint {
             Ok(PointResult::VCrit(t)) => t.v_crit,
             Ok(PointResult::E(r)) => r.e,
             Err(_) => f64::NAN,
+        }
+    }
+
+    /// The value a figure of `quantity` shows: [`MapPoint::value`] for v_c
+    /// and e; a bearing run's contacts (also for its outcome, whose class
+    /// they complete) or e_1; NaN when failed.
+    pub fn value_of(&self, quantity: Quantity) -> f64 {
+        let flight = match &self.result {
+            Ok(PointResult::E(r)) => r.flight,
+            _ => None,
+        };
+        match quantity {
+            Quantity::VCrit | Quantity::E => self.value(),
+            Quantity::Contacts | Quantity::Outcome => {
+                flight.map_or(f64::NAN, |f| f.contacts as f64)
+            }
+            Quantity::E1 => flight.map_or(f64::NAN, |f| f.e_1),
         }
     }
 }

@@ -12,7 +12,7 @@ pub struct HeatMap {
     pub x_label: String,
     /// y axis label, with its unit
     pub y_label: String,
-    /// colour bar label, with its unit
+    /// the colour bar's title (empty: no colour bar, a map of regions only)
     pub z_label: String,
     /// x values of the grid, increasing
     pub xs: Vec<f64>,

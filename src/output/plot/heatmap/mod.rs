@@ -95,9 +95,17 @@ pub fn render_heatmap(map: &HeatMap, layout: &Layout) -> Result<String> {
             .map_err(svg_error)?;
         let lines = 1 + u32::from(key_on_its_own_line(map, size.0));
         let (body, note) = body.split_vertically(body.dim_in_pixel().1 - lines * NOTE_HEIGHT);
-        let (plot, bar) = body.split_horizontally(size.0 - BAR_COLUMN);
+        // a map of regions only (an empty z_label) has no colour bar
+        let bar_width = if map.z_label.is_empty() {
+            0
+        } else {
+            BAR_COLUMN
+        };
+        let (plot, bar) = body.split_horizontally(size.0 - bar_width);
         let range = draw_map(&plot, map, (x, y, z), layout)?;
-        draw_bar(&root, &bar, z, &map.z_label, range, layout)?;
+        if bar_width > 0 {
+            draw_bar(&root, &bar, z, &map.z_label, range, layout)?;
+        }
         draw_key(&note, map, size.0)?;
         root.present().map_err(svg_error)?;
     }
@@ -425,7 +433,14 @@ fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap, width: u32)
         x += KEY_LINE;
         label((&mut x, top), &b.label)?;
     }
+    let second = top + NOTE_HEIGHT as i32 - 4;
+    let mut top = top;
     if let Some(m) = &map.marks {
+        // marks that would pass the right edge start the second line (which
+        // key_on_its_own_line then reserves), the note after them
+        if x + KEY_SWATCH + text_box(&m.label, KEY_TEXT).0 > width as i32 {
+            (x, top) = (12, second);
+        }
         for (colour, width) in HATCH_LINE {
             for (a, b) in joined(hatch((x, top), (x + 14, top + 14))) {
                 row.draw(&PathElement::new(vec![a, b], colour.stroke_width(width)))
@@ -440,9 +455,11 @@ fn draw_key(row: &DrawingArea<SVGBackend<'_>, Shift>, map: &HeatMap, width: u32)
         x += KEY_SWATCH;
         label((&mut x, top), &m.label)?;
     }
-    if key_on_its_own_line(map, width) {
+    if top == second {
+        label((&mut x, top), &map.note)
+    } else if key_on_its_own_line(map, width) {
         x = 12;
-        label((&mut x, top + NOTE_HEIGHT as i32 - 4), &map.note)
+        label((&mut x, second), &map.note)
     } else {
         label((&mut x, top), &map.note)
     }
