@@ -274,8 +274,9 @@ def simulate(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
-    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
-                   for now: the bearing's run is the CLI's simulate); None
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
     bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
     bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
     bearing_exponent  the stiffening exponent; None (1)
@@ -299,6 +300,101 @@ def simulate(
     simulated h_min; e_paper = W_r*/W_d* (the paper's energy ratio, compare
     with e^2). h in units of sigma, the rest SI. A YieldWarning tells when
     summits pass yield.
+
+    With bearing_frequency the run is the air bearing's, through its
+    contacts until the slider flies, sticks or the horizon (as the CLI's
+    simulate): the row gains its outcome, contacts, e_1, last_contact_time,
+    settle_spacing and energy balance (`contacts` gives each contact).
+    """
+
+def contacts(
+    surface: SurfaceArg,
+    velocity: float,
+    *,
+    surfaces: Optional[PathLike] = None,
+    mass: float = 1.6e-6,
+    area: float = 1e-8,
+    start_gap: float = 6.5e-9,
+    start_gap_sigma: Optional[float] = None,
+    contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
+    adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
+    damping: Optional[float] = None,
+    preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
+    max_reversals: int = 1000,
+    max_time: Optional[float] = None,
+    solver: SolverName = "dop853",
+    rtol: float = 1e-12,
+    atol: float = 1e-14,
+    step: float = 0.05,
+    accuracy: float = 1e-9,
+) -> dict:
+    """The contacts of one air-bearing run (bearing_frequency is needed): the
+    rows of `gwimpact simulate --contacts F.csv` as {column: array}, one
+    entry per stay in the contact zone (times and speeds at its edge, e_k,
+    h_min, peak force, contact time, losses, with the scene's columns). The
+    run is simulate's, so e[0] is its row's e_1.
+
+    surface        a surface name (a row of `surfaces`, or of the built-in
+                   Table 1) or a Surface
+    velocity       impact speed towards the disk [m/s]
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    start_gap_sigma  the start gap in units of the surface's sigma, d0 = N sigma
+                   (instead of start_gap); None
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    solver         the time integrator: "dop853" or "dopri5" (adaptive
+                   Runge-Kutta) or "rk4" (fixed step); "dop853"
+    rtol           relative tolerance of dop853 and dopri5 (dimensionless); from
+                   accuracy (1e-12)
+    atol           absolute tolerance, in the dimensionless h = d / sigma and
+                   V = v / v_s; from accuracy (1e-14)
+    step           the fixed step of rk4 [t_s, the impact's time scale]; 0.05
+    accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
+                   It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
+                   CLI's --accuracy does; solver, rtol and atol override it
+
     """
 
 def sweep(
@@ -376,8 +472,9 @@ def sweep(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
-    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
-                   for now: the bearing's run is the CLI's simulate); None
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
     bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
     bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
     bearing_exponent  the stiffening exponent; None (1)
@@ -448,6 +545,12 @@ def threshold(
     rel_tol        the bracket's relative width at the end (dimensionless); 1e-6
     engine         "ode" or "exact" (the energy solution; no damping or
                    viscoelastic term) decides each impact; "ode"
+
+    With bearing_frequency, where sticking can be a band of speeds, it is
+    every change of outcome along v_in instead, as the CLI's threshold lists
+    them: {column: array}, one entry per transition (below and above: no
+    contact, flies, stuck or bouncing, with their contacts), and a
+    RuntimeWarning when there is none.
     surfaces       path of a surfaces CSV that `surface` names a row of (as
                    cases/surfaces.csv); None: the built-in Table 1
     progress       True: a bar on sys.stderr (redrawn on a terminal, else a
@@ -478,8 +581,9 @@ def threshold(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
-    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
-                   for now: the bearing's run is the CLI's simulate); None
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
     bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
     bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
     bearing_exponent  the stiffening exponent; None (1)
@@ -505,7 +609,7 @@ def map(
     x: Tuple[MapParamName, ArrayLike],
     y: Tuple[MapParamName, ArrayLike],
     *,
-    quantity: Literal["v_crit", "e"] = "v_crit",
+    quantity: Literal["v_crit", "e", "contacts", "e_1", "outcome"] = "v_crit",
     velocity: Optional[float] = None,
     v_lo: float = 1e-3,
     v_hi: float = 1.0,
@@ -556,10 +660,13 @@ def map(
                    sigma [m], gamma [N/m], K [Pa], Y [Pa], eps [m], nu) or a
                    scene keyword (mass [kg], area [m^2], start_gap [m],
                    start_gap_sigma [sigma], damping [N s/m], preload [N],
-                   viscoelastic [s]; velocity [m/s] for quantity "e")
+                   viscoelastic [s], bearing_frequency [Hz], bearing_damping;
+                   velocity [m/s] for quantity "e" and the bearing's)
     y              the y axis, in the same form
     quantity       "v_crit" (the sticking threshold) or "e" (one impact's
-                   outcome and COR); "v_crit"
+                   outcome and COR); with bearing_frequency "contacts", "e_1" or
+                   "outcome" (a bearing run's, at a speed as "e"), and then its rows
+                   have contacts and e_1; "v_crit"
     velocity       impact speed of quantity "e" [m/s] (unless velocity is an
                    axis); None
     v_lo           the threshold bracket's low end [m/s]; 1e-3
@@ -597,8 +704,9 @@ def map(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
-    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
-                   for now: the bearing's run is the CLI's simulate); None
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
     bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
     bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
     bearing_exponent  the stiffening exponent; None (1)
@@ -717,8 +825,9 @@ def work_precision(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
-    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
-                   for now: the bearing's run is the CLI's simulate); None
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
     bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
     bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
     bearing_exponent  the stiffening exponent; None (1)
@@ -826,8 +935,9 @@ def fit(
     viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                    on each summit's Hertz force; elastic asperities only); None
                    (no viscoelastic term)
-    bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
-                   for now: the bearing's run is the CLI's simulate); None
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
     bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
     bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
     bearing_exponent  the stiffening exponent; None (1)

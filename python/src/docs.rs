@@ -30,8 +30,9 @@ preload        constant force towards the disk [N]; None (no preload)
 viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
                on each summit's Hertz force; elastic asperities only); None
                (no viscoelastic term)
-bearing_frequency  the air bearing's heave frequency f_b [Hz] (refused
-               for now: the bearing's run is the CLI's simulate); None
+bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+               goes on through its contacts until the slider flies,
+               sticks or the horizon (fit refuses it); None
 bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
 bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
 bearing_exponent  the stiffening exponent; None (1)

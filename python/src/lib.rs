@@ -6,8 +6,10 @@
 //! surfaces(path=None)                       -> {name: Surface}             gwimpact surfaces
 //! velocities(v_min, v_max, points, log)     -> float64 array               (the sweep grid)
 //! simulate(surface, velocity, **scene)      -> {column: scalar}            gwimpact simulate --format csv
+//! contacts(surface, velocity, **scene)      -> {column: array}             gwimpact simulate --contacts F
 //! sweep(surface, velocities, progress, **scene) -> {column: array}         gwimpact sweep
 //! threshold(surface, progress, **scene)     -> {column: scalar}            gwimpact threshold --format csv
+//!   (with the bearing: {column: array}, one per change of outcome)
 //! curves(surface, h=None)                   -> {column: array}             gwimpact curves --format csv
 //! map(surface, x=(name, values), y=..., progress) -> {column: 2-D array}  gwimpact map
 //! work_precision(surface, velocity, progress) -> {column: array}           gwimpact work-precision
@@ -39,16 +41,19 @@ use columns::Columns;
 use detach::{detached, released, watched};
 use errors::to_py;
 use gwimpact::dynamics::scene::check_speed;
+use gwimpact::dynamics::{Flight, Impact, StopRule, walk};
 use gwimpact::error::{Error, Param};
 use gwimpact::model::Works;
 use gwimpact::model::quasi_static::{check_h, separations, works};
 use gwimpact::model::validity::speed_slip;
 use gwimpact::model::{ModelLimit, Tally};
 use gwimpact::output::rows::{
-    ImpactRow, SceneColumns, SolverColumns, curves_rows, threshold_row, trace_rows, with_scene,
+    ContactRow, ImpactRow, SceneColumns, SolverColumns, curves_rows, threshold_row, trace_rows,
+    transition_rows, with_scene,
 };
 use gwimpact::studies::sweep::{MAX_POINTS, sweep_each};
 use gwimpact::studies::threshold::{Termination, check, threshold_by};
+use gwimpact::studies::transitions::transitions;
 use gwimpact::studies::work_precision::{check_repeats, configurations_count, measure_by};
 use gwimpact::{SolverSettings, impact, load_surfaces};
 use numpy::{PyArray1, PyArrayMethods};
@@ -152,6 +157,11 @@ fn velocities(
 /// simulated h_min; e_paper = W_r*/W_d* (the paper's energy ratio, compare
 /// with e^2). h in units of sigma, the rest SI. A YieldWarning tells when
 /// summits pass yield.
+///
+/// With bearing_frequency the run is the air bearing's, through its
+/// contacts until the slider flies, sticks or the horizon (as the CLI's
+/// simulate): the row gains its outcome, contacts, e_1, last_contact_time,
+/// settle_spacing and energy balance (`contacts` gives each contact).
 #[pyfunction]
 #[pyo3(signature = (surface, velocity, *, surfaces = None, exact = false, trace = false, **scene))]
 fn simulate<'py>(
@@ -177,7 +187,10 @@ fn simulate<'py>(
                 .map_err(|e| e.with_hint("leave out damping, viscoelastic or exact"))?;
         }
         let mut points = trace.then(Vec::new);
-        let r = impact(&scene, velocity, points.as_mut())?;
+        let r = match scene.bearing() {
+            Some(_) => bearing_run(&scene, velocity, points.as_mut())?.0,
+            None => impact(&scene, velocity, points.as_mut())?,
+        };
         let mut row = ImpactRow::new(&scene, &r);
         if exact {
             row = row.with_exact(&gwimpact::exact(&scene, velocity)?);
@@ -207,6 +220,64 @@ fn simulate<'py>(
         warn(py, &py.get_type::<ValidityWarning>(), &w)?;
     }
     Ok(d)
+}
+
+/// The bearing run of `scene` at `velocity` [m/s], as the CLI's simulate
+/// runs it: its impact (with the run's summary) and the run.
+fn bearing_run(
+    scene: &gwimpact::Scene,
+    velocity: f64,
+    trace: Option<&mut Vec<gwimpact::dynamics::TracePoint>>,
+) -> gwimpact::Result<(Impact, gwimpact::dynamics::Run)> {
+    let run = walk(scene, velocity, StopRule::Flight, trace)?;
+    let r = Impact {
+        flight: Some(Flight::of(scene, velocity, &run)),
+        ..Impact::of(scene, velocity, &run)
+    };
+    Ok((r, run))
+}
+
+/// The contacts of one air-bearing run (bearing_frequency is needed): the
+/// rows of `gwimpact simulate --contacts F.csv` as {column: array}, one
+/// entry per stay in the contact zone (times and speeds at its edge, e_k,
+/// h_min, peak force, contact time, losses, with the scene's columns). The
+/// run is simulate's, so e[0] is its row's e_1.
+///
+/// surface        a surface name (a row of `surfaces`, or of the built-in
+///                Table 1) or a Surface
+/// velocity       impact speed towards the disk [m/s]
+#[doc = surfaces_keyword!()]
+#[doc = physics_keywords!()]
+#[doc = solver_keywords!()]
+#[pyfunction]
+#[pyo3(signature = (surface, velocity, *, surfaces = None, **scene))]
+fn contacts<'py>(
+    py: Python<'py>,
+    surface: &Bound<'py, PyAny>,
+    velocity: f64,
+    surfaces: Option<PathBuf>,
+    scene: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = scene::spec("contacts", scene, true)?;
+    check_speed(Param::Velocity, velocity).map_err(to_py)?;
+    let surface = one_surface("contacts", surface, surfaces)?;
+    let rows = released(py, || {
+        let scene = scene::scene(&surface, &spec)?;
+        if scene.bearing().is_none() {
+            return Err(Error::invalid(
+                Param::BearingFrequency,
+                "None",
+                "is needed by contacts, which lists a bearing run's contacts",
+            ));
+        }
+        let (_, run) = bearing_run(&scene, velocity, None)?;
+        Ok(with_scene(
+            "",
+            &scene,
+            ContactRow::of(&scene, &run.contacts),
+        ))
+    })?;
+    Columns::of(&rows)?.into_arrays(py)
 }
 
 /// One impact per speed, in parallel with the GIL released, in input
@@ -319,6 +390,12 @@ fn speeds(velocities: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
 /// rel_tol        the bracket's relative width at the end (dimensionless); 1e-6
 /// engine         "ode" or "exact" (the energy solution; no damping or
 ///                viscoelastic term) decides each impact; "ode"
+///
+/// With bearing_frequency, where sticking can be a band of speeds, it is
+/// every change of outcome along v_in instead, as the CLI's threshold lists
+/// them: {column: array}, one entry per transition (below and above: no
+/// contact, flies, stuck or bouncing, with their contacts), and a
+/// RuntimeWarning when there is none.
 #[doc = surfaces_keyword!()]
 #[doc = progress_keyword!()]
 #[doc = physics_keywords!()]
@@ -341,6 +418,26 @@ fn threshold<'py>(
     let engine = scene::engine(engine)?;
     check(v_lo, v_hi, rel_tol).map_err(to_py)?;
     let surface = one_surface("threshold", surface, surfaces)?;
+    if spec.bearing.is_some() {
+        // at least the scan's runs (then the bisections of each change)
+        let scan = gwimpact::studies::transitions::scan_points(v_lo, v_hi) as u64;
+        let mut progress = Progress::from_arg(progress, "threshold", scan)?;
+        let (t, rows) = watched(py, &mut progress, |stop| {
+            let scene = scene::scene(&surface, &spec)?;
+            let t = transitions(&scene, v_lo, v_hi, rel_tol, engine, stop)?;
+            let rows = with_scene("", &scene, transition_rows(&surface.name, &t));
+            Ok((t, rows))
+        })?;
+        if t.list.is_empty() {
+            let category = py.get_type::<pyo3::exceptions::PyRuntimeWarning>();
+            let msg = format!(
+                "{}: no change of outcome in [{v_lo}, {v_hi}] m/s ({} over the whole bracket)",
+                surface.name, t.first.0
+            );
+            warn(py, &category, &msg)?;
+        }
+        return Columns::of(&rows)?.into_arrays(py);
+    }
     // the impacts of a converging search: the scan, then one per halving
     let total = gwimpact::studies::threshold::impacts(v_lo, v_hi, rel_tol);
     let mut progress = Progress::from_arg(progress, "threshold", total)?;
@@ -497,6 +594,7 @@ fn gwimpact_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(surfaces, m)?)?;
     m.add_function(wrap_pyfunction!(velocities, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(contacts, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(threshold, m)?)?;
     m.add_function(wrap_pyfunction!(curves, m)?)?;

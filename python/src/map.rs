@@ -48,10 +48,13 @@ fn axis(which: Param, arg: &str, value: &Bound<'_, PyAny>) -> PyResult<MapAxis> 
 ///                sigma [m], gamma [N/m], K [Pa], Y [Pa], eps [m], nu) or a
 ///                scene keyword (mass [kg], area [m^2], start_gap [m],
 ///                start_gap_sigma [sigma], damping [N s/m], preload [N],
-///                viscoelastic [s]; velocity [m/s] for quantity "e")
+///                viscoelastic [s], bearing_frequency [Hz], bearing_damping;
+///                velocity [m/s] for quantity "e" and the bearing's)
 /// y              the y axis, in the same form
 /// quantity       "v_crit" (the sticking threshold) or "e" (one impact's
-///                outcome and COR); "v_crit"
+///                outcome and COR); with bearing_frequency "contacts", "e_1" or
+///                "outcome" (a bearing run's, at a speed as "e"), and then its rows
+///                have contacts and e_1; "v_crit"
 /// velocity       impact speed of quantity "e" [m/s] (unless velocity is an
 ///                axis); None
 /// v_lo           the threshold bracket's low end [m/s]; 1e-3

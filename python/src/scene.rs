@@ -18,7 +18,7 @@
 //! preload        --preload           None       N (constant force towards the disk, optional term)
 //! viscoelastic   --viscoelastic      None       s (the summits' dissipative constant A, optional;
 //!                                               elastic asperities only)
-//! bearing_frequency --bearing-frequency None   Hz, the air bearing (refused for now: its run is the CLI's simulate)
+//! bearing_frequency --bearing-frequency None   Hz, the air bearing (each run through its contacts; fit refuses it)
 //! bearing_damping --bearing-damping  None       its damping ratio in [0, 1) (None: 0.05)
 //! bearing_load   --bearing-load      None       N, its load (stiffening form; None: linear)
 //! bearing_exponent --bearing-exponent None      its stiffening exponent (None: 1; with a load only)

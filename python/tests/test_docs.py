@@ -25,6 +25,7 @@ FUNCTIONS = sorted(
 # keywords (a bad speed, bracket or axis): it tells a keyword taken from one refused
 PROBES = {
     "simulate": lambda **kw: gwimpact.simulate("smooth", -1.0, **kw),
+    "contacts": lambda **kw: gwimpact.contacts("smooth", -1.0, **kw),
     "sweep": lambda **kw: gwimpact.sweep("smooth", [-1.0], **kw),
     "threshold": lambda **kw: gwimpact.threshold("smooth", v_lo=-1.0, **kw),
     "map": lambda **kw: gwimpact.map("smooth", x="bad", y="bad", **kw),
@@ -100,8 +101,8 @@ def stub():
 
 
 def test_the_module_has_the_functions_checked_here():
-    assert FUNCTIONS == ["curves", "fit", "map", "simulate", "surfaces", "sweep", "threshold",
-                         "velocities", "work_precision"]
+    assert FUNCTIONS == ["contacts", "curves", "fit", "map", "simulate", "surfaces", "sweep",
+                         "threshold", "velocities", "work_precision"]
     assert set(PROBES) <= set(FUNCTIONS)
 
 

@@ -214,7 +214,7 @@ pub fn sweep_overlay(all: &[SweepSeries], log: bool, layout: &Layout) -> Result<
 /// Per sweep: the velocity-ratio CORs against speed (the converged v_c
 /// marked and labelled as in the threshold CSVs) and, for the GW ensemble,
 /// the energy ratios e_paper and e^2 in a panel of their own; a bearing
-/// sweep's outcome bands with e_1, and its contacts ([`bearing_panels`]).
+/// sweep's outcome bands with e_1, and its contacts.
 pub fn sweep_rows(all: &[SweepSeries], log: bool, layout: &Layout) -> Result<String> {
     let mut panels = Vec::new();
     for whole in all {
