@@ -93,12 +93,16 @@ fn scene_ranges_are_those_the_scene_accepts() {
             if meniscus.contains(&param) {
                 options.meniscus = Some(true);
             }
+            // and the bearing's damping with the bearing on
+            if param == Param::BearingDamping {
+                options.bearing_frequency = Some(5e5);
+            }
             p.set(v, &mut surface, &mut options, &mut velocity);
             options.spec().unwrap().check(&surface).is_ok()
         };
         let gap_ok = |v: f64| p != MapParam::Scene(Param::StartGap) || v >= 1e-9; // inside contact below
-        // (the contact angle's upper end is excluded: Valid::Below)
-        let open = param == Param::ContactAngle;
+        // (the contact angle's and the bearing damping's upper ends are excluded: Valid::Below)
+        let open = matches!(param, Param::ContactAngle | Param::BearingDamping);
         for v in [lo, hi] {
             if open && v == hi {
                 assert!(!at(v) && p.check(v).is_err(), "{p:?} {v} refused");
