@@ -241,28 +241,7 @@ fn bearing_inputs_out_of_range_are_refused_in_one_line() {
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(err.contains(says), "{args:?}: {err}");
     }
-    // the studies on single impacts do not take the bearing yet: refused, not run as impacts
-    let out = Command::new(BIN)
-        .args([
-            "sweep",
-            "--surface",
-            "smooth",
-            "--v-min",
-            "0.1",
-            "--v-max",
-            "1",
-            "--points",
-            "2",
-        ])
-        .args(["--bearing-frequency", "1e5"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(
-        String::from_utf8(out.stderr)
-            .unwrap()
-            .contains("simulate's for now")
-    );
+    // (the studies take the bearing and fit refuses it: tests/bearing_studies.rs)
 }
 
 #[test]
