@@ -10,6 +10,7 @@
 //! compare (plastic_comparison)  -> elastic against Kogut-Etsion on a rough surface  plastic_comparison.rs
 //! compare (viscoelastic_comparison) -> elastic against viscoelastic summits, e's peak viscoelastic_comparison.rs
 //! compare (meniscus_comparison) -> each surface with and without the lubricant meniscus    meniscus_comparison.rs
+//! touchdown::folds(scene)      -> touchdown, takeoff: the folds of the rest on the bearing touchdown/
 //! Job::run                      -> every study of a scenes table, as one report     main_job.rs
 //! Monitor                       -> where progress goes, and whether to stop         monitor.rs
 //! validation::catalogue         -> every correctness check against its reference    validation/
@@ -25,6 +26,7 @@ pub mod plastic_comparison;
 pub mod series;
 pub mod sweep;
 pub mod threshold;
+pub mod touchdown;
 pub mod validation;
 pub mod viscoelastic_comparison;
 pub mod work_precision;

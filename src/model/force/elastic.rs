@@ -103,6 +103,20 @@ impl Elastic {
         }
     }
 
+    /// df/dh on `branch`: the derivative of the main table's polynomial
+    /// where it covers h (GW), else a central difference of
+    /// [`Elastic::force`] over 1e-5 (the far tables and the closed forms,
+    /// where f is analytic on the scale |h|).
+    pub fn slope(&self, h: f64, branch: Branch) -> f64 {
+        match branch_table(&self.tables, branch) {
+            Some(t) if t.covers(h) => t.eval_with_derivative(h).1,
+            _ => {
+                let d = 1e-5 * h.abs().max(1.0);
+                (self.force(h + d, branch) - self.force(h - d, branch)) / (2.0 * d)
+            }
+        }
+    }
+
     /// integral_a^b f(h, branch) dh (a <= b): exact on the tables' polynomial
     /// pieces (main and far), Gauss-Legendre (8 points, panels graded as
     /// |h|/8) beyond them; the closed antiderivative for the sphere.

@@ -17,6 +17,8 @@
 //! viscoelastic.rs  the viscoelastic sphere against Mueller and Poeschel's Pade approximant
 //!                and Schwager and Poeschel's small-x limit; the energy balance with the
 //!                viscous work
+//! touchdown.rs  touchdown and takeoff: the folds against direct quadrature and golden section;
+//!                the hysteresis's trends; only k_b / A_n enters
 //! ```
 //! A check passes when its worst error is at most its tolerance (a NaN
 //! fails). `--quick` runs fewer cases of the same checks.
@@ -27,6 +29,7 @@ mod laws;
 mod meniscus;
 mod references;
 mod sphere;
+pub mod touchdown;
 mod viscoelastic;
 
 pub use check::{Check, Size};
@@ -59,5 +62,7 @@ pub fn catalogue(size: Size) -> Result<Vec<Check>> {
         meniscus::hold_and_work(size)?,
         meniscus::energy_balance(size)?,
         meniscus::limits_and_engines(size)?,
+        touchdown::folds_against_quadrature(size)?,
+        touchdown::trends()?,
     ])
 }
