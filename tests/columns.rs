@@ -52,6 +52,12 @@ const GROUPS: &[Group] = &[
     group("trace", "src/output/rows/trace.rs", "TraceRow"),
     group("contacts", "src/output/rows/contacts.rs", "ContactRow"),
     group("curves", "src/output/rows/tables.rs", "CurvesRow"),
+    group("touchdown", "src/output/rows/touchdown.rs", "TouchdownRow"),
+    group(
+        "touchdown curves",
+        "src/output/rows/touchdown.rs",
+        "TouchdownCurveRow",
+    ),
     group("surfaces", "src/output/rows/tables.rs", "SurfaceRow"),
     group("work-precision", "src/studies/work_precision.rs", "Point"),
     group(
@@ -131,6 +137,16 @@ const OUTPUTS: &[Output] = &[
         made: &["curves.csv", "curves_kogut_etsion.csv", "job/curves.csv"],
     },
     Output {
+        what: "`touchdown --out F` (and `--format csv`, with `--bearing-frequency`)",
+        groups: &["touchdown", "scene", "solver"],
+        made: &["touchdown.csv"],
+    },
+    Output {
+        what: "`touchdown --curves F`: the equilibrium curves, per surface and branch",
+        groups: &["touchdown curves", "scene", "solver"],
+        made: &["touchdown_curves.csv"],
+    },
+    Output {
         what: "`surfaces --format csv` (the first ten are the surfaces CSV's own columns)",
         groups: &["surfaces"],
         made: &["surfaces.out"],
@@ -182,6 +198,8 @@ const RUNS: &[&str] = &[
      --out map_e_velocity.csv",
     "curves --surface smooth --h 0 --out curves.csv",
     "curves --surface smooth --h 0 --asperity kogut-etsion --out curves_kogut_etsion.csv",
+    "touchdown --surface smooth --area 1.5e-9 --bearing-frequency 5e5 --points 20 \
+     --out touchdown.csv --curves touchdown_curves.csv",
     "surfaces --format csv > surfaces.out",
     "work-precision --surface smooth --velocity 0.05 --repeats 1 --out work_precision.csv",
     "work-precision --surface smooth --calibrate --out calibration.csv",

@@ -12,6 +12,7 @@ mod simulate;
 mod surfaces;
 mod sweep;
 mod threshold;
+mod touchdown;
 mod validate;
 mod work_precision;
 
@@ -49,6 +50,8 @@ enum Command {
     Map(map::MapArgs),
     /// Join the shards of a map (`map --shard K/N`) into the map, in canonical order
     Merge(map::MergeArgs),
+    /// Touchdown and takeoff of a slider on its air bearing: the folds of its rest as the flying height falls and rises
+    Touchdown(touchdown::TouchdownArgs),
     /// Fit 1 to 3 parameters to measured COR against speed: estimates, standard errors, v_c
     Fit(fit::FitArgs),
     /// Run every correctness check against its independent reference (exit 1 if one fails)
@@ -67,6 +70,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::WorkPrecision(a) => work_precision::run(a),
         Command::Map(a) => map::run(a),
         Command::Merge(a) => map::run_merge(a),
+        Command::Touchdown(a) => touchdown::run(a),
         Command::Fit(a) => fit::run(a),
         Command::Validate(a) => validate::run(a),
     }

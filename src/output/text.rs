@@ -316,3 +316,90 @@ pub fn curves_table(curves: &[(String, Vec<Works>)]) -> String {
     }
     out
 }
+
+/// The touchdown table (`touchdown`, the main job): the flying heights and
+/// spacings in nm, the forces in mN, and where the model holds at the
+/// three points of the path (docs/MODEL.md sections 8 and 15).
+pub fn touchdown_table(rows: &[(crate::output::rows::TouchdownRow, [bool; 3])]) -> String {
+    let mut out = format!(
+        "{:<14} {:>11} {:>11} {:>11} {:>8} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}\n",
+        "surface",
+        "d_TD[nm]",
+        "d_TO[nm]",
+        "hyst[nm]",
+        "takeoff",
+        "d*_TD[nm]",
+        "d*_land",
+        "d*_TO",
+        "F_TD[mN]",
+        "F_land",
+        "F_TO"
+    );
+    let nm = |x: f64| sig(x * 1e9);
+    let mn = |x: f64| sig(x * 1e3);
+    for (r, _) in rows {
+        let _ = writeln!(
+            out,
+            "{:<14} {:>11} {:>11} {:>11} {:>8} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}",
+            r.surface,
+            nm(r.touchdown),
+            nm(r.takeoff),
+            nm(r.hysteresis),
+            r.takeoff_kind,
+            nm(r.touchdown_spacing),
+            nm(r.landing_spacing),
+            nm(r.takeoff_spacing),
+            mn(r.touchdown_force),
+            mn(r.landing_force),
+            mn(r.takeoff_force),
+        );
+    }
+    for (r, past) in rows {
+        let at = |what: &str, (area, summits, yielded): (f64, f64, f64), past: bool| {
+            format!(
+                "{what} A_r/A_n {:.3} %, {} summits, {:.2} % past yield{}",
+                100.0 * area,
+                count(summits),
+                100.0 * yielded,
+                if past {
+                    " (PAST THE MODEL'S LIMITS)"
+                } else {
+                    ""
+                }
+            )
+        };
+        let _ = writeln!(
+            out,
+            "{}: {}; {}; {}",
+            r.surface,
+            at(
+                "at touchdown",
+                (
+                    r.touchdown_area_fraction,
+                    r.touchdown_summits,
+                    r.touchdown_yield_fraction
+                ),
+                past[0]
+            ),
+            at(
+                "landing",
+                (
+                    r.landing_area_fraction,
+                    r.landing_summits,
+                    r.landing_yield_fraction
+                ),
+                past[1]
+            ),
+            at(
+                "takeoff",
+                (
+                    r.takeoff_area_fraction,
+                    r.takeoff_summits,
+                    r.takeoff_yield_fraction
+                ),
+                past[2]
+            ),
+        );
+    }
+    out
+}

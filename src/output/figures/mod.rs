@@ -23,6 +23,7 @@ mod map;
 mod meniscus;
 mod plastic;
 mod sweep;
+mod touchdown;
 mod viscoelastic;
 mod work_precision;
 
@@ -32,6 +33,7 @@ pub use map::map_figure;
 pub use meniscus::meniscus_figure;
 pub use plastic::plastic_figure;
 pub use sweep::{SweepLayout, sweep_figure, sweep_overlay, sweep_rows};
+pub use touchdown::{TouchdownPanel, touchdown_figure};
 pub use viscoelastic::viscoelastic_figure;
 pub use work_precision::work_precision_figure;
 

@@ -14,6 +14,7 @@ mod map;
 mod scene;
 mod tables;
 mod threshold;
+mod touchdown;
 mod trace;
 
 pub use contacts::*;
@@ -23,4 +24,5 @@ pub use map::*;
 pub use scene::*;
 pub use tables::*;
 pub use threshold::*;
+pub use touchdown::*;
 pub use trace::*;

@@ -20,30 +20,29 @@ pub struct CurvePoint {
     pub stable: bool,
 }
 
-/// `points` spacings per branch, evenly from a little below the deepest
-/// point of the path (the landing or the takeoff) to a little above the
-/// touchdown fold and the flight after takeoff: the whole loop and both
-/// folds, with the margin `margin` \[sigma\] on both sides.
+/// The equilibrium curves of `folds`: per branch, `points` spacings evenly
+/// from a little below the deepest point of the path (the landing or the
+/// takeoff) to a little above the touchdown fold, and as many on from there
+/// to a little above the flight after takeoff (which can be far out): the
+/// whole loop and both folds, with the margin `margin` \[sigma\].
 pub fn curves(b: &Balance, folds: &Folds, points: usize, margin: f64) -> Vec<CurvePoint> {
     let lo = folds.landing.spacing.min(folds.takeoff.spacing) - margin;
-    let top = folds
-        .flight
-        .map_or(folds.touchdown.spacing, |f| f.spacing)
-        .max(folds.touchdown.spacing);
-    let hi = top + margin;
+    let mid = folds.touchdown.spacing + margin;
+    let hi = folds.flight.map_or(mid, |f| f.spacing + margin).max(mid);
     let n = points.max(2);
+    let even = move |a: f64, z: f64| (0..n).map(move |i| a + (z - a) * i as f64 / (n - 1) as f64);
+    let hs: Vec<f64> = even(lo, mid)
+        .chain(even(mid, hi).skip(1).filter(move |_| hi > mid))
+        .collect();
     [Branch::Load, Branch::Unload]
         .into_iter()
         .flat_map(|branch| {
-            (0..n).map(move |i| {
-                let h = lo + (hi - lo) * i as f64 / (n - 1) as f64;
-                CurvePoint {
-                    branch,
-                    spacing: h,
-                    flying: b.flying_height(h, branch),
-                    force: b.force(h, branch),
-                    stable: b.fold_function(h, branch) < 0.0,
-                }
+            hs.iter().map(move |&h| CurvePoint {
+                branch,
+                spacing: h,
+                flying: b.flying_height(h, branch),
+                force: b.force(h, branch),
+                stable: b.fold_function(h, branch) < 0.0,
             })
         })
         .collect()

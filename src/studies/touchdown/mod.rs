@@ -44,6 +44,7 @@ pub use balance::Balance;
 pub use curves::{CurvePoint, curves};
 
 use crate::dynamics::Scene;
+use crate::dynamics::scene::MIN_START_H0;
 use crate::error::{Error, Message, Param, Result};
 use crate::model::force::{Branch, Contact};
 use crate::model::validity::{ContactCheck, YieldCheck};
@@ -78,6 +79,10 @@ pub struct Folds {
     pub touchdown: Point,
     /// where the slider lands at d_TD (load branch)
     pub landing: Point,
+    /// the flying height h_f,unload(h_L) at which the unload branch holds
+    /// the slider at the landing spacing: raised from d_TD to here it is held
+    /// (stuck), and from here it moves out
+    pub unstick: f64,
     /// the takeoff (unload branch): d_TO and its spacing
     pub takeoff: Point,
     /// true when the takeoff is a release at the landing spacing (the
@@ -205,6 +210,7 @@ pub fn folds(scene: &Scene) -> Result<Folds> {
             flying: d_td,
             ..point(h_l, Branch::Load)
         },
+        unstick: b.flying_height(h_l, Branch::Unload),
         takeoff,
         release,
         flight,
@@ -281,6 +287,10 @@ pub struct Holds {
     pub summits: f64,
     /// the fraction of the contacting summits past yield
     pub yield_fraction: f64,
+    /// the summits on the nominal area, eta A_n
+    pub total_summits: f64,
+    /// the spacing h checked \[sigma\]
+    pub spacing: f64,
 }
 
 impl Holds {
@@ -291,6 +301,26 @@ impl Holds {
             area_fraction: light.area_fraction.unwrap_or(f64::NAN),
             summits: light.summits_in_contact.unwrap_or(f64::NAN),
             yield_fraction: YieldCheck::at(surface, Contact::Gw, area, h).fraction,
+            total_summits: light.summits.unwrap_or(f64::NAN),
+            spacing: h,
         }
+    }
+
+    /// True past one of the limits: A_r / A_n above
+    /// [`AREA_LIMIT`](crate::model::validity::AREA_LIMIT), at least one
+    /// summit past yield (as an impact's check counts it), or too few summits
+    /// for the force to be an average: in the contact zone (h below
+    /// [`MIN_START_H0`], where 1e-3 of the summits touch) fewer than
+    /// [`MIN_SUMMITS_IN_CONTACT`](crate::model::validity::MIN_SUMMITS_IN_CONTACT)
+    /// in contact; outside it (a flying slider, held by the LJ tail of every
+    /// summit) fewer than [`MIN_SUMMITS`](crate::model::validity::MIN_SUMMITS) in all.
+    pub fn past(&self) -> bool {
+        use crate::model::validity::{AREA_LIMIT, MIN_SUMMITS, MIN_SUMMITS_IN_CONTACT};
+        let few = if self.spacing < MIN_START_H0 {
+            self.summits < MIN_SUMMITS_IN_CONTACT
+        } else {
+            self.total_summits < MIN_SUMMITS
+        };
+        self.area_fraction > AREA_LIMIT || few || self.yield_fraction * self.summits >= 1.0
     }
 }

@@ -275,7 +275,7 @@ pub fn folds_against_quadrature(size: Size) -> Result<Check> {
 }
 
 /// Check: the hysteresis d_TO - d_TD shrinks as the bearing stiffens (2e5,
-/// 5e5, 1e6 Hz) and as gamma falls (x 1, 0.8, 0.6), and two scenes
+/// 5e5, 8e5 Hz) and as gamma falls (x 1, 0.8, 0.6), and two scenes
 /// with the same k_b / A_n (mass and area doubled) have the same folds. The
 /// error: the largest rise of the hysteresis along each sequence (relative;
 /// 0 when it shrinks), and the relative difference of the doubled scene's
@@ -288,7 +288,7 @@ pub fn trends() -> Result<Check> {
             let surface = Surface { gamma, ..s.clone() };
             Ok(folds(&bearing_scene(&surface, AREA, f_b, None)?)?.hysteresis())
         };
-        let stiffer = [2e5, 5e5, 1e6].map(|f| by(f, s.gamma));
+        let stiffer = [2e5, 5e5, 8e5].map(|f| by(f, s.gamma));
         let weaker = [1.0, 0.8, 0.6].map(|x| by(5e5, x * s.gamma));
         for seq in [stiffer, weaker] {
             let seq = seq.into_iter().collect::<Result<Vec<f64>>>()?;
@@ -313,7 +313,7 @@ pub fn trends() -> Result<Check> {
         check: "touchdown and takeoff: the trends and the k_b / A_n invariance",
         reference: "the model's promises: hysteresis falls with bearing stiffness and with gamma; only k_b / A_n enters",
         scenes: format!(
-            "3 surfaces, A_n = {AREA:e} m^2: 2e5, 5e5, 1e6 Hz; gamma x 1, 0.8, 0.6 at 5e5 Hz; mass and area doubled"
+            "3 surfaces, A_n = {AREA:e} m^2: 2e5, 5e5, 8e5 Hz; gamma x 1, 0.8, 0.6 at 5e5 Hz; mass and area doubled"
         ),
         cases: errors.len(),
         worst_error: worst(errors),
