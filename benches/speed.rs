@@ -22,6 +22,9 @@
 //! (`model::gw::tables`), as for repeated fits from Python; a CLI fit pays
 //! them once (docs/fit.md gives those timings).
 //!
+//! Touchdown and takeoff: one evaluation for a new scene (tables included)
+//! and once its tables exist, and a 50 x 50 grid of the hysteresis.
+//!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
@@ -427,9 +430,70 @@ fn fit_by_engine(c: &mut Criterion) {
     group.finish();
 }
 
+/// Touchdown and takeoff (docs/MODEL.md section 15; targets: under 10 ms
+/// for a new scene, tables included, under 100 us once they exist, a 50 x
+/// 50 hysteresis grid under 10 s on two cores): the smooth HDI on
+/// A_n = 1.5e-9 m^2 with a 5e5 Hz bearing. A new scene's eps differs by
+/// 1e-9 relative at every iteration, so its adhesion convolutions (cached
+/// per eps0 in a process) are computed afresh: every table piece the
+/// search visits is built, quadrature included. The grid is 50 bearing
+/// frequencies (2e5 to 8e5 Hz, log) by 50 gammas (0.06 to 0.12 N/m), each
+/// point a new scene and its folds, in parallel (rayon), as a map would
+/// run it; its gammas share eps0 and so the convolutions, as a map's do.
+fn touchdown(c: &mut Criterion) {
+    use gwimpact::studies::touchdown::folds;
+    use gwimpact::studies::validation::touchdown::{AREA, bearing_scene};
+    use rayon::prelude::*;
+    let smooth = builtin_surfaces()[0].clone();
+    let mut group = c.benchmark_group("touchdown");
+    let mut k = 0u64;
+    group.bench_function("new scene, tables included", |b| {
+        b.iter_batched(
+            || {
+                k += 1;
+                Surface {
+                    eps: smooth.eps * (1.0 + 1e-9 * k as f64),
+                    ..smooth.clone()
+                }
+            },
+            |s| black_box(folds(&bearing_scene(&s, AREA, 5e5, None).unwrap()).unwrap()),
+            BatchSize::SmallInput,
+        )
+    });
+    let scene = bearing_scene(&smooth, AREA, 5e5, None).unwrap();
+    folds(&scene).unwrap();
+    group.bench_function("tables built", |b| {
+        b.iter(|| black_box(folds(black_box(&scene)).unwrap()))
+    });
+    group.sample_size(10);
+    group.bench_function("50 x 50 grid of the hysteresis (f_b, gamma)", |b| {
+        b.iter(|| {
+            let grid: Vec<(f64, f64)> = (0..2500)
+                .map(|i| {
+                    let (x, y) = ((i % 50) as f64 / 49.0, (i / 50) as f64 / 49.0);
+                    (2e5 * 4f64.powf(x), 0.06 + 0.06 * y)
+                })
+                .collect();
+            let h: Vec<f64> = grid
+                .par_iter()
+                .map(|&(f_b, gamma)| {
+                    let s = Surface {
+                        gamma,
+                        ..smooth.clone()
+                    };
+                    folds(&bearing_scene(&s, AREA, f_b, None).unwrap())
+                        .map_or(f64::NAN, |f| f.hysteresis())
+                })
+                .collect();
+            black_box(h)
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
-    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, meniscus, sweep_1000, fit_by_engine
+    targets = force, tables, impacts, accuracy_1e8, lean, plastic, viscoelastic, meniscus, sweep_1000, fit_by_engine, touchdown
 }
 criterion_main!(benches);
