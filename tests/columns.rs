@@ -137,14 +137,14 @@ const OUTPUTS: &[Output] = &[
         made: &["curves.csv", "curves_kogut_etsion.csv", "job/curves.csv"],
     },
     Output {
-        what: "`touchdown --out F` (and `--format csv`, with `--bearing-frequency`)",
+        what: "`touchdown --out F` (and `--format csv`, with `--bearing-frequency`), the main job's `touchdown.csv`",
         groups: &["touchdown", "scene", "solver"],
-        made: &["touchdown.csv"],
+        made: &["touchdown.csv", "job/touchdown.csv"],
     },
     Output {
-        what: "`touchdown --curves F`: the equilibrium curves, per surface and branch",
+        what: "`touchdown --curves F`, the main job's `touchdown_curves.csv`: the equilibrium curves, per surface and branch",
         groups: &["touchdown curves", "scene", "solver"],
-        made: &["touchdown_curves.csv"],
+        made: &["touchdown_curves.csv", "job/touchdown_curves.csv"],
     },
     Output {
         what: "`surfaces --format csv` (the first ten are the surfaces CSV's own columns)",

@@ -119,12 +119,56 @@ pub fn write_job(
         write_atomic(&dir.join("meniscus_without.csv"), &sweeps_csv("", without)?)?;
         figures.write(dir, "meniscus", &meniscus_figure(c, layout)?)?;
     }
+    if !report.touchdown.is_empty() {
+        write_touchdown(&report.touchdown, dir, figures)?;
+    }
     if let Some(m) = &report.map {
         write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;
         figures.write(dir, "map", &map_figure(&m.values(), layout)?)?;
     }
     let text = figures.rename_in(&summary(report, seconds));
     write_atomic(&dir.join("summary.md"), text.as_bytes())
+}
+
+/// The touchdown study's files: `touchdown.csv` (one row per surface),
+/// `touchdown_curves.csv` and the figure `touchdown`.
+fn write_touchdown(
+    cases: &[crate::studies::touchdown::job::Case],
+    dir: &Path,
+    figures: &FigureFiles,
+) -> Result<()> {
+    use crate::output::figures::{TouchdownPanel, touchdown_figure};
+    use crate::output::rows::{TouchdownRow, touchdown_curve_rows};
+    use crate::studies::touchdown::Holds;
+    let rows: Vec<_> = cases
+        .iter()
+        .flat_map(|c| with_scene("", &c.scene, [TouchdownRow::new(&c.scene, &c.folds)]))
+        .collect();
+    write_atomic(&dir.join("touchdown.csv"), &csv_bytes(&rows)?)?;
+    let curves: Vec<_> = cases
+        .iter()
+        .flat_map(|c| with_scene("", &c.scene, touchdown_curve_rows(&c.scene, &c.curves)))
+        .collect();
+    write_atomic(&dir.join("touchdown_curves.csv"), &csv_bytes(&curves)?)?;
+    let panels: Vec<TouchdownPanel> = cases
+        .iter()
+        .map(|c| TouchdownPanel {
+            name: &c.scene.surface().name,
+            sigma: c.scene.surface().sigma,
+            folds: &c.folds,
+            curves: &c.curves,
+            landing: Holds::at(
+                c.scene.surface(),
+                c.scene.spec().area,
+                c.folds.landing.spacing,
+            ),
+        })
+        .collect();
+    figures.write(
+        dir,
+        "touchdown",
+        &touchdown_figure(&panels, &figures.layout)?,
+    )
 }
 
 /// The CSV of one or several sweeps, one (scene, impacts) each, every row

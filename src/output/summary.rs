@@ -31,6 +31,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     plastic(&mut s, report);
     viscoelastic(&mut s, report);
     meniscus(&mut s, report);
+    touchdown(&mut s, report);
     if !report.failed.is_empty() {
         let _ = writeln!(s, "\n## Failed scenes\n");
         for f in &report.failed {
@@ -50,6 +51,10 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
             (
                 report.meniscus.is_some(),
                 ", `meniscus_with.csv`, `meniscus_without.csv`, `meniscus.svg`",
+            ),
+            (
+                !report.touchdown.is_empty(),
+                ", `touchdown.csv`, `touchdown_curves.csv`, `touchdown.svg`",
             ),
         ]
         .iter()
@@ -599,6 +604,50 @@ pub fn quoted_table(c: &crate::studies::plastic_comparison::Comparison) -> Strin
         }
     }
     s
+}
+
+/// The touchdown study: the stated bearing and area, the table of d_TD,
+/// d_TO and the hysteresis, where the model holds at each point of the path.
+fn touchdown(s: &mut String, report: &JobReport) {
+    use crate::output::rows::{TouchdownRow, touchdown_limits};
+    use crate::studies::touchdown::job::{AREA, FREQUENCY};
+    if report.touchdown.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "\n## Touchdown and takeoff\n\nThe slider's rest on a linear air bearing as its flying height falls and rises, quasi-static (docs/MODEL.md, touchdown and takeoff): f_b = {} Hz (zeta_b is irrelevant at rest), the default {} kg slider, A_n = {} m^2, no preload; from the force tables, no time stepping (`touchdown.csv`, `touchdown_curves.csv`, `touchdown.svg`). d_TD: the flying equilibrium ends and the slider jumps in; d_TO: raising d_f, the unload branch (every contacting summit holding with its pull-off) ends and it jumps out.\n",
+        show(FREQUENCY),
+        show(SceneSpec::default().mass),
+        show(AREA)
+    );
+    let _ = writeln!(
+        s,
+        "| surface | d_TD [nm] | d_TO [nm] | hysteresis [nm] | takeoff | landing d* [nm] | A_r/A_n at landing | summits in contact | past yield | within the model's limits |\n|---|---|---|---|---|---|---|---|---|---|"
+    );
+    for c in &report.touchdown {
+        let r = TouchdownRow::new(&c.scene, &c.folds);
+        let past = touchdown_limits(&c.scene, &c.folds);
+        let nm = |x: f64| format!("{:.4}", x * 1e9);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {:.2} % | {} | {:.2} % | {} |",
+            r.surface,
+            nm(r.touchdown),
+            nm(r.takeoff),
+            nm(r.hysteresis),
+            r.takeoff_kind,
+            nm(r.landing_spacing),
+            100.0 * r.landing_area_fraction,
+            crate::model::validity::count(r.landing_summits),
+            100.0 * r.landing_yield_fraction,
+            if past.iter().any(|&p| p) {
+                "no (see touchdown.csv)"
+            } else {
+                "yes, at touchdown, landing and takeoff"
+            }
+        );
+    }
 }
 
 #[cfg(test)]

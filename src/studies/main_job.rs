@@ -160,6 +160,9 @@ pub struct JobReport {
     pub viscoelastic: Option<viscoelastic::Comparison>,
     /// each surface with a film with and without the lubricant meniscus
     pub meniscus: Option<meniscus::Comparison>,
+    /// touchdown and takeoff of the built-in surfaces on the study's bearing
+    /// (`studies::touchdown::job`; empty without them)
+    pub touchdown: Vec<crate::studies::touchdown::job::Case>,
 }
 
 impl Job {
@@ -263,7 +266,9 @@ impl Job {
         };
         let viscoelastic = self.viscoelastic(monitor, &mut failed)?;
         let meniscus = self.meniscus(monitor, &mut failed)?;
+        let touchdown = self.touchdown(&mut failed);
         Ok(JobReport {
+            touchdown,
             map,
             plastic,
             viscoelastic,
@@ -304,6 +309,22 @@ impl Job {
                 Ok(None)
             }
         }
+    }
+
+    /// Touchdown and takeoff of the built-in surfaces (a failure is reported
+    /// like a failed scene).
+    fn touchdown(
+        &self,
+        failed: &mut Vec<SceneFailure>,
+    ) -> Vec<crate::studies::touchdown::job::Case> {
+        crate::studies::touchdown::job::study(&self.surfaces).unwrap_or_else(|e| {
+            failed.push(SceneFailure {
+                name: "touchdown study".into(),
+                line: self.scenes.first().map_or(0, |r| r.line),
+                message: e.to_string(),
+            });
+            Vec::new()
+        })
     }
 
     /// Each surface with a film with and without the meniscus (a failure is

@@ -5,6 +5,7 @@
 //! ```text
 //! balance.rs   h_f(h) on each branch, the fold function q(h), the bound above which no fold is
 //! curves.rs    the equilibrium curves d* against d_f on both branches, stable and unstable parts
+//! job.rs       the main job's study: the three built-in surfaces on a stated bearing
 //! ```
 //!
 //! The path (dimensionless, h = d / sigma):
@@ -39,6 +40,7 @@
 
 mod balance;
 mod curves;
+pub mod job;
 
 pub use balance::Balance;
 pub use curves::{CurvePoint, curves};
