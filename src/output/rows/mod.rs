@@ -14,6 +14,7 @@ mod map;
 mod scene;
 mod tables;
 mod threshold;
+mod touchdown;
 mod trace;
 mod transitions;
 
@@ -24,5 +25,6 @@ pub use map::*;
 pub use scene::*;
 pub use tables::*;
 pub use threshold::*;
+pub use touchdown::*;
 pub use trace::*;
 pub use transitions::*;

@@ -20,6 +20,8 @@
 //! viscoelastic.rs  the viscoelastic sphere against Mueller and Poeschel's Pade approximant
 //!                and Schwager and Poeschel's small-x limit; the energy balance with the
 //!                viscous work
+//! touchdown.rs  touchdown and takeoff: the folds against direct quadrature and golden section;
+//!                the hysteresis's trends; only k_b / A_n enters
 //! ```
 //! A check passes when its worst error is at most its tolerance (a NaN
 //! fails). `--quick` runs fewer cases of the same checks.
@@ -31,6 +33,7 @@ mod laws;
 mod meniscus;
 mod references;
 mod sphere;
+pub mod touchdown;
 mod viscoelastic;
 
 pub use check::{Check, Size};
@@ -67,5 +70,7 @@ pub fn catalogue(size: Size) -> Result<Vec<Check>> {
         bearing::small_frequency_limit(size)?,
         bearing::engines(size)?,
         bearing::energy_balance(size)?,
+        touchdown::folds_against_quadrature(size)?,
+        touchdown::trends()?,
     ])
 }
