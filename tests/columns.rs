@@ -104,6 +104,7 @@ const OUTPUTS: &[Output] = &[
             "job/viscoelastic.csv",
             "job/meniscus_with.csv",
             "job/meniscus_without.csv",
+            "job/bearing_scan.csv",
         ],
     },
     Output {
@@ -124,7 +125,7 @@ const OUTPUTS: &[Output] = &[
     Output {
         what: "`threshold --out F` with `--bearing-frequency`: one row per change of outcome",
         groups: &["transition", "scene", "solver"],
-        made: &["threshold_bearing.csv"],
+        made: &["threshold_bearing.csv", "job/bearing_transitions.csv"],
     },
     Output {
         what: "the main job's `thresholds.csv`",

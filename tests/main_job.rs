@@ -104,3 +104,90 @@ fn a_bad_scene_is_refused_before_any_work_with_its_line() {
     let text = err.render(gwimpact::error::Naming::Flags);
     assert!(text.contains("mass = -1"), "{text}");
 }
+
+/// The bearing scene's section and files agree with each other: every
+/// transition is a row of the CSV and of the summary's table, each bracket
+/// is as narrow as asked, the scan's class at every speed outside the
+/// brackets is the one the transitions put there, the three runs of the
+/// figure are what they stand for, and v_c without the bearing converged.
+#[test]
+fn the_bearing_scene_section_and_files_agree_with_the_transitions() {
+    use gwimpact::output::job::{FigureFiles, write_job};
+    use gwimpact::studies::Regime;
+    use gwimpact::studies::bearing_job::{SCAN_POINTS, TRANSITION_TOL, V_HI, V_LO};
+    let report = builtin_job().run(&Quiet).unwrap();
+    assert!(report.failed.is_empty(), "{:?}", report.failed);
+    let b = report
+        .bearing
+        .as_ref()
+        .expect("the built-in surfaces have smooth");
+    let dir = tempfile::tempdir().unwrap();
+    write_job(&report, dir.path(), 1.0, &FigureFiles::default()).unwrap();
+    let read = |f: &str| std::fs::read_to_string(dir.path().join(f)).unwrap();
+
+    // the transitions: as many CSV rows and table rows, brackets as asked
+    let list = &b.transitions.list;
+    assert!(list.len() >= 3, "{list:?}");
+    let csv = read("bearing_transitions.csv");
+    assert_eq!(csv.lines().count(), list.len() + 1);
+    let summary = read("summary.md");
+    let section = &summary[summary.find("## Air bearing scene").expect("the section")..];
+    for (k, x) in list.iter().enumerate() {
+        assert!(x.v_lo < x.v_hi && (x.v_hi - x.v_lo) / x.v_hi <= TRANSITION_TOL);
+        assert!(V_LO <= x.v_lo && x.v_hi <= V_HI);
+        assert_ne!(x.below.0, x.above.0);
+        let row = format!("| {} | ", k + 1);
+        assert!(section.contains(&row), "no table row {row}");
+    }
+    for pair in list.windows(2) {
+        // each transition starts from the class the one before it ends in
+        assert!(pair[0].v_hi <= pair[1].v_lo);
+        assert_eq!(pair[0].above.0, pair[1].below.0);
+    }
+    // flies, stuck and several contacts all occur
+    let outcomes: Vec<Regime> = b.outcomes().iter().map(|o| o.0).collect();
+    assert!(outcomes.contains(&Regime::Flies) && outcomes.contains(&Regime::Stuck));
+    assert!(b.contacts_range().1 >= 3);
+
+    // the scan: one row per speed, each speed's class the transitions' there
+    assert_eq!(b.scan.len(), SCAN_POINTS);
+    assert_eq!(read("bearing_scan.csv").lines().count(), SCAN_POINTS + 1);
+    for r in &b.scan {
+        let v = r.velocity;
+        if list.iter().any(|x| x.v_lo <= v && v <= x.v_hi) {
+            continue;
+        }
+        let expected = list
+            .iter()
+            .rev()
+            .find(|x| x.v_hi < v)
+            .map_or(b.transitions.first.0, |x| x.above.0);
+        assert_eq!(Regime::of(r), Some(expected), "at {v} m/s");
+    }
+
+    // the figure's runs are what they stand for
+    let regimes: Vec<_> = b
+        .shown
+        .iter()
+        .map(|s| (s.role, Regime::of(&s.impact), s.contacts.len()))
+        .collect();
+    assert_eq!(regimes.len(), 3, "{regimes:?}");
+    assert_eq!(regimes[0].1, Some(Regime::Flies));
+    assert!(regimes[0].2 >= 3, "{regimes:?}");
+    assert_eq!(regimes[1].1, Some(Regime::Stuck));
+    let most = b.contacts_range().1;
+    assert_eq!(regimes[2].2, most, "{regimes:?}");
+    let svg = read("bearing.svg");
+    for s in &b.shown {
+        assert!(svg.contains(s.role), "{}", s.role);
+    }
+    assert!(
+        svg.contains("A_r/A_n &gt; 10 %"),
+        "the figure says where the model holds"
+    );
+
+    // v_c without the bearing converged and is quoted
+    assert_eq!(b.without.termination, Termination::Converged);
+    assert!(section.contains("v_c = "));
+    assert!(section.contains("A_r/A_n > 10 %"));
+}

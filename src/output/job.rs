@@ -1,7 +1,7 @@
 //! The files of the main job, written from its report: one sweep CSV per
 //! scene, `thresholds.csv`, `curves.csv`, `map.csv`, `plastic.csv`,
-//! `viscoelastic.csv`, `meniscus_with.csv`, `meniscus_without.csv` and the
-//! figures, `summary.md`.
+//! `viscoelastic.csv`, `meniscus_with.csv`, `meniscus_without.csv`,
+//! `bearing_scan.csv`, `bearing_transitions.csv` and the figures, `summary.md`.
 
 use super::csv::csv_bytes;
 use super::figure_file::{FigureFormat, figure_bytes};
@@ -122,6 +122,9 @@ pub fn write_job(
     if !report.touchdown.is_empty() {
         write_touchdown(&report.touchdown, dir, figures)?;
     }
+    if let Some(b) = &report.bearing {
+        write_bearing(b, dir, figures)?;
+    }
     if let Some(m) = &report.map {
         write_atomic(&dir.join("map.csv"), &map_file_bytes(&m.spec, &m.points)?)?;
         figures.write(dir, "map", &map_figure(&m.values(), layout)?)?;
@@ -169,6 +172,24 @@ fn write_touchdown(
         "touchdown",
         &touchdown_figure(&panels, &figures.layout)?,
     )
+}
+
+/// The bearing scene's files: `bearing_scan.csv` (the sweep's rows, with
+/// outcome, contacts and e_1), `bearing_transitions.csv` (`threshold`'s
+/// rows with the bearing) and the figure `bearing`.
+fn write_bearing(
+    b: &crate::studies::bearing_job::BearingJob,
+    dir: &Path,
+    figures: &FigureFiles,
+) -> Result<()> {
+    use crate::output::impact_figure::bearing_job_figure;
+    use crate::output::rows::transition_rows;
+    let scan = std::iter::once((&b.scene, b.scan.as_slice()));
+    write_atomic(&dir.join("bearing_scan.csv"), &sweeps_csv("", scan)?)?;
+    let name = &b.scene.surface().name;
+    let rows = with_scene("", &b.scene, transition_rows(name, &b.transitions));
+    write_atomic(&dir.join("bearing_transitions.csv"), &csv_bytes(&rows)?)?;
+    figures.write(dir, "bearing", &bearing_job_figure(b, &figures.layout)?)
 }
 
 /// The CSV of one or several sweeps, one (scene, impacts) each, every row

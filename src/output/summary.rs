@@ -32,6 +32,7 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
     viscoelastic(&mut s, report);
     meniscus(&mut s, report);
     touchdown(&mut s, report);
+    bearing(&mut s, report);
     if !report.failed.is_empty() {
         let _ = writeln!(s, "\n## Failed scenes\n");
         for f in &report.failed {
@@ -55,6 +56,10 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
             (
                 !report.touchdown.is_empty(),
                 ", `touchdown.csv`, `touchdown_curves.csv`, `touchdown.svg`",
+            ),
+            (
+                report.bearing.is_some(),
+                ", `bearing_scan.csv`, `bearing_transitions.csv`, `bearing.svg`",
             ),
         ]
         .iter()
@@ -651,6 +656,108 @@ fn touchdown(s: &mut String, report: &JobReport) {
             }
         );
     }
+}
+
+/// The bearing scene: what it is and why, its outcomes over the scan, the
+/// transitions (where the model holds at each) and v_c without the bearing.
+fn bearing(s: &mut String, report: &JobReport) {
+    use crate::studies::Regime;
+    use crate::studies::bearing_job::{SCAN_POINTS, TRANSITION_TOL, V_HI, V_LO};
+    let Some(b) = &report.bearing else {
+        return;
+    };
+    let spec = b.scene.spec();
+    let Some(bs) = spec.bearing else {
+        return;
+    };
+    let _ = writeln!(
+        s,
+        "\n## Air bearing scene\n\n{} on a linear air bearing (docs/MODEL.md section 14): f_b = {} Hz, zeta_b = {}, the default {} kg slider flying at d_f = {} nm, A_n = {} m^2 (the touchdown study's), dropped at {} to {} m/s. Chosen because in this range the slider flies after k contacts and sticks at its k-th in alternating bands, k rising with speed, so flying, sticking and runs of several contacts all occur. The scan: {SCAN_POINTS} speeds, geometric (`bearing_scan.csv`: outcome, contacts, e_1 per speed); the transitions bisected to {} relative (`bearing_transitions.csv`); three runs against time in `bearing.svg`.\n",
+        b.scene.surface().name,
+        show(bs.frequency),
+        show(bs.damping_ratio),
+        show(spec.mass),
+        show(spec.start_gap * 1e9),
+        show(spec.area),
+        show(V_LO),
+        show(V_HI),
+        show(TRANSITION_TOL)
+    );
+    let outcomes: Vec<String> = b
+        .outcomes()
+        .iter()
+        .map(|(g, n)| format!("{g} {n}"))
+        .collect();
+    let (lo, hi) = b.contacts_range();
+    let t = tally(&b.scan);
+    let _ = writeln!(
+        s,
+        "Outcomes over the scan: {} of {}; contacts before the end: {lo} to {hi}. Where the model holds at each speed's first approach: A_r/A_n > {:.0} % (past GW's light contact): {}; < {MIN_SUMMITS_IN_CONTACT:.0} summits in contact: {}; past yield: {} (the summit count is small where the slider turns back before the zone). Most runs with contact are past light contact: their outcomes are this model's, not a measured slider's.\n",
+        outcomes.join(", "),
+        b.scan.len(),
+        100.0 * AREA_LIMIT,
+        past(&t, ModelLimit::Area),
+        past(&t, ModelLimit::Summits),
+        past(&t, ModelLimit::Yield)
+    );
+    let _ = writeln!(
+        s,
+        "| # | v [m/s] | bracket [m/s] | below (contacts) | above (contacts) | first contact at v_hi |\n|---|---|---|---|---|---|"
+    );
+    for (k, x) in b.transitions.list.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.6e} to {:.6e} | {} ({}) | {} ({}) | {} |",
+            k + 1,
+            show_speed(x.velocity()),
+            x.v_lo,
+            x.v_hi,
+            x.below.0,
+            x.below.1,
+            x.above.0,
+            x.above.1,
+            where_it_lies(&x.limits)
+        );
+    }
+    let first_stuck = b
+        .transitions
+        .list
+        .iter()
+        .find(|x| x.above.0 == Regime::Stuck);
+    let first_contact = b
+        .transitions
+        .list
+        .iter()
+        .find(|x| x.below.0 == Regime::NoContact);
+    let without = match b.without.termination {
+        crate::studies::Termination::Converged => format!(
+            "without the bearing the same scene (today's definition: the first bounce from the start gap d0) sticks below v_c = {} m/s and rebounds above it",
+            show_speed(b.without.v_crit)
+        ),
+        _ => "without the bearing the same scene's threshold did not converge".into(),
+    };
+    let with = match (first_contact, first_stuck) {
+        (Some(c), Some(x)) => format!(
+            "with it the slider does not reach contact below {} m/s (the bearing stops it first), first sticks at {} m/s, and sticks in {} bands in all up to {} m/s (between them it flies after contact), where today's definition says it rebounds",
+            show_speed(c.velocity()),
+            show_speed(x.velocity()),
+            b.transitions
+                .list
+                .iter()
+                .filter(|x| x.above.0 == Regime::Stuck)
+                .count(),
+            show(V_HI)
+        ),
+        (None, Some(x)) => format!(
+            "with it the slider first sticks at {} m/s",
+            show_speed(x.velocity())
+        ),
+        _ => "with it the slider does not stick in the scan".into(),
+    };
+    let _ = writeln!(
+        s,
+        "\nHow the bearing changes v_c: {without}; {with}. A single v_c does not describe the bearing scene."
+    );
 }
 
 #[cfg(test)]

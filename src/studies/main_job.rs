@@ -163,6 +163,8 @@ pub struct JobReport {
     /// touchdown and takeoff of the built-in surfaces on the study's bearing
     /// (`studies::touchdown::job`; empty without them)
     pub touchdown: Vec<crate::studies::touchdown::job::Case>,
+    /// the bearing scene (`studies::bearing_job`; `None` without the smooth surface)
+    pub bearing: Option<super::bearing_job::BearingJob>,
 }
 
 impl Job {
@@ -267,8 +269,10 @@ impl Job {
         let viscoelastic = self.viscoelastic(monitor, &mut failed)?;
         let meniscus = self.meniscus(monitor, &mut failed)?;
         let touchdown = self.touchdown(&mut failed);
+        let bearing = self.bearing(monitor, &mut failed)?;
         Ok(JobReport {
             touchdown,
+            bearing,
             map,
             plastic,
             viscoelastic,
@@ -325,6 +329,26 @@ impl Job {
             });
             Vec::new()
         })
+    }
+
+    /// The bearing scene (a failure is reported like a failed scene).
+    fn bearing(
+        &self,
+        monitor: &dyn Monitor,
+        failed: &mut Vec<SceneFailure>,
+    ) -> Result<Option<super::bearing_job::BearingJob>> {
+        match super::bearing_job::study(&self.surfaces, self.rel_tol, monitor) {
+            Ok(b) => Ok(b),
+            Err(Error::Interrupted) => Err(Error::Interrupted),
+            Err(e) => {
+                failed.push(SceneFailure {
+                    name: "bearing scene".into(),
+                    line: self.scenes.first().map_or(0, |r| r.line),
+                    message: e.to_string(),
+                });
+                Ok(None)
+            }
+        }
     }
 
     /// Each surface with a film with and without the meniscus (a failure is

@@ -13,11 +13,13 @@
 //! compare (viscoelastic_comparison) -> elastic against viscoelastic summits, e's peak viscoelastic_comparison.rs
 //! compare (meniscus_comparison) -> each surface with and without the lubricant meniscus    meniscus_comparison.rs
 //! touchdown::folds(scene)      -> touchdown, takeoff: the folds of the rest on the bearing touchdown/
+//! bearing_job::study            -> the main job's bearing scene: scan, transitions bearing_job.rs
 //! Job::run                      -> every study of a scenes table, as one report     main_job.rs
 //! Monitor                       -> where progress goes, and whether to stop         monitor.rs
 //! validation::catalogue         -> every correctness check against its reference    validation/
 //! ```
 
+pub mod bearing_job;
 pub mod claims;
 pub mod fit;
 pub mod main_job;
@@ -29,8 +31,8 @@ pub mod regime;
 pub mod series;
 pub mod sweep;
 pub mod threshold;
-pub mod transitions;
 pub mod touchdown;
+pub mod transitions;
 pub mod validation;
 pub mod viscoelastic_comparison;
 pub mod work_precision;

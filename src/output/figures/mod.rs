@@ -32,6 +32,7 @@ pub use curves::curves_figure;
 pub use map::map_figure;
 pub use meniscus::meniscus_figure;
 pub use plastic::plastic_figure;
+pub(crate) use sweep::bearing_panels;
 pub use sweep::{SweepLayout, sweep_figure, sweep_overlay, sweep_rows};
 pub use touchdown::{TouchdownPanel, touchdown_figure};
 pub use viscoelastic::viscoelastic_figure;

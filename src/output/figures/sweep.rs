@@ -78,7 +78,7 @@ fn energy_panel(s: &SweepSeries, log: bool) -> Panel {
 /// `whole` sweep's runs), and the contacts per run with the limits of the
 /// model shaded (the scene's differences in its title: two long titles do
 /// not fit side by side). `s` is `whole` decimated for drawing.
-fn bearing_panels(s: &SweepSeries, whole: &SweepSeries, log: bool) -> [Panel; 2] {
+pub(crate) fn bearing_panels(s: &SweepSeries, whole: &SweepSeries, log: bool) -> [Panel; 2] {
     let mut bands = Vec::new();
     for regime in Regime::ALL {
         let count = whole.regime.iter().filter(|&&r| r == Some(regime)).count();

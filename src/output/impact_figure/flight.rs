@@ -238,3 +238,84 @@ pub fn flight_figure(
     });
     with_title(&svg, &headline, &details, layout.heading_sizes()).map(|svg| layout.finish(svg))
 }
+
+/// The main job's bearing figure ([`crate::studies::bearing_job`]): the
+/// spacing against time of its three shown runs on one panel, and the scan's
+/// outcome bands with e_1 and its contacts against speed (the sweep figure's
+/// bearing panels), under a title that gives the scene, the transitions,
+/// today's v_c without the bearing and where the model holds over the scan
+/// (section 15: light contact, the summit count, yield).
+pub fn bearing_job_figure(
+    job: &crate::studies::bearing_job::BearingJob,
+    layout: &Layout,
+) -> Result<String> {
+    use crate::studies::bearing_job::{V_HI, V_LO};
+    use crate::studies::main_job::tally;
+    let scene = &job.scene;
+    let runs: Vec<SpacingRun> = job
+        .shown
+        .iter()
+        .map(|r| {
+            let n = r.impact.flight.map_or(0, |f| f.contacts);
+            SpacingRun {
+                label: format!(
+                    "{} m/s: {} ({n} contact{})",
+                    significant(r.impact.velocity),
+                    r.role,
+                    if n == 1 { "" } else { "s" }
+                ),
+                trace: &r.trace,
+                contacts: &r.contacts,
+            }
+        })
+        .collect();
+    let [e_1, contacts] = crate::output::figures::bearing_panels(&job.series, &job.series, true);
+    let panels = [spacing_panel(scene, &runs), e_1, contacts];
+    let svg = render_panels(&panels, 2, layout)?;
+    let spec = scene.spec();
+    let bearing = spec.bearing.map_or(String::new(), |b| {
+        format!(
+            "bearing {} kHz, zeta_b = {}",
+            significant(b.frequency / 1e3),
+            significant(b.damping_ratio)
+        )
+    });
+    let (lo, hi) = job.contacts_range();
+    let headline = vec![
+        format!(
+            "{}: the main job's bearing scene, {} to {} m/s",
+            scene.surface().name,
+            significant(V_LO),
+            significant(V_HI)
+        ),
+        bearing,
+        format!(
+            "{} changes of outcome, {lo} to {hi} contacts",
+            job.transitions.list.len()
+        ),
+    ];
+    let mut details = vec![
+        format!("A_n = {} m^2", significant(spec.area)),
+        format!(
+            "without the bearing (first bounce from d0): v_c = {} m/s",
+            significant(job.without.v_crit)
+        ),
+    ];
+    // where the model holds at each speed's first approach (section 15)
+    let t = tally(&job.scan);
+    let past: Vec<String> = crate::model::ModelLimit::ALL
+        .into_iter()
+        .filter(|&l| t.count(l) > 0)
+        .map(|l| format!("{}: {} of {} speeds", l.label(), t.count(l), t.total))
+        .collect();
+    if past.is_empty() {
+        details.push("the scan's first approaches are within the model's limits".into());
+    } else {
+        details.push(
+            "past the model's limits at the first approach (A_r/A_n > 10 % is past light contact)"
+                .into(),
+        );
+        details.extend(past);
+    }
+    with_title(&svg, &headline, &details, layout.heading_sizes()).map(|svg| layout.finish(svg))
+}

@@ -324,7 +324,7 @@ fn line(label: &str, points: Vec<(f64, f64)>, style: Style, colour: usize) -> Se
 mod flight;
 mod title;
 mod trace;
-pub use flight::{SpacingRun, flight_figure, spacing_panel};
+pub use flight::{SpacingRun, bearing_job_figure, flight_figure, spacing_panel};
 use title::{title, with_title};
 pub use trace::MAX_DRAWN;
 use trace::{Row, Unit, decimate, law_curves, prefixed, rows, significant, visited};
