@@ -8,7 +8,7 @@
 //! - the stiffening form's singular depth is a one-line error, not a NaN;
 //! - the refusals (one line, exit 2).
 
-use gwimpact::dynamics::{BearingSpec, StopRule, Stopped, TracePoint, walk};
+use gwimpact::dynamics::{BearingSpec, StopRule, Stopped, TraceKind, TracePoint, walk};
 use gwimpact::{Outcome, Scene, SceneSpec, builtin_surfaces};
 use std::f64::consts::PI;
 use std::process::Command;
@@ -396,4 +396,42 @@ fn the_contacts_file_has_a_row_per_contact_of_the_runs_row() {
     let last: f64 = contacts.last().unwrap()["t_out"].parse().unwrap();
     assert_eq!(last, row["last_contact_time"].parse::<f64>().unwrap());
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_large_swings_free_flight_steps_follow_the_distance_to_the_zone() {
+    // 0.5 m/s onto a 1500 um^2 pad on a 500 kHz bearing: the flight swings
+    // ~600 sigma above the zone. Under a fixed 4-sigma cap (4 / V_max per
+    // step) it took 875 steps per period outside the zone; with the cap
+    // following the distance, 163 (strokes.rs, `Simulator::flight_leg`).
+    let f = 5e5;
+    let spec = SceneSpec {
+        area: 1.5e-9,
+        horizon: Some(8.0 / f),
+        ..SceneSpec::default()
+    };
+    let s = scene(linear(f, 0.05), spec);
+    let mut trace: Vec<TracePoint> = Vec::new();
+    let run = walk(&s, 0.5, StopRule::Horizon, Some(&mut trace)).unwrap();
+    assert!(run.contacts.len() >= 10, "{}", run.contacts.len());
+    let h_c = gwimpact::dynamics::scene::MIN_START_H0;
+    let steps: Vec<_> = trace
+        .iter()
+        .filter(|p| p.kind == TraceKind::Step)
+        .map(|p| p.sample)
+        .collect();
+    // the cap's reason: no step from outside the zone lands deeper in it
+    // than the 4 sigma over which the summits' forces switch on
+    for w in steps.windows(2) {
+        if w[0].h > h_c {
+            assert!(w[1].h > h_c - 4.0, "{:?} -> {:?}", w[0], w[1]);
+        }
+    }
+    let outside = steps.iter().filter(|p| p.h > h_c).count() as f64;
+    let per_period = outside / 8.0;
+    // a regression bound between the fixed cap's 875 and today's 163
+    assert!(
+        per_period < 300.0,
+        "{per_period} steps per period outside the zone"
+    );
 }

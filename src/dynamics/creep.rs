@@ -91,6 +91,7 @@ pub fn creep_cost(scene: &Scene, velocity: f64) -> Option<(f64, f64)> {
         solver: scene.spec().solver,
         max_reversals: scene.spec().max_reversals,
         stop: StopRule::AtStart,
+        bearing: scene.spec().bearing.is_some(),
     };
     let pull = |h: f64| sim.accel((Branch::Load, f64::INFINITY), h, 0.0);
     let floor = c * 1e-9 * sim.v_in;

@@ -60,6 +60,7 @@ impl Simulator<'_> {
         stroke.dir = 0.0;
         stroke.h_edge = None;
         stroke.h_zone = None;
+        stroke.h_band = None;
         stroke.rest = None;
         stroke.energy = None;
         let solver = SolverSettings {

@@ -270,6 +270,7 @@ pub fn walk(
             solver,
             max_reversals: spec.max_reversals,
             stop,
+            bearing: spec.bearing.is_some(),
         };
         let run = sim.run(trace).map_err(|e| match e {
             Error::Singular { h, .. } => singular(scene, velocity, h),

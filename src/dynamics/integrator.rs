@@ -164,6 +164,10 @@ pub struct Stroke<'a> {
     /// the edge of the GW contact zone: the run stops at the first accepted
     /// step that crosses it, so the caller can switch the step cap
     pub h_zone: Option<f64>,
+    /// a bearing run's free-flight leg: the run stops at the first accepted
+    /// step ending outside (lo, hi), so the caller can set the step cap to
+    /// the new distance from the zone (`Simulator::flight_leg`)
+    pub h_band: Option<(f64, f64)>,
     /// (|v|, |h''|) below which a damped slider counts as at rest
     pub rest: Option<(f64, f64)>,
     /// solout receives the derivative at the step's end (false for Rk4)
@@ -184,6 +188,8 @@ pub struct Recorder {
     pub event: Option<Watch>,
     /// the last run stopped because it crossed the contact zone's edge
     pub zone_crossed: bool,
+    /// the last run stopped because it left its free-flight band (`Stroke::h_band`)
+    pub band_left: bool,
     /// right-hand-side evaluations made by solout itself (Rk4)
     pub extra_evals: u64,
     /// the last run stopped on a step that failed the energy check: its size
@@ -219,6 +225,7 @@ impl Recorder {
             cur: *start,
             event: None,
             zone_crossed: false,
+            band_left: false,
             extra_evals: 0,
             redo: None,
             redos_in_row: 0,
@@ -400,7 +407,13 @@ impl Stroke<'_> {
         {
             self.rec.zone_crossed = true;
         }
-        self.rec.event.is_some() || self.rec.zone_crossed
+        if let Some((lo, hi)) = self.h_band
+            && self.rec.event.is_none()
+            && !(lo < s.h && s.h < hi)
+        {
+            self.rec.band_left = true;
+        }
+        self.rec.event.is_some() || self.rec.zone_crossed || self.rec.band_left
     }
 }
 

@@ -89,6 +89,9 @@ pub struct Simulator<'a> {
     pub max_reversals: u32,
     /// what ends the run besides the stick rule and the limits
     pub stop: StopRule,
+    /// the scene has an air bearing: its free flight's step cap follows the
+    /// distance to the zone ([`Simulator::flight_leg`])
+    pub bearing: bool,
 }
 
 /// The ODE as the walk's stroke engine: the simulator, the run's counters,
@@ -213,6 +216,7 @@ impl Simulator<'_> {
             h_stop,
             h_edge: self.law.edge_ahead(branch, rec.cur.h, h_m),
             h_zone: self.step_cap().is_finite().then_some(CONTACT_ZONE_H),
+            h_band: None,
             rest: (!self.lossy.is_empty() || self.law.rate_dependent())
                 .then(|| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
@@ -291,10 +295,40 @@ impl Simulator<'_> {
         }
     }
 
+    /// The step cap and band of a free-flight leg from `h` (above the zone).
+    /// Without a bearing: [`Simulator::step_cap`], no band (the leg ends
+    /// where it crosses into the zone). A bearing run's flight swings
+    /// hundreds of sigma, and a 4-sigma cap would set its steps there, so
+    /// the cap follows the distance d = h - h_c to the zone's edge h_c:
+    /// ```text
+    /// cap = max(4, d/2) / V_max          V_max the energy bound on |h'|
+    /// band = (h_c + d/2, h_c + 2 max(d, 8))     (lo = -inf when d <= 8)
+    /// ```
+    /// A step moves h by at most V_max cap, so a step starting above
+    /// h_c + d/2 with d > 8 ends above h_c: no step jumps into the zone
+    /// except under the 4-sigma cap, as without a bearing. The leg ends at
+    /// the first step leaving the band, and the next takes its cap from the
+    /// new distance (halving towards the zone, doubling away from it).
+    fn flight_leg(&self, h: f64) -> (f64, Option<(f64, f64)>) {
+        let cap = self.step_cap();
+        if !self.bearing || !cap.is_finite() {
+            return (cap, None);
+        }
+        let d = h - CONTACT_ZONE_H;
+        let lo = if d > 8.0 {
+            CONTACT_ZONE_H + 0.5 * d
+        } else {
+            f64::NEG_INFINITY
+        };
+        let hi = CONTACT_ZONE_H + 2.0 * d.max(8.0);
+        ((0.5 * d).max(4.0) / self.speed_bound(), Some((lo, hi)))
+    }
+
     /// Integrates one stroke from `start` until its event or the time limit,
     /// trying `h_first` as its first step (0: the solver's own initial step). It
-    /// runs in legs split where h crosses [`CONTACT_ZONE_H`], each with its step
-    /// cap; a leg goes on from the last accepted step with that step's size,
+    /// runs in legs split where h crosses [`CONTACT_ZONE_H`] (and, in a bearing
+    /// run's flight, where it leaves its band, [`Simulator::flight_leg`]), each
+    /// with its step cap; a leg goes on from the last accepted step with that step's size,
     /// or, after a step that failed the energy check, from the state before it
     /// with a third of its size. Returns the last zone crossing and whether
     /// the step budget ran out first (a bearing run's end,
@@ -311,13 +345,15 @@ impl Simulator<'_> {
         let mut crossing = None;
         loop {
             let from = rec.cur;
-            let cap = if from.h > CONTACT_ZONE_H {
-                self.step_cap()
+            let (cap, band) = if from.h > CONTACT_ZONE_H {
+                self.flight_leg(from.h)
             } else {
-                f64::INFINITY
+                (f64::INFINITY, None)
             };
             rec.zone_crossed = false;
-            let stroke = self.stroke((branch, h_m), rec, h_stop);
+            rec.band_left = false;
+            let mut stroke = self.stroke((branch, h_m), rec, h_stop);
+            stroke.h_band = band;
             let solved = integrate(
                 &self.solver,
                 stroke,
@@ -353,19 +389,21 @@ impl Simulator<'_> {
                 h_first = REDO_SHRINK * dt;
                 continue;
             }
-            if !rec.zone_crossed {
+            if !rec.zone_crossed && !rec.band_left {
                 return Ok((crossing, budget));
             }
-            // the crossing on the step's quintic (no evaluation of the law)
-            let q = Quintic::new(&rec.prev, &rec.cur);
-            let at = q.root(|h, _| h - CONTACT_ZONE_H);
-            let (h, v, a) = q.eval(at);
-            crossing = Some(Sample {
-                tau: q.tau(at),
-                h,
-                v,
-                a,
-            });
+            if rec.zone_crossed {
+                // the crossing on the step's quintic (no evaluation of the law)
+                let q = Quintic::new(&rec.prev, &rec.cur);
+                let at = q.root(|h, _| h - CONTACT_ZONE_H);
+                let (h, v, a) = q.eval(at);
+                crossing = Some(Sample {
+                    tau: q.tau(at),
+                    h,
+                    v,
+                    a,
+                });
+            }
             if budget {
                 return Ok((crossing, budget));
             }
