@@ -28,7 +28,9 @@
 //! impact today, timed beside it in the same group); and the free flight's
 //! accepted steps per bearing period at `--accuracy 1e-8` (target <= 20),
 //! printed from a contact-free run's n_steps (1 mm/s, no adhesion, 100
-//! periods, the horizon rule).
+//! periods, the horizon rule). A large swing (500 kHz, 0.5 m/s, ~600 sigma
+//! above the zone): its steps per period outside the zone (printed) and its
+//! time per contact beside one impact of the same pad today (target 1.3x).
 //!
 //! The exact engine's bearing run at zeta_b = 0, per contact (target: under
 //! 10 us), beside the ODE's same run.
@@ -493,6 +495,36 @@ fn bearing(c: &mut Criterion) {
     });
     group.bench_function("one impact today (default scene, 0.05 m/s)", |b| {
         b.iter(|| black_box(impact(&today, black_box(V), None).unwrap()))
+    });
+    // a large swing, per contact: its run over its contact count beside one
+    // impact today of the same pad at the same speed (no bearing)
+    let swing = with(linear(5e5), SceneSpec::default());
+    let pad = Scene::new(
+        &builtin_surfaces()[0],
+        &SceneSpec {
+            area: 1.5e-9,
+            ..SceneSpec::default()
+        },
+    )
+    .unwrap();
+    let mut trace = Vec::new();
+    let large = walk(&swing, 0.5, StopRule::Flight, Some(&mut trace)).unwrap();
+    let n = large.contacts.len();
+    let h_c = gwimpact::dynamics::scene::MIN_START_H0;
+    let outside = trace
+        .iter()
+        .filter(|p| p.kind == gwimpact::dynamics::TraceKind::Step && p.sample.h > h_c)
+        .count();
+    let periods = trace.last().unwrap().sample.tau * swing.time_scale() * 5e5;
+    eprintln!(
+        "bearing large swing (500 kHz, 0.5 m/s): {n} contacts, {outside} steps outside the zone over {periods:.1} periods = {:.1} a period; divide its time by {n}",
+        outside as f64 / periods
+    );
+    group.bench_function("large swing (500 kHz, 0.5 m/s)", |b| {
+        b.iter(|| black_box(walk(&swing, black_box(0.5), StopRule::Flight, None).unwrap()))
+    });
+    group.bench_function("one impact today (1500 um^2 pad, 0.5 m/s)", |b| {
+        b.iter(|| black_box(impact(&pad, black_box(0.5), None).unwrap()))
     });
     group.finish();
 }
