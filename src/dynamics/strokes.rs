@@ -90,7 +90,7 @@ pub struct Simulator<'a> {
     /// what ends the run besides the stick rule and the limits
     pub stop: StopRule,
     /// the scene has an air bearing: its free flight's step cap follows the
-    /// distance to the zone ([`Simulator::flight_leg`])
+    /// distance to the zone (`Simulator::flight_leg`)
     pub bearing: bool,
 }
 
