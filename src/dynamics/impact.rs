@@ -81,7 +81,7 @@ impl Impact {
     }
 
     /// The limits of the model this impact passed at h_min (docs/MODEL.md
-    /// section 15): yield with the elastic law only (an elastic-plastic law
+    /// section 8): yield with the elastic law only (an elastic-plastic law
     /// models it), the area limit, too few summits.
     pub fn limits(&self) -> Vec<ModelLimit> {
         let passed = [

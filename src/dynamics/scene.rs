@@ -154,7 +154,7 @@ impl Default for SceneSpec {
 
 impl SceneSpec {
     /// The warnings of an area or mass far from a slider's, naming the likely
-    /// unit slip (docs/MODEL.md section 15; the area only for the GW
+    /// unit slip (docs/MODEL.md section 8; the area only for the GW
     /// ensemble, which uses it; invalid values are left to [`SceneSpec::check`]),
     /// the inputs spelled as `naming` says (the front end's flags or keywords).
     pub fn slips(&self, naming: Naming) -> Vec<String> {

@@ -1,5 +1,5 @@
 //! Light contact and a statistic: GW's two assumptions that the depth of an
-//! impact can break (docs/MODEL.md section 15).
+//! impact can break (docs/MODEL.md section 8).
 //!
 //! ```text
 //! each summit touches over pi R delta, so at mean separation h (in sigma)

@@ -1,10 +1,10 @@
-//! The limits of section 15 an impact can pass, and their tally: a study
+//! The limits of docs/MODEL.md section 8 an impact can pass, and their tally: a study
 //! reports each limit once, with how many of its impacts passed it and over
 //! which speeds, not once per impact.
 
 use super::light::{AREA_LIMIT, MIN_SUMMITS, MIN_SUMMITS_IN_CONTACT};
 
-/// One limit of the model (docs/MODEL.md section 15).
+/// One limit of the model (docs/MODEL.md section 8).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModelLimit {
     /// summits past the CEB yield interference with the elastic law

@@ -1,4 +1,4 @@
-//! Where the model holds (docs/MODEL.md section 15), checked at the deepest
+//! Where the model holds (docs/MODEL.md section 8), checked at the deepest
 //! approach h_min of every impact, and the plausibility of a scene's inputs.
 //!
 //! ```text

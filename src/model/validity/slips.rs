@@ -1,5 +1,5 @@
 //! Inputs far from a head-disk contact, and the unit slip they most likely
-//! are (docs/MODEL.md section 15). Each check returns its warning's text
+//! are (docs/MODEL.md section 8). Each check returns its warning's text
 //! (without "warning: "), naming the input as the front end spells it (the
 //! `name` it is given: `--area` on the command line, `area` in Python). The
 //! CLI and Python share these rules, so they warn alike.

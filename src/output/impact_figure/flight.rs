@@ -177,7 +177,7 @@ fn loops_panel(scene: &Scene, contacts: &[Stay], drawn: &[Row]) -> Panel {
 /// The figure of the bearing run of `scene` (its [`Impact`] of the first
 /// bounce, its [`Flight`] and contacts, and its trace) as an SVG document:
 /// the spacing panel and the contacts' loops, under a title that gives the
-/// outcome and where the model holds at the deepest approach (section 15:
+/// outcome and where the model holds at the deepest approach (docs/MODEL.md section 8:
 /// light contact, the summit count, yield).
 pub fn flight_figure(
     scene: &Scene,

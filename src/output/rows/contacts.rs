@@ -3,6 +3,7 @@
 
 use crate::dynamics::flight::Balance;
 use crate::dynamics::{Scene, Stay};
+use crate::model::validity::{ContactCheck, YieldCheck};
 use crate::output::csv::{sci, sci_opt};
 use serde::Serialize;
 
@@ -31,6 +32,13 @@ pub struct ContactRow {
     pub d_min: f64,
     /// the interface force on loading at h_min \[N\]
     pub peak_force: f64,
+    /// where the model holds at its h_min (docs/MODEL.md section 8): the
+    /// real contact area A_r / A_n \[1\] (light contact: below 0.1; empty for the sphere)
+    pub area_fraction: Option<f64>,
+    /// summits in contact at its h_min \[1\] (a statistic from 10; empty for the sphere)
+    pub summits_in_contact: Option<f64>,
+    /// the fraction of the contacting summits past yield at its h_min \[1\]
+    pub yield_fraction: f64,
     /// located reversals inside it
     pub reversals: u32,
     /// its time with net repulsive interface force \[s\]
@@ -67,6 +75,13 @@ impl ContactRow {
             scene.velocity_scale(),
         );
         let exit = |x: f64| x.is_finite().then_some(x);
+        let spec = scene.spec();
+        let holds = |h_min: f64| {
+            (
+                ContactCheck::at(scene.surface(), spec.contact, spec.area, h_min),
+                YieldCheck::at(scene.surface(), spec.contact, spec.area, h_min),
+            )
+        };
         stays
             .iter()
             .enumerate()
@@ -81,6 +96,9 @@ impl ContactRow {
                 h_min: s.h_min,
                 d_min: s.h_min * sigma,
                 peak_force: s.peak_force * scene.force_scale(),
+                area_fraction: holds(s.h_min).0.area_fraction,
+                summits_in_contact: holds(s.h_min).0.summits_in_contact,
+                yield_fraction: holds(s.h_min).1.fraction,
                 reversals: s.reversals,
                 contact_time: s.contact_time * ts,
                 pull_off_loss: b.pull_off,
