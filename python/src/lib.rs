@@ -585,6 +585,10 @@ fn work_precision<'py>(
 #[pymodule(name = "gwimpact")]
 fn gwimpact_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
+    // NumPy's C API, loaded now: rust-numpy loads it lazily on the first array
+    // returned, and a Ctrl-C that lands in that import (slow on a busy machine)
+    // made it panic (PanicException) instead of raising KeyboardInterrupt.
+    numpy::PyArray1::<f64>::from_vec(py, Vec::new());
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DEFAULTS", scene::defaults(py)?)?;
     m.add("YieldWarning", py.get_type::<YieldWarning>())?;
