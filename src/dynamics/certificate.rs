@@ -17,16 +17,17 @@
 //! is missed (the certificate then waits for a later reversal, as the
 //! simple test E_f < U(h_c) would).
 
-use super::stroke_walk::StrokeEngine;
-use crate::model::Branch;
-
 /// The grid's cells over [h_c, h].
 pub(crate) const CELLS: usize = 32;
 
-/// max over h' in [h_c, h] of U(h') - U(h) (>= 0: h' = h), on the load
-/// branch after the deepest approach `h_m` (module documentation).
-pub(crate) fn highest_climb(engine: &impl StrokeEngine, (h_c, h): (f64, f64), h_m: f64) -> f64 {
-    let climb = |x: f64| engine.climb(Branch::Load, x, h, h_m);
+/// max over h' in [h_c, h] of U(h') - U(h) (>= 0: h' = h), given
+/// `climb(h') = U(h') - U(h)` and the force at rest `force(h') = -U'(h')`,
+/// both on the load branch after the deepest approach (module documentation).
+pub(crate) fn highest_climb(
+    (h_c, h): (f64, f64),
+    climb: impl Fn(f64) -> f64,
+    force: impl Fn(f64) -> f64,
+) -> f64 {
     let node = |k: usize| h_c + (h - h_c) * k as f64 / CELLS as f64;
     let (mut best_k, mut best) = (CELLS, 0.0);
     for k in 0..CELLS {
@@ -39,7 +40,6 @@ pub(crate) fn highest_climb(engine: &impl StrokeEngine, (h_c, h): (f64, f64), h_
         return best;
     }
     // U's local maximum near the best node: F < 0 below it, F > 0 above
-    let force = |x: f64| engine.at_rest(x, h_m).0;
     let (mut lo, mut hi) = (node(best_k - 1), node(best_k + 1));
     if !(force(lo) < 0.0 && force(hi) > 0.0) {
         return best;

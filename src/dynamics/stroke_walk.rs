@@ -225,7 +225,12 @@ impl Rules {
     fn flies(&self, engine: &impl StrokeEngine, (h, v): (f64, f64), h_m: f64) -> bool {
         self.stop == StopRule::Flight
             && h > self.zone_edge
-            && 0.5 * v * v < highest_climb(engine, (self.zone_edge, h), h_m) - self.margin
+            && 0.5 * v * v
+                < highest_climb(
+                    (self.zone_edge, h),
+                    |x| engine.climb(Branch::Load, x, h, h_m),
+                    |x| engine.at_rest(x, h_m).0,
+                ) - self.margin
     }
 }
 
