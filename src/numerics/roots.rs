@@ -1,5 +1,20 @@
 //! Bracketing root finders.
 
+/// The boundary between `pred` true (at a) and false (at b) by bisection,
+/// to adjacent floats or after `halvings` halvings, whichever comes first;
+/// the end on b's side. (Near 0 adjacent floats can be ~1075 halvings
+/// away: a caller that needs them there asks for that many.)
+pub fn boundary(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool, halvings: usize) -> f64 {
+    for _ in 0..halvings {
+        let m = 0.5 * (a + b);
+        if m == a || m == b {
+            break;
+        }
+        if pred(m) { a = m } else { b = m }
+    }
+    b
+}
+
 /// The root of a rising q in (lo, hi), if q changes sign there (at a jump
 /// over 0, the jump), to `tol` relative: Illinois regula falsi (superlinear,
 /// keeps the bracket).

@@ -71,6 +71,7 @@ use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Energy, ExactMethod};
 use crate::numerics::hermite::Sample;
 use crate::numerics::kronrod;
+use crate::numerics::roots::boundary;
 use std::cell::Cell;
 use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
@@ -255,24 +256,13 @@ impl Path<'_> {
 
     /// Bisection between a and b to adjacent floats for the sign change of
     /// KE (or, with `slope`, of dKE/dpath); the end on b's side.
-    fn bisect(&self, mut a: f64, mut b: f64, slope: bool) -> f64 {
+    fn bisect(&self, a: f64, b: f64, slope: bool) -> f64 {
         let val = |h: f64| {
             let (k, d) = self.ke_path(h);
             if slope { d } else { k }
         };
         let positive_a = val(a) > 0.0;
-        for _ in 0..1100 {
-            let m = 0.5 * (a + b);
-            if m == a || m == b {
-                break;
-            }
-            if (val(m) > 0.0) == positive_a {
-                a = m;
-            } else {
-                b = m;
-            }
-        }
-        b
+        boundary(a, b, |m| (val(m) > 0.0) == positive_a, 1100)
     }
 
     /// The root between `good` (KE > 0, or a start at KE = 0) and `bad`

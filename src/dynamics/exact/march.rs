@@ -30,6 +30,7 @@ use crate::dynamics::run::Run;
 use crate::dynamics::scene::Dimless;
 use crate::error::Result;
 use crate::model::{Branch, Law};
+use crate::numerics::roots::boundary;
 
 /// The march's step near contact [sigma].
 const STEP: f64 = 0.05;
@@ -97,7 +98,7 @@ impl Stroke<'_> {
             // against it to with it
             let along = |h: f64| self.dir * self.slope(h);
             if along(a) < 0.0 && along(b) > 0.0 {
-                let m = bisect(a, b, |h| along(h) < 0.0);
+                let m = boundary(a, b, |h| along(h) < 0.0, 200);
                 if ke + self.gain(a, m) <= 0.0 {
                     return End::Root(self.root(a, ke, m));
                 }
@@ -136,18 +137,6 @@ impl Stroke<'_> {
         }
         bad
     }
-}
-
-/// The boundary between `pred` true (at a) and false (at b), to adjacent floats.
-fn bisect(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool) -> f64 {
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m == a || m == b {
-            break;
-        }
-        if pred(m) { a = m } else { b = m }
-    }
-    b
 }
 
 /// The strokes of an elastic-plastic law, with the linear potential p h of

@@ -61,6 +61,7 @@ use super::terms::ExactTerm;
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, CertainSign, Contact, Energy, ExactMethod};
 use crate::numerics::chebyshev::ChebyshevTable;
+use crate::numerics::roots::boundary;
 use pieces::{Bounds, Local, Verdict};
 use walk::End;
 
@@ -309,24 +310,13 @@ impl Path<'_> {
     }
 
     /// Bisection for the sign change of KE (or, with `slope`, of dKE/dpath) between a and b.
-    fn bisect(&self, mut a: f64, mut b: f64, slope: bool) -> f64 {
+    fn bisect(&self, a: f64, b: f64, slope: bool) -> f64 {
         let val = |h: f64| {
             let (k, d) = self.ke_path(h);
             if slope { d } else { k }
         };
         let positive_a = val(a) > 0.0;
-        for _ in 0..200 {
-            let m = 0.5 * (a + b);
-            if m == a || m == b {
-                break;
-            }
-            if (val(m) > 0.0) == positive_a {
-                a = m;
-            } else {
-                b = m;
-            }
-        }
-        b
+        boundary(a, b, |m| (val(m) > 0.0) == positive_a, 200)
     }
 
     /// The first root of KE on the table between a and b, piece by piece.
