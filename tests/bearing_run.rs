@@ -276,7 +276,7 @@ fn a_bearing_runs_plot_draws_the_spacing_and_the_contacts_loops() {
         "spacing against time (to 11.84 us; the run goes on to 1.328 ms)",
         "d_f (flying height)",
         "d_c (the contact zone",
-        "contact entries (moving in)",
+        "entries (moving in)",
         "force against gap over the contacts",
         "contact 3",
         // where the model holds (section 15)

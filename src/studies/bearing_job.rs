@@ -53,8 +53,9 @@ pub const TRANSITION_TOL: f64 = 1e-4;
 /// One traced run of the figure.
 #[derive(Debug, Clone)]
 pub struct Shown {
-    /// what it stands for ("flies after several contacts", ...)
-    pub role: &'static str,
+    /// appended to its legend label after its outcome and contacts (the
+    /// run with the most contacts says whether any still bounces)
+    pub note: &'static str,
     /// its first bounce's columns and its flight
     pub impact: Impact,
     /// its contacts
@@ -121,11 +122,11 @@ pub fn study(
     let without = threshold::threshold(&plain, DEFAULT_V_LO, DEFAULT_V_HI, rel_tol, Engine::Ode)?;
     let shown = chosen(&scan)
         .into_iter()
-        .map(|(role, v)| {
+        .map(|(note, v)| {
             let mut trace = Vec::new();
             let run = walk(&scene, v, StopRule::Flight, Some(&mut trace))?;
             Ok(Shown {
-                role,
+                note,
                 impact: Impact {
                     flight: Some(Flight::of(&scene, v, &run)),
                     ..Impact::of(&scene, v, &run)
@@ -152,29 +153,29 @@ fn class(r: &Impact) -> (Option<Regime>, usize) {
     (Regime::of(r), r.flight.as_ref().map_or(0, |f| f.contacts))
 }
 
-/// The speeds of the figure's runs, by role (see the module's note).
+/// The speeds of the figure's runs with their legend notes (see the module's note).
 fn chosen(scan: &[Impact]) -> Vec<(&'static str, f64)> {
     let mut out = Vec::new();
     let flies = scan
         .iter()
         .position(|r| class(r).0 == Some(Regime::Flies) && class(r).1 >= 3);
     if let Some(i) = flies {
-        out.push(("flies after several contacts", scan[i].velocity));
+        out.push(("", scan[i].velocity));
         if let Some(r) = scan[i..].iter().find(|r| class(r).0 == Some(Regime::Stuck)) {
-            out.push(("sticks", r.velocity));
+            out.push(("", r.velocity));
         }
     }
     let most = scan
         .iter()
         .max_by_key(|r| (class(r).0 == Some(Regime::Bouncing), class(r).1));
     if let Some(r) = most {
-        let role = if class(r).0 == Some(Regime::Bouncing) {
-            "still bouncing at the horizon"
+        let note = if class(r).0 == Some(Regime::Bouncing) {
+            " (still bouncing at the horizon)"
         } else {
-            "the most contacts (none still bouncing)"
+            " (the most)"
         };
         if !out.iter().any(|&(_, v)| v == r.velocity) {
-            out.push((role, r.velocity));
+            out.push((note, r.velocity));
         }
     }
     out

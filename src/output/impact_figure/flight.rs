@@ -24,7 +24,7 @@ pub struct SpacingRun<'a> {
 
 /// Labels of the panel's reference lines and marks.
 const D_F: &str = "d_f (flying height)";
-const D_C: &str = "d_c (the contact zone's edge, 1e-3 of the summits touch)";
+const D_C: &str = "d_c (the contact zone's edge)";
 
 /// How far past the last event (a contact's end, or the end becoming
 /// certain) the spacing panel goes: the free flight after it is the
@@ -105,9 +105,9 @@ pub fn spacing_panel(scene: &Scene, runs: &[SpacingRun]) -> Panel {
         .map(|p| (p.sample.tau * ts / unit.size, p.sample.h * sigma * 1e9))
         .collect();
     for (label, points, c) in [
-        ("contact entries (moving in)", entries, colour::APPROACH),
+        ("entries (moving in)", entries, colour::APPROACH),
         ("exits (moving out)", exits, colour::SEPARATION),
-        ("end certain (flies, stuck)", certain, colour::END),
+        ("end certain", certain, colour::END),
     ] {
         if !points.is_empty() {
             series.push(line(label, points, Style::Points, c));
@@ -249,6 +249,7 @@ pub fn bearing_job_figure(
     job: &crate::studies::bearing_job::BearingJob,
     layout: &Layout,
 ) -> Result<String> {
+    use crate::studies::Regime;
     use crate::studies::bearing_job::{V_HI, V_LO};
     use crate::studies::main_job::tally;
     let scene = &job.scene;
@@ -259,10 +260,11 @@ pub fn bearing_job_figure(
             let n = r.impact.flight.map_or(0, |f| f.contacts);
             SpacingRun {
                 label: format!(
-                    "{} m/s: {} ({n} contact{})",
+                    "{} m/s: {}, {n} contact{}{}",
                     significant(r.impact.velocity),
-                    r.role,
-                    if n == 1 { "" } else { "s" }
+                    r.impact.outcome,
+                    if n == 1 { "" } else { "s" },
+                    r.note
                 ),
                 trace: &r.trace,
                 contacts: &r.contacts,
@@ -270,7 +272,19 @@ pub fn bearing_job_figure(
         })
         .collect();
     let [e_1, contacts] = crate::output::figures::bearing_panels(&job.series, &job.series, true);
-    let panels = [spacing_panel(scene, &runs), e_1, contacts];
+    let mut panels = vec![spacing_panel(scene, &runs), e_1, contacts];
+    // the loops of the run with the most contacts (the last shown)
+    if let Some(r) = job.shown.last().filter(|r| !r.contacts.is_empty()) {
+        let drawn = rows(scene, &r.trace, &decimate(&r.trace));
+        panels.push(Panel {
+            title: format!(
+                "force against gap over the {} contacts at {} m/s",
+                r.contacts.len(),
+                significant(r.impact.velocity)
+            ),
+            ..loops_panel(scene, &r.contacts, &drawn)
+        });
+    }
     let svg = render_panels(&panels, 2, layout)?;
     let spec = scene.spec();
     let bearing = spec.bearing.map_or(String::new(), |b| {
@@ -290,8 +304,13 @@ pub fn bearing_job_figure(
         ),
         bearing,
         format!(
-            "{} changes of outcome, {lo} to {hi} contacts",
-            job.transitions.list.len()
+            "{} changes of outcome, {lo} to {hi} contacts{}",
+            job.transitions.list.len(),
+            if job.outcomes().iter().any(|&(g, _)| g == Regime::Bouncing) {
+                ""
+            } else {
+                ", none still bouncing at the horizon"
+            }
         ),
     ];
     let mut details = vec![
