@@ -87,6 +87,7 @@ fn data_panel(spec: &FitSpec, r: &FitResult, curve: &[(f64, f64, f64)], layout: 
         series: all,
         log_x: log_speeds(r),
         log_y: false,
+        y_includes: Vec::new(),
         markers: match &r.v_crit {
             Ok(t) if t.v_crit.is_finite() => vec![(t.v_crit, v_crit_label(t.v_crit))],
             _ => Vec::new(),
@@ -234,6 +235,7 @@ fn residual_panel(spec: &FitSpec, r: &FitResult, layout: &Layout) -> Panel {
         .collect(),
         log_x: log_speeds(r),
         log_y: false,
+        y_includes: Vec::new(),
         markers: Vec::new(),
         notes: Vec::new(),
     }
@@ -253,6 +255,7 @@ fn profile_panel(spec: &FitSpec, r: &FitResult, profile: &[(f64, f64)]) -> Panel
         series: vec![series("chi^2", profile.to_vec(), Style::LinePoints, 0)],
         log_x: p.log,
         log_y: profile.iter().all(|c| c.1 > 0.0),
+        y_includes: Vec::new(),
         markers: vec![(r.estimate[0], "estimate".into())],
         notes: Vec::new(),
     }

@@ -201,6 +201,9 @@ pub fn validation_figure(checks: &[Check], layout: &Layout) -> Result<String> {
         ],
         log_x: false,
         log_y: true,
+        // two decades above the tolerance line, where the legend goes (not over
+        // a check drawn at the floor)
+        y_includes: vec![100.0],
         markers: vec![],
         notes,
     };

@@ -20,6 +20,7 @@ pub fn curves_figure(curves: &[(String, Vec<Works>)], layout: &Layout) -> Result
             .collect(),
         log_x: false,
         log_y: false,
+        y_includes: Vec::new(),
         notes: Vec::new(),
         markers: vec![],
     };

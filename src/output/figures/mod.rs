@@ -152,6 +152,7 @@ fn panel(title: &str, x_label: &str, y_label: &str, series: Vec<Series>, log_x: 
         series,
         log_x,
         log_y: false,
+        y_includes: Vec::new(),
         notes: Vec::new(),
         markers: vec![],
     }

@@ -35,6 +35,7 @@ fn cor_panel(s: &SweepSeries, log: bool) -> Panel {
         series,
         log_x: log,
         log_y: false,
+        y_includes: Vec::new(),
         notes: Vec::new(),
         markers: s
             .v_crit
@@ -65,6 +66,7 @@ fn energy_panel(s: &SweepSeries, log: bool) -> Panel {
         .collect(),
         log_x: log,
         log_y: false,
+        y_includes: Vec::new(),
         notes: Vec::new(),
         markers: s
             .v_crit

@@ -143,6 +143,7 @@ fn panel(p: &TouchdownPanel) -> Panel {
         series,
         log_x: false,
         log_y: false,
+        y_includes: Vec::new(),
         markers: vec![],
         notes: vec![
             (td.0, td.1, "touchdown".into()),

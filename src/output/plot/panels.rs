@@ -97,6 +97,8 @@ pub struct Panel {
     pub markers: Vec<(f64, String)>,
     /// short text labels at data points (x, y), e.g. the tolerance of each point
     pub notes: Vec<(f64, f64, String)>,
+    /// y values the axis reaches besides the data (room kept for the legend)
+    pub y_includes: Vec<f64>,
 }
 
 /// Series colours, picked by series index (the "Tableau 10" palette).
@@ -189,7 +191,8 @@ fn draw_panel(
         .collect();
     let marker_xs = panel.markers.iter().map(|m| m.0);
     let x = Axis::fit(points.iter().map(|p| p.0).chain(marker_xs), panel.log_x);
-    let y = Axis::fit(points.iter().map(|p| p.1), panel.log_y);
+    let y_includes = panel.y_includes.iter().copied();
+    let y = Axis::fit(points.iter().map(|p| p.1).chain(y_includes), panel.log_y);
     let legend_corner = emptiest_corner(panel, &x, &y, plot, layout);
     let notes = legible_notes(panel, &x, &y, plot, layout);
     let font = |role| ("sans-serif", layout.text(role));
