@@ -169,7 +169,7 @@ fn the_bearing_scene_section_and_files_agree_with_the_transitions() {
     let regimes: Vec<_> = b
         .shown
         .iter()
-        .map(|s| (s.role, Regime::of(&s.impact), s.contacts.len()))
+        .map(|s| (s.note, Regime::of(&s.impact), s.contacts.len()))
         .collect();
     assert_eq!(regimes.len(), 3, "{regimes:?}");
     assert_eq!(regimes[0].1, Some(Regime::Flies));
@@ -179,8 +179,20 @@ fn the_bearing_scene_section_and_files_agree_with_the_transitions() {
     assert_eq!(regimes[2].2, most, "{regimes:?}");
     let svg = read("bearing.svg");
     for s in &b.shown {
-        assert!(svg.contains(s.role), "{}", s.role);
+        // each run's legend: its speed, outcome and contacts, then its note
+        let n = s.contacts.len();
+        let label = format!(
+            "{}, {n} contact{}{}",
+            s.impact.outcome,
+            if n == 1 { "" } else { "s" },
+            s.note
+        );
+        assert!(svg.contains(&label), "{label}");
     }
+    assert!(
+        svg.contains("force against gap over the"),
+        "the loops panel"
+    );
     assert!(
         svg.contains("A_r/A_n &gt; 10 %"),
         "the figure says where the model holds"
