@@ -28,7 +28,7 @@ fn spec(x: &str, y: &str, engine: Engine) -> MapSpec {
 fn v_crit(r: &PointResult) -> &gwimpact::Threshold {
     match r {
         PointResult::VCrit(t) => t,
-        PointResult::E(_) => panic!("a v_crit map"),
+        PointResult::E(_) | PointResult::Folds(_) => panic!("a v_crit map"),
     }
 }
 

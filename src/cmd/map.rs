@@ -46,6 +46,15 @@ pub enum QuantityArg {
     /// a bearing run's outcome at --velocity, drawn by class: no contact,
     /// flies, stuck, bouncing (with --bearing-frequency)
     Outcome,
+    /// the touchdown flying height d_TD [m], as `touchdown` finds it from
+    /// the force tables, no run (with --bearing-frequency)
+    Touchdown,
+    /// the takeoff flying height d_TO [m], as `touchdown` finds it (with
+    /// --bearing-frequency)
+    Takeoff,
+    /// the hysteresis d_TO - d_TD [m], as `touchdown` finds it (with
+    /// --bearing-frequency)
+    Hysteresis,
 }
 
 #[derive(Args)]
@@ -132,6 +141,9 @@ fn spec(a: &MapArgs) -> Result<MapSpec> {
             QuantityArg::Contacts => Quantity::Contacts,
             QuantityArg::E1 => Quantity::E1,
             QuantityArg::Outcome => Quantity::Outcome,
+            QuantityArg::Touchdown => Quantity::Touchdown,
+            QuantityArg::Takeoff => Quantity::Takeoff,
+            QuantityArg::Hysteresis => Quantity::Hysteresis,
         },
         velocity: a.velocity,
         v_lo: a.bracket.v_lo,
@@ -296,6 +308,8 @@ pub fn run(a: MapArgs) -> Result<()> {
     let (mut written, mut failed_now) = (0usize, 0usize);
     // impacts past the model's limits (quantity e; for v_crit the impacts at v_c)
     let mut tally = Tally::default();
+    // the folds' points past a limit at the touchdown fold, landing or takeoff
+    let mut past_folds = 0usize;
     progress.begin("map", s.todo.len() as u64);
     let result = map_each(&spec, &s.todo, &progress, |p| {
         w.serialize(map_row(&spec, p))
@@ -307,6 +321,8 @@ pub fn run(a: MapArgs) -> Result<()> {
         written += 1;
         if let Some(r) = p.checked_impact() {
             tally.add(r.velocity, &r.limits());
+        } else if spec.quantity.of_the_folds() && p.past_limits().is_some_and(|l| !l.is_empty()) {
+            past_folds += 1;
         }
         s.grid.set(
             p.index,
@@ -324,6 +340,11 @@ pub fn run(a: MapArgs) -> Result<()> {
     drop(w);
     for line in tally.warnings("map") {
         eprintln!("{line}");
+    }
+    if past_folds > 0 {
+        eprintln!(
+            "warning: map: {past_folds} of the {written} points written are past the model's limits at the touchdown fold, the landing or the takeoff (see the past_limits column)"
+        );
     }
     let seconds = started.elapsed().as_secs_f64();
     if let Err(Error::Interrupted) = result {
@@ -352,6 +373,9 @@ pub fn run(a: MapArgs) -> Result<()> {
 /// axis at its smallest and largest value), at its speed (--quantity e) or
 /// at each end of its bracket (v_crit).
 fn damping_warning(spec: &MapSpec) -> Option<String> {
+    if spec.quantity.of_the_folds() {
+        return None; // no run
+    }
     let ends = |axis: &MapAxis| {
         let v = axis.values();
         [

@@ -359,6 +359,9 @@ pub fn map_trends(map: &MapValues) -> String {
         Quantity::Contacts => "the number of contacts",
         Quantity::E1 => "e_1",
         Quantity::Outcome => "the number of contacts (the outcome's map)",
+        Quantity::Touchdown => "d_TD",
+        Quantity::Takeoff => "d_TO",
+        Quantity::Hysteresis => "the hysteresis d_TO - d_TD",
     };
     let values: Vec<f64> = map
         .values
@@ -371,6 +374,7 @@ pub fn map_trends(map: &MapValues) -> String {
     let span = match (values.is_empty(), map.quantity) {
         (true, _) => "no point has a value".to_string(),
         (false, Quantity::VCrit) => format!("it spans {lo:.3e} to {hi:.3e} m/s"),
+        (false, q) if q.of_the_folds() => format!("it spans {lo:.3e} to {hi:.3e} m"),
         (false, _) => format!("it spans {lo:.4} to {hi:.4}"),
     };
     format!(

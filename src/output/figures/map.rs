@@ -1,4 +1,4 @@
-//! The heat map of a map of v_c or e.
+//! The heat map of a map of v_c, e, a bearing run's quantities or the folds.
 
 use super::*;
 use crate::dynamics::Outcome;
@@ -33,7 +33,13 @@ pub fn map_figure(map: &MapValues, layout: &Layout) -> Result<String> {
         "" => format!("{}: {what}", map.surface),
         about => format!("{} ({about}): {what}", map.surface),
     };
-    let mut z = map.values.clone();
+    // the folds' flying heights in nm, as the axes' lengths
+    let scale = if map.quantity.of_the_folds() {
+        1e9
+    } else {
+        1.0
+    };
+    let mut z: Vec<f64> = map.values.iter().map(|v| v * scale).collect();
     let (region_of, regions, boundary) = match map.quantity {
         Quantity::E => outcome_regions(map),
         Quantity::Outcome => regime_regions(map),
@@ -125,8 +131,26 @@ fn words(map: &MapValues) -> (String, &'static str, &'static str) {
             "",
             "failed (see the error column)",
         ),
+        Quantity::Touchdown => (
+            "touchdown flying height d_TD (quasi-static)".to_string(),
+            "d_TD [nm]",
+            NO_FOLD,
+        ),
+        Quantity::Takeoff => (
+            "takeoff flying height d_TO (quasi-static)".to_string(),
+            "d_TO [nm]",
+            NO_FOLD,
+        ),
+        Quantity::Hysteresis => (
+            "hysteresis d_TO - d_TD (quasi-static)".to_string(),
+            "d_TO - d_TD [nm]",
+            NO_FOLD,
+        ),
     }
 }
+
+/// What the grey cells of a map of the folds are.
+const NO_FOLD: &str = "without a fold in the range searched, or failed (see the error column)";
 
 /// `what`, at the map's speed when it has one (velocity not an axis).
 fn at_speed(map: &MapValues, what: &str) -> String {
@@ -252,6 +276,7 @@ fn limit_marks(map: &MapValues) -> Option<Marks> {
         .collect();
     let at = match map.quantity {
         Quantity::VCrit => " at v_c",
+        q if q.of_the_folds() => " at the touchdown fold, landing or takeoff",
         _ => "",
     };
     Some(Marks {

@@ -2,10 +2,11 @@
 
 use super::scene::{SceneColumns, SolverColumns};
 use super::threshold::ThresholdColumns;
+use super::touchdown::TouchdownRow;
 use crate::dynamics::{Impact, Outcome};
 use crate::model::ModelLimit;
 use crate::output::csv::{Sci, sci_opt};
-use crate::studies::map::MapPoint;
+use crate::studies::map::{MapPoint, PointResult};
 use serde::Serialize;
 
 /// The two parameter columns that open a map row, named after the
@@ -116,6 +117,9 @@ pub enum MapQuantityRow {
     VCrit(ThresholdColumns),
     /// `--quantity e`
     E(MapERow),
+    /// `--quantity touchdown|takeoff|hysteresis`: as a `touchdown --out`
+    /// row, with its `error` column (boxed: it is several times the others)
+    Folds(Box<TouchdownRow>),
 }
 
 impl Serialize for MapQuantityRow {
@@ -123,6 +127,7 @@ impl Serialize for MapQuantityRow {
         match self {
             MapQuantityRow::VCrit(r) => r.serialize(s),
             MapQuantityRow::E(r) => r.serialize(s),
+            MapQuantityRow::Folds(r) => r.serialize(s),
         }
     }
 }
@@ -130,7 +135,10 @@ impl Serialize for MapQuantityRow {
 /// Where the model holds at a map point (docs/MODEL.md, where the model
 /// holds): the checks of its impact (quantity e) or of the impact at v_c
 /// (quantity v_crit), as in the impact rows; empty where there is no such
-/// impact (a failed point, a v_c not converged).
+/// impact (a failed point, a v_c not converged). The folds' quantities:
+/// the checks at the landing (the quasi-static path's deepest point, its
+/// h_min), and the limits passed at the touchdown fold, the landing or the
+/// takeoff (the row's own columns give each of the three).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct MapValidity {
     /// fraction of the contacting summits past the CEB yield interference at h_min \[1\] (sphere: 0 or 1)
@@ -149,6 +157,20 @@ pub struct MapValidity {
 impl MapValidity {
     /// The columns of point `p`.
     pub fn of(p: &MapPoint) -> MapValidity {
+        use crate::model::force::Contact;
+        use crate::model::validity::{ContactCheck, YieldCheck};
+        if let Ok(PointResult::Folds(f)) = &p.result {
+            let (s, area, h) = (&f.surface, p.spec.area, f.folds.landing.spacing);
+            let y = YieldCheck::at(s, Contact::Gw, area, h);
+            let c = ContactCheck::at(s, Contact::Gw, area, h);
+            return MapValidity {
+                yield_fraction: Some(y.fraction),
+                yield_count: Some(y.count),
+                area_fraction: c.area_fraction,
+                summits_in_contact: c.summits_in_contact,
+                past_limits: p.past_limits().map(PastLimits),
+            };
+        }
         let i = p.checked_impact();
         let contact = |f: fn(&Impact) -> Option<f64>| i.and_then(f);
         MapValidity {
@@ -251,7 +273,6 @@ pub type MapRow = (
 /// The row of point `p` of map `spec`. The scene columns are the point's
 /// (with the axes' values); `max_time` is NaN where the point's scene is invalid.
 pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::MapPoint) -> MapRow {
-    use crate::studies::map::PointResult;
     let axes = MapAxes {
         x_name: spec.x.param.name(),
         x: p.x,
@@ -260,36 +281,44 @@ pub fn map_row(spec: &crate::studies::map::MapSpec, p: &crate::studies::map::Map
     };
     // a failed point's row has the bearing's columns when its map's rows do
     let bearing = spec.scene.bearing.is_some();
-    let quantity = match (&p.result, spec.quantity) {
-        (Ok(PointResult::VCrit(t)), _) => MapQuantityRow::VCrit(ThresholdColumns::new(t)),
-        (Ok(PointResult::E(r)), _) => MapQuantityRow::E(MapERow {
-            velocity: spec.velocity.map(|_| r.velocity),
-            outcome: r.outcome.into(),
-            e: r.e,
-            e_energy: r.e_energy,
-            h_min: r.h_min,
-            reversals: Some(r.reversals),
-            meniscus_work: r.meniscus_work,
-            contacts: r.flight.map(|f| Some(f.contacts)),
-            e_1: r.flight.map(|f| f.e_1),
-            error: String::new(),
-        }),
-        (Err(why), crate::studies::map::Quantity::VCrit) => {
-            MapQuantityRow::VCrit(ThresholdColumns::failed(&why.to_string()))
-        }
-        (Err(why), _) => MapQuantityRow::E(MapERow {
-            velocity: spec.velocity,
-            outcome: PointOutcome::Failed,
-            e: f64::NAN,
-            e_energy: f64::NAN,
-            h_min: f64::NAN,
-            reversals: None,
-            meniscus_work: spec.scene.meniscus.map(|_| f64::NAN),
-            contacts: bearing.then_some(None),
-            e_1: bearing.then_some(f64::NAN),
-            error: why.to_string(),
-        }),
-    };
+    let quantity =
+        match (&p.result, spec.quantity) {
+            (Ok(PointResult::VCrit(t)), _) => MapQuantityRow::VCrit(ThresholdColumns::new(t)),
+            (Ok(PointResult::Folds(f)), _) => MapQuantityRow::Folds(Box::new(TouchdownRow {
+                error: Some(String::new()),
+                ..TouchdownRow::of(&f.surface, &p.spec, f.force_scale, &f.folds)
+            })),
+            (Err(why), q) if q.of_the_folds() => MapQuantityRow::Folds(Box::new(
+                TouchdownRow::failed(&spec.surface.name, &p.spec, &why.to_string()),
+            )),
+            (Ok(PointResult::E(r)), _) => MapQuantityRow::E(MapERow {
+                velocity: spec.velocity.map(|_| r.velocity),
+                outcome: r.outcome.into(),
+                e: r.e,
+                e_energy: r.e_energy,
+                h_min: r.h_min,
+                reversals: Some(r.reversals),
+                meniscus_work: r.meniscus_work,
+                contacts: r.flight.map(|f| Some(f.contacts)),
+                e_1: r.flight.map(|f| f.e_1),
+                error: String::new(),
+            }),
+            (Err(why), crate::studies::map::Quantity::VCrit) => {
+                MapQuantityRow::VCrit(ThresholdColumns::failed(&why.to_string()))
+            }
+            (Err(why), _) => MapQuantityRow::E(MapERow {
+                velocity: spec.velocity,
+                outcome: PointOutcome::Failed,
+                e: f64::NAN,
+                e_energy: f64::NAN,
+                h_min: f64::NAN,
+                reversals: None,
+                meniscus_work: spec.scene.meniscus.map(|_| f64::NAN),
+                contacts: bearing.then_some(None),
+                e_1: bearing.then_some(f64::NAN),
+                error: why.to_string(),
+            }),
+        };
     let scene = MapScene {
         columns: SceneColumns::of("", &p.spec, p.max_time.unwrap_or(f64::NAN)),
         axes: [axes.x_name, axes.y_name],

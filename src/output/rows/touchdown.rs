@@ -2,7 +2,8 @@
 //! takeoff of a slider on its air bearing (docs/MODEL.md section 15), with
 //! the scene's columns beside each row.
 
-use crate::dynamics::Scene;
+use crate::dynamics::{Scene, SceneSpec};
+use crate::model::Surface;
 use crate::model::force::Branch;
 use crate::output::csv::{sci, sci_opt};
 use crate::studies::touchdown::{CurvePoint, Folds, Holds, Point};
@@ -71,6 +72,11 @@ pub struct TouchdownRow {
     pub takeoff_summits: f64,
     /// the fraction of them past yield \[1\]
     pub takeoff_yield_fraction: f64,
+    /// a map's row (`map --quantity touchdown|takeoff|hysteresis`): why the
+    /// point failed (no fold in the range searched, an invalid scene), empty
+    /// otherwise; `touchdown --out` has no such column
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
 }
 
 /// Whether the model's limits ([`Holds::past`]) are passed at the touchdown
@@ -83,8 +89,13 @@ pub fn touchdown_limits(scene: &Scene, folds: &Folds) -> [bool; 3] {
 impl TouchdownRow {
     /// The row of `folds` of `scene`.
     pub fn new(scene: &Scene, folds: &Folds) -> TouchdownRow {
-        let s = scene.surface();
-        let (sigma, fs, area) = (s.sigma, scene.force_scale(), scene.spec().area);
+        TouchdownRow::of(scene.surface(), scene.spec(), scene.force_scale(), folds)
+    }
+
+    /// The row of `folds` of the scene of `s` and `spec` whose force scale
+    /// is `fs` \[N\] (what [`TouchdownRow::new`] reads of a scene).
+    pub fn of(s: &Surface, spec: &SceneSpec, fs: f64, folds: &Folds) -> TouchdownRow {
+        let (sigma, area) = (s.sigma, spec.area);
         let holds = |p: &Point| Holds::at(s, area, p.spacing);
         let (td, land, to) = (
             holds(&folds.touchdown),
@@ -93,10 +104,7 @@ impl TouchdownRow {
         );
         TouchdownRow {
             surface: s.name.clone(),
-            stiffness_per_area: scene
-                .spec()
-                .bearing
-                .map_or(f64::NAN, |b| b.stiffness(scene.spec().mass) / area),
+            stiffness_per_area: stiffness_per_area(spec),
             touchdown: folds.touchdown.flying * sigma,
             takeoff: folds.takeoff.flying * sigma,
             hysteresis: folds.hysteresis() * sigma,
@@ -117,8 +125,47 @@ impl TouchdownRow {
             takeoff_area_fraction: to.area_fraction,
             takeoff_summits: to.summits,
             takeoff_yield_fraction: to.yield_fraction,
+            error: None,
         }
     }
+
+    /// A map's row of a point of surface `name` and scene `spec` that
+    /// failed (`why`): every number NaN (the scene's stiffness kept), the
+    /// reason in `error`.
+    pub fn failed(name: &str, spec: &SceneSpec, why: &str) -> TouchdownRow {
+        let nan = f64::NAN;
+        TouchdownRow {
+            surface: name.into(),
+            stiffness_per_area: stiffness_per_area(spec),
+            touchdown: nan,
+            takeoff: nan,
+            hysteresis: nan,
+            takeoff_kind: String::new(),
+            touchdown_spacing: nan,
+            touchdown_force: nan,
+            landing_spacing: nan,
+            landing_force: nan,
+            takeoff_spacing: nan,
+            takeoff_force: nan,
+            flight_spacing: None,
+            touchdown_area_fraction: nan,
+            touchdown_summits: nan,
+            touchdown_yield_fraction: nan,
+            landing_area_fraction: nan,
+            landing_summits: nan,
+            landing_yield_fraction: nan,
+            takeoff_area_fraction: nan,
+            takeoff_summits: nan,
+            takeoff_yield_fraction: nan,
+            error: Some(why.into()),
+        }
+    }
+}
+
+/// k_b / A_n of the scene's bearing [N/m^3] (NaN without one).
+fn stiffness_per_area(spec: &SceneSpec) -> f64 {
+    spec.bearing
+        .map_or(f64::NAN, |b| b.stiffness(spec.mass) / spec.area)
 }
 
 /// One point of an equilibrium curve (`touchdown --curves`).

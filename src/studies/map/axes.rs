@@ -391,10 +391,17 @@ pub enum Quantity {
     /// a bearing run's outcome at a given speed (drawn by class: no contact,
     /// flies, stuck, bouncing)
     Outcome,
+    /// the touchdown flying height d_TD \[m\], as `touchdown` finds it (no run)
+    Touchdown,
+    /// the takeoff flying height d_TO \[m\], as `touchdown` finds it
+    Takeoff,
+    /// the hysteresis d_TO - d_TD \[m\], as `touchdown` finds it
+    Hysteresis,
 }
 
 impl Quantity {
-    /// The quantity called `name` (`v_crit`, `e`, `contacts`, `e_1` or `outcome`).
+    /// The quantity called `name` (`v_crit`, `e`, `contacts`, `e_1`,
+    /// `outcome`, `touchdown`, `takeoff` or `hysteresis`).
     pub fn parse(name: &str) -> Result<Quantity> {
         match name {
             "v_crit" => Ok(Quantity::VCrit),
@@ -402,18 +409,30 @@ impl Quantity {
             "contacts" => Ok(Quantity::Contacts),
             "e_1" => Ok(Quantity::E1),
             "outcome" => Ok(Quantity::Outcome),
+            "touchdown" => Ok(Quantity::Touchdown),
+            "takeoff" => Ok(Quantity::Takeoff),
+            "hysteresis" => Ok(Quantity::Hysteresis),
             _ => Err(Error::invalid(
                 Param::Quantity,
                 name,
-                "must be v_crit, e, contacts, e_1 or outcome",
+                "must be v_crit, e, contacts, e_1, outcome, touchdown, takeoff or hysteresis",
             )),
         }
     }
 
     /// True for the quantities of one run at a speed (e and the bearing's),
-    /// false for v_crit (a search over speed).
+    /// false for v_crit (a search over speed) and the folds (no run).
     pub fn at_a_speed(self) -> bool {
-        self != Quantity::VCrit
+        !matches!(self, Quantity::VCrit) && !self.of_the_folds()
+    }
+
+    /// True for the quasi-static folds' quantities (touchdown, takeoff,
+    /// hysteresis: `touchdown`'s numbers, from the force tables, no run).
+    pub fn of_the_folds(self) -> bool {
+        matches!(
+            self,
+            Quantity::Touchdown | Quantity::Takeoff | Quantity::Hysteresis
+        )
     }
 
     /// True for the quantities only a bearing run has.
@@ -430,6 +449,9 @@ impl std::fmt::Display for Quantity {
             Quantity::Contacts => "contacts",
             Quantity::E1 => "e_1",
             Quantity::Outcome => "outcome",
+            Quantity::Touchdown => "touchdown",
+            Quantity::Takeoff => "takeoff",
+            Quantity::Hysteresis => "hysteresis",
         })
     }
 }

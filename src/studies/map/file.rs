@@ -521,6 +521,10 @@ impl Columns {
                 Some(column("outcome")?),
             ),
             Quantity::E1 => (column("e_1")?, column("error")?, Some(column("outcome")?)),
+            // (the column named after the quantity: touchdown, takeoff or hysteresis)
+            Quantity::Touchdown | Quantity::Takeoff | Quantity::Hysteresis => {
+                (column(&map.quantity.to_string())?, column("error")?, None)
+            }
         };
         Ok(Columns {
             value,

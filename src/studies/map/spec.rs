@@ -11,6 +11,7 @@ use crate::model::{Asperity, ModelLimit, Surface};
 use crate::studies::monitor::Monitor;
 use crate::studies::sweep::MAX_POINTS;
 use crate::studies::threshold::{self, Termination, Threshold};
+use crate::studies::touchdown::{self, Folds, Holds};
 use rayon::prelude::*;
 
 /// Everything a map is made of: the base scene and what varies.
@@ -68,7 +69,7 @@ impl MapSpec {
         self.check_fixed()?;
         self.check_law()?;
         self.check_meniscus()?;
-        if self.engine == Engine::Exact {
+        if self.engine == Engine::Exact && !self.quantity.of_the_folds() {
             self.check_exact()?;
         }
         Ok(())
@@ -161,6 +162,9 @@ impl MapSpec {
 
     fn check_quantity(&self) -> Result<()> {
         let q = self.quantity;
+        if q.of_the_folds() {
+            return self.check_folds();
+        }
         // a bearing axis varies the base's bearing (so that every row, the
         // header's sample too, has the bearing's columns)
         let bearing_axis = [Param::BearingFrequency, Param::BearingDamping]
@@ -230,6 +234,45 @@ impl MapSpec {
                     .then(" V, or make velocity an axis"),
             )),
         }
+    }
+
+    /// The folds' quantities: the scene `touchdown` takes (refused in its
+    /// words: without a bearing, a law other than the GW elastic one,
+    /// viscoelastic summits), no speed and no engine (no run: the force
+    /// tables), and axes only over what enters the static balance.
+    fn check_folds(&self) -> Result<()> {
+        touchdown::check(&self.scene)?;
+        for (axis, which) in self.axes() {
+            let why = match axis.param {
+                MapParam::Velocity => {
+                    "velocity is no axis of the folds (quasi-static: no impact, no speed)"
+                }
+                MapParam::Scene(Param::Viscoelastic) => touchdown::NOT_STATIC,
+                MapParam::Scene(Param::StartGap | Param::StartGapSigma) => {
+                    "the start gap does not enter the folds (the flying height is what touchdown and takeoff vary): vary a parameter of the surface, the slider or the bearing"
+                }
+                MapParam::Scene(Param::Damping | Param::BearingDamping) => {
+                    "damping does not enter the folds (a static balance): vary a parameter of the surface, the slider or the bearing"
+                }
+                _ => continue,
+            };
+            return Err(Error::invalid(which, axis, why));
+        }
+        if let Some(v) = self.velocity {
+            return Err(Error::invalid(
+                Param::Velocity,
+                show(v),
+                "an impact speed is not an input of the folds (quasi-static: no run)",
+            ));
+        }
+        if self.engine != Engine::Ode {
+            return Err(Error::invalid(
+                Param::Quantity,
+                self.quantity,
+                "is found from the force tables, with no run: the exact engine does not apply (leave it out)",
+            ));
+        }
+        Ok(())
     }
 
     /// The scene's numeric inputs that no axis varies and that are present
@@ -390,6 +433,13 @@ impl MapSpec {
             }
         };
         let result = match (self.quantity, velocity) {
+            (q, _) if q.of_the_folds() => touchdown::folds(&scene).map(|folds| {
+                PointResult::Folds(Box::new(FoldsPoint {
+                    folds,
+                    surface: scene.surface().clone(),
+                    force_scale: scene.force_scale(),
+                }))
+            }),
             (q, Some(v)) if q.at_a_speed() => {
                 impact_by(&scene, v, self.engine).map(|r| PointResult::E(Box::new(r)))
             }
@@ -479,7 +529,9 @@ impl MapSpec {
                 }
             }
         }
-        flag("engine", self.engine.to_string());
+        if !self.quantity.of_the_folds() {
+            flag("engine", self.engine.to_string());
+        }
         for (p, v) in self.fixed_scene_values() {
             flag(p.param().flag(), show(v));
         }
@@ -539,6 +591,51 @@ pub enum PointResult {
     VCrit(Threshold),
     /// the impact (boxed: an impact is several times a threshold's size)
     E(Box<Impact>),
+    /// the quasi-static folds (the quantities touchdown, takeoff, hysteresis)
+    Folds(Box<FoldsPoint>),
+}
+
+/// One point's folds, with what their row needs of its scene (`touchdown
+/// --out`'s row is made of the folds, the surface, the scene's inputs and
+/// its force scale).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FoldsPoint {
+    /// the folds (dimensionless)
+    pub folds: Folds,
+    /// the point's surface (the axes' values set)
+    pub surface: Surface,
+    /// the force scale F_s = A_n K \[N\]
+    pub force_scale: f64,
+}
+
+impl FoldsPoint {
+    /// The value of the folds' quantity `q` \[m\]: d_TD, d_TO or d_TO -
+    /// d_TD (NaN for a quantity of a run), as `touchdown`'s row has it.
+    pub fn value(&self, q: Quantity) -> f64 {
+        let sigma = self.surface.sigma;
+        match q {
+            Quantity::Touchdown => self.folds.touchdown.flying * sigma,
+            Quantity::Takeoff => self.folds.takeoff.flying * sigma,
+            Quantity::Hysteresis => self.folds.hysteresis() * sigma,
+            _ => f64::NAN,
+        }
+    }
+
+    /// Where the model holds at the touchdown fold, the landing and the
+    /// takeoff (nominal area `area` [m^2]).
+    pub fn holds(&self, area: f64) -> [Holds; 3] {
+        let f = &self.folds;
+        [f.touchdown, f.landing, f.takeoff].map(|p| Holds::at(&self.surface, area, p.spacing))
+    }
+
+    /// The limits passed at any of the three points, in [`ModelLimit::ALL`]'s order.
+    pub fn limits(&self, area: f64) -> Vec<ModelLimit> {
+        let holds = self.holds(area);
+        ModelLimit::ALL
+            .into_iter()
+            .filter(|l| holds.iter().any(|h| h.limits().contains(l)))
+            .collect()
+    }
 }
 
 /// One point of a map, computed.
@@ -594,18 +691,23 @@ impl MapPoint {
         }
     }
 
-    /// The limits of the model passed at [`MapPoint::checked_impact`]
-    /// (`None` where there is no such impact).
+    /// The limits of the model passed at [`MapPoint::checked_impact`], or
+    /// for the folds at the touchdown fold, the landing or the takeoff
+    /// ([`FoldsPoint::limits`]); `None` where there is no such impact.
     pub fn past_limits(&self) -> Option<Vec<ModelLimit>> {
-        self.checked_impact().map(Impact::limits)
+        match &self.result {
+            Ok(PointResult::Folds(f)) => Some(f.limits(self.spec.area)),
+            _ => self.checked_impact().map(Impact::limits),
+        }
     }
 
-    /// The value a figure shows: v_c (NaN unless converged) or e; NaN when failed.
+    /// The value a figure shows: v_c (NaN unless converged) or e; NaN when
+    /// failed (and for the folds, which have three: [`MapPoint::value_of`]).
     pub fn value(&self) -> f64 {
         match &self.result {
             Ok(PointResult::VCrit(t)) => t.v_crit,
             Ok(PointResult::E(r)) => r.e,
-            Err(_) => f64::NAN,
+            Ok(PointResult::Folds(_)) | Err(_) => f64::NAN,
         }
     }
 
@@ -623,6 +725,10 @@ impl MapPoint {
                 flight.map_or(f64::NAN, |f| f.contacts as f64)
             }
             Quantity::E1 => flight.map_or(f64::NAN, |f| f.e_1),
+            Quantity::Touchdown | Quantity::Takeoff | Quantity::Hysteresis => match &self.result {
+                Ok(PointResult::Folds(f)) => f.value(quantity),
+                _ => f64::NAN,
+            },
         }
     }
 }
@@ -715,7 +821,8 @@ pub(crate) fn scene_values(
 
 /// The flags of a scene's settings other than its numeric parameters (those
 /// a map axis or a fit can vary): contact, asperity, reversal and time
-/// limits, solver, `--no-adhesion` and `--meniscus`, as the command lines of map and fit
+/// limits, solver, `--no-adhesion`, `--meniscus` and the bearing's load,
+/// exponent and horizon, as the command lines of map and fit
 /// files give them (" --name value" each).
 pub(crate) fn scene_flags(s: &SceneSpec) -> String {
     let mut c = String::new();
@@ -733,6 +840,17 @@ pub(crate) fn scene_flags(s: &SceneSpec) -> String {
     flag("atol", show(s.solver.atol));
     if s.solver.method == Method::Rk4 {
         flag("step", show(s.solver.step));
+    }
+    // the bearing's settings no axis varies (its frequency and damping are
+    // numbers a map varies: `scene_values`)
+    if let Some(b) = s.bearing
+        && let Some(load) = b.load
+    {
+        flag("bearing-load", show(load));
+        flag("bearing-exponent", show(b.exponent));
+    }
+    if let Some(t) = s.horizon {
+        flag("horizon", show(t));
     }
     if !s.adhesion {
         c.push_str(" --no-adhesion");

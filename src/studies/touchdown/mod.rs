@@ -45,12 +45,12 @@ pub mod job;
 pub use balance::Balance;
 pub use curves::{CurvePoint, curves};
 
-use crate::dynamics::Scene;
 use crate::dynamics::scene::MIN_START_H0;
+use crate::dynamics::{Scene, SceneSpec};
 use crate::error::{Error, Message, Param, Result};
 use crate::model::force::{Branch, Contact};
 use crate::model::validity::{ContactCheck, YieldCheck};
-use crate::model::{Asperity, Surface};
+use crate::model::{Asperity, ModelLimit, Surface};
 
 /// The grid step of the search for sign changes of q \[sigma\].
 pub const STEP: f64 = 0.05;
@@ -104,11 +104,11 @@ impl Folds {
     }
 }
 
-/// The balance of `scene`: refused without a bearing or for a law other
-/// than the GW elastic one (exit 2).
-pub fn balance(scene: &Scene) -> Result<Balance<'_>> {
-    let spec = scene.spec();
-    let Some(bearing) = scene.bearing() else {
+/// Refuses, before any work, a scene whose folds are not defined: without a
+/// bearing, or with a law other than the GW elastic one (exit 2). What
+/// [`balance`] checks, on the scene's inputs (a map checks its base scene).
+pub fn check(spec: &SceneSpec) -> Result<()> {
+    if spec.bearing.is_none() {
         return Err(Error::invalid_because(
             Param::BearingFrequency,
             "none",
@@ -116,7 +116,7 @@ pub fn balance(scene: &Scene) -> Result<Balance<'_>> {
                 .param(Param::BearingFrequency)
                 .then(")"),
         ));
-    };
+    }
     if spec.contact != Contact::Gw {
         return Err(Error::invalid(
             Param::Contact,
@@ -132,12 +132,20 @@ pub fn balance(scene: &Scene) -> Result<Balance<'_>> {
         ));
     }
     if let Some(a) = spec.terms.viscoelastic {
-        return Err(Error::invalid(
-            Param::Viscoelastic,
-            a,
-            "touchdown and takeoff are static: viscoelastic summits have no static branch of their own (leave it out)",
-        ));
+        return Err(Error::invalid(Param::Viscoelastic, a, NOT_STATIC));
     }
+    Ok(())
+}
+
+/// Why viscoelastic summits are refused (also a map's axis over them).
+pub const NOT_STATIC: &str = "touchdown and takeoff are static: viscoelastic summits have no static branch of their own (leave it out)";
+
+/// The balance of `scene`: refused as [`check`] refuses its inputs (exit 2).
+pub fn balance(scene: &Scene) -> Result<Balance<'_>> {
+    check(scene.spec())?;
+    let bearing = scene
+        .bearing()
+        .expect("a scene whose inputs have a bearing has one");
     Ok(Balance {
         law: scene.elastic(),
         bearing,
@@ -308,7 +316,7 @@ impl Holds {
         }
     }
 
-    /// True past one of the limits: A_r / A_n above
+    /// The limits passed, in [`ModelLimit::ALL`]'s order: A_r / A_n above
     /// [`AREA_LIMIT`](crate::model::validity::AREA_LIMIT), at least one
     /// summit past yield (as an impact's check counts it), or too few summits
     /// for the force to be an average: in the contact zone (h below
@@ -316,13 +324,27 @@ impl Holds {
     /// [`MIN_SUMMITS_IN_CONTACT`](crate::model::validity::MIN_SUMMITS_IN_CONTACT)
     /// in contact; outside it (a flying slider, held by the LJ tail of every
     /// summit) fewer than [`MIN_SUMMITS`](crate::model::validity::MIN_SUMMITS) in all.
-    pub fn past(&self) -> bool {
+    pub fn limits(&self) -> Vec<ModelLimit> {
         use crate::model::validity::{AREA_LIMIT, MIN_SUMMITS, MIN_SUMMITS_IN_CONTACT};
         let few = if self.spacing < MIN_START_H0 {
             self.summits < MIN_SUMMITS_IN_CONTACT
         } else {
             self.total_summits < MIN_SUMMITS
         };
-        self.area_fraction > AREA_LIMIT || few || self.yield_fraction * self.summits >= 1.0
+        let past = [
+            self.yield_fraction * self.summits >= 1.0,
+            self.area_fraction > AREA_LIMIT,
+            few,
+        ];
+        ModelLimit::ALL
+            .into_iter()
+            .zip(past)
+            .filter_map(|(l, p)| p.then_some(l))
+            .collect()
+    }
+
+    /// True past one of the limits ([`Holds::limits`]).
+    pub fn past(&self) -> bool {
+        !self.limits().is_empty()
     }
 }
