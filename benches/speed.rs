@@ -637,6 +637,31 @@ fn touchdown(c: &mut Criterion) {
             black_box(h)
         })
     });
+    // the real map: `map --quantity hysteresis` over 50 bearing frequencies
+    // (2e5 to 1e6 Hz, log) by 50 gammas, its points as the command computes
+    // them (MapSpec::point: the scene, its folds, the row's inputs)
+    group.bench_function("50 x 50 hysteresis map (map's points)", |b| {
+        use gwimpact::error::Param;
+        use gwimpact::studies::map::{MapAxis, MapSpec, Quantity, map};
+        let scene = bearing_scene(&smooth, AREA, 5e5, None)
+            .unwrap()
+            .spec()
+            .clone();
+        let spec = MapSpec {
+            surface: smooth.clone(),
+            scene,
+            x: MapAxis::parse(Param::XAxis, "bearing_frequency=2e5:1e6:50:log").unwrap(),
+            y: MapAxis::parse(Param::YAxis, "gamma=0.06:0.12:50").unwrap(),
+            quantity: Quantity::Hysteresis,
+            velocity: None,
+            v_lo: 1e-3,
+            v_hi: 1.0,
+            rel_tol: 1e-6,
+            engine: gwimpact::Engine::Ode,
+            surfaces_file: None,
+        };
+        b.iter(|| black_box(map(&spec, &Quiet).unwrap()))
+    });
     group.finish();
 }
 

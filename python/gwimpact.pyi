@@ -666,7 +666,10 @@ def map(
     quantity       "v_crit" (the sticking threshold) or "e" (one impact's
                    outcome and COR); with bearing_frequency "contacts", "e_1" or
                    "outcome" (a bearing run's, at a speed as "e"), and then its rows
-                   have contacts and e_1; "v_crit"
+                   have contacts and e_1; or "touchdown", "takeoff" or
+                   "hysteresis" (d_TD, d_TO, d_TO - d_TD [m]: the folds as
+                   touchdown() finds them, no run and no velocity; the rows
+                   have its columns); "v_crit"
     velocity       impact speed of quantity "e" [m/s] (unless velocity is an
                    axis); None
     v_lo           the threshold bracket's low end [m/s]; 1e-3
@@ -725,6 +728,109 @@ def map(
     accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
                    It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
                    CLI's --accuracy does; solver, rtol and atol override it
+    """
+
+def touchdown(
+    surface: SurfaceArg,
+    *,
+    surfaces: Optional[PathLike] = None,
+    mass: float = 1.6e-6,
+    area: float = 1e-8,
+    start_gap: float = 6.5e-9,
+    start_gap_sigma: Optional[float] = None,
+    contact: Contact = "gw",
+    asperity: AsperityName = "elastic",
+    adhesion: bool = True,
+    meniscus: bool = False,
+    lubricant_tension: Optional[float] = None,
+    contact_angle: Optional[float] = None,
+    mobile_fraction: Optional[float] = None,
+    damping: Optional[float] = None,
+    preload: Optional[float] = None,
+    viscoelastic: Optional[float] = None,
+    bearing_frequency: Optional[float] = None,
+    bearing_damping: Optional[float] = None,
+    bearing_load: Optional[float] = None,
+    bearing_exponent: Optional[float] = None,
+    horizon: Optional[float] = None,
+    max_reversals: int = 1000,
+    max_time: Optional[float] = None,
+    solver: SolverName = "dop853",
+    rtol: float = 1e-12,
+    atol: float = 1e-14,
+    step: float = 0.05,
+    accuracy: float = 1e-9,
+) -> dict:
+    """The quasi-static touchdown and takeoff of a slider on its air bearing
+    (bearing_frequency is needed), from the force tables (no run): the rows
+    of `gwimpact touchdown --out F.csv` as {column: array}, one entry per
+    surface. Lowering the flying height d_f, the flying equilibrium ends at
+    the touchdown fold (column touchdown = d_TD [m]) and the slider lands in
+    contact; raising it, the unload branch lets go at the takeoff (takeoff =
+    d_TO [m], takeoff_kind "fold" or "release"); hysteresis = d_TO - d_TD
+    [m]; the spacings and interface forces at the touchdown fold, the
+    landing and the takeoff, and where the model holds at each (A_r / A_n,
+    the summits in contact, the fraction past yield), with the scene's
+    columns.
+
+    surface        a surface name, "all" (the surfaces' rows one after the
+                   other) or a Surface
+    surfaces       path of a surfaces CSV that `surface` names a row of (as
+                   cases/surfaces.csv); None: the built-in Table 1
+    mass           slider mass [kg]; 1.6e-6
+    area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
+    start_gap      start (and rebound) gap d0 [m]; 6.5e-9
+    start_gap_sigma  the start gap in units of the surface's sigma, d0 = N sigma
+                   (instead of start_gap); None
+    contact        the contact model: "gw" (a Greenwood-Williamson ensemble of
+                   summits) or "sphere" (one smooth sphere of radius R); "gw"
+    asperity       the summits' (or sphere's) law: "elastic" (Hertz, the paper's
+                   model), "kogut-etsion" (Kogut-Etsion loading, Hertzian
+                   unloading about a residual) or "thornton" (Thornton's
+                   elastic-perfectly plastic sphere, contact="sphere");
+                   "elastic"
+    adhesion       gamma's adhesion and pull-off (False: as gamma = 0; not the
+                   meniscus); True
+    meniscus       the lubricant meniscus (needs the surface's t); False
+    lubricant_tension  the meniscus's gamma_L [N/m]; None (0.024)
+    contact_angle  the meniscus's contact angle [deg], in [0, 90); None (0)
+    mobile_fraction  the film's mobile fraction; None (1)
+    damping        viscous damping c [N s/m]; None (no damping term)
+    preload        constant force towards the disk [N]; None (no preload)
+    viscoelastic   the summits' dissipative constant A [s] (Kuwabara-Kono term
+                   on each summit's Hertz force; elastic asperities only); None
+                   (no viscoelastic term)
+    bearing_frequency  the air bearing's heave frequency f_b [Hz]: each run
+                   goes on through its contacts until the slider flies,
+                   sticks or the horizon (fit refuses it); None
+    bearing_damping  the bearing's damping ratio, in [0, 1); None (0.05)
+    bearing_load   the bearing's load P_b [N] (stiffening form); None (linear)
+    bearing_exponent  the stiffening exponent; None (1)
+    horizon        the end of a bearing run [s]; None (100 bearing periods or
+                   the time limit, whichever is longer)
+    max_reversals  reversals before a run is called captured; 1000
+    max_time       simulated time before a run is called captured [s]; None
+                   (1e-3 s or 1e6 time scales t_s, whichever is longer)
+    solver         the time integrator: "dop853" or "dopri5" (adaptive
+                   Runge-Kutta) or "rk4" (fixed step); "dop853"
+    rtol           relative tolerance of dop853 and dopri5 (dimensionless); from
+                   accuracy (1e-12)
+    atol           absolute tolerance, in the dimensionless h = d / sigma and
+                   V = v / v_s; from accuracy (1e-14)
+    step           the fixed step of rk4 [t_s, the impact's time scale]; 0.05
+    accuracy       the target |e - e_exact| (dimensionless, 1e-10 at best); 1e-9.
+                   It picks rtol = accuracy / 1000 and atol = rtol / 100, as the
+                   CLI's --accuracy does; solver, rtol and atol override it
+
+    The folds take the GW ensemble's elastic law (with the meniscus or not)
+    and the bearing's k_b / A_n (and P_b / A_n, preload / A_n); start_gap,
+    damping, bearing_damping, horizon and the solver do not enter them (the
+    scene is still checked as the CLI checks it). A ValueError says what is
+    refused (no bearing_frequency, contact="sphere", a plastic asperity law,
+    viscoelastic); a surface with no fold in the range searched raises a
+    RuntimeError naming the range (the CLI's exit 1). A ValidityWarning
+    (YieldWarning for yield) tells when a point of the path is past the
+    model's limits.
     """
 
 def curves(

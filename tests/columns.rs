@@ -144,6 +144,12 @@ const OUTPUTS: &[Output] = &[
         made: &["map_e.csv", "map_e_velocity.csv"],
     },
     Output {
+        what: "`map --quantity touchdown\\|takeoff\\|hysteresis --out F` (with `--bearing-frequency`): \
+               each row `touchdown --out`'s for the point's scene, with `error`",
+        groups: &[AXES, "touchdown", "map validity", "scene", "solver"],
+        made: &["map_touchdown.csv"],
+    },
+    Output {
         what: "`curves --out F` (and `--format csv`), the main job's `curves.csv`",
         groups: &["curves"],
         made: &["curves.csv", "curves_kogut_etsion.csv", "job/curves.csv"],
@@ -212,6 +218,8 @@ const RUNS: &[&str] = &[
      --velocity 0.05 --out map_e.csv",
     "map --surface smooth --x velocity=0.02:0.05:2 --y gamma=0.09:0.09:1 --quantity e \
      --out map_e_velocity.csv",
+    "map --surface smooth --area 1.5e-9 --bearing-frequency 5e5 --x bearing_frequency=2e5:5e5:2 \
+     --y gamma=0.09:0.09:1 --quantity hysteresis --out map_touchdown.csv",
     "curves --surface smooth --h 0 --out curves.csv",
     "curves --surface smooth --h 0 --asperity kogut-etsion --out curves_kogut_etsion.csv",
     "touchdown --surface smooth --area 1.5e-9 --bearing-frequency 5e5 --points 20 \

@@ -13,6 +13,7 @@
 //! curves(surface, h=None)                   -> {column: array}             gwimpact curves --format csv
 //! map(surface, x=(name, values), y=..., progress) -> {column: 2-D array}  gwimpact map
 //! work_precision(surface, velocity, progress) -> {column: array}           gwimpact work-precision
+//! touchdown(surface, **scene)               -> {column: array}             gwimpact touchdown --out F (touchdown.rs)
 //! fit(velocity, e, surface=, fit={...})     -> {column: array, ...}        gwimpact fit (fit.rs)
 //! ```
 //! The columns come from the library's serde row structs (`columns.rs`), so
@@ -35,6 +36,7 @@ mod map;
 mod progress;
 mod scene;
 mod surface;
+mod touchdown;
 
 use arrays::floats_1d;
 use columns::Columns;
@@ -605,5 +607,6 @@ fn gwimpact_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(map::map, m)?)?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(work_precision, m)?)?;
+    m.add_function(wrap_pyfunction!(touchdown::touchdown, m)?)?;
     Ok(())
 }

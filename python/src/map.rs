@@ -54,7 +54,10 @@ fn axis(which: Param, arg: &str, value: &Bound<'_, PyAny>) -> PyResult<MapAxis> 
 /// quantity       "v_crit" (the sticking threshold) or "e" (one impact's
 ///                outcome and COR); with bearing_frequency "contacts", "e_1" or
 ///                "outcome" (a bearing run's, at a speed as "e"), and then its rows
-///                have contacts and e_1; "v_crit"
+///                have contacts and e_1; or "touchdown", "takeoff" or
+///                "hysteresis" (d_TD, d_TO, d_TO - d_TD [m]: the folds as
+///                touchdown() finds them, no run and no velocity; the rows
+///                have its columns); "v_crit"
 /// velocity       impact speed of quantity "e" [m/s] (unless velocity is an
 ///                axis); None
 /// v_lo           the threshold bracket's low end [m/s]; 1e-3

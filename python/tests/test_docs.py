@@ -30,6 +30,8 @@ PROBES = {
     "threshold": lambda **kw: gwimpact.threshold("smooth", v_lo=-1.0, **kw),
     "map": lambda **kw: gwimpact.map("smooth", x="bad", y="bad", **kw),
     "work_precision": lambda **kw: gwimpact.work_precision("smooth", -1.0, **kw),
+    # (refused without a bearing, right after its keywords are read)
+    "touchdown": lambda **kw: gwimpact.touchdown("smooth", **kw),
     "fit": lambda **kw: gwimpact.fit([0.1], [0.5], surface="smooth", fit={"gamma": None},
                                      v_lo=-1.0, **kw),
 }
@@ -102,7 +104,7 @@ def stub():
 
 def test_the_module_has_the_functions_checked_here():
     assert FUNCTIONS == ["contacts", "curves", "fit", "map", "simulate", "surfaces", "sweep",
-                         "threshold", "velocities", "work_precision"]
+                         "threshold", "touchdown", "velocities", "work_precision"]
     assert set(PROBES) <= set(FUNCTIONS)
 
 
