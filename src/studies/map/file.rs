@@ -130,7 +130,7 @@ pub struct MapRecord {
     pub line: u64,
     /// its point's index in the grid
     pub index: usize,
-    /// the figure's value (v_crit or e; NaN when failed)
+    /// the figure's value (v_crit, e, a bearing run's or the folds' quantity; NaN when failed)
     pub value: f64,
     /// the point failed (termination not converged, or an error)
     pub failed: bool,
@@ -475,7 +475,7 @@ impl MapFile {
 
 /// Where a map file's header puts what [`MapFile::parse_rows`] reads.
 struct Columns {
-    /// the value's column (v_crit or e)
+    /// the value's column (the quantity's: v_crit, e, contacts, e_1, touchdown ...)
     value: usize,
     /// the column that says the point failed (termination, or error)
     fail: usize,

@@ -8,6 +8,8 @@
 //! point   the base surface and scene with PARAM_x = x and PARAM_y = y  ->  Scene::new  ->
 //!         v_crit: threshold(scene, v_lo, v_hi, rel_tol, engine)
 //!         e:      impact_by(scene, velocity, engine)
+//!         (contacts, e_1, outcome: a bearing run at velocity, as e)
+//!         touchdown, takeoff, hysteresis: touchdown::folds(scene) (the force tables, no run)
 //! shard   K/N: only the points with i mod N = K
 //! ```
 //!
