@@ -398,40 +398,114 @@ fn the_contacts_file_has_a_row_per_contact_of_the_runs_row() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The free flight's steps of a traced run from `v`: (start, end) of each
+/// step, and its steps per bearing period `f` outside the zone.
+fn flight_steps(s: &Scene, v: f64, f: f64) -> gwimpact::Result<(Vec<(f64, f64)>, f64)> {
+    let mut trace: Vec<TracePoint> = Vec::new();
+    walk(s, v, StopRule::Flight, Some(&mut trace))?;
+    let h_c = gwimpact::dynamics::scene::MIN_START_H0;
+    let pairs: Vec<_> = trace
+        .windows(2)
+        .map(|w| (w[0].sample.h, w[1].sample.h))
+        .collect();
+    let outside = trace
+        .iter()
+        .filter(|p| p.kind == TraceKind::Step && p.sample.h > h_c)
+        .count() as f64;
+    let periods = trace.last().unwrap().sample.tau * s.time_scale() * f;
+    Ok((pairs, outside / periods))
+}
+
 #[test]
-fn a_large_swings_free_flight_steps_follow_the_distance_to_the_zone() {
-    // 0.5 m/s onto a 1500 um^2 pad on a 500 kHz bearing: the flight swings
-    // ~600 sigma above the zone. Under a fixed 4-sigma cap (4 / V_max per
-    // step) it took 875 steps per period outside the zone; with the cap
-    // following the distance, 163 (strokes.rs, `Simulator::flight_leg`).
+fn no_free_flight_step_jumps_into_the_zone() {
+    // The step cap's guarantee (strokes.rs, `Simulator::flight_leg`, with
+    // each leg's own speed bound, leg_speed.rs): a step from more than 8
+    // sigma above the zone's edge h_c ends above it, and no step from above
+    // h_c lands deeper than the 4 sigma over which the summits' forces
+    // switch on. Traced runs (to 20 periods) of every surface, linear and
+    // stiffening bearings, damping 0 and 0.05, the meniscus, slow to fast.
+    let h_c = gwimpact::dynamics::scene::MIN_START_H0;
+    let stiff = |frequency, exponent| BearingSpec {
+        frequency,
+        damping_ratio: 0.05,
+        load: Some(0.05),
+        exponent,
+    };
+    let bearings = [
+        linear(5e5, 0.05),
+        linear(1e6, 0.0),
+        linear(1e5, 0.05),
+        stiff(3e5, 2.0),
+        BearingSpec {
+            load: Some(0.5),
+            ..stiff(5e5, 0.5)
+        },
+    ];
+    let mut runs = 0;
+    for surface in &builtin_surfaces() {
+        for b in bearings {
+            for meniscus in [None, Some(gwimpact::model::Meniscus::default())] {
+                let spec = SceneSpec {
+                    area: 1.5e-9,
+                    bearing: Some(b),
+                    meniscus,
+                    horizon: Some(20.0 / b.frequency),
+                    ..SceneSpec::default()
+                };
+                let s = Scene::new(surface, &spec).unwrap();
+                for v in [0.02, 0.1, 0.5] {
+                    // the softer stiffening bearing at 0.5 m/s reaches its
+                    // singular depth d_f - H: an input error, not a run
+                    let Ok((pairs, _)) = flight_steps(&s, v, b.frequency) else {
+                        assert!(b.load.is_some() && v == 0.5, "{b:?} {v}");
+                        continue;
+                    };
+                    for (p, q) in pairs {
+                        let at = format!("{} {b:?} {meniscus:?} {v} m/s: {p} -> {q}", surface.name);
+                        if p > h_c {
+                            assert!(q >= h_c - 4.0, "{at}");
+                        }
+                        if p > h_c + 8.0 {
+                            assert!(q >= h_c, "{at}");
+                        }
+                    }
+                    runs += 1;
+                }
+            }
+        }
+    }
+    assert!(runs >= 84, "{runs} runs");
+}
+
+#[test]
+fn a_large_swings_free_flight_costs_the_solvers_steps() {
+    // 0.5 m/s onto a 1500 um^2 pad on a 500 kHz bearing at --accuracy 1e-8:
+    // the flight swings ~600 sigma above the zone, 13 contacts, then flies
+    // (traced on to the horizon). Steps in the 10 periods after the last
+    // contact: 397 a period under the cap max(4, d/2) / V_max with the
+    // global V_max; 22.8 with each leg's own speed bound and no cap where
+    // no step can enter the zone (strokes.rs, `Simulator::flight_leg`):
+    // the solver's own steps at that tolerance, the first period 34 (the
+    // swing still large), falling to 20.
     let f = 5e5;
     let spec = SceneSpec {
         area: 1.5e-9,
-        horizon: Some(8.0 / f),
+        solver: gwimpact::SolverSettings::for_accuracy(1e-8).unwrap(),
         ..SceneSpec::default()
     };
     let s = scene(linear(f, 0.05), spec);
     let mut trace: Vec<TracePoint> = Vec::new();
-    let run = walk(&s, 0.5, StopRule::Horizon, Some(&mut trace)).unwrap();
-    assert!(run.contacts.len() >= 10, "{}", run.contacts.len());
-    let h_c = gwimpact::dynamics::scene::MIN_START_H0;
-    let steps: Vec<_> = trace
+    let run = walk(&s, 0.5, StopRule::Flight, Some(&mut trace)).unwrap();
+    assert_eq!(run.contacts.len(), 13);
+    let last = run.contacts.last().unwrap().tau_out;
+    let period = 1.0 / (f * s.time_scale());
+    let steps = trace
         .iter()
         .filter(|p| p.kind == TraceKind::Step)
-        .map(|p| p.sample)
-        .collect();
-    // the cap's reason: no step from outside the zone lands deeper in it
-    // than the 4 sigma over which the summits' forces switch on
-    for w in steps.windows(2) {
-        if w[0].h > h_c {
-            assert!(w[1].h > h_c - 4.0, "{:?} -> {:?}", w[0], w[1]);
-        }
-    }
-    let outside = steps.iter().filter(|p| p.h > h_c).count() as f64;
-    let per_period = outside / 8.0;
-    // a regression bound between the fixed cap's 875 and today's 163
-    assert!(
-        per_period < 300.0,
-        "{per_period} steps per period outside the zone"
-    );
+        .filter(|p| p.sample.tau > last && p.sample.tau <= last + 10.0 * period)
+        .count();
+    let per_period = steps as f64 / 10.0;
+    eprintln!("{per_period} steps per period in the 10 after the last contact");
+    // a regression bound, far under the global bound's 397
+    assert!(per_period < 30.0, "{per_period} steps per period");
 }

@@ -219,6 +219,13 @@ impl SceneTerm for Bearing {
         (self.stiffness * self.h_f).max(load)
     }
 
+    /// U_b is convex (its force falls with h in both forms), least at h_f:
+    /// over \[lo, hi\] at h_f clamped to it. (A run's lo may lie below the
+    /// stiffening form's floor; h_f, hi and so the clamp never do.)
+    fn lowest_potential(&self, lo: f64, hi: f64) -> Option<f64> {
+        Some(self.energy(self.h_f.clamp(lo, hi)))
+    }
+
     // energy_bound: 0 (the default). U_b >= 0 = U_b(h_f): the bearing gives
     // back at most what it took, so the start's energy bounds the speed.
 }

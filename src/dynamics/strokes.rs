@@ -20,6 +20,7 @@
 use super::integrator::{
     self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
+use super::leg_speed::{leg_speed, reaches};
 use super::run::{Losses, Run, Stats, StopRule, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::scene::MIN_START_H0;
@@ -295,33 +296,53 @@ impl Simulator<'_> {
         }
     }
 
-    /// The step cap and band of a free-flight leg from `h` (above the zone).
-    /// Without a bearing: [`Simulator::step_cap`], no band (the leg ends
-    /// where it crosses into the zone). A bearing run's flight swings
-    /// hundreds of sigma, and a 4-sigma cap would set its steps there, so
-    /// the cap follows the distance d = h - h_c to the zone's edge h_c:
+    /// The step cap and band of a free-flight leg on `branch` after `h_m`
+    /// from `from` (above the zone). Without a bearing:
+    /// [`Simulator::step_cap`], no band (the leg ends where it crosses into
+    /// the zone). The cap exists so that no step jumps into the zone, where
+    /// the forces switch on over a few sigma. A bearing run's flight swings
+    /// hundreds of sigma, so there the cap is only where that can happen:
+    /// - moving out (the unloading branch: h' > 0 all the stroke), or moving
+    ///   in with too little energy to reach the zone's edge h_c
+    ///   (`leg_speed::reaches`, with the flies certificate's margin), no step
+    ///   can enter the zone: no cap, no band (the solver's error control sets
+    ///   the steps, as inside the zone);
+    /// - moving in otherwise, the cap follows the distance d = h - h_c:
     /// ```text
-    /// cap = max(4, d/2) / V_max          V_max the energy bound on |h'|
+    /// cap = max(4, d/2) / V_leg          V_leg a bound on |h'| from h down to r
     /// band = (h_c + d/2, h_c + 2 max(d, 8))     (lo = -inf when d <= 8)
+    /// r = h_c (d > 8) or h_c - 4 (d <= 8)
     /// ```
-    /// A step moves h by at most V_max cap, so a step starting above
-    /// h_c + d/2 with d > 8 ends above h_c: no step jumps into the zone
-    /// except under the 4-sigma cap, as without a bearing. The leg ends at
-    /// the first step leaving the band, and the next takes its cap from the
-    /// new distance (halving towards the zone, doubling away from it).
-    fn flight_leg(&self, h: f64) -> (f64, Option<(f64, f64)>) {
+    /// V_leg is the leg's own energy bound (`leg_speed`: the flight's energy
+    /// never grows), no more than the global V_max ([`Simulator::speed_bound`]).
+    /// A step that starts at h_1 in the band and ends below r must cross
+    /// \[r, h_1\], where |h'| <= V_leg, taking at least (h_1 - r) / V_leg: at
+    /// least d/2 / V_leg for d > 8 (h_1 >= lo, r = h_c), at least 4 / V_leg
+    /// for d <= 8 (h_1 >= h_c, r = h_c - 4); both are the cap. So no step
+    /// jumps into the zone except under the 4-sigma cap, as without a
+    /// bearing. The leg ends at the first step leaving the band, and the next
+    /// takes its cap from the new distance and state.
+    fn flight_leg(&self, on: (Branch, f64), from: &Sample) -> (f64, Option<(f64, f64)>) {
         let cap = self.step_cap();
         if !self.bearing || !cap.is_finite() {
             return (cap, None);
         }
-        let d = h - CONTACT_ZONE_H;
-        let lo = if d > 8.0 {
-            CONTACT_ZONE_H + 0.5 * d
+        let margin = FLIGHT_MARGIN * 0.5 * self.v_in * self.v_in;
+        let zone = (CONTACT_ZONE_H, margin);
+        if on.0 == Branch::Unload || !reaches(self.law, self.terms, on, from, zone) {
+            return (f64::INFINITY, None);
+        }
+        let d = from.h - CONTACT_ZONE_H;
+        let (lo, reach) = if d > 8.0 {
+            (CONTACT_ZONE_H + 0.5 * d, CONTACT_ZONE_H)
         } else {
-            f64::NEG_INFINITY
+            (f64::NEG_INFINITY, CONTACT_ZONE_H - 4.0)
         };
         let hi = CONTACT_ZONE_H + 2.0 * d.max(8.0);
-        ((0.5 * d).max(4.0) / self.speed_bound(), Some((lo, hi)))
+        let v_max = self.speed_bound();
+        let v_leg =
+            leg_speed(self.law, self.terms, on, from, reach).map_or(v_max, |v| v.min(v_max));
+        ((0.5 * d).max(4.0) / v_leg, Some((lo, hi)))
     }
 
     /// Integrates one stroke from `start` until its event or the time limit,
@@ -346,7 +367,7 @@ impl Simulator<'_> {
         loop {
             let from = rec.cur;
             let (cap, band) = if from.h > CONTACT_ZONE_H {
-                self.flight_leg(from.h)
+                self.flight_leg((branch, h_m), &from)
             } else {
                 (f64::INFINITY, None)
             };

@@ -88,6 +88,15 @@ pub trait SceneTerm: std::fmt::Debug + Send + Sync {
     fn energy_bound(&self, _h0: f64) -> f64 {
         0.0
     }
+
+    /// The least of U over \[lo, hi\] \[F_s sigma\] (the zero of
+    /// [`SceneTerm::potential`]; 0 for a term without a potential, which only
+    /// takes energy), for a bearing run's per-leg speed bound (`leg_speed`).
+    /// `None`, the default: the term cannot say, and the flight keeps the
+    /// global bound, [`SceneTerm::energy_bound`]'s.
+    fn lowest_potential(&self, _lo: f64, _hi: f64) -> Option<f64> {
+        None
+    }
 }
 
 /// The terms of one scene, in the order their forces are added.
@@ -123,6 +132,11 @@ impl SceneTerm for Preload {
     fn energy_bound(&self, h0: f64) -> f64 {
         self.0 * (h0 + 1.0)
     }
+
+    /// U = p h is linear: its least value is at an end.
+    fn lowest_potential(&self, lo: f64, hi: f64) -> Option<f64> {
+        Some((self.0 * lo).min(self.0 * hi))
+    }
 }
 
 /// The viscous damper c_d = c v_s / F_s: F = -c_d h', D = c_d h'^2.
@@ -154,5 +168,10 @@ impl SceneTerm for Damper {
 
     fn exact(&self) -> ExactTerm {
         ExactTerm::Refused("rate-dependent terms".into())
+    }
+
+    /// No potential: it only takes energy (U = 0 in the leg's bound).
+    fn lowest_potential(&self, _lo: f64, _hi: f64) -> Option<f64> {
+        Some(0.0)
     }
 }
