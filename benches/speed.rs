@@ -29,8 +29,9 @@
 //! accepted steps per bearing period at `--accuracy 1e-8` (target <= 20),
 //! printed from a contact-free run's n_steps (1 mm/s, no adhesion, 100
 //! periods, the horizon rule). A large swing (500 kHz, 0.5 m/s, ~600 sigma
-//! above the zone): its steps per period outside the zone (printed) and its
-//! time per contact beside one impact of the same pad today (target 1.3x).
+//! above the zone): its steps per period in the 10 periods after its last
+//! contact (printed) and its time per contact beside one impact of the same
+//! pad today (target 1.3x).
 //!
 //! The exact engine's bearing run at zeta_b = 0, per contact (target: under
 //! 10 us), beside the ODE's same run.
@@ -510,15 +511,17 @@ fn bearing(c: &mut Criterion) {
     let mut trace = Vec::new();
     let large = walk(&swing, 0.5, StopRule::Flight, Some(&mut trace)).unwrap();
     let n = large.contacts.len();
-    let h_c = gwimpact::dynamics::scene::MIN_START_H0;
-    let outside = trace
+    // its free flight: the steps in the 10 periods after the last contact
+    let last = large.contacts.last().unwrap().tau_out;
+    let period = 1.0 / (5e5 * swing.time_scale());
+    let after = trace
         .iter()
-        .filter(|p| p.kind == gwimpact::dynamics::TraceKind::Step && p.sample.h > h_c)
+        .filter(|p| p.kind == gwimpact::dynamics::TraceKind::Step)
+        .filter(|p| p.sample.tau > last && p.sample.tau <= last + 10.0 * period)
         .count();
-    let periods = trace.last().unwrap().sample.tau * swing.time_scale() * 5e5;
     eprintln!(
-        "bearing large swing (500 kHz, 0.5 m/s): {n} contacts, {outside} steps outside the zone over {periods:.1} periods = {:.1} a period; divide its time by {n}",
-        outside as f64 / periods
+        "bearing large swing (500 kHz, 0.5 m/s): {n} contacts, {after} steps in the 10 periods after the last one = {:.1} a period; divide its time by {n}",
+        after as f64 / 10.0
     );
     group.bench_function("large swing (500 kHz, 0.5 m/s)", |b| {
         b.iter(|| black_box(walk(&swing, black_box(0.5), StopRule::Flight, None).unwrap()))

@@ -329,7 +329,8 @@ impl Simulator<'_> {
         }
         let margin = FLIGHT_MARGIN * 0.5 * self.v_in * self.v_in;
         let zone = (CONTACT_ZONE_H, margin);
-        if on.0 == Branch::Unload || !reaches(self.law, self.terms, on, from, zone) {
+        let well = self.law.scales().well;
+        if on.0 == Branch::Unload || !reaches(self.terms, well, from, zone) {
             return (f64::INFINITY, None);
         }
         let d = from.h - CONTACT_ZONE_H;
@@ -340,8 +341,7 @@ impl Simulator<'_> {
         };
         let hi = CONTACT_ZONE_H + 2.0 * d.max(8.0);
         let v_max = self.speed_bound();
-        let v_leg =
-            leg_speed(self.law, self.terms, on, from, reach).map_or(v_max, |v| v.min(v_max));
+        let v_leg = leg_speed(self.terms, well, from, reach).map_or(v_max, |v| v.min(v_max));
         ((0.5 * d).max(4.0) / v_leg, Some((lo, hi)))
     }
 
