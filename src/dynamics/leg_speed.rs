@@ -40,15 +40,17 @@ pub(super) fn leg_speed(terms: &Terms, well: f64, from: &Sample, reach: f64) -> 
 }
 
 /// True unless the leg moving in from `from` certainly stops short of `to`:
-/// it gets there only if E(from) >= U(to), that is V^2/2 + U(h_s) - U(to)
-/// >= 0 (E never grows), with the law's share bounded by `well` (module
-/// documentation), the terms' exact (a term without a potential only
-/// takes), and `margin` of slack for the integrator's energy error. An
-/// undefined difference (NaN) counts as reaching.
+/// it gets there only if E(from) >= U(to), that is if
+/// V^2/2 + U(h_s) - U(to) is not negative (E never grows). The law's share
+/// is bounded by `well` (module documentation), the terms' is exact (a term
+/// without a potential only takes), and `margin` is slack for the
+/// integrator's energy error. An undefined difference (NaN) counts as
+/// reaching.
 pub(super) fn reaches(terms: &Terms, well: f64, from: &Sample, (to, margin): (f64, f64)) -> bool {
     let mut climb = well;
     for t in terms {
         climb += t.work(from.h, to).unwrap_or(0.0);
     }
-    !(0.5 * from.v * from.v + climb < -margin)
+    let stops_short = 0.5 * from.v * from.v + climb < -margin;
+    !stops_short
 }
