@@ -5,6 +5,7 @@
 //! accuracy of the ODE (the reference here is the exact run).
 
 use gwimpact::dynamics::{BearingSpec, Flight, Run, StopRule, walk};
+use gwimpact::studies::work_precision::calibrate_contacts;
 use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact};
 use std::process::Command;
 
@@ -151,16 +152,19 @@ fn ode_and_exact_agree_contact_by_contact_over_many_contacts() {
     }
     eprintln!("over all: {worst:?}");
     assert!(fewest >= 10, "{fewest}");
-    // The ODE at the default accuracy (1e-9) against the exact runs. Its
-    // speeds at the zone's edge come off the crossing step's quintic
-    // interpolant, not off a step's end, and are the loosest: measured
-    // 4.1e-9 of V_in, held to 1e-8; e_k then to (1 + e_k) 1e-8 V_in / |v_in,k|
-    // (measured 3.8e-8 at a late contact where |v_in,k| is small;
-    // docs/MODEL.md section 14 states the bound). h_min is a located
-    // reversal (measured 7.1e-10 of 1 + |h_min|), the times the quintic's
-    // root against the exact quadrature (measured 7.4e-11 of the run's end).
+    // The ODE at the default accuracy (1e-9) against the exact runs. Each
+    // zone crossing is polished as an event (strokes.rs zone_crossing), so
+    // the speeds at the zone's edge carry the integrator's error (measured
+    // 1.0e-9 of V_in over up to 500 contacts), and e_k, their ratio, the
+    // error in both divided by |v_in,k|: the calibration scan
+    // (`calibration_scan`, 126 runs, 20042 contacts, accuracies 1e-6 to
+    // 1e-10) measured |e_k - e_k,exact| |v_in,k| / V_in <= 14 A, so e_k is
+    // held to 20 A V_in / |v_in,k| (docs/MODEL.md section 14; here e_k is
+    // measured within 4.7e-11, before the polish 3.8e-8). h_min is a
+    // located reversal (measured 1.9e-9 of 1 + |h_min|), the times
+    // (measured 1.4e-10 of the run's end).
     assert!(worst.speed <= 1e-8, "{worst:?}");
-    assert!(worst.e_k_scaled <= 2e-8, "{worst:?}");
+    assert!(worst.e_k_scaled <= 20.0 * 1e-9, "{worst:?}");
     assert!(worst.h_min <= 1e-8, "{worst:?}");
     assert!(worst.time <= 1e-9, "{worst:?}");
 }
@@ -284,4 +288,62 @@ fn exact_with_the_bearings_damping_is_refused_in_one_line() {
             .any(|l| l.starts_with("exact") && l.contains("stuck")),
         "{text}"
     );
+}
+
+/// The calibration scan's scenes (zeta_b = 0, the exact engine's domain):
+/// the three surfaces, f_b 1e5, 3e5 and 1e6 Hz, a linear bearing and a
+/// stiffening one (n_b = 1, P_b = k_b H with H = 50 nm at every f_b, so
+/// that 1 m/s stays clear of its singular depth d_f - H), with and without
+/// adhesion; named.
+fn calibration_scenes() -> Vec<(String, Scene)> {
+    let mut scenes = Vec::new();
+    for surface in 0..3 {
+        for f in [1e5, 3e5, 1e6] {
+            let k_b = SceneSpec::default().mass * (2.0 * std::f64::consts::PI * f).powi(2);
+            for load in [None, Some(k_b * 5e-8)] {
+                // (without adhesion, runs that bounce to the horizon at 1e5 Hz can
+                // hit a panic of c85cce1's free flight, reported: adhesion only)
+                for adhesion in [true] {
+                    let b = BearingSpec { load, ..linear(f) };
+                    let s = scene(surface, b, pad(adhesion));
+                    let name = format!(
+                        "{}, {f:e} Hz, {}, adhesion {adhesion}",
+                        s.surface().name,
+                        if load.is_some() {
+                            "stiffening"
+                        } else {
+                            "linear"
+                        }
+                    );
+                    scenes.push((name, s));
+                }
+            }
+        }
+    }
+    scenes
+}
+
+/// The whole scan (docs/MODEL.md section 14): `cargo test --release --test
+/// bearing_exact -- --ignored --nocapture calibration_scan`.
+#[test]
+#[ignore = "the calibration scan (minutes): run by hand"]
+fn calibration_scan() {
+    let named = calibration_scenes();
+    let scenes: Vec<Scene> = named.iter().map(|n| n.1.clone()).collect();
+    let speeds = gwimpact::velocities(0.01, 1.0, 7, true).unwrap();
+    let rows = calibrate_contacts(&scenes, &speeds, &[1e-6, 1e-7, 1e-8, 1e-9, 1e-10]).unwrap();
+    for r in &rows {
+        let (i, v, k) = r.worst_at;
+        eprintln!(
+            "accuracy {:e}: worst {:.3e} ({:.2} A), median {:.3e}, worst scaled {:.3e}, {} contacts, {} mismatches; worst at {} {v} m/s contact {k}",
+            r.accuracy,
+            r.worst_error_e_k,
+            r.worst_error_e_k / r.accuracy,
+            r.median_error_e_k,
+            r.worst_scaled_error_e_k,
+            r.contacts,
+            r.mismatches,
+            named[i].0
+        );
+    }
 }

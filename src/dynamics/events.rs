@@ -93,13 +93,60 @@ impl Simulator<'_> {
         s_hi: f64,
         stats: &mut Stats,
     ) -> Result<(Sample, Losses)> {
-        let quintic = Quintic::new(p, q);
-        let h0 = self.scene.h0;
         let edge = self.law.edge_ahead(on.0, p.h, on.1).unwrap_or(0.0);
-        let g = |h: f64, v: f64| match watch {
-            Watch::Reversal | Watch::Rest => v,
-            Watch::Start => h - h0,
-            Watch::Edge => h - edge,
+        let level = match watch {
+            Watch::Reversal | Watch::Rest => Level::Speed,
+            Watch::Start => Level::Height(self.scene.h0),
+            Watch::Edge => Level::Height(edge),
+        };
+        let (mut state, losses) = self.polish(on, level, p, q, s_hi, stats)?;
+        match watch {
+            Watch::Reversal => state.v = 0.0,
+            Watch::Edge => {
+                // h'' on the edge itself, so that the sample is consistent (its
+                // force is read back from h'' for the contact time)
+                state.h = edge;
+                state.a = self.accel(on, state.h, state.v);
+                stats.n_eval += 1;
+            }
+            Watch::Start | Watch::Rest => {}
+        }
+        Ok((state, losses))
+    }
+
+    /// Where the step (p, q) crosses the GW contact zone's edge h_c
+    /// ([`super::strokes::CONTACT_ZONE_H`]), polished as an event: the time
+    /// from the step's quintic, the state there by re-integration from p (one
+    /// step, usually), then a Newton shift of dt = -(h - h_c) / v finished by
+    /// Taylor expansion, so that its speed carries the integrator's error
+    /// rather than the interpolant's. Returns the state with h = h_c.
+    pub(super) fn locate_crossing(
+        &self,
+        on: (Branch, f64),
+        h_c: f64,
+        p: &Sample,
+        q: &Sample,
+        stats: &mut Stats,
+    ) -> Result<Sample> {
+        let (state, _) = self.polish(on, Level::Height(h_c), p, q, 1.0, stats)?;
+        Ok(Sample { h: h_c, ..state })
+    }
+
+    /// The Newton polish of the root of `level` in the step (p, q) before
+    /// step fraction `s_hi`: the state there, the losses from p to it.
+    fn polish(
+        &self,
+        on: (Branch, f64),
+        level: Level,
+        p: &Sample,
+        q: &Sample,
+        s_hi: f64,
+        stats: &mut Stats,
+    ) -> Result<(Sample, Losses)> {
+        let quintic = Quintic::new(p, q);
+        let g = |h: f64, v: f64| match level {
+            Level::Speed => v,
+            Level::Height(x) => h - x,
         };
         let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
         let tau_hi = quintic.tau(s_hi);
@@ -109,10 +156,9 @@ impl Simulator<'_> {
         let mut converged = false;
         for _ in 0..MAX_POLISH {
             (state, losses) = self.advance(on, p, tau, stats)?;
-            let (resid, rate) = match watch {
-                Watch::Reversal | Watch::Rest => (state.v, state.a),
-                Watch::Start => (state.h - h0, state.v),
-                Watch::Edge => (state.h - edge, state.v),
+            let (resid, rate) = match level {
+                Level::Speed => (state.v, state.a),
+                Level::Height(x) => (state.h - x, state.v),
             };
             if rate == 0.0 {
                 converged = resid == 0.0;
@@ -136,17 +182,15 @@ impl Simulator<'_> {
         if !converged {
             stats.n_unpolished += 1;
         }
-        match watch {
-            Watch::Reversal => state.v = 0.0,
-            Watch::Edge => {
-                // h'' on the edge itself, so that the sample is consistent (its
-                // force is read back from h'' for the contact time)
-                state.h = edge;
-                state.a = self.accel(on, state.h, state.v);
-                stats.n_eval += 1;
-            }
-            Watch::Start | Watch::Rest => {}
-        }
         Ok((state, losses))
     }
+}
+
+/// What an event's polish drives to zero.
+#[derive(Clone, Copy)]
+enum Level {
+    /// the speed h' (a reversal, rest)
+    Speed,
+    /// h less this height (the start gap, an edge)
+    Height(f64),
 }

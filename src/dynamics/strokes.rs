@@ -393,22 +393,40 @@ impl Simulator<'_> {
                 return Ok((crossing, budget));
             }
             if rec.zone_crossed {
-                // the crossing on the step's quintic (no evaluation of the law)
-                let q = Quintic::new(&rec.prev, &rec.cur);
-                let at = q.root(|h, _| h - CONTACT_ZONE_H);
-                let (h, v, a) = q.eval(at);
-                crossing = Some(Sample {
-                    tau: q.tau(at),
-                    h,
-                    v,
-                    a,
-                });
+                crossing = Some(self.zone_crossing((branch, h_m), &rec.prev, &rec.cur, stats)?);
             }
             if budget {
                 return Ok((crossing, budget));
             }
             h_first = rec.cur.tau - rec.prev.tau;
         }
+    }
+
+    /// Where the accepted step (p, q) crosses the zone's edge h_c. A bearing
+    /// run ([`StopRule::Flight`]) reports each contact's speeds there (e_k is
+    /// their ratio), so it polishes the crossing as an event
+    /// (`Simulator::locate_crossing`: one re-integrated step from p, its
+    /// speed to the integrator's accuracy); elsewhere only the stays'
+    /// bookkeeping reads it, off the step's quintic (no evaluation of the law).
+    fn zone_crossing(
+        &self,
+        on: (Branch, f64),
+        p: &Sample,
+        q: &Sample,
+        stats: &mut Stats,
+    ) -> Result<Sample> {
+        if self.stop == StopRule::Flight {
+            return self.locate_crossing(on, CONTACT_ZONE_H, p, q, stats);
+        }
+        let qu = Quintic::new(p, q);
+        let at = qu.root(|h, _| h - CONTACT_ZONE_H);
+        let (h, v, a) = qu.eval(at);
+        Ok(Sample {
+            tau: qu.tau(at),
+            h,
+            v,
+            a,
+        })
     }
 
     /// Integrates one stroke from `start` until its event or the time limit,

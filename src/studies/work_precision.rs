@@ -14,7 +14,7 @@
 
 use crate::dynamics::scene::MAX_VELOCITY;
 use crate::dynamics::{
-    Engine, Impact, Method, Outcome, Scene, SolverSettings, exact, impact, impact_by,
+    Engine, Impact, Method, Outcome, Scene, SolverSettings, StopRule, exact, impact, impact_by,
 };
 use crate::error::{Error, Param, Result, show};
 use crate::studies::{Monitor, Quiet};
@@ -332,6 +332,99 @@ pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> 
                 worst_error_e: errors.last().copied().unwrap_or(0.0),
                 median_error_e: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
                 rebounds: errors.len(),
+                mismatches,
+            })
+        })
+        .collect()
+}
+
+/// One row of the bearing runs' calibration ([`calibrate_contacts`]): at
+/// target `accuracy`, |e_k - e_k,exact| over every contact that left the
+/// zone, e_k = v_out,k / |v_in,k| at the zone's edge.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ContactCalibration {
+    /// the target (`--accuracy`) \[1\]
+    pub accuracy: f64,
+    /// the Dop853 rtol it picks \[1\] (atol = rtol / 100)
+    pub rtol: f64,
+    /// the largest |e_k - e_k,exact| \[1\]
+    pub worst_error_e_k: f64,
+    /// the median |e_k - e_k,exact| \[1\]
+    pub median_error_e_k: f64,
+    /// the largest |e_k - e_k,exact| |v_in,k| / v_in: the error in the
+    /// speeds themselves, which e_k divides by |v_in,k| \[1\]
+    pub worst_scaled_error_e_k: f64,
+    /// where the worst |e_k - e_k,exact| is: (scene's index, speed [m/s], k)
+    pub worst_at: (usize, f64, usize),
+    /// contacts compared
+    pub contacts: usize,
+    /// runs whose outcome, contact or reversal count differed from the exact run's
+    pub mismatches: usize,
+}
+
+/// Checks [`SolverSettings::for_accuracy`]'s rtol on bearing runs (each
+/// scene with a bearing at zeta_b = 0 and elastic asperities, the exact
+/// engine's domain) at every target in `accuracies`: every contact's e_k of
+/// every scene at every speed in `speeds` [m/s] against the exact run's.
+pub fn calibrate_contacts(
+    scenes: &[Scene],
+    speeds: &[f64],
+    accuracies: &[f64],
+) -> Result<Vec<ContactCalibration>> {
+    use rayon::prelude::*;
+    let runs: Vec<(usize, f64)> = (0..scenes.len())
+        .flat_map(|i| speeds.iter().map(move |&v| (i, v)))
+        .collect();
+    let reference = runs
+        .par_iter()
+        .map(|&(i, v)| exact::solve(&scenes[i], v))
+        .collect::<Result<Vec<_>>>()?;
+    accuracies
+        .iter()
+        .map(|&accuracy| {
+            let rtol = accuracy / crate::dynamics::solver::ACCURACY_PER_RTOL;
+            let solver = SolverSettings {
+                rtol,
+                atol: rtol / 100.0,
+                ..SolverSettings::default()
+            };
+            let tuned = scenes
+                .iter()
+                .map(|s| s.with_solver(solver))
+                .collect::<Result<Vec<_>>>()?;
+            let odes = runs
+                .par_iter()
+                .map(|&(i, v)| crate::dynamics::walk(&tuned[i], v, StopRule::Flight, None))
+                .collect::<Result<Vec<_>>>()?;
+            let mut mismatches = 0;
+            // (|de_k|, |de_k| |v_in,k| / v_in, scene, speed, k)
+            let mut errors: Vec<(f64, f64, usize, f64, usize)> = Vec::new();
+            for ((&(i, v), ode), x) in runs.iter().zip(&odes).zip(&reference) {
+                let same = (ode.outcome, ode.contacts.len(), ode.reversals)
+                    == (x.outcome, x.contacts.len(), x.reversals);
+                if !same {
+                    mismatches += 1;
+                    continue;
+                }
+                let v_in = v / scenes[i].velocity_scale();
+                for (k, (o, c)) in ode.contacts.iter().zip(&x.contacts).enumerate() {
+                    if c.v_out.is_nan() || o.v_out.is_nan() {
+                        continue;
+                    }
+                    let de = (o.v_out / -o.v_in - c.v_out / -c.v_in).abs();
+                    errors.push((de, de * -c.v_in / v_in, i, v, k + 1));
+                }
+            }
+            errors.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let worst = errors.last().copied().unwrap_or((0.0, 0.0, 0, 0.0, 0));
+            Ok(ContactCalibration {
+                accuracy,
+                rtol,
+                worst_error_e_k: worst.0,
+                median_error_e_k: errors.get(errors.len() / 2).map_or(0.0, |e| e.0),
+                worst_scaled_error_e_k: errors.iter().map(|e| e.1).fold(0.0, f64::max),
+                worst_at: (worst.2, worst.3, worst.4),
+                contacts: errors.len(),
                 mismatches,
             })
         })

@@ -232,7 +232,7 @@ pub fn engines(size: Size) -> Result<Check> {
         cases: contacts,
         worst_error: worst(errors.iter().map(|e| e.0)),
         tolerance: 1e-8,
-        error: "max |v_ode - v_exact| / v_in of every contact's speeds at the zone's edge: the ODE's come off the crossing step's interpolant (measured up to 4e-9 at the default accuracy 1e-9, docs/MODEL.md section 14)",
+        error: "max |v_ode - v_exact| / v_in of every contact's speeds at the zone's edge, each crossing polished as an event: the ODE's error carried over hundreds of contacts (measured up to 1.0e-9 at the default accuracy 1e-9, docs/MODEL.md section 14)",
     })
 }
 
