@@ -293,30 +293,24 @@ fn exact_with_the_bearings_damping_is_refused_in_one_line() {
 /// The calibration scan's scenes (zeta_b = 0, the exact engine's domain):
 /// the three surfaces, f_b 1e5, 3e5 and 1e6 Hz, a linear bearing and a
 /// stiffening one (n_b = 1, P_b = k_b H with H = 50 nm at every f_b, so
-/// that 1 m/s stays clear of its singular depth d_f - H), with and without
-/// adhesion; named.
+/// that 1 m/s stays clear of its singular depth d_f - H), with adhesion
+/// (without it, runs that bounce to the horizon at 1e5 Hz can hit a panic
+/// of c85cce1's free flight, reported, not fixed here); named.
 fn calibration_scenes() -> Vec<(String, Scene)> {
     let mut scenes = Vec::new();
     for surface in 0..3 {
         for f in [1e5, 3e5, 1e6] {
             let k_b = SceneSpec::default().mass * (2.0 * std::f64::consts::PI * f).powi(2);
             for load in [None, Some(k_b * 5e-8)] {
-                // (without adhesion, runs that bounce to the horizon at 1e5 Hz can
-                // hit a panic of c85cce1's free flight, reported: adhesion only)
-                for adhesion in [true] {
-                    let b = BearingSpec { load, ..linear(f) };
-                    let s = scene(surface, b, pad(adhesion));
-                    let name = format!(
-                        "{}, {f:e} Hz, {}, adhesion {adhesion}",
-                        s.surface().name,
-                        if load.is_some() {
-                            "stiffening"
-                        } else {
-                            "linear"
-                        }
-                    );
-                    scenes.push((name, s));
-                }
+                let b = BearingSpec { load, ..linear(f) };
+                let s = scene(surface, b, pad(true));
+                let kind = if load.is_some() {
+                    "stiffening"
+                } else {
+                    "linear"
+                };
+                let name = format!("{}, {f:e} Hz, {kind}", s.surface().name);
+                scenes.push((name, s));
             }
         }
     }
