@@ -401,6 +401,10 @@ struct Timed<'a> {
     /// t_s \[s\] (to state the horizon in an error)
     time_scale: f64,
     signs: Signs,
+    /// the last leg of each branch (load, unload)
+    last: [Option<Leg>; 2],
+    /// the last climb's end: its branch, h (bits) and U there
+    climb_to: Cell<Option<(Branch, u64, f64)>>,
 }
 
 impl Timed<'_> {
@@ -430,23 +434,33 @@ impl Timed<'_> {
     }
 }
 
-impl StrokeEngine for Timed<'_> {
-    /// The stroke from `from` to its root (a bearing run's strokes all end
-    /// at one), timed stretch by stretch, or cut at the horizon.
-    fn stroke(
-        &mut self,
-        (branch, _h_m): (Branch, f64),
-        from: &Sample,
-        ask: Ask,
-    ) -> Result<StrokeDone> {
-        let path = self.path(branch, from.h, 0.5 * from.v * from.v);
-        let end = path.root(from.h)?;
-        let along = |x: f64| path.dir * (x - from.h);
+impl Timed<'_> {
+    /// The leg of `branch` from h at speed v: its root and its stretches'
+    /// times, the last leg of the branch again when it starts from the same
+    /// state (bit for bit: the same inputs give the same leg).
+    fn leg(&mut self, branch: Branch, h: f64, v: f64) -> Result<Leg> {
+        let slot = usize::from(branch == Branch::Unload);
+        let from = (h.to_bits(), v.to_bits());
+        if let Some(leg) = &self.last[slot]
+            && leg.from == from
+        {
+            return Ok(leg.clone());
+        }
+        let leg = self.new_leg(branch, h, v)?;
+        self.last[slot] = Some(leg.clone());
+        Ok(leg)
+    }
+
+    /// The leg from h at speed v, computed (module documentation).
+    fn new_leg(&self, branch: Branch, h: f64, v: f64) -> Result<Leg> {
+        let path = self.path(branch, h, 0.5 * v * v);
+        let end = path.root(h)?;
+        let along = |x: f64| path.dir * (x - h);
         // the zone's edge when the stroke crosses it (in on loading, out on
         // unloading), and the kinks strictly inside
         let inward = branch == Branch::Load;
-        let crosses = (inward && from.h >= self.edge && end < self.edge)
-            || (!inward && from.h < self.edge && end >= self.edge);
+        let crosses = (inward && h >= self.edge && end < self.edge)
+            || (!inward && h < self.edge && end >= self.edge);
         let mut cuts: Vec<f64> = self
             .kinks
             .iter()
@@ -458,48 +472,86 @@ impl StrokeEngine for Timed<'_> {
         }
         cuts.sort_by(|x, y| along(*x).total_cmp(&along(*y)));
         cuts.push(end);
-        let (mut a, mut tau) = (from.h, from.tau);
+        let mut stretches = Vec::with_capacity(cuts.len());
         let mut crossing = None;
-        for b in cuts {
-            let dt = path.time(a, b);
-            if tau + dt > self.max_time {
-                if ask.approach {
-                    return Err(self.too_short(from.h));
-                }
-                let h = path.at_time(a, b, self.max_time - tau);
-                let v = path.dir * (2.0 * path.ke(h).0.max(0.0)).sqrt();
-                let at = Sample {
-                    tau: self.max_time,
-                    h,
-                    v,
-                    a: f64::NAN,
-                };
-                return Ok(done(stroke_walk::End::TimeLimit(at), crossing));
-            }
-            tau += dt;
+        let mut a = h;
+        for (i, b) in cuts.into_iter().enumerate() {
+            stretches.push((b, path.time(a, b)));
             if crosses && b == self.edge && b != end {
                 // KE >= 0 before the root; it may round below zero when the root grazes the edge
-                let v = path.dir * (2.0 * path.ke(b).0.max(0.0)).sqrt();
-                let at = state(tau, b, v);
-                crossing = Some(if inward {
-                    Crossing::In(at)
-                } else {
-                    Crossing::Out(at)
-                });
+                crossing = Some((i, b, path.dir * (2.0 * path.ke(b).0.max(0.0)).sqrt()));
             }
             a = b;
         }
         if crosses && crossing.is_none() {
             // the root is on the edge itself
-            let at = state(tau, end, 0.0);
-            crossing = Some(if inward {
-                Crossing::In(at)
-            } else {
-                Crossing::Out(at)
-            });
+            crossing = Some((stretches.len() - 1, end, 0.0));
+        }
+        Ok(Leg {
+            from: (h.to_bits(), v.to_bits()),
+            stretches,
+            crossing,
+            inward,
+        })
+    }
+}
+
+/// One stroke's path and times, which depend on its branch and its start's
+/// h and V alone (not on the start's time).
+#[derive(Debug, Clone)]
+struct Leg {
+    /// the start's h and V, bit for bit
+    from: (u64, u64),
+    /// the end of each stretch (the last the root) and its time
+    stretches: Vec<(f64, f64)>,
+    /// where it crosses the zone's edge: after which stretch, h and V there
+    crossing: Option<(usize, f64, f64)>,
+    /// a crossing is inward (loading)
+    inward: bool,
+}
+
+impl Leg {
+    /// The crossing at time tau, if it is after stretch i.
+    fn crossing_after(&self, i: usize, tau: f64) -> Option<Crossing> {
+        let (_, h, v) = self.crossing.filter(|c| c.0 == i)?;
+        let at = state(tau, h, v);
+        Some(if self.inward {
+            Crossing::In(at)
+        } else {
+            Crossing::Out(at)
+        })
+    }
+}
+
+impl StrokeEngine for Timed<'_> {
+    /// The stroke from `from` to its root (a bearing run's strokes all end
+    /// at one), timed stretch by stretch, or cut at the horizon.
+    fn stroke(
+        &mut self,
+        (branch, _h_m): (Branch, f64),
+        from: &Sample,
+        ask: Ask,
+    ) -> Result<StrokeDone> {
+        let leg = self.leg(branch, from.h, from.v)?;
+        let (mut a, mut tau) = (from.h, from.tau);
+        let mut crossing = None;
+        for (i, &(b, dt)) in leg.stretches.iter().enumerate() {
+            if tau + dt > self.max_time {
+                if ask.approach {
+                    return Err(self.too_short(from.h));
+                }
+                let path = self.path(branch, from.h, 0.5 * from.v * from.v);
+                let h = path.at_time(a, b, self.max_time - tau);
+                let v = path.dir * (2.0 * path.ke(h).0.max(0.0)).sqrt();
+                let at = state(self.max_time, h, v);
+                return Ok(done(stroke_walk::End::TimeLimit(at), crossing));
+            }
+            tau += dt;
+            crossing = crossing.or(leg.crossing_after(i, tau));
+            a = b;
         }
         Ok(done(
-            stroke_walk::End::Reversal(state(tau, end, 0.0)),
+            stroke_walk::End::Reversal(state(tau, a, 0.0)),
             crossing,
         ))
     }
@@ -510,8 +562,18 @@ impl StrokeEngine for Timed<'_> {
         (f(Branch::Load), f(Branch::Unload))
     }
 
+    /// U(from) - U(to); U(to) is kept for the next call (the flight
+    /// certificate climbs from a grid of points to one h).
     fn climb(&self, branch: Branch, from: f64, to: f64, _h_m: f64) -> f64 {
-        self.pot.eval(from, branch).0 - self.pot.eval(to, branch).0
+        let u_to = match self.climb_to.get() {
+            Some((b, h, u)) if b == branch && h == to.to_bits() => u,
+            _ => {
+                let u = self.pot.eval(to, branch).0;
+                self.climb_to.set(Some((branch, to.to_bits(), u)));
+                u
+            }
+        };
+        self.pot.eval(from, branch).0 - u_to
     }
 
     /// f = -dE/dh from the law's potential alone.
@@ -599,6 +661,8 @@ pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
             pushes_below: law_signs.repulsive_below.min(h_f),
             pulls_above: law_signs.attractive_above.max(h_f),
         },
+        last: [None, None],
+        climb_to: Cell::new(None),
     };
     walk_strokes(&mut engine, state(0.0, dl.h0, -v_in), &rules)
 }
