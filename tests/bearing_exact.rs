@@ -285,3 +285,28 @@ fn exact_with_the_bearings_damping_is_refused_in_one_line() {
         "{text}"
     );
 }
+
+#[test]
+fn a_run_without_losses_computes_its_legs_once() {
+    // no adhesion: every rebound gives back what its approach took, each
+    // stroke starts from the state (bit for bit) of the last one on its
+    // branch, and its leg is taken again (exact/bearing.rs, Reuse); what
+    // is left per contact is the walk's flight certificate at each
+    // reversal outside the zone (a count of evaluations, not a timing)
+    let s = scene(0, linear(1e6), pad(false));
+    let run = exact(&s, 0.2).unwrap();
+    let n = run.contacts.len() as u64;
+    let evals = run.timing.unwrap().stats.n_eval;
+    eprintln!("{n} contacts, {evals} evaluations");
+    assert_eq!(n, 500);
+    assert!(evals < 100 * n, "{evals} evaluations for {n} contacts");
+    // from the second on (the first approach starts at d_f, the later
+    // ones at the top of the flight) the contacts are the same contact
+    let first = &run.contacts[1];
+    for c in &run.contacts[2..] {
+        assert_eq!(
+            (c.v_in, c.v_out, c.h_min),
+            (first.v_in, first.v_out, first.h_min)
+        );
+    }
+}

@@ -59,6 +59,24 @@
 //! The horizon is a time: the stroke it falls in is cut where the time
 //! reaches it (Newton on the time, dtau/dh = 1 / |V|, kept in a bracket),
 //! and the run ends there (bouncing), as the ODE's.
+//!
+//! **Reuse.** A stroke's leg (its root, its stretches' times, its crossing
+//! of the zone's edge) is a function of its branch and its start's h and V
+//! alone: the potential is the same at every contact (zeta_b = 0, elastic
+//! asperities), and the start's time only shifts it. The last leg of each
+//! branch is kept, and a stroke that starts from the same state, bit for
+//! bit, takes it again (the same inputs give the same outputs: the run is
+//! the same to the last bit). This is every contact of a run without
+//! losses (no adhesion: each rebound gives back what the approach took,
+//! and the roots land on the same floats). The walk's checks (the flight
+//! certificate at each reversal outside the zone, the interface's loss of
+//! each stroke) climb over the same points at every such contact, so the
+//! values of U they use are kept too ([`Timed::climb`]'s table): 5
+//! evaluations per contact instead of 591 at 1 MHz, 0.2 m/s. With
+//! adhesion each contact loses energy and every leg is computed (about 700
+//! evaluations per contact at 500 kHz, 0.05 m/s: the four stretches'
+//! quadratures two thirds, the two roots a quarter, the walk's checks the
+//! rest).
 
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
 use crate::dynamics::scene::Scene;
@@ -72,7 +90,7 @@ use crate::model::{Branch, Energy, ExactMethod};
 use crate::numerics::hermite::Sample;
 use crate::numerics::kronrod;
 use crate::numerics::roots::boundary;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
 
@@ -403,9 +421,29 @@ struct Timed<'a> {
     signs: Signs,
     /// the last leg of each branch (load, unload)
     last: [Option<Leg>; 2],
-    /// the last climb's end: its branch, h (bits) and U there
-    climb_to: Cell<Option<(Branch, u64, f64)>>,
+    /// U at the last climbs' ends and starts, on each branch (load, unload)
+    climbs: [RefCell<Vec<Climbs>>; 2],
 }
+
+/// U at one end of [`StrokeEngine::climb`] and at the starts seen with it.
+struct Climbs {
+    /// the end (bits)
+    to: u64,
+    /// U there
+    u_to: f64,
+    /// the starts (bits) and U there
+    from: Vec<(u64, f64)>,
+    /// where the next start is looked for first
+    next: usize,
+}
+
+/// The most starts kept per end: the flight certificate's grid and polish
+/// (`certificate::CELLS` + 2) with room to spare.
+const MAX_CLIMBS: usize = 64;
+
+/// The most ends kept per branch (the certificate's, and the interface
+/// loss's: a stroke's end and the top of its part above the zone's edge).
+const MAX_ENDS: usize = 4;
 
 impl Timed<'_> {
     fn path(&self, branch: Branch, h: f64, ke: f64) -> Path<'_> {
@@ -562,18 +600,49 @@ impl StrokeEngine for Timed<'_> {
         (f(Branch::Load), f(Branch::Unload))
     }
 
-    /// U(from) - U(to); U(to) is kept for the next call (the flight
-    /// certificate climbs from a grid of points to one h).
+    /// U(from) - U(to), from the values of U kept for the last few ends
+    /// `to` on this branch (the flight certificate climbs from a grid of
+    /// points to one h, the interface's loss between a stroke's ends: the
+    /// same points at every contact of a run without losses).
     fn climb(&self, branch: Branch, from: f64, to: f64, _h_m: f64) -> f64 {
-        let u_to = match self.climb_to.get() {
-            Some((b, h, u)) if b == branch && h == to.to_bits() => u,
-            _ => {
-                let u = self.pot.eval(to, branch).0;
-                self.climb_to.set(Some((branch, to.to_bits(), u)));
+        let mut ends = self.climbs[usize::from(branch == Branch::Unload)].borrow_mut();
+        let i = match ends.iter().position(|c| c.to == to.to_bits()) {
+            Some(i) => i,
+            None => {
+                if ends.len() == MAX_ENDS {
+                    ends.remove(0);
+                }
+                ends.push(Climbs {
+                    to: to.to_bits(),
+                    u_to: self.pot.eval(to, branch).0,
+                    from: Vec::new(),
+                    next: 0,
+                });
+                ends.len() - 1
+            }
+        };
+        let c = &mut ends[i];
+        let key = from.to_bits();
+        // the starts come in the order they came last time: look first
+        // after the last one found
+        let found = match c.from.get(c.next) {
+            Some(&(h, _)) if h == key => Some(c.next),
+            _ => c.from.iter().position(|(h, _)| *h == key),
+        };
+        let u = match found {
+            Some(j) => {
+                c.next = j + 1;
+                c.from[j].1
+            }
+            None => {
+                let u = self.pot.eval(from, branch).0;
+                if c.from.len() < MAX_CLIMBS {
+                    c.from.push((key, u));
+                }
                 u
             }
         };
-        self.pot.eval(from, branch).0 - u_to
+        u - c.u_to
     }
 
     /// f = -dE/dh from the law's potential alone.
@@ -662,7 +731,7 @@ pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
             pulls_above: law_signs.attractive_above.max(h_f),
         },
         last: [None, None],
-        climb_to: Cell::new(None),
+        climbs: Default::default(),
     };
     walk_strokes(&mut engine, state(0.0, dl.h0, -v_in), &rules)
 }
