@@ -59,6 +59,24 @@
 //! The horizon is a time: the stroke it falls in is cut where the time
 //! reaches it (Newton on the time, dtau/dh = 1 / |V|, kept in a bracket),
 //! and the run ends there (bouncing), as the ODE's.
+//!
+//! **Reuse.** A stroke's leg (its root, its stretches' times, its crossing
+//! of the zone's edge) is a function of its branch and its start's h and V
+//! alone: the potential is the same at every contact (zeta_b = 0, elastic
+//! asperities), and the start's time only shifts it. The last leg of each
+//! branch is kept, and a stroke that starts from the same state, bit for
+//! bit, takes it again (the same inputs give the same outputs: the run is
+//! the same to the last bit). This is every contact of a run without
+//! losses (no adhesion: each rebound gives back what the approach took,
+//! and the roots land on the same floats). The walk's checks (the flight
+//! certificate at each reversal outside the zone, the interface's loss of
+//! each stroke) climb over the same points at every such contact, so the
+//! values of U they use are kept too ([`Timed::climb`]'s table): 5
+//! evaluations per contact instead of 591 at 1 MHz, 0.2 m/s. With
+//! adhesion each contact loses energy and every leg is computed (about 700
+//! evaluations per contact at 500 kHz, 0.05 m/s: the four stretches'
+//! quadratures two thirds, the two roots a quarter, the walk's checks the
+//! rest).
 
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
 use crate::dynamics::scene::Scene;
@@ -72,7 +90,7 @@ use crate::model::{Branch, Energy, ExactMethod};
 use crate::numerics::hermite::Sample;
 use crate::numerics::kronrod;
 use crate::numerics::roots::boundary;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
 
@@ -401,7 +419,31 @@ struct Timed<'a> {
     /// t_s \[s\] (to state the horizon in an error)
     time_scale: f64,
     signs: Signs,
+    /// the last leg of each branch (load, unload)
+    last: [Option<Leg>; 2],
+    /// U at the last climbs' ends and starts, on each branch (load, unload)
+    climbs: [RefCell<Vec<Climbs>>; 2],
 }
+
+/// U at one end of [`StrokeEngine::climb`] and at the starts seen with it.
+struct Climbs {
+    /// the end (bits)
+    to: u64,
+    /// U there
+    u_to: f64,
+    /// the starts (bits) and U there
+    from: Vec<(u64, f64)>,
+    /// where the next start is looked for first
+    next: usize,
+}
+
+/// The most starts kept per end: the flight certificate's grid and polish
+/// (`certificate::CELLS` + 2) with room to spare.
+const MAX_CLIMBS: usize = 64;
+
+/// The most ends kept per branch (the certificate's, and the interface
+/// loss's: a stroke's end and the top of its part above the zone's edge).
+const MAX_ENDS: usize = 4;
 
 impl Timed<'_> {
     fn path(&self, branch: Branch, h: f64, ke: f64) -> Path<'_> {
@@ -430,23 +472,33 @@ impl Timed<'_> {
     }
 }
 
-impl StrokeEngine for Timed<'_> {
-    /// The stroke from `from` to its root (a bearing run's strokes all end
-    /// at one), timed stretch by stretch, or cut at the horizon.
-    fn stroke(
-        &mut self,
-        (branch, _h_m): (Branch, f64),
-        from: &Sample,
-        ask: Ask,
-    ) -> Result<StrokeDone> {
-        let path = self.path(branch, from.h, 0.5 * from.v * from.v);
-        let end = path.root(from.h)?;
-        let along = |x: f64| path.dir * (x - from.h);
+impl Timed<'_> {
+    /// The leg of `branch` from h at speed v: its root and its stretches'
+    /// times, the last leg of the branch again when it starts from the same
+    /// state (bit for bit: the same inputs give the same leg).
+    fn leg(&mut self, branch: Branch, h: f64, v: f64) -> Result<Leg> {
+        let slot = usize::from(branch == Branch::Unload);
+        let from = (h.to_bits(), v.to_bits());
+        if let Some(leg) = &self.last[slot]
+            && leg.from == from
+        {
+            return Ok(leg.clone());
+        }
+        let leg = self.new_leg(branch, h, v)?;
+        self.last[slot] = Some(leg.clone());
+        Ok(leg)
+    }
+
+    /// The leg from h at speed v, computed (module documentation).
+    fn new_leg(&self, branch: Branch, h: f64, v: f64) -> Result<Leg> {
+        let path = self.path(branch, h, 0.5 * v * v);
+        let end = path.root(h)?;
+        let along = |x: f64| path.dir * (x - h);
         // the zone's edge when the stroke crosses it (in on loading, out on
         // unloading), and the kinks strictly inside
         let inward = branch == Branch::Load;
-        let crosses = (inward && from.h >= self.edge && end < self.edge)
-            || (!inward && from.h < self.edge && end >= self.edge);
+        let crosses = (inward && h >= self.edge && end < self.edge)
+            || (!inward && h < self.edge && end >= self.edge);
         let mut cuts: Vec<f64> = self
             .kinks
             .iter()
@@ -458,48 +510,86 @@ impl StrokeEngine for Timed<'_> {
         }
         cuts.sort_by(|x, y| along(*x).total_cmp(&along(*y)));
         cuts.push(end);
-        let (mut a, mut tau) = (from.h, from.tau);
+        let mut stretches = Vec::with_capacity(cuts.len());
         let mut crossing = None;
-        for b in cuts {
-            let dt = path.time(a, b);
-            if tau + dt > self.max_time {
-                if ask.approach {
-                    return Err(self.too_short(from.h));
-                }
-                let h = path.at_time(a, b, self.max_time - tau);
-                let v = path.dir * (2.0 * path.ke(h).0.max(0.0)).sqrt();
-                let at = Sample {
-                    tau: self.max_time,
-                    h,
-                    v,
-                    a: f64::NAN,
-                };
-                return Ok(done(stroke_walk::End::TimeLimit(at), crossing));
-            }
-            tau += dt;
+        let mut a = h;
+        for (i, b) in cuts.into_iter().enumerate() {
+            stretches.push((b, path.time(a, b)));
             if crosses && b == self.edge && b != end {
                 // KE >= 0 before the root; it may round below zero when the root grazes the edge
-                let v = path.dir * (2.0 * path.ke(b).0.max(0.0)).sqrt();
-                let at = state(tau, b, v);
-                crossing = Some(if inward {
-                    Crossing::In(at)
-                } else {
-                    Crossing::Out(at)
-                });
+                crossing = Some((i, b, path.dir * (2.0 * path.ke(b).0.max(0.0)).sqrt()));
             }
             a = b;
         }
         if crosses && crossing.is_none() {
             // the root is on the edge itself
-            let at = state(tau, end, 0.0);
-            crossing = Some(if inward {
-                Crossing::In(at)
-            } else {
-                Crossing::Out(at)
-            });
+            crossing = Some((stretches.len() - 1, end, 0.0));
+        }
+        Ok(Leg {
+            from: (h.to_bits(), v.to_bits()),
+            stretches,
+            crossing,
+            inward,
+        })
+    }
+}
+
+/// One stroke's path and times, which depend on its branch and its start's
+/// h and V alone (not on the start's time).
+#[derive(Debug, Clone)]
+struct Leg {
+    /// the start's h and V, bit for bit
+    from: (u64, u64),
+    /// the end of each stretch (the last the root) and its time
+    stretches: Vec<(f64, f64)>,
+    /// where it crosses the zone's edge: after which stretch, h and V there
+    crossing: Option<(usize, f64, f64)>,
+    /// a crossing is inward (loading)
+    inward: bool,
+}
+
+impl Leg {
+    /// The crossing at time tau, if it is after stretch i.
+    fn crossing_after(&self, i: usize, tau: f64) -> Option<Crossing> {
+        let (_, h, v) = self.crossing.filter(|c| c.0 == i)?;
+        let at = state(tau, h, v);
+        Some(if self.inward {
+            Crossing::In(at)
+        } else {
+            Crossing::Out(at)
+        })
+    }
+}
+
+impl StrokeEngine for Timed<'_> {
+    /// The stroke from `from` to its root (a bearing run's strokes all end
+    /// at one), timed stretch by stretch, or cut at the horizon.
+    fn stroke(
+        &mut self,
+        (branch, _h_m): (Branch, f64),
+        from: &Sample,
+        ask: Ask,
+    ) -> Result<StrokeDone> {
+        let leg = self.leg(branch, from.h, from.v)?;
+        let (mut a, mut tau) = (from.h, from.tau);
+        let mut crossing = None;
+        for (i, &(b, dt)) in leg.stretches.iter().enumerate() {
+            if tau + dt > self.max_time {
+                if ask.approach {
+                    return Err(self.too_short(from.h));
+                }
+                let path = self.path(branch, from.h, 0.5 * from.v * from.v);
+                let h = path.at_time(a, b, self.max_time - tau);
+                let v = path.dir * (2.0 * path.ke(h).0.max(0.0)).sqrt();
+                let at = state(self.max_time, h, v);
+                return Ok(done(stroke_walk::End::TimeLimit(at), crossing));
+            }
+            tau += dt;
+            crossing = crossing.or(leg.crossing_after(i, tau));
+            a = b;
         }
         Ok(done(
-            stroke_walk::End::Reversal(state(tau, end, 0.0)),
+            stroke_walk::End::Reversal(state(tau, a, 0.0)),
             crossing,
         ))
     }
@@ -510,8 +600,49 @@ impl StrokeEngine for Timed<'_> {
         (f(Branch::Load), f(Branch::Unload))
     }
 
+    /// U(from) - U(to), from the values of U kept for the last few ends
+    /// `to` on this branch (the flight certificate climbs from a grid of
+    /// points to one h, the interface's loss between a stroke's ends: the
+    /// same points at every contact of a run without losses).
     fn climb(&self, branch: Branch, from: f64, to: f64, _h_m: f64) -> f64 {
-        self.pot.eval(from, branch).0 - self.pot.eval(to, branch).0
+        let mut ends = self.climbs[usize::from(branch == Branch::Unload)].borrow_mut();
+        let i = match ends.iter().position(|c| c.to == to.to_bits()) {
+            Some(i) => i,
+            None => {
+                if ends.len() == MAX_ENDS {
+                    ends.remove(0);
+                }
+                ends.push(Climbs {
+                    to: to.to_bits(),
+                    u_to: self.pot.eval(to, branch).0,
+                    from: Vec::new(),
+                    next: 0,
+                });
+                ends.len() - 1
+            }
+        };
+        let c = &mut ends[i];
+        let key = from.to_bits();
+        // the starts come in the order they came last time: look first
+        // after the last one found
+        let found = match c.from.get(c.next) {
+            Some(&(h, _)) if h == key => Some(c.next),
+            _ => c.from.iter().position(|(h, _)| *h == key),
+        };
+        let u = match found {
+            Some(j) => {
+                c.next = j + 1;
+                c.from[j].1
+            }
+            None => {
+                let u = self.pot.eval(from, branch).0;
+                if c.from.len() < MAX_CLIMBS {
+                    c.from.push((key, u));
+                }
+                u
+            }
+        };
+        u - c.u_to
     }
 
     /// f = -dE/dh from the law's potential alone.
@@ -599,6 +730,8 @@ pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
             pushes_below: law_signs.repulsive_below.min(h_f),
             pulls_above: law_signs.attractive_above.max(h_f),
         },
+        last: [None, None],
+        climbs: Default::default(),
     };
     walk_strokes(&mut engine, state(0.0, dl.h0, -v_in), &rules)
 }
