@@ -63,6 +63,8 @@ const GROUPS: &[Group] = &[
         "src/output/rows/touchdown.rs",
         "TouchdownCurveRow",
     ),
+    group("ramp", "src/output/rows/ramp.rs", "RampRow"),
+    group("ramp trace", "src/output/rows/ramp.rs", "RampTraceRow"),
     group("surfaces", "src/output/rows/tables.rs", "SurfaceRow"),
     group("work-precision", "src/studies/work_precision.rs", "Point"),
     group(
@@ -159,6 +161,16 @@ const OUTPUTS: &[Output] = &[
         made: &["touchdown_curves.csv", "job/touchdown_curves.csv"],
     },
     Output {
+        what: "`touchdown --ramp R --out F` (and `--format csv`), the main job's `touchdown_ramp.csv`: the slow ramp, per surface and rate",
+        groups: &["ramp", "scene", "solver"],
+        made: &["touchdown_ramp.csv", "job/touchdown_ramp.csv"],
+    },
+    Output {
+        what: "`touchdown --ramp R --trace F`: the ramp's every accepted step",
+        groups: &["ramp trace"],
+        made: &["touchdown_ramp_trace.csv"],
+    },
+    Output {
         what: "`surfaces --format csv` (the first ten are the surfaces CSV's own columns)",
         groups: &["surfaces"],
         made: &["surfaces.out"],
@@ -216,6 +228,8 @@ const RUNS: &[&str] = &[
     "curves --surface smooth --h 0 --asperity kogut-etsion --out curves_kogut_etsion.csv",
     "touchdown --surface smooth --area 1.5e-9 --bearing-frequency 5e5 --points 20 \
      --out touchdown.csv --curves touchdown_curves.csv",
+    "touchdown --surface smooth --area 1.5e-9 --bearing-frequency 5e5 --ramp 1e-3 \
+     --out touchdown_ramp.csv --trace touchdown_ramp_trace.csv",
     "surfaces --format csv > surfaces.out",
     "work-precision --surface smooth --velocity 0.05 --repeats 1 --out work_precision.csv",
     "work-precision --surface smooth --calibrate --out calibration.csv",

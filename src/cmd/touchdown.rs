@@ -4,7 +4,7 @@
 use super::flags::{FigureWidth, Format, SceneArgs, SurfaceSource, check_figure, check_outputs};
 use clap::Args;
 use gwimpact::Scene;
-use gwimpact::error::{Error, Param, Result};
+use gwimpact::error::{Error, Message, Param, Result};
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::{TouchdownPanel, touchdown_figure};
 use gwimpact::output::rows::{TouchdownRow, touchdown_curve_rows, touchdown_limits, with_scene};
@@ -41,6 +41,29 @@ pub struct TouchdownArgs {
     plot: Option<PathBuf>,
     #[command(flatten)]
     figure: FigureWidth,
+    /// run the slow ramp at this rate R [m/s], or at several
+    /// (comma-separated: one row each, the convergence table): d_f lowered
+    /// from --ramp-top through touchdown to --ramp-bottom and raised back,
+    /// the slider's motion integrated; the table, --out and --plot are then
+    /// the ramp's (docs/MODEL.md section 15)
+    #[arg(
+        long,
+        value_name = "R[,R..]",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    ramp: Vec<f64>,
+    /// the flying height the ramp starts and ends at \[m\] (default
+    /// d_TO + 0.2 (d_TO - d_TD); must be above d_TD)
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    ramp_top: Option<f64>,
+    /// the flying height the ramp turns at \[m\] (default d_TD - 0.2 (d_TO - d_TD))
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    ramp_bottom: Option<f64>,
+    /// write the ramp's trace (t, d_f, spacing, speed, force, leg) to this
+    /// CSV, every accepted step (one rate)
+    #[arg(long, value_name = "FILE.csv")]
+    trace: Option<PathBuf>,
 }
 
 /// The margin of the curves around the path \[sigma\].
@@ -54,7 +77,13 @@ pub fn run(a: TouchdownArgs) -> Result<()> {
             "must be in [2, 100000]",
         ));
     }
-    check_outputs(&[a.out.as_deref(), a.curves.as_deref(), a.plot.as_deref()])?;
+    ramp_checks(&a)?;
+    check_outputs(&[
+        a.out.as_deref(),
+        a.curves.as_deref(),
+        a.plot.as_deref(),
+        a.trace.as_deref(),
+    ])?;
     check_figure(a.plot.as_deref())?;
     let layout = a.figure.layout()?;
     let surfaces = a.source.load()?;
@@ -89,7 +118,9 @@ pub fn run(a: TouchdownArgs) -> Result<()> {
             Ok(touchdown::curves(&b, f, n, MARGIN))
         })
         .collect::<Result<_>>()?;
-    if !done.is_empty() {
+    if !done.is_empty() && !a.ramp.is_empty() {
+        ramps(&a, &done, &curves, &layout)?;
+    } else if !done.is_empty() {
         if let Some(path) = &a.plot {
             let panels: Vec<TouchdownPanel> = done
                 .iter()
@@ -104,14 +135,6 @@ pub fn run(a: TouchdownArgs) -> Result<()> {
                 .collect();
             write_figure(path, &touchdown_figure(&panels, &layout)?)?;
         }
-        if let Some(path) = &a.curves {
-            let rows: Vec<_> = done
-                .iter()
-                .zip(&curves)
-                .flat_map(|((scene, _), c)| with_scene("", scene, touchdown_curve_rows(scene, c)))
-                .collect();
-            write_atomic(path, &csv_bytes(&rows)?)?;
-        }
         let csv: Vec<_> = done
             .iter()
             .zip(&rows)
@@ -122,6 +145,16 @@ pub fn run(a: TouchdownArgs) -> Result<()> {
             (Format::Table, None) => emit(None, touchdown_table(&rows).as_bytes())?,
         }
     }
+    if !done.is_empty()
+        && let Some(path) = &a.curves
+    {
+        let rows: Vec<_> = done
+            .iter()
+            .zip(&curves)
+            .flat_map(|((scene, _), c)| with_scene("", scene, touchdown_curve_rows(scene, c)))
+            .collect();
+        write_atomic(path, &csv_bytes(&rows)?)?;
+    }
     if failed.is_empty() {
         return Ok(());
     }
@@ -129,4 +162,124 @@ pub fn run(a: TouchdownArgs) -> Result<()> {
         what: "touchdown".into(),
         message: failed.join("; "),
     })
+}
+
+/// The ramp's flags, checked before any work: each rate finite and
+/// positive; the ends, the trace without a rate; a figure or trace of one
+/// rate only.
+fn ramp_checks(a: &TouchdownArgs) -> Result<()> {
+    for &r in &a.ramp {
+        if !(r.is_finite() && r > 0.0) {
+            return Err(Error::invalid(Param::Ramp, r, "must be > 0 and finite"));
+        }
+    }
+    if a.ramp.is_empty() {
+        let needs = |param: Param, value: String| {
+            Error::invalid_because(
+                param,
+                value,
+                Message::from("needs a ramp rate (")
+                    .param(Param::Ramp)
+                    .then(")"),
+            )
+        };
+        if let Some(t) = a.ramp_top {
+            return Err(needs(Param::RampTop, format!("{t:e}")));
+        }
+        if let Some(b) = a.ramp_bottom {
+            return Err(needs(Param::RampBottom, format!("{b:e}")));
+        }
+        if let Some(t) = &a.trace {
+            return Err(needs(Param::Out, t.display().to_string()));
+        }
+    }
+    if a.ramp.len() > 1 && (a.plot.is_some() || a.trace.is_some()) {
+        return Err(Error::invalid(
+            Param::Ramp,
+            a.ramp
+                .iter()
+                .map(|r| r.to_string())
+                .collect::<Vec<_>>()
+                .join(","),
+            "--plot and --trace draw one ramp: give one rate",
+        ));
+    }
+    Ok(())
+}
+
+/// `--ramp`: every (surface, rate) checked first (the budget among them),
+/// then run; the table or `--out` rows, `--trace`, and `--plot` over the
+/// quasi-static loop.
+fn ramps(
+    a: &TouchdownArgs,
+    done: &[(&Scene, touchdown::Folds)],
+    curves: &[Vec<touchdown::CurvePoint>],
+    layout: &gwimpact::output::plot::Layout,
+) -> Result<()> {
+    use gwimpact::output::figures::{RampPanel, ramp_figure};
+    use gwimpact::output::rows::{RampRow, ramp_trace_rows};
+    use gwimpact::output::text::ramp_table;
+    use touchdown::ramp::{Protocol, RampSpec, run};
+    let mut jobs = Vec::new();
+    for (scene, folds) in done {
+        for &rate in &a.ramp {
+            let spec = RampSpec {
+                rate,
+                top: a.ramp_top,
+                bottom: a.ramp_bottom,
+            };
+            jobs.push((*scene, folds, rate, Protocol::new(scene, folds, &spec)?));
+        }
+    }
+    let keep = a.plot.is_some() || a.trace.is_some();
+    let runs = jobs
+        .iter()
+        .map(|(scene, folds, _, p)| run(scene, folds, p, keep))
+        .collect::<Result<Vec<_>>>()?;
+    if let Some(path) = &a.trace {
+        let rows: Vec<_> = jobs
+            .iter()
+            .zip(&runs)
+            .flat_map(|((scene, ..), r)| ramp_trace_rows(scene, &r.trace))
+            .collect();
+        write_atomic(path, &csv_bytes(&rows)?)?;
+    }
+    if let Some(path) = &a.plot {
+        let panels: Vec<RampPanel> = jobs
+            .iter()
+            .zip(&runs)
+            .zip(curves)
+            .map(|(((scene, folds, rate, _), r), c)| RampPanel {
+                loop_: TouchdownPanel {
+                    name: &scene.surface().name,
+                    sigma: scene.surface().sigma,
+                    folds,
+                    curves: c,
+                    landing: Holds::at(scene.surface(), scene.spec().area, folds.landing.spacing),
+                },
+                run: r,
+                rate: *rate,
+                deepest: Holds::at(scene.surface(), scene.spec().area, r.h_min),
+            })
+            .collect();
+        write_figure(path, &ramp_figure(&panels, layout)?)?;
+    }
+    let rows: Vec<_> = jobs
+        .iter()
+        .zip(&runs)
+        .map(|((scene, folds, rate, _), r)| (*scene, RampRow::new(scene, folds, r, *rate)))
+        .collect();
+    match (a.format, &a.out) {
+        (Format::Csv, _) | (_, Some(_)) => {
+            let csv: Vec<_> = rows
+                .iter()
+                .flat_map(|(scene, r)| with_scene("", scene, [r.clone()]))
+                .collect();
+            emit(a.out.as_deref(), &csv_bytes(&csv)?)
+        }
+        (Format::Table, None) => {
+            let rows: Vec<_> = rows.into_iter().map(|(_, r)| r).collect();
+            emit(None, ramp_table(&rows).as_bytes())
+        }
+    }
 }

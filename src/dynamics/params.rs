@@ -154,6 +154,12 @@ pub enum Param {
     Resume,
     /// drawing a study's figure from its file
     Plot,
+    /// the rate of a touchdown ramp [m/s]
+    Ramp,
+    /// the flying height a touchdown ramp starts and ends at \[m\]
+    RampTop,
+    /// the flying height a touchdown ramp turns at \[m\]
+    RampBottom,
 }
 
 impl Param {
@@ -195,6 +201,9 @@ impl Param {
             Param::Out => "output file",
             Param::Resume => "resume",
             Param::Plot => "plot",
+            Param::Ramp => "ramp rate",
+            Param::RampTop => "ramp top",
+            Param::RampBottom => "ramp bottom",
             scene => unreachable!("{scene:?} is a scene parameter (dynamics::params)"),
         }
     }
@@ -220,6 +229,9 @@ impl Param {
             Param::MapY => "map-y",
             Param::MapFiles => "FILE",
             Param::Out => "out",
+            Param::Ramp => "ramp",
+            Param::RampTop => "ramp-top",
+            Param::RampBottom => "ramp-bottom",
             other => other.name(),
         }
     }
@@ -250,6 +262,8 @@ impl Param {
         match self {
             Param::Velocity | Param::VMin | Param::VMax | Param::VLo | Param::VHi => "m/s",
             Param::HMin | Param::HMax | Param::H => "sigma",
+            Param::Ramp => "m/s",
+            Param::RampTop | Param::RampBottom => "m",
             Param::Surface(_, unit) => unit,
             _ => "",
         }

@@ -171,6 +171,46 @@ fn write_touchdown(
         dir,
         "touchdown",
         &touchdown_figure(&panels, &figures.layout)?,
+    )?;
+    write_touchdown_ramp(cases, dir, figures)
+}
+
+/// The job's ramp: `touchdown_ramp.csv` (its row) and the figure
+/// `touchdown_ramp` (spacing against d_f over the quasi-static loop).
+fn write_touchdown_ramp(
+    cases: &[crate::studies::touchdown::job::Case],
+    dir: &Path,
+    figures: &FigureFiles,
+) -> Result<()> {
+    use crate::output::figures::{RampPanel, TouchdownPanel, ramp_figure};
+    use crate::output::rows::RampRow;
+    use crate::studies::touchdown::Holds;
+    use crate::studies::touchdown::job::RAMP_RATE;
+    let Some((c, run)) = cases.iter().find_map(|c| c.ramp.as_ref().map(|r| (c, r))) else {
+        return Ok(());
+    };
+    let row = RampRow::new(&c.scene, &c.folds, run, RAMP_RATE);
+    write_atomic(
+        &dir.join("touchdown_ramp.csv"),
+        &csv_bytes(&with_scene("", &c.scene, [row]))?,
+    )?;
+    let (s, area) = (c.scene.surface(), c.scene.spec().area);
+    let panel = RampPanel {
+        loop_: TouchdownPanel {
+            name: &s.name,
+            sigma: s.sigma,
+            folds: &c.folds,
+            curves: &c.curves,
+            landing: Holds::at(s, area, c.folds.landing.spacing),
+        },
+        run,
+        rate: RAMP_RATE,
+        deepest: Holds::at(s, area, run.h_min),
+    };
+    figures.write(
+        dir,
+        "touchdown_ramp",
+        &ramp_figure(&[panel], &figures.layout)?,
     )
 }
 

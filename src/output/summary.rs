@@ -58,6 +58,10 @@ pub fn summary(report: &JobReport, seconds: f64) -> String {
                 ", `touchdown.csv`, `touchdown_curves.csv`, `touchdown.svg`",
             ),
             (
+                report.touchdown.iter().any(|c| c.ramp.is_some()),
+                ", `touchdown_ramp.csv`, `touchdown_ramp.svg`",
+            ),
+            (
                 report.bearing.is_some(),
                 ", `bearing_scan.csv`, `bearing_transitions.csv`, `bearing.svg`",
             ),
@@ -656,6 +660,50 @@ fn touchdown(s: &mut String, report: &JobReport) {
             }
         );
     }
+    touchdown_ramp(s, report);
+}
+
+/// The touchdown study's ramp: the protocol, the dynamic values against the
+/// folds, the contacts, the balance, where the model holds at the deepest point.
+fn touchdown_ramp(s: &mut String, report: &JobReport) {
+    use crate::output::rows::RampRow;
+    use crate::studies::touchdown::job::RAMP_RATE;
+    let Some((c, run)) = report
+        .touchdown
+        .iter()
+        .find_map(|c| c.ramp.as_ref().map(|r| (c, r)))
+    else {
+        return;
+    };
+    let r = RampRow::new(&c.scene, &c.folds, run, RAMP_RATE);
+    let nm = |x: Option<f64>| x.map_or("none".to_string(), |x| format!("{:.4} nm", x * 1e9));
+    let losses = r.interface_loss + r.bearing_damping_loss + r.damper_loss;
+    let past =
+        crate::studies::touchdown::Holds::at(c.scene.surface(), c.scene.spec().area, run.h_min)
+            .past();
+    let _ = writeln!(
+        s,
+        "\nOne slow ramp of the {} surface on the same bearing (zeta_b = {}; `touchdown_ramp.csv`, `touchdown_ramp.svg`): d_f lowered at R = {} m/s from {} (d_TO + 0.2 hysteresis) to {} (d_TD - 0.2 hysteresis) and raised back, the slider's motion integrated from rest at its flying equilibrium. Dynamic touchdown (d_f at the first entry into the contact zone) {} against the fold's {}; dynamic takeoff (d_f at the last exit) {} against {}; the larger difference is {:.2} % of the hysteresis; {} contact(s). The energy balance (the base's work on the slider against the losses) closes to {:.1e} of the losses. At the deepest point A_r/A_n = {:.1} %{}. {} integrator steps.",
+        c.scene.surface().name,
+        c.scene.spec().bearing.map_or(f64::NAN, |b| b.damping_ratio),
+        show(RAMP_RATE),
+        nm(Some(r.ramp_top)),
+        nm(Some(r.ramp_bottom)),
+        nm(r.dynamic_touchdown),
+        nm(Some(r.touchdown)),
+        nm(r.dynamic_takeoff),
+        nm(Some(r.takeoff)),
+        100.0 * r.relative_difference.unwrap_or(f64::NAN),
+        r.contacts,
+        r.balance_residual.abs() / losses,
+        100.0 * r.min_area_fraction,
+        if past {
+            " (PAST THE MODEL'S LIMITS: GW's light contact ends at 10 %)"
+        } else {
+            ""
+        },
+        r.steps,
+    );
 }
 
 /// The bearing scene: what it is and why, its outcomes over the scan, the

@@ -467,3 +467,53 @@ pub fn touchdown_table(rows: &[(crate::output::rows::TouchdownRow, [bool; 3])]) 
     }
     out
 }
+
+/// The ramps of `touchdown --ramp` (docs/MODEL.md section 15): per surface
+/// and rate, the dynamic touchdown and takeoff beside the folds, their
+/// differences as a share of the hysteresis, the contacts, the balance's
+/// residual over the losses, and where the model holds at the deepest point.
+pub fn ramp_table(rows: &[crate::output::rows::RampRow]) -> String {
+    let mut out = format!(
+        "{:<14} {:>10} {:>11} {:>11} {:>11} {:>11} {:>10} {:>8} {:>10} {:>10}\n",
+        "surface",
+        "R[m/s]",
+        "d_TD[nm]",
+        "dyn_TD",
+        "d_TO[nm]",
+        "dyn_TO",
+        "diff/hyst",
+        "contacts",
+        "residual",
+        "A_r/A_n"
+    );
+    let nm = |x: Option<f64>| x.map_or("none".to_string(), |x| sig(x * 1e9));
+    for r in rows {
+        let losses = r.interface_loss + r.bearing_damping_loss + r.damper_loss;
+        let _ = writeln!(
+            out,
+            "{:<14} {:>10} {:>11} {:>11} {:>11} {:>11} {:>10} {:>8} {:>10} {:>10}",
+            r.surface,
+            format!("{:.3e}", r.ramp),
+            nm(Some(r.touchdown)),
+            nm(r.dynamic_touchdown),
+            nm(Some(r.takeoff)),
+            nm(r.dynamic_takeoff),
+            r.relative_difference
+                .map_or("-".to_string(), |x| format!("{:.3} %", 100.0 * x)),
+            r.contacts,
+            format!("{:.1e}", r.balance_residual / losses),
+            format!("{:.2} %", 100.0 * r.min_area_fraction),
+        );
+    }
+    let _ = writeln!(
+        out,
+        "(dyn_TD, dyn_TO: d_f at the first entry into and the last exit from the contact zone; diff/hyst: the larger |dyn - fold| over d_TO - d_TD; residual: of the energy balance, over the losses; A_r/A_n at the deepest point, light contact to {:.0} %{})",
+        100.0 * AREA_LIMIT,
+        if rows.iter().any(|r| r.min_area_fraction > AREA_LIMIT) {
+            ": PAST THE MODEL'S LIMITS where above"
+        } else {
+            ""
+        }
+    );
+    out
+}

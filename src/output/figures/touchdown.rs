@@ -83,8 +83,8 @@ fn landing_note(l: &Holds) -> String {
     )
 }
 
-/// The panel of one surface.
-fn panel(p: &TouchdownPanel) -> Panel {
+/// The panel of one surface (the ramp's figure draws over it).
+pub(super) fn panel(p: &TouchdownPanel) -> Panel {
     let f = p.folds;
     let at = |flying: f64, spacing: f64| (nm(p.sigma, flying), nm(p.sigma, spacing));
     let td = at(f.touchdown.flying, f.touchdown.spacing);

@@ -1,7 +1,9 @@
 //! The main job's touchdown study: the three built-in surfaces (those of
 //! the job's surfaces table) on a stated bearing and contact area, their
-//! folds and curves (docs/MODEL.md section 15).
+//! folds and curves, and one slow ramp of the smooth surface against its
+//! quasi-static loop (docs/MODEL.md section 15).
 
+use super::ramp::{self, Protocol, RampRun, RampSpec};
 use super::{CurvePoint, Folds, balance, curves, folds};
 use crate::dynamics::bearing::{DEFAULT_DAMPING_RATIO, DEFAULT_EXPONENT};
 use crate::dynamics::{BearingSpec, Scene, SceneSpec};
@@ -17,6 +19,14 @@ pub const AREA: f64 = 1.5e-9;
 /// k_b = 1.58e7 N/m).
 pub const FREQUENCY: f64 = 5e5;
 
+/// The ramp's rate [m/s]: slow enough that the dynamic touchdown and
+/// takeoff are within 0.5 % of the hysteresis of the folds (4.5e-3 on the
+/// smooth surface), at about 0.15 s of the job's time (14,000 steps).
+pub const RAMP_RATE: f64 = 1e-5;
+
+/// The surface whose ramp the job runs.
+pub const RAMP_SURFACE: &str = "smooth";
+
 /// Spacings per branch and part of the curves.
 const POINTS: usize = 400;
 
@@ -29,6 +39,8 @@ pub struct Case {
     pub folds: Folds,
     /// its equilibrium curves
     pub curves: Vec<CurvePoint>,
+    /// its ramp at [`RAMP_RATE`] (the trace kept; [`RAMP_SURFACE`] only)
+    pub ramp: Option<RampRun>,
 }
 
 /// The scene of `surface` in the study.
@@ -57,10 +69,22 @@ pub fn study(surfaces: &[Surface]) -> Result<Vec<Case>> {
         let scene = scene(s)?;
         let folds = folds(&scene)?;
         let curves = curves(&balance(&scene)?, &folds, POINTS, 1.0);
+        let ramp = if s.name == RAMP_SURFACE {
+            let spec = RampSpec {
+                rate: RAMP_RATE,
+                top: None,
+                bottom: None,
+            };
+            let protocol = Protocol::new(&scene, &folds, &spec)?;
+            Some(ramp::run(&scene, &folds, &protocol, true)?)
+        } else {
+            None
+        };
         cases.push(Case {
             scene,
             folds,
             curves,
+            ramp,
         });
     }
     Ok(cases)

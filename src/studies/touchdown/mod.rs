@@ -6,6 +6,7 @@
 //! balance.rs   h_f(h) on each branch, the fold function q(h), the bound above which no fold is
 //! curves.rs    the equilibrium curves d* against d_f on both branches, stable and unstable parts
 //! job.rs       the main job's study: the three built-in surfaces on a stated bearing
+//! ramp.rs      the slow ramp: d_f lowered through touchdown and raised through takeoff, integrated
 //! ```
 //!
 //! The path (dimensionless, h = d / sigma):
@@ -41,6 +42,7 @@
 mod balance;
 mod curves;
 pub mod job;
+pub mod ramp;
 
 pub use balance::Balance;
 pub use curves::{CurvePoint, curves};
