@@ -132,8 +132,8 @@ fn the_dynamic_values_converge_to_the_folds() {
     assert!((exponent - 2.0 / 3.0).abs() < 0.1, "exponent {exponent}");
 }
 
-/// Without a ramp nothing of it runs: `touchdown`'s rows are today's (the
-/// capture compares them byte for byte); with one, the ramp's columns.
+/// A ramp writes its trace (every step, both legs) and its figure (the
+/// dynamic values and where the model holds at the deepest point in its legend).
 #[test]
 fn a_ramp_writes_its_trace_and_figure() {
     let dir = tempfile::tempdir().unwrap();
@@ -164,9 +164,8 @@ fn a_ramp_writes_its_trace_and_figure() {
     assert!(text.contains(",down") && text.contains(",up"));
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.contains("dynamic touchdown 1.741, takeoff 7.418 nm") && svg.contains("ramp up"));
-    assert!(
-        svg.contains("PAST THE MODEL&apos;S LIMITS") || svg.contains("PAST THE MODEL'S LIMITS")
-    );
+    // where the model holds at the deepest point (past GW's light contact here)
+    assert!(svg.contains("deepest: A_r/A_n 20.8 %, PAST LIMITS"));
 }
 
 fn td(extra: &[&str], expect: &[&str]) -> Case {

@@ -21,7 +21,7 @@ pub const FREQUENCY: f64 = 5e5;
 
 /// The ramp's rate [m/s]: slow enough that the dynamic touchdown and
 /// takeoff are within 0.5 % of the hysteresis of the folds (4.5e-3 on the
-/// smooth surface), at about 0.15 s of the job's time (14,000 steps).
+/// smooth surface), at about 0.03 s of the job's time (14,127 steps).
 pub const RAMP_RATE: f64 = 1e-5;
 
 /// The surface whose ramp the job runs.
