@@ -87,6 +87,8 @@ fn ramp_panel(p: &RampPanel) -> Panel {
             colour: Some(4),
         },
     ]);
+    // the ramp's spacing is the slider's, not an equilibrium's
+    base.y_label = "spacing d [nm] (the curves: equilibria d*)".into();
     base.title = format!(
         "{}, ramp {:e} m/s over the quasi-static loop",
         p.loop_.name, p.rate
