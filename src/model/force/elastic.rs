@@ -118,8 +118,9 @@ impl Elastic {
     }
 
     /// integral_a^b f(h, branch) dh (a <= b): exact on the tables' polynomial
-    /// pieces (main and far), Gauss-Legendre (8 points, panels graded as
-    /// |h|/8) beyond them; the closed antiderivative for the sphere.
+    /// pieces (main and far); below them (h < -1000) Gauss-Legendre (8
+    /// points, panels graded as |h|/8); above them (`Elastic::tail_work`)
+    /// the closed antiderivative; the closed antiderivative for the sphere.
     pub fn work(&self, a: f64, b: f64, branch: Branch) -> f64 {
         let (Some(table), Some(far)) = (
             branch_table(&self.tables, branch),
@@ -148,7 +149,61 @@ impl Elastic {
                 |h| self.force(h, branch),
             )
         };
-        outside(a, b.min(lo)) + exact(far) + exact(table) + outside(a.max(hi), b)
+        let tail = |x: f64| {
+            if b <= x {
+                0.0
+            } else if x >= gw::ASYMPTOTIC_H {
+                self.tail_work(x, b, branch)
+            } else {
+                outside(x, b)
+            }
+        };
+        outside(a, b.min(lo)) + exact(far) + exact(table) + tail(a.max(hi))
+    }
+
+    /// GW: integral_a^b f(h, branch) dh for [`gw::ASYMPTOTIC_H`] <= a <= b,
+    /// where I_n, G and Psi are their series: E(a) - E(b) with
+    /// ```text
+    /// E_load(a) - E_load(b) = hertz (I_2.5(a) - I_2.5(b)) / 2.5 - adhesion (Psi(a) - Psi(b))
+    /// E_unload = E_load - pull_off I_1(h) - integral_h^inf P_m
+    /// ```
+    /// (d/dh I_(n+1) = -(n + 1) I_n: integral_h^inf I_1.5 = I_2.5 / 2.5, and
+    /// integral_h^inf I_0 = I_1). I_2.5 and I_1 are 0 here (phi underflows,
+    /// [`gw::i_n`]); Psi(a) - Psi(b) is [`gw::psi_drop`], a few ulp of itself
+    /// for any b - a. The meniscus's hold coef I_0(h - t_m0), where it is
+    /// felt at all (I_0(a - t_m0) > 0), keeps the quadrature: its closed
+    /// form coef (I_1(a - t_m0) - I_1(b - t_m0)) cancels, in I_1 itself
+    /// ([`gw::i1_closed`]) and between the two ends when b - a is small.
+    fn tail_work(&self, a: f64, b: f64, branch: Branch) -> f64 {
+        let c = &self.coef;
+        let hertz = c.hertz * (gw::i_n(2.5, a) - gw::i_n(2.5, b)) / 2.5;
+        let adhesion = c
+            .kernel
+            .map_or(0.0, |adh| c.adhesion * gw::psi_drop(&adh, a, b));
+        let load = hertz - adhesion;
+        match branch {
+            Branch::Load => load,
+            Branch::Unload => {
+                let pull_off = self.pull_off_work_direct(a) - self.pull_off_work_direct(b);
+                load - pull_off - self.meniscus_tail_work(a, b)
+            }
+        }
+    }
+
+    /// integral_a^b P_m above the tables: 0 where I_0(a - t_m0) has
+    /// underflowed (P_m decreases), else Gauss-Legendre as for the force
+    /// (8 points, panels |h|/8).
+    fn meniscus_tail_work(&self, a: f64, b: f64) -> f64 {
+        match self.coef.meniscus {
+            Some(m) if gw::i0_closed(a - m.reach) > 0.0 => composite(
+                gl8(),
+                a,
+                b,
+                |h| (h.abs() / 8.0).max(0.5),
+                |h| self.meniscus_direct(h),
+            ),
+            _ => 0.0,
+        }
     }
 
     /// f_load from its definition (quadrature or series for GW; closed form for the sphere).
@@ -389,4 +444,70 @@ pub(crate) fn branch_table(tables: &Option<LoadUnload>, branch: Branch) -> Optio
         (Branch::Unload, Some(u)) => u,
         _ => load,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::meniscus::Hold;
+
+    /// The quadrature `Elastic::work` used above the tables before the closed
+    /// form: 8-point Gauss-Legendre of the force on panels |h|/8.
+    fn quadrature(e: &Elastic, a: f64, b: f64, branch: Branch) -> f64 {
+        composite(
+            gl8(),
+            a,
+            b,
+            |h| (h.abs() / 8.0).max(0.5),
+            |h| e.force(h, branch),
+        )
+    }
+
+    /// Above the tables the closed form is the quadrature it replaces, on
+    /// both branches, with and without adhesion and meniscus (its reach
+    /// short, and long enough that I_0(h - t_m0) is felt above h = 40), for
+    /// gaps from 1e-4 to 10^3 sigma. The quadrature's own error on these
+    /// smooth panels (G ~ h^-2, 8 points on |h|/8) is far below rounding, so
+    /// the floor is the rounding of its sum over up to ~60 panels of 8
+    /// nodes (a few 1e-16; 7e-16 measured), psi_drop's own being a few
+    /// ulp: 1e-14 is asserted.
+    #[test]
+    fn tail_work_is_the_quadrature() {
+        let smooth = Coefficients::gw(0.05, 0.02, 1e-4, 1.626);
+        let bare = Coefficients::gw(0.05, 0.02, 0.0, 1.626);
+        let wet = |coef: Coefficients, reach: f64| Coefficients {
+            meniscus: Some(Hold { coef: 0.3, reach }),
+            ..coef
+        };
+        let laws = [
+            smooth,
+            wet(smooth, 3.0),
+            wet(smooth, 35.0),
+            wet(bare, 35.0),
+            bare,
+        ];
+        let mut worst: f64 = 0.0;
+        for coef in laws {
+            let e = Elastic::new(Contact::Gw, coef);
+            for a in [40.0, 40.5, 43.0, 55.0, 120.0, 400.0, 900.0] {
+                for gap in [1e-4, 0.1, 3.0, 50.0, 500.0, 1e3] {
+                    let b = a + gap;
+                    for branch in [Branch::Load, Branch::Unload] {
+                        let (closed, quad) = (e.work(a, b, branch), quadrature(&e, a, b, branch));
+                        if quad == 0.0 {
+                            assert_eq!(closed, 0.0, "a = {a}, b = {b}, {branch:?}");
+                            continue;
+                        }
+                        let err = (closed / quad - 1.0).abs();
+                        worst = worst.max(err);
+                        assert!(
+                            err < 1e-14,
+                            "a = {a}, b = {b}, {branch:?}: {closed} vs {quad}"
+                        );
+                    }
+                }
+            }
+        }
+        eprintln!("tail work: worst relative difference {worst:e}");
+    }
 }

@@ -135,6 +135,68 @@ pub fn psi(adh: &Adhesion, h: f64) -> f64 {
     convolve(adh, h, |u| two_gam_inf - adh.lam(u), |u| adh.lam(u))
 }
 
+/// Psi(a) - Psi(b) = integral_a^b G for [`ASYMPTOTIC_H`] <= a <= b, from the
+/// series of [`psi`] taken term by term, each term's difference of powers
+/// formed without cancellation (see `even_moment_drop`): accurate to a few
+/// ulp of itself however close b is to a, where psi(a) - psi(b) would lose
+/// eps Psi / (Psi(a) - Psi(b)) ~ eps a / (b - a).
+pub fn psi_drop(adh: &Adhesion, a: f64, b: f64) -> f64 {
+    debug_assert!(ASYMPTOTIC_H <= a && a <= b, "psi_drop({a}, {b})");
+    even_moment_drop(adh, a, b, 1.0, 1.0, 7.0, 1.0 / 28.0)
+}
+
+/// D_q = x^-q - y^-q for 0 < x <= y, carried from q to q + 2:
+/// D_(q+2) = x^-2 D_q + y^-q (x^-2 - y^-2), a sum of non-negative terms.
+struct PowerDrop {
+    d: f64,
+    y_q: f64,
+}
+
+impl PowerDrop {
+    /// D_q = x^-q (1 - (x/y)^q) = -x^-q expm1(-q ln1p((y - x)/x)), with y - x = `gap` exact.
+    fn new(x: f64, y: f64, gap: f64, q: f64) -> PowerDrop {
+        PowerDrop {
+            d: -x.powf(-q) * (-q * (gap / x).ln_1p()).exp_m1(),
+            y_q: y.powf(-q),
+        }
+    }
+
+    /// q -> q + 2, given x^-2, y^-2 and x^-2 - y^-2.
+    fn advance(&mut self, inv_x2: f64, inv_y2: f64, drop2: f64) {
+        self.d = inv_x2 * self.d + self.y_q * drop2;
+        self.y_q *= inv_y2;
+    }
+}
+
+/// [`even_moment_series`] at a less the same at b (a <= b): with x = eps0 + a,
+/// y = eps0 + b, every power (eps0+u)^-p of the series becomes D_p = x^-p - y^-p
+/// ([`PowerDrop`]), the (p)_2k / (2^k k!) weights unchanged.
+fn even_moment_drop(adh: &Adhesion, a: f64, b: f64, p1: f64, c1: f64, p2: f64, c2: f64) -> f64 {
+    let eps0 = adh.eps0;
+    let (x, y, gap) = (eps0 + a, eps0 + b, b - a);
+    let (inv_x2, inv_y2) = (1.0 / (x * x), 1.0 / (y * y));
+    // x^-2 - y^-2 = (y - x)(y + x) / (x y)^2
+    let drop2 = gap * (x + y) * inv_x2 * inv_y2;
+    let (mut d1, mut d2) = (PowerDrop::new(x, y, gap, p1), PowerDrop::new(x, y, gap, p2));
+    let mut w1 = c1 * eps0.powi(2);
+    let mut w2 = c2 * eps0.powi(8);
+    let mut sum = w1 * d1.d - w2 * d2.d;
+    for k in 1..60 {
+        let j = 2.0 * (k as f64 - 1.0);
+        let step = 1.0 / (2.0 * k as f64);
+        w1 *= (p1 + j) * (p1 + j + 1.0) * step;
+        w2 *= (p2 + j) * (p2 + j + 1.0) * step;
+        d1.advance(inv_x2, inv_y2, drop2);
+        d2.advance(inv_x2, inv_y2, drop2);
+        let d = w1 * d1.d - w2 * d2.d;
+        sum += d;
+        if d.abs() <= 1e-18 * sum.abs() {
+            break;
+        }
+    }
+    sum
+}
+
 /// integral_0^inf [fa(u) phi(h+u) + fb(u) phi(h-u)] du over the Gaussian window,
 /// panels graded towards the pole of g at u = -eps0.
 fn convolve(adh: &Adhesion, h: f64, fa: impl Fn(f64) -> f64, fb: impl Fn(f64) -> f64) -> f64 {
@@ -198,6 +260,27 @@ mod tests {
                 (closed - quad).abs() <= 1e-14 * scale,
                 "h = {h}: {closed} vs {quad}"
             );
+        }
+    }
+
+    /// psi_drop is psi(a) - psi(b) where that difference keeps its digits
+    /// (b >= 2a: it loses at most ~2 eps), and the midpoint rule
+    /// G((a + b)/2) (b - a) where b - a = 1e-6 a: its relative error
+    /// G''/G (b - a)^2 / 24 ~ 6 / a^2 * 1e-12 a^2 / 24 = 2.5e-13 is inside the
+    /// 1e-12 asserted, where psi(a) - psi(b) would lose eps a / (b - a) ~ 2e-10.
+    #[test]
+    fn psi_drop_is_the_difference() {
+        let adh = Adhesion { eps0: 1.626 };
+        for a in [40.0, 41.5, 60.0, 250.0, 1e3, 1e5] {
+            for ratio in [2.0, 3.0, 10.0, 100.0] {
+                let b = a * ratio;
+                let (drop, diff) = (psi_drop(&adh, a, b), psi(&adh, a) - psi(&adh, b));
+                assert!((drop / diff - 1.0).abs() < 1e-15, "a = {a}, b = {b}");
+            }
+            let b = a * (1.0 + 1e-6);
+            let mid = big_g(&adh, 0.5 * (a + b)) * (b - a);
+            let drop = psi_drop(&adh, a, b);
+            assert!((drop / mid - 1.0).abs() < 1e-12, "a = {a}: {drop} vs {mid}");
         }
     }
 
