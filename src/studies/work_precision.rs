@@ -341,7 +341,7 @@ pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> 
 /// One row of the bearing runs' calibration ([`calibrate_contacts`]): at
 /// target `accuracy`, |e_k - e_k,exact| over every contact that left the
 /// zone, e_k = v_out,k / |v_in,k| at the zone's edge.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ContactCalibration {
     /// the target (`--accuracy`) \[1\]
     pub accuracy: f64,
