@@ -13,7 +13,7 @@ bar on sys.stderr) or progress=f (called as f(done, total)).
 """
 
 import os
-from typing import Callable, Literal, Optional, Tuple, TypedDict, Union
+from typing import Callable, Literal, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -734,6 +734,9 @@ def touchdown(
     surface: SurfaceArg,
     *,
     surfaces: Optional[PathLike] = None,
+    ramp: Optional[Union[float, Sequence[float]]] = None,
+    ramp_top: Optional[float] = None,
+    ramp_bottom: Optional[float] = None,
     mass: float = 1.6e-6,
     area: float = 1e-8,
     start_gap: float = 6.5e-9,
@@ -762,21 +765,31 @@ def touchdown(
     accuracy: float = 1e-9,
 ) -> dict:
     """The quasi-static touchdown and takeoff of a slider on its air bearing
-    (bearing_frequency is needed), from the force tables (no run): the rows
-    of `gwimpact touchdown --out F.csv` as {column: array}, one entry per
-    surface. Lowering the flying height d_f, the flying equilibrium ends at
-    the touchdown fold (column touchdown = d_TD [m]) and the slider lands in
-    contact; raising it, the unload branch lets go at the takeoff (takeoff =
-    d_TO [m], takeoff_kind "fold" or "release"); hysteresis = d_TO - d_TD
-    [m]; the spacings and interface forces at the touchdown fold, the
-    landing and the takeoff, and where the model holds at each (A_r / A_n,
-    the summits in contact, the fraction past yield), with the scene's
-    columns.
+    (bearing_frequency is needed), from the force tables (no run but the
+    ramp's): the rows of `gwimpact touchdown --out F.csv` as {column:
+    array}, one entry per surface. Lowering the flying height d_f, the
+    flying equilibrium ends at the touchdown fold (column touchdown = d_TD
+    [m]) and the slider lands in contact; raising it, the unload branch lets
+    go at the takeoff (takeoff = d_TO [m], takeoff_kind "fold" or
+    "release"); hysteresis = d_TO - d_TD [m]; the spacings and interface
+    forces at the touchdown fold, the landing and the takeoff, and where the
+    model holds at each (A_r / A_n, the summits in contact, the fraction
+    past yield), with the scene's columns.
 
     surface        a surface name, "all" (the surfaces' rows one after the
                    other) or a Surface
     surfaces       path of a surfaces CSV that `surface` names a row of (as
                    cases/surfaces.csv); None: the built-in Table 1
+    ramp           the slow ramp's rate R [m/s], a float or a list of them:
+                   the flying height lowered at R from ramp_top through
+                   touchdown to ramp_bottom and raised back, the slider's
+                   motion on its bearing integrated; the rows are then those
+                   of `gwimpact touchdown --ramp R[,R2,..] --out F.csv`, one
+                   per surface and rate, in that order; None (the folds' rows)
+    ramp_top       the flying height the ramp starts and ends at [m], above
+                   d_TD; None (d_TO + 0.2 (d_TO - d_TD))
+    ramp_bottom    the flying height the ramp turns at [m]; None
+                   (d_TD - 0.2 (d_TO - d_TD))
     mass           slider mass [kg]; 1.6e-6
     area           nominal contact area A_n [m^2] (contact="gw" only); 1e-8
     start_gap      start (and rebound) gap d0 [m]; 6.5e-9
@@ -830,7 +843,9 @@ def touchdown(
     viscoelastic); a surface with no fold in the range searched raises a
     RuntimeError naming the range (the CLI's exit 1). A ValidityWarning
     (YieldWarning for yield) tells when a point of the path is past the
-    model's limits.
+    model's limits. A ramp_top or ramp_bottom without a ramp, a rate <= 0
+    or a ramp too slow for its run's budget (1e4 bearing periods) raise a
+    ValueError with the CLI's line.
     """
 
 def curves(

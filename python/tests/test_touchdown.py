@@ -2,7 +2,9 @@
 touchdown() is the CLI's `touchdown --out` file, column for column and digit
 for digit, over a linear and a stiffening bearing; its refusals are the
 CLI's lines as ValueError, a scene with no fold the CLI's line as
-RuntimeError; map() takes the folds' quantities with touchdown()'s columns."""
+RuntimeError; map() takes the folds' quantities with touchdown()'s columns;
+touchdown(ramp=R) is the CLI's `touchdown --ramp R --out` file, and its
+refusals the CLI's lines as ValueError."""
 
 import math
 
@@ -89,3 +91,30 @@ def test_map_takes_the_folds_quantities_with_touchdowns_columns(cli_csv, tmp_pat
     one = gwimpact.touchdown(s, area=1.5e-9, bearing_frequency=8e5)
     assert py["hysteresis"][1, 1] == one["hysteresis"][0]
     assert not math.isnan(py["hysteresis"][0, 0])
+
+
+@pytest.mark.parametrize("flag, ramp", [("1e-4", 1e-4), ("1e-4,3e-4", [1e-4, 3e-4])])
+def test_ramp_is_the_cli_ramp_out_file(cli_csv, tmp_path, flag, ramp):
+    out = tmp_path / "r.csv"
+    header, rows = cli_csv("touchdown", "--surface", "smooth", "--ramp", flag, "--out", out,
+                           *FLAGS, out=out)
+    py = gwimpact.touchdown("smooth", ramp=ramp, **KW)
+    assert_columns_match(py, header, rows)
+    assert list(py["ramp"]) == ([ramp] if isinstance(ramp, float) else ramp)
+    # lowered at a finite rate, the slider touches down below the fold
+    assert py["dynamic_touchdown"][0] < py["touchdown"][0]
+
+
+@pytest.mark.parametrize("extra, kw", [
+    (["--ramp-top", "1e-8"], {"ramp_top": 1e-8}),
+    (["--ramp-bottom", "1e-9"], {"ramp_bottom": 1e-9}),
+    (["--ramp", "0"], {"ramp": 0.0}),
+    (["--ramp", "1e-4,-1e-4"], {"ramp": [1e-4, -1e-4]}),
+    # over the budget of 1e4 bearing periods
+    (["--ramp", "1e-12"], {"ramp": 1e-12}),
+])
+def test_ramp_refusals_are_the_cli_lines_as_value_error(cli_error, extra, kw):
+    message = cli_error("touchdown", "--surface", "smooth", *FLAGS, *extra)
+    with pytest.raises(ValueError) as e:
+        gwimpact.touchdown("smooth", **KW, **kw)
+    assert str(e.value) == message
