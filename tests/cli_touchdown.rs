@@ -7,21 +7,6 @@
 mod common;
 use common::*;
 
-fn td(extra: &[&str], expect: &[&str]) -> Case {
-    Case {
-        args: with_defaults(
-            "touchdown",
-            &[
-                ("--surface", "smooth"),
-                ("--area", "1.5e-9"),
-                ("--bearing-frequency", "5e5"),
-            ],
-            extra,
-        ),
-        ..bad(&[], expect)
-    }
-}
-
 #[test]
 fn touchdown_rejects_bad_input_before_any_work() {
     check_all(vec![

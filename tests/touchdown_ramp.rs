@@ -168,21 +168,6 @@ fn a_ramp_writes_its_trace_and_figure() {
     assert!(svg.contains("deepest: A_r/A_n 20.8 %, PAST LIMITS"));
 }
 
-fn td(extra: &[&str], expect: &[&str]) -> Case {
-    Case {
-        args: with_defaults(
-            "touchdown",
-            &[
-                ("--surface", "smooth"),
-                ("--area", "1.5e-9"),
-                ("--bearing-frequency", "5e5"),
-            ],
-            extra,
-        ),
-        ..bad(&[], expect)
-    }
-}
-
 #[test]
 fn a_ramp_rejects_bad_input_before_any_work() {
     check_all(vec![

@@ -286,6 +286,18 @@ pub fn calibration_speeds(v_c: f64) -> Vec<f64> {
     wide.chain(near).collect()
 }
 
+/// Dop853 at rtol = accuracy / ACCURACY_PER_RTOL, atol = rtol / 100: the
+/// calibration's rule taken straight, also below the accuracy that
+/// `Solver::for_accuracy` promises, to show where the promise would fail.
+fn calibration_solver(accuracy: f64) -> SolverSettings {
+    let rtol = accuracy / crate::dynamics::solver::ACCURACY_PER_RTOL;
+    SolverSettings {
+        rtol,
+        atol: rtol / 100.0,
+        ..SolverSettings::default()
+    }
+}
+
 /// Checks [`SolverSettings::for_accuracy`] on `scene` (conservative) at every target
 /// in `accuracies`, over [`calibration_speeds`] around the exact v_c.
 pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> {
@@ -301,15 +313,7 @@ pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> 
     accuracies
         .iter()
         .map(|&accuracy| {
-            // rtol straight from the calibration, below the accuracy that
-            // for_accuracy promises too, to show where the promise would fail
-            let rtol = accuracy / crate::dynamics::solver::ACCURACY_PER_RTOL;
-            let solver = SolverSettings {
-                rtol,
-                atol: rtol / 100.0,
-                ..SolverSettings::default()
-            };
-            let s = scene.with_solver(solver)?;
+            let s = scene.with_solver(calibration_solver(accuracy))?;
             let runs = speeds
                 .par_iter()
                 .map(|&v| impact(&s, v, None))
@@ -382,12 +386,7 @@ pub fn calibrate_contacts(
     accuracies
         .iter()
         .map(|&accuracy| {
-            let rtol = accuracy / crate::dynamics::solver::ACCURACY_PER_RTOL;
-            let solver = SolverSettings {
-                rtol,
-                atol: rtol / 100.0,
-                ..SolverSettings::default()
-            };
+            let solver = calibration_solver(accuracy);
             let tuned = scenes
                 .iter()
                 .map(|s| s.with_solver(solver))
@@ -419,7 +418,7 @@ pub fn calibrate_contacts(
             let worst = errors.last().copied().unwrap_or((0.0, 0.0, 0, 0.0, 0));
             Ok(ContactCalibration {
                 accuracy,
-                rtol,
+                rtol: solver.rtol,
                 worst_error_e_k: worst.0,
                 median_error_e_k: errors.get(errors.len() / 2).map_or(0.0, |e| e.0),
                 worst_scaled_error_e_k: errors.iter().map(|e| e.1).fold(0.0, f64::max),

@@ -351,3 +351,21 @@ pub fn proptest_config(cases: u32) -> proptest::test_runner::Config {
         ..config
     }
 }
+
+/// A bad-input case of `gwimpact touchdown` on the smooth HDI with a
+/// 5e5 Hz bearing on A_n = 1.5e-9 m^2 and the `extra` flags (the touchdown
+/// and ramp tests' scene).
+pub fn td(extra: &[&str], expect: &[&str]) -> Case {
+    Case {
+        args: with_defaults(
+            "touchdown",
+            &[
+                ("--surface", "smooth"),
+                ("--area", "1.5e-9"),
+                ("--bearing-frequency", "5e5"),
+            ],
+            extra,
+        ),
+        ..bad(&[], expect)
+    }
+}
