@@ -204,6 +204,14 @@ fn a_ramp_rejects_bad_input_before_any_work() {
             &["ramp-top = 1e-8", "needs a ramp rate (--ramp)"],
         ),
         td(&["--ramp", "1e-4,1e-5", "--trace", "t.csv"], &["one rate"]),
+        td(
+            &["--trace", "t.csv"],
+            &["trace = t.csv", "needs a ramp rate (--ramp)"],
+        ),
+        td(
+            &["--ramp-bottom", "2e-9"],
+            &["ramp-bottom = 2e-9", "needs a ramp rate (--ramp)"],
+        ),
         Case {
             args: strings(&["touchdown", "--surface", "smooth", "--ramp", "1e-4"]),
             ..bad(&[], &["bearing-frequency = none", "is required"])

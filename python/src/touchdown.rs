@@ -16,10 +16,10 @@ use crate::errors::to_py;
 use crate::scene::{self, surfaces_of};
 use crate::{ValidityWarning, YieldWarning, warn};
 use gwimpact::Scene;
-use gwimpact::error::{Error, Message, Param};
+use gwimpact::error::Error;
 use gwimpact::model::ModelLimit;
 use gwimpact::output::rows::{RampRow, TouchdownRow, WithScene, with_scene};
-use gwimpact::studies::touchdown::ramp::{Protocol, RampSpec, run};
+use gwimpact::studies::touchdown::ramp::{Protocol, RampSpec, check_flags, run};
 use gwimpact::studies::touchdown::{Folds, Holds, check, folds};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -76,7 +76,7 @@ pub fn touchdown<'py>(
     scene: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let rates = rates_of(ramp)?;
-    ramp_checks(&rates, ramp_top, ramp_bottom).map_err(to_py)?;
+    check_flags(&rates, ramp_top, ramp_bottom).map_err(to_py)?;
     let spec = scene::spec("touchdown", scene, true)?;
     check(&spec).map_err(to_py)?;
     let chosen = surfaces_of(surface, surfaces)?;
@@ -157,34 +157,6 @@ fn rates_of(ramp: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
             Err(_) => r.extract::<Vec<f64>>(),
         },
     }
-}
-
-/// The CLI's checks of the ramp's flags (`gwimpact touchdown` ramp_checks),
-/// before any work: each rate finite and positive; no ends without a rate.
-fn ramp_checks(rates: &[f64], top: Option<f64>, bottom: Option<f64>) -> gwimpact::Result<()> {
-    for &r in rates {
-        if !(r.is_finite() && r > 0.0) {
-            return Err(Error::invalid(Param::Ramp, r, "must be > 0 and finite"));
-        }
-    }
-    if rates.is_empty() {
-        let needs = |param: Param, value: f64| {
-            Error::invalid_because(
-                param,
-                format!("{value:e}"),
-                Message::from("needs a ramp rate (")
-                    .param(Param::Ramp)
-                    .then(")"),
-            )
-        };
-        if let Some(t) = top {
-            return Err(needs(Param::RampTop, t));
-        }
-        if let Some(b) = bottom {
-            return Err(needs(Param::RampBottom, b));
-        }
-    }
-    Ok(())
 }
 
 /// The ramp's rows, as `gwimpact touchdown --ramp`: every (surface, rate)

@@ -4,13 +4,13 @@
 use super::flags::{FigureWidth, Format, SceneArgs, SurfaceSource, check_figure, check_outputs};
 use clap::Args;
 use gwimpact::Scene;
-use gwimpact::error::{Error, Message, Param, Result};
+use gwimpact::error::{Error, Param, Result};
 use gwimpact::model::surface::select;
 use gwimpact::output::figures::{TouchdownPanel, touchdown_figure};
 use gwimpact::output::rows::{TouchdownRow, touchdown_curve_rows, touchdown_limits, with_scene};
 use gwimpact::output::text::touchdown_table;
 use gwimpact::output::{csv_bytes, emit, write_atomic, write_figure};
-use gwimpact::studies::touchdown::{self, Holds};
+use gwimpact::studies::touchdown::{self, Holds, ramp};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -164,34 +164,13 @@ pub fn run(a: TouchdownArgs) -> Result<()> {
     })
 }
 
-/// The ramp's flags, checked before any work: each rate finite and
-/// positive; the ends, the trace without a rate; a figure or trace of one
-/// rate only.
+/// The ramp's flags, checked before any work: the library's checks
+/// ([`ramp::check_flags`]), the trace without a rate, and a figure or trace
+/// of one rate only.
 fn ramp_checks(a: &TouchdownArgs) -> Result<()> {
-    for &r in &a.ramp {
-        if !(r.is_finite() && r > 0.0) {
-            return Err(Error::invalid(Param::Ramp, r, "must be > 0 and finite"));
-        }
-    }
-    if a.ramp.is_empty() {
-        let needs = |param: Param, value: String| {
-            Error::invalid_because(
-                param,
-                value,
-                Message::from("needs a ramp rate (")
-                    .param(Param::Ramp)
-                    .then(")"),
-            )
-        };
-        if let Some(t) = a.ramp_top {
-            return Err(needs(Param::RampTop, format!("{t:e}")));
-        }
-        if let Some(b) = a.ramp_bottom {
-            return Err(needs(Param::RampBottom, format!("{b:e}")));
-        }
-        if let Some(t) = &a.trace {
-            return Err(needs(Param::Out, t.display().to_string()));
-        }
+    ramp::check_flags(&a.ramp, a.ramp_top, a.ramp_bottom)?;
+    if let (true, Some(t)) = (a.ramp.is_empty(), &a.trace) {
+        return Err(ramp::needs_rate(Param::Trace, t.display().to_string()));
     }
     if a.ramp.len() > 1 && (a.plot.is_some() || a.trace.is_some()) {
         return Err(Error::invalid(

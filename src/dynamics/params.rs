@@ -154,6 +154,8 @@ pub enum Param {
     Resume,
     /// drawing a study's figure from its file
     Plot,
+    /// the trace file a run writes (every accepted step)
+    Trace,
     /// the rate of a touchdown ramp [m/s]
     Ramp,
     /// the flying height a touchdown ramp starts and ends at \[m\]
@@ -201,6 +203,7 @@ impl Param {
             Param::Out => "output file",
             Param::Resume => "resume",
             Param::Plot => "plot",
+            Param::Trace => "trace",
             Param::Ramp => "ramp rate",
             Param::RampTop => "ramp top",
             Param::RampBottom => "ramp bottom",

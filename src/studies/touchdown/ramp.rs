@@ -37,7 +37,7 @@ use crate::dynamics::Scene;
 use crate::dynamics::bearing::{Bearing, MAX_HORIZON_PERIODS};
 use crate::dynamics::run::stick_rule;
 use crate::dynamics::scene::MIN_START_H0;
-use crate::error::{Error, Param, Result};
+use crate::error::{Error, Message, Param, Result};
 use crate::model::force::Branch;
 use crate::numerics::hermite::{Quintic, Sample};
 use nalgebra::SVector;
@@ -50,6 +50,36 @@ use ode_solvers::{Dop853, OutputType, System};
 /// m/s, docs/MODEL.md section 15), and inside the figure's span (the folds
 /// with a quarter of the hysteresis beyond each).
 pub const DEFAULT_MARGIN: f64 = 0.2;
+
+/// The ramp's flags, checked before any work (by the CLI and the Python
+/// package alike): each rate finite and positive; no ramp end without a
+/// rate.
+pub fn check_flags(rates: &[f64], top: Option<f64>, bottom: Option<f64>) -> Result<()> {
+    for &r in rates {
+        if !(r.is_finite() && r > 0.0) {
+            return Err(Error::invalid(Param::Ramp, r, "must be > 0 and finite"));
+        }
+    }
+    if rates.is_empty() {
+        for (param, end) in [(Param::RampTop, top), (Param::RampBottom, bottom)] {
+            if let Some(value) = end {
+                return Err(needs_rate(param, format!("{value:e}")));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A flag given without a ramp rate: "needs a ramp rate (--ramp)".
+pub fn needs_rate(param: Param, value: String) -> Error {
+    Error::invalid_because(
+        param,
+        value,
+        Message::from("needs a ramp rate (")
+            .param(Param::Ramp)
+            .then(")"),
+    )
+}
 
 /// Most accepted steps of one ramp (a bound on the work; the budget on time
 /// is the bearing's, [`MAX_HORIZON_PERIODS`]).
