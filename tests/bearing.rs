@@ -477,16 +477,54 @@ fn no_free_flight_step_jumps_into_the_zone() {
     assert!(runs >= 84, "{runs} runs");
 }
 
+/// Accepted steps of a traced run in (a, b]: its steps, and the step that
+/// ended each stroke, whose point the trace gives as the reversal it
+/// located (`strokes.rs`: the event replaces the stroke's last step).
+fn accepted_in(trace: &[TracePoint], (a, b): (f64, f64)) -> usize {
+    trace
+        .iter()
+        .filter(|p| matches!(p.kind, TraceKind::Step | TraceKind::Reversal))
+        .filter(|p| p.sample.tau > a && p.sample.tau <= b)
+        .count()
+}
+
+#[test]
+fn free_flight_at_accuracy_1e_8_costs_at_most_20_steps_a_period_on_a_small_swing() {
+    // Issue 33's target (<= 20 accepted steps a bearing period at
+    // --accuracy 1e-8), where it holds: a contact-free flight (1 mm/s at
+    // 100 kHz on the 1500 um^2 pad, no adhesion, the horizon rule), every
+    // accepted step of the run counted (the solver's own count).
+    let f = 1e5;
+    let periods = 100.0;
+    let spec = SceneSpec {
+        area: 1.5e-9,
+        adhesion: false,
+        horizon: Some(periods / f),
+        solver: gwimpact::SolverSettings::for_accuracy(1e-8).unwrap(),
+        ..SceneSpec::default()
+    };
+    let s = scene(linear(f, 0.05), spec);
+    let run = walk(&s, 1e-3, StopRule::Horizon, None).unwrap();
+    assert!(run.contacts.is_empty());
+    let per_period = run.timing.unwrap().stats.n_steps as f64 / periods;
+    eprintln!("small swing: {per_period} accepted steps a period (target <= 20)");
+    assert!(per_period <= 20.0, "{per_period} steps a period");
+}
+
 #[test]
 fn a_large_swings_free_flight_costs_the_solvers_steps() {
     // 0.5 m/s onto a 1500 um^2 pad on a 500 kHz bearing at --accuracy 1e-8:
-    // the flight swings ~600 sigma above the zone, 13 contacts, then flies
-    // (traced on to the horizon). Steps in the 10 periods after the last
-    // contact: 397 a period under the cap max(4, d/2) / V_max with the
-    // global V_max; 22.8 with each leg's own speed bound and no cap where
-    // no step can enter the zone (strokes.rs, `Simulator::flight_leg`):
-    // the solver's own steps at that tolerance, the first period 34 (the
-    // swing still large), falling to 20.
+    // 13 contacts, then it flies (traced on to the horizon); h swings over
+    // [3, 48] sigma (d_f = 26.4) in the first period after the last contact.
+    // Accepted steps in each of the 10 periods after it: 36 27 25 23 24 24
+    // 23 22 22 22, mean 24.8 (the target, <= 20, is missed: docs/MODEL.md
+    // section 14 says why). They are DOP853's own steps at rtol 1e-11: the
+    // bare damped oscillator takes 19.4 to 23.5 a period at that tolerance
+    // (amplitude 2 to 20 sigma, tests/dop853_oscillator.rs), each reversal
+    // ending a stroke adds about one, and the first period adds about 10
+    // where the slider leaves the zone (h = 3 to 12 sigma: the summits' tail
+    // and the adhesion's gradient). No cap binds there and the step size is
+    // carried from leg to leg.
     let f = 5e5;
     let spec = SceneSpec {
         area: 1.5e-9,
@@ -499,13 +537,21 @@ fn a_large_swings_free_flight_costs_the_solvers_steps() {
     assert_eq!(run.contacts.len(), 13);
     let last = run.contacts.last().unwrap().tau_out;
     let period = 1.0 / (f * s.time_scale());
-    let steps = trace
-        .iter()
-        .filter(|p| p.kind == TraceKind::Step)
-        .filter(|p| p.sample.tau > last && p.sample.tau <= last + 10.0 * period)
-        .count();
-    let per_period = steps as f64 / 10.0;
-    eprintln!("{per_period} steps per period in the 10 after the last contact");
-    // a regression bound, far under the global bound's 397
-    assert!(per_period < 30.0, "{per_period} steps per period");
+    let counts: Vec<usize> = (0..10)
+        .map(|k| {
+            let a = last + k as f64 * period;
+            accepted_in(&trace, (a, a + period))
+        })
+        .collect();
+    let mean = counts.iter().sum::<usize>() as f64 / 10.0;
+    eprintln!(
+        "large swing: {counts:?} accepted steps in the 10 periods after the last contact, mean {mean} (target <= 20)"
+    );
+    // Regression bounds (not the target): within 10 % of today's counts, far
+    // under the 397 a period of the global speed bound's cap before each leg
+    // had its own.
+    assert!(mean <= 27.0, "{counts:?}");
+    assert!(counts[0] <= 40, "{counts:?}");
+    // the swing decays, and so do the steps a period
+    assert!(counts[9] < counts[0], "{counts:?}");
 }
