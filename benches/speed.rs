@@ -28,10 +28,11 @@
 //! impact today, timed beside it in the same group); and the free flight's
 //! accepted steps per bearing period at `--accuracy 1e-8` (target <= 20),
 //! printed from a contact-free run's n_steps (1 mm/s, no adhesion, 100
-//! periods, the horizon rule). A large swing (500 kHz, 0.5 m/s, ~600 sigma
-//! above the zone): its steps per period in the 10 periods after its last
-//! contact (printed) and its time per contact beside one impact of the same
-//! pad today (target 1.3x).
+//! periods, the horizon rule). A large swing (500 kHz, 0.5 m/s, h over
+//! [3, 48] sigma after its last contact): its accepted steps per period in
+//! the 10 periods after its last contact (printed, at the default accuracy;
+//! tests/bearing.rs counts them at 1e-8) and its time per contact beside one
+//! impact of the same pad today (target 1.3x).
 //!
 //! The exact engine's bearing run at zeta_b = 0, per contact (target: under
 //! 10 us), beside the ODE's same run.
@@ -511,16 +512,21 @@ fn bearing(c: &mut Criterion) {
     let mut trace = Vec::new();
     let large = walk(&swing, 0.5, StopRule::Flight, Some(&mut trace)).unwrap();
     let n = large.contacts.len();
-    // its free flight: the steps in the 10 periods after the last contact
+    // its free flight: the accepted steps in the 10 periods after the last
+    // contact (the trace's steps and the step that ended each stroke, whose
+    // point is the reversal it located)
     let last = large.contacts.last().unwrap().tau_out;
     let period = 1.0 / (5e5 * swing.time_scale());
     let after = trace
         .iter()
-        .filter(|p| p.kind == gwimpact::dynamics::TraceKind::Step)
+        .filter(|p| {
+            use gwimpact::dynamics::TraceKind::{Reversal, Step};
+            matches!(p.kind, Step | Reversal)
+        })
         .filter(|p| p.sample.tau > last && p.sample.tau <= last + 10.0 * period)
         .count();
     eprintln!(
-        "bearing large swing (500 kHz, 0.5 m/s): {n} contacts, {after} steps in the 10 periods after the last one = {:.1} a period; divide its time by {n}",
+        "bearing large swing (500 kHz, 0.5 m/s, default accuracy): {n} contacts, {after} accepted steps in the 10 periods after the last one = {:.1} a period; divide its time by {n}",
         after as f64 / 10.0
     );
     group.bench_function("large swing (500 kHz, 0.5 m/s)", |b| {
