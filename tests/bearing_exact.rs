@@ -5,7 +5,7 @@
 //! accuracy of the ODE (the reference here is the exact run).
 
 use gwimpact::dynamics::{BearingSpec, Flight, Run, StopRule, walk};
-use gwimpact::studies::work_precision::calibrate_contacts;
+use gwimpact::studies::work_precision::{EntryReference, calibrate_contacts};
 use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact};
 use std::process::Command;
 
@@ -42,10 +42,12 @@ fn pad(adhesion: bool) -> SceneSpec {
 struct Worst {
     /// speeds at the zone's edge, over V_in
     speed: f64,
-    /// e_k = v_out,k / |v_in,k|
+    /// e_k = v_out,k / |v_in,k| against the exact e of a contact entered
+    /// at the ODE's v_in,k (its own error: [`EntryReference`])
+    given_entry: f64,
+    /// e_k = v_out,k / |v_in,k| against the exact run's
     e_k: f64,
-    /// the same scaled by |v_in,k| / V_in (to compare with `speed`: an
-    /// error dv in both speeds moves e_k by at most (1 + e_k) dv / |v_in,k|)
+    /// the same scaled by |v_in,k| / V_in
     e_k_scaled: f64,
     /// h_min,k over 1 + |h_min,k|
     h_min: f64,
@@ -83,10 +85,13 @@ fn compare(ode: &Run, ex: &Run, v_in: f64) -> Worst {
 fn both(s: &Scene, v: f64) -> (Worst, usize) {
     let ode = walk(s, v, StopRule::Flight, None).unwrap();
     let ex = exact(s, v).unwrap();
-    (
-        compare(&ode, &ex, v / s.velocity_scale()),
-        ex.contacts.len(),
-    )
+    let mut w = compare(&ode, &ex, v / s.velocity_scale());
+    let entry = EntryReference::new(s, v, &ex).unwrap().unwrap();
+    for o in ode.contacts.iter().filter(|o| !o.v_out.is_nan()) {
+        let e = entry.e(o.v_in).unwrap().unwrap();
+        w.given_entry = w.given_entry.max((o.v_out / -o.v_in - e).abs());
+    }
+    (w, ex.contacts.len())
 }
 
 #[test]
@@ -144,6 +149,7 @@ fn ode_and_exact_agree_contact_by_contact_over_many_contacts() {
         fewest = fewest.min(contacts);
         worst = Worst {
             speed: worst.speed.max(w.speed),
+            given_entry: worst.given_entry.max(w.given_entry),
             e_k: worst.e_k.max(w.e_k),
             e_k_scaled: worst.e_k_scaled.max(w.e_k_scaled),
             h_min: worst.h_min.max(w.h_min),
@@ -152,17 +158,20 @@ fn ode_and_exact_agree_contact_by_contact_over_many_contacts() {
     }
     eprintln!("over all: {worst:?}");
     assert!(fewest >= 10, "{fewest}");
-    // The ODE at the default accuracy (1e-9) against the exact runs. Each
+    // The ODE at the default accuracy A = 1e-9 against the exact runs. Each
     // zone crossing is polished as an event (strokes.rs zone_crossing), so
     // the speeds at the zone's edge carry the integrator's error (measured
-    // 1.0e-9 of V_in over up to 500 contacts), and e_k, their ratio, the
-    // error in both divided by |v_in,k|: the calibration scan
-    // (`calibration_scan`, 126 runs, 20042 contacts, accuracies 1e-6 to
-    // 1e-10) measured |e_k - e_k,exact| |v_in,k| / V_in <= 14 A, so e_k is
-    // held to 20 A V_in / |v_in,k| (docs/MODEL.md section 14; here e_k is
-    // measured within 4.7e-11, before the polish 3.8e-8). h_min is a
-    // located reversal (measured 1.9e-9 of 1 + |h_min|), the times
+    // 1.0e-9 of V_in over up to 500 contacts). --accuracy's promise is each
+    // contact's e_k to A given its entry speed (the calibration scan,
+    // `calibration_scan`: worst 0.022 A over 20042 contacts at 1e-6 to
+    // 1e-10); against the exact run, e_k also carries e's sensitivity to the
+    // entry speed times the run's error in it, which is unbounded at the
+    // sticking threshold (docs/MODEL.md section 14). These runs stay away
+    // from it: e_k is measured within 4.7e-11 of the exact run's, before the
+    // crossing's polish 3.8e-8, so 20 A V_in / |v_in,k| holds here. h_min is
+    // a located reversal (measured 1.9e-9 of 1 + |h_min|), the times
     // (measured 1.4e-10 of the run's end).
+    assert!(worst.given_entry <= 1e-9, "{worst:?}");
     assert!(worst.speed <= 1e-8, "{worst:?}");
     assert!(worst.e_k_scaled <= 20.0 * 1e-9, "{worst:?}");
     assert!(worst.h_min <= 1e-8, "{worst:?}");
@@ -329,16 +338,26 @@ fn calibration_scan() {
     for r in &rows {
         let (i, v, k) = r.worst_at;
         eprintln!(
-            "accuracy {:e}: worst {:.3e} ({:.2} A), median {:.3e}, worst scaled {:.3e}, {} contacts, {} mismatches; worst at {} {v} m/s contact {k}",
+            "accuracy {:e}: given its entry worst {:.3e} ({:.3} A), median {:.3e}, {} unreached; in the run worst {:.3e} ({:.2} A), median {:.3e}, worst scaled {:.3e}, entry speeds' worst relative error {:.3e} ({:.2} A); {} contacts, {} mismatches; run's worst at {} {v} m/s contact {k}",
             r.accuracy,
+            r.worst_error_given_entry,
+            r.worst_error_given_entry / r.accuracy,
+            r.median_error_given_entry,
+            r.unreached,
             r.worst_error_e_k,
             r.worst_error_e_k / r.accuracy,
             r.median_error_e_k,
             r.worst_scaled_error_e_k,
+            r.worst_entry_error,
+            r.worst_entry_error / r.accuracy,
             r.contacts,
             r.mismatches,
             named[i].0
         );
+    }
+    for r in &rows {
+        // the promise: every contact's e_k to A given its entry speed
+        assert!(r.worst_error_given_entry <= r.accuracy, "{r:?}");
     }
 }
 

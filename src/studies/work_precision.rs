@@ -14,7 +14,7 @@
 
 use crate::dynamics::scene::MAX_VELOCITY;
 use crate::dynamics::{
-    Engine, Impact, Method, Outcome, Scene, SolverSettings, StopRule, exact, impact, impact_by,
+    Engine, Impact, Method, Outcome, Run, Scene, SolverSettings, StopRule, exact, impact, impact_by,
 };
 use crate::error::{Error, Param, Result, show};
 use crate::studies::{Monitor, Quiet};
@@ -343,14 +343,35 @@ pub fn calibrate(scene: &Scene, accuracies: &[f64]) -> Result<Vec<Calibration>> 
 }
 
 /// One row of the bearing runs' calibration ([`calibrate_contacts`]): at
-/// target `accuracy`, |e_k - e_k,exact| over every contact that left the
-/// zone, e_k = v_out,k / |v_in,k| at the zone's edge.
+/// target `accuracy`, over every contact that left the zone (e_k = v_out,k /
+/// |v_in,k| at the zone's edge), e_k against two exact references:
+/// ```text
+/// given its entry   e_k - e_exact(v_in,k)     the contact's own error: what --accuracy promises
+/// in the exact run  e_k - e_k,exact           adds e's sensitivity to its entry speed times the
+///                   = (e_k - e_exact(v_in,k)) + e_exact'(v) (v_in,k - v_in,k,exact)
+/// ```
+/// v_in,k carries the run's error so far (its relative error grows from
+/// contact to contact), and e = 0 at the sticking threshold v_c with
+/// e ~ sqrt(v - v_c) above it, so e' is unbounded there: the last rebound
+/// before the slider sticks (e_k of a few percent) can be off by many A in
+/// the exact run while its own error is far below A (docs/MODEL.md section 14).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactCalibration {
     /// the target (`--accuracy`) \[1\]
     pub accuracy: f64,
     /// the Dop853 rtol it picks \[1\] (atol = rtol / 100)
     pub rtol: f64,
+    /// the largest |e_k - e_exact(v_in,k)|, the exact e of a contact entered
+    /// at the ODE's own v_in,k ([`EntryReference`]) \[1\]
+    pub worst_error_given_entry: f64,
+    /// the median of the same \[1\]
+    pub median_error_given_entry: f64,
+    /// contacts whose entry speed no exact run from h0 reaches
+    /// ([`EntryReference::e`]: none), left out of the two above
+    pub unreached: usize,
+    /// the largest |v_in,k - v_in,k,exact| / |v_in,k,exact|: the run's error
+    /// in the entry speeds \[1\]
+    pub worst_entry_error: f64,
     /// the largest |e_k - e_k,exact| \[1\]
     pub worst_error_e_k: f64,
     /// the median |e_k - e_k,exact| \[1\]
@@ -366,10 +387,61 @@ pub struct ContactCalibration {
     pub mismatches: usize,
 }
 
+/// The exact e of one contact of a bearing run entered at a given speed:
+/// the first contact of an exact run from the start gap h0 whose impact
+/// speed V' reaches the zone's edge h_c at that speed. At zeta_b = 0 the
+/// flight conserves energy, so with 2 dU = v_in,1^2 - V^2 read off the
+/// exact run at the calibration speed V (its first entry speed v_in,1),
+/// V'^2 = v_in,k^2 - 2 dU. The run stops at its second reversal (the top of
+/// the flight after the contact), so it costs one contact.
+pub struct EntryReference {
+    /// the scene, its runs stopped at the second reversal
+    capped: Scene,
+    /// 2 dU = v_in,1^2 - V^2 (dimensionless)
+    two_du: f64,
+}
+
+impl EntryReference {
+    /// The reference of `scene`'s runs from the exact run `reference` at `velocity` [m/s]
+    /// (None when that run has no contact).
+    pub fn new(scene: &Scene, velocity: f64, reference: &Run) -> Result<Option<EntryReference>> {
+        let Some(first) = reference.contacts.first() else {
+            return Ok(None);
+        };
+        let spec = crate::SceneSpec {
+            max_reversals: 2,
+            ..scene.spec().clone()
+        };
+        let big_v = velocity / scene.velocity_scale();
+        Ok(Some(EntryReference {
+            capped: Scene::new(scene.surface(), &spec)?,
+            two_du: first.v_in * first.v_in - big_v * big_v,
+        }))
+    }
+
+    /// The exact e of a contact entered at `v_in_k` (dimensionless, < 0);
+    /// None when no run from h0 enters at that speed (V'^2 <= 0) or its
+    /// first contact does not leave the zone before the second reversal.
+    pub fn e(&self, v_in_k: f64) -> Result<Option<f64>> {
+        let v2 = v_in_k * v_in_k - self.two_du;
+        if v2 <= 0.0 {
+            return Ok(None);
+        }
+        let run = exact::solve(&self.capped, v2.sqrt() * self.capped.velocity_scale())?;
+        Ok(run
+            .contacts
+            .first()
+            .map(|c| c.v_out / -c.v_in)
+            .filter(|e| e.is_finite()))
+    }
+}
+
 /// Checks [`SolverSettings::for_accuracy`]'s rtol on bearing runs (each
 /// scene with a bearing at zeta_b = 0 and elastic asperities, the exact
 /// engine's domain) at every target in `accuracies`: every contact's e_k of
-/// every scene at every speed in `speeds` [m/s] against the exact run's.
+/// every scene at every speed in `speeds` [m/s] against the exact e of a
+/// contact entered at the same speed ([`EntryReference`]) and against the
+/// exact run's.
 pub fn calibrate_contacts(
     scenes: &[Scene],
     speeds: &[f64],
@@ -383,6 +455,11 @@ pub fn calibrate_contacts(
         .par_iter()
         .map(|&(i, v)| exact::solve(&scenes[i], v))
         .collect::<Result<Vec<_>>>()?;
+    let entries = runs
+        .par_iter()
+        .zip(&reference)
+        .map(|(&(i, v), x)| EntryReference::new(&scenes[i], v, x))
+        .collect::<Result<Vec<_>>>()?;
     accuracies
         .iter()
         .map(|&accuracy| {
@@ -395,6 +472,26 @@ pub fn calibrate_contacts(
                 .par_iter()
                 .map(|&(i, v)| crate::dynamics::walk(&tuned[i], v, StopRule::Flight, None))
                 .collect::<Result<Vec<_>>>()?;
+            // |e_k - e_exact(v_in,k)| for every contact that left the zone (None: unreached)
+            let given: Vec<Vec<Option<f64>>> = odes
+                .par_iter()
+                .zip(&entries)
+                .map(|(ode, entry)| {
+                    ode.contacts
+                        .iter()
+                        .filter(|o| !o.v_out.is_nan())
+                        .map(|o| {
+                            let Some(entry) = entry else { return Ok(None) };
+                            let e = entry.e(o.v_in)?;
+                            Ok(e.map(|e| (o.v_out / -o.v_in - e).abs()))
+                        })
+                        .collect::<Result<Vec<_>>>()
+                })
+                .collect::<Result<Vec<_>>>()?;
+            let unreached = given.iter().flatten().filter(|e| e.is_none()).count();
+            let mut given: Vec<f64> = given.into_iter().flatten().flatten().collect();
+            given.sort_by(f64::total_cmp);
+            let mut worst_entry_error: f64 = 0.0;
             let mut mismatches = 0;
             // (|de_k|, |de_k| |v_in,k| / v_in, scene, speed, k)
             let mut errors: Vec<(f64, f64, usize, f64, usize)> = Vec::new();
@@ -410,6 +507,7 @@ pub fn calibrate_contacts(
                     if c.v_out.is_nan() || o.v_out.is_nan() {
                         continue;
                     }
+                    worst_entry_error = worst_entry_error.max((o.v_in / c.v_in - 1.0).abs());
                     let de = (o.v_out / -o.v_in - c.v_out / -c.v_in).abs();
                     errors.push((de, de * -c.v_in / v_in, i, v, k + 1));
                 }
@@ -419,6 +517,10 @@ pub fn calibrate_contacts(
             Ok(ContactCalibration {
                 accuracy,
                 rtol: solver.rtol,
+                worst_error_given_entry: given.last().copied().unwrap_or(0.0),
+                median_error_given_entry: given.get(given.len() / 2).copied().unwrap_or(0.0),
+                unreached,
+                worst_entry_error,
                 worst_error_e_k: worst.0,
                 median_error_e_k: errors.get(errors.len() / 2).map_or(0.0, |e| e.0),
                 worst_scaled_error_e_k: errors.iter().map(|e| e.1).fold(0.0, f64::max),
