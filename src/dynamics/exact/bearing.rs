@@ -23,7 +23,10 @@
 //! least 1 sigma: there only the LJ tail, which varies on the scale of
 //! that distance, and the terms act). A root is caught by the sign of KE at a step's end or, for a KE
 //! that dips below zero and recovers inside the step, by the sign change
-//! (falling to rising) of dKE/dpath that its minimum needs; it is refined
+//! (falling to rising) of dKE/dpath that its minimum needs (each approach
+//! and rebound has one such minimum, where the bearing's push and the
+//! adhesive pull balance: [`Path::dip`] decides it by regula falsi on
+//! dKE/dpath in a few evaluations); it is refined
 //! by bracketed Newton steps on KE (dKE/dh = -dU/dh comes with U) to
 //! adjacent floats. A dip is missed only if the total force -dU/dh has two
 //! zeros inside one step: two equilibria closer than the step, which the
@@ -40,10 +43,23 @@
 //! At a simple turning point (KE = 0 with a force F != 0 there, every
 //! reversal) KE ~ |F| |h - root| ~ sin^2 (or cos^2), so the square root's
 //! zero cancels against sin(2 theta) and the integrand is as smooth as the
-//! potential: adaptive Gauss-Kronrod ([`crate::numerics::kronrod`]) holds
-//! its error estimate to [`TIME_TOL`] (1e-11) of the stretch's time (the
-//! ODE at the default accuracy agrees with these times to 1.3e-12 of the
-//! run's over 500 contacts, tests/bearing_exact.rs). A near-double
+//! potential (for a harmonic U between two turning points it is constant).
+//! Each half, theta in [0, pi/4] and [pi/4, pi/2] (h from each end to the
+//! middle, one turning point each), is integrated by adaptive Gauss-Kronrod
+//! ([`crate::numerics::kronrod`]) to [`QUAD_TOL`] (1e-9) on the estimate
+//! |K15 - G7|, which is G7's error: K15, returned, is far more accurate.
+//! Measured on the 38 stretches of a 10-contact run with adhesion (500
+//! kHz, 0.05 m/s) and the stretches without it, against 32-point
+//! Gauss-Legendre on four panels: within 9.1e-13 of the stretch's time
+//! (with the estimate at 1e-8, one stretch was 1.1e-11 off). Tighter
+//! estimates do not help: below about 1e-11 they reach KE's rounding
+//! noise near the turning points, and the halvings then run to the panel
+//! limit and add that noise up: with the estimate at 1e-11 on the whole
+//! stretch, used before, the ODE at accuracy 1e-10 was up to 1.1e-10 of
+//! the time off the last contact of a 500-contact run, and 3.3e-8 off the
+//! end of a stroke that stops at a near-double turning point; with this
+//! rule it agrees to 2.5e-12 and 8.5e-12 there (45 runs: the three
+//! surfaces, 0.01 to 1 m/s, 500 kHz). A near-double
 //! turning point (|F| small at the root: a slider that barely turns at the
 //! top of a barrier) leaves a peak of width ~ sqrt(|F| / (c L)) in theta at
 //! that end (KE ~ |F| (h - r) + c (h - r)^2, L = |b - a|), which the
@@ -73,10 +89,11 @@
 //! each stroke) climb over the same points at every such contact, so the
 //! values of U they use are kept too ([`Timed::climb`]'s table): 5
 //! evaluations per contact instead of 591 at 1 MHz, 0.2 m/s. With
-//! adhesion each contact loses energy and every leg is computed (about 700
-//! evaluations per contact at 500 kHz, 0.05 m/s: the four stretches'
-//! quadratures two thirds, the two roots a quarter, the walk's checks the
-//! rest).
+//! adhesion each contact loses energy and every leg is computed: 475
+//! evaluations per contact at 500 kHz, 0.05 m/s (684 with the quadrature
+//! on the whole stretch to 1e-11 and the dips bisected to adjacent
+//! floats), about 330 of them the four stretches' quadratures, 100 the two
+//! roots' marches, 40 the walk's checks and 20 the roots' refinement.
 
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
 use crate::dynamics::scene::Scene;
@@ -91,17 +108,23 @@ use crate::numerics::hermite::Sample;
 use crate::numerics::kronrod;
 use crate::numerics::roots::boundary;
 use std::cell::{Cell, RefCell};
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 use std::sync::Arc;
 
 /// The largest step of the march inside and within 1 sigma of the contact zone \[sigma\].
 const NEAR_STEP: f64 = 0.25;
 
-/// The relative tolerance of each stretch's time quadrature (its error
-/// estimate's; the estimate bounds G7's error, and K15's is far smaller:
-/// module documentation). Below about 1e-12 the rounding noise of
-/// KE = T - U (|U| >> KE deep in contact) is the estimate's floor on the
-/// rougher surfaces, and the halvings stop at the panel limit instead.
+/// The relative tolerance of the time quadrature on each half of a stretch
+/// (theta in [0, pi/4] and [pi/4, pi/2]: each holds one end and its
+/// turning point) on its error estimate |K15 - G7|, which bounds G7's
+/// error; K15, which is returned, is far better (module documentation: on
+/// the stretches of tests/bearing_exact.rs's runs and of the calibration
+/// scan K15 is within 1e-12 of a converged rule where G7's estimate is
+/// 1e-9; at 1e-8 one stretch in 38 was off by 1.1e-11).
+const QUAD_TOL: f64 = 1e-9;
+
+/// The relative tolerance on the time of the horizon's cut inside a
+/// stretch ([`Path::at_time`]).
 pub(crate) const TIME_TOL: f64 = 1e-11;
 
 /// Steps of one stroke's march before it is an error (a stroke that never
@@ -226,12 +249,12 @@ impl Path<'_> {
                 };
                 return Ok(self.refine(good, x));
             }
-            if at_a.1 < 0.0 && at_x.1 > 0.0 {
-                // a minimum inside the step: a root if KE falls to 0 there
-                let m = self.bisect(a, x, true);
-                if self.ke(m).0 <= 0.0 {
-                    return Ok(self.refine(a, m));
-                }
+            if at_a.1 < 0.0
+                && at_x.1 > 0.0
+                && let Some(m) = self.dip((a, at_a), (x, at_x))
+            {
+                // a minimum inside the step where KE falls to 0
+                return Ok(self.refine(a, m));
             }
             (a, at_a) = (x, at_x);
         }
@@ -270,6 +293,60 @@ impl Path<'_> {
             .iter()
             .find_map(|t| t.floor())
             .unwrap_or(f64::NAN)
+    }
+
+    /// A point with KE <= 0 near the minimum of KE between a and b, where
+    /// dKE/dpath turns from falling (at a) to rising (at b), or None when
+    /// KE stays above 0 there. Illinois regula falsi on dKE/dpath, which
+    /// keeps a bracket [lo, hi] around the minimum; every iterate comes with
+    /// its KE, and KE <= 0 at one ends the search. On a simple minimum KE is
+    /// convex on the closing bracket, so it lies above its tangents at both
+    /// ends: KE >= KE(lo) - |dKE(lo)| w and KE >= KE(hi) - |dKE(hi)| w on
+    /// it (w = hi - lo), and once either bound is above 0 there is no root.
+    /// A slider with room to spare decides in a few evaluations (this
+    /// replaced a bisection of dKE/dpath to adjacent floats, about 50 of
+    /// them, at each approach and rebound); a graze is followed to adjacent
+    /// floats, and decided there by KE at the end on b's side, as the
+    /// bisection was.
+    fn dip(&self, (a, at_a): (f64, (f64, f64)), (b, at_b): (f64, (f64, f64))) -> Option<f64> {
+        let (mut lo, mut at_lo, mut hi, mut at_hi) = (a, at_a, b, at_b);
+        // the scale of the slope's values at the ends (Illinois halves one of them)
+        let (mut d_lo, mut d_hi) = (at_lo.1, at_hi.1);
+        let mut side = 0;
+        for _ in 0..200 {
+            let w = (hi - lo).abs();
+            let floor = (at_lo.0 - at_lo.1.abs() * w).max(at_hi.0 - at_hi.1.abs() * w);
+            if floor > 0.0 {
+                return None;
+            }
+            let z = (lo * d_hi - hi * d_lo) / (d_hi - d_lo);
+            let z = if (z - lo) * (hi - z) > 0.0 {
+                z
+            } else {
+                0.5 * (lo + hi)
+            };
+            if z == lo || z == hi {
+                break;
+            }
+            let at_z = self.ke_path(z);
+            if at_z.0 <= 0.0 {
+                return Some(z);
+            }
+            if at_z.1 < 0.0 {
+                (lo, at_lo, d_lo) = (z, at_z, at_z.1);
+                if side == -1 {
+                    d_hi *= 0.5;
+                }
+                side = -1;
+            } else {
+                (hi, at_hi, d_hi) = (z, at_z, at_z.1);
+                if side == 1 {
+                    d_lo *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        (at_hi.0 <= 0.0).then_some(hi)
     }
 
     /// Bisection between a and b to adjacent floats for the sign change of
@@ -349,7 +426,13 @@ impl Path<'_> {
             return 0.0;
         }
         let l = b - a;
-        let slopes = (self.ke(a).1, self.ke(b).1);
+        // dKE/dh at the ends, for the rounding fallback below (rarely needed)
+        let slopes = (Cell::new(None), Cell::new(None));
+        let slope = |end: &Cell<Option<f64>>, h: f64| {
+            let d = end.get().unwrap_or_else(|| self.ke(h).1);
+            end.set(Some(d));
+            d
+        };
         let integrand = |theta: f64| {
             let (s, c) = theta.sin_cos();
             // h from the nearer end: b - l cos^2 is exact to rounding near b
@@ -360,14 +443,15 @@ impl Path<'_> {
                 // within rounding of a root: the nearer end's linear KE,
                 // |dKE/dh| |h - end| = |dKE/dh| |l| sin^2 (cos^2 at b)
                 k = if near_a {
-                    slopes.0.abs() * l.abs() * s * s
+                    slope(&slopes.0, a).abs() * l.abs() * s * s
                 } else {
-                    slopes.1.abs() * l.abs() * c * c
+                    slope(&slopes.1, b).abs() * l.abs() * c * c
                 };
             }
             2.0 * l.abs() * s * c / (2.0 * k).sqrt()
         };
-        kronrod::integral(0.0, FRAC_PI_2, TIME_TOL, integrand).value
+        let half = |x: f64, y: f64| kronrod::integral(x, y, QUAD_TOL, integrand).value;
+        half(0.0, FRAC_PI_4) + half(FRAC_PI_4, FRAC_PI_2)
     }
 
     /// Where between a and b (a stretch of the stroke) the time since a
