@@ -92,7 +92,7 @@
 //! adhesion each contact loses energy and every leg is computed: 475
 //! evaluations per contact at 500 kHz, 0.05 m/s (684 with the quadrature
 //! on the whole stretch to 1e-11 and the dips bisected to adjacent
-//! floats), about 330 of them the four stretches' quadratures, 100 the two
+//! floats), about 320 of them the four stretches' quadratures, 100 the two
 //! roots' marches, 40 the walk's checks and 20 the roots' refinement.
 
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
