@@ -196,8 +196,11 @@ impl ChebyshevTable {
     #[inline]
     pub fn locate(&self, h: f64) -> (usize, f64) {
         let x = (h - self.layout.lo) * self.inv_width;
-        let i = (x as usize).min(self.layout.pieces - 1);
-        (i, 2.0 * (x - i as f64) - 1.0)
+        // through i64, not usize: on x86-64 f64 <-> i64 are one instruction
+        // each, f64 <-> u64 a sequence on the path of every evaluation; the
+        // same i for every x (below 0 and NaN give 0, as before)
+        let i = (x as i64).clamp(0, self.layout.pieces as i64 - 1);
+        (i as usize, 2.0 * (x - i as f64) - 1.0)
     }
 
     /// The monomial coefficients c_0..c_d of piece i, p_i(t) = sum_k c_k t^k

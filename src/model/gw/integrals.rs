@@ -117,7 +117,7 @@ pub fn big_g(adh: &Adhesion, h: f64) -> f64 {
     let a = h.abs();
     if a >= ASYMPTOTIC_H {
         // g^(2k)(a) = eps0^2 (2)_2k (eps0+a)^(-2-2k) - eps0^8/4 (8)_2k (eps0+a)^(-8-2k)
-        return even_moment_series(adh, a, 2.0, 1.0, 8.0, 0.25);
+        return even_moment_series(adh, a, 2, 1.0, 8, 0.25);
     }
     convolve(adh, a, |u| adh.g(u), |u| adh.g(u))
 }
@@ -126,7 +126,7 @@ pub fn big_g(adh: &Adhesion, h: f64) -> f64 {
 pub fn psi(adh: &Adhesion, h: f64) -> f64 {
     if h >= ASYMPTOTIC_H {
         // Lam^(2k)(a) = eps0^2 (1)_2k (eps0+a)^(-1-2k) - eps0^8/28 (7)_2k (eps0+a)^(-7-2k)
-        return even_moment_series(adh, h, 1.0, 1.0, 7.0, 1.0 / 28.0);
+        return even_moment_series(adh, h, 1, 1.0, 7, 1.0 / 28.0);
     }
     if h <= -ASYMPTOTIC_H {
         return 2.0 * adh.gam_inf() - psi(adh, -h);
@@ -142,7 +142,7 @@ pub fn psi(adh: &Adhesion, h: f64) -> f64 {
 /// eps Psi / (Psi(a) - Psi(b)) ~ eps a / (b - a).
 pub fn psi_drop(adh: &Adhesion, a: f64, b: f64) -> f64 {
     debug_assert!(ASYMPTOTIC_H <= a && a <= b, "psi_drop({a}, {b})");
-    even_moment_drop(adh, a, b, 1.0, 1.0, 7.0, 1.0 / 28.0)
+    even_moment_drop(adh, a, b, 1, 1.0, 7, 1.0 / 28.0)
 }
 
 /// D_q = x^-q - y^-q for 0 < x <= y, carried from q to q + 2:
@@ -153,11 +153,12 @@ struct PowerDrop {
 }
 
 impl PowerDrop {
-    /// D_q = x^-q (1 - (x/y)^q) = -x^-q expm1(-q ln1p((y - x)/x)), with y - x = `gap` exact.
-    fn new(x: f64, y: f64, gap: f64, q: f64) -> PowerDrop {
+    /// D_q = x^-q (1 - (x/y)^q) = -x^-q expm1(-q ln1p((y - x)/x)), with y - x = `gap` exact
+    /// (the integer powers by repeated multiplication, `powi`: a libm `pow` costs more than the series).
+    fn new(x: f64, y: f64, gap: f64, q: i32) -> PowerDrop {
         PowerDrop {
-            d: -x.powf(-q) * (-q * (gap / x).ln_1p()).exp_m1(),
-            y_q: y.powf(-q),
+            d: -x.powi(-q) * (-f64::from(q) * (gap / x).ln_1p()).exp_m1(),
+            y_q: y.powi(-q),
         }
     }
 
@@ -171,7 +172,7 @@ impl PowerDrop {
 /// [`even_moment_series`] at a less the same at b (a <= b): with x = eps0 + a,
 /// y = eps0 + b, every power (eps0+u)^-p of the series becomes D_p = x^-p - y^-p
 /// ([`PowerDrop`]), the (p)_2k / (2^k k!) weights unchanged.
-fn even_moment_drop(adh: &Adhesion, a: f64, b: f64, p1: f64, c1: f64, p2: f64, c2: f64) -> f64 {
+fn even_moment_drop(adh: &Adhesion, a: f64, b: f64, p1: i32, c1: f64, p2: i32, c2: f64) -> f64 {
     let eps0 = adh.eps0;
     let (x, y, gap) = (eps0 + a, eps0 + b, b - a);
     let (inv_x2, inv_y2) = (1.0 / (x * x), 1.0 / (y * y));
@@ -181,6 +182,7 @@ fn even_moment_drop(adh: &Adhesion, a: f64, b: f64, p1: f64, c1: f64, p2: f64, c
     let mut w1 = c1 * eps0.powi(2);
     let mut w2 = c2 * eps0.powi(8);
     let mut sum = w1 * d1.d - w2 * d2.d;
+    let (p1, p2) = (f64::from(p1), f64::from(p2));
     for k in 1..60 {
         let j = 2.0 * (k as f64 - 1.0);
         let step = 1.0 / (2.0 * k as f64);
@@ -222,13 +224,17 @@ fn convolve(adh: &Adhesion, h: f64, fa: impl Fn(f64) -> f64, fb: impl Fn(f64) ->
 /// E[F(a - s)] = sum_k F^(2k)(a) / (2^k k!) for
 /// F(u) = c1 eps0^2 (eps0+u)^-p1 - c2 eps0^8 (eps0+u)^-p2,
 /// using F^(j)(u) = (-1)^j [c1 eps0^2 (p1)_j (eps0+u)^(-p1-j) - c2 eps0^8 (p2)_j (eps0+u)^(-p2-j)].
-/// g is (p1, c1, p2, c2) = (2, 1, 8, 1/4); Lam is (1, 1, 7, 1/28).
-fn even_moment_series(adh: &Adhesion, a: f64, p1: f64, c1: f64, p2: f64, c2: f64) -> f64 {
+/// g is (p1, c1, p2, c2) = (2, 1, 8, 1/4); Lam is (1, 1, 7, 1/28). The
+/// integer powers are repeated multiplications (`powi`): a libm `pow` of
+/// (eps0+a)^-8 cost as much as the rest of the series, and this series is
+/// the force of every step a bearing run flies above h = 40.
+fn even_moment_series(adh: &Adhesion, a: f64, p1: i32, c1: f64, p2: i32, c2: f64) -> f64 {
     let eps0 = adh.eps0;
     let inv = 1.0 / (eps0 + a);
-    let mut t1 = c1 * eps0.powi(2) * inv.powf(p1);
-    let mut t2 = c2 * eps0.powi(8) * inv.powf(p2);
+    let mut t1 = c1 * eps0.powi(2) * inv.powi(p1);
+    let mut t2 = c2 * eps0.powi(8) * inv.powi(p2);
     let mut sum = t1 - t2;
+    let (p1, p2) = (f64::from(p1), f64::from(p2));
     for k in 1..60 {
         let j = 2.0 * (k as f64 - 1.0);
         // (p)_(j+2) / (p)_j = (p+j)(p+j+1); 2^k k! / 2^(k-1) (k-1)! = 2k
