@@ -40,6 +40,8 @@ pub type PieceValues = dyn Fn(usize) -> Vec<f64> + Send + Sync;
 pub struct ChebyshevTable {
     layout: Layout,
     inv_width: f64,
+    /// 2 / w = dt/dh
+    two_inv_width: f64,
     /// w / 2 = dh/dt
     half_width: f64,
     /// degree + 1
@@ -160,6 +162,7 @@ impl ChebyshevTable {
         ChebyshevTable {
             layout,
             inv_width: 1.0 / w,
+            two_inv_width: 2.0 / w,
             half_width: 0.5 * w,
             stride: layout.degree + 1,
             pieces: (0..layout.pieces).map(|_| OnceLock::new()).collect(),
@@ -195,12 +198,16 @@ impl ChebyshevTable {
     /// The piece that evaluates h, and h's local variable t in it.
     #[inline]
     pub fn locate(&self, h: f64) -> (usize, f64) {
-        let x = (h - self.layout.lo) * self.inv_width;
+        let d = h - self.layout.lo;
+        let x = d * self.inv_width;
         // through i64, not usize: on x86-64 f64 <-> i64 are one instruction
-        // each, f64 <-> u64 a sequence on the path of every evaluation; the
-        // same i for every x (below 0 and NaN give 0, as before)
+        // each, f64 <-> u64 a sequence on the path of every evaluation
+        // (below 0 and NaN give 0)
         let i = (x as i64).clamp(0, self.layout.pieces as i64 - 1);
-        (i as usize, 2.0 * (x - i as f64) - 1.0)
+        // t = 2 (x - i) - 1 as 2x - (2i + 1): the same number (x - i is
+        // exact, Sterbenz, and d (2/w) = 2x exactly), two operations fewer
+        // on the path from i to t
+        (i as usize, d * self.two_inv_width - (2 * i + 1) as f64)
     }
 
     /// The monomial coefficients c_0..c_d of piece i, p_i(t) = sum_k c_k t^k
@@ -309,17 +316,17 @@ pub fn point(j: usize, m: usize) -> f64 {
 
 /// sum_k c_k t^k with its even and odd parts as two independent Horner
 /// chains in t^2 (half the latency of one chain); plain mul + add, since
-/// f64::mul_add is a software call on targets without FMA.
+/// f64::mul_add is a software call on targets without FMA. Each chain
+/// starts at its leading coefficient rather than at 0 * t^2 + c_top: the
+/// same number (no coefficient is -0: [`monomials`] sums onto +0), one
+/// multiply and one add fewer on the path of every evaluation.
 #[inline(always)]
 fn horner_even_odd(c: &[f64], t: f64) -> f64 {
     let t2 = t * t;
     let (mut even, mut odd) = (0.0, 0.0);
     for (k, &ck) in c.iter().enumerate().rev() {
-        if k % 2 == 0 {
-            even = even * t2 + ck;
-        } else {
-            odd = odd * t2 + ck;
-        }
+        let acc = if k % 2 == 0 { &mut even } else { &mut odd };
+        *acc = if k + 2 >= c.len() { ck } else { *acc * t2 + ck };
     }
     even + t * odd
 }

@@ -153,11 +153,12 @@ struct PowerDrop {
 }
 
 impl PowerDrop {
-    /// D_q = x^-q (1 - (x/y)^q) = -x^-q expm1(-q ln1p((y - x)/x)), with y - x = `gap` exact
-    /// (the integer powers by repeated multiplication, `powi`: a libm `pow` costs more than the series).
-    fn new(x: f64, y: f64, gap: f64, q: i32) -> PowerDrop {
+    /// D_q = x^-q (1 - (x/y)^q) = -x^-q expm1(-q ln1p((y - x)/x)), given
+    /// `log_ratio` = ln1p((y - x)/x) with y - x exact (the integer powers by
+    /// repeated multiplication, `powi`: a libm `pow` costs more than the series).
+    fn new(x: f64, y: f64, log_ratio: f64, q: i32) -> PowerDrop {
         PowerDrop {
-            d: -x.powi(-q) * (-f64::from(q) * (gap / x).ln_1p()).exp_m1(),
+            d: -x.powi(-q) * (-f64::from(q) * log_ratio).exp_m1(),
             y_q: y.powi(-q),
         }
     }
@@ -178,7 +179,11 @@ fn even_moment_drop(adh: &Adhesion, a: f64, b: f64, p1: i32, c1: f64, p2: i32, c
     let (inv_x2, inv_y2) = (1.0 / (x * x), 1.0 / (y * y));
     // x^-2 - y^-2 = (y - x)(y + x) / (x y)^2
     let drop2 = gap * (x + y) * inv_x2 * inv_y2;
-    let (mut d1, mut d2) = (PowerDrop::new(x, y, gap, p1), PowerDrop::new(x, y, gap, p2));
+    let log_ratio = (gap / x).ln_1p();
+    let (mut d1, mut d2) = (
+        PowerDrop::new(x, y, log_ratio, p1),
+        PowerDrop::new(x, y, log_ratio, p2),
+    );
     let mut w1 = c1 * eps0.powi(2);
     let mut w2 = c2 * eps0.powi(8);
     let mut sum = w1 * d1.d - w2 * d2.d;
