@@ -31,7 +31,10 @@
 //! periods, the horizon rule). A large swing (500 kHz, 0.5 m/s, ~600 sigma
 //! above the zone): its steps per period in the 10 periods after its last
 //! contact (printed) and its time per contact beside one impact of the same
-//! pad today (target 1.3x).
+//! pad today (target 1.3x); with a contact-free flight of the same scene and
+//! tolerance (1 mm/s, 100 periods) to price the swing's flight steps, so
+//! that a contact's own cost is its share of the run less its flight
+//! (docs/performance.md, "The air bearing's sweep and contacts").
 //!
 //! The exact engine's bearing run at zeta_b = 0, per contact (target: under
 //! 10 us), beside the ODE's same run.
@@ -528,6 +531,46 @@ fn bearing(c: &mut Criterion) {
     });
     group.bench_function("one impact today (1500 um^2 pad, 0.5 m/s)", |b| {
         b.iter(|| black_box(impact(&pad, black_box(0.5), None).unwrap()))
+    });
+    // A contact's own cost: the large swing's time less its free flight's,
+    // over its contacts. Its accepted steps inside the contacts (tau_in to
+    // tau_out, from the trace) and outside them (the rest of the untraced
+    // run, which ends when its flight is certain); a flight step priced by a
+    // contact-free run of the same scene and tolerance (1 mm/s, 100 periods
+    // to the horizon, never near the zone), whose steps are cheaper than the
+    // swing's high flight (the adhesion series above h = 40), so the
+    // contact's share comes out high, not low.
+    let all = walk(&swing, 0.5, StopRule::Flight, None).unwrap();
+    let stats = all.timing.unwrap().stats;
+    let in_contact = trace
+        .iter()
+        .filter(|p| p.kind == gwimpact::dynamics::TraceKind::Step)
+        .filter(|p| {
+            large
+                .contacts
+                .iter()
+                .any(|c| p.sample.tau > c.tau_in && p.sample.tau <= c.tau_out)
+        })
+        .count() as u64;
+    let calm = with(
+        linear(5e5),
+        SceneSpec {
+            horizon: Some(periods / 5e5),
+            ..SceneSpec::default()
+        },
+    );
+    let calm_run = walk(&calm, 1e-3, StopRule::Horizon, None).unwrap();
+    assert!(calm_run.contacts.is_empty());
+    let calm_steps = calm_run.timing.unwrap().stats.n_steps;
+    eprintln!(
+        "bearing large swing: {} steps ({} evaluations), {in_contact} inside its {n} contacts, {} in flight; the contact-free flight: {calm_steps} steps. A contact = (T_swing - {} T_flight / {calm_steps}) / {n}",
+        stats.n_steps,
+        stats.n_eval,
+        stats.n_steps - in_contact,
+        stats.n_steps - in_contact,
+    );
+    group.bench_function("contact-free flight (500 kHz, 1 mm/s, 100 periods)", |b| {
+        b.iter(|| black_box(walk(&calm, black_box(1e-3), StopRule::Horizon, None).unwrap()))
     });
     group.finish();
 }
