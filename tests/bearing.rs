@@ -490,7 +490,7 @@ fn accepted_in(trace: &[TracePoint], (a, b): (f64, f64)) -> usize {
 
 #[test]
 fn free_flight_at_accuracy_1e_8_costs_at_most_20_steps_a_period_on_a_small_swing() {
-    // Issue 33's target (<= 20 accepted steps a bearing period at
+    // The target (<= 20 accepted steps a bearing period at
     // --accuracy 1e-8), where it holds: a contact-free flight (1 mm/s at
     // 100 kHz on the 1500 um^2 pad, no adhesion, the horizon rule), every
     // accepted step of the run counted (the solver's own count).

@@ -338,11 +338,12 @@ fn calibration_scan() {
     for r in &rows {
         let (i, v, k) = r.worst_at;
         eprintln!(
-            "accuracy {:e}: given its entry worst {:.3e} ({:.3} A), median {:.3e}, {} unreached; in the run worst {:.3e} ({:.2} A), median {:.3e}, worst scaled {:.3e}, entry speeds' worst relative error {:.3e} ({:.2} A); {} contacts, {} mismatches; run's worst at {} {v} m/s contact {k}",
+            "accuracy {:e}: given its entry worst {:.3e} ({:.3} A), median {:.3e}, {} contacts, {} unreached; in the run worst {:.3e} ({:.2} A), median {:.3e}, worst scaled {:.3e}, entry speeds' worst relative error {:.3e} ({:.2} A); {} contacts, {} mismatches; run's worst at {} {v} m/s contact {k}",
             r.accuracy,
             r.worst_error_given_entry,
             r.worst_error_given_entry / r.accuracy,
             r.median_error_given_entry,
+            r.checked_given_entry,
             r.unreached,
             r.worst_error_e_k,
             r.worst_error_e_k / r.accuracy,
@@ -356,9 +357,38 @@ fn calibration_scan() {
         );
     }
     for r in &rows {
-        // the promise: every contact's e_k to A given its entry speed
+        // the promise: every contact's e_k to A given its entry speed, over
+        // every contact (none left without a reference, so the worst is
+        // not of an empty list)
+        assert!(r.checked_given_entry > 0 && r.unreached == 0, "{r:?}");
         assert!(r.worst_error_given_entry <= r.accuracy, "{r:?}");
     }
+}
+
+#[test]
+fn the_entry_reference_returns_the_exact_runs_own_e_k_at_its_entry_speeds() {
+    // EntryReference at the exact run's own v_in,k must give back its e_k:
+    // the same engine from h0 at V'^2 = v_in,k^2 - (v_in,1^2 - V^2), the
+    // flight conserving energy exactly at zeta_b = 0, so only rounding in
+    // V' separates them, amplified by e's sensitivity to its entry speed
+    // (v dln e/dv up to ~1e3 near the sticking contact): ~1e-13 expected
+    let s = scene(0, linear(5e5), pad(true));
+    let v = 0.05;
+    let ex = exact(&s, v).unwrap();
+    let entry = EntryReference::new(&s, v, &ex).unwrap().unwrap();
+    let mut checked = 0;
+    let mut worst: f64 = 0.0;
+    for c in ex.contacts.iter().filter(|c| !c.v_out.is_nan()) {
+        let e = entry
+            .e(c.v_in)
+            .unwrap()
+            .expect("the run's own entry is reached");
+        worst = worst.max((e - c.v_out / -c.v_in).abs());
+        checked += 1;
+    }
+    eprintln!("{checked} contacts, worst {worst:.2e}");
+    assert!(checked >= 5, "{checked} contacts left the zone");
+    assert!(worst <= 1e-11, "{worst:e}");
 }
 
 #[test]

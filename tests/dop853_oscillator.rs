@@ -65,7 +65,7 @@ fn the_bare_bearing_oscillator_costs_dop853_over_20_steps_a_period_at_accuracy_1
     // depends on the swing only weakly (through atol and d_f). Measured:
     // 19.4 a period at 2 sigma, 23.5 at 20 sigma. A bearing run's flight
     // adds about 2 a period: each reversal ends a stroke, and the part of
-    // the step past it is taken again from the located reversal. Issue 33's
+    // the step past it is taken again from the located reversal. The
     // target of 20 is below the 20-sigma swing's own cost: it cannot be met
     // at this tolerance by the legs' bookkeeping (caps, restarts, error
     // scales), only by integrating something smoother than h itself.

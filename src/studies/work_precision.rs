@@ -369,6 +369,10 @@ pub struct ContactCalibration {
     /// contacts whose entry speed no exact run from h0 reaches
     /// ([`EntryReference::e`]: none), left out of the two above
     pub unreached: usize,
+    /// contacts in the two above: every contact of every ODE run that left
+    /// the zone, less the unreached (runs that differ from the exact run's
+    /// outcome or counts included: the reference needs only the entry)
+    pub checked_given_entry: usize,
     /// the largest |v_in,k - v_in,k,exact| / |v_in,k,exact|: the run's error
     /// in the entry speeds \[1\]
     pub worst_entry_error: f64,
@@ -381,7 +385,7 @@ pub struct ContactCalibration {
     pub worst_scaled_error_e_k: f64,
     /// where the worst |e_k - e_k,exact| is: (scene's index, speed [m/s], k)
     pub worst_at: (usize, f64, usize),
-    /// contacts compared
+    /// contacts compared with the exact run's (in runs with its outcome and counts)
     pub contacts: usize,
     /// runs whose outcome, contact or reversal count differed from the exact run's
     pub mismatches: usize,
@@ -517,6 +521,7 @@ pub fn calibrate_contacts(
             Ok(ContactCalibration {
                 accuracy,
                 rtol: solver.rtol,
+                checked_given_entry: given.len(),
                 worst_error_given_entry: given.last().copied().unwrap_or(0.0),
                 median_error_given_entry: given.get(given.len() / 2).copied().unwrap_or(0.0),
                 unreached,

@@ -23,10 +23,11 @@
 //! least 1 sigma: there only the LJ tail, which varies on the scale of
 //! that distance, and the terms act). A root is caught by the sign of KE at a step's end or, for a KE
 //! that dips below zero and recovers inside the step, by the sign change
-//! (falling to rising) of dKE/dpath that its minimum needs (each approach
-//! and rebound has one such minimum, where the bearing's push and the
-//! adhesive pull balance: [`Path::dip`] decides it by regula falsi on
-//! dKE/dpath in a few evaluations); it is refined
+//! (falling to rising) of dKE/dpath that its minimum needs (a minimum where
+//! the pushes and pulls on the slider balance: in a 10-contact run with
+//! adhesion at 500 kHz, 9 of them, all on rebounds inside the zone;
+//! [`dip`] decides it by regula falsi on dKE/dpath in a few evaluations);
+//! it is refined
 //! by bracketed Newton steps on KE (dKE/dh = -dU/dh comes with U) to
 //! adjacent floats. A dip is missed only if the total force -dU/dh has two
 //! zeros inside one step: two equilibria closer than the step, which the
@@ -59,7 +60,9 @@
 //! the time off the last contact of a 500-contact run, and 3.3e-8 off the
 //! end of a stroke that stops at a near-double turning point; with this
 //! rule it agrees to 2.5e-12 and 8.5e-12 there (45 runs: the three
-//! surfaces, 0.01 to 1 m/s, 500 kHz). A near-double
+//! surfaces, 0.01 to 1 m/s, 500 kHz; one of them, intermediate at 1 m/s,
+//! moved away from the ODE, 2.9e-11 -> 1.2e-10, within the ODE's own
+//! error at that speed). A near-double
 //! turning point (|F| small at the root: a slider that barely turns at the
 //! top of a barrier) leaves a peak of width ~ sqrt(|F| / (c L)) in theta at
 //! that end (KE ~ |F| (h - r) + c (h - r)^2, L = |b - a|), which the
@@ -118,9 +121,9 @@ const NEAR_STEP: f64 = 0.25;
 /// (theta in [0, pi/4] and [pi/4, pi/2]: each holds one end and its
 /// turning point) on its error estimate |K15 - G7|, which bounds G7's
 /// error; K15, which is returned, is far better (module documentation: on
-/// the stretches of tests/bearing_exact.rs's runs and of the calibration
-/// scan K15 is within 1e-12 of a converged rule where G7's estimate is
-/// 1e-9; at 1e-8 one stretch in 38 was off by 1.1e-11).
+/// the 38 stretches of a 10-contact run with adhesion and those of a run
+/// without, K15 is within 9.1e-13 of a converged rule where G7's estimate
+/// is 1e-9; at 1e-8 one stretch was off by 1.1e-11).
 const QUAD_TOL: f64 = 1e-9;
 
 /// The relative tolerance on the time of the horizon's cut inside a
@@ -297,56 +300,9 @@ impl Path<'_> {
 
     /// A point with KE <= 0 near the minimum of KE between a and b, where
     /// dKE/dpath turns from falling (at a) to rising (at b), or None when
-    /// KE stays above 0 there. Illinois regula falsi on dKE/dpath, which
-    /// keeps a bracket [lo, hi] around the minimum; every iterate comes with
-    /// its KE, and KE <= 0 at one ends the search. On a simple minimum KE is
-    /// convex on the closing bracket, so it lies above its tangents at both
-    /// ends: KE >= KE(lo) - |dKE(lo)| w and KE >= KE(hi) - |dKE(hi)| w on
-    /// it (w = hi - lo), and once either bound is above 0 there is no root.
-    /// A slider with room to spare decides in a few evaluations (this
-    /// replaced a bisection of dKE/dpath to adjacent floats, about 50 of
-    /// them, at each approach and rebound); a graze is followed to adjacent
-    /// floats, and decided there by KE at the end on b's side, as the
-    /// bisection was.
-    fn dip(&self, (a, at_a): (f64, (f64, f64)), (b, at_b): (f64, (f64, f64))) -> Option<f64> {
-        let (mut lo, mut at_lo, mut hi, mut at_hi) = (a, at_a, b, at_b);
-        // the scale of the slope's values at the ends (Illinois halves one of them)
-        let (mut d_lo, mut d_hi) = (at_lo.1, at_hi.1);
-        let mut side = 0;
-        for _ in 0..200 {
-            let w = (hi - lo).abs();
-            let floor = (at_lo.0 - at_lo.1.abs() * w).max(at_hi.0 - at_hi.1.abs() * w);
-            if floor > 0.0 {
-                return None;
-            }
-            let z = (lo * d_hi - hi * d_lo) / (d_hi - d_lo);
-            let z = if (z - lo) * (hi - z) > 0.0 {
-                z
-            } else {
-                0.5 * (lo + hi)
-            };
-            if z == lo || z == hi {
-                break;
-            }
-            let at_z = self.ke_path(z);
-            if at_z.0 <= 0.0 {
-                return Some(z);
-            }
-            if at_z.1 < 0.0 {
-                (lo, at_lo, d_lo) = (z, at_z, at_z.1);
-                if side == -1 {
-                    d_hi *= 0.5;
-                }
-                side = -1;
-            } else {
-                (hi, at_hi, d_hi) = (z, at_z, at_z.1);
-                if side == 1 {
-                    d_lo *= 0.5;
-                }
-                side = 1;
-            }
-        }
-        (at_hi.0 <= 0.0).then_some(hi)
+    /// KE stays above 0 there ([`dip`]).
+    fn dip(&self, a: (f64, (f64, f64)), b: (f64, (f64, f64))) -> Option<f64> {
+        dip(|h| self.ke_path(h), a, b)
     }
 
     /// Bisection between a and b to adjacent floats for the sign change of
@@ -484,6 +440,74 @@ impl Path<'_> {
         }
         x
     }
+}
+
+/// The width of a bracket around KE's minimum below which KE's tangents at
+/// its ends bound it \[sigma\] ([`dip`]): far below the scale on which the
+/// law's force changes (sigma in and near the zone, the distance to it
+/// beyond), so that KE is convex on the bracket around a simple minimum.
+const DIP_LOCAL: f64 = 1e-3;
+
+/// A point with KE <= 0 near the minimum of KE between a and b, where
+/// dKE/dpath turns from falling (at a) to rising (at b) once (the march's
+/// steps hold at most one equilibrium: module documentation), or None when
+/// KE stays above 0 there. `ke_path(h)` gives (KE, dKE/dpath).
+///
+/// Illinois regula falsi on dKE/dpath keeps a bracket [lo, hi] around the
+/// minimum; every iterate comes with its KE, and KE <= 0 at one ends the
+/// search. Over a whole march step KE need not be convex (the bearing's
+/// and Hertz's stiffness make it concave, the adhesion convex), so no
+/// bound is read from the ends there. Once the bracket is narrower than
+/// [`DIP_LOCAL`] it lies at a simple minimum (dKE/dpath crosses zero
+/// there with KE'' > 0), where KE is convex and lies above its tangents at
+/// both ends: KE >= KE(lo) - |dKE(lo)| w and KE >= KE(hi) - |dKE(hi)| w (w
+/// = hi - lo), and once either bound is above 0 there is no root. A slider
+/// with room to spare decides in a few evaluations; a graze is followed
+/// to adjacent floats, where KE > 0 at both (else the search has ended):
+/// no root.
+fn dip(
+    ke_path: impl Fn(f64) -> (f64, f64),
+    (a, at_a): (f64, (f64, f64)),
+    (b, at_b): (f64, (f64, f64)),
+) -> Option<f64> {
+    let (mut lo, mut at_lo, mut hi, mut at_hi) = (a, at_a, b, at_b);
+    // the scale of the slope's values at the ends (Illinois halves one of them)
+    let (mut d_lo, mut d_hi) = (at_lo.1, at_hi.1);
+    let mut side = 0;
+    for _ in 0..200 {
+        let w = (hi - lo).abs();
+        let floor = (at_lo.0 - at_lo.1.abs() * w).max(at_hi.0 - at_hi.1.abs() * w);
+        if w <= DIP_LOCAL && floor > 0.0 {
+            return None;
+        }
+        let z = (lo * d_hi - hi * d_lo) / (d_hi - d_lo);
+        let z = if (z - lo) * (hi - z) > 0.0 {
+            z
+        } else {
+            0.5 * (lo + hi)
+        };
+        if z == lo || z == hi {
+            break;
+        }
+        let at_z = ke_path(z);
+        if at_z.0 <= 0.0 {
+            return Some(z);
+        }
+        if at_z.1 < 0.0 {
+            (lo, at_lo, d_lo) = (z, at_z, at_z.1);
+            if side == -1 {
+                d_hi *= 0.5;
+            }
+            side = -1;
+        } else {
+            (hi, at_hi, d_hi) = (z, at_z, at_z.1);
+            if side == 1 {
+                d_lo *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    None
 }
 
 /// The spacing of floats at x.
@@ -818,4 +842,54 @@ pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
         climbs: Default::default(),
     };
     walk_strokes(&mut engine, state(0.0, dl.h0, -v_in), &rules)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::dip;
+
+    /// A step's KE (and its slope) as a quartic in the path x on [0, 1].
+    fn quartic(c: [f64; 5]) -> impl Fn(f64) -> (f64, f64) {
+        move |x: f64| {
+            let ke = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * c[4])));
+            let slope = c[1] + x * (2.0 * c[2] + x * (3.0 * c[3] + x * 4.0 * c[4]));
+            (ke, slope)
+        }
+    }
+
+    fn decide(c: [f64; 5]) -> Option<f64> {
+        let f = quartic(c);
+        dip(&f, (0.0, f(0.0)), (1.0, f(1.0)))
+    }
+
+    /// KE = 0.2 - 0.1 x - 1.5 x^2 + 2 x^4: concave at the step's start,
+    /// its one minimum (x = 0.63) at -0.143. The tangents at the step's ends
+    /// put a floor of 0.1 under it, which is no bound where KE is not convex:
+    /// the root must be found.
+    #[test]
+    fn a_dip_below_zero_behind_a_concave_start_is_found() {
+        let c = [0.2, -0.1, -1.5, 0.0, 2.0];
+        let z = decide(c).expect("KE falls to -0.143 inside the step");
+        assert!(quartic(c)(z).0 <= 0.0);
+    }
+
+    /// A parabola's minimum at x = 0.4: KE there is the constant k.
+    fn graze(k: f64) -> [f64; 5] {
+        [k + 0.16, -0.8, 1.0, 0.0, 0.0]
+    }
+
+    #[test]
+    fn a_graze_is_decided_by_the_sign_of_ke_at_its_minimum() {
+        for k in [1e-3, 1e-9, 1e-13] {
+            assert_eq!(decide(graze(k)), None, "KE >= {k:e} on the step");
+            let z = decide(graze(-k)).expect("KE dips to -k");
+            assert!(quartic(graze(-k))(z).0 <= 0.0, "at {z}");
+        }
+    }
+
+    #[test]
+    fn room_to_spare_is_decided_without_a_root() {
+        // KE >= 0.5 everywhere on the step
+        assert_eq!(decide([0.66, -0.8, 1.0, 0.0, 0.0]), None);
+    }
 }
