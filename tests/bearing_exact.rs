@@ -4,7 +4,7 @@
 //! speeds at the zone's edge, h_min and entry and exit times to the
 //! accuracy of the ODE (the reference here is the exact run).
 
-use gwimpact::dynamics::{BearingSpec, Flight, Run, StopRule, walk};
+use gwimpact::dynamics::{BearingSpec, Flight, Run, SolverSettings, StopRule, walk};
 use gwimpact::studies::work_precision::{EntryReference, calibrate_contacts};
 use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact};
 use std::process::Command;
@@ -382,6 +382,96 @@ fn a_run_without_losses_computes_its_legs_once() {
         assert_eq!(
             (c.v_in, c.v_out, c.h_min),
             (first.v_in, first.v_out, first.h_min)
+        );
+    }
+}
+
+/// Where the run's error in the entry speeds (the scan's worst relative
+/// error in v_in,k) comes from, on the scan's worst run (supersmooth, 3e5 Hz,
+/// linear, 1 m/s: 417 contacts, stuck). To first order the relative error
+/// r_k of v_in,k obeys
+/// ```text
+/// r_out,k = (1 + s_k) r_k + c_k        s_k = dln e / dln v at v_in,k, c_k the contact's own error
+/// r_k+1   = r_out,k + l_k              l_k the flight leg's (exit to entry, against the exact leg's)
+/// r_m     = G_0 r_1 + sum_k G_k (c_k + l_k),   G_k = prod_{k<j<m} (1 + s_j)
+/// ```
+/// so each contact's and each leg's own error reaches the last entry m
+/// multiplied by the run's gain G_k (about 250 from the first contact, as
+/// e falls towards the sticking threshold). The test checks that the budget
+/// closes and prints its parts: `cargo test --release --test bearing_exact
+/// -- --ignored --nocapture entry_speed_error_budget`.
+#[test]
+#[ignore = "a diagnosis of calibration_scan (seconds): run by hand"]
+fn entry_speed_error_budget() {
+    let (name, s) = calibration_scenes().swap_remove(14);
+    let v = 1.0;
+    let x = exact(&s, v).unwrap();
+    let entry = EntryReference::new(&s, v, &x).unwrap().unwrap();
+    // the last contact that left the zone (the scan's worst entry is there)
+    let m = x
+        .contacts
+        .iter()
+        .rposition(|c| c.v_out.is_finite())
+        .unwrap();
+    let log_e = |v_in: f64| entry.e(v_in).unwrap().unwrap().ln();
+    let d = 1e-5;
+    let sens: Vec<f64> = x.contacts[..=m]
+        .iter()
+        .map(|c| (log_e(c.v_in * (1.0 + d)) - log_e(c.v_in * (1.0 - d))) / (2.0 * d))
+        .collect();
+    let mut gain = vec![1.0; m + 1];
+    for k in (0..m.saturating_sub(1)).rev() {
+        gain[k] = gain[k + 1] * (1.0 + sens[k + 1]);
+    }
+    // |v_in,k+1| / v_out,k: the flight leg's ratio (below 1 by the tail's loss)
+    let ratio = |r: &Run, k: usize| -r.contacts[k + 1].v_in / r.contacts[k].v_out;
+    eprintln!(
+        "{name}, {v} m/s: budget of the entry speed of contact {}",
+        m + 1
+    );
+    for accuracy in [1e-8, 1e-9, 1e-10] {
+        let rtol = accuracy / gwimpact::dynamics::solver::ACCURACY_PER_RTOL;
+        let solver = SolverSettings {
+            rtol,
+            atol: rtol / 100.0,
+            ..SolverSettings::default()
+        };
+        let ode = walk(&s.with_solver(solver).unwrap(), v, StopRule::Flight, None).unwrap();
+        assert_eq!(
+            (ode.outcome, ode.contacts.len()),
+            (x.outcome, x.contacts.len())
+        );
+        let r = |k: usize| ode.contacts[k].v_in / x.contacts[k].v_in - 1.0;
+        let first = r(0) * gain[0] * (1.0 + sens[0]);
+        let (mut contacts, mut legs, mut worst_leg) = (0.0, 0.0, 0.0f64);
+        for (k, g) in gain.iter().enumerate().take(m) {
+            let (o, c) = (&ode.contacts[k], &x.contacts[k]);
+            let own = (o.v_out / -o.v_in) / entry.e(o.v_in).unwrap().unwrap() - 1.0;
+            // the exact leg's ratio moves with v_out,k: take that share out
+            let slope = (k + 2 <= m).then(|| {
+                (ratio(&x, k + 1) / ratio(&x, k)).ln() / (x.contacts[k + 1].v_out / c.v_out).ln()
+            });
+            let leg = ratio(&ode, k) / ratio(&x, k)
+                - 1.0
+                - slope.unwrap_or(0.0) * (o.v_out / c.v_out - 1.0);
+            contacts += own * g;
+            legs += leg * g;
+            worst_leg = worst_leg.max(leg.abs());
+        }
+        let predicted = first + contacts + legs;
+        eprintln!(
+            "accuracy {accuracy:e}: r_{} = {:+.3e} ({:+.1} A), budget {predicted:+.3e} = first entry {first:+.2e} + contacts {contacts:+.3e} + flight legs {legs:+.3e}; gain from contact 1 {:.0}, worst leg {worst_leg:.2e} ({:.1} rtol)",
+            m + 1,
+            r(m),
+            r(m) / accuracy,
+            gain[0],
+            worst_leg / rtol
+        );
+        // first order in r (~1e-6): the budget closes to far better than 1 %
+        assert!(
+            (predicted - r(m)).abs() <= 1e-2 * r(m).abs(),
+            "{predicted} vs {}",
+            r(m)
         );
     }
 }
