@@ -451,12 +451,6 @@ fn fit_by_engine(c: &mut Criterion) {
 /// The air bearing's runs (module documentation).
 fn bearing(c: &mut Criterion) {
     use gwimpact::dynamics::{BearingSpec, StopRule, walk};
-    let linear = |frequency| BearingSpec {
-        frequency,
-        damping_ratio: 0.05,
-        load: None,
-        exponent: 1.0,
-    };
     let with = |b: BearingSpec, spec: SceneSpec| {
         let spec = SceneSpec {
             area: 1.5e-9,
@@ -468,7 +462,7 @@ fn bearing(c: &mut Criterion) {
     // free flight: steps per period of a run with no contact to the horizon
     let periods = 100.0;
     let free = with(
-        linear(1e5),
+        BearingSpec::linear(1e5, 0.05),
         SceneSpec {
             adhesion: false,
             horizon: Some(periods / 1e5),
@@ -483,8 +477,8 @@ fn bearing(c: &mut Criterion) {
         "bearing free flight at --accuracy 1e-8: {steps} accepted steps over {periods} periods = {:.2} a period",
         steps as f64 / periods
     );
-    let three = with(linear(5e5), SceneSpec::default());
-    let start = with(linear(3e5), SceneSpec::default());
+    let three = with(BearingSpec::linear(5e5, 0.05), SceneSpec::default());
+    let start = with(BearingSpec::linear(3e5, 0.05), SceneSpec::default());
     let today = scene();
     let flies = walk(&three, 0.05, StopRule::Flight, None).unwrap();
     assert_eq!(flies.contacts.len(), 3);
@@ -503,7 +497,7 @@ fn bearing(c: &mut Criterion) {
     });
     // a large swing, per contact: its run over its contact count beside one
     // impact today of the same pad at the same speed (no bearing)
-    let swing = with(linear(5e5), SceneSpec::default());
+    let swing = with(BearingSpec::linear(5e5, 0.05), SceneSpec::default());
     let pad = Scene::new(
         &builtin_surfaces()[0],
         &SceneSpec {
@@ -559,7 +553,7 @@ fn bearing(c: &mut Criterion) {
         })
         .count() as u64;
     let calm = with(
-        linear(5e5),
+        BearingSpec::linear(5e5, 0.05),
         SceneSpec {
             horizon: Some(periods / 5e5),
             ..SceneSpec::default()
@@ -588,12 +582,6 @@ fn bearing(c: &mut Criterion) {
 /// 0.05 m/s with adhesion (stuck after 10 contacts).
 fn bearing_exact(c: &mut Criterion) {
     use gwimpact::dynamics::{BearingSpec, StopRule, walk};
-    let bearing = |frequency| BearingSpec {
-        frequency,
-        damping_ratio: 0.0,
-        load: None,
-        exponent: 1.0,
-    };
     let mut group = c.benchmark_group("bearing_exact");
     group.sample_size(10);
     for (name, frequency, adhesion, v) in [
@@ -603,7 +591,7 @@ fn bearing_exact(c: &mut Criterion) {
         let spec = SceneSpec {
             area: 1.5e-9,
             adhesion,
-            bearing: Some(bearing(frequency)),
+            bearing: Some(BearingSpec::linear(frequency, 0.0)),
             ..SceneSpec::default()
         };
         let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();

@@ -19,12 +19,6 @@ use std::time::Instant;
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let reps: usize = args.get(1).map_or(20, |s| s.parse().expect("REPETITIONS"));
-    let bearing = |frequency| BearingSpec {
-        frequency,
-        damping_ratio: 0.0,
-        load: None,
-        exponent: 1.0,
-    };
     for (name, frequency, adhesion, v, n_rep) in [
         ("1 MHz, no adhesion, 0.2 m/s", 1e6, false, 0.2, 5 * reps),
         ("500 kHz, adhesion, 0.05 m/s", 5e5, true, 0.05, reps),
@@ -35,7 +29,7 @@ fn main() {
         let spec = SceneSpec {
             area: 1.5e-9,
             adhesion,
-            bearing: Some(bearing(frequency)),
+            bearing: Some(BearingSpec::linear(frequency, 0.0)),
             ..SceneSpec::default()
         };
         let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();

@@ -24,15 +24,6 @@ fn scene(b: BearingSpec, spec: SceneSpec) -> Scene {
     Scene::new(&builtin_surfaces()[0], &spec).unwrap()
 }
 
-fn linear(frequency: f64, damping_ratio: f64) -> BearingSpec {
-    BearingSpec {
-        frequency,
-        damping_ratio,
-        load: None,
-        exponent: 1.0,
-    }
-}
-
 #[test]
 fn without_contact_the_linear_bearing_is_the_damped_oscillator_in_closed_form() {
     // 1 mm/s at 100 kHz: amplitude v / w = 1.6 nm, the zone's edge is 5.7 nm
@@ -45,7 +36,7 @@ fn without_contact_the_linear_bearing_is_the_damped_oscillator_in_closed_form() 
         horizon: Some(periods / f),
         ..SceneSpec::default()
     };
-    let s = scene(linear(f, zeta), spec);
+    let s = scene(BearingSpec::linear(f, zeta), spec);
     let mut trace: Vec<TracePoint> = Vec::new();
     // the horizon rule: a trace of the whole motion (the flight rule would
     // end it at t = 0, certain)
@@ -88,7 +79,7 @@ fn a_disturbance_too_small_to_reach_the_zone_flies_at_once() {
         area: 1.5e-9,
         ..SceneSpec::default()
     };
-    let s = scene(linear(3e5, 0.05), spec);
+    let s = scene(BearingSpec::linear(3e5, 0.05), spec);
     let run = walk(&s, 5e-4, StopRule::Flight, None).unwrap();
     assert_eq!(run.outcome, Outcome::Flies);
     assert_eq!(run.stopped, Stopped::Flies);
@@ -104,7 +95,7 @@ fn the_three_ends_of_a_bearing_run() {
         ..SceneSpec::default()
     };
     let flies = walk(
-        &scene(linear(1e6, 0.05), small()),
+        &scene(BearingSpec::linear(1e6, 0.05), small()),
         0.2,
         StopRule::Flight,
         None,
@@ -114,7 +105,7 @@ fn the_three_ends_of_a_bearing_run() {
     assert!(flies.contacts.len() > 1, "{}", flies.contacts.len());
     assert!(flies.h_final > gwimpact::dynamics::scene::MIN_START_H0);
     let stuck = walk(
-        &scene(linear(3e5, 0.05), small()),
+        &scene(BearingSpec::linear(3e5, 0.05), small()),
         0.05,
         StopRule::Flight,
         None,
@@ -128,7 +119,13 @@ fn the_three_ends_of_a_bearing_run() {
         adhesion: false,
         ..small()
     };
-    let bouncing = walk(&scene(linear(1e6, 0.0), spec), 0.2, StopRule::Flight, None).unwrap();
+    let bouncing = walk(
+        &scene(BearingSpec::linear(1e6, 0.0), spec),
+        0.2,
+        StopRule::Flight,
+        None,
+    )
+    .unwrap();
     assert_eq!(bouncing.outcome, Outcome::Bouncing);
     assert_eq!(bouncing.stopped, Stopped::Horizon);
     assert!(bouncing.contacts.len() >= 3, "{}", bouncing.contacts.len());
@@ -145,7 +142,13 @@ fn without_damping_or_adhesion_no_contact_gives_energy() {
             horizon: Some(20.0 / f),
             ..SceneSpec::default()
         };
-        let run = walk(&scene(linear(f, 0.0), spec), v, StopRule::Flight, None).unwrap();
+        let run = walk(
+            &scene(BearingSpec::linear(f, 0.0), spec),
+            v,
+            StopRule::Flight,
+            None,
+        )
+        .unwrap();
         let closed: Vec<_> = run
             .contacts
             .iter()
@@ -254,9 +257,9 @@ fn the_energy_balance_closes_on_every_run_of_a_scan() {
         ..SceneSpec::default()
     };
     let bearings = [
-        linear(3e5, 0.05),
-        linear(1e6, 0.05),
-        linear(1e6, 0.0),
+        BearingSpec::linear(3e5, 0.05),
+        BearingSpec::linear(1e6, 0.05),
+        BearingSpec::linear(1e6, 0.0),
         BearingSpec {
             frequency: 3e5,
             damping_ratio: 0.05,
@@ -323,7 +326,13 @@ fn as_the_bearing_softens_the_first_contact_is_todays_impact_at_the_zone_edge() 
             horizon: Some(1e-6),
             ..SceneSpec::default()
         };
-        let run = walk(&scene(linear(f, zeta), spec), v, StopRule::Flight, None).unwrap();
+        let run = walk(
+            &scene(BearingSpec::linear(f, zeta), spec),
+            v,
+            StopRule::Flight,
+            None,
+        )
+        .unwrap();
         let c = &run.contacts[0];
         ((c.v_in - v_in0).abs() / -v_in0).max((c.v_out - v_out0).abs() / v_out0)
     };
@@ -432,9 +441,9 @@ fn no_free_flight_step_jumps_into_the_zone() {
         exponent,
     };
     let bearings = [
-        linear(5e5, 0.05),
-        linear(1e6, 0.0),
-        linear(1e5, 0.05),
+        BearingSpec::linear(5e5, 0.05),
+        BearingSpec::linear(1e6, 0.0),
+        BearingSpec::linear(1e5, 0.05),
         stiff(3e5, 2.0),
         BearingSpec {
             load: Some(0.5),
@@ -503,7 +512,7 @@ fn free_flight_at_accuracy_1e_8_costs_at_most_20_steps_a_period_on_a_small_swing
         solver: gwimpact::SolverSettings::for_accuracy(1e-8).unwrap(),
         ..SceneSpec::default()
     };
-    let s = scene(linear(f, 0.05), spec);
+    let s = scene(BearingSpec::linear(f, 0.05), spec);
     let run = walk(&s, 1e-3, StopRule::Horizon, None).unwrap();
     assert!(run.contacts.is_empty());
     let per_period = run.timing.unwrap().stats.n_steps as f64 / periods;
@@ -531,7 +540,7 @@ fn a_large_swings_free_flight_costs_the_solvers_steps() {
         solver: gwimpact::SolverSettings::for_accuracy(1e-8).unwrap(),
         ..SceneSpec::default()
     };
-    let s = scene(linear(f, 0.05), spec);
+    let s = scene(BearingSpec::linear(f, 0.05), spec);
     let mut trace: Vec<TracePoint> = Vec::new();
     let run = walk(&s, 0.5, StopRule::Flight, Some(&mut trace)).unwrap();
     assert_eq!(run.contacts.len(), 13);

@@ -19,15 +19,6 @@ fn scene(surface: usize, b: BearingSpec, spec: SceneSpec) -> Scene {
     Scene::new(&builtin_surfaces()[surface], &spec).unwrap()
 }
 
-fn linear(frequency: f64) -> BearingSpec {
-    BearingSpec {
-        frequency,
-        damping_ratio: 0.0,
-        load: None,
-        exponent: 1.0,
-    }
-}
-
 /// Section 14's pad, 1500 um^2, with or without adhesion.
 fn pad(adhesion: bool) -> SceneSpec {
     SceneSpec {
@@ -98,31 +89,43 @@ fn both(s: &Scene, v: f64) -> (Worst, usize) {
 fn ode_and_exact_agree_contact_by_contact_over_many_contacts() {
     let stiffening = BearingSpec {
         load: Some(0.2),
-        ..linear(5e5)
+        ..BearingSpec::linear(5e5, 0.0)
     };
     let cases = [
         // no adhesion: every contact gives back what it took, to the reversal limit
         (
             "smooth, 1 MHz, no adhesion, 0.2 m/s",
             0,
-            linear(1e6),
+            BearingSpec::linear(1e6, 0.0),
             pad(false),
             0.2,
         ),
         (
             "smooth, 300 kHz, no adhesion, 0.05 m/s",
             0,
-            linear(3e5),
+            BearingSpec::linear(3e5, 0.0),
             pad(false),
             0.05,
         ),
         // the pull-off takes a share of each contact until the slider sticks
-        ("smooth, 500 kHz, 0.05 m/s", 0, linear(5e5), pad(true), 0.05),
-        ("rough, 1 MHz, 0.2 m/s", 1, linear(1e6), pad(true), 0.2),
+        (
+            "smooth, 500 kHz, 0.05 m/s",
+            0,
+            BearingSpec::linear(5e5, 0.0),
+            pad(true),
+            0.05,
+        ),
+        (
+            "rough, 1 MHz, 0.2 m/s",
+            1,
+            BearingSpec::linear(1e6, 0.0),
+            pad(true),
+            0.2,
+        ),
         (
             "supersmooth, 1 MHz, 0.1 m/s",
             2,
-            linear(1e6),
+            BearingSpec::linear(1e6, 0.0),
             pad(true),
             0.1,
         ),
@@ -183,9 +186,9 @@ fn the_exact_runs_energy_balance_closes_to_rounding() {
     // no loss but the interface's, which the walk sums from the same
     // potentials: the balance's residual is rounding, on every run
     for (surface, b, spec, v) in [
-        (0, linear(5e5), pad(true), 0.05),
-        (1, linear(1e6), pad(true), 0.2),
-        (0, linear(1e6), pad(false), 0.2),
+        (0, BearingSpec::linear(5e5, 0.0), pad(true), 0.05),
+        (1, BearingSpec::linear(1e6, 0.0), pad(true), 0.2),
+        (0, BearingSpec::linear(1e6, 0.0), pad(false), 0.2),
     ] {
         let s = scene(surface, b, spec);
         let run = exact(&s, v).unwrap();
@@ -207,7 +210,7 @@ fn the_exact_runs_energy_balance_closes_to_rounding() {
 
 #[test]
 fn a_slider_that_cannot_reach_the_zone_flies_at_once_in_both_engines() {
-    let s = scene(0, linear(3e5), pad(true));
+    let s = scene(0, BearingSpec::linear(3e5, 0.0), pad(true));
     let ex = exact(&s, 5e-4).unwrap();
     let ode = walk(&s, 5e-4, StopRule::Flight, None).unwrap();
     assert_eq!((ex.outcome, ex.reversals), (ode.outcome, ode.reversals));
@@ -222,7 +225,7 @@ fn the_horizon_ends_both_engines_at_the_same_state() {
         horizon: Some(7.3e-6),
         ..pad(false)
     };
-    let s = scene(0, linear(1e6), spec);
+    let s = scene(0, BearingSpec::linear(1e6, 0.0), spec);
     let ode = walk(&s, 0.2, StopRule::Flight, None).unwrap();
     let ex = exact(&s, 0.2).unwrap();
     let v_in = 0.2 / s.velocity_scale();
@@ -311,7 +314,10 @@ fn calibration_scenes() -> Vec<(String, Scene)> {
         for f in [1e5, 3e5, 1e6] {
             let k_b = SceneSpec::default().mass * (2.0 * std::f64::consts::PI * f).powi(2);
             for load in [None, Some(k_b * 5e-8)] {
-                let b = BearingSpec { load, ..linear(f) };
+                let b = BearingSpec {
+                    load,
+                    ..BearingSpec::linear(f, 0.0)
+                };
                 let s = scene(surface, b, pad(true));
                 let kind = if load.is_some() {
                     "stiffening"
@@ -372,7 +378,7 @@ fn the_entry_reference_returns_the_exact_runs_own_e_k_at_its_entry_speeds() {
     // flight conserving energy exactly at zeta_b = 0, so only rounding in
     // V' separates them, amplified by e's sensitivity to its entry speed
     // (v dln e/dv up to ~1e3 near the sticking contact): ~1e-13 expected
-    let s = scene(0, linear(5e5), pad(true));
+    let s = scene(0, BearingSpec::linear(5e5, 0.0), pad(true));
     let v = 0.05;
     let ex = exact(&s, v).unwrap();
     let entry = EntryReference::new(&s, v, &ex).unwrap().unwrap();
@@ -398,7 +404,7 @@ fn a_run_without_losses_computes_its_legs_once() {
     // branch, and its leg is taken again (exact/bearing.rs, Reuse); what
     // is left per contact is the walk's flight certificate at each
     // reversal outside the zone (a count of evaluations, not a timing)
-    let s = scene(0, linear(1e6), pad(false));
+    let s = scene(0, BearingSpec::linear(1e6, 0.0), pad(false));
     let run = exact(&s, 0.2).unwrap();
     let n = run.contacts.len() as u64;
     let evals = run.timing.unwrap().stats.n_eval;

@@ -8,15 +8,6 @@ use gwimpact::model::{Branch, Contact, ExactMethod, Law, LawScales};
 use gwimpact::{Outcome, Scene, SceneSpec, builtin_surfaces};
 use std::sync::Arc;
 
-fn linear(frequency: f64, damping_ratio: f64) -> BearingSpec {
-    BearingSpec {
-        frequency,
-        damping_ratio,
-        load: None,
-        exponent: 1.0,
-    }
-}
-
 /// The smooth surface on a 1500 um^2 pad (section 14's sizes) with the bearing `b`.
 fn small(b: BearingSpec) -> SceneSpec {
     SceneSpec {
@@ -61,7 +52,7 @@ impl Law for Budgeted {
 fn a_bearing_run_at_its_step_budget_is_bouncing_and_says_so() {
     // 1e-4 of the usual budget: 20 accepted steps a stroke, fewer than the
     // 64 a stroke this run takes on average (383 steps, 6 strokes)
-    let spec = small(linear(5e5, 0.05));
+    let spec = small(BearingSpec::linear(5e5, 0.05));
     let surface = &builtin_surfaces()[0];
     let budgeted =
         |budget| Scene::with_law(surface, &spec, |law| Arc::new(Budgeted { law, budget })).unwrap();
@@ -113,7 +104,11 @@ fn the_flies_certificate_sees_the_barrier_between_the_slider_and_the_zone() {
     // falls to d_f. At 0.5 m/s the run flies after 16 contacts, certified
     // at a reversal between the barrier and d_f where E_f = U(h) is above
     // U(h_c) (the simple test E_f < U(h_c) fails) but below the barrier.
-    let s = Scene::new(&builtin_surfaces()[0], &small(linear(1.5e5, 0.05))).unwrap();
+    let s = Scene::new(
+        &builtin_surfaces()[0],
+        &small(BearingSpec::linear(1.5e5, 0.05)),
+    )
+    .unwrap();
     let h_c = gwimpact::dynamics::scene::MIN_START_H0;
     let run = walk(&s, 0.5, StopRule::Flight, None).unwrap();
     assert_eq!((run.outcome, run.contacts.len()), (Outcome::Flies, 16));
@@ -225,7 +220,7 @@ fn the_energy_balance_closes_from_the_files_alone() {
 fn with_a_trace_the_run_goes_on_to_the_horizon() {
     use gwimpact::dynamics::{TraceKind, TracePoint};
     for (f, v, outcome) in [(1e6, 0.2, Outcome::Flies), (3e5, 0.05, Outcome::Stuck)] {
-        let s = Scene::new(&builtin_surfaces()[0], &small(linear(f, 0.05))).unwrap();
+        let s = Scene::new(&builtin_surfaces()[0], &small(BearingSpec::linear(f, 0.05))).unwrap();
         let alone = walk(&s, v, StopRule::Flight, None).unwrap();
         let mut trace: Vec<TracePoint> = Vec::new();
         let traced = walk(&s, v, StopRule::Flight, Some(&mut trace)).unwrap();

@@ -22,12 +22,7 @@ const SCENE: [&str; 4] = ["--area", "1.5e-9", "--bearing-frequency", "5e5"];
 fn scene() -> Scene {
     let spec = SceneSpec {
         area: 1.5e-9,
-        bearing: Some(BearingSpec {
-            frequency: 5e5,
-            damping_ratio: 0.05,
-            load: None,
-            exponent: 1.0,
-        }),
+        bearing: Some(BearingSpec::linear(5e5, 0.05)),
         ..SceneSpec::default()
     };
     Scene::new(&builtin_surfaces()[0], &spec).unwrap()

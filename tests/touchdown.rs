@@ -118,12 +118,7 @@ fn without_a_bearing_it_is_refused_as_an_input_error() {
     assert!(e.to_string().contains("bearing"), "{e}");
     let sphere = SceneSpec {
         contact: gwimpact::Contact::Sphere,
-        bearing: Some(BearingSpec {
-            frequency: 5e5,
-            damping_ratio: 0.05,
-            load: None,
-            exponent: 1.0,
-        }),
+        bearing: Some(BearingSpec::linear(5e5, 0.05)),
         ..SceneSpec::default()
     };
     let e = folds(&Scene::new(&builtin_surfaces()[0], &sphere).unwrap()).unwrap_err();

@@ -17,12 +17,7 @@ fn scene(name: &str) -> Scene {
         .unwrap();
     let spec = SceneSpec {
         area: 1.5e-9,
-        bearing: Some(BearingSpec {
-            frequency: 5e5,
-            damping_ratio: 0.05,
-            load: None,
-            exponent: 1.0,
-        }),
+        bearing: Some(BearingSpec::linear(5e5, 0.05)),
         ..SceneSpec::default()
     };
     Scene::new(&s, &spec).unwrap()

@@ -43,6 +43,17 @@ pub struct BearingSpec {
 }
 
 impl BearingSpec {
+    /// The linear spring at `frequency` \[Hz\] with damping ratio
+    /// `damping_ratio` (no load, the default exponent).
+    pub fn linear(frequency: f64, damping_ratio: f64) -> BearingSpec {
+        BearingSpec {
+            frequency,
+            damping_ratio,
+            load: None,
+            exponent: DEFAULT_EXPONENT,
+        }
+    }
+
     /// k_b = m (2 pi f_b)^2 \[N/m\] for a slider of mass `mass` \[kg\].
     pub fn stiffness(&self, mass: f64) -> f64 {
         mass * (2.0 * PI * self.frequency).powi(2)

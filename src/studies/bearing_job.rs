@@ -23,7 +23,7 @@ use super::series::SweepSeries;
 use super::sweep::{sweep, velocities};
 use super::threshold::{self, DEFAULT_V_HI, DEFAULT_V_LO, Threshold};
 use super::transitions::{Transitions, transitions};
-use crate::dynamics::bearing::{DEFAULT_DAMPING_RATIO, DEFAULT_EXPONENT};
+use crate::dynamics::bearing::DEFAULT_DAMPING_RATIO;
 use crate::dynamics::{
     BearingSpec, Engine, Flight, Impact, Scene, SceneSpec, Stay, StopRule, TracePoint, walk,
 };
@@ -85,12 +85,7 @@ pub struct BearingJob {
 pub fn spec() -> SceneSpec {
     SceneSpec {
         area: AREA,
-        bearing: Some(BearingSpec {
-            frequency: FREQUENCY,
-            damping_ratio: DEFAULT_DAMPING_RATIO,
-            load: None,
-            exponent: DEFAULT_EXPONENT,
-        }),
+        bearing: Some(BearingSpec::linear(FREQUENCY, DEFAULT_DAMPING_RATIO)),
         ..SceneSpec::default()
     }
 }

@@ -5,7 +5,7 @@
 
 use super::ramp::{self, Protocol, RampRun, RampSpec};
 use super::{CurvePoint, Folds, balance, curves, folds};
-use crate::dynamics::bearing::{DEFAULT_DAMPING_RATIO, DEFAULT_EXPONENT};
+use crate::dynamics::bearing::DEFAULT_DAMPING_RATIO;
 use crate::dynamics::{BearingSpec, Scene, SceneSpec};
 use crate::error::Result;
 use crate::input::builtin_surfaces;
@@ -47,12 +47,7 @@ pub struct Case {
 pub fn scene(surface: &Surface) -> Result<Scene> {
     let spec = SceneSpec {
         area: AREA,
-        bearing: Some(BearingSpec {
-            frequency: FREQUENCY,
-            damping_ratio: DEFAULT_DAMPING_RATIO,
-            load: None,
-            exponent: DEFAULT_EXPONENT,
-        }),
+        bearing: Some(BearingSpec::linear(FREQUENCY, DEFAULT_DAMPING_RATIO)),
         ..SceneSpec::default()
     };
     Scene::new(surface, &spec)

@@ -14,16 +14,6 @@ use std::f64::consts::PI;
 /// Section 14's pad [m^2].
 const AREA: f64 = 1.5e-9;
 
-/// The bearing at `frequency` [Hz] with damping ratio `zeta`, linear.
-fn linear(frequency: f64, zeta: f64) -> BearingSpec {
-    BearingSpec {
-        frequency,
-        damping_ratio: zeta,
-        load: None,
-        exponent: 1.0,
-    }
-}
-
 /// The smooth HDI's scene on the pad with the bearing `b` and `spec`'s rest.
 fn scene(b: BearingSpec, spec: SceneSpec) -> Result<Scene> {
     Scene::new(
@@ -66,7 +56,7 @@ pub fn oscillator(size: Size) -> Result<Check> {
                 horizon: Some(20.0 / f),
                 ..SceneSpec::default()
             };
-            let s = scene(linear(f, zeta), spec)?;
+            let s = scene(BearingSpec::linear(f, zeta), spec)?;
             let mut trace: Vec<TracePoint> = Vec::new();
             walk(&s, v, StopRule::Horizon, Some(&mut trace))?;
             let (sigma, ts, vs) = (s.surface().sigma, s.time_scale(), s.velocity_scale());
@@ -137,7 +127,7 @@ pub fn small_frequency_limit(size: Size) -> Result<Check> {
                     ..SceneSpec::default()
                 };
                 let zeta = crate::dynamics::bearing::DEFAULT_DAMPING_RATIO;
-                let s = scene(linear(f, zeta), spec)?;
+                let s = scene(BearingSpec::linear(f, zeta), spec)?;
                 let c = walk(&s, v, StopRule::Flight, None)?.contacts[0];
                 let v_in = v / s.velocity_scale();
                 Ok(((c.v_in - first.v_in).abs() + (c.v_out - first.v_out).abs()) / v_in)
@@ -190,7 +180,7 @@ pub fn engines(size: Size) -> Result<Check> {
                 adhesion,
                 ..SceneSpec::default()
             };
-            let s = scene(linear(f, 0.0), spec)?;
+            let s = scene(BearingSpec::linear(f, 0.0), spec)?;
             let ode = walk(&s, v, StopRule::Flight, None)?;
             let x = crate::dynamics::exact::solve(&s, v)?;
             if (ode.outcome, ode.contacts.len()) != (x.outcome, x.contacts.len()) {
@@ -261,7 +251,7 @@ pub fn energy_balance(size: Size) -> Result<Check> {
         .par_iter()
         .map(|&(f, v)| {
             let s = scene(
-                linear(f, crate::dynamics::bearing::DEFAULT_DAMPING_RATIO),
+                BearingSpec::linear(f, crate::dynamics::bearing::DEFAULT_DAMPING_RATIO),
                 SceneSpec::default(),
             )?;
             let run = walk(&s, v, StopRule::Flight, None)?;
