@@ -72,7 +72,7 @@ fn compare(sc: &Scene, v: f64, what: &str) -> (Outcome, [f64; 3]) {
     );
     let law = sc.law();
     let edge = match law.contact() {
-        // strokes::CONTACT_ZONE_H
+        // stroke_walk::CONTACT_ZONE_H
         Contact::Gw => gwimpact::dynamics::scene::MIN_START_H0,
         Contact::Sphere => 0.0,
     };
@@ -190,7 +190,7 @@ fn the_exact_entry_speed_conserves_the_energy() {
     for s in builtin_surfaces() {
         let sc = scene(&s, Contact::Gw, Asperity::Elastic, true);
         let (energy, h0) = (sc.energy(), sc.dimless().h0);
-        // the GW contact zone's edge (strokes::CONTACT_ZONE_H)
+        // the GW contact zone's edge (stroke_walk::CONTACT_ZONE_H)
         let edge = gwimpact::dynamics::scene::MIN_START_H0;
         for v in [0.001, 0.01, 0.1, 1.0, 10.0] {
             let v_in = v / sc.velocity_scale();

@@ -20,6 +20,14 @@
 /// The grid's cells over [h_c, h].
 pub(crate) const CELLS: usize = 32;
 
+/// The flight certificate's margin ([`StopRule::Flight`](super::run::StopRule::Flight)) as a fraction of
+/// the impact's kinetic energy: E_f must be below U at the zone's edge by a
+/// millionth of it. The integrator's energy error is far smaller (each
+/// accepted step's is held to 10 (|V| sc_V + |f| sc_h) at rtol <= 1e-9 by
+/// the energy check, `integrator::EnergyCheck`), so the certificate is not
+/// a rounding artefact.
+pub(crate) const FLIGHT_MARGIN: f64 = 1e-6;
+
 /// max over h' in [h_c, h] of U(h') - U(h) (>= 0: h' = h), given
 /// `climb(h') = U(h') - U(h)` and the force at rest `force(h') = -U'(h')`,
 /// both on the load branch after the deepest approach (module documentation).

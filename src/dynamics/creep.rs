@@ -30,7 +30,8 @@ use super::integrator::MIN_STEPS_PER_STROKE;
 use super::run::StopRule;
 use super::scene::Scene;
 use super::solver::Method;
-use super::strokes::{CONTACT_ZONE_H, Simulator};
+use super::stroke_walk::CONTACT_ZONE_H;
+use super::strokes::Simulator;
 use crate::model::Branch;
 
 /// An explicit method's stability on the damper's eigenvalue.

@@ -115,7 +115,7 @@ impl Simulator<'_> {
     }
 
     /// Where the step (p, q) crosses the GW contact zone's edge h_c
-    /// ([`super::strokes::CONTACT_ZONE_H`]), polished as an event: the time
+    /// ([`super::stroke_walk::CONTACT_ZONE_H`]), polished as an event: the time
     /// from the step's quintic, the state there by re-integration from p (one
     /// step, usually), then a Newton shift of dt = -(h - h_c) / v finished by
     /// Taylor expansion, so that its speed carries the integrator's error

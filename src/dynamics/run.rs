@@ -83,7 +83,7 @@ impl Stopped {
 }
 
 /// One stay in contact: from entering the contact zone (h below its edge,
-/// `strokes::CONTACT_ZONE_H` for the GW ensemble, 0 for the sphere) moving
+/// `stroke_walk::CONTACT_ZONE_H` for the GW ensemble, 0 for the sphere) moving
 /// in to leaving it moving out. Dimensionless (tau, V = dh/dtau, F_s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stay {

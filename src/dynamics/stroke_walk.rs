@@ -13,7 +13,7 @@
 //!   back at h0 moving out -> rebound;  time limit -> captured
 //! ```
 //!
-//! A [`StrokeEngine`] integrates one stroke: the ODE ([`super::strokes`]) or
+//! A [`StrokeEngine`] integrates one stroke: the ODE (`strokes`) or
 //! the exact solutions (`exact::walk`). The states are [`Sample`]s; the exact
 //! solution has no time (its tau is NaN) and no acceleration to carry.
 
@@ -22,9 +22,26 @@ use super::run::{
     History, InterfaceLoss, Limit, Losses, Outcome, Run, Stay, StopRule, Stopped, TraceKind,
     stick_rule,
 };
+use super::scene::MIN_START_H0;
 use crate::error::Result;
 use crate::model::Branch;
+use crate::model::Contact;
 use crate::numerics::hermite::Sample;
+
+/// The edge of the GW contact zone in h: where 1e-3 of the summits touch (no
+/// start gap may be inside it). Above it the slider is in free flight and its
+/// steps are capped (`strokes`' step cap).
+pub const CONTACT_ZONE_H: f64 = MIN_START_H0;
+
+/// The edge of the contact zone in h, where a [`Stay`](super::run::Stay) begins and ends (both
+/// engines'): [`CONTACT_ZONE_H`] for the GW ensemble, the contact edge 0 for
+/// the sphere.
+pub(crate) fn zone_edge(contact: Contact) -> f64 {
+    match contact {
+        Contact::Gw => CONTACT_ZONE_H,
+        Contact::Sphere => 0.0,
+    }
+}
 
 /// What the walk asks of one stroke.
 #[derive(Debug, Clone, Copy)]
@@ -200,7 +217,7 @@ pub(crate) struct Rules {
     pub stop: StopRule,
     /// reversals before the run is captured
     pub max_reversals: u32,
-    /// the contact zone's edge in h (`strokes::zone_edge`)
+    /// the contact zone's edge in h ([`zone_edge`])
     pub zone_edge: f64,
     /// the margin [F_s sigma] by which E_f must be below U at the zone's
     /// edge for the flight to be certain ([`StopRule::Flight`])

@@ -17,45 +17,23 @@
 //! run) is the one both engines share (`stroke_walk`): here the ODE is its
 //! stroke engine.
 
+use super::certificate::FLIGHT_MARGIN;
 use super::integrator::{
     self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
 use super::leg_speed::{leg_speed, reaches};
 use super::run::{Losses, Run, Stats, StopRule, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
-use super::scene::MIN_START_H0;
 use super::solver::{Method, SolverSettings};
 use super::stroke_walk::{
-    Ask, Crossing, End, FirstBounce, Rules, StrokeDone, StrokeEngine, walk_strokes,
+    Ask, CONTACT_ZONE_H, Crossing, End, FirstBounce, Rules, StrokeDone, StrokeEngine, walk_strokes,
+    zone_edge,
 };
 use super::terms::Terms;
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Contact, Law};
 use crate::numerics::hermite::{Quintic, Sample};
 use ode_solvers::dop_shared::IntegrationError;
-
-/// The edge of the GW contact zone in h: where 1e-3 of the summits touch (no
-/// start gap may be inside it). Above it the slider is in free flight and its
-/// steps are capped ([`Simulator::step_cap`]).
-pub const CONTACT_ZONE_H: f64 = MIN_START_H0;
-
-/// The flight certificate's margin ([`StopRule::Flight`]) as a fraction of
-/// the impact's kinetic energy: E_f must be below U at the zone's edge by a
-/// millionth of it. The integrator's energy error is far smaller (each
-/// accepted step's is held to 10 (|V| sc_V + |f| sc_h) at rtol <= 1e-9 by
-/// the energy check, `integrator::EnergyCheck`), so the certificate is not
-/// a rounding artefact.
-pub(crate) const FLIGHT_MARGIN: f64 = 1e-6;
-
-/// The edge of the contact zone in h, where a [`Stay`] begins and ends (both
-/// engines'): [`CONTACT_ZONE_H`] for the GW ensemble, the contact edge 0 for
-/// the sphere.
-pub(crate) fn zone_edge(contact: Contact) -> f64 {
-    match contact {
-        Contact::Gw => CONTACT_ZONE_H,
-        Contact::Sphere => 0.0,
-    }
-}
 
 /// How close to h = 0 a sphere's located contact edge is taken for the
 /// entry or exit of a stay (not the edge -d_r of a yielded sphere).

@@ -98,12 +98,13 @@
 //! floats), about 320 of them the four stretches' quadratures, 100 the two
 //! roots' marches, 40 the walk's checks and 20 the roots' refinement.
 
+use crate::dynamics::certificate::FLIGHT_MARGIN;
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
 use crate::dynamics::scene::Scene;
+use crate::dynamics::stroke_walk::zone_edge;
 use crate::dynamics::stroke_walk::{
     self, Ask, Crossing, FirstBounce, Rules, StrokeDone, StrokeEngine, walk_strokes,
 };
-use crate::dynamics::strokes::{FLIGHT_MARGIN, zone_edge};
 use crate::dynamics::terms::SceneTerm;
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Energy, ExactMethod};

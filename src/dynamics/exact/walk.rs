@@ -7,10 +7,10 @@
 use crate::dynamics::run::Losses;
 use crate::dynamics::run::{Run, StopRule, TraceKind};
 use crate::dynamics::scene::Dimless;
+use crate::dynamics::stroke_walk::zone_edge;
 use crate::dynamics::stroke_walk::{
     self, Ask, Crossing, FirstBounce, Rules, StrokeDone, StrokeEngine, walk_strokes,
 };
-use crate::dynamics::strokes::zone_edge;
 use crate::error::Result;
 use crate::model::{Branch, Contact};
 use crate::numerics::hermite::Sample;
