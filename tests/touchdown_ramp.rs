@@ -23,6 +23,20 @@ fn scene(name: &str) -> Scene {
     Scene::new(&s, &spec).unwrap()
 }
 
+/// `touchdown --ramp 1e-4` on the smooth HDI with a 5e5 Hz bearing on
+/// A_n = 1.5e-9 m^2 (the scene of [`scene`] and of `td`'s refusals).
+const RAMP: [&str; 9] = [
+    "touchdown",
+    "--surface",
+    "smooth",
+    "--area",
+    "1.5e-9",
+    "--bearing-frequency",
+    "5e5",
+    "--ramp",
+    "1e-4",
+];
+
 fn number(row: &std::collections::HashMap<String, String>, k: &str) -> f64 {
     row[k]
         .parse()
@@ -43,19 +57,8 @@ fn the_energy_balance_closes_from_the_output_row() {
     ];
     for extra in scenes {
         let out = dir.path().join("r.csv");
-        let mut args = vec![
-            "touchdown",
-            "--surface",
-            "smooth",
-            "--area",
-            "1.5e-9",
-            "--bearing-frequency",
-            "5e5",
-            "--ramp",
-            "1e-4",
-            "--out",
-            out.to_str().unwrap(),
-        ];
+        let mut args = RAMP.to_vec();
+        args.extend_from_slice(&["--out", out.to_str().unwrap()]);
         args.extend_from_slice(extra);
         ok_in(dir.path(), &args);
         let mut rd = csv::Reader::from_path(&out).unwrap();
@@ -134,24 +137,9 @@ fn a_ramp_writes_its_trace_and_figure() {
     let dir = tempfile::tempdir().unwrap();
     let p = |n: &str| dir.path().join(n).to_str().unwrap().to_string();
     let (trace, plot) = (p("t.csv"), p("f.svg"));
-    ok_in(
-        dir.path(),
-        &[
-            "touchdown",
-            "--surface",
-            "smooth",
-            "--area",
-            "1.5e-9",
-            "--bearing-frequency",
-            "5e5",
-            "--ramp",
-            "1e-4",
-            "--trace",
-            &trace,
-            "--plot",
-            &plot,
-        ],
-    );
+    let mut args = RAMP.to_vec();
+    args.extend_from_slice(&["--trace", &trace, "--plot", &plot]);
+    ok_in(dir.path(), &args);
     let text = std::fs::read_to_string(&trace).unwrap();
     let header = text.lines().next().unwrap();
     assert_eq!(header, "surface,t,flying_height,spacing,speed,force,leg");
