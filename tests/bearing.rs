@@ -525,15 +525,15 @@ fn a_large_swings_free_flight_costs_the_solvers_steps() {
     // 0.5 m/s onto a 1500 um^2 pad on a 500 kHz bearing at --accuracy 1e-8:
     // 13 contacts, then it flies (traced on to the horizon); h swings over
     // [3, 48] sigma (d_f = 26.4) in the first period after the last contact.
-    // Accepted steps in each of the 10 periods after it: 36 27 25 23 24 24
-    // 23 22 22 22, mean 24.8 (the target, <= 20, is missed: docs/MODEL.md
-    // section 14 says why). They are DOP853's own steps at rtol 1e-11: the
-    // bare damped oscillator takes 19.4 to 23.5 a period at that tolerance
-    // (amplitude 2 to 20 sigma, tests/dop853_oscillator.rs), each reversal
-    // ending a stroke adds about one, and the first period adds about 10
-    // where the slider leaves the zone (h = 3 to 12 sigma: the summits' tail
-    // and the adhesion's gradient). No cap binds there and the step size is
-    // carried from leg to leg.
+    // Accepted steps in each of the 10 periods after it: 36 27 17 17 15 15
+    // 13 13 12 11, mean 17.6 (the target: <= 20). The first two periods'
+    // orbits reach within 8 sigma of the zone and take the direct state,
+    // DOP853's own steps at rtol 1e-11 (the bare damped oscillator takes
+    // 19.4 to 23.5 a period at that tolerance, tests/dop853_oscillator.rs);
+    // from the third the orbit clears the zone and the flight takes the
+    // osculating form (docs/MODEL.md section 14), whose steps follow the
+    // adhesion's tail, not the oscillation. Before that form: 36 27 25 23
+    // 24 24 23 22 22 22, mean 24.8.
     let f = 5e5;
     let spec = SceneSpec {
         area: 1.5e-9,
@@ -556,11 +556,39 @@ fn a_large_swings_free_flight_costs_the_solvers_steps() {
     eprintln!(
         "large swing: {counts:?} accepted steps in the 10 periods after the last contact, mean {mean} (target <= 20)"
     );
-    // Regression bounds (not the target): within 10 % of today's counts, far
-    // under the 397 a period of the global speed bound's cap before each leg
-    // had its own.
-    assert!(mean <= 27.0, "{counts:?}");
+    assert!(mean <= 20.0, "{counts:?}");
+    // a regression bound on the direct state's first period (today's 36)
     assert!(counts[0] <= 40, "{counts:?}");
     // the swing decays, and so do the steps a period
     assert!(counts[9] < counts[0], "{counts:?}");
+}
+
+#[test]
+fn the_osculating_flight_converges_where_the_direct_state_drifted() {
+    // intermediate, 0.1 m/s onto the 1500 um^2 pad on a 500 kHz bearing: 6
+    // contacts, then it flies, traced on to the horizon (100 periods, most
+    // of them in the osculating form, docs/MODEL.md section 14). Its last h
+    // at the default accuracy against at 1e-10, measured: 8.8e-12 relative.
+    // With the direct state in that flight it was 5.9e-10 (23.788824016 at
+    // the default, 23.788824002 at 1e-10), so the bound 1e-10 holds only for
+    // the form that follows the oscillation's constants.
+    let last_h = |solver: gwimpact::SolverSettings| {
+        let spec = SceneSpec {
+            area: 1.5e-9,
+            bearing: Some(BearingSpec::linear(5e5, 0.05)),
+            solver,
+            ..SceneSpec::default()
+        };
+        let s = Scene::new(&builtin_surfaces()[1], &spec).unwrap();
+        assert_eq!(s.surface().name, "intermediate");
+        let mut trace: Vec<TracePoint> = Vec::new();
+        let run = walk(&s, 0.1, StopRule::Flight, Some(&mut trace)).unwrap();
+        assert_eq!(run.contacts.len(), 6);
+        trace.last().unwrap().sample.h
+    };
+    let default = last_h(SceneSpec::default().solver);
+    let fine = last_h(gwimpact::SolverSettings::for_accuracy(1e-10).unwrap());
+    let drift = (default - fine).abs() / fine;
+    eprintln!("last h {default} against {fine} at 1e-10: {drift:.2e} relative");
+    assert!(drift <= 1e-10, "{drift:.2e}");
 }

@@ -17,6 +17,7 @@
 //! x = -H (d = d_f - H): a run that gets there is an input error
 //! ([`Bearing::singular_h`]), never a NaN in a result.
 
+use super::osculating::Harmonic;
 use super::terms::{ExactTerm, SceneTerm};
 use std::f64::consts::PI;
 
@@ -235,6 +236,15 @@ impl SceneTerm for Bearing {
     /// stiffening form's floor; h_f, hi and so the clamp never do.)
     fn lowest_potential(&self, lo: f64, hi: f64) -> Option<f64> {
         Some(self.energy(self.h_f.clamp(lo, hi)))
+    }
+
+    /// The linear form: h'' = -k (h - h_f) - c h' (the stiffening form is not).
+    fn harmonic(&self) -> Option<Harmonic> {
+        (self.form == Form::Linear).then_some(Harmonic {
+            h_f: self.h_f,
+            k: self.stiffness,
+            c: self.damping,
+        })
     }
 
     // energy_bound: 0 (the default). U_b >= 0 = U_b(h_f): the bearing gives

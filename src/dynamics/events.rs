@@ -13,6 +13,7 @@ use super::strokes::Simulator;
 use crate::error::{Error, Result};
 use crate::model::Branch;
 use crate::numerics::hermite::{Quintic, Sample};
+use std::f64::consts::TAU;
 
 /// A span shorter than this many ulps of the time is advanced by a Taylor step,
 /// not integrated: ode_solvers stops with "step size underflow" at a step of
@@ -28,6 +29,14 @@ const MAX_POLISH: usize = 6;
 /// expansion instead of a re-integration: its error is |jerk| shift^3 / 6 <=
 /// 2e-13 |jerk| dt^3 (and jerk = f' v is ~0 at a reversal).
 const TAYLOR_SHIFT: f64 = 1e-4;
+
+/// In a linear bearing's free flight ([`super::osculating`]) a step may
+/// span a good part of a bearing period, and a reversal there has the
+/// jerk -c h'' of the bearing's damper: a Taylor finish's speed error
+/// |jerk| shift^2 / 2 is held where the direct state held it by measuring
+/// the shift against at most this fraction of a period (about the direct
+/// state's flight step) instead of the whole step.
+const FLIGHT_STEP_PERIODS: f64 = 0.05;
 
 impl Simulator<'_> {
     /// Integrates without events from `from` to `tau`, returning the end
@@ -150,7 +159,10 @@ impl Simulator<'_> {
         };
         let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
         let tau_hi = quintic.tau(s_hi);
-        let dt = q.tau - p.tau;
+        let dt = match self.osculating(p) {
+            Some((osc, _)) => (q.tau - p.tau).min(FLIGHT_STEP_PERIODS * TAU / osc.k.sqrt()),
+            None => q.tau - p.tau,
+        };
         let mut state = *q;
         let mut losses = Losses::default();
         let mut converged = false;

@@ -21,6 +21,7 @@
 //! a step limit per stroke (an error), the reversal limit and the time limit
 //! (both reported as `captured`).
 
+use super::osculating::{Frame, Harmonic, Osculating};
 use super::run::Losses;
 use super::solver::{Method, SolverSettings};
 use super::terms::Terms;
@@ -174,6 +175,10 @@ pub struct Stroke<'a> {
     pub dy_at_end: bool,
     /// the energy check of each accepted step, when the stroke is conservative
     pub energy: Option<EnergyCheck>,
+    /// a linear bearing's free-flight leg: integrated in the oscillation's
+    /// constants ([`Osculating`]), the bearing's work the `.1`-th carried
+    /// term's (`None`: not carried, the bearing has no damping)
+    pub osc: Option<(Harmonic, Option<usize>)>,
     /// what solout saw
     pub rec: &'a mut Recorder,
 }
@@ -241,8 +246,9 @@ impl Recorder {
 }
 
 impl Stroke<'_> {
+    /// h'' at (h, h'): the law's force and the terms'.
     #[inline]
-    fn accel(&self, h: f64, v: f64) -> f64 {
+    pub(super) fn accel_of(&self, h: f64, v: f64) -> f64 {
         accel(self.law, self.terms, self.branch, self.h_m, h, v)
     }
 
@@ -287,7 +293,7 @@ impl Stroke<'_> {
             dy[1] = add_terms(f, self.terms, h, v);
             dy[2 + k] = loss;
         } else {
-            dy[1] = self.accel(h, v);
+            dy[1] = self.accel_of(h, v);
         }
         for (d, t) in dy[2..2 + k].iter_mut().zip(self.carried) {
             *d = t.power(h, v);
@@ -358,11 +364,18 @@ impl Stroke<'_> {
     /// losses are `run_losses` (their sum the work the state carries):
     /// records it, or rejects it for the energy check; true stops the run (an
     /// event, the zone's edge, a redo).
-    fn on_step(&mut self, t: f64, h: f64, v: f64, a_end: Option<f64>, run_losses: Losses) -> bool {
+    pub(super) fn on_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        v: f64,
+        a_end: Option<f64>,
+        run_losses: Losses,
+    ) -> bool {
         let w = run_losses.carried();
         let a = a_end.unwrap_or_else(|| {
             self.rec.extra_evals += 1;
-            self.accel(h, v)
+            self.accel_of(h, v)
         });
         let s = Sample { tau: t, h, v, a };
         let p = self.rec.cur;
@@ -424,7 +437,7 @@ impl<const N: usize> System<f64, SVector<f64, N>> for Stroke<'_> {
         if N == 2 {
             // (h, h') alone: no loss carried, a rate-free law
             dy[0] = y[1];
-            dy[1] = self.accel(y[0], y[1]);
+            dy[1] = self.accel_of(y[0], y[1]);
         } else {
             self.derivative(y.as_slice(), dy.as_mut_slice());
         }
@@ -511,6 +524,19 @@ pub fn integrate(
         h_first,
         n_max,
     };
+    if let Some((osc, slot)) = stroke.osc
+        && solver.method != Method::Rk4
+    {
+        let (frame, y0) = Frame::start(osc, start.tau, start.h, start.v);
+        return run.adaptive(
+            Osculating {
+                stroke,
+                frame,
+                slot,
+            },
+            y0,
+        );
+    }
     let (k, viscous) = (stroke.carried.len(), stroke.viscous);
     let n = 2 + k + usize::from(viscous.is_some());
     let y0 = |y: &mut [f64]| {

@@ -8,6 +8,7 @@
 //! walk_strokes(engine): stroke to stroke, either engine's (StrokeEngine)   stroke_walk.rs
 //! a bearing run's flies test: the highest U between the slider and the zone   certificate.rs
 //! a bearing run's free flight: each leg's speed bound from its own energy   leg_speed.rs
+//! a linear bearing's free flight in the oscillation's constants          osculating.rs
 //! SceneTerm: the forces beside the law (preload, damper, one's own)      terms.rs
 //! exact::solve(scene, v_in): the same impact from the potentials, no stepping   exact/
 //! Run: what either engine computed; Impact: its SI results and three CORs  run.rs, impact.rs
@@ -24,6 +25,7 @@ pub mod impact;
 mod integrator;
 mod leg_speed;
 pub mod options;
+mod osculating;
 pub mod params;
 pub mod run;
 pub mod scene;

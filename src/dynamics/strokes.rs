@@ -22,6 +22,7 @@ use super::integrator::{
     self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
 use super::leg_speed::{leg_speed, reaches};
+use super::osculating::Harmonic;
 use super::run::{Losses, Run, Stats, StopRule, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::solver::{Method, SolverSettings};
@@ -34,10 +35,19 @@ use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Contact, Law};
 use crate::numerics::hermite::{Quintic, Sample};
 use ode_solvers::dop_shared::IntegrationError;
+use std::f64::consts::TAU;
 
 /// How close to h = 0 a sphere's located contact edge is taken for the
 /// entry or exit of a stay (not the edge -d_r of a yielded sphere).
 const SPHERE_EDGE: f64 = 1e-6;
+
+/// How far above the contact zone's edge \[sigma\] a flight's whole
+/// orbit must stay for the osculating form (`Simulator::osculating`).
+const OSC_CLEARANCE: f64 = 8.0;
+
+/// The longest step of the osculating flight, in bearing periods
+/// (`Simulator::longest_osculating_step`).
+const OSC_STEP_PERIODS: f64 = 0.125;
 
 /// One integrated stroke.
 struct StrokeRun {
@@ -200,8 +210,56 @@ impl Simulator<'_> {
                 .then(|| self.rest_thresholds()),
             dy_at_end: self.solver.method != Method::Rk4,
             energy: self.energy_check(),
+            osc: self.osculating(&rec.cur),
             rec,
         }
+    }
+
+    /// The oscillator of a bearing run's free flight from `s`, when the
+    /// osculating form (`osculating`) pays: with a linear bearing, a
+    /// rate-free law and no rate-dependent term but the bearing (whose work
+    /// is then the first carried, when it has damping), on an adaptive
+    /// method, where the whole orbit of the oscillation through `s`,
+    /// h >= h_f - R ([`Harmonic::lowest`]), clears the zone's edge by
+    /// [`OSC_CLEARANCE`]. There the interface's far field is a small
+    /// perturbation all along the orbit. Nearer, where the adhesion's tail
+    /// (~ h^-2) grows to a tenth of the bearing's force and varies on the
+    /// scale of h, the constants move as fast as the oscillation itself:
+    /// measured on a 0.3 m/s bearing run swinging to 370 sigma, the
+    /// osculating form took as many steps there as the direct state, with
+    /// twice its rejections and a sine and a cosine more per evaluation.
+    /// Elsewhere `None`, and the state is (h, h', ...). A step and its
+    /// events' polish start from the same sample, so both take the same form.
+    pub(super) fn osculating(&self, s: &Sample) -> Option<(Harmonic, Option<usize>)> {
+        let flight = self.bearing && s.h > CONTACT_ZONE_H && self.solver.method != Method::Rk4;
+        if !flight || self.law.rate_dependent() {
+            return None;
+        }
+        let osc = self.terms.iter().find_map(|t| t.harmonic())?;
+        if osc.lowest(s.h, s.v) <= CONTACT_ZONE_H + OSC_CLEARANCE {
+            return None;
+        }
+        match self.lossy.len() {
+            0 => Some((osc, None)),
+            1 if self.lossy[0].harmonic() == Some(osc) => Some((osc, Some(0))),
+            _ => None,
+        }
+    }
+
+    /// The longest step of an osculating flight leg from `s`
+    /// ([`OSC_STEP_PERIODS`] of the undamped period 2 pi / sqrt(k); infinite
+    /// for the direct state, whose accuracy bounds its steps to a few
+    /// hundredths of a period). Where the interface's force is nearly nil
+    /// the constants hardly move and the solver's error control would let a
+    /// step span whole periods, past two reversals (h' at its ends with one
+    /// sign: the reversal unseen) and too long for the quintic through its
+    /// ends that brackets each event and draws the trace. An eighth of a
+    /// period holds at most one reversal, and each stroke (half a period)
+    /// takes at least four steps.
+    fn longest_osculating_step(&self, s: &Sample) -> f64 {
+        self.osculating(s).map_or(f64::INFINITY, |(osc, _)| {
+            OSC_STEP_PERIODS * TAU / osc.k.sqrt()
+        })
     }
 
     /// The energy check of accepted steps ([`EnergyCheck`]): adaptive methods
@@ -345,7 +403,8 @@ impl Simulator<'_> {
         loop {
             let from = rec.cur;
             let (cap, band) = if from.h > CONTACT_ZONE_H {
-                self.flight_leg((branch, h_m), &from)
+                let (cap, band) = self.flight_leg((branch, h_m), &from);
+                (cap.min(self.longest_osculating_step(&from)), band)
             } else {
                 (f64::INFINITY, None)
             };

@@ -17,6 +17,7 @@
 //!
 //! [`Scene::with_term`]: super::Scene::with_term
 
+use super::osculating::Harmonic;
 use std::sync::Arc;
 
 /// How the exact energy solution can use a term.
@@ -95,6 +96,13 @@ pub trait SceneTerm: std::fmt::Debug + Send + Sync {
     /// `None`, the default: the term cannot say, and the flight keeps the
     /// global bound, [`SceneTerm::energy_bound`]'s.
     fn lowest_potential(&self, _lo: f64, _hi: f64) -> Option<f64> {
+        None
+    }
+
+    /// The term as a linear damped oscillator about a height, when it is one
+    /// (the linear bearing): a bearing run's free flight is then integrated
+    /// in its osculating frame (`osculating`). `None`, the default: it is not.
+    fn harmonic(&self) -> Option<Harmonic> {
         None
     }
 }
