@@ -1,59 +1,68 @@
-//! Adaptive Gauss-Kronrod quadrature (the 7-point Gauss rule inside the
-//! 15-point Kronrod rule, QUADPACK's QK15).
+//! Adaptive Gauss-Kronrod quadrature (the 10-point Gauss rule inside the
+//! 21-point Kronrod rule, QUADPACK's QK21).
 //!
 //! ```text
-//! K15 = sum_i wk_i f(x_i),  G7 = sum_(odd i) wg_i f(x_i)   (the same nodes)
-//! error estimate of a panel: |K15 - G7|;  the worst panel halved until the
+//! K21 = sum_i wk_i f(x_i),  G10 = sum_(odd i) wg_i f(x_i)   (the same nodes)
+//! error estimate of a panel: |K21 - G10|;  the worst panel halved until the
 //! estimates sum to at most the tolerance
 //! ```
-//! K15 is exact for polynomials of degree 22, G7 for degree 13; |K15 - G7|
-//! estimates G7's error, so for a smooth integrand it bounds K15's (which is
+//! K21 is exact for polynomials of degree 31, G10 for degree 19; |K21 - G10|
+//! estimates G10's error, so for a smooth integrand it bounds K21's (which is
 //! returned) by a wide margin.
 //!
 //! References: Piessens, de Doncker-Kapenga, Ueberhuber and Kahaner,
-//! *QUADPACK* (1983), routine QK15.
+//! *QUADPACK* (1983), routine QK21.
 
 /// The Kronrod nodes on [0, 1] (mirrored to [-1, 0]); the odd ones (index
-/// 1, 3, 5, 7) are the 7-point Gauss rule's.
-const NODES: [f64; 8] = [
-    0.991_455_371_120_812_6,
-    0.949_107_912_342_758_5,
-    0.864_864_423_359_769_1,
-    0.741_531_185_599_394_4,
-    0.586_087_235_467_691_1,
-    0.405_845_151_377_397_2,
-    0.207_784_955_007_898_5,
+/// 1, 3, 5, 7, 9) are the 10-point Gauss rule's (QUADPACK's QK21).
+const NODES: [f64; 11] = [
+    0.995_657_163_025_808_1,
+    0.973_906_528_517_171_7,
+    0.930_157_491_355_708_2,
+    0.865_063_366_688_984_5,
+    0.780_817_726_586_416_9,
+    0.679_409_568_299_024_4,
+    0.562_757_134_668_604_7,
+    0.433_395_394_129_247_2,
+    0.294_392_862_701_460_2,
+    0.148_874_338_981_631_2,
     0.0,
 ];
 /// The Kronrod weights of [`NODES`].
-const KRONROD: [f64; 8] = [
-    0.022_935_322_010_529_22,
-    0.063_092_092_629_978_55,
-    0.104_790_010_322_250_18,
-    0.140_653_259_715_525_92,
-    0.169_004_726_639_267_9,
-    0.190_350_578_064_785_4,
-    0.204_432_940_075_298_9,
-    0.209_482_141_084_727_83,
+const KRONROD: [f64; 11] = [
+    0.011_694_638_867_371_874,
+    0.032_558_162_307_964_73,
+    0.054_755_896_574_352,
+    0.075_039_674_810_919_95,
+    0.093_125_454_583_697_6,
+    0.109_387_158_802_297_64,
+    0.123_491_976_262_065_85,
+    0.134_709_217_311_473_33,
+    0.142_775_938_577_060_08,
+    0.147_739_104_901_338_5,
+    0.149_445_554_002_916_9,
 ];
-/// The Gauss weights of the nodes 1, 3, 5 and 7.
-const GAUSS: [f64; 4] = [
-    0.129_484_966_168_869_7,
-    0.279_705_391_489_276_7,
-    0.381_830_050_505_118_9,
-    0.417_959_183_673_469_4,
+/// The Gauss weights of the nodes 1, 3, 5, 7 and 9.
+const GAUSS: [f64; 5] = [
+    0.066_671_344_308_688_14,
+    0.149_451_349_150_580_6,
+    0.219_086_362_515_982_04,
+    0.269_266_719_309_996_35,
+    0.295_524_224_714_752_87,
 ];
 
 /// The most panels of one integral (past them the estimate is what it is:
 /// an integrand whose rounding noise exceeds the tolerance).
 const MAX_PANELS: usize = 200;
 
-/// (K15, G7) on [a, b].
+/// The evaluations of one panel.
+const PANEL: u32 = 21;
+
+/// (K21, G10) on [a, b] (the centre is a Kronrod node only).
 fn panel(a: f64, b: f64, f: &mut impl FnMut(f64) -> f64) -> (f64, f64) {
     let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-    let centre = f(mid);
-    let (mut k, mut g) = (KRONROD[7] * centre, GAUSS[3] * centre);
-    for (i, (x, w)) in NODES.iter().zip(KRONROD).take(7).enumerate() {
+    let (mut k, mut g) = (KRONROD[10] * f(mid), 0.0);
+    for (i, (x, w)) in NODES.iter().zip(KRONROD).take(10).enumerate() {
         let pair = f(mid - half * x) + f(mid + half * x);
         k += w * pair;
         if i % 2 == 1 {
@@ -66,9 +75,9 @@ fn panel(a: f64, b: f64, f: &mut impl FnMut(f64) -> f64) -> (f64, f64) {
 /// What [`integral`] returns.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Quadrature {
-    /// the sum of the panels' K15
+    /// the sum of the panels' K21
     pub value: f64,
-    /// the sum of their |K15 - G7|
+    /// the sum of their |K21 - G10|
     pub error: f64,
     /// the evaluations of the integrand
     pub evals: u32,
@@ -79,9 +88,9 @@ pub struct Quadrature {
 /// estimates sum to at most `rel` |value|, or 200 panels (`MAX_PANELS`).
 pub fn integral(a: f64, b: f64, rel: f64, mut f: impl FnMut(f64) -> f64) -> Quadrature {
     let (k, g) = panel(a, b, &mut f);
-    // (a, b, K15, |K15 - G7|) of each panel
+    // (a, b, K21, |K21 - G10|) of each panel
     let mut panels = vec![(a, b, k, (k - g).abs())];
-    let mut evals = 15;
+    let mut evals = PANEL;
     loop {
         let value: f64 = panels.iter().map(|p| p.2).sum();
         let error: f64 = panels.iter().map(|p| p.3).sum();
@@ -101,7 +110,7 @@ pub fn integral(a: f64, b: f64, rel: f64, mut f: impl FnMut(f64) -> f64) -> Quad
             let (k, g) = panel(x, y, &mut f);
             panels.push((x, y, k, (k - g).abs()));
         }
-        evals += 30;
+        evals += 2 * PANEL;
     }
 }
 
@@ -111,16 +120,16 @@ mod tests {
 
     #[test]
     fn the_rules_integrate_polynomials_to_their_degree() {
-        for n in 0..=22 {
+        for n in 0..=31 {
             let exact = if n % 2 == 0 {
                 2.0 / (n as f64 + 1.0)
             } else {
                 0.0
             };
             let (k, g) = panel(-1.0, 1.0, &mut |x: f64| x.powi(n));
-            assert!((k - exact).abs() < 1e-15, "K15 x^{n}: {k} vs {exact}");
-            if n <= 13 {
-                assert!((g - exact).abs() < 1e-15, "G7 x^{n}: {g} vs {exact}");
+            assert!((k - exact).abs() < 1e-15, "K21 x^{n}: {k} vs {exact}");
+            if n <= 19 {
+                assert!((g - exact).abs() < 1e-15, "G10 x^{n}: {g} vs {exact}");
             }
         }
     }
@@ -139,6 +148,6 @@ mod tests {
         let q = integral(0.0, 1.0, 1e-13, |x: f64| 1.0 / (1e-4 + x * x));
         let exact = 100.0 * (100.0f64).atan();
         assert!((q.value / exact - 1.0).abs() < 1e-13, "{q:?} vs {exact}");
-        assert!(q.error <= 1e-13 * exact && q.evals > 15, "{q:?}");
+        assert!(q.error <= 1e-13 * exact && q.evals > PANEL, "{q:?}");
     }
 }

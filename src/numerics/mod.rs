@@ -5,7 +5,7 @@
 //! quadrature.rs  Gauss-Legendre rules, composite and graded composite quadrature
 //! chebyshev.rs   ChebyshevTable: piecewise Chebyshev interpolants on a Layout, exact integrals
 //! hermite.rs     Sample (tau, h, v, a) and the quintic Hermite through two of them; its roots
-//! kronrod.rs     adaptive Gauss-Kronrod (7/15) quadrature with its error estimate
+//! kronrod.rs     adaptive Gauss-Kronrod (10/21) quadrature with its error estimate
 //! roots.rs       the root of a rising function by Illinois regula falsi
 //! ```
 //! Nothing here imports the rest of the crate.

@@ -47,12 +47,19 @@
 //! potential (for a harmonic U between two turning points it is constant).
 //! Each half, theta in [0, pi/4] and [pi/4, pi/2] (h from each end to the
 //! middle, one turning point each), is integrated by adaptive Gauss-Kronrod
-//! ([`crate::numerics::kronrod`]) to [`QUAD_TOL`] (1e-9) on the estimate
-//! |K15 - G7|, which is G7's error: K15, returned, is far more accurate.
-//! Measured on the 38 stretches of a 10-contact run with adhesion (500
-//! kHz, 0.05 m/s) and the stretches without it, against 32-point
-//! Gauss-Legendre on four panels: within 9.1e-13 of the stretch's time
-//! (with the estimate at 1e-8, one stretch was 1.1e-11 off). Tighter
+//! ([`crate::numerics::kronrod`], the 21-point rule) to [`QUAD_TOL`]
+//! (1e-9) on the estimate |K21 - G10|, which is G10's error: K21,
+//! returned, is far more accurate. Measured on the 38 stretches of a
+//! 10-contact run with adhesion (500 kHz, 0.05 m/s): K21 and the 15-point
+//! rule used before (at the same 1e-9 on |K15 - G7|) agree with K21 on 4
+//! and on 8 fixed panels per half to 2e-12 of the stretch's time, which is
+//! how far those two references differ from each other (KE's rounding
+//! near the turning points); K21 takes 42 to 84 evaluations a stretch,
+//! the 15-point rule 60 to 120 (the 15-point rule against 32-point
+//! Gauss-Legendre on four panels, measured before on these stretches and
+//! those without adhesion: within 9.1e-13; with its estimate at 1e-8, one
+//! stretch was 1.1e-11 off). The quadrature reads U alone
+//! ([`Energy::value`]: no force, no slope). Tighter
 //! estimates do not help: below about 1e-11 they reach KE's rounding
 //! noise near the turning points, and the halvings then run to the panel
 //! limit and add that noise up: with the estimate at 1e-11 on the whole
@@ -92,11 +99,12 @@
 //! each stroke) climb over the same points at every such contact, so the
 //! values of U they use are kept too ([`Timed::climb`]'s table): 5
 //! evaluations per contact instead of 591 at 1 MHz, 0.2 m/s. With
-//! adhesion each contact loses energy and every leg is computed: 475
-//! evaluations per contact at 500 kHz, 0.05 m/s (684 with the quadrature
-//! on the whole stretch to 1e-11 and the dips bisected to adjacent
-//! floats), about 320 of them the four stretches' quadratures, 100 the two
-//! roots' marches, 40 the walk's checks and 20 the roots' refinement.
+//! adhesion each contact loses energy and every leg is computed: 421
+//! evaluations per contact at 500 kHz, 0.05 m/s (475 with the 15-point
+//! rule, 684 with it on the whole stretch to 1e-11 and the dips bisected
+//! to adjacent floats), about 255 of them the four stretches'
+//! quadratures, 120 the two roots' marches and refinement, 40 the walk's
+//! checks.
 
 use crate::dynamics::certificate::FLIGHT_MARGIN;
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
@@ -120,11 +128,11 @@ const NEAR_STEP: f64 = 0.25;
 
 /// The relative tolerance of the time quadrature on each half of a stretch
 /// (theta in [0, pi/4] and [pi/4, pi/2]: each holds one end and its
-/// turning point) on its error estimate |K15 - G7|, which bounds G7's
-/// error; K15, which is returned, is far better (module documentation: on
-/// the 38 stretches of a 10-contact run with adhesion and those of a run
-/// without, K15 is within 9.1e-13 of a converged rule where G7's estimate
-/// is 1e-9; at 1e-8 one stretch was off by 1.1e-11).
+/// turning point) on its error estimate |K21 - G10|, which bounds G10's
+/// error; K21, which is returned, is far better (module documentation: on
+/// the 38 stretches of a 10-contact run with adhesion, K21 is within 2e-12
+/// of K21 on 4 and 8 fixed panels per half, which differ from each other
+/// by as much).
 const QUAD_TOL: f64 = 1e-9;
 
 /// The relative tolerance on the time of the horizon's cut inside a
@@ -153,6 +161,18 @@ impl Potential<'_> {
             du -= t.force(h, 0.0);
         }
         (u, du)
+    }
+
+    /// U alone at h on `branch`, for the time quadrature, which needs no
+    /// slope ([`Energy::value`]: on the table the value's Horner sum alone,
+    /// the same polynomial to rounding; outside it no force), nor the terms' forces.
+    fn value(&self, h: f64, branch: Branch) -> f64 {
+        self.evals.set(self.evals.get() + 1);
+        let mut u = self.energy.value(h, branch);
+        for t in self.terms {
+            u += t.potential(h).unwrap_or(0.0);
+        }
+        u
     }
 }
 
@@ -395,7 +415,7 @@ impl Path<'_> {
             // h from the nearer end: b - l cos^2 is exact to rounding near b
             let near_a = s * s < 0.5;
             let h = if near_a { a + l * s * s } else { b - l * c * c };
-            let mut k = self.ke(h).0;
+            let mut k = self.total - self.pot.value(h, self.branch);
             if k.is_nan() || k <= 0.0 {
                 // within rounding of a root: the nearer end's linear KE,
                 // |dKE/dh| |h - end| = |dKE/dh| |l| sin^2 (cos^2 at b)

@@ -83,4 +83,20 @@ impl Energy {
         }
         (e, -f)
     }
+
+    /// E on `branch` alone (what [`Energy::eval`] gives with dE/dh, and on
+    /// the table its value sum alone): for a quadrature of a function of E,
+    /// which needs no force.
+    pub fn value(&self, h: f64, branch: Branch) -> f64 {
+        if let Some(table) = self.table(branch)
+            && table.covers(h)
+        {
+            return table.eval(h);
+        }
+        let mut e = self.law.energy_load_direct(h);
+        if branch == Branch::Unload {
+            e -= self.law.hold_work_direct(h);
+        }
+        e
+    }
 }
