@@ -50,11 +50,13 @@
 //! ([`crate::numerics::kronrod`], the 21-point rule) to [`QUAD_TOL`]
 //! (1e-9) on the estimate |K21 - G10|, which is G10's error: K21,
 //! returned, is far more accurate. Measured on the 38 stretches of a
-//! 10-contact run with adhesion (500 kHz, 0.05 m/s): K21 and the 15-point
-//! rule used before (at the same 1e-9 on |K15 - G7|) agree with K21 on 4
-//! and on 8 fixed panels per half to 2e-12 of the stretch's time, which is
-//! how far those two references differ from each other (KE's rounding
-//! near the turning points); K21 takes 42 to 84 evaluations a stretch,
+//! 10-contact run with adhesion (500 kHz, 0.05 m/s), against K21 on 4
+//! fixed panels per half: K21 within 4.2e-12 of the stretch's time and the
+//! 15-point rule used before (at the same 1e-9 on |K15 - G7|) within
+//! 3.5e-12, both worst on the slowest approach (KE = 9e-4 at the zone's
+//! edge); the reference on 8 panels is up to 2.0e-12 from it (KE's rounding
+//! near the turning points), so the two rules are equally good to within
+//! that noise. K21 takes 42 to 84 evaluations a stretch,
 //! the 15-point rule 60 to 120 (the 15-point rule against 32-point
 //! Gauss-Legendre on four panels, measured before on these stretches and
 //! those without adhesion: within 9.1e-13; with its estimate at 1e-8, one
@@ -130,9 +132,9 @@ const NEAR_STEP: f64 = 0.25;
 /// (theta in [0, pi/4] and [pi/4, pi/2]: each holds one end and its
 /// turning point) on its error estimate |K21 - G10|, which bounds G10's
 /// error; K21, which is returned, is far better (module documentation: on
-/// the 38 stretches of a 10-contact run with adhesion, K21 is within 2e-12
-/// of K21 on 4 and 8 fixed panels per half, which differ from each other
-/// by as much).
+/// the 38 stretches of a 10-contact run with adhesion, K21 is within
+/// 4.2e-12 of K21 on 4 fixed panels per half, the 15-point rule within
+/// 3.5e-12, and the reference on 8 panels within 2.0e-12 of it).
 const QUAD_TOL: f64 = 1e-9;
 
 /// The relative tolerance on the time of the horizon's cut inside a
