@@ -9,7 +9,8 @@
 //! each rate-dependent term has taken since the run's start, W_i' = D_i (the
 //! damper's c_d h'^2; adaptive methods only), and with a rate-dependent law
 //! the viscous work, W_v' = D_v (the power of [`Law::force_and_loss`]); with
-//! neither, `y = (h, h')`. So every accepted step of an adaptive
+//! neither, `y = (h, h')`. (A linear bearing's flight clear of the zone
+//! carries the oscillation's constants instead: [`Osculating`].) So every accepted step of an adaptive
 //! method is checked against the energy (see [`EnergyCheck`]); one that fails
 //! is redone with a third of its size. The losses are reported too
 //! ([`Losses`]).
