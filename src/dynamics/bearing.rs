@@ -17,8 +17,7 @@
 //! x = -H (d = d_f - H): a run that gets there is an input error
 //! ([`Bearing::singular_h`]), never a NaN in a result.
 
-use super::osculating::Harmonic;
-use super::terms::{ExactTerm, SceneTerm};
+use super::terms::{ExactTerm, Harmonic, SceneTerm};
 use std::f64::consts::PI;
 
 /// The default damping ratio zeta_b (measured values are a few percent).

@@ -13,7 +13,6 @@ use super::strokes::Simulator;
 use crate::error::{Error, Result};
 use crate::model::Branch;
 use crate::numerics::hermite::{Quintic, Sample};
-use std::f64::consts::TAU;
 
 /// A span shorter than this many ulps of the time is advanced by a Taylor step,
 /// not integrated: ode_solvers stops with "step size underflow" at a step of
@@ -160,7 +159,7 @@ impl Simulator<'_> {
         let mut tau = quintic.tau(quintic.root_in(0.0, s_hi, g));
         let tau_hi = quintic.tau(s_hi);
         let dt = match self.osculating(p) {
-            Some((osc, _)) => (q.tau - p.tau).min(FLIGHT_STEP_PERIODS * TAU / osc.k.sqrt()),
+            Some((osc, _)) => (q.tau - p.tau).min(FLIGHT_STEP_PERIODS * osc.period()),
             None => q.tau - p.tau,
         };
         let mut state = *q;

@@ -22,10 +22,10 @@
 //! a step limit per stroke (an error), the reversal limit and the time limit
 //! (both reported as `captured`).
 
-use super::osculating::{Frame, Harmonic, Osculating};
+use super::osculating::{Frame, Osculating};
 use super::run::Losses;
 use super::solver::{Method, SolverSettings};
-use super::terms::Terms;
+use super::terms::{Harmonic, Terms};
 use crate::model::{Branch, Law};
 use crate::numerics::hermite::{Quintic, Sample};
 use nalgebra::{DefaultAllocator, Dim, OVector, SVector, allocator::Allocator};

@@ -38,42 +38,9 @@
 
 use super::integrator::Stroke;
 use super::run::Losses;
+use super::terms::Harmonic;
 use nalgebra::SVector;
 use ode_solvers::System;
-
-/// The linear bearing as the reference oscillation: h'' = -k (h - h_f) - c h' + g.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Harmonic {
-    /// the flying height h_f
-    pub h_f: f64,
-    /// the stiffness k (omega^2 in the integrator's units)
-    pub k: f64,
-    /// the damping c (2 zeta omega)
-    pub c: f64,
-}
-
-impl Harmonic {
-    /// (alpha, w): the decay rate c/2 and the damped frequency sqrt(k - alpha^2).
-    fn rates(&self) -> (f64, f64) {
-        let alpha = 0.5 * self.c;
-        (alpha, (self.k - alpha * alpha).sqrt())
-    }
-
-    /// The constants (a, b) at s = 0 of the oscillation through (h, h'):
-    /// a = x, b = (h' + alpha x) / w.
-    fn constants(&self, h: f64, v: f64) -> (f64, f64) {
-        let (alpha, w) = self.rates();
-        let x = h - self.h_f;
-        (x, (v + alpha * x) / w)
-    }
-
-    /// The lowest h of the oscillation through (h, h') with g = 0: h_f - R,
-    /// R = sqrt(a^2 + b^2) bounding |x| from there on (a and b only decay).
-    pub fn lowest(&self, h: f64, v: f64) -> f64 {
-        let (a, b) = self.constants(h, v);
-        self.h_f - a.hypot(b)
-    }
-}
 
 /// The reference oscillation of one solver run from (tau_0, h_0, h'_0).
 #[derive(Debug, Clone, Copy)]

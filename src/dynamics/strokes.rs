@@ -22,7 +22,6 @@ use super::integrator::{
     self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
 use super::leg_speed::{leg_speed, reaches};
-use super::osculating::Harmonic;
 use super::run::{Losses, Run, Stats, StopRule, Timing, TraceKind, TracePoint};
 use super::scene::Dimless;
 use super::solver::{Method, SolverSettings};
@@ -30,12 +29,11 @@ use super::stroke_walk::{
     Ask, CONTACT_ZONE_H, Crossing, End, FirstBounce, Rules, StrokeDone, StrokeEngine, walk_strokes,
     zone_edge,
 };
-use super::terms::Terms;
+use super::terms::{Harmonic, Terms};
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Contact, Law};
 use crate::numerics::hermite::{Quintic, Sample};
 use ode_solvers::dop_shared::IntegrationError;
-use std::f64::consts::TAU;
 
 /// How close to h = 0 a sphere's located contact edge is taken for the
 /// entry or exit of a stay (not the edge -d_r of a yielded sphere).
@@ -45,8 +43,15 @@ const SPHERE_EDGE: f64 = 1e-6;
 /// orbit must stay for the osculating form (`Simulator::osculating`).
 const OSC_CLEARANCE: f64 = 8.0;
 
-/// The longest step of the osculating flight, in bearing periods
-/// (`Simulator::longest_osculating_step`).
+/// The longest step of an osculating flight leg, in undamped bearing
+/// periods (the direct state's accuracy bounds its steps to a few
+/// hundredths of a period). Where the interface's force is nearly nil the
+/// constants hardly move and the solver's error control would let a step
+/// span whole periods, past two reversals (h' at its ends with one sign:
+/// the reversal unseen) and too long for the quintic through its ends that
+/// brackets each event and draws the trace. An eighth of a period holds at
+/// most one reversal, and each stroke (half a period) takes at least four
+/// steps.
 const OSC_STEP_PERIODS: f64 = 0.125;
 
 /// One integrated stroke.
@@ -246,22 +251,6 @@ impl Simulator<'_> {
         }
     }
 
-    /// The longest step of an osculating flight leg from `s`
-    /// ([`OSC_STEP_PERIODS`] of the undamped period 2 pi / sqrt(k); infinite
-    /// for the direct state, whose accuracy bounds its steps to a few
-    /// hundredths of a period). Where the interface's force is nearly nil
-    /// the constants hardly move and the solver's error control would let a
-    /// step span whole periods, past two reversals (h' at its ends with one
-    /// sign: the reversal unseen) and too long for the quintic through its
-    /// ends that brackets each event and draws the trace. An eighth of a
-    /// period holds at most one reversal, and each stroke (half a period)
-    /// takes at least four steps.
-    fn longest_osculating_step(&self, s: &Sample) -> f64 {
-        self.osculating(s).map_or(f64::INFINITY, |(osc, _)| {
-            OSC_STEP_PERIODS * TAU / osc.k.sqrt()
-        })
-    }
-
     /// The energy check of accepted steps ([`EnergyCheck`]): adaptive methods
     /// (steps where the law has no exact work go unchecked: [`Law::step_work`];
     /// a rate-dependent law's are checked with the viscous work the state carries).
@@ -403,8 +392,7 @@ impl Simulator<'_> {
         loop {
             let from = rec.cur;
             let (cap, band) = if from.h > CONTACT_ZONE_H {
-                let (cap, band) = self.flight_leg((branch, h_m), &from);
-                (cap.min(self.longest_osculating_step(&from)), band)
+                self.flight_leg((branch, h_m), &from)
             } else {
                 (f64::INFINITY, None)
             };
@@ -412,6 +400,9 @@ impl Simulator<'_> {
             rec.band_left = false;
             let mut stroke = self.stroke((branch, h_m), rec, h_stop);
             stroke.h_band = band;
+            let cap = stroke
+                .osc
+                .map_or(cap, |(osc, _)| cap.min(OSC_STEP_PERIODS * osc.period()));
             let solved = integrate(
                 &self.solver,
                 stroke,

@@ -17,7 +17,6 @@
 //!
 //! [`Scene::with_term`]: super::Scene::with_term
 
-use super::osculating::Harmonic;
 use std::sync::Arc;
 
 /// How the exact energy solution can use a term.
@@ -104,6 +103,47 @@ pub trait SceneTerm: std::fmt::Debug + Send + Sync {
     /// in its osculating frame (`osculating`). `None`, the default: it is not.
     fn harmonic(&self) -> Option<Harmonic> {
         None
+    }
+}
+
+/// A term that is a linear damped oscillator about h_f (the linear bearing),
+/// [`SceneTerm::harmonic`]: F = -k (h - h_f) - c h'. The reference
+/// oscillation of a bearing run's free flight (`osculating`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Harmonic {
+    /// the flying height h_f
+    pub h_f: f64,
+    /// the stiffness k (omega^2 in the integrator's units)
+    pub k: f64,
+    /// the damping c (2 zeta omega)
+    pub c: f64,
+}
+
+impl Harmonic {
+    /// (alpha, w): the decay rate c/2 and the damped frequency sqrt(k - alpha^2).
+    pub(super) fn rates(&self) -> (f64, f64) {
+        let alpha = 0.5 * self.c;
+        (alpha, (self.k - alpha * alpha).sqrt())
+    }
+
+    /// The constants (a, b) at s = 0 of the oscillation through (h, h'):
+    /// a = x, b = (h' + alpha x) / w.
+    pub(super) fn constants(&self, h: f64, v: f64) -> (f64, f64) {
+        let (alpha, w) = self.rates();
+        let x = h - self.h_f;
+        (x, (v + alpha * x) / w)
+    }
+
+    /// One undamped period 2 pi / sqrt(k).
+    pub fn period(&self) -> f64 {
+        std::f64::consts::TAU / self.k.sqrt()
+    }
+
+    /// The lowest h of the oscillation through (h, h') with g = 0: h_f - R,
+    /// R = sqrt(a^2 + b^2) bounding |x| from there on (a and b only decay).
+    pub fn lowest(&self, h: f64, v: f64) -> f64 {
+        let (a, b) = self.constants(h, v);
+        self.h_f - a.hypot(b)
     }
 }
 
