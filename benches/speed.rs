@@ -45,6 +45,9 @@
 //!
 //! Run: `cargo bench --bench speed` (medians are criterion's "time" middle value).
 
+#[path = "scenes/exact_bearing.rs"]
+mod scenes;
+
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use gwimpact::model::gw::tables::TABLE_LAYOUT;
 use gwimpact::model::{Asperity, Branch, Energy, Meniscus};
@@ -576,25 +579,16 @@ fn bearing(c: &mut Criterion) {
 }
 
 /// The exact engine's bearing run at zeta_b = 0 (docs/MODEL.md section 14),
-/// per contact (target: under 10 us), beside the ODE's same run: section
-/// 14's 1500 um^2 pad on the smooth HDI, a linear 1 MHz bearing, 0.2 m/s
-/// without adhesion (500 contacts to the reversal limit) and 500 kHz,
-/// 0.05 m/s with adhesion (stuck after 10 contacts).
+/// per contact (target: under 10 us), beside the ODE's same run: the runs
+/// of `scenes/exact_bearing.rs` (section 14's 1500 um^2 pad on the smooth
+/// HDI, a linear 1 MHz bearing, 0.2 m/s without adhesion, 500 contacts to
+/// the reversal limit; 500 kHz, 0.05 m/s with adhesion, stuck after 10).
 fn bearing_exact(c: &mut Criterion) {
-    use gwimpact::dynamics::{BearingSpec, StopRule, walk};
+    use gwimpact::dynamics::{StopRule, walk};
     let mut group = c.benchmark_group("bearing_exact");
     group.sample_size(10);
-    for (name, frequency, adhesion, v) in [
-        ("1 MHz, no adhesion, 0.2 m/s", 1e6, false, 0.2),
-        ("500 kHz, 0.05 m/s", 5e5, true, 0.05),
-    ] {
-        let spec = SceneSpec {
-            area: 1.5e-9,
-            adhesion,
-            bearing: Some(BearingSpec::linear(frequency, 0.0)),
-            ..SceneSpec::default()
-        };
-        let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();
+    for (name, frequency, adhesion, v) in scenes::RUNS {
+        let s = scenes::scene(frequency, adhesion);
         // warm the tables the run visits
         let x = exact(&s, v).unwrap();
         let ode = walk(&s, v, StopRule::Flight, None).unwrap();

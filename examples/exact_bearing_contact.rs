@@ -3,7 +3,8 @@
 //! runs"): section 14's 1500 um^2 pad on the smooth HDI, a linear 1 MHz
 //! bearing at 0.2 m/s without adhesion (500 contacts) and 500 kHz at 0.05
 //! m/s with adhesion (10 contacts, stuck), the runs of `cargo bench
-//! --bench speed -- bearing_exact`.
+//! --bench speed -- bearing_exact` (one list for both:
+//! benches/scenes/exact_bearing.rs).
 //!
 //! ```text
 //! cargo run --release --example exact_bearing_contact [REPETITIONS [NAME FILTER]]
@@ -12,27 +13,21 @@
 //! least time per contact over the repetitions (five times as many without
 //! adhesion, whose runs are short per contact).
 
-use gwimpact::dynamics::BearingSpec;
-use gwimpact::{Scene, SceneSpec, builtin_surfaces, exact};
+#[path = "../benches/scenes/exact_bearing.rs"]
+mod scenes;
+
+use gwimpact::exact;
 use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let reps: usize = args.get(1).map_or(20, |s| s.parse().expect("REPETITIONS"));
-    for (name, frequency, adhesion, v, n_rep) in [
-        ("1 MHz, no adhesion, 0.2 m/s", 1e6, false, 0.2, 5 * reps),
-        ("500 kHz, adhesion, 0.05 m/s", 5e5, true, 0.05, reps),
-    ] {
+    for (name, frequency, adhesion, v) in scenes::RUNS {
         if args.get(2).is_some_and(|w| !name.contains(w.as_str())) {
             continue;
         }
-        let spec = SceneSpec {
-            area: 1.5e-9,
-            adhesion,
-            bearing: Some(BearingSpec::linear(frequency, 0.0)),
-            ..SceneSpec::default()
-        };
-        let s = Scene::new(&builtin_surfaces()[0], &spec).unwrap();
+        let n_rep = if adhesion { reps } else { 5 * reps };
+        let s = scenes::scene(frequency, adhesion);
         // the first run builds the tables it visits
         let run = exact(&s, v).unwrap();
         let n = run.contacts.len();
