@@ -217,8 +217,9 @@ fn accuracy_1e8(c: &mut Criterion) {
 }
 
 /// The same impact as `impact/accuracy 1e-8` with ode_solvers used leanly:
-/// the same force (the law's tables), Dop853 with the same tolerances and
-/// controller, stiffness detection off and sparse output as gwimpact runs it,
+/// the same force (the law's tables), Dop853 as gwimpact runs it
+/// ([`gwimpact::dynamics::dop853`]: the same tolerances and controller,
+/// stiffness detection off, sparse output),
 /// but nothing else: no event location (the approach stops at the step where
 /// h' changes sign and the rebound starts from that step's end, the run stops
 /// at the step that passes h0), no energy check, no step cap, no contact time.
@@ -263,23 +264,13 @@ fn lean_impact(s: &Scene, velocity: f64) -> (f64, u32) {
             preload: d.preload,
             h0: d.h0,
         };
-        let mut solver = ode_solvers::Dop853::from_param(
+        let mut solver = gwimpact::dynamics::dop853(
             lean,
-            t,
-            d.max_time,
-            0.0,
+            (t, d.max_time),
             y,
-            rtol,
-            atol,
-            0.9,
-            0.0,
-            0.333,
-            6.0,
-            f64::INFINITY,
-            0.0,
+            (rtol, atol),
+            (f64::INFINITY, 0.0),
             200_000,
-            u32::MAX,
-            ode_solvers::OutputType::Sparse,
         );
         evals += solver.integrate().unwrap().num_eval;
         t = *solver.x_out().last().unwrap();

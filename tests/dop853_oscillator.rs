@@ -3,12 +3,13 @@
 //! h'' = -w^2 (h - d_f) - 2 zeta w h' in the integrator's units of the
 //! 500 kHz, 1500 um^2 scene (one period = 1506 t_s, d_f = 26.4 sigma), at
 //! the tolerances of `--accuracy 1e-8` (rtol 1e-11, atol 1e-13) and
-//! Hairer's controller as gwimpact sets it (`dynamics::integrator`), from a
+//! the solver as gwimpact sets it (`gwimpact::dynamics::dop853`), from a
 //! reversal at d_f - X, over 10 periods in one run. No contact, no
 //! adhesion, no step cap: the steps are the solver's own, and they are the
 //! floor of what a bearing run's free flight can cost at that tolerance.
 
-use ode_solvers::{Dop853, OutputType, SVector, System};
+use gwimpact::dynamics::dop853;
+use ode_solvers::{SVector, System};
 
 type State = SVector<f64, 2>;
 
@@ -36,23 +37,13 @@ fn steps_a_period(x: f64) -> f64 {
         d_f: 26.4,
     };
     let y0 = State::new(26.4 - x, 0.0);
-    let mut solver = Dop853::from_param(
+    let mut solver = dop853(
         osc,
-        0.0,
-        10.0 * period,
-        0.0,
+        (0.0, 10.0 * period),
         y0,
-        1e-11,
-        1e-13,
-        0.9,
-        0.0,
-        0.333,
-        6.0,
-        f64::INFINITY,
-        0.0,
+        (1e-11, 1e-13),
+        (f64::INFINITY, 0.0),
         100_000,
-        u32::MAX,
-        OutputType::Sparse,
     );
     let stats = solver.integrate().unwrap();
     f64::from(stats.accepted_steps) / 10.0

@@ -616,28 +616,47 @@ impl Run<'_> {
             )
             .integrate()
         } else {
-            let c = DOP853;
-            Dop853::from_param(
-                stroke,
-                t0,
-                t1,
-                0.0,
-                y0,
-                rtol,
-                atol,
-                c.safety,
-                c.beta,
-                c.fac_min,
-                c.fac_max,
-                h_max,
-                h0,
-                n,
-                u32::MAX,
-                OutputType::Sparse,
-            )
-            .integrate()
+            dop853(stroke, (t0, t1), y0, (rtol, atol), (h_max, h0), n).integrate()
         }
     }
+}
+
+/// DOP853 as gwimpact runs it: Hairer's controller, sparse output, no
+/// stiffness test (module documentation), from `y0` at `t0` to `t1` at
+/// (`rtol`, `atol`), steps at most `h_max`, `h_first` the first to try (0:
+/// the solver's own), at most `n_max` steps. The bench and the tests that
+/// time the solver alone on a bare system build it here too.
+pub fn dop853<D: Dim, S: System<f64, OVector<f64, D>>>(
+    system: S,
+    (t0, t1): (f64, f64),
+    y0: OVector<f64, D>,
+    (rtol, atol): (f64, f64),
+    (h_max, h_first): (f64, f64),
+    n_max: u32,
+) -> Dop853<f64, OVector<f64, D>, S>
+where
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+    DefaultAllocator: Allocator<D>,
+{
+    let c = DOP853;
+    Dop853::from_param(
+        system,
+        t0,
+        t1,
+        0.0,
+        y0,
+        rtol,
+        atol,
+        c.safety,
+        c.beta,
+        c.fac_min,
+        c.fac_max,
+        h_max,
+        h_first,
+        n_max,
+        u32::MAX,
+        OutputType::Sparse,
+    )
 }
 
 impl super::run::Stats {

@@ -37,7 +37,7 @@ pub mod terms;
 pub use bearing::{Bearing, BearingSpec};
 pub use flight::Flight;
 pub use impact::{Engine, Impact, flight_by, impact, impact_by, run_by, walk};
-pub use integrator::accel;
+pub use integrator::{accel, dop853};
 pub use options::SceneOptions;
 pub use run::{InterfaceLoss, Losses, MAX_CARRIED};
 pub use run::{Limit, Outcome, Run, Stats, Stay, StopRule, Stopped, Timing, TraceKind, TracePoint};
