@@ -150,13 +150,19 @@ pub struct Stroke<'a> {
     pub terms: &'a Terms,
     /// the rate-dependent ones whose work the state carries (none for Rk4)
     pub carried: &'a Terms,
-    /// the law's force depends on the speed: the state carries its loss,
-    /// offset by this energy (the impact energy's scale), so that the
-    /// solver's relative tolerance holds it to that scale rather than to its
-    /// own size: at the sphere's contact edge the loss is born with a
-    /// sqrt(delta) singularity, and measured against itself (0 at the edge)
-    /// no step is ever short enough
-    pub viscous: Option<f64>,
+    /// the law's force depends on the speed: the state carries its loss too
+    pub viscous: bool,
+    /// every work the state carries (the carried terms' and the viscous
+    /// loss) is offset by this energy, the impact energy's scale, so that
+    /// the solver's relative tolerance holds it to that scale rather than to
+    /// its own size. Each solver run starts the works at 0, and measured
+    /// against itself a work born at 0 has no tolerance: at the sphere's
+    /// contact edge the viscous loss is born with a sqrt(delta) singularity
+    /// and no step is ever short enough; a bearing run's damping work
+    /// restarts at every leg of its flight, whose first steps the controller
+    /// then rejected for the work's error alone (which feeds back into
+    /// nothing: h and h' are held as before)
+    pub work_scale: f64,
     /// -1 inward, +1 outward, 0 watches no reversal
     pub dir: f64,
     /// the start gap h0 on an outward stroke
@@ -289,7 +295,7 @@ impl Stroke<'_> {
         let (h, v) = (y[0], y[1]);
         dy[0] = v;
         let k = self.carried.len();
-        if self.viscous.is_some() {
+        if self.viscous {
             let (f, loss) = self.law.force_and_loss(h, v, self.branch, self.h_m);
             dy[1] = add_terms(f, self.terms, h, v);
             dy[2 + k] = loss;
@@ -305,9 +311,11 @@ impl Stroke<'_> {
     fn losses_of(&self, y: &[f64]) -> Losses {
         let k = self.carried.len();
         let mut losses = Losses::default();
-        losses.terms[..k].copy_from_slice(&y[2..2 + k]);
-        if let Some(offset) = self.viscous {
-            losses.viscous = y[2 + k] - offset;
+        for (loss, w) in losses.terms[..k].iter_mut().zip(&y[2..2 + k]) {
+            *loss = w - self.work_scale;
+        }
+        if self.viscous {
+            losses.viscous = y[2 + k] - self.work_scale;
         }
         losses
     }
@@ -344,7 +352,7 @@ impl Stroke<'_> {
             a.abs()
         };
         let mut f = unexact(s).max(unexact(p));
-        if self.viscous.is_some() {
+        if self.viscous {
             // the work is the rate-free force's, which the viscous part may
             // nearly cancel in h'' (overdamped summits): its error scales with it
             let rate_free = |x: &Sample| self.law.force(x.h, 0.0, self.branch, self.h_m).abs();
@@ -352,8 +360,9 @@ impl Stroke<'_> {
         }
         let scale = v * (c.atol + c.rtol * v)
             + f * (c.atol + c.rtol * h)
-            + if !self.carried.is_empty() || self.viscous.is_some() {
-                c.atol + c.rtol * (w_s.abs() + self.viscous.unwrap_or(0.0))
+            + if !self.carried.is_empty() || self.viscous {
+                // the works are held to rtol of the offset (`work_scale`)
+                c.atol + c.rtol * (w_s.abs() + self.work_scale)
             } else {
                 0.0
             };
@@ -538,14 +547,13 @@ pub fn integrate(
             y0,
         );
     }
-    let (k, viscous) = (stroke.carried.len(), stroke.viscous);
-    let n = 2 + k + usize::from(viscous.is_some());
+    let (k, viscous, w0) = (stroke.carried.len(), stroke.viscous, stroke.work_scale);
+    let n = 2 + k + usize::from(viscous);
     let y0 = |y: &mut [f64]| {
         y[0] = start.h;
         y[1] = start.v;
-        if let Some(offset) = viscous {
-            y[2 + k] = offset;
-        }
+        // the works, offset (`Stroke::work_scale`)
+        y[2..n].fill(w0);
     };
     if solver.method == Method::Rk4 {
         let end = tau_end.min(start.tau + solver.step * f64::from(n_max));

@@ -202,10 +202,8 @@ impl Simulator<'_> {
             } else {
                 self.lossy
             },
-            viscous: self
-                .law
-                .rate_dependent()
-                .then(|| 0.5 * self.speed_bound().powi(2)),
+            viscous: self.law.rate_dependent(),
+            work_scale: 0.5 * self.speed_bound().powi(2),
             dir: if branch == Branch::Load { -1.0 } else { 1.0 },
             h_stop,
             h_edge: self.law.edge_ahead(branch, rec.cur.h, h_m),
