@@ -87,6 +87,39 @@ fn a_bearing_run_at_its_step_budget_is_bouncing_and_says_so() {
     assert!(err.to_string().contains("step"), "{err}");
 }
 
+#[test]
+fn a_horizon_just_past_a_zone_exit_ends_the_run_there() {
+    // The step that leaves the zone after the first contact ends on the
+    // horizon (the solver cuts its last step to the time limit), and the
+    // zone crossing starts a new leg at the limit itself. That leg used to
+    // run on past the limit, and the run panicked in an event's polish (a
+    // step ending before it began); now it ends at the limit, bouncing.
+    let surface = &builtin_surfaces()[0];
+    let v = 0.5;
+    let open = Scene::new(surface, &small(BearingSpec::linear(5e5, 0.05))).unwrap();
+    let first = walk(&open, v, StopRule::Flight, None).unwrap();
+    assert!(first.contacts.len() > 1);
+    let exit = first.contacts[0].tau_out * open.time_scale();
+    let ke_in = 0.5 * open.spec().mass * v * v;
+    for past in [0.0, 1e-8, 1e-6, 1e-4, 1e-3] {
+        let spec = SceneSpec {
+            horizon: Some(exit * (1.0 + past)),
+            ..small(BearingSpec::linear(5e5, 0.05))
+        };
+        let s = Scene::new(surface, &spec).unwrap();
+        let run = walk(&s, v, StopRule::Flight, None).unwrap();
+        assert_eq!(run.outcome, Outcome::Bouncing, "{past:e}");
+        assert_eq!(run.limit, Some(Limit::Time), "{past:e}");
+        assert_eq!(run.contacts.len(), 1, "{past:e}");
+        let f = Flight::of(&s, v, &run);
+        assert!(
+            f.balance_residual.abs() <= 1e-9 * ke_in,
+            "{past:e}: {:e}",
+            f.balance_residual
+        );
+    }
+}
+
 /// U(h) - U(h_c) on the first loading branch [F_s sigma]: the law's E_load
 /// and the conservative terms' potentials.
 fn rise(s: &Scene, h_c: f64, h: f64) -> f64 {

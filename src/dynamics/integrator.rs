@@ -523,6 +523,19 @@ pub fn integrate(
     h_max: f64,
     h_first: f64,
 ) -> std::result::Result<OdeStats, IntegrationError> {
+    // A leg that starts at the time limit has nothing to integrate: the
+    // step before ended on the limit (the solver's last step is cut to it)
+    // and crossed the zone's edge or left its band, which starts a new leg.
+    // Given no span, the solver would not stop there: it ran on past the
+    // limit, and an event's polish later met a step that ended before it
+    // began (a panic in `clamp`).
+    if start.tau >= tau_end {
+        return Ok(OdeStats {
+            num_eval: 0,
+            accepted_steps: 0,
+            rejected_steps: 0,
+        });
+    }
     let n_max = max_steps(solver, stroke.law, start.tau, tau_end);
     stroke.rec.w = 0.0;
     stroke.rec.losses_base = stroke.rec.losses;
