@@ -194,7 +194,7 @@ fn the_stiffening_bearings_singular_depth_is_an_error_naming_h() {
 
 #[test]
 fn bearing_inputs_out_of_range_are_refused_in_one_line() {
-    let cases: [(&[&str], &str); 9] = [
+    let cases: [(&[&str], &str); 12] = [
         (&["--bearing-frequency", "0"], "bearing-frequency = 0"),
         (
             &["--bearing-frequency", "1e5", "--bearing-damping", "1"],
@@ -232,6 +232,28 @@ fn bearing_inputs_out_of_range_are_refused_in_one_line() {
             &["--bearing-frequency", "1e5", "--start-gap", "5e-10"],
             "inside contact",
         ),
+        // a horizon before the first contact's end names the horizon, not
+        // the time limit it sets (and no overdamped summits without them)
+        (
+            &["--bearing-frequency", "1e5", "--horizon", "2e-8"],
+            "invalid horizon = 2e-8 s",
+        ),
+        (
+            &[
+                "--bearing-frequency",
+                "1e5",
+                "--bearing-damping",
+                "0",
+                "--exact",
+                "--horizon",
+                "2e-8",
+            ],
+            "invalid horizon = 2e-8 s",
+        ),
+        (
+            &["--bearing-frequency", "1e5", "--horizon", "6.5e-8"],
+            "invalid horizon = 6.5e-8 s (1.2638e2 t_s): the slider is still on its first approach by then, in contact (h = -0.0215 sigma): raise it",
+        ),
     ];
     for (args, says) in cases {
         let out = Command::new(BIN)
@@ -243,6 +265,7 @@ fn bearing_inputs_out_of_range_are_refused_in_one_line() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!err.contains("overdamped"), "{args:?}: {err}");
     }
     // (the studies take the bearing and fit refuses it: tests/bearing_studies.rs)
 }

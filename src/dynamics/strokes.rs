@@ -621,10 +621,20 @@ impl Simulator<'_> {
         End::Rest { at: s, slack }
     }
 
-    /// The time limit ran out before the first reversal, at `s`: an input error.
+    /// The time limit ran out before the first reversal, at `s`: an input
+    /// error, naming the limit the user set (a bearing run's is its horizon).
     fn too_short(&self, s: &Sample) -> Error {
+        let creep = if self.law.rate_dependent() {
+            "; overdamped summits make it creep"
+        } else {
+            ""
+        };
         Error::invalid(
-            Param::MaxTime,
+            if self.bearing {
+                Param::Horizon
+            } else {
+                Param::MaxTime
+            },
             format!(
                 "{} s ({:.4e} t_s)",
                 crate::error::show(self.scene.max_time * self.scene.time_scale),
@@ -632,7 +642,7 @@ impl Simulator<'_> {
             ),
             &if s.h < CONTACT_ZONE_H {
                 format!(
-                    "the slider is still on its first approach by then, in contact (h = {:.4} sigma; overdamped summits make it creep): raise it",
+                    "the slider is still on its first approach by then, in contact (h = {:.4} sigma{creep}): raise it",
                     s.h
                 )
             } else {

@@ -592,7 +592,7 @@ impl Timed<'_> {
     /// (as the ODE's).
     fn too_short(&self, h: f64) -> Error {
         Error::invalid(
-            Param::MaxTime,
+            Param::Horizon,
             format!(
                 "{} s ({:.4e} t_s)",
                 crate::error::show(self.max_time * self.time_scale),
