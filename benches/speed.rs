@@ -28,14 +28,13 @@
 //! impact today, timed beside it in the same group); and the free flight's
 //! accepted steps per bearing period at `--accuracy 1e-8` (target <= 20),
 //! printed from a contact-free run's n_steps (1 mm/s, no adhesion, 100
-//! periods, the horizon rule). A large swing (500 kHz, 0.5 m/s, h over
-//! [3, 48] sigma after its last contact): its accepted steps per period in
-//! the 10 periods after its last contact (printed, at the default accuracy;
-//! tests/bearing.rs counts them at 1e-8) and its time per contact beside one
-//! impact of the same pad today (target 1.3x); with a contact-free flight of
-//! the same scene and tolerance (1 mm/s, 100 periods) to price the swing's
-//! flight steps, so that a contact's own cost is its share of the run less
-//! its flight (docs/performance.md, "The air bearing's sweep and contacts").
+//! periods, the horizon rule). A large swing (500 kHz, 0.5 m/s, 13
+//! contacts) and one impact of the same pad today, whose ratio per contact
+//! is the contact's cost (target 1.3x): read it off the `contact_cost`
+//! example, which times the same runs (benches/scenes/contact_cost.rs)
+//! interleaved, and a contact-free flight of the same scene (1 mm/s, 100
+//! periods) for the free flight's cost (docs/performance.md, "The air
+//! bearing's sweep and contacts").
 //!
 //! The exact engine's bearing run at zeta_b = 0, per contact (target: under
 //! 10 us), beside the ODE's same run.
@@ -47,6 +46,9 @@
 
 #[path = "scenes/exact_bearing.rs"]
 mod scenes;
+
+#[path = "scenes/contact_cost.rs"]
+mod contact_cost;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use gwimpact::model::gw::tables::TABLE_LAYOUT;
@@ -489,63 +491,35 @@ fn bearing(c: &mut Criterion) {
     group.bench_function("one impact today (default scene, 0.05 m/s)", |b| {
         b.iter(|| black_box(impact(&today, black_box(V), None).unwrap()))
     });
-    // a large swing, per contact: its run over its contact count beside one
-    // impact today of the same pad at the same speed (no bearing)
-    let swing = with(BearingSpec::linear(5e5, 0.05), SceneSpec::default());
-    let pad = Scene::new(
-        &builtin_surfaces()[0],
-        &SceneSpec {
-            area: 1.5e-9,
-            ..SceneSpec::default()
-        },
-    )
-    .unwrap();
-    let mut trace = Vec::new();
-    let large = walk(&swing, 0.5, StopRule::Flight, Some(&mut trace)).unwrap();
-    let n = large.contacts.len();
-    // its free flight: the accepted steps in the 10 periods after the last
-    // contact (the trace's steps and the step that ended each stroke, whose
-    // point is the reversal it located)
-    let last = large.contacts.last().unwrap().tau_out;
-    let period = 1.0 / (5e5 * swing.time_scale());
-    let after = trace
-        .iter()
-        .filter(|p| {
-            use gwimpact::dynamics::TraceKind::{Reversal, Step};
-            matches!(p.kind, Step | Reversal)
-        })
-        .filter(|p| p.sample.tau > last && p.sample.tau <= last + 10.0 * period)
-        .count();
+    // a large swing, per contact, beside one impact today of the same pad
+    // at the same speed (no bearing): the runs of scenes/contact_cost.rs,
+    // which the contact_cost example times interleaved (the ratios to read:
+    // criterion times one benchmark after the other)
+    let swing = contact_cost::swing(None);
+    let pad = contact_cost::pad();
+    let split = contact_cost::split(&swing);
     eprintln!(
-        "bearing large swing (500 kHz, 0.5 m/s, default accuracy): {n} contacts, {after} accepted steps in the 10 periods after the last one = {:.1} a period; divide its time by {n}",
-        after as f64 / 10.0
+        "bearing large swing (500 kHz, 0.5 m/s, default accuracy): {} contacts, {} accepted steps ({} inside the contacts), {} evaluations; divide its time by {}",
+        split.contacts, split.steps, split.steps_in_contact, split.evaluations, split.contacts
     );
     group.bench_function("large swing (500 kHz, 0.5 m/s)", |b| {
-        b.iter(|| black_box(walk(&swing, black_box(0.5), StopRule::Flight, None).unwrap()))
+        b.iter(|| {
+            black_box(walk(&swing, black_box(contact_cost::V), StopRule::Flight, None).unwrap())
+        })
+    });
+    // the approach from d_f and the first contact: the swing with its
+    // horizon a millionth past the first contact's exit
+    let first = contact_cost::swing(Some(split.first_exit * (1.0 + 1e-6)));
+    group.bench_function("first contact (500 kHz, 0.5 m/s)", |b| {
+        b.iter(|| {
+            black_box(walk(&first, black_box(contact_cost::V), StopRule::Flight, None).unwrap())
+        })
     });
     group.bench_function("one impact today (1500 um^2 pad, 0.5 m/s)", |b| {
-        b.iter(|| black_box(impact(&pad, black_box(0.5), None).unwrap()))
+        b.iter(|| black_box(impact(&pad, black_box(contact_cost::V), None).unwrap()))
     });
-    // A contact's own cost: the large swing's time less its free flight's,
-    // over its contacts. Its accepted steps inside the contacts (tau_in to
-    // tau_out, from the trace) and outside them (the rest of the untraced
-    // run, which ends when its flight is certain); a flight step priced by a
-    // contact-free run of the same scene and tolerance (1 mm/s, 100 periods
-    // to the horizon, never near the zone), whose steps are cheaper than the
-    // swing's high flight (the adhesion series above h = 40), so the
-    // contact's share comes out high, not low.
-    let all = walk(&swing, 0.5, StopRule::Flight, None).unwrap();
-    let stats = all.timing.unwrap().stats;
-    let in_contact = trace
-        .iter()
-        .filter(|p| p.kind == gwimpact::dynamics::TraceKind::Step)
-        .filter(|p| {
-            large
-                .contacts
-                .iter()
-                .any(|c| p.sample.tau > c.tau_in && p.sample.tau <= c.tau_out)
-        })
-        .count() as u64;
+    // the free flight's cost: a contact-free run of the same scene (1 mm/s,
+    // 100 periods to the horizon, never near the zone)
     let calm = with(
         BearingSpec::linear(5e5, 0.05),
         SceneSpec {
@@ -555,14 +529,6 @@ fn bearing(c: &mut Criterion) {
     );
     let calm_run = walk(&calm, 1e-3, StopRule::Horizon, None).unwrap();
     assert!(calm_run.contacts.is_empty());
-    let calm_steps = calm_run.timing.unwrap().stats.n_steps;
-    eprintln!(
-        "bearing large swing: {} steps ({} evaluations), {in_contact} inside its {n} contacts, {} in flight; the contact-free flight: {calm_steps} steps. A contact = (T_swing - {} T_flight / {calm_steps}) / {n}",
-        stats.n_steps,
-        stats.n_eval,
-        stats.n_steps - in_contact,
-        stats.n_steps - in_contact,
-    );
     group.bench_function("contact-free flight (500 kHz, 1 mm/s, 100 periods)", |b| {
         b.iter(|| black_box(walk(&calm, black_box(1e-3), StopRule::Horizon, None).unwrap()))
     });
