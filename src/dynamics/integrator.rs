@@ -448,6 +448,14 @@ impl<const N: usize> System<f64, SVector<f64, N>> for Stroke<'_> {
             // (h, h') alone: no loss carried, a rate-free law
             dy[0] = y[1];
             dy[1] = self.accel_of(y[0], y[1]);
+        } else if N == 3 && !self.viscous {
+            // (h, h', W): one carried term (the damped bearing, or the
+            // damper) and a rate-free law, `derivative` without its general
+            // path (the same operations, so the same bits)
+            let (h, v) = (y[0], y[1]);
+            dy[0] = v;
+            dy[1] = self.accel_of(h, v);
+            dy[2] = self.carried[0].power(h, v);
         } else {
             self.derivative(y.as_slice(), dy.as_mut_slice());
         }
