@@ -22,7 +22,7 @@
 //! a step limit per stroke (an error), the reversal limit and the time limit
 //! (both reported as `captured`).
 
-use super::osculating::{Frame, Osculating};
+use super::osculating::Frame;
 use super::run::Losses;
 use super::solver::{Method, SolverSettings};
 use super::terms::{Harmonic, Terms};
@@ -468,6 +468,36 @@ impl<const N: usize> System<f64, SVector<f64, N>> for Stroke<'_> {
             self.losses_of(y.as_slice())
         };
         self.on_step(t, y[0], y[1], self.dy_at_end.then_some(dy[1]), losses)
+    }
+}
+
+/// One stroke's flight leg in the osculating frame ([`Frame`]): the
+/// stroke's right-hand side and recorder, seen through the frame, whose
+/// state is (a + K, b + K, P + k K^2 / 2).
+pub struct Osculating<'a> {
+    /// the stroke (its law, terms, events and recorder)
+    pub stroke: Stroke<'a>,
+    /// the run's reference oscillation
+    pub frame: Frame,
+    /// the index of the bearing among the stroke's carried terms (`None`:
+    /// not carried, it has no damping)
+    pub slot: Option<usize>,
+}
+
+impl System<f64, SVector<f64, 3>> for Osculating<'_> {
+    #[inline]
+    fn system(&self, tau: f64, y: &SVector<f64, 3>, dy: &mut SVector<f64, 3>) {
+        self.frame
+            .derivative(tau, y, |h, v| self.stroke.accel_of(h, v), dy);
+    }
+
+    fn solout(&mut self, tau: f64, y: &SVector<f64, 3>, dy: &SVector<f64, 3>) -> bool {
+        let (h, v, a) = self.frame.sample(tau, y, dy);
+        let mut losses = Losses::default();
+        if let Some(slot) = self.slot {
+            losses.terms[slot] = self.frame.damper_work(h, v, y[2]);
+        }
+        self.stroke.on_step(tau, h, v, Some(a), losses)
     }
 }
 

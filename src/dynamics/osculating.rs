@@ -36,11 +36,8 @@
 //! the energy check and the trace work as for the direct state: the energy
 //! check's dE becomes P's step less the exact work of g, a check on the path.
 
-use super::integrator::Stroke;
-use super::run::Losses;
 use super::terms::Harmonic;
 use nalgebra::SVector;
-use ode_solvers::System;
 
 /// The reference oscillation of one solver run from (tau_0, h_0, h'_0).
 #[derive(Debug, Clone, Copy)]
@@ -95,51 +92,40 @@ impl Frame {
     }
 
     /// The damper's work since tau_0 at (h, h') where P's state is `p`.
-    fn damper_work(&self, h: f64, v: f64, p: f64) -> f64 {
+    pub fn damper_work(&self, h: f64, v: f64, p: f64) -> f64 {
         p + self.p_base - frame_energy(self.osc.k, h - self.osc.h_f, v)
+    }
+
+    /// The state's derivative at `tau` into `dy`: a', b' and P' from g, the
+    /// acceleration `accel(h, h')` less the bearing's force.
+    #[inline]
+    pub fn derivative(
+        &self,
+        tau: f64,
+        y: &SVector<f64, 3>,
+        accel: impl FnOnce(f64, f64) -> f64,
+        dy: &mut SVector<f64, 3>,
+    ) {
+        let (h, v, a, b, sin, cos) = self.unpack(tau, y);
+        let g = accel(h, v) - self.bearing(h, v);
+        dy[0] = -self.alpha * a - g * sin / self.w;
+        dy[1] = -self.alpha * b + g * cos / self.w;
+        dy[2] = g * v;
+    }
+
+    /// A step's end at `tau`: (h, h', h''), with g read back from the
+    /// derivative `dy` there (the solver's last evaluation), so that h''
+    /// costs no evaluation.
+    pub fn sample(&self, tau: f64, y: &SVector<f64, 3>, dy: &SVector<f64, 3>) -> (f64, f64, f64) {
+        let (h, v, a, b, sin, cos) = self.unpack(tau, y);
+        let g = self.w * ((dy[1] + self.alpha * b) * cos - (dy[0] + self.alpha * a) * sin);
+        (h, v, self.bearing(h, v) + g)
     }
 }
 
 /// E = h'^2 / 2 + k x^2 / 2, the oscillator's energy.
 fn frame_energy(k: f64, x: f64, v: f64) -> f64 {
     0.5 * (v * v + k * x * x)
-}
-
-/// One stroke's flight leg in the osculating frame: the stroke's right-hand
-/// side and recorder, seen through [`Frame`].
-pub struct Osculating<'a> {
-    /// the stroke (its law, terms, events and recorder)
-    pub stroke: Stroke<'a>,
-    /// the run's reference oscillation
-    pub frame: Frame,
-    /// the index of the bearing among the stroke's carried terms (`None`:
-    /// not carried, it has no damping)
-    pub slot: Option<usize>,
-}
-
-impl System<f64, SVector<f64, 3>> for Osculating<'_> {
-    #[inline]
-    fn system(&self, tau: f64, y: &SVector<f64, 3>, dy: &mut SVector<f64, 3>) {
-        let f = &self.frame;
-        let (h, v, a, b, sin, cos) = f.unpack(tau, y);
-        let g = self.stroke.accel_of(h, v) - f.bearing(h, v);
-        dy[0] = -f.alpha * a - g * sin / f.w;
-        dy[1] = -f.alpha * b + g * cos / f.w;
-        dy[2] = g * v;
-    }
-
-    fn solout(&mut self, tau: f64, y: &SVector<f64, 3>, dy: &SVector<f64, 3>) -> bool {
-        let f = self.frame;
-        let (h, v, a, b, sin, cos) = f.unpack(tau, y);
-        // g back from the derivative at the step's end (the solver's last evaluation)
-        let g = f.w * ((dy[1] + f.alpha * b) * cos - (dy[0] + f.alpha * a) * sin);
-        let mut losses = Losses::default();
-        if let Some(slot) = self.slot {
-            losses.terms[slot] = f.damper_work(h, v, y[2]);
-        }
-        self.stroke
-            .on_step(tau, h, v, Some(f.bearing(h, v) + g), losses)
-    }
 }
 
 #[cfg(test)]
