@@ -28,18 +28,25 @@ pub(crate) const CELLS: usize = 32;
 /// a rounding artefact.
 pub(crate) const FLIGHT_MARGIN: f64 = 1e-6;
 
-/// max over h' in [h_c, h] of U(h') - U(h) (>= 0: h' = h), given
-/// `climb(h') = U(h') - U(h)` and the force at rest `force(h') = -U'(h')`,
-/// both on the load branch after the deepest approach (module documentation).
+/// The grid's nodes h_c + (h - h_c) k / CELLS, k < CELLS (h itself, where
+/// the climb is 0, is not among them).
+pub(crate) fn nodes((h_c, h): (f64, f64)) -> [f64; CELLS] {
+    std::array::from_fn(|k| h_c + (h - h_c) * k as f64 / CELLS as f64)
+}
+
+/// max over h' in [h_c, h] of U(h') - U(h) (>= 0: h' = h), given the climbs
+/// U(h') - U(h) from the [`nodes`] (`at_nodes`, in their order), from any
+/// h' (`climb`), and the force at rest `force(h') = -U'(h')`, all on the
+/// load branch after the deepest approach (module documentation).
 pub(crate) fn highest_climb(
     (h_c, h): (f64, f64),
+    at_nodes: [f64; CELLS],
     climb: impl Fn(f64) -> f64,
     force: impl Fn(f64) -> f64,
 ) -> f64 {
     let node = |k: usize| h_c + (h - h_c) * k as f64 / CELLS as f64;
     let (mut best_k, mut best) = (CELLS, 0.0);
-    for k in 0..CELLS {
-        let u = climb(node(k));
+    for (k, &u) in at_nodes.iter().enumerate() {
         if u > best {
             (best_k, best) = (k, u);
         }

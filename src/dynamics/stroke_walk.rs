@@ -17,7 +17,7 @@
 //! the exact solutions (`exact::walk`). The states are [`Sample`]s; the exact
 //! solution has no time (its tau is NaN) and no acceleration to carry.
 
-use super::certificate::highest_climb;
+use super::certificate::{CELLS, highest_climb, nodes};
 use super::run::{
     History, InterfaceLoss, Limit, Losses, Outcome, Run, Stay, StopRule, Stopped, TraceKind,
     stick_rule,
@@ -152,6 +152,12 @@ pub(crate) trait StrokeEngine {
     /// certificate's on loading).
     fn climb(&self, branch: Branch, from: f64, to: f64, h_m: f64) -> f64;
 
+    /// [`climb`](Self::climb) on loading from each of the flight
+    /// certificate's nodes to `to` (the default: each climb taken alone).
+    fn climbs_to(&self, nodes: &[f64; CELLS], to: f64, h_m: f64) -> [f64; CELLS] {
+        nodes.map(|x| self.climb(Branch::Load, x, to, h_m))
+    }
+
     /// The interface force alone at rest at h on loading after `h_m` (a stay's peak force).
     fn interface_at_rest(&self, h: f64, h_m: f64) -> f64;
 
@@ -183,11 +189,25 @@ fn interface_loss(
     (a, b): (f64, f64),
     h_c: f64,
 ) -> (f64, InterfaceLoss) {
+    // total = W_load,inf - W_branch,h_m and pull_off = W_load,h_m -
+    // W_branch,h_m, each climb taken once: on loading W_load,h_m is the
+    // stroke's own (pull_off = 0), and before the first reversal so is
+    // W_load,inf (total = 0: the first approach loses nothing), the same
+    // numbers as climbing again
+    if branch == Branch::Load && h_m == f64::INFINITY {
+        return (0.0, InterfaceLoss::default());
+    }
     let split = |from: f64, to: f64| {
-        let total = engine.climb(Branch::Load, from, to, f64::INFINITY)
-            - engine.climb(branch, from, to, h_m);
-        let pull_off =
-            engine.climb(Branch::Load, from, to, h_m) - engine.climb(branch, from, to, h_m);
+        let own = engine.climb(branch, from, to, h_m);
+        let load = |deepest: f64| {
+            if branch == Branch::Load && deepest == h_m {
+                own
+            } else {
+                engine.climb(Branch::Load, from, to, deepest)
+            }
+        };
+        let total = load(f64::INFINITY) - own;
+        let pull_off = load(h_m) - own;
         (total, pull_off, total - pull_off)
     };
     let (total, pull_off, plastic) = split(a, b);
@@ -245,6 +265,7 @@ impl Rules {
             && 0.5 * v * v
                 < highest_climb(
                     (self.zone_edge, h),
+                    engine.climbs_to(&nodes((self.zone_edge, h)), h, h_m),
                     |x| engine.climb(Branch::Load, x, h, h_m),
                     |x| engine.at_rest(x, h_m).0,
                 ) - self.margin

@@ -17,7 +17,7 @@
 //! run) is the one both engines share (`stroke_walk`): here the ODE is its
 //! stroke engine.
 
-use super::certificate::FLIGHT_MARGIN;
+use super::certificate::{CELLS, FLIGHT_MARGIN};
 use super::integrator::{
     self, EnergyCheck, REDO_SHRINK, Recorder, Stroke, Watch, integrate, max_steps,
 };
@@ -143,6 +143,21 @@ impl StrokeEngine for Ode<'_, '_> {
             work += t.work(from, to).unwrap_or(0.0);
         }
         work
+    }
+
+    /// The climbs summed from the top, cell by cell: U(x_k) - U(to) =
+    /// sum over j >= k of U(x_j) - U(x_(j+1)), x_CELLS = `to`. Each cell is
+    /// a short integral (a piece or two of the law's table) where a climb
+    /// taken alone integrates over every piece up to `to`; the sums differ
+    /// from those climbs by rounding alone.
+    fn climbs_to(&self, nodes: &[f64; CELLS], to: f64, h_m: f64) -> [f64; CELLS] {
+        let mut climbs = [0.0; CELLS];
+        let (mut above, mut sum) = (to, 0.0);
+        for (c, &x) in climbs.iter_mut().zip(nodes).rev() {
+            sum += self.climb(Branch::Load, x, above, h_m);
+            (*c, above) = (sum, x);
+        }
+        climbs
     }
 
     fn interface_at_rest(&self, h: f64, h_m: f64) -> f64 {
