@@ -207,6 +207,11 @@ impl SceneTerm for Bearing {
         self.damping * v * v
     }
 
+    #[inline]
+    fn force_and_power(&self, h: f64, v: f64) -> (f64, f64) {
+        (self.force(h, v), self.power(h, v))
+    }
+
     /// Its potential at zeta_b = 0; refused with damping (rate-dependent).
     fn exact(&self) -> ExactTerm {
         if self.damping > 0.0 {

@@ -454,8 +454,16 @@ impl<const N: usize> System<f64, SVector<f64, N>> for Stroke<'_> {
             // path (the same operations, so the same bits)
             let (h, v) = (y[0], y[1]);
             dy[0] = v;
-            dy[1] = self.accel_of(h, v);
-            dy[2] = self.carried[0].power(h, v);
+            if let [term] = self.terms {
+                // the carried term is the scene's one term: its force and
+                // power in one call, added as `accel` adds them
+                let (f, power) = term.force_and_power(h, v);
+                dy[1] = self.law.force(h, v, self.branch, self.h_m) + f;
+                dy[2] = power;
+            } else {
+                dy[1] = self.accel_of(h, v);
+                dy[2] = self.carried[0].power(h, v);
+            }
         } else {
             self.derivative(y.as_slice(), dy.as_mut_slice());
         }

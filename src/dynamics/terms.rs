@@ -65,6 +65,13 @@ pub trait SceneTerm: std::fmt::Debug + Send + Sync {
         0.0
     }
 
+    /// ([`force`](Self::force), [`power`](Self::power)) in one call, for the
+    /// integrator's right-hand side when this is the scene's one term and
+    /// the state carries its work.
+    fn force_and_power(&self, h: f64, v: f64) -> (f64, f64) {
+        (self.force(h, v), self.power(h, v))
+    }
+
     /// How the exact engine can use the term.
     fn exact(&self) -> ExactTerm;
 
