@@ -7,6 +7,7 @@
 //! hermite.rs     Sample (tau, h, v, a) and the quintic Hermite through two of them; its roots
 //! kronrod.rs     adaptive Gauss-Kronrod (10/21) quadrature with its error estimate
 //! roots.rs       the root of a rising function by Illinois regula falsi
+//! sin_cos.rs     f64::sin_cos remembered per thread (a quadrature's fixed nodes)
 //! ```
 //! Nothing here imports the rest of the crate.
 
@@ -15,3 +16,4 @@ pub mod hermite;
 pub mod kronrod;
 pub mod quadrature;
 pub mod roots;
+pub mod sin_cos;

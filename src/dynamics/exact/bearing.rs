@@ -119,8 +119,8 @@ use crate::dynamics::terms::SceneTerm;
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Energy, ExactMethod};
 use crate::numerics::hermite::Sample;
-use crate::numerics::kronrod;
 use crate::numerics::roots::boundary;
+use crate::numerics::{kronrod, sin_cos};
 use std::cell::{Cell, RefCell};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 use std::sync::Arc;
@@ -163,6 +163,18 @@ impl Potential<'_> {
             du -= t.force(h, 0.0);
         }
         (u, du)
+    }
+
+    /// U at h on `branch`, the same bits as [`Potential::eval`]'s, without
+    /// the slope ([`Energy::eval_energy`]): for the walk's climbs, whose
+    /// values a march may also have read.
+    fn eval_u(&self, h: f64, branch: Branch) -> f64 {
+        self.evals.set(self.evals.get() + 1);
+        let mut u = self.energy.eval_energy(h, branch);
+        for t in self.terms {
+            u += t.potential(h).unwrap_or(0.0);
+        }
+        u
     }
 
     /// U alone at h on `branch`, for the time quadrature, which needs no
@@ -413,7 +425,8 @@ impl Path<'_> {
             d
         };
         let integrand = |theta: f64| {
-            let (s, c) = theta.sin_cos();
+            // the nodes repeat from stretch to stretch: remembered
+            let (s, c) = sin_cos::sin_cos(theta);
             // h from the nearer end: b - l cos^2 is exact to rounding near b
             let near_a = s * s < 0.5;
             let h = if near_a { a + l * s * s } else { b - l * c * c };
@@ -745,7 +758,7 @@ impl StrokeEngine for Timed<'_> {
                 }
                 ends.push(Climbs {
                     to: to.to_bits(),
-                    u_to: self.pot.eval(to, branch).0,
+                    u_to: self.pot.eval_u(to, branch),
                     from: Vec::new(),
                     next: 0,
                 });
@@ -766,7 +779,7 @@ impl StrokeEngine for Timed<'_> {
                 c.from[j].1
             }
             None => {
-                let u = self.pot.eval(from, branch).0;
+                let u = self.pot.eval_u(from, branch);
                 if c.from.len() < MAX_CLIMBS {
                     c.from.push((key, u));
                 }

@@ -84,6 +84,22 @@ impl Energy {
         (e, -f)
     }
 
+    /// [`Energy::eval`]'s E, the same bits, without dE/dh where that costs
+    /// its own evaluation (the closed forms' force series): for the values of
+    /// E that a march or a check also reads from `eval`.
+    pub fn eval_energy(&self, h: f64, branch: Branch) -> f64 {
+        if let Some(table) = self.table(branch)
+            && table.covers(h)
+        {
+            return table.eval_with_derivative(h).0;
+        }
+        let mut e = self.law.energy_load_direct(h);
+        if branch == Branch::Unload {
+            e -= self.law.hold_work_direct(h);
+        }
+        e
+    }
+
     /// E on `branch` alone (what [`Energy::eval`] gives with dE/dh, and on
     /// the table its value sum alone): for a quadrature of a function of E,
     /// which needs no force.
