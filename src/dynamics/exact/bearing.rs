@@ -21,7 +21,10 @@
 //! within 1 sigma of the contact zone (where the law's force changes on
 //! the scale sigma) and 1/8 of the distance to the zone's edge beyond (at
 //! least 1 sigma: there only the LJ tail, which varies on the scale of
-//! that distance, and the terms act). A root is caught by the sign of KE at a step's end or, for a KE
+//! that distance, and the terms act); inside the law's table a step is
+//! doubled (up to [`CLEAR_DOUBLINGS`] times) while KE certainly stays above
+//! 0 on it, KE(a) - |x - a| M > margin with M a bound on |dU/dh| there
+//! ([`Path::clear_step`]): such a step holds no root and no dip. A root is caught by the sign of KE at a step's end or, for a KE
 //! that dips below zero and recovers inside the step, by the sign change
 //! (falling to rising) of dKE/dpath that its minimum needs (a minimum where
 //! the pushes and pulls on the slider balance: in a 10-contact run with
@@ -101,12 +104,12 @@
 //! each stroke) climb over the same points at every such contact, so the
 //! values of U they use are kept too ([`Timed::climb`]'s table): 5
 //! evaluations per contact instead of 591 at 1 MHz, 0.2 m/s. With
-//! adhesion each contact loses energy and every leg is computed: 421
-//! evaluations per contact at 500 kHz, 0.05 m/s (475 with the 15-point
-//! rule, 684 with it on the whole stretch to 1e-11 and the dips bisected
-//! to adjacent floats), about 255 of them the four stretches'
-//! quadratures, 120 the two roots' marches and refinement, 40 the walk's
-//! checks.
+//! adhesion each contact loses energy and every leg is computed: 342
+//! evaluations per contact at 500 kHz, 0.05 m/s (421 before the cleared
+//! steps, 475 with the 15-point rule, 684 with it on the whole stretch to
+//! 1e-11 and the dips bisected to adjacent floats), 252 of them the four
+//! stretches' quadratures, about 40 the walk's checks, the rest the two
+//! roots' marches and refinement.
 
 use crate::dynamics::certificate::FLIGHT_MARGIN;
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
@@ -118,6 +121,7 @@ use crate::dynamics::stroke_walk::{
 use crate::dynamics::terms::SceneTerm;
 use crate::error::{Error, Param, Result};
 use crate::model::{Branch, Energy, ExactMethod};
+use crate::numerics::chebyshev::ChebyshevTable;
 use crate::numerics::hermite::Sample;
 use crate::numerics::roots::boundary;
 use crate::numerics::{kronrod, sin_cos};
@@ -127,6 +131,10 @@ use std::sync::Arc;
 
 /// The largest step of the march inside and within 1 sigma of the contact zone \[sigma\].
 const NEAR_STEP: f64 = 0.25;
+
+/// The most doublings of a march step that KE's bound clears ([`Path::clear_step`]):
+/// 2^8 NEAR_STEP = 64 sigma, the reach of the law's table from the zone.
+const CLEAR_DOUBLINGS: u32 = 8;
 
 /// The relative tolerance of the time quadrature on each half of a stretch
 /// (theta in [0, pi/4] and [pi/4, pi/2]: each holds one end and its
@@ -151,6 +159,9 @@ struct Potential<'a> {
     energy: &'a Energy,
     terms: &'a [Arc<dyn SceneTerm>],
     evals: Cell<u64>,
+    /// per branch (load, unload) and table piece, once asked: a bound on
+    /// |dE/dh| from the piece up and the size of the terms there ([`Potential::slope_above`])
+    pieces: [RefCell<Vec<Option<(f64, f64)>>>; 2],
 }
 
 impl Potential<'_> {
@@ -163,6 +174,36 @@ impl Potential<'_> {
             du -= t.force(h, 0.0);
         }
         (u, du)
+    }
+
+    /// A bound on |dE/dh| over the pieces i and above of `branch`'s table
+    /// (h from piece i's start to the table's top), and the largest size of
+    /// their terms (for the margin against rounding). On a piece E =
+    /// sum_k c_k t^k, t in [-1, 1], so |dE/dt| <= |c_1| + sum_(k>=2) k |c_k|
+    /// (its [`Tail`](crate::numerics::chebyshev::Tail)), times dt/dh = 2/w.
+    /// Kept per run, filled from the top down to the lowest piece asked.
+    fn slope_above(&self, table: &ChebyshevTable, branch: Branch, i: usize) -> (f64, f64) {
+        let mut above = self.pieces[usize::from(branch == Branch::Unload)].borrow_mut();
+        if above.is_empty() {
+            above.resize(table.piece_count(), None);
+        }
+        if let Some(known) = above[i] {
+            return known;
+        }
+        let mut top = i;
+        while top + 1 < above.len() && above[top + 1].is_none() {
+            top += 1;
+        }
+        let mut bound = above.get(top + 1).copied().flatten().unwrap_or((0.0, 0.0));
+        for k in (i..=top).rev() {
+            let (c, tail) = (table.piece(k), table.tail(k));
+            let (a, b) = table.piece_range(k);
+            let slope = (c[1].abs() + tail.slope) * (2.0 / (b - a));
+            let size = c[0].abs() + c[1].abs() + tail.value;
+            bound = (bound.0.max(slope), bound.1.max(size));
+            above[k] = Some(bound);
+        }
+        bound
     }
 
     /// U at h on `branch`, the same bits as [`Potential::eval`]'s, without
@@ -238,6 +279,49 @@ impl Path<'_> {
         }
     }
 
+    /// A step longer than [`Path::step`] from `a` (KE(a) = `ke`) over
+    /// which KE certainly stays above 0, or None: the longest s = step 2^k
+    /// (k = 1, ..., [`CLEAR_DOUBLINGS`]) inside the law's table with
+    /// ```text
+    /// ke - s M > margin,   M >= |dU/dh| on the step
+    /// ```
+    /// (KE(x) >= KE(a) - |x - a| max |dU/dh|). M is the table pieces' bound
+    /// from the step's lower end up ([`Potential::slope_above`]) plus
+    /// each term's largest |F| at the step's ends (a term's force at rest
+    /// is monotone in h: what the exact engine asks of a potential term),
+    /// with 1e-12 of itself; the margin is 1e-12 of the pieces' and T's
+    /// sizes, far above the rounding of U.
+    fn clear_step(&self, a: f64, ke: f64) -> Option<f64> {
+        let table = self.pot.energy.table(self.branch)?;
+        if !(ke > 0.0 && table.covers(a)) {
+            return None;
+        }
+        let (mut clear, mut s) = (None, self.step(a));
+        for _ in 0..CLEAR_DOUBLINGS {
+            s *= 2.0;
+            let x = a + self.dir * s;
+            if !table.covers(x) {
+                break;
+            }
+            let (slope, size) = self
+                .pot
+                .slope_above(table, self.branch, table.locate(a.min(x)).0);
+            let terms: f64 = self
+                .pot
+                .terms
+                .iter()
+                .map(|t| t.force(a, 0.0).abs().max(t.force(x, 0.0).abs()))
+                .sum();
+            let m = (slope + terms) * (1.0 + 1e-12);
+            if ke - s * m > 1e-12 * (size + self.total.abs()) {
+                clear = Some(s);
+            } else {
+                break;
+            }
+        }
+        clear
+    }
+
     /// The first root of KE past `start` (KE(start) >= 0).
     ///
     /// Where the total force has a certain sign ([`Signs`]) KE is monotone
@@ -252,13 +336,15 @@ impl Path<'_> {
         for _ in 0..MAX_STEPS {
             let pushes = a <= below;
             let pulls = a >= above;
-            let x = if (pushes && self.dir > 0.0) || (pulls && self.dir < 0.0) {
+            // `clear`: KE certainly stays above 0 on the step (no root, no dip)
+            let (x, clear) = if (pushes && self.dir > 0.0) || (pulls && self.dir < 0.0) {
                 // KE rises to the stretch's end
-                if pushes {
+                let x = if pushes {
                     below.next_up()
                 } else {
                     above.next_down()
-                }
+                };
+                (x, false)
             } else if pushes || pulls {
                 // KE falls for ever: one root ahead
                 let reach = if at_a.1 < 0.0 {
@@ -266,15 +352,20 @@ impl Path<'_> {
                 } else {
                     0.0
                 };
-                a + self.dir * reach.max(self.step(a))
+                (a + self.dir * reach.max(self.step(a)), false)
             } else {
-                let x = a + self.dir * self.step(a);
+                let (reach, clear) = match self.clear_step(a, at_a.0) {
+                    Some(s) => (s, true),
+                    None => (self.step(a), false),
+                };
+                let x = a + self.dir * reach;
                 // not past the start of a stretch of certain sign
-                if self.dir < 0.0 {
+                let x = if self.dir < 0.0 {
                     x.max(below)
                 } else {
                     x.min(above)
-                }
+                };
+                (x, clear)
             };
             let (x, at_x) = self.defined(a, x)?;
             if at_x.0 <= 0.0 {
@@ -287,7 +378,8 @@ impl Path<'_> {
                 };
                 return Ok(self.refine(good, x));
             }
-            if at_a.1 < 0.0
+            if !clear
+                && at_a.1 < 0.0
                 && at_x.1 > 0.0
                 && let Some(m) = self.dip((a, at_a), (x, at_x))
             {
@@ -850,6 +942,7 @@ pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
         energy: scene.energy(),
         terms: scene.terms(),
         evals: Cell::new(0),
+        pieces: Default::default(),
     };
     let dl = scene.dimless();
     let edge = zone_edge(scene.law().contact());
@@ -882,7 +975,56 @@ pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
 
 #[cfg(test)]
 mod tests {
-    use super::dip;
+    use super::{Potential, dip};
+    use crate::dynamics::BearingSpec;
+    use crate::model::Branch;
+    use crate::{Scene, SceneSpec, builtin_surfaces};
+    use std::cell::Cell;
+
+    /// The march's bound on |dE/dh| from a piece up holds: on both branches
+    /// of the three surfaces with adhesion, from the zone's depth to the
+    /// table's top, |dE/dh| at 64 points of every piece at and above piece
+    /// i never exceeds slope_above(i), which is within 10x of the largest
+    /// found (a bound, not a guess: the tail sum over the coefficients).
+    #[test]
+    fn the_slope_bound_from_a_piece_up_bounds_the_slope() {
+        for surface in &builtin_surfaces() {
+            let spec = SceneSpec {
+                bearing: Some(BearingSpec::linear(5e5, 0.0)),
+                ..SceneSpec::default()
+            };
+            let scene = Scene::new(surface, &spec).unwrap();
+            let pot = Potential {
+                energy: scene.energy(),
+                terms: scene.terms(),
+                evals: Cell::new(0),
+                pieces: Default::default(),
+            };
+            for branch in [Branch::Load, Branch::Unload] {
+                let table = scene.energy().table(branch).unwrap();
+                let n = table.piece_count();
+                let mut largest = 0.0_f64;
+                for i in (table.locate(-12.0).0..n).rev() {
+                    let (lo, hi) = table.piece_range(i);
+                    for k in 0..64 {
+                        let h = lo + (hi - lo) * (k as f64 + 0.5) / 64.0;
+                        largest = largest.max(scene.energy().eval(h, branch).1.abs());
+                    }
+                    let (bound, _) = pot.slope_above(table, branch, i);
+                    assert!(
+                        largest <= bound,
+                        "{} {branch:?} piece {i}: {largest} > {bound}",
+                        surface.name
+                    );
+                    assert!(
+                        bound <= 10.0 * largest,
+                        "{} {branch:?} piece {i}: {bound} vs {largest}",
+                        surface.name
+                    );
+                }
+            }
+        }
+    }
 
     /// A step's KE (and its slope) as a quartic in the path x on [0, 1].
     fn quartic(c: [f64; 5]) -> impl Fn(f64) -> (f64, f64) {
