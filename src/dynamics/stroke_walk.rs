@@ -152,6 +152,13 @@ pub(crate) trait StrokeEngine {
     /// certificate's on loading).
     fn climb(&self, branch: Branch, from: f64, to: f64, h_m: f64) -> f64;
 
+    /// An upper bound on max over h' in [h_c, h] of the climb on loading
+    /// from h' to h after `h_m` (the flight certificate's barrier), when the
+    /// engine has a cheap one; None (the default) when not.
+    fn barrier_bound(&self, _h_c: f64, _h: f64, _h_m: f64) -> Option<f64> {
+        None
+    }
+
     /// [`climb`](Self::climb) on loading from each of the flight
     /// certificate's nodes to `to` (the default: each climb taken alone).
     fn climbs_to(&self, nodes: &[f64; CELLS], to: f64, h_m: f64) -> [f64; CELLS] {
@@ -260,9 +267,18 @@ impl Rules {
     /// 14), so it can never climb back over that point to the zone
     /// ([`super::certificate`]).
     fn flies(&self, engine: &impl StrokeEngine, (h, v): (f64, f64), h_m: f64) -> bool {
+        let ke = 0.5 * v * v;
+        // a barrier certainly too low for the certificate: the search's
+        // verdict without it (its climbs are at most the bound)
+        let too_low = |h| {
+            engine
+                .barrier_bound(self.zone_edge, h, h_m)
+                .is_some_and(|b| ke >= b - self.margin)
+        };
         self.stop == StopRule::Flight
             && h > self.zone_edge
-            && 0.5 * v * v
+            && !too_low(h)
+            && ke
                 < highest_climb(
                     (self.zone_edge, h),
                     engine.climbs_to(&nodes((self.zone_edge, h)), h, h_m),

@@ -104,12 +104,13 @@
 //! each stroke) climb over the same points at every such contact, so the
 //! values of U they use are kept too ([`Timed::climb`]'s table): 5
 //! evaluations per contact instead of 591 at 1 MHz, 0.2 m/s. With
-//! adhesion each contact loses energy and every leg is computed: 342
-//! evaluations per contact at 500 kHz, 0.05 m/s (421 before the cleared
-//! steps, 475 with the 15-point rule, 684 with it on the whole stretch to
-//! 1e-11 and the dips bisected to adjacent floats), 252 of them the four
-//! stretches' quadratures, about 40 the walk's checks, the rest the two
-//! roots' marches and refinement.
+//! adhesion each contact loses energy and every leg is computed: 311
+//! evaluations per contact at 500 kHz, 0.05 m/s (342 before the barrier
+//! bound let the certificate skip its climbs at a swing's top, 421 before
+//! the cleared steps, 475 with the 15-point rule, 684 with it on the whole
+//! stretch to 1e-11 and the dips bisected to adjacent floats), 252 of them
+//! the four stretches' quadratures, the rest the two roots' marches and
+//! refinement and the walk's checks.
 
 use crate::dynamics::certificate::FLIGHT_MARGIN;
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
@@ -162,9 +163,24 @@ struct Potential<'a> {
     /// per branch (load, unload) and table piece, once asked: a bound on
     /// |dE/dh| from the piece up and the size of the terms there ([`Potential::slope_above`])
     pieces: [RefCell<Vec<Option<(f64, f64)>>>; 2],
+    /// per load-table piece, once asked: a bound on the law's push -dE/dh
+    /// over it (0 where it certainly pulls) and the size of its terms
+    /// ([`Potential::push_work`])
+    pushes: RefCell<Vec<Option<(f64, f64)>>>,
 }
 
-impl Potential<'_> {
+impl<'a> Potential<'a> {
+    /// The potential of `scene`'s bearing run, no evaluation yet.
+    fn of(scene: &'a Scene) -> Potential<'a> {
+        Potential {
+            energy: scene.energy(),
+            terms: scene.terms(),
+            evals: Cell::new(0),
+            pieces: Default::default(),
+            pushes: Default::default(),
+        }
+    }
+
     /// (U, dU/dh) at h on `branch` (NaN below a stiffening bearing's floor).
     fn eval(&self, h: f64, branch: Branch) -> (f64, f64) {
         self.evals.set(self.evals.get() + 1);
@@ -204,6 +220,30 @@ impl Potential<'_> {
             above[k] = Some(bound);
         }
         bound
+    }
+
+    /// (W, size): W >= the integral over [lo, hi] (inside the load table) of
+    /// the law's push max(f, 0), f = -dE/dh, and the largest size of the
+    /// pieces' terms there. On a piece -dE/dt = -c_1 - sum_(k>=2) k c_k
+    /// t^(k-1) <= -c_1 + (its tail's slope), so max(f, 0) <= max(0, -c_1 +
+    /// tail slope) 2/w on it; W sums that over each piece's part of [lo, hi].
+    fn push_work(&self, table: &ChebyshevTable, lo: f64, hi: f64) -> (f64, f64) {
+        let mut pushes = self.pushes.borrow_mut();
+        if pushes.is_empty() {
+            pushes.resize(table.piece_count(), None);
+        }
+        let (mut work, mut size) = (0.0, 0.0_f64);
+        for i in table.locate(lo).0..=table.locate(hi).0 {
+            let (a, b) = table.piece_range(i);
+            let (push, v) = *pushes[i].get_or_insert_with(|| {
+                let (c, tail) = (table.piece(i), table.tail(i));
+                let push = (tail.slope - c[1]).max(0.0) * (2.0 / (b - a));
+                (push, c[0].abs() + c[1].abs() + tail.value)
+            });
+            work += push * (hi.min(b) - lo.max(a)).max(0.0);
+            size = size.max(v);
+        }
+        (work, size)
     }
 
     /// U at h on `branch`, the same bits as [`Potential::eval`]'s, without
@@ -659,6 +699,9 @@ struct Timed<'a> {
     last: [Option<Leg>; 2],
     /// U at the last climbs' ends and starts, on each branch (load, unload)
     climbs: [RefCell<Vec<Climbs>>; 2],
+    /// on loading E above its table never falls, with this bound on the
+    /// join's mismatch ([`Energy::rises_above_table`])
+    rises_above: Option<f64>,
 }
 
 /// U at one end of [`StrokeEngine::climb`] and at the starts seen with it.
@@ -681,7 +724,29 @@ const MAX_CLIMBS: usize = 64;
 /// loss's: a stroke's end and the top of its part above the zone's edge).
 const MAX_ENDS: usize = 4;
 
-impl Timed<'_> {
+impl<'a> Timed<'a> {
+    /// The engine of `scene`'s bearing run on `pot`.
+    fn new(scene: &Scene, pot: &'a Potential<'a>) -> Timed<'a> {
+        let dl = scene.dimless();
+        // the bearing's force changes sign at d_f (the start gap)
+        let h_f = dl.h0;
+        let law_signs = scene.energy().certain_sign(scene.exact_slope());
+        Timed {
+            pot,
+            edge: zone_edge(scene.law().contact()),
+            kinks: scene.law().kinks(f64::INFINITY),
+            max_time: dl.max_time,
+            time_scale: dl.time_scale,
+            signs: Signs {
+                pushes_below: law_signs.repulsive_below.min(h_f),
+                pulls_above: law_signs.attractive_above.max(h_f),
+            },
+            last: [None, None],
+            climbs: Default::default(),
+            rises_above: scene.energy().rises_above_table(),
+        }
+    }
+
     fn path(&self, branch: Branch, h: f64, ke: f64) -> Path<'_> {
         Path {
             pot: self.pot,
@@ -881,6 +946,36 @@ impl StrokeEngine for Timed<'_> {
         u - c.u_to
     }
 
+    /// max over h' in [h_c, h] of U(h') - U(h) on loading is at most
+    /// ```text
+    /// sum_i max(U_i(h_c) - U_i(h), 0) + integral_h_c^h max(f, 0) + join
+    /// ```
+    /// U_i the terms' potentials, convex (their forces at rest fall with h:
+    /// the bearing, the preload), so highest at an end of [h_c, h]; E(h') -
+    /// E(h) = integral_h'^h f <= the law's push over [h_c, h], bounded on
+    /// the table piece by piece ([`Potential::push_work`]) and 0 above it,
+    /// where E never falls, but for the join's mismatch (`rises_above`).
+    /// With 1e-9 of itself and 1e-12 of the sizes against rounding. None
+    /// where the zone's edge is below the table or E above it may fall.
+    fn barrier_bound(&self, h_c: f64, h: f64, _h_m: f64) -> Option<f64> {
+        let join = self.rises_above?;
+        let table = self.pot.energy.table(Branch::Load)?;
+        let (lo, top) = table.range();
+        if h_c < lo || h <= h_c {
+            return None;
+        }
+        let (push, size) = self.pot.push_work(table, h_c, h.min(top));
+        let mut terms = 0.0;
+        let mut term_size = 0.0_f64;
+        for t in self.pot.terms {
+            let (u_c, u_h) = (t.potential(h_c)?, t.potential(h)?);
+            terms += (u_c - u_h).max(0.0);
+            term_size = term_size.max(u_c.abs()).max(u_h.abs());
+        }
+        let join = if h > top { join } else { 0.0 };
+        Some((push + join + terms) * (1.0 + 1e-9) + 1e-12 * (size + term_size))
+    }
+
     /// f = -dE/dh from the law's potential alone.
     fn interface_at_rest(&self, h: f64, _h_m: f64) -> f64 {
         -self.pot.energy.eval(h, Branch::Load).1
@@ -938,48 +1033,84 @@ pub(super) fn solve(scene: &Scene, v_in: f64) -> Result<Run> {
             "has no potential over a whole bearing run (its force depends on the deepest approach): the exact engine's bearing runs take the elastic asperities only",
         ));
     }
-    let pot = Potential {
-        energy: scene.energy(),
-        terms: scene.terms(),
-        evals: Cell::new(0),
-        pieces: Default::default(),
-    };
+    let pot = Potential::of(scene);
     let dl = scene.dimless();
-    let edge = zone_edge(scene.law().contact());
-    // the bearing's force changes sign at d_f (the start gap)
-    let h_f = dl.h0;
-    let law_signs = scene.energy().certain_sign(scene.exact_slope());
     let rules = Rules {
         h0: dl.h0,
         v_in,
         stop: StopRule::Flight,
         max_reversals: scene.spec().max_reversals,
-        zone_edge: edge,
+        zone_edge: zone_edge(scene.law().contact()),
         margin: FLIGHT_MARGIN * 0.5 * v_in * v_in,
     };
-    let mut engine = Timed {
-        pot: &pot,
-        edge,
-        kinks: scene.law().kinks(f64::INFINITY),
-        max_time: dl.max_time,
-        time_scale: dl.time_scale,
-        signs: Signs {
-            pushes_below: law_signs.repulsive_below.min(h_f),
-            pulls_above: law_signs.attractive_above.max(h_f),
-        },
-        last: [None, None],
-        climbs: Default::default(),
-    };
+    let mut engine = Timed::new(scene, &pot);
     walk_strokes(&mut engine, state(0.0, dl.h0, -v_in), &rules)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{Potential, dip};
+    use super::{Potential, Timed, dip};
     use crate::dynamics::BearingSpec;
-    use crate::model::Branch;
+    use crate::dynamics::certificate::{highest_climb, nodes};
+    use crate::dynamics::stroke_walk::{StrokeEngine, zone_edge};
+    use crate::model::{Branch, Contact};
     use crate::{Scene, SceneSpec, builtin_surfaces};
-    use std::cell::Cell;
+
+    /// The flight certificate's barrier bound is a bound: on the three
+    /// surfaces with and without adhesion, on linear 100 kHz and 1 MHz
+    /// bearings, for tops h from just above the zone to 120 sigma, every
+    /// climb from 512 points of [h_c, h] to h, and the certificate's own
+    /// search, is at most the bound; and where the swing's top is higher on
+    /// the bearing than the zone's edge (U_b(h) > U_b(h_c), h beyond 2 d_f
+    /// - h_c) the bound is within 4x the law's own push from h_c (the
+    /// Hertz tail's, without adhesion) and 1e-9 of U_b(h): with adhesion,
+    /// which pulls above h_c, 0 but for that margin, and the certificate is
+    /// decided there without its 32 climbs.
+    #[test]
+    fn the_barrier_bound_holds_and_is_tight() {
+        for surface in &builtin_surfaces() {
+            for (frequency, adhesion) in [(1e5, true), (1e6, true), (1e6, false)] {
+                let spec = SceneSpec {
+                    area: 1.5e-9,
+                    adhesion,
+                    bearing: Some(BearingSpec::linear(frequency, 0.0)),
+                    ..SceneSpec::default()
+                };
+                let scene = Scene::new(surface, &spec).unwrap();
+                let pot = Potential::of(&scene);
+                let engine = Timed::new(&scene, &pot);
+                let h_c = zone_edge(Contact::Gw);
+                for k in 1..=60 {
+                    let h = h_c + 2.0 * k as f64;
+                    let bound = engine.barrier_bound(h_c, h, f64::INFINITY).unwrap();
+                    let climb = |x: f64| engine.climb(Branch::Load, x, h, f64::INFINITY);
+                    let highest = (0..=512)
+                        .map(|j| climb(h_c + (h - h_c) * j as f64 / 512.0))
+                        .fold(0.0_f64, f64::max);
+                    let search = highest_climb((h_c, h), nodes((h_c, h)).map(&climb), climb, |x| {
+                        engine.at_rest(x, f64::INFINITY).0
+                    });
+                    let name = &surface.name;
+                    assert!(
+                        highest <= bound && search <= bound,
+                        "{name} {frequency} {adhesion} h = {h}: {highest}, {search} > {bound}"
+                    );
+                    let d_f = scene.dimless().h0;
+                    if h > 2.0 * d_f - h_c {
+                        let u_b = |x| scene.terms()[0].potential(x).unwrap();
+                        // the law's own climb from h_c: the Hertz tail's push
+                        // without adhesion, negative (a pull) with it
+                        let law = climb(h_c) - (u_b(h_c) - u_b(h));
+                        let tight = 4.0 * law.max(0.0) + 1e-9 * u_b(h);
+                        assert!(
+                            bound <= tight,
+                            "{name} {frequency} {adhesion} h = {h}: {bound} vs {tight}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     /// The march's bound on |dE/dh| from a piece up holds: on both branches
     /// of the three surfaces with adhesion, from the zone's depth to the
@@ -994,12 +1125,7 @@ mod tests {
                 ..SceneSpec::default()
             };
             let scene = Scene::new(surface, &spec).unwrap();
-            let pot = Potential {
-                energy: scene.energy(),
-                terms: scene.terms(),
-                evals: Cell::new(0),
-                pieces: Default::default(),
-            };
+            let pot = Potential::of(&scene);
             for branch in [Branch::Load, Branch::Unload] {
                 let table = scene.energy().table(branch).unwrap();
                 let n = table.piece_count();

@@ -12,6 +12,7 @@
 use super::elastic::Elastic;
 use super::elastic::branch_table;
 use super::law::{Branch, Contact};
+use crate::model::gw::integrals as gw;
 use crate::model::gw::tables::{self as gw_tables, LoadUnload};
 use crate::numerics::chebyshev::ChebyshevTable;
 use std::sync::Arc;
@@ -82,6 +83,24 @@ impl Energy {
             f -= law.hold_direct(h);
         }
         (e, -f)
+    }
+
+    /// Some(jump) when on loading the potential above its table never falls
+    /// as h grows, E(x) <= E(y) for top <= x <= y (GW: I_2.5 is 0 there by
+    /// definition, [`gw::i_n`], and Psi's series falls term by term,
+    /// [`gw::psi_falls_from`]; E is 0 there without adhesion), with `jump`
+    /// >= |E_table(top) - E_direct(top)|, the join's mismatch; None for the
+    /// sphere (no table) or a series that may rise.
+    pub fn rises_above_table(&self) -> Option<f64> {
+        let table = self.table(Branch::Load)?;
+        let top = table.range().1;
+        let falls = self
+            .law
+            .coef
+            .kernel
+            .is_none_or(|adh| gw::psi_falls_from(&adh, top));
+        let jump = (table.eval(top) - self.law.energy_load_direct(top)).abs();
+        (falls && top >= gw::ASYMPTOTIC_H).then_some(2.0 * jump)
     }
 
     /// [`Energy::eval`]'s E, the same bits, without dE/dh where that costs

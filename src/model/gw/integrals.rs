@@ -145,6 +145,45 @@ pub fn psi_drop(adh: &Adhesion, a: f64, b: f64) -> f64 {
     even_moment_drop(adh, a, b, 1, 1.0, 7, 1.0 / 28.0)
 }
 
+/// Psi's series (the one [`psi`] sums at and above [`ASYMPTOTIC_H`]) falls
+/// with h term by term from `a` (>= ASYMPTOTIC_H) on: each of its terms
+/// t1_k - t2_k, t_k = c eps0^q (q)_2k (eps0 + a)^(-q - 2k) / (2^k k!) with
+/// (q, c) = (1, 1) and (7, 1/28), has
+/// ```text
+/// d/da (t1_k - t2_k) = -((1 + 2k) t1_k - (7 + 2k) t2_k) / (eps0 + a) <= 0
+/// ```
+/// when (1 + 2k) t1_k >= (7 + 2k) t2_k, checked here at `a` (with 1e-9 to
+/// spare) for every term the series sums at `a` (it stops where a term is
+/// below 1e-18 of the sum); t2_k / t1_k falls like (eps0 + a)^-6, so the
+/// check holds beyond `a`, where the terms fall faster and the series
+/// stops no later. Then every term it sums is >= 0 and falls, and so does
+/// the sum (each term dropped further out is >= 0).
+pub fn psi_falls_from(adh: &Adhesion, a: f64) -> bool {
+    let eps0 = adh.eps0;
+    let inv = 1.0 / (eps0 + a);
+    let mut t1 = eps0.powi(2) * inv;
+    let mut t2 = eps0.powi(8) * inv.powi(7) / 28.0;
+    let mut sum = 0.0_f64;
+    for k in 0..60 {
+        if k > 0 {
+            let j = 2.0 * (k as f64 - 1.0);
+            let step = inv * inv / (2.0 * k as f64);
+            t1 *= (1.0 + j) * (2.0 + j) * step;
+            t2 *= (7.0 + j) * (8.0 + j) * step;
+        }
+        let q = 2.0 * k as f64;
+        if (1.0 + q) * t1 < (7.0 + q) * t2 * (1.0 + 1e-9) {
+            return false;
+        }
+        let d = t1 - t2;
+        sum += d;
+        if k > 0 && d.abs() < 1e-18 * sum.abs() {
+            break;
+        }
+    }
+    true
+}
+
 /// D_q = x^-q - y^-q for 0 < x <= y, carried from q to q + 2:
 /// D_(q+2) = x^-2 D_q + y^-q (x^-2 - y^-2), a sum of non-negative terms.
 struct PowerDrop {
@@ -293,6 +332,27 @@ mod tests {
             let drop = psi_drop(&adh, a, b);
             assert!((drop / mid - 1.0).abs() < 1e-12, "a = {a}: {drop} vs {mid}");
         }
+    }
+
+    /// psi_falls_from says what it checks: for the built-in kernels (eps0
+    /// 1.4 to 1.7) and up to eps0 = 10 Psi's series falls with h at every
+    /// step of a grid from 40 out to 1e4 (each value at most the one
+    /// before); for an eps0 as large as the switch itself the check fails
+    /// (the repulsive term's share, (eps0 / (eps0 + a))^6, is then not small).
+    #[test]
+    fn psi_falls_where_its_terms_do() {
+        for eps0 in [1.375, 1.471, 1.626, 4.0, 10.0] {
+            let adh = Adhesion { eps0 };
+            assert!(psi_falls_from(&adh, ASYMPTOTIC_H), "eps0 = {eps0}");
+            let mut last = psi(&adh, ASYMPTOTIC_H);
+            for k in 1..=4000 {
+                let h = ASYMPTOTIC_H * (1.0 + 1e-3 * k as f64).powi(2);
+                let now = psi(&adh, h);
+                assert!(now <= last, "eps0 = {eps0}, h = {h}: {now} > {last}");
+                last = now;
+            }
+        }
+        assert!(!psi_falls_from(&Adhesion { eps0: 40.0 }, ASYMPTOTIC_H));
     }
 
     #[test]
