@@ -162,12 +162,16 @@ struct Potential<'a> {
     evals: Cell<u64>,
     /// per branch (load, unload) and table piece, once asked: a bound on
     /// |dE/dh| from the piece up and the size of the terms there ([`Potential::slope_above`])
-    pieces: [RefCell<Vec<Option<(f64, f64)>>>; 2],
+    pieces: [PieceBounds; 2],
     /// per load-table piece, once asked: a bound on the law's push -dE/dh
     /// over it (0 where it certainly pulls) and the size of its terms
     /// ([`Potential::push_work`])
-    pushes: RefCell<Vec<Option<(f64, f64)>>>,
+    pushes: PieceBounds,
 }
+
+/// Per table piece, once asked: a bound and the size of the piece's terms
+/// (for the margin against rounding).
+type PieceBounds = RefCell<Vec<Option<(f64, f64)>>>;
 
 impl<'a> Potential<'a> {
     /// The potential of `scene`'s bearing run, no evaluation yet.
@@ -1061,8 +1065,8 @@ mod tests {
     /// bearings, for tops h from just above the zone to 120 sigma, every
     /// climb from 512 points of [h_c, h] to h, and the certificate's own
     /// search, is at most the bound; and where the swing's top is higher on
-    /// the bearing than the zone's edge (U_b(h) > U_b(h_c), h beyond 2 d_f
-    /// - h_c) the bound is within 4x the law's own push from h_c (the
+    /// the bearing than the zone's edge (U_b(h) > U_b(h_c), h beyond
+    /// 2 d_f - h_c) the bound is within 4x the law's own push from h_c (the
     /// Hertz tail's, without adhesion) and 1e-9 of U_b(h): with adhesion,
     /// which pulls above h_c, 0 but for that margin, and the certificate is
     /// decided there without its 32 climbs.

@@ -89,8 +89,8 @@ impl Energy {
     /// as h grows, E(x) <= E(y) for top <= x <= y (GW: I_2.5 is 0 there by
     /// definition, [`gw::i_n`], and Psi's series falls term by term,
     /// [`gw::psi_falls_from`]; E is 0 there without adhesion), with `jump`
-    /// >= |E_table(top) - E_direct(top)|, the join's mismatch; None for the
-    /// sphere (no table) or a series that may rise.
+    /// at least |E_table(top) - E_direct(top)|, the join's mismatch; None
+    /// for the sphere (no table) or a series that may rise.
     pub fn rises_above_table(&self) -> Option<f64> {
         let table = self.table(Branch::Load)?;
         let top = table.range().1;
