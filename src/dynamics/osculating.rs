@@ -28,7 +28,7 @@
 //! swing, and never tighter than rtol h_f when the swing has died away
 //! (where a tolerance on R_0 alone would ask for ever more steps to follow a
 //! motion of nothing). P is offset by k K^2 / 2, the energy of a swing of K,
-//! as the direct state's works are ([`super::integrator::Stroke::work_scale`]). The
+//! as the direct state's works are (a stroke's `work_scale`). The
 //! offsets cost a few bits of the constants' 53.
 //!
 //! Samples reach the stroke's recorder as (tau, h, h', h''), h'' from the
