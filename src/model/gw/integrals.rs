@@ -159,18 +159,9 @@ pub fn psi_drop(adh: &Adhesion, a: f64, b: f64) -> f64 {
 /// stops no later. Then every term it sums is >= 0 and falls, and so does
 /// the sum (each term dropped further out is >= 0).
 pub fn psi_falls_from(adh: &Adhesion, a: f64) -> bool {
-    let eps0 = adh.eps0;
-    let inv = 1.0 / (eps0 + a);
-    let mut t1 = eps0.powi(2) * inv;
-    let mut t2 = eps0.powi(8) * inv.powi(7) / 28.0;
+    let (first, rest) = MomentTerms::new(adh, a, (1, 1.0), (7, 1.0 / 28.0));
     let mut sum = 0.0_f64;
-    for k in 0..60 {
-        if k > 0 {
-            let j = 2.0 * (k as f64 - 1.0);
-            let step = inv * inv / (2.0 * k as f64);
-            t1 *= (1.0 + j) * (2.0 + j) * step;
-            t2 *= (7.0 + j) * (8.0 + j) * step;
-        }
+    for (k, (t1, t2)) in std::iter::once(first).chain(rest).enumerate() {
         let q = 2.0 * k as f64;
         if (1.0 + q) * t1 < (7.0 + q) * t2 * (1.0 + 1e-9) {
             return false;
@@ -273,18 +264,9 @@ fn convolve(adh: &Adhesion, h: f64, fa: impl Fn(f64) -> f64, fb: impl Fn(f64) ->
 /// (eps0+a)^-8 cost as much as the rest of the series, and this series is
 /// the force of every step a bearing run flies above h = 40.
 fn even_moment_series(adh: &Adhesion, a: f64, p1: i32, c1: f64, p2: i32, c2: f64) -> f64 {
-    let eps0 = adh.eps0;
-    let inv = 1.0 / (eps0 + a);
-    let mut t1 = c1 * eps0.powi(2) * inv.powi(p1);
-    let mut t2 = c2 * eps0.powi(8) * inv.powi(p2);
+    let ((t1, t2), terms) = MomentTerms::new(adh, a, (p1, c1), (p2, c2));
     let mut sum = t1 - t2;
-    let (p1, p2) = (f64::from(p1), f64::from(p2));
-    for k in 1..60 {
-        let j = 2.0 * (k as f64 - 1.0);
-        // (p)_(j+2) / (p)_j = (p+j)(p+j+1); 2^k k! / 2^(k-1) (k-1)! = 2k
-        let step = inv * inv / (2.0 * k as f64);
-        t1 *= (p1 + j) * (p1 + j + 1.0) * step;
-        t2 *= (p2 + j) * (p2 + j + 1.0) * step;
+    for (t1, t2) in terms {
         let d = t1 - t2;
         sum += d;
         if d.abs() < 1e-18 * sum.abs() {
@@ -292,6 +274,54 @@ fn even_moment_series(adh: &Adhesion, a: f64, p1: i32, c1: f64, p2: i32, c2: f64
         }
     }
     sum
+}
+
+/// The terms (t1_k, t2_k) of [`even_moment_series`] at `a`, k = 1 to 59,
+/// each from the one before: t_k = c eps0^q (q)_2k (eps0 + a)^(-q - 2k) /
+/// (2^k k!) for (q, c) = (p1, c1) and (p2, c2).
+struct MomentTerms {
+    inv: f64,
+    p: (f64, f64),
+    t: (f64, f64),
+    k: u32,
+}
+
+impl MomentTerms {
+    /// The term k = 0, and the terms after it.
+    fn new(
+        adh: &Adhesion,
+        a: f64,
+        (p1, c1): (i32, f64),
+        (p2, c2): (i32, f64),
+    ) -> ((f64, f64), MomentTerms) {
+        let eps0 = adh.eps0;
+        let inv = 1.0 / (eps0 + a);
+        let t = (
+            c1 * eps0.powi(2) * inv.powi(p1),
+            c2 * eps0.powi(8) * inv.powi(p2),
+        );
+        let p = (f64::from(p1), f64::from(p2));
+        (t, MomentTerms { inv, p, t, k: 1 })
+    }
+}
+
+impl Iterator for MomentTerms {
+    type Item = (f64, f64);
+
+    #[inline]
+    fn next(&mut self) -> Option<(f64, f64)> {
+        if self.k >= 60 {
+            return None;
+        }
+        let (k, inv) = (f64::from(self.k), self.inv);
+        let j = 2.0 * (k - 1.0);
+        // (p)_(j+2) / (p)_j = (p+j)(p+j+1); 2^k k! / 2^(k-1) (k-1)! = 2k
+        let step = inv * inv / (2.0 * k);
+        self.t.0 *= (self.p.0 + j) * (self.p.0 + j + 1.0) * step;
+        self.t.1 *= (self.p.1 + j) * (self.p.1 + j + 1.0) * step;
+        self.k += 1;
+        Some(self.t)
+    }
 }
 
 #[cfg(test)]
