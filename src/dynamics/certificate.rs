@@ -28,10 +28,15 @@ pub(crate) const CELLS: usize = 32;
 /// a rounding artefact.
 pub(crate) const FLIGHT_MARGIN: f64 = 1e-6;
 
-/// The grid's nodes h_c + (h - h_c) k / CELLS, k < CELLS (h itself, where
-/// the climb is 0, is not among them).
-pub(crate) fn nodes((h_c, h): (f64, f64)) -> [f64; CELLS] {
-    std::array::from_fn(|k| h_c + (h - h_c) * k as f64 / CELLS as f64)
+/// The grid's node k, h_c + (h - h_c) k / CELLS (k = CELLS: h itself).
+fn node((h_c, h): (f64, f64), k: usize) -> f64 {
+    h_c + (h - h_c) * k as f64 / CELLS as f64
+}
+
+/// The grid's nodes k < CELLS (h itself, where the climb is 0, is not
+/// among them).
+pub(crate) fn nodes(ends: (f64, f64)) -> [f64; CELLS] {
+    std::array::from_fn(|k| node(ends, k))
 }
 
 /// max over h' in [h_c, h] of U(h') - U(h) (>= 0: h' = h), given the climbs
@@ -39,12 +44,12 @@ pub(crate) fn nodes((h_c, h): (f64, f64)) -> [f64; CELLS] {
 /// h' (`climb`), and the force at rest `force(h') = -U'(h')`, all on the
 /// load branch after the deepest approach (module documentation).
 pub(crate) fn highest_climb(
-    (h_c, h): (f64, f64),
+    ends: (f64, f64),
     at_nodes: [f64; CELLS],
     climb: impl Fn(f64) -> f64,
     force: impl Fn(f64) -> f64,
 ) -> f64 {
-    let node = |k: usize| h_c + (h - h_c) * k as f64 / CELLS as f64;
+    let node = |k: usize| node(ends, k);
     let (mut best_k, mut best) = (CELLS, 0.0);
     for (k, &u) in at_nodes.iter().enumerate() {
         if u > best {

@@ -268,16 +268,13 @@ impl Rules {
     /// ([`super::certificate`]).
     fn flies(&self, engine: &impl StrokeEngine, (h, v): (f64, f64), h_m: f64) -> bool {
         let ke = 0.5 * v * v;
-        // a barrier certainly too low for the certificate: the search's
-        // verdict without it (its climbs are at most the bound)
-        let too_low = |h| {
-            engine
-                .barrier_bound(self.zone_edge, h, h_m)
-                .is_some_and(|b| ke >= b - self.margin)
-        };
         self.stop == StopRule::Flight
             && h > self.zone_edge
-            && !too_low(h)
+            // a barrier certainly too low for the certificate: the search's
+            // verdict without it (its climbs are at most the bound)
+            && !engine
+                .barrier_bound(self.zone_edge, h, h_m)
+                .is_some_and(|b| ke >= b - self.margin)
             && ke
                 < highest_climb(
                     (self.zone_edge, h),

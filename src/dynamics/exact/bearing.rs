@@ -112,6 +112,7 @@
 //! the four stretches' quadratures, the rest the two roots' marches and
 //! refinement and the walk's checks.
 
+use super::pieces::Bounds;
 use crate::dynamics::certificate::FLIGHT_MARGIN;
 use crate::dynamics::run::{Losses, Run, Stats, StopRule, Timing, TraceKind};
 use crate::dynamics::scene::Scene;
@@ -173,6 +174,31 @@ struct Potential<'a> {
 /// (for the margin against rounding).
 type PieceBounds = RefCell<Vec<Option<(f64, f64)>>>;
 
+/// What one table piece's coefficients bound ([`Bounds`]: E = c_0 + c_1 t +
+/// rest on t in [-1, 1], |d rest/dt| <= the tail's slope), per unit of h
+/// (dt/dh = 2/w).
+struct PieceSlope {
+    /// |dE/dh| <= (|c_1| + tail slope) 2/w
+    steepest: f64,
+    /// the push f = -dE/dh <= max(0, -c_1 + tail slope) 2/w
+    push: f64,
+    /// |c_0| + |c_1| + the tail's value bound: the size the margins scale with
+    size: f64,
+}
+
+impl PieceSlope {
+    fn of(table: &ChebyshevTable, i: usize) -> PieceSlope {
+        let b = Bounds::piece(table, i, 0.0, 0.0);
+        let (lo, hi) = table.piece_range(i);
+        let dt_dh = 2.0 / (hi - lo);
+        PieceSlope {
+            steepest: (b.c1.abs() + b.tail.slope) * dt_dh,
+            push: (b.tail.slope - b.c1).max(0.0) * dt_dh,
+            size: b.c0.abs() + b.c1.abs() + b.tail.value,
+        }
+    }
+}
+
 impl<'a> Potential<'a> {
     /// The potential of `scene`'s bearing run, no evaluation yet.
     fn of(scene: &'a Scene) -> Potential<'a> {
@@ -198,10 +224,9 @@ impl<'a> Potential<'a> {
 
     /// A bound on |dE/dh| over the pieces i and above of `branch`'s table
     /// (h from piece i's start to the table's top), and the largest size of
-    /// their terms (for the margin against rounding). On a piece E =
-    /// sum_k c_k t^k, t in [-1, 1], so |dE/dt| <= |c_1| + sum_(k>=2) k |c_k|
-    /// (its [`Tail`](crate::numerics::chebyshev::Tail)), times dt/dh = 2/w.
-    /// Kept per run, filled from the top down to the lowest piece asked.
+    /// their terms (for the margin against rounding): the largest
+    /// [`PieceSlope`] there. Kept per run, filled from the top down to the
+    /// lowest piece asked.
     fn slope_above(&self, table: &ChebyshevTable, branch: Branch, i: usize) -> (f64, f64) {
         let mut above = self.pieces[usize::from(branch == Branch::Unload)].borrow_mut();
         if above.is_empty() {
@@ -216,11 +241,8 @@ impl<'a> Potential<'a> {
         }
         let mut bound = above.get(top + 1).copied().flatten().unwrap_or((0.0, 0.0));
         for k in (i..=top).rev() {
-            let (c, tail) = (table.piece(k), table.tail(k));
-            let (a, b) = table.piece_range(k);
-            let slope = (c[1].abs() + tail.slope) * (2.0 / (b - a));
-            let size = c[0].abs() + c[1].abs() + tail.value;
-            bound = (bound.0.max(slope), bound.1.max(size));
+            let piece = PieceSlope::of(table, k);
+            bound = (bound.0.max(piece.steepest), bound.1.max(piece.size));
             above[k] = Some(bound);
         }
         bound
@@ -228,9 +250,8 @@ impl<'a> Potential<'a> {
 
     /// (W, size): W >= the integral over [lo, hi] (inside the load table) of
     /// the law's push max(f, 0), f = -dE/dh, and the largest size of the
-    /// pieces' terms there. On a piece -dE/dt = -c_1 - sum_(k>=2) k c_k
-    /// t^(k-1) <= -c_1 + (its tail's slope), so max(f, 0) <= max(0, -c_1 +
-    /// tail slope) 2/w on it; W sums that over each piece's part of [lo, hi].
+    /// pieces' terms there: each piece's [`PieceSlope::push`] times its part
+    /// of [lo, hi].
     fn push_work(&self, table: &ChebyshevTable, lo: f64, hi: f64) -> (f64, f64) {
         let mut pushes = self.pushes.borrow_mut();
         if pushes.is_empty() {
@@ -240,9 +261,8 @@ impl<'a> Potential<'a> {
         for i in table.locate(lo).0..=table.locate(hi).0 {
             let (a, b) = table.piece_range(i);
             let (push, v) = *pushes[i].get_or_insert_with(|| {
-                let (c, tail) = (table.piece(i), table.tail(i));
-                let push = (tail.slope - c[1]).max(0.0) * (2.0 / (b - a));
-                (push, c[0].abs() + c[1].abs() + tail.value)
+                let piece = PieceSlope::of(table, i);
+                (piece.push, piece.size)
             });
             work += push * (hi.min(b) - lo.max(a)).max(0.0);
             size = size.max(v);
@@ -254,8 +274,14 @@ impl<'a> Potential<'a> {
     /// the slope ([`Energy::eval_energy`]): for the walk's climbs, whose
     /// values a march may also have read.
     fn eval_u(&self, h: f64, branch: Branch) -> f64 {
+        self.with_terms(h, self.energy.eval_energy(h, branch))
+    }
+
+    /// E (the law's, at h) plus the terms' potentials there, summed in the
+    /// terms' order as [`Potential::eval`] sums them; one evaluation counted.
+    fn with_terms(&self, h: f64, e: f64) -> f64 {
         self.evals.set(self.evals.get() + 1);
-        let mut u = self.energy.eval_energy(h, branch);
+        let mut u = e;
         for t in self.terms {
             u += t.potential(h).unwrap_or(0.0);
         }
@@ -266,12 +292,7 @@ impl<'a> Potential<'a> {
     /// slope ([`Energy::value`]: on the table the value's Horner sum alone,
     /// the same polynomial to rounding; outside it no force), nor the terms' forces.
     fn value(&self, h: f64, branch: Branch) -> f64 {
-        self.evals.set(self.evals.get() + 1);
-        let mut u = self.energy.value(h, branch);
-        for t in self.terms {
-            u += t.potential(h).unwrap_or(0.0);
-        }
-        u
+        self.with_terms(h, self.energy.value(h, branch))
     }
 }
 

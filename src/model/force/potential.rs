@@ -75,14 +75,21 @@ impl Energy {
         {
             return table.eval_with_derivative(h);
         }
-        let law = &self.law;
-        let mut e = law.energy_load_direct(h);
-        let mut f = law.load_direct(h);
+        let mut f = self.law.load_direct(h);
         if branch == Branch::Unload {
-            e -= law.hold_work_direct(h);
-            f -= law.hold_direct(h);
+            f -= self.law.hold_direct(h);
         }
-        (e, -f)
+        (self.direct(h, branch), -f)
+    }
+
+    /// E on `branch` from the closed forms (outside the table, and the
+    /// sphere's everywhere).
+    fn direct(&self, h: f64, branch: Branch) -> f64 {
+        let mut e = self.law.energy_load_direct(h);
+        if branch == Branch::Unload {
+            e -= self.law.hold_work_direct(h);
+        }
+        e
     }
 
     /// Some(jump) when on loading the potential above its table never falls
@@ -112,11 +119,7 @@ impl Energy {
         {
             return table.eval_with_derivative(h).0;
         }
-        let mut e = self.law.energy_load_direct(h);
-        if branch == Branch::Unload {
-            e -= self.law.hold_work_direct(h);
-        }
-        e
+        self.direct(h, branch)
     }
 
     /// E on `branch` alone (what [`Energy::eval`] gives with dE/dh, and on
@@ -128,10 +131,6 @@ impl Energy {
         {
             return table.eval(h);
         }
-        let mut e = self.law.energy_load_direct(h);
-        if branch == Branch::Unload {
-            e -= self.law.hold_work_direct(h);
-        }
-        e
+        self.direct(h, branch)
     }
 }
